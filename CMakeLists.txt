@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(fwfail VERSION 0.1.0 LANGUAGES C CXX ASM)
+
+# Which target this build tree is for: host (SITL, tools, tests), pixhawk4 (FMUv5), qemu-m7 (mps2-an500).
+set(FC_BOARD "host" CACHE STRING "host | pixhawk4 | qemu-m7")
+set_property(CACHE FC_BOARD PROPERTY STRINGS host pixhawk4 qemu-m7)
+option(FC_BUILD_TESTS "Build the test suite" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+include(toolchain/project.cmake)
+if(FC_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(shared)
+add_subdirectory(hal)
+add_subdirectory(firmware)
+if(FC_HOST)
+  add_subdirectory(sim)
+endif()
+if(FC_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

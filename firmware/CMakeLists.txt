@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+# The flight application (one scheduler and task graph for every board), board support, image tools.
+foreach(dir app boards tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

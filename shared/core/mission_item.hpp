@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+
+namespace fc {
+
+/// Mission item kinds, numbered as MAVLink's MAV_CMD_NAV_* (and so as QGroundControl .plan files).
+enum class MissionCommand : std::uint16_t {
+  Waypoint = 16,         ///< MAV_CMD_NAV_WAYPOINT
+  LoiterUnlimited = 17,  ///< MAV_CMD_NAV_LOITER_UNLIM
+  LoiterTime = 19,       ///< MAV_CMD_NAV_LOITER_TIME
+  ReturnToLaunch = 20,   ///< MAV_CMD_NAV_RETURN_TO_LAUNCH
+  Land = 21,             ///< MAV_CMD_NAV_LAND
+  Takeoff = 22,          ///< MAV_CMD_NAV_TAKEOFF
+};
+
+/// One mission item in the local frame of home (plans in lat/lon are projected by the host tools).
+struct MissionItem {
+  MissionCommand command = MissionCommand::Waypoint;
+  float north_m = 0.0F;             ///< from home, m
+  float east_m = 0.0F;              ///< from home, m
+  float alt_m = 0.0F;               ///< above home, m (positive up)
+  float acceptance_radius_m = 0.0F; ///< 0 = NAV_ACC_RAD
+  float loiter_radius_m = 0.0F;     ///< 0 = NAV_LOITER_RAD; negative = counter-clockwise
+  float loiter_time_s = 0.0F;       ///< LoiterTime only
+};
+
+}  // namespace fc

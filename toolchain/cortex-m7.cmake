@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+# Cortex-M7 with the double-precision FPU (STM32F765 and QEMU's mps2-an500).
+set(FC_CPU_FLAGS -mcpu=cortex-m7 -mthumb -mfpu=fpv5-d16 -mfloat-abi=hard)
