@@ -3,8 +3,13 @@
 # Every *.cpp here is part of fc_control; every *_test.cpp is one unit test.
 file(GLOB FC_CONTROL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER FC_CONTROL_SOURCES EXCLUDE REGEX "_test\\.cpp$")
-add_library(fc_control STATIC ${FC_CONTROL_SOURCES})
-target_link_libraries(fc_control PUBLIC fc_core fc_params PRIVATE fc_warnings)
+if(FC_CONTROL_SOURCES)
+  add_library(fc_control STATIC ${FC_CONTROL_SOURCES})
+  target_link_libraries(fc_control PUBLIC fc_core fc_params PRIVATE fc_warnings)
+else()
+  add_library(fc_control INTERFACE)
+  target_link_libraries(fc_control INTERFACE fc_core fc_params)
+endif()
 
 file(GLOB FC_CONTROL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(test_source ${FC_CONTROL_TESTS})
