@@ -20,6 +20,13 @@ constexpr std::size_t index_of(Actuator a) { return static_cast<std::size_t>(a);
 constexpr std::uint8_t bit_of(Actuator a) { return static_cast<std::uint8_t>(1U << index_of(a)); }
 
 /// Physical actuator commands after the mixer: surfaces normalised to [-1, 1], THR to [0, 1].
+/// Sign convention (fixed for the whole project, servo reversal is the mixer's job): a positive
+/// surface command makes a positive body moment about FRD axes.
+///  AIL_L > 0: left aileron trailing edge down  -> roll right
+///  AIL_R > 0: right aileron trailing edge up   -> roll right
+///  ELE   > 0: elevator trailing edge up        -> pitch nose up
+///  RUD   > 0: rudder trailing edge to the right -> yaw nose right
+/// +1 / -1 is the surface's full deflection limit (airframe data, radians).
 struct ActuatorCommands {
   std::array<float, kActuatorCount> value{};
 
