@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <string_view>
+
+#include "shared/control/attitude_config.hpp"
+#include "shared/control/mixer_config.hpp"
+#include "shared/control/position_controller.hpp"
+#include "shared/failure/failure_config.hpp"
+#include "shared/params/param_store.hpp"
+#include "shared/rcac/rcac_attitude_config.hpp"
+
+namespace fw {
+
+/// Everything the flight application needs, in SI units, read from the parameters once.
+struct AppConfig {
+  fc::AttitudeConfig attitude{};
+  fc::MixerConfig mixer{};
+  fc::PwmConfig pwm{};
+  fc::PositionControllerConfig position{};
+  fc::FailureConfig failure{};
+  fc::RcacAttitudeConfig rcac{};
+};
+
+/// On failure `param` names the offending parameter and `reason` says what is wrong.
+struct AppConfigResult {
+  AppConfig config{};
+  std::string_view param{};
+  std::string_view reason{};
+  bool ok() const { return reason.empty(); }
+};
+
+/// Reads every module's configuration from `store`; validate-then-use: the first problem wins.
+AppConfigResult load_app_config(const fc::ParamStore& store);
+
+}  // namespace fw

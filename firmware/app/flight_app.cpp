@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: MIT
+#include "firmware/app/flight_app.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shared/core/schedule.hpp"
+
+namespace fw {
+namespace {
+
+constexpr float kUsToS = 1e-6F;
+
+bool finite(const fc::VehicleState& s) {
+  return s.q_nb.coeffs().allFinite() && s.rates_b.allFinite() && s.pos_ned.allFinite() &&
+         s.vel_ned.allFinite() && s.accel_b.allFinite() && std::isfinite(s.airspeed_ias) &&
+         std::isfinite(s.airspeed_tas);
+}
+
+float clamp_unit(float v) { return std::clamp(v, -1.0F, 1.0F); }
+
+/// Seconds between two ticks; a clock that did not advance (or went back) counts as one base tick.
+float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nominal_us) {
+  const std::uint64_t d = now_us > then_us ? now_us - then_us : nominal_us;
+  return static_cast<float>(d) * kUsToS;
+}
+
+}  // namespace
+
+FlightApp::FlightApp(const AppConfig& config)
+    : config_(config),
+      position_(config.position),
+      attitude_(config.attitude),
+      rcac_(config.rcac),
+      mixer_(config.mixer) {
+  (void)failure_.configure(config.failure);  // rules come from range-checked parameters
+}
+
+fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> mission) {
+  return position_.load_mission(mission);
+}
+
+fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleState& state,
+                                     const hal::RcFrame& rc) {
+  const std::uint64_t tick = status_.tick;
+  const float dt_s = started_ ? elapsed_s(now_us, last_tick_us_, fc::kBaseTickUs)
+                              : static_cast<float>(fc::kBaseTickUs) * kUsToS;
+  status_.time_us = now_us;
+
+  if (!finite(state)) {
+    // A corrupt state must not reach the integrators: hold the last commands, count it.
+    ++status_.nonfinite_state_count;
+  } else {
+    if (fc::due(fc::Stage::PositionControl, tick) || !started_) {
+      const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
+      const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
+                                    : static_cast<float>(period) * kUsToS;
+      status_.attitude_sp = position_.update(state, dt_pos);
+      status_.position = position_.status();
+      last_position_us_ = now_us;
+    }
+    run_attitude(state, dt_s);
+  }
+
+  // The injector sits after the mixer, before the outputs, and runs on every tick (also on a
+  // rejected state) so that the switch acts at once.
+  const std::span<const std::uint16_t> channels(rc.pulse_us.data(),
+                                                std::min<std::size_t>(rc.channel_count,
+                                                                      rc.pulse_us.size()));
+  status_.output = failure_.tick(now_us, channels, status_.commanded);
+  status_.failure_state = failure_.state();
+  status_.failure_mask = failure_.mask();
+  status_.failure_event = failure_.event();
+  const std::size_t sw = config_.failure.rc_channel;
+  status_.failure_switch = sw >= 1 && sw <= channels.size() &&
+                           channels[sw - 1] > config_.failure.rc_threshold_us;
+
+  last_tick_us_ = now_us;
+  started_ = true;
+  ++status_.tick;
+  return status_.output;
+}
+
+void FlightApp::run_attitude(const fc::VehicleState& state, float dt_s) {
+  using fc::RcacAxis;
+  const fc::AttitudeMeasurement m = fc::attitude_measurement(state);
+  const fc::PositionControlOutput& p = status_.attitude_sp;
+  const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp, p.reset_integrals,
+                                true};
+  // RCAC adapts only in flight: while waiting for launch the PX4 integrators are held at zero too.
+  const bool adapt = config_.rcac.enabled && !p.reset_integrals && !state.landed;
+
+  // Angle loops (paper eqs. rcacptch/rcacroll): Euler-rate setpoint = k (sp - measured) + u.
+  const fc::AngleAugment ua = rcac_.angle_step(sp.roll_rad - m.roll_rad, sp.roll_rad,
+                                               sp.pitch_rad - m.pitch_rad, sp.pitch_rad, dt_s,
+                                               adapt);
+  const fc::AngleLoopOutput a = attitude_.angle_step(sp, m, {ua.u_phi, ua.u_theta});
+
+  // Rate loops (paper eq. rcacacc): out = alpha * PID + u_omega.
+  const fc::RateLoopOutput r = attitude_.rate_step(a.body_rate_sp, sp, m, dt_s);
+  const fc::RateAugment ur =
+      rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(), a.body_rate_sp.y(),
+                      r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
+  fc::ControlDemand u = r.pid;
+  u.roll = clamp_unit(rcac_.mix(RcacAxis::RollRate, r.pid.roll, ur.u_p));
+  u.pitch = clamp_unit(rcac_.mix(RcacAxis::PitchRate, r.pid.pitch, ur.u_q));
+  u.yaw = clamp_unit(rcac_.mix(RcacAxis::YawRate, r.pid.yaw, ur.u_r));
+
+  status_.euler_rate_sp = a.euler_rate_sp;
+  status_.body_rate_sp = a.body_rate_sp;
+  status_.pid = r.pid;
+  status_.demand = attitude_.finalize(u, a.airspeed);
+  status_.commanded = mixer_.mix(status_.demand);
+  status_.rcac_active = adapt;
+  for (std::size_t i = 0; i < fc::kRcacAxisCount; ++i) {
+    status_.rcac[i] = rcac_.log(static_cast<RcacAxis>(i));
+  }
+}
+
+}  // namespace fw

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+#include "firmware/app/flight_app.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "firmware/app/param_table.hpp"
+#include "shared/core/schedule.hpp"
+
+namespace {
+
+fc::VehicleState cruising(std::uint64_t t_us) {
+  fc::VehicleState s;
+  s.time_us = t_us;
+  s.pos_ned = {0.0F, 0.0F, -50.0F};
+  s.vel_ned = {15.0F, 0.0F, 0.0F};
+  s.accel_b = {0.0F, 0.0F, -9.81F};
+  s.airspeed_ias = s.airspeed_tas = 15.0F;
+  s.airspeed_valid = true;
+  s.landed = false;
+  return s;
+}
+
+hal::RcFrame rc_with_switch(std::uint16_t ch8_us) {
+  hal::RcFrame rc;
+  rc.channel_count = 8;
+  rc.pulse_us.fill(1500);
+  rc.pulse_us[7] = ch8_us;
+  return rc;
+}
+
+const std::array<fc::MissionItem, 2> kMission{{
+    {fc::MissionCommand::Waypoint, 500.0F, 0.0F, 50.0F},
+    {fc::MissionCommand::LoiterUnlimited, 500.0F, 500.0F, 50.0F},
+}};
+
+struct App {
+  fc::ParamStore params{fw::kParamTable};
+  fw::AppConfigResult cfg = fw::load_app_config(params);
+  fw::FlightApp app{cfg.config};
+};
+
+TEST(FlightApp, DefaultParametersLoad) {
+  App a;
+  EXPECT_TRUE(a.cfg.ok()) << a.cfg.param << ": " << a.cfg.reason;
+  EXPECT_TRUE(a.app.load_mission(kMission).ok());
+}
+
+TEST(FlightApp, RejectedStateHoldsOutputsAndIsCounted) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto rc = rc_with_switch(1000);
+  const fc::ActuatorCommands first = a.app.tick(0, cruising(0), rc);
+  fc::VehicleState bad = cruising(4000);
+  bad.rates_b.x() = std::nanf("");
+  const fc::ActuatorCommands held = a.app.tick(4000, bad, rc);
+  EXPECT_EQ(a.app.status().nonfinite_state_count, 1U);
+  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) {
+    EXPECT_EQ(held.value[i], first.value[i]);
+    EXPECT_TRUE(std::isfinite(held.value[i]));
+  }
+}
+
+TEST(FlightApp, PositionControlRunsAtFiftyHertz) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto rc = rc_with_switch(1000);
+  // The plane drifts east of the track, so every position update moves the roll setpoint; the
+  // setpoint may change only on ticks the schedule gives to position control (every 5th).
+  float last_roll_sp = NAN;
+  int changes = 0;
+  for (std::uint64_t k = 0; k < 250; ++k) {
+    fc::VehicleState s = cruising(k * fc::kBaseTickUs);
+    s.pos_ned = {0.06F * static_cast<float>(k), 20.0F + 0.05F * static_cast<float>(k), -50.0F};
+    a.app.tick(k * fc::kBaseTickUs, s, rc);
+    const float roll_sp = a.app.status().attitude_sp.roll_sp_rad;
+    if (roll_sp != last_roll_sp) {
+      EXPECT_TRUE(fc::due(fc::Stage::PositionControl, k) || k == 0) << "tick " << k;
+      ++changes;
+    }
+    last_roll_sp = roll_sp;
+  }
+  EXPECT_GE(changes, 40);  // 50 updates in 1 s; a few may repeat a slew-limited value
+  EXPECT_EQ(a.app.status().tick, 250U);
+}
+
+TEST(FlightApp, FailureSwitchInjectsAndReleasesInTheSameTick) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto off = rc_with_switch(1000);
+  const auto on = rc_with_switch(2000);
+  std::uint64_t t = 0;
+  for (int k = 0; k < 250; ++k, t += fc::kBaseTickUs) a.app.tick(t, cruising(t), off);
+  EXPECT_EQ(a.app.status().failure_mask, 0);
+  EXPECT_FALSE(a.app.status().failure_switch);
+
+  // 20 s with the switch on: the chain steps once a second; with p_loop = 0.3 it leaves ground
+  // at least once unless it stays 20 times (0.3^20), and the seed makes the run fixed anyway.
+  bool saw_failure = false;
+  for (int k = 0; k < 20 * 250; ++k, t += fc::kBaseTickUs) {
+    a.app.tick(t, cruising(t), on);
+    const auto& s = a.app.status();
+    if (s.failure_mask != 0) {
+      saw_failure = true;
+      EXPECT_TRUE(s.failure_switch);
+    }
+  }
+  EXPECT_TRUE(saw_failure);
+
+  // Switch off: pass-through on this very tick.
+  a.app.tick(t, cruising(t), off);
+  const auto& s = a.app.status();
+  EXPECT_EQ(s.failure_mask, 0);
+  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) {
+    EXPECT_EQ(s.output.value[i], s.commanded.value[i]);
+  }
+}
+
+TEST(FlightApp, RcacOffLeavesThePidPathUnchanged) {
+  App a;  // FW_RCAC_EN defaults to 0
+  ASSERT_FALSE(a.cfg.config.rcac.enabled);
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto rc = rc_with_switch(1000);
+  fc::VehicleState s = cruising(0);
+  s.rates_b = {0.1F, -0.05F, 0.02F};
+  a.app.tick(0, s, rc);
+  const auto& st = a.app.status();
+  EXPECT_FALSE(st.rcac_active);
+  // Without trims or RCAC, the mixer input equals the PID output on every axis.
+  EXPECT_FLOAT_EQ(st.demand.roll, st.pid.roll);
+  EXPECT_FLOAT_EQ(st.demand.pitch, st.pid.pitch);
+  EXPECT_FLOAT_EQ(st.demand.yaw, st.pid.yaw);
+}
+
+}  // namespace

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace fc::mavlink {
+
+/// Cursor that writes MAVLink fields little-endian into a fixed payload buffer.
+/// Writing past the end is a programming error in a message definition; the static_asserts beside
+/// each message prove at compile time that every encode() writes exactly its declared length.
+class PayloadWriter {
+ public:
+  constexpr explicit PayloadWriter(std::span<std::uint8_t> out) : out_(out) {}
+
+  constexpr PayloadWriter& u8(std::uint8_t v) { return put(v, 1); }
+  constexpr PayloadWriter& i8(std::int8_t v) { return put(static_cast<std::uint8_t>(v), 1); }
+  constexpr PayloadWriter& u16(std::uint16_t v) { return put(v, 2); }
+  constexpr PayloadWriter& i16(std::int16_t v) { return put(static_cast<std::uint16_t>(v), 2); }
+  constexpr PayloadWriter& u32(std::uint32_t v) { return put(v, 4); }
+  constexpr PayloadWriter& i32(std::int32_t v) { return put(static_cast<std::uint32_t>(v), 4); }
+  constexpr PayloadWriter& u64(std::uint64_t v) { return put(v, 8); }
+  constexpr PayloadWriter& f32(float v) { return put(std::bit_cast<std::uint32_t>(v), 4); }
+
+  template <std::size_t N>
+  constexpr PayloadWriter& chars(const std::array<char, N>& s) {
+    for (char c : s) u8(static_cast<std::uint8_t>(c));
+    return *this;
+  }
+
+  constexpr std::size_t position() const { return pos_; }
+
+ private:
+  constexpr PayloadWriter& put(std::uint64_t v, std::size_t n) {
+    for (std::size_t i = 0; i < n && pos_ < out_.size(); ++i) {
+      out_[pos_++] = static_cast<std::uint8_t>(v >> (8U * i));
+    }
+    return *this;
+  }
+
+  std::span<std::uint8_t> out_;
+  std::size_t pos_ = 0;
+};
+
+/// Cursor that reads little-endian fields from a zero-filled payload of the message's full length.
+class PayloadReader {
+ public:
+  constexpr explicit PayloadReader(std::span<const std::uint8_t> in) : in_(in) {}
+
+  constexpr std::uint8_t u8() { return static_cast<std::uint8_t>(get(1)); }
+  constexpr std::int8_t i8() { return static_cast<std::int8_t>(get(1)); }
+  constexpr std::uint16_t u16() { return static_cast<std::uint16_t>(get(2)); }
+  constexpr std::int16_t i16() { return static_cast<std::int16_t>(static_cast<std::uint16_t>(get(2))); }
+  constexpr std::uint32_t u32() { return static_cast<std::uint32_t>(get(4)); }
+  constexpr std::int32_t i32() { return static_cast<std::int32_t>(static_cast<std::uint32_t>(get(4))); }
+  constexpr std::uint64_t u64() { return get(8); }
+  constexpr float f32() { return std::bit_cast<float>(static_cast<std::uint32_t>(get(4))); }
+
+  template <std::size_t N>
+  constexpr void chars(std::array<char, N>& s) {
+    for (char& c : s) c = static_cast<char>(u8());
+  }
+
+ private:
+  constexpr std::uint64_t get(std::size_t n) {
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < n && pos_ < in_.size(); ++i) {
+      v |= static_cast<std::uint64_t>(in_[pos_++]) << (8U * i);
+    }
+    return v;
+  }
+
+  std::span<const std::uint8_t> in_;
+  std::size_t pos_ = 0;
+};
+
+/// Copies text into a fixed MAVLink char field; MAVLink strings are NUL-terminated only when shorter.
+template <std::size_t N>
+constexpr std::array<char, N> to_char_field(std::string_view text) {
+  std::array<char, N> out{};
+  for (std::size_t i = 0; i < N && i < text.size(); ++i) out[i] = text[i];
+  return out;
+}
+
+/// The text of a fixed char field, up to its first NUL.
+template <std::size_t N>
+constexpr std::string_view char_field_view(const std::array<char, N>& f) {
+  std::size_t n = 0;
+  while (n < N && f[n] != '\0') ++n;
+  return {f.data(), n};
+}
+
+/// Number of bytes a message's encode() writes (checked against its declared length at compile time).
+template <class Msg>
+constexpr std::size_t encoded_length() {
+  std::array<std::uint8_t, 255> buf{};
+  PayloadWriter w{buf};
+  Msg{}.encode(w);
+  return w.position();
+}
+
+}  // namespace fc::mavlink

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "shared/mavlink/message.hpp"
+
+namespace fc::mavlink {
+
+/// RC_CHANNELS (#65): eighteen RC channels as pulse widths (what PX4's SITL reads; the failure
+/// switch is channel 8, i.e. chan_raw[7]).
+struct RcChannels {
+  static constexpr std::uint32_t kId = 65;
+  static constexpr std::uint8_t kCrcExtra = 118;
+  static constexpr std::size_t kBaseLength = 42;
+  static constexpr std::size_t kLength = 42;
+  static constexpr std::size_t kChannels = 18;
+
+  std::uint32_t time_boot_ms = 0;                   ///< ms
+  std::array<std::uint16_t, kChannels> chan_raw{};  ///< chan1_raw..chan18_raw, us (65535 unused)
+  std::uint8_t chancount = 0;
+  std::uint8_t rssi = 255;  ///< 0..254, 255 unknown
+
+  constexpr void encode(PayloadWriter& w) const {
+    w.u32(time_boot_ms);
+    for (std::uint16_t c : chan_raw) w.u16(c);
+    w.u8(chancount).u8(rssi);
+  }
+  static constexpr RcChannels decode(PayloadReader& r) {
+    RcChannels m;
+    m.time_boot_ms = r.u32();
+    for (std::uint16_t& c : m.chan_raw) c = r.u16();
+    m.chancount = r.u8();
+    m.rssi = r.u8();
+    return m;
+  }
+};
+static_assert(Message<RcChannels> && encoded_length<RcChannels>() == RcChannels::kLength);
+
+}  // namespace fc::mavlink

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+
+#include "shared/ulog/topics.hpp"
+
+namespace fc::ulog {
+namespace {
+
+TEST(TopicFormat, SizesCountedByHand) {
+  // 8 (timestamp) + 4 (uint32) + 5*4 (floats) + 1 + 1 = 34.
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;uint32_t a;float[5] b;uint8_t c;int8_t d;"), 34U);
+  // 8 + 2 + 2 + 8 + 1 + 3 = 24.
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;int16_t a;uint16_t b;double c;bool d;char[3] e;"), 24U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;"), 8U);
+}
+
+TEST(TopicFormat, MalformedFormatsAreRejected) {
+  EXPECT_EQ(format_payload_size(""), 0U);
+  EXPECT_EQ(format_payload_size("t:"), 0U);
+  EXPECT_EQ(format_payload_size(":uint64_t timestamp;"), 0U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp"), 0U);         // no ';'
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;quat q;"), 0U);  // nested type
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float[] a;"), 0U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float[0] a;"), 0U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float[2x] a;"), 0U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float a b;"), 0U);
+  EXPECT_EQ(format_payload_size("t:float a;uint64_t timestamp;"), 0U);
+  EXPECT_EQ(format_payload_size("t:uint32_t timestamp;"), 0U);
+}
+
+TEST(Topics, TestbedTopicsAreConsistentAndNamedOnce) {
+  for (std::size_t i = 0; i < kTestbedFormats.size(); ++i) {
+    EXPECT_GT(format_payload_size(kTestbedFormats[i]), 0U) << kTestbedFormats[i];
+    for (std::size_t j = i + 1; j < kTestbedFormats.size(); ++j) {
+      EXPECT_NE(format_name(kTestbedFormats[i]), format_name(kTestbedFormats[j]));
+    }
+  }
+}
+
+TEST(Topics, FailureStateSerializesInFormatOrder) {
+  FailureState s;
+  s.timestamp = 0x1122334455667788ULL;
+  s.transitions = 3;
+  s.held_value = {0.25F, 0.0F, 0.0F, 0.0F, -1.0F};
+  s.state_index = 7;
+  s.failed_mask = 0x11;  // AIL_L and RUD
+  std::array<std::uint8_t, FailureState::kSize> buf{};
+  FieldWriter w{buf};
+  s.serialize(w);
+  const std::array<std::uint8_t, FailureState::kSize> expected{
+      0x88, 0x77, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11,  // timestamp
+      3,    0,    0,    0,                             // transitions
+      0x00, 0x00, 0x80, 0x3E,                          // 0.25f = 0x3E800000
+      0,    0,    0,    0,    0, 0, 0, 0, 0, 0, 0, 0,  // 0, 0, 0
+      0x00, 0x00, 0x80, 0xBF,                          // -1.0f = 0xBF800000
+      7,    0x11};
+  EXPECT_EQ(buf, expected);
+}
+
+}  // namespace
+}  // namespace fc::ulog
