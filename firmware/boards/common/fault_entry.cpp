@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// Fault exception entries. Naked, so nothing touches the stack before we know which stack holds the
+// faulting frame (EXC_RETURN bit 2: 0 = MSP, 1 = PSP). Each passes its own FaultKind.
+#include <cstdint>
+
+#include "firmware/boards/common/fault.hpp"
+#include "firmware/boards/common/linker_symbols.hpp"
+#include "hal/stm32f7/cortex_m7.hpp"
+
+#define FW_FAULT_ENTRY(name, kind_literal)              \
+  extern "C" [[gnu::naked]] void name() {               \
+    asm volatile(                                       \
+        "tst lr, #4\n"                                  \
+        "ite eq\n"                                      \
+        "mrseq r0, msp\n"                               \
+        "mrsne r0, psp\n"                               \
+        "mov r1, lr\n"                                  \
+        "movs r2, #" #kind_literal "\n"                 \
+        "b fw_on_fault\n");                             \
+  }
+
+// Literals must match fw::FaultKind (checked below).
+FW_FAULT_ENTRY(NMI_Handler, 1)
+FW_FAULT_ENTRY(HardFault_Handler, 2)
+FW_FAULT_ENTRY(MemManage_Handler, 3)
+FW_FAULT_ENTRY(BusFault_Handler, 4)
+FW_FAULT_ENTRY(UsageFault_Handler, 5)
+FW_FAULT_ENTRY(Default_Handler, 7)
+
+static_assert(static_cast<int>(fw::FaultKind::Nmi) == 1);
+static_assert(static_cast<int>(fw::FaultKind::HardFault) == 2);
+static_assert(static_cast<int>(fw::FaultKind::MemManage) == 3);
+static_assert(static_cast<int>(fw::FaultKind::BusFault) == 4);
+static_assert(static_cast<int>(fw::FaultKind::UsageFault) == 5);
+static_assert(static_cast<int>(fw::FaultKind::UnexpectedIrq) == 7);
+
+namespace fw {
+
+CrashDump capture_crash_dump(const StackedFrame* frame, std::uint32_t exc_return, std::uint32_t kind) {
+  CrashDump d;
+  d.magic = CrashDump::kMagic;
+  d.cfsr = hal::cm7::CFSR::read();
+  d.hfsr = hal::cm7::HFSR::read();
+  d.mmfar = hal::cm7::MMFAR::read();
+  d.bfar = hal::cm7::BFAR::read();
+  d.kind = classify(static_cast<FaultKind>(kind), d.cfsr);
+  d.exc_return = exc_return;
+  // A stack overflow leaves the frame pointer outside RAM; reading it would fault again (lock-up).
+  const auto p = reinterpret_cast<std::uintptr_t>(frame);
+  const auto lo = reinterpret_cast<std::uintptr_t>(__fw_ram_start);
+  const auto hi = reinterpret_cast<std::uintptr_t>(__fw_ram_end);
+  if (p % 4U == 0U && p >= lo && p + sizeof(StackedFrame) <= hi) d.frame = *frame;
+  return d;
+}
+
+}  // namespace fw

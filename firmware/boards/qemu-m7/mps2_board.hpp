@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <string_view>
+
+#include "firmware/boards/common/board.hpp"
+#include "hal/mps2/cmsdk_uart.hpp"
+#include "hal/mps2/recording_pwm.hpp"
+#include "hal/mps2/semihosting_console.hpp"
+#include "hal/mps2/systick_clock.hpp"
+
+namespace fw {
+
+/// QEMU mps2-an500: SysTick clock and instruction counter, semihosting console, CMSDK UART0 for
+/// MAVLink (QEMU's first -serial), PWM recorded in memory. Options come from QEMU's -append:
+///   loops=N          stop the main loop after N ticks and exit (tests); default: run forever
+///   uart_expect=S    (self-test) bytes S arrive on UART0 and are echoed back as "echo:S"
+class Mps2An500Board {
+ public:
+  static constexpr const char* kName = "mps2-an500";
+
+  /// Starts SysTick and the UART, reads the command line. Call once, from app_main.
+  Mps2An500Board();
+
+  hal::mps2::SysTickClock& clock() { return clock_instance(); }
+  hal::mps2::SysTickClock& cycles() { return clock_instance(); }
+  hal::mps2::SemihostingConsole& console() { return console_; }
+  hal::mps2::CmsdkUart& telemetry() { return uart0_; }
+  hal::mps2::RecordingPwm& pwm() { return pwm_; }
+  void kick_watchdog() {}
+  void idle_until_us(std::uint64_t t_us);
+  bool keep_running(std::uint64_t loops) const { return loops < max_loops_; }
+
+  /// The one SysTick the interrupt handler advances.
+  static hal::mps2::SysTickClock& clock_instance();
+  /// The board constructed by app_main (null before), for self-test checks.
+  static Mps2An500Board* active() { return active_; }
+  /// Value of `key=value` in QEMU's -append string, empty when absent.
+  std::string_view option(std::string_view key) const;
+
+ private:
+  hal::mps2::SemihostingConsole console_;
+  hal::mps2::CmsdkUart uart0_;
+  hal::mps2::RecordingPwm pwm_;
+  std::uint64_t max_loops_ = std::numeric_limits<std::uint64_t>::max();
+  std::array<char, 256> cmdline_{};
+  std::size_t cmdline_length_ = 0;
+  static inline Mps2An500Board* active_ = nullptr;
+};
+static_assert(Board<Mps2An500Board>);
+
+}  // namespace fw

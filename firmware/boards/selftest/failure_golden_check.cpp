@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+// Issue 2, on target: the failure chain for seed 42 draws, on the Cortex-M7, the same state
+// sequence at the same times as the host's golden file (shared/failure/testdata, mirrored in
+// failure_golden.hpp and checked against the file by the host test).
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/boards/common/self_test.hpp"
+#include "shared/failure/failure_chain.hpp"
+#include "shared/failure/failure_golden.hpp"
+#include "shared/failure/failure_table.hpp"
+
+FW_SELF_TEST(failure_chain_matches_host_golden_sequence) {
+  static fc::FailureTable table;  // static: the table is large and lives for the whole run
+  t.check(table.build_default(3, 300'000, 400'000).ok(), "default table (max order 3, p_loop 0.3, p_ground 0.4)");
+  static fc::FailureChain chain{table};
+  constexpr std::uint32_t kSecond = 1'000'000;
+  chain.configure(fc::kGoldenSeed, kSecond);
+
+  // 250 Hz ticks, switch on at 5 s: step k (from 1) is due k seconds after switch-on.
+  std::size_t k = 0;
+  bool states_match = true;
+  bool times_match = true;
+  for (std::uint64_t now = 0; k < fc::kGoldenStates.size() && now < 100ULL * kSecond; now += 4000) {
+    const auto tr = chain.update(now, now >= 5ULL * kSecond);
+    if (!tr || tr->kind != fc::ChainEventKind::Step) continue;
+    if (tr->to != fc::kGoldenStates[k]) states_match = false;
+    if (tr->since_on_us != (k + 1U) * std::uint64_t{kSecond}) times_match = false;
+    ++k;
+  }
+  t.check(k == fc::kGoldenStates.size(), "50 steps within 100 s");
+  t.check(states_match, "state sequence equals the host's golden sequence");
+  t.check(times_match, "each step one period after the previous");
+}

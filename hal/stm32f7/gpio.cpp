@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#include "hal/stm32f7/gpio.hpp"
+
+#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/stm32f7/rcc.hpp"
+
+namespace hal::stm32f7::gpio {
+namespace {
+volatile std::uint32_t& reg(Port port, std::uintptr_t offset) {
+  return *reinterpret_cast<volatile std::uint32_t*>(port_base(port) + offset);
+}
+void put2(volatile std::uint32_t& r, unsigned pin, std::uint32_t v) {
+  r = (r & ~(0b11U << (2U * pin))) | (v << (2U * pin));
+}
+}  // namespace
+
+void configure_alternate(AltPin p, Pull pull) {
+  const unsigned n = p.pin.number;
+  rcc::AHB1ENR::set_bits(1U << static_cast<unsigned>(p.pin.port));
+  hal::cm7::dsb();  // the clock must be running before the port's registers are written
+  volatile std::uint32_t& afr = reg(p.pin.port, n < 8U ? kAfrl : kAfrh);
+  const unsigned shift = 4U * (n % 8U);
+  afr = (afr & ~(0xFU << shift)) | (static_cast<std::uint32_t>(p.af) << shift);
+  reg(p.pin.port, kOtyper) = reg(p.pin.port, kOtyper) & ~(1U << n);
+  put2(reg(p.pin.port, kOspeedr), n, 0b10U);  // high speed
+  put2(reg(p.pin.port, kPupdr), n, static_cast<std::uint32_t>(pull));
+  put2(reg(p.pin.port, kModer), n, 0b10U);  // alternate function, last: no glitch in between
+}
+
+}  // namespace hal::stm32f7::gpio

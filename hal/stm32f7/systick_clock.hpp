@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+
+#include "hal/clock.hpp"
+#include "hal/stm32f7/system_clock.hpp"
+#include "hal/stm32f7/systick_timebase.hpp"
+
+namespace hal::stm32f7 {
+
+/// hal::Clock on SysTick at HCLK (216 MHz), 1 ms interrupt, microsecond resolution.
+class SysTickClock {
+ public:
+  void start() { base_.start(); }
+  void on_tick() { base_.on_tick(); }  ///< from SysTick_Handler only
+  std::uint64_t now_us() const { return base_.now_us(); }
+
+ private:
+  hal::cm7::SysTickTimebase<SystemClock::kHclkHz> base_;
+};
+static_assert(hal::Clock<SysTickClock>);
+
+}  // namespace hal::stm32f7

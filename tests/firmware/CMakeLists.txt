@@ -1,0 +1,74 @@
+# SPDX-License-Identifier: MIT
+# Firmware tests. qemu-m7 preset: images run in QEMU mps2-an500, judged by the semihosting exit code.
+# host preset: the image tools (.px4 writer, PX4-bootloader uploader against a simulated bootloader).
+find_package(Python3 COMPONENTS Interpreter)
+set(FW_TOOLS_DIR ${PROJECT_SOURCE_DIR}/firmware/tools)
+
+if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
+  find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+  set(run ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM})
+  set(script ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+
+  # fw_add_qemu_test(<name> IMAGE <target> [APPEND <cmdline>] [EXPECT <code>] [OUTPUT <regex>])
+  function(fw_add_qemu_test name)
+    cmake_parse_arguments(Q "" "IMAGE;APPEND;EXPECT;OUTPUT;TIMEOUT;SERIAL_INPUT" "" ${ARGN})
+    set(defs -DIMAGE=$<TARGET_FILE:${Q_IMAGE}>)
+    if(DEFINED Q_APPEND)
+      list(APPEND defs "-DAPPEND=${Q_APPEND}")
+    endif()
+    if(DEFINED Q_EXPECT)
+      list(APPEND defs -DEXPECT=${Q_EXPECT})
+    endif()
+    if(DEFINED Q_OUTPUT)
+      list(APPEND defs "-DEXPECT_OUTPUT=${Q_OUTPUT}")
+    endif()
+    if(DEFINED Q_SERIAL_INPUT)
+      list(APPEND defs -DSERIAL_INPUT=${Q_SERIAL_INPUT})
+    endif()
+    if(NOT Q_TIMEOUT)
+      set(Q_TIMEOUT 60)
+    endif()
+    add_test(NAME ${name} COMMAND ${run} ${defs} -P ${script})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${Q_TIMEOUT} LABELS "firmware;qemu")
+  endfunction()
+
+  # The self-test with UART0 on stdio: "ping-fwfail" goes in, "echo:ping-fwfail" must come out.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/uart0_input.txt "ping-fwfail")
+  fw_add_qemu_test(firmware_selftest IMAGE selftest APPEND "uart_expect=ping-fwfail"
+                   SERIAL_INPUT ${CMAKE_CURRENT_BINARY_DIR}/uart0_input.txt
+                   OUTPUT "echo:ping-fwfail.*self-test: [0-9]+/[0-9]+ passed|self-test: [0-9]+/[0-9]+ passed.*echo:ping-fwfail")
+  fw_add_qemu_test(firmware_main_loop IMAGE firmware APPEND "loops=500"
+                   OUTPUT "stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
+  fw_add_qemu_test(firmware_bad_option IMAGE firmware APPEND "loops=abc" EXPECT 2 OUTPUT "bad option loops=abc")
+  # Fault handlers exit with 100 + fw::FaultKind (firmware/boards/common/fault.hpp).
+  fw_add_qemu_test(firmware_fault_div0 IMAGE faulttest APPEND "fault=div0" EXPECT 106 OUTPUT "cfsr=0x02000000")
+  fw_add_qemu_test(firmware_fault_undef IMAGE faulttest APPEND "fault=undef" EXPECT 105 OUTPUT "cfsr=0x00010000")
+  fw_add_qemu_test(firmware_fault_bus IMAGE faulttest APPEND "fault=bus" EXPECT 104 OUTPUT "bfar=0x50000000")
+  fw_add_qemu_test(firmware_fault_hard IMAGE faulttest APPEND "fault=hard" EXPECT 102 OUTPUT "hfsr=0x40000000")
+  fw_add_qemu_test(firmware_fault_none IMAGE faulttest APPEND "fault=none" EXPECT 0)
+
+  # Budgets, checked again as a test (the link already fails when one is exceeded).
+  foreach(image firmware selftest)
+    add_test(NAME firmware_memory_budget_${image}
+             COMMAND ${Python3_EXECUTABLE} ${FW_TOOLS_DIR}/memory_report.py --elf $<TARGET_FILE:${image}>
+                     --flash-budget-kib 256 --ram-budget-kib 96)
+    set_tests_properties(firmware_memory_budget_${image} PROPERTIES LABELS "firmware;budget")
+  endforeach()
+  # The budget check must be able to fail: the same image against a 1 KiB flash budget.
+  add_test(NAME firmware_memory_budget_canary
+           COMMAND ${Python3_EXECUTABLE} ${FW_TOOLS_DIR}/memory_report.py --elf $<TARGET_FILE:firmware>
+                   --flash-budget-kib 1 --ram-budget-kib 96)
+  set_tests_properties(firmware_memory_budget_canary PROPERTIES WILL_FAIL ON LABELS "firmware;budget")
+endif()
+
+# Host unit tests of the portable pieces of the board code (they sit beside that code).
+fc_add_test(ring_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/hal/stm32f7/ring_buffer_test.cpp LIBS hal_interface)
+fc_add_test(text_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/text_buffer_test.cpp
+            LIBS hal_interface)
+
+if(FC_HOST AND Python3_Interpreter_FOUND)
+  add_test(NAME firmware_tools_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/firmware_tools_test.py
+                   --tools ${FW_TOOLS_DIR})
+  set_tests_properties(firmware_tools_test PROPERTIES TIMEOUT 120 LABELS "unit;firmware")
+endif()
