@@ -42,6 +42,7 @@ fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> missio
 
 fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleState& state,
                                      const hal::RcFrame& rc) {
+  const ScopedCost whole(counter(Task::Tick), cost_);
   const std::uint64_t tick = status_.tick;
   const float dt_s = started_ ? elapsed_s(now_us, last_tick_us_, fc::kBaseTickUs)
                               : static_cast<float>(fc::kBaseTickUs) * kUsToS;
@@ -55,6 +56,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
       const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
+      const ScopedCost c(counter(Task::Position), cost_);
       status_.attitude_sp = position_.update(state, dt_pos);
       status_.position = position_.status();
       last_position_us_ = now_us;
@@ -67,7 +69,10 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
   const std::span<const std::uint16_t> channels(rc.pulse_us.data(),
                                                 std::min<std::size_t>(rc.channel_count,
                                                                       rc.pulse_us.size()));
-  status_.output = failure_.tick(now_us, channels, status_.commanded);
+  {
+    const ScopedCost c(counter(Task::Failure), cost_);
+    status_.output = failure_.tick(now_us, channels, status_.commanded);
+  }
   status_.failure_state = failure_.state();
   status_.failure_mask = failure_.mask();
   status_.failure_event = failure_.event();
@@ -91,26 +96,50 @@ void FlightApp::run_attitude(const fc::VehicleState& state, float dt_s) {
   const bool adapt = config_.rcac.enabled && !p.reset_integrals && !state.landed;
 
   // Angle loops (paper eqs. rcacptch/rcacroll): Euler-rate setpoint = k (sp - measured) + u.
-  const fc::AngleAugment ua = rcac_.angle_step(sp.roll_rad - m.roll_rad, sp.roll_rad,
-                                               sp.pitch_rad - m.pitch_rad, sp.pitch_rad, dt_s,
-                                               adapt);
-  const fc::AngleLoopOutput a = attitude_.angle_step(sp, m, {ua.u_phi, ua.u_theta});
-
-  // Rate loops (paper eq. rcacacc): out = alpha * PID + u_omega.
-  const fc::RateLoopOutput r = attitude_.rate_step(a.body_rate_sp, sp, m, dt_s);
-  const fc::RateAugment ur =
-      rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(), a.body_rate_sp.y(),
-                      r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
+  PerfCounter& rcac_cost = counter(Task::Rcac);
+  PerfCounter& law_cost = counter(Task::Attitude);
+  fc::AngleAugment ua;
+  std::uint32_t rcac_total = 0;
+  std::uint32_t law_total = 0;
+  // Two stages of each kind interleave, so costs are summed here and counted once per tick.
+  const auto timed = [this](std::uint32_t& total, auto&& f) {
+    const std::uint32_t t0 = cost_ ? cost_() : 0;
+    f();
+    if (cost_) total += cost_() - t0;
+  };
+  timed(rcac_total, [&] {
+    ua = rcac_.angle_step(sp.roll_rad - m.roll_rad, sp.roll_rad, sp.pitch_rad - m.pitch_rad,
+                          sp.pitch_rad, dt_s, adapt);
+  });
+  fc::AngleLoopOutput a;
+  fc::RateLoopOutput r;
+  timed(law_total, [&] {
+    a = attitude_.angle_step(sp, m, {ua.u_phi, ua.u_theta});
+    // Rate loops (paper eq. rcacacc): out = alpha * PID + u_omega.
+    r = attitude_.rate_step(a.body_rate_sp, sp, m, dt_s);
+  });
   fc::ControlDemand u = r.pid;
-  u.roll = clamp_unit(rcac_.mix(RcacAxis::RollRate, r.pid.roll, ur.u_p));
-  u.pitch = clamp_unit(rcac_.mix(RcacAxis::PitchRate, r.pid.pitch, ur.u_q));
-  u.yaw = clamp_unit(rcac_.mix(RcacAxis::YawRate, r.pid.yaw, ur.u_r));
+  timed(rcac_total, [&] {
+    const fc::RateAugment ur =
+        rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(),
+                        a.body_rate_sp.y(), r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
+    u.roll = clamp_unit(rcac_.mix(RcacAxis::RollRate, r.pid.roll, ur.u_p));
+    u.pitch = clamp_unit(rcac_.mix(RcacAxis::PitchRate, r.pid.pitch, ur.u_q));
+    u.yaw = clamp_unit(rcac_.mix(RcacAxis::YawRate, r.pid.yaw, ur.u_r));
+  });
+  timed(law_total, [&] { status_.demand = attitude_.finalize(u, a.airspeed); });
+  if (cost_) {
+    rcac_cost.add(rcac_total);
+    law_cost.add(law_total);
+  }
+  {
+    const ScopedCost c(counter(Task::Mixer), cost_);
+    status_.commanded = mixer_.mix(status_.demand);
+  }
 
   status_.euler_rate_sp = a.euler_rate_sp;
   status_.body_rate_sp = a.body_rate_sp;
   status_.pid = r.pid;
-  status_.demand = attitude_.finalize(u, a.airspeed);
-  status_.commanded = mixer_.mix(status_.demand);
   status_.rcac_active = adapt;
   for (std::size_t i = 0; i < fc::kRcacAxisCount; ++i) {
     status_.rcac[i] = rcac_.log(static_cast<RcacAxis>(i));

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <array>
 #include <cstdint>
 #include <span>
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
+#include "firmware/app/perf_counter.hpp"
+#include "firmware/app/task_budget.hpp"
 #include "hal/rc_input.hpp"
 #include "shared/control/attitude_controller.hpp"
 #include "shared/control/mixer.hpp"
@@ -37,6 +40,10 @@ class FlightApp {
                             const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
+
+  /// Counts each task's cost with the board's counter (DWT cycles, QEMU instructions); off by default.
+  void set_cost_reader(CostReader read) { cost_ = read; }
+  const PerfCounter& perf(Task t) const { return perf_[static_cast<std::size_t>(t)]; }
   const AppConfig& config() const { return config_; }
   const fc::FailureSystem& failure() const { return failure_; }
   /// Replays a recorded failure timeline instead of sampling (storage owned by the caller).
@@ -46,6 +53,7 @@ class FlightApp {
 
  private:
   void run_attitude(const fc::VehicleState& state, float dt_s);
+  PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;
   fc::PositionController position_;
@@ -54,6 +62,8 @@ class FlightApp {
   fc::Mixer mixer_;
   fc::FailureSystem failure_;
   FlightStatus status_{};
+  std::array<PerfCounter, kTaskCount> perf_{};
+  CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t last_position_us_ = 0;
   bool started_ = false;

@@ -135,3 +135,33 @@ TEST(FlightApp, RcacOffLeavesThePidPathUnchanged) {
 }
 
 }  // namespace
+
+namespace {
+
+std::uint32_t g_fake_cost = 0;
+/// A cost counter that advances by 10 on every read: each measured scope costs exactly 10 per
+/// pair of reads, so the counters' arithmetic can be checked by hand.
+std::uint32_t fake_reader() { return g_fake_cost += 10; }
+
+TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  EXPECT_EQ(a.app.perf(fw::Task::Tick).count(), 0U);
+  a.app.set_cost_reader(&fake_reader);
+  const auto rc = rc_with_switch(1000);
+  for (std::uint64_t k = 0; k < 10; ++k) a.app.tick(k * 4000, cruising(k * 4000), rc);
+  EXPECT_EQ(a.app.perf(fw::Task::Tick).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Attitude).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Rcac).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Mixer).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Failure).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).count(), 2U);  // ticks 0 and 5
+  // RCAC: two timed stages of one read pair each = 2 x 10; attitude: two stages = 2 x 10.
+  EXPECT_EQ(a.app.perf(fw::Task::Rcac).max(), 20U);
+  EXPECT_EQ(a.app.perf(fw::Task::Attitude).min(), 20U);
+  EXPECT_EQ(a.app.perf(fw::Task::Mixer).mean(), 10U);
+  // The whole tick contains every other scope's reads: strictly more than their sum.
+  EXPECT_GT(a.app.perf(fw::Task::Tick).min(), 20U + 20U + 10U + 10U);
+}
+
+}  // namespace

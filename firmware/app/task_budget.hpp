@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace fw {
+
+/// Tasks of the flight application whose cost is counted (PerfCounter per task).
+enum class Task : std::uint8_t {
+  Tick = 0,         ///< the whole 250 Hz tick
+  Position = 1,     ///< L1 + TECS + mission (50 Hz ticks only)
+  Attitude = 2,     ///< angle P + rate PI/FF (PX4 laws) and trims
+  Rcac = 3,         ///< all five RCAC channels
+  Mixer = 4,        ///< roll/pitch/yaw/throttle -> actuators
+  Failure = 5,      ///< Markov chain decision + injector (fc::FailureSystem::tick)
+};
+inline constexpr std::size_t kTaskCount = 6;
+
+struct TaskBudget {
+  Task task;
+  std::string_view name;
+  std::uint32_t budget;  ///< worst case allowed, Cortex-M7 instructions (QEMU -icount) per call
+};
+
+/// The one place budgets live. Whole tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of
+/// the 4 ms period); RCAC <= 2,500; failure step and injector <= 200 each. The PX4 laws get the
+/// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
+/// attitude + rate, 1,491 for L1 and 752 for TECS per update).
+inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
+    {Task::Tick, "tick", 6000},
+    {Task::Position, "position_control", 3000},
+    {Task::Attitude, "attitude_rate", 1200},
+    {Task::Rcac, "rcac", 2500},
+    {Task::Mixer, "mixer", 300},
+    // Chain step (<= 200) and injector (<= 200) run as one call of fc::FailureSystem::tick.
+    {Task::Failure, "failure_chain+injector", 400},
+}};
+
+constexpr bool budgets_valid() {
+  for (std::size_t i = 0; i < kTaskCount; ++i) {
+    if (static_cast<std::size_t>(kTaskBudgets[i].task) != i || kTaskBudgets[i].budget == 0) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(budgets_valid(), "indexed by Task, every budget set");
+
+constexpr const TaskBudget& budget_of(Task t) { return kTaskBudgets[static_cast<std::size_t>(t)]; }
+
+}  // namespace fw

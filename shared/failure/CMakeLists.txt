@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: MIT
+# The stochastic compound failure model (Markov chain) and the actuator failure injector.
+# Decision code (chain, table, PRNG, injector, system) is integer-only; failure_config.cpp is the
+# one float file (parameters to integers).
+set(FC_FAILURE_DECISION_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/failure_table.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/failure_chain.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/failure_injector.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/failure_system.cpp)
+
+add_library(fc_failure STATIC ${FC_FAILURE_DECISION_SOURCES} failure_config.cpp)
+target_link_libraries(fc_failure PUBLIC fc_core fc_params PRIVATE fc_warnings)
+
+set(FC_FAILURE_TESTDATA ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+fc_add_test(xoshiro128ss_test SOURCES xoshiro128ss_test.cpp LIBS fc_failure)
+fc_add_test(failure_table_test SOURCES failure_table_test.cpp LIBS fc_failure)
+fc_add_test(failure_chain_test SOURCES failure_chain_test.cpp LIBS fc_failure)
+fc_add_test(failure_injector_test SOURCES failure_injector_test.cpp LIBS fc_failure)
+fc_add_test(failure_system_test SOURCES failure_system_test.cpp LIBS fc_failure)
+fc_add_test(failure_config_test SOURCES failure_config_test.cpp LIBS fc_failure)
+if(TARGET failure_chain_test)
+  target_compile_definitions(failure_chain_test PRIVATE
+                             FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")
+endif()
+
+# Cortex-M3 proof (no FPU, soft-float ABI): the decision sources compiled for an M3 must reference
+# no float or double helper (__aeabi_f*, __aeabi_d*, ...). Our options come after the global
+# Cortex-M7 flags, so the last -mcpu / -mfloat-abi / -mfpu win.
+if(NOT FC_HOST)
+  add_library(fc_failure_m3_proof OBJECT ${FC_FAILURE_DECISION_SOURCES})
+  target_link_libraries(fc_failure_m3_proof PRIVATE fc_core fc_warnings)
+  target_compile_options(fc_failure_m3_proof PRIVATE -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+                                                     -mfpu=auto)
+  if(FC_BUILD_TESTS)
+    find_program(FC_ARM_NM arm-none-eabi-nm REQUIRED)
+    add_test(NAME failure_no_float_m3
+             COMMAND ${CMAKE_COMMAND} -DNM=${FC_ARM_NM}
+                     "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:fc_failure_m3_proof>,;>"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+    set_tests_properties(failure_no_float_m3 PROPERTIES LABELS "unit;budget")
+    # The checker itself must be able to fail: a canary with float arithmetic has to be caught.
+    add_library(fc_failure_m3_canary OBJECT no_float_canary.cpp)
+    target_link_libraries(fc_failure_m3_canary PRIVATE fc_warnings)
+    target_compile_options(fc_failure_m3_canary PRIVATE -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+                                                        -mfpu=auto)
+    add_test(NAME failure_no_float_m3_canary
+             COMMAND ${CMAKE_COMMAND} -DNM=${FC_ARM_NM}
+                     "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:fc_failure_m3_canary>,;>"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+    set_tests_properties(failure_no_float_m3_canary PROPERTIES WILL_FAIL ON LABELS "unit;budget")
+  endif()
+endif()

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// Integer only (part of the Cortex-M3 no-float proof): switch logic, timing, sampling, replay.
+#include "shared/failure/failure_chain.hpp"
+
+namespace fc {
+
+std::string_view to_string(ChainEventKind k) {
+  switch (k) {
+    case ChainEventKind::SwitchOn:
+      return "switch_on";
+    case ChainEventKind::Step:
+      return "step";
+    case ChainEventKind::Replay:
+      return "replay";
+    case ChainEventKind::SwitchOff:
+      return "switch_off";
+  }
+  return "?";
+}
+
+std::string_view to_string(TimelineError e) {
+  switch (e) {
+    case TimelineError::None:
+      return "ok";
+    case TimelineError::StateOutOfRange:
+      return "state index outside the failure table";
+    case TimelineError::TimeNotIncreasing:
+      return "times must not decrease";
+  }
+  return "unknown error";
+}
+
+void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
+  seed_ = seed;
+  period_us_ = step_period_us == 0U ? 1U : step_period_us;  // a zero period would step every tick
+  active_ = false;
+  state_ = 0;
+  rng_.reseed(seed_);
+}
+
+TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> timeline) {
+  for (std::size_t i = 0; i < timeline.size(); ++i) {
+    if (timeline[i].state >= table_->size()) return TimelineError::StateOutOfRange;
+    if (i > 0 && timeline[i].since_on_us < timeline[i - 1].since_on_us) {
+      return TimelineError::TimeNotIncreasing;
+    }
+  }
+  timeline_ = timeline;
+  cursor_ = 0;
+  return TimelineError::None;
+}
+
+std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool switch_on) {
+  ChainTransition t{};
+  t.time_us = now_us;
+  t.from = state_;
+
+  if (!switch_on) {
+    if (!active_) return std::nullopt;
+    active_ = false;
+    state_ = 0;
+    t.kind = ChainEventKind::SwitchOff;
+    t.since_on_us = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
+    t.step = step_index_;
+    t.to = 0;
+    t.mask = table_->mask(0);
+    return t;
+  }
+
+  if (!active_) {
+    // Re-seed at every switch-on: the sequence depends only on the seed and time since switch-on.
+    active_ = true;
+    rng_.reseed(seed_);
+    state_ = 0;
+    on_since_us_ = now_us;
+    next_step_us_ = period_us_;
+    step_index_ = 0;
+    cursor_ = 0;
+    ++counters_.switch_ons;
+    t.kind = ChainEventKind::SwitchOn;
+    t.to = 0;
+    t.mask = table_->mask(0);
+    return t;
+  }
+
+  // A clock that went backwards would make the unsigned difference huge: treat it as no time.
+  const std::uint64_t since_on = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
+
+  if (!timeline_.empty()) {
+    if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us)
+      return std::nullopt;
+    const FailureTimelineEntry& e = timeline_[cursor_++];
+    state_ = e.state;
+    ++counters_.replayed;
+    if (state_ != t.from) ++counters_.changes;
+    t.kind = ChainEventKind::Replay;
+    t.since_on_us = e.since_on_us;
+    t.step = static_cast<std::uint32_t>(cursor_);
+    t.to = state_;
+    t.mask = table_->mask(state_);
+    return t;
+  }
+
+  if (since_on < next_step_us_) return std::nullopt;
+  if (since_on >= next_step_us_ + period_us_) ++counters_.late_steps;
+  t.since_on_us = next_step_us_;
+  next_step_us_ += period_us_;
+  ++step_index_;
+  state_ = table_->sample(state_, rng_.next());
+  ++counters_.steps;
+  if (state_ != t.from) ++counters_.changes;
+  t.kind = ChainEventKind::Step;
+  t.step = step_index_;
+  t.to = state_;
+  t.mask = table_->mask(state_);
+  return t;
+}
+
+}  // namespace fc

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "shared/failure/failure_table.hpp"
+#include "shared/failure/failure_timeline_entry.hpp"
+#include "shared/failure/xoshiro128ss.hpp"
+
+namespace fc {
+
+enum class ChainEventKind : std::uint8_t {
+  SwitchOn,   ///< switch turned on: re-seeded, in ground
+  Step,       ///< a sampled step (every step, also when the state stays)
+  Replay,     ///< a timeline entry was applied
+  SwitchOff,  ///< switch turned off: back to ground at once
+};
+
+std::string_view to_string(ChainEventKind k);
+
+/// What one update of the chain did.
+struct ChainTransition {
+  ChainEventKind kind = ChainEventKind::Step;
+  std::uint64_t time_us = 0;      ///< the update's time (the caller's clock), us
+  std::uint64_t since_on_us = 0;  ///< nominal time since switch-on (k * step_period for steps), us
+  std::uint32_t step = 0;         ///< steps since switch-on (1 for the first)
+  std::uint8_t from = 0;          ///< state index before
+  std::uint8_t to = 0;            ///< state index after
+  std::uint8_t mask = 0;          ///< failed actuators after (bit i = actuator i)
+};
+
+enum class TimelineError : std::uint8_t { None, StateOutOfRange, TimeNotIncreasing };
+std::string_view to_string(TimelineError e);
+
+/// Counters for logs and health checks.
+struct ChainCounters {
+  std::uint32_t switch_ons = 0;
+  std::uint32_t steps = 0;       ///< sampled steps since boot
+  std::uint32_t changes = 0;     ///< steps or replays that changed the state
+  std::uint32_t replayed = 0;    ///< timeline entries applied
+  std::uint32_t late_steps = 0;  ///< steps taken more than one period late (caller ticked slowly)
+};
+
+/// The compound failure Markov chain. Integer only. While the switch is on it steps every
+/// step_period of time since switch-on; at switch-on it re-seeds from `seed`, so the state sequence
+/// depends only on the seed and the time since switch-on (every controller meets the same one).
+/// One step per update: if the caller skips periods, the chain catches up one step per update.
+class FailureChain {
+ public:
+  /// `table` must outlive the chain (it is a member of FailureSystem).
+  explicit FailureChain(const FailureTable& table) : table_(&table) {}
+
+  /// Takes effect at once: back to ground, inactive until the next switch-on.
+  void configure(std::uint32_t seed, std::uint32_t step_period_us);
+
+  /// Replay `timeline` (caller-owned, must outlive its use) instead of sampling; empty = sample.
+  /// Rejected (nothing changes) when a state is outside the table or times decrease.
+  TimelineError set_replay(std::span<const FailureTimelineEntry> timeline);
+
+  /// Call every tick with the switch state. Returns what happened, if anything.
+  std::optional<ChainTransition> update(std::uint64_t now_us, bool switch_on);
+
+  /// One bare sampled step from the current state (statistics tests; no timing, no counters).
+  std::uint8_t step() {
+    state_ = table_->sample(state_, rng_.next());
+    return state_;
+  }
+  /// Re-seed and return to ground without touching the switch logic (statistics tests).
+  void restart() {
+    rng_.reseed(seed_);
+    state_ = 0;
+  }
+
+  std::uint8_t state() const { return state_; }
+  std::uint8_t mask() const { return table_->mask(state_); }
+  bool active() const { return active_; }
+  bool replaying() const { return !timeline_.empty(); }
+  std::uint32_t seed() const { return seed_; }
+  std::uint32_t step_period_us() const { return period_us_; }
+  const ChainCounters& counters() const { return counters_; }
+
+ private:
+  const FailureTable* table_;
+  Xoshiro128ss rng_{};
+  std::span<const FailureTimelineEntry> timeline_{};
+  std::uint32_t seed_ = 0;
+  std::uint32_t period_us_ = 1'000'000;
+  std::uint64_t on_since_us_ = 0;   ///< switch-on time, caller's clock
+  std::uint64_t next_step_us_ = 0;  ///< next step, time since switch-on
+  std::uint32_t step_index_ = 0;
+  std::size_t cursor_ = 0;  ///< next timeline entry
+  std::uint8_t state_ = 0;
+  bool active_ = false;
+  ChainCounters counters_{};
+};
+
+}  // namespace fc

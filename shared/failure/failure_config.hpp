@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "shared/core/actuator.hpp"
+#include "shared/failure/failure_effect.hpp"
+#include "shared/params/param_store.hpp"
+
+namespace fc {
+
+/// The failure system's settings, decided in integers (kFailureParams gives names and bounds).
+struct FailureConfig {
+  bool enabled = true;                       ///< FW_AF_EN: 0 = always pass-through
+  std::uint32_t p_loop_ppm = 300'000;        ///< FW_AF_LB_PROB, stay probability, ppm
+  std::uint32_t p_ground_ppm = 400'000;      ///< FW_AF_GS_PROB, back-to-ground probability, ppm
+  std::uint8_t max_order = 3;                ///< FW_AF_MAX_ORDER, most actuators failed at once
+  std::uint32_t seed = 1;                    ///< FW_AF_SEED
+  std::uint32_t step_period_us = 1'000'000;  ///< 1 / FW_AF_TRANS_FREQ, us
+  std::uint8_t rc_channel = 8;               ///< FW_AF_RC_CHAN, 1-based RC channel of the switch
+  std::uint16_t rc_threshold_us = 1500;      ///< FW_AF_RC_THRESH: on when pulse > this, us
+  std::array<FailureEffect, kActuatorCount> effect{};  ///< FW_AF_MODE_<ACT>
+  std::array<float, kActuatorCount> value{};           ///< FW_AF_VAL_<ACT>, normalised command
+};
+
+enum class FailureConfigError : std::uint8_t { None, MissingParam, ProbabilitiesAbove1 };
+std::string_view to_string(FailureConfigError e);
+
+struct FailureConfigResult {
+  FailureConfig config{};
+  FailureConfigError error = FailureConfigError::None;
+  std::string_view param;  ///< the parameter concerned, if any
+  constexpr bool ok() const { return error == FailureConfigError::None; }
+};
+
+/// Reads kFailureParams from a store (values already range-checked by the store) and converts
+/// them to integers deterministically: probabilities p -> round(p * 1e6) ppm (one IEEE single
+/// multiply by the exact 1e6f, round half away from zero), period = round(1e6 / freq) us.
+FailureConfigResult load_failure_config(const ParamStore& params);
+
+}  // namespace fc

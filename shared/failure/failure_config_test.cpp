@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#include "shared/failure/failure_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "shared/failure/failure_params.hpp"
+
+namespace {
+
+TEST(FailureConfig, DefaultsConvertToTheDocumentedIntegers) {
+  fc::ParamStore store(fc::kFailureParams);
+  const fc::FailureConfigResult r = fc::load_failure_config(store);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.config.enabled);
+  EXPECT_EQ(r.config.p_loop_ppm, 300'000U);
+  EXPECT_EQ(r.config.p_ground_ppm, 400'000U);
+  EXPECT_EQ(r.config.max_order, 3U);
+  EXPECT_EQ(r.config.step_period_us, 1'000'000U);
+  EXPECT_EQ(r.config.rc_channel, 8U);
+  EXPECT_EQ(r.config.rc_threshold_us, 1500U);
+  for (auto e : r.config.effect) EXPECT_EQ(e, fc::FailureEffect::Hold);
+}
+
+TEST(FailureConfig, SetValuesConvert) {
+  fc::ParamStore store(fc::kFailureParams);
+  ASSERT_EQ(store.set("FW_AF_TRANS_FREQ", 4.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_LB_PROB", 0.1234567F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_MODE_THR", 2.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_VAL_THR", 0.5F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_SEED", 16777215.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_TRANS_FREQ", 3.0F), fc::ParamError::None);
+  const fc::FailureConfigResult r = fc::load_failure_config(store);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.config.step_period_us, 333'333U);  // 1e6 / 3 rounded
+  EXPECT_EQ(r.config.p_loop_ppm, 123'457U);      // 0.1234567 rounded to ppm
+  EXPECT_EQ(r.config.effect[fc::index_of(fc::Actuator::Thr)], fc::FailureEffect::Value);
+  EXPECT_EQ(r.config.value[fc::index_of(fc::Actuator::Thr)], 0.5F);
+  EXPECT_EQ(r.config.seed, 16'777'215U);
+  EXPECT_EQ(store.set("FW_AF_VAL_THR", -0.1F), fc::ParamError::OutOfRange) << "THR is 0..1";
+}
+
+TEST(FailureConfig, ProbabilitiesAboveOneAreAnErrorNamingTheParameter) {
+  fc::ParamStore store(fc::kFailureParams);
+  ASSERT_EQ(store.set("FW_AF_LB_PROB", 0.7F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_GS_PROB", 0.4F), fc::ParamError::None);
+  const fc::FailureConfigResult r = fc::load_failure_config(store);
+  EXPECT_EQ(r.error, fc::FailureConfigError::ProbabilitiesAbove1);
+  EXPECT_EQ(r.param, "FW_AF_GS_PROB");
+}
+
+TEST(FailureConfig, MissingParameterIsNamed) {
+  static constexpr std::array<fc::ParamDef, 1> kOnly{fc::kFailureParams[0]};  // FW_AF_EN alone
+  const fc::ParamStore store(kOnly);
+  const fc::FailureConfigResult r = fc::load_failure_config(store);
+  EXPECT_EQ(r.error, fc::FailureConfigError::MissingParam);
+  EXPECT_EQ(r.param, "FW_AF_LB_PROB");
+}
+
+}  // namespace

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <array>
+
+#include "shared/params/param_def.hpp"
+
+namespace fc {
+
+/// Parameters of the compound failure model and injector. The first three keep the seed module's
+/// names and defaults; integers are stored as float and are exact up to 2^24 (hence FW_AF_SEED's
+/// max).
+inline constexpr std::array<ParamDef, 18> kFailureParams{{
+    {"FW_AF_EN", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
+     "Failure injection enabled (the RC switch still gates it); 0 = always pass-through"},
+    {"FW_AF_LB_PROB", ParamType::Float, 0.3F, 0.0F, 1.0F, "",
+     "Loop-back probability: stay in the current failure state at a step"},
+    {"FW_AF_GS_PROB", ParamType::Float, 0.4F, 0.0F, 1.0F, "",
+     "Probability of returning to ground (no failure) at a step; LB + GS <= 1"},
+    {"FW_AF_TRANS_FREQ", ParamType::Float, 1.0F, 0.01F, 100.0F, "Hz",
+     "Markov chain step rate after the switch turns on"},
+    {"FW_AF_MAX_ORDER", ParamType::Int32, 3.0F, 1.0F, 5.0F, "",
+     "Most actuators failed at once (forbidden pairs cap it at 3)"},
+    {"FW_AF_SEED", ParamType::Int32, 1.0F, 0.0F, 16777215.0F, "",
+     "PRNG seed; the same seed gives the same failure sequence for every controller"},
+    {"FW_AF_RC_CHAN", ParamType::Int32, 8.0F, 1.0F, 18.0F, "",
+     "RC channel of the failure switch (1-based)"},
+    {"FW_AF_RC_THRESH", ParamType::Int32, 1500.0F, 900.0F, 2100.0F, "us",
+     "Failure switch is on when the RC pulse is above this"},
+    {"FW_AF_MODE_AIL_L", ParamType::Int32, 0.0F, 0.0F, 2.0F, "",
+     "Left aileron failure effect: 0 hold (stuck at onset), 1 zero, 2 value"},
+    {"FW_AF_MODE_AIL_R", ParamType::Int32, 0.0F, 0.0F, 2.0F, "",
+     "Right aileron failure effect: 0 hold (stuck at onset), 1 zero, 2 value"},
+    {"FW_AF_MODE_ELE", ParamType::Int32, 0.0F, 0.0F, 2.0F, "",
+     "Elevator failure effect: 0 hold (stuck at onset), 1 zero, 2 value"},
+    {"FW_AF_MODE_THR", ParamType::Int32, 0.0F, 0.0F, 2.0F, "",
+     "Throttle failure effect: 0 hold (stuck at onset), 1 zero, 2 value"},
+    {"FW_AF_MODE_RUD", ParamType::Int32, 0.0F, 0.0F, 2.0F, "",
+     "Rudder failure effect: 0 hold (stuck at onset), 1 zero, 2 value"},
+    {"FW_AF_VAL_AIL_L", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
+     "Left aileron stuck command for effect 2 (normalised)"},
+    {"FW_AF_VAL_AIL_R", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
+     "Right aileron stuck command for effect 2 (normalised)"},
+    {"FW_AF_VAL_ELE", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
+     "Elevator stuck command for effect 2 (normalised)"},
+    {"FW_AF_VAL_THR", ParamType::Float, 0.0F, 0.0F, 1.0F, "",
+     "Throttle stuck command for effect 2 (0..1)"},
+    {"FW_AF_VAL_RUD", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
+     "Rudder stuck command for effect 2 (normalised)"},
+}};
+static_assert(param_table_valid(kFailureParams));
+
+}  // namespace fc

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+// Integer decisions and float copies only (part of the Cortex-M3 no-float proof).
+#include "shared/failure/failure_system.hpp"
+
+namespace fc {
+
+FailureSystem::FailureSystem() {
+  // The default rules always build: usable before the application loads its parameters.
+  (void)table_.build_default(config_.max_order, config_.p_loop_ppm, config_.p_ground_ppm);
+  apply_config(config_);
+}
+
+FailureTableCheck FailureSystem::configure(const FailureConfig& config) {
+  const FailureTableCheck c =
+      table_.build_default(config.max_order, config.p_loop_ppm, config.p_ground_ppm);
+  // Unreachable states (stay or ground probability 1) are the user's choice: built and reported.
+  if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
+  apply_config(config);
+  return c;
+}
+
+FailureTableCheck FailureSystem::configure(const FailureConfig& config, const FailureTable& table) {
+  const FailureTableCheck c = table.validate();
+  if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
+  table_ = table;
+  apply_config(config);
+  return c;
+}
+
+void FailureSystem::apply_config(const FailureConfig& config) {
+  config_ = config;
+  chain_.configure(config.seed, config.step_period_us);
+  (void)chain_.set_replay({});
+  injector_.configure(config.effect, config.value);
+  event_.reset();
+}
+
+ActuatorCommands FailureSystem::tick(std::uint64_t now_us,
+                                     std::span<const std::uint16_t> rc_pulse_us,
+                                     const ActuatorCommands& commanded) {
+  const std::size_t ch = config_.rc_channel;  // 1-based
+  const bool on =
+      ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
+  return tick_switch(now_us, on, commanded);
+}
+
+ActuatorCommands FailureSystem::tick_switch(std::uint64_t now_us, bool switch_on,
+                                            const ActuatorCommands& commanded) {
+  const std::optional<ChainTransition> t = chain_.update(now_us, switch_on && config_.enabled);
+  const ActuatorCommands out = injector_.apply(commanded, chain_.mask());
+  if (t) {
+    event_ = FailureEvent{*t, injector_.held()};
+  } else {
+    event_.reset();
+  }
+  return out;
+}
+
+}  // namespace fc

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "shared/core/actuator.hpp"
+#include "shared/failure/failure_chain.hpp"
+#include "shared/failure/failure_config.hpp"
+#include "shared/failure/failure_event.hpp"
+#include "shared/failure/failure_injector.hpp"
+#include "shared/failure/failure_table.hpp"
+
+namespace fc {
+
+/// Chain + injector, statically allocated and never torn down: "off" is pass-through. The
+/// application calls tick() once per 250 Hz tick between the mixer and the outputs; the chain
+/// decides first, so switching off restores pass-through in the same tick.
+class FailureSystem {
+ public:
+  /// Default configuration and the default 18-state table, switch off.
+  FailureSystem();
+  FailureSystem(const FailureSystem&) = delete;  // the chain points at our table
+  FailureSystem& operator=(const FailureSystem&) = delete;
+
+  /// Default table from the config's rules. On a rule error nothing changes. Resets to ground, off;
+  /// the next switch-on starts the sequence from the seed.
+  FailureTableCheck configure(const FailureConfig& config);
+  /// A user table (already validated by its loader; validated again here). Resets to ground, off.
+  FailureTableCheck configure(const FailureConfig& config, const FailureTable& table);
+  /// Replay a recorded timeline (caller-owned storage) instead of sampling; empty = sample.
+  /// Call after configure() (which returns to sampling).
+  TimelineError set_replay(std::span<const FailureTimelineEntry> timeline) {
+    return chain_.set_replay(timeline);
+  }
+
+  /// `rc_pulse_us`: all RC channels, index 0 = channel 1 (0 = absent). The switch is on when the
+  /// configured channel exists and its pulse is above the threshold; RC loss therefore means off.
+  ActuatorCommands tick(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us,
+                        const ActuatorCommands& commanded);
+  /// The same with the switch given directly (SITL scenarios set switch times).
+  ActuatorCommands tick_switch(std::uint64_t now_us, bool switch_on,
+                               const ActuatorCommands& commanded);
+
+  /// Event of the most recent tick, if it had one (log it then; the next tick replaces it).
+  const std::optional<FailureEvent>& event() const { return event_; }
+
+  std::uint8_t state() const { return chain_.state(); }
+  std::uint8_t mask() const { return injector_.mask(); }
+  const ActuatorCommands& held() const { return injector_.held(); }
+  const ChainCounters& counters() const { return chain_.counters(); }
+  const FailureTable& table() const { return table_; }
+  const FailureChain& chain() const { return chain_; }
+  const FailureConfig& config() const { return config_; }
+
+ private:
+  void apply_config(const FailureConfig& config);
+
+  FailureTable table_{};
+  FailureChain chain_{table_};
+  FailureInjector injector_{};
+  FailureConfig config_{};
+  std::optional<FailureEvent> event_{};
+};
+
+}  // namespace fc

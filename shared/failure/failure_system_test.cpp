@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+#include "shared/failure/failure_system.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace {
+
+using fc::ActuatorCommands;
+using fc::ChainEventKind;
+using fc::FailureConfig;
+using fc::FailureSystem;
+
+constexpr ActuatorCommands kCmd{{0.1F, -0.2F, 0.3F, 0.6F, -0.5F}};
+constexpr ActuatorCommands kCmd2{{-0.4F, 0.4F, -0.3F, 0.9F, 0.2F}};
+
+std::array<std::uint16_t, 8> rc(std::uint16_t ch8) {
+  return {1500, 1500, 1000, 1500, 1000, 1000, 1000, ch8};
+}
+
+TEST(FailureSystem, DefaultConstructedHasTheDefaultTableAndPassesThrough) {
+  FailureSystem sys;
+  EXPECT_EQ(sys.table().size(), 18U);
+  EXPECT_EQ(sys.tick(0, rc(1000), kCmd).value, kCmd.value);
+  EXPECT_EQ(sys.mask(), 0U);
+}
+
+TEST(FailureSystem, RcChannelEightAboveThresholdTurnsTheChainOn) {
+  FailureSystem sys;
+  ASSERT_TRUE(sys.configure(FailureConfig{}).ok());
+  EXPECT_EQ(sys.table().size(), 18U);
+  (void)sys.tick(0, rc(1500), kCmd);  // exactly the threshold: off
+  EXPECT_FALSE(sys.event().has_value());
+  (void)sys.tick(4000, rc(1501), kCmd);
+  ASSERT_TRUE(sys.event().has_value());
+  EXPECT_EQ(sys.event()->transition.kind, ChainEventKind::SwitchOn);
+  // Channel absent (frame with 7 channels) or pulse 0 (RC lost): off.
+  const std::array<std::uint16_t, 7> short_frame{2000, 2000, 2000, 2000, 2000, 2000, 2000};
+  (void)sys.tick(8000, short_frame, kCmd);
+  ASSERT_TRUE(sys.event().has_value());
+  EXPECT_EQ(sys.event()->transition.kind, ChainEventKind::SwitchOff);
+}
+
+TEST(FailureSystem, SwitchOffMidFailureRestoresPassThroughInTheSameTick) {
+  FailureSystem sys;
+  FailureConfig cfg;
+  cfg.seed = 42;
+  ASSERT_TRUE(sys.configure(cfg).ok());
+  std::uint64_t now = 0;
+  (void)sys.tick(now, rc(2000), kCmd);
+  // Fly until something is failed.
+  ActuatorCommands out{};
+  for (int i = 0; i < 250 * 60 && sys.mask() == 0; ++i) {
+    now += 4000;
+    out = sys.tick(now, rc(2000), kCmd);
+  }
+  ASSERT_NE(sys.mask(), 0U) << "seed 42 fails something within a minute (see golden file)";
+  ASSERT_TRUE(sys.event().has_value());
+  const auto& e = *sys.event();
+  EXPECT_EQ(e.transition.mask, sys.mask());
+  for (std::size_t a = 0; a < 5; ++a) {
+    if ((sys.mask() >> a) & 1U) {
+      EXPECT_EQ(e.held.value[a], kCmd.value[a]) << "hold at onset";
+    }
+  }
+  // The command changes; failed actuators stay where they were.
+  now += 4000;
+  out = sys.tick(now, rc(2000), kCmd2);
+  for (std::size_t a = 0; a < 5; ++a) {
+    const bool failed = (sys.mask() >> a) & 1U;
+    EXPECT_EQ(out.value[a], failed ? kCmd.value[a] : kCmd2.value[a]);
+  }
+  // Off: this very tick is pass-through.
+  now += 4000;
+  out = sys.tick(now, rc(1000), kCmd2);
+  EXPECT_EQ(out.value, kCmd2.value);
+  EXPECT_EQ(sys.mask(), 0U);
+  EXPECT_EQ(sys.state(), 0U);
+  ASSERT_TRUE(sys.event().has_value());
+  EXPECT_EQ(sys.event()->transition.kind, ChainEventKind::SwitchOff);
+}
+
+TEST(FailureSystem, DisabledIsAlwaysPassThrough) {
+  FailureSystem sys;
+  FailureConfig cfg;
+  cfg.enabled = false;
+  ASSERT_TRUE(sys.configure(cfg).ok());
+  for (std::uint64_t now = 0; now < 30'000'000; now += 4000) {
+    EXPECT_EQ(sys.tick_switch(now, true, kCmd).value, kCmd.value);
+  }
+  EXPECT_EQ(sys.counters().switch_ons, 0U);
+}
+
+TEST(FailureSystem, EveryControllerMeetsTheSameSequenceForTheSameSeed) {
+  // Two systems, different commands and different switch-on times: same states at the same
+  // times since switch-on.
+  auto run = [](std::uint64_t t_on, const ActuatorCommands& cmd) {
+    FailureSystem sys;
+    FailureConfig cfg;
+    cfg.seed = 2024;
+    EXPECT_TRUE(sys.configure(cfg).ok());
+    std::vector<std::pair<std::uint64_t, std::uint8_t>> seq;
+    for (std::uint64_t now = 0; now <= t_on + 40'000'000; now += 4000) {
+      (void)sys.tick_switch(now, now >= t_on, cmd);
+      if (sys.event() && sys.event()->transition.kind == ChainEventKind::Step) {
+        seq.emplace_back(sys.event()->transition.since_on_us, sys.event()->transition.to);
+      }
+    }
+    return seq;
+  };
+  const auto a = run(8'000'000, kCmd);
+  const auto b = run(13'004'000, kCmd2);
+  ASSERT_EQ(a.size(), 40U);
+  EXPECT_EQ(a, b);
+}
+
+TEST(FailureSystem, BadRulesAreRejectedAndTheOldConfigurationKept) {
+  FailureSystem sys;
+  ASSERT_TRUE(sys.configure(FailureConfig{}).ok());
+  FailureConfig bad;
+  bad.p_loop_ppm = 800'000;
+  bad.p_ground_ppm = 300'000;
+  EXPECT_EQ(sys.configure(bad).error, fc::FailureTableError::BadProbability);
+  EXPECT_EQ(sys.config().p_loop_ppm, 300'000U);
+  EXPECT_EQ(sys.table().size(), 18U);
+}
+
+}  // namespace

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+# DTW of flown tracks against plans (exact and Sakoe-Chiba, O(n) memory, optional path), plan
+# resampling, statistics and the self-similarity baseline; the `fwsim bench-dtw` benchmark.
+add_library(sim_dtw STATIC dtw.cpp dtw_sweep.cpp resample.cpp statistics.cpp track_comparison.cpp)
+target_include_directories(sim_dtw PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim_dtw PUBLIC fc_core PRIVATE fc_warnings)
+# The sweep vectorises its sqrt only without errno; no FMA contraction keeps every kernel bit-identical.
+set_source_files_properties(dtw_sweep.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-ffp-contract=off")
+
+target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench_dtw_command.cpp)
+target_link_libraries(fwsim PRIVATE sim_dtw)
+
+fc_add_test(dtw_test SOURCES dtw_test.cpp LIBS sim_dtw)
+fc_add_test(resample_test SOURCES resample_test.cpp LIBS sim_dtw)
+fc_add_test(statistics_test SOURCES statistics_test.cpp LIBS sim_dtw)
+fc_add_test(track_comparison_test SOURCES track_comparison_test.cpp LIBS sim_dtw)
+
+if(FC_BUILD_TESTS)
+  # Small sizes keep it quick; n = 10^4 still checks the 1e9 cells/s requirement.
+  add_test(NAME bench_dtw COMMAND fwsim bench-dtw --sizes 1000,10000 --require-rate 1e9)
+  set_tests_properties(bench_dtw PROPERTIES LABELS "benchmark" TIMEOUT 120)
+endif()

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# Host-side analysis of the compound failure chain and the `fwsim failure` subcommand.
+find_package(nlohmann_json REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(sim_failure STATIC failure_analysis.cpp failure_table_file.cpp failure_timeline_csv.cpp
+                               linear_solve.cpp)
+target_include_directories(sim_failure PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim_failure PUBLIC fc_failure nlohmann_json::nlohmann_json fmt::fmt
+                                  PRIVATE fc_warnings)
+
+target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/failure_command.cpp)
+target_link_libraries(fwsim PRIVATE sim_failure)
+
+fc_add_test(failure_analysis_test SOURCES failure_analysis_test.cpp LIBS sim_failure TIMEOUT 60)
+fc_add_test(failure_table_file_test SOURCES failure_table_file_test.cpp LIBS sim_failure)
+fc_add_test(failure_timeline_csv_test SOURCES failure_timeline_csv_test.cpp LIBS sim_failure)
+if(TARGET failure_table_file_test)
+  target_compile_definitions(failure_table_file_test PRIVATE
+                             FC_FAILURE_TESTDATA="${PROJECT_SOURCE_DIR}/shared/failure/testdata")
+  target_compile_definitions(failure_timeline_csv_test PRIVATE
+                             FC_FAILURE_TESTDATA="${PROJECT_SOURCE_DIR}/shared/failure/testdata")
+endif()
+
+# The subcommand itself: runs, and rejects a bad table with a message naming the problem.
+if(FC_BUILD_TESTS)
+  add_test(NAME fwsim_failure_json COMMAND fwsim failure --json)
+  set_tests_properties(fwsim_failure_json PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "\"failed_fraction\"")
+  add_test(NAME fwsim_failure_bad_table
+           COMMAND fwsim failure --table ${PROJECT_SOURCE_DIR}/shared/failure/testdata/bad_forbidden_table.json)
+  set_tests_properties(fwsim_failure_bad_table PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "state 2 \\(ELE\\+THR\\): forbidden combination")
+endif()

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "shared/core/mission_item.hpp"
+
+namespace sim {
+
+// QGroundControl .plan files (JSON, QGC's "Plan" file format version 1, mission format version 2).
+//
+// Read: every SimpleItem with a command fc::MissionCommand knows (MAV_CMD_NAV_WAYPOINT 16,
+// LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22); params[4..6] are
+// latitude, longitude and altitude. Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above
+// home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL altitude
+// is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with frame 2).
+// TAKEOFF with no position (null or 0, 0) takes off above home. Terrain frames, ComplexItems
+// (surveys, corridor scans) and other commands are rejected: convert them to waypoints in QGC.
+// Positions are projected to metres around the planned home with PX4's azimuthal-equidistant
+// projection (map_projection.hpp); items farther than kMaxPlanRadiusM from home are rejected.
+//
+// Write: fileType "Plan", version 1, groundStation "fwsim", mission version 2, firmwareType 12 (PX4),
+// vehicleType 1 (fixed wing), cruiseSpeed, hoverSpeed, plannedHomePosition [lat, lon, alt AMSL],
+// SimpleItems in frame 3 (RTL in frame 2) with doJumpId = index + 1, empty geoFence and rallyPoints.
+
+/// Home of a plan: QGC's plannedHomePosition.
+struct PlanHome {
+  double lat_deg = 42.359623;    ///< the paper's SITL home (MIT)
+  double lon_deg = -71.089067;
+  double alt_amsl_m = 50.0;
+};
+
+/// A mission in the local frame of its home, with the plan's speeds.
+struct LocalPlan {
+  PlanHome home;
+  double cruise_speed_m_s = 15.0;
+  double hover_speed_m_s = 5.0;
+  std::vector<fc::MissionItem> items;
+};
+
+inline constexpr double kMaxPlanRadiusM = 100000.0;
+
+/// A plan that cannot be flown: the message names the item (mission.items[k]) and the field.
+class PlanFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Validates and converts; throws PlanFileError.
+LocalPlan plan_from_json(const nlohmann::json& doc);
+/// Reads a .plan file; PlanFileError messages start with the file name.
+LocalPlan read_plan_file(const std::filesystem::path& path);
+
+nlohmann::json plan_to_json(const LocalPlan& plan);
+/// Writes atomically (temporary file, then rename), so a reader never sees half a plan.
+void write_plan_file(const std::filesystem::path& path, const LocalPlan& plan);
+
+/// MAV_CMD name of a mission command, e.g. "NAV_WAYPOINT".
+const char* mission_command_name(fc::MissionCommand c);
+
+}  // namespace sim

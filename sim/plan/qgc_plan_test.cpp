@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "sim/plan/qgc_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "shared/plan/hilbert_mission.hpp"
+
+namespace {
+
+using nlohmann::json;
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("qgc_plan_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+sim::LocalPlan hilbert_plan() {
+  sim::LocalPlan plan;
+  plan.items.resize(fc::kHilbertMissionSize);
+  const auto r = fc::build_hilbert_mission(fc::HilbertPlanConfig{}, plan.items);
+  EXPECT_EQ(r.error, fc::HilbertPlanError::None);
+  return plan;
+}
+
+/// A plan as a user would draw it in QGroundControl (PX4 SITL home, one item per frame style).
+json user_plan() {
+  return json::parse(R"({
+    "fileType": "Plan", "version": 1, "groundStation": "QGroundControl",
+    "geoFence": {"circles": [], "polygons": [], "version": 2},
+    "rallyPoints": {"points": [], "version": 2},
+    "mission": {
+      "version": 2, "firmwareType": 12, "vehicleType": 1, "cruiseSpeed": 17, "hoverSpeed": 5,
+      "plannedHomePosition": [47.3977419, 8.5455938, 488],
+      "items": [
+        {"type": "SimpleItem", "command": 22, "frame": 3, "autoContinue": true, "doJumpId": 1,
+         "params": [15, 0, 0, null, 47.3986419, 8.5455938, 40], "Altitude": 40, "AltitudeMode": 1},
+        {"type": "SimpleItem", "command": 16.0, "frame": 0, "autoContinue": true, "doJumpId": 2,
+         "params": [0, 12, 0, null, 47.3986419, 8.5469230, 538]},
+        {"type": "SimpleItem", "command": 19, "frame": 6, "doJumpId": 3,
+         "params": [30, 0, -60, 0, 47.3977419, 8.5469230, 45]},
+        {"type": "SimpleItem", "command": 20, "frame": 2, "doJumpId": 4, "params": [0, 0, 0, 0, 0, 0, 0]}
+      ]
+    }
+  })");
+}
+
+std::string error_of(const json& doc) {
+  try {
+    sim::plan_from_json(doc);
+  } catch (const sim::PlanFileError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(QgcPlan, WritesQgcFields) {
+  const json doc = sim::plan_to_json(hilbert_plan());
+  EXPECT_EQ(doc["fileType"], "Plan");
+  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["mission"]["version"], 2);
+  EXPECT_EQ(doc["mission"]["firmwareType"], 12);
+  EXPECT_EQ(doc["mission"]["vehicleType"], 1);
+  EXPECT_EQ(doc["mission"]["cruiseSpeed"], 15.0);
+  EXPECT_EQ(doc["mission"]["plannedHomePosition"][0], 42.359623);
+  EXPECT_TRUE(doc["geoFence"]["polygons"].empty());
+  EXPECT_TRUE(doc["rallyPoints"]["points"].empty());
+  const json& items = doc["mission"]["items"];
+  ASSERT_EQ(items.size(), 342U);
+  EXPECT_EQ(items[0]["command"], 22);
+  EXPECT_EQ(items[0]["frame"], 3);
+  EXPECT_EQ(items[0]["params"].size(), 7U);
+  EXPECT_EQ(items[0]["params"][6], 50.0);
+  EXPECT_EQ(items[0]["doJumpId"], 1);
+  EXPECT_EQ(items[5]["command"], 16);
+  EXPECT_EQ(items[341]["command"], 20);
+  EXPECT_EQ(items[341]["frame"], 2);
+  // Takeoff 100 m north of home: 100 / (R pi / 180) = 8.993e-4 deg of latitude.
+  EXPECT_NEAR(items[0]["params"][4].get<double>() - 42.359623, 100.0 / 111194.9266, 1e-10);
+}
+
+TEST(QgcPlan, RoundTripThroughAFile) {
+  const sim::LocalPlan plan = hilbert_plan();
+  const auto path = temp_path("roundtrip.plan");
+  sim::write_plan_file(path, plan);
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+  const sim::LocalPlan back = sim::read_plan_file(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(back.items.size(), plan.items.size());
+  EXPECT_EQ(back.home.lat_deg, plan.home.lat_deg);
+  EXPECT_EQ(back.home.alt_amsl_m, plan.home.alt_amsl_m);
+  EXPECT_EQ(back.cruise_speed_m_s, plan.cruise_speed_m_s);
+  for (std::size_t k = 0; k < plan.items.size(); ++k) {
+    EXPECT_EQ(back.items[k].command, plan.items[k].command) << k;
+    EXPECT_NEAR(back.items[k].north_m, plan.items[k].north_m, 1e-3) << k;
+    EXPECT_NEAR(back.items[k].east_m, plan.items[k].east_m, 1e-3) << k;
+    EXPECT_EQ(back.items[k].alt_m, plan.items[k].alt_m) << k;
+  }
+}
+
+TEST(QgcPlan, ReadsAUserAuthoredPlan) {
+  const sim::LocalPlan p = sim::plan_from_json(user_plan());
+  EXPECT_EQ(p.cruise_speed_m_s, 17.0);
+  EXPECT_EQ(p.home.alt_amsl_m, 488.0);
+  ASSERT_EQ(p.items.size(), 4U);
+  // 0.0009 deg north = 100.08 m.
+  EXPECT_EQ(p.items[0].command, fc::MissionCommand::Takeoff);
+  EXPECT_NEAR(p.items[0].north_m, 0.0009 * 111194.9266, 1e-3);
+  EXPECT_NEAR(p.items[0].east_m, 0.0, 1e-6);
+  EXPECT_EQ(p.items[0].alt_m, 40.0F);
+  // Frame 0: 538 m AMSL is 50 m above the 488 m home; 0.0013292 deg east at 47.4 deg is ~100 m.
+  EXPECT_EQ(p.items[1].command, fc::MissionCommand::Waypoint);
+  EXPECT_EQ(p.items[1].alt_m, 50.0F);
+  EXPECT_EQ(p.items[1].acceptance_radius_m, 12.0F);
+  EXPECT_NEAR(p.items[1].east_m, 0.0013292 * 111194.9266 * std::cos(47.3986419 * 3.14159265358979 / 180), 0.01);
+  EXPECT_EQ(p.items[2].command, fc::MissionCommand::LoiterTime);
+  EXPECT_EQ(p.items[2].loiter_time_s, 30.0F);
+  EXPECT_EQ(p.items[2].loiter_radius_m, -60.0F);
+  EXPECT_EQ(p.items[3].command, fc::MissionCommand::ReturnToLaunch);
+}
+
+TEST(QgcPlan, ErrorsNameTheItemAndField) {
+  json d = user_plan();
+  d["mission"]["items"][1]["command"] = 178;
+  EXPECT_EQ(error_of(d).rfind("mission.items[1]: field 'command' = 178 is not supported", 0), 0U) << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][2]["params"][4] = 95.0;
+  EXPECT_EQ(error_of(d), "mission.items[2] (NAV_LOITER_TIME): field 'params[4]' (latitude) = 95 must be a number in "
+                         "[-90, 90] deg");
+
+  d = user_plan();
+  d["mission"]["items"][1]["params"].erase(6);
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'params' must be an array of 7"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][1]["params"][5] = "east";
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'params[5]' must be a number or null"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][0].erase("frame");
+  EXPECT_EQ(error_of(d), "mission.items[0] (NAV_TAKEOFF): missing field 'frame'");
+
+  d = user_plan();
+  d["mission"]["items"][1]["frame"] = 10;
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'frame' = 10 (terrain-relative"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][0] = json{{"type", "ComplexItem"}, {"complexItemType", "survey"}};
+  EXPECT_NE(error_of(d).find("mission.items[0]: field 'type' = \"ComplexItem\" is not supported"), std::string::npos);
+
+  d = user_plan();
+  d["mission"]["items"][1]["params"][4] = 48.5;  // ~123 km north of home
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): params[4], params[5] (position) is 122"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][1]["autoContinue"] = "yes";
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'autoContinue'"), std::string::npos);
+
+  d = user_plan();
+  d["fileType"] = "Mission";
+  EXPECT_EQ(error_of(d), "plan: field 'fileType' must be \"Plan\", got \"Mission\"");
+
+  d = user_plan();
+  d["mission"].erase("plannedHomePosition");
+  EXPECT_EQ(error_of(d), "mission: missing field 'plannedHomePosition'");
+
+  d = user_plan();
+  d["mission"]["items"] = json::array();
+  EXPECT_EQ(error_of(d), "mission: field 'items' is empty: nothing to fly");
+}
+
+TEST(QgcPlan, FileErrorsNameTheFile) {
+  const auto path = temp_path("broken.plan");
+  {
+    std::ofstream out(path);
+    out << "{\"fileType\": \"Plan\", ";
+  }
+  try {
+    sim::read_plan_file(path);
+    FAIL() << "no error";
+  } catch (const sim::PlanFileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ": not valid JSON", 0), 0U) << e.what();
+  }
+  std::filesystem::remove(path);
+  EXPECT_THROW(sim::read_plan_file(temp_path("missing.plan")), sim::PlanFileError);
+}
+
+}  // namespace
