@@ -1,0 +1,283 @@
+// SPDX-License-Identifier: MIT
+#include "shared/control/mission_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+constexpr float kLoiterAcceptanceFactor = 1.2F;  ///< loiter items count as reached within 1.2 R
+
+bool finite_item(const MissionItem& it) {
+  return std::isfinite(it.north_m) && std::isfinite(it.east_m) && std::isfinite(it.alt_m) &&
+         std::isfinite(it.acceptance_radius_m) && std::isfinite(it.loiter_radius_m) &&
+         std::isfinite(it.loiter_time_s);
+}
+
+bool is_loiter(MissionCommand c) {
+  return c == MissionCommand::LoiterUnlimited || c == MissionCommand::LoiterTime;
+}
+
+}  // namespace
+
+std::string_view to_string(MissionPhase p) {
+  switch (p) {
+    case MissionPhase::Takeoff:
+      return "takeoff";
+    case MissionPhase::Items:
+      return "mission";
+    case MissionPhase::RtlClimb:
+      return "rtl-climb";
+    case MissionPhase::RtlReturn:
+      return "rtl-return";
+    case MissionPhase::RtlDescend:
+      return "rtl-descend";
+    case MissionPhase::Hold:
+      return "hold";
+  }
+  return "unknown";
+}
+
+std::string_view to_string(MissionError e) {
+  switch (e) {
+    case MissionError::None:
+      return "ok";
+    case MissionError::TooLong:
+      return "too many mission items";
+    case MissionError::NotFinite:
+      return "position, altitude, radius or time is not a finite number";
+    case MissionError::UnsupportedCommand:
+      return "command not supported (land is not flown)";
+    case MissionError::BadRadius:
+      return "acceptance radius < 0 or loiter radius not 0 nor in [25, 1000] m";
+    case MissionError::BadTime:
+      return "loiter time < 0";
+    case MissionError::BadAltitude:
+      return "altitude below home";
+  }
+  return "unknown error";
+}
+
+MissionCheck check_mission(std::span<const MissionItem> items) {
+  if (items.size() > MissionController::kMaxItems)
+    return {MissionError::TooLong, MissionController::kMaxItems};
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const MissionItem& it = items[i];
+    switch (it.command) {
+      case MissionCommand::Waypoint:
+      case MissionCommand::LoiterUnlimited:
+      case MissionCommand::LoiterTime:
+      case MissionCommand::ReturnToLaunch:
+      case MissionCommand::Takeoff:
+        break;
+      default:
+        return {MissionError::UnsupportedCommand, i};
+    }
+    if (!finite_item(it)) return {MissionError::NotFinite, i};
+    const float r = std::fabs(it.loiter_radius_m);
+    if (it.acceptance_radius_m < 0.0F || (r != 0.0F && (r < MissionController::kMinLoiterRadius ||
+                                                        r > MissionController::kMaxLoiterRadius))) {
+      return {MissionError::BadRadius, i};
+    }
+    if (it.loiter_time_s < 0.0F) return {MissionError::BadTime, i};
+    if (it.command != MissionCommand::ReturnToLaunch && it.alt_m < 0.0F)
+      return {MissionError::BadAltitude, i};
+  }
+  return {};
+}
+
+MissionController::MissionController(const MissionConfig& config) : config_(config) {
+  start_takeoff();
+}
+
+void MissionController::configure(const MissionConfig& config) {
+  config_ = config;
+}
+
+MissionCheck MissionController::load(std::span<const MissionItem> items) {
+  const MissionCheck check = check_mission(items);
+  if (!check.ok()) return check;
+  items_ = items;
+  start_takeoff();
+  return check;
+}
+
+void MissionController::start_takeoff() {
+  phase_ = MissionPhase::Takeoff;
+  index_ = 0;
+  loiter_reached_ = false;
+  loiter_time_left_s_ = 0.0F;
+  takeoff_inserted_ = items_.empty() || items_[0].command != MissionCommand::Takeoff;
+  // The line from home to the take-off point gives the climb direction; a take-off at home
+  // leaves the direction to the position controller (launch heading).
+  sp_.previous = PositionSetpoint{};
+  sp_.previous.valid = true;
+  sp_.current = PositionSetpoint{};
+  sp_.current.type = SetpointType::Takeoff;
+  sp_.current.valid = true;
+  sp_.current.alt_m = config_.takeoff_alt_m;
+  sp_.current.loiter_radius_m = config_.loiter_radius_m;
+  if (!takeoff_inserted_) {
+    sp_.current.ne = Eigen::Vector2f(items_[0].north_m, items_[0].east_m);
+    sp_.current.alt_m =
+        std::max(items_[0].alt_m, config_.takeoff_alt_m);  // MIS_TAKEOFF_ALT is a floor
+  }
+}
+
+int MissionController::loiter_direction_of(const MissionItem& item) const {
+  return item.loiter_radius_m < 0.0F ? -1 : 1;
+}
+
+PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
+  PositionSetpoint sp;
+  sp.type = is_loiter(item.command) ? SetpointType::Loiter : SetpointType::Position;
+  sp.ne = Eigen::Vector2f(item.north_m, item.east_m);
+  sp.alt_m = item.alt_m;
+  sp.loiter_radius_m =
+      item.loiter_radius_m != 0.0F ? std::fabs(item.loiter_radius_m) : config_.loiter_radius_m;
+  sp.loiter_direction = loiter_direction_of(item);
+  sp.valid = true;
+  return sp;
+}
+
+void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne,
+                                   const Eigen::Vector2f& pos_ne, float alt_m) {
+  index_ = i;
+  loiter_reached_ = false;
+  loiter_time_left_s_ = 0.0F;
+  if (i >= items_.size()) {
+    // End of the list: PX4 loiters at the last position setpoint.
+    index_ = items_.empty() ? 0 : items_.size() - 1;
+    start_hold(sp_.current);
+    return;
+  }
+  const MissionItem& it = items_[i];
+  if (it.command == MissionCommand::ReturnToLaunch) {
+    start_rtl(pos_ne, alt_m);  // RTL starts where the aircraft is
+    return;
+  }
+  phase_ = MissionPhase::Items;
+  sp_.previous = sp_.current;
+  sp_.previous.ne = from_ne;
+  sp_.current = setpoint_of(it);
+  if (it.command == MissionCommand::LoiterTime) loiter_time_left_s_ = it.loiter_time_s;
+}
+
+void MissionController::start_rtl(const Eigen::Vector2f& pos_ne, float alt_m) {
+  loiter_reached_ = false;
+  loiter_time_left_s_ = 0.0F;
+  // Return at RTL_RETURN_ALT, or higher if already higher (PX4: never descend before home).
+  rtl_alt_m_ = std::max(config_.rtl_return_alt_m, alt_m);
+  sp_.previous = sp_.current;
+  sp_.previous.ne = pos_ne;
+  sp_.previous.valid = true;
+  PositionSetpoint sp;
+  sp.valid = true;
+  sp.alt_m = rtl_alt_m_;
+  sp.loiter_radius_m = config_.loiter_radius_m;
+  if (alt_m < rtl_alt_m_ - config_.alt_acceptance_m) {
+    phase_ = MissionPhase::RtlClimb;  // climb in circles where RTL began
+    sp.type = SetpointType::Loiter;
+    sp.ne = pos_ne;
+  } else {
+    phase_ = MissionPhase::RtlReturn;
+    sp.type = SetpointType::Position;
+    sp.ne = Eigen::Vector2f::Zero();
+  }
+  sp_.current = sp;
+}
+
+void MissionController::start_hold(const PositionSetpoint& at) {
+  const PositionSetpoint hold = at;  // `at` may alias sp_.current
+  phase_ = MissionPhase::Hold;
+  loiter_time_left_s_ = 0.0F;
+  sp_.previous = sp_.current;
+  sp_.current = hold;
+  sp_.current.type = SetpointType::Loiter;
+  sp_.current.valid = true;
+}
+
+void MissionController::command_rtl(const Eigen::Vector2f& pos_ne, float alt_m) {
+  if (phase_ == MissionPhase::RtlClimb || phase_ == MissionPhase::RtlReturn ||
+      phase_ == MissionPhase::RtlDescend) {
+    return;  // already returning
+  }
+  start_rtl(pos_ne, alt_m);
+}
+
+const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, float alt_m,
+                                              float switch_distance_m, float dt_s) {
+  const PositionSetpoint& cur = sp_.current;
+  distance_m_ = (pos_ne - cur.ne).norm();
+  const float alt_err = std::fabs(alt_m - cur.alt_m);
+
+  switch (phase_) {
+    case MissionPhase::Takeoff:
+      // Fixed-wing take-off is done once the take-off height is (nearly) reached.
+      acceptance_radius_m_ = 0.0F;
+      if (alt_m >= cur.alt_m - config_.alt_acceptance_m) {
+        start_item(takeoff_inserted_ ? 0 : 1, pos_ne, pos_ne, alt_m);
+      }
+      break;
+
+    case MissionPhase::Items: {
+      const MissionItem& it = items_[index_];
+      bool reached = false;
+      if (cur.type == SetpointType::Loiter) {
+        acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+        if (!loiter_reached_) {
+          loiter_reached_ =
+              distance_m_ <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+        } else if (it.command == MissionCommand::LoiterTime) {
+          loiter_time_left_s_ = std::max(loiter_time_left_s_ - dt_s, 0.0F);
+          reached = loiter_time_left_s_ <= 0.0F;
+        }
+        // LoiterUnlimited: circles until the operator intervenes (RTL or a new mission).
+      } else {
+        const float item_radius =
+            it.acceptance_radius_m > 0.0F ? it.acceptance_radius_m : config_.acceptance_radius_m;
+        acceptance_radius_m_ = std::max(item_radius, switch_distance_m);
+        reached = distance_m_ <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+      }
+      if (reached) start_item(index_ + 1, cur.ne, pos_ne, alt_m);
+      break;
+    }
+
+    case MissionPhase::RtlClimb:
+      acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+      if (alt_err <= config_.alt_acceptance_m) {
+        sp_.previous = sp_.current;
+        sp_.previous.ne = pos_ne;
+        sp_.current.type = SetpointType::Position;
+        sp_.current.ne = Eigen::Vector2f::Zero();
+        phase_ = MissionPhase::RtlReturn;
+      }
+      break;
+
+    case MissionPhase::RtlReturn:
+      acceptance_radius_m_ = std::max(config_.acceptance_radius_m, switch_distance_m);
+      if (distance_m_ <= acceptance_radius_m_) {
+        // Over home: loiter down to RTL_DESCEND_ALT.
+        sp_.previous = sp_.current;
+        sp_.current.type = SetpointType::Loiter;
+        sp_.current.alt_m = config_.rtl_descend_alt_m;
+        sp_.current.loiter_radius_m = config_.loiter_radius_m;
+        sp_.current.loiter_direction = 1;
+        phase_ = MissionPhase::RtlDescend;
+      }
+      break;
+
+    case MissionPhase::RtlDescend:
+      acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+      if (alt_err <= config_.alt_acceptance_m) start_hold(sp_.current);
+      break;
+
+    case MissionPhase::Hold:
+      acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+      break;
+  }
+  return sp_;
+}
+
+}  // namespace fc

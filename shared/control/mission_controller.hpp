@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "shared/core/mission_item.hpp"
+
+namespace fc {
+
+/// Navigator settings, SI units (PX4 v1.10 fixed-wing defaults).
+struct MissionConfig {
+  float acceptance_radius_m = 10.0F;  ///< NAV_ACC_RAD (fixed-wing default)
+  float loiter_radius_m = 50.0F;      ///< NAV_LOITER_RAD
+  float alt_acceptance_m = 10.0F;     ///< NAV_FW_ALT_RAD
+  float takeoff_alt_m = 25.0F;  ///< MIS_TAKEOFF_ALT (fixed-wing default), minimum take-off height
+  float rtl_return_alt_m = 60.0F;   ///< RTL_RETURN_ALT, above home
+  float rtl_descend_alt_m = 30.0F;  ///< RTL_DESCEND_ALT, loiter height over home at the end
+};
+
+/// How the position controller must fly the current setpoint (PX4's position_setpoint types).
+enum class SetpointType : std::uint8_t { Position, Loiter, Takeoff };
+
+/// One position setpoint in the home frame.
+struct PositionSetpoint {
+  SetpointType type = SetpointType::Position;
+  Eigen::Vector2f ne = Eigen::Vector2f::Zero();  ///< north/east from home, m
+  float alt_m = 0.0F;                            ///< above home, m
+  float loiter_radius_m = 50.0F;                 ///< > 0, m
+  int loiter_direction = 1;                      ///< +1 clockwise seen from above, -1 counter
+  bool valid = false;
+};
+
+/// The line being flown: from `previous` (A) to `current` (B).
+struct SetpointPair {
+  PositionSetpoint previous;
+  PositionSetpoint current;
+};
+
+/// Mission phases, for the application and the log.
+enum class MissionPhase : std::uint8_t {
+  Takeoff,     ///< climbing to the take-off height (explicit item or inserted MIS_TAKEOFF_ALT)
+  Items,       ///< flying waypoints / loiter items
+  RtlClimb,    ///< RTL: loitering up to RTL_RETURN_ALT where RTL began
+  RtlReturn,   ///< RTL: flying home at the return height
+  RtlDescend,  ///< RTL: loitering over home down to RTL_DESCEND_ALT
+  Hold,        ///< finished: loitering (over home after RTL, else at the last item)
+};
+
+std::string_view to_string(MissionPhase p);
+
+/// Why a mission was rejected.
+enum class MissionError : std::uint8_t {
+  None,
+  TooLong,             ///< more than MissionController::kMaxItems
+  NotFinite,           ///< a position, altitude, radius or time is NaN or infinite
+  UnsupportedCommand,  ///< Land, or a number that is not a MissionCommand we fly
+  BadRadius,           ///< acceptance radius < 0, or |loiter radius| not 0 nor in [25, 1000] m
+  BadTime,             ///< loiter time < 0
+  BadAltitude,         ///< altitude below 0 m above home
+};
+
+std::string_view to_string(MissionError e);
+
+/// Result of a mission check: the first offending item, if any.
+struct MissionCheck {
+  MissionError error = MissionError::None;
+  std::size_t index = 0;
+  bool ok() const { return error == MissionError::None; }
+};
+
+/// Checks every item; nothing is flown from a rejected mission.
+MissionCheck check_mission(std::span<const MissionItem> items);
+
+/// Mission logic after PX4 v1.10's navigator for fixed wings: take-off, waypoints with
+/// acceptance radius max(item or NAV_ACC_RAD, L1 switch distance) and NAV_FW_ALT_RAD, loiter
+/// items (reached within 1.2 R), loiter time, return to launch, and a final loiter.
+/// A mission that does not start with Takeoff gets one inserted (over home, MIS_TAKEOFF_ALT).
+class MissionController {
+ public:
+  static constexpr std::size_t kMaxItems = 1024;
+  static constexpr float kMinLoiterRadius = 25.0F;    ///< m, as NAV_LOITER_RAD's bounds
+  static constexpr float kMaxLoiterRadius = 1000.0F;  ///< m
+
+  explicit MissionController(const MissionConfig& config = {});
+  void configure(const MissionConfig& config);
+
+  /// Validates and (re)starts the mission at its first item. The span must outlive the controller.
+  /// A rejected mission changes nothing. An empty mission means: take off, then hold over home.
+  MissionCheck load(std::span<const MissionItem> items);
+
+  /// Leaves the mission and returns home (as an RTL item would).
+  void command_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
+
+  /// One navigator step: checks acceptance of the current setpoint, advances, returns the pair.
+  /// switch_distance_m: L1's switch distance (the position controller's acceptance radius).
+  const SetpointPair& update(const Eigen::Vector2f& pos_ne, float alt_m, float switch_distance_m,
+                             float dt_s);
+
+  const SetpointPair& setpoints() const { return sp_; }
+  MissionPhase phase() const { return phase_; }
+  std::size_t current_index() const { return index_; }  ///< item being flown (clamped to size-1)
+  bool finished() const { return phase_ == MissionPhase::Hold; }
+  float acceptance_radius() const { return acceptance_radius_m_; }  ///< m, horizontal, last step
+  float distance_to_current() const { return distance_m_; }         ///< m, horizontal, last step
+  float loiter_time_left() const { return loiter_time_left_s_; }    ///< s, LoiterTime items
+
+ private:
+  /// from_ne: start of the next line (the item just reached); pos/alt: the aircraft (for RTL).
+  void start_item(std::size_t i, const Eigen::Vector2f& from_ne, const Eigen::Vector2f& pos_ne,
+                  float alt_m);
+  void start_takeoff();
+  void start_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
+  void start_hold(const PositionSetpoint& at);
+  PositionSetpoint setpoint_of(const MissionItem& item) const;
+  int loiter_direction_of(const MissionItem& item) const;
+
+  MissionConfig config_;
+  std::span<const MissionItem> items_;
+  SetpointPair sp_;
+  MissionPhase phase_ = MissionPhase::Takeoff;
+  std::size_t index_ = 0;
+  bool takeoff_inserted_ = true;  ///< the take-off being flown is not an item of the list
+  bool loiter_reached_ = false;   ///< LoiterTime: the circle was reached, the clock runs
+  float loiter_time_left_s_ = 0.0F;
+  float rtl_alt_m_ = 0.0F;
+  float acceptance_radius_m_ = 0.0F;
+  float distance_m_ = 0.0F;
+};
+
+}  // namespace fc

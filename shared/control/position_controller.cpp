@@ -1,0 +1,248 @@
+// SPDX-License-Identifier: MIT
+#include "shared/control/position_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shared/control/euler.hpp"
+
+namespace fc {
+namespace {
+
+constexpr float kSwitchDistanceMax = 500.0F;  ///< m, PX4 asks L1 for switch_distance(500)
+
+bool finite_state(const VehicleState& s) {
+  return s.q_nb.coeffs().allFinite() && s.pos_ned.allFinite() && s.vel_ned.allFinite() &&
+         s.accel_b.allFinite();
+}
+
+}  // namespace
+
+PositionController::PositionController(const PositionControllerConfig& config) {
+  configure(config);
+}
+
+void PositionController::configure(const PositionControllerConfig& config) {
+  config_ = config;
+  l1_.configure(config_.l1);
+  tecs_.configure(config_.tecs);
+  launch_.configure(config_.launch);
+  mission_.configure(config_.mission);
+}
+
+MissionCheck PositionController::load_mission(std::span<const MissionItem> items) {
+  // The launch state is kept: a mission loaded in flight must not put the aircraft back on the
+  // rail. Its take-off item is then accepted at once unless the aircraft is well below it.
+  return mission_.load(items);
+}
+
+void PositionController::command_rtl(const VehicleState& state) {
+  if (!finite_state(state)) return;
+  mission_.command_rtl(state.pos_ned.head<2>(), -state.pos_ned.z());
+}
+
+float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad) const {
+  // Stall speed grows with sqrt(load factor) = 1/sqrt(cos(roll)): raise the floor in turns.
+  float v_min = config_.airspeed_min_m_s;
+  const float c = std::cos(roll_sp_rad);
+  if (c > 0.0F)
+    v_min = std::clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
+  return std::clamp(demand_m_s + groundspeed_undershoot_, v_min, config_.airspeed_max_m_s);
+}
+
+void PositionController::update_groundspeed_undershoot(const VehicleState& s,
+                                                       const PositionSetpoint& prev,
+                                                       const PositionSetpoint& curr,
+                                                       const Eigen::Matrix3f& r_nb) {
+  if (!curr.valid || l1_.circle_mode()) {
+    groundspeed_undershoot_ = 0.0F;
+    return;
+  }
+  // Ground speed along the nose must reach the minimum airspeed projected on the flight path
+  // (strong head wind: fly faster so the aircraft still makes progress).
+  Eigen::Vector2f nose(r_nb(0, 0), r_nb(1, 0));
+  const float n = nose.norm();
+  if (n < 1.0e-3F) {
+    groundspeed_undershoot_ = 0.0F;
+    return;
+  }
+  nose /= n;
+  const float gs_along_nose = nose.dot(s.vel_ned.head<2>());
+  float distance = 0.0F;
+  float delta_alt = 0.0F;
+  if (prev.valid) {
+    distance = (curr.ne - prev.ne).norm();
+    delta_alt = curr.alt_m - prev.alt_m;
+  } else {
+    distance = (curr.ne - s.pos_ned.head<2>()).norm();
+    delta_alt = curr.alt_m + s.pos_ned.z();
+  }
+  const float gs_desired = config_.airspeed_min_m_s * std::cos(std::atan2(delta_alt, distance));
+  groundspeed_undershoot_ = std::max(gs_desired - gs_along_nose, 0.0F);
+}
+
+void PositionController::run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb,
+                                  float pitch_rad, const TecsDemand& demand, float dt_s) {
+  TecsInput in;
+  in.altitude_m = -s.pos_ned.z();
+  in.climb_rate_m_s = -s.vel_ned.z();
+  in.airspeed_valid = s.airspeed_valid && std::isfinite(s.airspeed_ias) && s.airspeed_ias > 0.0F;
+  in.airspeed_eas_m_s = s.airspeed_ias;
+  in.eas_to_tas = in.airspeed_valid && std::isfinite(s.airspeed_tas) && s.airspeed_ias > 1.0F
+                      ? s.airspeed_tas / s.airspeed_ias
+                      : 1.0F;
+  in.accel_x_m_s2 = s.accel_b.x();
+  in.r_nb = r_nb;
+  in.pitch_rad = pitch_rad;
+  in.in_air = launch_.launched();
+  const TecsOutput t = tecs_.update(in, demand, dt_s);
+  out_.pitch_sp_rad = t.pitch_sp_rad;
+  out_.throttle_sp = t.throttle_sp;
+  status_.alt_sp_m = demand.altitude_sp_m;
+  status_.airspeed_sp_m_s = demand.airspeed_sp_m_s;
+  status_.climbout = demand.climbout;
+}
+
+TecsDemand PositionController::base_demand(float alt_sp_m, float airspeed_sp_m_s) const {
+  TecsDemand d;
+  d.altitude_sp_m = alt_sp_m;
+  d.airspeed_sp_m_s = airspeed_sp_m_s;
+  d.airspeed_min_m_s = config_.airspeed_min_m_s;
+  d.airspeed_max_m_s = config_.airspeed_max_m_s;
+  d.pitch_min_rad = config_.pitch_min_rad;
+  d.pitch_max_rad = config_.pitch_max_rad;
+  d.throttle_min = config_.throttle_min;
+  d.throttle_max = config_.throttle_max;
+  d.throttle_cruise = config_.throttle_cruise;
+  d.climbout = false;
+  d.pitch_min_climbout_rad = config_.pitch_min_rad;
+  return d;
+}
+
+void PositionController::control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb,
+                                         float pitch_rad, float yaw_rad,
+                                         const PositionSetpoint& prev, const PositionSetpoint& curr,
+                                         float dt_s) {
+  if (!launch_.launched()) {
+    // On the rail / in the hand: wings level, nose up, idle, integrators held at zero.
+    launch_ne_ = s.pos_ned.head<2>();
+    launch_heading_rad_ = yaw_rad;
+    l1_.reset(0.0F);
+    tecs_.reset();
+    out_.roll_sp_rad = 0.0F;
+    out_.pitch_sp_rad = config_.takeoff_pitch_min_rad;
+    out_.yaw_sp_rad = yaw_rad;
+    out_.throttle_sp = config_.throttle_idle;
+    out_.reset_integrals = true;
+    status_.alt_sp_m = curr.alt_m;
+    status_.climbout = false;
+    return;
+  }
+  out_.reset_integrals = false;
+
+  const Eigen::Vector2f pos = s.pos_ned.head<2>();
+  const Eigen::Vector2f vel = s.vel_ned.head<2>();
+  const float alt = -s.pos_ned.z();
+  if (alt < config_.takeoff_nav_alt_m) {
+    l1_.navigate_level_flight(launch_heading_rad_, dt_s);  // too low to bank
+  } else if ((curr.ne - prev.ne).norm() < 1.0F) {
+    l1_.navigate_heading(launch_heading_rad_, yaw_rad, vel,
+                         dt_s);  // take-off over home: keep the launch heading
+  } else {
+    l1_.navigate_waypoints(prev.ne, curr.ne, pos, vel, dt_s);
+  }
+  out_.roll_sp_rad = l1_.roll_setpoint();
+  out_.yaw_sp_rad = l1_.nav_bearing();
+
+  const bool motor_on = launch_.state() == LaunchState::MotorsEnabled;
+  const float takeoff_throttle = motor_on ? config_.throttle_max : config_.throttle_idle;
+  const float pitch_max = launch_.pitch_max(config_.pitch_max_rad);
+  const float alt_error = curr.alt_m - alt;
+
+  if (config_.climbout_diff_m > 0.0F && alt_error > config_.climbout_diff_m) {
+    // Climbout: full throttle, at least the take-off pitch, little bank to keep the lift.
+    TecsDemand d = base_demand(curr.alt_m, config_.airspeed_trim_m_s);
+    d.pitch_min_rad = config_.takeoff_pitch_min_rad;
+    d.pitch_max_rad = pitch_max;
+    d.throttle_max = takeoff_throttle;
+    d.climbout = true;
+    d.pitch_min_climbout_rad = config_.takeoff_pitch_min_rad;
+    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+    out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
+                                  config_.takeoff_roll_limit_rad);
+  } else {
+    TecsDemand d =
+        base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad));
+    d.pitch_max_rad = pitch_max;
+    d.throttle_max = takeoff_throttle;
+    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+  }
+  // Belt and braces, as PX4: idle until the motor is enabled, whatever TECS computed.
+  if (!motor_on) out_.throttle_sp = config_.throttle_idle;
+}
+
+void PositionController::control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
+                                          float pitch_rad, const PositionSetpoint& prev,
+                                          const PositionSetpoint& curr, float dt_s) {
+  out_.reset_integrals = false;
+  const Eigen::Vector2f pos = s.pos_ned.head<2>();
+  const Eigen::Vector2f vel = s.vel_ned.head<2>();
+  if (curr.type == SetpointType::Loiter) {
+    l1_.navigate_loiter(curr.ne, pos, curr.loiter_radius_m, curr.loiter_direction, vel, dt_s);
+  } else {
+    l1_.navigate_waypoints(prev.valid ? prev.ne : curr.ne, curr.ne, pos, vel, dt_s);
+  }
+  out_.roll_sp_rad = l1_.roll_setpoint();
+  out_.yaw_sp_rad = l1_.nav_bearing();
+  update_groundspeed_undershoot(s, prev, curr, r_nb);
+  run_tecs(s, r_nb, pitch_rad,
+           base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad)),
+           dt_s);
+}
+
+const PositionControlOutput& PositionController::update(const VehicleState& state, float dt_s) {
+  if (!(dt_s > 0.0F) || !std::isfinite(dt_s) || !finite_state(state)) {
+    ++status_.invalid_input_count;  // hold the last setpoint; the attitude loop keeps flying it
+    return out_;
+  }
+  const EulerAngles e = euler_from_quaternion(state.q_nb);
+  const Eigen::Matrix3f r_nb = state.q_nb.normalized().toRotationMatrix();
+  const Eigen::Vector2f pos = state.pos_ned.head<2>();
+  const float alt = -state.pos_ned.z();
+
+  if (mission_.phase() == MissionPhase::Takeoff && !launch_.launched()) {
+    launch_.update(dt_s, state.accel_b.x());
+  }
+  // The navigator only runs once airborne: a low take-off height must not be "reached" on the rail.
+  const SetpointPair& sp =
+      launch_.launched() ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
+                         : mission_.setpoints();
+  if (sp.current.type == SetpointType::Takeoff) {
+    groundspeed_undershoot_ = 0.0F;
+    control_takeoff(state, r_nb, e.pitch, e.yaw, sp.previous, sp.current, dt_s);
+  } else {
+    control_position(state, r_nb, e.pitch, sp.previous, sp.current, dt_s);
+  }
+
+  status_.phase = mission_.phase();
+  status_.launch = launch_.state();
+  status_.mission_index = mission_.current_index();
+  status_.mission_finished = mission_.finished();
+  status_.setpoint_type = sp.current.type;
+  status_.wp_north_m = sp.current.ne.x();
+  status_.wp_east_m = sp.current.ne.y();
+  status_.acceptance_radius_m = mission_.acceptance_radius();
+  status_.distance_to_wp_m = (pos - sp.current.ne).norm();
+  status_.l1_switch_distance_m = l1_.switch_distance(kSwitchDistanceMax);
+  status_.crosstrack_error_m = l1_.crosstrack_error();
+  status_.lateral_accel_m_s2 = l1_.lateral_accel();
+  status_.bearing_error_rad = l1_.bearing_error();
+  status_.nav_bearing_rad = l1_.nav_bearing();
+  status_.l1_distance_m = l1_.l1_distance();
+  status_.circle_mode = l1_.circle_mode();
+  status_.groundspeed_undershoot_m_s = groundspeed_undershoot_;
+  status_.tecs = tecs_.status();
+  return out_;
+}
+
+}  // namespace fc

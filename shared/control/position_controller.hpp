@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include "shared/control/l1_controller.hpp"
+#include "shared/control/launch_detector.hpp"
+#include "shared/control/mission_controller.hpp"
+#include "shared/control/tecs.hpp"
+#include "shared/core/mission_item.hpp"
+#include "shared/core/vehicle_state.hpp"
+
+namespace fc {
+
+/// Everything the position controller needs, SI units (PX4 v1.10 defaults).
+/// Built from a ParamStore by load_position_config() (position_params.hpp).
+struct PositionControllerConfig {
+  L1Config l1;
+  TecsConfig tecs;
+  LaunchConfig launch;
+  MissionConfig mission;
+  float airspeed_min_m_s = 10.0F;      ///< FW_AIRSPD_MIN
+  float airspeed_trim_m_s = 15.0F;     ///< FW_AIRSPD_TRIM (cruise setpoint)
+  float airspeed_max_m_s = 20.0F;      ///< FW_AIRSPD_MAX
+  float throttle_min = 0.0F;           ///< FW_THR_MIN
+  float throttle_max = 1.0F;           ///< FW_THR_MAX
+  float throttle_cruise = 0.6F;        ///< FW_THR_CRUISE
+  float throttle_idle = 0.15F;         ///< FW_THR_IDLE (before the motor is enabled)
+  float pitch_min_rad = -0.78539816F;  ///< FW_P_LIM_MIN (-45 deg)
+  float pitch_max_rad = 0.78539816F;   ///< FW_P_LIM_MAX (45 deg)
+  float climbout_diff_m = 10.0F;  ///< FW_CLMBOUT_DIFF: climbout while further below take-off height
+  float takeoff_pitch_min_rad = 0.17453292F;  ///< FW_TKO_PITCH_MIN (10 deg, fixed in v1.10)
+  float takeoff_nav_alt_m = 5.0F;  ///< RWTO_NAV_ALT: wings level below this height after launch
+  float takeoff_roll_limit_rad = 0.26179939F;  ///< 15 deg while in climbout (PX4 fixed value)
+};
+
+/// The attitude setpoint for the attitude controller (PX4's vehicle_attitude_setpoint).
+struct PositionControlOutput {
+  float roll_sp_rad = 0.0F;      ///< rad, positive right wing down
+  float pitch_sp_rad = 0.0F;     ///< rad, positive nose up
+  float yaw_sp_rad = 0.0F;       ///< rad from north (used only by a wheel controller)
+  float throttle_sp = 0.0F;      ///< [0, 1]
+  bool reset_integrals = false;  ///< waiting for launch: attitude integrators must stay at zero
+};
+
+/// Position-control internals for logging.
+struct PositionControlStatus {
+  MissionPhase phase = MissionPhase::Takeoff;
+  LaunchState launch = LaunchState::Waiting;
+  std::size_t mission_index = 0;
+  bool mission_finished = false;
+  SetpointType setpoint_type = SetpointType::Position;
+  float wp_north_m = 0.0F;  ///< current setpoint, m from home
+  float wp_east_m = 0.0F;
+  float alt_sp_m = 0.0F;             ///< altitude demand given to TECS, m above home
+  float airspeed_sp_m_s = 0.0F;      ///< airspeed demand given to TECS (EAS)
+  float acceptance_radius_m = 0.0F;  ///< navigator horizontal acceptance radius
+  float distance_to_wp_m = 0.0F;     ///< horizontal
+  float l1_switch_distance_m = 0.0F;
+  float crosstrack_error_m = 0.0F;  ///< PX4 sign: positive left of track
+  float lateral_accel_m_s2 = 0.0F;  ///< L1 demand, positive right
+  float bearing_error_rad = 0.0F;
+  float nav_bearing_rad = 0.0F;
+  float l1_distance_m = 0.0F;
+  bool circle_mode = false;
+  bool climbout = false;
+  float groundspeed_undershoot_m_s = 0.0F;  ///< added to the airspeed demand (head wind)
+  TecsStatus tecs;
+  std::uint32_t invalid_input_count = 0;  ///< updates skipped for non-finite state or dt
+};
+
+/// PX4 v1.10 fw_pos_control_l1 in auto (mission) mode, run at 50 Hz: the navigator
+/// (MissionController) gives the line A -> B, L1 gives roll, TECS gives pitch and throttle,
+/// launch detection gates the take-off. Frames: NED from home; altitude = -pos_ned.z.
+class PositionController {
+ public:
+  explicit PositionController(const PositionControllerConfig& config = {});
+
+  /// New settings (e.g. after a parameter change); states are kept.
+  void configure(const PositionControllerConfig& config);
+
+  /// Validates and starts a mission; see MissionController::load. The span must outlive *this.
+  /// Loaded in flight, the launch is not repeated (the take-off item is then a climb, if needed).
+  MissionCheck load_mission(std::span<const MissionItem> items);
+
+  /// Abandons the mission and returns to launch.
+  void command_rtl(const VehicleState& state);
+
+  /// One step. dt_s is the time since the previous call (0.02 s at 50 Hz).
+  /// A non-finite state or dt <= 0 holds the previous output and is counted.
+  const PositionControlOutput& update(const VehicleState& state, float dt_s);
+
+  const PositionControlOutput& output() const { return out_; }
+  const PositionControlStatus& status() const { return status_; }
+  std::size_t mission_index() const { return mission_.current_index(); }
+  bool mission_finished() const { return mission_.finished(); }
+  const PositionControllerConfig& config() const { return config_; }
+
+ private:
+  /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)).
+  float target_airspeed(float demand_m_s, float roll_sp_rad) const;
+  void update_groundspeed_undershoot(const VehicleState& s, const PositionSetpoint& prev,
+                                     const PositionSetpoint& curr, const Eigen::Matrix3f& r_nb);
+  TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
+  void run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
+                const TecsDemand& demand, float dt_s);
+  void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
+                       float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
+                       float dt_s);
+  void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
+                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
+
+  PositionControllerConfig config_;
+  L1Controller l1_;
+  Tecs tecs_;
+  LaunchDetector launch_;
+  MissionController mission_;
+  PositionControlOutput out_;
+  PositionControlStatus status_;
+  Eigen::Vector2f launch_ne_ = Eigen::Vector2f::Zero();  ///< where the launch was detected
+  float launch_heading_rad_ = 0.0F;
+  float groundspeed_undershoot_ = 0.0F;  ///< m/s
+};
+
+}  // namespace fc

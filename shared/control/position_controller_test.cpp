@@ -1,0 +1,244 @@
+// SPDX-License-Identifier: MIT
+// The position controller on a kinematic point mass flown through a whole mission: catapult
+// launch, climbout, waypoints with PX4's acceptance rules, RTL and the final loiter.
+// Plant (stepped here): roll and pitch follow their setpoints with 0.3 s lags; heading rate
+// g tan(roll) / V; flight-path angle = pitch; total energy rate (thr - cruise) * 5 g / (1 - cruise)
+// above cruise and * 2 g / cruise below (TECS's own model with the v1.10 limits); no wind.
+#include "shared/control/position_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+namespace {
+
+constexpr float kG = 9.80665F;
+constexpr float kDeg = std::numbers::pi_v<float> / 180.0F;
+constexpr float kDt = 0.02F;  // 50 Hz
+
+using fc::MissionCommand;
+using fc::MissionItem;
+using fc::MissionPhase;
+
+MissionItem item(MissionCommand c, float n, float e, float alt) {
+  MissionItem it;
+  it.command = c;
+  it.north_m = n;
+  it.east_m = e;
+  it.alt_m = alt;
+  return it;
+}
+
+struct PointMass {
+  Eigen::Vector3f pos = Eigen::Vector3f::Zero();  // NED, m
+  float v = 0.0F;                                 // airspeed = ground speed, m/s
+  float psi = 0.0F;                               // heading, rad
+  float phi = 0.0F;                               // roll, rad
+  float theta = 0.0F;                             // pitch = flight-path angle, rad
+  float vdot = 0.0F;
+  bool on_rail = true;
+
+  fc::VehicleState state(std::uint64_t t_us) const {
+    fc::VehicleState s;
+    s.time_us = t_us;
+    s.q_nb = Eigen::AngleAxisf(psi, Eigen::Vector3f::UnitZ()) *
+             Eigen::AngleAxisf(theta, Eigen::Vector3f::UnitY()) *
+             Eigen::AngleAxisf(phi, Eigen::Vector3f::UnitX());
+    s.pos_ned = pos;
+    s.vel_ned = Eigen::Vector3f(v * std::cos(theta) * std::cos(psi),
+                                v * std::cos(theta) * std::sin(psi), -v * std::sin(theta));
+    s.accel_b = Eigen::Vector3f(vdot + kG * std::sin(theta), 0.0F, -kG);
+    s.airspeed_ias = v;
+    s.airspeed_tas = v;
+    s.airspeed_valid = v > 3.0F;
+    s.landed = on_rail;
+    return s;
+  }
+
+  void step(const fc::PositionControlOutput& o, float launch_accel) {
+    if (on_rail) {
+      // On the catapult: accelerated along the heading, attitude held.
+      vdot = launch_accel;
+      v += vdot * kDt;
+      pos.x() += v * std::cos(psi) * kDt;
+      pos.y() += v * std::sin(psi) * kDt;
+      if (launch_accel == 0.0F && v > 0.0F) on_rail = false;
+      return;
+    }
+    const float cruise = 0.6F;
+    const float thr = o.throttle_sp;
+    const float edot = thr >= cruise ? (thr - cruise) * 5.0F * kG / (1.0F - cruise)
+                                     : (thr - cruise) * 2.0F * kG / cruise;
+    const float hdot = v * std::sin(theta);
+    vdot = (edot - kG * hdot) / v;
+    phi += (o.roll_sp_rad - phi) * kDt / 0.3F;
+    theta += (o.pitch_sp_rad - theta) * kDt / 0.3F;
+    psi += kG * std::tan(phi) / v * kDt;
+    pos += Eigen::Vector3f(v * std::cos(theta) * std::cos(psi), v * std::cos(theta) * std::sin(psi),
+                           -hdot) *
+           kDt;
+    v = std::max(v + vdot * kDt, 1.0F);
+  }
+};
+
+fc::PositionControllerConfig catapult_config() {
+  fc::PositionControllerConfig c;
+  c.launch.enabled = true;  // LAUN_ALL_ON 1
+  return c;
+}
+
+TEST(PositionController, WaitsOnTheRailWingsLevelAtIdle) {
+  fc::PositionController pc(catapult_config());
+  PointMass pm;
+  const auto& o = pc.update(pm.state(0), kDt);
+  EXPECT_FLOAT_EQ(o.roll_sp_rad, 0.0F);
+  EXPECT_FLOAT_EQ(o.pitch_sp_rad, 10.0F * kDeg);  // FW_TKO_PITCH_MIN
+  EXPECT_FLOAT_EQ(o.throttle_sp, 0.15F);          // FW_THR_IDLE
+  EXPECT_TRUE(o.reset_integrals);
+  EXPECT_EQ(pc.status().launch, fc::LaunchState::Waiting);
+  EXPECT_EQ(pc.status().phase, MissionPhase::Takeoff);
+}
+
+TEST(PositionController, NonFiniteInputIsCountedAndHoldsOutput) {
+  fc::PositionController pc;
+  PointMass pm;
+  pm.v = 15.0F;
+  pm.on_rail = false;
+  pm.pos.z() = -30.0F;
+  pc.update(pm.state(0), kDt);
+  const fc::PositionControlOutput before = pc.output();
+  auto s = pm.state(20000);
+  s.pos_ned.x() = std::numeric_limits<float>::quiet_NaN();
+  pc.update(s, kDt);
+  pc.update(pm.state(40000), 0.0F);
+  EXPECT_EQ(pc.status().invalid_input_count, 2U);
+  EXPECT_EQ(pc.output().throttle_sp, before.throttle_sp);
+  EXPECT_EQ(pc.output().roll_sp_rad, before.roll_sp_rad);
+}
+
+TEST(PositionController, HeadWindRaisesTheAirspeedDemand) {
+  // Nose north, 5 m/s ground speed (10 m/s head wind at 15 m/s airspeed), line to a waypoint
+  // 2 km north, 5 m above the line's start: desired ground speed = FW_AIRSPD_MIN cos(atan2(5,
+  // 2000)) = 10 / sqrt(1 + 0.0025^2) = 9.99997, undershoot 4.99997 m/s, demand 19.99997 (just
+  // inside FW_AIRSPD_MAX 20; a stronger wind is clamped there).
+  const std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 2000, 0, 30)};
+  fc::PositionController pc;  // launch detection off: flying at once
+  ASSERT_TRUE(pc.load_mission(m).ok());
+  fc::VehicleState s;
+  s.pos_ned = Eigen::Vector3f(0, 0, -30);
+  s.vel_ned = Eigen::Vector3f(5, 0, 0);
+  s.airspeed_ias = s.airspeed_tas = 15.0F;
+  s.airspeed_valid = true;
+  pc.update(s, kDt);  // take-off accepted at 30 m (>= 25 - 10), now on the line
+  ASSERT_EQ(pc.status().phase, MissionPhase::Items);
+  EXPECT_NEAR(pc.status().groundspeed_undershoot_m_s,
+              10.0F * std::cos(std::atan2(5.0F, 2000.0F)) - 5.0F, 1e-4F);
+  EXPECT_NEAR(pc.status().airspeed_sp_m_s, 19.99997F, 1e-5F);
+  s.vel_ned = Eigen::Vector3f(2, 0, 0);  // 13 m/s head wind: 15 + 8 -> 20
+  pc.update(s, kDt);
+  EXPECT_FLOAT_EQ(pc.status().airspeed_sp_m_s, 20.0F);
+  // No wind: ground speed 15 > 10, no undershoot, demand = FW_AIRSPD_TRIM.
+  s.vel_ned = Eigen::Vector3f(15, 0, 0);
+  pc.update(s, kDt);
+  EXPECT_FLOAT_EQ(pc.status().groundspeed_undershoot_m_s, 0.0F);
+  EXPECT_FLOAT_EQ(pc.status().airspeed_sp_m_s, 15.0F);
+}
+
+TEST(PositionController, FliesAWholeMissionOnAPointMass) {
+  const std::array<MissionItem, 5> mission{
+      item(MissionCommand::Takeoff, 300, 300, 40), item(MissionCommand::Waypoint, 700, 0, 50),
+      item(MissionCommand::Waypoint, 700, 600, 50), item(MissionCommand::Waypoint, 0, 600, 70),
+      item(MissionCommand::ReturnToLaunch, 0, 0, 0)};
+  fc::PositionController pc(catapult_config());
+  ASSERT_TRUE(pc.load_mission(mission).ok());
+  PointMass pm;
+
+  std::vector<MissionPhase> phases{MissionPhase::Takeoff};
+  std::vector<std::size_t> indices{0};
+  std::size_t last_index = 0;
+  bool launched_seen = false;
+  float min_alt_after_launch = 1e9F;
+  float finish_time = -1.0F;
+  int steps_after_finish = 0;
+  float max_roll_climbout = 0.0F;
+  float max_roll_low = 0.0F;
+  int climbout_low_throttle_steps = 0;
+  int climbout_steps = 0;
+  for (int i = 0; i < 50 * 900 && steps_after_finish < 50 * 180; ++i) {
+    const float t = static_cast<float>(i) * kDt;
+    // 1 s on the rail, then 0.4 s of 40 m/s^2 (16 m/s at the end of the rail).
+    const float launch_accel = (pm.on_rail && t >= 1.0F && t < 1.4F) ? 40.0F : 0.0F;
+    const auto s = pm.state(static_cast<std::uint64_t>(i) * 20000U);
+    const auto& o = pc.update(s, kDt);
+    const auto& st = pc.status();
+    if (t < 1.0F) {
+      ASSERT_EQ(st.launch, fc::LaunchState::Waiting);
+      ASSERT_FLOAT_EQ(o.throttle_sp, 0.15F);
+    }
+    if (st.launch != fc::LaunchState::Waiting && !launched_seen) {
+      launched_seen = true;
+      // Detected after a_x > 30 m/s^2 for more than 0.05 s: within 4 samples of the start.
+      EXPECT_LT(t, 1.0F + 0.1F);
+    }
+    if (launched_seen) {
+      min_alt_after_launch = std::min(min_alt_after_launch, -pm.pos.z());
+      EXPECT_FALSE(o.reset_integrals);
+      if (st.climbout) {
+        // Full throttle in climbout (no motor delay), except on TECS's initialisation step, where
+        // PX4 too applies the climbout limits only from the next step on.
+        if (o.throttle_sp < 1.0F) ++climbout_low_throttle_steps;
+        ++climbout_steps;
+        max_roll_climbout = std::max(max_roll_climbout, std::fabs(o.roll_sp_rad));
+      }
+      if (-pm.pos.z() < 5.0F) max_roll_low = std::max(max_roll_low, std::fabs(o.roll_sp_rad));
+    }
+    if (st.phase != phases.back()) phases.push_back(st.phase);
+    if (st.mission_index != last_index) {
+      // The switch happened inside the acceptance radius of the waypoint just left.
+      const MissionItem& reached = mission[last_index];
+      if (reached.command == MissionCommand::Waypoint) {
+        const float d =
+            (s.pos_ned.head<2>() - Eigen::Vector2f(reached.north_m, reached.east_m)).norm();
+        EXPECT_LE(d, std::max(10.0F, st.l1_switch_distance_m) + 1.0F) << "item " << last_index;
+        EXPECT_NEAR(-s.pos_ned.z(), reached.alt_m, 10.0F + 0.5F);
+      }
+      last_index = st.mission_index;
+      indices.push_back(last_index);
+    }
+    if (pc.mission_finished()) {
+      if (finish_time < 0.0F) finish_time = t;
+      ++steps_after_finish;
+    }
+    pm.step(o, launch_accel);
+  }
+  ASSERT_TRUE(launched_seen);
+  EXPECT_LE(climbout_low_throttle_steps, 1);
+  EXPECT_GT(climbout_steps, 50 * 3);  // 30 m at <= 5 m/s: several seconds
+  // The take-off point is 45 deg right of the launch heading: L1 wants more than 15 deg of bank,
+  // the climbout clamp allows exactly 15.
+  EXPECT_NEAR(max_roll_climbout, 15.0F * kDeg, 1e-5F);
+  EXPECT_LT(max_roll_low, 1e-6F);  // wings level below RWTO_NAV_ALT 5 m
+  EXPECT_GT(min_alt_after_launch, -0.5F);
+  EXPECT_EQ(indices, (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  ASSERT_GT(finish_time, 0.0F) << "mission did not finish";
+  // The waypoint at 70 m is above RTL_RETURN_ALT - NAV_FW_ALT_RAD, so no RTL climb.
+  EXPECT_EQ(phases, (std::vector<MissionPhase>{MissionPhase::Takeoff, MissionPhase::Items,
+                                               MissionPhase::RtlReturn, MissionPhase::RtlDescend,
+                                               MissionPhase::Hold}));
+  // After 3 minutes of hold: circling home at NAV_LOITER_RAD 50 m, RTL_DESCEND_ALT 30 m.
+  const float r = pm.pos.head<2>().norm();
+  EXPECT_NEAR(r, 50.0F, 5.0F);
+  EXPECT_NEAR(-pm.pos.z(), 30.0F, 2.0F);
+  EXPECT_NEAR(pm.v, 15.0F, 1.5F);
+  std::printf(
+      "mission finished at t = %.1f s; hold radius %.1f m, altitude %.1f m, speed %.1f m/s\n",
+      double{finish_time}, double{r}, double{-pm.pos.z()}, double{pm.v});
+}
+
+}  // namespace

@@ -1,0 +1,287 @@
+// SPDX-License-Identifier: MIT
+#include "shared/control/tecs.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+constexpr float kGravity = 9.80665F;        ///< m/s^2
+constexpr float kTasStateMin = 3.0F;        ///< m/s, keeps the 1/V gains bounded
+constexpr float kSqrt2 = 1.4142136F;        ///< 2 zeta omega with zeta = 1/sqrt(2)
+constexpr float kDescentSteError = 200.0F;  ///< J/kg: "very low energy" for uncommanded descent
+
+}  // namespace
+
+Tecs::Tecs(const TecsConfig& config) : config_(config) {}
+
+void Tecs::configure(const TecsConfig& config) {
+  config_ = config;
+}
+
+void Tecs::reset() {
+  initialised_ = false;
+}
+
+TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
+  const bool dt_gap = !(dt_s <= kDtMax);  // NaN counts as a gap
+  if (dt_gap || dt_s < kDtMin) ++st_.dt_clamped_count;
+  dt_ = dt_gap ? kDtMax : std::max(dt_s, kDtMin);
+  st_.dt_s = dt_;
+
+  airspeed_enabled_ = in.airspeed_valid && std::isfinite(in.airspeed_eas_m_s);
+  // Without a sensor the speed is taken to be the demand, so the speed terms stay neutral.
+  const float eas = airspeed_enabled_ ? in.airspeed_eas_m_s : d.airspeed_sp_m_s;
+  eas2tas_ = std::isfinite(in.eas_to_tas) && in.eas_to_tas > 0.0F ? in.eas_to_tas : 1.0F;
+
+  throttle_max_ = d.throttle_max;
+  throttle_min_ = d.throttle_min;
+  pitch_max_ = d.pitch_max_rad;
+  pitch_min_ = d.pitch_min_rad;
+  st_.climbout = d.climbout;
+
+  if (!in.in_air || dt_gap) initialised_ = false;
+  vert_pos_ = in.altitude_m;
+  vert_vel_ = in.climb_rate_m_s;
+  initialise_states(in, d, eas * eas2tas_);
+  if (!in.in_air) {
+    out_.pitch_sp_rad = last_pitch_;
+    out_.throttle_sp = last_throttle_;
+    return out_;
+  }
+
+  // dV/dt along the flight path from the accelerometer: a_x minus gravity's component along x.
+  st_.speed_derivative_m_s2 = in.r_nb(2, 0) * kGravity + in.accel_x_m_s2;
+
+  update_speed(d, eas);
+  // Energy-rate limits of the airframe (climb at max throttle, sink at min throttle).
+  ste_rate_max_ = config_.climb_rate_max_m_s * kGravity;
+  ste_rate_min_ = -config_.sink_rate_min_m_s * kGravity;
+
+  // Underspeed: slow and already at (nearly) full throttle; stays latched while below the demand.
+  st_.underspeed =
+      (st_.tas_state_m_s < tas_min_ * 0.9F && last_throttle_ >= throttle_max_ * 0.95F) ||
+      (vert_pos_ < st_.hgt_sp_adj_m && st_.underspeed);
+
+  // Weights of the energy balance: w = 0 height only, w = 2 speed only (PX4's SEB law).
+  float w = std::clamp(config_.speed_weight, 0.0F, 2.0F);
+  if (!airspeed_enabled_) {
+    w = 0.0F;
+  } else if (st_.underspeed || d.climbout) {
+    w = 2.0F;
+  }
+  st_.ske_weight = w;
+  st_.spe_weight = 2.0F - w;
+
+  // Uncommanded descent: energy far below the demand and falling while the throttle is high.
+  const float ste_rate = spe_rate_ + ske_rate_;
+  const bool enter = !st_.uncommanded_descent && !st_.underspeed &&
+                     st_.ste_error > kDescentSteError && ste_rate < 0.0F &&
+                     last_throttle_ >= throttle_max_ * 0.9F;
+  const bool leave = st_.uncommanded_descent && (st_.underspeed || st_.ste_error < 0.0F);
+  if (enter) {
+    st_.uncommanded_descent = true;
+  } else if (leave) {
+    st_.uncommanded_descent = false;
+  }
+
+  // Speed demand: minimum speed while recovering, else the setpoint, rate-limited by half the
+  // energy-rate authority so TECS keeps margin for height.
+  float tas_sp = tas_sp_;
+  if (st_.uncommanded_descent || st_.underspeed) tas_sp = tas_min_;
+  st_.tas_sp_adj_m_s = std::clamp(tas_sp, tas_min_, tas_max_);
+  const float v = st_.tas_state_m_s;
+  st_.tas_rate_sp_m_s2 = std::clamp((st_.tas_sp_adj_m_s - v) * config_.speed_rate_p,
+                                    0.5F * ste_rate_min_ / v, 0.5F * ste_rate_max_ / v);
+
+  update_height(d.altitude_sp_m);
+
+  spe_sp_ = st_.hgt_sp_adj_m * kGravity;
+  ske_sp_ = 0.5F * st_.tas_sp_adj_m_s * st_.tas_sp_adj_m_s;
+  spe_rate_sp_ = st_.hgt_rate_sp_m_s * kGravity;
+  ske_rate_sp_ = v * st_.tas_rate_sp_m_s2;
+  spe_ = vert_pos_ * kGravity;
+  ske_ = 0.5F * v * v;
+  spe_rate_ = vert_vel_ * kGravity;
+  ske_rate_ = v * st_.speed_derivative_m_s2;
+
+  update_throttle(in, d.throttle_cruise);
+  update_pitch();
+  return out_;
+}
+
+void Tecs::initialise_states(const TecsInput& in, const TecsDemand& d, float tas) {
+  if (!initialised_) {
+    // First run, on the ground or after a long gap: start the filters from the measurements.
+    st_.tas_rate_state = 0.0F;
+    st_.tas_state_m_s = std::max(tas, kTasStateMin);
+    st_.throttle_integ = 0.0F;
+    st_.pitch_integ = 0.0F;
+    last_throttle_ = in.in_air ? d.throttle_cruise : 0.0F;
+    last_pitch_ = std::clamp(in.pitch_rad, pitch_min_, pitch_max_);
+    st_.pitch_sp_unclamped_rad = last_pitch_;
+    hgt_sp_adj_prev_ = in.altitude_m;
+    st_.hgt_sp_adj_m = in.altitude_m;
+    hgt_sp_prev_ = in.altitude_m;
+    hgt_sp_in_prev_ = in.altitude_m;
+    st_.hgt_sp_m = in.altitude_m;
+    st_.tas_sp_adj_m_s = tas;
+    st_.underspeed = false;
+    st_.uncommanded_descent = false;
+    st_.ste_rate_error = 0.0F;
+    st_.ste_error = 0.0F;
+    out_.pitch_sp_rad = last_pitch_;
+    out_.throttle_sp = last_throttle_;
+    initialised_ = in.in_air;
+  } else if (d.climbout) {
+    // Climbout: pitch at least the climbout minimum, throttle pinned at max, and the height and
+    // speed demands track the aircraft so no error builds up before the climbout ends.
+    pitch_min_ = d.pitch_min_climbout_rad;
+    throttle_min_ = throttle_max_ - 0.01F;
+    hgt_sp_adj_prev_ = in.altitude_m;
+    st_.hgt_sp_adj_m = in.altitude_m;
+    hgt_sp_prev_ = in.altitude_m;
+    st_.tas_sp_adj_m_s = tas;
+    st_.underspeed = false;
+    st_.uncommanded_descent = false;
+  }
+}
+
+void Tecs::update_speed(const TecsDemand& d, float eas) {
+  const float eas2tas = eas2tas_;
+  tas_sp_ = d.airspeed_sp_m_s * eas2tas;
+  tas_max_ = d.airspeed_max_m_s * eas2tas;
+  tas_min_ = d.airspeed_min_m_s * eas2tas;
+
+  // 2nd-order complementary filter: low frequencies from the airspeed sensor, high frequencies
+  // from the integrated along-track acceleration. Natural frequency FW_T_SPD_OMEGA, zeta 0.707.
+  const float omega = config_.speed_omega_rad_s;
+  const float err = eas * eas2tas - st_.tas_state_m_s;
+  st_.tas_rate_state += err * omega * omega * dt_;
+  const float tas_rate_in = err * omega * kSqrt2 + st_.tas_rate_state + st_.speed_derivative_m_s2;
+  st_.tas_state_m_s = std::max(st_.tas_state_m_s + tas_rate_in * dt_, kTasStateMin);
+}
+
+void Tecs::update_height(float altitude_sp_m) {
+  // 2-point moving average: height demands arrive in steps.
+  const float in = std::isfinite(altitude_sp_m) ? altitude_sp_m : hgt_sp_in_prev_;
+  float h = 0.5F * (in + hgt_sp_in_prev_);
+  hgt_sp_in_prev_ = in;
+  // Rate limit to what the airframe can climb / sink.
+  h = std::clamp(h, hgt_sp_prev_ - config_.sink_rate_max_m_s * dt_,
+                 hgt_sp_prev_ + config_.climb_rate_max_m_s * dt_);
+  hgt_sp_prev_ = h;
+  st_.hgt_sp_m = h;
+  // First-order noise filter, then climb rate demand = P on height error + feed-forward of the
+  // demand's own rate.
+  st_.hgt_sp_adj_m = 0.1F * h + 0.9F * hgt_sp_adj_prev_;
+  const float rate = (st_.hgt_sp_adj_m - vert_pos_) * config_.height_rate_p +
+                     config_.height_rate_ff * (st_.hgt_sp_adj_m - hgt_sp_adj_prev_) / dt_;
+  hgt_sp_adj_prev_ = st_.hgt_sp_adj_m;
+  st_.hgt_rate_sp_m_s = std::clamp(rate, -config_.sink_rate_max_m_s, config_.climb_rate_max_m_s);
+}
+
+void Tecs::update_throttle(const TecsInput& in, float cruise) {
+  st_.ste_error = spe_sp_ - spe_ + ske_sp_ - ske_;
+  float ste_rate_sp = std::clamp(spe_rate_sp_ + ske_rate_sp_, ste_rate_min_, ste_rate_max_);
+  st_.ste_rate_sp = ste_rate_sp;
+  // First-order IIR against accelerometer noise.
+  st_.ste_rate_error = 0.2F * (ste_rate_sp - spe_rate_ - ske_rate_) + 0.8F * st_.ste_rate_error;
+
+  float thr = 0.0F;
+  if (st_.underspeed) {
+    thr = 1.0F;  // PX4: always full throttle to recover
+    st_.throttle_predicted = 1.0F;
+  } else {
+    // Induced drag grows with load factor 1/cos(roll); cos(roll) from the body y axis' tilt.
+    const float cos_phi = std::sqrt(in.r_nb(0, 1) * in.r_nb(0, 1) + in.r_nb(1, 1) * in.r_nb(1, 1));
+    ste_rate_sp += config_.roll_to_throttle * (1.0F / std::clamp(cos_phi, 0.1F, 1.0F) - 1.0F);
+
+    // Feed-forward: cruise throttle gives zero energy rate, max/min throttle the limits.
+    float predicted = 0.0F;
+    if (ste_rate_sp >= 0.0F) {
+      predicted = cruise + ste_rate_sp / ste_rate_max_ * (throttle_max_ - cruise);
+    } else {
+      predicted = cruise + ste_rate_sp / ste_rate_min_ * (throttle_min_ - cruise);
+    }
+    st_.throttle_predicted = predicted;
+
+    const float ste_to_throttle =
+        1.0F / (config_.throttle_time_const_s * (ste_rate_max_ - ste_rate_min_));
+    thr = (st_.ste_error + st_.ste_rate_error * config_.throttle_damping) * ste_to_throttle +
+          predicted;
+    thr = std::clamp(thr, throttle_min_, throttle_max_);
+
+    if (std::fabs(config_.throttle_slew_per_s) > 0.01F) {
+      const float step = dt_ * (throttle_max_ - throttle_min_) * config_.throttle_slew_per_s;
+      thr = std::clamp(thr, last_throttle_ - step, last_throttle_ + step);
+    }
+
+    if (config_.integrator_gain > 0.0F) {
+      // Integrator may push 10 % past the limits so noise does not unwind it.
+      const float integ_max = throttle_max_ - thr + 0.1F;
+      const float integ_min = throttle_min_ - thr - 0.1F;
+      st_.throttle_integ += st_.ste_error * config_.integrator_gain * dt_ * ste_to_throttle;
+      if (st_.climbout) {
+        // Start closed-loop throttle from full at the end of climbout (no transient drop).
+        st_.throttle_integ = integ_max;
+      } else {
+        st_.throttle_integ = std::clamp(st_.throttle_integ, integ_min, integ_max);
+      }
+    } else {
+      st_.throttle_integ = 0.0F;
+    }
+
+    thr = airspeed_enabled_ ? thr + st_.throttle_integ : predicted;
+    thr = std::clamp(thr, throttle_min_, throttle_max_);
+  }
+  last_throttle_ = thr;
+  out_.throttle_sp = thr;
+}
+
+void Tecs::update_pitch() {
+  const float wp = st_.spe_weight;
+  const float wk = st_.ske_weight;
+  const float seb_sp = spe_sp_ * wp - ske_sp_ * wk;
+  const float seb_rate_sp = spe_rate_sp_ * wp - ske_rate_sp_ * wk;
+  st_.seb_error = seb_sp - (spe_ * wp - ske_ * wk);
+  st_.seb_rate_error = seb_rate_sp - (spe_rate_ * wp - ske_rate_ * wk);
+
+  // d(SEB rate)/d(pitch) times the time constant: V g tau.
+  const float tau = config_.time_const_s;
+  const float climb_angle_to_seb_rate = st_.tas_state_m_s * tau * kGravity;
+
+  if (config_.integrator_gain > 0.0F) {
+    float integ_in = st_.seb_error * config_.integrator_gain;
+    // While the last demand was saturated, only allow the integrator to unwind, at the loop's
+    // own time constant.
+    if (st_.pitch_sp_unclamped_rad > pitch_max_) {
+      integ_in = std::min(integ_in, std::min((pitch_max_ - st_.pitch_sp_unclamped_rad) *
+                                                 climb_angle_to_seb_rate / tau,
+                                             0.0F));
+    } else if (st_.pitch_sp_unclamped_rad < pitch_min_) {
+      integ_in = std::max(integ_in, std::max((pitch_min_ - st_.pitch_sp_unclamped_rad) *
+                                                 climb_angle_to_seb_rate / tau,
+                                             0.0F));
+    }
+    st_.pitch_integ += integ_in * dt_;
+  } else {
+    st_.pitch_integ = 0.0F;
+  }
+
+  float seb_correction =
+      st_.seb_error + st_.seb_rate_error * config_.pitch_damping + seb_rate_sp * tau;
+  // Climbout: zero speed error gives the climbout minimum pitch, so the nose can rise at once.
+  if (st_.climbout) seb_correction += pitch_min_ * climb_angle_to_seb_rate;
+
+  st_.pitch_sp_unclamped_rad = (seb_correction + st_.pitch_integ) / climb_angle_to_seb_rate;
+  float pitch = std::clamp(st_.pitch_sp_unclamped_rad, pitch_min_, pitch_max_);
+  // Vertical acceleration limit as a pitch rate limit: d(theta) <= a_max dt / V.
+  const float step = dt_ * config_.vert_accel_limit_m_s2 / st_.tas_state_m_s;
+  pitch = std::clamp(pitch, last_pitch_ - step, last_pitch_ + step);
+  last_pitch_ = pitch;
+  out_.pitch_sp_rad = pitch;
+}
+
+}  // namespace fc

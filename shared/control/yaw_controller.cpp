@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+#include "shared/control/yaw_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+
+namespace {
+constexpr float kOneG = 9.80665F;            // m/s^2, PX4 CONSTANTS_ONE_G
+constexpr float kInvertedRoll = 1.5707964F;  // 90 deg
+constexpr float kMaxCoordRoll = 1.3962634F;  // 80 deg: keeps tan() finite near knife edge
+}  // namespace
+
+float YawController::angle_step(float roll_rad, float pitch_rad, float roll_sp_rad,
+                                float airspeed_mps, float airspeed_min_mps) {
+  if (!(std::isfinite(roll_rad) && std::isfinite(pitch_rad) && std::isfinite(roll_sp_rad) &&
+        std::isfinite(airspeed_mps) && std::isfinite(airspeed_min_mps))) {
+    return rate_sp_;
+  }
+  // Inverted: the coordinated-turn relation does not hold, keep the previous setpoint.
+  if (std::fabs(roll_rad) < kInvertedRoll) {
+    float phi_c = std::clamp(roll_rad, -kMaxCoordRoll, kMaxCoordRoll);
+    // Never ask for more turn rate than the commanded bank implies (roll overshoot).
+    const float bound = std::fabs(roll_sp_rad);
+    phi_c = std::clamp(phi_c, -bound, bound);
+    const float v = std::max(airspeed_mps, airspeed_min_mps);
+    rate_sp_ = v > 0.0F ? std::tan(phi_c) * std::cos(pitch_rad) * kOneG / v : 0.0F;
+  }
+  if (!std::isfinite(rate_sp_)) rate_sp_ = 0.0F;
+  return rate_sp_;
+}
+
+float YawController::rate_step(float rate_sp, float rate, float scaler, float airspeed_mps,
+                               float airspeed_min_mps, float dt_s, bool lock_integrator) {
+  if (!(std::isfinite(rate_sp) && std::isfinite(rate) && std::isfinite(scaler) &&
+        std::isfinite(airspeed_mps) && std::isfinite(airspeed_min_mps))) {
+    ++nonfinite_inputs_;
+    return std::clamp(last_output_, -1.0F, 1.0F);
+  }
+  const bool lock = lock_integrator || !(dt_s > 0.0F) || dt_s > kIntegratorLockDtS;
+  rate_error_ = rate_sp - rate;
+
+  // Below half the minimum airspeed the rudder has no authority worth integrating for.
+  if (!lock && gains_.i > 0.0F && airspeed_mps > 0.5F * airspeed_min_mps) {
+    float di = rate_error_ * dt_s;
+    if (last_output_ < -1.0F) {
+      di = std::max(di, 0.0F);
+    } else if (last_output_ > 1.0F) {
+      di = std::min(di, 0.0F);
+    }
+    integrator_ = std::clamp(integrator_ + di * gains_.i, -gains_.imax, gains_.imax);
+  }
+
+  last_output_ = (rate_sp * gains_.ff + rate_error_ * gains_.p + integrator_) * scaler * scaler;
+  if (!std::isfinite(last_output_)) {
+    ++nonfinite_outputs_;
+    integrator_ = 0.0F;
+    last_output_ = 0.0F;
+  }
+  return std::clamp(last_output_, -1.0F, 1.0F);
+}
+
+}  // namespace fc

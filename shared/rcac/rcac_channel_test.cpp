@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: MIT
+// Unit behaviour of one RCAC channel; expected values worked by hand from the laws in
+// rcac_channel.hpp.
+#include "shared/rcac/rcac_channel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using Ch = fc::RcacChannel<double>;
+using Cfg = fc::RcacChannelConfig<double>;
+
+Cfg base_config() {
+  Cfg c;
+  c.p0 = 2.0;
+  c.r_e = 1.0;
+  c.r_u = 0.5;
+  c.u_max = 100.0;
+  c.nu_max = 100.0;
+  return c;
+}
+
+TEST(RcacChannel, OffGivesZeroAndKeepsNothing) {
+  Ch ch(base_config());
+  EXPECT_EQ(ch.step(1.0, 0.5, 0.01, false), 0.0);
+  EXPECT_FALSE(ch.running());
+  EXPECT_EQ(ch.log().u, 0.0F);
+  EXPECT_FALSE(ch.log().enabled);
+}
+
+// Tick 0: gamma_0 = [0, 0, 0, r0]; u_0 = gamma_0 rho_0 = c r0. Only the R_u row is excited:
+// S22 = 1/R_u + p r0^2, rho_1(3) = c - (p r0 / S22) r0 c = c / (1 + R_u p r0^2),
+// P_1(3,3) = p - p^2 r0^2 / S22 = p / (1 + R_u p r0^2). With p = 2, R_u = 0.5, r0 = 1, c = 0.3:
+// u_0 = 0.3, rho_1(3) = 0.15, P_1(3,3) = 1; the other entries stay at P0, rho0.
+TEST(RcacChannel, FirstTickShrinksFeedforwardGainByControlWeight) {
+  Cfg c = base_config();
+  c.rho0 = {0.0, 0.0, 0.0, 0.3};
+  Ch ch(c);
+  EXPECT_DOUBLE_EQ(ch.step(0.7, 1.0, 0.01, true), 0.3);
+  EXPECT_NEAR(ch.rho()(3), 0.15, 1e-15);
+  EXPECT_NEAR(ch.covariance()(3, 3), 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(ch.covariance()(0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(ch.covariance()(0, 3), 0.0);
+  EXPECT_DOUBLE_EQ(ch.rho()(0), 0.0);
+  EXPECT_NEAR(ch.log().trace_p, 7.0F, 1e-6F);
+}
+
+// Proportional term only, R_u = 0, sigma = -1, p = 1, R_e = 1, rho0 = 0.
+// Tick 0: e0 = 1, gamma_0 = 0 -> nothing learned. Tick 1: e1 = 0.2, gamma_1 = [e0] = [1],
+// u_1 = 0; update row a = sigma gamma_0 = 0 -> nothing learned. Tick 2: e2 = 0.5,
+// ehat_2 = e2 + sigma (gamma_1 rho_2 - u_1) = 0.5; a = sigma gamma_1 = -1,
+// S11 = 1/R_e + p = 2, K = p a / S11 = -0.5, rho_3 = 0 - K ehat = +0.25,
+// P_3 = p - p^2 a^2 / S11 = 0.5. A positive error with e = r - y teaches a positive gain.
+TEST(RcacChannel, RetrospectiveUpdateOfProportionalGain) {
+  Cfg c = base_config();
+  c.p0 = 1.0;
+  c.r_u = 0.0;
+  c.terms = fc::rcac_term_bit(fc::RcacTerm::Proportional);
+  Ch ch(c);
+  EXPECT_EQ(ch.step(1.0, 0.0, 0.01, true), 0.0);
+  EXPECT_EQ(ch.step(0.2, 0.0, 0.01, true), 0.0);
+  EXPECT_EQ(ch.rho()(0), 0.0);
+  EXPECT_EQ(ch.step(0.5, 0.0, 0.01, true), 0.0);  // u_2 = gamma_2 rho_2 = 0.2 * 0
+  EXPECT_NEAR(ch.rho()(0), 0.25, 1e-15);
+  EXPECT_NEAR(ch.covariance()(0, 0), 0.5, 1e-15);
+  EXPECT_NEAR(ch.log().zhat, 0.5F, 1e-7F);
+  // Tick 3: u_3 = gamma_3 rho_3 = e2 * 0.25 = 0.125.
+  EXPECT_NEAR(ch.step(0.0, 0.0, 0.01, true), 0.125, 1e-15);
+  // Unselected terms never move.
+  EXPECT_EQ(ch.rho()(1), 0.0);
+  EXPECT_EQ(ch.covariance()(1, 1), 1.0);
+}
+
+TEST(RcacChannel, OutputAndIntegratorAreBounded) {
+  Cfg c = base_config();
+  c.u_max = 0.2;
+  c.nu_max = 0.5;
+  c.rho0 = {10.0, 0.0, 0.0, 0.0};
+  Ch ch(c);
+  for (int k = 0; k < 100; ++k) {
+    const double u = ch.step(1.0, 0.0, 0.1, true);
+    EXPECT_LE(std::abs(u), 0.2);
+  }
+  EXPECT_DOUBLE_EQ(ch.integrator(), 0.5);  // 100 * 1.0 * 0.1 = 10 without the bound
+  for (int k = 0; k < 100; ++k) (void)ch.step(-1.0, 0.0, 0.1, true);
+  EXPECT_DOUBLE_EQ(ch.integrator(), -0.5);
+}
+
+TEST(RcacChannel, SwitchingOnMidFlightReinitialises) {
+  Cfg c = base_config();
+  c.rho0 = {0.1, 0.0, 0.0, 0.0};
+  Ch ch(c);
+  for (int k = 0; k < 50; ++k) (void)ch.step(std::sin(0.3 * k), std::cos(0.1 * k), 0.01, true);
+  ASSERT_NE(ch.rho()(0), 0.1);
+  ASSERT_GT(ch.steps(), 0U);
+  EXPECT_EQ(ch.step(0.4, 0.1, 0.01, false), 0.0);
+  // First tick back on: empty history, so gamma = [0, 0, 0, r] and u = r * rho0(3) = 0.
+  EXPECT_EQ(ch.step(0.4, 0.1, 0.01, true), 0.0);
+  EXPECT_EQ(ch.steps(), 1U);
+  EXPECT_DOUBLE_EQ(ch.rho()(0), 0.1);       // not excited yet: still rho0
+  EXPECT_DOUBLE_EQ(ch.covariance()(0, 0), 2.0);
+  EXPECT_EQ(ch.resets(), 0U);  // a switch is not a fault
+}
+
+class RcacFault : public ::testing::TestWithParam<int> {};
+
+TEST_P(RcacFault, NonFiniteInputResetsOnceAndNeverOutputsNan) {
+  const double bad = GetParam() == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                     : std::numeric_limits<double>::infinity();
+  Cfg c = base_config();
+  c.rho0 = {0.2, 0.1, 0.0, 0.1};
+  Ch ch(c);
+  for (int k = 0; k < 20; ++k) (void)ch.step(0.5 * std::sin(0.7 * k), 0.3, 0.01, true);
+  const double u_bad = ch.step(bad, 0.3, 0.01, true);
+  EXPECT_EQ(u_bad, 0.0);
+  EXPECT_EQ(ch.resets(), 1U);
+  EXPECT_EQ(ch.rejected(), 1U);
+  EXPECT_DOUBLE_EQ(ch.rho()(0), 0.2);
+  EXPECT_DOUBLE_EQ(ch.covariance()(2, 2), 2.0);
+  EXPECT_EQ(ch.log().resets, 1U);
+  // A bad setpoint, three ticks in a row: one more reset, three more rejections.
+  (void)ch.step(0.1, 0.3, 0.01, true);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(ch.step(0.1, bad, 0.01, true), 0.0);
+  EXPECT_EQ(ch.resets(), 2U);
+  EXPECT_EQ(ch.rejected(), 4U);
+  // And a bad dt.
+  (void)ch.step(0.1, 0.3, 0.01, true);
+  EXPECT_EQ(ch.step(0.1, 0.3, -0.01, true), 0.0);
+  EXPECT_EQ(ch.resets(), 3U);
+  for (int k = 0; k < 200; ++k) {
+    const double u = ch.step(0.5 * std::sin(0.7 * k), 0.3, 0.01, true);
+    ASSERT_TRUE(std::isfinite(u));
+  }
+  EXPECT_EQ(ch.resets(), 3U);
+  EXPECT_TRUE(std::isfinite(ch.log().u));
+}
+INSTANTIATE_TEST_SUITE_P(NanAndInf, RcacFault, ::testing::Values(0, 1));
+
+TEST(RcacChannel, FloatFaultNeverOutputsNan) {
+  fc::RcacChannel<float> ch{fc::RcacChannelConfig<float>{}};
+  (void)ch.step(0.1F, 0.0F, 0.004F, true);
+  const float u = ch.step(std::numeric_limits<float>::quiet_NaN(), 0.0F, 0.004F, true);
+  EXPECT_EQ(u, 0.0F);
+  EXPECT_EQ(ch.resets(), 1U);
+}
+
+// Overflow inside the update (huge but finite data) is caught by the non-finite check of P/rho.
+TEST(RcacChannel, OverflowInsideUpdateResets) {
+  fc::RcacChannelConfig<float> c;
+  c.nu_max = 1e30F;
+  c.u_max = 1e30F;
+  fc::RcacChannel<float> ch{c};
+  (void)ch.step(1e30F, 1e30F, 1.0F, true);
+  const float u = ch.step(1e30F, 1e30F, 1.0F, true);
+  EXPECT_TRUE(std::isfinite(u));
+  EXPECT_GE(ch.resets(), 1U);
+}
+
+TEST(RcacChannel, ConfigureValidatesAndKeepsOldOnError) {
+  Ch ch(base_config());
+  Cfg c = base_config();
+  c.lambda = 1.5;
+  EXPECT_EQ(ch.configure(c), fc::RcacConfigError::Lambda);
+  c = base_config();
+  c.sigma = 0;
+  EXPECT_EQ(ch.configure(c), fc::RcacConfigError::Sigma);
+  c = base_config();
+  c.terms = 0x10;
+  EXPECT_EQ(ch.configure(c), fc::RcacConfigError::Terms);
+  c = base_config();
+  c.p0 = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ch.configure(c), fc::RcacConfigError::P0);
+  c = base_config();
+  c.r_u = -1.0;
+  EXPECT_EQ(ch.configure(c), fc::RcacConfigError::Ru);
+  EXPECT_DOUBLE_EQ(ch.config().p0, 2.0);
+  EXPECT_STREQ(fc::to_string(fc::RcacConfigError::Sigma), "sigma must be -1 or +1");
+}
+
+// Effective where eigen_assert is live (the Debug / host-asan build): an Eigen heap allocation
+// inside step() would abort there.
+TEST(RcacChannel, StepDoesNotAllocate) {
+  fc::RcacChannel<float> ch{fc::RcacChannelConfig<float>{}};
+  fc::RcacChannelConfig<float> j;
+  j.covariance = fc::RcacCovarianceForm::Joseph;
+  fc::RcacChannel<float> cj{j};
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int k = 0; k < 100; ++k) {
+    (void)ch.step(0.01F * static_cast<float>(k % 7), 0.1F, 0.004F, true);
+    (void)cj.step(0.01F * static_cast<float>(k % 7), 0.1F, 0.004F, true);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  SUCCEED();
+}
+
+}  // namespace
