@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+#include "sim/physics/aircraft_model.hpp"
+
+#include <cmath>
+
+#include "sim/physics/aero_surface.hpp"
+#include "sim/physics/atmosphere.hpp"
+#include "sim/physics/ode_frame.hpp"
+
+namespace sim {
+namespace {
+
+constexpr int kMaxContacts = 4;
+constexpr double kAirborneHeightM = 1.0;  // above this once, a later touch is a landing or crash
+
+void ensure_ode_initialised() {
+  static const bool initialised = [] {
+    dInitODE2(0);
+    return true;
+  }();
+  (void)initialised;
+}
+
+}  // namespace
+
+AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
+    : airframe_(airframe), home_alt_msl_m_(home_alt_msl_m), propeller_(airframe.propeller) {
+  ensure_ode_initialised();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0.0, 0.0, -Atmosphere::kGravity);  // NWU: z up
+  dWorldSetLinearDamping(world_, 0.0);   // aerodynamics provides all damping
+  dWorldSetAngularDamping(world_, 0.0);
+  dWorldSetContactSurfaceLayer(world_, 0.001);
+  dWorldSetContactMaxCorrectingVel(world_, 1.0);
+  space_ = dSimpleSpaceCreate(nullptr);
+  contacts_ = dJointGroupCreate(0);
+  ground_ = dCreatePlane(space_, 0.0, 0.0, 1.0, 0.0);
+
+  body_ = dBodyCreate(world_);
+  dMass m;
+  ode_frame::set_mass_frd(&m, airframe_.mass_kg, airframe_.ixx, airframe_.iyy, airframe_.izz,
+                          airframe_.ixy, airframe_.ixz, airframe_.iyz);
+  dBodySetMass(body_, &m);
+  dBodySetFiniteRotationMode(body_, 1);
+  dBodySetGyroscopicMode(body_, 1);
+  dBodySetAutoDisableFlag(body_, 0);
+
+  const Eigen::Vector3d& size = airframe_.contact.box_size_m;
+  box_ = dCreateBox(space_, size.x(), size.y(), size.z());
+  dGeomSetBody(box_, body_);
+  ode_frame::set_geom_offset_frd(box_, airframe_.contact.box_offset_frd);
+  contact_radius_m_ = airframe_.contact.box_offset_frd.norm() + 0.5 * size.norm() + 0.05;
+
+  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) servos_[i] = Servo(airframe_.servos[i]);
+  reset(InitialState{});
+}
+
+AircraftModel::~AircraftModel() {
+  dJointGroupDestroy(contacts_);
+  dSpaceDestroy(space_);  // destroys the geoms in it
+  dWorldDestroy(world_);
+}
+
+double AircraftModel::rest_height_m() const {
+  return airframe_.contact.box_offset_frd.z() + 0.5 * airframe_.contact.box_size_m.z();
+}
+
+void AircraftModel::reset(const InitialState& s) {
+  Eigen::Vector3d pos = s.pos_ned;
+  pos.z() = std::min(pos.z(), -rest_height_m());
+  ode_frame::set_position_ned(body_, pos);
+  dQuaternion q;
+  ode_frame::attitude_to_ode(s.q_nb.normalized(), q);
+  dBodySetQuaternion(body_, q);
+  ode_frame::set_velocity_ned(body_, s.vel_ned);
+  ode_frame::set_rates_frd(body_, s.q_nb.normalized(), s.rates_frd);
+  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) servos_[i].reset(s.surfaces_rad[i]);
+  propeller_ = Propeller(airframe_.propeller);
+  if (s.rotor_throttle > 0.0) {
+    // Spin up to the requested rotor speed without time passing (a running motor at start).
+    Propeller p(airframe_.propeller);
+    for (int i = 0; i < 2000; ++i) p.step(s.rotor_throttle, 0.0, 0.001);
+    propeller_ = p;
+  }
+  external_force_frd_.setZero();
+  prev_vel_ned_ = s.vel_ned;
+  airborne_ = -pos.z() > kAirborneHeightM;
+  ground_event_ = GroundEvent::None;
+  faulted_ = false;
+  density_alt_m_ = -1e9;
+  update_truth(Eigen::Vector3d::Zero(), 0.0, 0);
+}
+
+void AircraftModel::near_callback(void* data, dGeomID a, dGeomID b) {
+  auto* self = static_cast<AircraftModel*>(data);
+  dContact contact[kMaxContacts];
+  const int n = dCollide(a, b, kMaxContacts, &contact[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+    contact[i].surface.mu = self->airframe_.contact.friction;
+    contact[i].surface.soft_erp = 0.2;
+    contact[i].surface.soft_cfm = 1e-5;
+    const dJointID j = dJointCreateContact(self->world_, self->contacts_, &contact[i]);
+    dJointAttach(j, dGeomGetBody(contact[i].geom.g1), dGeomGetBody(contact[i].geom.g2));
+  }
+  self->contact_count_ += n;
+}
+
+void AircraftModel::collide() {
+  contact_count_ = 0;
+  // One box over one plane: only worth asking ODE when the box can reach the ground.
+  if (-truth_.pos_ned.z() < contact_radius_m_) dSpaceCollide(space_, this, &near_callback);
+}
+
+bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned, double dt_s,
+                         std::uint64_t time_us) {
+  if (faulted_) return false;
+  const Eigen::Matrix3d r_nb = truth_.q_nb.toRotationMatrix();
+  const Eigen::Vector3d wind_frd = r_nb.transpose() * wind_ned;
+
+  std::array<double, fc::kActuatorCount> angle{};
+  for (fc::Actuator a : {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
+    angle[fc::index_of(a)] = servos_[fc::index_of(a)].step(cmd[a], dt_s);
+  }
+
+  // Forces at each centre of pressure; the pure couples (surface moments, propeller reaction) are
+  // summed and applied once.
+  Eigen::Vector3d couple = Eigen::Vector3d::Zero();
+  for (const SurfaceDef& s : airframe_.surfaces) {
+    const Eigen::Vector3d v_air = ode_frame::point_velocity_frd(body_, s.cp_frd) - wind_frd;
+    const double delta = s.actuator ? s.actuator_sign * angle[fc::index_of(*s.actuator)] : 0.0;
+    const SurfaceLoad load = surface_load(s, v_air, truth_.density, delta);
+    ode_frame::add_force_at_point_frd(body_, load.force_frd, s.cp_frd);
+    couple += load.couple_frd;
+  }
+
+  const PropellerDef& pd = airframe_.propeller;
+  const Eigen::Vector3d v_prop = ode_frame::point_velocity_frd(body_, pd.position_frd) - wind_frd;
+  const double thrust = propeller_.step(cmd[fc::Actuator::Thr], v_prop.dot(pd.axis_frd), dt_s);
+  ode_frame::add_force_at_point_frd(body_, thrust * pd.axis_frd, pd.position_frd);
+  couple += propeller_.reaction_torque_nm() * pd.axis_frd;
+  ode_frame::add_torque_frd(body_, couple);
+  if (!external_force_frd_.isZero()) ode_frame::add_force_frd(body_, external_force_frd_);
+
+  collide();
+  dWorldStep(world_, dt_s);
+  dJointGroupEmpty(contacts_);
+
+  // Check ODE's own state before converting it, so the truth never holds a NaN.
+  const auto finite4 = [](const dReal* v, int n) {
+    for (int i = 0; i < n; ++i) {
+      if (!std::isfinite(v[i])) return false;
+    }
+    return true;
+  };
+  if (!(finite4(dBodyGetPosition(body_), 3) && finite4(dBodyGetQuaternion(body_), 4) &&
+        finite4(dBodyGetLinearVel(body_), 3) && finite4(dBodyGetAngularVel(body_), 3))) {
+    faulted_ = true;
+    return false;
+  }
+  update_truth(wind_ned, dt_s, time_us);
+
+  if (!airborne_ && -truth_.pos_ned.z() > kAirborneHeightM) airborne_ = true;
+  if (airborne_ && truth_.in_contact && ground_event_ == GroundEvent::None) {
+    const double tilt = std::acos(std::clamp(r_nb(2, 2), -1.0, 1.0));
+    const bool hard = truth_.vel_ned.norm() > airframe_.contact.crash_speed_m_s ||
+                      tilt > airframe_.contact.crash_tilt_rad;
+    ground_event_ = hard ? GroundEvent::Crash : GroundEvent::Touchdown;
+  }
+  return true;
+}
+
+void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s, std::uint64_t time_us) {
+  TruthState& t = truth_;
+  t.time_us = time_us;
+  t.q_nb = ode_frame::attitude_from_ode(dBodyGetQuaternion(body_));
+  t.pos_ned = ode_frame::position_ned(body_);
+  t.vel_ned = ode_frame::velocity_ned(body_);
+  t.rates_frd = ode_frame::rates_frd(body_);
+  t.wind_ned = wind_ned;
+  const Eigen::Matrix3d r_nb = t.q_nb.toRotationMatrix();
+  const Eigen::Vector3d g_ned(0.0, 0.0, Atmosphere::kGravity);
+  const Eigen::Vector3d accel_ned = dt_s > 0.0 ? Eigen::Vector3d((t.vel_ned - prev_vel_ned_) / dt_s)
+                                               : Eigen::Vector3d::Zero();
+  t.accel_frd = r_nb.transpose() * (accel_ned - g_ned);
+  prev_vel_ned_ = t.vel_ned;
+
+  const double alt = -t.pos_ned.z();
+  if (std::abs(alt - density_alt_m_) > 0.5) {  // the ISA law is smooth; skip the pow() per step
+    t.density = Atmosphere::density(home_alt_msl_m_ + alt);
+    density_alt_m_ = alt;
+  }
+  const Eigen::Vector3d v_air = r_nb.transpose() * (t.vel_ned - wind_ned);
+  t.airspeed_tas = v_air.norm();
+  t.airspeed_ias = t.airspeed_tas * std::sqrt(t.density / Atmosphere::kSeaLevelDensity);
+  t.alpha_rad = std::atan2(v_air.z(), v_air.x());
+  t.beta_rad = t.airspeed_tas > 1e-6 ? std::asin(std::clamp(v_air.y() / t.airspeed_tas, -1.0, 1.0)) : 0.0;
+  t.thrust_n = propeller_.thrust_n();
+  t.in_contact = contact_count_ > 0;
+}
+
+std::array<double, fc::kActuatorCount> AircraftModel::actuator_state() const {
+  std::array<double, fc::kActuatorCount> a{};
+  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) a[i] = servos_[i].angle_rad();
+  a[fc::index_of(fc::Actuator::Thr)] = propeller_.rate_rad_s() / airframe_.propeller.max_rate_rad_s;
+  return a;
+}
+
+double AircraftModel::total_energy_j() const {
+  const double m = airframe_.mass_kg;
+  Eigen::Matrix3d inertia;
+  inertia << airframe_.ixx, airframe_.ixy, airframe_.ixz, airframe_.ixy, airframe_.iyy, airframe_.iyz,
+      airframe_.ixz, airframe_.iyz, airframe_.izz;
+  const Eigen::Vector3d& w = truth_.rates_frd;
+  return m * Atmosphere::kGravity * -truth_.pos_ned.z() + 0.5 * m * truth_.vel_ned.squaredNorm() +
+         0.5 * w.dot(inertia * w);
+}
+
+}  // namespace sim

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+
+#include "shared/core/actuator.hpp"
+#include "sim/physics/airframe.hpp"
+#include "sim/physics/propeller.hpp"
+#include "sim/physics/servo.hpp"
+#include "sim/physics/truth_state.hpp"
+
+namespace sim {
+
+/// Where and how the aircraft starts.
+struct InitialState {
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();         ///< m; z = 0 puts it on the ground
+  Eigen::Quaterniond q_nb = Eigen::Quaterniond::Identity();  ///< FRD -> NED
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();         ///< m/s
+  Eigen::Vector3d rates_frd = Eigen::Vector3d::Zero();       ///< rad/s
+  std::array<double, fc::kActuatorCount> surfaces_rad{};     ///< initial servo angles
+  double rotor_throttle = 0.0;                               ///< initial rotor speed as throttle
+};
+
+enum class GroundEvent : std::uint8_t { None, Touchdown, Crash };
+
+/// One rigid body on ODE (dWorldStep, body origin = CG, full inertia, finite rotation mode,
+/// gyroscopic term on, no ODE damping), with per-surface aerodynamics applied at each centre of
+/// pressure, a propeller, servos, and a box touching a ground plane.
+class AircraftModel {
+ public:
+  AircraftModel(const Airframe& airframe, double home_alt_msl_m = 0.0);
+  ~AircraftModel();
+  AircraftModel(const AircraftModel&) = delete;
+  AircraftModel& operator=(const AircraftModel&) = delete;
+
+  /// Places the aircraft; a position with z >= -(contact height) is lifted onto the ground.
+  void reset(const InitialState& s);
+
+  /// Extra force at the CG for the next steps (a catapult), N, body FRD.
+  void set_external_force_frd(const Eigen::Vector3d& f) { external_force_frd_ = f; }
+
+  /// Advances by dt_s with the given actuator commands (project convention) in air moving at
+  /// `wind_ned` (m/s). Returns false once the state has become non-finite (a fault: the model
+  /// stops and keeps the last finite state).
+  bool step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned, double dt_s,
+            std::uint64_t time_us);
+
+  const TruthState& truth() const { return truth_; }
+  const Airframe& airframe() const { return airframe_; }
+  /// Current servo angles, rad (THR entry: rotor speed / max).
+  std::array<double, fc::kActuatorCount> actuator_state() const;
+  /// Height of the CG above the ground when resting level on the contact box, m.
+  double rest_height_m() const;
+  /// Latched at the first ground contact after the aircraft has been airborne.
+  GroundEvent ground_event() const { return ground_event_; }
+  bool faulted() const { return faulted_; }
+  /// Total mechanical energy (potential + translational + rotational), J, zero-wind reference.
+  double total_energy_j() const;
+
+ private:
+  void collide();
+  void update_truth(const Eigen::Vector3d& wind_ned, double dt_s, std::uint64_t time_us);
+  static void near_callback(void* data, dGeomID a, dGeomID b);
+
+  Airframe airframe_;
+  double home_alt_msl_m_;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID contacts_ = nullptr;
+  dBodyID body_ = nullptr;
+  dGeomID ground_ = nullptr;
+  dGeomID box_ = nullptr;
+  std::array<Servo, fc::kActuatorCount> servos_{};
+  Propeller propeller_;
+  Eigen::Vector3d external_force_frd_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d prev_vel_ned_ = Eigen::Vector3d::Zero();
+  TruthState truth_;
+  double density_alt_m_ = -1e9;
+  double contact_radius_m_ = 1.0;
+  int contact_count_ = 0;
+  bool airborne_ = false;
+  GroundEvent ground_event_ = GroundEvent::None;
+  bool faulted_ = false;
+};
+
+}  // namespace sim

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/rc_input.hpp"
+#include "shared/core/actuator.hpp"
+#include "shared/core/vehicle_state.hpp"
+
+namespace sim::sitl {
+
+/// What the runner needs to know of the flight application, whichever one flies.
+struct AutopilotStatus {
+  std::size_t mission_index = 0;  ///< item being flown to
+  bool mission_finished = false;
+  std::uint8_t failure_mask = 0;  ///< failed actuators (fc::bit_of)
+};
+
+/// The flight application as the lock-step runner sees it: one call per control tick. The
+/// firmware's fw::FlightApp is wrapped by FlightAppAutopilot; BasicAutopilot is the sim's own
+/// small reference controller for physics tests.
+class Autopilot {
+ public:
+  virtual ~Autopilot() = default;
+  virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                                    const hal::RcFrame& rc) = 0;
+  virtual AutopilotStatus status() const = 0;
+};
+
+}  // namespace sim::sitl

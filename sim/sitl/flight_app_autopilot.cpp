@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "sim/sitl/flight_app_autopilot.hpp"
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace sim::sitl {
+namespace {
+
+constexpr std::array<fc::ParamAssignment, 2> kSitlOverrides{{
+    {"LAUN_ALL_ON", 1.0F},
+    {"FW_THR_CRUISE", 0.27F},
+}};
+
+}  // namespace
+
+std::span<const fc::ParamAssignment> sitl_param_overrides() { return kSitlOverrides; }
+
+FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params, std::span<const fc::MissionItem> mission)
+    : mission_(mission.begin(), mission.end()) {
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  if (!cfg.ok()) {
+    throw std::invalid_argument("parameter " + std::string(cfg.param) + ": " + std::string(cfg.reason));
+  }
+  app_ = std::make_unique<fw::FlightApp>(cfg.config);
+  const fc::MissionCheck check = app_->load_mission(mission_);
+  if (!check.ok()) {
+    throw std::invalid_argument("mission item " + std::to_string(check.index) + ": " +
+                                std::string(fc::to_string(check.error)));
+  }
+}
+
+fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fc::VehicleState& state,
+                                              const hal::RcFrame& rc) {
+  return app_->tick(now_us, state, rc);
+}
+
+AutopilotStatus FlightAppAutopilot::status() const {
+  const fw::FlightStatus& s = app_->status();
+  return AutopilotStatus{s.position.mission_index, s.position.mission_finished, s.failure_mask};
+}
+
+}  // namespace sim::sitl

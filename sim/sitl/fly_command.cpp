@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+// `fwsim fly`: one SITL flight of a mission with a seed; writes a CSV log and prints a summary.
+#include <fmt/core.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "firmware/app/param_table.hpp"
+#include "sim/cli/command_registry.hpp"
+#include "sim/cli/param_overrides.hpp"
+#include "sim/physics/airframe_loader.hpp"
+#include "sim/sitl/basic_autopilot.hpp"
+#include "sim/sitl/flight_app_autopilot.hpp"
+#include "sim/sitl/missions.hpp"
+#include "sim/sitl/sitl_runner.hpp"
+
+namespace {
+
+struct FlyOptions {
+  std::uint64_t seed = 1;
+  std::string mission = "rect";
+  std::string log;
+  std::string airframe;
+  double duration_s = 300.0;
+  std::vector<double> wind{0.0, 0.0, 0.0};
+  double turbulence = 0.0;
+  bool no_noise = false;
+  std::vector<std::string> failure_switch;
+  std::string launch = "catapult";
+  std::uint32_t physics_rate_hz = 1000;
+  std::string autopilot = "app";
+  std::vector<std::string> params;
+};
+
+std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<std::string>& specs) {
+  std::vector<hal::host::ScriptedRcInput::Window> out;
+  for (const std::string& s : specs) {
+    const auto colon = s.find(':');
+    double on = 0.0;
+    double off = 0.0;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      std::size_t used = 0;
+      on = std::stod(s.substr(0, colon), &used);
+      if (used != colon) throw std::invalid_argument("trailing");
+      const std::string rest = s.substr(colon + 1);
+      off = std::stod(rest, &used);
+      if (used != rest.size()) throw std::invalid_argument("trailing");
+    } catch (const std::exception&) {
+      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': expected ON_S:OFF_S, e.g. 60:120"};
+    }
+    if (!(on >= 0.0 && off > on)) {
+      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': need 0 <= ON_S < OFF_S"};
+    }
+    out.push_back({static_cast<std::uint64_t>(on * 1e6), static_cast<std::uint64_t>(off * 1e6)});
+  }
+  return out;
+}
+
+void run_fly(const FlyOptions& o) {
+  const std::vector<fc::MissionItem> mission = sim::sitl::mission_by_name(o.mission);
+  if (mission.empty()) {
+    throw sim::cli::CommandError{2, "--mission '" + o.mission + "': unknown mission (rect, rect10, square, line)"};
+  }
+  sim::Airframe airframe = sim::default_airframe();
+  if (!o.airframe.empty()) {
+    try {
+      airframe = sim::load_airframe(o.airframe);
+    } catch (const sim::AirframeError& e) {
+      throw sim::cli::CommandError{2, std::string("--airframe: ") + e.what()};
+    }
+  }
+  sim::sitl::Scenario sc;
+  sc.seed = o.seed;
+  sc.duration_s = o.duration_s;
+  sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
+  sc.turbulence_w20_m_s = o.turbulence;
+  sc.sensor_noise = !o.no_noise;
+  sc.failure_switch = parse_windows(o.failure_switch);
+  sc.physics_rate_hz = o.physics_rate_hz;
+  if (o.launch == "air") {
+    sc.launch = sim::sitl::LaunchMode::InAir;
+  } else if (o.launch != "catapult") {
+    throw sim::cli::CommandError{2, "--launch '" + o.launch + "': expected catapult or air"};
+  }
+
+  std::unique_ptr<sim::sitl::CsvLogWriter> log;
+  if (!o.log.empty()) {
+    try {
+      log = std::make_unique<sim::sitl::CsvLogWriter>(o.log);
+    } catch (const std::runtime_error& e) {
+      throw sim::cli::CommandError{2, std::string("--log: ") + e.what()};
+    }
+  }
+  std::unique_ptr<sim::sitl::Autopilot> autopilot;
+  if (o.autopilot == "app") {
+    // The firmware's flight application with PX4 v1.10 defaults, the SITL overrides, then the user's.
+    fc::ParamStore params{fw::kParamTable};
+    params.set_all(sim::sitl::sitl_param_overrides());
+    sim::cli::apply_overrides(params, o.params);
+    try {
+      autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission);
+    } catch (const std::invalid_argument& e) {
+      throw sim::cli::CommandError{2, std::string("--mission/--param: ") + e.what()};
+    }
+  } else if (o.autopilot == "basic") {
+    if (!o.params.empty()) throw sim::cli::CommandError{2, "--param: only the flight application (--autopilot app) has parameters"};
+    auto basic = std::make_unique<sim::sitl::BasicAutopilot>(mission);
+    if (sc.launch == sim::sitl::LaunchMode::InAir) basic->start_airborne();
+    autopilot = std::move(basic);
+  } else {
+    throw sim::cli::CommandError{2, "--autopilot '" + o.autopilot + "': expected app or basic"};
+  }
+  sim::sitl::FlightSummary s;
+  try {
+    sim::sitl::SitlRunner runner(sc, airframe, *autopilot, mission, log.get());
+    s = runner.run();
+  } catch (const std::invalid_argument& e) {
+    throw sim::cli::CommandError{2, e.what()};
+  }
+  fmt::print("flight: seed {} mission {} airframe {} autopilot {}\n", o.seed, o.mission, airframe.name, o.autopilot);
+  fmt::print("  end:               {}\n", sim::sitl::to_string(s.end));
+  fmt::print("  duration:          {:.1f} s\n", s.duration_s);
+  fmt::print("  distance:          {:.1f} m\n", s.distance_m);
+  fmt::print("  max cross-track:   {:.1f} m\n", s.max_cross_track_m);
+  fmt::print("  max altitude:      {:.1f} m\n", s.max_alt_m);
+  fmt::print("  mission:           at item index {} of {} items{}\n", s.mission_index, mission.size(),
+             s.mission_finished ? " (finished)" : "");
+  fmt::print("  crash:             {}\n", s.crashed ? "yes" : "no");
+  fmt::print("  physics faults:    {}\n", s.faults);
+  if (log) fmt::print("  log:               {} ({} rows)\n", o.log, log->rows());
+  if (s.end == sim::sitl::FlightEnd::Fault) throw sim::cli::CommandError{3, "flight ended on a physics fault"};
+}
+
+const sim::cli::CommandRegistrar kFly{sim::cli::Command{
+    "fly", "Fly one SITL mission with a seed; write a CSV log and print a summary",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<FlyOptions>();
+      sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
+      sub.add_option("--mission", o->mission, "rect | rect10 | square | line")->capture_default_str();
+      sub.add_option("--autopilot", o->autopilot, "app (the firmware's flight application) | basic (sim reference)")
+          ->capture_default_str();
+      sub.add_option("--param", o->params, "flight application parameter NAME=VALUE (repeatable)");
+      sub.add_option("--log", o->log, "CSV log file to write");
+      sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
+      sub.add_option("--wind", o->wind, "steady wind N E D, m/s (air velocity)")->expected(3);
+      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s (0 = none)")->check(CLI::NonNegativeNumber);
+      sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
+      sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");
+      sub.add_option("--launch", o->launch, "catapult | air")->capture_default_str();
+      sub.add_option("--airframe", o->airframe, "airframe JSON file (default: built-in PX4 v1.10 plane)");
+      sub.add_option("--physics-rate", o->physics_rate_hz, "physics steps per second")->capture_default_str();
+      sub.callback([o] { run_fly(*o); });
+    }}};
+
+}  // namespace

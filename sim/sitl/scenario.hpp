@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "hal/host/scripted_rc_input.hpp"
+
+namespace sim::sitl {
+
+enum class LaunchMode : std::uint8_t {
+  Catapult,  ///< from rest on the ground, pushed along body x (PX4's launch detector sees it)
+  InAir,     ///< placed in the air at a speed, trimmed
+};
+
+/// Everything that makes one flight different from another, except the autopilot and the plan.
+struct Scenario {
+  std::uint64_t seed = 1;
+  double duration_s = 300.0;             ///< end of the flight at the latest
+  std::uint32_t physics_rate_hz = 1000;  ///< dWorldStep rate
+  std::uint32_t control_divider = 4;     ///< control ticks every N physics steps (250 Hz)
+  bool stop_when_mission_finished = true;
+
+  Eigen::Vector3d wind_ned = Eigen::Vector3d::Zero();  ///< steady wind (air velocity), m/s
+  double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
+  bool sensor_noise = true;
+  double home_alt_msl_m = 0.0;
+
+  /// Failure switch (RC channel 8) on inside these [on, off) windows of sim time.
+  std::vector<hal::host::ScriptedRcInput::Window> failure_switch;
+
+  LaunchMode launch = LaunchMode::Catapult;
+  double launch_time_s = 1.0;           ///< catapult fires at this time
+  double catapult_accel_m_s2 = 40.0;    ///< along body x
+  double catapult_duration_s = 0.35;
+  double launch_pitch_rad = 0.0;        ///< attitude on the ground / in the air
+  double launch_heading_rad = 0.0;      ///< 0 = north
+  double in_air_alt_m = 50.0;
+  double in_air_speed_m_s = 15.0;
+  double in_air_throttle = 0.3;
+
+  std::uint32_t log_divider = 5;        ///< one CSV row every N control ticks (50 Hz)
+};
+
+}  // namespace sim::sitl

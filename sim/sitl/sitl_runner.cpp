@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+#include "sim/sitl/sitl_runner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sim::sitl {
+namespace {
+
+// Independent streams per consumer, so turning one noise source off keeps the others' draws.
+constexpr std::uint64_t kWindStream = 0x57494E44ULL;
+constexpr std::uint64_t kSensorStream = 0x53454E53ULL;
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("scenario: " + what);
+}
+
+SensorSuite::Config sensor_config(const Scenario& s) {
+  SensorSuite::Config c;
+  c.noise = s.sensor_noise;
+  c.home_alt_msl_m = s.home_alt_msl_m;
+  return c;
+}
+
+/// Distance from p to the segment ab (north/east only), m.
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+}  // namespace
+
+fc::VehicleState to_vehicle_state(const TruthState& t, bool landed) {
+  fc::VehicleState s;
+  s.time_us = t.time_us;
+  s.q_nb = t.q_nb.cast<float>();
+  s.rates_b = t.rates_frd.cast<float>();
+  s.pos_ned = t.pos_ned.cast<float>();
+  s.vel_ned = t.vel_ned.cast<float>();
+  s.accel_b = t.accel_frd.cast<float>();
+  s.airspeed_ias = static_cast<float>(t.airspeed_ias);
+  s.airspeed_tas = static_cast<float>(t.airspeed_tas);
+  s.airspeed_valid = std::isfinite(t.airspeed_ias);
+  s.landed = landed;
+  return s;
+}
+
+SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autopilot& autopilot,
+                       std::span<const fc::MissionItem> mission, CsvLogWriter* log)
+    : sc_(scenario),
+      autopilot_(autopilot),
+      mission_(mission.begin(), mission.end()),
+      log_(log),
+      model_(airframe, scenario.home_alt_msl_m),
+      wind_(scenario.wind_ned, scenario.turbulence_w20_m_s, scenario.seed ^ kWindStream),
+      sensors_(sensor_config(scenario), scenario.seed ^ kSensorStream),
+      rc_(scenario.failure_switch) {
+  require(sc_.physics_rate_hz >= 100 && sc_.physics_rate_hz <= 100'000 && 1'000'000 % sc_.physics_rate_hz == 0,
+          "physics_rate_hz must divide 1000000 and lie in [100, 100000], got " + std::to_string(sc_.physics_rate_hz));
+  require(sc_.control_divider >= 1, "control_divider must be >= 1");
+  require(sc_.log_divider >= 1, "log_divider must be >= 1");
+  require(std::isfinite(sc_.duration_s) && sc_.duration_s > 0.0, "duration_s must be > 0");
+  require(sc_.wind_ned.allFinite(), "wind must be finite");
+  require(std::isfinite(sc_.turbulence_w20_m_s) && sc_.turbulence_w20_m_s >= 0.0, "turbulence W20 must be >= 0");
+  physics_dt_us_ = 1'000'000 / sc_.physics_rate_hz;
+  end_us_ = static_cast<std::uint64_t>(std::llround(sc_.duration_s * 1e6));
+
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(sc_.launch_heading_rad, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(sc_.launch_pitch_rad, Eigen::Vector3d::UnitY());
+  InitialState init;
+  init.q_nb = q;
+  if (sc_.launch == LaunchMode::InAir) {
+    require(sc_.in_air_alt_m > 2.0, "in_air_alt_m must be > 2 m");
+    init.pos_ned = {0.0, 0.0, -sc_.in_air_alt_m};
+    init.vel_ned = q * Eigen::Vector3d(sc_.in_air_speed_m_s, 0.0, 0.0);
+    init.rotor_throttle = sc_.in_air_throttle;
+  } else {
+    require(sc_.catapult_accel_m_s2 >= 0.0 && sc_.catapult_duration_s >= 0.0, "catapult values must be >= 0");
+    catapult_on_us_ = static_cast<std::uint64_t>(std::llround(sc_.launch_time_s * 1e6));
+    catapult_off_us_ = catapult_on_us_ + static_cast<std::uint64_t>(std::llround(sc_.catapult_duration_s * 1e6));
+  }
+  model_.reset(init);
+  last_pos_ = model_.truth().pos_ned;
+  launch_ne_ = last_pos_.head<2>();
+  while (first_waypoint_ < mission_.size() && mission_[first_waypoint_].command == fc::MissionCommand::Takeoff) {
+    ++first_waypoint_;
+  }
+}
+
+void SitlRunner::end(FlightEnd why) {
+  ended_ = true;
+  summary_.end = why;
+  summary_.crashed = why == FlightEnd::Crash;
+}
+
+void SitlRunner::track_cross_track() {
+  // The planned path: from the launch point to the first waypoint, then waypoint to waypoint.
+  // Measured once the take-off items are done (the climb-out is not path following).
+  const AutopilotStatus st = autopilot_.status();
+  if (first_waypoint_ >= mission_.size() || st.mission_index < first_waypoint_) return;
+  // The legs around the one being flown (the previous, the current and the next): the nearest
+  // part of the path without scanning a long mission every tick.
+  const Eigen::Vector2d p = model_.truth().pos_ned.head<2>();
+  const std::size_t first = std::max(first_waypoint_, st.mission_index >= 2 ? st.mission_index - 2 : 0);
+  const std::size_t last = std::min(mission_.size(), st.mission_index + 2);
+  Eigen::Vector2d a = first == first_waypoint_
+                          ? launch_ne_
+                          : Eigen::Vector2d(mission_[first - 1].north_m, mission_[first - 1].east_m);
+  double best = 1e300;
+  for (std::size_t i = first; i < last; ++i) {
+    const Eigen::Vector2d b(mission_[i].north_m, mission_[i].east_m);
+    best = std::min(best, segment_distance(p, a, b));
+    a = b;
+  }
+  summary_.max_cross_track_m = std::max(summary_.max_cross_track_m, best);
+}
+
+bool SitlRunner::step() {
+  if (ended_) return false;
+  const std::uint64_t now = clock_.now_us();
+  const double control_dt = static_cast<double>(physics_dt_us_ * sc_.control_divider) * 1e-6;
+  const TruthState& truth = model_.truth();
+
+  rc_.update(now);
+  hal::RcFrame frame;
+  rc_.latest(frame);
+  const SensorSample& sensed = sensors_.update(truth, summary_.control_ticks == 0 ? 0.0 : control_dt);
+  const bool landed = truth.in_contact || -truth.pos_ned.z() < model_.rest_height_m() + 0.05;
+  const fc::ActuatorCommands cmd = autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
+  sink_.write(cmd);
+  const AutopilotStatus status = autopilot_.status();
+
+  if (log_ != nullptr && summary_.control_ticks % sc_.log_divider == 0) {
+    log_->write(LogRow{&truth, &sensed, cmd, model_.actuator_state(), rc_.switch_on(), status.failure_mask,
+                       status.mission_index});
+  }
+  ++summary_.control_ticks;
+
+  const double dt = static_cast<double>(physics_dt_us_) * 1e-6;
+  const double catapult_force = model_.airframe().mass_kg * sc_.catapult_accel_m_s2;
+  for (std::uint32_t k = 0; k < sc_.control_divider; ++k) {
+    const std::uint64_t t = clock_.now_us();
+    const bool catapult = sc_.launch == LaunchMode::Catapult && t >= catapult_on_us_ && t < catapult_off_us_;
+    model_.set_external_force_frd(catapult ? Eigen::Vector3d(catapult_force, 0.0, 0.0) : Eigen::Vector3d::Zero());
+    const Eigen::Vector3d wind = wind_.step(-truth.pos_ned.z(), truth.airspeed_tas, truth.q_nb, dt);
+    clock_.advance_us(physics_dt_us_);
+    ++summary_.physics_steps;
+    if (!model_.step(sink_.latched(), wind, dt, clock_.now_us())) {
+      ++summary_.faults;
+      end(FlightEnd::Fault);
+      break;
+    }
+    const Eigen::Vector3d& p = model_.truth().pos_ned;
+    summary_.distance_m += (p - last_pos_).norm();
+    last_pos_ = p;
+    summary_.max_alt_m = std::max(summary_.max_alt_m, -p.z());
+    if (model_.ground_event() == GroundEvent::Crash) {
+      end(FlightEnd::Crash);
+      break;
+    }
+    if (model_.ground_event() == GroundEvent::Touchdown) {
+      end(FlightEnd::Touchdown);
+      break;
+    }
+  }
+  summary_.duration_s = static_cast<double>(clock_.now_us()) * 1e-6;
+  summary_.mission_index = autopilot_.status().mission_index;
+  summary_.mission_finished = autopilot_.status().mission_finished;
+  track_cross_track();
+  if (!ended_) {
+    if (sc_.stop_when_mission_finished && summary_.mission_finished) {
+      end(FlightEnd::MissionFinished);
+    } else if (clock_.now_us() >= end_us_) {
+      end(FlightEnd::DurationElapsed);
+    }
+  }
+  return !ended_;
+}
+
+FlightSummary SitlRunner::run() {
+  while (step()) {
+  }
+  return summary_;
+}
+
+}  // namespace sim::sitl

@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: MIT
+# Closed-loop SITL scenarios: the firmware's flight application flying the ODE airframe.
+set(SCENARIO_LIBS sim_sitl)
+fc_add_test(level_flight_test SOURCES level_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+fc_add_test(mission_flight_test SOURCES mission_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+fc_add_test(repeatability_test SOURCES repeatability_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+fc_add_test(energy_test SOURCES energy_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
