@@ -8,6 +8,7 @@
 
 #include "firmware/app/param_table.hpp"
 #include "shared/core/schedule.hpp"
+#include "shared/core/testing/allocation_counter.hpp"
 
 namespace {
 
@@ -162,6 +163,28 @@ TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
   EXPECT_EQ(a.app.perf(fw::Task::Mixer).mean(), 10U);
   // The whole tick contains every other scope's reads: strictly more than their sum.
   EXPECT_GT(a.app.perf(fw::Task::Tick).min(), 20U + 20U + 10U + 10U);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FlightApp, TickAllocatesNothingWithRcacAndFailuresOn) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("FW_RCAC_EN", 1.0F), fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  ASSERT_TRUE(cfg.ok()) << cfg.param << ": " << cfg.reason;
+  fw::FlightApp app{cfg.config};
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  const auto on = rc_with_switch(2000);
+  const fc::testing::NoAllocationScope scope;
+  for (std::uint64_t k = 0; k < 10 * 250; ++k) {
+    fc::VehicleState s = cruising(k * fc::kBaseTickUs);
+    s.rates_b = {0.01F * static_cast<float>(k % 7), -0.02F, 0.005F};
+    app.tick(k * fc::kBaseTickUs, s, on);
+  }
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_TRUE(app.status().rcac_active);
 }
 
 }  // namespace

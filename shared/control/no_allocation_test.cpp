@@ -4,8 +4,10 @@
 // operator new/delete are replaced by counting versions, and (glibc, not under ASan) malloc itself
 // is counted too: Eigen allocates with malloc, and its run-time check is an eigen_assert that
 // NDEBUG builds compile out.
-// Other modules add their update() calls as further TESTs here (or copy the counting allocator).
+// The counting allocator is shared/core/testing/allocation_counter.hpp.
 #include <gtest/gtest.h>
+
+#include "shared/core/testing/allocation_counter.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -21,89 +23,8 @@
 #include "shared/control/pwm_mapper.hpp"
 
 namespace {
-std::atomic<std::size_t> g_allocations{0};
-std::atomic<std::size_t> g_mallocs{0};
-}  // namespace
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define FC_COUNT_MALLOC 1
-// The executable's definitions take precedence over libc's; glibc exports the real allocator.
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t n) {
-  ++g_mallocs;
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t k, std::size_t n) {
-  ++g_mallocs;
-  return __libc_calloc(k, n);
-}
-void* realloc(void* p, std::size_t n) {
-  ++g_mallocs;
-  return __libc_realloc(p, n);
-}
-}
-#else
-#define FC_COUNT_MALLOC 0
-#endif
-
-namespace {
-// Out of line so that gcc does not pair an inlined free() with a new-expression and warn.
-[[gnu::noinline]] void* counted_alloc(std::size_t size) noexcept {
-  ++g_allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-[[gnu::noinline]] void release(void* p) noexcept {
-  std::free(p);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = counted_alloc(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  return counted_alloc(size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return counted_alloc(size);
-}
-void operator delete(void* p) noexcept {
-  release(p);
-}
-void operator delete[](void* p) noexcept {
-  release(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  release(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  release(p);
-}
-
-namespace {
-
-/// Counts operator new calls and forbids Eigen heap use while alive.
-class NoAllocationScope {
- public:
-  NoAllocationScope() : start_(g_allocations.load()), start_malloc_(g_mallocs.load()) {
-    Eigen::internal::set_is_malloc_allowed(false);
-  }
-  ~NoAllocationScope() { Eigen::internal::set_is_malloc_allowed(true); }
-  NoAllocationScope(const NoAllocationScope&) = delete;
-  NoAllocationScope& operator=(const NoAllocationScope&) = delete;
-  std::size_t allocations() const { return g_allocations.load() - start_; }
-  std::size_t mallocs() const { return g_mallocs.load() - start_malloc_; }
-
- private:
-  std::size_t start_;
-  std::size_t start_malloc_;
-};
+using fc::testing::NoAllocationScope;
 
 TEST(NoAllocation, CounterSeesAllocations) {
   // The detector itself must be able to fail.
@@ -111,15 +32,16 @@ TEST(NoAllocation, CounterSeesAllocations) {
   NoAllocationScope scope;
   void* volatile p = ::operator new(16);
   ::operator delete(p);
-  EXPECT_EQ(scope.allocations(), 1U);
+  EXPECT_EQ(scope.operator_new_calls(), 1U);
 }
 
 TEST(NoAllocation, MallocCounterSeesEigenDynamicMatrices) {
-  if (!FC_COUNT_MALLOC) GTEST_SKIP() << "malloc counting needs glibc without ASan";
-  const std::size_t before = g_mallocs.load();
+  if (!fc::testing::kCountsMalloc) GTEST_SKIP() << "malloc counting needs glibc without ASan";
+  const NoAllocationScope counting_only;  // Eigen's check is off only for the scope below
+  Eigen::internal::set_is_malloc_allowed(true);
   Eigen::MatrixXf m(4, 4);  // the kind of allocation the flight code must never make
   m.setZero();
-  EXPECT_GE(g_mallocs.load() - before, 1U);
+  EXPECT_GE(counting_only.malloc_calls(), 1U);
 }
 
 TEST(NoAllocation, AttitudeControllerStages) {
@@ -145,8 +67,8 @@ TEST(NoAllocation, AttitudeControllerStages) {
     sink += ctl.update(sp, m, 0.004F).pitch;
     state.rates_b.x() += 0.001F;
   }
-  EXPECT_EQ(scope.allocations(), 0U);
-  EXPECT_EQ(scope.mallocs(), 0U);
+  EXPECT_EQ(scope.operator_new_calls(), 0U);
+  EXPECT_EQ(scope.malloc_calls(), 0U);
   EXPECT_TRUE(std::isfinite(sink));
 }
 
@@ -161,8 +83,8 @@ TEST(NoAllocation, MixerAndPwm) {
     sum += pwm.map(c, k % 2 == 0).pulse_us[0];
     sum += pwm.disarmed().pulse_us[3];
   }
-  EXPECT_EQ(scope.allocations(), 0U);
-  EXPECT_EQ(scope.mallocs(), 0U);
+  EXPECT_EQ(scope.operator_new_calls(), 0U);
+  EXPECT_EQ(scope.malloc_calls(), 0U);
   EXPECT_GT(sum, 0U);
 }
 
@@ -173,8 +95,8 @@ TEST(NoAllocation, ParameterLoaders) {
   NoAllocationScope scope;
   const fc::AttitudeConfigResult a = fc::attitude_config(store);
   const fc::MixerParamsResult m = fc::mixer_config(store);
-  EXPECT_EQ(scope.allocations(), 0U);
-  EXPECT_EQ(scope.mallocs(), 0U);
+  EXPECT_EQ(scope.operator_new_calls(), 0U);
+  EXPECT_EQ(scope.malloc_calls(), 0U);
   EXPECT_EQ(a.error, fc::AttitudeConfigError::None);
   EXPECT_EQ(m.error, fc::MixerConfigError::None);
 }

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <limits>
 #include <new>
+#include <optional>
 
 #include "shared/control/l1_controller.hpp"
 #include "shared/control/launch_detector.hpp"
@@ -19,76 +20,7 @@
 #include "shared/control/position_params.hpp"
 #include "shared/control/tecs.hpp"
 
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "host builds must define EIGEN_RUNTIME_NO_MALLOC"
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};  ///< operator new calls
-std::atomic<long> g_mallocs{0};      ///< malloc family calls (Eigen allocates with malloc)
-}  // namespace
-
-// Eigen's set_is_malloc_allowed(false) is an eigen_assert, compiled out under NDEBUG; so malloc
-// itself is counted as well where that is possible (glibc, not under ASan, which owns malloc).
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-#define FC_POS_COUNT_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t n) {
-  ++g_mallocs;
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t k, std::size_t n) {
-  ++g_mallocs;
-  return __libc_calloc(k, n);
-}
-void* realloc(void* p, std::size_t n) {
-  ++g_mallocs;
-  return __libc_realloc(p, n);
-}
-}
-#else
-#define FC_POS_COUNT_MALLOC 0
-#endif
-
-namespace {
-// Not inlined, so gcc cannot see new paired with free() and warn about a mismatch.
-[[gnu::noinline]] void* take(std::size_t n) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-[[gnu::noinline]] void give(void* p) noexcept {
-  std::free(p);
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = take(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  return operator new(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  return take(n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-  return take(n);
-}
-void operator delete(void* p) noexcept {
-  give(p);
-}
-void operator delete[](void* p) noexcept {
-  give(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  give(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  give(p);
-}
+#include "shared/core/testing/allocation_counter.hpp"
 
 namespace {
 
@@ -105,21 +37,16 @@ fc::MissionItem item(MissionCommand c, float n, float e, float alt) {
 
 class NoAllocation : public ::testing::Test {
  protected:
-  void begin() {
-    Eigen::internal::set_is_malloc_allowed(false);
-    before_ = g_allocations.load();
-    before_malloc_ = g_mallocs.load();
-  }
+  void begin() { scope_.emplace(); }
   /// Allocations of either kind since begin().
   long end() {
-    const long n = (g_allocations.load() - before_) + (g_mallocs.load() - before_malloc_);
-    Eigen::internal::set_is_malloc_allowed(true);
+    const long n = static_cast<long>(scope_->allocations());
+    scope_.reset();
     return n;
   }
 
  private:
-  long before_ = 0;
-  long before_malloc_ = 0;
+  std::optional<fc::testing::NoAllocationScope> scope_;
 };
 
 TEST_F(NoAllocation, CounterWorks) {
@@ -129,10 +56,10 @@ TEST_F(NoAllocation, CounterWorks) {
   const long n = end();
   ::operator delete(p);
   EXPECT_GE(n, 1);
-  if (FC_POS_COUNT_MALLOC) {
-    const long before = g_mallocs.load();
+  if (fc::testing::kCountsMalloc) {
+    const std::size_t before = fc::testing::g_malloc_calls.load();
     void* volatile q = std::malloc(32);
-    EXPECT_EQ(g_mallocs.load() - before, 1);
+    EXPECT_EQ(fc::testing::g_malloc_calls.load() - before, 1U);
     std::free(q);
   }
 }
