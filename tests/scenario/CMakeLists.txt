@@ -5,3 +5,7 @@ fc_add_test(level_flight_test SOURCES level_flight_test.cpp LIBS ${SCENARIO_LIBS
 fc_add_test(mission_flight_test SOURCES mission_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 fc_add_test(repeatability_test SOURCES repeatability_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 fc_add_test(energy_test SOURCES energy_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+# The Hilbert flight is 45 minutes of simulated time per controller: "slow" keeps it out of the
+# sanitizer run (host-asan excludes benchmark|slow), not out of the host suite.
+fc_add_test(controller_flight_test SOURCES controller_flight_test.cpp LIBS ${SCENARIO_LIBS} fc_plan
+            LABELS "scenario;slow" TIMEOUT 900)
