@@ -15,8 +15,9 @@ enum class Task : std::uint8_t {
   Rcac = 3,         ///< all five RCAC channels
   Mixer = 4,        ///< roll/pitch/yaw/throttle -> actuators
   Failure = 5,      ///< Markov chain decision + injector (fc::FailureSystem::tick)
+  MavlinkParse = 6, ///< fc::mavlink::Parser, per byte received (counted by the board's link, not by FlightApp)
 };
-inline constexpr std::size_t kTaskCount = 6;
+inline constexpr std::size_t kTaskCount = 7;
 
 struct TaskBudget {
   Task task;
@@ -36,6 +37,9 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Mixer, "mixer", 300},
     // Chain step (<= 200) and injector (<= 200) run as one call of fc::FailureSystem::tick.
     {Task::Failure, "failure_chain+injector", 400},
+    // Per byte, as the mean over one frame (a frame's cost / its length): the counter's 40-instruction
+    // resolution cannot time one byte. Starting budget of ours (issue 8 names the task, no number).
+    {Task::MavlinkParse, "mavlink_parse_byte", 150},
 }};
 
 constexpr bool budgets_valid() {

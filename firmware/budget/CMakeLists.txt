@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: MIT
+# Budget image (qemu-m7 only): replays a recorded SITL flight through fw::FlightApp in QEMU and
+# prints per-task and per-law instruction counts (README.md). The flight code is compiled again
+# here at -O2 (the presets build Arm at -O3): PX4's reference costs are for -O2, so like is compared
+# with like. -fstack-usage and -fcallgraph-info=su give the per-task stack (stack_report.py).
+if(NOT FC_BOARD STREQUAL "qemu-m7" OR NOT TARGET fw_board_common OR NOT TARGET fw_app OR NOT TARGET fc_mavlink)
+  return()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# The sources of the flight application and the libraries it runs, as absolute paths.
+set(FW_BUDGET_FLIGHT_SOURCES)
+foreach(lib fw_app fc_control fc_rcac fc_failure fc_params fc_plan fc_mavlink)
+  get_target_property(lib_sources ${lib} SOURCES)
+  get_target_property(lib_dir ${lib} SOURCE_DIR)
+  foreach(src ${lib_sources})
+    if(NOT IS_ABSOLUTE ${src})
+      set(src ${lib_dir}/${src})
+    endif()
+    list(APPEND FW_BUDGET_FLIGHT_SOURCES ${src})
+  endforeach()
+endforeach()
+
+# -O2 by default (PX4's reference level); -DFW_BUDGET_OPT=-O3 measures what the flight image runs.
+set(FW_BUDGET_OPT "-O2" CACHE STRING "Optimisation of the flight code in the budget image")
+set(boards ${PROJECT_SOURCE_DIR}/firmware/boards)
+add_executable(budget_image
+  budget_main.cpp law_bench.cpp semihost_file.cpp
+  ${boards}/qemu-m7/vectors.cpp ${boards}/qemu-m7/mps2_board.cpp
+  ${FW_BUDGET_FLIGHT_SOURCES}
+  $<TARGET_OBJECTS:fw_board_common>)
+set_target_properties(budget_image PROPERTIES OUTPUT_NAME budget SUFFIX ".elf"
+  LINK_DEPENDS "${boards}/qemu-m7/memory-mps2-an500.ld;${boards}/common/sections.ld")
+target_include_directories(budget_image PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(budget_image PRIVATE hal_mps2 hal_interface fc_core fc_params fc_warnings)
+target_compile_definitions(budget_image PRIVATE FW_BUDGET_OPT="${FW_BUDGET_OPT}")
+# Target options come after CMAKE_CXX_FLAGS_RELEASE (-O3) on the command line: the last -O wins.
+target_compile_options(budget_image PRIVATE ${FW_BUDGET_OPT} -fstack-usage -fcallgraph-info=su
+                       -fno-tree-loop-distribute-patterns)
+target_link_options(budget_image PRIVATE
+  -nostartfiles --specs=nano.specs
+  -L${boards}/common -T${boards}/qemu-m7/memory-mps2-an500.ld
+  -Wl,-Map=$<TARGET_FILE_DIR:budget_image>/budget.map -Wl,--no-warn-rwx-segments)
+add_custom_command(TARGET budget_image POST_BUILD
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/firmware/tools/memory_report.py
+          --elf $<TARGET_FILE:budget_image> --nm arm-none-eabi-nm --readelf arm-none-eabi-readelf
+          --flash-budget-kib ${FW_FLASH_BUDGET_KIB} --ram-budget-kib ${FW_RAM_BUDGET_KIB}
+          --json $<TARGET_FILE_DIR:budget_image>/budget.memory.json
+  COMMENT "budget.elf: memory report" VERBATIM)

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// Budget image (QEMU mps2-an500): replays a recorded SITL flight (fwsim budget record) through a
+// real fw::FlightApp with the instruction counter on, and prints per-task and per-law costs:
+//   qemu-system-arm ... -kernel budget.elf -append "trace=/abs/path/trace.bin"
+// Exit 0: every task within its budget (firmware/app/task_budget.hpp); 1: a budget exceeded (the
+// task is named); 2: bad trace or parameters.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <string_view>
+
+#include "firmware/app/app_config.hpp"
+#include "firmware/app/flight_app.hpp"
+#include "firmware/app/param_table.hpp"
+#include "firmware/boards/common/app_main.hpp"
+#include "firmware/boards/common/stack_watermark.hpp"
+#include "firmware/boards/common/syscalls.hpp"
+#include "firmware/boards/common/text_buffer.hpp"
+#include "firmware/boards/qemu-m7/mps2_board.hpp"
+#include "firmware/budget/budget_trace.hpp"
+#include "firmware/budget/law_bench.hpp"
+#include "firmware/budget/perf_report.hpp"
+#include "firmware/budget/semihost_file.hpp"
+#include "hal/mps2/an500_memory_map.hpp"
+#include "shared/mavlink/frame_encoder.hpp"
+#include "shared/mavlink/hil_state_quaternion.hpp"
+#include "shared/mavlink/parser.hpp"
+#include "shared/params/param_store.hpp"
+
+namespace {
+
+constexpr int kExitOverBudget = 1;
+constexpr int kExitBadInput = 2;
+
+std::uint32_t read_instructions() { return fw::Mps2An500Board::clock_instance().count(); }
+
+int fail(fw::Mps2An500Board& board, std::string_view what, std::string_view why) {
+  fw::TextBuffer<200> line;
+  line << "budget: " << what << ": " << why << "\n";
+  board.console().write(line.view());
+  return kExitBadInput;
+}
+
+// The flight application's counters, plus the MAVLink parser's (the app does not parse).
+struct PerfTable {
+  const fw::FlightApp& app;
+  const fw::PerfCounter& parse;
+  const fw::PerfCounter& perf(fw::Task t) const { return t == fw::Task::MavlinkParse ? parse : app.perf(t); }
+};
+
+// HIL_STATE_QUATERNION as the HIL link would send this state (velocities cm/s, airspeeds cm/s).
+fc::mavlink::HilStateQuaternion hil_state(const fw::trace::Record& r) {
+  fc::mavlink::HilStateQuaternion m;
+  const fc::VehicleState& s = r.state;
+  m.time_usec = s.time_us;
+  m.attitude_quaternion = {s.q_nb.w(), s.q_nb.x(), s.q_nb.y(), s.q_nb.z()};
+  m.rollspeed = s.rates_b.x();
+  m.pitchspeed = s.rates_b.y();
+  m.yawspeed = s.rates_b.z();
+  m.alt = static_cast<std::int32_t>(-s.pos_ned.z() * 1000.0F);
+  m.vx = static_cast<std::int16_t>(s.vel_ned.x() * 100.0F);
+  m.vy = static_cast<std::int16_t>(s.vel_ned.y() * 100.0F);
+  m.vz = static_cast<std::int16_t>(s.vel_ned.z() * 100.0F);
+  m.ind_airspeed = static_cast<std::uint16_t>(s.airspeed_ias * 100.0F);
+  m.true_airspeed = static_cast<std::uint16_t>(s.airspeed_tas * 100.0F);
+  return m;
+}
+
+// Static: the application and the bench are large and must not live on the 16 KiB stack.
+std::array<fc::MissionItem, fw::trace::kMaxMission> g_mission{};
+
+}  // namespace
+
+int fw::app_main() {
+  static Mps2An500Board board;
+  auto& console = board.console();
+
+  const std::string_view path = board.option("trace");
+  if (path.empty()) return fail(board, "option trace", "missing (-append \"trace=/path/to/trace.bin\")");
+  std::array<char, 200> path_z{};
+  if (path.size() >= path_z.size()) return fail(board, "option trace", "path longer than 199 characters");
+  for (std::size_t i = 0; i < path.size(); ++i) path_z[i] = path[i];
+  static SemihostFile file;
+  if (!file.open(path_z.data(), path.size())) return fail(board, path, "cannot open");
+
+  std::array<std::uint8_t, trace::kHeaderBytes> hbuf{};
+  trace::Header header;
+  if (!file.read_exact(hbuf)) return fail(board, path, "shorter than the header");
+  if (const trace::DecodeError e = trace::decode_header(hbuf, header); e != trace::DecodeError::None) {
+    return fail(board, path, trace::to_string(e));
+  }
+
+  static fc::ParamStore params{kParamTable};
+  for (std::uint16_t i = 0; i < header.param_count; ++i) {
+    std::array<std::uint8_t, trace::kParamBytes> pbuf{};
+    if (!file.read_exact(pbuf)) return fail(board, path, "truncated in the parameters");
+    const trace::Param p = trace::decode_param(pbuf);
+    if (params.set(p.name_view(), p.value) != fc::ParamError::None) {
+      return fail(board, p.name_view(), "parameter rejected (unknown or out of range)");
+    }
+  }
+  for (std::uint16_t i = 0; i < header.mission_count; ++i) {
+    std::array<std::uint8_t, trace::kMissionBytes> mbuf{};
+    if (!file.read_exact(mbuf)) return fail(board, path, "truncated in the mission");
+    if (const trace::DecodeError e = trace::decode_mission_item(mbuf, g_mission[i]); e != trace::DecodeError::None) {
+      return fail(board, path, trace::to_string(e));
+    }
+  }
+  const AppConfigResult cfg = load_app_config(params);
+  if (!cfg.ok()) return fail(board, cfg.param, cfg.reason);
+
+  static FlightApp app(cfg.config);
+  static LawBench bench(cfg.config);
+  if (!app.load_mission(std::span<const fc::MissionItem>(g_mission.data(), header.mission_count)).ok()) {
+    return fail(board, path, "mission rejected by the flight application");
+  }
+  app.set_cost_reader(&read_instructions);
+
+  static fc::mavlink::Parser parser;
+  fc::mavlink::FrameEncoder encoder({1, 1});
+  PerfCounter parse_per_byte;
+  std::uint32_t frames_parsed = 0;
+  std::uint32_t failure_events = 0;
+  std::uint32_t max_failed = 0;
+  std::uint64_t last_us = 0;
+  std::uint32_t records = 0;
+  for (; records < header.record_count; ++records) {
+    std::array<std::uint8_t, trace::kRecordBytes> rbuf{};
+    if (!file.read_exact(rbuf)) return fail(board, path, "truncated in the records");
+    const trace::Record rec = trace::decode_record(rbuf);
+    const std::uint32_t position_calls = app.perf(Task::Position).count();
+    (void)app.tick(rec.now_us, rec.state, rec.rc);
+    const FlightStatus& st = app.status();
+    if (st.failure_event) ++failure_events;
+    max_failed = std::max<std::uint32_t>(max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
+    const float dt_s = records == 0 ? 0.004F : static_cast<float>(rec.now_us - last_us) * 1e-6F;
+    bench.on_tick(rec.state, st, app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
+    last_us = rec.now_us;
+
+    // The MAVLink parser on the frame that carried this state: cost per byte of the frame.
+    std::array<std::uint8_t, fc::mavlink::kMaxFrameLength> frame{};
+    const std::size_t n = encoder.encode(hil_state(rec), frame);
+    const std::uint32_t t0 = read_instructions();
+    parser.push(std::span<const std::uint8_t>(frame.data(), n), [&](const fc::mavlink::Frame&) { ++frames_parsed; });
+    const std::uint32_t cost = read_instructions() - t0;
+    if (n != 0) parse_per_byte.add(cost / static_cast<std::uint32_t>(n));
+  }
+  file.close();
+
+  TextBuffer<200> line;
+  line << "budget: replayed records=";
+  line.dec(records) << " seed=";
+  line.dec(header.seed) << " unit=instructions resolution=";
+  line.dec(hal::mps2::an500::kNsPerTick) << " opt=" << FW_BUDGET_OPT << "\n";
+  console.write(line.view());
+  line.clear();
+  line << "budget: failures events=";
+  line.dec(failure_events) << " max_failed_at_once=";
+  line.dec(max_failed) << " rcac_enabled=";
+  line.dec(cfg.config.rcac.enabled ? 1U : 0U) << "\n";
+  console.write(line.view());
+
+  line.clear();
+  line << "budget: mavlink frames=";
+  line.dec(frames_parsed) << " parser_errors=";
+  line.dec(parser.stats().crc_errors) << "\n";
+  console.write(line.view());
+
+  const PerfTable table{app, parse_per_byte};
+  write_perf_table(table, [&](std::string_view s) { console.write(s); });
+  for (const LawReference& r : kLawReferences) {
+    const PerfCounter& c = bench.perf(r.law);
+    line.clear();
+    line << "law name=" << r.name << " count=";
+    line.dec(c.count()) << " mean=";
+    line.dec(c.mean()) << " max=";
+    line.dec(c.max()) << " overhead=";
+    line.dec(bench.overhead().mean()) << " reference=";
+    line.dec(r.px4_instructions) << "\n";
+    console.write(line.view());
+  }
+  line.clear();
+  line << "stack used=";
+  line.dec(stack_used_bytes()) << " reserved=";
+  line.dec(stack_reserved_bytes()) << " heap_requests=";
+  line.dec(heap_requests()) << "\n";
+  console.write(line.view());
+
+  int code = 0;
+  for (const TaskBudget& b : kTaskBudgets) {
+    if (table.perf(b.task).max() > b.budget) {
+      line.clear();
+      line << "budget: OVER task=" << b.name << " max=";
+      line.dec(table.perf(b.task).max()) << " budget=";
+      line.dec(b.budget) << "\n";
+      console.write(line.view());
+      code = kExitOverBudget;
+    }
+  }
+  if (heap_requests() != 0U) {
+    console.write("budget: heap used\n");
+    code = kExitOverBudget;
+  }
+  console.write(code == 0 ? "budget: PASS\n" : "budget: FAIL\n");
+  return code;
+}

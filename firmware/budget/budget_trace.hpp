@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The budget trace: the exact inputs of fw::FlightApp over one SITL flight, so that the budget
+// image in QEMU replays the same flight the host flew. Little-endian, fixed-size fields, encoded
+// byte by byte (the same file on the x86-64 host and the Cortex-M7). Layout:
+//   header (kHeaderBytes) | params (param_count * kParamBytes) | mission (mission_count *
+//   kMissionBytes) | records (record_count * kRecordBytes)
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <string_view>
+
+#include "hal/rc_input.hpp"
+#include "shared/core/mission_item.hpp"
+#include "shared/core/vehicle_state.hpp"
+
+namespace fw::trace {
+
+inline constexpr std::array<char, 4> kMagic{'F', 'W', 'B', 'T'};
+inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::size_t kHeaderBytes = 32;
+inline constexpr std::size_t kParamNameBytes = 16;  ///< MAVLink param_id length
+inline constexpr std::size_t kParamBytes = kParamNameBytes + 4;
+inline constexpr std::size_t kMissionBytes = 2 + 6 * 4;
+inline constexpr std::size_t kRcChannels = 8;  ///< channels recorded (the failure switch is 8)
+/// now_us, state (time, q wxyz, rates, pos, vel, accel, ias, tas, flags), rc (time, count, pulses).
+inline constexpr std::size_t kRecordBytes = 8 + (8 + 18 * 4 + 1) + (8 + 1 + kRcChannels * 2);
+static_assert(kRecordBytes == 114);
+inline constexpr std::size_t kMaxParams = 64;
+inline constexpr std::size_t kMaxMission = 64;
+
+struct Header {
+  std::uint16_t version = kVersion;
+  std::uint16_t param_count = 0;
+  std::uint16_t mission_count = 0;
+  std::uint32_t record_count = 0;
+  std::uint64_t seed = 0;  ///< SITL seed the flight was flown with (for the report)
+};
+
+/// One parameter change applied on top of the defaults (name NUL-padded).
+struct Param {
+  std::array<char, kParamNameBytes> name{};
+  float value = 0.0F;
+  std::string_view name_view() const {
+    return {name.data(), static_cast<std::size_t>(std::find(name.begin(), name.end(), '\0') - name.begin())};
+  }
+};
+
+/// One FlightApp::tick call.
+struct Record {
+  std::uint64_t now_us = 0;
+  fc::VehicleState state{};
+  hal::RcFrame rc{};
+};
+
+enum class DecodeError : std::uint8_t { None, BadMagic, BadVersion, TooManyParams, TooManyItems, BadCommand };
+
+constexpr std::string_view to_string(DecodeError e) {
+  switch (e) {
+    case DecodeError::None: return "ok";
+    case DecodeError::BadMagic: return "not a budget trace (magic is not FWBT)";
+    case DecodeError::BadVersion: return "unsupported trace version";
+    case DecodeError::TooManyParams: return "more parameters than kMaxParams";
+    case DecodeError::TooManyItems: return "more mission items than kMaxMission";
+    case DecodeError::BadCommand: return "mission item with an unknown command";
+  }
+  return "?";
+}
+
+namespace detail {
+
+class Writer {
+ public:
+  explicit Writer(std::span<std::uint8_t> out) : out_(out) {}
+  void u8(std::uint8_t v) { out_[pos_++] = v; }
+  void u16(std::uint16_t v) {
+    u8(static_cast<std::uint8_t>(v));
+    u8(static_cast<std::uint8_t>(v >> 8));
+  }
+  void u32(std::uint32_t v) {
+    u16(static_cast<std::uint16_t>(v));
+    u16(static_cast<std::uint16_t>(v >> 16));
+  }
+  void u64(std::uint64_t v) {
+    u32(static_cast<std::uint32_t>(v));
+    u32(static_cast<std::uint32_t>(v >> 32));
+  }
+  void f32(float v) {
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    u32(bits);
+  }
+  std::size_t size() const { return pos_; }
+
+ private:
+  std::span<std::uint8_t> out_;
+  std::size_t pos_ = 0;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::span<const std::uint8_t> in) : in_(in) {}
+  std::uint8_t u8() { return in_[pos_++]; }
+  std::uint16_t u16() {
+    const std::uint16_t lo = u8();
+    return static_cast<std::uint16_t>(lo | static_cast<std::uint16_t>(u8()) << 8);
+  }
+  std::uint32_t u32() {
+    const std::uint32_t lo = u16();
+    return lo | static_cast<std::uint32_t>(u16()) << 16;
+  }
+  std::uint64_t u64() {
+    const std::uint64_t lo = u32();
+    return lo | static_cast<std::uint64_t>(u32()) << 32;
+  }
+  float f32() {
+    const std::uint32_t bits = u32();
+    float v = 0.0F;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+
+ private:
+  std::span<const std::uint8_t> in_;
+  std::size_t pos_ = 0;
+};
+
+inline void vec3(Writer& w, const Eigen::Vector3f& v) {
+  w.f32(v.x());
+  w.f32(v.y());
+  w.f32(v.z());
+}
+inline Eigen::Vector3f vec3(Reader& r) {
+  const float x = r.f32();
+  const float y = r.f32();
+  return {x, y, r.f32()};
+}
+
+}  // namespace detail
+
+inline void encode_header(const Header& h, std::span<std::uint8_t, kHeaderBytes> out) {
+  detail::Writer w(out);
+  for (char c : kMagic) w.u8(static_cast<std::uint8_t>(c));
+  w.u16(h.version);
+  w.u16(h.param_count);
+  w.u16(h.mission_count);
+  w.u16(0);  // reserved
+  w.u32(h.record_count);
+  w.u64(h.seed);
+  while (w.size() < kHeaderBytes) w.u8(0);
+}
+
+inline DecodeError decode_header(std::span<const std::uint8_t, kHeaderBytes> in, Header& h) {
+  detail::Reader r(in);
+  for (char c : kMagic) {
+    if (r.u8() != static_cast<std::uint8_t>(c)) return DecodeError::BadMagic;
+  }
+  h.version = r.u16();
+  h.param_count = r.u16();
+  h.mission_count = r.u16();
+  (void)r.u16();
+  h.record_count = r.u32();
+  h.seed = r.u64();
+  if (h.version != kVersion) return DecodeError::BadVersion;
+  if (h.param_count > kMaxParams) return DecodeError::TooManyParams;
+  if (h.mission_count > kMaxMission) return DecodeError::TooManyItems;
+  return DecodeError::None;
+}
+
+inline void encode_param(const Param& p, std::span<std::uint8_t, kParamBytes> out) {
+  detail::Writer w(out);
+  for (char c : p.name) w.u8(static_cast<std::uint8_t>(c));
+  w.f32(p.value);
+}
+
+inline Param decode_param(std::span<const std::uint8_t, kParamBytes> in) {
+  detail::Reader r(in);
+  Param p;
+  for (char& c : p.name) c = static_cast<char>(r.u8());
+  p.value = r.f32();
+  return p;
+}
+
+inline void encode_mission_item(const fc::MissionItem& m, std::span<std::uint8_t, kMissionBytes> out) {
+  detail::Writer w(out);
+  w.u16(static_cast<std::uint16_t>(m.command));
+  w.f32(m.north_m);
+  w.f32(m.east_m);
+  w.f32(m.alt_m);
+  w.f32(m.acceptance_radius_m);
+  w.f32(m.loiter_radius_m);
+  w.f32(m.loiter_time_s);
+}
+
+inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionBytes> in, fc::MissionItem& m) {
+  detail::Reader r(in);
+  const std::uint16_t cmd = r.u16();
+  switch (static_cast<fc::MissionCommand>(cmd)) {
+    case fc::MissionCommand::Waypoint:
+    case fc::MissionCommand::LoiterUnlimited:
+    case fc::MissionCommand::LoiterTime:
+    case fc::MissionCommand::ReturnToLaunch:
+    case fc::MissionCommand::Land:
+    case fc::MissionCommand::Takeoff: break;
+    default: return DecodeError::BadCommand;
+  }
+  m.command = static_cast<fc::MissionCommand>(cmd);
+  m.north_m = r.f32();
+  m.east_m = r.f32();
+  m.alt_m = r.f32();
+  m.acceptance_radius_m = r.f32();
+  m.loiter_radius_m = r.f32();
+  m.loiter_time_s = r.f32();
+  return DecodeError::None;
+}
+
+inline void encode_record(const Record& rec, std::span<std::uint8_t, kRecordBytes> out) {
+  detail::Writer w(out);
+  w.u64(rec.now_us);
+  const fc::VehicleState& s = rec.state;
+  w.u64(s.time_us);
+  w.f32(s.q_nb.w());
+  w.f32(s.q_nb.x());
+  w.f32(s.q_nb.y());
+  w.f32(s.q_nb.z());
+  detail::vec3(w, s.rates_b);
+  detail::vec3(w, s.pos_ned);
+  detail::vec3(w, s.vel_ned);
+  detail::vec3(w, s.accel_b);
+  w.f32(s.airspeed_ias);
+  w.f32(s.airspeed_tas);
+  w.u8(static_cast<std::uint8_t>((s.airspeed_valid ? 1U : 0U) | (s.landed ? 2U : 0U)));
+  w.u64(rec.rc.time_us);
+  w.u8(static_cast<std::uint8_t>(rec.rc.channel_count < kRcChannels ? rec.rc.channel_count : kRcChannels));
+  for (std::size_t i = 0; i < kRcChannels; ++i) w.u16(rec.rc.pulse_us[i]);
+}
+
+inline Record decode_record(std::span<const std::uint8_t, kRecordBytes> in) {
+  detail::Reader r(in);
+  Record rec;
+  rec.now_us = r.u64();
+  fc::VehicleState& s = rec.state;
+  s.time_us = r.u64();
+  const float qw = r.f32();
+  const float qx = r.f32();
+  const float qy = r.f32();
+  const float qz = r.f32();
+  s.q_nb = Eigen::Quaternionf(qw, qx, qy, qz);
+  s.rates_b = detail::vec3(r);
+  s.pos_ned = detail::vec3(r);
+  s.vel_ned = detail::vec3(r);
+  s.accel_b = detail::vec3(r);
+  s.airspeed_ias = r.f32();
+  s.airspeed_tas = r.f32();
+  const std::uint8_t flags = r.u8();
+  s.airspeed_valid = (flags & 1U) != 0U;
+  s.landed = (flags & 2U) != 0U;
+  rec.rc.time_us = r.u64();
+  rec.rc.channel_count = r.u8();
+  for (std::size_t i = 0; i < kRcChannels; ++i) rec.rc.pulse_us[i] = r.u16();
+  return rec;
+}
+
+}  // namespace fw::trace
