@@ -20,7 +20,7 @@ target_link_libraries(fw_board_common PUBLIC hal_interface fc_core fc_params PRI
 
 # Shared libraries the images link when they exist (others are still being written).
 # FW_IMAGE_LIBS narrows the list (e.g. "fc_params" while another library does not build yet).
-set(FW_IMAGE_LIBS "fw_app;fc_mavlink;fc_rcac;fc_failure;fc_control;fc_params" CACHE STRING
+set(FW_IMAGE_LIBS "fw_app;fw_hil;fc_mavlink;fc_rcac;fc_failure;fc_control;fc_params" CACHE STRING
     "Shared libraries linked into the images when they exist")
 set(FW_SHARED_LIBS)
 foreach(lib ${FW_IMAGE_LIBS})

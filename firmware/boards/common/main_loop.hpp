@@ -1,31 +1,79 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// PLACEHOLDER main loop, to be replaced by the flight application (fw::FlightApp, firmware/app).
-// It runs the board at 250 Hz and steps the control core on a level, 15 m/s state: attitude
-// controller -> mixer -> PWM mapper -> AUX outputs (disarmed: the mapper gives disarmed pulses);
-// it drains the telemetry port, kicks the watchdog and measures each tick's cost.
-// The shape (a template over the board, one call from each board's main) is what the app keeps.
+// The main loop of every board: the flight application (fw::FlightApp) fed by the MAVLink HIL
+// link (fw::HilLink) on the board's telemetry port. v1 has no onboard estimator: the state is the
+// simulator's HIL_STATE_QUATERNION. Each period (250 Hz, fc::kBaseTickUs):
+//   1. wait for the next state until the period ends (lock-step: the simulator sends
+//      HIL_SENSOR, [HIL_GPS], RC_CHANNELS, then HIL_STATE_QUATERNION, and waits for our reply);
+//   2. with a new state: tick the app at the state's time stamp (never the board clock, so the
+//      flight does not depend on how long the simulator took), send STATUSTEXT for a failure
+//      transition, the status values that changed, acks, heartbeat, and last
+//      HIL_ACTUATOR_CONTROLS (it releases the simulator); AUX PWM armed;
+//      without one for kLinkLostUs: AUX PWM disarmed;
+//   3. kick the watchdog, print a status line every 250 periods.
+// The loop ends when board.keep_running() says so (QEMU `loops=N`) or when the simulator sends
+// MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2) at the end of its flight.
 #include <array>
 #include <cstdint>
+#include <optional>
 
+#include "firmware/app/flight_app.hpp"
+#include "firmware/app/param_table.hpp"
 #include "firmware/boards/common/board.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
 #include "firmware/boards/common/syscalls.hpp"
 #include "firmware/boards/common/text_buffer.hpp"
-#include "shared/control/attitude_controller.hpp"
-#include "shared/control/mixer.hpp"
+#include "firmware/hil/hil_link.hpp"
+#include "firmware/hil/hil_mission.hpp"
+#include "firmware/hil/hil_params.hpp"
 #include "shared/control/pwm_mapper.hpp"
+#include "shared/core/schedule.hpp"
 
 namespace fw {
 
 struct MainLoopStats {
-  std::uint64_t loops = 0;
-  std::uint64_t overruns = 0;  ///< ticks that ended after their deadline
-  std::uint32_t max_cost = 0;  ///< worst tick, in cycle-counter units (cycles, or QEMU instructions)
-  std::uint64_t telemetry_bytes = 0;
+  std::uint64_t loops = 0;      ///< periods run (with or without a state)
+  std::uint64_t hil_steps = 0;  ///< periods that ticked the app on a new state
+  std::uint64_t overruns = 0;   ///< periods whose work ended after their deadline
+  std::uint32_t max_cost = 0;   ///< worst period's work, in cycle-counter units (cycles, or QEMU instructions)
+  std::uint64_t telemetry_bytes = 0;  ///< bytes the parser saw
+  bool shutdown = false;        ///< ended by the simulator's shutdown command
+  bool config_error = false;    ///< the parameters did not make a configuration: nothing ran
 };
 
-inline constexpr std::uint32_t kMainLoopPeriodUs = 4000;  // 250 Hz, the attitude/RCAC rate
+inline constexpr std::uint32_t kMainLoopPeriodUs = fc::kBaseTickUs;  // 250 Hz, the attitude/RCAC rate
+/// Without a state for this long the link counts as lost and the outputs disarm.
+inline constexpr std::uint64_t kLinkLostUs = 500'000;
+
+namespace detail {
+/// The flight stack lives in static storage (too big for the 16 KiB stack); re-made on each call.
+struct FlightStorage {
+  std::optional<fc::ParamStore> params;
+  std::optional<FlightApp> app;
+  HilLink link;
+};
+inline FlightStorage& flight_storage() {
+  static FlightStorage s;
+  return s;
+}
+
+template <Board B>
+void print_status(B& board, const MainLoopStats& stats, const HilLink& link, std::uint64_t now_us) {
+  TextBuffer<256> line;
+  line << "t_us=";
+  line.dec(now_us) << " loops=";
+  line.dec(stats.loops) << " hil_steps=";
+  line.dec(stats.hil_steps) << " rejected=";
+  line.dec(link.stats().rejected) << " stale=";
+  line.dec(link.stats().stale) << " crc_errors=";
+  line.dec(link.parser_stats().crc_errors) << " overruns=";
+  line.dec(stats.overruns) << " max_cost=";
+  line.dec(stats.max_cost) << " heap_requests=";
+  line.dec(heap_requests()) << " stack_used=";
+  line.dec(stack_used_bytes()) << "\n";
+  board.console().write(line.view());
+}
+}  // namespace detail
 
 template <Board B>
 MainLoopStats run_main_loop(B& board) {
@@ -33,53 +81,118 @@ MainLoopStats run_main_loop(B& board) {
   auto& clock = board.clock();
   auto& cycles = board.cycles();
   auto& pwm = board.pwm();
+  auto& port = board.telemetry();
   using Pwm = std::remove_cvref_t<decltype(pwm)>;
   static_assert(Pwm::kChannels == fc::kAuxChannels);
 
-  fc::AttitudeController attitude;  // PX4 v1.10 defaults
-  fc::Mixer mixer;
-  fc::PwmMapper pwm_mapper;
-  fc::AttitudeMeasurement level{};
-  level.airspeed_ias_mps = 15.0F;
-  level.airspeed_valid = true;
-  const fc::AttitudeSetpoint setpoint{};
+  // PX4 v1.10 defaults, then the simulator airframe's changes (the same as SITL's).
+  detail::FlightStorage& fs = detail::flight_storage();
+  fs.params.emplace(kParamTable);
+  const fc::ParamBatchResult set = fs.params->set_all(kHilParamOverrides);
+  const AppConfigResult cfg = load_app_config(*fs.params);
+  if (set.error != fc::ParamError::None || !cfg.ok()) {
+    TextBuffer<160> err;
+    err << B::kName << ": bad configuration: ";
+    if (set.error != fc::ParamError::None) {
+      err << "override " << kHilParamOverrides[set.index].name << " rejected\n";
+    } else {
+      err << cfg.param << " " << cfg.reason << "\n";
+    }
+    board.console().write(err.view());
+    stats.config_error = true;
+    return stats;
+  }
+  fs.app.emplace(cfg.config);
+  FlightApp& app = *fs.app;
+  (void)app.load_mission(kHilMission);  // constexpr mission, checked by tests/hil
+  fs.link = HilLink{};
+  HilLink& link = fs.link;
+  fc::PwmMapper pwm_mapper(cfg.config.pwm);
 
   {
     TextBuffer<96> hello;
-    hello << B::kName << ": main loop at 250 Hz\n";
+    hello << B::kName << ": flight application, MAVLink HIL on telemetry, 250 Hz\n";
     board.console().write(hello.view());
   }
 
   std::uint64_t deadline = clock.now_us();
-  std::array<std::uint8_t, 64> rx{};
-  constexpr float kDt = static_cast<float>(kMainLoopPeriodUs) * 1e-6F;
+  std::uint64_t last_state_board_us = 0;
+  std::uint64_t last_rx_board_us = 0;
+  std::uint32_t rx_bytes = 0;
+  bool have_state = false;
   while (board.keep_running(stats.loops)) {
     deadline += kMainLoopPeriodUs;
-    const std::uint32_t start = cycles.count();
+    // Waiting: while states flow, poll until the next one or the period's end; otherwise sleep
+    // to the period's end first (QEMU back-pressures the UART, so nothing is lost meanwhile).
+    const bool linked = rx_bytes != 0U && clock.now_us() - last_rx_board_us < kLinkLostUs;
+    if (!linked) board.idle_until_us(deadline);
+    bool fresh = link.poll(port);
+    while (linked && !fresh && !link.shutdown_requested() && clock.now_us() < deadline) {
+      fresh = link.poll(port);
+    }
+    if (link.parser_stats().bytes != rx_bytes) {
+      rx_bytes = link.parser_stats().bytes;
+      last_rx_board_us = clock.now_us();
+    }
 
-    stats.telemetry_bytes += board.telemetry().read(rx);
-    const fc::ActuatorCommands commands = mixer.mix(attitude.update(setpoint, level, kDt));
-    const fc::PwmFrame frame = pwm_mapper.map(commands, /*armed=*/false);
-    for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
-    pwm.commit();
+    const std::uint32_t start = cycles.count();
+    const std::uint64_t board_now = clock.now_us();
+    if (fresh) {
+      const fc::VehicleState& state = link.state();
+      const std::uint64_t t = state.time_us;
+      const fc::ActuatorCommands cmd = app.tick(t, state, link.rc());
+      const FlightStatus& st = app.status();
+      if (st.failure_event.has_value()) {
+        link.send_failure_event(port, *st.failure_event);
+      }
+      link.send_status_if_changed(port, t, static_cast<std::uint32_t>(st.position.mission_index),
+                                  st.position.mission_finished, st.failure_state, st.failure_mask);
+      link.send_pending_acks(port);
+      link.send_heartbeat_if_due(port, t, true);
+      link.send_actuators(port, t, cmd, true);
+      const fc::PwmFrame frame = pwm_mapper.map(cmd, /*armed=*/true);
+      for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
+      pwm.commit();
+      have_state = true;
+      last_state_board_us = board_now;
+      ++stats.hil_steps;
+      // Lock-step: the next period starts when this step's reply is out.
+      deadline = clock.now_us();
+    } else {
+      link.send_pending_acks(port);
+      if (!have_state || board_now - last_state_board_us >= kLinkLostUs) {
+        // No simulator (or it went away): disarmed outputs, heartbeats on the board clock.
+        const fc::PwmFrame frame = pwm_mapper.disarmed();
+        for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
+        pwm.commit();
+        link.send_heartbeat_if_due(port, board_now, false);
+      }
+    }
 
     const std::uint32_t cost = cycles.count() - start;
     if (cost > stats.max_cost) stats.max_cost = cost;
     ++stats.loops;
-    if (clock.now_us() > deadline) ++stats.overruns;
+    if (clock.now_us() - board_now > kMainLoopPeriodUs) ++stats.overruns;  // the work took a period
     board.kick_watchdog();
-    if (stats.loops % 250U == 0U) {
-      TextBuffer<160> line;
-      line << "t_us=";
-      line.dec(clock.now_us()) << " loops=";
-      line.dec(stats.loops) << " overruns=";
-      line.dec(stats.overruns) << " max_cost=";
-      line.dec(stats.max_cost) << " heap_requests=";
-      line.dec(heap_requests()) << " stack_used=";
-      line.dec(stack_used_bytes()) << "\n";
-      board.console().write(line.view());
+    if (stats.loops % 250U == 0U) detail::print_status(board, stats, link, clock.now_us());
+    if (link.shutdown_requested()) {
+      link.send_pending_acks(port);
+      stats.shutdown = true;
+      break;
     }
-    board.idle_until_us(deadline);
+  }
+  stats.telemetry_bytes = link.parser_stats().bytes;
+  detail::print_status(board, stats, link, clock.now_us());
+  {
+    TextBuffer<200> end;
+    end << B::kName << ": hil states=";
+    end.dec(link.stats().states) << " sensors=";
+    end.dec(link.stats().sensors) << " gps=";
+    end.dec(link.stats().gps) << " rc=";
+    end.dec(link.stats().rc_frames) << " actuators_sent=";
+    end.dec(link.stats().actuators_sent) << " tx_dropped=";
+    end.dec(link.stats().tx_dropped_bytes) << (stats.shutdown ? " shutdown by simulator\n" : "\n");
+    board.console().write(end.view());
   }
   return stats;
 }

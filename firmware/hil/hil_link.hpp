@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The firmware's end of the MAVLink HIL link (PX4 HITL conventions, reference/px4-v1.10.md s. 4):
+//   in:  HIL_STATE_QUATERNION -> fc::VehicleState (HITL: the state estimate; it closes a step)
+//        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
+//        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
+//        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends HIL
+//   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions),
+//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change).
+// Every rejected or stale input is counted. No heap, no clock: times come from the caller.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "firmware/hil/local_projection.hpp"
+#include "hal/rc_input.hpp"
+#include "hal/serial_port.hpp"
+#include "shared/core/actuator.hpp"
+#include "shared/core/vehicle_state.hpp"
+#include "shared/failure/failure_event.hpp"
+#include "shared/mavlink/frame.hpp"
+#include "shared/mavlink/frame_encoder.hpp"
+#include "shared/mavlink/hil_gps.hpp"
+#include "shared/mavlink/hil_sensor.hpp"
+#include "shared/mavlink/parser.hpp"
+
+namespace fw {
+
+struct HilLinkStats {
+  std::uint32_t states = 0;           ///< HIL_STATE_QUATERNION accepted
+  std::uint32_t sensors = 0;          ///< HIL_SENSOR accepted
+  std::uint32_t gps = 0;              ///< HIL_GPS accepted
+  std::uint32_t rc_frames = 0;        ///< RC_CHANNELS / HIL_RC_INPUTS_RAW accepted
+  std::uint32_t commands = 0;         ///< COMMAND_LONG addressed to us
+  std::uint32_t rejected = 0;         ///< inputs with non-finite or out-of-range fields
+  std::uint32_t stale = 0;            ///< states/sensors whose time did not advance
+  std::uint32_t ignored = 0;          ///< valid frames of messages we do not use
+  std::uint32_t actuators_sent = 0;
+  std::uint32_t tx_dropped_bytes = 0; ///< bytes the port did not take (link too slow)
+};
+
+/// Why a message was turned down (for tests and logs).
+enum class HilReject : std::uint8_t { None, NonFinite, BadQuaternion, OutOfRange, Stale };
+
+class HilLink {
+ public:
+  static constexpr std::uint64_t kHeartbeatPeriodUs = 1'000'000;
+  /// Below this height above home (the first fix) the vehicle counts as landed. With home taken at
+  /// rest on the gear this is the SITL runner's rule (CG within 5 cm of its rest height).
+  static constexpr float kLandedHeightM = 0.05F;
+  static constexpr std::uint16_t kCmdRebootShutdown = 246;  ///< MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
+
+  explicit HilLink(fc::mavlink::LinkAddress self = {1, 1}) : encoder_(self) {}
+
+  /// Feeds received bytes; returns true if a new state arrived (the caller then ticks once).
+  bool receive(std::span<const std::uint8_t> bytes);
+
+  /// Reads what `port` has waiting; true when a new state arrived. Stops at the first new state so
+  /// that each state is ticked once even if the next one is already in the port.
+  template <hal::SerialPort P>
+  bool poll(P& port) {
+    std::array<std::uint8_t, 1> b{};
+    while (!pending_state_ && port.read(b) == 1U) receive(b);
+    const bool fresh = pending_state_;
+    pending_state_ = false;
+    return fresh;
+  }
+
+  const fc::VehicleState& state() const { return state_; }
+  const hal::RcFrame& rc() const { return rc_; }
+  bool has_rc() const { return stats_.rc_frames > 0; }
+  const fc::mavlink::HilSensor& sensor() const { return sensor_; }
+  const fc::mavlink::HilGps& gps() const { return gps_; }
+  const LocalProjection& projection() const { return projection_; }
+  bool shutdown_requested() const { return shutdown_; }
+  HilReject last_reject() const { return last_reject_; }
+  const HilLinkStats& stats() const { return stats_; }
+  const fc::mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
+
+  // ---- output: each encodes one frame into a scratch buffer and writes it to the port ----
+
+  /// HIL_ACTUATOR_CONTROLS for the step at `time_us` (the state's time: the simulator matches it).
+  template <hal::SerialPort P>
+  void send_actuators(P& port, std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed) {
+    send(port, encode_actuators(time_us, c, armed));
+    ++stats_.actuators_sent;
+  }
+  /// HEARTBEAT when a second has passed since the last one (first call: at once). A `now_us` more
+  /// than two periods before the due time means the caller switched time base (simulated <->
+  /// board clock, when the link comes or goes): then it is due at once.
+  template <hal::SerialPort P>
+  void send_heartbeat_if_due(P& port, std::uint64_t now_us, bool armed) {
+    if (heartbeat_sent_ && now_us < next_heartbeat_us_ && next_heartbeat_us_ - now_us <= 2 * kHeartbeatPeriodUs) {
+      return;
+    }
+    heartbeat_sent_ = true;
+    next_heartbeat_us_ = now_us + kHeartbeatPeriodUs;
+    send(port, encode_heartbeat(armed));
+  }
+  /// STATUSTEXT (severity MAV_SEVERITY) with `text` cut to 50 characters.
+  template <hal::SerialPort P>
+  void send_statustext(P& port, std::uint8_t severity, std::string_view text) {
+    send(port, encode_statustext(severity, text));
+  }
+  /// STATUSTEXT for a failure transition: "FAIL t_ms=<ms> <from>-><to> mask=0x<hex>".
+  template <hal::SerialPort P>
+  void send_failure_event(P& port, const fc::FailureEvent& e) {
+    send(port, encode_failure_event(e));
+  }
+  /// NAMED_VALUE_FLOAT MIS_IDX, MIS_DONE, FAIL_ST, FAIL_MASK, each only when it changed (all on
+  /// the first call), stamped with `time_us`. The simulator reads them as the autopilot's status.
+  template <hal::SerialPort P>
+  void send_status_if_changed(P& port, std::uint64_t time_us, std::uint32_t mission_index,
+                              bool mission_finished, std::uint8_t failure_state,
+                              std::uint8_t failure_mask) {
+    const std::array<float, 4> now{static_cast<float>(mission_index), mission_finished ? 1.0F : 0.0F,
+                                   static_cast<float>(failure_state), static_cast<float>(failure_mask)};
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      if (status_sent_ && now[i] == last_status_[i]) continue;
+      send(port, encode_named_value(time_us, kStatusNames[i], now[i]));
+      last_status_[i] = now[i];
+    }
+    status_sent_ = true;
+  }
+  /// Writes any COMMAND_ACK owed for received commands.
+  template <hal::SerialPort P>
+  void send_pending_acks(P& port) {
+    for (std::size_t i = 0; i < ack_count_; ++i) send(port, encode_ack(acks_[i]));
+    ack_count_ = 0;
+  }
+
+  static constexpr std::array<std::string_view, 4> kStatusNames{"MIS_IDX", "MIS_DONE", "FAIL_ST",
+                                                                "FAIL_MASK"};
+
+ private:
+  struct Encoded {
+    std::array<std::uint8_t, fc::mavlink::kMaxFrameLength> bytes{};
+    std::size_t length = 0;
+  };
+  struct Ack {
+    std::uint16_t command = 0;
+    std::uint8_t result = 0;
+  };
+
+  template <hal::SerialPort P>
+  void send(P& port, const Encoded& e) {
+    // A UART with a full FIFO takes bytes a few at a time: retry a bounded number of times, then
+    // count what is left rather than stall the control loop.
+    constexpr int kMaxSpins = 100'000;
+    std::size_t sent = 0;
+    for (int spin = 0; sent < e.length && spin < kMaxSpins; ++spin) {
+      sent += port.write(std::span<const std::uint8_t>(e.bytes.data() + sent, e.length - sent));
+    }
+    stats_.tx_dropped_bytes += static_cast<std::uint32_t>(e.length - sent);
+  }
+
+  void handle(const fc::mavlink::Frame& f);
+  void on_state(const fc::mavlink::Frame& f);
+  void on_sensor(const fc::mavlink::Frame& f);
+  void on_gps(const fc::mavlink::Frame& f);
+  void on_rc_channels(const fc::mavlink::Frame& f);
+  void on_rc_inputs_raw(const fc::mavlink::Frame& f);
+  void on_command(const fc::mavlink::Frame& f);
+  void reject(HilReject why);
+
+  Encoded encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed);
+  Encoded encode_heartbeat(bool armed);
+  Encoded encode_statustext(std::uint8_t severity, std::string_view text);
+  Encoded encode_failure_event(const fc::FailureEvent& e);
+  Encoded encode_named_value(std::uint64_t time_us, std::string_view name, float value);
+  Encoded encode_ack(const Ack& a);
+
+  fc::mavlink::Parser parser_;
+  fc::mavlink::FrameEncoder encoder_;
+  LocalProjection projection_;
+  fc::VehicleState state_{};
+  hal::RcFrame rc_{};
+  fc::mavlink::HilSensor sensor_{};
+  fc::mavlink::HilGps gps_{};
+  HilLinkStats stats_{};
+  HilReject last_reject_ = HilReject::None;
+  std::uint64_t last_state_us_ = 0;
+  std::uint64_t last_sensor_us_ = 0;
+  std::uint64_t next_heartbeat_us_ = 0;
+  std::array<Ack, 4> acks_{};
+  std::size_t ack_count_ = 0;
+  std::array<float, 4> last_status_{};
+  bool pending_state_ = false;
+  bool heartbeat_sent_ = false;
+  bool status_sent_ = false;
+  bool shutdown_ = false;
+};
+
+}  // namespace fw

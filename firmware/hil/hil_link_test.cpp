@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: MIT
+#include "firmware/hil/hil_link.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "firmware/hil/hil_actuator_mapping.hpp"
+#include "shared/mavlink/command_ack.hpp"
+#include "shared/mavlink/command_long.hpp"
+#include "shared/mavlink/heartbeat.hpp"
+#include "shared/mavlink/hil_actuator_controls.hpp"
+#include "shared/mavlink/hil_rc_inputs_raw.hpp"
+#include "shared/mavlink/hil_state_quaternion.hpp"
+#include "shared/mavlink/named_value_float.hpp"
+#include "shared/mavlink/rc_channels.hpp"
+#include "shared/mavlink/statustext.hpp"
+
+namespace {
+
+namespace mav = fc::mavlink;
+
+/// A serial port that keeps what is written and hands out what the test queued.
+struct FakePort {
+  std::vector<std::uint8_t> out;
+  std::vector<std::uint8_t> in;
+  std::size_t in_pos = 0;
+  std::size_t write(std::span<const std::uint8_t> b) {
+    out.insert(out.end(), b.begin(), b.end());
+    return b.size();
+  }
+  std::size_t read(std::span<std::uint8_t> b) {
+    std::size_t n = 0;
+    while (n < b.size() && in_pos < in.size()) b[n++] = in[in_pos++];
+    return n;
+  }
+  std::uint32_t dropped() const { return 0; }
+};
+static_assert(hal::SerialPort<FakePort>);
+
+template <class M>
+std::vector<std::uint8_t> frame(const M& m, mav::FrameEncoder& enc) {
+  std::array<std::uint8_t, mav::kMaxFrameLength> buf{};
+  const std::size_t n = enc.encode(m, buf);
+  return {buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n)};
+}
+
+std::vector<mav::Frame> parse(const std::vector<std::uint8_t>& bytes) {
+  mav::Parser p;
+  std::vector<mav::Frame> frames;
+  p.push(std::span<const std::uint8_t>(bytes), [&](const mav::Frame& f) { frames.push_back(f); });
+  return frames;
+}
+
+mav::HilStateQuaternion home_state() {
+  mav::HilStateQuaternion m;
+  m.time_usec = 4000;
+  m.lat = 473977418;
+  m.lon = 85455939;
+  m.alt = 488000;
+  return m;
+}
+
+class HilLinkTest : public ::testing::Test {
+ protected:
+  mav::FrameEncoder sim_{{0, 0}};
+  fw::HilLink link_;
+  bool feed(const std::vector<std::uint8_t>& b) { return link_.receive(b); }
+};
+
+TEST_F(HilLinkTest, FirstStateIsHomeAndUnitsConvert) {
+  ASSERT_TRUE(feed(frame(home_state(), sim_)));
+  EXPECT_EQ(link_.state().pos_ned, Eigen::Vector3f::Zero());
+  EXPECT_TRUE(link_.state().landed);
+
+  mav::HilStateQuaternion m = home_state();
+  m.time_usec = 8000;
+  m.lat += 1000;  // 1000 degE7 north: R * 1e-4 deg = 6371000 * 1.745329e-6 = 11.1195 m
+  m.alt += 10'000;  // 10 m up
+  // 30 deg yaw: q = (cos 15deg, 0, 0, sin 15deg)
+  m.attitude_quaternion = {0.96592583F, 0.0F, 0.0F, 0.25881905F};
+  m.rollspeed = 0.1F;
+  m.vx = 1500;   // 15 m/s north
+  m.vz = -120;   // climbing 1.2 m/s
+  m.ind_airspeed = 1480;
+  m.true_airspeed = 1510;
+  m.xacc = 1000;   // 1 g forward = 9.80665 m/s^2
+  m.zacc = -1000;
+  ASSERT_TRUE(feed(frame(m, sim_)));
+  const fc::VehicleState& s = link_.state();
+  EXPECT_EQ(s.time_us, 8000U);
+  EXPECT_NEAR(s.pos_ned.x(), 11.1195F, 1e-3F);
+  EXPECT_NEAR(s.pos_ned.y(), 0.0F, 1e-6F);
+  EXPECT_NEAR(s.pos_ned.z(), -10.0F, 1e-6F);
+  EXPECT_NEAR(s.vel_ned.x(), 15.0F, 1e-5F);
+  EXPECT_NEAR(s.vel_ned.z(), -1.2F, 1e-5F);
+  EXPECT_NEAR(s.accel_b.x(), 9.80665F, 1e-4F);
+  EXPECT_NEAR(s.accel_b.z(), -9.80665F, 1e-4F);
+  EXPECT_NEAR(s.airspeed_ias, 14.8F, 1e-5F);
+  EXPECT_NEAR(s.airspeed_tas, 15.1F, 1e-5F);
+  EXPECT_FLOAT_EQ(s.rates_b.x(), 0.1F);
+  EXPECT_NEAR(s.q_nb.w(), 0.96592583F, 1e-7F);
+  EXPECT_NEAR(s.q_nb.z(), 0.25881905F, 1e-7F);
+  EXPECT_FALSE(s.landed);
+}
+
+TEST_F(HilLinkTest, EastScalesWithCosineOfHomeLatitude) {
+  ASSERT_TRUE(feed(frame(home_state(), sim_)));
+  mav::HilStateQuaternion m = home_state();
+  m.time_usec = 8000;
+  m.lon += 1000;  // 11.1195 m * cos(47.3977418 deg) = 11.1195 * 0.676890 = 7.5266 m
+  ASSERT_TRUE(feed(frame(m, sim_)));
+  EXPECT_NEAR(link_.state().pos_ned.y(), 7.5266F, 2e-3F);
+}
+
+TEST_F(HilLinkTest, StaleAndBrokenStatesAreCountedNotUsed) {
+  ASSERT_TRUE(feed(frame(home_state(), sim_)));
+  mav::HilStateQuaternion m = home_state();
+  m.lat += 5000;
+  EXPECT_FALSE(feed(frame(m, sim_)));  // same time: stale
+  EXPECT_EQ(link_.stats().stale, 1U);
+  m.time_usec = 8000;
+  m.attitude_quaternion = {0.5F, 0.0F, 0.0F, 0.0F};  // norm 0.25
+  EXPECT_FALSE(feed(frame(m, sim_)));
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::BadQuaternion);
+  m.attitude_quaternion = {NAN, 0.0F, 0.0F, 0.0F};
+  EXPECT_FALSE(feed(frame(m, sim_)));
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::NonFinite);
+  EXPECT_EQ(link_.stats().rejected, 2U);
+  EXPECT_EQ(link_.stats().states, 1U);
+  EXPECT_EQ(link_.state().pos_ned, Eigen::Vector3f::Zero());  // still the first
+}
+
+TEST_F(HilLinkTest, RcChannelsBecomeAnRcFrame) {
+  mav::RcChannels rc;
+  rc.time_boot_ms = 12;
+  rc.chancount = 8;
+  rc.chan_raw.fill(0xFFFF);
+  for (std::size_t i = 0; i < 8; ++i) rc.chan_raw[i] = 1500;
+  rc.chan_raw[7] = 2000;
+  feed(frame(rc, sim_));
+  EXPECT_EQ(link_.rc().channel_count, 8);
+  EXPECT_EQ(link_.rc().pulse_us[7], 2000);
+  EXPECT_EQ(link_.rc().pulse_us[8], 0);
+  EXPECT_EQ(link_.rc().time_us, 12000U);
+  rc.chancount = 19;
+  feed(frame(rc, sim_));
+  EXPECT_EQ(link_.stats().rejected, 1U);
+  EXPECT_EQ(link_.stats().rc_frames, 1U);
+}
+
+TEST_F(HilLinkTest, HilRcInputsRawCountsUpToTheLastChannelInUse) {
+  mav::HilRcInputsRaw rc;
+  rc.time_usec = 5000;
+  rc.chan_raw = {1500, 1500, 1000, 1500, 0, 0, 0, 2000, 0, 0, 0, 0};
+  feed(frame(rc, sim_));
+  EXPECT_EQ(link_.rc().channel_count, 8);  // channel 8 is the last non-zero one
+  EXPECT_EQ(link_.rc().pulse_us[7], 2000);
+  EXPECT_EQ(link_.rc().pulse_us[4], 0);
+  EXPECT_EQ(link_.rc().time_us, 5000U);
+}
+
+TEST_F(HilLinkTest, GpsIsKeptAndOutOfRangeFixRejected) {
+  mav::HilGps g;
+  g.lat = 473977418;
+  g.lon = 85455939;
+  g.fix_type = 3;
+  feed(frame(g, sim_));
+  EXPECT_EQ(link_.stats().gps, 1U);
+  EXPECT_EQ(link_.gps().lat, 473977418);
+  g.lat = 950'000'000;  // 95 degrees
+  feed(frame(g, sim_));
+  EXPECT_EQ(link_.stats().gps, 1U);
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::OutOfRange);
+}
+
+TEST_F(HilLinkTest, ActuatorControlsUseTheDocumentedOrderAndRanges) {
+  FakePort port;
+  fc::ActuatorCommands c;
+  c.value = {0.25F, -0.5F, 2.0F, 0.75F, -0.125F};  // ELE out of range: clamped to 1
+  link_.send_actuators(port, 123456, c, true);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 1U);
+  const auto m = mav::decode<mav::HilActuatorControls>(frames[0]);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->time_usec, 123456U);
+  EXPECT_EQ(m->mode, 128);
+  EXPECT_EQ(m->flags, 1U);
+  EXPECT_EQ(m->controls[0], 0.25F);
+  EXPECT_EQ(m->controls[1], -0.5F);
+  EXPECT_EQ(m->controls[2], 1.0F);
+  EXPECT_EQ(m->controls[3], 0.75F);  // throttle at index 3 (PX4 HITL)
+  EXPECT_EQ(m->controls[4], -0.125F);
+  EXPECT_EQ(m->controls[5], 0.0F);
+
+  fc::ActuatorCommands back;
+  EXPECT_TRUE(fw::from_hil_controls(m->controls, back));
+  EXPECT_EQ(back.value[3], 0.75F);
+  auto bad = m->controls;
+  bad[3] = -0.5F;  // negative throttle
+  EXPECT_FALSE(fw::from_hil_controls(bad, back));
+}
+
+TEST_F(HilLinkTest, HeartbeatOncePerSecond) {
+  FakePort port;
+  link_.send_heartbeat_if_due(port, 0, false);
+  link_.send_heartbeat_if_due(port, 999'999, false);
+  link_.send_heartbeat_if_due(port, 1'000'000, true);
+  link_.send_heartbeat_if_due(port, 1'500'000, true);  // not yet: next at 2 s
+  link_.send_heartbeat_if_due(port, 10'000, true);     // 1.99 s early: still the same clock, not yet
+  link_.send_heartbeat_if_due(port, 60'000'000, true); // sent; next at 61 s
+  link_.send_heartbeat_if_due(port, 200'000, false);   // 60.8 s early: the clock base changed, at once
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 4U);
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[0])->type, 1);  // MAV_TYPE_FIXED_WING
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[1])->base_mode, 128 | 32 | 4);
+}
+
+TEST_F(HilLinkTest, ShutdownCommandIsAcknowledged) {
+  mav::CommandLong cmd;
+  cmd.command = 246;
+  cmd.param[0] = 2.0F;
+  cmd.target_system = 1;
+  feed(frame(cmd, sim_));
+  EXPECT_TRUE(link_.shutdown_requested());
+  cmd.command = 511;
+  feed(frame(cmd, sim_));
+  cmd.target_system = 7;  // someone else's
+  feed(frame(cmd, sim_));
+  FakePort port;
+  link_.send_pending_acks(port);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 2U);
+  EXPECT_EQ(mav::decode<mav::CommandAck>(frames[0])->result, 0);  // accepted
+  EXPECT_EQ(mav::decode<mav::CommandAck>(frames[1])->command, 511);
+  EXPECT_EQ(mav::decode<mav::CommandAck>(frames[1])->result, 3);  // unsupported
+  EXPECT_EQ(link_.stats().ignored, 1U);
+}
+
+TEST_F(HilLinkTest, FailureEventTextAndStatusOnChange) {
+  FakePort port;
+  fc::FailureEvent e;
+  e.transition.time_us = 61'004'000;
+  e.transition.from = 0;
+  e.transition.to = 12;
+  e.transition.mask = 0x05;
+  link_.send_failure_event(port, e);
+  link_.send_status_if_changed(port, 1000, 2, false, 12, 0x05);
+  link_.send_status_if_changed(port, 2000, 2, false, 12, 0x05);  // unchanged: nothing
+  link_.send_status_if_changed(port, 3000, 3, false, 12, 0x05);  // only MIS_IDX
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 6U);
+  const auto text = mav::decode<mav::Statustext>(frames[0]);
+  EXPECT_EQ(std::string(text->text.data()), "FAIL t_ms=61004 0->12 mask=0x05");
+  const auto mask = mav::decode<mav::NamedValueFloat>(frames[4]);
+  EXPECT_EQ(std::string(mask->name.data(), 9), "FAIL_MASK");
+  EXPECT_EQ(mask->value, 5.0F);
+  const auto idx = mav::decode<mav::NamedValueFloat>(frames[5]);
+  EXPECT_EQ(idx->value, 3.0F);
+  EXPECT_EQ(idx->time_boot_ms, 3U);
+}
+
+TEST_F(HilLinkTest, PollTicksEachStateOnce) {
+  FakePort port;
+  mav::HilStateQuaternion a = home_state();
+  mav::HilStateQuaternion b = home_state();
+  b.time_usec = 8000;
+  const auto fa = frame(a, sim_);
+  const auto fb = frame(b, sim_);
+  port.in.insert(port.in.end(), fa.begin(), fa.end());
+  port.in.insert(port.in.end(), fb.begin(), fb.end());
+  EXPECT_TRUE(link_.poll(port));
+  EXPECT_EQ(link_.state().time_us, 4000U);
+  EXPECT_TRUE(link_.poll(port));
+  EXPECT_EQ(link_.state().time_us, 8000U);
+  EXPECT_FALSE(link_.poll(port));
+}
+
+TEST(LocalProjection, RoundTripWithinTheWireQuantum) {
+  fw::LocalProjection p;
+  p.set_origin({473977418, 85455939, 488000});
+  const Eigen::Vector3d ned(812.34, -377.21, -41.5);
+  const Eigen::Vector3f back = p.to_ned(p.to_fix(ned));
+  EXPECT_NEAR(back.x(), 812.34F, 0.006F);  // half a degE7 of latitude = 0.56 cm
+  EXPECT_NEAR(back.y(), -377.21F, 0.006F);
+  EXPECT_NEAR(back.z(), -41.5F, 0.0005F);
+}
+
+}  // namespace

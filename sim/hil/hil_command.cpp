@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: MIT
+// `fwsim hil`: the simulator as the HIL peer of a firmware (QEMU's UART on TCP, or a board on a
+// serial device). Flies fw::kHilMission in lock-step, writes the same CSV log as `fwsim fly`, and
+// with --compare also flies the in-process SITL reference with the same seed and compares them.
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "firmware/hil/hil_mission.hpp"
+#include "sim/cli/command_registry.hpp"
+#include "sim/hil/hil_flight.hpp"
+#include "sim/physics/airframe_loader.hpp"
+
+namespace {
+
+struct HilOptions {
+  std::string listen = "127.0.0.1";
+  std::uint16_t port = 4560;
+  std::string serial;
+  std::uint32_t baud = 921600;
+  double accept_timeout_s = 60.0;
+  int reply_timeout_ms = 2000;
+  std::uint64_t seed = 1;
+  double duration_s = 120.0;
+  std::vector<std::string> failure_switch;
+  bool no_noise = false;
+  std::vector<double> wind{0.0, 0.0, 0.0};
+  double turbulence = 0.0;
+  std::vector<double> home{47.3977418, 8.5455939};
+  std::string log;
+  bool compare = false;
+  double track_tolerance_m = 5.0;
+  std::string sitl_log;
+  std::string capture_sent;
+  std::string capture_received;
+};
+
+std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<std::string>& specs) {
+  std::vector<hal::host::ScriptedRcInput::Window> out;
+  for (const std::string& s : specs) {
+    double on = 0.0;
+    double off = 0.0;
+    char extra = 0;
+    if (std::sscanf(s.c_str(), "%lf:%lf%c", &on, &off, &extra) != 2 || !(on >= 0.0 && off > on)) {
+      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': expected ON_S:OFF_S with 0 <= ON_S < OFF_S"};
+    }
+    out.push_back({static_cast<std::uint64_t>(on * 1e6), static_cast<std::uint64_t>(off * 1e6)});
+  }
+  return out;
+}
+
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes, const char* option) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw sim::cli::CommandError{2, std::string(option) + " '" + path + "': cannot write"};
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+void print_flight(const char* what, const sim::hil::RecordedFlight& f) {
+  const auto& s = f.summary;
+  fmt::print("{}: end {}, {:.2f} s, {:.1f} m flown, max alt {:.1f} m, mission item {} of {}{}, {} failure events\n",
+             what, sim::sitl::to_string(s.end), s.duration_s, s.distance_m, s.max_alt_m, s.mission_index,
+             fw::kHilMission.size(), s.mission_finished ? " (finished)" : "", f.failures.size());
+  for (const auto& e : f.failures) {
+    fmt::print("  failure t={:.3f} s {}->{} mask=0x{:02x}\n", static_cast<double>(e.time_ms) * 1e-3, e.from, e.to, e.mask);
+  }
+}
+
+void run_hil(const HilOptions& o) {
+  if (o.home.size() != 2 || !(o.home[0] >= -90.0 && o.home[0] <= 90.0) || !(o.home[1] >= -180.0 && o.home[1] <= 180.0)) {
+    throw sim::cli::CommandError{2, "--home: expected LAT LON in degrees within [-90, 90] and [-180, 180]"};
+  }
+  sim::sitl::Scenario sc;
+  sc.seed = o.seed;
+  sc.duration_s = o.duration_s;
+  sc.failure_switch = parse_windows(o.failure_switch);
+  sc.sensor_noise = !o.no_noise;
+  sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
+  sc.turbulence_w20_m_s = o.turbulence;
+  const sim::Airframe airframe = sim::default_airframe();
+
+  sim::hil::HilEndpointConfig cfg;
+  cfg.home = {static_cast<std::int32_t>(std::lround(o.home[0] * 1e7)), static_cast<std::int32_t>(std::lround(o.home[1] * 1e7)),
+              static_cast<std::int32_t>(std::lround(sc.home_alt_msl_m * 1e3))};
+  cfg.reply_timeout_ms = o.reply_timeout_ms;
+
+  std::unique_ptr<sim::sitl::CsvLogWriter> log;
+  std::unique_ptr<sim::sitl::CsvLogWriter> sitl_log;
+  try {
+    if (!o.log.empty()) log = std::make_unique<sim::sitl::CsvLogWriter>(o.log);
+    if (!o.sitl_log.empty()) sitl_log = std::make_unique<sim::sitl::CsvLogWriter>(o.sitl_log);
+  } catch (const std::runtime_error& e) {
+    throw sim::cli::CommandError{2, std::string("--log/--sitl-log: ") + e.what()};
+  }
+
+  sim::hil::SocketPort port;
+  try {
+    if (!o.serial.empty()) {
+      port = sim::hil::SocketPort::open_serial(o.serial, o.baud);
+      fmt::print("hil: serial {} at {} baud\n", o.serial, o.baud);
+    } else {
+      port = sim::hil::SocketPort::accept_tcp(o.listen, o.port, static_cast<int>(o.accept_timeout_s * 1000.0),
+                                              [&](std::uint16_t bound) {
+                                                fmt::print("hil: listening on {}:{}\n", o.listen, bound);
+                                                std::fflush(stdout);
+                                              });
+      fmt::print("hil: firmware connected\n");
+    }
+  } catch (const sim::hil::LinkError& e) {
+    throw sim::cli::CommandError{2, e.what()};
+  }
+  std::fflush(stdout);
+
+  std::vector<std::uint8_t> sent;
+  std::vector<std::uint8_t> received;
+  sim::hil::HilEndpoint endpoint(port, cfg);
+  endpoint.capture(o.capture_sent.empty() ? nullptr : &sent, o.capture_received.empty() ? nullptr : &received);
+  sim::hil::RecordedFlight hil;
+  try {
+    hil = sim::hil::fly_hil(endpoint, sc, airframe, log.get());
+  } catch (const std::invalid_argument& e) {
+    throw sim::cli::CommandError{2, e.what()};
+  }
+  if (!o.capture_sent.empty()) write_bytes(o.capture_sent, sent, "--capture-sent");
+  if (!o.capture_received.empty()) write_bytes(o.capture_received, received, "--capture-received");
+
+  print_flight("hil", hil);
+  const auto& st = hil.link;
+  fmt::print("hil link: {} steps, {} replies, {} timeouts, {} stale, {} rejected, {} heartbeats, {} texts; "
+             "parser {} frames, {} crc errors, {} garbage bytes\n",
+             st.steps, st.replies, st.timeouts, st.stale_replies, st.rejected_replies, st.heartbeats, st.statustexts,
+             endpoint.parser_stats().frames, endpoint.parser_stats().crc_errors, endpoint.parser_stats().garbage_bytes);
+  if (hil.link_lost) throw sim::cli::CommandError{3, "hil: the firmware stopped answering (link lost)"};
+
+  if (o.compare) {
+    const sim::hil::RecordedFlight ref = sim::hil::fly_in_process(sc, airframe, sitl_log.get());
+    print_flight("sitl", ref);
+    const sim::hil::FlightComparison c = sim::hil::compare_flights(hil, ref);
+    fmt::print("compare: {}\n", c.describe());
+    const bool ok = c.timeline_equal && c.max_track_error_m <= o.track_tolerance_m &&
+                    hil.summary.end == ref.summary.end && hil.summary.crashed == ref.summary.crashed;
+    fmt::print("compare: {} (track tolerance {:.2f} m)\n", ok ? "PASS" : "FAIL", o.track_tolerance_m);
+    if (!ok) throw sim::cli::CommandError{4, "hil: the HIL flight differs from the in-process SITL flight"};
+  }
+}
+
+const sim::cli::CommandRegistrar kHil{sim::cli::Command{
+    "hil", "Be the MAVLink HIL simulator of a firmware (TCP server or serial device), lock-step",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<HilOptions>();
+      sub.add_option("--listen", o->listen, "address to listen on")->capture_default_str();
+      sub.add_option("--port", o->port, "TCP port (PX4's convention: 4560; 0 = any free)")->capture_default_str();
+      sub.add_option("--serial", o->serial, "serial device instead of TCP (e.g. /dev/ttyUSB0)");
+      sub.add_option("--baud", o->baud, "serial rate")->capture_default_str();
+      sub.add_option("--accept-timeout", o->accept_timeout_s, "wait this long for the firmware to connect, s")
+          ->capture_default_str()->check(CLI::PositiveNumber);
+      sub.add_option("--reply-timeout", o->reply_timeout_ms, "wait this long for each actuator reply, ms")
+          ->capture_default_str()->check(CLI::PositiveNumber);
+      sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
+      sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
+      sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");
+      sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
+      sub.add_option("--wind", o->wind, "steady wind N E D, m/s")->expected(3);
+      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s")->check(CLI::NonNegativeNumber);
+      sub.add_option("--home", o->home, "home LAT LON, degrees")->expected(2);
+      sub.add_option("--log", o->log, "CSV log of the HIL flight (the `fwsim fly` format)");
+      sub.add_flag("--compare", o->compare, "also fly the in-process SITL reference and compare (exit 4 if different)");
+      sub.add_option("--track-tolerance", o->track_tolerance_m, "largest allowed track difference, m")
+          ->capture_default_str()->check(CLI::NonNegativeNumber);
+      sub.add_option("--sitl-log", o->sitl_log, "CSV log of the SITL reference (with --compare)");
+      sub.add_option("--capture-sent", o->capture_sent, "write every byte sent to the firmware to this file");
+      sub.add_option("--capture-received", o->capture_received, "write every byte received from the firmware");
+      sub.callback([o] { run_hil(*o); });
+    }}};
+
+}  // namespace

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The simulator's end of the MAVLink HIL link, as an Autopilot the lock-step SitlRunner drives
+// unchanged: each tick() sends HIL_SENSOR, HIL_GPS (5 Hz), RC_CHANNELS and, last,
+// HIL_STATE_QUATERNION stamped with the tick's time, then waits (bounded, counted) for the
+// HIL_ACTUATOR_CONTROLS with that time stamp and returns it. The autopilot's status (mission item,
+// failure mask) comes back as NAMED_VALUE_FLOAT, failure transitions as STATUSTEXT.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/hil/local_projection.hpp"
+#include "shared/mavlink/frame_encoder.hpp"
+#include "shared/mavlink/parser.hpp"
+#include "sim/hil/socket_port.hpp"
+#include "sim/physics/sensor_suite.hpp"
+#include "sim/sitl/autopilot.hpp"
+
+namespace sim::hil {
+
+struct HilEndpointConfig {
+  fw::LocalProjection::Fix home{473977418, 85455939, 0};  ///< NED origin (lat/lon degE7, alt mm MSL)
+  int reply_timeout_ms = 2000;        ///< wait for each HIL_ACTUATOR_CONTROLS (real time)
+  int first_reply_timeout_ms = 30000; ///< the first one (the firmware may still be booting)
+  std::uint64_t gps_period_us = 200'000;  ///< HIL_GPS at 5 Hz
+  int max_consecutive_timeouts = 3;   ///< then the link counts as lost
+};
+
+struct HilEndpointStats {
+  std::uint64_t steps = 0;            ///< ticks sent
+  std::uint64_t replies = 0;          ///< matching HIL_ACTUATOR_CONTROLS taken
+  std::uint64_t timeouts = 0;         ///< ticks without a reply in time (last commands held)
+  std::uint64_t stale_replies = 0;    ///< replies for an earlier tick
+  std::uint64_t rejected_replies = 0; ///< replies with a bad value (non-finite, out of range)
+  std::uint64_t heartbeats = 0;       ///< HEARTBEATs from the firmware
+  std::uint64_t statustexts = 0;
+};
+
+/// A failure transition as the firmware reported it ("FAIL t_ms=.. from->to mask=0x..").
+struct ReportedFailure {
+  std::uint64_t time_ms = 0;
+  unsigned from = 0;
+  unsigned to = 0;
+  unsigned mask = 0;
+  bool operator==(const ReportedFailure&) const = default;
+};
+
+class HilEndpoint final : public sitl::Autopilot {
+ public:
+  HilEndpoint(SocketPort& port, const HilEndpointConfig& config);
+
+  /// The sensor sample of the tick (the runner's SensorSuite, updated before each tick); without
+  /// one HIL_SENSOR and HIL_GPS are made from the exact state.
+  void attach_sensors(const SensorSample* sensors) { sensors_ = sensors; }
+  /// Copies of every byte sent and received (for the interop capture); null = none.
+  void capture(std::vector<std::uint8_t>* sent, std::vector<std::uint8_t>* received) {
+    sent_capture_ = sent;
+    received_capture_ = received;
+  }
+
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
+  sitl::AutopilotStatus status() const override { return status_; }
+
+  /// Ends the session: COMMAND_LONG MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2); true if it was acked.
+  bool shutdown(int timeout_ms = 2000);
+
+  bool link_lost() const { return consecutive_timeouts_ >= cfg_.max_consecutive_timeouts || port_.closed(); }
+  const HilEndpointStats& stats() const { return stats_; }
+  const fc::mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
+  const std::vector<ReportedFailure>& failures() const { return failures_; }
+  const std::vector<std::string>& texts() const { return texts_; }
+
+ private:
+  template <class M>
+  void send(const M& m);
+  void handle(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
+  /// Reads and handles frames until `done()` or the time-out; false on time-out.
+  bool pump(int timeout_ms, std::uint64_t now_us, bool& got_reply);
+
+  SocketPort& port_;
+  HilEndpointConfig cfg_;
+  fw::LocalProjection projection_;
+  fc::mavlink::FrameEncoder encoder_{{0, 0}};  // the simulator, as PX4's Gazebo plugin names itself
+  fc::mavlink::Parser parser_;
+  const SensorSample* sensors_ = nullptr;
+  std::vector<std::uint8_t>* sent_capture_ = nullptr;
+  std::vector<std::uint8_t>* received_capture_ = nullptr;
+  fc::ActuatorCommands commands_{};
+  sitl::AutopilotStatus status_{};
+  HilEndpointStats stats_{};
+  std::vector<ReportedFailure> failures_;
+  std::vector<std::string> texts_;
+  std::uint64_t next_gps_us_ = 0;
+  int consecutive_timeouts_ = 0;
+  bool ack_seen_ = false;
+};
+
+}  // namespace sim::hil

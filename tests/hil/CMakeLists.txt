@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: MIT
+# MAVLink HIL tests (issue 6): the simulator's endpoint against the firmware's main loop in-process
+# (socketpair), the QEMU firmware-in-the-loop flight, and node-mavlink decoding what both send.
+if(NOT FC_HOST OR NOT TARGET sim_hil)
+  return()
+endif()
+
+fc_add_test(hil_loopback_test SOURCES hil_loopback_test.cpp LIBS sim_hil fw_hil fw_app TIMEOUT 600
+            LABELS "hil")
+target_compile_definitions(hil_loopback_test PRIVATE HIL_CAPTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(hil_loopback_test PROPERTIES FIXTURES_SETUP hil_capture)
+
+# node-mavlink decodes the loopback flight's capture (both directions).
+find_program(FC_NODE node)
+set(hil_node_path ${PROJECT_SOURCE_DIR}/tests/interop/node_modules)
+if(FC_NODE)
+  add_test(NAME hil_interop_mavlink
+           COMMAND ${FC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/check_hil_mavlink.cjs
+                   ${CMAKE_CURRENT_BINARY_DIR}/hil_sent_by_sim.bin ${CMAKE_CURRENT_BINARY_DIR}/hil_sent_by_firmware.bin
+                   20 70)
+  set_tests_properties(hil_interop_mavlink PROPERTIES FIXTURES_REQUIRED hil_capture LABELS "hil;interop"
+                       TIMEOUT 120 ENVIRONMENT "NODE_PATH=${hil_node_path}")
+endif()
+
+# Firmware in the loop: QEMU runs the qemu-m7 preset's image (another build tree) against fwsim hil.
+set(FC_HIL_QEMU_IMAGE ${PROJECT_SOURCE_DIR}/build/qemu-m7/firmware/boards/mps2-an500.elf CACHE FILEPATH
+    "mps2-an500.elf (qemu-m7 preset) flown by the HIL QEMU test")
+set(FC_HIL_QEMU_PORT 14560 CACHE STRING "TCP port of the HIL QEMU test (4560 is left to a real simulator)")
+find_program(FC_QEMU_SYSTEM_ARM qemu-system-arm)
+add_test(NAME hil_qemu_flight
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_hil_qemu.sh "${FC_QEMU_SYSTEM_ARM}" ${FC_HIL_QEMU_IMAGE}
+                 $<TARGET_FILE:fwsim> "${FC_NODE}" ${CMAKE_CURRENT_SOURCE_DIR}/check_hil_mavlink.cjs
+                 ${CMAKE_CURRENT_BINARY_DIR}/qemu ${FC_HIL_QEMU_PORT} 5.0)
+set_tests_properties(hil_qemu_flight PROPERTIES LABELS "hil;qemu;firmware" TIMEOUT 900 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "NODE_PATH=${hil_node_path}")

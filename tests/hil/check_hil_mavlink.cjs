@@ -1,0 +1,197 @@
+#!/usr/bin/env node
+// SPDX-License-Identifier: MIT
+// Issue 6, HIL interop: node-mavlink (an independent decoder) decodes every frame the simulator's
+// HIL endpoint and the firmware's HIL link sent in one flight (raw captures of both directions),
+// and the fields carry what we meant, restated here from the protocol and the scenario:
+//   sim -> firmware: per 4 ms step HIL_SENSOR, RC_CHANNELS, HIL_STATE_QUATERNION with one time
+//     stamp (HIL_GPS every 200 ms), the failure switch on RC channel 8 inside the window, first state
+//     at home, a final COMMAND_LONG shutdown;
+//   firmware -> sim: one HIL_ACTUATOR_CONTROLS per state with its time stamp, controls in range in
+//     the AIL_L, AIL_R, ELE, THR, RUD layout, HEARTBEAT once per simulated second, STATUSTEXT for
+//     failure-chain steps inside the window, NAMED_VALUE_FLOAT status, the shutdown ack.
+// Usage: node check_hil_mavlink.cjs <sent_by_sim.bin> <sent_by_firmware.bin> <switch_on_s> <switch_off_s>
+'use strict';
+const fs = require('node:fs');
+const { Readable } = require('node:stream');
+
+let mavlink;
+try {
+  mavlink = require('node-mavlink');
+} catch (e) {
+  console.error('check_hil_mavlink: node-mavlink is not installed (NODE_PATH=tests/interop/node_modules; toolchain/bootstrap)');
+  process.exit(1);
+}
+const { MavLinkPacketSplitter, MavLinkPacketParser, minimal, common } = mavlink;
+const REGISTRY = { ...minimal.REGISTRY, ...common.REGISTRY };
+
+const [simFile, fwFile, onArg, offArg] = process.argv.slice(2);
+if (!simFile || !fwFile || onArg === undefined || offArg === undefined) {
+  console.error('usage: check_hil_mavlink.cjs <sent_by_sim.bin> <sent_by_firmware.bin> <switch_on_s> <switch_off_s>');
+  process.exit(2);
+}
+const ON_US = BigInt(Math.round(Number(onArg) * 1e6));
+const OFF_US = BigInt(Math.round(Number(offArg) * 1e6));
+const HOME_LAT = 473977418;  // HilEndpointConfig's default home, degE7
+const HOME_LON = 85455939;
+const STEP_US = 4000n;
+
+let failures = 0;
+const seen = new Set();
+function fail(msg) {
+  failures++;
+  if (!seen.has(msg.split(':')[0])) console.error('FAIL: ' + msg);  // first of each kind only
+  seen.add(msg.split(':')[0]);
+}
+
+function decodeAll(buffer, who) {
+  return new Promise((resolve, reject) => {
+    const splitter = new MavLinkPacketSplitter({}, { onCrcError: () => fail(`${who}: node-mavlink reports a CRC error`) });
+    const out = [];
+    Readable.from([buffer]).pipe(splitter).pipe(new MavLinkPacketParser())
+      .on('data', (p) => {
+        const clazz = REGISTRY[p.header.msgid];
+        if (!clazz) return fail(`${who}: unknown msgid ${p.header.msgid}`);
+        out.push({ name: clazz.MSG_NAME, header: p.header, len: p.buffer.length, m: p.protocol.data(p.payload, clazz) });
+      })
+      .on('end', () => {
+        if (splitter._invalidPackagesCount !== 0) fail(`${who}: ${splitter._invalidPackagesCount} invalid packets`);
+        if (splitter._unknownPackagesCount !== 0) fail(`${who}: ${splitter._unknownPackagesCount} unknown packets`);
+        const covered = out.reduce((n, p) => n + p.len, 0);
+        if (covered !== buffer.length) fail(`${who}: packets cover ${covered} of ${buffer.length} bytes`);
+        resolve(out);
+      })
+      .on('error', reject);
+  });
+}
+
+function checkSequence(who, packets) {
+  packets.forEach((p, i) => {
+    if (p.header.magic !== 0xfd) fail(`${who} v2: packet ${i} is not MAVLink v2`);
+    if (p.header.seq !== i % 256) fail(`${who} seq: packet ${i} has seq ${p.header.seq}`);
+  });
+}
+
+function checkSim(packets) {
+  checkSequence('sim', packets);
+  const allowed = new Set(['HIL_SENSOR', 'HIL_GPS', 'RC_CHANNELS', 'HIL_STATE_QUATERNION', 'COMMAND_LONG']);
+  let sensorTime = null;
+  let stepTime = null;
+  let states = 0;
+  let nextGps = 0n;
+  let switchOnSeen = false;
+  for (const { name, m } of packets) {
+    if (!allowed.has(name)) fail(`sim set: unexpected ${name}`);
+    if (name === 'HIL_SENSOR') {
+      const expect = stepTime === null ? 0n : stepTime + STEP_US;
+      if (m.timeUsec !== expect) fail(`sim HIL_SENSOR time: ${m.timeUsec}, want ${expect}`);
+      if (m.fieldsUpdated !== 0x1fff) fail(`sim HIL_SENSOR fields_updated: ${m.fieldsUpdated}`);
+      if (m.timeUsec === 0n && Math.abs(m.zacc + 9.80665) > 0.5) fail(`sim HIL_SENSOR at rest: zacc ${m.zacc}, want about -9.81`);
+      if (!(m.absPressure > 900 && m.absPressure < 1100)) fail(`sim HIL_SENSOR abs_pressure: ${m.absPressure} hPa`);
+      sensorTime = m.timeUsec;
+    } else if (name === 'HIL_GPS') {
+      if (m.timeUsec !== sensorTime || m.timeUsec < nextGps) fail(`sim HIL_GPS time: ${m.timeUsec}`);
+      if (m.timeUsec % 200000n !== 0n) fail(`sim HIL_GPS rate: at ${m.timeUsec}, want every 200 ms`);
+      nextGps = m.timeUsec + 200000n;
+      if (m.fixType !== 3 || m.satellitesVisible !== 10 || m.eph !== 30 || m.epv !== 40) fail('sim HIL_GPS fix fields');
+    } else if (name === 'RC_CHANNELS') {
+      const t = BigInt(m.timeBootMs) * 1000n;
+      if (t !== sensorTime) fail(`sim RC_CHANNELS time: ${t} us, want ${sensorTime}`);
+      const on = t >= ON_US && t < OFF_US;
+      switchOnSeen ||= on;
+      if (m.chancount !== 8) fail(`sim RC_CHANNELS chancount: ${m.chancount}`);
+      if (m.chan8Raw !== (on ? 2000 : 1000)) fail(`sim RC_CHANNELS ch8: ${m.chan8Raw} at ${t} us, want ${on ? 2000 : 1000}`);
+      if (m.chan1Raw !== 1500 || m.chan3Raw !== 1000) fail(`sim RC_CHANNELS sticks: ch1 ${m.chan1Raw} ch3 ${m.chan3Raw}`);
+      if (m.chan9Raw !== 65535 || m.chan18Raw !== 65535) fail('sim RC_CHANNELS unused channels: want 65535');
+    } else if (name === 'HIL_STATE_QUATERNION') {
+      if (m.timeUsec !== sensorTime) fail(`sim HIL_STATE_QUATERNION time: ${m.timeUsec}, want ${sensorTime}`);
+      const q = m.attitudeQuaternion;
+      const n2 = q.reduce((s, x) => s + x * x, 0);
+      if (Math.abs(n2 - 1) > 1e-5) fail(`sim HIL_STATE_QUATERNION quaternion norm^2 ${n2}`);
+      if (states === 0) {
+        if (m.lat !== HOME_LAT || m.lon !== HOME_LON) fail(`sim first state: at ${m.lat}, ${m.lon}, want home`);
+        if (m.indAirspeed !== 0 || m.vx !== 0) fail('sim first state: not at rest');
+      }
+      if (Math.abs(m.lat - HOME_LAT) > 200000 || Math.abs(m.lon - HOME_LON) > 200000) fail('sim state: more than 2 km from home');
+      stepTime = m.timeUsec;
+      states++;
+    } else if (name === 'COMMAND_LONG') {
+      if (m.command !== 246 || m._param1 !== 2 || m.targetSystem !== 1) fail(`sim COMMAND_LONG: ${JSON.stringify(m, (k, v) => typeof v === 'bigint' ? String(v) : v)}`);
+    }
+  }
+  const last = packets[packets.length - 1];
+  if (!last || last.name !== 'COMMAND_LONG') fail('sim end: the last frame is not the shutdown command');
+  if (ON_US < (stepTime ?? 0n) && !switchOnSeen) fail('sim switch: never on');
+  return { states, lastTime: stepTime };
+}
+
+function checkFirmware(packets, sim) {
+  checkSequence('firmware', packets);
+  let actuators = 0;
+  let heartbeats = 0;
+  let expectTime = 0n;
+  let failMask = null;
+  let lastMisIdx = -1;
+  let texts = 0;
+  let ackOk = false;
+  for (const { name, m, header } of packets) {
+    if (header.sysid !== 1 || header.compid !== 1) fail(`firmware address: ${header.sysid}/${header.compid}`);
+    if (name === 'HIL_ACTUATOR_CONTROLS') {
+      if (m.timeUsec !== expectTime) fail(`firmware HIL_ACTUATOR_CONTROLS time: ${m.timeUsec}, want ${expectTime}`);
+      expectTime = m.timeUsec + STEP_US;
+      if (m.flags !== 1n || m.mode !== 128) fail(`firmware HIL_ACTUATOR_CONTROLS flags/mode: ${m.flags}/${m.mode}`);
+      const c = m.controls;
+      for (const i of [0, 1, 2, 4]) if (!(c[i] >= -1 && c[i] <= 1)) fail(`firmware controls[${i}] = ${c[i]}`);
+      if (!(c[3] >= 0 && c[3] <= 1)) fail(`firmware throttle controls[3] = ${c[3]}`);
+      if (c.slice(5).some((x) => x !== 0)) fail('firmware controls[5..15]: not 0');
+      actuators++;
+    } else if (name === 'HEARTBEAT') {
+      if (m.type !== 1 || (m.baseMode & 32) === 0 || m.mavlinkVersion !== 3) fail(`firmware HEARTBEAT: type ${m.type} base_mode ${m.baseMode}`);
+      heartbeats++;
+    } else if (name === 'STATUSTEXT') {
+      const r = /^FAIL t_ms=(\d+) (\d+)->(\d+) mask=0x([0-9a-f]{2})$/.exec(m.text);
+      if (!r) { fail(`firmware STATUSTEXT text: '${m.text}'`); continue; }
+      const t = BigInt(r[1]) * 1000n;
+      if (m.severity !== 4) fail(`firmware STATUSTEXT severity ${m.severity}`);
+      if (t < ON_US || t >= OFF_US || (t - ON_US) % 1000000n !== 0n) fail(`firmware STATUSTEXT time: ${t} us outside the 1 s steps of the window`);
+      failMask = parseInt(r[4], 16);
+      texts++;
+    } else if (name === 'NAMED_VALUE_FLOAT') {
+      if (m.name === 'MIS_IDX') {
+        if (!Number.isInteger(m.value) || m.value < lastMisIdx) fail(`firmware MIS_IDX ${m.value} after ${lastMisIdx}`);
+        lastMisIdx = m.value;
+      } else if (m.name === 'FAIL_MASK') {
+        if (failMask !== null && m.value !== failMask) fail(`firmware FAIL_MASK ${m.value}, last STATUSTEXT said ${failMask}`);
+      } else if (m.name !== 'MIS_DONE' && m.name !== 'FAIL_ST') {
+        fail(`firmware NAMED_VALUE_FLOAT name '${m.name}'`);
+      }
+    } else if (name === 'COMMAND_ACK') {
+      ackOk = m.command === 246 && m.result === 0;
+    } else {
+      fail(`firmware set: unexpected ${name}`);
+    }
+  }
+  if (actuators !== sim.states) fail(`firmware replies: ${actuators} HIL_ACTUATOR_CONTROLS for ${sim.states} states`);
+  const wantHeartbeats = Number(sim.lastTime / 1000000n) + 1;
+  if (heartbeats !== wantHeartbeats) fail(`firmware HEARTBEAT count: ${heartbeats}, want ${wantHeartbeats} (1 Hz of sim time)`);
+  if (!ackOk) fail('firmware end: no COMMAND_ACK accepting the shutdown');
+  if (lastMisIdx < 1) fail('firmware MIS_IDX: the mission never advanced');
+  return { actuators, heartbeats, texts };
+}
+
+(async () => {
+  const sim = await decodeAll(fs.readFileSync(simFile), 'sim');
+  const fw = await decodeAll(fs.readFileSync(fwFile), 'firmware');
+  const s = checkSim(sim);
+  const f = checkFirmware(fw, s);
+  console.log(`node-mavlink decoded ${sim.length} frames from the simulator (${s.states} steps) and ` +
+              `${fw.length} from the firmware (${f.actuators} actuator replies, ${f.heartbeats} heartbeats, ` +
+              `${f.texts} failure texts)`);
+  if (failures > 0) {
+    console.error(`check_hil_mavlink: ${failures} failures`);
+    process.exit(1);
+  }
+  console.log('check_hil_mavlink: PASS');
+})().catch((e) => {
+  console.error(e);
+  process.exit(1);
+});

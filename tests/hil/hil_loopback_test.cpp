@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+// Issue 6, HIL test 1: the simulator's HIL endpoint <-> the firmware's real main loop
+// (fw::run_main_loop: fw::HilLink + fw::FlightApp) over a socketpair, flying fw::kHilMission with
+// the failure chain on; compared with the in-process SITL flight of the same seed.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "firmware/app/flight_app.hpp"
+#include "firmware/app/param_table.hpp"
+#include "firmware/boards/common/main_loop.hpp"
+#include "firmware/hil/hil_mission.hpp"
+#include "firmware/hil/hil_params.hpp"
+#include "sim/hil/hil_flight.hpp"
+#include "sim/sitl/flight_app_autopilot.hpp"
+#include "tests/hil/host_board.hpp"
+
+// What the board start-up provides on target: a stack to measure (none here) and the heap count.
+extern "C" {
+std::uint32_t __stack_bottom[1];
+std::uint32_t __stack_top[1];
+}
+namespace fw {
+std::uint32_t heap_requests() { return 0; }
+}  // namespace fw
+
+namespace {
+
+/// Track tolerance: the link carries position in degE7/mm, velocity and airspeed in cm/s and
+/// acceleration in mG (reference/px4-v1.10.md s. 4), and home is the first fix (on the gear, not
+/// the simulator's NED origin), so the closed loop sees a slightly different state than SITL's
+/// exact one; the tracks stay within this of each other.
+constexpr double kTrackToleranceM = 5.0;
+
+sim::sitl::Scenario scenario() {
+  sim::sitl::Scenario sc;
+  sc.seed = 7;
+  sc.duration_s = 90.0;
+  sc.failure_switch = {{20'000'000, 70'000'000}};  // failure chain on from 20 s to 70 s
+  return sc;
+}
+
+struct HilRun {
+  sim::hil::RecordedFlight flight;
+  fw::MainLoopStats firmware;
+  std::string console;
+  std::vector<std::uint8_t> sent, received;
+};
+
+HilRun fly_through_link() {
+  auto [sim_end, fw_end] = sim::hil::SocketPort::pair();
+  HilRun run;
+  hiltest::HostBoard board(fw_end);
+  std::thread firmware([&] { run.firmware = fw::run_main_loop(board); });
+  {
+    sim::hil::HilEndpoint endpoint(sim_end, sim::hil::HilEndpointConfig{});
+    endpoint.capture(&run.sent, &run.received);
+    run.flight = sim::hil::fly_hil(endpoint, scenario(), sim::default_airframe());
+  }
+  firmware.join();
+  run.console = board.console().text;
+  return run;
+}
+
+void write_file(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream f(std::string(HIL_CAPTURE_DIR) + "/" + name, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+TEST(HilSetup, FirmwareFliesWhatSitlFlies) {
+  // The HIL images' parameter changes are SITL's, and the HIL mission is valid.
+  const auto sitl = sim::sitl::sitl_param_overrides();
+  ASSERT_EQ(sitl.size(), fw::kHilParamOverrides.size());
+  for (std::size_t i = 0; i < sitl.size(); ++i) {
+    EXPECT_EQ(sitl[i].name, fw::kHilParamOverrides[i].name);
+    EXPECT_EQ(sitl[i].value, fw::kHilParamOverrides[i].value);
+  }
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set_all(fw::kHilParamOverrides).error, fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  ASSERT_TRUE(cfg.ok());
+  fw::FlightApp app(cfg.config);
+  EXPECT_TRUE(app.load_mission(fw::kHilMission).ok());
+}
+
+TEST(HilLoopback, FlightMatchesInProcessSitl) {
+  const HilRun hil = fly_through_link();
+  const sim::hil::RecordedFlight sitl = sim::hil::fly_in_process(scenario(), sim::default_airframe());
+  const sim::hil::FlightComparison c = sim::hil::compare_flights(hil.flight, sitl);
+  std::printf("%s\n", c.describe().c_str());
+  std::printf("sitl: end %s at %.2f s, mission item %zu, max alt %.1f m\n",
+              std::string(sim::sitl::to_string(sitl.summary.end)).c_str(), sitl.summary.duration_s,
+              sitl.summary.mission_index, sitl.summary.max_alt_m);
+  for (const auto& e : hil.flight.failures) {
+    std::printf("hil failure event t=%llu ms %u->%u mask=0x%02x\n", static_cast<unsigned long long>(e.time_ms),
+                e.from, e.to, e.mask);
+  }
+  std::printf("firmware: %s", hil.console.substr(hil.console.rfind("t_us=")).c_str());
+
+  // The link worked in lock-step: every tick answered, nothing rejected on either side.
+  EXPECT_FALSE(hil.flight.link_lost);
+  EXPECT_EQ(hil.flight.link.timeouts, 0U);
+  EXPECT_EQ(hil.flight.link.stale_replies, 0U);
+  EXPECT_EQ(hil.flight.link.rejected_replies, 0U);
+  EXPECT_EQ(hil.flight.link.replies, hil.flight.link.steps);
+  EXPECT_EQ(hil.firmware.hil_steps, hil.flight.link.steps);
+  EXPECT_TRUE(hil.firmware.shutdown);
+  EXPECT_GE(hil.flight.link.heartbeats, 1U);
+
+  // The flight: launched, flew the mission, the failure chain acted, same end as SITL.
+  EXPECT_TRUE(sitl.summary.mission_finished);
+  EXPECT_EQ(hil.flight.summary.end, sitl.summary.end);
+  EXPECT_GT(hil.flight.summary.max_alt_m, 20.0);
+  EXPECT_GT(sitl.failures.size(), 0U);
+  EXPECT_TRUE(c.timeline_equal) << c.describe();
+  EXPECT_EQ(hil.flight.failures, sitl.failures);
+  EXPECT_GT(c.compared_points, 5000U);
+  EXPECT_LE(c.max_track_error_m, kTrackToleranceM) << c.describe();
+
+  write_file("hil_sent_by_sim.bin", hil.sent);
+  write_file("hil_sent_by_firmware.bin", hil.received);
+}
+
+TEST(HilLoopback, LockStepMakesItRepeatable) {
+  const HilRun a = fly_through_link();
+  const HilRun b = fly_through_link();
+  ASSERT_EQ(a.flight.track.size(), b.flight.track.size());
+  for (std::size_t i = 0; i < a.flight.track.size(); ++i) {
+    ASSERT_EQ(a.flight.track[i].pos_ned, b.flight.track[i].pos_ned) << "tick " << i;
+  }
+  EXPECT_EQ(a.received, b.received);  // the firmware sent the very same bytes
+}
+
+}  // namespace

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// A fw::Board on the host for running the firmware's real main loop (fw::run_main_loop) against
+// the simulator over a socket. Its clock counts one microsecond per reading, like QEMU's
+// instruction clock: virtual, deterministic, and independent of how fast the host is.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include "firmware/boards/common/board.hpp"
+#include "shared/control/pwm_mapper.hpp"
+#include "sim/hil/socket_port.hpp"
+
+namespace hiltest {
+
+struct CountingClock {
+  mutable std::uint64_t t_us = 0;
+  std::uint64_t now_us() const { return ++t_us; }
+};
+struct CountingCycles {
+  mutable std::uint32_t n = 0;
+  std::uint32_t count() const { return ++n; }
+};
+struct StringConsole {
+  std::string text;
+  void write(std::string_view s) { text += s; }
+};
+struct MemoryPwm {
+  static constexpr std::size_t kChannels = fc::kAuxChannels;
+  std::array<std::uint16_t, kChannels> pending{};
+  std::array<std::uint16_t, kChannels> latched{};
+  std::uint64_t commits = 0;
+  void set_pulse_us(std::size_t ch, std::uint16_t us) {
+    if (ch < kChannels) pending[ch] = us;
+  }
+  void commit() {
+    latched = pending;
+    ++commits;
+  }
+};
+
+class HostBoard {
+ public:
+  static constexpr const char* kName = "host";
+  explicit HostBoard(sim::hil::SocketPort& port) : port_(port) {}
+  CountingClock& clock() { return clock_; }
+  CountingCycles& cycles() { return cycles_; }
+  StringConsole& console() { return console_; }
+  sim::hil::SocketPort& telemetry() { return port_; }
+  MemoryPwm& pwm() { return pwm_; }
+  void kick_watchdog() { ++kicks_; }
+  void idle_until_us(std::uint64_t t_us) {
+    if (clock_.t_us < t_us) clock_.t_us = t_us;
+  }
+  bool keep_running(std::uint64_t loops) const { return loops < max_loops_ && !port_.closed(); }
+
+  std::uint64_t max_loops_ = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t kicks_ = 0;
+
+ private:
+  sim::hil::SocketPort& port_;
+  CountingClock clock_;
+  CountingCycles cycles_;
+  StringConsole console_;
+  MemoryPwm pwm_;
+};
+static_assert(fw::Board<HostBoard>);
+
+}  // namespace hiltest
