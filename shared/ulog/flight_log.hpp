@@ -27,7 +27,7 @@ struct FlightLogInfo {
 ///   log.log(attitude); log.log(outputs, ActuatorOutputs::kApplied); ...
 class FlightLog {
  public:
-  static constexpr std::uint8_t kMaxRcacChannels = 4;
+  static constexpr std::uint8_t kMaxRcacChannels = 5;  ///< one per fc::RcacAxis
 
   explicit FlightLog(ByteSink sink) : writer_(sink) {}
 
@@ -56,7 +56,7 @@ class FlightLog {
     std::uint16_t local_position = 0xFFFF;
     std::array<std::uint16_t, 2> actuator_outputs{0xFFFF, 0xFFFF};
     std::uint16_t failure_state = 0xFFFF;
-    std::array<std::uint16_t, kMaxRcacChannels> rcac{0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF};
+    std::array<std::uint16_t, kMaxRcacChannels> rcac{0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF, 0xFFFF};
     std::uint16_t airspeed = 0xFFFF;
   };
 

@@ -1,21 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "sim/sitl/flight_app_autopilot.hpp"
 
-#include <array>
 #include <stdexcept>
 #include <string>
 
+#include "firmware/hil/hil_params.hpp"
+
 namespace sim::sitl {
-namespace {
 
-constexpr std::array<fc::ParamAssignment, 2> kSitlOverrides{{
-    {"LAUN_ALL_ON", 1.0F},
-    {"FW_THR_CRUISE", 0.27F},
-}};
-
-}  // namespace
-
-std::span<const fc::ParamAssignment> sitl_param_overrides() { return kSitlOverrides; }
+// One table for SITL and the HIL images, so both fly the same application.
+std::span<const fc::ParamAssignment> sitl_param_overrides() { return fw::kHilParamOverrides; }
 
 FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params, std::span<const fc::MissionItem> mission)
     : mission_(mission.begin(), mission.end()) {

@@ -146,7 +146,9 @@ function checkFirmware(packets, sim) {
       actuators++;
     } else if (name === 'HEARTBEAT') {
       if (m.type !== 1 || (m.baseMode & 32) === 0 || m.mavlinkVersion !== 3) fail(`firmware HEARTBEAT: type ${m.type} base_mode ${m.baseMode}`);
-      heartbeats++;
+      // Lock-stepped (armed) heartbeats follow sim time; disarmed ones, sent while no state arrives
+      // (before the first and after the last), follow the board's own clock and are not counted.
+      if ((m.baseMode & 128) !== 0) heartbeats++;
     } else if (name === 'STATUSTEXT') {
       const r = /^FAIL t_ms=(\d+) (\d+)->(\d+) mask=0x([0-9a-f]{2})$/.exec(m.text);
       if (!r) { fail(`firmware STATUSTEXT text: '${m.text}'`); continue; }
@@ -172,7 +174,7 @@ function checkFirmware(packets, sim) {
   }
   if (actuators !== sim.states) fail(`firmware replies: ${actuators} HIL_ACTUATOR_CONTROLS for ${sim.states} states`);
   const wantHeartbeats = Number(sim.lastTime / 1000000n) + 1;
-  if (heartbeats !== wantHeartbeats) fail(`firmware HEARTBEAT count: ${heartbeats}, want ${wantHeartbeats} (1 Hz of sim time)`);
+  if (heartbeats !== wantHeartbeats) fail(`firmware armed HEARTBEAT count: ${heartbeats}, want ${wantHeartbeats} (1 Hz of sim time)`);
   if (!ackOk) fail('firmware end: no COMMAND_ACK accepting the shutdown');
   if (lastMisIdx < 1) fail('firmware MIS_IDX: the mission never advanced');
   return { actuators, heartbeats, texts };

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: MIT
+// `fwsim experiment`: the main job. Controllers x {clean, failure} x seeds over the Hilbert plan,
+// in parallel worker processes, resumable; per-flight ULog + CSV + result, summary and report.
+#include <fmt/core.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/cli/command_registry.hpp"
+#include "sim/experiment/ensemble_runner.hpp"
+#include "sim/experiment/experiment_output.hpp"
+#include "sim/experiment/experiment_plan.hpp"
+
+namespace {
+
+namespace ex = sim::experiment;
+
+struct Options {
+  std::string output = "build/results/experiment";
+  std::string controllers;
+  std::uint32_t seeds = 0;
+  std::uint64_t first_seed = 1;
+  std::string plan;
+  double duration_s = 0.0;
+  double failure_on_s = -1.0;
+  std::vector<double> wind;
+  double turbulence = -1.0;
+  double track_rate_hz = 0.0;
+  double ulog_rate_hz = 0.0;
+  std::size_t jobs = 0;
+  std::string shard;
+  bool quick = false;
+  bool no_report = false;
+  bool no_progress = false;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+/// Creates the directory and proves it writable, or names it in the error.
+void ensure_writable(const std::filesystem::path& dir, const char* option) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir / "flights", ec);
+  if (ec) throw sim::cli::CommandError{2, fmt::format("{} '{}': cannot create: {}", option, dir.string(), ec.message())};
+  const std::filesystem::path probe = dir / fmt::format(".write-test{}", ::getpid());
+  {
+    std::ofstream f(probe);
+    if (!f) throw sim::cli::CommandError{2, fmt::format("{} '{}': not writable", option, dir.string())};
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+void run(const Options& o, const CLI::App& sub) {
+  ex::ExperimentDesign d = ex::default_design(o.quick);
+  if (sub.count("--controllers") > 0) d.controllers = split_list(o.controllers);
+  if (sub.count("--seeds") > 0) d.seed_count = o.seeds;
+  if (sub.count("--first-seed") > 0) d.first_seed = o.first_seed;
+  if (sub.count("--plan") > 0) d.plan = o.plan;
+  if (sub.count("--duration") > 0) d.duration_s = o.duration_s;
+  if (sub.count("--failure-on") > 0) d.failure_on_s = o.failure_on_s;
+  if (sub.count("--wind") > 0) d.wind_north_m_s = o.wind.at(0), d.wind_east_m_s = o.wind.at(1);
+  if (sub.count("--turbulence") > 0) d.turbulence_w20_m_s = o.turbulence;
+  if (sub.count("--track-rate") > 0) d.track_rate_hz = o.track_rate_hz;
+  if (sub.count("--ulog-rate") > 0) d.ulog_rate_hz = o.ulog_rate_hz;
+  if (const std::string bad = ex::validate(d); !bad.empty()) throw sim::cli::CommandError{2, "--" + bad};
+
+  std::optional<ex::Shard> shard;
+  if (!o.shard.empty()) {
+    shard = ex::parse_shard(o.shard);
+    if (!shard) throw sim::cli::CommandError{2, fmt::format("--shard '{}': expected K/N with 0 <= K < N, e.g. 0/4", o.shard)};
+  }
+  ex::ExperimentPlan plan;
+  try {
+    plan = ex::load_experiment_plan(d.plan);
+  } catch (const std::invalid_argument& e) {
+    throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", d.plan, e.what())};
+  }
+
+  const std::filesystem::path out = o.output;
+  ensure_writable(out, "--output");
+  try {
+    if (const std::optional<ex::ExperimentDesign> old = ex::read_design(out)) {
+      if (const std::string diff = ex::design_difference(*old, d); !diff.empty()) {
+        throw sim::cli::CommandError{2, fmt::format("--output '{}': holds a different experiment (differs in: {}); "
+                                                    "use another directory or remove it",
+                                                    out.string(), diff)};
+      }
+    } else {
+      ex::write_file_atomically(out / "experiment.json", ex::to_json(d).dump(1) + "\n");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw sim::cli::CommandError{2, fmt::format("--output '{}': {}", out.string(), e.what())};
+  }
+
+  std::vector<ex::FlightSpec> flights;
+  for (const ex::FlightSpec& f : ex::enumerate_flights(d)) {
+    if (!shard || shard->contains(f)) flights.push_back(f);
+  }
+  const std::size_t jobs = o.jobs > 0 ? o.jobs : std::max<long>(1, ::sysconf(_SC_NPROCESSORS_ONLN));
+  fmt::print(stderr, "fwsim experiment: {} flights ({} controllers x clean/failure x {} seeds{}) on {} workers -> {}\n",
+             flights.size(), d.controllers.size(), d.seed_count,
+             shard ? fmt::format(", shard {}/{}", shard->k, shard->n) : std::string(), jobs, out.string());
+  const auto t0 = std::chrono::steady_clock::now();
+  ex::EnsembleCounts c;
+  try {
+    c = ex::run_ensemble(d, flights, plan, out / "flights", jobs, !o.no_progress);
+  } catch (const std::runtime_error& e) {
+    throw sim::cli::CommandError{3, e.what()};
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("flights: {} flown, {} resumed, {} crashes, {} faults; wall time {:.1f} s\n", c.flown, c.resumed, c.crashes,
+             c.faults, wall);
+  if (shard) {
+    fmt::print("shard {}/{} done in {}; combine the shards with `fwsim merge --output DIR SHARD_DIR...`\n", shard->k,
+               shard->n, out.string());
+    return;
+  }
+  ex::ExperimentSummary s;
+  try {
+    s = ex::write_experiment_outputs(d, plan, out, o.no_report);
+  } catch (const std::exception& e) {
+    throw sim::cli::CommandError{3, e.what()};
+  }
+  fmt::print("\n{}\n", ex::summary_table(s));
+  fmt::print("summary: {} and {}\n", (out / "summary.csv").string(), (out / "summary.json").string());
+  fmt::print("flights: {}/flights/<id>.ulg (ULog), .csv (track), .json (result)\n", out.string());
+  if (!o.no_report) fmt::print("report:  {}\n", std::filesystem::absolute(out / "report" / "index.html").string());
+}
+
+const sim::cli::CommandRegistrar kExperiment{sim::cli::Command{
+    "experiment",
+    "Run the ensemble (controllers x clean/failure x seeds): logs, DTW summary and report",
+    [](CLI::App& sub) {
+      auto o = std::make_shared<Options>();
+      sub.add_option("--output,-o", o->output, "output directory (resumes a run already in it)")->capture_default_str();
+      sub.add_option("--controllers", o->controllers, "comma-separated: pid, rcac<alpha> (default pid,rcac0.5,rcac1)");
+      sub.add_option("--seeds", o->seeds, "number of seeds (default 12; --quick: 1)");
+      sub.add_option("--first-seed", o->first_seed, "first seed (default 1)");
+      sub.add_option("--plan", o->plan, "hilbert (default), rect, square, line, or a QGroundControl .plan file");
+      sub.add_option("--duration", o->duration_s, "longest flight, simulated s (default 3000; --quick: 240)");
+      sub.add_option("--failure-on", o->failure_on_s, "failure switch on from this sim time, s (default 120; --quick: 40)");
+      sub.add_option("--wind", o->wind, "steady wind N E, m/s (air velocity)")->expected(2);
+      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s (default 2)");
+      sub.add_option("--track-rate", o->track_rate_hz, "track samples per second for DTW and CSV (default 2)");
+      sub.add_option("--ulog-rate", o->ulog_rate_hz, "ULog samples per second (default 10)");
+      sub.add_option("--jobs,-j", o->jobs, "worker processes (default: all cores)");
+      sub.add_option("--shard", o->shard, "run slice K/N only (0 <= K < N); combine with fwsim merge");
+      sub.add_flag("--quick", o->quick, "tiny run for tests: 1 seed of the short 'rect' mission");
+      sub.add_flag("--no-report", o->no_report, "skip the HTML/SVG report");
+      sub.add_flag("--no-progress", o->no_progress, "no progress bar on stderr");
+      sub.callback([o, &sub] { run(*o, sub); });
+    }}};
+
+}  // namespace

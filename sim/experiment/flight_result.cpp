@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+#include "sim/experiment/flight_result.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+namespace sim::experiment {
+
+std::string_view to_string(FlightOutcome o) {
+  switch (o) {
+    case FlightOutcome::Completed: return "completed";
+    case FlightOutcome::Crash: return "crash";
+    case FlightOutcome::Fault: return "fault";
+  }
+  return "?";
+}
+
+namespace {
+// JSON has no NaN: "no value" is null.
+nlohmann::json num_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double num_from(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+FlightOutcome outcome_from(const std::string& s) {
+  for (const FlightOutcome o : {FlightOutcome::Completed, FlightOutcome::Crash, FlightOutcome::Fault}) {
+    if (to_string(o) == s) return o;
+  }
+  throw std::invalid_argument("result: field 'outcome' is '" + s + "' (completed, crash or fault)");
+}
+}  // namespace
+
+nlohmann::json to_json(const FlightResult& r) {
+  nlohmann::json timeline = nlohmann::json::array();
+  for (const TimelineEvent& e : r.timeline) timeline.push_back({e.t_s, e.state, e.mask});
+  return nlohmann::json{{"id", r.id},
+                        {"controller", r.controller},
+                        {"condition", to_string(r.condition)},
+                        {"seed", r.seed},
+                        {"failure_seed", r.failure_seed},
+                        {"outcome", to_string(r.outcome)},
+                        {"end_reason", r.end_reason},
+                        {"duration_s", r.duration_s},
+                        {"crash_time_s", num_or_null(r.crash_time_s)},
+                        {"distance_m", r.distance_m},
+                        {"mission_finished", r.mission_finished},
+                        {"mission_index", r.mission_index},
+                        {"track_points", r.track_points},
+                        {"dtw_m", num_or_null(r.dtw_m)},
+                        {"dtw_norm_m", num_or_null(r.dtw_norm_m)},
+                        {"dtw_path_length", r.dtw_path_length},
+                        {"timeline", timeline}};
+}
+
+FlightResult result_from_json(const nlohmann::json& j) {
+  FlightResult r;
+  const char* field = "";
+  try {
+    field = "id"; r.id = j.at(field).get<std::string>();
+    field = "controller"; r.controller = j.at(field).get<std::string>();
+    field = "condition";
+    const std::string cond = j.at(field).get<std::string>();
+    if (cond != "clean" && cond != "failure") throw std::invalid_argument("result: field 'condition' is '" + cond + "'");
+    r.condition = cond == "clean" ? Condition::Clean : Condition::Failure;
+    field = "seed"; r.seed = j.at(field).get<std::uint64_t>();
+    field = "failure_seed"; r.failure_seed = j.at(field).get<std::uint32_t>();
+    field = "outcome"; r.outcome = outcome_from(j.at(field).get<std::string>());
+    field = "end_reason"; r.end_reason = j.at(field).get<std::string>();
+    field = "duration_s"; r.duration_s = j.at(field).get<double>();
+    field = "crash_time_s"; r.crash_time_s = num_from(j.at(field));
+    field = "distance_m"; r.distance_m = j.at(field).get<double>();
+    field = "mission_finished"; r.mission_finished = j.at(field).get<bool>();
+    field = "mission_index"; r.mission_index = j.at(field).get<std::uint64_t>();
+    field = "track_points"; r.track_points = j.at(field).get<std::uint64_t>();
+    field = "dtw_m"; r.dtw_m = num_from(j.at(field));
+    field = "dtw_norm_m"; r.dtw_norm_m = num_from(j.at(field));
+    field = "dtw_path_length"; r.dtw_path_length = j.at(field).get<std::uint64_t>();
+    field = "timeline";
+    for (const auto& e : j.at(field)) {
+      r.timeline.push_back({e.at(0).get<double>(), e.at(1).get<std::uint8_t>(), e.at(2).get<std::uint8_t>()});
+    }
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(fmt::format("result: field '{}' missing or of the wrong type", field));
+  }
+  return r;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+  // The pid keeps concurrent writers (shards sharing a directory) off each other's temporaries.
+  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot create", tmp.string()));
+    f.write(text.data(), static_cast<std::streamsize>(text.size()));
+    f.flush();
+    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot rename into place", path.string()));
+  }
+}
+
+std::optional<FlightResult> read_result(const std::filesystem::path& path) {
+  std::ifstream f(path);
+  if (!f) return std::nullopt;
+  try {
+    return result_from_json(nlohmann::json::parse(f));
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace sim::experiment

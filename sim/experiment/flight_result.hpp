@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/experiment/experiment_design.hpp"
+
+namespace sim::experiment {
+
+/// How a flight ended, for the statistics: only Completed flights have a DTW.
+enum class FlightOutcome : std::uint8_t {
+  Completed,  ///< mission finished, touchdown or duration elapsed, no crash
+  Crash,      ///< hard ground contact: recorded with its time, counted, no DTW
+  Fault,      ///< non-finite physics, or the worker process died / exited without a result
+};
+std::string_view to_string(FlightOutcome o);
+
+/// A failure-chain transition as the report draws it.
+struct TimelineEvent {
+  double t_s = 0.0;           ///< sim time, s
+  std::uint8_t state = 0;     ///< failure table index after the transition
+  std::uint8_t mask = 0;      ///< failed actuators after (bit i = fc::Actuator i)
+};
+
+/// What one flight of the ensemble produced (flights/<id>.json; written last, atomically: its
+/// presence marks the flight complete for resume and merge).
+struct FlightResult {
+  std::string id;
+  std::string controller;
+  Condition condition = Condition::Clean;
+  std::uint64_t seed = 0;
+  std::uint32_t failure_seed = 0;      ///< FW_AF_SEED used
+  FlightOutcome outcome = FlightOutcome::Completed;
+  std::string end_reason;              ///< sim::sitl::to_string(FlightEnd) or the fault's cause
+  double duration_s = 0.0;             ///< simulated, s
+  double crash_time_s = std::numeric_limits<double>::quiet_NaN();  ///< sim time of the crash, s
+  double distance_m = 0.0;             ///< flown over the ground, m
+  bool mission_finished = false;
+  std::uint64_t mission_index = 0;
+  std::uint64_t track_points = 0;      ///< samples in the CSV track (and the DTW)
+  double dtw_m = std::numeric_limits<double>::quiet_NaN();       ///< DTW sum vs the plan, m
+  double dtw_norm_m = std::numeric_limits<double>::quiet_NaN();  ///< DTW / warping path length, m
+  std::uint64_t dtw_path_length = 0;
+  std::vector<TimelineEvent> timeline; ///< failure transitions
+};
+
+nlohmann::json to_json(const FlightResult& r);
+/// Throws std::invalid_argument naming the field.
+FlightResult result_from_json(const nlohmann::json& j);
+
+/// Writes `text` to `path` through a temporary file in the same directory and rename(2), so a
+/// reader (or a resumed run) sees either the old file or the whole new one. Throws
+/// std::runtime_error naming the file.
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+/// Reads flights/<id>.json; empty if missing or unreadable (then the flight is not complete).
+std::optional<FlightResult> read_result(const std::filesystem::path& path);
+
+}  // namespace sim::experiment

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+#include "sim/report/html_report.hpp"
+
+#include <fmt/core.h>
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/report/box_plot_figure.hpp"
+#include "sim/report/path_figure.hpp"
+#include "sim/report/svg_plot.hpp"
+#include "sim/report/timeline_figure.hpp"
+
+namespace sim::report {
+
+namespace {
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error(fmt::format("{}: cannot create", tmp.string()));
+    f << text;
+    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+struct Figure {
+  std::string stem;
+  std::string caption;
+  std::string svg;
+};
+
+}  // namespace
+
+std::filesystem::path write_report(const std::filesystem::path& dir, const ReportData& data) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the report directory", dir.string()));
+
+  std::vector<Figure> paths;
+  for (const PathPanel& p : data.panels) {
+    paths.push_back({p.file_stem, p.title + ": planned path (dashed) and flown paths, one per seed", path_figure(p)});
+  }
+  const Figure timeline{"failure_timeline",
+                        "Failure timeline: for each seed, the actuators held failed by the Markov chain after the "
+                        "switch (dashed); every controller of a seed meets this sequence (until it crashes).",
+                        timeline_figure(data.timeline, data.actuator_names, data.duration_s)};
+  std::vector<Figure> boxes;
+  for (const BoxPlotData& b : data.box_plots) {
+    boxes.push_back({b.file_stem, b.title + ". Boxes: quartiles; bar: median; whiskers: 1.5 IQR; dots: flights.",
+                     box_plot_figure(b)});
+  }
+  for (const auto* group : {&paths, &boxes}) {
+    for (const Figure& f : *group) write_text(dir / (f.stem + ".svg"), f.svg);
+  }
+  write_text(dir / (timeline.stem + ".svg"), timeline.svg);
+
+  fmt::memory_buffer h;
+  auto out = std::back_inserter(h);
+  fmt::format_to(out, R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{0}</title>
+<style>
+body {{ font-family: DejaVu Sans, Helvetica, Arial, sans-serif; margin: 24px auto; max-width: 1700px; color: #222; }}
+h1 {{ font-size: 22px; }} h2 {{ font-size: 18px; margin-top: 28px; border-bottom: 1px solid #ccc; }}
+table {{ border-collapse: collapse; font-size: 13px; }} td, th {{ border: 1px solid #bbb; padding: 3px 8px; text-align: right; }}
+th {{ background: #f0f0f0; }} td:first-child, td:nth-child(2) {{ text-align: left; }}
+figure {{ display: inline-block; margin: 8px; vertical-align: top; }} figcaption {{ font-size: 12px; max-width: 800px; }}
+</style></head><body>
+<h1>{0}</h1><p>{1}</p><ul>
+)",
+                 xml_escape(data.title), xml_escape(data.subtitle));
+  for (const std::string& l : data.design_lines) fmt::format_to(out, "<li>{}</li>\n", xml_escape(l));
+  fmt::format_to(out, "</ul>\n<h2>Summary</h2>\n<table>\n");
+  for (std::size_t r = 0; r < data.table.size(); ++r) {
+    fmt::format_to(out, "<tr>");
+    for (const std::string& c : data.table[r]) fmt::format_to(out, "<{0}>{1}</{0}>", r == 0 ? "th" : "td", xml_escape(c));
+    fmt::format_to(out, "</tr>\n");
+  }
+  fmt::format_to(out, "</table>\n<h2>DTW per configuration</h2>\n");
+  auto figure = [&](const Figure& f) {
+    fmt::format_to(out, "<figure id=\"{}\">\n{}<figcaption>{} (<a href=\"{}.svg\">{}.svg</a>)</figcaption></figure>\n", f.stem,
+                   f.svg, xml_escape(f.caption), f.stem, f.stem);
+  };
+  for (const Figure& f : boxes) figure(f);
+  fmt::format_to(out, "<h2>Failure timeline</h2>\n");
+  figure(timeline);
+  fmt::format_to(out, "<h2>Planned and flown paths</h2>\n");
+  for (const Figure& f : paths) figure(f);
+  fmt::format_to(out, "</body></html>\n");
+  const std::filesystem::path page = dir / "index.html";
+  write_text(page, fmt::to_string(h));
+  return page;
+}
+
+}  // namespace sim::report

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sim::report {
+
+/// (east, north) in metres from home: map orientation, north up.
+using EastNorth = std::pair<double, double>;
+
+struct FlownPath {
+  std::string label;  ///< e.g. "seed 3"
+  std::vector<EastNorth> points;
+  bool crashed = false;  ///< drawn with an X at its end
+};
+
+/// One panel of plan-vs-flown paths: one controller in one condition.
+struct PathPanel {
+  std::string title;
+  std::string file_stem;  ///< the separate .svg is <file_stem>.svg
+  std::vector<EastNorth> plan;
+  std::vector<FlownPath> flights;
+};
+
+/// An interval during which the failure state (set of failed actuators) was constant.
+struct FailureSpan {
+  double t0_s = 0.0;
+  double t1_s = 0.0;
+  std::uint8_t mask = 0;  ///< bit i = fc::Actuator i failed
+};
+
+/// The failure timeline of one seed (the same for every controller by design).
+struct TimelineRow {
+  std::string label;
+  double switch_on_s = 0.0;
+  double end_s = 0.0;
+  std::vector<FailureSpan> spans;
+};
+
+/// Box plot: categories (controllers) along x, one box per series (clean, failure, baseline).
+struct BoxPlotData {
+  std::string title;
+  std::string y_label;
+  std::string file_stem;
+  std::vector<std::string> categories;
+  std::vector<std::string> series;
+  std::vector<std::vector<std::vector<double>>> values;  ///< [category][series] -> sample
+};
+
+struct ReportData {
+  std::string title;
+  std::string subtitle;                   ///< the design in one line
+  std::vector<std::string> design_lines;  ///< shown as a list
+  std::vector<PathPanel> panels;
+  std::vector<TimelineRow> timeline;
+  std::vector<std::string> actuator_names;  ///< lanes of the timeline
+  double duration_s = 0.0;
+  std::vector<BoxPlotData> box_plots;
+  /// The summary table: header row then data rows (plain text cells).
+  std::vector<std::vector<std::string>> table;
+};
+
+}  // namespace sim::report

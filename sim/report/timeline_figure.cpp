@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: MIT
+#include "sim/report/timeline_figure.hpp"
+
+#include <algorithm>
+
+#include "sim/report/svg_plot.hpp"
+
+namespace sim::report {
+
+std::string timeline_figure(const std::vector<TimelineRow>& rows, const std::vector<std::string>& actuator_names,
+                            double duration_s) {
+  const double lanes = static_cast<double>(std::max<std::size_t>(1, actuator_names.size()));
+  const double block = lanes + 1.0;  // one empty lane between seeds
+  const double n = static_cast<double>(std::max<std::size_t>(1, rows.size()));
+  const double height = std::max(220.0, 95.0 + 11.0 * block * n);
+  SvgPlot plot(1100, height);
+  plot.set_margins(150, 210, 40, 55);
+  plot.set_ranges(0.0, duration_s, 0.0, block * n - 1.0);
+  // y grows downwards in rows: row r lane k occupies [top - (r block + k) - 1, top - (r block + k)].
+  const double top = block * n - 1.0;
+  plot.axes("simulated time (s)", "", nullptr, false);
+  plot.title("Failure timeline per seed (the same for every controller)");
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const TimelineRow& row = rows[r];
+    const double base = top - block * static_cast<double>(r);
+    for (std::size_t k = 0; k < actuator_names.size(); ++k) {
+      const double y1 = base - static_cast<double>(k);
+      plot.rect(0.0, y1 - 0.9, row.end_s, y1 - 0.1, "#f2f2f2");
+      for (const FailureSpan& s : row.spans) {
+        if ((s.mask & (1U << k)) != 0) plot.rect(s.t0_s, y1 - 0.9, s.t1_s, y1 - 0.1, palette(k));
+      }
+      plot.text_px(plot.px(0.0) - 6, plot.py(y1 - 0.5) + 4, actuator_names[k], 10, "end");
+    }
+    plot.line(row.switch_on_s, base + 0.1, row.switch_on_s, base - lanes - 0.1, "#000", 1.2, "3,2");
+    plot.text_px(plot.px(0.0) - 60, plot.py(base - lanes / 2.0) + 4, row.label, 12, "end", true);
+  }
+  std::vector<SvgPlot::LegendEntry> legend;
+  for (std::size_t k = 0; k < actuator_names.size(); ++k) legend.push_back({actuator_names[k] + " failed", std::string(palette(k)), "", true});
+  legend.push_back({"switch on (RC ch 8)", "#000", "3,2", false});
+  legend.push_back({"flight (no failure)", "#f2f2f2", "", true});
+  plot.legend(legend, SvgPlot::LegendPlace::OutsideRight);
+  return plot.str();
+}
+
+}  // namespace sim::report

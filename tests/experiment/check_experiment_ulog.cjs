@@ -1,0 +1,126 @@
+#!/usr/bin/env node
+// SPDX-License-Identifier: MIT
+// Reads every ULog an experiment wrote with the independent reader @foxglove/ulog and checks it
+// against what the flight says elsewhere: the topics and instances we subscribe, parameters that
+// make the controller (FW_RCAC_EN, FW_RCAC_*_ALF) and the failure sequence (FW_AF_SEED), position
+// samples equal to the CSV track at the same timestamps, failure_state samples for every failure
+// transition in the result, and one text message per transition.
+// Usage: node check_experiment_ulog.cjs <experiment output dir>
+'use strict';
+const path = require('node:path');
+const fs = require('node:fs');
+
+const interop = path.join(__dirname, '..', 'interop', 'node_modules');
+let ULog, MessageType, FileReader;
+try {
+  ({ ULog, MessageType } = require(path.join(interop, '@foxglove/ulog')));
+  ({ FileReader } = require(path.join(interop, '@foxglove/ulog/node')));
+} catch (e) {
+  console.error('check_experiment_ulog: @foxglove/ulog is not installed; run toolchain/bootstrap (npm ci in tests/interop)');
+  process.exit(1);
+}
+
+const dir = process.argv[2];
+if (!dir) {
+  console.error('usage: check_experiment_ulog.cjs <experiment output dir>');
+  process.exit(2);
+}
+let failures = 0;
+const fail = (m) => { failures++; console.error('FAIL: ' + m); };
+
+const TOPICS = ['vehicle_attitude/0', 'vehicle_attitude_setpoint/0', 'vehicle_local_position/0', 'airspeed/0',
+  'actuator_outputs/0', 'actuator_outputs/1', 'failure_state/0',
+  'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
+
+function readCsv(file) {
+  const lines = fs.readFileSync(file, 'utf8').trim().split('\n').slice(1);
+  return lines.map((l) => l.split(',').map(Number));
+}
+
+(async () => {
+  const flights = path.join(dir, 'flights');
+  const logs = fs.readdirSync(flights).filter((f) => f.endsWith('.ulg')).sort();
+  if (logs.length === 0) fail(`no .ulg files in ${flights}`);
+  let samples = 0;
+  for (const name of logs) {
+    const id = name.slice(0, -4);
+    const result = JSON.parse(fs.readFileSync(path.join(flights, id + '.json'), 'utf8'));
+    const track = readCsv(path.join(flights, id + '.csv'));
+    const ulog = new ULog(new FileReader(path.join(flights, name)));
+    await ulog.open();
+    const h = ulog.header;
+    const param = (p) => (h.parameters.get(p) ? h.parameters.get(p).value : undefined);
+    const rcac = result.controller !== 'pid';
+    if (param('FW_RCAC_EN') !== (rcac ? 1 : 0)) fail(`${id}: FW_RCAC_EN = ${param('FW_RCAC_EN')}`);
+    if (rcac) {
+      const alpha = Number(result.controller.slice(4));
+      for (const ch of ['PTCH', 'ROLL', 'PR', 'RR', 'YR']) {
+        const v = param(`FW_RCAC_${ch}_ALF`);
+        if (Math.abs(v - alpha) > 1e-6) fail(`${id}: FW_RCAC_${ch}_ALF = ${v}, want ${alpha}`);
+      }
+    }
+    if (param('FW_AF_SEED') !== result.failure_seed) fail(`${id}: FW_AF_SEED = ${param('FW_AF_SEED')}, want ${result.failure_seed}`);
+    if (h.information.get('sys_name') !== 'fwfail') fail(`${id}: sys_name ${h.information.get('sys_name')}`);
+
+    const keyOf = new Map();
+    for (const [mid, sub] of ulog.subscriptions) keyOf.set(mid, `${sub.name}/${sub.multiId}`);
+    const subs = [...keyOf.values()].sort();
+    for (const t of TOPICS) if (!subs.includes(t)) fail(`${id}: no subscription ${t}`);
+
+    const count = new Map();
+    const pos = new Map();  // timestamp (us) -> [x, y, z]
+    const failureStates = [];
+    const texts = [];
+    const applied = [];
+    for await (const msg of ulog.readMessages()) {
+      if (msg.type === MessageType.Log) { texts.push(msg); continue; }
+      if (msg.type !== MessageType.Data) continue;
+      const key = keyOf.get(msg.msgId);
+      count.set(key, (count.get(key) || 0) + 1);
+      samples++;
+      const v = msg.value;
+      if (key === 'vehicle_local_position/0') pos.set(v.timestamp, [v.x, v.y, v.z]);
+      if (key === 'failure_state/0') failureStates.push(v);
+      if (key === 'actuator_outputs/1') applied.push(v);
+    }
+    for (const t of TOPICS) if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
+    // ULog at 10 Hz over the flight.
+    const want = Math.floor(result.duration_s * 10);
+    const got = count.get('vehicle_local_position/0') || 0;
+    if (Math.abs(got - want) > 2) fail(`${id}: ${got} position samples, want about ${want}`);
+    // Track rows (2 Hz) fall on ULog sample times (10 Hz): same position to the CSV's mm.
+    let matched = 0;
+    for (const [t, n, e, alt] of track) {
+      const p = pos.get(BigInt(Math.round(t * 1e6)));
+      if (!p) continue;
+      matched++;
+      if (Math.abs(p[0] - n) > 2e-3 + 1e-6 * Math.abs(n) || Math.abs(p[1] - e) > 2e-3 + 1e-6 * Math.abs(e) ||
+          Math.abs(-p[2] - alt) > 2e-3 + 1e-6 * Math.abs(alt)) {
+        fail(`${id}: position at ${t} s: ulog ${p}, csv ${n},${e},${alt}`);
+        break;
+      }
+    }
+    if (matched < track.length - 2) fail(`${id}: only ${matched} of ${track.length} track rows found in the ULog`);
+    // Every transition of the result is a failure_state sample with its time and mask, and a text.
+    for (const ev of result.timeline) {
+      const t = BigInt(Math.round(ev[0] * 1e6));
+      if (!failureStates.some((f) => f.timestamp === t && f.failed_mask === ev[2] && f.state_index === ev[1])) {
+        fail(`${id}: no failure_state sample for the transition at ${ev[0]} s to state ${ev[1]}`);
+      }
+    }
+    const transitionTexts = texts.filter((m) => m.message.startsWith('failure: state'));
+    if (transitionTexts.length !== result.timeline.length) {
+      fail(`${id}: ${transitionTexts.length} transition messages, result has ${result.timeline.length}`);
+    }
+    if (result.condition === 'clean' && failureStates.some((f) => f.failed_mask !== 0)) fail(`${id}: clean flight with a failure`);
+    if (applied.some((a) => a.noutputs !== 5 || a.output.length !== 5)) fail(`${id}: actuator_outputs not 5 wide`);
+  }
+  if (failures > 0) {
+    console.error(`check_experiment_ulog: ${failures} failure(s)`);
+    process.exit(1);
+  }
+  console.log(`check_experiment_ulog: @foxglove/ulog read ${logs.length} flight logs (${samples} samples); topics, parameters, positions and failure events match`);
+})().catch((e) => {
+  console.error('check_experiment_ulog: ' + (e && e.stack ? e.stack : e));
+  process.exit(1);
+});

@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# End to end: a tiny experiment (`--quick`), its outputs, resume, a worker that dies, bad input.
+# Usage: quick_experiment_test.sh <fwsim> <work dir>
+set -euo pipefail
+fwsim=$1
+work=$2
+out="$work/quick"
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$fwsim" experiment --quick --output "$out" --jobs 2 --no-progress > "$work/run1.txt"
+cat "$work/run1.txt"
+for f in experiment.json summary.json summary.csv flights.csv report/index.html report/failure_timeline.svg \
+         report/box_dtw_norm.svg report/box_dtw.svg report/paths_pid_clean.svg report/paths_rcac1_failure.svg; do
+  [ -s "$out/$f" ] || fail "missing $out/$f"
+done
+n=0
+for c in pid rcac0.5 rcac1; do
+  for k in clean failure; do
+    for ext in ulg csv json; do
+      [ -s "$out/flights/${c}_${k}_s1.$ext" ] || fail "missing flights/${c}_${k}_s1.$ext"
+      n=$((n + 1))
+    done
+  done
+done
+[ "$n" -eq 18 ] || fail "expected 18 flight files"
+ls "$out/flights" | grep -q tmp && fail "temporary files left in flights/"
+grep -q "report:" "$work/run1.txt" || fail "no report path printed"
+grep -q "^pid " "$work/run1.txt" || fail "no summary table printed"
+# 6 configurations + 3 baselines + header.
+[ "$(wc -l < "$out/summary.csv")" -eq 10 ] || fail "summary.csv should have 10 lines"
+grep -q '"timeline_mismatches": \[\]' "$out/summary.json" || fail "failure timelines differ between controllers"
+
+# Resume: nothing left to fly, the same summary.
+cp "$out/summary.json" "$work/summary1.json"
+"$fwsim" experiment --quick --output "$out" --no-progress --no-report > "$work/run2.txt"
+grep -q "0 flown, 6 resumed" "$work/run2.txt" || fail "resume did not skip the complete flights: $(cat "$work/run2.txt")"
+cmp -s "$out/summary.json" "$work/summary1.json" || fail "resumed summary differs"
+
+# An interrupted flight (no result) is flown again; its result matches the first run's.
+cp "$out/flights/rcac1_failure_s1.json" "$work/r1.json"
+rm "$out/flights/rcac1_failure_s1.json"
+"$fwsim" experiment --quick --output "$out" --no-progress --no-report > "$work/run3.txt"
+grep -q "1 flown, 5 resumed" "$work/run3.txt" || fail "resume did not re-fly the incomplete flight"
+cmp -s "$out/flights/rcac1_failure_s1.json" "$work/r1.json" || fail "re-flown flight differs (not deterministic)"
+
+# A worker that dies is recorded as a fault, not dropped.
+(
+  "$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \
+    > "$work/run4.txt" 2>&1 &
+  parent=$!
+  for _ in $(seq 1 200); do
+    child=$(pgrep -P "$parent" | head -1 || true)
+    [ -n "$child" ] && break
+    sleep 0.05
+  done
+  [ -n "$child" ] || fail "no worker process seen"
+  kill -KILL "$child"
+  wait "$parent"
+)
+grep -q '"outcome": "fault"' "$work/killed/flights/pid_clean_s1.json" || fail "killed worker not recorded as a fault"
+grep -q "signal 9" "$work/killed/flights/pid_clean_s1.json" || fail "fault does not name the signal"
+grep -q "pid,clean,1,0,0,1," "$work/killed/summary.csv" || fail "fault not counted in the summary"
+
+# Bad input: exit status 2 and a message naming the input.
+expect_bad() {
+  local what=$1
+  shift
+  set +e
+  "$fwsim" experiment --no-progress "$@" > "$work/bad.txt" 2>&1
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || fail "$* : exit $rc, want 2"
+  grep -q -- "$what" "$work/bad.txt" || fail "$* : message lacks '$what': $(cat "$work/bad.txt")"
+}
+expect_bad "unknown controller 'lqr'" --quick --controllers pid,lqr --output "$work/bad1"
+expect_bad "--shard '3/2'" --quick --shard 3/2 --output "$work/bad2"
+expect_bad "--shard 'x'" --quick --shard x --output "$work/bad2"
+expect_bad "/nonexistent/plan.plan" --quick --plan /nonexistent/plan.plan --output "$work/bad3"
+expect_bad "--output '/proc/fwsim-out'" --quick --output /proc/fwsim-out
+expect_bad "holds a different experiment" --quick --seeds 2 --output "$out"
+echo "quick experiment: outputs, resume, fault recording and bad input all as expected"
