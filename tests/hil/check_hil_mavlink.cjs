@@ -174,7 +174,10 @@ function checkFirmware(packets, sim) {
   }
   if (actuators !== sim.states) fail(`firmware replies: ${actuators} HIL_ACTUATOR_CONTROLS for ${sim.states} states`);
   const wantHeartbeats = Number(sim.lastTime / 1000000n) + 1;
-  if (heartbeats !== wantHeartbeats) fail(`firmware armed HEARTBEAT count: ${heartbeats}, want ${wantHeartbeats} (1 Hz of sim time)`);
+  // One per second of sim time; the first second's may go out disarmed, before the first state.
+  if (heartbeats < wantHeartbeats - 1 || heartbeats > wantHeartbeats) {
+    fail(`firmware armed HEARTBEAT count: ${heartbeats}, want ${wantHeartbeats - 1}..${wantHeartbeats} (1 Hz of sim time)`);
+  }
   if (!ackOk) fail('firmware end: no COMMAND_ACK accepting the shutdown');
   if (lastMisIdx < 1) fail('firmware MIS_IDX: the mission never advanced');
   return { actuators, heartbeats, texts };
