@@ -17,12 +17,17 @@ bool finite(const fc::VehicleState& s) {
          std::isfinite(s.airspeed_tas);
 }
 
-float clamp_unit(float v) { return std::clamp(v, -1.0F, 1.0F); }
+float clamp_unit(float v) {
+  return std::clamp(v, -1.0F, 1.0F);
+}
 
 /// Seconds between two ticks; a clock that did not advance (or went back) counts as one base tick.
 float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nominal_us) {
   const std::uint64_t d = now_us > then_us ? now_us - then_us : nominal_us;
-  return static_cast<float>(d) * kUsToS;
+  // Through 32 bits (over an hour is "very late" either way): a 64-bit integer to float is a
+  // library call on the Cortex-M7, a 32-bit one a single instruction.
+  constexpr std::uint64_t kMaxUs = 0xFFFF'FFFFU;
+  return static_cast<float>(static_cast<std::uint32_t>(d < kMaxUs ? d : kMaxUs)) * kUsToS;
 }
 
 }  // namespace
@@ -52,33 +57,38 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
     // A corrupt state must not reach the integrators: hold the last commands, count it.
     ++status_.nonfinite_state_count;
   } else {
+    // One attitude conversion per tick, shared by both controllers.
+    const fc::AttitudeSolution att = fc::attitude_solution(state.q_nb);
     if (fc::due(fc::Stage::PositionControl, tick) || !started_) {
       const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
       const ScopedCost c(counter(Task::Position), cost_);
-      status_.attitude_sp = position_.update(state, dt_pos);
-      status_.position = position_.status();
+      status_.attitude_sp = position_.update(state, att, dt_pos);
       last_position_us_ = now_us;
     }
-    run_attitude(state, dt_s);
+    run_attitude(state, att, dt_s);
   }
 
   // The injector sits after the mixer, before the outputs, and runs on every tick (also on a
   // rejected state) so that the switch acts at once.
-  const std::span<const std::uint16_t> channels(rc.pulse_us.data(),
-                                                std::min<std::size_t>(rc.channel_count,
-                                                                      rc.pulse_us.size()));
+  const std::span<const std::uint16_t> channels(
+      rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
   {
-    const ScopedCost c(counter(Task::Failure), cost_);
-    status_.output = failure_.tick(now_us, channels, status_.commanded);
+    const ScopedCost c(counter(Task::FailureChain), cost_);
+    failure_.decide(now_us, channels);
+  }
+  {
+    const ScopedCost c(counter(Task::Injector), cost_);
+    status_.output = failure_.inject(status_.commanded);
   }
   status_.failure_state = failure_.state();
   status_.failure_mask = failure_.mask();
-  status_.failure_event = failure_.event();
+  // The event is some 70 bytes and nearly always empty: copy only when there is or was one.
+  if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
   const std::size_t sw = config_.failure.rc_channel;
-  status_.failure_switch = sw >= 1 && sw <= channels.size() &&
-                           channels[sw - 1] > config_.failure.rc_threshold_us;
+  status_.failure_switch =
+      sw >= 1 && sw <= channels.size() && channels[sw - 1] > config_.failure.rc_threshold_us;
 
   last_tick_us_ = now_us;
   started_ = true;
@@ -86,9 +96,10 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
   return status_.output;
 }
 
-void FlightApp::run_attitude(const fc::VehicleState& state, float dt_s) {
+void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att,
+                             float dt_s) {
   using fc::RcacAxis;
-  const fc::AttitudeMeasurement m = fc::attitude_measurement(state);
+  const fc::AttitudeMeasurement m = fc::attitude_measurement(state, att);
   const fc::PositionControlOutput& p = status_.attitude_sp;
   const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp, p.reset_integrals,
                                 true};
@@ -116,13 +127,13 @@ void FlightApp::run_attitude(const fc::VehicleState& state, float dt_s) {
   timed(law_total, [&] {
     a = attitude_.angle_step(sp, m, {ua.u_phi, ua.u_theta});
     // Rate loops (paper eq. rcacacc): out = alpha * PID + u_omega.
-    r = attitude_.rate_step(a.body_rate_sp, sp, m, dt_s);
+    r = attitude_.rate_step(a.body_rate_sp, sp, m, a.airspeed, dt_s);
   });
   fc::ControlDemand u = r.pid;
   timed(rcac_total, [&] {
     const fc::RateAugment ur =
-        rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(),
-                        a.body_rate_sp.y(), r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
+        rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(), a.body_rate_sp.y(),
+                        r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
     u.roll = clamp_unit(rcac_.mix(RcacAxis::RollRate, r.pid.roll, ur.u_p));
     u.pitch = clamp_unit(rcac_.mix(RcacAxis::PitchRate, r.pid.pitch, ur.u_q));
     u.yaw = clamp_unit(rcac_.mix(RcacAxis::YawRate, r.pid.yaw, ur.u_r));
@@ -141,9 +152,6 @@ void FlightApp::run_attitude(const fc::VehicleState& state, float dt_s) {
   status_.body_rate_sp = a.body_rate_sp;
   status_.pid = r.pid;
   status_.rcac_active = adapt;
-  for (std::size_t i = 0; i < fc::kRcacAxisCount; ++i) {
-    status_.rcac[i] = rcac_.log(static_cast<RcacAxis>(i));
-  }
 }
 
 }  // namespace fw

@@ -40,19 +40,26 @@ class FlightApp {
                             const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
+  /// L1 / TECS / mission internals after the last position-control tick, built on request (the
+  /// struct is large: the 50 Hz tick does not pay for it).
+  fc::PositionControlStatus position_status() const { return position_.status(); }
 
-  /// Counts each task's cost with the board's counter (DWT cycles, QEMU instructions); off by default.
+  /// Counts each task's cost with the board's counter (DWT cycles, QEMU instructions); off by
+  /// default.
   void set_cost_reader(CostReader read) { cost_ = read; }
   const PerfCounter& perf(Task t) const { return perf_[static_cast<std::size_t>(t)]; }
   const AppConfig& config() const { return config_; }
   const fc::FailureSystem& failure() const { return failure_; }
+  /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
+  /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
+  fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
   /// Replays a recorded failure timeline instead of sampling (storage owned by the caller).
   fc::TimelineError set_failure_replay(std::span<const fc::FailureTimelineEntry> timeline) {
     return failure_.set_replay(timeline);
   }
 
  private:
-  void run_attitude(const fc::VehicleState& state, float dt_s);
+  void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s);
   PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;

@@ -155,7 +155,8 @@ TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
   EXPECT_EQ(a.app.perf(fw::Task::Attitude).count(), 10U);
   EXPECT_EQ(a.app.perf(fw::Task::Rcac).count(), 10U);
   EXPECT_EQ(a.app.perf(fw::Task::Mixer).count(), 10U);
-  EXPECT_EQ(a.app.perf(fw::Task::Failure).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::FailureChain).count(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Injector).count(), 10U);
   EXPECT_EQ(a.app.perf(fw::Task::Position).count(), 2U);  // ticks 0 and 5
   // RCAC: two timed stages of one read pair each = 2 x 10; attitude: two stages = 2 x 10.
   EXPECT_EQ(a.app.perf(fw::Task::Rcac).max(), 20U);

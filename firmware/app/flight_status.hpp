@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
-#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -9,8 +8,6 @@
 #include "shared/core/actuator.hpp"
 #include "shared/core/control_demand.hpp"
 #include "shared/failure/failure_event.hpp"
-#include "shared/rcac/rcac_axis.hpp"
-#include "shared/rcac/rcac_log_record.hpp"
 
 namespace fw {
 
@@ -19,7 +16,6 @@ struct FlightStatus {
   std::uint64_t tick = 0;     ///< base ticks since start
   std::uint64_t time_us = 0;  ///< time of the tick
   fc::PositionControlOutput attitude_sp{};    ///< from position control (50 Hz, held between)
-  fc::PositionControlStatus position{};       ///< L1/TECS/mission internals
   Eigen::Vector3f euler_rate_sp = Eigen::Vector3f::Zero();  ///< rad/s, incl. RCAC angle terms
   Eigen::Vector3f body_rate_sp = Eigen::Vector3f::Zero();   ///< rad/s FRD, after limits
   fc::ControlDemand pid{};      ///< rate-loop PID outputs
@@ -30,8 +26,7 @@ struct FlightStatus {
   std::uint8_t failure_mask = 0;     ///< bit i = actuator i failed
   bool failure_switch = false;       ///< RC switch as seen this tick
   std::optional<fc::FailureEvent> failure_event{};  ///< a transition happened this tick
-  bool rcac_active = false;
-  std::array<fc::RcacLogRecord, fc::kRcacAxisCount> rcac{};
+  bool rcac_active = false;  ///< RCAC adapting this tick (per-channel records: FlightApp::rcac_log)
   std::uint32_t nonfinite_state_count = 0;  ///< ticks whose state input was rejected
 };
 

@@ -9,15 +9,18 @@ namespace fw {
 
 /// Tasks of the flight application whose cost is counted (PerfCounter per task).
 enum class Task : std::uint8_t {
-  Tick = 0,         ///< the whole 250 Hz tick
-  Position = 1,     ///< L1 + TECS + mission (50 Hz ticks only)
-  Attitude = 2,     ///< angle P + rate PI/FF (PX4 laws) and trims
-  Rcac = 3,         ///< all five RCAC channels
-  Mixer = 4,        ///< roll/pitch/yaw/throttle -> actuators
-  Failure = 5,      ///< Markov chain decision + injector (fc::FailureSystem::tick)
-  MavlinkParse = 6, ///< fc::mavlink::Parser, per byte received (counted by the board's link, not by FlightApp)
+  Tick = 0,      ///< the whole 250 Hz tick
+  Position = 1,  ///< L1 + TECS + mission (50 Hz ticks only)
+  Attitude = 2,  ///< angle P + rate PI/FF (PX4 laws) and trims
+  Rcac = 3,      ///< all five RCAC channels
+  Mixer = 4,     ///< roll/pitch/yaw/throttle -> actuators
+  FailureChain =
+      5,         ///< the Markov chain's decision (switch, step when due: fc::FailureSystem::decide)
+  Injector = 6,  ///< failure effects on the actuator commands (fc::FailureSystem::inject)
+  MavlinkParse = 7,  ///< fc::mavlink::Parser, per byte received (counted by the board's link, not
+                     ///< by FlightApp)
 };
-inline constexpr std::size_t kTaskCount = 7;
+inline constexpr std::size_t kTaskCount = 8;
 
 struct TaskBudget {
   Task task;
@@ -35,10 +38,11 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Attitude, "attitude_rate", 1200},
     {Task::Rcac, "rcac", 2500},
     {Task::Mixer, "mixer", 300},
-    // Chain step (<= 200) and injector (<= 200) run as one call of fc::FailureSystem::tick.
-    {Task::Failure, "failure_chain+injector", 400},
-    // Per byte, as the mean over one frame (a frame's cost / its length): the counter's 40-instruction
-    // resolution cannot time one byte. Starting budget of ours (issue 8 names the task, no number).
+    {Task::FailureChain, "failure_chain", 200},
+    {Task::Injector, "injector", 200},
+    // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
+    // 40-instruction resolution cannot time one byte. Starting budget of ours (issue 8 names the
+    // task, no number).
     {Task::MavlinkParse, "mavlink_parse_byte", 150},
 }};
 
@@ -52,6 +56,8 @@ constexpr bool budgets_valid() {
 }
 static_assert(budgets_valid(), "indexed by Task, every budget set");
 
-constexpr const TaskBudget& budget_of(Task t) { return kTaskBudgets[static_cast<std::size_t>(t)]; }
+constexpr const TaskBudget& budget_of(Task t) {
+  return kTaskBudgets[static_cast<std::size_t>(t)];
+}
 
 }  // namespace fw

@@ -33,7 +33,7 @@ namespace {
 constexpr int kExitOverBudget = 1;
 constexpr int kExitBadInput = 2;
 
-std::uint32_t read_instructions() { return fw::Mps2An500Board::clock_instance().count(); }
+std::uint32_t read_instructions() { return fw::Mps2An500Board::kCostCounter.count(); }
 
 int fail(fw::Mps2An500Board& board, std::string_view what, std::string_view why) {
   fw::TextBuffer<200> line;
@@ -135,7 +135,7 @@ int fw::app_main() {
     if (st.failure_event) ++failure_events;
     max_failed = std::max<std::uint32_t>(max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
     const float dt_s = records == 0 ? 0.004F : static_cast<float>(rec.now_us - last_us) * 1e-6F;
-    bench.on_tick(rec.state, st, app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
+    bench.on_tick(rec.state, st, app.position_status(), app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
     last_us = rec.now_us;
 
     // The MAVLink parser on the frame that carried this state: cost per byte of the frame.

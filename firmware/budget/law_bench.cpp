@@ -7,7 +7,9 @@ namespace fw {
 namespace {
 
 // Keeps the compiler from hoisting work across the counter reads or dropping unused results.
-inline void barrier() { asm volatile("" ::: "memory"); }
+inline void barrier() {
+  asm volatile("" ::: "memory");
+}
 template <class T>
 inline void keep(const T& v) {
   asm volatile("" : : "r"(&v) : "memory");
@@ -16,9 +18,13 @@ inline void keep(const T& v) {
 }  // namespace
 
 LawBench::LawBench(const AppConfig& config)
-    : config_(config), attitude_(config.attitude), l1_(config.position.l1), tecs_(config.position.tecs) {}
+    : config_(config),
+      attitude_(config.attitude),
+      l1_(config.position.l1),
+      tecs_(config.position.tecs) {}
 
-void LawBench::on_tick(const fc::VehicleState& state, const FlightStatus& status, bool position_tick, float dt_s,
+void LawBench::on_tick(const fc::VehicleState& state, const FlightStatus& status,
+                       const fc::PositionControlStatus& position, bool position_tick, float dt_s,
                        CostReader read) {
   if (read == nullptr) return;
   {
@@ -30,18 +36,22 @@ void LawBench::on_tick(const fc::VehicleState& state, const FlightStatus& status
 
   const fc::AttitudeMeasurement m = fc::attitude_measurement(state);
   const fc::PositionControlOutput& p = status.attitude_sp;
-  const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp, p.reset_integrals, true};
+  const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp, p.reset_integrals,
+                                true};
   {
     const std::uint32_t t0 = read();
     barrier();
-    const fc::ControlDemand u = attitude_.update(sp, m, dt_s);
-    keep(u);
+    // ECL's part only (angle P, Jacobian, rate PI + FF, for roll, pitch and yaw): PX4's reference
+    // number is ECL's; trims and the NaN-to-trim rule are fw_att_control's (finalize()).
+    const fc::AngleLoopOutput a = attitude_.angle_step(sp, m);
+    const fc::RateLoopOutput r = attitude_.rate_step(a.body_rate_sp, sp, m, a.airspeed, dt_s);
+    keep(r);
     perf_[static_cast<std::size_t>(Law::AttitudeRate)].add(read() - t0);
   }
   if (!position_tick) return;
 
   constexpr float kPositionDtS = 0.02F;  // 50 Hz
-  const Eigen::Vector2f wp(status.position.wp_north_m, status.position.wp_east_m);
+  const Eigen::Vector2f wp(position.wp_north_m, position.wp_east_m);
   if (wp != leg_end_ne_) {  // a new leg: the previous setpoint is its start
     leg_start_ne_ = leg_end_ne_;
     leg_end_ne_ = wp;
@@ -68,8 +78,8 @@ void LawBench::on_tick(const fc::VehicleState& state, const FlightStatus& status
   in.pitch_rad = m.pitch_rad;
   in.in_air = !state.landed;
   fc::TecsDemand d;
-  d.altitude_sp_m = status.position.alt_sp_m;
-  d.airspeed_sp_m_s = status.position.airspeed_sp_m_s;
+  d.altitude_sp_m = position.alt_sp_m;
+  d.airspeed_sp_m_s = position.airspeed_sp_m_s;
   d.airspeed_min_m_s = pc.airspeed_min_m_s;
   d.airspeed_max_m_s = pc.airspeed_max_m_s;
   d.pitch_min_rad = pc.pitch_min_rad;
@@ -77,7 +87,7 @@ void LawBench::on_tick(const fc::VehicleState& state, const FlightStatus& status
   d.throttle_min = pc.throttle_min;
   d.throttle_max = pc.throttle_max;
   d.throttle_cruise = pc.throttle_cruise;
-  d.climbout = status.position.climbout;
+  d.climbout = position.climbout;
   d.pitch_min_climbout_rad = pc.takeoff_pitch_min_rad;
   {
     const std::uint32_t t0 = read();

@@ -18,7 +18,8 @@ namespace fw {
 
 /// The laws whose cost is compared with PX4 v1.10's ECL on the same QEMU board.
 enum class Law : std::uint8_t {
-  AttitudeRate = 0,  ///< roll + pitch + yaw angle and rate control, one tick (AttitudeController::update)
+  AttitudeRate = 0,  ///< roll + pitch + yaw angle and rate control, one tick (ECL part: angle_step
+                     ///< + rate_step)
   L1 = 1,            ///< one L1Controller::navigate_waypoints
   Tecs = 2,          ///< one Tecs::update
 };
@@ -27,7 +28,8 @@ inline constexpr std::size_t kLawCount = 3;
 struct LawReference {
   Law law;
   std::string_view name;
-  std::uint32_t px4_instructions;  ///< PX4 v1.10 ECL, arm-none-eabi-g++ -O2, Cortex-M7 hard float (issue 8)
+  std::uint32_t
+      px4_instructions;  ///< PX4 v1.10 ECL, arm-none-eabi-g++ -O2, Cortex-M7 hard float (issue 8)
 };
 inline constexpr std::array<LawReference, kLawCount> kLawReferences{{
     {Law::AttitudeRate, "attitude_rate", 885},
@@ -45,7 +47,8 @@ class LawBench {
   explicit LawBench(const AppConfig& config);
 
   /// After FlightApp::tick. `position_tick`: position control ran this tick (50 Hz).
-  void on_tick(const fc::VehicleState& state, const FlightStatus& status, bool position_tick, float dt_s,
+  void on_tick(const fc::VehicleState& state, const FlightStatus& status,
+               const fc::PositionControlStatus& position, bool position_tick, float dt_s,
                CostReader read);
 
   const PerfCounter& perf(Law law) const { return perf_[static_cast<std::size_t>(law)]; }

@@ -34,7 +34,7 @@ inline void format_perf_line(PerfLine& out, std::string_view task, const PerfCou
 
 /// Short MAVLink names per task (NAMED_VALUE_FLOAT names hold 10 characters; a suffix of 4 is
 /// appended: "_max" or "_avg").
-inline constexpr std::array<std::string_view, kTaskCount> kPerfShortNames{"tick", "pos", "att", "rcac", "mix", "fail", "mav"};
+inline constexpr std::array<std::string_view, kTaskCount> kPerfShortNames{"tick", "pos", "att", "rcac", "mix", "fchn", "inj", "mav"};
 
 constexpr bool short_names_fit() {
   for (std::string_view n : kPerfShortNames) {

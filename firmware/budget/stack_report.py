@@ -25,7 +25,8 @@ TASKS = [
                        "fc::AttitudeController::finalize"]),
     ("rcac", ["fc::RcacAttitudeAugmentation::angle_step", "fc::RcacAttitudeAugmentation::rate_step"]),
     ("mixer", ["fc::Mixer::mix"]),
-    ("failure_chain+injector", ["fc::FailureSystem::tick"]),
+    ("failure_chain", ["fc::FailureSystem::decide"]),
+    ("injector", ["fc::FailureSystem::inject"]),
     ("image", ["fw::app_main"]),
 ]
 

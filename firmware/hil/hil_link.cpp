@@ -254,6 +254,10 @@ HilLink::Encoded HilLink::encode_named_value(std::uint64_t time_us, std::string_
   m.time_boot_ms = static_cast<std::uint32_t>(time_us / 1000U);
   m.value = value;
   std::copy_n(name.begin(), std::min(name.size(), m.name.size()), m.name.begin());
+  return encode_named_value(m);
+}
+
+HilLink::Encoded HilLink::encode_named_value(const mav::NamedValueFloat& m) {
   Encoded e;
   e.length = encoder_.encode(m, e.bytes);
   return e;

@@ -6,7 +6,7 @@
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
 //        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends HIL
 //   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions),
-//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change).
+//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change; perf counters, when asked).
 // Every rejected or stale input is counted. No heap, no clock: times come from the caller.
 #include <array>
 #include <cstddef>
@@ -14,6 +14,7 @@
 #include <span>
 #include <string_view>
 
+#include "firmware/budget/perf_report.hpp"
 #include "firmware/hil/local_projection.hpp"
 #include "hal/rc_input.hpp"
 #include "hal/serial_port.hpp"
@@ -24,6 +25,7 @@
 #include "shared/mavlink/frame_encoder.hpp"
 #include "shared/mavlink/hil_gps.hpp"
 #include "shared/mavlink/hil_sensor.hpp"
+#include "shared/mavlink/named_value_float.hpp"
 #include "shared/mavlink/parser.hpp"
 
 namespace fw {
@@ -124,6 +126,14 @@ class HilLink {
     }
     status_sent_ = true;
   }
+  /// NAMED_VALUE_FLOAT `<short>_max` and `<short>_avg` per task of fw::kTaskBudgets (names:
+  /// fw::kPerfShortNames), values in the board's counter units, stamped with `time_us`. `source`
+  /// has perf(Task) (fw::BoardPerf, fw::FlightApp). Two frames per task: send it every few seconds.
+  template <hal::SerialPort P, class Source>
+  void send_perf(P& port, const Source& source, std::uint64_t time_us) {
+    send_perf_values(source, static_cast<std::uint32_t>(time_us / 1000U),
+                     [&](const fc::mavlink::NamedValueFloat& m) { send(port, encode_named_value(m)); });
+  }
   /// Writes any COMMAND_ACK owed for received commands.
   template <hal::SerialPort P>
   void send_pending_acks(P& port) {
@@ -170,6 +180,7 @@ class HilLink {
   Encoded encode_statustext(std::uint8_t severity, std::string_view text);
   Encoded encode_failure_event(const fc::FailureEvent& e);
   Encoded encode_named_value(std::uint64_t time_us, std::string_view name, float value);
+  Encoded encode_named_value(const fc::mavlink::NamedValueFloat& m);
   Encoded encode_ack(const Ack& a);
 
   fc::mavlink::Parser parser_;

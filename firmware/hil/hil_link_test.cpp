@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -276,6 +277,35 @@ TEST_F(HilLinkTest, PollTicksEachStateOnce) {
   EXPECT_TRUE(link_.poll(port));
   EXPECT_EQ(link_.state().time_us, 8000U);
   EXPECT_FALSE(link_.poll(port));
+}
+
+TEST_F(HilLinkTest, PerfValuesAreWorstAndMeanPerTaskInBudgetOrder) {
+  struct Source {
+    std::array<fw::PerfCounter, fw::kTaskCount> c{};
+    const fw::PerfCounter& perf(fw::Task t) const { return c[static_cast<std::size_t>(t)]; }
+  } source;
+  source.c[static_cast<std::size_t>(fw::Task::Tick)].add(4000);
+  source.c[static_cast<std::size_t>(fw::Task::Tick)].add(6200);
+  source.c[static_cast<std::size_t>(fw::Task::MavlinkParse)].add(90);
+  FakePort port;
+  link_.send_perf(port, source, 20'000'123);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 2 * fw::kTaskCount);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const auto v = mav::decode<mav::NamedValueFloat>(frames[i]);
+    ASSERT_TRUE(v.has_value()) << i;
+    const std::string name(v->name.data(), std::find(v->name.begin(), v->name.end(), '\0'));
+    const std::string want = std::string(fw::kPerfShortNames[i / 2]) + (i % 2 == 0 ? "_max" : "_avg");
+    EXPECT_EQ(name, want);
+    EXPECT_EQ(v->time_boot_ms, 20'000U);
+    EXPECT_EQ(frames[i].source.system_id, 1);
+  }
+  EXPECT_EQ(mav::decode<mav::NamedValueFloat>(frames[0])->value, 6200.0F);  // tick_max
+  EXPECT_EQ(mav::decode<mav::NamedValueFloat>(frames[1])->value, 5100.0F);  // tick_avg
+  const std::size_t mav_at = 2 * static_cast<std::size_t>(fw::Task::MavlinkParse);
+  EXPECT_EQ(mav::decode<mav::NamedValueFloat>(frames[mav_at])->value, 90.0F);
+  EXPECT_EQ(mav::decode<mav::NamedValueFloat>(frames[2])->value, 0.0F);  // a task not run yet
+  EXPECT_EQ(link_.stats().tx_dropped_bytes, 0U);
 }
 
 TEST(LocalProjection, RoundTripWithinTheWireQuantum) {

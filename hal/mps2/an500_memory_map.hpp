@@ -7,9 +7,11 @@ namespace hal::mps2::an500 {
 
 inline constexpr std::uintptr_t kZbtSsram1 = 0x0000'0000;   ///< 4 MiB, code (our "flash")
 inline constexpr std::uintptr_t kZbtSsram23 = 0x2000'0000;  ///< 4 MiB, data
+inline constexpr std::uintptr_t kTimer0 = 0x4000'0000;      ///< CMSDK APB timer 0 (cost counter)
 inline constexpr std::uintptr_t kUart0 = 0x4000'4000;       ///< CMSDK APB UART 0
 inline constexpr std::uintptr_t kUart1 = 0x4000'5000;
-/// Processor clock that QEMU feeds SysTick with (CLKSOURCE = 1). Under `-icount shift=0` one
+/// Processor clock that QEMU feeds SysTick (CLKSOURCE = 1) and the APB timers with. Under
+/// `-icount shift=0` one
 /// instruction takes 1 ns of virtual time, so one SysTick count is kNsPerTick instructions.
 inline constexpr std::uint32_t kCpuClockHz = 25'000'000;
 inline constexpr std::uint32_t kNsPerTick = 1'000'000'000U / kCpuClockHz;

@@ -19,6 +19,8 @@ float gradual(float x, float x0, float x1, float y0, float y1) {
 }
 
 float axis_trim(const AxisTrim& t, const AirspeedLimits& l, float airspeed_mps) {
+  // No airspeed-dependent part (the PX4 default): the interpolation would add exactly 0.
+  if (t.delta_at_vmin == 0.0F && t.delta_at_vmax == 0.0F) return t.trim;
   return t.trim + (airspeed_mps < l.trim_mps
                        ? gradual(airspeed_mps, l.min_mps, l.trim_mps, t.delta_at_vmin, 0.0F)
                        : gradual(airspeed_mps, l.trim_mps, l.max_mps, 0.0F, t.delta_at_vmax));
@@ -27,10 +29,13 @@ float axis_trim(const AxisTrim& t, const AirspeedLimits& l, float airspeed_mps) 
 }  // namespace
 
 AttitudeMeasurement attitude_measurement(const VehicleState& state) {
-  const EulerAngles e = euler_from_quaternion(state.q_nb);
+  return attitude_measurement(state, attitude_solution(state.q_nb));
+}
+
+AttitudeMeasurement attitude_measurement(const VehicleState& state, const AttitudeSolution& att) {
   AttitudeMeasurement m;
-  m.roll_rad = e.roll;
-  m.pitch_rad = e.pitch;
+  m.roll_rad = att.roll_rad;
+  m.pitch_rad = att.pitch_rad;
   m.rates_b = state.rates_b;
   m.airspeed_ias_mps = state.airspeed_ias;
   m.airspeed_valid = state.airspeed_valid;
@@ -69,9 +74,18 @@ AngleLoopOutput AttitudeController::angle_step(const AttitudeSetpoint& sp,
 RateLoopOutput AttitudeController::rate_step(const Eigen::Vector3f& body_rate_sp,
                                              const AttitudeSetpoint& sp,
                                              const AttitudeMeasurement& m, float dt_s) {
+  return rate_step(body_rate_sp, sp, m,
+                   airspeed_scaling(m.airspeed_ias_mps, m.airspeed_valid, config_.use_airspeed,
+                                    config_.airspeed),
+                   dt_s);
+}
+
+RateLoopOutput AttitudeController::rate_step(const Eigen::Vector3f& body_rate_sp,
+                                             const AttitudeSetpoint& sp,
+                                             const AttitudeMeasurement& m,
+                                             const AirspeedScaling& airspeed, float dt_s) {
   RateLoopOutput out;
-  out.airspeed = airspeed_scaling(m.airspeed_ias_mps, m.airspeed_valid, config_.use_airspeed,
-                                  config_.airspeed);
+  out.airspeed = airspeed;
   if (m.landed || sp.reset_integrals) reset_integrators();
   const bool lock = !sp.rate_control_enabled;
   const float s = out.airspeed.scaler;
@@ -115,7 +129,7 @@ ControlDemand AttitudeController::finalize(const ControlDemand& u,
 ControlDemand AttitudeController::update(const AttitudeSetpoint& sp, const AttitudeMeasurement& m,
                                          float dt_s) {
   const AngleLoopOutput a = angle_step(sp, m);
-  const RateLoopOutput r = rate_step(a.body_rate_sp, sp, m, dt_s);
+  const RateLoopOutput r = rate_step(a.body_rate_sp, sp, m, a.airspeed, dt_s);
   return finalize(r.pid, a.airspeed);
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "shared/control/attitude_config.hpp"
+#include "shared/control/euler.hpp"
 #include "shared/control/pitch_controller.hpp"
 #include "shared/control/roll_controller.hpp"
 #include "shared/control/yaw_controller.hpp"
@@ -24,6 +25,8 @@ struct AttitudeMeasurement {
 
 /// Euler angles, body rates, IAS and landed flag of a vehicle state.
 AttitudeMeasurement attitude_measurement(const VehicleState& state);
+/// The same with the attitude already converted (once per tick, shared with position control).
+AttitudeMeasurement attitude_measurement(const VehicleState& state, const AttitudeSolution& att);
 
 /// vehicle_attitude_setpoint as PX4's position controller publishes it (yaw is not used: the
 /// wheel controller is omitted, the paper's airframe is hand/catapult launched).
@@ -88,6 +91,10 @@ class AttitudeController {
   /// body_rate_sp: rad/s FRD (from angle_step, optionally augmented). dt_s: time since last call.
   RateLoopOutput rate_step(const Eigen::Vector3f& body_rate_sp, const AttitudeSetpoint& sp,
                            const AttitudeMeasurement& m, float dt_s);
+  /// The same with the airspeed scaling of this tick's angle_step (computed once per tick).
+  RateLoopOutput rate_step(const Eigen::Vector3f& body_rate_sp, const AttitudeSetpoint& sp,
+                           const AttitudeMeasurement& m, const AirspeedScaling& airspeed,
+                           float dt_s);
 
   /// Adds trims (airspeed-interpolated) and the roll-to-yaw feed-forward; a non-finite axis becomes
   /// its trim alone (counted). Roll/pitch/yaw of `u` in [-1, 1]; airspeed from the angle stage.

@@ -14,6 +14,20 @@ struct EulerAngles {
 
 /// Euler angles of an FRD body -> NED attitude. At pitch +-90 deg roll is set to 0 (gimbal lock).
 EulerAngles euler_from_quaternion(const Eigen::Quaternionf& q_nb);
+/// The same from the rotation matrix R (FRD body -> NED).
+EulerAngles euler_from_rotation(const Eigen::Matrix3f& r_nb);
+
+/// The attitude as the controllers read it, converted once per tick: the position controller
+/// (50 Hz) and the attitude loops (250 Hz) share it instead of each converting the quaternion.
+/// Yaw is left out: only the position controller's take-off needs it (yaw_rad()).
+struct AttitudeSolution {
+  Eigen::Matrix3f r_nb = Eigen::Matrix3f::Identity();  ///< FRD body -> NED
+  float roll_rad = 0.0F;  ///< as euler_from_rotation(r_nb), to 4e-7 rad (fast_atan2)
+  float pitch_rad = 0.0F;
+
+  float yaw_rad() const { return euler_from_rotation(r_nb).yaw; }
+};
+AttitudeSolution attitude_solution(const Eigen::Quaternionf& q_nb);
 
 /// Euler-angle rates (phi_dot, theta_dot, psi_dot), rad/s, to FRD body rates (p, q, r), rad/s:
 ///   p = phi_dot - sin(theta) psi_dot

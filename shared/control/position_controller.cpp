@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "shared/control/euler.hpp"
+#include "shared/core/sin_cos.hpp"
 
 namespace fc {
 namespace {
@@ -44,7 +45,7 @@ void PositionController::command_rtl(const VehicleState& state) {
 float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad) const {
   // Stall speed grows with sqrt(load factor) = 1/sqrt(cos(roll)): raise the floor in turns.
   float v_min = config_.airspeed_min_m_s;
-  const float c = std::cos(roll_sp_rad);
+  const float c = sin_cos(roll_sp_rad).cos;
   if (c > 0.0F)
     v_min = std::clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
   return std::clamp(demand_m_s + groundspeed_undershoot_, v_min, config_.airspeed_max_m_s);
@@ -77,7 +78,10 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
     distance = (curr.ne - s.pos_ned.head<2>()).norm();
     delta_alt = curr.alt_m + s.pos_ned.z();
   }
-  const float gs_desired = config_.airspeed_min_m_s * std::cos(std::atan2(delta_alt, distance));
+  // cos(atan2(dh, d)) = d / hypot(dh, d): the flight path's horizontal share, without trig.
+  const float path = std::sqrt(delta_alt * delta_alt + distance * distance);
+  const float gs_desired =
+      path > 0.0F ? config_.airspeed_min_m_s * distance / path : config_.airspeed_min_m_s;
   groundspeed_undershoot_ = std::max(gs_desired - gs_along_nose, 0.0F);
 }
 
@@ -201,12 +205,16 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
 }
 
 const PositionControlOutput& PositionController::update(const VehicleState& state, float dt_s) {
+  return update(state, attitude_solution(state.q_nb), dt_s);
+}
+
+const PositionControlOutput& PositionController::update(const VehicleState& state,
+                                                        const AttitudeSolution& att, float dt_s) {
   if (!(dt_s > 0.0F) || !std::isfinite(dt_s) || !finite_state(state)) {
     ++status_.invalid_input_count;  // hold the last setpoint; the attitude loop keeps flying it
     return out_;
   }
-  const EulerAngles e = euler_from_quaternion(state.q_nb);
-  const Eigen::Matrix3f r_nb = state.q_nb.normalized().toRotationMatrix();
+  const Eigen::Matrix3f& r_nb = att.r_nb;
   const Eigen::Vector2f pos = state.pos_ned.head<2>();
   const float alt = -state.pos_ned.z();
 
@@ -219,30 +227,38 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
                          : mission_.setpoints();
   if (sp.current.type == SetpointType::Takeoff) {
     groundspeed_undershoot_ = 0.0F;
-    control_takeoff(state, r_nb, e.pitch, e.yaw, sp.previous, sp.current, dt_s);
+    control_takeoff(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
   } else {
-    control_position(state, r_nb, e.pitch, sp.previous, sp.current, dt_s);
+    control_position(state, r_nb, att.pitch_rad, sp.previous, sp.current, dt_s);
   }
 
-  status_.phase = mission_.phase();
-  status_.launch = launch_.state();
-  status_.mission_index = mission_.current_index();
-  status_.mission_finished = mission_.finished();
-  status_.setpoint_type = sp.current.type;
-  status_.wp_north_m = sp.current.ne.x();
-  status_.wp_east_m = sp.current.ne.y();
-  status_.acceptance_radius_m = mission_.acceptance_radius();
-  status_.distance_to_wp_m = (pos - sp.current.ne).norm();
-  status_.l1_switch_distance_m = l1_.switch_distance(kSwitchDistanceMax);
-  status_.crosstrack_error_m = l1_.crosstrack_error();
-  status_.lateral_accel_m_s2 = l1_.lateral_accel();
-  status_.bearing_error_rad = l1_.bearing_error();
-  status_.nav_bearing_rad = l1_.nav_bearing();
-  status_.l1_distance_m = l1_.l1_distance();
-  status_.circle_mode = l1_.circle_mode();
-  status_.groundspeed_undershoot_m_s = groundspeed_undershoot_;
-  status_.tecs = tecs_.status();
+  last_pos_ne_ = pos;
   return out_;
+}
+
+PositionControlStatus PositionController::status() const {
+  // Built on request from the parts' own state: the 50 Hz update does not pay for it.
+  PositionControlStatus s = status_;
+  const SetpointPair& sp = mission_.setpoints();
+  s.phase = mission_.phase();
+  s.launch = launch_.state();
+  s.mission_index = mission_.current_index();
+  s.mission_finished = mission_.finished();
+  s.setpoint_type = sp.current.type;
+  s.wp_north_m = sp.current.ne.x();
+  s.wp_east_m = sp.current.ne.y();
+  s.acceptance_radius_m = mission_.acceptance_radius();
+  s.distance_to_wp_m = (last_pos_ne_ - sp.current.ne).norm();
+  s.l1_switch_distance_m = l1_.switch_distance(kSwitchDistanceMax);
+  s.crosstrack_error_m = l1_.crosstrack_error();
+  s.lateral_accel_m_s2 = l1_.lateral_accel();
+  s.bearing_error_rad = l1_.bearing_error();
+  s.nav_bearing_rad = l1_.nav_bearing();
+  s.l1_distance_m = l1_.l1_distance();
+  s.circle_mode = l1_.circle_mode();
+  s.groundspeed_undershoot_m_s = groundspeed_undershoot_;
+  s.tecs = tecs_.status();
+  return s;
 }
 
 }  // namespace fc

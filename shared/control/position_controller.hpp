@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <span>
 
+#include "shared/control/euler.hpp"
 #include "shared/control/l1_controller.hpp"
 #include "shared/control/launch_detector.hpp"
 #include "shared/control/mission_controller.hpp"
@@ -89,9 +90,13 @@ class PositionController {
   /// One step. dt_s is the time since the previous call (0.02 s at 50 Hz).
   /// A non-finite state or dt <= 0 holds the previous output and is counted.
   const PositionControlOutput& update(const VehicleState& state, float dt_s);
+  /// The same with the state's attitude already converted (the application does it once a tick).
+  const PositionControlOutput& update(const VehicleState& state, const AttitudeSolution& att,
+                                      float dt_s);
 
   const PositionControlOutput& output() const { return out_; }
-  const PositionControlStatus& status() const { return status_; }
+  /// L1 / TECS / mission internals as of the last update (built on request).
+  PositionControlStatus status() const;
   std::size_t mission_index() const { return mission_.current_index(); }
   bool mission_finished() const { return mission_.finished(); }
   const PositionControllerConfig& config() const { return config_; }
@@ -116,6 +121,7 @@ class PositionController {
   LaunchDetector launch_;
   MissionController mission_;
   PositionControlOutput out_;
+  Eigen::Vector2f last_pos_ne_ = Eigen::Vector2f::Zero();  ///< position at the last update, m
   PositionControlStatus status_;
   Eigen::Vector2f launch_ne_ = Eigen::Vector2f::Zero();  ///< where the launch was detected
   float launch_heading_rad_ = 0.0F;

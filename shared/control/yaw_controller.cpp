@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared/core/sin_cos.hpp"
+
 namespace fc {
 
 namespace {
@@ -25,7 +27,8 @@ float YawController::angle_step(float roll_rad, float pitch_rad, float roll_sp_r
     const float bound = std::fabs(roll_sp_rad);
     phi_c = std::clamp(phi_c, -bound, bound);
     const float v = std::max(airspeed_mps, airspeed_min_mps);
-    rate_sp_ = v > 0.0F ? std::tan(phi_c) * std::cos(pitch_rad) * kOneG / v : 0.0F;
+    const SinCos c = sin_cos(phi_c);
+    rate_sp_ = v > 0.0F ? c.sin / c.cos * sin_cos(pitch_rad).cos * kOneG / v : 0.0F;
   }
   if (!std::isfinite(rate_sp_)) rate_sp_ = 0.0F;
   return rate_sp_;

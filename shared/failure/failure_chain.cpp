@@ -35,7 +35,8 @@ void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
   period_us_ = step_period_us == 0U ? 1U : step_period_us;  // a zero period would step every tick
   active_ = false;
   state_ = 0;
-  rng_.reseed(seed_);
+  seeded_.reseed(seed_);
+  rng_ = seeded_;
 }
 
 TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> timeline) {
@@ -70,7 +71,7 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
   if (!active_) {
     // Re-seed at every switch-on: the sequence depends only on the seed and time since switch-on.
     active_ = true;
-    rng_.reseed(seed_);
+    rng_ = seeded_;
     state_ = 0;
     on_since_us_ = now_us;
     next_step_us_ = period_us_;

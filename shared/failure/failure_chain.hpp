@@ -69,7 +69,7 @@ class FailureChain {
   }
   /// Re-seed and return to ground without touching the switch logic (statistics tests).
   void restart() {
-    rng_.reseed(seed_);
+    rng_ = seeded_;
     state_ = 0;
   }
 
@@ -84,6 +84,9 @@ class FailureChain {
  private:
   const FailureTable* table_;
   Xoshiro128ss rng_{};
+  /// The generator right after reseed(seed_), kept from configure(): a switch-on copies it
+  /// instead of running SplitMix64 in the 250 Hz tick.
+  Xoshiro128ss seeded_{};
   std::span<const FailureTimelineEntry> timeline_{};
   std::uint32_t seed_ = 0;
   std::uint32_t period_us_ = 1'000'000;

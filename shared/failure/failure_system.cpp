@@ -33,23 +33,38 @@ void FailureSystem::apply_config(const FailureConfig& config) {
   (void)chain_.set_replay({});
   injector_.configure(config.effect, config.value);
   event_.reset();
+  transition_.reset();
 }
 
 ActuatorCommands FailureSystem::tick(std::uint64_t now_us,
                                      std::span<const std::uint16_t> rc_pulse_us,
                                      const ActuatorCommands& commanded) {
-  const std::size_t ch = config_.rc_channel;  // 1-based
-  const bool on =
-      ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
-  return tick_switch(now_us, on, commanded);
+  decide(now_us, rc_pulse_us);
+  return inject(commanded);
 }
 
 ActuatorCommands FailureSystem::tick_switch(std::uint64_t now_us, bool switch_on,
                                             const ActuatorCommands& commanded) {
-  const std::optional<ChainTransition> t = chain_.update(now_us, switch_on && config_.enabled);
+  decide_switch(now_us, switch_on);
+  return inject(commanded);
+}
+
+void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us) {
+  const std::size_t ch = config_.rc_channel;  // 1-based
+  const bool on =
+      ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
+  decide_switch(now_us, on);
+}
+
+void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
+  transition_ = chain_.update(now_us, switch_on && config_.enabled);
+}
+
+ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
   const ActuatorCommands out = injector_.apply(commanded, chain_.mask());
-  if (t) {
-    event_ = FailureEvent{*t, injector_.held()};
+  if (transition_) {
+    event_ = FailureEvent{*transition_, injector_.held()};
+    transition_.reset();
   } else {
     event_.reset();
   }

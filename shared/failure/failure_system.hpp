@@ -36,11 +36,21 @@ class FailureSystem {
 
   /// `rc_pulse_us`: all RC channels, index 0 = channel 1 (0 = absent). The switch is on when the
   /// configured channel exists and its pulse is above the threshold; RC loss therefore means off.
+  /// tick() = decide() then inject().
   ActuatorCommands tick(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us,
                         const ActuatorCommands& commanded);
   /// The same with the switch given directly (SITL scenarios set switch times).
   ActuatorCommands tick_switch(std::uint64_t now_us, bool switch_on,
                                const ActuatorCommands& commanded);
+
+  /// Stage 1, the chain's decision: reads the switch and steps the chain when its period is due.
+  /// The two stages are separate calls so that the application can time each (issue 8 budgets
+  /// the chain step and the injector separately).
+  void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us);
+  void decide_switch(std::uint64_t now_us, bool switch_on);
+  /// Stage 2, the injector: applies the current failure mask to the commands; completes the event
+  /// of this tick's decision (with the held values).
+  ActuatorCommands inject(const ActuatorCommands& commanded);
 
   /// Event of the most recent tick, if it had one (log it then; the next tick replaces it).
   const std::optional<FailureEvent>& event() const { return event_; }
@@ -61,6 +71,7 @@ class FailureSystem {
   FailureInjector injector_{};
   FailureConfig config_{};
   std::optional<FailureEvent> event_{};
+  std::optional<ChainTransition> transition_{};  ///< decided, not yet injected
 };
 
 }  // namespace fc

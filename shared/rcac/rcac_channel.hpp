@@ -10,9 +10,10 @@
 #include "shared/rcac/rcac_mix.hpp"
 #include "shared/rcac/rcac_term.hpp"
 
-// The per-tick loops have 4 (or fewer) iterations; unrolled they are straight-line FPU code.
+// The per-tick loops have at most 10 iterations; fully unrolled, every local array is a set of
+// FPU registers (a partly unrolled loop would keep the array in memory).
 #if defined(__GNUC__)
-#define FC_RCAC_UNROLL _Pragma("GCC unroll 4")
+#define FC_RCAC_UNROLL _Pragma("GCC unroll 16")
 #else
 #define FC_RCAC_UNROLL
 #endif
@@ -64,10 +65,14 @@ class RcacChannel {
   using Mat = Eigen::Matrix<Scalar, 4, 4>;
   using Config = RcacChannelConfig<Scalar>;
 
-  RcacChannel() { reinitialise(); }
+  RcacChannel() {
+    derive();
+    reinitialise();
+  }
   /// An invalid `c` leaves the defaults in place; use configure() to learn why it was rejected.
   explicit RcacChannel(const Config& c) {
     if (validate(c) == RcacConfigError::None) cfg_ = c;
+    derive();
     reinitialise();
   }
 
@@ -103,39 +108,106 @@ class RcacChannel {
       fault();
       return u_;
     }
+    if (cfg_.covariance == RcacCovarianceForm::Joseph) {
+      return two_rows_ ? update<true, true>(e, r, dt) : update<false, true>(e, r, dt);
+    }
+    return two_rows_ ? update<true, false>(e, r, dt) : update<false, false>(e, r, dt);
+  }
 
-    // Plain loops over the 4x4 (fully unrolled by the compiler): this is the 250 Hz hot path.
-    Scalar g[4] = {e1_, nu1_, e1_ - e2_, r};  // gamma_k
-    Scalar u_raw = Scalar(0);
-    Scalar g1_rho = Scalar(0);
-    FC_RCAC_UNROLL
+  /// Back to P0 / rho0 with an empty history (not counted as a fault). Cheap (it runs on the
+  /// switch-on tick, inside the budget): what follows from the configuration alone is derive()'s.
+  void reinitialise() {
+    rho_ = Eigen::Map<const Vec>(cfg_.rho0.data());
+    for (int k = 0; k < kPackedSize; ++k) p_[k] = Scalar(0);
+    for (int i = 0; i < 4; ++i) p_[packed(i, i)] = cfg_.p0;
+    trace_p0_ = Scalar(4) * cfg_.p0;
+    g1_.setZero();
+    e1_ = e2_ = nu1_ = u1_ = u_ = Scalar(0);
+    steps_ = 0;
+  }
+
+  const Config& config() const { return cfg_; }
+  const Vec& rho() const { return rho_; }
+  /// The covariance P (kept as its upper triangle; the full matrix is built on request).
+  Mat covariance() const {
+    Mat m;
     for (int i = 0; i < 4; ++i) {
-      g[i] *= mask_(i);
+      for (int j = 0; j < 4; ++j) m(i, j) = p_[packed(i, j)];
+    }
+    return m;
+  }
+  Scalar u() const { return u_; }
+  Scalar integrator() const { return nu1_; }
+  bool running() const { return running_; }
+  std::uint32_t resets() const { return resets_; }
+  std::uint32_t rejected() const { return rejected_; }
+  std::uint32_t steps() const { return steps_; }
+
+  /// The per-tick log record (z, zhat, u, rho, trace P, counters) of the last tick.
+  RcacLogRecord log() const {
+    RcacLogRecord r = log_;
+    for (int i = 0; i < 4; ++i) r.rho[static_cast<std::size_t>(i)] = static_cast<float>(rho_(i));
+    Scalar trace = Scalar(0);
+    for (int i = 0; i < 4; ++i) trace += p_[packed(i, i)];
+    r.trace_p = static_cast<float>(trace);
+    r.resets = resets_;
+    r.rejected = rejected_;
+    r.steps = steps_;
+    return r;
+  }
+
+ private:
+  /// P is symmetric: its upper triangle, row by row (00 01 02 03 11 12 13 22 23 33).
+  static constexpr int kPackedSize = 10;
+  static constexpr int packed(int i, int j) {
+    const int lo = i < j ? i : j;
+    const int hi = i < j ? j : i;
+    return lo * 4 - lo * (lo - 1) / 2 + (hi - lo);
+  }
+  static_assert(packed(0, 0) == 0 && packed(0, 3) == 3 && packed(1, 1) == 4 && packed(3, 2) == 8 &&
+                packed(3, 3) == kPackedSize - 1);
+
+  /// The update after the input checks. kTwoRows: R_u > 0, Gamma has the control row gamma_k
+  /// (b = gamma_k); otherwise b = 0 and everything that multiplies it is left out. kJoseph: the
+  /// Joseph-form covariance update (its own instance, so the default path takes no addresses).
+  /// Plain loops over the 4x4, fully unrolled: this is the 250 Hz hot path (5 channels per tick),
+  /// written to keep P (10 numbers) and the 4-vectors in FPU registers.
+  template <bool kTwoRows, bool kJoseph>
+  Scalar update(Scalar e, Scalar r, Scalar dt) {
+    Scalar g[4] = {e1_, nu1_, e1_ - e2_, r};  // gamma_k
+    if (partial_terms_) {
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) g[i] *= mask_(i);
+    }
+    const Scalar sigma = sigma_;
+    Scalar a[4];  // first row of Gamma_k: sigma gamma_{k-1}
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) a[i] = sigma * g1_(i);
+    // Sums start from their first product: "0 + x" is not free without -ffast-math.
+    Scalar u_raw = g[0] * rho_(0);
+    Scalar a_rho = a[0] * rho_(0);
+    FC_RCAC_UNROLL
+    for (int i = 1; i < 4; ++i) {
       u_raw += g[i] * rho_(i);
-      g1_rho += g1_(i) * rho_(i);
+      a_rho += a[i] * rho_(i);
     }
     const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
+    const Scalar ehat =
+        e + a_rho - sigma * u1_;  // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
+    // Second row b = gamma_k, its residual v = gamma_k rho_k.
 
-    // Gamma_k rows: a = sigma gamma_{k-1}, b = gamma_k (or 0 when R_u = 0).
-    const Scalar sigma = Scalar(cfg_.sigma);
-    Scalar a[4], b[4];
+    Scalar p[kPackedSize];
     FC_RCAC_UNROLL
-    for (int i = 0; i < 4; ++i) {
-      a[i] = sigma * g1_(i);
-      b[i] = weigh_u_ * g[i];
-    }
-    const Scalar ehat = e + sigma * (g1_rho - u1_);  // ehat_k(rho_k)
-    const Scalar v = weigh_u_ * u_raw;                // gamma_k rho_k (second row residual)
-
+    for (int k = 0; k < kPackedSize; ++k) p[k] = p_[k];
     Scalar ga[4], gb[4];  // columns of G = P Gamma^T
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) {
-      ga[i] = Scalar(0);
-      gb[i] = Scalar(0);
+      ga[i] = p[packed(i, 0)] * a[0];
+      gb[i] = kTwoRows ? p[packed(i, 0)] * g[0] : Scalar(0);
       FC_RCAC_UNROLL
-      for (int j = 0; j < 4; ++j) {
-        ga[i] += P_(i, j) * a[j];
-        gb[i] += P_(i, j) * b[j];
+      for (int j = 1; j < 4; ++j) {
+        ga[i] += p[packed(i, j)] * a[j];
+        if constexpr (kTwoRows) gb[i] += p[packed(i, j)] * g[j];
       }
     }
     const Scalar lam = cfg_.lambda;
@@ -143,56 +215,70 @@ class RcacChannel {
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) {
       s11 += a[i] * ga[i];
-      s12 += a[i] * gb[i];
-      s22 += b[i] * gb[i];
+      if constexpr (kTwoRows) {
+        s12 += a[i] * gb[i];
+        s22 += g[i] * gb[i];
+      }
     }
-    const Scalar det = s11 * s22 - s12 * s12;
-    if (!rcac_finite(det) || !(det > Scalar(0)) || !rcac_finite(ehat) || !rcac_finite(v)) {
+    const Scalar det = kTwoRows ? s11 * s22 - s12 * s12 : s11;
+    if (!rcac_finite(det) || !(det > Scalar(0)) || !rcac_finite(ehat) || !rcac_finite(u_raw)) {
       fault();
       return u_;
     }
     const Scalar inv_det = Scalar(1) / det;
-    Scalar ka[4], kb[4];  // K = G S^-1, S^-1 = [s22 -s12; -s12 s11] / det
-    FC_RCAC_UNROLL
-    for (int i = 0; i < 4; ++i) {
-      ka[i] = (s22 * ga[i] - s12 * gb[i]) * inv_det;
-      kb[i] = (s11 * gb[i] - s12 * ga[i]) * inv_det;
-    }
-
-    // Updated in place: a fault below re-initialises both anyway.
+    Scalar ka[4], kb[4];  // K = G S^-1, S^-1 = [s22 -s12; -s12 s11] / det (1 / s11 for one row)
     Scalar check = Scalar(0);
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) {
-      rho_(i) -= ka[i] * ehat + kb[i] * v;
+      if constexpr (kTwoRows) {
+        ka[i] = (s22 * ga[i] - s12 * gb[i]) * inv_det;
+        kb[i] = (s11 * gb[i] - s12 * ga[i]) * inv_det;
+        rho_(i) -= ka[i] * ehat + kb[i] * u_raw;
+      } else {
+        ka[i] = ga[i] * inv_det;
+        kb[i] = Scalar(0);
+        rho_(i) -= ka[i] * ehat;
+      }
       check += rho_(i);
     }
-    if (cfg_.covariance == RcacCovarianceForm::Joseph) {
-      joseph_update(ka, kb, a, b, ga, gb);
+    if constexpr (kJoseph) {
+      // Copied into one value: a reference to the locals would keep them out of registers.
+      JosephTerms t;
+      for (int i = 0; i < 4; ++i) {
+        t.ka[i] = ka[i];
+        t.kb[i] = kb[i];
+        t.a[i] = a[i];
+        t.b[i] = kTwoRows ? g[i] : Scalar(0);
+        t.ga[i] = ga[i];
+        t.gb[i] = gb[i];
+      }
+      for (int k = 0; k < kPackedSize; ++k) t.p[k] = p[k];
+      joseph_update(t);
+      for (int k = 0; k < kPackedSize; ++k) p[k] = t.p[k];
     } else {
-      // P - K G^T = P - G S^-1 G^T; the upper triangle is computed and mirrored.
+      // P - K G^T = P - G S^-1 G^T, on the upper triangle.
       FC_RCAC_UNROLL
-      for (int j = 0; j < 4; ++j) {
+      for (int i = 0; i < 4; ++i) {
         FC_RCAC_UNROLL
-        for (int i = 0; i <= j; ++i) {
-          const Scalar pij = P_(i, j) - ka[i] * ga[j] - kb[i] * gb[j];
-          P_(i, j) = pij;
-          P_(j, i) = pij;
+        for (int j = i; j < 4; ++j) {
+          Scalar pij = p[packed(i, j)] - ka[i] * ga[j];
+          if constexpr (kTwoRows) pij -= kb[i] * gb[j];
+          p[packed(i, j)] = pij;
         }
       }
     }
-    Scalar trace = Scalar(0), min_diag = P_(0, 0);
+    const Scalar trace = p[packed(0, 0)] + p[packed(1, 1)] + p[packed(2, 2)] + p[packed(3, 3)];
+    const Scalar min_diag = std::min(std::min(p[packed(0, 0)], p[packed(1, 1)]),
+                                     std::min(p[packed(2, 2)], p[packed(3, 3)]));
     FC_RCAC_UNROLL
-    for (int i = 0; i < 4; ++i) {
-      trace += P_(i, i);
-      min_diag = std::min(min_diag, P_(i, i));
-      FC_RCAC_UNROLL
-      for (int j = i; j < 4; ++j) check += P_(i, j);
-    }
-    if (lam < Scalar(1) && trace < lam * trace_p0_) P_ /= lam;
+    for (int k = 0; k < kPackedSize; ++k) check += p[k];
     if (!rcac_finite(check) || !(min_diag > Scalar(0))) {
       fault();
       return u_;
     }
+    const bool unwind = lam < Scalar(1) && trace < lam * trace_p0_;
+    FC_RCAC_UNROLL
+    for (int k = 0; k < kPackedSize; ++k) p_[k] = unwind ? p[k] * inv_lambda_ : p[k];
 
     e2_ = e1_;
     e1_ = e;
@@ -209,79 +295,53 @@ class RcacChannel {
     return u;
   }
 
-  /// Back to P0 / rho0 with an empty history (not counted as a fault).
-  void reinitialise() {
-    derive();
-    rho_ = Eigen::Map<const Vec>(cfg_.rho0.data());
-    P_ = Mat::Identity() * cfg_.p0;
-    trace_p0_ = Scalar(4) * cfg_.p0;
-    g1_.setZero();
-    e1_ = e2_ = nu1_ = u1_ = u_ = Scalar(0);
-    steps_ = 0;
-  }
-
-  const Config& config() const { return cfg_; }
-  const Vec& rho() const { return rho_; }
-  const Mat& covariance() const { return P_; }
-  Scalar u() const { return u_; }
-  Scalar integrator() const { return nu1_; }
-  bool running() const { return running_; }
-  std::uint32_t resets() const { return resets_; }
-  std::uint32_t rejected() const { return rejected_; }
-  std::uint32_t steps() const { return steps_; }
-
-  /// The per-tick log record (z, zhat, u, rho, trace P, counters) of the last tick.
-  RcacLogRecord log() const {
-    RcacLogRecord r = log_;
-    for (int i = 0; i < 4; ++i) r.rho[static_cast<std::size_t>(i)] = static_cast<float>(rho_(i));
-    r.trace_p = static_cast<float>(P_.trace());
-    r.resets = resets_;
-    r.rejected = rejected_;
-    r.steps = steps_;
-    return r;
-  }
-
- private:
   /// Constants that follow from the configuration, computed once instead of every tick.
   void derive() {
+    partial_terms_ = (cfg_.terms & kRcacAllTerms) != kRcacAllTerms;
     for (int i = 0; i < 4; ++i) mask_(i) = ((cfg_.terms >> i) & 1U) != 0U ? Scalar(1) : Scalar(0);
-    weigh_u_ = cfg_.r_u > Scalar(0) ? Scalar(1) : Scalar(0);
+    two_rows_ = cfg_.r_u > Scalar(0);
+    sigma_ = Scalar(cfg_.sigma);
     rinv_e_ = Scalar(1) / cfg_.r_e;
-    rinv_u_ = cfg_.r_u > Scalar(0) ? Scalar(1) / cfg_.r_u : Scalar(1);  // any > 0 when b = 0
+    rinv_u_ = two_rows_ ? Scalar(1) / cfg_.r_u : Scalar(1);  // unused with one row
+    inv_lambda_ = Scalar(1) / cfg_.lambda;
   }
 
-  /// P <- (I - K Gamma) P (I - K Gamma)^T + K (lambda R^-1) K^T, then mirrored exactly.
+  /// P <- (I - K Gamma) P (I - K Gamma)^T + K (lambda R^-1) K^T, on the upper triangle of `p`.
   /// (I - K Gamma) P = P - K G^T is formed first; the product with (I - K Gamma)^T is then
   /// explicit, which is what keeps the result positive semidefinite under rounding.
-  void joseph_update(const Scalar (&ka)[4], const Scalar (&kb)[4], const Scalar (&a)[4],
-                     const Scalar (&b)[4], const Scalar (&ga)[4], const Scalar (&gb)[4]) {
+  struct JosephTerms {
+    Scalar p[kPackedSize];  ///< in: P_k; out: P_{k+1} (before the lambda division)
+    Scalar ka[4], kb[4];    ///< K
+    Scalar a[4], b[4];      ///< rows of Gamma_k
+    Scalar ga[4], gb[4];    ///< G = P Gamma^T
+  };
+  [[gnu::noinline]] void joseph_update(JosephTerms& t) const {
+    const auto& ka = t.ka;
+    const auto& kb = t.kb;
+    const auto& a = t.a;
+    const auto& b = t.b;
+    const auto& ga = t.ga;
+    const auto& gb = t.gb;
+    auto& p = t.p;
     Scalar m[4][4];  // M = P - K G^T (not symmetric)
-    FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) {
-      FC_RCAC_UNROLL
-      for (int j = 0; j < 4; ++j) m[i][j] = P_(i, j) - ka[i] * ga[j] - kb[i] * gb[j];
+      for (int j = 0; j < 4; ++j) m[i][j] = p[packed(i, j)] - ka[i] * ga[j] - kb[i] * gb[j];
     }
     Scalar ma[4], mb[4];  // M Gamma^T
-    FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) {
       ma[i] = Scalar(0);
       mb[i] = Scalar(0);
-      FC_RCAC_UNROLL
       for (int j = 0; j < 4; ++j) {
         ma[i] += m[i][j] * a[j];
         mb[i] += m[i][j] * b[j];
       }
     }
     const Scalar we = cfg_.lambda * rinv_e_, wu = cfg_.lambda * rinv_u_;
-    // P' = M - (M Gamma^T) K^T + K (lambda R^-1) K^T; the upper triangle, mirrored.
-    FC_RCAC_UNROLL
-    for (int j = 0; j < 4; ++j) {
-      FC_RCAC_UNROLL
-      for (int i = 0; i <= j; ++i) {
-        const Scalar pij = m[i][j] - ma[i] * ka[j] - mb[i] * kb[j] + we * ka[i] * ka[j] +
-                           wu * kb[i] * kb[j];
-        P_(i, j) = pij;
-        P_(j, i) = pij;
+    // P' = M - (M Gamma^T) K^T + K (lambda R^-1) K^T
+    for (int i = 0; i < 4; ++i) {
+      for (int j = i; j < 4; ++j) {
+        p[packed(i, j)] =
+            m[i][j] - ma[i] * ka[j] - mb[i] * kb[j] + we * ka[i] * ka[j] + wu * kb[i] * kb[j];
       }
     }
   }
@@ -298,17 +358,20 @@ class RcacChannel {
   Config cfg_{};
   Vec mask_ = Vec::Ones();
   Vec rho_ = Vec::Zero();
-  Mat P_ = Mat::Identity();
+  Scalar p_[kPackedSize] = {1, 0, 0, 0, 1, 0, 0, 1, 0, 1};  ///< P, upper triangle (packed())
   Scalar trace_p0_ = Scalar(4);
-  Scalar weigh_u_ = Scalar(1);  ///< 1 when R_u > 0, else 0 (drops the second row of Gamma)
-  Scalar rinv_e_ = Scalar(1);   ///< 1 / R_e
-  Scalar rinv_u_ = Scalar(1);   ///< 1 / R_u (1 when R_u = 0)
-  Vec g1_ = Vec::Zero();  ///< gamma_{k-1}
-  Scalar e1_ = Scalar(0);   ///< e_{k-1}
-  Scalar e2_ = Scalar(0);   ///< e_{k-2}
-  Scalar nu1_ = Scalar(0);  ///< nu_{k-1}
-  Scalar u1_ = Scalar(0);   ///< u_{k-1}
-  Scalar u_ = Scalar(0);    ///< u_k, last output
+  bool two_rows_ = true;           ///< R_u > 0: Gamma has the control row
+  bool partial_terms_ = false;     ///< some regressor terms are switched off (mask applied)
+  Scalar sigma_ = Scalar(-1);      ///< cfg_.sigma as a Scalar
+  Scalar rinv_e_ = Scalar(1);      ///< 1 / R_e
+  Scalar rinv_u_ = Scalar(1);      ///< 1 / R_u (1 when R_u = 0)
+  Scalar inv_lambda_ = Scalar(1);  ///< 1 / lambda
+  Vec g1_ = Vec::Zero();           ///< gamma_{k-1}
+  Scalar e1_ = Scalar(0);          ///< e_{k-1}
+  Scalar e2_ = Scalar(0);          ///< e_{k-2}
+  Scalar nu1_ = Scalar(0);         ///< nu_{k-1}
+  Scalar u1_ = Scalar(0);          ///< u_{k-1}
+  Scalar u_ = Scalar(0);           ///< u_k, last output
   bool running_ = false;
   bool faulted_ = false;
   std::uint32_t resets_ = 0;

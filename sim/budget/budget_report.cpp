@@ -163,7 +163,7 @@ std::string format_report(const BudgetLog& log, const BudgetReport& r) {
     out += fmt::format("\n  stack high-water (painted, whole replay): {} of {} B reserved\n", *log.stack_used,
                        *log.stack_reserved);
   }
-  out += "  failure chain + injector integer-only: see ctest failure_no_float_m3 (qemu-m7 build)\n";
+  out += "  failure chain and injector integer-only: see ctest failure_no_float_m3 (qemu-m7 build)\n";
   for (const std::string& p : r.problems) out += "  FAIL: " + p + "\n";
   out += r.ok() ? "  result: within budget\n" : "  result: BUDGET EXCEEDED\n";
   return out;

@@ -70,8 +70,9 @@ class UlogRecorder {
 
   /// `v` is the true state after the tick's physics steps, at `state_us`; the app's topics carry
   /// the tick's own time.
-  void sample(const fw::FlightStatus& s, const fc::VehicleState& v, std::uint64_t state_us,
+  void sample(const fw::FlightApp& app, const fc::VehicleState& v, std::uint64_t state_us,
               const fc::ActuatorCommands& held, std::uint32_t transitions) {
+    const fw::FlightStatus& s = app.status();
     const std::uint64_t t = s.time_us;
     fc::ulog::VehicleAttitude att;
     att.timestamp = state_us;
@@ -111,8 +112,8 @@ class UlogRecorder {
     log_.log(out, fc::ulog::ActuatorOutputs::kApplied);
     failure(s, held, transitions);
     // One rcac_status instance per RCAC channel, in fc::RcacAxis order; the channel field names it.
-    for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < s.rcac.size(); ++c) {
-      const fc::RcacLogRecord& r = s.rcac[c];
+    for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount; ++c) {
+      const fc::RcacLogRecord r = app.rcac_log(static_cast<fc::RcacAxis>(c));
       fc::ulog::RcacStatus st;
       st.timestamp = t;
       st.z = r.z;
@@ -230,7 +231,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                                        s.failure_event->transition.to, mask_names(s.failure_event->transition.mask)));
     }
     if (ticks % ulog_div == 0) {
-      ulog.sample(s, sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(), autopilot.app().failure().held(),
+      ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(), autopilot.app().failure().held(),
                   transitions);
     }
     if (ticks % track_div == 0 || !running) {

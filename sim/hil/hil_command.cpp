@@ -133,6 +133,11 @@ void run_hil(const HilOptions& o) {
              "parser {} frames, {} crc errors, {} garbage bytes\n",
              st.steps, st.replies, st.timeouts, st.stale_replies, st.rejected_replies, st.heartbeats, st.statustexts,
              endpoint.parser_stats().frames, endpoint.parser_stats().crc_errors, endpoint.parser_stats().garbage_bytes);
+  if (!endpoint.perf().empty()) {
+    std::string line;
+    for (const auto& [name, value] : endpoint.perf()) line += fmt::format(" {}={:.0f}", name, value);
+    fmt::print("hil firmware perf ({} values, last of each, firmware counter units):{}\n", st.perf_values, line);
+  }
   if (hil.link_lost) throw sim::cli::CommandError{3, "hil: the firmware stopped answering (link lost)"};
 
   if (o.compare) {

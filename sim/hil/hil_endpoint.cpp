@@ -42,6 +42,11 @@ std::string name_of(const mav::NamedValueFloat& m) {
   return std::string(m.name.data(), std::find(m.name.begin(), m.name.end(), '\0'));
 }
 
+/// The firmware's perf counters: `<task>_max` / `<task>_avg` (fw::HilLink::send_perf).
+bool is_perf_name(const std::string& name) {
+  return name.size() > 4 && (name.ends_with("_max") || name.ends_with("_avg"));
+}
+
 }  // namespace
 
 HilEndpoint::HilEndpoint(SocketPort& port, const HilEndpointConfig& config) : port_(port), cfg_(config) {
@@ -200,6 +205,10 @@ void HilEndpoint::handle(const mav::Frame& f, std::uint64_t now_us, bool& got_re
     if (name == "MIS_IDX") status_.mission_index = as_uint(v->value);
     if (name == "MIS_DONE") status_.mission_finished = v->value != 0.0F;
     if (name == "FAIL_MASK") status_.failure_mask = static_cast<std::uint8_t>(as_uint(v->value));
+    if (is_perf_name(name)) {
+      ++stats_.perf_values;
+      perf_[name] = v->value;
+    }
   } else if (const auto t = mav::decode<mav::Statustext>(f)) {
     ++stats_.statustexts;
     const std::string text(t->text.data(), std::find(t->text.begin(), t->text.end(), '\0'));

@@ -4,8 +4,10 @@
 // unchanged: each tick() sends HIL_SENSOR, HIL_GPS (5 Hz), RC_CHANNELS and, last,
 // HIL_STATE_QUATERNION stamped with the tick's time, then waits (bounded, counted) for the
 // HIL_ACTUATOR_CONTROLS with that time stamp and returns it. The autopilot's status (mission item,
-// failure mask) comes back as NAMED_VALUE_FLOAT, failure transitions as STATUSTEXT.
+// failure mask) comes back as NAMED_VALUE_FLOAT, failure transitions as STATUSTEXT; the
+// firmware's perf counters as NAMED_VALUE_FLOAT `<task>_max` / `<task>_avg` (kept, not used).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +36,7 @@ struct HilEndpointStats {
   std::uint64_t rejected_replies = 0; ///< replies with a bad value (non-finite, out of range)
   std::uint64_t heartbeats = 0;       ///< HEARTBEATs from the firmware
   std::uint64_t statustexts = 0;
+  std::uint64_t perf_values = 0;      ///< NAMED_VALUE_FLOAT `*_max` / `*_avg` (firmware perf counters)
 };
 
 /// A failure transition as the firmware reported it ("FAIL t_ms=.. from->to mask=0x..").
@@ -69,6 +72,8 @@ class HilEndpoint final : public sitl::Autopilot {
   const fc::mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
   const std::vector<ReportedFailure>& failures() const { return failures_; }
   const std::vector<std::string>& texts() const { return texts_; }
+  /// The last value of each perf NAMED_VALUE_FLOAT, by name (firmware counter units).
+  const std::map<std::string, float>& perf() const { return perf_; }
 
  private:
   template <class M>
@@ -90,6 +95,7 @@ class HilEndpoint final : public sitl::Autopilot {
   HilEndpointStats stats_{};
   std::vector<ReportedFailure> failures_;
   std::vector<std::string> texts_;
+  std::map<std::string, float> perf_;
   std::uint64_t next_gps_us_ = 0;
   int consecutive_timeouts_ = 0;
   bool ack_seen_ = false;

@@ -9,13 +9,17 @@
 namespace sim::sitl {
 
 // One table for SITL and the HIL images, so both fly the same application.
-std::span<const fc::ParamAssignment> sitl_param_overrides() { return fw::kHilParamOverrides; }
+std::span<const fc::ParamAssignment> sitl_param_overrides() {
+  return fw::kHilParamOverrides;
+}
 
-FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params, std::span<const fc::MissionItem> mission)
+FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
+                                       std::span<const fc::MissionItem> mission)
     : mission_(mission.begin(), mission.end()) {
   const fw::AppConfigResult cfg = fw::load_app_config(params);
   if (!cfg.ok()) {
-    throw std::invalid_argument("parameter " + std::string(cfg.param) + ": " + std::string(cfg.reason));
+    throw std::invalid_argument("parameter " + std::string(cfg.param) + ": " +
+                                std::string(cfg.reason));
   }
   app_ = std::make_unique<fw::FlightApp>(cfg.config);
   const fc::MissionCheck check = app_->load_mission(mission_);
@@ -32,7 +36,8 @@ fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fc::Ve
 
 AutopilotStatus FlightAppAutopilot::status() const {
   const fw::FlightStatus& s = app_->status();
-  return AutopilotStatus{s.position.mission_index, s.position.mission_finished, s.failure_mask};
+  const fc::PositionControlStatus p = app_->position_status();
+  return AutopilotStatus{p.mission_index, p.mission_finished, s.failure_mask};
 }
 
 }  // namespace sim::sitl

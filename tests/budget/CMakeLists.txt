@@ -39,10 +39,7 @@ if(FC_HOST AND TARGET fwsim)
     add_test(NAME budget_flight
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_budget.sh $<TARGET_FILE:fwsim> ${QEMU_SYSTEM_ARM}
                      ${FW_BUDGET_IMAGE} ${CMAKE_CURRENT_BINARY_DIR}/flight)
-    # known_over_budget: today the whole tick (7,600 > 6,000) and RCAC (2,680 > 2,500) exceed their
-    # budgets, so the test presets leave this check out (toolchain/test says so) until they fit;
-    # run it with `ctest --test-dir build/host -L budget`.
     set_tests_properties(budget_flight PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
-                                                  LABELS "budget;qemu;known_over_budget")
+                                                  LABELS "budget;qemu")
   endif()
 endif()

@@ -65,6 +65,8 @@ endif()
 fc_add_test(ring_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/hal/stm32f7/ring_buffer_test.cpp LIBS hal_interface)
 fc_add_test(text_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/text_buffer_test.cpp
             LIBS hal_interface)
+fc_add_test(board_perf_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/board_perf_test.cpp
+            LIBS fw_hil)
 
 if(FC_HOST AND Python3_Interpreter_FOUND)
   add_test(NAME firmware_tools_test

@@ -8,7 +8,10 @@
 //     at home, a final COMMAND_LONG shutdown;
 //   firmware -> sim: one HIL_ACTUATOR_CONTROLS per state with its time stamp, controls in range in
 //     the AIL_L, AIL_R, ELE, THR, RUD layout, HEARTBEAT once per simulated second, STATUSTEXT for
-//     failure-chain steps inside the window, NAMED_VALUE_FLOAT status, the shutdown ack.
+//     failure-chain steps inside the window, NAMED_VALUE_FLOAT status, the shutdown ack, and the
+//     perf counters every 10 s of sim time: NAMED_VALUE_FLOAT <task>_max and <task>_avg per task
+//     (names taken from the first batch: the task list belongs to the firmware), integers in
+//     counter units, every worst case positive and never falling, each mean at most its worst.
 // Usage: node check_hil_mavlink.cjs <sent_by_sim.bin> <sent_by_firmware.bin> <switch_on_s> <switch_off_s>
 'use strict';
 const fs = require('node:fs');
@@ -34,6 +37,8 @@ const OFF_US = BigInt(Math.round(Number(offArg) * 1e6));
 const HOME_LAT = 473977418;  // HilEndpointConfig's default home, degE7
 const HOME_LON = 85455939;
 const STEP_US = 4000n;
+const PERF_PERIOD_MS = 10000;
+const PERF_NAME = /^([a-z0-9]{1,6})_(max|avg)$/;
 
 let failures = 0;
 const seen = new Set();
@@ -133,6 +138,7 @@ function checkFirmware(packets, sim) {
   let lastMisIdx = -1;
   let texts = 0;
   let ackOk = false;
+  const perfBatches = new Map();  // time_boot_ms -> Map(name -> value)
   for (const { name, m, header } of packets) {
     if (header.sysid !== 1 || header.compid !== 1) fail(`firmware address: ${header.sysid}/${header.compid}`);
     if (name === 'HIL_ACTUATOR_CONTROLS') {
@@ -163,6 +169,11 @@ function checkFirmware(packets, sim) {
         lastMisIdx = m.value;
       } else if (m.name === 'FAIL_MASK') {
         if (failMask !== null && m.value !== failMask) fail(`firmware FAIL_MASK ${m.value}, last STATUSTEXT said ${failMask}`);
+      } else if (PERF_NAME.test(m.name)) {
+        if (!perfBatches.has(m.timeBootMs)) perfBatches.set(m.timeBootMs, new Map());
+        const batch = perfBatches.get(m.timeBootMs);
+        if (batch.has(m.name)) fail(`firmware perf: ${m.name} twice at ${m.timeBootMs} ms`);
+        batch.set(m.name, m.value);
       } else if (m.name !== 'MIS_DONE' && m.name !== 'FAIL_ST') {
         fail(`firmware NAMED_VALUE_FLOAT name '${m.name}'`);
       }
@@ -180,7 +191,39 @@ function checkFirmware(packets, sim) {
   }
   if (!ackOk) fail('firmware end: no COMMAND_ACK accepting the shutdown');
   if (lastMisIdx < 1) fail('firmware MIS_IDX: the mission never advanced');
-  return { actuators, heartbeats, texts };
+  const perf = checkPerf(perfBatches, sim);
+  return { actuators, heartbeats, texts, perf };
+}
+
+// The perf batches: one per 10 s of sim time (the first state is at 0), the same names in each,
+// a _max and an _avg per task.
+function checkPerf(batches, sim) {
+  const want = Math.floor(Number(sim.lastTime ?? 0n) / 1000 / PERF_PERIOD_MS);
+  if (batches.size !== want) fail(`firmware perf batches: ${batches.size}, want ${want} (every 10 s of sim time)`);
+  let names = null;
+  let k = 0;
+  const lastMax = new Map();
+  for (const [t, batch] of batches) {
+    k++;
+    if (t !== k * PERF_PERIOD_MS) fail(`firmware perf time: batch ${k} at ${t} ms, want ${k * PERF_PERIOD_MS}`);
+    const these = [...batch.keys()].sort().join(',');
+    if (names === null) names = these;
+    if (these !== names) fail(`firmware perf names: ${these} at ${t} ms, first batch had ${names}`);
+    for (const [name, value] of batch) {
+      const [, task, stat] = PERF_NAME.exec(name);
+      if (!Number.isInteger(value) || value < 0) fail(`firmware perf value: ${name} = ${value}, want a non-negative integer`);
+      if (stat === 'max') {
+        if (!batch.has(`${task}_avg`)) fail(`firmware perf: ${name} without ${task}_avg at ${t} ms`);
+        if (!(value > 0)) fail(`firmware perf worst case: ${name} = ${value} at ${t} ms, want > 0`);
+        if (value < (lastMax.get(task) ?? 0)) fail(`firmware perf worst case: ${name} fell to ${value} at ${t} ms`);
+        lastMax.set(task, value);
+      } else {
+        if (!batch.has(`${task}_max`)) fail(`firmware perf: ${name} without ${task}_max at ${t} ms`);
+        else if (value > batch.get(`${task}_max`)) fail(`firmware perf mean: ${name} = ${value} above ${task}_max at ${t} ms`);
+      }
+    }
+  }
+  return { batches: batches.size, tasks: names === null ? 0 : names.split(',').length / 2, lastMax };
 }
 
 (async () => {
@@ -190,7 +233,10 @@ function checkFirmware(packets, sim) {
   const f = checkFirmware(fw, s);
   console.log(`node-mavlink decoded ${sim.length} frames from the simulator (${s.states} steps) and ` +
               `${fw.length} from the firmware (${f.actuators} actuator replies, ${f.heartbeats} heartbeats, ` +
-              `${f.texts} failure texts)`);
+              `${f.texts} failure texts, ${f.perf.batches} perf batches of ${f.perf.tasks} tasks)`);
+  if (f.perf.lastMax.size > 0) {
+    console.log('firmware perf worst cases: ' + [...f.perf.lastMax].map(([k, v]) => `${k}=${v}`).join(' '));
+  }
   if (failures > 0) {
     console.error(`check_hil_mavlink: ${failures} failures`);
     process.exit(1);

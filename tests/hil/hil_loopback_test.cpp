@@ -4,6 +4,7 @@
 // the failure chain on; compared with the in-process SITL flight of the same seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -15,6 +16,8 @@
 #include "firmware/hil/hil_mission.hpp"
 #include "firmware/hil/hil_params.hpp"
 #include "sim/hil/hil_flight.hpp"
+#include "shared/mavlink/named_value_float.hpp"
+#include "shared/mavlink/parser.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "tests/hil/host_board.hpp"
 
@@ -65,6 +68,30 @@ HilRun fly_through_link() {
   return run;
 }
 
+/// The firmware's frames with the perf values zeroed: the parser's per-byte cost depends on how
+/// the host's scheduler split the simulator's writes into polls, so those values differ between
+/// runs; everything else (names, times, sequence numbers) must not.
+std::vector<fc::mavlink::Frame> frames_without_perf_values(const std::vector<std::uint8_t>& bytes) {
+  namespace mav = fc::mavlink;
+  std::vector<mav::Frame> frames;
+  mav::Parser parser;
+  parser.push(std::span<const std::uint8_t>(bytes), [&](const mav::Frame& f) {
+    mav::Frame g = f;
+    if (const auto v = mav::decode<mav::NamedValueFloat>(f)) {
+      const std::string name(v->name.data(), std::find(v->name.begin(), v->name.end(), '\0'));
+      if (name.ends_with("_max") || name.ends_with("_avg")) std::fill_n(g.payload.begin() + 4, 4, 0);  // value
+    }
+    frames.push_back(g);
+  });
+  return frames;
+}
+
+/// The console from its last line that starts with `prefix`.
+std::string console_from_last(const std::string& console, const std::string& prefix) {
+  const std::size_t at = console.rfind("\n" + prefix);
+  return at == std::string::npos ? std::string() : console.substr(at + 1);
+}
+
 void write_file(const std::string& name, const std::vector<std::uint8_t>& bytes) {
   std::ofstream f(std::string(HIL_CAPTURE_DIR) + "/" + name, std::ios::binary);
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
@@ -92,7 +119,7 @@ TEST(HilLoopback, FlightMatchesInProcessSitl) {
     std::printf("hil failure event t=%llu ms %u->%u mask=0x%02x\n", static_cast<unsigned long long>(e.time_ms),
                 e.from, e.to, e.mask);
   }
-  std::printf("firmware: %s", hil.console.substr(hil.console.rfind("t_us=")).c_str());
+  std::printf("firmware: %s", console_from_last(hil.console, "t_us=").c_str());
 
   // The link worked in lock-step: every tick answered, nothing rejected on either side.
   EXPECT_FALSE(hil.flight.link_lost);
@@ -114,6 +141,17 @@ TEST(HilLoopback, FlightMatchesInProcessSitl) {
   EXPECT_GT(c.compared_points, 5000U);
   EXPECT_LE(c.max_track_error_m, kTrackToleranceM) << c.describe();
 
+  // Perf counters: NAMED_VALUE_FLOAT max and mean per task every 10 s of sim time (the first state
+  // is at 0), and the table on the console at the end, one line per task.
+  const std::uint64_t last_state_us = (hil.flight.link.steps - 1) * fc::kBaseTickUs;
+  EXPECT_EQ(hil.flight.link.perf_values, 2 * fw::kTaskCount * (last_state_us / fw::kPerfReportPeriodUs));
+  const std::string table = console_from_last(hil.console, "perf: t_us=");
+  EXPECT_NE(table.find(" unit=counts budget_unit=instructions\n"), std::string::npos) << table;
+  for (const fw::TaskBudget& b : fw::kTaskBudgets) {
+    EXPECT_NE(table.find("\nperf task=" + std::string(b.name) + " count="), std::string::npos) << b.name;
+  }
+  EXPECT_EQ(table.find("count=0 "), std::string::npos) << "every task ran\n" << table;
+
   write_file("hil_sent_by_sim.bin", hil.sent);
   write_file("hil_sent_by_firmware.bin", hil.received);
 }
@@ -125,7 +163,16 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
   for (std::size_t i = 0; i < a.flight.track.size(); ++i) {
     ASSERT_EQ(a.flight.track[i].pos_ned, b.flight.track[i].pos_ned) << "tick " << i;
   }
-  EXPECT_EQ(a.received, b.received);  // the firmware sent the very same bytes
+  // The firmware sent the very same frames (perf values aside: they time the host).
+  const std::vector<fc::mavlink::Frame> fa = frames_without_perf_values(a.received);
+  const std::vector<fc::mavlink::Frame> fb = frames_without_perf_values(b.received);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    ASSERT_EQ(fa[i].msgid, fb[i].msgid) << "frame " << i;
+    ASSERT_EQ(fa[i].seq, fb[i].seq) << "frame " << i;
+    ASSERT_EQ(fa[i].payload_length, fb[i].payload_length) << "frame " << i;
+    ASSERT_EQ(fa[i].payload, fb[i].payload) << "frame " << i;
+  }
 }
 
 }  // namespace

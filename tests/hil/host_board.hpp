@@ -19,9 +19,12 @@ struct CountingClock {
   mutable std::uint64_t t_us = 0;
   std::uint64_t now_us() const { return ++t_us; }
 };
+/// Advances a fixed step per reading: deterministic, and every timed scope costs at least one step,
+/// so per-byte parse costs (a period's poll costs / its bytes, a few hundred) stay above 0.
 struct CountingCycles {
+  static constexpr std::uint32_t kStep = 1000;
   mutable std::uint32_t n = 0;
-  std::uint32_t count() const { return ++n; }
+  std::uint32_t count() const { return n += kStep; }
 };
 struct StringConsole {
   std::string text;
@@ -44,6 +47,7 @@ struct MemoryPwm {
 class HostBoard {
  public:
   static constexpr const char* kName = "host";
+  static constexpr const char* kCostUnit = "counts";  ///< CountingCycles: steps per read
   explicit HostBoard(sim::hil::SocketPort& port) : port_(port) {}
   CountingClock& clock() { return clock_; }
   CountingCycles& cycles() { return cycles_; }

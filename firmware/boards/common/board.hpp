@@ -25,6 +25,7 @@ concept Board = requires(B& b, std::uint64_t t_us, std::uint64_t loops) {
   { b.idle_until_us(t_us) } -> std::same_as<void>;  ///< sleep (WFI) until the clock reaches t_us
   { b.keep_running(loops) } -> std::same_as<bool>;  ///< false ends the loop (QEMU runs are bounded)
   { B::kName } -> std::convertible_to<const char*>;
+  { B::kCostUnit } -> std::convertible_to<const char*>;  ///< what cycles() counts, e.g. "cycles"
 };
 
 }  // namespace fw

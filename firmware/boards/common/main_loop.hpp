@@ -11,6 +11,11 @@
 //      HIL_ACTUATOR_CONTROLS (it releases the simulator); AUX PWM armed;
 //      without one for kLinkLostUs: AUX PWM disarmed;
 //   3. kick the watchdog, print a status line every 250 periods.
+// Perf counters (issue 8): the app counts its tasks with the board's cost counter (cycles() as
+// fw::CostReader), the loop counts the parser per byte over each period's polls. Every
+// kPerfReportPeriodUs the table goes to the console (board clock) and, as NAMED_VALUE_FLOATs, to
+// the simulator (on the states' time, as the heartbeat: a lock-stepped flight sends the same
+// frames at the same times); the table is printed once more at the end.
 // The loop ends when board.keep_running() says so (QEMU `loops=N`) or when the simulator sends
 // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2) at the end of its flight.
 #include <array>
@@ -20,6 +25,9 @@
 #include "firmware/app/flight_app.hpp"
 #include "firmware/app/param_table.hpp"
 #include "firmware/boards/common/board.hpp"
+#include "firmware/boards/common/board_perf.hpp"
+#include "firmware/boards/common/cost_reader.hpp"
+#include "firmware/boards/common/periodic_due.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
 #include "firmware/boards/common/syscalls.hpp"
 #include "firmware/boards/common/text_buffer.hpp"
@@ -104,6 +112,11 @@ MainLoopStats run_main_loop(B& board) {
   }
   fs.app.emplace(cfg.config);
   FlightApp& app = *fs.app;
+  app.set_cost_reader(bind_cost_reader(cycles));
+  BoardPerf<FlightApp> perf{app};
+  ParseTimer parse_timer;
+  PeriodicDue console_perf_due(kPerfReportPeriodUs);  // board clock
+  PeriodicDue link_perf_due(kPerfReportPeriodUs);     // the states' time
   (void)app.load_mission(kHilMission);  // constexpr mission, checked by tests/hil
   fs.link = HilLink{};
   HilLink& link = fs.link;
@@ -126,10 +139,11 @@ MainLoopStats run_main_loop(B& board) {
     // to the period's end first (QEMU back-pressures the UART, so nothing is lost meanwhile).
     const bool linked = rx_bytes != 0U && clock.now_us() - last_rx_board_us < kLinkLostUs;
     if (!linked) board.idle_until_us(deadline);
-    bool fresh = link.poll(port);
+    bool fresh = parse_timer.poll(link, port, cycles);
     while (linked && !fresh && !link.shutdown_requested() && clock.now_us() < deadline) {
-      fresh = link.poll(port);
+      fresh = parse_timer.poll(link, port, cycles);
     }
+    parse_timer.end_period(perf.parse_per_byte);
     if (link.parser_stats().bytes != rx_bytes) {
       rx_bytes = link.parser_stats().bytes;
       last_rx_board_us = clock.now_us();
@@ -145,10 +159,11 @@ MainLoopStats run_main_loop(B& board) {
       if (st.failure_event.has_value()) {
         link.send_failure_event(port, *st.failure_event);
       }
-      link.send_status_if_changed(port, t, static_cast<std::uint32_t>(st.position.mission_index),
-                                  st.position.mission_finished, st.failure_state, st.failure_mask);
+      link.send_status_if_changed(port, t, static_cast<std::uint32_t>(app.position_status().mission_index),
+                                  app.position_status().mission_finished, st.failure_state, st.failure_mask);
       link.send_pending_acks(port);
       link.send_heartbeat_if_due(port, t, true);
+      if (link_perf_due.due(t)) link.send_perf(port, perf, t);
       link.send_actuators(port, t, cmd, true);
       const fc::PwmFrame frame = pwm_mapper.map(cmd, /*armed=*/true);
       for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
@@ -175,6 +190,9 @@ MainLoopStats run_main_loop(B& board) {
     if (clock.now_us() - board_now > kMainLoopPeriodUs) ++stats.overruns;  // the work took a period
     board.kick_watchdog();
     if (stats.loops % 250U == 0U) detail::print_status(board, stats, link, clock.now_us());
+    if (const std::uint64_t now = clock.now_us(); console_perf_due.due(now)) {
+      print_perf(board.console(), perf, B::kCostUnit, now);
+    }
     if (link.shutdown_requested()) {
       link.send_pending_acks(port);
       stats.shutdown = true;
@@ -183,6 +201,8 @@ MainLoopStats run_main_loop(B& board) {
   }
   stats.telemetry_bytes = link.parser_stats().bytes;
   detail::print_status(board, stats, link, clock.now_us());
+  print_perf(board.console(), perf, B::kCostUnit, clock.now_us());
+  app.set_cost_reader(nullptr);  // the board's counter need not outlive the loop
   {
     TextBuffer<200> end;
     end << B::kName << ": hil states=";

@@ -24,6 +24,7 @@ static_assert(hal::SerialPort<Telem2Port> && hal::Console<ConsolePort>);
 class Pixhawk4Board {
  public:
   static constexpr const char* kName = "pixhawk4";
+  static constexpr const char* kCostUnit = "cycles";  ///< cycles(): DWT CYCCNT at 216 MHz
 
   /// Clocks, SysTick, DWT, UARTs, PWM at PWM_AUX_RATE's default, then the watchdog; prints the crash
   /// dump a previous fault left in SRAM2, if any.

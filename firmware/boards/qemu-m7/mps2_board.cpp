@@ -41,6 +41,7 @@ std::string_view Mps2An500Board::option(std::string_view key) const {
 
 Mps2An500Board::Mps2An500Board() : uart0_{hal::mps2::an500::kUart0} {
   g_systick.start();
+  kCostCounter.start();
   uart0_.start(hal::mps2::an500::kCpuClockHz / 115200U);
 
   cmdline_length_ = hal::mps2::semihosting::command_line(cmdline_);

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "firmware/boards/common/board.hpp"
+#include "hal/mps2/cmsdk_timer_counter.hpp"
 #include "hal/mps2/cmsdk_uart.hpp"
 #include "hal/mps2/recording_pwm.hpp"
 #include "hal/mps2/semihosting_console.hpp"
@@ -21,12 +22,14 @@ namespace fw {
 class Mps2An500Board {
  public:
   static constexpr const char* kName = "mps2-an500";
+  static constexpr const char* kCostUnit = "instructions";  ///< cycles(): QEMU -icount shift=0
 
   /// Starts SysTick and the UART, reads the command line. Call once, from app_main.
   Mps2An500Board();
 
   hal::mps2::SysTickClock& clock() { return clock_instance(); }
-  hal::mps2::SysTickClock& cycles() { return clock_instance(); }
+  /// Instructions (QEMU -icount), a single-load read: the perf counters' cost reader.
+  const hal::mps2::CmsdkTimerCounter& cycles() const { return kCostCounter; }
   hal::mps2::SemihostingConsole& console() { return console_; }
   hal::mps2::CmsdkUart& telemetry() { return uart0_; }
   hal::mps2::RecordingPwm& pwm() { return pwm_; }
@@ -34,6 +37,8 @@ class Mps2An500Board {
   void idle_until_us(std::uint64_t t_us);
   bool keep_running(std::uint64_t loops) const { return loops < max_loops_; }
 
+  /// CMSDK timer 0, started by the constructor.
+  static constexpr hal::mps2::CmsdkTimerCounter kCostCounter{hal::mps2::an500::kTimer0};
   /// The one SysTick the interrupt handler advances.
   static hal::mps2::SysTickClock& clock_instance();
   /// The board constructed by app_main (null before), for self-test checks.

@@ -38,12 +38,12 @@ FW_SELF_TEST(clock_advances_monotonically) {
   }
 }
 
-FW_SELF_TEST(cycle_counter_counts_instructions) {
-  // A loop of N iterations of `subs; bne` retires 2N instructions (+ a few around it). Under
-  // -icount shift=0 the counter must report that, to within one SysTick count of instructions.
-  auto& counter = fw::Mps2An500Board::clock_instance();
-  constexpr std::uint32_t kIterations = 100'000;
-  std::uint32_t n = kIterations;
+namespace {
+
+/// Instructions a loop of `iterations` x `subs; bne` costs, measured by `counter`.
+template <class Counter>
+std::uint32_t loop_cost(const Counter& counter, std::uint32_t iterations) {
+  std::uint32_t n = iterations;
   const std::uint32_t before = counter.count();
   asm volatile(
       "1: subs %0, %0, #1\n"
@@ -51,8 +51,22 @@ FW_SELF_TEST(cycle_counter_counts_instructions) {
       : "+r"(n)
       :
       : "cc");
-  const std::uint32_t cost = counter.count() - before;
+  return counter.count() - before;
+}
+
+}  // namespace
+
+FW_SELF_TEST(cycle_counter_counts_instructions) {
+  // A loop of N iterations of `subs; bne` retires 2N instructions (+ a few around it). Under
+  // -icount shift=0 both counters (SysTick, and the CMSDK timer the perf counters read) must
+  // report that, to within one count of instructions.
+  constexpr std::uint32_t kIterations = 100'000;
   const std::uint32_t expected = 2U * kIterations;
   const std::uint32_t slack = 2U * hal::mps2::an500::kNsPerTick + 200U;
-  t.check(cost + slack >= expected && cost <= expected + slack, "2 instructions per iteration counted");
+  const std::uint32_t systick = loop_cost(fw::Mps2An500Board::clock_instance(), kIterations);
+  t.check(systick + slack >= expected && systick <= expected + slack,
+          "SysTick: 2 instructions per iteration counted");
+  const std::uint32_t timer = loop_cost(fw::Mps2An500Board::kCostCounter, kIterations);
+  t.check(timer + slack >= expected && timer <= expected + slack,
+          "CMSDK timer: 2 instructions per iteration counted");
 }
