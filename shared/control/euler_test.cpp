@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace {
@@ -67,6 +68,27 @@ TEST(Euler, JacobianMatchesAttitudeKinematics) {
   EXPECT_NEAR(w.x(), wx(2, 1), 1e-4);
   EXPECT_NEAR(w.y(), wx(0, 2), 1e-4);
   EXPECT_NEAR(w.z(), wx(1, 0), 1e-4);
+}
+
+TEST(Euler, AttitudeSolutionAgreesWithTheLibraryConversion) {
+  // The per-tick solution uses fast_atan2/fast_asin: within 1e-6 rad of euler_from_quaternion
+  // over the whole attitude range, gimbal lock included, and the same rotation matrix.
+  float worst = 0.0F;
+  for (int r = -180; r <= 180; r += 7) {
+    for (int p = -90; p <= 90; p += 3) {
+      for (int y = -180; y <= 180; y += 45) {
+        const Eigen::Quaternionf q =
+            from_euler(static_cast<float>(r) * kDeg, static_cast<float>(p) * kDeg,
+                       static_cast<float>(y) * kDeg);
+        const fc::EulerAngles e = fc::euler_from_quaternion(q);
+        const fc::AttitudeSolution a = fc::attitude_solution(q);
+        worst = std::max({worst, std::fabs(a.roll_rad - e.roll), std::fabs(a.pitch_rad - e.pitch)});
+        EXPECT_TRUE(a.r_nb.isApprox(q.normalized().toRotationMatrix(), 1e-6F));
+        EXPECT_NEAR(a.yaw_rad(), e.yaw, 1e-6F);
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-6F);
 }
 
 }  // namespace

@@ -110,9 +110,12 @@ class FailureTable {
   /// Next state from `from` for a uniform draw u: the first edge whose cumulative weight exceeds u.
   std::uint8_t sample(std::uint8_t from, std::uint32_t u) const {
     const Row& r = rows_[from];
+    if (r.count == 0) return from;  // not a built row (validate() refuses such tables)
+    // Every threshold but the last is below 2^32 and the last is 2^32 > u: the walk compares
+    // 32-bit words (one load each on a 32-bit core) and stops at the last edge at the latest.
+    const std::uint8_t last = static_cast<std::uint8_t>(r.count - 1U);
     std::uint8_t k = 0;
-    // cum of the last edge is 2^32 > u, so the loop stops inside the row.
-    while (r.cum[k] <= u) ++k;
+    while (k < last && static_cast<std::uint32_t>(r.cum[k]) <= u) ++k;
     return r.to[k];
   }
 
