@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
+
+#include "shared/core/little_endian.hpp"
 
 namespace fc::mavlink {
 
@@ -16,14 +17,14 @@ class PayloadWriter {
  public:
   constexpr explicit PayloadWriter(std::span<std::uint8_t> out) : out_(out) {}
 
-  constexpr PayloadWriter& u8(std::uint8_t v) { return put(v, 1); }
-  constexpr PayloadWriter& i8(std::int8_t v) { return put(static_cast<std::uint8_t>(v), 1); }
-  constexpr PayloadWriter& u16(std::uint16_t v) { return put(v, 2); }
-  constexpr PayloadWriter& i16(std::int16_t v) { return put(static_cast<std::uint16_t>(v), 2); }
-  constexpr PayloadWriter& u32(std::uint32_t v) { return put(v, 4); }
-  constexpr PayloadWriter& i32(std::int32_t v) { return put(static_cast<std::uint32_t>(v), 4); }
-  constexpr PayloadWriter& u64(std::uint64_t v) { return put(v, 8); }
-  constexpr PayloadWriter& f32(float v) { return put(std::bit_cast<std::uint32_t>(v), 4); }
+  constexpr PayloadWriter& u8(std::uint8_t v) { return put(v); }
+  constexpr PayloadWriter& i8(std::int8_t v) { return put(v); }
+  constexpr PayloadWriter& u16(std::uint16_t v) { return put(v); }
+  constexpr PayloadWriter& i16(std::int16_t v) { return put(v); }
+  constexpr PayloadWriter& u32(std::uint32_t v) { return put(v); }
+  constexpr PayloadWriter& i32(std::int32_t v) { return put(v); }
+  constexpr PayloadWriter& u64(std::uint64_t v) { return put(v); }
+  constexpr PayloadWriter& f32(float v) { return put(v); }
 
   template <std::size_t N>
   constexpr PayloadWriter& chars(const std::array<char, N>& s) {
@@ -34,10 +35,9 @@ class PayloadWriter {
   constexpr std::size_t position() const { return pos_; }
 
  private:
-  constexpr PayloadWriter& put(std::uint64_t v, std::size_t n) {
-    for (std::size_t i = 0; i < n && pos_ < out_.size(); ++i) {
-      out_[pos_++] = static_cast<std::uint8_t>(v >> (8U * i));
-    }
+  template <little_endian::Scalar T>
+  constexpr PayloadWriter& put(T v) {
+    little_endian::store(out_, pos_, v);
     return *this;
   }
 
@@ -50,14 +50,14 @@ class PayloadReader {
  public:
   constexpr explicit PayloadReader(std::span<const std::uint8_t> in) : in_(in) {}
 
-  constexpr std::uint8_t u8() { return static_cast<std::uint8_t>(get(1)); }
-  constexpr std::int8_t i8() { return static_cast<std::int8_t>(get(1)); }
-  constexpr std::uint16_t u16() { return static_cast<std::uint16_t>(get(2)); }
-  constexpr std::int16_t i16() { return static_cast<std::int16_t>(static_cast<std::uint16_t>(get(2))); }
-  constexpr std::uint32_t u32() { return static_cast<std::uint32_t>(get(4)); }
-  constexpr std::int32_t i32() { return static_cast<std::int32_t>(static_cast<std::uint32_t>(get(4))); }
-  constexpr std::uint64_t u64() { return get(8); }
-  constexpr float f32() { return std::bit_cast<float>(static_cast<std::uint32_t>(get(4))); }
+  constexpr std::uint8_t u8() { return get<std::uint8_t>(); }
+  constexpr std::int8_t i8() { return get<std::int8_t>(); }
+  constexpr std::uint16_t u16() { return get<std::uint16_t>(); }
+  constexpr std::int16_t i16() { return get<std::int16_t>(); }
+  constexpr std::uint32_t u32() { return get<std::uint32_t>(); }
+  constexpr std::int32_t i32() { return get<std::int32_t>(); }
+  constexpr std::uint64_t u64() { return get<std::uint64_t>(); }
+  constexpr float f32() { return get<float>(); }
 
   template <std::size_t N>
   constexpr void chars(std::array<char, N>& s) {
@@ -65,19 +65,17 @@ class PayloadReader {
   }
 
  private:
-  constexpr std::uint64_t get(std::size_t n) {
-    std::uint64_t v = 0;
-    for (std::size_t i = 0; i < n && pos_ < in_.size(); ++i) {
-      v |= static_cast<std::uint64_t>(in_[pos_++]) << (8U * i);
-    }
-    return v;
+  template <little_endian::Scalar T>
+  constexpr T get() {
+    return little_endian::load<T>(in_, pos_);
   }
 
   std::span<const std::uint8_t> in_;
   std::size_t pos_ = 0;
 };
 
-/// Copies text into a fixed MAVLink char field; MAVLink strings are NUL-terminated only when shorter.
+/// Copies text into a fixed MAVLink char field; MAVLink strings are NUL-terminated only when
+/// shorter.
 template <std::size_t N>
 constexpr std::array<char, N> to_char_field(std::string_view text) {
   std::array<char, N> out{};
@@ -93,7 +91,8 @@ constexpr std::string_view char_field_view(const std::array<char, N>& f) {
   return {f.data(), n};
 }
 
-/// Number of bytes a message's encode() writes (checked against its declared length at compile time).
+/// Number of bytes a message's encode() writes (checked against its declared length at compile
+/// time).
 template <class Msg>
 constexpr std::size_t encoded_length() {
   std::array<std::uint8_t, 255> buf{};

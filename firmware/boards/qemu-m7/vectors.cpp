@@ -4,50 +4,34 @@
 #include <cstdint>
 
 #include "firmware/boards/common/app_main.hpp"
+#include "firmware/boards/common/cortex_m_vectors.hpp"
 #include "firmware/boards/common/linker_symbols.hpp"
-#include "firmware/boards/common/syscalls.hpp"
 #include "firmware/boards/common/startup.hpp"
+#include "firmware/boards/common/syscalls.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
-
-using Handler = void (*)();
-
-extern "C" {
-void Reset_Handler();
-void NMI_Handler();
-void HardFault_Handler();
-void MemManage_Handler();
-void BusFault_Handler();
-void UsageFault_Handler();
-void Default_Handler();
-void SysTick_Handler();
-}
 
 namespace {
 
-struct VectorTable {
-  std::uint32_t* initial_sp;
-  std::array<Handler, 15> exceptions;  // 1 Reset .. 15 SysTick
-  std::array<Handler, hal::mps2::an500::kIrqCount> irqs;
-};
+using IrqTable = std::array<fw::Handler, hal::mps2::an500::kIrqCount>;
 
-constexpr std::array<Handler, hal::mps2::an500::kIrqCount> all_default() {
-  std::array<Handler, hal::mps2::an500::kIrqCount> a{};
+struct VectorTable {
+  fw::SystemVectors system;  // 0 initial SP, 1 Reset .. 15 SysTick
+  IrqTable irqs;
+};
+static_assert(sizeof(VectorTable) == 4U * (16U + hal::mps2::an500::kIrqCount));
+
+constexpr IrqTable all_default() {
+  IrqTable a{};
   for (auto& h : a) h = Default_Handler;
   return a;
 }
 
 }  // namespace
 
-[[gnu::used, gnu::section(".vectors")]] const VectorTable g_vectors{
-    __stack_top,
-    {Reset_Handler, NMI_Handler, HardFault_Handler, MemManage_Handler, BusFault_Handler, UsageFault_Handler,
-     nullptr, nullptr, nullptr, nullptr,  // reserved
-     Default_Handler,                     // SVCall
-     Default_Handler,                     // DebugMonitor
-     nullptr,                             // reserved
-     Default_Handler,                     // PendSV
-     SysTick_Handler},
-    all_default()};
+// constinit: the table is read by the core before any start-up code runs, so it must never need
+// dynamic initialisation.
+[[gnu::used, gnu::section(".vectors")]] constinit const VectorTable g_vectors{
+    fw::system_vectors(__stack_top), all_default()};
 
 extern "C" void Reset_Handler() {
   // QEMU ignores cache enables, but the same sequence as on the F7 runs here, so it is tested.
