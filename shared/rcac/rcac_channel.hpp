@@ -194,7 +194,7 @@ class RcacChannel {
     const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
     const Scalar ehat =
         e + a_rho - sigma * u1_;  // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
-    // Second row b = gamma_k, its residual v = gamma_k rho_k.
+    // Second row of Gamma_k: b = gamma_k, whose residual gamma_k rho_k is u_raw.
 
     Scalar p[kPackedSize];
     FC_RCAC_UNROLL
@@ -242,7 +242,7 @@ class RcacChannel {
       check += rho_(i);
     }
     if constexpr (kJoseph) {
-      // Copied into one value: a reference to the locals would keep them out of registers.
+      // One struct for the (rare, non-inlined) Joseph step; the default instance never has it.
       JosephTerms t;
       for (int i = 0; i < 4; ++i) {
         t.ka[i] = ka[i];
