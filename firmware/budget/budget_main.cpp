@@ -42,13 +42,6 @@ int fail(fw::Mps2An500Board& board, std::string_view what, std::string_view why)
   return kExitBadInput;
 }
 
-// The flight application's counters, plus the MAVLink parser's (the app does not parse).
-struct PerfTable {
-  const fw::FlightApp& app;
-  const fw::PerfCounter& parse;
-  const fw::PerfCounter& perf(fw::Task t) const { return t == fw::Task::MavlinkParse ? parse : app.perf(t); }
-};
-
 // HIL_STATE_QUATERNION as the HIL link would send this state (velocities cm/s, airspeeds cm/s).
 fc::mavlink::HilStateQuaternion hil_state(const fw::trace::Record& r) {
   fc::mavlink::HilStateQuaternion m;
@@ -119,7 +112,8 @@ int fw::app_main() {
 
   static fc::mavlink::Parser parser;
   fc::mavlink::FrameEncoder encoder({1, 1});
-  PerfCounter parse_per_byte;
+  // The flight application's counters, plus the MAVLink parser's (the app does not parse).
+  BoardPerf<FlightApp> table{app};
   std::uint32_t frames_parsed = 0;
   std::uint32_t failure_events = 0;
   std::uint32_t max_failed = 0;
@@ -144,7 +138,7 @@ int fw::app_main() {
     const std::uint32_t t0 = read_instructions();
     parser.push(std::span<const std::uint8_t>(frame.data(), n), [&](const fc::mavlink::Frame&) { ++frames_parsed; });
     const std::uint32_t cost = read_instructions() - t0;
-    if (n != 0) parse_per_byte.add(cost / static_cast<std::uint32_t>(n));
+    if (n != 0) table.parse_per_byte.add(cost / static_cast<std::uint32_t>(n));
   }
   file.close();
 
@@ -167,7 +161,6 @@ int fw::app_main() {
   line.dec(parser.stats().crc_errors) << "\n";
   console.write(line.view());
 
-  const PerfTable table{app, parse_per_byte};
   write_perf_table(table, [&](std::string_view s) { console.write(s); });
   for (const LawReference& r : kLawReferences) {
     const PerfCounter& c = bench.perf(r.law);

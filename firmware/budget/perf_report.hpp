@@ -22,7 +22,8 @@ inline constexpr std::size_t kPerfLineCapacity = 128;
 using PerfLine = TextBuffer<kPerfLineCapacity>;
 
 /// Writes one counter as `perf task=... budget=...` with a trailing newline.
-inline void format_perf_line(PerfLine& out, std::string_view task, const PerfCounter& c, std::uint32_t budget) {
+inline void format_perf_line(PerfLine& out, std::string_view task, const PerfCounter& c,
+                             std::uint32_t budget) {
   out.clear();
   out << "perf task=" << task << " count=";
   out.dec(c.count()) << " min=";
@@ -34,7 +35,8 @@ inline void format_perf_line(PerfLine& out, std::string_view task, const PerfCou
 
 /// Short MAVLink names per task (NAMED_VALUE_FLOAT names hold 10 characters; a suffix of 4 is
 /// appended: "_max" or "_avg").
-inline constexpr std::array<std::string_view, kTaskCount> kPerfShortNames{"tick", "pos", "att", "rcac", "mix", "fchn", "inj", "mav"};
+inline constexpr std::array<std::string_view, kTaskCount> kPerfShortNames{
+    "tick", "pos", "att", "rcac", "mix", "fchn", "inj", "mav"};
 
 constexpr bool short_names_fit() {
   for (std::string_view n : kPerfShortNames) {
@@ -60,6 +62,17 @@ inline fc::mavlink::NamedValueFloat perf_named_value(Task task, PerfStat stat, c
   for (char ch : suffix) m.name[n++] = ch;
   return m;  // the rest of name stays NUL (value-initialised)
 }
+
+/// Every task's counter, by fw::Task: the app's, and Task::MavlinkParse, which whoever feeds the
+/// parser counts (the board's main loop, or the budget image).
+template <class App>
+struct BoardPerf {
+  const App& app;
+  PerfCounter parse_per_byte{};
+  const PerfCounter& perf(Task t) const {
+    return t == Task::MavlinkParse ? parse_per_byte : app.perf(t);
+  }
+};
 
 /// All tasks of `source` (anything with perf(Task), e.g. fw::FlightApp): one console line each,
 /// through `write(std::string_view)`.

@@ -21,14 +21,6 @@ namespace fw {
 /// console's buffer, drained at 57600 baud), the values two frames of at most 30 bytes per task.
 inline constexpr std::uint64_t kPerfReportPeriodUs = 10'000'000;
 
-/// Every task's counter, by fw::Task: the app's, and Task::MavlinkParse from the link.
-template <class App>
-struct BoardPerf {
-  const App& app;
-  PerfCounter parse_per_byte{};
-  const PerfCounter& perf(Task t) const { return t == Task::MavlinkParse ? parse_per_byte : app.perf(t); }
-};
-
 /// Times the link's polls for Task::MavlinkParse: per byte, as the mean over what the polls of one
 /// period consumed (one lock-step batch: HIL_SENSOR, RC_CHANNELS, [HIL_GPS], HIL_STATE_QUATERNION),
 /// as the budget image divides a frame's cost by its length (the counter's resolution, 40
@@ -66,7 +58,8 @@ class ParseTimer {
 
 /// A header with the board time and the counter's unit, then one line per task of kTaskBudgets in
 /// the budget image's format (`perf task=<name> count= min= mean= max= budget=`). Budgets are in
-/// QEMU instructions on every board: compare cycles with them only through firmware/budget/README.md.
+/// QEMU instructions on every board: compare cycles with them only through
+/// firmware/budget/README.md.
 template <hal::Console Con, class Source>
 void print_perf(Con& console, const Source& source, std::string_view unit, std::uint64_t now_us) {
   TextBuffer<96> head;

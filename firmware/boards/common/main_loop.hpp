@@ -159,8 +159,9 @@ MainLoopStats run_main_loop(B& board) {
       if (st.failure_event.has_value()) {
         link.send_failure_event(port, *st.failure_event);
       }
-      link.send_status_if_changed(port, t, static_cast<std::uint32_t>(app.position_status().mission_index),
-                                  app.position_status().mission_finished, st.failure_state, st.failure_mask);
+      const fc::PositionControlStatus pos = app.position_status();  // built on request: once
+      link.send_status_if_changed(port, t, static_cast<std::uint32_t>(pos.mission_index),
+                                  pos.mission_finished, st.failure_state, st.failure_mask);
       link.send_pending_acks(port);
       link.send_heartbeat_if_due(port, t, true);
       if (link_perf_due.due(t)) link.send_perf(port, perf, t);
