@@ -14,7 +14,7 @@ struct EulerAngles {
 
 /// Euler angles of an FRD body -> NED attitude. At pitch +-90 deg roll is set to 0 (gimbal lock).
 EulerAngles euler_from_quaternion(const Eigen::Quaternionf& q_nb);
-/// The same from the rotation matrix R (FRD body -> NED).
+/// The same from the rotation matrix R (FRD body -> NED). Within 4e-7 rad of the libm forms.
 EulerAngles euler_from_rotation(const Eigen::Matrix3f& r_nb);
 
 /// The attitude as the controllers read it, converted once per tick: the position controller
@@ -22,10 +22,10 @@ EulerAngles euler_from_rotation(const Eigen::Matrix3f& r_nb);
 /// Yaw is left out: only the position controller's take-off needs it (yaw_rad()).
 struct AttitudeSolution {
   Eigen::Matrix3f r_nb = Eigen::Matrix3f::Identity();  ///< FRD body -> NED
-  float roll_rad = 0.0F;  ///< as euler_from_rotation(r_nb), to 4e-7 rad (fast_atan2)
+  float roll_rad = 0.0F;                               ///< as euler_from_rotation(r_nb)
   float pitch_rad = 0.0F;
 
-  float yaw_rad() const { return euler_from_rotation(r_nb).yaw; }
+  float yaw_rad() const;  ///< from r_nb and pitch_rad (not recomputing the other two)
 };
 AttitudeSolution attitude_solution(const Eigen::Quaternionf& q_nb);
 

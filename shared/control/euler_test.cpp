@@ -71,8 +71,9 @@ TEST(Euler, JacobianMatchesAttitudeKinematics) {
 }
 
 TEST(Euler, AttitudeSolutionAgreesWithTheLibraryConversion) {
-  // The per-tick solution uses fast_atan2/fast_asin: within 1e-6 rad of euler_from_quaternion
-  // over the whole attitude range, gimbal lock included, and the same rotation matrix.
+  // The per-tick solution uses fast_atan2/fast_asin: within 1e-6 rad of the libm conversion
+  // (written out here in double) over the whole attitude range, gimbal lock included, and the
+  // same rotation matrix as euler_from_quaternion.
   float worst = 0.0F;
   for (int r = -180; r <= 180; r += 7) {
     for (int p = -90; p <= 90; p += 3) {
@@ -80,9 +81,21 @@ TEST(Euler, AttitudeSolutionAgreesWithTheLibraryConversion) {
         const Eigen::Quaternionf q =
             from_euler(static_cast<float>(r) * kDeg, static_cast<float>(p) * kDeg,
                        static_cast<float>(y) * kDeg);
+        const Eigen::Matrix3d m = q.normalized().toRotationMatrix().cast<double>();
+        const double pitch = std::asin(std::clamp(-m(2, 0), -1.0, 1.0));
+        const bool lock = std::fabs(std::fabs(pitch) - 1.5707963267948966) < 1e-3;
+        const double roll = lock ? 0.0 : std::atan2(m(2, 1), m(2, 2));
+        const double yaw = !lock         ? std::atan2(m(1, 0), m(0, 0))
+                           : pitch > 0.0 ? std::atan2(m(1, 2), m(0, 2))
+                                         : std::atan2(-m(1, 2), -m(0, 2));
         const fc::EulerAngles e = fc::euler_from_quaternion(q);
         const fc::AttitudeSolution a = fc::attitude_solution(q);
-        worst = std::max({worst, std::fabs(a.roll_rad - e.roll), std::fabs(a.pitch_rad - e.pitch)});
+        // Roll near +-180 deg may come out as either sign: compare on the circle.
+        const auto circ = [](double x, double ref) {
+          return static_cast<float>(std::fabs(std::remainder(x - ref, 6.283185307179586)));
+        };
+        worst = std::max({worst, circ(a.roll_rad, roll), circ(a.pitch_rad, pitch),
+                          circ(a.yaw_rad(), yaw), circ(e.roll, roll), circ(e.yaw, yaw)});
         EXPECT_TRUE(a.r_nb.isApprox(q.normalized().toRotationMatrix(), 1e-6F));
         EXPECT_NEAR(a.yaw_rad(), e.yaw, 1e-6F);
       }
