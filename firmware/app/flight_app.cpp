@@ -86,9 +86,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
   status_.failure_mask = failure_.mask();
   // The event is some 70 bytes and nearly always empty: copy only when there is or was one.
   if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
-  const std::size_t sw = config_.failure.rc_channel;
-  status_.failure_switch =
-      sw >= 1 && sw <= channels.size() && channels[sw - 1] > config_.failure.rc_threshold_us;
+  status_.failure_switch = failure_.switch_on();
 
   last_tick_us_ = now_us;
   started_ = true;

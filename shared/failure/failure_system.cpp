@@ -57,6 +57,7 @@ void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> 
 }
 
 void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
+  switch_on_ = switch_on;
   transition_ = chain_.update(now_us, switch_on && config_.enabled);
 }
 

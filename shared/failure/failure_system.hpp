@@ -55,6 +55,8 @@ class FailureSystem {
   /// Event of the most recent tick, if it had one (log it then; the next tick replaces it).
   const std::optional<FailureEvent>& event() const { return event_; }
 
+  /// The RC switch as decide() read it this tick.
+  bool switch_on() const { return switch_on_; }
   std::uint8_t state() const { return chain_.state(); }
   std::uint8_t mask() const { return injector_.mask(); }
   const ActuatorCommands& held() const { return injector_.held(); }
@@ -72,6 +74,7 @@ class FailureSystem {
   FailureConfig config_{};
   std::optional<FailureEvent> event_{};
   std::optional<ChainTransition> transition_{};  ///< decided, not yet injected
+  bool switch_on_ = false;                       ///< the switch as decide() read it
 };
 
 }  // namespace fc
