@@ -9,9 +9,10 @@ namespace fc {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
-constexpr float kGravity = 9.80665F;       ///< m/s^2
-constexpr float kSinEta1Max = 0.7071068F;  ///< |eta1| <= 45 deg: capture the line at most at 45 deg
-constexpr float kGroundSpeedMin = 0.1F;    ///< m/s, keeps L1 > 0 when standing still
+constexpr float kGravity = 9.80665F;  ///< m/s^2
+constexpr float kSinEta1Max =
+    0.7071F;  ///< PX4's constant: |eta1| <= ~45 deg, capture at most at 45 deg
+constexpr float kGroundSpeedMin = 0.1F;  ///< m/s, keeps L1 > 0 when standing still
 
 /// z component of the 2-D cross product a x b (north/east): positive when b is clockwise of a.
 float cross(const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
@@ -61,7 +62,10 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   const Eigen::Vector2f a_to_p = pos_ne - a_ne;
   const float dist_a = a_to_p.norm();
   const float along = a_to_p.dot(ab);
-  crosstrack_error_m_ = cross(a_to_p, ab);
+  // Logged cross-track error, PX4's sign: AB x AP, positive right of the track. eta1 below uses
+  // the opposite sign (AP x AB), as PX4 does.
+  crosstrack_error_m_ = cross(ab, a_to_p);
+  const float xtrack_left = -crosstrack_error_m_;
 
   Eigen::Vector2f b_to_p = pos_ne - b_ne;
   const float dist_b = b_to_p.norm();
@@ -83,7 +87,7 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
     // On the segment: eta2 is the velocity's angle to the track, eta1 the L1 point's.
     const float eta2 = std::atan2(cross(vel_ne, ab), vel_ne.dot(ab));
     const float sin_eta1 =
-        std::clamp(crosstrack_error_m_ / std::max(l1_distance_m_, 0.1F), -kSinEta1Max, kSinEta1Max);
+        std::clamp(xtrack_left / std::max(l1_distance_m_, 0.1F), -kSinEta1Max, kSinEta1Max);
     const float eta1 = std::asin(sin_eta1);
     eta = eta1 + eta2;
     nav_bearing_rad_ = wrap_pi(std::atan2(ab.y(), ab.x()) + eta1);
@@ -132,7 +136,9 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
 
   crosstrack_error_m_ = xtrack_err_circle;
   nav_bearing_rad_ = std::atan2(-c_to_p_unit.y(), -c_to_p_unit.x());
-  if (xtrack_err_circle > 0.0F && dir * accel_center > dir * accel_circle) {
+  // PX4: outside the circle, capture while the capture law turns less in the loiter direction
+  // than the circle law (dir * a_capture < dir * a_circle); far out heading in, capture gives 0.
+  if (xtrack_err_circle > 0.0F && dir * accel_center < dir * accel_circle) {
     lateral_accel_ = accel_center;
     circle_mode_ = false;
     bearing_error_rad_ = eta;
@@ -146,11 +152,14 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
 
 void L1Controller::navigate_heading(float heading_sp_rad, float heading_rad,
                                     const Eigen::Vector2f& vel_ne, float dt_s) {
-  const float eta = std::clamp(wrap_pi(heading_sp_rad - heading_rad), -kPi / 2.0F, kPi / 2.0F);
+  const float eta_raw = wrap_pi(wrap_pi(heading_sp_rad) - wrap_pi(heading_rad));
+  const float eta = std::clamp(eta_raw, -kPi / 2.0F, kPi / 2.0F);
   const float gs = vel_ne.norm();
+  // PX4 keeps the L1 distance current here too (gs / omega_h), so switch_distance() is not stale.
+  l1_distance_m_ = gs / heading_omega_;
   lateral_accel_ = 2.0F * std::sin(eta) * gs * heading_omega_;
   nav_bearing_rad_ = wrap_pi(heading_sp_rad);
-  bearing_error_rad_ = eta;
+  bearing_error_rad_ = eta_raw;  // PX4 reports the error before the +-90 deg clamp
   crosstrack_error_m_ = 0.0F;
   circle_mode_ = false;
   update_roll_setpoint(dt_s);

@@ -43,13 +43,14 @@ class L1Controller {
   /// Distance at which a waypoint counts as reached by guidance: min(wp_radius, L1 distance), m.
   float switch_distance(float wp_radius_m) const;
 
-  float roll_setpoint() const { return roll_sp_rad_; }        ///< rad, clamped and slewed
-  float lateral_accel() const { return lateral_accel_; }      ///< m/s^2, positive right
-  float nav_bearing() const { return nav_bearing_rad_; }      ///< rad from north (yaw setpoint)
-  float bearing_error() const { return bearing_error_rad_; }  ///< eta, rad
-  /// Cross-track error, m; PX4's sign: positive when the aircraft is left of A -> B.
+  float roll_setpoint() const { return roll_sp_rad_; }    ///< rad, clamped and slewed
+  float lateral_accel() const { return lateral_accel_; }  ///< m/s^2, positive right
+  float nav_bearing() const { return nav_bearing_rad_; }  ///< rad from north (yaw setpoint)
+  /// eta, rad (heading mode: the wrapped heading error before the +-90 deg clamp, as PX4)
+  float bearing_error() const { return bearing_error_rad_; }
+  /// Cross-track error, m; PX4's sign: positive when the aircraft is right of A -> B.
   float crosstrack_error() const { return crosstrack_error_m_; }
-  float l1_distance() const { return l1_distance_m_; }  ///< m
+  float l1_distance() const { return l1_distance_m_; }  ///< m (heading mode: Vg / omega_h)
   bool circle_mode() const { return circle_mode_; }     ///< loitering on the circle (not capturing)
 
   const L1Config& config() const { return config_; }

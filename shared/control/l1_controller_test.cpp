@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Expected values from the L1 laws (reference/px4-v1.10.md section 2) with the v1.10 defaults:
+// Expected values from PX4 v1.10's L1 laws (ecl_l1_pos_controller.cpp) with the v1.10 defaults:
 //   FW_L1_PERIOD 20 s, FW_L1_DAMPING 0.75  =>  L1_ratio = 0.75 * 20 / pi = 15 / pi s,
 //   K_L1 = 4 * 0.75^2 = 2.25.  At Vg = 15 m/s: L1 = 225 / pi = 71.6197 m and
 //   K_L1 Vg^2 / L1 = 2.25 * Vg / L1_ratio = 2.25 * pi, so a_lat = 2.25 pi sin(eta).
@@ -34,11 +34,12 @@ TEST(L1Controller, OnTrackFlyingAlongIsZero) {
 }
 
 TEST(L1Controller, OffsetLeftOfTrackTurnsRight) {
-  // 10 m west of a northbound track: xtrack = +10 (PX4 sign), sin(eta1) = 10 / (225/pi) = 10
-  // pi/225, eta2 = 0, a = 2.25 pi * 10 pi / 225 = pi^2 / 10 = 0.98696 m/s^2.
+  // 10 m west of a northbound track. Logged xtrack = AB x AP (PX4's sign, positive right of the
+  // track) = (1, 0) x (100, -10) = 1 * -10 - 0 * 100 = -10. eta1 uses AP x AB = +10:
+  // sin(eta1) = 10 / (225/pi) = 10 pi/225, eta2 = 0, a = 2.25 pi * 10 pi / 225 = pi^2 / 10.
   auto l1 = make();
   l1.navigate_waypoints(V2(0, 0), V2(1000, 0), V2(100, -10), V2(15, 0), 0.0F);
-  EXPECT_NEAR(l1.crosstrack_error(), 10.0F, 1e-4F);
+  EXPECT_NEAR(l1.crosstrack_error(), -10.0F, 1e-4F);
   EXPECT_NEAR(l1.lateral_accel(), kPi * kPi / 10.0F, 1e-4F);
   EXPECT_NEAR(l1.roll_setpoint(), std::atan(kPi * kPi / 10.0F / kG), 1e-5F);
   // nav bearing = track bearing + eta1 = asin(10 pi / 225)
@@ -129,25 +130,49 @@ TEST(L1Controller, LoiterWrongWayInsideDoesNotTurnAway) {
   EXPECT_NEAR(l1.lateral_accel(), 225.0F / 80.0F, 1e-4F);
 }
 
-TEST(L1Controller, LoiterOutsideUsesCaptureLaw) {
+TEST(L1Controller, LoiterOutsideTurningInKeepsCircleLaw) {
   // 10 m outside, velocity (-12, 9): towards the centre 12, tangential 9 (clockwise).
   // Capture: eta = atan2(9, 12), sin = 0.6, a_c = 2.25 pi * 0.6 = 4.24115.
-  // Circle: PD = 10 Kx - 12 Kv = -4.66791, centripetal 81 / 110 -> -3.93155 < a_c: capture wins.
+  // Circle: PD = 10 Kx - 12 Kv = -4.66791, centripetal 81 / 110 -> a_circle = -3.93155.
+  // PX4 (navigate_loiter) captures only when dir * a_c < dir * a_circle: 4.24 < -3.93 is false,
+  // so the circle law flies.
   auto l1 = make();
   l1.navigate_loiter(V2(0, 0), V2(110, 0), 100.0F, 1, V2(-12, 9), 0.0F);
-  EXPECT_FALSE(l1.circle_mode());
-  EXPECT_NEAR(l1.lateral_accel(), 0.6F * kGain, 1e-4F);
-  EXPECT_NEAR(l1.roll_setpoint(), std::atan(0.6F * kGain / kG), 1e-5F);
-  EXPECT_NEAR(10.0F * kKx - 12.0F * kKv + 81.0F / 110.0F, -3.93155F, 1e-4F);  // the losing law
+  const float a_circle = 10.0F * kKx - 12.0F * kKv + 81.0F / 110.0F;
+  EXPECT_NEAR(a_circle, -3.93155F, 1e-4F);
+  EXPECT_TRUE(l1.circle_mode());
+  EXPECT_NEAR(l1.lateral_accel(), a_circle, 1e-4F);
+  EXPECT_NEAR(l1.bearing_error(), 0.0F, 1e-6F);
 }
 
-TEST(L1Controller, LoiterFarOutsideHeadingInIsClampedByRollLimit) {
-  // 200 m outside heading straight in: capture a = 0, circle a = 200 Kx - 15 Kv = 12.6706
-  // (circle law, as PX4), roll = atan(1.292) = 52.3 deg -> clamped to FW_R_LIM 50 deg.
+TEST(L1Controller, LoiterOutsideFlyingAwayUsesCaptureLaw) {
+  // 10 m outside, heading straight out, velocity (15, 0): capture eta = atan2(0, -15) = 180 deg,
+  // clamped to 90 deg: a_c = 2.25 pi = 7.06858. Circle: PD = 10 Kx + 15 Kv = 8.05555, tangent 0,
+  // a_circle = 8.05555. dir * a_c < dir * a_circle (7.07 < 8.06): capture.
+  // Then velocity (9, 12) (out 9, clockwise 12): a_c = 2.25 pi again (eta 126.9 deg clamped),
+  // a_circle = 10 Kx + 9 Kv + 144 / 110 = 6.53721 < 7.07: circle law.
+  auto l1 = make();
+  l1.navigate_loiter(V2(0, 0), V2(110, 0), 100.0F, 1, V2(15, 0), 0.0F);
+  EXPECT_FALSE(l1.circle_mode());
+  EXPECT_NEAR(l1.lateral_accel(), kGain, 1e-4F);
+  EXPECT_NEAR(l1.bearing_error(), kPi / 2.0F, 1e-5F);
+  l1.navigate_loiter(V2(0, 0), V2(110, 0), 100.0F, 1, V2(9, 12), 0.0F);
+  EXPECT_TRUE(l1.circle_mode());
+  EXPECT_NEAR(l1.lateral_accel(), 10.0F * kKx + 9.0F * kKv + 144.0F / 110.0F, 1e-4F);
+}
+
+TEST(L1Controller, LoiterFarOutsideHeadingInUsesCapture) {
+  // 200 m outside heading straight in: capture eta = atan2(0, 15) = 0, a_c = 0; circle
+  // a = 200 Kx - 15 Kv = 12.6706.  dir * a_c = 0 < 12.67: PX4 captures, 0 m/s^2, wings level.
   auto l1 = make();
   l1.navigate_loiter(V2(0, 0), V2(300, 0), 100.0F, 1, V2(-15, 0), 0.0F);
-  EXPECT_NEAR(l1.lateral_accel(), 200.0F * kKx - 15.0F * kKv, 1e-3F);
-  EXPECT_NEAR(l1.roll_setpoint(), 50.0F * kDeg, 1e-6F);
+  EXPECT_FALSE(l1.circle_mode());
+  EXPECT_NEAR(l1.lateral_accel(), 0.0F, 1e-5F);
+  EXPECT_NEAR(l1.roll_setpoint(), 0.0F, 1e-6F);
+  // Counter-clockwise: a_circle = -12.67, -1 * 0 < -1 * -12.67: capture as well.
+  l1.navigate_loiter(V2(0, 0), V2(300, 0), 100.0F, -1, V2(-15, 0), 0.0F);
+  EXPECT_FALSE(l1.circle_mode());
+  EXPECT_NEAR(l1.lateral_accel(), 0.0F, 1e-5F);
 }
 
 TEST(L1Controller, HeadingHold) {
@@ -160,6 +185,28 @@ TEST(L1Controller, HeadingHold) {
   // Error wraps: heading 350 deg towards 10 deg is +20 deg, not -340.
   l1.navigate_heading(10 * kDeg, 350 * kDeg, V2(15, 0), 0.0F);
   EXPECT_NEAR(l1.bearing_error(), 20 * kDeg, 1e-5F);
+}
+
+TEST(L1Controller, HeadingHoldReportsUnclampedErrorAndUpdatesL1Distance) {
+  // PX4 navigate_heading: bearing error = wrap(sp - heading) before the +-90 deg clamp;
+  // L1 = Vg / omega_h = 15 / (sqrt(2) pi / 20) = 300 / (sqrt(2) pi) = 67.5237 m;
+  // a = 2 sin(clamp(150 deg)) Vg omega_h = 2 * 1 * 15 * sqrt(2) pi / 20.
+  auto l1 = make();
+  l1.navigate_waypoints(V2(0, 0), V2(1000, 0), V2(100, 0), V2(30, 0), 0.0F);  // L1 = 143.2 m
+  l1.navigate_heading(150 * kDeg, 0.0F, V2(15, 0), 0.0F);
+  EXPECT_NEAR(l1.bearing_error(), 150 * kDeg, 1e-5F);
+  EXPECT_NEAR(l1.lateral_accel(), 2.0F * 15.0F * std::sqrt(2.0F) * kPi / 20.0F, 1e-4F);
+  EXPECT_NEAR(l1.l1_distance(), 300.0F / (std::sqrt(2.0F) * kPi), 1e-3F);
+  EXPECT_NEAR(l1.switch_distance(500.0F), 300.0F / (std::sqrt(2.0F) * kPi), 1e-3F);
+}
+
+TEST(L1Controller, SinEta1ClampIsPx4Constant) {
+  // Far off the track flying along it: sin(eta1) = clamp(xtrack / L1, +-0.7071) (PX4's literal),
+  // eta2 = 0, a = 2.25 pi * sin(asin(0.7071)) = 2.25 pi * 0.7071.
+  auto l1 = make();
+  l1.navigate_waypoints(V2(0, 0), V2(1000, 0), V2(100, -500), V2(15, 0), 0.0F);
+  EXPECT_NEAR(l1.lateral_accel(), kGain * 0.7071F, 1e-5F);
+  EXPECT_NEAR(l1.nav_bearing(), std::asin(0.7071F), 1e-6F);
 }
 
 TEST(L1Controller, RollSlewLimited) {
@@ -213,18 +260,18 @@ TEST(L1Controller, ClosedLoopCapturesLineAsSecondOrder) {
   float psi = 0.0F;
   const float v = 15.0F;
   const float dt = 0.02F;
-  float min_xtrack = 1e9F;
+  float max_xtrack = -1e9F;  // starts at -50 (left of track, PX4 sign); overshoot is positive
   for (int i = 0; i < 3000; ++i) {  // 60 s
     const Eigen::Vector2f vel(v * std::cos(psi), v * std::sin(psi));
     l1.navigate_waypoints(V2(0, 0), V2(5000, 0), p, vel, dt);
     psi += kG * std::tan(l1.roll_setpoint()) / v * dt;
     p += vel * dt;
-    min_xtrack = std::min(min_xtrack, l1.crosstrack_error());
+    max_xtrack = std::max(max_xtrack, l1.crosstrack_error());
     if (i == 2000) {
       EXPECT_LT(std::fabs(l1.crosstrack_error()), 1.0F);  // t = 40 s
     }
   }
-  EXPECT_GT(min_xtrack, -3.0F);  // overshoot 1.4 m predicted (+ margin for the large-offset start)
+  EXPECT_LT(max_xtrack, 3.0F);  // overshoot 1.4 m predicted (+ margin for the large-offset start)
   EXPECT_LT(std::fabs(l1.crosstrack_error()), 0.2F);
 }
 

@@ -58,7 +58,7 @@ struct PositionControlStatus {
   float acceptance_radius_m = 0.0F;  ///< navigator horizontal acceptance radius
   float distance_to_wp_m = 0.0F;     ///< horizontal
   float l1_switch_distance_m = 0.0F;
-  float crosstrack_error_m = 0.0F;  ///< PX4 sign: positive left of track
+  float crosstrack_error_m = 0.0F;  ///< PX4 sign: positive right of track
   float lateral_accel_m_s2 = 0.0F;  ///< L1 demand, positive right
   float bearing_error_rad = 0.0F;
   float nav_bearing_rad = 0.0F;
