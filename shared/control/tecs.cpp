@@ -9,6 +9,9 @@ namespace {
 
 constexpr float kGravity = 9.80665F;        ///< m/s^2
 constexpr float kTasStateMin = 3.0F;        ///< m/s, keeps the 1/V gains bounded
+constexpr float kTasWindupGuard = 3.1F;     ///< m/s: below it the TAS-rate integrator only rises
+constexpr float kSpeedDerivAlpha = 0.05F;   ///< weight of the new sample in the dV/dt low-pass
+constexpr float kHgtFirstCall = 0.1F;       ///< m: |previous demand| below it means "first call"
 constexpr float kSqrt2 = 1.4142136F;        ///< 2 zeta omega with zeta = 1/sqrt(2)
 constexpr float kDescentSteError = 200.0F;  ///< J/kg: "very low energy" for uncommanded descent
 
@@ -25,14 +28,17 @@ void Tecs::reset() {
 }
 
 TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
-  const bool dt_gap = !(dt_s <= kDtMax);  // NaN counts as a gap
-  if (dt_gap || dt_s < kDtMin) ++st_.dt_clamped_count;
-  dt_ = dt_gap ? kDtMax : std::max(dt_s, kDtMin);
+  // PX4 clamps dt to [DT_MIN, DT_MAX] and carries on: a gap is flown as one 1 s step, the
+  // states are not re-initialised. NaN is counted and flown as the longest step.
+  const bool dt_long = !(dt_s <= kDtMax);
+  if (dt_long || dt_s < kDtMin) ++st_.dt_clamped_count;
+  dt_ = dt_long ? kDtMax : std::max(dt_s, kDtMin);
   st_.dt_s = dt_;
 
   airspeed_enabled_ = in.airspeed_valid && std::isfinite(in.airspeed_eas_m_s);
-  // Without a sensor the speed is taken to be the demand, so the speed terms stay neutral.
-  const float eas = airspeed_enabled_ ? in.airspeed_eas_m_s : d.airspeed_sp_m_s;
+  // PX4: without airspeed the estimate is fixed halfway between the limits.
+  const float eas =
+      airspeed_enabled_ ? in.airspeed_eas_m_s : 0.5F * (d.airspeed_min_m_s + d.airspeed_max_m_s);
   eas2tas_ = std::isfinite(in.eas_to_tas) && in.eas_to_tas > 0.0F ? in.eas_to_tas : 1.0F;
 
   throttle_max_ = d.throttle_max;
@@ -41,18 +47,25 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   pitch_min_ = d.pitch_min_rad;
   st_.climbout = d.climbout;
 
-  if (!in.in_air || dt_gap) initialised_ = false;
+  if (!in.in_air) initialised_ = false;
   vert_pos_ = in.altitude_m;
   vert_vel_ = in.climb_rate_m_s;
+  // dV/dt along the flight path from the accelerometer (a_x minus gravity's share along x),
+  // low-passed as PX4 does (0.95 old + 0.05 new); 0 while airspeed is not used.
+  if (airspeed_enabled_) {
+    const float raw = in.r_nb(2, 0) * kGravity + in.accel_x_m_s2;
+    st_.speed_derivative_m_s2 =
+        (1.0F - kSpeedDerivAlpha) * st_.speed_derivative_m_s2 + kSpeedDerivAlpha * raw;
+  } else {
+    st_.speed_derivative_m_s2 = 0.0F;
+  }
   initialise_states(in, d, eas * eas2tas_);
   if (!in.in_air) {
+    // Not flying: PX4 runs nothing; the demands rest at the (re)initialised pitch and no throttle.
     out_.pitch_sp_rad = last_pitch_;
-    out_.throttle_sp = last_throttle_;
+    out_.throttle_sp = 0.0F;
     return out_;
   }
-
-  // dV/dt along the flight path from the accelerometer: a_x minus gravity's component along x.
-  st_.speed_derivative_m_s2 = in.r_nb(2, 0) * kGravity + in.accel_x_m_s2;
 
   update_speed(d, eas);
   // Energy-rate limits of the airframe (climb at max throttle, sink at min throttle).
@@ -60,8 +73,9 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   ste_rate_min_ = -config_.sink_rate_min_m_s * kGravity;
 
   // Underspeed: slow and already at (nearly) full throttle; stays latched while below the demand.
+  // Throttle is the previous output (PX4's _throttle_setpoint): 0 on the first step in the air.
   st_.underspeed =
-      (st_.tas_state_m_s < tas_min_ * 0.9F && last_throttle_ >= throttle_max_ * 0.95F) ||
+      (st_.tas_state_m_s < tas_min_ * 0.9F && out_.throttle_sp >= throttle_max_ * 0.95F) ||
       (vert_pos_ < st_.hgt_sp_adj_m && st_.underspeed);
 
   // Weights of the energy balance: w = 0 height only, w = 2 speed only (PX4's SEB law).
@@ -78,7 +92,7 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   const float ste_rate = spe_rate_ + ske_rate_;
   const bool enter = !st_.uncommanded_descent && !st_.underspeed &&
                      st_.ste_error > kDescentSteError && ste_rate < 0.0F &&
-                     last_throttle_ >= throttle_max_ * 0.9F;
+                     out_.throttle_sp >= throttle_max_ * 0.9F;
   const bool leave = st_.uncommanded_descent && (st_.underspeed || st_.ste_error < 0.0F);
   if (enter) {
     st_.uncommanded_descent = true;
@@ -113,9 +127,11 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
 
 void Tecs::initialise_states(const TecsInput& in, const TecsDemand& d, float tas) {
   if (!initialised_) {
-    // First run, on the ground or after a long gap: start the filters from the measurements.
+    // First run or on the ground: start the filters from the measurements. PX4 zeroes the
+    // vertical velocity state here, so this step's climb-rate energy term is 0.
+    vert_vel_ = 0.0F;
     st_.tas_rate_state = 0.0F;
-    st_.tas_state_m_s = std::max(tas, kTasStateMin);
+    st_.tas_state_m_s = tas;  // the filter step clamps it to kTasStateMin
     st_.throttle_integ = 0.0F;
     st_.pitch_integ = 0.0F;
     last_throttle_ = in.in_air ? d.throttle_cruise : 0.0F;
@@ -132,7 +148,6 @@ void Tecs::initialise_states(const TecsInput& in, const TecsDemand& d, float tas
     st_.ste_rate_error = 0.0F;
     st_.ste_error = 0.0F;
     out_.pitch_sp_rad = last_pitch_;
-    out_.throttle_sp = last_throttle_;
     initialised_ = in.in_air;
   } else if (d.climbout) {
     // Climbout: pitch at least the climbout minimum, throttle pinned at max, and the height and
@@ -158,16 +173,24 @@ void Tecs::update_speed(const TecsDemand& d, float eas) {
   // from the integrated along-track acceleration. Natural frequency FW_T_SPD_OMEGA, zeta 0.707.
   const float omega = config_.speed_omega_rad_s;
   const float err = eas * eas2tas - st_.tas_state_m_s;
-  st_.tas_rate_state += err * omega * omega * dt_;
+  float rate_state_in = err * omega * omega;
+  // Anti-windup: near the 3 m/s floor the integrator may only rise.
+  if (st_.tas_state_m_s < kTasWindupGuard) rate_state_in = std::max(rate_state_in, 0.0F);
+  st_.tas_rate_state += rate_state_in * dt_;
   const float tas_rate_in = err * omega * kSqrt2 + st_.tas_rate_state + st_.speed_derivative_m_s2;
   st_.tas_state_m_s = std::max(st_.tas_state_m_s + tas_rate_in * dt_, kTasStateMin);
 }
 
 void Tecs::update_height(float altitude_sp_m) {
-  // 2-point moving average: height demands arrive in steps.
-  const float in = std::isfinite(altitude_sp_m) ? altitude_sp_m : hgt_sp_in_prev_;
-  float h = 0.5F * (in + hgt_sp_in_prev_);
-  hgt_sp_in_prev_ = in;
+  // PX4's "2-point average" keeps its own output as the previous value, so it is a first-order
+  // filter h = (d + h_prev) / 2. A previous value within 0.1 m of 0 counts as the first call and
+  // is replaced by the demand; a non-finite demand holds the previous value.
+  float h = hgt_sp_in_prev_;
+  if (std::isfinite(altitude_sp_m)) {
+    if (std::fabs(hgt_sp_in_prev_) < kHgtFirstCall) hgt_sp_in_prev_ = altitude_sp_m;
+    h = 0.5F * (altitude_sp_m + hgt_sp_in_prev_);
+  }
+  hgt_sp_in_prev_ = h;
   // Rate limit to what the airframe can climb / sink.
   h = std::clamp(h, hgt_sp_prev_ - config_.sink_rate_max_m_s * dt_,
                  hgt_sp_prev_ + config_.climb_rate_max_m_s * dt_);
@@ -217,6 +240,8 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
       const float step = dt_ * (throttle_max_ - throttle_min_) * config_.throttle_slew_per_s;
       thr = std::clamp(thr, last_throttle_ - step, last_throttle_ + step);
     }
+    // PX4 keeps the slew memory before the integrator is added (and not in underspeed).
+    last_throttle_ = thr;
 
     if (config_.integrator_gain > 0.0F) {
       // Integrator may push 10 % past the limits so noise does not unwind it.
@@ -236,7 +261,6 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
     thr = airspeed_enabled_ ? thr + st_.throttle_integ : predicted;
     thr = std::clamp(thr, throttle_min_, throttle_max_);
   }
-  last_throttle_ = thr;
   out_.throttle_sp = thr;
 }
 

@@ -31,7 +31,7 @@ struct TecsInput {
   float climb_rate_m_s = 0.0F;    ///< up, m/s (= -vel_ned.z)
   float airspeed_eas_m_s = 0.0F;  ///< equivalent (indicated) airspeed, m/s
   float eas_to_tas = 1.0F;        ///< TAS / EAS
-  bool airspeed_valid = false;    ///< false: fly without airspeed (throttle feed-forward only)
+  bool airspeed_valid = false;    ///< false: no airspeed (EAS = (min + max) / 2, throttle FF only)
   float accel_x_m_s2 = 0.0F;      ///< body x specific force, m/s^2, FRD
   Eigen::Matrix3f r_nb = Eigen::Matrix3f::Identity();  ///< attitude, body FRD -> NED
   float pitch_rad = 0.0F;  ///< current pitch, used to initialise the pitch slew
@@ -55,12 +55,12 @@ struct TecsDemand {
 
 /// TECS internals for logging and tests.
 struct TecsStatus {
-  float hgt_sp_m = 0.0F;      ///< after the moving average and rate limit
+  float hgt_sp_m = 0.0F;      ///< after the first-order demand filter and rate limit
   float hgt_sp_adj_m = 0.0F;  ///< after the low-pass
   float hgt_rate_sp_m_s = 0.0F;
-  float tas_state_m_s = 0.0F;   ///< complementary-filtered TAS
-  float tas_rate_state = 0.0F;  ///< filter's integrator, m/s^2
-  float speed_derivative_m_s2 = 0.0F;
+  float tas_state_m_s = 0.0F;          ///< complementary-filtered TAS
+  float tas_rate_state = 0.0F;         ///< filter's integrator, m/s^2
+  float speed_derivative_m_s2 = 0.0F;  ///< low-passed dV/dt, 0 without airspeed
   float tas_sp_adj_m_s = 0.0F;
   float tas_rate_sp_m_s2 = 0.0F;
   float ste_error = 0.0F;       ///< J/kg
@@ -92,7 +92,7 @@ struct TecsOutput {
 class Tecs {
  public:
   static constexpr float kDtMin = 0.001F;  ///< s
-  static constexpr float kDtMax = 1.0F;    ///< s; a larger gap re-initialises the states
+  static constexpr float kDtMax = 1.0F;    ///< s; a larger gap is flown as one kDtMax step
 
   explicit Tecs(const TecsConfig& config = {});
   void configure(const TecsConfig& config);
@@ -139,7 +139,7 @@ class Tecs {
   float throttle_max_ = 1.0F;
   float pitch_min_ = 0.0F;
   float pitch_max_ = 0.0F;
-  float last_throttle_ = 0.0F;
+  float last_throttle_ = 0.0F;  ///< slew memory: throttle before the integrator (PX4)
   float last_pitch_ = 0.0F;
   // energies, J/kg and J/kg/s
   float spe_sp_ = 0.0F, ske_sp_ = 0.0F, spe_rate_sp_ = 0.0F, ske_rate_sp_ = 0.0F;

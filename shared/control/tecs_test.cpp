@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Expected values from the TECS laws (reference/px4-v1.10.md section 2), v1.10 defaults, dt 0.02 s:
+// Expected values from PX4 v1.10's TECS laws (ECL tecs.cpp), v1.10 defaults, dt 0.02 s:
 //   STE_rate_max = 5 g = 49.03325, STE_rate_min = -2 g = -19.6133 (J/kg/s)
 //   STE_to_throttle = 1 / (8 * (49.03325 + 19.6133)) = 1 / 549.1724
 //   pitch gain denominator V tau g = 15 * 5 * 9.80665 = 735.49875 at 15 m/s
@@ -95,27 +95,32 @@ TEST(Tecs, WithoutAirspeedThrottleIsFeedForwardOnly) {
 }
 
 TEST(Tecs, UnderspeedForcesFullThrottleAndSpeedPriority) {
-  // EAS 8 < 0.9 * FW_AIRSPD_MIN = 9 and the last throttle (initialised to cruise 0.95) >= 0.95:
-  // underspeed. Throttle 1; weights SKE 2 / SPE 0; speed demand = V_min = 10.
-  // With the integrator off: SEB_err = -2 (50 - 32) = -36, TAS_rate_sp = (10 - 8) * 0.02 = 0.04,
-  // SEB_rate_sp = -2 * 8 * 0.04 = -0.64, correction = -36 + 5 * (-0.64) = -39.2,
-  // pitch_unc = -39.2 / (8 * 5 * g) = -0.099932 (nose down to regain speed).
+  // PX4 _detect_underspeed reads the previous output throttle, 0 on the first step in the air:
+  // step 1 is not underspeed although EAS 8 < 0.9 * FW_AIRSPD_MIN = 9. Step 1 (w = 1):
+  // STE_err = 0.5 (15^2 - 8^2) = 80.5 -> throttle = 0.95 + ... + 80.5 / 549.17 > 1 -> 1.
+  // Step 2: throttle 1 >= 0.95: underspeed. Throttle 1; weights SKE 2 / SPE 0; speed demand V_min
+  // = 10. With the integrator off: SEB_err = -2 (50 - 32) = -36, TAS_rate_sp = (10 - 8) * 0.02 =
+  // 0.04, SEB_rate_sp = -2 * 8 * 0.04 = -0.64, correction = -36 + 5 * (-0.64) = -39.2,
+  // pitch_unc = -39.2 / (8 * 5 * g) = -0.099932; the pitch slews 7 dt / 8 per step from 0.
   fc::TecsConfig c;
   c.integrator_gain = 0.0F;
   fc::Tecs t(c);
   auto d = demand(100);
   d.throttle_cruise = 0.95F;
+  const auto first = t.update(level(100, 8), d, kDt);
+  EXPECT_FALSE(t.status().underspeed);
+  EXPECT_NEAR(first.throttle_sp, 1.0F, 0.0F);
   const auto out = t.update(level(100, 8), d, kDt);
   EXPECT_TRUE(t.status().underspeed);
   EXPECT_NEAR(out.throttle_sp, 1.0F, 0.0F);
   EXPECT_NEAR(t.status().ske_weight, 2.0F, 0.0F);
   EXPECT_NEAR(t.status().tas_sp_adj_m_s, 10.0F, 1e-6F);
   EXPECT_NEAR(t.status().pitch_sp_unclamped_rad, -39.2F / (8.0F * 5.0F * kG), 1e-5F);
-  EXPECT_NEAR(out.pitch_sp_rad, -7.0F * kDt / 8.0F, 1e-6F);
+  EXPECT_NEAR(out.pitch_sp_rad, -2.0F * 7.0F * kDt / 8.0F, 1e-6F);
 }
 
 TEST(Tecs, NoUnderspeedAtLowThrottle) {
-  // Same slow airspeed but the last throttle (cruise 0.6) is below 0.95 * max: not underspeed.
+  // Same slow airspeed on the first step: the previous throttle is 0 < 0.95 * max.
   fc::Tecs t;
   t.update(level(100, 8), demand(100), kDt);
   EXPECT_FALSE(t.status().underspeed);
@@ -200,20 +205,110 @@ TEST(Tecs, BankAddsThrottle) {
 }
 
 TEST(Tecs, SpeedFilterFollowsAccelerationAndSensor) {
-  // Speed derivative from the accelerometer: R(2,0) g + a_x. Level with a_x = 1: dV/dt = 1.
-  // On step 1 the filter starts at the sensor (15); its error is 0, so V = 15 + 1 * 0.02.
+  // Speed derivative: raw = R(2,0) g + a_x, low-passed as PX4: d = 0.95 d_prev + 0.05 raw, from 0.
+  // Level with a_x = 1: d = 0.05 on step 1. The filter starts at the sensor (15), error 0, so
+  // V = 15 + 0.05 * 0.02 = 15.001. Step 2: d = 0.95 * 0.05 + 0.05 = 0.0975.
   fc::Tecs t;
   auto in = level(100, 15);
   in.accel_x_m_s2 = 1.0F;
   t.update(in, demand(100), kDt);
-  EXPECT_NEAR(t.status().speed_derivative_m_s2, 1.0F, 1e-6F);
-  EXPECT_NEAR(t.status().tas_state_m_s, 15.02F, 1e-5F);
-  // Nose up 10 deg with no specific force along x: gravity decelerates, dV/dt = -g sin(10 deg).
+  EXPECT_NEAR(t.status().speed_derivative_m_s2, 0.05F, 1e-7F);
+  EXPECT_NEAR(t.status().tas_state_m_s, 15.001F, 1e-5F);
+  t.update(in, demand(100), kDt);
+  EXPECT_NEAR(t.status().speed_derivative_m_s2, 0.0975F, 1e-7F);
+  // Nose up 10 deg with no specific force along x: raw = -g sin(10 deg), filtered 0.05 of it.
   fc::Tecs t2;
   auto in2 = level(100, 15);
   in2.r_nb = Eigen::AngleAxisf(10.0F * kDeg, Eigen::Vector3f::UnitY()).toRotationMatrix();
   t2.update(in2, demand(100), kDt);
-  EXPECT_NEAR(t2.status().speed_derivative_m_s2, -kG * std::sin(10.0F * kDeg), 1e-5F);
+  EXPECT_NEAR(t2.status().speed_derivative_m_s2, -0.05F * kG * std::sin(10.0F * kDeg), 1e-6F);
+}
+
+TEST(Tecs, WithoutAirspeedDerivativeIsZeroAndEasIsMidBand) {
+  // PX4: speed derivative = 0 when airspeed is not used; EAS = (FW_AIRSPD_MIN + MAX) / 2.
+  // Min 10, max 24 -> 17 m/s whatever the (invalid) reading says.
+  fc::Tecs t;
+  auto in = level(100, 40);
+  in.airspeed_valid = false;
+  in.accel_x_m_s2 = 3.0F;
+  auto d = demand(100);
+  d.airspeed_max_m_s = 24.0F;
+  t.update(in, d, kDt);
+  EXPECT_NEAR(t.status().speed_derivative_m_s2, 0.0F, 0.0F);
+  EXPECT_NEAR(t.status().tas_state_m_s, 17.0F, 1e-5F);
+}
+
+TEST(Tecs, TasRateIntegratorOnlyRisesBelow3p1) {
+  // PX4: while tas_state < 3.1 the TAS-rate integrator input is max(input, 0).
+  // Step 1: EAS 2 starts the filter at 2, error 0, then the 3 m/s floor: tas_state = 3.
+  // Step 2: EAS 1, error 1 - 3 = -2, input -2 * omega^2 = -8 -> guarded to 0: rate state stays 0
+  // (unguarded it would be -8 * 0.02 = -0.16).
+  fc::Tecs t;
+  t.update(level(100, 2), demand(100), kDt);
+  EXPECT_NEAR(t.status().tas_state_m_s, 3.0F, 0.0F);
+  t.update(level(100, 1), demand(100), kDt);
+  EXPECT_NEAR(t.status().tas_rate_state, 0.0F, 0.0F);
+}
+
+TEST(Tecs, HeightDemandIsFirstOrderFilterWithFirstCallRule) {
+  // PX4: h = 0.5 (d + h_prev) with h_prev its own last output (not the last input); a previous
+  // value within 0.1 m of 0 is the "first call" and becomes the demand. Climb limit raised so the
+  // rate limit does not act. Altitude 100, demand 150: h1 = (150 + 100) / 2 = 125, h2 = (150 +
+  // 125) / 2 = 137.5 (a true 2-point average of the inputs would give 150).
+  fc::TecsConfig c;
+  c.climb_rate_max_m_s = 1.0e4F;
+  fc::Tecs t(c);
+  t.update(level(100, 15), demand(150), kDt);
+  EXPECT_NEAR(t.status().hgt_sp_m, 125.0F, 1e-4F);
+  t.update(level(100, 15), demand(150), kDt);
+  EXPECT_NEAR(t.status().hgt_sp_m, 137.5F, 1e-4F);
+  // A non-finite demand holds the previous value.
+  t.update(level(100, 15), demand(std::nanf("")), kDt);
+  EXPECT_NEAR(t.status().hgt_sp_m, 137.5F, 1e-4F);
+  // First call at 0.05 m (|prev| < 0.1): prev := 30, h = (30 + 30) / 2 = 30.
+  fc::Tecs t2(c);
+  t2.update(level(0.05F, 15), demand(30), kDt);
+  EXPECT_NEAR(t2.status().hgt_sp_m, 30.0F, 1e-4F);
+}
+
+TEST(Tecs, InitialisationStepZeroesVerticalVelocity) {
+  // PX4 _initialize_states sets the vertical velocity state to 0, so on that step
+  // STE_rate_err = 0.2 (STE_rate_sp - 0 - 0) = 0 at steady demand; on the next step the measured
+  // 2 m/s climb enters: 0.2 (0 - 2 g) + 0.8 * 0 = -0.4 g.
+  fc::Tecs t;
+  auto in = level(100, 15);
+  in.climb_rate_m_s = 2.0F;
+  t.update(in, demand(100), kDt);
+  EXPECT_NEAR(t.status().ste_rate_error, 0.0F, 1e-6F);
+  t.update(in, demand(100), kDt);
+  EXPECT_NEAR(t.status().ste_rate_error, -0.4F * kG, 1e-3F);
+}
+
+TEST(Tecs, ThrottleSlewMemoryIsTakenBeforeTheIntegrator) {
+  // FW_THR_SLEW_MAX 1: at most dt * (1 - 0) * 1 = 0.02 per step, from the slew memory. PX4 stores
+  // the memory before the integrator is added: step 1 slews 0.6 -> 0.62 (EAS 12 vs 15 asks for
+  // much more), output 0.62 + I1; step 2 slews from 0.62 (not 0.62 + I1) -> 0.64 + I2.
+  fc::TecsConfig c;
+  c.throttle_slew_per_s = 1.0F;
+  fc::Tecs t(c);
+  const auto o1 = t.update(level(100, 12), demand(100), kDt);
+  const float i1 = t.status().throttle_integ;
+  EXPECT_GT(i1, 1.0e-4F);
+  EXPECT_NEAR(o1.throttle_sp, 0.62F + i1, 1e-6F);
+  const auto o2 = t.update(level(100, 12), demand(100), kDt);
+  EXPECT_NEAR(o2.throttle_sp, 0.64F + t.status().throttle_integ, 1e-6F);
+}
+
+TEST(Tecs, LongGapIsClampedNotReinitialised) {
+  // PX4 clamps dt to 1 s and keeps every state: the pitch integrator continues,
+  // I = I_prev + SEB_err * FW_T_INTEG_GAIN * 1 s.
+  fc::Tecs t;
+  for (int i = 0; i < 50; ++i) t.update(level(100, 15), demand(101), kDt);
+  const float before = t.status().pitch_integ;
+  EXPECT_GT(before, 0.0F);
+  t.update(level(100, 15), demand(101), 5.0F);
+  EXPECT_NEAR(t.status().dt_s, 1.0F, 0.0F);
+  EXPECT_NEAR(t.status().pitch_integ, before + t.status().seb_error * 0.1F * 1.0F, 1e-5F);
 }
 
 TEST(Tecs, DtIsClampedAndCounted) {
