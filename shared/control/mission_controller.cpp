@@ -8,6 +8,9 @@ namespace fc {
 namespace {
 
 constexpr float kLoiterAcceptanceFactor = 1.2F;  ///< loiter items count as reached within 1.2 R
+/// PX4 fixed-wing rule: a waypoint still this far below/above, this close, is flown as a loiter.
+constexpr float kClimbLoiterAltError = 20.0F;   ///< m
+constexpr float kClimbLoiterDistance = 100.0F;  ///< m, horizontal
 
 bool finite_item(const MissionItem& it) {
   return std::isfinite(it.north_m) && std::isfinite(it.east_m) && std::isfinite(it.alt_m) &&
@@ -208,27 +211,42 @@ void MissionController::command_rtl(const Eigen::Vector2f& pos_ne, float alt_m) 
 
 const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, float alt_m,
                                               float switch_distance_m, float dt_s) {
-  const PositionSetpoint& cur = sp_.current;
+  PositionSetpoint& cur = sp_.current;
   distance_m_ = (pos_ne - cur.ne).norm();
   const float alt_err = std::fabs(alt_m - cur.alt_m);
+  const float distance_3d = std::sqrt(distance_m_ * distance_m_ + alt_err * alt_err);
 
   switch (phase_) {
-    case MissionPhase::Takeoff:
-      // Fixed-wing take-off is done once the take-off height is (nearly) reached.
-      acceptance_radius_m_ = 0.0F;
-      if (alt_m >= cur.alt_m - config_.alt_acceptance_m) {
-        start_item(takeoff_inserted_ ? 0 : 1, pos_ne, pos_ne, alt_m);
+    case MissionPhase::Takeoff: {
+      // PX4 (mission_block): 3-D distance within max(NAV_ACC_RAD, L1 switch distance) and height
+      // error within NAV_FW_ALT_RAD; the next leg starts at the take-off point. A take-off over
+      // home is flown on the launch heading instead of towards a point, so it is accepted on
+      // height alone (it would otherwise have to turn back to home).
+      const bool at_home = (cur.ne - sp_.previous.ne).norm() < 1.0F;
+      if (at_home) {
+        acceptance_radius_m_ = 0.0F;
+        if (alt_m >= cur.alt_m - config_.alt_acceptance_m) {
+          start_item(takeoff_inserted_ ? 0 : 1, cur.ne, pos_ne, alt_m);
+        }
+      } else {
+        acceptance_radius_m_ = std::max(config_.acceptance_radius_m, switch_distance_m);
+        if (distance_3d <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m) {
+          start_item(takeoff_inserted_ ? 0 : 1, cur.ne, pos_ne, alt_m);
+        }
       }
       break;
+    }
 
     case MissionPhase::Items: {
       const MissionItem& it = items_[index_];
       bool reached = false;
-      if (cur.type == SetpointType::Loiter) {
-        acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+      if (is_loiter(it.command)) {
+        // PX4: 3-D distance within max(1.2 R, L1 switch distance), height within NAV_FW_ALT_RAD.
+        acceptance_radius_m_ =
+            std::max(kLoiterAcceptanceFactor * cur.loiter_radius_m, switch_distance_m);
         if (!loiter_reached_) {
           loiter_reached_ =
-              distance_m_ <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+              distance_3d <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
         } else if (it.command == MissionCommand::LoiterTime) {
           loiter_time_left_s_ = std::max(loiter_time_left_s_ - dt_s, 0.0F);
           reached = loiter_time_left_s_ <= 0.0F;
@@ -239,6 +257,14 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
             it.acceptance_radius_m > 0.0F ? it.acceptance_radius_m : config_.acceptance_radius_m;
         acceptance_radius_m_ = std::max(item_radius, switch_distance_m);
         reached = distance_m_ <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+        // PX4 fixed-wing rule: within 100 m but more than 20 m off in height, climb or descend in
+        // a NAV_LOITER_RAD clockwise loiter around the waypoint until it is reached.
+        if (!reached && cur.type == SetpointType::Position && distance_m_ < kClimbLoiterDistance &&
+            alt_err > kClimbLoiterAltError) {
+          cur.type = SetpointType::Loiter;
+          cur.loiter_radius_m = config_.loiter_radius_m;
+          cur.loiter_direction = 1;
+        }
       }
       if (reached) start_item(index_ + 1, cur.ne, pos_ne, alt_m);
       break;

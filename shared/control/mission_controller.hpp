@@ -16,8 +16,8 @@ struct MissionConfig {
   float loiter_radius_m = 50.0F;      ///< NAV_LOITER_RAD
   float alt_acceptance_m = 10.0F;     ///< NAV_FW_ALT_RAD
   float takeoff_alt_m = 25.0F;  ///< MIS_TAKEOFF_ALT (fixed-wing default), minimum take-off height
-  float rtl_return_alt_m = 60.0F;   ///< RTL_RETURN_ALT, above home
-  float rtl_descend_alt_m = 30.0F;  ///< RTL_DESCEND_ALT, loiter height over home at the end
+  float rtl_return_alt_m = 100.0F;   ///< RTL_RETURN_ALT, above home (rc.fw_defaults)
+  float rtl_descend_alt_m = 100.0F;  ///< RTL_DESCEND_ALT, loiter height over home (rc.fw_defaults)
 };
 
 /// How the position controller must fly the current setpoint (PX4's position_setpoint types).
@@ -74,9 +74,11 @@ struct MissionCheck {
 /// Checks every item; nothing is flown from a rejected mission.
 MissionCheck check_mission(std::span<const MissionItem> items);
 
-/// Mission logic after PX4 v1.10's navigator for fixed wings: take-off, waypoints with
-/// acceptance radius max(item or NAV_ACC_RAD, L1 switch distance) and NAV_FW_ALT_RAD, loiter
-/// items (reached within 1.2 R), loiter time, return to launch, and a final loiter.
+/// Mission logic after PX4 v1.10's navigator for fixed wings: take-off (3-D distance within
+/// max(NAV_ACC_RAD, L1 switch distance)), waypoints with acceptance radius max(item or
+/// NAV_ACC_RAD, L1 switch distance) and NAV_FW_ALT_RAD (flown as a climb/descent loiter when more
+/// than 20 m off in height within 100 m), loiter items (3-D distance within max(1.2 R, L1 switch
+/// distance)), loiter time, return to launch, and a final loiter.
 /// A mission that does not start with Takeoff gets one inserted (over home, MIS_TAKEOFF_ALT).
 class MissionController {
  public:

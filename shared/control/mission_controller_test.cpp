@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Navigator rules (reference/px4-v1.10.md section 2, fixed-wing defaults): waypoint reached when
-// horizontal distance <= max(item radius or NAV_ACC_RAD 10, L1 switch distance) and altitude error
-// <= NAV_FW_ALT_RAD 10; loiter items reached within 1.2 R; MIS_TAKEOFF_ALT 25 m is the take-off
-// floor; RTL climbs to RTL_RETURN_ALT 60, returns, loiters down to RTL_DESCEND_ALT 30.
+// Navigator rules (PX4 v1.10 navigator, mission_block.cpp, fixed-wing defaults): waypoint reached
+// when horizontal distance <= max(item radius or NAV_ACC_RAD 10, L1 switch distance) and altitude
+// error <= NAV_FW_ALT_RAD 10; take-off when the 3-D distance <= max(NAV_ACC_RAD, switch distance)
+// and the altitude error <= NAV_FW_ALT_RAD; loiter items when the 3-D distance <= max(1.2 R,
+// switch distance); MIS_TAKEOFF_ALT 25 m is the take-off floor; RTL climbs to RTL_RETURN_ALT,
+// returns, loiters down to RTL_DESCEND_ALT (the RTL test sets 60 / 30 to see every phase).
 #include "shared/control/mission_controller.hpp"
 
 #include <gtest/gtest.h>
@@ -91,7 +93,26 @@ TEST(MissionController, InsertedTakeoffToMisTakeoffAlt) {
   EXPECT_EQ(mc.phase(), MissionPhase::Items);
   EXPECT_EQ(mc.current_index(), 0U);
   EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Position);
-  EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.x(), 80.0F);  // line starts where the climb ended
+  // PX4: the next leg starts at the take-off point (here home), not at the aircraft.
+  EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.x(), 0.0F);
+}
+
+TEST(MissionController, TakeoffItemNeedsThreeDimensionalDistance) {
+  // Take-off at (200, 0), 40 m; switch distance 30 > NAV_ACC_RAD 10: radius 30.
+  // Accepted when sqrt(d_xy^2 + dz^2) <= 30 and |dz| <= 10.
+  const std::array<MissionItem, 2> m{item(MissionCommand::Takeoff, 200, 0, 40),
+                                     item(MissionCommand::Waypoint, 400, 0, 50)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 40.0F, 30.0F, 0.1F);  // height reached, 200 m short: not yet
+  EXPECT_EQ(mc.phase(), MissionPhase::Takeoff);
+  EXPECT_FLOAT_EQ(mc.acceptance_radius(), 30.0F);
+  mc.update(V2(171, 0), 31.0F, 30.0F, 0.1F);  // sqrt(29^2 + 9^2) = 30.36 > 30
+  EXPECT_EQ(mc.phase(), MissionPhase::Takeoff);
+  mc.update(V2(172, 0), 31.0F, 30.0F, 0.1F);  // sqrt(28^2 + 9^2) = 29.41 <= 30
+  EXPECT_EQ(mc.phase(), MissionPhase::Items);
+  EXPECT_EQ(mc.current_index(), 1U);
+  EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.x(), 200.0F);  // leg starts at the take-off point
 }
 
 TEST(MissionController, ExplicitTakeoffAltitudeHasAFloor) {
@@ -105,8 +126,8 @@ TEST(MissionController, ExplicitTakeoffAltitudeHasAFloor) {
                                         item(MissionCommand::Waypoint, 400, 0, 50)};
   ASSERT_TRUE(mc.load(high).ok());
   EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 40.0F);
-  mc.update(V2(0, 0), 30.0F, 30.0F, 0.1F);
-  EXPECT_EQ(mc.current_index(), 1U);  // the explicit take-off was item 0
+  mc.update(V2(190, 0), 35.0F, 30.0F, 0.1F);  // 3-D distance sqrt(10^2 + 5^2) = 11.2 <= 30
+  EXPECT_EQ(mc.current_index(), 1U);          // the explicit take-off was item 0
 }
 
 TEST(MissionController, WaypointAcceptanceRadiusAndAltitude) {
@@ -180,11 +201,14 @@ TEST(MissionController, ReturnToLaunchSequence) {
   const std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 40),
                                      item(MissionCommand::Waypoint, 300, 0, 40),
                                      item(MissionCommand::ReturnToLaunch, 0, 0, 0)};
-  fc::MissionController mc;
+  fc::MissionConfig cfg;
+  cfg.rtl_return_alt_m = 60.0F;
+  cfg.rtl_descend_alt_m = 30.0F;
+  fc::MissionController mc(cfg);
   ASSERT_TRUE(mc.load(m).ok());
   mc.update(V2(0, 0), 40.0F, 30.0F, 0.1F);
   mc.update(V2(290, 0), 40.0F, 30.0F, 0.1F);
-  // 40 m < RTL_RETURN_ALT 60 - 10: climb in circles where the RTL began.
+  // 40 m < RTL_RETURN_ALT 60 - 10 (set above): climb in circles where the RTL began.
   EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);
   EXPECT_EQ(mc.current_index(), 2U);
   EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Loiter);
@@ -209,12 +233,71 @@ TEST(MissionController, ReturnToLaunchSequence) {
   EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 30.0F);
 }
 
+TEST(MissionController, RtlDefaultsAreRcFwDefaults) {
+  // rc.fw_defaults: RTL_RETURN_ALT 100, RTL_DESCEND_ALT 100.
+  const fc::MissionConfig cfg;
+  EXPECT_FLOAT_EQ(cfg.rtl_return_alt_m, 100.0F);
+  EXPECT_FLOAT_EQ(cfg.rtl_descend_alt_m, 100.0F);
+}
+
+TEST(MissionController, LoiterAcceptanceIsMaxOfOnePointTwoRadiusAndSwitchDistance) {
+  // Loiter item R 50 at (300, 0), 50 m: max(1.2 * 50, 72) = 72 with a 72 m switch distance;
+  // 3-D distance: at (228, 0) 5 m low, sqrt(72^2 + 5^2) = 72.17 > 72; at (229, 0) 71.18 <= 72.
+  std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 50),
+                               item(MissionCommand::LoiterTime, 300, 0, 50),
+                               item(MissionCommand::Waypoint, 0, 0, 50)};
+  m[1].loiter_radius_m = 50.0F;
+  m[1].loiter_time_s = 1.0F;
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 50.0F, 72.0F, 0.1F);
+  ASSERT_EQ(mc.current_index(), 1U);
+  mc.update(V2(228, 0), 45.0F, 72.0F, 0.1F);
+  EXPECT_FLOAT_EQ(mc.acceptance_radius(), 72.0F);
+  mc.update(V2(228, 0), 45.0F, 72.0F, 1.0F);
+  EXPECT_FLOAT_EQ(mc.loiter_time_left(), 1.0F);  // not inside: the clock does not run
+  mc.update(V2(229, 0), 45.0F, 72.0F, 0.1F);     // inside now
+  mc.update(V2(229, 0), 45.0F, 72.0F, 0.5F);
+  EXPECT_FLOAT_EQ(mc.loiter_time_left(), 0.5F);
+  // With a short switch distance 1.2 R = 60 rules.
+  mc.update(V2(229, 0), 45.0F, 10.0F, 0.1F);
+  EXPECT_FLOAT_EQ(mc.acceptance_radius(), 60.0F);
+}
+
+TEST(MissionController, FarBelowAWaypointClimbsInALoiter) {
+  // PX4 fixed-wing rule: within 100 m of a waypoint with more than 20 m height error the
+  // waypoint is flown as a NAV_LOITER_RAD (50 m) clockwise loiter; it is still accepted by the
+  // waypoint rule (here the 72 m switch distance and NAV_FW_ALT_RAD 10).
+  const std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 30),
+                                     item(MissionCommand::Waypoint, 300, 0, 80),
+                                     item(MissionCommand::Waypoint, 300, 300, 80)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 30.0F, 72.0F, 0.1F);
+  ASSERT_EQ(mc.current_index(), 1U);
+  mc.update(V2(199, 0), 40.0F, 72.0F, 0.1F);  // 101 m away: still a line
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Position);
+  mc.update(V2(201, 0), 60.0F, 72.0F, 0.1F);  // 99 m away but only 20 m low: still a line
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Position);
+  mc.update(V2(201, 0), 59.0F, 72.0F, 0.1F);  // 21 m low: loiter
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Loiter);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.loiter_radius_m, 50.0F);
+  EXPECT_EQ(mc.setpoints().current.loiter_direction, 1);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.ne.x(), 300.0F);
+  mc.update(V2(300, 50), 69.0F, 72.0F, 0.1F);  // on the circle, 11 m low: not reached
+  EXPECT_EQ(mc.current_index(), 1U);
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Loiter);
+  mc.update(V2(300, 50), 70.0F, 72.0F, 0.1F);  // 50 m <= 72 and 10 m: reached
+  EXPECT_EQ(mc.current_index(), 2U);
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Position);
+}
+
 TEST(MissionController, RtlAboveReturnAltitudeKeepsItsHeight) {
   fc::MissionController mc;
   mc.update(V2(0, 0), 30.0F, 30.0F, 0.1F);  // empty mission: take-off done
-  mc.command_rtl(V2(500, 0), 90.0F);
+  mc.command_rtl(V2(500, 0), 120.0F);
   EXPECT_EQ(mc.phase(), MissionPhase::RtlReturn);
-  EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 90.0F);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 120.0F);
   EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.x(), 500.0F);
 }
 
