@@ -99,8 +99,8 @@ void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSo
   using fc::RcacAxis;
   const fc::AttitudeMeasurement m = fc::attitude_measurement(state, att);
   const fc::PositionControlOutput& p = status_.attitude_sp;
-  const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp, p.reset_integrals,
-                                true};
+  const fc::AttitudeSetpoint sp{p.roll_sp_rad,     p.pitch_sp_rad, p.throttle_sp,
+                                p.reset_integrals, true,           p.reset_roll_integral};
   // RCAC adapts only in flight: while waiting for launch the PX4 integrators are held at zero too.
   const bool adapt = config_.rcac.enabled && !p.reset_integrals && !state.landed;
 

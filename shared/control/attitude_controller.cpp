@@ -87,6 +87,7 @@ RateLoopOutput AttitudeController::rate_step(const Eigen::Vector3f& body_rate_sp
   RateLoopOutput out;
   out.airspeed = airspeed;
   if (m.landed || sp.reset_integrals) reset_integrators();
+  if (sp.reset_roll_integral) roll_.reset_integrator();
   const bool lock = !sp.rate_control_enabled;
   const float s = out.airspeed.scaler;
   out.pid.roll = roll_.rate_step(body_rate_sp.x(), m.rates_b.x(), s, dt_s, lock);

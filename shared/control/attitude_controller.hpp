@@ -36,6 +36,7 @@ struct AttitudeSetpoint {
   float throttle = 0.0F;             ///< [0, 1], passed through
   bool reset_integrals = false;      ///< roll/pitch/yaw_reset_integral
   bool rate_control_enabled = true;  ///< false locks the integrators (flag_control_rates_enabled)
+  bool reset_roll_integral = false;  ///< roll_reset_integral alone (left a loiter circle)
 };
 
 /// RCAC's angle-loop inputs u_phi, u_theta, rad/s, added to the Euler-rate setpoints before the

@@ -11,6 +11,11 @@ namespace fc {
 namespace {
 
 constexpr float kSwitchDistanceMax = 500.0F;  ///< m, PX4 asks L1 for switch_distance(500)
+constexpr float kNavGroundSpeedMin = 3.0F;    ///< m/s: below it L1 navigates on the airspeed
+
+bool airspeed_usable(const VehicleState& s) {
+  return s.airspeed_valid && std::isfinite(s.airspeed_ias) && s.airspeed_ias > 0.0F;
+}
 
 bool finite_state(const VehicleState& s) {
   return s.q_nb.coeffs().allFinite() && s.pos_ned.allFinite() && s.vel_ned.allFinite() &&
@@ -42,25 +47,35 @@ void PositionController::command_rtl(const VehicleState& state) {
   mission_.command_rtl(state.pos_ned.head<2>(), -state.pos_ned.z());
 }
 
-float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad) const {
+float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
+                                          bool airspeed_valid) const {
   // Stall speed grows with sqrt(load factor) = 1/sqrt(cos(roll)): raise the floor in turns.
   float v_min = config_.airspeed_min_m_s;
   const float c = sin_cos(roll_sp_rad).cos;
-  if (c > 0.0F)
+  if (airspeed_valid && c > 0.0F)
     v_min = std::clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
   return std::clamp(demand_m_s + groundspeed_undershoot_, v_min, config_.airspeed_max_m_s);
 }
 
+Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s, float yaw_rad) const {
+  const Eigen::Vector2f gs = s.vel_ned.head<2>();
+  if (!airspeed_usable(s)) return gs;
+  const SinCos h = sin_cos(yaw_rad);
+  const Eigen::Vector2f air(s.airspeed_ias * h.cos, s.airspeed_ias * h.sin);
+  // angle(air, gs) > 90 deg  <=>  air . gs < 0
+  if (air.dot(gs) < 0.0F || gs.norm() < kNavGroundSpeedMin) return air;
+  return gs;
+}
+
 void PositionController::update_groundspeed_undershoot(const VehicleState& s,
-                                                       const PositionSetpoint& prev,
                                                        const PositionSetpoint& curr,
                                                        const Eigen::Matrix3f& r_nb) {
   if (!curr.valid || l1_.circle_mode()) {
     groundspeed_undershoot_ = 0.0F;
     return;
   }
-  // Ground speed along the nose must reach the minimum airspeed projected on the flight path
-  // (strong head wind: fly faster so the aircraft still makes progress).
+  // v1.10: the ground speed along the nose must reach FW_GND_SPD_MIN (strong head wind: fly
+  // faster so the aircraft still makes progress).
   Eigen::Vector2f nose(r_nb(0, 0), r_nb(1, 0));
   const float n = nose.norm();
   if (n < 1.0e-3F) {
@@ -69,20 +84,7 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   }
   nose /= n;
   const float gs_along_nose = nose.dot(s.vel_ned.head<2>());
-  float distance = 0.0F;
-  float delta_alt = 0.0F;
-  if (prev.valid) {
-    distance = (curr.ne - prev.ne).norm();
-    delta_alt = curr.alt_m - prev.alt_m;
-  } else {
-    distance = (curr.ne - s.pos_ned.head<2>()).norm();
-    delta_alt = curr.alt_m + s.pos_ned.z();
-  }
-  // cos(atan2(dh, d)) = d / hypot(dh, d): the flight path's horizontal share, without trig.
-  const float path = std::sqrt(delta_alt * delta_alt + distance * distance);
-  const float gs_desired =
-      path > 0.0F ? config_.airspeed_min_m_s * distance / path : config_.airspeed_min_m_s;
-  groundspeed_undershoot_ = std::max(gs_desired - gs_along_nose, 0.0F);
+  groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
 void PositionController::run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb,
@@ -90,7 +92,7 @@ void PositionController::run_tecs(const VehicleState& s, const Eigen::Matrix3f& 
   TecsInput in;
   in.altitude_m = -s.pos_ned.z();
   in.climb_rate_m_s = -s.vel_ned.z();
-  in.airspeed_valid = s.airspeed_valid && std::isfinite(s.airspeed_ias) && s.airspeed_ias > 0.0F;
+  in.airspeed_valid = airspeed_usable(s);
   in.airspeed_eas_m_s = s.airspeed_ias;
   in.eas_to_tas = in.airspeed_valid && std::isfinite(s.airspeed_tas) && s.airspeed_ias > 1.0F
                       ? s.airspeed_tas / s.airspeed_ias
@@ -145,7 +147,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
   out_.reset_integrals = false;
 
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
-  const Eigen::Vector2f vel = s.vel_ned.head<2>();
+  const Eigen::Vector2f vel = nav_velocity(s, yaw_rad);
   const float alt = -s.pos_ned.z();
   if (alt < config_.takeoff_nav_alt_m) {
     l1_.navigate_level_flight(launch_heading_rad_, dt_s);  // too low to bank
@@ -157,6 +159,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
   }
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
+  update_groundspeed_undershoot(s, curr, r_nb);
 
   const bool motor_on = launch_.state() == LaunchState::MotorsEnabled;
   const float takeoff_throttle = motor_on ? config_.throttle_max : config_.throttle_idle;
@@ -164,9 +167,10 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
   const float alt_error = curr.alt_m - alt;
 
   if (config_.climbout_diff_m > 0.0F && alt_error > config_.climbout_diff_m) {
-    // Climbout: full throttle, at least the take-off pitch, little bank to keep the lift.
+    // Climbout: full throttle, at least the take-off pitch, little bank to keep the lift. As PX4,
+    // the limits passed are FW_P_LIM_MIN and the launch detector's maximum; TECS raises the
+    // minimum to the climbout pitch from its second step.
     TecsDemand d = base_demand(curr.alt_m, config_.airspeed_trim_m_s);
-    d.pitch_min_rad = config_.takeoff_pitch_min_rad;
     d.pitch_max_rad = pitch_max;
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
@@ -175,9 +179,9 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);
   } else {
-    TecsDemand d =
-        base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad));
-    d.pitch_max_rad = pitch_max;
+    // Outside climbout PX4 passes FW_P_LIM_MIN / FW_P_LIM_MAX (not the launch detector's limit).
+    TecsDemand d = base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s,
+                                                           out_.roll_sp_rad, airspeed_usable(s)));
     d.throttle_max = takeoff_throttle;
     run_tecs(s, r_nb, pitch_rad, d, dt_s);
   }
@@ -186,11 +190,12 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
 }
 
 void PositionController::control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                          float pitch_rad, const PositionSetpoint& prev,
+                                          float pitch_rad, float yaw_rad,
+                                          const PositionSetpoint& prev,
                                           const PositionSetpoint& curr, float dt_s) {
   out_.reset_integrals = false;
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
-  const Eigen::Vector2f vel = s.vel_ned.head<2>();
+  const Eigen::Vector2f vel = nav_velocity(s, yaw_rad);
   if (curr.type == SetpointType::Loiter) {
     l1_.navigate_loiter(curr.ne, pos, curr.loiter_radius_m, curr.loiter_direction, vel, dt_s);
   } else {
@@ -198,9 +203,10 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   }
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
-  update_groundspeed_undershoot(s, prev, curr, r_nb);
+  update_groundspeed_undershoot(s, curr, r_nb);
   run_tecs(s, r_nb, pitch_rad,
-           base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad)),
+           base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad,
+                                                   airspeed_usable(s))),
            dt_s);
 }
 
@@ -225,12 +231,15 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
   const SetpointPair& sp =
       launch_.launched() ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
                          : mission_.setpoints();
+  const float yaw = att.yaw_rad();
+  const bool was_circle_mode = l1_.circle_mode();
   if (sp.current.type == SetpointType::Takeoff) {
-    groundspeed_undershoot_ = 0.0F;
-    control_takeoff(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
+    control_takeoff(state, r_nb, att.pitch_rad, yaw, sp.previous, sp.current, dt_s);
   } else {
-    control_position(state, r_nb, att.pitch_rad, sp.previous, sp.current, dt_s);
+    control_position(state, r_nb, att.pitch_rad, yaw, sp.previous, sp.current, dt_s);
   }
+  // PX4: just kicked out of the loiter circle, reset the roll integrator.
+  out_.reset_roll_integral = was_circle_mode && !l1_.circle_mode();
 
   last_pos_ne_ = pos;
   return out_;

@@ -20,6 +20,7 @@ struct PositionControllerConfig {
   TecsConfig tecs;
   LaunchConfig launch;
   MissionConfig mission;
+  float ground_speed_min_m_s = 5.0F;   ///< FW_GND_SPD_MIN
   float airspeed_min_m_s = 10.0F;      ///< FW_AIRSPD_MIN
   float airspeed_trim_m_s = 15.0F;     ///< FW_AIRSPD_TRIM (cruise setpoint)
   float airspeed_max_m_s = 20.0F;      ///< FW_AIRSPD_MAX
@@ -42,6 +43,8 @@ struct PositionControlOutput {
   float yaw_sp_rad = 0.0F;       ///< rad from north (used only by a wheel controller)
   float throttle_sp = 0.0F;      ///< [0, 1]
   bool reset_integrals = false;  ///< waiting for launch: attitude integrators must stay at zero
+  bool reset_roll_integral =
+      false;  ///< PX4: just left the loiter circle, reset the roll integrator
 };
 
 /// Position-control internals for logging.
@@ -102,10 +105,14 @@ class PositionController {
   const PositionControllerConfig& config() const { return config_; }
 
  private:
-  /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)).
-  float target_airspeed(float demand_m_s, float roll_sp_rad) const;
-  void update_groundspeed_undershoot(const VehicleState& s, const PositionSetpoint& prev,
-                                     const PositionSetpoint& curr, const Eigen::Matrix3f& r_nb);
+  /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)) (the
+  /// raised floor only with a valid airspeed, as PX4).
+  float target_airspeed(float demand_m_s, float roll_sp_rad, bool airspeed_valid) const;
+  void update_groundspeed_undershoot(const VehicleState& s, const PositionSetpoint& curr,
+                                     const Eigen::Matrix3f& r_nb);
+  /// Velocity L1 navigates on: ground velocity, or PX4's airspeed-along-heading vector when the
+  /// ground speed is under 3 m/s or more than 90 deg off the heading (wind above airspeed).
+  Eigen::Vector2f nav_velocity(const VehicleState& s, float yaw_rad) const;
   TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
   void run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
                 const TecsDemand& demand, float dt_s);
@@ -113,7 +120,8 @@ class PositionController {
                        float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
                        float dt_s);
   void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
-                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
+                        float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
+                        float dt_s);
 
   PositionControllerConfig config_;
   L1Controller l1_;

@@ -123,31 +123,85 @@ TEST(PositionController, NonFiniteInputIsCountedAndHoldsOutput) {
 }
 
 TEST(PositionController, HeadWindRaisesTheAirspeedDemand) {
-  // Nose north, 5 m/s ground speed (10 m/s head wind at 15 m/s airspeed), line to a waypoint
-  // 2 km north, 5 m above the line's start: desired ground speed = FW_AIRSPD_MIN cos(atan2(5,
-  // 2000)) = 10 / sqrt(1 + 0.0025^2) = 9.99997, undershoot 4.99997 m/s, demand 19.99997 (just
-  // inside FW_AIRSPD_MAX 20; a stronger wind is clamped there).
+  // v1.10: undershoot = max(FW_GND_SPD_MIN - ground speed along the nose, 0), FW_GND_SPD_MIN 5.
+  // Nose north, 2 m/s ground speed (13 m/s head wind at 15 m/s airspeed): undershoot 3, demand
+  // FW_AIRSPD_TRIM 15 + 3 = 18.
   const std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 2000, 0, 30)};
   fc::PositionController pc;  // launch detection off: flying at once
   ASSERT_TRUE(pc.load_mission(m).ok());
   fc::VehicleState s;
   s.pos_ned = Eigen::Vector3f(0, 0, -30);
-  s.vel_ned = Eigen::Vector3f(5, 0, 0);
+  s.vel_ned = Eigen::Vector3f(2, 0, 0);
   s.airspeed_ias = s.airspeed_tas = 15.0F;
   s.airspeed_valid = true;
-  pc.update(s, kDt);  // take-off accepted at 30 m (>= 25 - 10), now on the line
+  pc.update(s, kDt);  // inserted take-off over home accepted at 30 m (>= 25 - 10)
+  pc.update(s, kDt);  // now on the line
   ASSERT_EQ(pc.status().phase, MissionPhase::Items);
-  EXPECT_NEAR(pc.status().groundspeed_undershoot_m_s,
-              10.0F * std::cos(std::atan2(5.0F, 2000.0F)) - 5.0F, 1e-4F);
-  EXPECT_NEAR(pc.status().airspeed_sp_m_s, 19.99997F, 1e-5F);
-  s.vel_ned = Eigen::Vector3f(2, 0, 0);  // 13 m/s head wind: 15 + 8 -> 20
+  EXPECT_NEAR(pc.status().groundspeed_undershoot_m_s, 3.0F, 1e-5F);
+  EXPECT_NEAR(pc.status().airspeed_sp_m_s, 18.0F, 1e-5F);
+  s.vel_ned = Eigen::Vector3f(-1, 0, 0);  // blown backwards: 15 + 6 -> FW_AIRSPD_MAX 20
   pc.update(s, kDt);
+  EXPECT_NEAR(pc.status().groundspeed_undershoot_m_s, 6.0F, 1e-5F);
   EXPECT_FLOAT_EQ(pc.status().airspeed_sp_m_s, 20.0F);
-  // No wind: ground speed 15 > 10, no undershoot, demand = FW_AIRSPD_TRIM.
-  s.vel_ned = Eigen::Vector3f(15, 0, 0);
+  // 5 m/s (the v1.9 rule FW_AIRSPD_MIN cos(path) would still add 5): no undershoot.
+  s.vel_ned = Eigen::Vector3f(5, 0, 0);
   pc.update(s, kDt);
   EXPECT_FLOAT_EQ(pc.status().groundspeed_undershoot_m_s, 0.0F);
   EXPECT_FLOAT_EQ(pc.status().airspeed_sp_m_s, 15.0F);
+}
+
+TEST(PositionController, L1NavigatesOnAirspeedWhenWindExceedsIt) {
+  // PX4: if the ground velocity is under 3 m/s or more than 90 deg off the airspeed-along-heading
+  // vector, L1 uses that vector. Nose north at 15 m/s IAS, drifting backwards 2 m/s on a line to
+  // a waypoint north: with the ground velocity L1 would see a 180 deg error and bank hard; with
+  // (15, 0) it flies straight on (eta = 0, roll 0). The logged L1 distance is L1_ratio * 15.
+  const std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 2000, 0, 30)};
+  fc::PositionController pc;
+  ASSERT_TRUE(pc.load_mission(m).ok());
+  fc::VehicleState s;
+  s.pos_ned = Eigen::Vector3f(0, 0, -30);
+  s.vel_ned = Eigen::Vector3f(-2, 0, 0);
+  s.airspeed_ias = s.airspeed_tas = 15.0F;
+  s.airspeed_valid = true;
+  pc.update(s, kDt);
+  pc.update(s, kDt);
+  ASSERT_EQ(pc.status().phase, MissionPhase::Items);
+  EXPECT_NEAR(pc.status().lateral_accel_m_s2, 0.0F, 1e-5F);
+  EXPECT_NEAR(pc.status().l1_distance_m, 0.75F * 20.0F / std::numbers::pi_v<float> * 15.0F, 1e-3F);
+  // Without airspeed the ground velocity is all there is: |v| = 2, L1 = L1_ratio * 2.
+  s.airspeed_valid = false;
+  pc.update(s, kDt);
+  EXPECT_NEAR(pc.status().l1_distance_m, 0.75F * 20.0F / std::numbers::pi_v<float> * 2.0F, 1e-3F);
+}
+
+TEST(PositionController, LeavingTheLoiterCircleResetsTheRollIntegrator) {
+  // PX4 control_position: circle mode on the last step and not on this one -> roll_reset_integral.
+  // Loiter item R 50 at the origin: on the circle flying clockwise = circle mode; then 300 m out
+  // heading in = capture (not circle mode): the flag is set for that one update.
+  std::array<MissionItem, 1> m{item(MissionCommand::LoiterUnlimited, 0, 0, 30)};
+  m[0].loiter_radius_m = 50.0F;
+  fc::PositionController pc;
+  ASSERT_TRUE(pc.load_mission(m).ok());
+  fc::VehicleState s;
+  s.airspeed_ias = s.airspeed_tas = 15.0F;
+  s.airspeed_valid = true;
+  s.pos_ned = Eigen::Vector3f(50, 0, -30);
+  s.vel_ned = Eigen::Vector3f(0, 15, 0);
+  s.q_nb = Eigen::Quaternionf(
+      Eigen::AngleAxisf(std::numbers::pi_v<float> / 2.0F, Eigen::Vector3f::UnitZ()));
+  pc.update(s, kDt);  // take-off accepted
+  pc.update(s, kDt);
+  ASSERT_TRUE(pc.status().circle_mode);
+  EXPECT_FALSE(pc.output().reset_roll_integral);
+  s.pos_ned = Eigen::Vector3f(350, 0, -30);
+  s.vel_ned = Eigen::Vector3f(-15, 0, 0);
+  s.q_nb =
+      Eigen::Quaternionf(Eigen::AngleAxisf(std::numbers::pi_v<float>, Eigen::Vector3f::UnitZ()));
+  pc.update(s, kDt);
+  EXPECT_FALSE(pc.status().circle_mode);
+  EXPECT_TRUE(pc.output().reset_roll_integral);
+  pc.update(s, kDt);
+  EXPECT_FALSE(pc.output().reset_roll_integral);
 }
 
 TEST(PositionController, FliesAWholeMissionOnAPointMass) {
@@ -155,7 +209,10 @@ TEST(PositionController, FliesAWholeMissionOnAPointMass) {
       item(MissionCommand::Takeoff, 300, 300, 40), item(MissionCommand::Waypoint, 700, 0, 50),
       item(MissionCommand::Waypoint, 700, 600, 50), item(MissionCommand::Waypoint, 0, 600, 70),
       item(MissionCommand::ReturnToLaunch, 0, 0, 0)};
-  fc::PositionController pc(catapult_config());
+  fc::PositionControllerConfig cfg = catapult_config();
+  cfg.mission.rtl_return_alt_m = 60.0F;  // this test's heights (the defaults are 100 / 100)
+  cfg.mission.rtl_descend_alt_m = 30.0F;
+  fc::PositionController pc(cfg);
   ASSERT_TRUE(pc.load_mission(mission).ok());
   PointMass pm;
 

@@ -72,7 +72,6 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.tecs.height_rate_ff = r.get("FW_T_HRATE_FF");
   c.tecs.speed_rate_p = r.get("FW_T_SRATE_P");
   c.tecs.throttle_slew_per_s = r.get("FW_THR_SLEW_MAX");
-  (void)r.get("FW_T_HGT_OMEGA");  // unused, but part of the table: must be present
 
   c.launch.enabled = r.get("LAUN_ALL_ON") >= 0.5F;
   c.launch.accel_threshold_m_s2 = r.get("LAUN_CAT_A");
@@ -87,6 +86,7 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.mission.rtl_return_alt_m = r.get("RTL_RETURN_ALT");
   c.mission.rtl_descend_alt_m = r.get("RTL_DESCEND_ALT");
 
+  c.ground_speed_min_m_s = r.get("FW_GND_SPD_MIN");
   c.airspeed_min_m_s = r.get("FW_AIRSPD_MIN");
   c.airspeed_trim_m_s = r.get("FW_AIRSPD_TRIM");
   c.airspeed_max_m_s = r.get("FW_AIRSPD_MAX");

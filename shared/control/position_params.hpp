@@ -14,8 +14,9 @@ namespace fc {
 /// (fw_pos_control_l1_params.c, navigator/*_params.c, launchdetection_params.c; navigator values
 /// are the fixed-wing defaults of rc.fw_defaults), PX4 units and bounds.
 /// FW_AIRSPD_MIN/TRIM/MAX live in kAttitudeParams; the loader reads them from the same store.
-/// Notes: FW_T_HGT_OMEGA is kept for compatibility but unused (the height comes from the state,
-/// as PX4 does with a valid vertical velocity). FW_TKO_PITCH_MIN is the later PX4 name of the
+/// Notes: v1.10's FW_T_HGT_OMEGA is left out: it tunes a height complementary filter that
+/// v1.10's TECS no longer has (the height comes from the state), so it would do nothing.
+/// FW_TKO_PITCH_MIN is the later PX4 name of the
 /// 10 deg that v1.10 hard-codes. RWTO_NAV_ALT (a runway take-off parameter in PX4) is used here
 /// as the height below which the wings are held level after a catapult launch.
 inline constexpr std::array<ParamDef, 41> kPositionParams{{
@@ -34,8 +35,6 @@ inline constexpr std::array<ParamDef, 41> kPositionParams{{
     {"FW_T_THR_DAMP", ParamType::Float, 0.5F, 0.0F, 2.0F, "", "TECS throttle damping"},
     {"FW_T_INTEG_GAIN", ParamType::Float, 0.1F, 0.0F, 2.0F, "", "TECS integrator gain"},
     {"FW_T_VERT_ACC", ParamType::Float, 7.0F, 1.0F, 10.0F, "m/s^2", "Max vertical acceleration"},
-    {"FW_T_HGT_OMEGA", ParamType::Float, 3.0F, 1.0F, 10.0F, "rad/s",
-     "Height filter omega (unused)"},
     {"FW_T_SPD_OMEGA", ParamType::Float, 2.0F, 1.0F, 10.0F, "rad/s", "Airspeed filter omega"},
     {"FW_T_RLL2THR", ParamType::Float, 15.0F, 0.0F, 20.0F, "", "Bank angle to throttle gain"},
     {"FW_T_SPDWEIGHT", ParamType::Float, 1.0F, 0.0F, 2.0F, "", "Speed vs height weight"},
@@ -43,6 +42,8 @@ inline constexpr std::array<ParamDef, 41> kPositionParams{{
     {"FW_T_HRATE_P", ParamType::Float, 0.05F, 0.01F, 1.0F, "1/s", "Height rate P gain"},
     {"FW_T_HRATE_FF", ParamType::Float, 0.8F, 0.0F, 1.0F, "", "Height rate feed-forward"},
     {"FW_T_SRATE_P", ParamType::Float, 0.02F, 0.01F, 1.0F, "1/s", "Speed rate P gain"},
+    {"FW_GND_SPD_MIN", ParamType::Float, 5.0F, 0.0F, 40.0F, "m/s",
+     "Min ground speed: the airspeed demand rises to keep it towards the waypoint"},
     // throttle and pitch limits
     {"FW_THR_CRUISE", ParamType::Float, 0.6F, 0.0F, 1.0F, "", "Cruise throttle"},
     {"FW_THR_MIN", ParamType::Float, 0.0F, 0.0F, 1.0F, "", "Min throttle"},
@@ -60,8 +61,8 @@ inline constexpr std::array<ParamDef, 41> kPositionParams{{
     {"NAV_FW_ALT_RAD", ParamType::Float, 10.0F, 0.05F, 200.0F, "m",
      "FW altitude acceptance radius"},
     {"MIS_TAKEOFF_ALT", ParamType::Float, 25.0F, 0.0F, 80.0F, "m", "Minimum take-off altitude"},
-    {"RTL_RETURN_ALT", ParamType::Float, 60.0F, 0.0F, 150.0F, "m", "RTL return altitude"},
-    {"RTL_DESCEND_ALT", ParamType::Float, 30.0F, 2.0F, 100.0F, "m", "RTL loiter altitude"},
+    {"RTL_RETURN_ALT", ParamType::Float, 100.0F, 0.0F, 150.0F, "m", "RTL return altitude"},
+    {"RTL_DESCEND_ALT", ParamType::Float, 100.0F, 2.0F, 100.0F, "m", "RTL loiter altitude"},
     // catapult / hand launch
     {"LAUN_ALL_ON", ParamType::Int32, 0.0F, 0.0F, 1.0F, "", "Launch detection on"},
     {"LAUN_CAT_A", ParamType::Float, 30.0F, 0.0F, 100.0F, "m/s^2",

@@ -52,8 +52,9 @@ TEST(PositionParams, DefaultsLoadAsPx4V110InSiUnits) {
   EXPECT_FLOAT_EQ(c.mission.loiter_radius_m, 50.0F);
   EXPECT_FLOAT_EQ(c.mission.alt_acceptance_m, 10.0F);
   EXPECT_FLOAT_EQ(c.mission.takeoff_alt_m, 25.0F);
-  EXPECT_FLOAT_EQ(c.mission.rtl_return_alt_m, 60.0F);
-  EXPECT_FLOAT_EQ(c.mission.rtl_descend_alt_m, 30.0F);
+  EXPECT_FLOAT_EQ(c.mission.rtl_return_alt_m, 100.0F);   // rc.fw_defaults
+  EXPECT_FLOAT_EQ(c.mission.rtl_descend_alt_m, 100.0F);  // rc.fw_defaults
+  EXPECT_FLOAT_EQ(c.ground_speed_min_m_s, 5.0F);         // FW_GND_SPD_MIN
   EXPECT_FLOAT_EQ(c.airspeed_min_m_s, 10.0F);
   EXPECT_FLOAT_EQ(c.airspeed_trim_m_s, 15.0F);
   EXPECT_FLOAT_EQ(c.airspeed_max_m_s, 20.0F);
@@ -135,7 +136,7 @@ TEST(PositionParams, InconsistentOrdersAreRejected) {
   }
   {
     fc::ParamStore store(kAll);
-    ASSERT_EQ(store.set("RTL_RETURN_ALT", 20.0F), fc::ParamError::None);  // below DESCEND 30
+    ASSERT_EQ(store.set("RTL_RETURN_ALT", 20.0F), fc::ParamError::None);  // below DESCEND 100
     EXPECT_EQ(fc::position_config(store).error, fc::PositionConfigError::RtlOrder);
   }
 }
