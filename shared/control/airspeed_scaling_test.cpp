@@ -25,6 +25,14 @@ TEST(AirspeedScaling, ClampedToMinAndMax) {
   EXPECT_FLOAT_EQ(fc::airspeed_scaling(30.0F, true, true, kLimits).scaler, 0.75F);
 }
 
+TEST(AirspeedScaling, MeasuredIasHasAHalfMetrePerSecondFloor) {
+  // PX4 fw_att_control: airspeed = max(0.5, IAS) before the scaler (S = trim / max(IAS, min)).
+  const auto s = fc::airspeed_scaling(0.1F, true, true, kLimits);
+  EXPECT_FLOAT_EQ(s.airspeed_mps, 0.5F);
+  EXPECT_FLOAT_EQ(s.scaler, 1.5F);
+  EXPECT_FLOAT_EQ(fc::airspeed_scaling(-3.0F, true, true, kLimits).airspeed_mps, 0.5F);
+}
+
 TEST(AirspeedScaling, UnusableAirspeedFliesAtTrim) {
   for (const auto& s : {fc::airspeed_scaling(12.0F, false, true, kLimits),
                         fc::airspeed_scaling(12.0F, true, false, kLimits),

@@ -20,11 +20,21 @@ TEST(RateLimits, ClampsEachAxis) {
   EXPECT_FLOAT_EQ(b.z(), 0.3F);   // inside: unchanged
 }
 
-TEST(RateLimits, ZeroMeansNoLimit) {
+TEST(RateLimits, ZeroPinsTheRate) {
+  // v1.10 ECL: rate_sp = constrain(rate_sp, -max, max); a limit of 0 gives 0 (no "0.01 means
+  // unlimited" rule).
+  const Eigen::Vector3f a = fc::clamp_body_rates({5.0F, -5.0F, 5.0F}, {0.0F, 0.0F, 0.0F, 0.0F});
+  EXPECT_FLOAT_EQ(a.x(), 0.0F);
+  EXPECT_FLOAT_EQ(a.y(), 0.0F);
+  EXPECT_FLOAT_EQ(a.z(), 0.0F);
+}
+
+TEST(RateLimits, DefaultsAreV110) {
+  // FW_R_RMAX 70, FW_P_RMAX_POS / NEG 60 / 60, FW_Y_RMAX 50 deg/s.
   const Eigen::Vector3f a = fc::clamp_body_rates({5.0F, -5.0F, 5.0F}, fc::BodyRateLimits{});
-  EXPECT_FLOAT_EQ(a.x(), 5.0F);
-  EXPECT_FLOAT_EQ(a.y(), -5.0F);
-  EXPECT_FLOAT_EQ(a.z(), 5.0F);
+  EXPECT_FLOAT_EQ(a.x(), 70.0F * 0.017453292F);
+  EXPECT_FLOAT_EQ(a.y(), -60.0F * 0.017453292F);
+  EXPECT_FLOAT_EQ(a.z(), 50.0F * 0.017453292F);
 }
 
 TEST(RateLimits, NanPassesThroughForTheRateLoopToReject) {

@@ -44,8 +44,10 @@ float YawController::rate_step(float rate_sp, float rate, float scaler, float ai
   const bool lock = lock_integrator || !(dt_s > 0.0F) || dt_s > kIntegratorLockDtS;
   rate_error_ = rate_sp - rate;
 
-  // Below half the minimum airspeed the rudder has no authority worth integrating for.
-  if (!lock && gains_.i > 0.0F && airspeed_mps > 0.5F * airspeed_min_mps) {
+  // PX4's gate "airspeed > 0.5 Vmin" reads the airspeed after it was raised to at least Vmin,
+  // so with Vmin > 0 it always passes.
+  const float v = std::max(airspeed_mps, airspeed_min_mps);
+  if (!lock && gains_.i > 0.0F && v > 0.5F * airspeed_min_mps) {
     float di = rate_error_ * dt_s;
     if (last_output_ < -1.0F) {
       di = std::max(di, 0.0F);

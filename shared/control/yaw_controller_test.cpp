@@ -49,13 +49,13 @@ TEST(YawController, RateLoopOwnForm) {
   EXPECT_NEAR(c.integrator(), 0.00008F, 1e-9F);
 }
 
-TEST(YawController, IntegratesOnlyAboveHalfVmin) {
+TEST(YawController, HalfVminGateReadsTheAirspeedRaisedToVmin) {
+  // PX4 ecl_yaw_controller: airspeed = max(airspeed, Vmin) first, then the integrator runs while
+  // airspeed > 0.5 Vmin, so 4.9 m/s (raised to 10) still integrates: I = 0.1 * 0.2 * 0.004.
   fc::YawController c;
   c.set_rate_gains(kYaw);
-  c.rate_step(0.2F, 0.0F, 1.0F, 4.9F, 10.0F, 0.004F, false);  // 4.9 < 0.5*10
-  EXPECT_EQ(c.integrator(), 0.0F);
-  c.rate_step(0.2F, 0.0F, 1.0F, 5.1F, 10.0F, 0.004F, false);
-  EXPECT_GT(c.integrator(), 0.0F);
+  c.rate_step(0.2F, 0.0F, 1.0F, 4.9F, 10.0F, 0.004F, false);
+  EXPECT_NEAR(c.integrator(), 0.00008F, 1e-9F);
 }
 
 TEST(YawController, AntiWindupLockAndLimit) {
