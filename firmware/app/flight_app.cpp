@@ -104,7 +104,8 @@ void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSo
   // RCAC adapts only in flight: while waiting for launch the PX4 integrators are held at zero too.
   const bool adapt = config_.rcac.enabled && !p.reset_integrals && !state.landed;
 
-  // Angle loops (paper eqs. rcacptch/rcacroll): Euler-rate setpoint = k (sp - measured) + u.
+  // Angle loops (paper eqs. rcacptch/rcacroll): Euler-rate setpoint = k (sp - measured) + u, no
+  // alpha (only the rate loops mix alpha * PID + u).
   PerfCounter& rcac_cost = counter(Task::Rcac);
   PerfCounter& law_cost = counter(Task::Attitude);
   fc::AngleAugment ua;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "shared/rcac/rcac_attitude_augmentation.hpp"
 
+#include "shared/rcac/rcac_params.hpp"
+
 namespace fc {
 
 RcacConfigError RcacAttitudeAugmentation::configure(const RcacAttitudeConfig& c,
@@ -19,8 +21,7 @@ RcacConfigError RcacAttitudeAugmentation::configure(const RcacAttitudeConfig& c,
   return RcacConfigError::None;
 }
 
-float RcacAttitudeAugmentation::step_axis(RcacAxis axis, float e, float r, float dt,
-                                          bool enabled) {
+float RcacAttitudeAugmentation::step_axis(RcacAxis axis, float e, float r, float dt, bool enabled) {
   const std::size_t i = index_of(axis);
   const bool on = enabled && cfg_.enabled && cfg_.channel[i].enabled;
   active_[i] = on;
@@ -46,6 +47,7 @@ RateAugment RcacAttitudeAugmentation::rate_step(float e_p, float r_p, float e_q,
 
 float RcacAttitudeAugmentation::alpha(RcacAxis axis) const {
   const std::size_t i = index_of(axis);
+  if (!rcac_axis_has_alpha(i)) return 1.0F;
   return active_[i] ? cfg_.channel[i].alpha : 1.0F;
 }
 

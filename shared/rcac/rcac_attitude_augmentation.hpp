@@ -9,10 +9,11 @@
 
 namespace fc {
 
-/// Angle-loop RCAC outputs, added to the body-rate setpoints (paper eqs. rcacptch, rcacroll).
+/// Angle-loop RCAC outputs, added to the Euler-rate setpoints before the Euler -> body
+/// conversion (paper eqs. rcacptch, rcacroll; no alpha on these loops).
 struct AngleAugment {
-  float u_phi = 0.0F;    ///< roll, rad/s, added to the roll-rate setpoint
-  float u_theta = 0.0F;  ///< pitch, rad/s, added to the pitch-rate setpoint
+  float u_phi = 0.0F;    ///< roll, rad/s, added to the roll Euler-rate setpoint
+  float u_theta = 0.0F;  ///< pitch, rad/s, added to the pitch Euler-rate setpoint
 };
 
 /// Rate-loop RCAC outputs, added to the normalised rate-loop outputs (paper eq. rcacacc).
@@ -23,9 +24,10 @@ struct RateAugment {
 };
 
 /// RCAC on PX4's fixed-wing attitude controller: five float channels. The application calls
-/// angle_step() after the angle loop and rate_step() after the rate loop, every 250 Hz tick, and
-/// mixes out = alpha(axis) * PID + u. With RCAC off every u is 0 and alpha() is 1, so the PID
-/// path is unchanged.
+/// angle_step() before the angle loop's Euler -> body conversion (u added to the Euler-rate
+/// setpoints) and rate_step() after the rate loop, every 250 Hz tick, mixing the rate loops as
+/// out = alpha(axis) * PID + u. With RCAC off every u is 0 and alpha() is 1, so the PID path is
+/// unchanged.
 class RcacAttitudeAugmentation {
  public:
   RcacAttitudeAugmentation() = default;
@@ -44,7 +46,8 @@ class RcacAttitudeAugmentation {
   RateAugment rate_step(float e_p, float r_p, float e_q, float r_q, float e_r, float r_r, float dt,
                         bool enabled);
 
-  /// Mixing weight of `axis`'s PID output: the configured alpha while that channel runs, else 1.
+  /// Mixing weight of a rate axis' PID output: the configured alpha while that channel runs,
+  /// else 1. Always 1 for the angle axes (no alpha there).
   float alpha(RcacAxis axis) const;
   /// out = alpha(axis) * pid + u.
   float mix(RcacAxis axis, float pid, float u) const { return alpha(axis) * pid + u; }

@@ -10,7 +10,7 @@ namespace fc {
 /// One channel of the attitude augmentation: RCAC hyper-parameters, mixing and switch.
 struct RcacChannelSettings {
   RcacChannelConfig<float> rcac{};
-  float alpha = 1.0F;   ///< out = alpha * PID + u while this channel runs
+  float alpha = 1.0F;   ///< rate channels: out = alpha * PID + u; angle channels: not used
   bool enabled = true;  ///< per-channel switch (..._SW)
 };
 

@@ -7,7 +7,7 @@
 
 namespace fc {
 
-/// The five RCAC channels. Angle channels add u to the body-rate setpoint (rad/s); rate
+/// The five RCAC channels. Angle channels add u to the Euler-rate setpoint (rad/s); rate
 /// channels add u to the normalised rate-loop output. Order matches kRcacParams.
 enum class RcacAxis : std::uint8_t { PitchAngle, RollAngle, PitchRate, RollRate, YawRate };
 
@@ -15,6 +15,8 @@ inline constexpr std::size_t kRcacAxisCount = 5;
 inline constexpr std::array<std::string_view, kRcacAxisCount> kRcacAxisNames{
     "pitch_angle", "roll_angle", "pitch_rate", "roll_rate", "yaw_rate"};
 
-constexpr std::size_t index_of(RcacAxis a) { return static_cast<std::size_t>(a); }
+constexpr std::size_t index_of(RcacAxis a) {
+  return static_cast<std::size_t>(a);
+}
 
 }  // namespace fc

@@ -12,17 +12,27 @@ namespace {
 /// Which parameter a channel config error comes from.
 RcacParamField field_of(RcacConfigError e) {
   switch (e) {
-    case RcacConfigError::P0: return RcacParamField::P0;
-    case RcacConfigError::Re: return RcacParamField::Re;
-    case RcacConfigError::Ru: return RcacParamField::Ru;
-    case RcacConfigError::Lambda: return RcacParamField::Lam;
-    case RcacConfigError::Sigma: return RcacParamField::Sig;
-    case RcacConfigError::Terms: return RcacParamField::Trm;
-    case RcacConfigError::UMax: return RcacParamField::Umx;
-    case RcacConfigError::NuMax: return RcacParamField::Imx;
-    case RcacConfigError::Alpha: return RcacParamField::Alf;
+    case RcacConfigError::P0:
+      return RcacParamField::P0;
+    case RcacConfigError::Re:
+      return RcacParamField::Re;
+    case RcacConfigError::Ru:
+      return RcacParamField::Ru;
+    case RcacConfigError::Lambda:
+      return RcacParamField::Lam;
+    case RcacConfigError::Sigma:
+      return RcacParamField::Sig;
+    case RcacConfigError::Terms:
+      return RcacParamField::Trm;
+    case RcacConfigError::UMax:
+      return RcacParamField::Umx;
+    case RcacConfigError::NuMax:
+      return RcacParamField::Imx;
+    case RcacConfigError::Alpha:
+      return RcacParamField::Alf;
     case RcacConfigError::None:
-    case RcacConfigError::Rho0: break;
+    case RcacConfigError::Rho0:
+      break;
   }
   return RcacParamField::Sw;
 }
@@ -37,10 +47,12 @@ RcacLoadResult load_rcac_config(const ParamStore& store, RcacAttitudeConfig& out
   RcacAttitudeConfig c;
   c.enabled = store.get_int(kRcacParams[0].name) != 0;
   for (std::size_t a = 0; a < kRcacAxisCount; ++a) {
-    auto value = [&](RcacParamField f) { return store.get(kRcacParams[rcac_param_index(a, f)].name); };
+    auto value = [&](RcacParamField f) {
+      return store.get(kRcacParams[rcac_param_index(a, f)].name);
+    };
     RcacChannelSettings& s = c.channel[a];
     s.enabled = value(RcacParamField::Sw) != 0.0F;
-    s.alpha = value(RcacParamField::Alf);
+    s.alpha = rcac_axis_has_alpha(a) ? value(RcacParamField::Alf) : 1.0F;  // angle loops: none
     s.rcac.p0 = value(RcacParamField::P0);
     s.rcac.r_e = value(RcacParamField::Re);
     s.rcac.r_u = value(RcacParamField::Ru);

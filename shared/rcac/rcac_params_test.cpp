@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "shared/params/param_store.hpp"
+#include "shared/rcac/rcac_attitude_augmentation.hpp"
 #include "shared/rcac/rcac_config_loader.hpp"
 
 namespace {
@@ -33,16 +34,31 @@ TEST(RcacParams, DefaultsAreThePapers) {
     EXPECT_EQ(default_of(p + "_P0"), 1e-4F) << c;
     EXPECT_EQ(default_of(p + "_RU"), 0.1F) << c;
   }
+  for (std::string_view c : {"PR", "RR", "YR"}) {
+    EXPECT_EQ(default_of(std::string("FW_RCAC_") + std::string(c) + "_ALF"), 1.0F) << c;
+  }
   for (std::string_view c : {"PTCH", "ROLL", "PR", "RR", "YR"}) {
     const std::string p = std::string("FW_RCAC_") + std::string(c);
-    EXPECT_EQ(default_of(p + "_ALF"), 1.0F) << c;
     EXPECT_EQ(default_of(p + "_RE"), 1.0F) << c;
     EXPECT_EQ(default_of(p + "_LAM"), 1.0F) << c;
     EXPECT_EQ(default_of(p + "_SIG"), -1.0F) << c;
     EXPECT_EQ(default_of(p + "_TRM"), 15.0F) << c;
   }
   EXPECT_EQ(default_of("FW_RCAC_EN"), 0.0F);  // PX4 PID unchanged until enabled
-  EXPECT_EQ(fc::kRcacParams.size(), 51U);
+  EXPECT_EQ(fc::kRcacParams.size(), 49U);
+}
+
+// The paper's angle-loop equations add u with no alpha: no parameter for it may exist.
+TEST(RcacParams, AngleLoopsHaveNoAlpha) {
+  const fc::ParamStore store(fc::kRcacParams);
+  EXPECT_FALSE(store.find("FW_RCAC_PTCH_ALF").has_value());
+  EXPECT_FALSE(store.find("FW_RCAC_ROLL_ALF").has_value());
+  EXPECT_TRUE(store.find("FW_RCAC_PR_ALF").has_value());
+  fc::RcacAttitudeConfig cfg;
+  ASSERT_TRUE(fc::load_rcac_config(store, cfg).ok);
+  EXPECT_EQ(cfg.channel[fc::index_of(fc::RcacAxis::RollAngle)].alpha, 1.0F);
+  fc::RcacAttitudeAugmentation aug(cfg);
+  EXPECT_EQ(aug.alpha(fc::RcacAxis::PitchAngle), 1.0F);
 }
 
 TEST(RcacParams, LoaderBuildsConfigFromDefaults) {
@@ -98,7 +114,7 @@ TEST(RcacParams, LoaderNamesTheBadParameterAndChangesNothing) {
 TEST(RcacParams, LoaderNamesAMissingParameter) {
   // A store built from a table without the yaw-rate entries.
   static constexpr auto kPartial = [] {
-    std::array<fc::ParamDef, 41> t{};
+    std::array<fc::ParamDef, 39> t{};
     for (std::size_t i = 0; i < t.size(); ++i) t[i] = fc::kRcacParams[i];
     return t;
   }();

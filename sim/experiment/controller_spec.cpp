@@ -10,8 +10,8 @@
 namespace sim::experiment {
 
 namespace {
-// The five RCAC channels' parameter prefixes (shared/rcac/rcac_params.hpp).
-constexpr std::array<std::string_view, 5> kRcacChannels{"PTCH", "ROLL", "PR", "RR", "YR"};
+// The RCAC channels with an alpha: the three rate loops (shared/rcac/rcac_params.hpp).
+constexpr std::array<std::string_view, 3> kRcacChannels{"PR", "RR", "YR"};
 }  // namespace
 
 std::optional<ControllerSpec> controller_by_name(std::string_view name) {

@@ -29,8 +29,7 @@ TEST(ControllerSpec, RcacSetsEveryChannelsAlpha) {
       alf.insert(name);
     }
   }
-  EXPECT_EQ(alf, (std::set<std::string>{"FW_RCAC_PTCH_ALF", "FW_RCAC_ROLL_ALF", "FW_RCAC_PR_ALF", "FW_RCAC_RR_ALF",
-                                        "FW_RCAC_YR_ALF"}));
+  EXPECT_EQ(alf, (std::set<std::string>{"FW_RCAC_PR_ALF", "FW_RCAC_RR_ALF", "FW_RCAC_YR_ALF"}));
 }
 
 TEST(ControllerSpec, RejectsUnknownAndOutOfRange) {

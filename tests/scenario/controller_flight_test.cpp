@@ -27,7 +27,7 @@ fc::ParamStore params_for(const Controller& c, std::uint32_t failure_seed) {
   fc::ParamStore p{fw::kParamTable};
   EXPECT_EQ(p.set_all(sim::sitl::sitl_param_overrides()).error, fc::ParamError::None);
   EXPECT_EQ(p.set("FW_RCAC_EN", c.rcac ? 1.0F : 0.0F), fc::ParamError::None);
-  for (const char* ch : {"PTCH", "ROLL", "PR", "RR", "YR"}) {
+  for (const char* ch : {"PR", "RR", "YR"}) {  // alpha exists on the rate loops only
     EXPECT_EQ(p.set(std::string("FW_RCAC_") + ch + "_ALF", c.alpha), fc::ParamError::None);
   }
   EXPECT_EQ(p.set("FW_AF_SEED", static_cast<float>(failure_seed)), fc::ParamError::None);
