@@ -53,6 +53,15 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
                               : static_cast<float>(fc::kBaseTickUs) * kUsToS;
   status_.time_us = now_us;
 
+  // The chain decides first: the channel injection point (inside run_attitude) and the actuator
+  // one both apply this tick's mask.
+  const std::span<const std::uint16_t> channels(
+      rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
+  {
+    const ScopedCost c(counter(Task::FailureChain), cost_);
+    failure_.decide(now_us, channels);
+  }
+
   if (!finite(state)) {
     // A corrupt state must not reach the integrators: hold the last commands, count it.
     ++status_.nonfinite_state_count;
@@ -70,14 +79,8 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
     run_attitude(state, att, dt_s);
   }
 
-  // The injector sits after the mixer, before the outputs, and runs on every tick (also on a
-  // rejected state) so that the switch acts at once.
-  const std::span<const std::uint16_t> channels(
-      rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
-  {
-    const ScopedCost c(counter(Task::FailureChain), cost_);
-    failure_.decide(now_us, channels);
-  }
+  // The actuator injector sits after the mixer, before the outputs, and runs on every tick (also
+  // on a rejected state) so that the switch acts at once.
   {
     const ScopedCost c(counter(Task::Injector), cost_);
     status_.output = failure_.inject(status_.commanded);
@@ -143,7 +146,8 @@ void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSo
   }
   {
     const ScopedCost c(counter(Task::Mixer), cost_);
-    status_.commanded = mixer_.mix(status_.demand);
+    // The channel injection point (FW_AF_INJECT = 1), pass-through otherwise.
+    status_.commanded = mixer_.mix(failure_.inject_channels(status_.demand));
   }
 
   status_.euler_rate_sp = a.euler_rate_sp;

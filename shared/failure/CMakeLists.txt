@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: MIT
 # The stochastic compound failure model (Markov chain) and the actuator failure injector.
-# Decision code (chain, table, PRNG, injector, system) is integer-only; failure_config.cpp is the
-# one float file (parameters to integers).
+# Decision code (chain, table, PRNG, injector, system) is integer-only; the float files are
+# failure_config.cpp (parameters to integers) and failure_effect_output.cpp (a drawn stuck position
+# to a command, the loss-of-effectiveness multiply).
 set(FC_FAILURE_DECISION_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_table.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_chain.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_injector.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_system.cpp)
 
-add_library(fc_failure STATIC ${FC_FAILURE_DECISION_SOURCES} failure_config.cpp)
+add_library(fc_failure STATIC ${FC_FAILURE_DECISION_SOURCES} failure_config.cpp
+                              failure_effect_output.cpp)
 target_link_libraries(fc_failure PUBLIC fc_core fc_params PRIVATE fc_warnings)
 
 set(FC_FAILURE_TESTDATA ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
@@ -18,6 +20,7 @@ fc_add_test(failure_chain_test SOURCES failure_chain_test.cpp LIBS fc_failure)
 fc_add_test(failure_injector_test SOURCES failure_injector_test.cpp LIBS fc_failure)
 fc_add_test(failure_system_test SOURCES failure_system_test.cpp LIBS fc_failure)
 fc_add_test(failure_config_test SOURCES failure_config_test.cpp LIBS fc_failure)
+fc_add_test(failure_profile_test SOURCES failure_profile_test.cpp LIBS fc_failure)
 if(TARGET failure_chain_test)
   target_compile_definitions(failure_chain_test PRIVATE
                              FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")

@@ -60,6 +60,10 @@ FailureConfigResult load_failure_config(const ParamStore& params) {
     c.effect[i] = static_cast<FailureEffect>(params.get_int(kModeParams[i]));
     c.value[i] = params.get(kValueParams[i]);
   }
+  c.stuck_frac_q16 = round_nonneg(params.get("FW_AF_STUCK_FRAC") * 65536.0F);
+  c.loe_k = params.get("FW_AF_LOE_K");
+  c.table = static_cast<FailureTableKind>(params.get_int("FW_AF_TABLE"));
+  c.inject = static_cast<FailureInjectionPoint>(params.get_int("FW_AF_INJECT"));
   return r;
 }
 

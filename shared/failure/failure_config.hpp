@@ -22,6 +22,10 @@ struct FailureConfig {
   std::uint16_t rc_threshold_us = 1500;      ///< FW_AF_RC_THRESH: on when pulse > this, us
   std::array<FailureEffect, kActuatorCount> effect{};  ///< FW_AF_MODE_<ACT>
   std::array<float, kActuatorCount> value{};           ///< FW_AF_VAL_<ACT>, normalised command
+  std::uint32_t stuck_frac_q16 = 1U << 16U;            ///< FW_AF_STUCK_FRAC, round(frac * 2^16)
+  float loe_k = 0.0F;                                  ///< FW_AF_LOE_K, remaining effectiveness
+  FailureTableKind table = FailureTableKind::Rules;    ///< FW_AF_TABLE
+  FailureInjectionPoint inject = FailureInjectionPoint::Actuator;  ///< FW_AF_INJECT
 };
 
 enum class FailureConfigError : std::uint8_t { None, MissingParam, ProbabilitiesAbove1 };

@@ -1,13 +1,24 @@
 // SPDX-License-Identifier: MIT
-// Float copies only, no float arithmetic or comparison (part of the Cortex-M3 no-float proof).
+// Integer decisions and float copies only (part of the Cortex-M3 no-float proof); the float steps
+// are called in failure_effect_output.cpp.
 #include "shared/failure/failure_injector.hpp"
 
 namespace fc {
+namespace {
+
+constexpr std::size_t kThrottle = index_of(Actuator::Thr);  // throttle channel too
+
+}  // namespace
 
 void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>& effect,
-                                const std::array<float, kActuatorCount>& value) {
+                                const std::array<float, kActuatorCount>& value, float loe_k,
+                                std::uint32_t stuck_frac_q16, std::uint32_t seed) {
   effect_ = effect;
   value_ = value;
+  loe_k_ = loe_k;
+  stuck_frac_q16_ = stuck_frac_q16 > kQ16One ? kQ16One : stuck_frac_q16;
+  seeded_.reseed(seed, kEffectStream);
+  rng_ = seeded_;
   mask_ = 0;  // a new configuration starts from pass-through; failures capture again at onset
 }
 
@@ -18,8 +29,11 @@ ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::
   for (std::size_t i = 0; i < kActuatorCount; ++i) {
     const auto bit = static_cast<std::uint8_t>(1U << i);
     if ((onset & bit) != 0U) {
+      const std::uint32_t u = rng_.next();
+      drawn_[i] = u;
       switch (effect_[i]) {
         case FailureEffect::Hold:
+        case FailureEffect::Loe:
           held_.value[i] = commanded.value[i];
           break;
         case FailureEffect::Zero:
@@ -28,9 +42,18 @@ ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::
         case FailureEffect::Value:
           held_.value[i] = value_[i];
           break;
+        case FailureEffect::HardOver:
+          held_.value[i] = (u >> 31U) == 0U ? 1.0F : (i == kThrottle ? 0.0F : -1.0F);
+          break;
+        case FailureEffect::Random:
+          held_.value[i] = stuck_position(i, stuck_q31(u, stuck_frac_q16_));
+          break;
       }
     }
-    if ((mask & bit) != 0U) out.value[i] = held_.value[i];
+    if ((mask & bit) != 0U) {
+      out.value[i] = effect_[i] == FailureEffect::Loe ? loe_output(commanded.value[i], loe_k_)
+                                                      : held_.value[i];
+    }
   }
   return out;
 }

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "shared/failure/failure_injector.hpp"
+#include "shared/failure/failure_table.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 
 namespace {
 
@@ -63,6 +68,159 @@ TEST(FailureInjector, StaysStuckAcrossStateChangesAndRecapturesAfterRelease) {
   const ActuatorCommands again = inj.apply(kB, ail_l | ele);  // AIL_L fails again, now at -0.7
   EXPECT_EQ(again[Actuator::AilL], kB[Actuator::AilL]);
   EXPECT_EQ(inj.mask(), ail_l | ele);
+}
+
+}  // namespace
+
+namespace {
+
+constexpr std::array<float, 5> kNoValues{};
+
+std::array<FailureEffect, 5> all(FailureEffect e) {
+  return {e, e, e, e, e};
+}
+
+/// The effect stream as the injector must draw it: stream 1 of the seed.
+fc::Xoshiro128ss effect_stream(std::uint32_t seed) {
+  fc::Xoshiro128ss r;
+  r.reseed(seed, fc::kEffectStream);
+  return r;
+}
+
+TEST(FailureInjectorEffects, EffectCountFollowsTheEnum) {
+  EXPECT_EQ(fc::kFailureEffectCount, 6U);
+  EXPECT_EQ(fc::to_string(FailureEffect::HardOver), "hardover");
+  EXPECT_EQ(fc::to_string(FailureEffect::Loe), "loe");
+  EXPECT_EQ(static_cast<int>(FailureEffect::Value), 2) << "0..2 keep their numbers";
+}
+
+TEST(FailureInjectorEffects, EffectStreamDiffersFromStateStream) {
+  fc::Xoshiro128ss state(7);
+  fc::Xoshiro128ss effect = effect_stream(7);
+  int same = 0;
+  for (int i = 0; i < 100; ++i) same += state.next() == effect.next() ? 1 : 0;
+  EXPECT_EQ(same, 0);
+}
+
+TEST(FailureInjectorEffects, HardOverSignFromTheStreamAtOnsetHeldThenReleased) {
+  constexpr std::uint32_t kSeed = 42;
+  FailureInjector inj;
+  inj.configure(all(FailureEffect::HardOver), kNoValues, 0.0F, fc::kQ16One, kSeed);
+  fc::Xoshiro128ss ref = effect_stream(kSeed);
+  int plus = 0;
+  int minus = 0;
+  for (int onset = 0; onset < 40; ++onset) {
+    const std::uint8_t bit = static_cast<std::uint8_t>(1U << (onset % 5));
+    const std::size_t a = static_cast<std::size_t>(onset % 5);
+    (void)inj.apply(kA, 0);
+    const std::uint32_t u = ref.next();
+    const bool up = u < 0x8000'0000U;
+    const float expected = up ? 1.0F : (a == 3 ? 0.0F : -1.0F);  // THR travels [0, 1]
+    const ActuatorCommands at = inj.apply(kA, bit);
+    EXPECT_EQ(at.value[a], expected) << "onset " << onset;
+    EXPECT_EQ(inj.drawn()[a], u);
+    EXPECT_EQ(inj.apply(kB, bit).value[a], expected) << "held while the command moves";
+    EXPECT_EQ(inj.apply(kB, 0).value[a], kB.value[a]) << "released on return to ground";
+    (up ? plus : minus) += 1;
+  }
+  EXPECT_GT(plus, 5);
+  EXPECT_GT(minus, 5);
+}
+
+TEST(FailureInjectorEffects, RandomStuckUniformWithinTheFractionOfTravel) {
+  constexpr std::uint32_t kSeed = 3;
+  constexpr float kFrac = 0.5F;
+  constexpr std::uint32_t kFracQ16 = 32768;
+  FailureInjector inj;
+  inj.configure(all(FailureEffect::Random), kNoValues, 0.0F, kFracQ16, kSeed);
+  fc::Xoshiro128ss ref = effect_stream(kSeed);
+  float lo = 1.0F;
+  float hi = -1.0F;
+  for (int onset = 0; onset < 200; ++onset) {
+    (void)inj.apply(kA, 0);
+    const ActuatorCommands at = inj.apply(kA, fc::bit_of(Actuator::AilL));
+    const std::uint32_t u = ref.next();
+    // By hand: int32(u) / 2^31 * 0.5.
+    const double expected = static_cast<double>(static_cast<std::int32_t>(u)) / 2147483648.0 * 0.5;
+    EXPECT_NEAR(at[Actuator::AilL], expected, 1e-7);
+    EXPECT_EQ(inj.apply(kB, fc::bit_of(Actuator::AilL))[Actuator::AilL], at[Actuator::AilL]);
+    lo = std::min(lo, at[Actuator::AilL]);
+    hi = std::max(hi, at[Actuator::AilL]);
+  }
+  EXPECT_GE(lo, -kFrac);
+  EXPECT_LT(hi, kFrac);
+  EXPECT_LT(lo, -0.45F) << "uniform: 200 draws reach near both ends";
+  EXPECT_GT(hi, 0.45F);
+}
+
+TEST(FailureInjectorEffects, RandomStuckThrottleAboutMidTravel) {
+  FailureInjector inj;
+  inj.configure(all(FailureEffect::Random), kNoValues, 0.0F, fc::kQ16One, 9);
+  for (int onset = 0; onset < 100; ++onset) {
+    (void)inj.apply(kA, 0);
+    const float thr = inj.apply(kA, fc::bit_of(Actuator::Thr))[Actuator::Thr];
+    EXPECT_GE(thr, 0.0F);
+    EXPECT_LE(thr, 1.0F);
+  }
+  EXPECT_EQ(fc::stuck_position(3, 0), 0.5F);
+  EXPECT_EQ(fc::stuck_position(3, INT32_MIN), 0.0F);
+  EXPECT_EQ(fc::stuck_position(0, INT32_MIN), -1.0F);
+  EXPECT_EQ(fc::stuck_q31(0x8000'0000U, fc::kQ16One), INT32_MIN);
+  EXPECT_EQ(fc::stuck_q31(0x4000'0000U, 32768), 0x2000'0000);
+}
+
+TEST(FailureInjectorEffects, LossOfEffectivenessScalesEveryTickAndReleases) {
+  for (const float k : {0.0F, 0.25F, 1.0F}) {
+    FailureInjector inj;
+    inj.configure(all(FailureEffect::Loe), kNoValues, k, fc::kQ16One, 1);
+    (void)inj.apply(kA, 0);
+    const ActuatorCommands a = inj.apply(kA, fc::kAllActuatorsMask);
+    const ActuatorCommands b = inj.apply(kB, fc::kAllActuatorsMask);
+    for (std::size_t i = 0; i < 5; ++i) {
+      EXPECT_EQ(a.value[i], k * kA.value[i]) << "k " << k;
+      EXPECT_EQ(b.value[i], k * kB.value[i]) << "follows the command, scaled";
+    }
+    if (k == 1.0F) {
+      EXPECT_EQ(b.value, kB.value) << "k = 1: no loss";
+    }
+    if (k == 0.0F) {
+      EXPECT_EQ(b.value, (std::array<float, 5>{})) << "k = 0: nothing left";
+    }
+    EXPECT_EQ(inj.apply(kB, 0).value, kB.value);
+  }
+  // In between, by hand: THR 0.6 at k 0.25 gives 0.15 thrust command.
+  EXPECT_FLOAT_EQ(fc::loe_output(0.6F, 0.25F), 0.15F);
+}
+
+TEST(FailureInjectorEffects, DrawsDoNotDependOnOtherActuatorsEffects) {
+  // AIL_L hard-over; the others change effect: AIL_L meets the same words.
+  std::array<FailureEffect, 5> e1 = all(FailureEffect::Hold);
+  std::array<FailureEffect, 5> e2 = all(FailureEffect::Random);
+  e1[0] = e2[0] = FailureEffect::HardOver;
+  FailureInjector i1;
+  FailureInjector i2;
+  i1.configure(e1, kNoValues, 0.0F, fc::kQ16One, 5);
+  i2.configure(e2, kNoValues, 0.0F, fc::kQ16One, 5);
+  for (int k = 0; k < 30; ++k) {
+    const auto m = static_cast<std::uint8_t>(k % 2 == 0 ? 0 : (k % 3 == 0 ? 0b11101 : 0b00101));
+    EXPECT_EQ(i1.apply(kA, m)[Actuator::AilL], i2.apply(kA, m)[Actuator::AilL]);
+    EXPECT_EQ(i1.drawn(), i2.drawn());
+  }
+}
+
+TEST(FailureInjectorEffects, RestartReplaysTheSameStuckValues) {
+  FailureInjector inj;
+  inj.configure(all(FailureEffect::Random), kNoValues, 0.0F, fc::kQ16One, 11);
+  std::array<float, 8> first{};
+  for (float& v : first) {
+    (void)inj.apply(kA, 0);
+    v = inj.apply(kA, 1)[Actuator::AilL];
+  }
+  inj.restart();
+  for (const float v : first) {
+    (void)inj.apply(kB, 0);
+    EXPECT_EQ(inj.apply(kB, 1)[Actuator::AilL], v);
+  }
 }
 
 }  // namespace

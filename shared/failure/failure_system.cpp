@@ -12,7 +12,9 @@ FailureSystem::FailureSystem() {
 
 FailureTableCheck FailureSystem::configure(const FailureConfig& config) {
   const FailureTableCheck c =
-      table_.build_default(config.max_order, config.p_loop_ppm, config.p_ground_ppm);
+      config.table == FailureTableKind::Paper2023
+          ? table_.build_paper2023(config.p_loop_ppm, config.p_ground_ppm)
+          : table_.build_default(config.max_order, config.p_loop_ppm, config.p_ground_ppm);
   // Unreachable states (stay or ground probability 1) are the user's choice: built and reported.
   if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
   apply_config(config);
@@ -31,7 +33,8 @@ void FailureSystem::apply_config(const FailureConfig& config) {
   config_ = config;
   chain_.configure(config.seed, config.step_period_us);
   (void)chain_.set_replay({});
-  injector_.configure(config.effect, config.value);
+  injector_.configure(config.effect, config.value, config.loe_k, config.stuck_frac_q16,
+                      config.seed);
   event_.reset();
   transition_.reset();
 }
@@ -59,10 +62,22 @@ void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> 
 void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
   switch_on_ = switch_on;
   transition_ = chain_.update(now_us, switch_on && config_.enabled);
+  // The effect stream restarts with the state stream: the stuck values, too, depend only on the
+  // seed and the time since switch-on.
+  if (transition_ && transition_->kind == ChainEventKind::SwitchOn) injector_.restart();
+}
+
+ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {
+  if (config_.inject != FailureInjectionPoint::Channel) return demand;
+  const ActuatorCommands in{{demand.roll, demand.pitch, demand.yaw, demand.throttle, 0.0F}};
+  const ActuatorCommands out = injector_.apply(in, chain_.mask());
+  return {out.value[0], out.value[1], out.value[2], out.value[3]};
 }
 
 ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
-  const ActuatorCommands out = injector_.apply(commanded, chain_.mask());
+  const ActuatorCommands out = config_.inject == FailureInjectionPoint::Actuator
+                                   ? injector_.apply(commanded, chain_.mask())
+                                   : commanded;
   if (transition_) {
     event_ = FailureEvent{*transition_, injector_.held()};
     transition_.reset();

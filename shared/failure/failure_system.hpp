@@ -5,6 +5,7 @@
 #include <span>
 
 #include "shared/core/actuator.hpp"
+#include "shared/core/control_demand.hpp"
 #include "shared/failure/failure_chain.hpp"
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_event.hpp"
@@ -23,8 +24,9 @@ class FailureSystem {
   FailureSystem(const FailureSystem&) = delete;  // the chain points at our table
   FailureSystem& operator=(const FailureSystem&) = delete;
 
-  /// Default table from the config's rules. On a rule error nothing changes. Resets to ground, off;
-  /// the next switch-on starts the sequence from the seed.
+  /// The config's table (FW_AF_TABLE: the rules, or the 2023 module's 15 states from p_loop and
+  /// p_ground; max order then plays no part). On a rule error nothing changes. Resets to ground,
+  /// off; the next switch-on starts the sequence from the seed.
   FailureTableCheck configure(const FailureConfig& config);
   /// A user table (already validated by its loader; validated again here). Resets to ground, off.
   FailureTableCheck configure(const FailureConfig& config, const FailureTable& table);
@@ -48,9 +50,15 @@ class FailureSystem {
   /// the chain step and the injector separately).
   void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us);
   void decide_switch(std::uint64_t now_us, bool switch_on);
-  /// Stage 2, the injector: applies the current failure mask to the commands; completes the event
-  /// of this tick's decision (with the held values).
+  /// Stage 2, the injector: applies the current failure mask to the actuator commands (injection
+  /// point actuator; pass-through with the channel point); completes the event of this tick's
+  /// decision (with the held values).
   ActuatorCommands inject(const ActuatorCommands& commanded);
+  /// The channel injection point, between the rate controllers and the mixer: with FW_AF_INJECT
+  /// = channel, applies the mask to roll, pitch, yaw, throttle (mask bits 0..3 in that order, the
+  /// 2023 module's mapping; bit 4, flaps, has no channel here); otherwise pass-through. Call it
+  /// after decide() and before inject() of the same tick.
+  ControlDemand inject_channels(const ControlDemand& demand);
 
   /// Event of the most recent tick, if it had one (log it then; the next tick replaces it).
   const std::optional<FailureEvent>& event() const { return event_; }
@@ -58,11 +66,12 @@ class FailureSystem {
   /// The RC switch as decide() read it this tick.
   bool switch_on() const { return switch_on_; }
   std::uint8_t state() const { return chain_.state(); }
-  std::uint8_t mask() const { return injector_.mask(); }
+  std::uint8_t mask() const { return chain_.mask(); }
   const ActuatorCommands& held() const { return injector_.held(); }
   const ChainCounters& counters() const { return chain_.counters(); }
   const FailureTable& table() const { return table_; }
   const FailureChain& chain() const { return chain_; }
+  const FailureInjector& injector() const { return injector_; }
   const FailureConfig& config() const { return config_; }
 
  private:

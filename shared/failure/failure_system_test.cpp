@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
 #include <vector>
+
+#include "shared/failure/failure_golden.hpp"
 
 namespace {
 
@@ -124,6 +128,45 @@ TEST(FailureSystem, BadRulesAreRejectedAndTheOldConfigurationKept) {
   EXPECT_EQ(sys.configure(bad).error, fc::FailureTableError::BadProbability);
   EXPECT_EQ(sys.config().p_loop_ppm, 300'000U);
   EXPECT_EQ(sys.table().size(), 18U);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FailureSystemGolden, EffectValuesForSeed42MatchTheHeaderAndTheStream) {
+  static FailureSystem sys;
+  std::array<fc::GoldenOnset, fc::kGoldenOnsets.size()> got{};
+  ASSERT_EQ(fc::collect_golden_onsets(sys, got), got.size());
+  // The stream by hand: one word per onset in actuator order, stream 1 of seed 42.
+  fc::Xoshiro128ss stream;
+  stream.reseed(fc::kGoldenSeed, fc::kEffectStream);
+  int hard_plus = 0;
+  int hard_minus = 0;
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    const fc::GoldenOnset& g = got[k];
+    EXPECT_EQ(g.step, fc::kGoldenOnsets[k].step) << k;
+    EXPECT_EQ(g.actuator, fc::kGoldenOnsets[k].actuator) << k;
+    EXPECT_EQ(g.bits, fc::kGoldenOnsets[k].bits)
+        << k << ": {" << g.step << ", " << int(g.actuator) << ", 0x" << std::hex << g.bits << "}";
+    // The golden states say which step failed what (step k -> kGoldenStates[k - 1]).
+    const std::uint32_t u = stream.next();
+    const float v = std::bit_cast<float>(g.bits);
+    if (fc::kGoldenEffects[g.actuator] == fc::FailureEffect::HardOver) {
+      EXPECT_EQ(v, u < 0x8000'0000U ? 1.0F : -1.0F) << k;
+      (v > 0.0F ? hard_plus : hard_minus) += 1;
+    } else {
+      EXPECT_EQ(v, fc::stuck_position(g.actuator, fc::stuck_q31(u, fc::kGoldenStuckFracQ16)));
+      if (g.actuator == fc::index_of(fc::Actuator::Thr)) {
+        EXPECT_GE(v, 0.25F);
+        EXPECT_LE(v, 0.75F);
+      } else {
+        EXPECT_LE(std::abs(v), 0.5F);
+      }
+    }
+  }
+  EXPECT_GT(hard_plus, 0) << "both signs appear";
+  EXPECT_GT(hard_minus, 0);
 }
 
 }  // namespace

@@ -91,6 +91,7 @@ FailureTableCheck FailureTable::build_default(std::uint8_t max_order, std::uint3
     return {FailureTableError::BadProbability, 0, 0};
   }
 
+  allow_forbidden_ = false;
   std::size_t n = 0;
   for (unsigned order = 0; order <= max_order; ++order) {
     for (unsigned m = 0; m <= kAllActuatorsMask; ++m) {
@@ -128,6 +129,63 @@ FailureTableCheck FailureTable::build_default(std::uint8_t max_order, std::uint3
   return validate();
 }
 
+FailureTableCheck FailureTable::build_paper2023(std::uint32_t p_loop_ppm,
+                                                std::uint32_t p_ground_ppm) {
+  if (p_loop_ppm > kPpmOne || p_ground_ppm > kPpmOne - p_loop_ppm) {
+    return {FailureTableError::BadProbability, 0, 0};
+  }
+  // The module's rows (lp stay, gp to NO_FAIL, e_k = (1 - lp - gp) / k, g_e = (1 - lp) / 4), with
+  // its index slips kept: its NO_FAIL row covers states 1..4 only (so RUD, 5, has no edge in), and
+  // the ELE, THR and RUD rows name the neighbours one would expect of other rows. Shares of a
+  // rest follow build_default's rule (floor, remainder one unit to the first targets).
+  const std::uint64_t lp = weight_of_ppm(p_loop_ppm);
+  const std::uint64_t gp = weight_of_ppm(p_ground_ppm);
+  const std::uint64_t rest_ground = kProbabilityOne - lp;  // NO_FAIL's g_e * 4
+  const std::uint64_t rest = kProbabilityOne - lp - gp;    // e_1
+  struct Spec {
+    std::uint8_t ground;  // 0: gp, 1: 1, 2: gp + e_1
+    std::array<std::uint8_t, 3> to;
+    std::uint8_t n;  // targets sharing e_1
+  };
+  constexpr std::uint8_t kNone = 0xFF;
+  constexpr std::array<Spec, 15> kRows{{
+      {0, {kNone, kNone, kNone}, 0},  // NO_FAIL: below (g_e to 1..4, none to 5)
+      {0, {6, 7, 8}, 3},              // LAIL -> INVALID_1, ROLL_PITCH, ROLL_THRUST (e_3)
+      {0, {6, 7, 8}, 3},              // RAIL -> the same
+      {0, {6, 10, kNone}, 2},         // ELE -> INVALID_1, INVALID_2 (e_2)
+      {0, {7, 11, kNone}, 2},         // THR -> ROLL_PITCH, PITCH_YAW (e_2)
+      {0, {8, 10, 11}, 3},            // RUD -> ROLL_THRUST, INVALID_2, PITCH_YAW (e_3)
+      {1, {kNone, kNone, kNone}, 0},  // INVALID_1 -> NO_FAIL with 1
+      {0, {13, kNone, kNone}, 1},     // ROLL_PITCH -> MASSIVE_1 (e_1)
+      {0, {14, kNone, kNone}, 1},     // ROLL_THRUST -> MASSIVE_2
+      {0, {13, 14, kNone}, 2},        // ROLL_YAW -> MASSIVE_1, MASSIVE_2 (e_2)
+      {1, {kNone, kNone, kNone}, 0},  // INVALID_2 -> NO_FAIL with 1
+      {0, {13, kNone, kNone}, 1},     // PITCH_YAW -> MASSIVE_1
+      {0, {14, kNone, kNone}, 1},     // THRUST_YAW -> MASSIVE_2
+      {2, {kNone, kNone, kNone}, 0},  // MASSIVE_1 -> NO_FAIL with gp + e_1
+      {2, {kNone, kNone, kNone}, 0},  // MASSIVE_2 -> NO_FAIL with gp + e_1
+  }};
+  count_ = static_cast<std::uint8_t>(kPaper2023Masks.size());
+  allow_forbidden_ = true;
+  for (std::size_t i = 0; i < count_; ++i) masks_[i] = kPaper2023Masks[i];
+  for (std::size_t i = 0; i < count_; ++i) {
+    std::array<std::uint64_t, kMaxFailureStates> w{};
+    const Spec& r = kRows[i];
+    if (i == 0) {
+      w[0] = lp;
+      for (std::size_t k = 0; k < 4; ++k) w[1 + k] = share(rest_ground, 4, k);
+    } else if (r.ground == 1) {
+      w[0] = kProbabilityOne;
+    } else {
+      w[i] = lp;
+      w[0] = r.ground == 2 ? rest_ground : gp;
+      for (std::size_t k = 0; k < r.n; ++k) w[r.to[k]] += share(rest, r.n, k);
+    }
+    set_row(i, w);
+  }
+  return validate();
+}
+
 FailureTableCheck FailureTable::build(std::span<const std::uint8_t> masks,
                                       const FailureWeights& weights, bool allow_unreachable) {
   const std::size_t n = masks.size();
@@ -147,6 +205,7 @@ FailureTableCheck FailureTable::build(std::span<const std::uint8_t> masks,
   if (!reach_check.ok() && !allow_unreachable) return reach_check;
 
   count_ = static_cast<std::uint8_t>(n);
+  allow_forbidden_ = false;
   for (std::size_t i = 0; i < n; ++i) {
     masks_[i] = masks[i];
     set_row(i, weights[i]);
@@ -167,14 +226,16 @@ void FailureTable::set_row(std::size_t i, const std::array<std::uint64_t, kMaxFa
   }
 }
 
-FailureTableCheck FailureTable::check_masks(std::span<const std::uint8_t> masks) {
+FailureTableCheck FailureTable::check_masks(std::span<const std::uint8_t> masks,
+                                            bool allow_forbidden) {
   if (masks.empty()) return {FailureTableError::NoStates, 0, 0};
   if (masks.size() > kMaxFailureStates) return {FailureTableError::TooManyStates, 0, 0};
   if (masks[0] != 0U) return {FailureTableError::GroundNotFirst, 0, 0};
   for (std::size_t i = 0; i < masks.size(); ++i) {
     const auto s = static_cast<std::uint8_t>(i);
     if ((masks[i] & ~kAllActuatorsMask) != 0U) return {FailureTableError::MaskOutOfRange, s, 0};
-    if (is_forbidden(masks[i])) return {FailureTableError::ForbiddenCombination, s, 0};
+    if (!allow_forbidden && is_forbidden(masks[i]))
+      return {FailureTableError::ForbiddenCombination, s, 0};
     for (std::size_t j = 0; j < i; ++j) {
       if (masks[j] == masks[i]) {
         return {FailureTableError::DuplicateState, s, static_cast<std::uint8_t>(j)};
@@ -194,7 +255,8 @@ FailureTableCheck FailureTable::first_unreachable(std::size_t n, std::uint32_t r
 }
 
 FailureTableCheck FailureTable::validate() const {
-  if (const FailureTableCheck c = check_masks({masks_.data(), count_}); !c.ok()) return c;
+  if (const FailureTableCheck c = check_masks({masks_.data(), count_}, allow_forbidden_); !c.ok())
+    return c;
   for (std::size_t i = 0; i < count_; ++i) {
     const Row& r = rows_[i];
     bool ok = r.count != 0 && r.cum[r.count - 1U] == kProbabilityOne;

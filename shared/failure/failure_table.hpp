@@ -33,6 +33,17 @@ constexpr bool is_forbidden(std::uint8_t mask) {
   return false;
 }
 
+/// The 2023 module's states in its order, as masks (bit i = index i of AIL_L, AIL_R, ELE, THR,
+/// RUD): NO_FAIL, LAIL, RAIL, ELE, THR, RUD, INVALID_1, ROLL_PITCH, ROLL_THRUST, ROLL_YAW,
+/// INVALID_2, PITCH_YAW, THRUST_YAW, MASSIVE_1, MASSIVE_2.
+inline constexpr std::array<std::uint8_t, 15> kPaper2023Masks{
+    0b00000, 0b00001, 0b00010, 0b00100, 0b01000, 0b10000, 0b00011, 0b00101,
+    0b01001, 0b10001, 0b01100, 0b10100, 0b11000, 0b10101, 0b11001};
+inline constexpr std::array<std::string_view, 15> kPaper2023StateNames{
+    "NO_FAIL",   "LAIL_GUM",  "RAIL_GUM",   "ELE_GUM",     "THR_GUM",
+    "RUD_GUM",   "INVALID_1", "ROLL_PITCH", "ROLL_THRUST", "ROLL_YAW",
+    "INVALID_2", "PITCH_YAW", "THRUST_YAW", "MASSIVE_1",   "MASSIVE_2"};
+
 enum class FailureTableError : std::uint8_t {
   None,
   NoStates,              ///< the table is empty
@@ -88,6 +99,13 @@ class FailureTable {
   FailureTableCheck build_default(std::uint8_t max_order, std::uint32_t p_loop_ppm,
                                   std::uint32_t p_ground_ppm);
 
+  /// The 15-state table of the 2023 failure module, built from p_loop (lp) and p_ground (gp) in
+  /// ppm exactly as that module builds it, unreachable states and all (see kPaper2023Masks and
+  /// failure_table.cpp). Its masks include both ailerons and elevator with throttle: the module
+  /// meant them as control channels (roll + pitch, yaw + throttle), so this table is exempt from
+  /// the forbidden pairs. Returns Unreachable (state 5, RUD) for lp + gp < 1.
+  FailureTableCheck build_paper2023(std::uint32_t p_loop_ppm, std::uint32_t p_ground_ppm);
+
   /// A user table: masks[0] must be ground; weights[i][j] for i, j < masks.size(). Everything
   /// validate() checks is checked before it replaces the current table; unreachable states are
   /// accepted when allowed (the Unreachable result is still returned, naming the first one).
@@ -120,12 +138,14 @@ class FailureTable {
   }
 
  private:
-  static FailureTableCheck check_masks(std::span<const std::uint8_t> masks);
+  static FailureTableCheck check_masks(std::span<const std::uint8_t> masks,
+                                       bool allow_forbidden = false);
   static FailureTableCheck first_unreachable(std::size_t n, std::uint32_t reach);
   /// Row i from dense weights over the current count_ states (zero weights are no edge).
   void set_row(std::size_t i, const std::array<std::uint64_t, kMaxFailureStates>& w);
 
   std::uint8_t count_ = 0;
+  bool allow_forbidden_ = false;  ///< the 2023 table only
   std::array<std::uint8_t, kMaxFailureStates> masks_{};
   std::array<Row, kMaxFailureStates> rows_{};
 };

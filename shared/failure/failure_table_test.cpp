@@ -240,3 +240,92 @@ TEST(FailureTable, UserTableErrorsNameTheProblemAndTheState) {
 }
 
 }  // namespace
+
+namespace {
+
+// The 2023 module's table, derived by hand from what is known of its build_ttable(lp, gp):
+//   e_1 = 1 - (lp + gp), e_2 = e_1 / 2, e_3 = e_1 / 3, g_e = (1 - lp) / 4;
+//   NO_FAIL stays with lp and gives g_e to states 1..4 only (so RUD_GUM, 5, gets no edge);
+//   every other row stays with lp and returns to NO_FAIL with gp, except INVALID_1/2 (to NO_FAIL
+//   with 1) and MASSIVE_1/2 (to NO_FAIL with gp + e_1). The rest e_1 goes, per row, to:
+//     LAIL, RAIL -> INVALID_1, ROLL_PITCH, ROLL_THRUST (e_3 each)
+//     ELE -> INVALID_1, INVALID_2 (e_2);  THR -> ROLL_PITCH, PITCH_YAW (e_2)
+//     RUD -> ROLL_THRUST, INVALID_2, PITCH_YAW (e_3)
+//     ROLL_PITCH, PITCH_YAW -> MASSIVE_1; ROLL_THRUST, THRUST_YAW -> MASSIVE_2 (e_1)
+//     ROLL_YAW -> MASSIVE_1, MASSIVE_2 (e_2)
+// With lp 0.3, gp 0.4: e_1 0.3, e_2 0.15, e_3 0.1, g_e 0.175 (rows below in those units).
+// Reachable from NO_FAIL: 1..4; then 6, 7, 8 (from 1, 2), 10 (from 3), 11 (from 4); then 13 (from
+// 7, 11), 14 (from 8). Never reached: 5 RUD_GUM, 9 ROLL_YAW, 12 THRUST_YAW.
+struct Edge {
+  std::uint8_t to;
+  double p;
+};
+const std::vector<std::vector<Edge>> kPaperRows{
+    {{0, 0.3}, {1, 0.175}, {2, 0.175}, {3, 0.175}, {4, 0.175}},
+    {{0, 0.4}, {1, 0.3}, {6, 0.1}, {7, 0.1}, {8, 0.1}},
+    {{0, 0.4}, {2, 0.3}, {6, 0.1}, {7, 0.1}, {8, 0.1}},
+    {{0, 0.4}, {3, 0.3}, {6, 0.15}, {10, 0.15}},
+    {{0, 0.4}, {4, 0.3}, {7, 0.15}, {11, 0.15}},
+    {{0, 0.4}, {5, 0.3}, {8, 0.1}, {10, 0.1}, {11, 0.1}},
+    {{0, 1.0}},
+    {{0, 0.4}, {7, 0.3}, {13, 0.3}},
+    {{0, 0.4}, {8, 0.3}, {14, 0.3}},
+    {{0, 0.4}, {9, 0.3}, {13, 0.15}, {14, 0.15}},
+    {{0, 1.0}},
+    {{0, 0.4}, {11, 0.3}, {13, 0.3}},
+    {{0, 0.4}, {12, 0.3}, {14, 0.3}},
+    {{0, 0.7}, {13, 0.3}},
+    {{0, 0.7}, {14, 0.3}},
+};
+
+TEST(FailureTablePaper2023, RowsMatchTheHandDerivation) {
+  FailureTable t;
+  const fc::FailureTableCheck c = t.build_paper2023(kLoop, kGround);
+  EXPECT_EQ(c.error, FailureTableError::Unreachable);
+  EXPECT_EQ(c.state, 5U) << "RUD_GUM is the first unreachable state";
+  ASSERT_EQ(t.size(), 15U);
+  for (std::size_t i = 0; i < 15; ++i) {
+    EXPECT_EQ(t.mask(i), fc::kPaper2023Masks[i]);
+    std::vector<double> expected(15, 0.0);
+    for (const Edge& e : kPaperRows[i]) expected[e.to] = e.p;
+    std::uint64_t sum = 0;
+    for (std::size_t j = 0; j < 15; ++j) {
+      const double p = static_cast<double>(t.weight(i, j)) / static_cast<double>(kProbabilityOne);
+      EXPECT_NEAR(p, expected[j], 1e-9)
+          << fc::kPaper2023StateNames[i] << " -> " << fc::kPaper2023StateNames[j];
+      sum += t.weight(i, j);
+    }
+    EXPECT_EQ(sum, kProbabilityOne) << "row " << i << " sums to exactly 2^32";
+  }
+  EXPECT_EQ(t.weight(1, 1), kWLoop);
+  EXPECT_EQ(t.weight(1, 0), kWGround);
+}
+
+TEST(FailureTablePaper2023, ReachabilityIsTheModulesOwn) {
+  FailureTable t;
+  (void)t.build_paper2023(kLoop, kGround);
+  const std::uint32_t reach = t.reachable_from_ground();
+  for (std::size_t i = 0; i < 15; ++i) {
+    const bool unreachable = i == 5 || i == 9 || i == 12;
+    EXPECT_EQ(((reach >> i) & 1U) != 0, !unreachable) << fc::kPaper2023StateNames[i];
+  }
+}
+
+TEST(FailureTablePaper2023, KeepsTheChannelPairsTheRulesForbid) {
+  FailureTable t;
+  (void)t.build_paper2023(kLoop, kGround);
+  EXPECT_TRUE(fc::is_forbidden(t.mask(6)));   // INVALID_1: both "ailerons" = roll + pitch
+  EXPECT_TRUE(fc::is_forbidden(t.mask(10)));  // INVALID_2: ELE + THR = yaw + throttle
+  EXPECT_EQ(t.validate().error, FailureTableError::Unreachable) << "valid but for reachability";
+  // A rules table built afterwards forbids them again.
+  ASSERT_TRUE(t.build_default(3, kLoop, kGround).ok());
+  EXPECT_FALSE(t.find(0b00011).has_value());
+}
+
+TEST(FailureTablePaper2023, RejectsBadProbabilities) {
+  FailureTable t;
+  EXPECT_EQ(t.build_paper2023(600'000, 500'000).error, FailureTableError::BadProbability);
+  EXPECT_EQ(t.size(), 1U) << "unchanged";
+}
+
+}  // namespace

@@ -14,7 +14,8 @@ namespace fc {
 ///   t = s1 << 9
 ///   s2 ^= s0; s3 ^= s1; s1 ^= s2; s0 ^= s3; s2 ^= t; s3 = rotl(s3, 11)
 ///   return result
-/// Seeding (ours): a 32-bit seed is widened to 64 bits and expanded by SplitMix64; its first output
+/// Seeding (ours): a 32-bit seed is widened to 64 bits (the stream number in the high word) and
+/// expanded by SplitMix64; its first output
 /// a gives s0 = low32(a), s1 = high32(a), its second b gives s2 = low32(b), s3 = high32(b).
 /// Two consecutive SplitMix64 outputs are never both zero, so the state is never all-zero.
 class Xoshiro128ss {
@@ -24,8 +25,10 @@ class Xoshiro128ss {
   /// Raw state, for reference-vector tests. An all-zero state is a fixed point: do not pass one.
   constexpr explicit Xoshiro128ss(const std::array<std::uint32_t, 4>& state) : s_(state) {}
 
-  constexpr void reseed(std::uint32_t seed) {
-    SplitMix64 sm(seed);
+  /// `stream` selects an independent sequence for the same seed: SplitMix64 starts from
+  /// seed + stream * 2^32 (stream 0 is the chain's state stream, 1 the injector's effect stream).
+  constexpr void reseed(std::uint32_t seed, std::uint32_t stream = 0) {
+    SplitMix64 sm(std::uint64_t{seed} | (std::uint64_t{stream} << 32U));
     const std::uint64_t a = sm.next();
     const std::uint64_t b = sm.next();
     s_ = {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(a >> 32U),

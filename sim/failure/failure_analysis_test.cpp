@@ -157,3 +157,24 @@ TEST(FailureAnalysis, TenMillionStepsMatchMatrixAndStationaryWithinFourSigma) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FailureAnalysis, Paper2023StationaryDistributionIsTheModulesOwn) {
+  // Published for the module's table with lp 0.3, gp 0.4: NO_FAIL 0.403; LAIL, RAIL, ELE, THR
+  // 0.101 each; INVALID_1 0.035; ROLL_PITCH 0.050; MASSIVE_1 0.031; per-index failed time AIL_L
+  // 0.258, AIL_R 0.136, ELE 0.219, THR 0.157, RUD 0.065 (three decimals).
+  fc::FailureTable t;
+  (void)t.build_paper2023(300'000, 400'000);
+  const sim::ChainAnalysis a = sim::analyse_chain(t, 1'000'000);
+  EXPECT_NEAR(a.stationary[0], 0.403, 5e-4);
+  for (std::size_t i = 1; i <= 4; ++i) EXPECT_NEAR(a.stationary[i], 0.101, 5e-4);
+  EXPECT_NEAR(a.stationary[6], 0.035, 5e-4);
+  EXPECT_NEAR(a.stationary[7], 0.050, 5e-4);
+  EXPECT_NEAR(a.stationary[13], 0.031, 5e-4);
+  for (const std::size_t i : {5, 9, 12}) EXPECT_EQ(a.stationary[i], 0.0) << "unreachable " << i;
+  const std::array<double, 5> frac{0.258, 0.136, 0.219, 0.157, 0.065};
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(a.failed_fraction[k], frac[k], 5e-4) << k;
+}
+
+}  // namespace

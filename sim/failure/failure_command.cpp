@@ -4,12 +4,20 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "shared/failure/failure_config.hpp"
+#include "shared/failure/failure_params.hpp"
+#include "shared/failure/failure_profile.hpp"
+#include "shared/failure/failure_system.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "sim/cli/command_registry.hpp"
+#include "sim/cli/param_overrides.hpp"
 #include "sim/failure/failure_analysis.hpp"
 #include "sim/failure/failure_input_error.hpp"
 #include "sim/failure/failure_table_file.hpp"
@@ -18,10 +26,12 @@ namespace sim::failure_cli {
 namespace {
 
 struct Options {
-  int max_order = 3;
-  double p_loop = 0.3;
-  double p_ground = 0.4;
-  double freq_hz = 1.0;
+  std::string profile;              // empty: the defaults (the "physical" profile)
+  std::vector<std::string> params;  // NAME=VALUE over the profile
+  std::optional<int> max_order;  // shorthands for FW_AF_MAX_ORDER, _LB_PROB, _GS_PROB, _TRANS_FREQ
+  std::optional<double> p_loop;
+  std::optional<double> p_ground;
+  std::optional<double> freq_hz;
   std::string table_file;
   bool allow_unreachable = false;
   bool json = false;
@@ -31,23 +41,97 @@ struct Options {
   throw sim::cli::CommandError{2, what};
 }
 
-std::uint32_t to_ppm(double p, const char* option) {
-  if (!std::isfinite(p) || p < 0.0 || p > 1.0)
-    bad(fmt::format("{} {}: must be in [0, 1]", option, p));
-  return static_cast<std::uint32_t>(std::llround(p * 1e6));
-}
-
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
 }
 
+/// The profile whose every value the store holds, or "custom".
+std::string profile_in_force(const fc::ParamStore& store) {
+  for (const fc::FailureProfile& p : fc::failure_profiles()) {
+    bool all = true;
+    for (const fc::ParamAssignment& a : p.params) all = all && store.get(a.name) == a.value;
+    if (all) return std::string(p.name);
+  }
+  return "custom";
+}
+
+void set_shorthand(fc::ParamStore& store, const char* option, const char* name, double v) {
+  const fc::ParamError e = store.set(name, static_cast<float>(v));
+  if (e != fc::ParamError::None) {
+    const fc::ParamDef& d = store.defs()[*store.find(name)];
+    bad(fmt::format("{} {}: {} (must be in [{}, {}])", option, v, fc::to_string(e), d.min, d.max));
+  }
+}
+
+fc::ParamStore failure_params(const Options& o) {
+  fc::ParamStore store(fc::kFailureParams);
+  if (!o.profile.empty()) {
+    const fc::FailureProfile* p = fc::find_failure_profile(o.profile);
+    if (p == nullptr) {
+      std::string names;
+      for (const fc::FailureProfile& q : fc::failure_profiles()) {
+        names += names.empty() ? "" : ", ";
+        names += q.name;
+      }
+      bad(fmt::format("--failure-profile {}: unknown profile (known: {})", o.profile, names));
+    }
+    (void)store.set_all(p->params);  // profiles hold in-range values (checked by a unit test)
+  }
+  sim::cli::apply_overrides(store, o.params);
+  if (o.max_order) set_shorthand(store, "--max-order", "FW_AF_MAX_ORDER", *o.max_order);
+  if (o.p_loop) {
+    if (!std::isfinite(*o.p_loop)) bad(fmt::format("--p-loop {}: must be in [0, 1]", *o.p_loop));
+    set_shorthand(store, "--p-loop", "FW_AF_LB_PROB", *o.p_loop);
+  }
+  if (o.p_ground) {
+    if (!std::isfinite(*o.p_ground))
+      bad(fmt::format("--p-ground {}: must be in [0, 1]", *o.p_ground));
+    set_shorthand(store, "--p-ground", "FW_AF_GS_PROB", *o.p_ground);
+  }
+  if (o.freq_hz) set_shorthand(store, "--freq", "FW_AF_TRANS_FREQ", *o.freq_hz);
+  return store;
+}
+
+/// "hard-over (sign drawn at onset)" etc. for index k.
+std::string effect_text(const fc::FailureConfig& c, std::size_t k) {
+  const fc::FailureEffect e = c.effect[k];
+  const std::string name(fc::to_string(e));
+  switch (e) {
+    case fc::FailureEffect::Hold:
+      return name + ": stuck at the command at onset";
+    case fc::FailureEffect::Zero:
+      return name + (k == fc::index_of(fc::Actuator::Thr) ? ": 0 (motor off)" : ": 0 (neutral)");
+    case fc::FailureEffect::Value:
+      return fmt::format("{}: stuck at {:g}", name, c.value[k]);
+    case fc::FailureEffect::HardOver:
+      return name + (k == fc::index_of(fc::Actuator::Thr)
+                         ? ": 1 or 0, drawn at onset"
+                         : ": +1 or -1 (travel limit), sign drawn at onset");
+    case fc::FailureEffect::Random:
+      return fmt::format("{}: uniform within +/- {:g} of half travel, drawn at onset", name,
+                         static_cast<double>(c.stuck_frac_q16) / 65536.0);
+    case fc::FailureEffect::Loe:
+      return fmt::format("{}: output = {:g} x command", name, c.loe_k);
+  }
+  return name;
+}
+
 void run(const Options& o) {
+  const fc::ParamStore store = failure_params(o);
+  const fc::FailureConfigResult loaded_config = fc::load_failure_config(store);
+  if (!loaded_config.ok()) {
+    bad(fmt::format("{}: {}", loaded_config.param, fc::to_string(loaded_config.error)));
+  }
+  const fc::FailureConfig& config = loaded_config.config;
+  const std::string profile = profile_in_force(store);
   fc::FailureTable table;
   std::vector<std::string> warnings;
-  if (!(o.freq_hz >= 0.01 && o.freq_hz <= 100.0)) {
-    bad(fmt::format("--freq {}: must be in [0.01, 100] Hz", o.freq_hz));
-  }
-  const auto period_us = static_cast<std::uint32_t>(std::llround(1e6 / o.freq_hz));
+  const std::uint32_t period_us = config.step_period_us;
+  const auto warn_unreachable = [&](const fc::FailureTableCheck& c) {
+    if (!c.ok())
+      warnings.push_back(fmt::format("state {} ({}) is unreachable from ground", c.state,
+                                     mask_name(table.mask(c.state))));
+  };
   if (!o.table_file.empty()) {
     try {
       LoadedFailureTable loaded = load_failure_table_file(o.table_file, o.allow_unreachable);
@@ -56,22 +140,19 @@ void run(const Options& o) {
     } catch (const FailureInputError& e) {
       bad(e.what());
     }
-  } else {
-    if (o.max_order < 1 || o.max_order > 5)
-      bad(fmt::format("--max-order {}: must be 1..5", o.max_order));
-    const std::uint32_t loop = to_ppm(o.p_loop, "--p-loop");
-    const std::uint32_t ground = to_ppm(o.p_ground, "--p-ground");
-    if (loop + ground > fc::kPpmOne) {
-      bad(fmt::format("--p-loop {} + --p-ground {} exceeds 1", o.p_loop, o.p_ground));
+  } else if (config.table == fc::FailureTableKind::Paper2023) {
+    const fc::FailureTableCheck c = table.build_paper2023(config.p_loop_ppm, config.p_ground_ppm);
+    if (!c.ok() && c.error != fc::FailureTableError::Unreachable) {
+      bad(fmt::format("failure table: {}", fc::to_string(c.error)));
     }
+    warn_unreachable(c);
+  } else {
     const fc::FailureTableCheck c =
-        table.build_default(static_cast<std::uint8_t>(o.max_order), loop, ground);
+        table.build_default(config.max_order, config.p_loop_ppm, config.p_ground_ppm);
     if (!c.ok() && c.error != fc::FailureTableError::Unreachable) {
       bad(fmt::format("failure rules: {}", fc::to_string(c.error)));
     }
-    if (!c.ok())
-      warnings.push_back(fmt::format("state {} ({}) is unreachable from ground", c.state,
-                                     mask_name(table.mask(c.state))));
+    warn_unreachable(c);
   }
 
   ChainAnalysis a;
@@ -84,11 +165,25 @@ void run(const Options& o) {
 
   if (o.json) {
     nlohmann::ordered_json j;
-    j["source"] = o.table_file.empty() ? nlohmann::ordered_json{{"rules",
-                                                                 {{"max_order", o.max_order},
-                                                                  {"p_loop", o.p_loop},
-                                                                  {"p_ground", o.p_ground}}}}
-                                       : nlohmann::ordered_json{{"file", o.table_file}};
+    j["profile"] = profile;
+    j["injection_point"] = fc::to_string(config.inject);
+    j["source"] = !o.table_file.empty() ? nlohmann::ordered_json{{"file", o.table_file}}
+                  : config.table == fc::FailureTableKind::Paper2023
+                      ? nlohmann::ordered_json{{"paper2023",
+                                                {{"p_loop", store.get("FW_AF_LB_PROB")},
+                                                 {"p_ground", store.get("FW_AF_GS_PROB")}}}}
+                      : nlohmann::ordered_json{{"rules",
+                                                {{"max_order", config.max_order},
+                                                 {"p_loop", store.get("FW_AF_LB_PROB")},
+                                                 {"p_ground", store.get("FW_AF_GS_PROB")}}}};
+    nlohmann::ordered_json effects;
+    for (std::size_t k = 0; k < fc::kActuatorCount; ++k)
+      effects[std::string(fc::kActuatorNames[k])] = effect_text(config, k);
+    j["effects"] = effects;
+    nlohmann::ordered_json params;
+    for (std::size_t i = 0; i < store.defs().size(); ++i)
+      params[std::string(store.defs()[i].name)] = store.value(i);
+    j["params"] = params;
     j["actuators"] = fc::kActuatorNames;
     j["step_period_s"] = a.step_period_s;
     j["warnings"] = warnings;
@@ -125,11 +220,35 @@ void run(const Options& o) {
   }
 
   for (const auto& w : warnings) fmt::print(stderr, "fwsim failure: warning: {}\n", w);
-  if (o.table_file.empty()) {
-    fmt::print("Failure table: {} states from the rules (max order {}, p_loop {}, p_ground {})\n",
-               n, o.max_order, o.p_loop, o.p_ground);
+  fmt::print("Failure profile: {}\n", profile);
+  fmt::print("Injection point: {}\n", config.inject == fc::FailureInjectionPoint::Actuator
+                                          ? "actuator (after the mixer)"
+                                          : "channel (roll, pitch, yaw, throttle, flaps before "
+                                            "the mixer; mask bit i = channel i)");
+  fmt::print("Effect per {}:\n", config.inject == fc::FailureInjectionPoint::Actuator
+                                     ? "actuator"
+                                     : "mask bit (channel)");
+  constexpr std::array<const char*, fc::kActuatorCount> kChannel{"roll", "pitch", "yaw", "throttle",
+                                                                 "flaps (none)"};
+  for (std::size_t k = 0; k < fc::kActuatorCount; ++k) {
+    fmt::print("  {:<6}{} {}\n", fc::kActuatorNames[k],
+               config.inject == fc::FailureInjectionPoint::Channel
+                   ? fmt::format(" -> {:<12}", kChannel[k])
+                   : std::string(),
+               effect_text(config, k));
+  }
+  fmt::print("Parameters:\n");
+  for (std::size_t i = 0; i < store.defs().size(); ++i) {
+    fmt::print("  {:<18} {:g}\n", store.defs()[i].name, store.value(i));
+  }
+  if (!o.table_file.empty()) {
+    fmt::print("\nFailure table: {} states from {}\n", n, o.table_file);
+  } else if (config.table == fc::FailureTableKind::Paper2023) {
+    fmt::print("\nFailure table: the 2023 module's {} states (p_loop {}, p_ground {})\n", n,
+               store.get("FW_AF_LB_PROB"), store.get("FW_AF_GS_PROB"));
   } else {
-    fmt::print("Failure table: {} states from {}\n", n, o.table_file);
+    fmt::print("\nFailure table: {} states from the rules (max order {}, p_loop {}, p_ground {})\n",
+               n, config.max_order, store.get("FW_AF_LB_PROB"), store.get("FW_AF_GS_PROB"));
   }
   fmt::print("\n{:>3}  {:<16} {:>5}  {:>10}  {:>9}\n", "#", "failed", "mask", "stationary",
              "dwell_s");
@@ -164,14 +283,15 @@ const sim::cli::CommandRegistrar kRegistrar{sim::cli::Command{
     "Compound failure chain: table, matrix, stationary distribution, dwell, failed fractions",
     [](CLI::App& sub) {
       auto o = std::make_shared<Options>();
-      sub.add_option("--max-order", o->max_order, "Most actuators failed at once (1..5)")
-          ->capture_default_str();
-      sub.add_option("--p-loop", o->p_loop, "Probability of staying in a state at a step")
-          ->capture_default_str();
-      sub.add_option("--p-ground", o->p_ground, "Probability of returning to ground at a step")
-          ->capture_default_str();
-      sub.add_option("--freq", o->freq_hz, "Chain step rate, Hz (FW_AF_TRANS_FREQ)")
-          ->capture_default_str();
+      sub.add_option("--failure-profile", o->profile,
+                     "Named failure profile over the defaults (physical, lock, paper2023)");
+      sub.add_option("--param", o->params,
+                     "NAME=VALUE, a FW_AF_* parameter over the profile (repeatable)");
+      sub.add_option("--max-order", o->max_order, "FW_AF_MAX_ORDER: most actuators failed at once");
+      sub.add_option("--p-loop", o->p_loop, "FW_AF_LB_PROB: probability of staying at a step");
+      sub.add_option("--p-ground", o->p_ground,
+                     "FW_AF_GS_PROB: probability of returning to ground at a step");
+      sub.add_option("--freq", o->freq_hz, "FW_AF_TRANS_FREQ: chain step rate, Hz");
       sub.add_option("--table", o->table_file,
                      "User table + matrix, JSON (see sim/failure/README.md); replaces the rules");
       sub.add_flag("--allow-unreachable", o->allow_unreachable,

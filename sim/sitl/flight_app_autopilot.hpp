@@ -24,9 +24,12 @@ class FlightAppAutopilot final : public Autopilot {
   /// naming the parameter or the mission item that is wrong.
   FlightAppAutopilot(const fc::ParamStore& params, std::span<const fc::MissionItem> mission);
 
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override;
   AutopilotStatus status() const override;
   const fw::FlightApp& app() const { return *app_; }
+  /// For scenarios that replay a failure timeline (FlightApp::set_failure_replay).
+  fw::FlightApp& app() { return *app_; }
 
  private:
   std::vector<fc::MissionItem> mission_;  ///< the app keeps a span into this

@@ -9,3 +9,4 @@ fc_add_test(energy_test SOURCES energy_test.cpp LIBS ${SCENARIO_LIBS} LABELS sce
 # sanitizer run (host-asan excludes benchmark|slow), not out of the host suite.
 fc_add_test(controller_flight_test SOURCES controller_flight_test.cpp LIBS ${SCENARIO_LIBS} fc_plan
             LABELS "scenario;slow" TIMEOUT 900)
+fc_add_test(failure_effect_flight_test SOURCES failure_effect_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
