@@ -17,7 +17,11 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr std::uint64_t kSwitchOnUs = 40'000'000;  // after 30 s of settling at cruise
 constexpr std::uint64_t kFailUs = kSwitchOnUs + 1'000'000;
-constexpr std::uint64_t kReleaseUs = kSwitchOnUs + 11'000'000;  // 10 s failed, then ground
+/// The aileron is released 1.5 s after the onset: about the chain's mean dwell at the defaults,
+/// 1 / (1 - 0.3) s. (Held for 10 s, a hard-over aileron rolls this airframe past 120 degrees and
+/// it crashes.) The elevator floats for 10 s, long enough for the new trim to show.
+constexpr std::uint64_t kAileronHeldUs = 1'500'000;
+constexpr std::uint64_t kElevatorHeldUs = 10'000'000;
 
 struct Window {
   double max_bank_err_rad = 0.0;  ///< max |roll - roll setpoint| while failed
@@ -30,8 +34,10 @@ struct Window {
 };
 
 /// Straight and level at 15 m/s, 50 m; `state` (an index of the default 18-state table) fails
-/// from kFailUs to kReleaseUs with `mode` on `actuator`, FW_AF_SEED = seed.
-Window fly(fc::Actuator actuator, std::uint8_t state, int mode, int seed, bool failure) {
+/// for held_us from kFailUs with `mode` on `actuator`, FW_AF_SEED = seed.
+Window fly(fc::Actuator actuator, std::uint8_t state, int mode, int seed, bool failure,
+           std::uint64_t held_us) {
+  const std::uint64_t kReleaseUs = kFailUs + held_us;
   const std::array<fc::MissionItem, 1> mission{
       {{fc::MissionCommand::Waypoint, 8000.0F, 0.0F, 50.0F}}};
   fc::ParamStore params{fw::kParamTable};
@@ -59,11 +65,11 @@ Window fly(fc::Actuator actuator, std::uint8_t state, int mode, int seed, bool f
     const std::uint64_t t = run.now_us();
     const fw::FlightStatus& s = app.app().status();
     if (t >= kFailUs - 5'000'000 && t < kFailUs) {
-      w.ele_before += s.output[fc::Actuator::Ele];
+      w.ele_before += double{s.output[fc::Actuator::Ele]};
       ++n_before;
     }
     if (t >= kFailUs + 8000 && t < kReleaseUs) {
-      const double err = scenario::roll_of(run.truth().q_nb) - s.attitude_sp.roll_sp_rad;
+      const double err = scenario::roll_of(run.truth().q_nb) - double{s.attitude_sp.roll_sp_rad};
       if (std::abs(err) > w.max_bank_err_rad) {
         w.max_bank_err_rad = std::abs(err);
         w.signed_peak_rad = err;
@@ -90,18 +96,18 @@ Window fly(fc::Actuator actuator, std::uint8_t state, int mode, int seed, bool f
 // roll stability and the rudder take some of the load, so the test asks for 10 degrees; the same
 // flight without the failure stays within 1 degree.
 TEST(FailureEffectFlight, HardOverAileronAtCruiseIsARollDisturbanceTheControllerMustFight) {
-  const Window clean = fly(fc::Actuator::AilL, 1, 3, 1, false);
+  const Window clean = fly(fc::Actuator::AilL, 1, 3, 1, false, kAileronHeldUs);
   std::printf("clean: max |bank error| %.2f deg\n", clean.max_bank_err_rad / kDeg);
   EXPECT_LT(clean.max_bank_err_rad, 1.0 * kDeg);
   int signs = 0;
   for (const int seed : {1, 2, 3, 4}) {
-    const Window w = fly(fc::Actuator::AilL, 1, 3, seed, true);
+    const Window w = fly(fc::Actuator::AilL, 1, 3, seed, true, kAileronHeldUs);
     std::printf("seed %d: AIL_L hard-over at %+.0f, max |bank error| %.2f deg (peak %+.2f)\n", seed,
-                w.stuck, w.max_bank_err_rad / kDeg, w.signed_peak_rad / kDeg);
+                double{w.stuck}, w.max_bank_err_rad / kDeg, w.signed_peak_rad / kDeg);
     ASSERT_EQ(std::abs(w.stuck), 1.0F) << "hard-over: at a travel limit";
     EXPECT_GT(w.max_bank_err_rad, 10.0 * kDeg) << "seed " << seed;
     // AIL_L > 0 rolls right (positive): the disturbance has the sign of the hard-over.
-    EXPECT_GT(w.signed_peak_rad * w.stuck, 0.0) << "seed " << seed;
+    EXPECT_GT(w.signed_peak_rad * double{w.stuck}, 0.0) << "seed " << seed;
     EXPECT_TRUE(w.released) << "pass-through again after the return to ground";
     signs += w.stuck > 0.0F ? 1 : -1;
   }
@@ -112,8 +118,8 @@ TEST(FailureEffectFlight, FloatingElevatorChangesTheTrim) {
   // ELE state of the default table is index 3. The cruise trim needs some elevator; float (zero)
   // puts it at neutral, so the pitch moment balance changes and the aircraft leaves its altitude
   // by more than the 2 m the trimmed level flight holds (LevelFlight test).
-  const Window clean = fly(fc::Actuator::Ele, 3, 1, 1, false);
-  const Window w = fly(fc::Actuator::Ele, 3, 1, 1, true);
+  const Window clean = fly(fc::Actuator::Ele, 3, 1, 1, false, kElevatorHeldUs);
+  const Window w = fly(fc::Actuator::Ele, 3, 1, 1, true, kElevatorHeldUs);
   std::printf("elevator trim %.4f; clean max |alt error| %.2f m; floating %.2f m\n", w.ele_before,
               clean.max_alt_err_m, w.max_alt_err_m);
   EXPECT_GT(std::abs(w.ele_before), 0.02) << "cruise needs elevator trim";
