@@ -23,11 +23,15 @@ std::optional<ControllerSpec> controller_by_name(std::string_view name) {
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), alpha);
   if (ec != std::errc{} || end != digits.data() + digits.size()) return std::nullopt;
   if (!(std::isfinite(alpha) && alpha > 0.0F && alpha <= 1.0F)) return std::nullopt;
-  ControllerSpec c{std::string(name), fmt::format("RCAC \u03b1={:g}", alpha), {{"FW_RCAC_EN", 1.0F}}};
-  for (const std::string_view ch : kRcacChannels) c.params.emplace_back(fmt::format("FW_RCAC_{}_ALF", ch), alpha);
+  ControllerSpec c{
+      std::string(name), fmt::format("RCAC \u03b1={:g}", alpha), {{"FW_RCAC_EN", 1.0F}}};
+  for (const std::string_view ch : kRcacChannels)
+    c.params.emplace_back(fmt::format("FW_RCAC_{}_ALF", ch), alpha);
   return c;
 }
 
-std::vector<std::string> default_controller_names() { return {"pid", "rcac0.5", "rcac1"}; }
+std::vector<std::string> default_controller_names() {
+  return {"pid", "rcac0.5", "rcac1"};
+}
 
 }  // namespace sim::experiment

@@ -10,8 +10,8 @@ namespace sim::experiment {
 
 /// One controller of the ensemble: a name for files and tables, and the parameters that make it.
 struct ControllerSpec {
-  std::string name;   ///< file-safe: "pid", "rcac0.5", "rcac1"
-  std::string label;  ///< for figures: "PX4 PID", "RCAC alpha=0.5"
+  std::string name;                                   ///< file-safe: "pid", "rcac0.5", "rcac1"
+  std::string label;                                  ///< for figures: "PX4 PID", "RCAC alpha=0.5"
   std::vector<std::pair<std::string, float>> params;  ///< set on top of the PX4 v1.10 defaults
 };
 

@@ -23,8 +23,8 @@ std::filesystem::path result_path(const std::filesystem::path& flights_dir, cons
 namespace {
 
 /// The worker: one flight, then _exit (never return into the parent's stack or run its atexit).
-[[noreturn]] void worker(const ExperimentDesign& design, const FlightSpec& f, const ExperimentPlan& plan,
-                         const std::filesystem::path& dir) {
+[[noreturn]] void worker(const ExperimentDesign& design, const FlightSpec& f,
+                         const ExperimentPlan& plan, const std::filesystem::path& dir) {
   int status = 0;
   try {
     fly_flight(design, f, plan, dir);
@@ -40,15 +40,17 @@ namespace {
 FlightResult fault_result(const ExperimentDesign& design, const FlightSpec& f, int wait_status) {
   FlightResult r;
   r.id = flight_id(design, f);
-  r.controller = design.controllers.at(f.controller);
-  r.condition = f.condition;
+  r.controller = resolve_controllers(design).at(f.controller).name;
+  r.condition = design.conditions.at(f.condition).name;
   r.seed = f.seed;
   r.failure_seed = failure_seed(f.seed);
   r.outcome = FlightOutcome::Fault;
   if (WIFSIGNALED(wait_status)) {
-    r.end_reason = fmt::format("worker killed by signal {} ({})", WTERMSIG(wait_status), ::strsignal(WTERMSIG(wait_status)));
+    r.end_reason = fmt::format("worker killed by signal {} ({})", WTERMSIG(wait_status),
+                               ::strsignal(WTERMSIG(wait_status)));
   } else {
-    r.end_reason = fmt::format("worker exited with status {} and no result", WEXITSTATUS(wait_status));
+    r.end_reason =
+        fmt::format("worker exited with status {} and no result", WEXITSTATUS(wait_status));
   }
   return r;
 }
@@ -70,7 +72,8 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
   }
   ProgressBar bar(c.total);
   if (progress) {
-    if (c.resumed > 0) fmt::print(stderr, "resuming: {} of {} flights already complete\n", c.resumed, c.total);
+    if (c.resumed > 0)
+      fmt::print(stderr, "resuming: {} of {} flights already complete\n", c.resumed, c.total);
     bar.update(c.resumed, 0, 0);
   }
   std::map<pid_t, FlightSpec> running;

@@ -3,6 +3,7 @@
 // in parallel worker processes, resumable; per-flight ULog + CSV + result, summary and report.
 #include <fmt/core.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,10 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "firmware/app/param_table.hpp"
 #include "sim/cli/command_registry.hpp"
+#include "sim/cli/param_overrides.hpp"
+#include "sim/experiment/design_file.hpp"
 #include "sim/experiment/ensemble_runner.hpp"
 #include "sim/experiment/experiment_output.hpp"
 #include "sim/experiment/experiment_plan.hpp"
+#include "sim/experiment/failure_profile_adapter.hpp"
+#include "sim/sitl/environment_limits.hpp"
 
 namespace {
 
@@ -24,9 +30,14 @@ namespace ex = sim::experiment;
 
 struct Options {
   std::string output = "build/results/experiment";
+  std::string design;
+  bool print_design = false;
+  std::vector<std::string> params;
+  std::string failure_profile;
   std::string controllers;
-  std::uint32_t seeds = 0;
-  std::uint64_t first_seed = 1;
+  // Signed, so that "-1" is a negative number to reject, not 2^64 - 1.
+  std::int64_t seeds = 0;
+  std::int64_t first_seed = 1;
   std::string plan;
   double duration_s = 0.0;
   double failure_on_s = -1.0;
@@ -34,7 +45,7 @@ struct Options {
   double turbulence = -1.0;
   double track_rate_hz = 0.0;
   double ulog_rate_hz = 0.0;
-  std::size_t jobs = 0;
+  std::int64_t jobs = 0;
   std::string shard;
   bool quick = false;
   bool no_report = false;
@@ -55,20 +66,44 @@ std::vector<std::string> split_list(const std::string& s) {
 void ensure_writable(const std::filesystem::path& dir, const char* option) {
   std::error_code ec;
   std::filesystem::create_directories(dir / "flights", ec);
-  if (ec) throw sim::cli::CommandError{2, fmt::format("{} '{}': cannot create: {}", option, dir.string(), ec.message())};
+  if (ec)
+    throw sim::cli::CommandError{
+        2, fmt::format("{} '{}': cannot create: {}", option, dir.string(), ec.message())};
   const std::filesystem::path probe = dir / fmt::format(".write-test{}", ::getpid());
   {
     std::ofstream f(probe);
-    if (!f) throw sim::cli::CommandError{2, fmt::format("{} '{}': not writable", option, dir.string())};
+    if (!f)
+      throw sim::cli::CommandError{2, fmt::format("{} '{}': not writable", option, dir.string())};
   }
   std::filesystem::remove(probe, ec);
 }
 
-void run(const Options& o, const CLI::App& sub) {
+/// The design: the default (or --quick), or the design file, then every option given on top.
+/// Every value is checked here, before anything is written.
+ex::ExperimentDesign effective_design(const Options& o, const CLI::App& sub) {
   ex::ExperimentDesign d = ex::default_design(o.quick);
-  if (sub.count("--controllers") > 0) d.controllers = split_list(o.controllers);
-  if (sub.count("--seeds") > 0) d.seed_count = o.seeds;
-  if (sub.count("--first-seed") > 0) d.first_seed = o.first_seed;
+  if (!o.design.empty()) {
+    if (o.quick) throw sim::cli::CommandError{2, "--quick and --design: give one of them"};
+    try {
+      d = ex::read_design_file(o.design);
+    } catch (const ex::DesignFileError& e) {
+      throw sim::cli::CommandError{2, fmt::format("--design {}", e.what())};
+    }
+  }
+  if (sub.count("--controllers") > 0)
+    d.controllers = ex::builtin_controllers(split_list(o.controllers));
+  if (sub.count("--seeds") > 0) {
+    if (o.seeds < 1 || o.seeds > ex::kMaxSeeds) {
+      throw sim::cli::CommandError{
+          2, fmt::format("--seeds {}: must be in [1, {}]", o.seeds, ex::kMaxSeeds)};
+    }
+    d.seed_count = static_cast<std::uint32_t>(o.seeds);
+  }
+  if (sub.count("--first-seed") > 0) {
+    if (o.first_seed < 0)
+      throw sim::cli::CommandError{2, fmt::format("--first-seed {}: must be >= 0", o.first_seed)};
+    d.first_seed = static_cast<std::uint64_t>(o.first_seed);
+  }
   if (sub.count("--plan") > 0) d.plan = o.plan;
   if (sub.count("--duration") > 0) d.duration_s = o.duration_s;
   if (sub.count("--failure-on") > 0) d.failure_on_s = o.failure_on_s;
@@ -76,12 +111,46 @@ void run(const Options& o, const CLI::App& sub) {
   if (sub.count("--turbulence") > 0) d.turbulence_w20_m_s = o.turbulence;
   if (sub.count("--track-rate") > 0) d.track_rate_hz = o.track_rate_hz;
   if (sub.count("--ulog-rate") > 0) d.ulog_rate_hz = o.ulog_rate_hz;
-  if (const std::string bad = ex::validate(d); !bad.empty()) throw sim::cli::CommandError{2, "--" + bad};
+  if (!o.params.empty()) {
+    ex::ParamList extra = d.params;
+    for (const std::string& a : o.params) {
+      const sim::cli::ParamSetting p = sim::cli::parse_param(fw::kParamTable, a, "--param");
+      // The value as written (the check was in double), so the design keeps the user's number.
+      extra.emplace_back(p.name, std::stod(a.substr(a.find('=') + 1)));
+    }
+    d.params = ex::canonical_params(extra);
+  }
+  if (!o.failure_profile.empty()) {
+    if (!ex::find_profile(o.failure_profile)) {
+      throw sim::cli::CommandError{
+          2, fmt::format("--failure-profile '{}': unknown profile (known: {})", o.failure_profile,
+                         fmt::join(ex::profile_names(), ", "))};
+    }
+    bool any = false;
+    for (ex::ConditionDef& k : d.conditions) {
+      if (k.failure) k.profile = o.failure_profile, any = true;
+    }
+    if (!any)
+      throw sim::cli::CommandError{2, "--failure-profile: the design has no failure condition"};
+  }
+  if (const std::string bad = ex::validate(d); !bad.empty())
+    throw sim::cli::CommandError{2, "--" + bad};
+  return d;
+}
+
+void run(const Options& o, const CLI::App& sub) {
+  const ex::ExperimentDesign d = effective_design(o, sub);
+  if (o.print_design) {
+    fmt::print("{}", ex::design_toml(d));
+    return;
+  }
 
   std::optional<ex::Shard> shard;
   if (!o.shard.empty()) {
     shard = ex::parse_shard(o.shard);
-    if (!shard) throw sim::cli::CommandError{2, fmt::format("--shard '{}': expected K/N with 0 <= K < N, e.g. 0/4", o.shard)};
+    if (!shard)
+      throw sim::cli::CommandError{
+          2, fmt::format("--shard '{}': expected K/N with 0 <= K < N, e.g. 0/4", o.shard)};
   }
   ex::ExperimentPlan plan;
   try {
@@ -95,9 +164,10 @@ void run(const Options& o, const CLI::App& sub) {
   try {
     if (const std::optional<ex::ExperimentDesign> old = ex::read_design(out)) {
       if (const std::string diff = ex::design_difference(*old, d); !diff.empty()) {
-        throw sim::cli::CommandError{2, fmt::format("--output '{}': holds a different experiment (differs in: {}); "
-                                                    "use another directory or remove it",
-                                                    out.string(), diff)};
+        throw sim::cli::CommandError{
+            2, fmt::format("--output '{}': holds a different experiment (differs in: {}); "
+                           "use another directory or remove it",
+                           out.string(), diff)};
       }
     } else {
       ex::write_file_atomically(out / "experiment.json", ex::to_json(d).dump(1) + "\n");
@@ -110,10 +180,17 @@ void run(const Options& o, const CLI::App& sub) {
   for (const ex::FlightSpec& f : ex::enumerate_flights(d)) {
     if (!shard || shard->contains(f)) flights.push_back(f);
   }
-  const std::size_t jobs = o.jobs > 0 ? o.jobs : std::max<long>(1, ::sysconf(_SC_NPROCESSORS_ONLN));
-  fmt::print(stderr, "fwsim experiment: {} flights ({} controllers x clean/failure x {} seeds{}) on {} workers -> {}\n",
-             flights.size(), d.controllers.size(), d.seed_count,
-             shard ? fmt::format(", shard {}/{}", shard->k, shard->n) : std::string(), jobs, out.string());
+  const std::size_t jobs =
+      o.jobs > 0 ? static_cast<std::size_t>(o.jobs)
+                 : static_cast<std::size_t>(std::max<long>(1, ::sysconf(_SC_NPROCESSORS_ONLN)));
+  std::vector<std::string> cond_names;
+  for (const ex::ConditionDef& k : d.conditions) cond_names.push_back(k.name);
+  fmt::print(stderr,
+             "fwsim experiment: {} flights ({} controller configurations x {} x {} seeds{}) on {} "
+             "workers -> {}\n",
+             flights.size(), ex::resolve_controllers(d).size(), fmt::join(cond_names, "/"),
+             d.seed_count, shard ? fmt::format(", shard {}/{}", shard->k, shard->n) : std::string(),
+             jobs, out.string());
   const auto t0 = std::chrono::steady_clock::now();
   ex::EnsembleCounts c;
   try {
@@ -122,11 +199,12 @@ void run(const Options& o, const CLI::App& sub) {
     throw sim::cli::CommandError{3, e.what()};
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("flights: {} flown, {} resumed, {} crashes, {} faults; wall time {:.1f} s\n", c.flown, c.resumed, c.crashes,
-             c.faults, wall);
+  fmt::print("flights: {} flown, {} resumed, {} crashes, {} faults; wall time {:.1f} s\n", c.flown,
+             c.resumed, c.crashes, c.faults, wall);
   if (shard) {
-    fmt::print("shard {}/{} done in {}; combine the shards with `fwsim merge --output DIR SHARD_DIR...`\n", shard->k,
-               shard->n, out.string());
+    fmt::print(
+        "shard {}/{} done in {}; combine the shards with `fwsim merge --output DIR SHARD_DIR...`\n",
+        shard->k, shard->n, out.string());
     return;
   }
   ex::ExperimentSummary s;
@@ -136,9 +214,16 @@ void run(const Options& o, const CLI::App& sub) {
     throw sim::cli::CommandError{3, e.what()};
   }
   fmt::print("\n{}\n", ex::summary_table(s));
-  fmt::print("summary: {} and {}\n", (out / "summary.csv").string(), (out / "summary.json").string());
+  fmt::print("summary: {} and {}\n", (out / "summary.csv").string(),
+             (out / "summary.json").string());
   fmt::print("flights: {}/flights/<id>.ulg (ULog), .csv (track), .json (result)\n", out.string());
-  if (!o.no_report) fmt::print("report:  {}\n", std::filesystem::absolute(out / "report" / "index.html").string());
+  if (!o.no_report)
+    fmt::print("report:  {}\n", std::filesystem::absolute(out / "report" / "index.html").string());
+  if (!s.faulted.empty()) {
+    throw sim::cli::CommandError{
+        3, fmt::format("{} flight(s) ended in a fault, e.g. {} (see its .json)", s.faulted.size(),
+                       s.faulted.front())};
+  }
 }
 
 const sim::cli::CommandRegistrar kExperiment{sim::cli::Command{
@@ -146,19 +231,42 @@ const sim::cli::CommandRegistrar kExperiment{sim::cli::Command{
     "Run the ensemble (controllers x clean/failure x seeds): logs, DTW summary and report",
     [](CLI::App& sub) {
       auto o = std::make_shared<Options>();
-      sub.add_option("--output,-o", o->output, "output directory (resumes a run already in it)")->capture_default_str();
-      sub.add_option("--controllers", o->controllers, "comma-separated: pid, rcac<alpha> (default pid,rcac0.5,rcac1)");
-      sub.add_option("--seeds", o->seeds, "number of seeds (default 12; --quick: 1)");
-      sub.add_option("--first-seed", o->first_seed, "first seed (default 1)");
-      sub.add_option("--plan", o->plan, "hilbert (default), rect, square, line, or a QGroundControl .plan file");
-      sub.add_option("--duration", o->duration_s, "longest flight, simulated s (default 3000; --quick: 240)");
-      sub.add_option("--failure-on", o->failure_on_s, "failure switch on from this sim time, s (default 120; --quick: 40)");
-      sub.add_option("--wind", o->wind, "steady wind N E, m/s (air velocity)")->expected(2);
-      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s (default 2)");
-      sub.add_option("--track-rate", o->track_rate_hz, "track samples per second for DTW and CSV (default 2)");
+      sub.add_option("--output,-o", o->output, "output directory (resumes a run already in it)")
+          ->capture_default_str();
+      sub.add_option("--design", o->design,
+                     "design file (TOML; see sim/experiment/README.md); options given override it");
+      sub.add_flag("--print-design", o->print_design,
+                   "print the effective design as TOML and exit");
+      sub.add_option("--param", o->params,
+                     "flight application parameter NAME=VALUE for every flight (repeatable)");
+      sub.add_option("--failure-profile", o->failure_profile,
+                     "failure profile of every failure condition");
+      sub.add_option("--controllers", o->controllers,
+                     "comma-separated: pid, rcac<alpha> (default pid,rcac0.5,rcac1)");
+      sub.add_option(
+          "--seeds", o->seeds,
+          fmt::format("number of seeds, 1 .. {} (default 12; --quick: 1)", ex::kMaxSeeds));
+      sub.add_option("--first-seed", o->first_seed, "first seed, >= 0 (default 1)");
+      sub.add_option("--plan", o->plan,
+                     "hilbert (default), rect, square, line, or a QGroundControl .plan file");
+      sub.add_option("--duration", o->duration_s,
+                     "longest flight, simulated s (default 3000; --quick: 240)");
+      sub.add_option("--failure-on", o->failure_on_s,
+                     "failure switch on from this sim time, s (default 120; --quick: 40)");
+      sub.add_option("--wind", o->wind,
+                     fmt::format("steady wind N E, m/s (air velocity; speed at most {:g})",
+                                 sim::sitl::kMaxWind_m_s))
+          ->expected(2);
+      sub.add_option(
+          "--turbulence", o->turbulence,
+          fmt::format("Dryden W20, m/s, 0 .. {:g} (default 2)", sim::sitl::kMaxTurbulenceW20_m_s));
+      sub.add_option("--track-rate", o->track_rate_hz,
+                     "track samples per second for DTW and CSV (default 2)");
       sub.add_option("--ulog-rate", o->ulog_rate_hz, "ULog samples per second (default 10)");
-      sub.add_option("--jobs,-j", o->jobs, "worker processes (default: all cores)");
-      sub.add_option("--shard", o->shard, "run slice K/N only (0 <= K < N); combine with fwsim merge");
+      sub.add_option("--jobs,-j", o->jobs, "worker processes, 1 .. 256 (default: all cores)")
+          ->check(CLI::Range(1, 256));
+      sub.add_option("--shard", o->shard,
+                     "run slice K/N only (0 <= K < N); combine with fwsim merge");
       sub.add_flag("--quick", o->quick, "tiny run for tests: 1 seed of the short 'rect' mission");
       sub.add_flag("--no-report", o->no_report, "skip the HTML/SVG report");
       sub.add_flag("--no-progress", o->no_progress, "no progress bar on stderr");

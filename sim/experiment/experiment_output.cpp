@@ -8,12 +8,14 @@
 
 namespace sim::experiment {
 
-ExperimentSummary write_experiment_outputs(const ExperimentDesign& design, const ExperimentPlan& plan,
+ExperimentSummary write_experiment_outputs(const ExperimentDesign& design,
+                                           const ExperimentPlan& plan,
                                            const std::filesystem::path& out_dir, bool no_report) {
   const std::filesystem::path flights = out_dir / "flights";
   ExperimentSummary s = summarize_experiment(design, flights);
   write_file_atomically(out_dir / "summary.json", to_json(s).dump(1) + "\n");
   write_file_atomically(out_dir / "summary.csv", summary_csv(s));
+  write_file_atomically(out_dir / "paired.csv", paired_csv(s));
   write_file_atomically(out_dir / "flights.csv", flights_csv(s));
   if (!no_report) write_experiment_report(s, plan, flights, out_dir / "report");
   return s;

@@ -15,7 +15,8 @@ namespace sim::experiment {
 
 /// Summary files and (unless `no_report`) the report from the results in `out_dir`/flights.
 /// Returns the summary; throws std::runtime_error naming a file that cannot be written.
-ExperimentSummary write_experiment_outputs(const ExperimentDesign& design, const ExperimentPlan& plan,
+ExperimentSummary write_experiment_outputs(const ExperimentDesign& design,
+                                           const ExperimentPlan& plan,
                                            const std::filesystem::path& out_dir, bool no_report);
 
 /// The design stored in `out_dir`/experiment.json; empty if there is none. Throws

@@ -14,7 +14,8 @@ ExperimentPlan load_experiment_plan(const std::string& plan) {
   ExperimentPlan p;
   if (plan == "hilbert") {
     p.mission.resize(fc::kHilbertMissionSize);
-    const fc::HilbertMissionResult r = fc::build_hilbert_mission(fc::HilbertPlanConfig{}, p.mission);
+    const fc::HilbertMissionResult r =
+        fc::build_hilbert_mission(fc::HilbertPlanConfig{}, p.mission);
     if (r.error != fc::HilbertPlanError::None) {
       throw std::invalid_argument("plan 'hilbert': " + std::string(fc::to_string(r.error)));
     }

@@ -24,31 +24,41 @@ std::string_view to_string(FlightOutcome o);
 
 /// A failure-chain transition as the report draws it.
 struct TimelineEvent {
-  double t_s = 0.0;           ///< sim time, s
-  std::uint8_t state = 0;     ///< failure table index after the transition
-  std::uint8_t mask = 0;      ///< failed actuators after (bit i = fc::Actuator i)
+  double t_s = 0.0;        ///< sim time, s
+  std::uint8_t state = 0;  ///< failure table index after the transition
+  std::uint8_t mask = 0;   ///< failed actuators after (bit i = fc::Actuator i)
 };
 
 /// What one flight of the ensemble produced (flights/<id>.json; written last, atomically: its
 /// presence marks the flight complete for resume and merge).
 struct FlightResult {
   std::string id;
-  std::string controller;
-  Condition condition = Condition::Clean;
+  std::string controller;  ///< configuration name (resolve_controllers)
+  std::string condition;   ///< condition name
   std::uint64_t seed = 0;
-  std::uint32_t failure_seed = 0;      ///< FW_AF_SEED used
+  std::uint32_t failure_seed = 0;  ///< FW_AF_SEED used
   FlightOutcome outcome = FlightOutcome::Completed;
-  std::string end_reason;              ///< sim::sitl::to_string(FlightEnd) or the fault's cause
-  double duration_s = 0.0;             ///< simulated, s
+  std::string end_reason;   ///< sim::sitl::to_string(FlightEnd) or the fault's cause
+  double duration_s = 0.0;  ///< simulated, s
   double crash_time_s = std::numeric_limits<double>::quiet_NaN();  ///< sim time of the crash, s
-  double distance_m = 0.0;             ///< flown over the ground, m
+  std::uint8_t crash_state = 0;  ///< failure table index at the crash (0 = no failure)
+  std::uint8_t crash_mask = 0;   ///< failed actuators at the crash (bit i = fc::Actuator i)
+  double distance_m = 0.0;       ///< flown over the ground, m
   bool mission_finished = false;
   std::uint64_t mission_index = 0;
-  std::uint64_t track_points = 0;      ///< samples in the CSV track (and the DTW)
+  std::uint64_t track_points = 0;  ///< samples in the CSV track (and the DTW)
   double dtw_m = std::numeric_limits<double>::quiet_NaN();       ///< DTW sum vs the plan, m
   double dtw_norm_m = std::numeric_limits<double>::quiet_NaN();  ///< DTW / warping path length, m
   std::uint64_t dtw_path_length = 0;
-  std::vector<TimelineEvent> timeline; ///< failure transitions
+  /// Cross-track metrics from the planned legs (track_metrics.hpp), over the whole flown track;
+  /// NaN for a fault. The statistics use completed flights only.
+  double rms_xtrack_m = std::numeric_limits<double>::quiet_NaN();
+  double max_xtrack_m = std::numeric_limits<double>::quiet_NaN();
+  double off_track_fraction = std::numeric_limits<double>::quiet_NaN();  ///< of samples > 20 m off
+  double onset_deviation_m =
+      std::numeric_limits<double>::quiet_NaN();  ///< mean peak in 10 s after onsets
+  std::uint64_t onsets = 0;                      ///< failure onsets with a window of samples
+  std::vector<TimelineEvent> timeline;           ///< failure transitions
 };
 
 nlohmann::json to_json(const FlightResult& r);

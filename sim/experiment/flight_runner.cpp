@@ -17,6 +17,8 @@
 #include "shared/ulog/flight_log.hpp"
 #include "sim/dtw/track_comparison.hpp"
 #include "sim/experiment/controller_spec.hpp"
+#include "sim/experiment/experiment_summary.hpp"
+#include "sim/experiment/track_metrics.hpp"
 #include "sim/physics/airframe.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "sim/sitl/sitl_runner.hpp"
@@ -31,35 +33,42 @@ struct TrackSample {
   double east_m;
   double alt_m;
   std::uint8_t mask;
+  std::size_t item;  ///< mission item being flown to
 };
 
 /// Ticks between samples for a rate, at least 1.
 std::uint64_t divider_for(double rate_hz, std::uint64_t tick_rate_hz) {
-  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(static_cast<double>(tick_rate_hz) / rate_hz)));
+  return std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(static_cast<double>(tick_rate_hz) / rate_hz)));
 }
 
-void set_params(fc::ParamStore& params, const ControllerSpec& c, std::uint32_t af_seed) {
-  // The SITL airframe's own settings first (launch detection, cruise throttle), then the controller.
+void set_params(fc::ParamStore& params, const std::string& what, const ParamList& list,
+                std::uint32_t af_seed) {
+  // The SITL airframe's own settings first (launch detection, cruise throttle), then the design's
+  // (common, controller, failure profile, condition: flight_params).
   const fc::ParamBatchResult base = params.set_all(sitl::sitl_param_overrides());
   if (base.error != fc::ParamError::None) {
-    throw std::runtime_error(fmt::format("SITL parameter {}: {}", sitl::sitl_param_overrides()[base.index].name,
+    throw std::runtime_error(fmt::format("SITL parameter {}: {}",
+                                         sitl::sitl_param_overrides()[base.index].name,
                                          fc::to_string(base.error)));
   }
-  for (const auto& [name, value] : c.params) {
-    const fc::ParamError e = params.set(name, value);
+  for (const auto& [name, value] : list) {
+    const fc::ParamError e = params.set(name, static_cast<float>(value));
     if (e != fc::ParamError::None) {
-      throw std::runtime_error(fmt::format("controller {}: {} = {}: {}", c.name, name, value, fc::to_string(e)));
+      throw std::runtime_error(fmt::format("{}: {} = {}: {}", what, name, value, fc::to_string(e)));
     }
   }
   const fc::ParamError e = params.set("FW_AF_SEED", static_cast<float>(af_seed));
-  if (e != fc::ParamError::None) throw std::runtime_error(fmt::format("FW_AF_SEED = {}: {}", af_seed, fc::to_string(e)));
+  if (e != fc::ParamError::None)
+    throw std::runtime_error(fmt::format("FW_AF_SEED = {}: {}", af_seed, fc::to_string(e)));
 }
 
 /// Logs one tick of the flight application and the true state.
 class UlogRecorder {
  public:
   UlogRecorder(const std::filesystem::path& path, const fc::ParamStore& params) : path_(path) {
-    if (!file_.open(path.string())) throw std::runtime_error(fmt::format("{}: cannot create", path.string()));
+    if (!file_.open(path.string()))
+      throw std::runtime_error(fmt::format("{}: cannot create", path.string()));
     fc::ulog::FlightLogInfo info;
     info.log_type = "flight";
     info.rcac_channels = fc::ulog::FlightLog::kMaxRcacChannels;
@@ -112,7 +121,8 @@ class UlogRecorder {
     log_.log(out, fc::ulog::ActuatorOutputs::kApplied);
     failure(s, held, transitions);
     // One rcac_status instance per RCAC channel, in fc::RcacAxis order; the channel field names it.
-    for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount; ++c) {
+    for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount;
+         ++c) {
       const fc::RcacLogRecord r = app.rcac_log(static_cast<fc::RcacAxis>(c));
       fc::ulog::RcacStatus st;
       st.timestamp = t;
@@ -126,7 +136,8 @@ class UlogRecorder {
     }
   }
 
-  void failure(const fw::FlightStatus& s, const fc::ActuatorCommands& held, std::uint32_t transitions) {
+  void failure(const fw::FlightStatus& s, const fc::ActuatorCommands& held,
+               std::uint32_t transitions) {
     fc::ulog::FailureState f;
     f.timestamp = s.time_us;
     f.transitions = transitions;
@@ -136,7 +147,9 @@ class UlogRecorder {
     log_.log(f);
   }
 
-  void text(std::uint64_t t_us, const std::string& msg) { log_.log_text(fc::ulog::LogLevel::Warning, t_us, msg); }
+  void text(std::uint64_t t_us, const std::string& msg) {
+    log_.log_text(fc::ulog::LogLevel::Warning, t_us, msg);
+  }
 
   /// Closes the file; throws if any write failed.
   void finish() {
@@ -149,39 +162,34 @@ class UlogRecorder {
   fc::ulog::FlightLog log_{file_.sink()};
 };
 
-std::string mask_names(std::uint8_t mask) {
-  std::string out;
-  for (std::size_t i = 0; i < fc::kActuatorCount; ++i) {
-    if ((mask & (1U << i)) != 0) out += (out.empty() ? "" : "+") + std::string(fc::kActuatorNames[i]);
-  }
-  return out.empty() ? "none" : out;
-}
-
 std::string track_csv(const std::vector<TrackSample>& track) {
   fmt::memory_buffer b;
-  fmt::format_to(std::back_inserter(b), "t_s,north_m,east_m,alt_m,failure_mask\n");
+  fmt::format_to(std::back_inserter(b), "t_s,north_m,east_m,alt_m,failure_mask,item\n");
   for (const TrackSample& s : track) {
-    fmt::format_to(std::back_inserter(b), "{:.3f},{:.3f},{:.3f},{:.3f},{}\n", s.t_s, s.north_m, s.east_m, s.alt_m, s.mask);
+    fmt::format_to(std::back_inserter(b), "{:.3f},{:.3f},{:.3f},{:.3f},{},{}\n", s.t_s, s.north_m,
+                   s.east_m, s.alt_m, s.mask, s.item);
   }
   return fmt::to_string(b);
 }
 
 }  // namespace
 
-FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight, const ExperimentPlan& plan,
-                        const std::filesystem::path& flights_dir) {
-  const std::optional<ControllerSpec> controller = controller_by_name(design.controllers.at(flight.controller));
-  if (!controller) throw std::runtime_error("unknown controller " + design.controllers.at(flight.controller));
+FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight,
+                        const ExperimentPlan& plan, const std::filesystem::path& flights_dir) {
+  const std::vector<ResolvedController> controllers = resolve_controllers(design);
+  const ResolvedController& controller = controllers.at(flight.controller);
+  const ConditionDef& condition = design.conditions.at(flight.condition);
 
   FlightResult r;
   r.id = flight_id(design, flight);
-  r.controller = controller->name;
-  r.condition = flight.condition;
+  r.controller = controller.name;
+  r.condition = condition.name;
   r.seed = flight.seed;
   r.failure_seed = failure_seed(flight.seed);
 
   fc::ParamStore params{fw::kParamTable};
-  set_params(params, *controller, r.failure_seed);
+  set_params(params, fmt::format("{} in {}", controller.name, condition.name),
+             flight_params(design, controller, flight.condition), r.failure_seed);
   std::unique_ptr<sitl::FlightAppAutopilot> autopilot_owner;
   try {
     autopilot_owner = std::make_unique<sitl::FlightAppAutopilot>(params, plan.mission);
@@ -195,10 +203,11 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   sc.duration_s = design.duration_s;
   sc.wind_ned = {design.wind_north_m_s, design.wind_east_m_s, 0.0};
   sc.turbulence_w20_m_s = design.turbulence_w20_m_s;
-  if (flight.condition == Condition::Failure) {
+  if (condition.failure) {
     // On from failure_on_s to past the end: the same window for every controller of this seed.
     const auto on_us = static_cast<std::uint64_t>(std::llround(design.failure_on_s * 1e6));
-    const auto off_us = static_cast<std::uint64_t>(std::llround(design.duration_s * 1e6)) + 1'000'000U;
+    const auto off_us =
+        static_cast<std::uint64_t>(std::llround(design.duration_s * 1e6)) + 1'000'000U;
     sc.failure_switch.push_back({on_us, off_us});
   }
   const std::uint64_t tick_hz = sc.physics_rate_hz / sc.control_divider;
@@ -220,23 +229,27 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     const fw::FlightStatus& s = autopilot.app().status();
     const TruthState& truth = runner.truth();
     // Every chain step is an event; the timeline keeps the ones that change the failure state.
-    const bool changed = s.failure_event && (s.failure_event->transition.from != s.failure_event->transition.to ||
-                                             s.failure_event->transition.kind != fc::ChainEventKind::Step);
+    const bool changed =
+        s.failure_event && (s.failure_event->transition.from != s.failure_event->transition.to ||
+                            s.failure_event->transition.kind != fc::ChainEventKind::Step);
     if (changed) {
       ++transitions;
       const double t_s = static_cast<double>(s.time_us) * 1e-6;
       r.timeline.push_back({t_s, s.failure_event->transition.to, s.failure_event->transition.mask});
       ulog.failure(s, autopilot.app().failure().held(), transitions);
-      ulog.text(s.time_us, fmt::format("failure: state {} -> {}, failed {}", s.failure_event->transition.from,
-                                       s.failure_event->transition.to, mask_names(s.failure_event->transition.mask)));
+      ulog.text(s.time_us,
+                fmt::format("failure: state {} -> {}, failed {}", s.failure_event->transition.from,
+                            s.failure_event->transition.to,
+                            mask_names(s.failure_event->transition.mask)));
     }
     if (ticks % ulog_div == 0) {
-      ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(), autopilot.app().failure().held(),
-                  transitions);
+      ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
+                  autopilot.app().failure().held(), transitions);
     }
     if (ticks % track_div == 0 || !running) {
-      track.push_back({static_cast<double>(runner.now_us()) * 1e-6, truth.pos_ned.x(), truth.pos_ned.y(),
-                       -truth.pos_ned.z(), s.failure_mask});
+      track.push_back({static_cast<double>(runner.now_us()) * 1e-6, truth.pos_ned.x(),
+                       truth.pos_ned.y(), -truth.pos_ned.z(), s.failure_mask,
+                       autopilot.status().mission_index});
     }
     ++ticks;
   }
@@ -247,9 +260,34 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   r.mission_finished = sum.mission_finished;
   r.mission_index = sum.mission_index;
   r.track_points = track.size();
+  if (sum.end != sitl::FlightEnd::Fault) {
+    std::vector<LegSample> legs;
+    legs.reserve(track.size());
+    for (const TrackSample& p : track) legs.push_back({p.t_s, {p.north_m, p.east_m}, p.item});
+    std::size_t first_waypoint = 0;
+    while (first_waypoint < plan.mission.size() &&
+           plan.mission[first_waypoint].command == fc::MissionCommand::Takeoff) {
+      ++first_waypoint;
+    }
+    // An onset: an actuator fails that was not failed just before.
+    std::vector<double> onsets;
+    std::uint8_t prev = 0;
+    for (const TimelineEvent& e : r.timeline) {
+      if ((e.mask & static_cast<std::uint8_t>(~prev)) != 0) onsets.push_back(e.t_s);
+      prev = e.mask;
+    }
+    const TrackMetrics m = track_metrics(legs, plan.polyline, first_waypoint, onsets);
+    r.rms_xtrack_m = m.rms_xtrack_m;
+    r.max_xtrack_m = m.max_xtrack_m;
+    r.off_track_fraction = m.off_track_fraction;
+    r.onset_deviation_m = m.onset_deviation_m;
+    r.onsets = m.onsets;
+  }
   if (sum.end == sitl::FlightEnd::Crash) {
     r.outcome = FlightOutcome::Crash;
     r.crash_time_s = sum.duration_s;
+    r.crash_state = autopilot.app().status().failure_state;
+    r.crash_mask = autopilot.app().status().failure_mask;
     ulog.text(runner.now_us(), fmt::format("crash at {:.2f} s", sum.duration_s));
   } else if (sum.end == sitl::FlightEnd::Fault) {
     r.outcome = FlightOutcome::Fault;

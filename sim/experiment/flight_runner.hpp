@@ -23,7 +23,7 @@ struct ExperimentPlan {
 ///   <id>.json  the FlightResult, last, so its presence means the flight is complete.
 /// Every file is written through a temporary name and renamed. Throws std::runtime_error naming
 /// the problem (a parameter the controller sets is rejected, a file cannot be written).
-FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight, const ExperimentPlan& plan,
-                        const std::filesystem::path& flights_dir);
+FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight,
+                        const ExperimentPlan& plan, const std::filesystem::path& flights_dir);
 
 }  // namespace sim::experiment

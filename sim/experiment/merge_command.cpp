@@ -30,7 +30,9 @@ void copy_into(const fs::path& from, const fs::path& to) {
   const fs::path tmp = to.string() + ".tmp-merge";
   fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
   if (!ec) fs::rename(tmp, to, ec);
-  if (ec) throw sim::cli::CommandError{3, fmt::format("{}: cannot copy to {}: {}", from.string(), to.string(), ec.message())};
+  if (ec)
+    throw sim::cli::CommandError{
+        3, fmt::format("{}: cannot copy to {}: {}", from.string(), to.string(), ec.message())};
 }
 
 void run(const Options& o) {
@@ -43,20 +45,27 @@ void run(const Options& o) {
     } catch (const std::invalid_argument& e) {
       throw sim::cli::CommandError{2, fmt::format("input '{}': {}", in, e.what())};
     }
-    if (!d) throw sim::cli::CommandError{2, fmt::format("input '{}': no experiment.json (not an experiment output)", in)};
+    if (!d)
+      throw sim::cli::CommandError{
+          2, fmt::format("input '{}': no experiment.json (not an experiment output)", in)};
     if (!design) {
       design = d;
       first = in;
     } else if (const std::string diff = ex::design_difference(*design, *d); !diff.empty()) {
-      throw sim::cli::CommandError{2, fmt::format("input '{}': a different experiment than '{}' (differs in: {})", in, first, diff)};
+      throw sim::cli::CommandError{
+          2, fmt::format("input '{}': a different experiment than '{}' (differs in: {})", in, first,
+                         diff)};
     }
   }
   const fs::path out = o.output;
   std::error_code ec;
   fs::create_directories(out / "flights", ec);
-  if (ec) throw sim::cli::CommandError{2, fmt::format("--output '{}': cannot create: {}", out.string(), ec.message())};
+  if (ec)
+    throw sim::cli::CommandError{
+        2, fmt::format("--output '{}': cannot create: {}", out.string(), ec.message())};
   if (const auto old = ex::read_design(out); old && !ex::design_difference(*old, *design).empty()) {
-    throw sim::cli::CommandError{2, fmt::format("--output '{}': holds a different experiment", out.string())};
+    throw sim::cli::CommandError{
+        2, fmt::format("--output '{}': holds a different experiment", out.string())};
   }
   ex::write_file_atomically(out / "experiment.json", ex::to_json(*design).dump(1) + "\n");
 
@@ -82,16 +91,21 @@ void run(const Options& o) {
     throw sim::cli::CommandError{2, fmt::format("plan '{}': {}", design->plan, e.what())};
   }
   const ex::ExperimentSummary s = ex::write_experiment_outputs(*design, plan, out, o.no_report);
-  fmt::print("merged {} flights from {} inputs into {}\n\n{}\n", found, o.inputs.size(), out.string(), ex::summary_table(s));
-  fmt::print("summary: {} and {}\n", (out / "summary.csv").string(), (out / "summary.json").string());
-  if (!o.no_report) fmt::print("report:  {}\n", fs::absolute(out / "report" / "index.html").string());
+  fmt::print("merged {} flights from {} inputs into {}\n\n{}\n", found, o.inputs.size(),
+             out.string(), ex::summary_table(s));
+  fmt::print("summary: {} and {}\n", (out / "summary.csv").string(),
+             (out / "summary.json").string());
+  if (!o.no_report)
+    fmt::print("report:  {}\n", fs::absolute(out / "report" / "index.html").string());
   if (!s.missing.empty()) {
-    throw sim::cli::CommandError{4, fmt::format("merge incomplete: {} flight(s) missing, e.g. {}", s.missing.size(), s.missing.front())};
+    throw sim::cli::CommandError{4, fmt::format("merge incomplete: {} flight(s) missing, e.g. {}",
+                                                s.missing.size(), s.missing.front())};
   }
 }
 
 const sim::cli::CommandRegistrar kMerge{sim::cli::Command{
-    "merge", "Combine shard outputs of one experiment into one summary and report", [](CLI::App& sub) {
+    "merge", "Combine shard outputs of one experiment into one summary and report",
+    [](CLI::App& sub) {
       auto o = std::make_shared<Options>();
       sub.add_option("--output,-o", o->output, "merged output directory")->required();
       sub.add_option("inputs", o->inputs, "shard output directories")->required()->expected(1, -1);

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # sim_report: the experiment's HTML page and its SVG figures (paths, failure timeline, box plots).
-add_library(sim_report STATIC svg_plot.cpp path_figure.cpp timeline_figure.cpp box_plot_figure.cpp html_report.cpp)
+add_library(sim_report STATIC svg_plot.cpp path_figure.cpp timeline_figure.cpp box_plot_figure.cpp paired_figure.cpp
+                              html_report.cpp)
 target_include_directories(sim_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_report PUBLIC sim_dtw PRIVATE fmt::fmt fc_warnings)
 

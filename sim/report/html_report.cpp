@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/report/box_plot_figure.hpp"
+#include "sim/report/paired_figure.hpp"
 #include "sim/report/path_figure.hpp"
 #include "sim/report/svg_plot.hpp"
 #include "sim/report/timeline_figure.hpp"
@@ -39,22 +40,34 @@ struct Figure {
 std::filesystem::path write_report(const std::filesystem::path& dir, const ReportData& data) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the report directory", dir.string()));
+  if (ec)
+    throw std::runtime_error(fmt::format("{}: cannot create the report directory", dir.string()));
 
   std::vector<Figure> paths;
   for (const PathPanel& p : data.panels) {
-    paths.push_back({p.file_stem, p.title + ": planned path (dashed) and flown paths, one per seed", path_figure(p)});
+    paths.push_back({p.file_stem, p.title + ": planned path (dashed) and flown paths, one per seed",
+                     path_figure(p)});
   }
-  const Figure timeline{"failure_timeline",
-                        "Failure timeline: for each seed, the actuators held failed by the Markov chain after the "
-                        "switch (dashed); every controller of a seed meets this sequence (until it crashes).",
-                        timeline_figure(data.timeline, data.actuator_names, data.duration_s)};
+  const Figure timeline{
+      "failure_timeline",
+      "Failure timeline: for each seed, the actuators held failed by the Markov chain after the "
+      "switch (dashed); every controller of a seed meets this sequence (until it crashes).",
+      timeline_figure(data.timeline, data.actuator_names, data.duration_s)};
   std::vector<Figure> boxes;
   for (const BoxPlotData& b : data.box_plots) {
-    boxes.push_back({b.file_stem, b.title + ". Boxes: quartiles; bar: median; whiskers: 1.5 IQR; dots: flights.",
+    boxes.push_back({b.file_stem,
+                     b.title + ". Boxes: quartiles; bar: median; whiskers: 1.5 IQR; dots: flights.",
                      box_plot_figure(b)});
   }
-  for (const auto* group : {&paths, &boxes}) {
+  std::vector<Figure> paired;
+  for (const PairedFigureData& p : data.paired_figures) {
+    paired.push_back({p.file_stem,
+                      p.title +
+                          ". Dots: one seed each (filled: the difference is significant, Wilcoxon "
+                          "p < 0.05); bar: mean; whisker: bootstrap 95% interval of the mean.",
+                      paired_figure(p)});
+  }
+  for (const auto* group : {&paths, &boxes, &paired}) {
     for (const Figure& f : *group) write_text(dir / (f.stem + ".svg"), f.svg);
   }
   write_text(dir / (timeline.stem + ".svg"), timeline.svg);
@@ -73,18 +86,50 @@ figure {{ display: inline-block; margin: 8px; vertical-align: top; }} figcaption
 <h1>{0}</h1><p>{1}</p><ul>
 )",
                  xml_escape(data.title), xml_escape(data.subtitle));
-  for (const std::string& l : data.design_lines) fmt::format_to(out, "<li>{}</li>\n", xml_escape(l));
+  for (const std::string& l : data.design_lines)
+    fmt::format_to(out, "<li>{}</li>\n", xml_escape(l));
   fmt::format_to(out, "</ul>\n<h2>Summary</h2>\n<table>\n");
   for (std::size_t r = 0; r < data.table.size(); ++r) {
     fmt::format_to(out, "<tr>");
-    for (const std::string& c : data.table[r]) fmt::format_to(out, "<{0}>{1}</{0}>", r == 0 ? "th" : "td", xml_escape(c));
+    for (const std::string& c : data.table[r])
+      fmt::format_to(out, "<{0}>{1}</{0}>", r == 0 ? "th" : "td", xml_escape(c));
     fmt::format_to(out, "</tr>\n");
   }
-  fmt::format_to(out, "</table>\n<h2>DTW per configuration</h2>\n");
-  auto figure = [&](const Figure& f) {
-    fmt::format_to(out, "<figure id=\"{}\">\n{}<figcaption>{} (<a href=\"{}.svg\">{}.svg</a>)</figcaption></figure>\n", f.stem,
-                   f.svg, xml_escape(f.caption), f.stem, f.stem);
+  auto table = [&](const std::vector<std::vector<std::string>>& t) {
+    fmt::format_to(out, "<table>\n");
+    for (std::size_t r = 0; r < t.size(); ++r) {
+      fmt::format_to(out, "<tr>");
+      for (const std::string& c : t[r])
+        fmt::format_to(out, "<{0}>{1}</{0}>", r == 0 ? "th" : "td", xml_escape(c));
+      fmt::format_to(out, "</tr>\n");
+    }
+    fmt::format_to(out, "</table>\n");
   };
+  fmt::format_to(out, "</table>\n");
+  auto figure = [&](const Figure& f) {
+    fmt::format_to(out,
+                   "<figure id=\"{}\">\n{}<figcaption>{} (<a "
+                   "href=\"{}.svg\">{}.svg</a>)</figcaption></figure>\n",
+                   f.stem, f.svg, xml_escape(f.caption), f.stem, f.stem);
+  };
+  if (!data.ranking.empty()) {
+    fmt::format_to(out, "<h2>Ranking</h2>\n<ul>\n");
+    for (const std::string& l : data.ranking) fmt::format_to(out, "<li>{}</li>\n", xml_escape(l));
+    fmt::format_to(out, "</ul>\n");
+  }
+  fmt::format_to(out, "<h2>Crashes</h2>\n");
+  if (data.crash_table.size() > 1) {
+    table(data.crash_table);
+  } else {
+    fmt::format_to(out, "<p>No flight crashed.</p>\n");
+  }
+  if (!data.findings.empty() || !paired.empty()) {
+    fmt::format_to(out, "<h2>Paired differences per seed</h2>\n<ul>\n");
+    for (const std::string& l : data.findings) fmt::format_to(out, "<li>{}</li>\n", xml_escape(l));
+    fmt::format_to(out, "</ul>\n");
+    for (const Figure& f : paired) figure(f);
+  }
+  fmt::format_to(out, "<h2>DTW per configuration</h2>\n");
   for (const Figure& f : boxes) figure(f);
   fmt::format_to(out, "<h2>Failure timeline</h2>\n");
   figure(timeline);

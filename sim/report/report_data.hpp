@@ -49,6 +49,24 @@ struct BoxPlotData {
   std::vector<std::vector<std::vector<double>>> values;  ///< [category][series] -> sample
 };
 
+/// Paired differences (a - b) per seed for one comparison, with the mean and its 95% interval.
+struct PairedRow {
+  std::string label;                ///< e.g. "RCAC 1: failure - clean"
+  std::vector<double> differences;  ///< one per seed
+  std::vector<std::string> seeds;   ///< labels of the points, same order
+  double mean = 0.0;
+  double ci_lo = 0.0;
+  double ci_hi = 0.0;
+  bool significant = false;  ///< drawn filled; open otherwise
+};
+
+struct PairedFigureData {
+  std::string title;
+  std::string y_label;
+  std::string file_stem;
+  std::vector<PairedRow> rows;
+};
+
 struct ReportData {
   std::string title;
   std::string subtitle;                   ///< the design in one line
@@ -60,6 +78,11 @@ struct ReportData {
   std::vector<BoxPlotData> box_plots;
   /// The summary table: header row then data rows (plain text cells).
   std::vector<std::vector<std::string>> table;
+  std::vector<PairedFigureData> paired_figures;
+  /// The paired statistics as sentences (significant ones first), the ranking and the crashes.
+  std::vector<std::string> findings;
+  std::vector<std::string> ranking;
+  std::vector<std::vector<std::string>> crash_table;  ///< header row then one row per crash
 };
 
 }  // namespace sim::report

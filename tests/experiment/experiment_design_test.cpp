@@ -29,8 +29,8 @@ TEST(ControllerSpec, RcacSetsEveryChannelsAlpha) {
       alf.insert(name);
     }
   }
-  EXPECT_EQ(alf, (std::set<std::string>{"FW_RCAC_PTCH_ALF", "FW_RCAC_ROLL_ALF", "FW_RCAC_PR_ALF", "FW_RCAC_RR_ALF",
-                                        "FW_RCAC_YR_ALF"}));
+  EXPECT_EQ(alf, (std::set<std::string>{"FW_RCAC_PTCH_ALF", "FW_RCAC_ROLL_ALF", "FW_RCAC_PR_ALF",
+                                        "FW_RCAC_RR_ALF", "FW_RCAC_YR_ALF"}));
 }
 
 TEST(ControllerSpec, RejectsUnknownAndOutOfRange) {
@@ -75,13 +75,15 @@ TEST(ExperimentDesign, ParsesShardSpecs) {
   EXPECT_EQ(s->k, 2U);
   EXPECT_EQ(s->n, 5U);
   EXPECT_TRUE(ex::parse_shard("0/1"));
-  for (const char* bad : {"", "3", "5/5", "6/5", "1/0", "/4", "1/", "a/4", "1/4x", "-1/4", "1//4"}) {
+  for (const char* bad :
+       {"", "3", "5/5", "6/5", "1/0", "/4", "1/", "a/4", "1/4x", "-1/4", "1//4"}) {
     EXPECT_FALSE(ex::parse_shard(bad)) << bad;
   }
 }
 
 TEST(ExperimentDesign, FailureSeedFitsTheParameter) {
-  for (const std::uint64_t seed : {0ULL, 1ULL, 7ULL, 0xFFFFFFULL, 0x1000000ULL, 0xFFFFFFFFFFFFFFFFULL}) {
+  for (const std::uint64_t seed :
+       {0ULL, 1ULL, 7ULL, 0xFFFFFFULL, 0x1000000ULL, 0xFFFFFFFFFFFFFFFFULL}) {
     const std::uint32_t s = ex::failure_seed(seed);
     EXPECT_GE(s, 1U);
     EXPECT_LE(s, 16777215U);
@@ -93,7 +95,7 @@ TEST(ExperimentDesign, FailureSeedFitsTheParameter) {
 TEST(ExperimentDesign, ValidateNamesTheField) {
   ex::ExperimentDesign d = ex::default_design(true);
   EXPECT_EQ(ex::validate(d), "");
-  d.controllers = {"pid", "nope"};
+  d.controllers = ex::builtin_controllers({"pid", "nope"});
   EXPECT_NE(ex::validate(d).find("unknown controller 'nope'"), std::string::npos);
   d = ex::default_design(true);
   d.seed_count = 0;
@@ -102,7 +104,7 @@ TEST(ExperimentDesign, ValidateNamesTheField) {
   d.failure_on_s = d.duration_s;
   EXPECT_EQ(ex::validate(d).rfind("failure-on", 0), 0U);
   d = ex::default_design(true);
-  d.controllers = {"pid", "pid"};
+  d.controllers = ex::builtin_controllers({"pid", "pid"});
   EXPECT_NE(ex::validate(d).find("twice"), std::string::npos);
 }
 

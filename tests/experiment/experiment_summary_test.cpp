@@ -14,6 +14,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Condition names of the default design.
+namespace C {
+const std::string Clean = "clean";
+const std::string Failure = "failure";
+}  // namespace C
+
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("fwsim_summary_test_" + std::to_string(::getpid()));
   TempDir() { fs::create_directories(path); }
@@ -22,21 +28,23 @@ struct TempDir {
 
 ex::ExperimentDesign two_seed_pid() {
   ex::ExperimentDesign d = ex::default_design(true);
-  d.controllers = {"pid"};
+  d.controllers = ex::builtin_controllers({"pid"});
   d.seed_count = 3;
   return d;
 }
 
-void put(const fs::path& dir, ex::FlightResult r, const std::vector<std::pair<double, double>>& track) {
+void put(const fs::path& dir, ex::FlightResult r,
+         const std::vector<std::pair<double, double>>& track) {
   ex::write_file_atomically(dir / (r.id + ".json"), ex::to_json(r).dump());
   std::string csv = "t_s,north_m,east_m,alt_m,failure_mask\n";
   double t = 0.0;
-  for (const auto& [n, e] : track) csv += std::to_string(t += 0.5) + "," + std::to_string(n) + "," + std::to_string(e) + ",50,0\n";
+  for (const auto& [n, e] : track)
+    csv += std::to_string(t += 0.5) + "," + std::to_string(n) + "," + std::to_string(e) + ",50,0\n";
   ex::write_file_atomically(dir / (r.id + ".csv"), csv);
 }
 
-ex::FlightResult result(const std::string& id, ex::Condition c, std::uint64_t seed, ex::FlightOutcome o, double dtw,
-                        double norm) {
+ex::FlightResult result(const std::string& id, const std::string& c, std::uint64_t seed,
+                        ex::FlightOutcome o, double dtw, double norm) {
   ex::FlightResult r;
   r.id = id;
   r.controller = "pid";
@@ -54,12 +62,14 @@ ex::FlightResult result(const std::string& id, ex::Condition c, std::uint64_t se
 TEST(ExperimentSummary, StatisticsCountsAndBaseline) {
   TempDir tmp;
   const ex::ExperimentDesign d = two_seed_pid();
-  using C = ex::Condition;
   using O = ex::FlightOutcome;
   // Clean tracks: straight lines east of each other by 0, 10 and 30 m (3 points each).
-  put(tmp.path, result("pid_clean_s1", C::Clean, 1, O::Completed, 100.0, 1.0), {{0, 0}, {10, 0}, {20, 0}});
-  put(tmp.path, result("pid_clean_s2", C::Clean, 2, O::Completed, 200.0, 2.0), {{0, 10}, {10, 10}, {20, 10}});
-  put(tmp.path, result("pid_clean_s3", C::Clean, 3, O::Completed, 600.0, 6.0), {{0, 30}, {10, 30}, {20, 30}});
+  put(tmp.path, result("pid_clean_s1", C::Clean, 1, O::Completed, 100.0, 1.0),
+      {{0, 0}, {10, 0}, {20, 0}});
+  put(tmp.path, result("pid_clean_s2", C::Clean, 2, O::Completed, 200.0, 2.0),
+      {{0, 10}, {10, 10}, {20, 10}});
+  put(tmp.path, result("pid_clean_s3", C::Clean, 3, O::Completed, 600.0, 6.0),
+      {{0, 30}, {10, 30}, {20, 30}});
   ex::FlightResult crash = result("pid_failure_s1", C::Failure, 1, O::Crash, NAN, NAN);
   crash.crash_time_s = 42.0;
   put(tmp.path, crash, {{0, 0}});
@@ -102,9 +112,8 @@ TEST(ExperimentSummary, StatisticsCountsAndBaseline) {
 TEST(ExperimentSummary, FlagsDifferentFailureTimelinesForOneSeed) {
   TempDir tmp;
   ex::ExperimentDesign d = ex::default_design(true);
-  d.controllers = {"pid", "rcac1"};
+  d.controllers = ex::builtin_controllers({"pid", "rcac1"});
   d.seed_count = 1;
-  using C = ex::Condition;
   using O = ex::FlightOutcome;
   ex::FlightResult a = result("pid_failure_s1", C::Failure, 1, O::Completed, 1.0, 1.0);
   a.timeline = {{41.0, 2, 2}, {42.0, 0, 0}, {80.0, 1, 1}};
@@ -121,7 +130,7 @@ TEST(ExperimentSummary, FlagsDifferentFailureTimelinesForOneSeed) {
 }
 
 TEST(FlightResult, JsonRoundTripKeepsNoValueAsNull) {
-  ex::FlightResult r = result("pid_clean_s1", ex::Condition::Clean, 1, ex::FlightOutcome::Crash, NAN, NAN);
+  ex::FlightResult r = result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Crash, NAN, NAN);
   r.crash_time_s = 12.5;
   r.timeline = {{1.0, 3, 4}};
   const nlohmann::json j = ex::to_json(r);
@@ -147,5 +156,6 @@ TEST(FlightResult, AtomicWriteLeavesNoTemporary) {
   std::ifstream f(tmp.path / "a.json");
   std::string text((std::istreambuf_iterator<char>(f)), {});
   EXPECT_EQ(text, "{\"x\":1}");
-  EXPECT_THROW(ex::write_file_atomically(tmp.path / "no" / "such" / "dir.json", "{}"), std::runtime_error);
+  EXPECT_THROW(ex::write_file_atomically(tmp.path / "no" / "such" / "dir.json", "{}"),
+               std::runtime_error);
 }
