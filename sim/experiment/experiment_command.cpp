@@ -90,6 +90,9 @@ ex::ExperimentDesign effective_design(const Options& o, const CLI::App& sub) {
       throw sim::cli::CommandError{2, fmt::format("--design {}", e.what())};
     }
   }
+  if (sub.count("--jobs") > 0 && (o.jobs < 1 || o.jobs > 256)) {
+    throw sim::cli::CommandError{2, fmt::format("--jobs {}: must be in [1, 256]", o.jobs)};
+  }
   if (sub.count("--controllers") > 0)
     d.controllers = ex::builtin_controllers(split_list(o.controllers));
   if (sub.count("--seeds") > 0) {
@@ -263,8 +266,7 @@ const sim::cli::CommandRegistrar kExperiment{sim::cli::Command{
       sub.add_option("--track-rate", o->track_rate_hz,
                      "track samples per second for DTW and CSV (default 2)");
       sub.add_option("--ulog-rate", o->ulog_rate_hz, "ULog samples per second (default 10)");
-      sub.add_option("--jobs,-j", o->jobs, "worker processes, 1 .. 256 (default: all cores)")
-          ->check(CLI::Range(1, 256));
+      sub.add_option("--jobs,-j", o->jobs, "worker processes, 1 .. 256 (default: all cores)");
       sub.add_option("--shard", o->shard,
                      "run slice K/N only (0 <= K < N); combine with fwsim merge");
       sub.add_flag("--quick", o->quick, "tiny run for tests: 1 seed of the short 'rect' mission");

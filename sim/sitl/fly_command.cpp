@@ -2,6 +2,7 @@
 // `fwsim fly`: one SITL flight of a mission with a seed; writes a CSV log and prints a summary.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -10,17 +11,19 @@
 #include "firmware/app/param_table.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/cli/param_overrides.hpp"
+#include "sim/experiment/experiment_plan.hpp"
 #include "sim/physics/airframe_loader.hpp"
 #include "sim/sitl/basic_autopilot.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "sim/sitl/missions.hpp"
+#include "sim/sitl/environment_limits.hpp"
 #include "sim/sitl/sitl_runner.hpp"
 
 namespace {
 
 struct FlyOptions {
-  std::uint64_t seed = 1;
-  std::string mission = "rect";
+  std::int64_t seed = 1;  ///< signed, so that "-1" is rejected rather than read as 2^64 - 1
+  std::string plan = "rect";
   std::string log;
   std::string airframe;
   double duration_s = 300.0;
@@ -60,9 +63,22 @@ std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<
 }
 
 void run_fly(const FlyOptions& o) {
-  const std::vector<fc::MissionItem> mission = sim::sitl::mission_by_name(o.mission);
-  if (mission.empty()) {
-    throw sim::cli::CommandError{2, "--mission '" + o.mission + "': unknown mission (rect, rect10, square, line)"};
+  if (o.seed < 0) throw sim::cli::CommandError{2, fmt::format("--seed {}: must be >= 0", o.seed)};
+  if (!(std::isfinite(o.turbulence) && o.turbulence >= 0.0 && o.turbulence <= sim::sitl::kMaxTurbulenceW20_m_s)) {
+    throw sim::cli::CommandError{2, fmt::format("--turbulence {}: W20 must be in [0, {}] m/s (severe)", o.turbulence,
+                                                sim::sitl::kMaxTurbulenceW20_m_s)};
+  }
+  if (!(std::isfinite(o.wind[0]) && std::isfinite(o.wind[1]) && std::isfinite(o.wind[2]) &&
+        std::hypot(o.wind[0], o.wind[1], o.wind[2]) <= sim::sitl::kMaxWind_m_s)) {
+    throw sim::cli::CommandError{2, fmt::format("--wind {} {} {}: the speed must be at most {} m/s (FW_AIRSPD_MAX)",
+                                                o.wind[0], o.wind[1], o.wind[2], sim::sitl::kMaxWind_m_s)};
+  }
+  // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file.
+  std::vector<fc::MissionItem> mission;
+  try {
+    mission = sim::experiment::load_experiment_plan(o.plan).mission;
+  } catch (const std::invalid_argument& e) {
+    throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", o.plan, e.what())};
   }
   sim::Airframe airframe = sim::default_airframe();
   if (!o.airframe.empty()) {
@@ -73,7 +89,7 @@ void run_fly(const FlyOptions& o) {
     }
   }
   sim::sitl::Scenario sc;
-  sc.seed = o.seed;
+  sc.seed = static_cast<std::uint64_t>(o.seed);
   sc.duration_s = o.duration_s;
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
@@ -98,12 +114,12 @@ void run_fly(const FlyOptions& o) {
   if (o.autopilot == "app") {
     // The firmware's flight application with PX4 v1.10 defaults, the SITL overrides, then the user's.
     fc::ParamStore params{fw::kParamTable};
-    params.set_all(sim::sitl::sitl_param_overrides());
+    params.set_all(sim::sitl::sitl_param_overrides());  // the table's own values: cannot fail
     sim::cli::apply_overrides(params, o.params);
     try {
       autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission);
     } catch (const std::invalid_argument& e) {
-      throw sim::cli::CommandError{2, std::string("--mission/--param: ") + e.what()};
+      throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
   } else if (o.autopilot == "basic") {
     if (!o.params.empty()) throw sim::cli::CommandError{2, "--param: only the flight application (--autopilot app) has parameters"};
@@ -120,7 +136,7 @@ void run_fly(const FlyOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
   }
-  fmt::print("flight: seed {} mission {} airframe {} autopilot {}\n", o.seed, o.mission, airframe.name, o.autopilot);
+  fmt::print("flight: seed {} plan {} airframe {} autopilot {}\n", o.seed, o.plan, airframe.name, o.autopilot);
   fmt::print("  end:               {}\n", sim::sitl::to_string(s.end));
   fmt::print("  duration:          {:.1f} s\n", s.duration_s);
   fmt::print("  distance:          {:.1f} m\n", s.distance_m);
@@ -138,15 +154,19 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
     "fly", "Fly one SITL mission with a seed; write a CSV log and print a summary",
     [](CLI::App& sub) {
       auto o = std::make_shared<FlyOptions>();
-      sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
-      sub.add_option("--mission", o->mission, "rect | rect10 | square | line")->capture_default_str();
+      sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise, >= 0");
+      sub.add_option("--plan", o->plan, "hilbert | rect | rect10 | square | line | FILE.plan (QGroundControl)")
+          ->capture_default_str();
       sub.add_option("--autopilot", o->autopilot, "app (the firmware's flight application) | basic (sim reference)")
           ->capture_default_str();
       sub.add_option("--param", o->params, "flight application parameter NAME=VALUE (repeatable)");
       sub.add_option("--log", o->log, "CSV log file to write");
       sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
-      sub.add_option("--wind", o->wind, "steady wind N E D, m/s (air velocity)")->expected(3);
-      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s (0 = none)")->check(CLI::NonNegativeNumber);
+      sub.add_option("--wind", o->wind, fmt::format("steady wind N E D, m/s (air velocity; speed at most {:g})",
+                                                    sim::sitl::kMaxWind_m_s))
+          ->expected(3);
+      sub.add_option("--turbulence", o->turbulence,
+                     fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");
       sub.add_option("--launch", o->launch, "catapult | air")->capture_default_str();

@@ -58,8 +58,12 @@ cmp -s "$out/flights/rcac1_failure_s1.json" "$work/r1.json" || fail "re-flown fl
   done
   [ -n "$child" ] || fail "no worker process seen"
   kill -KILL "$child"
-  wait "$parent"
+  # A run with a faulted flight still writes its summary, then exits 3.
+  rc=0
+  wait "$parent" || rc=$?
+  [ "$rc" -eq 3 ] || fail "a run with a faulted flight exited $rc, want 3"
 )
+grep -q "ended in a fault" "$work/run4.txt" || fail "no message for the faulted flight: $(cat "$work/run4.txt")"
 grep -q '"outcome": "fault"' "$work/killed/flights/pid_clean_s1.json" || fail "killed worker not recorded as a fault"
 grep -q "signal 9" "$work/killed/flights/pid_clean_s1.json" || fail "fault does not name the signal"
 grep -q "pid,clean,1,0,0,1," "$work/killed/summary.csv" || fail "fault not counted in the summary"
@@ -81,4 +85,36 @@ expect_bad "--shard 'x'" --quick --shard x --output "$work/bad2"
 expect_bad "/nonexistent/plan.plan" --quick --plan /nonexistent/plan.plan --output "$work/bad3"
 expect_bad "--output '/proc/fwsim-out'" --quick --output /proc/fwsim-out
 expect_bad "holds a different experiment" --quick --seeds 2 --output "$out"
+# Command-line numbers are checked before anything is written, with bounds a user can read.
+expect_bad "--jobs -1: must be in \\[1, 256\\]" --quick -j -1 --output "$work/bad4"
+expect_bad "--first-seed -1: must be >= 0" --quick --first-seed -1 --output "$work/bad4"
+expect_bad "--seeds 4000000000: must be in \[1, 10000\]" --quick --seeds 4000000000 --output "$work/bad4"
+expect_bad "W20 must be in \[0, 23\] m/s" --quick --turbulence 1e6 --output "$work/bad4"
+expect_bad "the speed must be at most 20 m/s" --quick --wind 1e6 0 --output "$work/bad4"
+expect_bad "FW_R_TC=1e50': 1e+50 out of range \[0.1, 2.9\] s" --quick --param FW_R_TC=1e50 --output "$work/bad4"
+expect_bad "16777217 out of range \[0, 16777215\]" --quick --param FW_AF_MAX_ORDER=2 --param FW_AF_RC_CHAN=8 \
+  --param FW_AF_SEED=16777217 --output "$work/bad4"
+expect_bad "FW_AF_LB_PROB + FW_AF_GS_PROB exceeds 1" --quick --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5 \
+  --output "$work/bad4"
+expect_bad "unknown profile 'melt'" --quick --failure-profile melt --output "$work/bad4"
+[ -e "$work/bad4" ] && fail "a rejected run wrote $work/bad4"
+# --print-design prints a design that reads back to the same design, and writes nothing.
+"$fwsim" experiment --quick --param FW_RR_P=0.06 --print-design > "$work/quick.toml"
+grep -q "FW_RR_P = 0.06" "$work/quick.toml" || fail "--print-design lacks the --param: $(cat "$work/quick.toml")"
+"$fwsim" experiment --design "$work/quick.toml" --print-design > "$work/quick2.toml"
+cmp -s "$work/quick.toml" "$work/quick2.toml" || fail "--print-design does not round-trip"
+echo 'seeds = 1
+bogus = 2' > "$work/bad.toml"
+expect_bad "bad.toml: bogus: unknown key" --design "$work/bad.toml" --output "$work/bad4"
+# The other subcommands check --param the same way.
+set +e
+"$fwsim" params --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5 > "$work/bad.txt" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "exceeds 1" "$work/bad.txt" || fail "params accepted LB + GS > 1: $(cat "$work/bad.txt")"
+set +e
+"$fwsim" fly --seed -1 > "$work/bad.txt" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q -- "--seed -1: must be >= 0" "$work/bad.txt" || fail "fly --seed -1: $(cat "$work/bad.txt")"
 echo "quick experiment: outputs, resume, fault recording and bad input all as expected"
