@@ -60,11 +60,12 @@ class HilLink {
   bool receive(std::span<const std::uint8_t> bytes);
 
   /// Reads what `port` has waiting; true when a new state arrived. Stops at the first new state so
-  /// that each state is ticked once even if the next one is already in the port.
+  /// that each state is ticked once even if the next one is already in the port, and at a command
+  /// (its ack is owed now: the simulator waits for it, e.g. for the shutdown's, without sending more).
   template <hal::SerialPort P>
   bool poll(P& port) {
     std::array<std::uint8_t, 1> b{};
-    while (!pending_state_ && port.read(b) == 1U) receive(b);
+    while (!pending_state_ && ack_count_ == 0 && port.read(b) == 1U) receive(b);
     const bool fresh = pending_state_;
     pending_state_ = false;
     return fresh;

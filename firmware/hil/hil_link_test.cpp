@@ -279,6 +279,28 @@ TEST_F(HilLinkTest, PollTicksEachStateOnce) {
   EXPECT_FALSE(link_.poll(port));
 }
 
+TEST_F(HilLinkTest, PollStopsAtACommandSoItsAckIsNotHeldBack) {
+  // The simulator sends the shutdown command and then only waits for the ack: a poll that read
+  // on would wait for bytes that never come (a waiting port) or keep the ack to the period's end.
+  FakePort port;
+  mav::CommandLong cmd;
+  cmd.command = 246;
+  cmd.param[0] = 2.0F;
+  cmd.target_system = 1;
+  const auto fc = frame(cmd, sim_);
+  const auto fs = frame(home_state(), sim_);
+  port.in.insert(port.in.end(), fc.begin(), fc.end());
+  port.in.insert(port.in.end(), fs.begin(), fs.end());
+  EXPECT_FALSE(link_.poll(port));
+  EXPECT_TRUE(link_.shutdown_requested());
+  EXPECT_EQ(port.in_pos, fc.size());  // nothing read past the command
+  EXPECT_FALSE(link_.poll(port));     // the ack is still owed: no more reading
+  EXPECT_EQ(port.in_pos, fc.size());
+  link_.send_pending_acks(port);
+  ASSERT_EQ(parse(port.out).size(), 1U);
+  EXPECT_TRUE(link_.poll(port));  // acked: the state behind it is read
+}
+
 TEST_F(HilLinkTest, PerfValuesAreWorstAndMeanPerTaskInBudgetOrder) {
   struct Source {
     std::array<fw::PerfCounter, fw::kTaskCount> c{};

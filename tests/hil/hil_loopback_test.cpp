@@ -51,7 +51,18 @@ struct HilRun {
   fw::MainLoopStats firmware;
   std::string console;
   std::vector<std::uint8_t> sent, received;
+  std::uint64_t board_waits_expired = 0;  ///< the firmware's reads that gave up waiting (none in lock-step)
 };
+
+/// The endpoint's real-time waits only bound a broken peer; on a loaded host a thread may wait
+/// seconds for a core, so the test allows far more than any scheduling delay (a time-out would
+/// still fail the test: it counts them, and lock-step needs none).
+sim::hil::HilEndpointConfig patient_endpoint() {
+  sim::hil::HilEndpointConfig cfg;
+  cfg.reply_timeout_ms = 120'000;
+  cfg.first_reply_timeout_ms = 120'000;
+  return cfg;
+}
 
 HilRun fly_through_link() {
   auto [sim_end, fw_end] = sim::hil::SocketPort::pair();
@@ -59,12 +70,13 @@ HilRun fly_through_link() {
   hiltest::HostBoard board(fw_end);
   std::thread firmware([&] { run.firmware = fw::run_main_loop(board); });
   {
-    sim::hil::HilEndpoint endpoint(sim_end, sim::hil::HilEndpointConfig{});
+    sim::hil::HilEndpoint endpoint(sim_end, patient_endpoint());
     endpoint.capture(&run.sent, &run.received);
     run.flight = sim::hil::fly_hil(endpoint, scenario(), sim::default_airframe());
   }
   firmware.join();
   run.console = board.console().text;
+  run.board_waits_expired = board.telemetry().waits_expired;
   return run;
 }
 
@@ -166,6 +178,9 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
   // The firmware sent the very same frames (perf values aside: they time the host).
   const std::vector<fc::mavlink::Frame> fa = frames_without_perf_values(a.received);
   const std::vector<fc::mavlink::Frame> fb = frames_without_perf_values(b.received);
+  EXPECT_EQ(a.board_waits_expired, 0U);
+  EXPECT_EQ(b.board_waits_expired, 0U);
+  EXPECT_EQ(a.firmware.loops, b.firmware.loops);  // the board clock saw the same periods
   ASSERT_EQ(fa.size(), fb.size());
   for (std::size_t i = 0; i < fa.size(); ++i) {
     ASSERT_EQ(fa[i].msgid, fb[i].msgid) << "frame " << i;

@@ -2,10 +2,17 @@
 #pragma once
 // A fw::Board on the host for running the firmware's real main loop (fw::run_main_loop) against
 // the simulator over a socket. Its clock counts one microsecond per reading, like QEMU's
-// instruction clock: virtual, deterministic, and independent of how fast the host is.
+// instruction clock: virtual, deterministic, and independent of how fast the host is. Its
+// telemetry port waits for the simulator's next byte instead of answering "nothing yet": on the
+// board's clock the simulator answers at once, so the firmware reads the same bytes at the same
+// board times however the host schedules the two threads (a busy host used to let the board clock
+// run on while the simulator thread waited for a core, and the firmware then sent link-lost
+// heartbeats that an idle host never sees).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -26,6 +33,32 @@ struct CountingCycles {
   mutable std::uint32_t n = 0;
   std::uint32_t count() const { return n += kStep; }
 };
+/// The board's end of the link: reads wait (real time, bounded) for at least one byte or the
+/// peer's close. `waits_expired` counts reads that gave up: a flight with any is not lock-stepped
+/// on the board clock and a test should say so.
+class WaitingPort {
+ public:
+  static constexpr int kMaxWaitMs = 120'000;  ///< far beyond any scheduling delay; only ends a hung test
+  explicit WaitingPort(sim::hil::SocketPort& port) : port_(port) {}
+  std::size_t write(std::span<const std::uint8_t> out) { return port_.write(out); }
+  std::size_t read(std::span<std::uint8_t> in) {
+    for (;;) {
+      if (const std::size_t n = port_.read(in); n > 0 || port_.closed()) return n;
+      if (!port_.wait_readable(kMaxWaitMs)) {
+        ++waits_expired;
+        return port_.read(in);
+      }
+    }
+  }
+  std::uint32_t dropped() const { return port_.dropped(); }
+  bool closed() const { return port_.closed(); }
+  std::uint64_t waits_expired = 0;
+
+ private:
+  sim::hil::SocketPort& port_;
+};
+static_assert(hal::SerialPort<WaitingPort>);
+
 struct StringConsole {
   std::string text;
   void write(std::string_view s) { text += s; }
@@ -52,7 +85,7 @@ class HostBoard {
   CountingClock& clock() { return clock_; }
   CountingCycles& cycles() { return cycles_; }
   StringConsole& console() { return console_; }
-  sim::hil::SocketPort& telemetry() { return port_; }
+  WaitingPort& telemetry() { return port_; }
   MemoryPwm& pwm() { return pwm_; }
   void kick_watchdog() { ++kicks_; }
   void idle_until_us(std::uint64_t t_us) {
@@ -64,7 +97,7 @@ class HostBoard {
   std::uint64_t kicks_ = 0;
 
  private:
-  sim::hil::SocketPort& port_;
+  WaitingPort port_;
   CountingClock clock_;
   CountingCycles cycles_;
   StringConsole console_;
