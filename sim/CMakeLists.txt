@@ -12,7 +12,7 @@ add_executable(fwsim cli/main.cpp cli/command_registry.cpp)
 target_include_directories(fwsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fwsim PRIVATE fc_warnings CLI11::CLI11 fmt::fmt)
 
-foreach(dir cli physics sitl hil failure dtw plan experiment report budget)
+foreach(dir io cli physics sitl hil failure dtw plan experiment report budget)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

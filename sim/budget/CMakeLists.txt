@@ -3,7 +3,7 @@
 find_package(fmt REQUIRED)  # imported targets are directory-scoped
 add_library(sim_budget STATIC trace_recorder.cpp budget_report.cpp)
 target_include_directories(sim_budget PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_budget PUBLIC sim_sitl fw_app fmt::fmt PRIVATE fc_warnings)
+target_link_libraries(sim_budget PUBLIC sim_sitl sim_io fw_app fmt::fmt PRIVATE fc_warnings)
 
 target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/budget_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_budget)

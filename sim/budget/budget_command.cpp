@@ -18,6 +18,7 @@
 #include "sim/budget/trace_recorder.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/cli/param_overrides.hpp"
+#include "sim/io/input_file.hpp"
 #include "sim/physics/airframe_loader.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "sim/sitl/missions.hpp"
@@ -80,13 +81,15 @@ void run_record(const RecordOptions& o) {
 }
 
 void run_report(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw sim::cli::CommandError{2, "--qemu-log " + path + ": cannot open"};
-  std::stringstream ss;
-  ss << f.rdbuf();
+  std::string text;
+  try {
+    text = sim::io::read_text_file(path);
+  } catch (const sim::io::InputError& e) {
+    throw sim::cli::CommandError{2, std::string("--qemu-log ") + e.what()};
+  }
   sim::budget::BudgetLog log;
   try {
-    log = sim::budget::parse_budget_log(ss.str());
+    log = sim::budget::parse_budget_log(text);
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, "--qemu-log " + path + ": " + e.what()};
   }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/experiment/experiment_report.hpp"
+#include "sim/io/json_input.hpp"
 
 namespace sim::experiment {
 
@@ -22,12 +23,16 @@ ExperimentSummary write_experiment_outputs(const ExperimentDesign& design, const
 std::optional<ExperimentDesign> read_design(const std::filesystem::path& out_dir) {
   const std::filesystem::path p = out_dir / "experiment.json";
   if (!std::filesystem::exists(p)) return std::nullopt;
-  std::ifstream f(p);
-  if (!f) throw std::invalid_argument(p.string() + ": cannot read");
+  nlohmann::json j;
   try {
-    return design_from_json(nlohmann::json::parse(f));
+    j = io::load_json_file(p);
+  } catch (const io::InputError& e) {
+    throw std::invalid_argument(e.what());
+  }
+  try {
+    return design_from_json(j);
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(p.string() + ": not JSON: " + e.what());
+    throw std::invalid_argument(p.string() + ": " + e.what());
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(p.string() + ": " + e.what());
   }

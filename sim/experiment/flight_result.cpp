@@ -10,6 +10,9 @@
 #include <optional>
 #include <stdexcept>
 
+#include "sim/io/json_input.hpp"
+#include "sim/io/output_file.hpp"
+
 namespace sim::experiment {
 
 std::string_view to_string(FlightOutcome o) {
@@ -91,28 +94,13 @@ FlightResult result_from_json(const nlohmann::json& j) {
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  // The pid keeps concurrent writers (shards sharing a directory) off each other's temporaries.
-  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot create", tmp.string()));
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    f.flush();
-    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot rename into place", path.string()));
-  }
+  io::write_file_atomically(path, text);  // every write and the close checked; sim::io::OutputError
 }
 
 std::optional<FlightResult> read_result(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  if (!f) return std::nullopt;
+  if (!std::filesystem::exists(path)) return std::nullopt;
   try {
-    return result_from_json(nlohmann::json::parse(f));
+    return result_from_json(io::load_json_file(path));
   } catch (const std::exception&) {
     return std::nullopt;
   }

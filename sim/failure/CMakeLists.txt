@@ -7,7 +7,7 @@ add_library(sim_failure STATIC failure_analysis.cpp failure_table_file.cpp failu
                                linear_solve.cpp)
 target_include_directories(sim_failure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_failure PUBLIC fc_failure nlohmann_json::nlohmann_json fmt::fmt
-                                  PRIVATE fc_warnings)
+                                  PRIVATE sim_io fc_warnings)
 
 target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/failure_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_failure)

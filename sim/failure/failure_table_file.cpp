@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include "sim/failure/failure_analysis.hpp"
 #include "sim/failure/failure_input_error.hpp"
+#include "sim/io/input_file.hpp"
+#include "sim/io/json_input.hpp"
 
 namespace sim {
 namespace {
@@ -80,9 +80,9 @@ LoadedFailureTable parse_failure_table(std::string_view json_text, std::string_v
                                        bool allow_unreachable) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(source, fmt::format("not valid JSON: {}", e.what()));
+    doc = io::parse_json(json_text, source);
+  } catch (const io::InputError& e) {
+    throw FailureInputError(e.what());
   }
   if (!doc.is_object()) fail(source, "must be a JSON object with \"states\" and \"matrix\"");
   for (const auto& [key, value] : doc.items()) {
@@ -176,11 +176,13 @@ LoadedFailureTable parse_failure_table(std::string_view json_text, std::string_v
 }
 
 LoadedFailureTable load_failure_table_file(const std::string& path, bool allow_unreachable) {
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open the failure table file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_failure_table(text.str(), path, allow_unreachable);
+  std::string text;
+  try {
+    text = io::read_text_file(path);
+  } catch (const io::InputError& e) {
+    throw FailureInputError(e.what());
+  }
+  return parse_failure_table(text, path, allow_unreachable);
 }
 
 }  // namespace sim

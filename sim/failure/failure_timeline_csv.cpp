@@ -4,11 +4,13 @@
 #include <fmt/core.h>
 
 #include <charconv>
-#include <fstream>
+#include <sstream>
 #include <istream>
 #include <ostream>
 
 #include "sim/failure/failure_input_error.hpp"
+#include "sim/io/input_file.hpp"
+#include "sim/io/output_file.hpp"
 
 namespace sim {
 namespace {
@@ -37,15 +39,12 @@ void write_timeline_csv(std::ostream& out, std::span<const fc::FailureTimelineEn
 void write_timeline_csv_file(const std::string& path,
                              std::span<const fc::FailureTimelineEntry> entries) {
   // Written beside and renamed, so a reader never sees half a file.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw FailureInputError(fmt::format("{}: cannot write the timeline", path));
-    write_timeline_csv(out, entries);
-    if (!out.flush()) throw FailureInputError(fmt::format("{}: write failed", path));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw FailureInputError(fmt::format("{}: cannot rename {} into place", path, tmp));
+  std::ostringstream text;
+  write_timeline_csv(text, entries);
+  try {
+    io::write_file_atomically(path, text.str());
+  } catch (const io::OutputError& e) {
+    throw FailureInputError(e.what());
   }
 }
 
@@ -94,8 +93,13 @@ std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::s
 
 std::vector<fc::FailureTimelineEntry> read_timeline_csv_file(const std::string& path,
                                                              std::size_t table_size) {
-  std::ifstream in(path);
-  if (!in) throw FailureInputError(fmt::format("{}: cannot open the timeline file", path));
+  std::string text;
+  try {
+    text = io::read_text_file(path);
+  } catch (const io::InputError& e) {
+    throw FailureInputError(e.what());
+  }
+  std::istringstream in(text);
   return read_timeline_csv(in, path, table_size);
 }
 

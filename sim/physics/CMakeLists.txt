@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: MIT
 # sim_physics: the ODE 6-DOF fixed-wing model, atmosphere, wind, sensors and airframe data.
-add_library(sim_physics STATIC aero_surface.cpp aircraft_model.cpp airframe.cpp airframe_loader.cpp
-                               sensor_suite.cpp)
+add_library(sim_physics STATIC aero_surface.cpp aircraft_model.cpp airframe.cpp airframe_check.cpp
+                               airframe_loader.cpp sensor_suite.cpp)
 target_include_directories(sim_physics PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_physics PUBLIC fc_core PkgConfig::ODE nlohmann_json::nlohmann_json
-                                  PRIVATE fc_warnings)
+                                  PRIVATE sim_io fmt::fmt fc_warnings)
 target_compile_definitions(sim_physics PUBLIC FWSIM_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/sim/airframes")
 
 fc_add_test(aero_surface_test SOURCES aero_surface_test.cpp LIBS sim_physics)

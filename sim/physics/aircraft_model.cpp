@@ -2,8 +2,10 @@
 #include "sim/physics/aircraft_model.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "sim/physics/aero_surface.hpp"
+#include "sim/physics/airframe_check.hpp"
 #include "sim/physics/atmosphere.hpp"
 #include "sim/physics/ode_frame.hpp"
 
@@ -21,10 +23,19 @@ void ensure_ode_initialised() {
   (void)initialised;
 }
 
+/// The airframe, or std::invalid_argument before ODE sees it (ODE aborts on masses it cannot use).
+const Airframe& checked(const Airframe& a) {
+  if (const std::optional<AirframeProblem> bad = check_airframe(a)) {
+    throw std::invalid_argument("airframe '" + a.name + "': " + bad->key + ": " + bad->problem);
+  }
+  return a;
+}
+
 }  // namespace
 
 AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
-    : airframe_(airframe), home_alt_msl_m_(home_alt_msl_m), propeller_(airframe.propeller) {
+    : airframe_(checked(airframe)), home_alt_msl_m_(home_alt_msl_m), propeller_(airframe.propeller) {
+  if (!std::isfinite(home_alt_msl_m)) throw std::invalid_argument("home altitude must be finite");
   ensure_ode_initialised();
   world_ = dWorldCreate();
   dWorldSetGravity(world_, 0.0, 0.0, -Atmosphere::kGravity);  // NWU: z up
@@ -66,6 +77,10 @@ double AircraftModel::rest_height_m() const {
 }
 
 void AircraftModel::reset(const InitialState& s) {
+  bool finite = s.pos_ned.allFinite() && s.q_nb.coeffs().allFinite() && s.q_nb.norm() > 0.0 &&
+                s.vel_ned.allFinite() && s.rates_frd.allFinite() && std::isfinite(s.rotor_throttle);
+  for (double a : s.surfaces_rad) finite = finite && std::isfinite(a);
+  if (!finite) throw std::invalid_argument("initial state: every value must be finite (and the attitude non-zero)");
   Eigen::Vector3d pos = s.pos_ned;
   pos.z() = std::min(pos.z(), -rest_height_m());
   ode_frame::set_position_ned(body_, pos);
@@ -124,21 +139,40 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
   }
 
   // Forces at each centre of pressure; the pure couples (surface moments, propeller reaction) are
-  // summed and applied once.
+  // summed and applied once. Every load is checked before ODE gets any: a non-finite one (a NaN
+  // command, a broken polar) would enter ODE's state for good, and some ODE paths assert on it.
   Eigen::Vector3d couple = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, AirframeLimits::kMaxSurfaces> forces;  // check_airframe bounds the count
+  std::size_t n_forces = 0;
+  bool finite = std::isfinite(dt_s) && dt_s > 0.0 && wind_frd.allFinite() && external_force_frd_.allFinite();
   for (const SurfaceDef& s : airframe_.surfaces) {
     const Eigen::Vector3d v_air = ode_frame::point_velocity_frd(body_, s.cp_frd) - wind_frd;
     const double delta = s.actuator ? s.actuator_sign * angle[fc::index_of(*s.actuator)] : 0.0;
     const SurfaceLoad load = surface_load(s, v_air, truth_.density, delta);
-    ode_frame::add_force_at_point_frd(body_, load.force_frd, s.cp_frd);
+    finite = finite && load.force_frd.allFinite() && load.couple_frd.allFinite();
+    forces[n_forces++] = load.force_frd;
     couple += load.couple_frd;
   }
 
   const PropellerDef& pd = airframe_.propeller;
   const Eigen::Vector3d v_prop = ode_frame::point_velocity_frd(body_, pd.position_frd) - wind_frd;
   const double thrust = propeller_.step(cmd[fc::Actuator::Thr], v_prop.dot(pd.axis_frd), dt_s);
-  ode_frame::add_force_at_point_frd(body_, thrust * pd.axis_frd, pd.position_frd);
   couple += propeller_.reaction_torque_nm() * pd.axis_frd;
+  const Eigen::Vector3d thrust_frd = thrust * pd.axis_frd;
+  // The torque ODE forms from each force about the CG must be finite too.
+  for (std::size_t i = 0; i < n_forces && finite; ++i) {
+    finite = airframe_.surfaces[i].cp_frd.cross(forces[i]).allFinite();
+  }
+  finite = finite && thrust_frd.allFinite() && pd.position_frd.cross(thrust_frd).allFinite() && couple.allFinite();
+  if (!finite) {
+    ++nonfinite_loads_;
+    faulted_ = true;
+    return false;
+  }
+  for (std::size_t i = 0; i < n_forces; ++i) {
+    ode_frame::add_force_at_point_frd(body_, forces[i], airframe_.surfaces[i].cp_frd);
+  }
+  ode_frame::add_force_at_point_frd(body_, thrust_frd, pd.position_frd);
   ode_frame::add_torque_frd(body_, couple);
   if (!external_force_frd_.isZero()) ode_frame::add_force_frd(body_, external_force_frd_);
 
@@ -155,6 +189,7 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
   };
   if (!(finite4(dBodyGetPosition(body_), 3) && finite4(dBodyGetQuaternion(body_), 4) &&
         finite4(dBodyGetLinearVel(body_), 3) && finite4(dBodyGetAngularVel(body_), 3))) {
+    ++nonfinite_states_;
     faulted_ = true;
     return false;
   }

@@ -32,6 +32,7 @@ enum class GroundEvent : std::uint8_t { None, Touchdown, Crash };
 /// pressure, a propeller, servos, and a box touching a ground plane.
 class AircraftModel {
  public:
+  /// Throws std::invalid_argument for an airframe outside its physical ranges (check_airframe).
   AircraftModel(const Airframe& airframe, double home_alt_msl_m = 0.0);
   ~AircraftModel();
   AircraftModel(const AircraftModel&) = delete;
@@ -44,8 +45,8 @@ class AircraftModel {
   void set_external_force_frd(const Eigen::Vector3d& f) { external_force_frd_ = f; }
 
   /// Advances by dt_s with the given actuator commands (project convention) in air moving at
-  /// `wind_ned` (m/s). Returns false once the state has become non-finite (a fault: the model
-  /// stops and keeps the last finite state).
+  /// `wind_ned` (m/s). Returns false once a load or the state has become non-finite (a fault:
+  /// the model stops and keeps the last finite state; nothing non-finite reaches ODE's inputs).
   bool step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned, double dt_s,
             std::uint64_t time_us);
 
@@ -58,6 +59,11 @@ class AircraftModel {
   /// Latched at the first ground contact after the aircraft has been airborne.
   GroundEvent ground_event() const { return ground_event_; }
   bool faulted() const { return faulted_; }
+  /// Steps refused because a force or torque was non-finite (never handed to ODE).
+  std::uint32_t nonfinite_loads() const { return nonfinite_loads_; }
+  /// Steps after which ODE's state was non-finite (the last finite truth is kept).
+  std::uint32_t nonfinite_states() const { return nonfinite_states_; }
+
   /// Total mechanical energy (potential + translational + rotational), J, zero-wind reference.
   double total_energy_j() const;
 
@@ -85,6 +91,8 @@ class AircraftModel {
   bool airborne_ = false;
   GroundEvent ground_event_ = GroundEvent::None;
   bool faulted_ = false;
+  std::uint32_t nonfinite_loads_ = 0;
+  std::uint32_t nonfinite_states_ = 0;
 };
 
 }  // namespace sim

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "sim/physics/atmosphere.hpp"
 
@@ -182,6 +183,47 @@ TEST(AircraftModel, NonFiniteCommandsAreIgnored) {
   std::uint64_t t = 0;
   run(m, c, 100, t);
   EXPECT_TRUE(m.truth().pos_ned.allFinite());
+}
+
+TEST(AircraftModel, NonFiniteLoadsNeverReachOde) {
+  // A NaN wind or force is refused before ODE gets it, counted, and the model stops.
+  sim::AircraftModel m(sim::default_airframe());
+  m.reset(level(100.0, 15.0));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(m.step({}, Eigen::Vector3d(nan, 0.0, 0.0), kDt, 1000));
+  EXPECT_TRUE(m.faulted());
+  EXPECT_EQ(m.nonfinite_loads(), 1U);
+  EXPECT_EQ(m.nonfinite_states(), 0U);
+  EXPECT_TRUE(m.truth().pos_ned.allFinite());
+
+  sim::AircraftModel inf(sim::default_airframe());
+  inf.reset(level(100.0, 15.0));
+  inf.set_external_force_frd({std::numeric_limits<double>::infinity(), 0.0, 0.0});
+  EXPECT_FALSE(inf.step({}, Eigen::Vector3d::Zero(), kDt, 1000));
+  EXPECT_EQ(inf.nonfinite_loads(), 1U);
+}
+
+TEST(AircraftModel, RefusesAirframesOutsideThePhysicalRanges) {
+  // Made in code, not loaded: the model checks too, so nothing reaches an ODE assertion.
+  sim::Airframe a = sim::default_airframe();
+  a.mass_kg = 1e-300;
+  EXPECT_THROW(sim::AircraftModel{a}, std::invalid_argument);
+  a = sim::default_airframe();
+  a.ixx = a.iyy = a.izz = 1e-300;
+  EXPECT_THROW(sim::AircraftModel{a}, std::invalid_argument);
+  a = sim::default_airframe();
+  a.surfaces[0].cp_frd.x() = 1e308;
+  try {
+    sim::AircraftModel m(a);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "airframe 'px4_v1.10_plane': surfaces[0].cp_frd_m: component 0 = 1e+308 m is beyond "
+                           "+-100 m of the CG");
+  }
+  sim::AircraftModel ok(sim::default_airframe());
+  sim::InitialState s = level(100.0, 15.0);
+  s.vel_ned.x() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(ok.reset(s), std::invalid_argument);
 }
 
 }  // namespace

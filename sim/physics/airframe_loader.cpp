@@ -3,12 +3,14 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <string_view>
+
+#include "sim/io/json_input.hpp"
+#include "sim/physics/airframe_check.hpp"
 
 namespace sim {
 namespace {
@@ -192,17 +194,17 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   a.contact.friction = c.number("friction", 0.0, 10.0);
   a.contact.crash_speed_m_s = c.positive("crash_speed_m_s");
   a.contact.crash_tilt_rad = c.number("crash_tilt_rad", 0.0, std::numbers::pi);
+  // The physical ranges (the same check AircraftModel makes), under the file's key names.
+  if (const std::optional<AirframeProblem> bad = check_airframe(a)) r.fail(bad->key, bad->problem);
   return a;
 }
 
 Airframe load_airframe(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw AirframeError(file.string() + ": cannot open the file");
   json j;
   try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw AirframeError(file.string() + ": not valid JSON: " + e.what());
+    j = io::load_json_file(file);
+  } catch (const io::InputError& e) {
+    throw AirframeError(e.what());
   }
   return airframe_from_json(j, file.string());
 }

@@ -5,10 +5,11 @@
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 
+#include "sim/io/json_input.hpp"
+#include "sim/io/output_file.hpp"
 #include "sim/plan/map_projection.hpp"
 
 namespace sim {
@@ -19,11 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void fail(const std::string& where, const std::string& what) { throw PlanFileError(where + ": " + what); }
 
-std::string describe(const json& v) {
-  std::string s = v.dump();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
-  return s;
-}
+/// Never the value's content when it is an object or array (it may be nested arbitrarily deep).
+std::string describe(const json& v) { return io::describe_value(v); }
 
 /// An integer-valued JSON number (QGC writes integers, users sometimes 16.0).
 std::optional<long long> as_integer(const json& v) {
@@ -243,13 +241,11 @@ LocalPlan plan_from_json(const json& doc) {
 }
 
 LocalPlan read_plan_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw PlanFileError(path.string() + ": cannot open for reading");
   json doc;
   try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw PlanFileError(path.string() + ": not valid JSON: " + e.what());
+    doc = io::load_json_file(path);
+  } catch (const io::InputError& e) {
+    throw PlanFileError(e.what());
   }
   try {
     return plan_from_json(doc);
@@ -313,18 +309,11 @@ json plan_to_json(const LocalPlan& plan) {
 
 void write_plan_file(const std::filesystem::path& path, const LocalPlan& plan) {
   const std::string text = plan_to_json(plan).dump(4) + "\n";
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw PlanFileError(tmp.string() + ": cannot open for writing");
-    out << text;
-    out.flush();
-    if (!out) throw PlanFileError(tmp.string() + ": write failed");
+  try {
+    io::write_file_atomically(path, text);
+  } catch (const io::OutputError& e) {
+    throw PlanFileError(e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw PlanFileError(path.string() + ": cannot replace: " + ec.message());
 }
 
 }  // namespace sim
