@@ -6,3 +6,5 @@ target_link_libraries(sim_hil PUBLIC sim_sitl fw_hil fc_mavlink fmt::fmt PRIVATE
 
 target_sources(fwsim PRIVATE hil_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_hil)
+
+fc_add_test(hil_endpoint_test SOURCES hil_endpoint_test.cpp LIBS sim_hil LABELS "hil")

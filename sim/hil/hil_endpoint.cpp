@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <limits>
 
+#include <fmt/core.h>
+
+#include "firmware/budget/perf_report.hpp"
 #include "firmware/hil/hil_actuator_mapping.hpp"
+#include "shared/failure/failure_table.hpp"
 #include "shared/mavlink/command_ack.hpp"
 #include "shared/mavlink/command_long.hpp"
 #include "shared/mavlink/heartbeat.hpp"
@@ -42,9 +46,12 @@ std::string name_of(const mav::NamedValueFloat& m) {
   return std::string(m.name.data(), std::find(m.name.begin(), m.name.end(), '\0'));
 }
 
-/// The firmware's perf counters: `<task>_max` / `<task>_avg` (fw::HilLink::send_perf).
+/// The firmware's perf counters: `<task>_max` / `<task>_avg` of fw::kPerfShortNames
+/// (fw::HilLink::send_perf); other names would let a peer grow perf() without bound.
 bool is_perf_name(const std::string& name) {
-  return name.size() > 4 && (name.ends_with("_max") || name.ends_with("_avg"));
+  if (!(name.ends_with("_max") || name.ends_with("_avg"))) return false;
+  const std::string_view base = std::string_view(name).substr(0, name.size() - 4);
+  return std::find(fw::kPerfShortNames.begin(), fw::kPerfShortNames.end(), base) != fw::kPerfShortNames.end();
 }
 
 }  // namespace
@@ -59,7 +66,84 @@ void HilEndpoint::send(const M& m) {
   const std::size_t n = encoder_.encode(m, buf);
   const std::span<const std::uint8_t> frame(buf.data(), n);
   port_.write(frame);
-  if (sent_capture_ != nullptr) sent_capture_->insert(sent_capture_->end(), frame.begin(), frame.end());
+  capture_into(sent_capture_, frame);
+}
+
+void HilEndpoint::capture_into(std::vector<std::uint8_t>* to, std::span<const std::uint8_t> bytes) {
+  if (to == nullptr) return;
+  const std::size_t room = cfg_.max_capture_bytes - std::min(cfg_.max_capture_bytes, to->size());
+  const std::size_t n = std::min(room, bytes.size());
+  to->insert(to->end(), bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
+  stats_.capture_dropped_bytes += bytes.size() - n;
+}
+
+void HilEndpoint::notice(const std::string& line, std::uint64_t& count) {
+  // The first few of a kind, then every 1000th: a flood stays readable and bounded.
+  ++count;
+  if (notice_ && (count <= 5 || count % 1000 == 0)) {
+    notice_(count <= 5 ? line : line + fmt::format(" [{} so far]", count));
+  }
+}
+
+LinkLoss HilEndpoint::loss() const {
+  if (port_.closed()) return LinkLoss::Closed;
+  if (first_reply_missed_) return LinkLoss::NoFirstReply;
+  if (consecutive_timeouts_ >= cfg_.max_consecutive_timeouts) return LinkLoss::Timeouts;
+  return LinkLoss::None;
+}
+
+std::string HilEndpoint::loss_text() const {
+  switch (loss()) {
+    case LinkLoss::None: return "link up";
+    case LinkLoss::Closed: return "the firmware closed the connection (" + port_.close_reason() + ")";
+    case LinkLoss::NoFirstReply:
+      return fmt::format("no answer to the first state within {} ms (is the firmware running HIL?)",
+                         std::max(cfg_.first_reply_timeout_ms, cfg_.reply_timeout_ms));
+    case LinkLoss::Timeouts:
+      return fmt::format("no answer to {} states in a row within {} ms each", consecutive_timeouts_,
+                         cfg_.reply_timeout_ms);
+  }
+  return "?";
+}
+
+std::optional<ReportedFailure> parse_failure_text(std::string_view text) {
+  // Reads a decimal without sign or leading zeros, at most `max` digits.
+  const auto number = [&text](std::uint64_t& out, std::size_t max) {
+    std::size_t n = 0;
+    out = 0;
+    while (n < text.size() && n < max && text[n] >= '0' && text[n] <= '9') {
+      out = out * 10U + static_cast<std::uint64_t>(text[n] - '0');
+      ++n;
+    }
+    const bool ok = n > 0 && !(n > 1 && text[0] == '0') && !(n < text.size() && text[n] >= '0' && text[n] <= '9');
+    text.remove_prefix(n);
+    return ok;
+  };
+  const auto literal = [&text](std::string_view lit) {
+    if (!text.starts_with(lit)) return false;
+    text.remove_prefix(lit.size());
+    return true;
+  };
+  const auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    return -1;
+  };
+  std::uint64_t t_ms = 0;
+  std::uint64_t from = 0;
+  std::uint64_t to = 0;
+  if (!(literal("FAIL t_ms=") && number(t_ms, 15) && literal(" ") && number(from, 2) && literal("->") &&
+        number(to, 2) && literal(" mask=0x") && text.size() == 2)) {
+    return std::nullopt;
+  }
+  const int hi = hex(text[0]);
+  const int lo = hex(text[1]);
+  if (hi < 0 || lo < 0) return std::nullopt;
+  const unsigned mask = static_cast<unsigned>(hi * 16 + lo);
+  if (from >= fc::kMaxFailureStates || to >= fc::kMaxFailureStates || mask >= (1U << fc::kActuatorCount)) {
+    return std::nullopt;
+  }
+  return ReportedFailure{t_ms, static_cast<unsigned>(from), static_cast<unsigned>(to), mask};
 }
 
 fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) {
@@ -154,15 +238,26 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
   sq.yacc = saturate<std::int16_t>(acc_mg.y());
   sq.zacc = saturate<std::int16_t>(acc_mg.z());
   send(sq);
+  recent_states_us_[stats_.steps % recent_states_us_.size()] = now_us;
+  last_state_us_ = now_us;
   ++stats_.steps;
 
   bool got = false;
-  const int timeout = stats_.replies == 0 ? cfg_.first_reply_timeout_ms : cfg_.reply_timeout_ms;
+  const bool first = stats_.steps == 1;
+  const int timeout = first ? std::max(cfg_.first_reply_timeout_ms, cfg_.reply_timeout_ms) : cfg_.reply_timeout_ms;
+  const std::uint64_t stale_before = stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies;
   if (pump(timeout, now_us, got)) {
     consecutive_timeouts_ = 0;
-  } else {
+  } else if (!port_.closed()) {
     ++stats_.timeouts;
     ++consecutive_timeouts_;  // hold the last commands, as a servo would
+    if (first) first_reply_missed_ = true;
+    notice(fmt::format("hil: step {} (t={:.3f} s): no actuator reply within {} ms ({} unusable replies meanwhile); "
+                       "holding the last commands ({} of {} in a row)",
+                       stats_.steps, static_cast<double>(now_us) * 1e-6, timeout,
+                       stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies - stale_before,
+                       consecutive_timeouts_, cfg_.max_consecutive_timeouts),
+           timeout_notices_);
   }
   return commands_;
 }
@@ -173,52 +268,94 @@ bool HilEndpoint::pump(int timeout_ms, std::uint64_t now_us, bool& got_reply) {
   std::array<std::uint8_t, 512> buf{};
   while (!got_reply && !port_.closed()) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
-    if (left <= 0 || !port_.wait_readable(static_cast<int>(left))) {
-      if (Clock::now() >= end) break;
-    }
-    const std::size_t n = port_.read(buf);
-    const std::span<const std::uint8_t> bytes(buf.data(), n);
-    if (received_capture_ != nullptr) received_capture_->insert(received_capture_->end(), bytes.begin(), bytes.end());
-    parser_.push(bytes, [&](const mav::Frame& f) { handle(f, now_us, got_reply); });
+    if (left <= 0) break;
+    if (!port_.wait_readable(static_cast<int>(std::min<long long>(left, 1'000'000)))) continue;
+    receive(std::span<const std::uint8_t>(buf.data(), port_.read(buf)), now_us, got_reply);
   }
   return got_reply;
 }
 
+void HilEndpoint::receive(std::span<const std::uint8_t> bytes, std::uint64_t now_us, bool& got_reply) {
+  capture_into(received_capture_, bytes);
+  parser_.push(bytes, [&](const mav::Frame& f) { handle(f, now_us, got_reply); });
+}
+
+void HilEndpoint::handle_reply(const mav::Frame& f, std::uint64_t now_us, bool& got_reply) {
+  const mav::HilActuatorControls a = *mav::decode<mav::HilActuatorControls>(f);
+  if (last_reply_us_ && a.time_usec == *last_reply_us_) {
+    ++stats_.duplicate_replies;  // this step (or an earlier one) is answered already
+    return;
+  }
+  if (a.time_usec > now_us) {
+    ++stats_.rejected_replies;  // a time never sent
+    return;
+  }
+  if (a.time_usec != now_us) {
+    ++stats_.stale_replies;  // late: for a step that timed out
+    return;
+  }
+  last_reply_us_ = now_us;
+  got_reply = true;  // answered; usable or not, the wait for this step is over
+  fc::ActuatorCommands c;
+  if (!fw::from_hil_controls(a.controls, c)) {
+    ++stats_.rejected_replies;  // unusable: hold the last commands
+    return;
+  }
+  commands_ = c;
+  ++stats_.replies;
+}
+
+void HilEndpoint::handle_text(const mav::Frame& f) {
+  const mav::Statustext t = *mav::decode<mav::Statustext>(f);
+  ++stats_.statustexts;
+  const std::string text(t.text.data(), std::find(t.text.begin(), t.text.end(), '\0'));
+  if (texts_.size() < cfg_.max_texts) {
+    texts_.push_back(text);
+  } else {
+    ++stats_.texts_dropped;
+  }
+  if (!text.starts_with("FAIL")) return;
+  // A failure event of this flight: the firmware's format and severity, at the time of a state
+  // sent lately, after the last event (the chain reports at most one per tick).
+  const std::optional<ReportedFailure> r = parse_failure_text(text);
+  bool ok = r.has_value() && t.severity == static_cast<std::uint8_t>(mav::MavSeverity::Warning);
+  if (ok) {
+    const std::size_t sent = static_cast<std::size_t>(std::min<std::uint64_t>(stats_.steps, recent_states_us_.size()));
+    ok = std::any_of(recent_states_us_.begin(), recent_states_us_.begin() + static_cast<std::ptrdiff_t>(sent),
+                     [&](std::uint64_t us) { return us / 1000U == r->time_ms; }) &&
+         (!last_failure_ms_ || r->time_ms > *last_failure_ms_);
+  }
+  if (!ok) {
+    ++stats_.bad_failure_texts;
+    notice(fmt::format("hil: ignored STATUSTEXT '{}' (not a failure event of this flight)", text), text_notices_);
+    return;
+  }
+  last_failure_ms_ = r->time_ms;
+  failures_.push_back(*r);
+}
+
 void HilEndpoint::handle(const mav::Frame& f, std::uint64_t now_us, bool& got_reply) {
-  if (const auto a = mav::decode<mav::HilActuatorControls>(f)) {
-    if (a->time_usec != now_us) {
-      ++stats_.stale_replies;
-      return;
-    }
-    fc::ActuatorCommands c;
-    if (!fw::from_hil_controls(a->controls, c)) {
-      ++stats_.rejected_replies;
-      got_reply = true;  // answered, but unusable: hold the last commands
-      return;
-    }
-    commands_ = c;
-    ++stats_.replies;
-    got_reply = true;
+  if (f.msgid == mav::HilActuatorControls::kId && mav::decode<mav::HilActuatorControls>(f)) {
+    handle_reply(f, now_us, got_reply);
   } else if (const auto v = mav::decode<mav::NamedValueFloat>(f)) {
     const std::string name = name_of(*v);
     const auto as_uint = [](float x) { return std::isfinite(x) && x >= 0.0F ? static_cast<unsigned>(x) : 0U; };
-    if (name == "MIS_IDX") status_.mission_index = as_uint(v->value);
-    if (name == "MIS_DONE") status_.mission_finished = v->value != 0.0F;
-    if (name == "FAIL_MASK") status_.failure_mask = static_cast<std::uint8_t>(as_uint(v->value));
-    if (is_perf_name(name)) {
+    if (name == "MIS_IDX") {
+      status_.mission_index = as_uint(v->value);
+    } else if (name == "MIS_DONE") {
+      status_.mission_finished = v->value != 0.0F;
+    } else if (name == "FAIL_MASK") {
+      status_.failure_mask = static_cast<std::uint8_t>(as_uint(v->value));
+    } else if (name == "FAIL_ST") {
+      // the state number; the mask above is what the runner uses
+    } else if (is_perf_name(name)) {
       ++stats_.perf_values;
       perf_[name] = v->value;
+    } else {
+      ++stats_.ignored_values;
     }
-  } else if (const auto t = mav::decode<mav::Statustext>(f)) {
-    ++stats_.statustexts;
-    const std::string text(t->text.data(), std::find(t->text.begin(), t->text.end(), '\0'));
-    texts_.push_back(text);
-    unsigned long long ms = 0;
-    ReportedFailure r;
-    if (std::sscanf(text.c_str(), "FAIL t_ms=%llu %u->%u mask=0x%x", &ms, &r.from, &r.to, &r.mask) == 4) {
-      r.time_ms = ms;
-      failures_.push_back(r);
-    }
+  } else if (f.msgid == mav::Statustext::kId && mav::decode<mav::Statustext>(f)) {
+    handle_text(f);
   } else if (mav::decode<mav::Heartbeat>(f)) {
     ++stats_.heartbeats;
   } else if (const auto k = mav::decode<mav::CommandAck>(f)) {
@@ -226,23 +363,21 @@ void HilEndpoint::handle(const mav::Frame& f, std::uint64_t now_us, bool& got_re
   }
 }
 
-bool HilEndpoint::shutdown(int timeout_ms) {
+bool HilEndpoint::shutdown() {
   mav::CommandLong cmd;
   cmd.command = 246;  // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
   cmd.param[0] = 2.0F;  // shut down the autopilot
   cmd.target_system = 1;
   cmd.target_component = 1;
   send(cmd);
+  if (link_lost()) return false;  // nobody to wait for
   using Clock = std::chrono::steady_clock;
-  const auto end = Clock::now() + std::chrono::milliseconds(timeout_ms);
+  const auto end = Clock::now() + std::chrono::milliseconds(cfg_.reply_timeout_ms);
   std::array<std::uint8_t, 512> buf{};
   bool unused = false;
   while (!ack_seen_ && !port_.closed() && Clock::now() < end) {
     if (!port_.wait_readable(50)) continue;
-    const std::size_t n = port_.read(buf);
-    const std::span<const std::uint8_t> bytes(buf.data(), n);
-    if (received_capture_ != nullptr) received_capture_->insert(received_capture_->end(), bytes.begin(), bytes.end());
-    parser_.push(bytes, [&](const mav::Frame& f) { handle(f, 0, unused); });
+    receive(std::span<const std::uint8_t>(buf.data(), port_.read(buf)), last_state_us_, unused);
   }
   return ack_seen_;
 }

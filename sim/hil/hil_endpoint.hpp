@@ -6,9 +6,15 @@
 // HIL_ACTUATOR_CONTROLS with that time stamp and returns it. The autopilot's status (mission item,
 // failure mask) comes back as NAMED_VALUE_FLOAT, failure transitions as STATUSTEXT; the
 // firmware's perf counters as NAMED_VALUE_FLOAT `<task>_max` / `<task>_avg` (kept, not used).
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "firmware/hil/local_projection.hpp"
@@ -23,21 +29,33 @@ namespace sim::hil {
 struct HilEndpointConfig {
   fw::LocalProjection::Fix home{473977418, 85455939, 0};  ///< NED origin (lat/lon degE7, alt mm MSL)
   int reply_timeout_ms = 2000;        ///< wait for each HIL_ACTUATOR_CONTROLS (real time)
-  int first_reply_timeout_ms = 30000; ///< the first one (the firmware may still be booting)
+  /// The first state's wait (the firmware may still be booting): never shorter than
+  /// reply_timeout_ms. No answer to it ends the flight at once: the firmware is not there.
+  int first_reply_timeout_ms = 30000;
   std::uint64_t gps_period_us = 200'000;  ///< HIL_GPS at 5 Hz
   int max_consecutive_timeouts = 3;   ///< then the link counts as lost
+  std::size_t max_texts = 1000;       ///< STATUSTEXTs kept for texts(); the rest are only counted
+  std::size_t max_capture_bytes = std::size_t{64} << 20U;  ///< per direction; the rest is counted
 };
 
 struct HilEndpointStats {
   std::uint64_t steps = 0;            ///< ticks sent
-  std::uint64_t replies = 0;          ///< matching HIL_ACTUATOR_CONTROLS taken
+  std::uint64_t replies = 0;          ///< matching HIL_ACTUATOR_CONTROLS taken (at most one per step)
   std::uint64_t timeouts = 0;         ///< ticks without a reply in time (last commands held)
-  std::uint64_t stale_replies = 0;    ///< replies for an earlier tick
-  std::uint64_t rejected_replies = 0; ///< replies with a bad value (non-finite, out of range)
+  std::uint64_t stale_replies = 0;    ///< replies for an earlier tick (late, after a time-out)
+  std::uint64_t duplicate_replies = 0;  ///< a second reply for a tick already answered (ignored)
+  std::uint64_t rejected_replies = 0; ///< replies with a bad value (non-finite, out of range, a time never sent)
   std::uint64_t heartbeats = 0;       ///< HEARTBEATs from the firmware
-  std::uint64_t statustexts = 0;
+  std::uint64_t statustexts = 0;      ///< every STATUSTEXT received
+  std::uint64_t texts_dropped = 0;    ///< STATUSTEXTs beyond max_texts (counted, not kept)
+  std::uint64_t bad_failure_texts = 0;  ///< "FAIL ..." texts that are not a failure event of this flight
   std::uint64_t perf_values = 0;      ///< NAMED_VALUE_FLOAT `*_max` / `*_avg` (firmware perf counters)
+  std::uint64_t ignored_values = 0;   ///< NAMED_VALUE_FLOATs with a name the link does not define
+  std::uint64_t capture_dropped_bytes = 0;  ///< bytes beyond max_capture_bytes, both directions
 };
+
+/// Why the link counts as lost.
+enum class LinkLoss : std::uint8_t { None, NoFirstReply, Timeouts, Closed };
 
 /// A failure transition as the firmware reported it ("FAIL t_ms=.. from->to mask=0x..").
 struct ReportedFailure {
@@ -47,6 +65,11 @@ struct ReportedFailure {
   unsigned mask = 0;
   bool operator==(const ReportedFailure&) const = default;
 };
+
+/// Exactly the firmware's text (fw::HilLink::send_failure_event): "FAIL t_ms=<ms> <from>-><to>
+/// mask=0x<2 hex digits>", decimal without signs or leading zeros, states below
+/// fc::kMaxFailureStates, a mask of the five actuators; nothing before or after.
+std::optional<ReportedFailure> parse_failure_text(std::string_view text);
 
 class HilEndpoint final : public sitl::Autopilot {
  public:
@@ -64,10 +87,18 @@ class HilEndpoint final : public sitl::Autopilot {
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
   sitl::AutopilotStatus status() const override { return status_; }
 
-  /// Ends the session: COMMAND_LONG MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2); true if it was acked.
-  bool shutdown(int timeout_ms = 2000);
+  /// Where the endpoint says what goes wrong while it happens (time-outs, ignored texts, the
+  /// link's loss): one line each, bounded in number. None by default.
+  void set_notice(std::function<void(const std::string&)> notice) { notice_ = std::move(notice); }
 
-  bool link_lost() const { return consecutive_timeouts_ >= cfg_.max_consecutive_timeouts || port_.closed(); }
+  /// Ends the session: COMMAND_LONG MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2); true if it was acked
+  /// within the reply time-out (no wait when the link is lost).
+  bool shutdown();
+
+  bool link_lost() const { return loss() != LinkLoss::None; }
+  LinkLoss loss() const;
+  /// The loss in words, e.g. "the firmware closed the connection (Connection reset by peer)".
+  std::string loss_text() const;
   const HilEndpointStats& stats() const { return stats_; }
   const fc::mavlink::ParserStats& parser_stats() const { return parser_.stats(); }
   const std::vector<ReportedFailure>& failures() const { return failures_; }
@@ -79,8 +110,13 @@ class HilEndpoint final : public sitl::Autopilot {
   template <class M>
   void send(const M& m);
   void handle(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
-  /// Reads and handles frames until `done()` or the time-out; false on time-out.
+  void handle_reply(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
+  void handle_text(const fc::mavlink::Frame& f);
+  /// Reads and handles frames until a reply for `now_us` or the time-out; false on time-out.
   bool pump(int timeout_ms, std::uint64_t now_us, bool& got_reply);
+  void receive(std::span<const std::uint8_t> bytes, std::uint64_t now_us, bool& got_reply);
+  void capture_into(std::vector<std::uint8_t>* to, std::span<const std::uint8_t> bytes);
+  void notice(const std::string& line, std::uint64_t& count);
 
   SocketPort& port_;
   HilEndpointConfig cfg_;
@@ -97,7 +133,16 @@ class HilEndpoint final : public sitl::Autopilot {
   std::vector<std::string> texts_;
   std::map<std::string, float> perf_;
   std::uint64_t next_gps_us_ = 0;
+  /// Times of the last states sent (a ring): a failure event must name one of them.
+  std::array<std::uint64_t, 16> recent_states_us_{};
+  std::uint64_t last_state_us_ = 0;               ///< time of the last state sent
+  std::optional<std::uint64_t> last_reply_us_;    ///< time of the last step answered
+  std::optional<std::uint64_t> last_failure_ms_;  ///< time of the last failure event taken
+  std::function<void(const std::string&)> notice_;
+  std::uint64_t timeout_notices_ = 0;
+  std::uint64_t text_notices_ = 0;
   int consecutive_timeouts_ = 0;
+  bool first_reply_missed_ = false;
   bool ack_seen_ = false;
 };
 

@@ -9,6 +9,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -38,7 +39,16 @@ speed_t baud_constant(std::uint32_t baud) {
 }  // namespace
 
 SocketPort::SocketPort(int fd) : fd_(fd) {
-  if (fd_ >= 0) set_nonblocking(fd_);
+  if (fd_ >= 0) {
+    set_nonblocking(fd_);
+    struct stat st {};
+    is_socket_ = ::fstat(fd_, &st) == 0 && S_ISSOCK(st.st_mode);
+  }
+}
+
+void SocketPort::mark_closed(std::string reason) {
+  if (!closed_) close_reason_ = std::move(reason);
+  closed_ = true;
 }
 
 SocketPort::~SocketPort() {
@@ -50,21 +60,25 @@ SocketPort& SocketPort::operator=(SocketPort&& o) noexcept {
     if (fd_ >= 0) ::close(fd_);
     fd_ = std::exchange(o.fd_, -1);
     closed_ = o.closed_;
+    is_socket_ = o.is_socket_;
+    close_reason_ = std::move(o.close_reason_);
   }
   return *this;
 }
 
 std::size_t SocketPort::write(std::span<const std::uint8_t> out) {
   std::size_t sent = 0;
-  while (sent < out.size() && fd_ >= 0) {
-    const ssize_t n = ::write(fd_, out.data() + sent, out.size() - sent);
+  while (sent < out.size() && fd_ >= 0 && !closed_) {
+    const std::uint8_t* p = out.data() + sent;
+    const std::size_t len = out.size() - sent;
+    const ssize_t n = is_socket_ ? ::send(fd_, p, len, MSG_NOSIGNAL) : ::write(fd_, p, len);
     if (n > 0) {
       sent += static_cast<std::size_t>(n);
     } else if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
-      pollfd p{fd_, POLLOUT, 0};
-      if (::poll(&p, 1, 1000) <= 0) break;  // the peer stopped reading: give up on the rest
+      pollfd pf{fd_, POLLOUT, 0};
+      if (::poll(&pf, 1, 1000) <= 0) break;  // the peer stopped reading: give up on the rest
     } else {
-      closed_ = true;
+      mark_closed(n < 0 ? errno_text() : "the peer took no bytes");
       break;
     }
   }
@@ -75,7 +89,11 @@ std::size_t SocketPort::read(std::span<std::uint8_t> in) {
   if (fd_ < 0 || in.empty()) return 0;
   const ssize_t n = ::read(fd_, in.data(), in.size());
   if (n > 0) return static_cast<std::size_t>(n);
-  if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) closed_ = true;
+  if (n == 0) {
+    mark_closed("closed by the peer");
+  } else if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+    mark_closed(errno_text());
+  }
   return 0;
 }
 
