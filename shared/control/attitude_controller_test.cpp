@@ -136,6 +136,21 @@ TEST(AttitudeController, LandedAndResetFlagRestartIntegrators) {
   EXPECT_NEAR(ctl.rate_step(w_sp, sp, m, kDt).integrator.y(), 0.1F * 0.25F * kDt, 1e-8F);
 }
 
+TEST(AttitudeController, RollResetClearsOnlyTheRollIntegrator) {
+  // PX4 fw_att_control: roll_reset_integral resets the roll integrator alone; then this step
+  // integrates again: roll I = FW_RR_I * e * dt * S (S = 1 at 15 m/s), pitch I keeps growing.
+  fc::AttitudeController ctl;
+  fc::AttitudeSetpoint sp;
+  const Eigen::Vector3f w_sp(0.25F, 0.25F, 0.0F);
+  for (int i = 0; i < 10; ++i) ctl.rate_step(w_sp, sp, level_at(15.0F), kDt);
+  const float pitch_before = ctl.pitch().integrator();
+  ASSERT_GT(ctl.roll().integrator(), 0.1F * 0.25F * kDt * 5.0F);
+  sp.reset_roll_integral = true;
+  const fc::RateLoopOutput r = ctl.rate_step(w_sp, sp, level_at(15.0F), kDt);
+  EXPECT_NEAR(r.integrator.x(), 0.1F * 0.25F * kDt, 1e-8F);
+  EXPECT_NEAR(r.integrator.y(), pitch_before + 0.1F * 0.25F * kDt, 1e-7F);
+}
+
 TEST(AttitudeController, RateControlDisabledLocksIntegrators) {
   fc::AttitudeController ctl;
   fc::AttitudeSetpoint sp;
