@@ -15,10 +15,19 @@ TEST(FailureConfig, DefaultsConvertToTheDocumentedIntegers) {
   EXPECT_EQ(r.config.p_loop_ppm, 300'000U);
   EXPECT_EQ(r.config.p_ground_ppm, 400'000U);
   EXPECT_EQ(r.config.max_order, 3U);
-  EXPECT_EQ(r.config.step_period_us, 1'000'000U);
+  // The defaults are the "physical" profile (0.5 Hz; they were 1 Hz and lock-in-place everywhere
+  // before the effects existed): ailerons random, elevator hold, throttle off, rudder hard-over.
+  EXPECT_EQ(r.config.step_period_us, 2'000'000U);
   EXPECT_EQ(r.config.rc_channel, 8U);
   EXPECT_EQ(r.config.rc_threshold_us, 1500U);
-  for (auto e : r.config.effect) EXPECT_EQ(e, fc::FailureEffect::Hold);
+  const std::array<fc::FailureEffect, 5> physical{
+      fc::FailureEffect::Random, fc::FailureEffect::Random, fc::FailureEffect::Hold,
+      fc::FailureEffect::Zero, fc::FailureEffect::HardOver};
+  EXPECT_EQ(r.config.effect, physical);
+  EXPECT_EQ(r.config.stuck_frac_q16, 32768U);
+  EXPECT_EQ(r.config.loe_k, 0.5F);
+  EXPECT_EQ(r.config.table, fc::FailureTableKind::Rules);
+  EXPECT_EQ(r.config.inject, fc::FailureInjectionPoint::Actuator);
 }
 
 TEST(FailureConfig, SetValuesConvert) {

@@ -12,9 +12,10 @@ inline constexpr float kFailureModeMax = static_cast<float>(kFailureEffectCount 
 inline constexpr float kFailureInjectMax = static_cast<float>(kFailureInjectionPointCount - 1U);
 inline constexpr float kFailureTableMax = static_cast<float>(kFailureTableKindCount - 1U);
 
-/// Parameters of the compound failure model and injector. The first three keep the seed module's
-/// names and defaults; integers are stored as float and are exact up to 2^24 (hence FW_AF_SEED's
-/// max).
+/// Parameters of the compound failure model and injector. The defaults are the "physical" failure
+/// profile (failure_profile.hpp; chosen from measurements, see sim/experiment/README.md). The
+/// probabilities keep the seed module's names and defaults; integers are stored as float and are
+/// exact up to 2^24 (hence FW_AF_SEED's max).
 inline constexpr std::array<ParamDef, 22> kFailureParams{{
     {"FW_AF_EN", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
      "Failure injection enabled (the RC switch still gates it); 0 = always pass-through"},
@@ -22,8 +23,8 @@ inline constexpr std::array<ParamDef, 22> kFailureParams{{
      "Loop-back probability: stay in the current failure state at a step"},
     {"FW_AF_GS_PROB", ParamType::Float, 0.4F, 0.0F, 1.0F, "",
      "Probability of returning to ground (no failure) at a step; LB + GS <= 1"},
-    {"FW_AF_TRANS_FREQ", ParamType::Float, 1.0F, 0.01F, 100.0F, "Hz",
-     "Markov chain step rate after the switch turns on"},
+    {"FW_AF_TRANS_FREQ", ParamType::Float, 0.5F, 0.01F, 100.0F, "Hz",
+     "Markov chain step rate after the switch turns on (the 2023 module: 1)"},
     {"FW_AF_MAX_ORDER", ParamType::Int32, 3.0F, 1.0F, 5.0F, "",
      "Most actuators failed at once (forbidden pairs cap it at 3)"},
     {"FW_AF_SEED", ParamType::Int32, 1.0F, 0.0F, 16777215.0F, "",
@@ -32,19 +33,19 @@ inline constexpr std::array<ParamDef, 22> kFailureParams{{
      "RC channel of the failure switch (1-based)"},
     {"FW_AF_RC_THRESH", ParamType::Int32, 1500.0F, 900.0F, 2100.0F, "us",
      "Failure switch is on when the RC pulse is above this"},
-    {"FW_AF_MODE_AIL_L", ParamType::Int32, 0.0F, 0.0F, kFailureModeMax, "",
+    {"FW_AF_MODE_AIL_L", ParamType::Int32, 4.0F, 0.0F, kFailureModeMax, "",
      "Left aileron failure effect: 0 hold, 1 zero (float), 2 value, 3 hard-over, 4 random stuck, 5 "
      "LOE"},
-    {"FW_AF_MODE_AIL_R", ParamType::Int32, 0.0F, 0.0F, kFailureModeMax, "",
+    {"FW_AF_MODE_AIL_R", ParamType::Int32, 4.0F, 0.0F, kFailureModeMax, "",
      "Right aileron failure effect: 0 hold, 1 zero (float), 2 value, 3 hard-over, 4 random stuck, "
      "5 LOE"},
     {"FW_AF_MODE_ELE", ParamType::Int32, 0.0F, 0.0F, kFailureModeMax, "",
      "Elevator failure effect: 0 hold, 1 zero (float), 2 value, 3 hard-over, 4 random stuck, 5 "
      "LOE"},
-    {"FW_AF_MODE_THR", ParamType::Int32, 0.0F, 0.0F, kFailureModeMax, "",
+    {"FW_AF_MODE_THR", ParamType::Int32, 1.0F, 0.0F, kFailureModeMax, "",
      "Throttle failure effect: 0 hold, 1 zero (float), 2 value, 3 hard-over, 4 random stuck, 5 "
      "LOE"},
-    {"FW_AF_MODE_RUD", ParamType::Int32, 0.0F, 0.0F, kFailureModeMax, "",
+    {"FW_AF_MODE_RUD", ParamType::Int32, 3.0F, 0.0F, kFailureModeMax, "",
      "Rudder failure effect: 0 hold, 1 zero (float), 2 value, 3 hard-over, 4 random stuck, 5 LOE"},
     {"FW_AF_VAL_AIL_L", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
      "Left aileron stuck command for effect 2 (normalised)"},
@@ -56,9 +57,9 @@ inline constexpr std::array<ParamDef, 22> kFailureParams{{
      "Throttle stuck command for effect 2 (0..1)"},
     {"FW_AF_VAL_RUD", ParamType::Float, 0.0F, -1.0F, 1.0F, "",
      "Rudder stuck command for effect 2 (normalised)"},
-    {"FW_AF_STUCK_FRAC", ParamType::Float, 1.0F, 0.0F, 1.0F, "",
+    {"FW_AF_STUCK_FRAC", ParamType::Float, 0.5F, 0.0F, 1.0F, "",
      "Random stuck (effect 4): uniform within +/- this fraction of half travel about the centre"},
-    {"FW_AF_LOE_K", ParamType::Float, 0.0F, 0.0F, 1.0F, "",
+    {"FW_AF_LOE_K", ParamType::Float, 0.5F, 0.0F, 1.0F, "",
      "Loss of effectiveness (effect 5): output = this factor * command (0 = none left)"},
     {"FW_AF_TABLE", ParamType::Int32, 0.0F, 0.0F, kFailureTableMax, "",
      "Transition table: 0 generated from the rules, 1 the 2023 module's 15-state table"},

@@ -43,11 +43,13 @@ inline constexpr std::array<ParamAssignment, 18> kLock{{
 }};
 
 /// The default (chosen from measurements, see sim/experiment/README.md, "The default failure
-/// profile"): kept equal to the FW_AF_* defaults by a test.
+/// profile"): ailerons stuck at a random position within half travel, rudder hard-over, throttle
+/// out (motor off), elevator locked in place (a random or hard-over elevator crashed most
+/// flights), the chain stepping at 0.5 Hz. Kept equal to the FW_AF_* defaults by a test.
 inline constexpr std::array<ParamAssignment, 18> kPhysical{{
     {"FW_AF_LB_PROB", 0.3F},
     {"FW_AF_GS_PROB", 0.4F},
-    {"FW_AF_TRANS_FREQ", 1.0F},
+    {"FW_AF_TRANS_FREQ", 0.5F},
     {"FW_AF_MAX_ORDER", 3.0F},
     {"FW_AF_TABLE", 0.0F},
     {"FW_AF_INJECT", 0.0F},
@@ -56,13 +58,13 @@ inline constexpr std::array<ParamAssignment, 18> kPhysical{{
     {"FW_AF_VAL_ELE", 0.0F},
     {"FW_AF_VAL_THR", 0.0F},
     {"FW_AF_VAL_RUD", 0.0F},
-    {"FW_AF_MODE_AIL_L", 3.0F},
-    {"FW_AF_MODE_AIL_R", 3.0F},
-    {"FW_AF_MODE_ELE", 4.0F},
-    {"FW_AF_MODE_THR", 5.0F},
+    {"FW_AF_MODE_AIL_L", 4.0F},
+    {"FW_AF_MODE_AIL_R", 4.0F},
+    {"FW_AF_MODE_ELE", 0.0F},
+    {"FW_AF_MODE_THR", 1.0F},
     {"FW_AF_MODE_RUD", 3.0F},
     {"FW_AF_STUCK_FRAC", 0.5F},
-    {"FW_AF_LOE_K", 0.0F},
+    {"FW_AF_LOE_K", 0.5F},
 }};
 
 /// The 2023 failure module: its 15-state table, on the control channels before the mixer, every
@@ -90,7 +92,8 @@ inline constexpr std::array<ParamAssignment, 18> kPaper2023{{
 
 inline constexpr std::array<FailureProfile, 3> kProfiles{{
     {"physical",
-     "default: hard-over ailerons and rudder, elevator stuck within half travel, throttle out",
+     "default: ailerons stuck within half travel, rudder hard-over, motor off, elevator locked; "
+     "0.5 Hz",
      kPhysical},
     {"lock", "every failed actuator locked where it was (lock-in-place)", kLock},
     {"paper2023",

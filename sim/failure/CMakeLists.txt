@@ -31,4 +31,21 @@ if(FC_BUILD_TESTS)
            COMMAND fwsim failure --table ${PROJECT_SOURCE_DIR}/shared/failure/testdata/bad_forbidden_table.json)
   set_tests_properties(fwsim_failure_bad_table PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "state 2 \\(ELE\\+THR\\): forbidden combination")
+  # Profiles: the default is "physical"; paper2023 prints its channel mapping; bad names and
+  # values are errors naming them.
+  add_test(NAME fwsim_failure_default_profile COMMAND fwsim failure)
+  set_tests_properties(fwsim_failure_default_profile PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "Failure profile: physical\n.*AIL_L +random")
+  add_test(NAME fwsim_failure_paper2023 COMMAND fwsim failure --failure-profile paper2023)
+  set_tests_properties(fwsim_failure_paper2023 PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "Failure profile: paper2023\nInjection point: channel.*RUD +-> flaps \\(none\\).*15 states")
+  add_test(NAME fwsim_failure_custom COMMAND fwsim failure --failure-profile lock --param FW_AF_MODE_ELE=3)
+  set_tests_properties(fwsim_failure_custom PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "Failure profile: custom.*ELE +hardover")
+  add_test(NAME fwsim_failure_bad_profile COMMAND fwsim failure --failure-profile nope)
+  set_tests_properties(fwsim_failure_bad_profile PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "--failure-profile nope: unknown profile")
+  add_test(NAME fwsim_failure_bad_param COMMAND fwsim failure --param FW_AF_MODE_ELE=6)
+  set_tests_properties(fwsim_failure_bad_param PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "FW_AF_MODE_ELE = 6: value out of range")
 endif()
