@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <fmt/core.h>
 
 #include "sim/experiment/ensemble_runner.hpp"
 
@@ -158,4 +159,86 @@ TEST(FlightResult, AtomicWriteLeavesNoTemporary) {
   EXPECT_EQ(text, "{\"x\":1}");
   EXPECT_THROW(ex::write_file_atomically(tmp.path / "no" / "such" / "dir.json", "{}"),
                std::runtime_error);
+}
+
+TEST(ExperimentSummary, PairedDifferencesRankingAndCrashes) {
+  TempDir tmp;
+  ex::ExperimentDesign d = ex::default_design(true);
+  d.controllers = ex::builtin_controllers({"pid", "rcac1"});
+  d.seed_count = 5;
+  using O = ex::FlightOutcome;
+  // pid: clean DTW 100 s, failure 100 s + 10 s (s = 1..5): failure - clean = 10, 20, 30, 40, 50,
+  // all positive: exact Wilcoxon p = 2 / 2^5 = 0.0625 (not significant at 5% with 5 pairs).
+  // rcac1: clean 100 s + 5; in failure seed 2 crashes at 300 s in state 4 with AIL_L + ELE failed.
+  for (std::uint64_t s = 1; s <= 5; ++s) {
+    const double base = 100.0 * static_cast<double>(s);
+    put(tmp.path, result(fmt::format("pid_clean_s{}", s), C::Clean, s, O::Completed, base, 1.0), {{0, 0}});
+    put(tmp.path, result(fmt::format("pid_failure_s{}", s), C::Failure, s, O::Completed, base + 10.0 * s, 1.0), {{0, 0}});
+    ex::FlightResult c = result(fmt::format("rcac1_clean_s{}", s), C::Clean, s, O::Completed, base + 5.0, 1.0);
+    c.controller = "rcac1";
+    put(tmp.path, c, {{0, 0}});
+    ex::FlightResult f = result(fmt::format("rcac1_failure_s{}", s), C::Failure, s, O::Completed, base + 1.0, 1.0);
+    f.controller = "rcac1";
+    if (s == 2) {
+      f.outcome = O::Crash;
+      f.dtw_m = NAN;
+      f.crash_time_s = 300.0;
+      f.crash_state = 4;
+      f.crash_mask = 0b101;
+    }
+    put(tmp.path, f, {{0, 0}});
+  }
+  const ex::ExperimentSummary s = ex::summarize_experiment(d, tmp.path);
+  auto find = [&](const std::string& kind, const std::string& a) -> const ex::PairedComparison& {
+    for (const ex::PairedComparison& p : s.paired) {
+      if (p.kind == kind && p.metric == "dtw_m" && p.a == a) return p;
+    }
+    throw std::runtime_error("no comparison " + a);
+  };
+  const ex::PairedComparison& pf = find("failure - clean", "pid in failure");
+  EXPECT_EQ(pf.b, "pid in clean");
+  EXPECT_EQ(pf.differences, (std::vector<double>{10, 20, 30, 40, 50}));
+  EXPECT_DOUBLE_EQ(pf.mean, 30.0);
+  EXPECT_DOUBLE_EQ(pf.wilcoxon.p_value, 0.0625);
+  EXPECT_FALSE(pf.significant);
+  EXPECT_GT(pf.ci95.lo, 10.0);
+  EXPECT_LT(pf.ci95.hi, 50.0);
+  EXPECT_NE(pf.words.find("not significant"), std::string::npos) << pf.words;
+  // rcac1 failure - clean: the crashed seed 2 is not paired: 4 pairs of -4.
+  const ex::PairedComparison& rf = find("failure - clean", "rcac1 in failure");
+  EXPECT_EQ(rf.seeds, (std::vector<std::uint64_t>{1, 3, 4, 5}));
+  EXPECT_EQ(rf.differences, (std::vector<double>{-4, -4, -4, -4}));
+  // rcac1 - pid in clean: +5 on every seed.
+  const ex::PairedComparison& rc = find("controller - reference", "rcac1 in clean");
+  EXPECT_EQ(rc.b, "pid in clean");
+  EXPECT_DOUBLE_EQ(rc.mean, 5.0);
+  // Ranking in failure: pid (0 crashes) before rcac1 (1 crash) although rcac1's median DTW is lower.
+  ASSERT_EQ(s.ranking.size(), 2U);
+  EXPECT_EQ(s.ranking[1].condition, "failure");
+  EXPECT_EQ(s.ranking[1].order[0].controller, "pid");
+  EXPECT_EQ(s.ranking[1].order[1].crashes, 1U);
+  // In clean, no crash: the lower median DTW first.
+  EXPECT_EQ(s.ranking[0].order[0].controller, "pid");
+  ASSERT_EQ(s.crashed, (std::vector<std::string>{"rcac1_failure_s2"}));
+  const nlohmann::json j = ex::to_json(s);
+  ASSERT_EQ(j.at("crashes").size(), 1U);
+  EXPECT_EQ(j.at("crashes")[0].at("failed"), "AIL_L+ELE");
+  EXPECT_EQ(j.at("crashes")[0].at("failure_state"), 4);
+  EXPECT_EQ(j.at("crashes")[0].at("t_s"), 300.0);
+  EXPECT_NE(ex::summary_table(s).find("crash: rcac1_failure_s2 at 300.0 s, failure state 4 (failed: AIL_L+ELE)"),
+            std::string::npos);
+  EXPECT_TRUE(s.switch_never_on.empty());
+}
+
+TEST(ExperimentSummary, WarnsWhenTheMissionEndsBeforeTheSwitch) {
+  TempDir tmp;
+  ex::ExperimentDesign d = two_seed_pid();
+  d.seed_count = 1;
+  ex::FlightResult f = result("pid_failure_s1", C::Failure, 1, ex::FlightOutcome::Completed, 1.0, 1.0);
+  f.duration_s = d.failure_on_s - 1.0;
+  put(tmp.path, f, {{0, 0}});
+  put(tmp.path, result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Completed, 1.0, 1.0), {{0, 0}});
+  const ex::ExperimentSummary s = ex::summarize_experiment(d, tmp.path);
+  EXPECT_EQ(s.switch_never_on, (std::vector<std::string>{"pid_failure_s1"}));
+  EXPECT_NE(ex::summary_table(s).find("ended before the failure switch came on"), std::string::npos);
 }
