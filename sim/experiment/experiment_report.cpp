@@ -195,8 +195,9 @@ std::filesystem::path write_experiment_report(const ExperimentSummary& s,
       if (p.kind != kind || p.metric != "dtw_m") continue;
       report::PairedRow row;
       row.label = kind == "failure - clean"
-                      ? fmt::format("{}: {} - clean", label_of(p.controller), p.condition)
-                      : fmt::format("{} - ref: {}", label_of(p.controller), p.condition);
+                      ? fmt::format("{}: {} minus clean", label_of(p.controller), p.condition)
+                      : fmt::format("{}: minus {}: in {}", label_of(p.controller),
+                                    label_of(p.b.substr(0, p.b.find(" in "))), p.condition);
       for (std::size_t i = 0; i < p.differences.size(); ++i) {
         row.differences.push_back(p.differences[i] / 1000.0);
         row.seeds.push_back(fmt::format("seed {}", p.seeds[i]));

@@ -20,8 +20,8 @@ std::string paired_figure(const PairedFigureData& data) {
   if (hi - lo <= 0.0) hi = lo + 1.0;
   const double pad = 0.08 * (hi - lo);
   const std::size_t n = std::max<std::size_t>(1, data.rows.size());
-  SvgPlot plot(std::max(560.0, 150.0 * static_cast<double>(n) + 150.0), 460);
-  plot.set_margins(80, 30, 40, 95);
+  SvgPlot plot(std::max(560.0, 210.0 * static_cast<double>(n) + 150.0), 480);
+  plot.set_margins(80, 30, 40, 100);
   plot.set_ranges(-0.5, static_cast<double>(n) - 0.5, lo - pad, hi + pad);
   std::vector<Tick> ticks;
   for (std::size_t c = 0; c < data.rows.size(); ++c) ticks.push_back({static_cast<double>(c), ""});
@@ -43,14 +43,15 @@ std::string paired_figure(const PairedFigureData& data) {
       plot.line(xc + 0.30, r.ci_lo, xc + 0.38, r.ci_lo, "#000", 1.6);
       plot.line(xc + 0.30, r.ci_hi, xc + 0.38, r.ci_hi, "#000", 1.6);
     }
-    // The label under the axis, split at ": " so long names fit the column.
-    const std::size_t cut = r.label.find(": ");
+    // The label under the axis, one line per ": "-separated part so long names fit the column.
     const double y0 = plot.py(lo - pad);
-    if (cut == std::string::npos) {
-      plot.text_px(plot.px(xc), y0 + 38, r.label, 11);
-    } else {
-      plot.text_px(plot.px(xc), y0 + 38, r.label.substr(0, cut), 11);
-      plot.text_px(plot.px(xc), y0 + 52, r.label.substr(cut + 2), 11);
+    std::size_t start = 0;
+    for (int line = 0; line < 4; ++line) {
+      const std::size_t cut = r.label.find(": ", start);
+      plot.text_px(plot.px(xc), y0 + 30 + 13 * line,
+                   r.label.substr(start, cut == std::string::npos ? cut : cut - start), 10);
+      if (cut == std::string::npos) break;
+      start = cut + 2;
     }
   }
   return plot.str();
