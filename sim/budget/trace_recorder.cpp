@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "sim/budget/trace_recorder.hpp"
 
-#include <fstream>
 #include <stdexcept>
+
+#include "sim/io/output_file.hpp"
 
 namespace sim::budget {
 
@@ -57,10 +58,7 @@ std::vector<std::uint8_t> TraceRecorder::serialize(const fc::ParamStore& params,
 }
 
 void write_file(const std::string& path, std::span<const std::uint8_t> bytes) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw std::runtime_error(path + ": cannot open for writing");
-  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!f) throw std::runtime_error(path + ": write failed");
+  io::write_file(path, bytes);  // every write and the close checked; sim::io::OutputError
 }
 
 }  // namespace sim::budget

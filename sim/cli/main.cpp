@@ -3,6 +3,8 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <exception>
 
 #include "sim/cli/command_registry.hpp"
 
@@ -15,13 +17,24 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(std::string(c.name), std::string(c.summary));
     c.setup(*sub);
   }
+  int status = 0;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const sim::cli::CommandError& e) {
     fmt::print(stderr, "fwsim: {}\n", e.message);
-    return e.status;
+    status = e.status;
+  } catch (const std::exception& e) {
+    // A failure no command turned into its own message (an output file, a worker): still an
+    // error with a message, never an abort.
+    fmt::print(stderr, "fwsim: error: {}\n", e.what());
+    status = 1;
   }
-  return 0;
+  // What went to stdout counts as output too (e.g. `fwsim fly > /dev/full`).
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    fmt::print(stderr, "fwsim: standard output: write error\n");
+    if (status == 0) status = 1;
+  }
+  return status;
 }

@@ -5,7 +5,7 @@
 #include <fmt/core.h>
 
 #include <cstdio>
-#include <fstream>
+#include <span>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +13,7 @@
 #include "firmware/hil/hil_mission.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/hil/hil_flight.hpp"
+#include "sim/io/output_file.hpp"
 #include "sim/physics/airframe_loader.hpp"
 
 namespace {
@@ -24,6 +25,7 @@ struct HilOptions {
   std::uint32_t baud = 921600;
   double accept_timeout_s = 60.0;
   int reply_timeout_ms = 2000;
+  double boot_timeout_s = 30.0;
   std::uint64_t seed = 1;
   double duration_s = 120.0;
   std::vector<std::string> failure_switch;
@@ -54,9 +56,11 @@ std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<
 }
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes, const char* option) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw sim::cli::CommandError{2, std::string(option) + " '" + path + "': cannot write"};
-  f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  try {
+    sim::io::write_file(path, std::span<const std::uint8_t>(bytes));
+  } catch (const sim::io::OutputError& e) {
+    throw sim::cli::CommandError{1, std::string(option) + ": " + e.what()};
+  }
 }
 
 void print_flight(const char* what, const sim::hil::RecordedFlight& f) {
@@ -86,6 +90,7 @@ void run_hil(const HilOptions& o) {
   cfg.home = {static_cast<std::int32_t>(std::lround(o.home[0] * 1e7)), static_cast<std::int32_t>(std::lround(o.home[1] * 1e7)),
               static_cast<std::int32_t>(std::lround(sc.home_alt_msl_m * 1e3))};
   cfg.reply_timeout_ms = o.reply_timeout_ms;
+  cfg.first_reply_timeout_ms = static_cast<int>(o.boot_timeout_s * 1000.0);
 
   std::unique_ptr<sim::sitl::CsvLogWriter> log;
   std::unique_ptr<sim::sitl::CsvLogWriter> sitl_log;
@@ -118,30 +123,55 @@ void run_hil(const HilOptions& o) {
   std::vector<std::uint8_t> received;
   sim::hil::HilEndpoint endpoint(port, cfg);
   endpoint.capture(o.capture_sent.empty() ? nullptr : &sent, o.capture_received.empty() ? nullptr : &received);
+  endpoint.set_notice([](const std::string& line) {
+    std::fflush(stdout);
+    fmt::print(stderr, "{}\n", line);
+  });
   sim::hil::RecordedFlight hil;
   try {
     hil = sim::hil::fly_hil(endpoint, sc, airframe, log.get());
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
+  } catch (const sim::io::OutputError& e) {
+    throw sim::cli::CommandError{1, std::string("--log: ") + e.what()};
   }
+  // The captures and the log are written even when the link was lost: they show why.
   if (!o.capture_sent.empty()) write_bytes(o.capture_sent, sent, "--capture-sent");
   if (!o.capture_received.empty()) write_bytes(o.capture_received, received, "--capture-received");
+  try {
+    if (log) log->close();
+  } catch (const sim::io::OutputError& e) {
+    throw sim::cli::CommandError{1, std::string("--log: ") + e.what()};
+  }
 
   print_flight("hil", hil);
   const auto& st = hil.link;
-  fmt::print("hil link: {} steps, {} replies, {} timeouts, {} stale, {} rejected, {} heartbeats, {} texts; "
+  fmt::print("hil link: {} steps, {} replies, {} timeouts, {} stale, {} duplicate, {} rejected, {} heartbeats, "
+             "{} texts ({} not kept, {} bad failure texts), {} unknown values; "
              "parser {} frames, {} crc errors, {} garbage bytes\n",
-             st.steps, st.replies, st.timeouts, st.stale_replies, st.rejected_replies, st.heartbeats, st.statustexts,
+             st.steps, st.replies, st.timeouts, st.stale_replies, st.duplicate_replies, st.rejected_replies,
+             st.heartbeats, st.statustexts, st.texts_dropped, st.bad_failure_texts, st.ignored_values,
              endpoint.parser_stats().frames, endpoint.parser_stats().crc_errors, endpoint.parser_stats().garbage_bytes);
+  if (st.capture_dropped_bytes > 0) {
+    fmt::print("hil capture: {} bytes beyond the {} byte limit per direction not written\n", st.capture_dropped_bytes,
+               cfg.max_capture_bytes);
+  }
   if (!endpoint.perf().empty()) {
     std::string line;
     for (const auto& [name, value] : endpoint.perf()) line += fmt::format(" {}={:.0f}", name, value);
     fmt::print("hil firmware perf ({} values, last of each, firmware counter units):{}\n", st.perf_values, line);
   }
-  if (hil.link_lost) throw sim::cli::CommandError{3, "hil: the firmware stopped answering (link lost)"};
+  if (hil.link_lost) throw sim::cli::CommandError{3, "hil: link lost at step " + std::to_string(st.steps) + ": " +
+                                                         endpoint.loss_text()};
 
   if (o.compare) {
-    const sim::hil::RecordedFlight ref = sim::hil::fly_in_process(sc, airframe, sitl_log.get());
+    sim::hil::RecordedFlight ref;
+    try {
+      ref = sim::hil::fly_in_process(sc, airframe, sitl_log.get());
+      if (sitl_log) sitl_log->close();
+    } catch (const sim::io::OutputError& e) {
+      throw sim::cli::CommandError{1, std::string("--sitl-log: ") + e.what()};
+    }
     print_flight("sitl", ref);
     const sim::hil::FlightComparison c = sim::hil::compare_flights(hil, ref);
     fmt::print("compare: {}\n", c.describe());
@@ -163,7 +193,11 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
       sub.add_option("--accept-timeout", o->accept_timeout_s, "wait this long for the firmware to connect, s")
           ->capture_default_str()->check(CLI::PositiveNumber);
       sub.add_option("--reply-timeout", o->reply_timeout_ms, "wait this long for each actuator reply, ms")
-          ->capture_default_str()->check(CLI::PositiveNumber);
+          ->capture_default_str()->check(CLI::Range(1, 3'600'000));
+      sub.add_option("--boot-timeout", o->boot_timeout_s,
+                     "wait this long for the reply to the first state (the firmware may be booting), s; "
+                     "never shorter than --reply-timeout; no reply = link lost")
+          ->capture_default_str()->check(CLI::Range(0.001, 3600.0));
       sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
       sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
       sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");

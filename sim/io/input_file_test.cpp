@@ -107,7 +107,7 @@ TEST(JsonInput, DuplicateKeysAreRefused) {
 TEST(JsonInput, SyntaxErrorsHaveLineAndColumnAndAShortExcerpt) {
   EXPECT_EQ(json_error("{\n  \"a\": tru\n}"),
             "in.json: not valid JSON: line 2, column 11: syntax error while parsing value - "
-            "invalid literal (at '\"a\": tru?')");
+            "invalid literal (at '\"a\": tru<U+000A>')");
   EXPECT_EQ(json_error(""),
             "in.json: not valid JSON: line 1, column 1: syntax error while parsing value - "
             "unexpected end of input; "

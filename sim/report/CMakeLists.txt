@@ -2,6 +2,6 @@
 # sim_report: the experiment's HTML page and its SVG figures (paths, failure timeline, box plots).
 add_library(sim_report STATIC svg_plot.cpp path_figure.cpp timeline_figure.cpp box_plot_figure.cpp html_report.cpp)
 target_include_directories(sim_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_report PUBLIC sim_dtw PRIVATE fmt::fmt fc_warnings)
+target_link_libraries(sim_report PUBLIC sim_dtw PRIVATE sim_io fmt::fmt fc_warnings)
 
 fc_add_test(svg_plot_test SOURCES svg_plot_test.cpp LIBS sim_report)

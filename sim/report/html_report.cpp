@@ -4,10 +4,11 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
-#include <fstream>
+
 #include <stdexcept>
 #include <vector>
 
+#include "sim/io/output_file.hpp"
 #include "sim/report/box_plot_figure.hpp"
 #include "sim/report/path_figure.hpp"
 #include "sim/report/svg_plot.hpp"
@@ -18,14 +19,7 @@ namespace sim::report {
 namespace {
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error(fmt::format("{}: cannot create", tmp.string()));
-    f << text;
-    if (!f) throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
-  }
-  std::filesystem::rename(tmp, path);
+  io::write_file_atomically(path, text);  // every write and the close checked; sim::io::OutputError
 }
 
 struct Figure {

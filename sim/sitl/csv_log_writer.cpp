@@ -23,17 +23,7 @@ constexpr double kDeg = 57.29577951308232;
 
 }  // namespace
 
-CsvLogWriter::CsvLogWriter(const std::filesystem::path& path) {
-  file_ = std::fopen(path.string().c_str(), "wb");
-  if (file_ == nullptr) {
-    throw std::runtime_error(path.string() + ": cannot open the log for writing: " + std::strerror(errno));
-  }
-  std::fputs(kHeader, file_);
-}
-
-CsvLogWriter::~CsvLogWriter() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+CsvLogWriter::CsvLogWriter(const std::filesystem::path& path) : file_(path) { file_.write(std::string_view(kHeader)); }
 
 void CsvLogWriter::write(const LogRow& r) {
   const TruthState& t = *r.truth;
@@ -60,7 +50,7 @@ void CsvLogWriter::write(const LogRow& r) {
   fmt::format_to(out, "{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:d},{:d},{:d}\n", s.gps_pos_ned.x(),
                  s.gps_pos_ned.y(), s.gps_pos_ned.z(), s.gps_vel_ned.x(), s.gps_vel_ned.y(), s.gps_vel_ned.z(),
                  r.failure_switch ? 1 : 0, r.failure_mask, r.mission_index);
-  std::fwrite(b.data(), 1, b.size(), file_);
+  file_.write(std::string_view(b.data(), b.size()));
   ++rows_;
 }
 

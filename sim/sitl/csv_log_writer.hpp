@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "shared/core/actuator.hpp"
+#include "sim/io/output_file.hpp"
 #include "sim/physics/sensor_suite.hpp"
 #include "sim/physics/truth_state.hpp"
 
@@ -22,19 +23,20 @@ struct LogRow {
 };
 
 /// Writes the CSV log (fixed column set and formatting, so one seed gives byte-identical files).
+/// Every write is checked: a failed one throws sim::io::OutputError (a std::runtime_error) naming
+/// the file; close() reports the last bytes.
 class CsvLogWriter {
  public:
-  /// Opens `path` for writing; throws std::runtime_error naming the file if it cannot.
+  /// Opens `path` for writing; throws sim::io::OutputError naming the file if it cannot.
   explicit CsvLogWriter(const std::filesystem::path& path);
-  ~CsvLogWriter();
-  CsvLogWriter(const CsvLogWriter&) = delete;
-  CsvLogWriter& operator=(const CsvLogWriter&) = delete;
 
   void write(const LogRow& row);
+  /// Flushes and closes; throws sim::io::OutputError if the file did not get every byte.
+  void close() { file_.close(); }
   std::uint64_t rows() const { return rows_; }
 
  private:
-  std::FILE* file_ = nullptr;
+  io::OutputFile file_;
   std::uint64_t rows_ = 0;
 };
 

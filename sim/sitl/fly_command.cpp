@@ -117,8 +117,11 @@ void run_fly(const FlyOptions& o) {
   try {
     sim::sitl::SitlRunner runner(sc, airframe, *autopilot, mission, log.get());
     s = runner.run();
+    if (log) log->close();
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
+  } catch (const sim::io::OutputError& e) {
+    throw sim::cli::CommandError{1, std::string("--log: ") + e.what()};
   }
   fmt::print("flight: seed {} mission {} airframe {} autopilot {}\n", o.seed, o.mission, airframe.name, o.autopilot);
   fmt::print("  end:               {}\n", sim::sitl::to_string(s.end));

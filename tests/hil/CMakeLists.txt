@@ -33,3 +33,8 @@ add_test(NAME hil_qemu_flight
                  ${CMAKE_CURRENT_BINARY_DIR}/qemu ${FC_HIL_QEMU_PORT} 5.0)
 set_tests_properties(hil_qemu_flight PROPERTIES LABELS "hil;qemu;firmware" TIMEOUT 900 SKIP_RETURN_CODE 77
                      ENVIRONMENT "NODE_PATH=${hil_node_path}")
+
+# `fwsim hil` against a client that resets the connection, and one that stays silent.
+add_test(NAME hil_bad_clients
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hil_bad_client_test.sh $<TARGET_FILE:fwsim> ${CMAKE_CURRENT_BINARY_DIR}/bad_clients)
+set_tests_properties(hil_bad_clients PROPERTIES LABELS "hil" TIMEOUT 300)

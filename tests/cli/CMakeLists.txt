@@ -1,0 +1,37 @@
+# SPDX-License-Identifier: MIT
+# fwsim against unwritable outputs and unreadable inputs: a clear error naming the file and a
+# non-zero exit status, never exit 0 with a short file, never an abort.
+if(NOT FC_HOST OR NOT FC_BUILD_TESTS)
+  return()
+endif()
+set(expect bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+file(MAKE_DIRECTORY ${work}/a_directory)
+file(WRITE ${work}/huge_mass.json "{\"name\": \"x\", \"mass_kg\": 1e309}")
+
+# Outputs: /dev/full takes nothing (ENOSPC).
+add_test(NAME fwsim_fly_log_dev_full
+         COMMAND ${expect} 1 "^fwsim: --log: /dev/full: cannot write: No space left on device$"
+                 $<TARGET_FILE:fwsim> fly --duration 10 --log /dev/full)
+add_test(NAME fwsim_fly_stdout_dev_full
+         COMMAND bash -c "$<TARGET_FILE:fwsim> fly --duration 1 > /dev/full 2> ${work}/stdout_full.err; rc=$?; cat ${work}/stdout_full.err; [ $rc -eq 1 ] && grep -q 'standard output: write error' ${work}/stdout_full.err")
+add_test(NAME fwsim_plan_write_dev_full
+         COMMAND ${expect} 2 "/dev/full: cannot write: No space left on device"
+                 $<TARGET_FILE:fwsim> plan write -o /dev/full)
+add_test(NAME fwsim_budget_record_dev_full
+         COMMAND ${expect} 2 "/dev/full: cannot write: No space left on device"
+                 $<TARGET_FILE:fwsim> budget record --duration 2 --failure-on 1 -o /dev/full)
+
+# Inputs: a number beyond the double range, a directory given as a file.
+add_test(NAME fwsim_fly_airframe_out_of_range
+         COMMAND ${expect} 2 "huge_mass.json: mass_kg: number 1e309 is beyond the range of a double"
+                 $<TARGET_FILE:fwsim> fly --airframe ${work}/huge_mass.json)
+add_test(NAME fwsim_fly_airframe_directory
+         COMMAND ${expect} 2 "a_directory: is a directory, not a file"
+                 $<TARGET_FILE:fwsim> fly --airframe ${work}/a_directory)
+add_test(NAME fwsim_failure_table_directory
+         COMMAND ${expect} 2 "a_directory: is a directory, not a file"
+                 $<TARGET_FILE:fwsim> failure --table ${work}/a_directory)
+set_tests_properties(fwsim_fly_log_dev_full fwsim_fly_stdout_dev_full fwsim_plan_write_dev_full
+                     fwsim_budget_record_dev_full fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
+                     fwsim_failure_table_directory PROPERTIES LABELS "unit;cli" TIMEOUT 120)
