@@ -2,10 +2,12 @@
 #include "sim/experiment/ensemble_runner.hpp"
 
 #include <fmt/core.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <deque>
@@ -23,8 +25,10 @@ std::filesystem::path result_path(const std::filesystem::path& flights_dir, cons
 namespace {
 
 /// The worker: one flight, then _exit (never return into the parent's stack or run its atexit).
+/// It dies with its parent (a killed run leaves no workers racing the next one).
 [[noreturn]] void worker(const ExperimentDesign& design, const FlightSpec& f, const ExperimentPlan& plan,
-                         const std::filesystem::path& dir) {
+                         const std::filesystem::path& dir, pid_t parent) {
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(4);  // parent already gone
   int status = 0;
   try {
     fly_flight(design, f, plan, dir);
@@ -53,6 +57,34 @@ FlightResult fault_result(const ExperimentDesign& design, const FlightSpec& f, i
   return r;
 }
 
+/// A stored fault that resume retries: the worker was killed from outside (a user, the OOM
+/// killer, a lost node; the flight itself did nothing wrong). A program fault (SIGSEGV, SIGABRT,
+/// an exit status) stays a fault.
+bool transient_fault(const FlightResult& r) {
+  if (r.outcome != FlightOutcome::Fault) return false;
+  for (int sig : {SIGKILL, SIGTERM, SIGINT, SIGHUP, SIGQUIT}) {
+    if (r.end_reason.starts_with(fmt::format("worker killed by signal {} ", sig))) return true;
+  }
+  return false;
+}
+
+/// Removes temporaries a killed run left in `dir`: NAME.tmp<pid> of a process that no longer
+/// exists, and the ULog temporaries of the flights about to be flown (no one else flies them).
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::deque<FlightSpec>& pending,
+                              const ExperimentDesign& design) {
+  std::error_code ec;
+  for (const FlightSpec& f : pending) std::filesystem::remove(dir / (flight_id(design, f) + ".ulg.tmp"), ec);
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const std::size_t at = name.rfind(".tmp");
+    if (at == std::string::npos || at + 4 >= name.size()) continue;
+    const std::string digits = name.substr(at + 4);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid > 0 && ::kill(pid, 0) != 0 && errno == ESRCH) std::filesystem::remove(it->path(), ec);
+  }
+}
+
 }  // namespace
 
 EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<FlightSpec>& flights,
@@ -62,12 +94,15 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
   c.total = flights.size();
   std::deque<FlightSpec> pending;
   for (const FlightSpec& f : flights) {
-    if (read_result(result_path(flights_dir, flight_id(design, f)))) {
+    const std::optional<FlightResult> r = read_result(result_path(flights_dir, flight_id(design, f)));
+    if (r && !transient_fault(*r)) {
       ++c.resumed;
     } else {
       pending.push_back(f);
     }
   }
+  remove_stale_temporaries(flights_dir, pending, design);
+  const pid_t self = ::getpid();
   ProgressBar bar(c.total);
   if (progress) {
     if (c.resumed > 0) fmt::print(stderr, "resuming: {} of {} flights already complete\n", c.resumed, c.total);
@@ -83,7 +118,7 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
       std::fflush(stderr);
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error(fmt::format("fork: {}", std::strerror(errno)));
-      if (pid == 0) worker(design, f, plan, flights_dir);
+      if (pid == 0) worker(design, f, plan, flights_dir, self);
       running.emplace(pid, f);
     }
     int status = 0;

@@ -51,7 +51,7 @@ cmp -s "$out/flights/rcac1_failure_s1.json" "$work/r1.json" || fail "re-flown fl
   "$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \
     > "$work/run4.txt" 2>&1 &
   parent=$!
-  for _ in $(seq 1 200); do
+  for _ in $(seq 1 1200); do  # up to 60 s: a loaded machine may take long to start the worker
     child=$(pgrep -P "$parent" | head -1 || true)
     [ -n "$child" ] && break
     sleep 0.05
@@ -63,6 +63,31 @@ cmp -s "$out/flights/rcac1_failure_s1.json" "$work/r1.json" || fail "re-flown fl
 grep -q '"outcome": "fault"' "$work/killed/flights/pid_clean_s1.json" || fail "killed worker not recorded as a fault"
 grep -q "signal 9" "$work/killed/flights/pid_clean_s1.json" || fail "fault does not name the signal"
 grep -q "pid,clean,1,0,0,1," "$work/killed/summary.csv" || fail "fault not counted in the summary"
+
+# A worker killed from outside is a transient fault: resume flies it again (and only it).
+"$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \
+  > "$work/run5.txt" 2>&1 || fail "resume after the killed worker failed: $(cat "$work/run5.txt")"
+grep -q "1 flown, 1 resumed" "$work/run5.txt" || fail "resume did not retry the killed flight: $(cat "$work/run5.txt")"
+grep -q '"outcome": "fault"' "$work/killed/flights/pid_clean_s1.json" && fail "the retried flight is still a fault"
+ls "$work/killed/flights" | grep -q "\.tmp" && fail "temporary files left: $(ls "$work/killed/flights")"
+
+# Workers die with their parent: SIGKILL the parent while a worker flies.
+(
+  "$fwsim" experiment --quick --controllers pid --output "$work/orphan" --jobs 1 --no-progress --no-report \
+    > "$work/run6.txt" 2>&1 &
+  parent=$!
+  child=
+  for _ in $(seq 1 1200); do
+    child=$(pgrep -P "$parent" | head -1 || true)
+    [ -n "$child" ] && break
+    sleep 0.05
+  done
+  [ -n "$child" ] || fail "no worker process seen"
+  kill -KILL "$parent"
+  wait "$parent" 2>/dev/null || true
+  for _ in $(seq 1 600); do kill -0 "$child" 2>/dev/null || break; sleep 0.05; done
+  if kill -0 "$child" 2>/dev/null; then kill -KILL "$child"; fail "the worker outlived its parent"; fi
+)
 
 # Bad input: exit status 2 and a message naming the input.
 expect_bad() {
