@@ -57,11 +57,15 @@ float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
   return std::clamp(demand_m_s + groundspeed_undershoot_, v_min, config_.airspeed_max_m_s);
 }
 
-Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s, float yaw_rad) const {
+Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s,
+                                                 const Eigen::Matrix3f& r_nb) const {
   const Eigen::Vector2f gs = s.vel_ned.head<2>();
   if (!airspeed_usable(s)) return gs;
-  const SinCos h = sin_cos(yaw_rad);
-  const Eigen::Vector2f air(s.airspeed_ias * h.cos, s.airspeed_ias * h.sin);
+  // (cos yaw, sin yaw) is the nose's horizontal direction: no atan2 / sin / cos needed.
+  const Eigen::Vector2f nose(r_nb(0, 0), r_nb(1, 0));
+  const float n = nose.norm();
+  if (n < 1.0e-3F) return gs;  // nose vertical: heading undefined
+  const Eigen::Vector2f air = nose * (s.airspeed_ias / n);
   // angle(air, gs) > 90 deg  <=>  air . gs < 0
   if (air.dot(gs) < 0.0F || gs.norm() < kNavGroundSpeedMin) return air;
   return gs;
@@ -147,7 +151,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
   out_.reset_integrals = false;
 
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
-  const Eigen::Vector2f vel = nav_velocity(s, yaw_rad);
+  const Eigen::Vector2f vel = nav_velocity(s, r_nb);
   const float alt = -s.pos_ned.z();
   if (alt < config_.takeoff_nav_alt_m) {
     l1_.navigate_level_flight(launch_heading_rad_, dt_s);  // too low to bank
@@ -190,12 +194,11 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
 }
 
 void PositionController::control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                          float pitch_rad, float yaw_rad,
-                                          const PositionSetpoint& prev,
+                                          float pitch_rad, const PositionSetpoint& prev,
                                           const PositionSetpoint& curr, float dt_s) {
   out_.reset_integrals = false;
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
-  const Eigen::Vector2f vel = nav_velocity(s, yaw_rad);
+  const Eigen::Vector2f vel = nav_velocity(s, r_nb);
   if (curr.type == SetpointType::Loiter) {
     l1_.navigate_loiter(curr.ne, pos, curr.loiter_radius_m, curr.loiter_direction, vel, dt_s);
   } else {
@@ -231,12 +234,11 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
   const SetpointPair& sp =
       launch_.launched() ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
                          : mission_.setpoints();
-  const float yaw = att.yaw_rad();
   const bool was_circle_mode = l1_.circle_mode();
   if (sp.current.type == SetpointType::Takeoff) {
-    control_takeoff(state, r_nb, att.pitch_rad, yaw, sp.previous, sp.current, dt_s);
+    control_takeoff(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
   } else {
-    control_position(state, r_nb, att.pitch_rad, yaw, sp.previous, sp.current, dt_s);
+    control_position(state, r_nb, att.pitch_rad, sp.previous, sp.current, dt_s);
   }
   // PX4: just kicked out of the loiter circle, reset the roll integrator.
   out_.reset_roll_integral = was_circle_mode && !l1_.circle_mode();

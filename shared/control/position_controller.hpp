@@ -112,7 +112,7 @@ class PositionController {
                                      const Eigen::Matrix3f& r_nb);
   /// Velocity L1 navigates on: ground velocity, or PX4's airspeed-along-heading vector when the
   /// ground speed is under 3 m/s or more than 90 deg off the heading (wind above airspeed).
-  Eigen::Vector2f nav_velocity(const VehicleState& s, float yaw_rad) const;
+  Eigen::Vector2f nav_velocity(const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
   TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
   void run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
                 const TecsDemand& demand, float dt_s);
@@ -120,8 +120,7 @@ class PositionController {
                        float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
                        float dt_s);
   void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
-                        float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
-                        float dt_s);
+                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
 
   PositionControllerConfig config_;
   L1Controller l1_;
