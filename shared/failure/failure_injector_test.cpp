@@ -144,6 +144,7 @@ TEST(FailureInjectorEffects, RandomStuckUniformWithinTheFractionOfTravel) {
     const double expected = static_cast<double>(static_cast<std::int32_t>(u)) / 2147483648.0 * 0.5;
     EXPECT_NEAR(at[Actuator::AilL], expected, 1e-7);
     EXPECT_EQ(inj.apply(kB, fc::bit_of(Actuator::AilL))[Actuator::AilL], at[Actuator::AilL]);
+    EXPECT_EQ(inj.apply(kB, 0)[Actuator::AilL], kB[Actuator::AilL]) << "released at ground";
     lo = std::min(lo, at[Actuator::AilL]);
     hi = std::max(hi, at[Actuator::AilL]);
   }

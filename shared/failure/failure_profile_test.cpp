@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 #include <vector>
@@ -100,7 +101,13 @@ TEST(FailureProfile, SameStateTimelineWhateverTheEffects) {
     const std::vector<std::uint8_t> ref =
         timeline(config_of(*fc::find_failure_profile("lock"), seed));
     ASSERT_EQ(ref.size(), 179U);  // steps at 1 .. 179 s
-    EXPECT_EQ(timeline(config_of(*fc::find_failure_profile("physical"), seed)), ref) << seed;
+    // physical steps at its own rate: the same states step for step as lock at that rate.
+    const fc::FailureConfig physical = config_of(*fc::find_failure_profile("physical"), seed);
+    fc::FailureConfig lock_at_rate = config_of(*fc::find_failure_profile("lock"), seed);
+    lock_at_rate.step_period_us = physical.step_period_us;
+    EXPECT_EQ(timeline(physical), timeline(lock_at_rate)) << seed;
+    const std::vector<std::uint8_t> slow = timeline(physical);
+    EXPECT_TRUE(std::equal(slow.begin(), slow.end(), ref.begin())) << "a prefix of the 1 Hz run";
     for (const fc::FailureEffectDef& d : fc::kFailureEffectDefs) {
       fc::FailureConfig c = config_of(*fc::find_failure_profile("lock"), seed);
       c.effect.fill(d.effect);
