@@ -77,8 +77,8 @@ TEST(ControllerFlight, EachControllerFliesTheRectangleCleanWithoutCrashing) {
 }
 
 TEST(ControllerFlight, SameFailureSequenceForEveryControllerAndEveryActuatorFails) {
-  // Five minutes under the failure stream on the rectangle (flown in laps): the chain steps ~240
-  // times, which visits every single-actuator state (each has stationary weight > 2%).
+  // Five minutes under the failure stream on the rectangle (flown in laps): the chain steps ~120
+  // times (0.5 Hz), which visits every single-actuator state (each has stationary weight > 2%).
   const auto mission = sim::sitl::mission_by_name("rect10");
   std::vector<std::vector<std::uint8_t>> sequences;
   for (const Controller& c : kControllers) {
