@@ -22,7 +22,8 @@ namespace fw {
 
 /// The flight application: one task graph, the same on every board and in SITL.
 ///   state -> position control (L1 + TECS + mission, 50 Hz) -> attitude control (angle P -> rate
-///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs.
+///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs
+///   (with FW_AF_INJECT = 1 the injector acts on the control channels just before the mixer).
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
 /// latest state and RC frame, and sends the returned commands to the outputs.
 /// Statically allocatable: no heap, nothing torn down.

@@ -38,7 +38,8 @@ class FailureSystem {
 
   /// `rc_pulse_us`: all RC channels, index 0 = channel 1 (0 = absent). The switch is on when the
   /// configured channel exists and its pulse is above the threshold; RC loss therefore means off.
-  /// tick() = decide() then inject().
+  /// tick() = decide() then inject(): the actuator injection point only (the channel point needs
+  /// inject_channels() between them).
   ActuatorCommands tick(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us,
                         const ActuatorCommands& commanded);
   /// The same with the switch given directly (SITL scenarios set switch times).
