@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "firmware/app/app_config.hpp"
 #include "sim/cli/command_registry.hpp"
@@ -38,7 +39,11 @@ std::string check_param_value(std::span<const fc::ParamDef> defs, std::string_vi
   if (d == nullptr) return "unknown parameter (see `fwsim params`)";
   if (!std::isfinite(value)) return "not a finite number";
   const std::string unit = d->unit.empty() ? std::string() : " " + std::string(d->unit);
-  if (value < static_cast<double>(d->min) || value > static_cast<double>(d->max)) {
+  // The store holds floats: compare the float the value becomes (so "0.1" meets a bound of 0.1F),
+  // but only once it fits a float at all (1e50 does not).
+  const bool fits = std::fabs(value) <= static_cast<double>(std::numeric_limits<float>::max());
+  const float as_float = fits ? static_cast<float>(value) : 0.0F;
+  if (!fits || as_float < d->min || as_float > d->max) {
     return fmt::format("{} out of range [{}, {}]{}", format_param_value(*d, value),
                        format_param_value(*d, static_cast<double>(d->min)),
                        format_param_value(*d, static_cast<double>(d->max)), unit);
