@@ -117,4 +117,7 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q -- "--seed -1: must be >= 0" "$work/bad.txt" || fail "fly --seed -1: $(cat "$work/bad.txt")"
+# fly flies the experiment's plans.
+"$fwsim" fly --plan hilbert --duration 20 > "$work/fly.txt" || fail "fly --plan hilbert failed"
+grep -q "plan hilbert" "$work/fly.txt" || fail "fly --plan hilbert: $(cat "$work/fly.txt")"
 echo "quick experiment: outputs, resume, fault recording and bad input all as expected"
