@@ -103,6 +103,11 @@ expect_bad "'melt': unknown profile (known: lock)" --quick --failure-profile mel
 grep -q "FW_RR_P = 0.06" "$work/quick.toml" || fail "--print-design lacks the --param: $(cat "$work/quick.toml")"
 "$fwsim" experiment --design "$work/quick.toml" --print-design > "$work/quick2.toml"
 cmp -s "$work/quick.toml" "$work/quick2.toml" || fail "--print-design does not round-trip"
+# The shipped example design reads and round-trips.
+example="$(dirname "$0")/../../sim/experiment/designs/example.toml"
+"$fwsim" experiment --design "$example" --print-design > "$work/example.toml" || fail "the example design is rejected"
+"$fwsim" experiment --design "$work/example.toml" --print-design | cmp -s - "$work/example.toml" ||
+  fail "the example design does not round-trip"
 echo 'seeds = 1
 bogus = 2' > "$work/bad.toml"
 expect_bad "bad.toml: bogus: unknown key" --design "$work/bad.toml" --output "$work/bad4"
