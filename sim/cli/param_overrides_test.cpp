@@ -37,7 +37,8 @@ TEST(ParamOverrides, ParsesAndChecks) {
   // The bounds are floats (0.1F is a little above 0.1): the value as a float meets them.
   EXPECT_EQ(cli::parse_param(fw::kParamTable, "FW_R_TC=0.1", "--param").value, 0.1F);
   EXPECT_EQ(cli::parse_param(fw::kParamTable, "FW_R_TC=2.9", "--param").value, 2.9F);
-  EXPECT_EQ(error_of("FW_R_TC=0.0999"), "--param 'FW_R_TC=0.0999': 0.0999 out of range [0.1, 2.9] s");
+  EXPECT_EQ(error_of("FW_R_TC=0.0999"),
+            "--param 'FW_R_TC=0.0999': 0.0999 out of range [0.1, 2.9] s");
 }
 
 TEST(ParamOverrides, OutOfRangeIsNotCalledNotANumber) {

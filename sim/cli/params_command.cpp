@@ -52,17 +52,16 @@ void run(const Options& o) {
   fmt::print("{} parameters\n", store.defs().size());
 }
 
-const CommandRegistrar kRegistrar{{"params", "Print the parameter table (PX4 names and defaults)",
-                                   [](CLI::App& sub) {
-                                     auto o = std::make_shared<Options>();
-                                     sub.add_option("--param", o->set,
-                                                    "flight application parameter NAME=VALUE (repeatable; "
-                                                    "checked as `fwsim fly` and `fwsim experiment` check it)");
-                                     sub.add_option("--filter", o->filter,
-                                                    "Only names containing this text");
-                                     sub.add_flag("--json", o->json, "JSON output");
-                                     sub.callback([o] { run(*o); });
-                                   }}};
+const CommandRegistrar kRegistrar{
+    {"params", "Print the parameter table (PX4 names and defaults)", [](CLI::App& sub) {
+       auto o = std::make_shared<Options>();
+       sub.add_option("--param", o->set,
+                      "flight application parameter NAME=VALUE (repeatable; "
+                      "checked as `fwsim fly` and `fwsim experiment` check it)");
+       sub.add_option("--filter", o->filter, "Only names containing this text");
+       sub.add_flag("--json", o->json, "JSON output");
+       sub.callback([o] { run(*o); });
+     }}};
 
 }  // namespace
 }  // namespace sim::cli

@@ -14,9 +14,9 @@
 #include "sim/experiment/experiment_plan.hpp"
 #include "sim/physics/airframe_loader.hpp"
 #include "sim/sitl/basic_autopilot.hpp"
+#include "sim/sitl/environment_limits.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "sim/sitl/missions.hpp"
-#include "sim/sitl/environment_limits.hpp"
 #include "sim/sitl/sitl_runner.hpp"
 
 namespace {
@@ -37,7 +37,8 @@ struct FlyOptions {
   std::vector<std::string> params;
 };
 
-std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<std::string>& specs) {
+std::vector<hal::host::ScriptedRcInput::Window> parse_windows(
+    const std::vector<std::string>& specs) {
   std::vector<hal::host::ScriptedRcInput::Window> out;
   for (const std::string& s : specs) {
     const auto colon = s.find(':');
@@ -52,7 +53,8 @@ std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<
       off = std::stod(rest, &used);
       if (used != rest.size()) throw std::invalid_argument("trailing");
     } catch (const std::exception&) {
-      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': expected ON_S:OFF_S, e.g. 60:120"};
+      throw sim::cli::CommandError{
+          2, "--failure-switch '" + s + "': expected ON_S:OFF_S, e.g. 60:120"};
     }
     if (!(on >= 0.0 && off > on)) {
       throw sim::cli::CommandError{2, "--failure-switch '" + s + "': need 0 <= ON_S < OFF_S"};
@@ -64,14 +66,17 @@ std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<
 
 void run_fly(const FlyOptions& o) {
   if (o.seed < 0) throw sim::cli::CommandError{2, fmt::format("--seed {}: must be >= 0", o.seed)};
-  if (!(std::isfinite(o.turbulence) && o.turbulence >= 0.0 && o.turbulence <= sim::sitl::kMaxTurbulenceW20_m_s)) {
-    throw sim::cli::CommandError{2, fmt::format("--turbulence {}: W20 must be in [0, {}] m/s (severe)", o.turbulence,
-                                                sim::sitl::kMaxTurbulenceW20_m_s)};
+  if (!(std::isfinite(o.turbulence) && o.turbulence >= 0.0 &&
+        o.turbulence <= sim::sitl::kMaxTurbulenceW20_m_s)) {
+    throw sim::cli::CommandError{
+        2, fmt::format("--turbulence {}: W20 must be in [0, {}] m/s (severe)", o.turbulence,
+                       sim::sitl::kMaxTurbulenceW20_m_s)};
   }
   if (!(std::isfinite(o.wind[0]) && std::isfinite(o.wind[1]) && std::isfinite(o.wind[2]) &&
         std::hypot(o.wind[0], o.wind[1], o.wind[2]) <= sim::sitl::kMaxWind_m_s)) {
-    throw sim::cli::CommandError{2, fmt::format("--wind {} {} {}: the speed must be at most {} m/s (FW_AIRSPD_MAX)",
-                                                o.wind[0], o.wind[1], o.wind[2], sim::sitl::kMaxWind_m_s)};
+    throw sim::cli::CommandError{
+        2, fmt::format("--wind {} {} {}: the speed must be at most {} m/s (FW_AIRSPD_MAX)",
+                       o.wind[0], o.wind[1], o.wind[2], sim::sitl::kMaxWind_m_s)};
   }
   // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file.
   std::vector<fc::MissionItem> mission;
@@ -112,7 +117,8 @@ void run_fly(const FlyOptions& o) {
   }
   std::unique_ptr<sim::sitl::Autopilot> autopilot;
   if (o.autopilot == "app") {
-    // The firmware's flight application with PX4 v1.10 defaults, the SITL overrides, then the user's.
+    // The firmware's flight application with PX4 v1.10 defaults, the SITL overrides, then the
+    // user's.
     fc::ParamStore params{fw::kParamTable};
     params.set_all(sim::sitl::sitl_param_overrides());  // the table's own values: cannot fail
     sim::cli::apply_overrides(params, o.params);
@@ -122,7 +128,9 @@ void run_fly(const FlyOptions& o) {
       throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
   } else if (o.autopilot == "basic") {
-    if (!o.params.empty()) throw sim::cli::CommandError{2, "--param: only the flight application (--autopilot app) has parameters"};
+    if (!o.params.empty())
+      throw sim::cli::CommandError{
+          2, "--param: only the flight application (--autopilot app) has parameters"};
     auto basic = std::make_unique<sim::sitl::BasicAutopilot>(mission);
     if (sc.launch == sim::sitl::LaunchMode::InAir) basic->start_airborne();
     autopilot = std::move(basic);
@@ -136,18 +144,20 @@ void run_fly(const FlyOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
   }
-  fmt::print("flight: seed {} plan {} airframe {} autopilot {}\n", o.seed, o.plan, airframe.name, o.autopilot);
+  fmt::print("flight: seed {} plan {} airframe {} autopilot {}\n", o.seed, o.plan, airframe.name,
+             o.autopilot);
   fmt::print("  end:               {}\n", sim::sitl::to_string(s.end));
   fmt::print("  duration:          {:.1f} s\n", s.duration_s);
   fmt::print("  distance:          {:.1f} m\n", s.distance_m);
   fmt::print("  max cross-track:   {:.1f} m\n", s.max_cross_track_m);
   fmt::print("  max altitude:      {:.1f} m\n", s.max_alt_m);
-  fmt::print("  mission:           at item index {} of {} items{}\n", s.mission_index, mission.size(),
-             s.mission_finished ? " (finished)" : "");
+  fmt::print("  mission:           at item index {} of {} items{}\n", s.mission_index,
+             mission.size(), s.mission_finished ? " (finished)" : "");
   fmt::print("  crash:             {}\n", s.crashed ? "yes" : "no");
   fmt::print("  physics faults:    {}\n", s.faults);
   if (log) fmt::print("  log:               {} ({} rows)\n", o.log, log->rows());
-  if (s.end == sim::sitl::FlightEnd::Fault) throw sim::cli::CommandError{3, "flight ended on a physics fault"};
+  if (s.end == sim::sitl::FlightEnd::Fault)
+    throw sim::cli::CommandError{3, "flight ended on a physics fault"};
 }
 
 const sim::cli::CommandRegistrar kFly{sim::cli::Command{
@@ -155,23 +165,32 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
     [](CLI::App& sub) {
       auto o = std::make_shared<FlyOptions>();
       sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise, >= 0");
-      sub.add_option("--plan", o->plan, "hilbert | rect | rect10 | square | line | FILE.plan (QGroundControl)")
+      sub.add_option("--plan", o->plan,
+                     "hilbert | rect | rect10 | square | line | FILE.plan (QGroundControl)")
           ->capture_default_str();
-      sub.add_option("--autopilot", o->autopilot, "app (the firmware's flight application) | basic (sim reference)")
+      sub.add_option("--autopilot", o->autopilot,
+                     "app (the firmware's flight application) | basic (sim reference)")
           ->capture_default_str();
       sub.add_option("--param", o->params, "flight application parameter NAME=VALUE (repeatable)");
       sub.add_option("--log", o->log, "CSV log file to write");
-      sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
-      sub.add_option("--wind", o->wind, fmt::format("steady wind N E D, m/s (air velocity; speed at most {:g})",
-                                                    sim::sitl::kMaxWind_m_s))
+      sub.add_option("--duration", o->duration_s, "longest flight, s")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--wind", o->wind,
+                     fmt::format("steady wind N E D, m/s (air velocity; speed at most {:g})",
+                                 sim::sitl::kMaxWind_m_s))
           ->expected(3);
-      sub.add_option("--turbulence", o->turbulence,
-                     fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
+      sub.add_option(
+          "--turbulence", o->turbulence,
+          fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
-      sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");
+      sub.add_option("--failure-switch", o->failure_switch,
+                     "RC ch 8 on between ON_S:OFF_S (repeatable)");
       sub.add_option("--launch", o->launch, "catapult | air")->capture_default_str();
-      sub.add_option("--airframe", o->airframe, "airframe JSON file (default: built-in PX4 v1.10 plane)");
-      sub.add_option("--physics-rate", o->physics_rate_hz, "physics steps per second")->capture_default_str();
+      sub.add_option("--airframe", o->airframe,
+                     "airframe JSON file (default: built-in PX4 v1.10 plane)");
+      sub.add_option("--physics-rate", o->physics_rate_hz, "physics steps per second")
+          ->capture_default_str();
       sub.callback([o] { run_fly(*o); });
     }}};
 
