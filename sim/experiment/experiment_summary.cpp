@@ -406,7 +406,20 @@ std::string summary_csv(const ExperimentSummary& s) {
                  "dtw_norm_mean_m,dtw_norm_sd_m,dtw_norm_q1_m,dtw_norm_median_m,dtw_norm_q3_m");
   for (std::size_t m = 2; m < kMetrics.size(); ++m)
     fmt::format_to(out, ",{0}_mean,{0}_median", kMetrics[m].key);
-  fmt::format_to(out, "\n");
+  fmt::format_to(out, ",dtw_minus_clean,dtw_minus_reference\n");
+  // The paired DTW finding of a configuration in words ("" when it is not compared that way).
+  auto finding = [&](const ConfigSummary& c, std::string_view kind) {
+    for (const PairedComparison& p : s.paired) {
+      if (p.kind != kind || p.metric != "dtw_m" || p.controller != c.controller ||
+          p.condition != c.condition)
+        continue;
+      return fmt::format(
+          "\"mean {:+.1f} m over {} seeds, 95% CI {:+.1f} .. {:+.1f} m, Wilcoxon p = {:.3g}, {}\"",
+          p.mean, p.differences.size(), p.ci95.lo, p.ci95.hi, p.wilcoxon.p_value,
+          p.significant ? "significant" : "not significant");
+    }
+    return std::string();
+  };
   auto row = [&](const std::string& ctrl, std::string_view cond, std::size_t n,
                  std::size_t completed, std::size_t crashes, std::size_t faults,
                  const SampleSummary& d, const SampleSummary& dn) {
@@ -420,12 +433,13 @@ std::string summary_csv(const ExperimentSummary& s) {
     for (std::size_t m = 2; m < kMetrics.size(); ++m) {
       fmt::format_to(out, ",{},{}", csv_num(c.metrics[m].mean), csv_num(c.metrics[m].median));
     }
-    fmt::format_to(out, "\n");
+    fmt::format_to(out, ",{},{}\n", finding(c, "failure - clean"),
+                   finding(c, "controller - reference"));
   }
   for (const BaselineSummary& bl : s.baselines) {
     row(bl.controller, "clean self-similarity", bl.pairs, bl.pairs, 0, 0, bl.dtw_m, bl.dtw_norm_m);
     for (std::size_t m = 2; m < kMetrics.size(); ++m) fmt::format_to(out, ",,");
-    fmt::format_to(out, "\n");
+    fmt::format_to(out, ",,\n");
   }
   return fmt::to_string(b);
 }

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fmt/core.h>
 #include <cmath>
 #include <fstream>
-#include <fmt/core.h>
 
 #include "sim/experiment/ensemble_runner.hpp"
 
@@ -172,12 +172,18 @@ TEST(ExperimentSummary, PairedDifferencesRankingAndCrashes) {
   // rcac1: clean 100 s + 5; in failure seed 2 crashes at 300 s in state 4 with AIL_L + ELE failed.
   for (std::uint64_t s = 1; s <= 5; ++s) {
     const double base = 100.0 * static_cast<double>(s);
-    put(tmp.path, result(fmt::format("pid_clean_s{}", s), C::Clean, s, O::Completed, base, 1.0), {{0, 0}});
-    put(tmp.path, result(fmt::format("pid_failure_s{}", s), C::Failure, s, O::Completed, base + 10.0 * s, 1.0), {{0, 0}});
-    ex::FlightResult c = result(fmt::format("rcac1_clean_s{}", s), C::Clean, s, O::Completed, base + 5.0, 1.0);
+    put(tmp.path, result(fmt::format("pid_clean_s{}", s), C::Clean, s, O::Completed, base, 1.0),
+        {{0, 0}});
+    put(tmp.path,
+        result(fmt::format("pid_failure_s{}", s), C::Failure, s, O::Completed, base + 10.0 * s,
+               1.0),
+        {{0, 0}});
+    ex::FlightResult c =
+        result(fmt::format("rcac1_clean_s{}", s), C::Clean, s, O::Completed, base + 5.0, 1.0);
     c.controller = "rcac1";
     put(tmp.path, c, {{0, 0}});
-    ex::FlightResult f = result(fmt::format("rcac1_failure_s{}", s), C::Failure, s, O::Completed, base + 1.0, 1.0);
+    ex::FlightResult f =
+        result(fmt::format("rcac1_failure_s{}", s), C::Failure, s, O::Completed, base + 1.0, 1.0);
     f.controller = "rcac1";
     if (s == 2) {
       f.outcome = O::Crash;
@@ -212,7 +218,8 @@ TEST(ExperimentSummary, PairedDifferencesRankingAndCrashes) {
   const ex::PairedComparison& rc = find("controller - reference", "rcac1 in clean");
   EXPECT_EQ(rc.b, "pid in clean");
   EXPECT_DOUBLE_EQ(rc.mean, 5.0);
-  // Ranking in failure: pid (0 crashes) before rcac1 (1 crash) although rcac1's median DTW is lower.
+  // Ranking in failure: pid (0 crashes) before rcac1 (1 crash) although rcac1's median DTW is
+  // lower.
   ASSERT_EQ(s.ranking.size(), 2U);
   EXPECT_EQ(s.ranking[1].condition, "failure");
   EXPECT_EQ(s.ranking[1].order[0].controller, "pid");
@@ -225,20 +232,28 @@ TEST(ExperimentSummary, PairedDifferencesRankingAndCrashes) {
   EXPECT_EQ(j.at("crashes")[0].at("failed"), "AIL_L+ELE");
   EXPECT_EQ(j.at("crashes")[0].at("failure_state"), 4);
   EXPECT_EQ(j.at("crashes")[0].at("t_s"), 300.0);
-  EXPECT_NE(ex::summary_table(s).find("crash: rcac1_failure_s2 at 300.0 s, failure state 4 (failed: AIL_L+ELE)"),
+  EXPECT_NE(ex::summary_table(s).find(
+                "crash: rcac1_failure_s2 at 300.0 s, failure state 4 (failed: AIL_L+ELE)"),
             std::string::npos);
   EXPECT_TRUE(s.switch_never_on.empty());
+  // summary.csv says it in words on the configuration's row.
+  EXPECT_NE(ex::summary_csv(s).find("\"mean +30.0 m over 5 seeds, 95% CI"), std::string::npos)
+      << ex::summary_csv(s);
+  EXPECT_NE(ex::summary_csv(s).find("Wilcoxon p = 0.0625, not significant\""), std::string::npos);
 }
 
 TEST(ExperimentSummary, WarnsWhenTheMissionEndsBeforeTheSwitch) {
   TempDir tmp;
   ex::ExperimentDesign d = two_seed_pid();
   d.seed_count = 1;
-  ex::FlightResult f = result("pid_failure_s1", C::Failure, 1, ex::FlightOutcome::Completed, 1.0, 1.0);
+  ex::FlightResult f =
+      result("pid_failure_s1", C::Failure, 1, ex::FlightOutcome::Completed, 1.0, 1.0);
   f.duration_s = d.failure_on_s - 1.0;
   put(tmp.path, f, {{0, 0}});
-  put(tmp.path, result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Completed, 1.0, 1.0), {{0, 0}});
+  put(tmp.path, result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Completed, 1.0, 1.0),
+      {{0, 0}});
   const ex::ExperimentSummary s = ex::summarize_experiment(d, tmp.path);
   EXPECT_EQ(s.switch_never_on, (std::vector<std::string>{"pid_failure_s1"}));
-  EXPECT_NE(ex::summary_table(s).find("ended before the failure switch came on"), std::string::npos);
+  EXPECT_NE(ex::summary_table(s).find("ended before the failure switch came on"),
+            std::string::npos);
 }
