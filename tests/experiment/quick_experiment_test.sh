@@ -128,6 +128,11 @@ expect_bad "'melt': unknown profile (known: physical, lock, paper2023)" --quick 
 grep -q "FW_RR_P = 0.06" "$work/quick.toml" || fail "--print-design lacks the --param: $(cat "$work/quick.toml")"
 "$fwsim" experiment --design "$work/quick.toml" --print-design > "$work/quick2.toml"
 cmp -s "$work/quick.toml" "$work/quick2.toml" || fail "--print-design does not round-trip"
+# The shipped example design reads and round-trips.
+example="$(dirname "$0")/../../sim/experiment/designs/example.toml"
+"$fwsim" experiment --design "$example" --print-design > "$work/example.toml" || fail "the example design is rejected"
+"$fwsim" experiment --design "$work/example.toml" --print-design | cmp -s - "$work/example.toml" ||
+  fail "the example design does not round-trip"
 echo 'seeds = 1
 bogus = 2' > "$work/bad.toml"
 expect_bad "bad.toml: bogus: unknown key" --design "$work/bad.toml" --output "$work/bad4"
@@ -142,4 +147,7 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q -- "--seed -1: must be >= 0" "$work/bad.txt" || fail "fly --seed -1: $(cat "$work/bad.txt")"
+# fly flies the experiment's plans.
+"$fwsim" fly --plan hilbert --duration 20 > "$work/fly.txt" || fail "fly --plan hilbert failed"
+grep -q "plan hilbert" "$work/fly.txt" || fail "fly --plan hilbert: $(cat "$work/fly.txt")"
 echo "quick experiment: outputs, resume, fault recording and bad input all as expected"
