@@ -80,21 +80,11 @@ HilRun fly_through_link() {
   return run;
 }
 
-/// The firmware's frames with the perf values zeroed: the parser's per-byte cost depends on how
-/// the host's scheduler split the simulator's writes into polls, so those values differ between
-/// runs; everything else (names, times, sequence numbers) must not.
-std::vector<fc::mavlink::Frame> frames_without_perf_values(const std::vector<std::uint8_t>& bytes) {
-  namespace mav = fc::mavlink;
-  std::vector<mav::Frame> frames;
-  mav::Parser parser;
-  parser.push(std::span<const std::uint8_t>(bytes), [&](const mav::Frame& f) {
-    mav::Frame g = f;
-    if (const auto v = mav::decode<mav::NamedValueFloat>(f)) {
-      const std::string name(v->name.data(), std::find(v->name.begin(), v->name.end(), '\0'));
-      if (name.ends_with("_max") || name.ends_with("_avg")) std::fill_n(g.payload.begin() + 4, 4, 0);  // value
-    }
-    frames.push_back(g);
-  });
+/// The firmware's frames, in order (to name the first difference between two runs).
+std::vector<fc::mavlink::Frame> frames_of(const std::vector<std::uint8_t>& bytes) {
+  std::vector<fc::mavlink::Frame> frames;
+  fc::mavlink::Parser parser;
+  parser.push(std::span<const std::uint8_t>(bytes), [&](const fc::mavlink::Frame& f) { frames.push_back(f); });
   return frames;
 }
 
@@ -175,9 +165,10 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
   for (std::size_t i = 0; i < a.flight.track.size(); ++i) {
     ASSERT_EQ(a.flight.track[i].pos_ned, b.flight.track[i].pos_ned) << "tick " << i;
   }
-  // The firmware sent the very same frames (perf values aside: they time the host).
-  const std::vector<fc::mavlink::Frame> fa = frames_without_perf_values(a.received);
-  const std::vector<fc::mavlink::Frame> fb = frames_without_perf_values(b.received);
+  // The firmware sent the very same frames, perf values included: the board's clock and cost
+  // counter count readings, and its port waits for the simulator, so nothing times the host.
+  const std::vector<fc::mavlink::Frame> fa = frames_of(a.received);
+  const std::vector<fc::mavlink::Frame> fb = frames_of(b.received);
   EXPECT_EQ(a.board_waits_expired, 0U);
   EXPECT_EQ(b.board_waits_expired, 0U);
   EXPECT_EQ(a.firmware.loops, b.firmware.loops);  // the board clock saw the same periods
@@ -188,6 +179,11 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
     ASSERT_EQ(fa[i].payload_length, fb[i].payload_length) << "frame " << i;
     ASSERT_EQ(fa[i].payload, fb[i].payload) << "frame " << i;
   }
+  EXPECT_EQ(a.received, b.received);
+  EXPECT_EQ(a.sent, b.sent);
+  std::printf("firmware frames: %zu and %zu, %zu and %zu bytes; loops %llu and %llu\n", fa.size(), fb.size(),
+              a.received.size(), b.received.size(), static_cast<unsigned long long>(a.firmware.loops),
+              static_cast<unsigned long long>(b.firmware.loops));
 }
 
 }  // namespace
