@@ -2,7 +2,7 @@
 # sim_experiment: the ensemble (design, worker processes, per-flight logs and results, summary,
 # report) behind `fwsim experiment` and `fwsim merge`.
 add_library(sim_experiment STATIC controller_spec.cpp experiment_design.cpp flight_result.cpp flight_runner.cpp
-                                  progress_bar.cpp ensemble_runner.cpp experiment_summary.cpp experiment_plan.cpp
+                                  progress_bar.cpp ensemble_runner.cpp flight_integrity.cpp experiment_summary.cpp experiment_plan.cpp
                                   experiment_report.cpp experiment_output.cpp)
 target_include_directories(sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_experiment PUBLIC sim_sitl sim_dtw sim_plan sim_report fc_plan fc_ulog fw_app

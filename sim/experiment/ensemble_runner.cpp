@@ -14,6 +14,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "sim/experiment/flight_integrity.hpp"
 #include "sim/experiment/progress_bar.hpp"
 
 namespace sim::experiment {
@@ -93,11 +94,19 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
   EnsembleCounts c;
   c.total = flights.size();
   std::deque<FlightSpec> pending;
+  const std::uint64_t design_fnv = design_hash(design);
   for (const FlightSpec& f : flights) {
-    const std::optional<FlightResult> r = read_result(result_path(flights_dir, flight_id(design, f)));
-    if (r && !transient_fault(*r)) {
+    const std::string id = flight_id(design, f);
+    const std::optional<FlightResult> r = read_result(result_path(flights_dir, id));
+    std::optional<std::string> bad;
+    if (r) {
+      bad = integrity_problem(flights_dir, id, design_fnv);
+      if (!bad && (r->id != id || r->seed != f.seed || r->condition != f.condition)) bad = "the result names another flight";
+    }
+    if (r && !bad && !transient_fault(*r)) {
       ++c.resumed;
     } else {
+      if (r && bad && progress) fmt::print(stderr, "resume: flight {}: {}; flying it again\n", id, *bad);
       pending.push_back(f);
     }
   }
@@ -139,6 +148,7 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
       std::error_code ec;
       std::filesystem::remove(flights_dir / (id + ".ulg.tmp"), ec);
     }
+    record_integrity(flights_dir, id, design_fnv);  // the files as the worker left them
     ++c.flown;
     if (r->outcome == FlightOutcome::Crash) ++c.crashes;
     if (r->outcome == FlightOutcome::Fault) ++c.faults;

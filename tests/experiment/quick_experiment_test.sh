@@ -46,6 +46,16 @@ rm "$out/flights/rcac1_failure_s1.json"
 grep -q "1 flown, 5 resumed" "$work/run3.txt" || fail "resume did not re-fly the incomplete flight"
 cmp -s "$out/flights/rcac1_failure_s1.json" "$work/r1.json" || fail "re-flown flight differs (not deterministic)"
 
+# A result whose track was truncated (or whose log, design or .plan changed) is not trusted:
+# flights/<id>.sum disagrees, resume flies it again, and the summary is the same.
+cp "$out/flights/pid_clean_s1.csv" "$work/t1.csv"
+head -c 100 "$work/t1.csv" > "$out/flights/pid_clean_s1.csv"
+"$fwsim" experiment --quick --output "$out" --no-report > "$work/run3b.txt" 2> "$work/run3b.err"
+grep -q "1 flown, 5 resumed" "$work/run3b.txt" || fail "resume trusted a truncated track: $(cat "$work/run3b.txt")"
+grep -q "pid_clean_s1.csv: 100 bytes, recorded" "$work/run3b.err" || fail "resume did not say why: $(cat "$work/run3b.err")"
+cmp -s "$out/flights/pid_clean_s1.csv" "$work/t1.csv" || fail "re-flown track differs"
+cmp -s "$out/summary.json" "$work/summary1.json" || fail "summary after re-flying the truncated flight differs"
+
 # A worker that dies is recorded as a fault, not dropped.
 (
   "$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// What a finished flight depends on and what it wrote, recorded beside its result when its
+// worker ends (flights/<id>.sum) and checked on resume: the design (and the .plan's content), the
+// flight's own identity, and the size and hash of its result, track and log. A result whose
+// files were truncated, edited, swapped or renamed, or that belongs to another design, is flown
+// again instead of entering the summary.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "sim/experiment/experiment_design.hpp"
+
+namespace sim::experiment {
+
+/// FNV-1a 64 of the design as stored (experiment.json) and, when the plan names a file, of its
+/// bytes.
+std::uint64_t design_hash(const ExperimentDesign& design);
+
+/// Records flights/<id>.sum for the files <id>.json, <id>.csv and <id>.ulg that exist.
+void record_integrity(const std::filesystem::path& flights_dir, const std::string& id,
+                      std::uint64_t design);
+
+/// nullopt when flights/<id>.sum exists and every file it names has its recorded size and hash;
+/// otherwise what is wrong ("track <id>.csv: 1200 bytes, recorded 64210").
+std::optional<std::string> integrity_problem(const std::filesystem::path& flights_dir,
+                                             const std::string& id, std::uint64_t design);
+
+}  // namespace sim::experiment
