@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/cli/command_registry.hpp"
+#include "sim/experiment/flight_integrity.hpp"
 #include "sim/experiment/ensemble_runner.hpp"
 #include "sim/experiment/experiment_output.hpp"
 #include "sim/experiment/experiment_plan.hpp"
@@ -71,6 +72,7 @@ void run(const Options& o) {
         if (fs::exists(dir / (id + ext))) copy_into(dir / (id + ext), out / "flights" / (id + ext));
       }
       copy_into(ex::result_path(dir, id), ex::result_path(out / "flights", id));
+      ex::record_integrity(out / "flights", id, ex::design_hash(*design));  // a merged run resumes too
       ++found;
       break;
     }
