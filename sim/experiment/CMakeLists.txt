@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: MIT
-# sim_experiment: the ensemble (design and design file, worker processes, per-flight logs and
-# results, metrics, paired statistics, summary, report) behind `fwsim experiment` and `fwsim merge`.
+# sim_experiment: the ensemble (design and design file, worker processes, per-flight logs, results
+# and their integrity records, metrics, paired statistics, summary, report) behind `fwsim experiment`
+# and `fwsim merge`.
 find_package(tomlplusplus REQUIRED)
 add_library(sim_experiment STATIC controller_spec.cpp experiment_design.cpp design_file.cpp failure_profile_adapter.cpp
                                   flight_result.cpp flight_runner.cpp track_metrics.cpp paired_statistics.cpp
-                                  progress_bar.cpp ensemble_runner.cpp experiment_summary.cpp experiment_plan.cpp
+                                  progress_bar.cpp ensemble_runner.cpp flight_integrity.cpp experiment_summary.cpp experiment_plan.cpp
                                   experiment_report.cpp experiment_output.cpp)
 target_include_directories(sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_experiment PUBLIC sim_sitl sim_dtw sim_plan sim_report sim_cli_params fc_plan fc_ulog fw_app
