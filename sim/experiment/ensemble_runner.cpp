@@ -103,7 +103,7 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
     std::optional<std::string> bad;
     if (r) {
       bad = integrity_problem(flights_dir, id, design_fnv);
-      if (!bad && (r->id != id || r->seed != f.seed || r->condition != f.condition)) bad = "the result names another flight";
+      if (!bad && (r->id != id || r->seed != f.seed || r->condition != design.conditions[f.condition].name)) bad = "the result names another flight";
     }
     if (r && !bad && !transient_fault(*r)) {
       ++c.resumed;
