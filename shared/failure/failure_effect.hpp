@@ -14,7 +14,8 @@ enum class FailureEffect : std::uint8_t {
   Zero = 1,      ///< float: surface at neutral (0), motor off (THR 0); the paper's broken link
   Value = 2,     ///< stuck at FW_AF_VAL_<ACT>
   HardOver = 3,  ///< stuck at the + or - travel limit; the sign is drawn at onset
-  Random = 4,    ///< stuck at a uniform position within +/- FW_AF_STUCK_FRAC of travel (at onset)
+  Random = 4,    ///< stuck at a position drawn uniformly at onset within +/- FW_AF_STUCK_FRAC of
+                 ///< half travel about the centre (surfaces 0 +/- frac, THR 0.5 +/- 0.5 frac)
   Loe = 5,       ///< loss of effectiveness: command scaled toward neutral by FW_AF_LOE_K
 };
 

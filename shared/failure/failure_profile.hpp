@@ -20,7 +20,7 @@ struct FailureProfile {
 
 namespace profile_detail {
 
-/// Lock-in-place on every actuator: the behaviour before the effect taxonomy.
+/// Lock-in-place on every actuator, rules table, actuator injection point, 1 Hz.
 inline constexpr std::array<ParamAssignment, 18> kLock{{
     {"FW_AF_LB_PROB", 0.3F},
     {"FW_AF_GS_PROB", 0.4F},
@@ -68,7 +68,8 @@ inline constexpr std::array<ParamAssignment, 18> kPhysical{{
 }};
 
 /// The 2023 failure module: its 15-state table, on the control channels before the mixer, every
-/// failure a broken link (channel 0), stepping at 1 Hz with lp 0.3, gp 0.4.
+/// failure the `zero` effect (the channel's command set to 0, as the 2023 module's broken-link
+/// failure did), stepping at 1 Hz with lp 0.3, gp 0.4.
 inline constexpr std::array<ParamAssignment, 18> kPaper2023{{
     {"FW_AF_LB_PROB", 0.3F},
     {"FW_AF_GS_PROB", 0.4F},
@@ -97,7 +98,8 @@ inline constexpr std::array<FailureProfile, 3> kProfiles{{
      kPhysical},
     {"lock", "every failed actuator locked where it was (lock-in-place)", kLock},
     {"paper2023",
-     "the 2023 module: its 15-state table on the control channels, broken link (channel 0)",
+     "the 2023 module: its 15-state table on the control channels, every failure `zero` "
+     "(the channel's command set to 0, its broken link)",
      kPaper2023},
 }};
 

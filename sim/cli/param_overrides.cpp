@@ -88,7 +88,7 @@ ParamSetting parse_param(std::span<const fc::ParamDef> defs, std::string_view a,
   if (const std::string bad = check_param_value(defs, name, v); !bad.empty()) {
     throw CommandError{2, fmt::format("{} '{}': {}", what, a, bad)};
   }
-  return ParamSetting{std::string(name), static_cast<float>(v)};
+  return ParamSetting{std::string(name), static_cast<float>(v), v};
 }
 
 std::string check_app_params(const fc::ParamStore& store) {
@@ -97,7 +97,8 @@ std::string check_app_params(const fc::ParamStore& store) {
   return fmt::format("parameter {}: {}", cfg.param, cfg.reason);
 }
 
-void apply_overrides(fc::ParamStore& store, const std::vector<std::string>& assignments) {
+void apply_overrides(fc::ParamStore& store, const std::vector<std::string>& assignments,
+                     ParamSetCheck check) {
   std::vector<ParamSetting> parsed;
   parsed.reserve(assignments.size());
   for (const std::string& a : assignments)
@@ -109,7 +110,7 @@ void apply_overrides(fc::ParamStore& store, const std::vector<std::string>& assi
       throw CommandError{2, fmt::format("--param {}: {}", p.name, fc::to_string(e))};
     }
   }
-  if (const std::string bad = check_app_params(trial); !bad.empty()) {
+  if (const std::string bad = check(trial); !bad.empty()) {
     throw CommandError{2, fmt::format("--param: {}; nothing was changed", bad)};
   }
   store = trial;

@@ -13,6 +13,7 @@ namespace sim::cli {
 struct ParamSetting {
   std::string name;
   float value = 0.0F;
+  double given = 0.0;  ///< the number as written (checked in double): what a design records
   bool operator==(const ParamSetting&) const = default;
 };
 
@@ -32,10 +33,15 @@ ParamSetting parse_param(std::span<const fc::ParamDef> defs, std::string_view as
 /// e.g. FW_AF_LB_PROB + FW_AF_GS_PROB <= 1), else "parameter NAME: problem".
 std::string check_app_params(const fc::ParamStore& store);
 
-/// Applies "NAME=VALUE" overrides, all or nothing, then checks the whole set as the flight
-/// application will (check_app_params). Throws CommandError{2, ...} naming the offending
-/// assignment and the problem; on any error nothing was changed.
-void apply_overrides(fc::ParamStore& store, const std::vector<std::string>& assignments);
+/// A check across the parameters of a store: empty, or "parameter NAME: problem".
+using ParamSetCheck = std::string (*)(const fc::ParamStore&);
+
+/// Applies "NAME=VALUE" overrides, all or nothing, then checks the whole set with `check` (by
+/// default as the flight application will; a store of one module's table passes that module's
+/// check). Throws CommandError{2, ...} naming the offending assignment and the problem; on any
+/// error nothing was changed.
+void apply_overrides(fc::ParamStore& store, const std::vector<std::string>& assignments,
+                     ParamSetCheck check = check_app_params);
 
 /// Formats a parameter value as a user reads it: integers of Int32 parameters exactly, floats in
 /// the shortest form that reads back.

@@ -6,10 +6,12 @@
 
 #include <toml++/toml.h>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
+#include <string>
+
+#include "sim/io/input_file.hpp"
+#include "sim/io/toml_input.hpp"
 
 namespace sim::experiment {
 
@@ -110,10 +112,9 @@ class Reader {
 ExperimentDesign parse_design_toml(std::string_view text, std::string_view name) {
   toml::table root;
   try {
-    root = toml::parse(text, name);
-  } catch (const toml::parse_error& e) {
-    throw DesignFileError(fmt::format("{}:{}:{}: {}", name, e.source().begin.line,
-                                      e.source().begin.column, e.description()));
+    root = io::parse_toml(text, name);
+  } catch (const io::InputError& e) {
+    throw DesignFileError(e.what());
   }
   const Reader r(name);
   ExperimentDesign d = default_design(false);
@@ -208,15 +209,13 @@ ExperimentDesign parse_design_toml(std::string_view text, std::string_view name)
 }
 
 ExperimentDesign read_design_file(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw DesignFileError(path.string() + ": is a directory");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw DesignFileError(path.string() + ": cannot open");
-  std::stringstream text;
-  text << f.rdbuf();
-  if (f.bad()) throw DesignFileError(path.string() + ": read failed");
-  return parse_design_toml(text.str(), path.string());
+  std::string text;
+  try {
+    text = io::read_text_file(path);
+  } catch (const io::InputError& e) {
+    throw DesignFileError(e.what());
+  }
+  return parse_design_toml(text, path.string());
 }
 
 namespace {

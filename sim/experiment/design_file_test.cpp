@@ -110,8 +110,9 @@ TEST(DesignFile, ClearErrors) {
             "give a named controller a base)");
   EXPECT_EQ(error_of("[[controller]]\nname = \"x\"\nbase = \"lqr\"\n"),
             "d.toml: controller 'x': unknown base 'lqr' (pid, or rcac<alpha> with 0 < alpha <= 1)");
-  EXPECT_EQ(error_of("[[condition]]\nname = \"f\"\nprofile = \"melt\"\n"),
-            "d.toml: condition 'f': unknown failure profile 'melt' (known: physical, lock, paper2023)");
+  EXPECT_EQ(
+      error_of("[[condition]]\nname = \"f\"\nprofile = \"melt\"\n"),
+      "d.toml: condition 'f': unknown failure profile 'melt' (known: physical, lock, paper2023)");
   EXPECT_EQ(error_of("[[sweep]]\nparam = \"FW_RR_P\"\nvalues = []\n"),
             "d.toml: sweep[0].values: empty: a sweep needs at least one value");
   EXPECT_EQ(error_of("[[sweep]]\nparam = \"FW_RR_P\"\nvalues = [9]\n"),
@@ -131,8 +132,8 @@ TEST(DesignFile, ClearErrors) {
   EXPECT_EQ(error_of("[[controller]]\nbase = \"pid\"\n"), "d.toml: controller[0]: no name");
   EXPECT_EQ(error_of("[[controller]]\nname = \"a_b\"\nbase = \"pid\"\n"),
             "d.toml: controller 'a_b': a name is letters, digits, '.' and '-' (it names files)");
-  EXPECT_EQ(error_of("seeds = 1\nplan = [\n").substr(0, 9),
-            "d.toml:2:");  // syntax: file, line, column
+  EXPECT_EQ(error_of("seeds = 1\nplan = [\n").substr(0, 32),
+            "d.toml: not valid TOML: line 2, ");  // syntax: file, line, column
   EXPECT_EQ(error_of("reference = \"lqr\"\n"),
             "d.toml: reference: 'lqr' is not one of the configurations");
 }
@@ -142,12 +143,12 @@ TEST(DesignFile, UnreadableFileIsNamed) {
     ex::read_design_file("/nonexistent/design.toml");
     FAIL();
   } catch (const ex::DesignFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/design.toml: cannot open");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/design.toml: no such file");
   }
   try {
     ex::read_design_file("/tmp");
     FAIL();
   } catch (const ex::DesignFileError& e) {
-    EXPECT_EQ(std::string(e.what()), "/tmp: is a directory");
+    EXPECT_EQ(std::string(e.what()), "/tmp: is a directory, not a file");
   }
 }

@@ -118,8 +118,7 @@ ex::ExperimentDesign effective_design(const Options& o, const CLI::App& sub) {
     ex::ParamList extra = d.params;
     for (const std::string& a : o.params) {
       const sim::cli::ParamSetting p = sim::cli::parse_param(fw::kParamTable, a, "--param");
-      // The value as written (the check was in double), so the design keeps the user's number.
-      extra.emplace_back(p.name, std::stod(a.substr(a.find('=') + 1)));
+      extra.emplace_back(p.name, p.given);  // the design keeps the user's number
     }
     d.params = ex::canonical_params(extra);
   }

@@ -5,14 +5,16 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "sim/cli/command_registry.hpp"
-#include "sim/experiment/flight_integrity.hpp"
 #include "sim/experiment/ensemble_runner.hpp"
 #include "sim/experiment/experiment_output.hpp"
 #include "sim/experiment/experiment_plan.hpp"
+#include "sim/experiment/flight_integrity.hpp"
+#include "sim/experiment/flight_result.hpp"
 
 namespace {
 
@@ -71,17 +73,27 @@ void run(const Options& o) {
   ex::write_file_atomically(out / "experiment.json", ex::to_json(*design).dump(1) + "\n");
 
   std::size_t found = 0;
+  std::vector<std::string> refused;  // "input: flight: problem"
+  const std::uint64_t design_fnv = ex::design_hash(*design);
   for (const ex::FlightSpec& f : ex::enumerate_flights(*design)) {
     const std::string id = ex::flight_id(*design, f);
     for (const std::string& in : o.inputs) {
       const fs::path dir = fs::path(in) / "flights";
-      if (!ex::read_result(ex::result_path(dir, id))) continue;
+      const std::optional<ex::FlightResult> r = ex::read_result(ex::result_path(dir, id));
+      if (!r) continue;
+      // A shard's flight enters the merge only if its files are the ones its worker recorded.
+      std::optional<std::string> bad = ex::integrity_problem(dir, id, design_fnv);
+      if (!bad && (r->id != id || r->seed != f.seed)) bad = "the result names another flight";
+      if (bad) {
+        refused.push_back(fmt::format("input '{}': flight {}: {}", in, id, *bad));
+        continue;
+      }
       // The result last, so a merge interrupted half-way leaves no result without its files.
       for (const char* ext : {".ulg", ".csv"}) {
         if (fs::exists(dir / (id + ext))) copy_into(dir / (id + ext), out / "flights" / (id + ext));
       }
       copy_into(ex::result_path(dir, id), ex::result_path(out / "flights", id));
-      ex::record_integrity(out / "flights", id, ex::design_hash(*design));  // a merged run resumes too
+      ex::record_integrity(out / "flights", id, design_fnv);  // a merged run resumes too
       ++found;
       break;
     }
@@ -99,6 +111,12 @@ void run(const Options& o) {
              (out / "summary.json").string());
   if (!o.no_report)
     fmt::print("report:  {}\n", fs::absolute(out / "report" / "index.html").string());
+  for (const std::string& r : refused) fmt::print(stderr, "merge: refused {}\n", r);
+  if (!refused.empty()) {
+    throw sim::cli::CommandError{
+        4, fmt::format("merge: {} flight(s) refused (files differ from their record), e.g. {}",
+                       refused.size(), refused.front())};
+  }
   if (!s.missing.empty()) {
     throw sim::cli::CommandError{4, fmt::format("merge incomplete: {} flight(s) missing, e.g. {}",
                                                 s.missing.size(), s.missing.front())};

@@ -7,6 +7,7 @@
 #include <numeric>
 #include <vector>
 
+#include "shared/failure/split_mix64.hpp"
 #include "sim/dtw/statistics.hpp"
 
 namespace sim::experiment {
@@ -71,28 +72,19 @@ WilcoxonResult wilcoxon_signed_rank(std::span<const double> differences) {
   return r;
 }
 
-namespace {
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-}  // namespace
-
 Interval bootstrap_mean_ci95(std::span<const double> sample, std::size_t resamples,
                              std::uint64_t seed) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (sample.empty() || resamples == 0) return {nan, nan};
   const std::size_t n = sample.size();
-  std::uint64_t state = seed;
+  fc::SplitMix64 rng(seed);
   std::vector<double> means(resamples);
   for (double& m : means) {
     double sum = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       // Index = floor(u * n) for a uniform 64-bit u: unbiased to 2^-64 and the same everywhere.
       const auto idx =
-          static_cast<std::size_t>((static_cast<unsigned __int128>(splitmix64(state)) * n) >> 64);
+          static_cast<std::size_t>((static_cast<unsigned __int128>(rng.next()) * n) >> 64);
       sum += sample[idx];
     }
     m = sum / static_cast<double>(n);

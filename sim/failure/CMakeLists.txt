@@ -46,6 +46,10 @@ if(FC_BUILD_TESTS)
   set_tests_properties(fwsim_failure_bad_profile PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "--failure-profile nope: unknown profile")
   add_test(NAME fwsim_failure_bad_param COMMAND fwsim failure --param FW_AF_MODE_ELE=6)
+  add_test(NAME fwsim_failure_bad_param_set
+           COMMAND fwsim failure --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5)
+  set_tests_properties(fwsim_failure_bad_param_set PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "FW_AF_(LB|GS)_PROB.*nothing was changed")
   set_tests_properties(fwsim_failure_bad_param PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "FW_AF_MODE_ELE = 6: value out of range")
+                       PASS_REGULAR_EXPRESSION "--param 'FW_AF_MODE_ELE=6': 6 out of range \\[0, 5\\]")
 endif()

@@ -28,10 +28,6 @@ namespace {
 struct Options {
   std::string profile;              // empty: the defaults (the "physical" profile)
   std::vector<std::string> params;  // NAME=VALUE over the profile
-  std::optional<int> max_order;  // shorthands for FW_AF_MAX_ORDER, _LB_PROB, _GS_PROB, _TRANS_FREQ
-  std::optional<double> p_loop;
-  std::optional<double> p_ground;
-  std::optional<double> freq_hz;
   std::string table_file;
   bool allow_unreachable = false;
   bool json = false;
@@ -55,12 +51,11 @@ std::string profile_in_force(const fc::ParamStore& store) {
   return "custom";
 }
 
-void set_shorthand(fc::ParamStore& store, const char* option, const char* name, double v) {
-  const fc::ParamError e = store.set(name, static_cast<float>(v));
-  if (e != fc::ParamError::None) {
-    const fc::ParamDef& d = store.defs()[*store.find(name)];
-    bad(fmt::format("{} {}: {} (must be in [{}, {}])", option, v, fc::to_string(e), d.min, d.max));
-  }
+/// The failure module's own check across its parameters (a store of kFailureParams only).
+std::string check_failure_params(const fc::ParamStore& store) {
+  const fc::FailureConfigResult r = fc::load_failure_config(store);
+  if (r.ok()) return {};
+  return fmt::format("parameter {}: {}", r.param, fc::to_string(r.error));
 }
 
 fc::ParamStore failure_params(const Options& o) {
@@ -77,18 +72,7 @@ fc::ParamStore failure_params(const Options& o) {
     }
     (void)store.set_all(p->params);  // profiles hold in-range values (checked by a unit test)
   }
-  sim::cli::apply_overrides(store, o.params);
-  if (o.max_order) set_shorthand(store, "--max-order", "FW_AF_MAX_ORDER", *o.max_order);
-  if (o.p_loop) {
-    if (!std::isfinite(*o.p_loop)) bad(fmt::format("--p-loop {}: must be in [0, 1]", *o.p_loop));
-    set_shorthand(store, "--p-loop", "FW_AF_LB_PROB", *o.p_loop);
-  }
-  if (o.p_ground) {
-    if (!std::isfinite(*o.p_ground))
-      bad(fmt::format("--p-ground {}: must be in [0, 1]", *o.p_ground));
-    set_shorthand(store, "--p-ground", "FW_AF_GS_PROB", *o.p_ground);
-  }
-  if (o.freq_hz) set_shorthand(store, "--freq", "FW_AF_TRANS_FREQ", *o.freq_hz);
+  sim::cli::apply_overrides(store, o.params, check_failure_params);
   return store;
 }
 
@@ -287,11 +271,6 @@ const sim::cli::CommandRegistrar kRegistrar{sim::cli::Command{
                      "Named failure profile over the defaults (physical, lock, paper2023)");
       sub.add_option("--param", o->params,
                      "NAME=VALUE, a FW_AF_* parameter over the profile (repeatable)");
-      sub.add_option("--max-order", o->max_order, "FW_AF_MAX_ORDER: most actuators failed at once");
-      sub.add_option("--p-loop", o->p_loop, "FW_AF_LB_PROB: probability of staying at a step");
-      sub.add_option("--p-ground", o->p_ground,
-                     "FW_AF_GS_PROB: probability of returning to ground at a step");
-      sub.add_option("--freq", o->freq_hz, "FW_AF_TRANS_FREQ: chain step rate, Hz");
       sub.add_option("--table", o->table_file,
                      "User table + matrix, JSON (see sim/failure/README.md); replaces the rules");
       sub.add_flag("--allow-unreachable", o->allow_unreachable,

@@ -56,6 +56,16 @@ grep -q "pid_clean_s1.csv: 100 bytes, recorded" "$work/run3b.err" || fail "resum
 cmp -s "$out/flights/pid_clean_s1.csv" "$work/t1.csv" || fail "re-flown track differs"
 cmp -s "$out/summary.json" "$work/summary1.json" || fail "summary after re-flying the truncated flight differs"
 
+# A merge takes a shard's flight only if its files match their record: an edited track is refused,
+# named, and the merge exits 4.
+cp -r "$out" "$work/shard"
+head -c 100 "$work/t1.csv" > "$work/shard/flights/pid_clean_s1.csv"
+rc=0
+"$fwsim" merge --output "$work/merged" --no-report "$work/shard" > "$work/merge.txt" 2> "$work/merge.err" || rc=$?
+[ "$rc" -eq 4 ] || fail "a merge of an edited shard exited $rc, want 4"
+grep -q "refused input '$work/shard': flight pid_clean_s1: pid_clean_s1.csv: 100 bytes, recorded" "$work/merge.err" ||
+  fail "merge did not name the edited flight: $(cat "$work/merge.err")"
+
 # A worker that dies is recorded as a fault, not dropped.
 (
   "$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \
