@@ -13,6 +13,7 @@
 #include "sim/cli/param_overrides.hpp"
 #include "sim/experiment/controller_spec.hpp"
 #include "sim/experiment/failure_profile_adapter.hpp"
+#include "sim/experiment/json_field.hpp"
 #include "sim/sitl/environment_limits.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 
@@ -329,19 +330,6 @@ nlohmann::json to_json(const ExperimentDesign& d) {
                         {"ulog_rate_hz", d.ulog_rate_hz}};
 }
 
-namespace {
-template <class T>
-void read_field(const nlohmann::json& j, const char* name, T& out) {
-  if (!j.contains(name))
-    throw std::invalid_argument(fmt::format("design: field '{}' missing", name));
-  try {
-    out = j.at(name).get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(fmt::format("design: field '{}' has the wrong type", name));
-  }
-}
-}  // namespace
-
 ExperimentDesign design_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw std::invalid_argument("design: not a JSON object");
   ExperimentDesign d;
@@ -368,17 +356,17 @@ ExperimentDesign design_from_json(const nlohmann::json& j) {
     throw std::invalid_argument(
         fmt::format("design: field '{}' missing or of the wrong type", field));
   }
-  read_field(j, "reference", d.reference);
-  read_field(j, "first_seed", d.first_seed);
-  read_field(j, "seed_count", d.seed_count);
-  read_field(j, "plan", d.plan);
-  read_field(j, "duration_s", d.duration_s);
-  read_field(j, "failure_on_s", d.failure_on_s);
-  read_field(j, "wind_north_m_s", d.wind_north_m_s);
-  read_field(j, "wind_east_m_s", d.wind_east_m_s);
-  read_field(j, "turbulence_w20_m_s", d.turbulence_w20_m_s);
-  read_field(j, "track_rate_hz", d.track_rate_hz);
-  read_field(j, "ulog_rate_hz", d.ulog_rate_hz);
+  read_field(j, "design", "reference", d.reference);
+  read_field(j, "design", "first_seed", d.first_seed);
+  read_field(j, "design", "seed_count", d.seed_count);
+  read_field(j, "design", "plan", d.plan);
+  read_field(j, "design", "duration_s", d.duration_s);
+  read_field(j, "design", "failure_on_s", d.failure_on_s);
+  read_field(j, "design", "wind_north_m_s", d.wind_north_m_s);
+  read_field(j, "design", "wind_east_m_s", d.wind_east_m_s);
+  read_field(j, "design", "turbulence_w20_m_s", d.turbulence_w20_m_s);
+  read_field(j, "design", "track_rate_hz", d.track_rate_hz);
+  read_field(j, "design", "ulog_rate_hz", d.ulog_rate_hz);
   return d;
 }
 

@@ -9,7 +9,10 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
+#include <vector>
 
+#include "sim/experiment/json_field.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
 
@@ -31,9 +34,6 @@ namespace {
 // JSON has no NaN: "no value" is null.
 nlohmann::json num_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-double num_from(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
 }
 FlightOutcome outcome_from(const std::string& s) {
   for (const FlightOutcome o :
@@ -74,64 +74,36 @@ nlohmann::json to_json(const FlightResult& r) {
 }
 
 FlightResult result_from_json(const nlohmann::json& j) {
+  constexpr std::string_view kRecord = "result";
   FlightResult r;
-  const char* field = "";
-  try {
-    field = "id";
-    r.id = j.at(field).get<std::string>();
-    field = "controller";
-    r.controller = j.at(field).get<std::string>();
-    field = "condition";
-    r.condition = j.at(field).get<std::string>();
-    field = "seed";
-    r.seed = j.at(field).get<std::uint64_t>();
-    field = "failure_seed";
-    r.failure_seed = j.at(field).get<std::uint32_t>();
-    field = "outcome";
-    r.outcome = outcome_from(j.at(field).get<std::string>());
-    field = "end_reason";
-    r.end_reason = j.at(field).get<std::string>();
-    field = "duration_s";
-    r.duration_s = j.at(field).get<double>();
-    field = "crash_time_s";
-    r.crash_time_s = num_from(j.at(field));
-    field = "crash_state";
-    r.crash_state = j.at(field).get<std::uint8_t>();
-    field = "crash_mask";
-    r.crash_mask = j.at(field).get<std::uint8_t>();
-    field = "distance_m";
-    r.distance_m = j.at(field).get<double>();
-    field = "mission_finished";
-    r.mission_finished = j.at(field).get<bool>();
-    field = "mission_index";
-    r.mission_index = j.at(field).get<std::uint64_t>();
-    field = "track_points";
-    r.track_points = j.at(field).get<std::uint64_t>();
-    field = "dtw_m";
-    r.dtw_m = num_from(j.at(field));
-    field = "dtw_norm_m";
-    r.dtw_norm_m = num_from(j.at(field));
-    field = "dtw_path_length";
-    r.dtw_path_length = j.at(field).get<std::uint64_t>();
-    field = "rms_xtrack_m";
-    r.rms_xtrack_m = num_from(j.at(field));
-    field = "max_xtrack_m";
-    r.max_xtrack_m = num_from(j.at(field));
-    field = "off_track_fraction";
-    r.off_track_fraction = num_from(j.at(field));
-    field = "onset_deviation_m";
-    r.onset_deviation_m = num_from(j.at(field));
-    field = "onsets";
-    r.onsets = j.at(field).get<std::uint64_t>();
-    field = "timeline";
-    for (const auto& e : j.at(field)) {
-      r.timeline.push_back(
-          {e.at(0).get<double>(), e.at(1).get<std::uint8_t>(), e.at(2).get<std::uint8_t>()});
-    }
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(
-        fmt::format("result: field '{}' missing or of the wrong type", field));
-  }
+  read_field(j, kRecord, "id", r.id);
+  read_field(j, kRecord, "controller", r.controller);
+  read_field(j, kRecord, "condition", r.condition);
+  read_field(j, kRecord, "seed", r.seed);
+  read_field(j, kRecord, "failure_seed", r.failure_seed);
+  std::string outcome;
+  read_field(j, kRecord, "outcome", outcome);
+  r.outcome = outcome_from(outcome);
+  read_field(j, kRecord, "end_reason", r.end_reason);
+  read_field(j, kRecord, "duration_s", r.duration_s);
+  read_number_or_null(j, kRecord, "crash_time_s", r.crash_time_s);
+  read_field(j, kRecord, "crash_state", r.crash_state);
+  read_field(j, kRecord, "crash_mask", r.crash_mask);
+  read_field(j, kRecord, "distance_m", r.distance_m);
+  read_field(j, kRecord, "mission_finished", r.mission_finished);
+  read_field(j, kRecord, "mission_index", r.mission_index);
+  read_field(j, kRecord, "track_points", r.track_points);
+  read_number_or_null(j, kRecord, "dtw_m", r.dtw_m);
+  read_number_or_null(j, kRecord, "dtw_norm_m", r.dtw_norm_m);
+  read_field(j, kRecord, "dtw_path_length", r.dtw_path_length);
+  read_number_or_null(j, kRecord, "rms_xtrack_m", r.rms_xtrack_m);
+  read_number_or_null(j, kRecord, "max_xtrack_m", r.max_xtrack_m);
+  read_number_or_null(j, kRecord, "off_track_fraction", r.off_track_fraction);
+  read_number_or_null(j, kRecord, "onset_deviation_m", r.onset_deviation_m);
+  read_field(j, kRecord, "onsets", r.onsets);
+  std::vector<std::tuple<double, std::uint8_t, std::uint8_t>> timeline;
+  read_field(j, kRecord, "timeline", timeline);
+  for (const auto& [t_s, state, mask] : timeline) r.timeline.push_back({t_s, state, mask});
   return r;
 }
 

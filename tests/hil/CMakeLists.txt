@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# MAVLink HIL tests (issue 6): the simulator's endpoint against the firmware's main loop in-process
+# MAVLink HIL tests: the simulator's endpoint against the firmware's main loop in-process
 # (socketpair), the QEMU firmware-in-the-loop flight, and node-mavlink decoding what both send.
 if(NOT FC_HOST OR NOT TARGET sim_hil)
   return()
@@ -31,8 +31,14 @@ add_test(NAME hil_qemu_flight
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_hil_qemu.sh "${FC_QEMU_SYSTEM_ARM}" ${FC_HIL_QEMU_IMAGE}
                  $<TARGET_FILE:fwsim> "${FC_NODE}" ${CMAKE_CURRENT_SOURCE_DIR}/check_hil_mavlink.cjs
                  ${CMAKE_CURRENT_BINARY_DIR}/qemu ${FC_HIL_QEMU_PORT} 5.0)
-set_tests_properties(hil_qemu_flight PROPERTIES LABELS "hil;qemu;firmware" TIMEOUT 900 SKIP_RETURN_CODE 77
-                     ENVIRONMENT "NODE_PATH=${hil_node_path}")
+# Its cost is QEMU's: the CMSDK UART takes one byte per main-loop turn while the firmware polls,
+# so each step wants QEMU's two threads and fwsim running at once. Beside the other sanitizer
+# tests on a busy CI machine the flight did not end in 900 s (on a 2-core machine here: 111 s
+# beside the other tests, 169 s beside the sanitizer tests, 279 s beside five compilers). So it runs alone (both processors of `ctest -j2`), once
+# per pipeline (label slow: not in the sanitizer preset, where hil_loopback_test covers fwsim's
+# side), with a time-out for a machine several times slower.
+set_tests_properties(hil_qemu_flight PROPERTIES LABELS "hil;qemu;firmware;slow" TIMEOUT 1500 PROCESSORS 2
+                     SKIP_RETURN_CODE 77 ENVIRONMENT "NODE_PATH=${hil_node_path}")
 
 # `fwsim hil` against a client that resets the connection, and one that stays silent.
 add_test(NAME hil_bad_clients

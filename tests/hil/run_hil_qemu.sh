@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Issue 6, HIL test 2 (firmware in the loop): QEMU runs the mps2-an500 image with its UART0 on a
+# HIL test 2 (firmware in the loop): QEMU runs the mps2-an500 image with its UART0 on a
 # TCP socket to `fwsim hil`; the plane launches and flies fw::kHilMission with the failure chain
 # on; fwsim --compare flies the in-process SITL reference with the same seed and fails unless the
 # failure timeline is identical and the track within the tolerance. Then node-mavlink decodes the
