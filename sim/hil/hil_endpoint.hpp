@@ -121,7 +121,8 @@ class HilEndpoint final : public sitl::Autopilot {
   SocketPort& port_;
   HilEndpointConfig cfg_;
   fw::LocalProjection projection_;
-  fc::mavlink::FrameEncoder encoder_{{0, 0}};  // the simulator, as PX4's Gazebo plugin names itself
+  /// System 1, component 200: how PX4's Gazebo plugin signs its HIL messages (0 is broadcast).
+  fc::mavlink::FrameEncoder encoder_{{1, 200}};
   fc::mavlink::Parser parser_;
   const SensorSample* sensors_ = nullptr;
   std::vector<std::uint8_t>* sent_capture_ = nullptr;

@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // SPDX-License-Identifier: MIT
-// Issue 6, HIL interop: node-mavlink (an independent decoder) decodes every frame the simulator's
+// HIL interop: node-mavlink (an independent decoder) decodes every frame the simulator's
 // HIL endpoint and the firmware's HIL link sent in one flight (raw captures of both directions),
 // and the fields carry what we meant, restated here from the protocol and the scenario:
 //   sim -> firmware: per 4 ms step HIL_SENSOR, RC_CHANNELS, HIL_STATE_QUATERNION with one time
@@ -84,8 +84,9 @@ function checkSim(packets) {
   let states = 0;
   let nextGps = 0n;
   let switchOnSeen = false;
-  for (const { name, m } of packets) {
+  for (const { name, m, header } of packets) {
     if (!allowed.has(name)) fail(`sim set: unexpected ${name}`);
+    if (header.sysid !== 1 || header.compid !== 200) fail(`sim address: ${header.sysid}/${header.compid}, want 1/200`);
     if (name === 'HIL_SENSOR') {
       const expect = stepTime === null ? 0n : stepTime + STEP_US;
       if (m.timeUsec !== expect) fail(`sim HIL_SENSOR time: ${m.timeUsec}, want ${expect}`);
