@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Bare-metal images per FC_BOARD: pixhawk4 -> fmu-v5.elf (+ .bin .hex .px4), qemu-m7 ->
-# mps2-an500.elf and selftest.elf. Our own start-up and vector table (-nostartfiles), newlib-nano
+# mps2-an500.elf, selftest.elf, watchdogtest.elf and faulttest.elf. Our own start-up and vector table (-nostartfiles), newlib-nano
 # with our own syscalls (no heap), --gc-sections, a map file, and a memory report with budgets
 # after every link (the link fails when a budget is exceeded).
 if(FC_HOST)
@@ -93,6 +93,12 @@ elseif(FC_BOARD STREQUAL "qemu-m7")
   fw_add_image(selftest OUTPUT_NAME selftest
     LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/qemu-m7/memory-mps2-an500.ld
     SOURCES ${mps2_sources} qemu-m7/selftest_main.cpp ${selftest_sources} ${extra_selftest_sources}
+    LIBS hal_mps2 ${FW_SHARED_LIBS})
+
+  # Watchdog image: the flight main loop hung on purpose; the watchdog must reset it (tests/firmware).
+  fw_add_image(watchdogtest OUTPUT_NAME watchdogtest
+    LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/qemu-m7/memory-mps2-an500.ld
+    SOURCES ${mps2_sources} qemu-m7/watchdog_test_main.cpp
     LIBS hal_mps2 ${FW_SHARED_LIBS})
 
   # Fault image: triggers the fault named on the command line; tests check the exit code.

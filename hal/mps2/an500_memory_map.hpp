@@ -10,6 +10,8 @@ inline constexpr std::uintptr_t kZbtSsram23 = 0x2000'0000;  ///< 4 MiB, data
 inline constexpr std::uintptr_t kTimer0 = 0x4000'0000;      ///< CMSDK APB timer 0 (cost counter)
 inline constexpr std::uintptr_t kUart0 = 0x4000'4000;       ///< CMSDK APB UART 0
 inline constexpr std::uintptr_t kUart1 = 0x4000'5000;
+/// CMSDK APB watchdog, clocked at kCpuClockHz; QEMU wires its interrupt to the NMI.
+inline constexpr std::uintptr_t kWatchdog = 0x4000'8000;
 /// Processor clock that QEMU feeds SysTick (CLKSOURCE = 1) and the APB timers with. Under
 /// `-icount shift=0` one
 /// instruction takes 1 ns of virtual time, so one SysTick count is kNsPerTick instructions.

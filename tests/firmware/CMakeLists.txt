@@ -38,7 +38,7 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
                    SERIAL_INPUT ${CMAKE_CURRENT_BINARY_DIR}/uart0_input.txt
                    OUTPUT "echo:ping-fwfail.*self-test: [0-9]+/[0-9]+ passed|self-test: [0-9]+/[0-9]+ passed.*echo:ping-fwfail")
   fw_add_qemu_test(firmware_main_loop IMAGE firmware APPEND "loops=500"
-                   OUTPUT "stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
+                   OUTPUT "reset cause: power-on, boot 1.*stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
   fw_add_qemu_test(firmware_bad_option IMAGE firmware APPEND "loops=abc" EXPECT 2 OUTPUT "bad option loops=abc")
   # Fault handlers exit with 100 + fw::FaultKind (firmware/boards/common/fault.hpp).
   fw_add_qemu_test(firmware_fault_div0 IMAGE faulttest APPEND "fault=div0" EXPECT 106 OUTPUT "cfsr=0x02000000")
@@ -46,6 +46,16 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
   fw_add_qemu_test(firmware_fault_bus IMAGE faulttest APPEND "fault=bus" EXPECT 104 OUTPUT "bfar=0x50000000")
   fw_add_qemu_test(firmware_fault_hard IMAGE faulttest APPEND "fault=hard" EXPECT 102 OUTPUT "hfsr=0x40000000")
   fw_add_qemu_test(firmware_fault_none IMAGE faulttest APPEND "fault=none" EXPECT 0)
+  # Recursion until the main stack runs into its MPU guard (256 B at 0x20000000): MemManage,
+  # reported from the fault stack as a stack overflow (108), the stack pointer in the guard.
+  fw_add_qemu_test(firmware_fault_stack_overflow IMAGE faulttest APPEND "fault=stack" EXPECT 108
+                   OUTPUT "FAULT stack overflow: the main stack hit its MPU guard.FAULT kind=8 sp=0x200000[0-9a-f][0-9a-f] ")
+  # The flight main loop hung on purpose after 100 periods: the CMSDK watchdog's NMI records the
+  # cause, its reset reboots the image, and the second boot reports it and exits 0.
+  fw_add_qemu_test(firmware_watchdog_reset IMAGE watchdogtest TIMEOUT 30
+                   OUTPUT "reset cause: power-on, boot 1.*100 kicks.*watchdog expired once.*reset cause: watchdog .the main loop hung at pc=0x[0-9a-f]+., boot 2.*PASS")
+  fw_add_qemu_test(firmware_watchdog_bad_option IMAGE watchdogtest APPEND "hang_at=x" EXPECT 2
+                   OUTPUT "bad option hang_at")
 
   # Budgets, checked again as a test (the link already fails when one is exceeded).
   foreach(image firmware selftest)

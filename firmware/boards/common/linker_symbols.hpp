@@ -7,6 +7,8 @@ extern "C" {
 extern std::uint32_t __vectors_start[];
 extern std::uint32_t __stack_top[];
 extern std::uint32_t __stack_bottom[];
+extern std::uint32_t __stack_guard_start[];  ///< the guard is [__stack_guard_start, __stack_bottom)
+extern std::uint32_t __fault_stack_top[];
 extern const std::uint32_t __data_load[];
 extern std::uint32_t __data_start[];
 extern std::uint32_t __data_end[];
@@ -14,8 +16,7 @@ extern std::uint32_t __bss_start[];
 extern std::uint32_t __bss_end[];
 extern std::uint32_t __sram_bss_start[];
 extern std::uint32_t __sram_bss_end[];
-extern std::uint32_t __fw_ram_start[];
-extern std::uint32_t __fw_ram_end[];
+extern std::uint32_t __fw_ram_end[];  ///< end of RAM (a stacked frame lies below)
 using InitFunction = void (*)();
 extern InitFunction __preinit_array_start[];
 extern InitFunction __preinit_array_end[];

@@ -2,13 +2,19 @@
 /* Section layout shared by every Cortex-M7 board. The board's memory-<board>.ld defines MEMORY and
  * these aliases, then includes this file:
  *   REGION_TEXT   code, constants, load images of initialised data
- *   REGION_FAST   DTCM: main stack at its bottom (an overflow faults below 0x20000000 instead of
- *                 corrupting data), then .data and .bss; uncached, so DMA buffers live here too
+ *   REGION_FAST   DTCM: the stack guard and the main stack at its bottom (an overflow faults in the
+ *                 guard instead of corrupting data), the fault stack, then .data and .bss;
+ *                 uncached, so DMA buffers live here too
  *   REGION_RAM    SRAM1: large buffers placed with FW_SRAM_BSS (zeroed at start-up)
  *   REGION_NOINIT SRAM2: survives a reset (crash dump); never initialised by start-up
  * and __stack_size. There is no heap: _sbrk always fails. */
 
 ENTRY(Reset_Handler)
+
+/* The same on every board: an MPU region is a power of two of at least 32 bytes, aligned to its size;
+ * 256 bytes hold the largest exception frame (104 bytes with the FP state) with room to spare. */
+__stack_guard_size = 256;
+__fault_stack_size = 1K;
 
 SECTIONS
 {
@@ -41,12 +47,24 @@ SECTIONS
 
   .ARM.exidx : { *(.ARM.exidx* .gnu.linkonce.armexidx.*) } > REGION_TEXT
 
-  .stack (NOLOAD) : ALIGN(8)
+  /* The main stack grows down towards the guard, a no-access MPU region (startup.hpp): an overflow
+   * faults there (MemManage) instead of writing over anything. Below the guard is no RAM. */
+  .stack (NOLOAD) : ALIGN(__stack_guard_size)
   {
+    __stack_guard_start = .;
+    . += __stack_guard_size;
     __stack_bottom = .;
     . += __stack_size;
     . = ALIGN(8);
     __stack_top = .;
+  } > REGION_FAST
+
+  /* The fault handlers switch to this stack first: the main stack may be the one that overflowed. */
+  .fault_stack (NOLOAD) : ALIGN(8)
+  {
+    __fault_stack_bottom = .;
+    . += __fault_stack_size;
+    __fault_stack_top = .;
   } > REGION_FAST
 
   .data : ALIGN(4)
@@ -81,8 +99,7 @@ SECTIONS
   } > REGION_NOINIT
 
   __text_end = LOADADDR(.data) + SIZEOF(.data);
-  /* Where a stacked exception frame may be (fault handlers check before reading it). */
-  __fw_ram_start = ORIGIN(REGION_FAST);
+  /* Where a stacked exception frame may end (fault handlers check before reading it). */
   __fw_ram_end = ORIGIN(REGION_NOINIT) + LENGTH(REGION_NOINIT);
 
   /DISCARD/ : { *(.note.GNU-stack) *(.gnu_debuglink) }
@@ -92,3 +109,5 @@ SECTIONS
 }
 
 ASSERT(__stack_top <= ORIGIN(REGION_FAST) + LENGTH(REGION_FAST), "stack does not fit in DTCM")
+ASSERT(__stack_guard_start == ORIGIN(REGION_FAST), "the stack guard must be at the bottom of DTCM")
+ASSERT(__stack_guard_start % __stack_guard_size == 0, "the stack guard must be aligned to its size")

@@ -6,6 +6,7 @@
 
 int fw::app_main() {
   static Pixhawk4Board board;  // static: lives for the whole run, off the stack
+  board.start_watchdog();      // the main loop kicks it every period
   run_main_loop(board);
   return 0;  // not reached: keep_running() is always true on hardware
 }

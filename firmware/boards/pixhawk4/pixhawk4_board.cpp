@@ -36,13 +36,10 @@ constexpr std::uint32_t kTelem2BrrOnHsi = hal::stm32f7::usart::brr<kHsiHz, 115'2
 
 void report_reset_cause(ConsolePort& console) {
   const std::uint32_t csr = hal::stm32f7::rcc::CSR::read();
-  hal::stm32f7::rcc::CSR::set_bits(hal::stm32f7::rcc::csr::RMVF::kMask);  // clear for next boot
+  const hal::ResetCause cause = hal::stm32f7::read_and_clear_reset_cause();
   TextBuffer<96> line;
-  line << "pixhawk4: reset cause";
-  if ((csr & hal::stm32f7::rcc::csr::IWDGRSTF::kMask) != 0U) line << " watchdog";
-  if ((csr & hal::stm32f7::rcc::csr::SFTRSTF::kMask) != 0U) line << " software";
-  if ((csr & hal::stm32f7::rcc::csr::PORRSTF::kMask) != 0U) line << " power-on";
-  line << "\n";
+  line << "pixhawk4: reset cause: " << hal::to_string(cause) << " (RCC_CSR=";
+  line.hex(csr) << ")\n";
   console.write(line.view());
 }
 
@@ -75,14 +72,20 @@ Pixhawk4Board::Pixhawk4Board() {
   if (!g_aux_pwm.start(pixhawk4::kPwmRateHz, pixhawk4::kPwmBootUs)) {
     g_console.write("pixhawk4: PWM rate out of 50..400 Hz\n");
   }
-
-  watchdog_.start<pixhawk4::kWatchdogTimeoutMs>();
 }
 
-hal::stm32f7::SysTickClock& Pixhawk4Board::clock() { return g_systick; }
-ConsolePort& Pixhawk4Board::console() { return g_console; }
-Telem2Port& Pixhawk4Board::telemetry() { return g_telem2; }
-hal::stm32f7::AuxPwm& Pixhawk4Board::pwm() { return g_aux_pwm; }
+hal::stm32f7::SysTickClock& Pixhawk4Board::clock() {
+  return g_systick;
+}
+ConsolePort& Pixhawk4Board::console() {
+  return g_console;
+}
+Telem2Port& Pixhawk4Board::telemetry() {
+  return g_telem2;
+}
+hal::stm32f7::AuxPwm& Pixhawk4Board::pwm() {
+  return g_aux_pwm;
+}
 
 void Pixhawk4Board::idle_until_us(std::uint64_t t_us) {
   while (g_systick.now_us() < t_us) hal::cm7::wait_for_interrupt();  // SysTick wakes us each ms
@@ -90,19 +93,27 @@ void Pixhawk4Board::idle_until_us(std::uint64_t t_us) {
 
 }  // namespace fw
 
-extern "C" void SysTick_Handler() { fw::g_systick.on_tick(); }
-extern "C" void USART3_IRQHandler() { fw::g_telem2.on_interrupt(); }
-extern "C" void UART7_IRQHandler() { fw::g_console.on_interrupt(); }
+extern "C" void SysTick_Handler() {
+  fw::g_systick.on_tick();
+}
+extern "C" void USART3_IRQHandler() {
+  fw::g_telem2.on_interrupt();
+}
+extern "C" void UART7_IRQHandler() {
+  fw::g_console.on_interrupt();
+}
 
 extern "C" void fw_board_exit(int /*status*/) {
   // There is nobody to return to on hardware: reset (the watchdog would anyway).
   hal::cm7::system_reset();
 }
 
-extern "C" void fw_on_fault(const fw::StackedFrame* frame, std::uint32_t exc_return, std::uint32_t kind) {
+extern "C" void fw_on_fault(const fw::StackedFrame* frame, std::uint32_t exc_return,
+                            std::uint32_t kind) {
   // Record, then reset at once: the actuators must not stay frozen on a dead loop. The dump is
   // printed on the console by the next boot.
-  const std::uint32_t boots = fw::g_crash_dump.magic == fw::CrashDump::kMagic ? fw::g_crash_dump.boots_with_dump : 0U;
+  const std::uint32_t boots =
+      fw::g_crash_dump.magic == fw::CrashDump::kMagic ? fw::g_crash_dump.boots_with_dump : 0U;
   fw::g_crash_dump = fw::capture_crash_dump(frame, exc_return, kind);
   fw::g_crash_dump.boots_with_dump = boots + 1U;
   hal::cm7::dsb();

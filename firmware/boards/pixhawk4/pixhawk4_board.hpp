@@ -4,6 +4,7 @@
 
 #include "firmware/boards/common/board.hpp"
 #include "firmware/boards/common/fault.hpp"
+#include "firmware/boards/common/watchdog_timeout.hpp"
 #include "firmware/boards/pixhawk4/pixhawk4_pins.hpp"
 #include "hal/stm32f7/aux_pwm.hpp"
 #include "hal/stm32f7/dwt_cycle_counter.hpp"
@@ -26,8 +27,10 @@ class Pixhawk4Board {
   static constexpr const char* kName = "pixhawk4";
   static constexpr const char* kCostUnit = "cycles";  ///< cycles(): DWT CYCCNT at 216 MHz
 
-  /// Clocks, SysTick, DWT, UARTs, PWM at PWM_AUX_RATE's default, then the watchdog; prints the crash
-  /// dump a previous fault left in SRAM2, if any.
+  using Watchdog = hal::stm32f7::IndependentWatchdog<kWatchdogTimeoutUs / 1000U>;
+
+  /// Clocks, SysTick, DWT, UARTs, PWM at PWM_AUX_RATE's default; prints the reset cause and the
+  /// crash dump a previous fault left in SRAM2, if any.
   Pixhawk4Board();
 
   hal::stm32f7::SysTickClock& clock();
@@ -35,6 +38,8 @@ class Pixhawk4Board {
   ConsolePort& console();
   Telem2Port& telemetry();
   hal::stm32f7::AuxPwm& pwm();
+  /// main.cpp starts it just before the main loop, which kicks it every period.
+  void start_watchdog() { watchdog_.start(); }
   void kick_watchdog() { watchdog_.kick(); }
   void idle_until_us(std::uint64_t t_us);
   bool keep_running(std::uint64_t /*loops*/) const { return true; }
@@ -44,7 +49,7 @@ class Pixhawk4Board {
  private:
   hal::stm32f7::ClockError clock_error_ = hal::stm32f7::ClockError::None;
   hal::stm32f7::DwtCycleCounter cycles_;
-  hal::stm32f7::IndependentWatchdog watchdog_;
+  Watchdog watchdog_;
 };
 static_assert(Board<Pixhawk4Board>);
 

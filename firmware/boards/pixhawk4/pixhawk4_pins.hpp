@@ -23,20 +23,30 @@ inline constexpr unsigned kUsart3Irq = 39;
 inline constexpr unsigned kUart7Irq = 82;
 
 /// UART7: NSH console (PE8 TX, PF6 RX, AF8), 57600 baud.
-inline constexpr hal::stm32f7::UsartConfig kConsoleUart{
-    hal::stm32f7::usart::kUart7, kUart7Irq, hal::stm32f7::rcc::APB1ENR::kAddress,
-    hal::stm32f7::rcc::apb1enr::UART7EN::kMask, AltPin{{Port::E, 8}, 8}, AltPin{{Port::F, 6}, 8}};
-inline constexpr std::uint32_t kConsoleBrr = hal::stm32f7::usart::brr<SystemClock::kApb1Hz, 57'600>();
+inline constexpr hal::stm32f7::UsartConfig kConsoleUart{hal::stm32f7::usart::kUart7,
+                                                        kUart7Irq,
+                                                        hal::stm32f7::rcc::APB1ENR::kAddress,
+                                                        hal::stm32f7::rcc::apb1enr::UART7EN::kMask,
+                                                        AltPin{{Port::E, 8}, 8},
+                                                        AltPin{{Port::F, 6}, 8}};
+inline constexpr std::uint32_t kConsoleBrr =
+    hal::stm32f7::usart::brr<SystemClock::kApb1Hz, 57'600>();
 
 /// USART3: TELEM2 (PD8 TX, PD9 RX, AF7; RTS/CTS PD12/PD11 unused), MAVLink at 921600 baud
 /// (PX4's SER_TEL2_BAUD default).
-inline constexpr hal::stm32f7::UsartConfig kTelem2Uart{
-    hal::stm32f7::usart::kUsart3, kUsart3Irq, hal::stm32f7::rcc::APB1ENR::kAddress,
-    hal::stm32f7::rcc::apb1enr::USART3EN::kMask, AltPin{{Port::D, 8}, 7}, AltPin{{Port::D, 9}, 7}};
-inline constexpr std::uint32_t kTelem2Brr = hal::stm32f7::usart::brr<SystemClock::kApb1Hz, 921'600>();
+inline constexpr hal::stm32f7::UsartConfig kTelem2Uart{hal::stm32f7::usart::kUsart3,
+                                                       kUsart3Irq,
+                                                       hal::stm32f7::rcc::APB1ENR::kAddress,
+                                                       hal::stm32f7::rcc::apb1enr::USART3EN::kMask,
+                                                       AltPin{{Port::D, 8}, 7},
+                                                       AltPin{{Port::D, 9}, 7}};
+inline constexpr std::uint32_t kTelem2Brr =
+    hal::stm32f7::usart::brr<SystemClock::kApb1Hz, 921'600>();
 
-static_assert(hal::stm32f7::gpio::valid(kConsoleUart.tx) && hal::stm32f7::gpio::valid(kConsoleUart.rx));
-static_assert(hal::stm32f7::gpio::valid(kTelem2Uart.tx) && hal::stm32f7::gpio::valid(kTelem2Uart.rx));
+static_assert(hal::stm32f7::gpio::valid(kConsoleUart.tx) &&
+              hal::stm32f7::gpio::valid(kConsoleUart.rx));
+static_assert(hal::stm32f7::gpio::valid(kTelem2Uart.tx) &&
+              hal::stm32f7::gpio::valid(kTelem2Uart.rx));
 
 inline constexpr std::array<hal::stm32f7::PwmTimer, 3> kPwmTimers{{
     {hal::stm32f7::tim::kTim1, SystemClock::kApb2TimerHz, hal::stm32f7::rcc::APB2ENR::kAddress,
@@ -60,7 +70,6 @@ inline constexpr std::array<hal::stm32f7::PwmChannel, 8> kAuxChannels{{
 }};
 static_assert(hal::stm32f7::pwm_table_valid(kPwmTimers, kAuxChannels));
 
-inline constexpr std::uint32_t kWatchdogTimeoutMs = 500;
 /// AUX PWM at boot: PWM_AUX_RATE's default (50 Hz) and the lowest pulse (no ESC spins up) until the
 /// application writes its disarmed values.
 inline constexpr std::uint32_t kPwmRateHz = 50;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Fault image for QEMU: `-append "fault=<kind>"` triggers one fault, and the fault handler must exit
-// with 100 + fw::FaultKind. Kinds: div0, undef, bus, hard (a fault inside a fault handler's
-// priority: forced escalation by disabling UsageFault), none (exit 0).
+// Fault image for QEMU: `-append "fault=<kind>"` triggers one fault, and the fault handler must
+// exit with 100 + fw::FaultKind. Kinds: div0, undef, bus, hard (a fault inside a fault handler's
+// priority: forced escalation by disabling UsageFault), stack (recursion until the main stack
+// runs into its MPU guard: 108, stack overflow), none (exit 0).
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -13,6 +14,15 @@
 namespace {
 
 volatile std::uint32_t g_divisor = 0;
+volatile std::uint32_t g_depth_limit = 0xFFFF'FFFFU;  // never reached: the stack ends first
+
+// 64 bytes of locals per call, used after the recursive call so that it is no tail call.
+[[gnu::noinline]] std::uint32_t recurse(std::uint32_t depth) {
+  volatile std::uint32_t locals[16];
+  locals[0] = depth;
+  if (depth == g_depth_limit) return depth;
+  return recurse(depth + 1U) + locals[0];
+}
 
 std::string_view fault_option(std::string_view cmdline) {
   constexpr std::string_view kKey = "fault=";
@@ -47,7 +57,9 @@ int fw::app_main() {
     asm volatile(".short 0xde00");
     return 0;
   }
+  if (kind == "stack") return static_cast<int>(recurse(0));
   if (kind == "none") return 0;
-  hal::mps2::semihosting::write("faulttest: give -append \"fault=div0|undef|bus|hard|none\"\n");
+  hal::mps2::semihosting::write(
+      "faulttest: give -append \"fault=div0|undef|bus|hard|stack|none\"\n");
   return 2;
 }

@@ -9,6 +9,7 @@
 
 int fw::app_main() {
   static Mps2An500Board board;  // static: the board outlives everything and keeps off the stack
+  board.start_watchdog();       // the main loop kicks it every period
   const MainLoopStats stats = run_main_loop(board);
   TextBuffer<200> line;
   line << "mps2-an500: stopped after ";
