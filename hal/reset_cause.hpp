@@ -13,7 +13,8 @@ enum class ResetCause : std::uint8_t {
   Pin,       ///< the NRST pin
   Software,  ///< SYSRESETREQ, e.g. after a fault or at the end of a run
   Watchdog,  ///< the watchdog expired: the main loop stopped kicking it
-  Unknown,   ///< a reset nothing recorded (mps2: e.g. QEMU's system_reset)
+  Unknown,   ///< not named by the hardware: mps2, a reset nothing recorded (e.g. QEMU's
+             ///< system_reset); STM32F7, a low-power reset or no flag at all
 };
 
 constexpr std::string_view to_string(ResetCause c) {

@@ -88,7 +88,14 @@ static_assert(fw::Board<HangingBoard>);
 int fw::app_main() {
   static HangingBoard board;
   if (board.reset_cause() == hal::ResetCause::Watchdog) {
-    board.console().write("watchdog test: PASS: the watchdog reset the hung main loop\n");
+    // What the hardware itself still shows after the reset (QEMU: nothing; the no-init record is
+    // what told the board).
+    namespace wd = hal::mps2::cmsdk_watchdog;
+    fw::TextBuffer<160> line;
+    line << "watchdog test: after the reset CTRL=";
+    line.hex(wd::CTRL::read()) << " RIS=";
+    line.hex(wd::RIS::read()) << "\nwatchdog test: PASS: the watchdog reset the hung main loop\n";
+    board.console().write(line.view());
     return 0;
   }
   if (const std::string_view v = board.option("hang_at"); !v.empty()) {
