@@ -49,7 +49,7 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
   # Recursion until the main stack runs into its MPU guard (256 B at 0x20000000): MemManage,
   # reported from the fault stack as a stack overflow (108), the stack pointer in the guard.
   fw_add_qemu_test(firmware_fault_stack_overflow IMAGE faulttest APPEND "fault=stack" EXPECT 108
-                   OUTPUT "FAULT stack overflow: the main stack hit its MPU guard.FAULT kind=8 sp=0x200000[0-9a-f][0-9a-f] ")
+                   OUTPUT "FAULT stack overflow: the main stack hit its MPU guard .MSTKERR, .*FAULT kind=8 sp=0x200000[0-9a-f][0-9a-f] ")
   # The flight main loop hung on purpose after 100 periods: the CMSDK watchdog's NMI records the
   # cause, its reset reboots the image, and the second boot reports it and exits 0.
   fw_add_qemu_test(firmware_watchdog_reset IMAGE watchdogtest TIMEOUT 30

@@ -35,6 +35,7 @@ struct CrashDump {
   std::uint32_t magic = 0;
   FaultKind kind = FaultKind::HardFault;
   StackedFrame frame{};
+  bool frame_read = false;  ///< false: the frame lay in the guard or outside RAM (left at zero)
   std::uint32_t sp = 0;  ///< the faulting context's stack pointer (where its frame is or would be)
   std::uint32_t exc_return = 0;
   std::uint32_t cfsr = 0, hfsr = 0, mmfar = 0, bfar = 0;
@@ -76,12 +77,22 @@ static_assert(!is_stack_overflow(false, 0x2000'00E0, 0, 0,
 /// One line of text describing the dump, for the console.
 template <class Text>
 void format_crash_dump(const CrashDump& d, Text& t) {
-  if (d.kind == FaultKind::StackOverflow)
-    t << "FAULT stack overflow: the main stack hit its MPU guard\n";
+  if (d.kind == FaultKind::StackOverflow) {
+    constexpr std::uint32_t kMstkErr = 1U << 4;  // MMFSR: the exception frame could not be pushed
+    constexpr std::uint32_t kMmarValid = 1U << 7;
+    t << "FAULT stack overflow: the main stack hit its MPU guard (";
+    if ((d.cfsr & kMstkErr) != 0U) t << "MSTKERR, ";
+    if ((d.cfsr & kMmarValid) != 0U) {
+      t << "access at ";
+      t.hex(d.mmfar) << ", ";
+    }
+    t << "sp=";
+    t.hex(d.sp) << ")\n";
+  }
   t << "FAULT kind=";
   t.dec(static_cast<unsigned>(d.kind));
   t << " sp=";
-  t.hex(d.sp) << " pc=";
+  t.hex(d.sp) << (d.frame_read ? "" : " (no readable frame: registers unknown)") << " pc=";
   t.hex(d.frame.pc) << " lr=";
   t.hex(d.frame.lr) << " xpsr=";
   t.hex(d.frame.xpsr) << " r0=";

@@ -67,7 +67,10 @@ CrashDump capture_crash_dump(const StackedFrame* frame, std::uint32_t exc_return
   // again) or outside RAM: read the frame only above the guard.
   const auto lo = static_cast<std::uintptr_t>(bounds.stack_bottom);
   const auto hi = reinterpret_cast<std::uintptr_t>(__fw_ram_end);
-  if (p % 4U == 0U && p >= lo && p + sizeof(StackedFrame) <= hi) d.frame = *frame;
+  if (p % 4U == 0U && p >= lo && p + sizeof(StackedFrame) <= hi) {
+    d.frame = *frame;
+    d.frame_read = true;
+  }
   return d;
 }
 

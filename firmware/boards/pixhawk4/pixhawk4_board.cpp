@@ -62,7 +62,7 @@ Pixhawk4Board::Pixhawk4Board() {
   }
   report_reset_cause(g_console);
   if (g_crash_dump.magic == CrashDump::kMagic) {
-    TextBuffer<400> text;
+    TextBuffer<512> text;
     text << "pixhawk4: previous run ended in a fault: ";
     format_crash_dump(g_crash_dump, text);
     g_console.write(text.view());

@@ -136,7 +136,7 @@ extern "C" void fw_on_fault(const fw::StackedFrame* frame, std::uint32_t exc_ret
     // Nothing preempts the NMI, so WFI sleeps until the reset (QEMU skips the virtual time).
     for (;;) hal::cm7::wait_for_interrupt();
   }
-  fw::TextBuffer<400> text;
+  fw::TextBuffer<512> text;
   fw::format_crash_dump(dump, text);
   hal::mps2::semihosting::write(text.view());
   hal::mps2::semihosting::exit(fw::fault_exit_code(dump.kind));
