@@ -5,7 +5,8 @@
 flash      = bytes the image occupies in flash: __vectors_start .. __text_end (code, constants,
              vector table, init arrays, the load image of .data)
 static RAM = .data + .bss + .sram_bss + .noinit (allocated sections outside flash, stack excluded)
-stack      = the reserved main stack (__stack_top - __stack_bottom), in DTCM
+stack      = the reserved main stack (__stack_top - __stack_bottom), in DTCM; below it the MPU
+             stack guard, beside it the fault handlers' stack (printed with it, not in the budget)
 heap       = none: fails if the image has a .heap section or links malloc (our _sbrk always fails,
              so linked malloc can only mean a hidden allocation path)
 Exit status: 0 within budgets, 1 over budget, 2 bad input.
@@ -68,6 +69,8 @@ def main():
     ram = {name: secs[name]["size"] for name in RAM_SECTIONS if name in secs}
     static_ram = sum(ram.values())
     stack = syms["__stack_top"] - syms["__stack_bottom"]
+    guard = syms["__stack_bottom"] - syms.get("__stack_guard_start", syms["__stack_bottom"])
+    fault_stack = syms.get("__fault_stack_top", 0) - syms.get("__fault_stack_bottom", 0)
     heap_section = ".heap" in secs
     malloc_linked = any(s in syms for s in ("malloc", "_malloc_r"))
 
@@ -88,12 +91,13 @@ def main():
     print(f"  flash      {flash:8d} B  {flash / 1024:7.1f} KiB of {a.flash_budget_kib:g} KiB ({100.0 * flash / flash_budget:.1f}%)")
     detail = ", ".join(f"{k} {v}" for k, v in ram.items())
     print(f"  static RAM {static_ram:8d} B  {static_ram / 1024:7.1f} KiB of {a.ram_budget_kib:g} KiB ({100.0 * static_ram / ram_budget:.1f}%)  [{detail}]")
-    print(f"  stack      {stack:8d} B  {stack / 1024:7.1f} KiB reserved in DTCM")
+    print(f"  stack      {stack:8d} B  {stack / 1024:7.1f} KiB reserved in DTCM"
+          f" (+ {guard} B MPU guard below it, {fault_stack} B fault stack)")
     print(f"  heap              0 B  (none; malloc linked: {'yes' if malloc_linked else 'no'})")
     if a.json:
         with open(a.json, "w", encoding="utf-8") as f:
             json.dump({"image": name, "flash": flash, "static_ram": static_ram, "ram_sections": ram,
-                       "stack": stack, "heap": 0, "malloc_linked": malloc_linked,
+                       "stack": stack, "stack_guard": guard, "fault_stack": fault_stack, "heap": 0, "malloc_linked": malloc_linked,
                        "flash_budget": flash_budget, "ram_budget": ram_budget, "ok": not problems}, f, indent=1)
     for p in problems:
         print(f"memory_report: {name}: {p}", file=sys.stderr)
