@@ -15,17 +15,16 @@ struct StartupPolicy {
 };
 
 /// The reset sequence, in this order and for these reasons:
-///  1. FPU on (CPACR CP10/CP11): the compiler may use FP registers anywhere (hard-float ABI), and
-///  in
-///     QEMU an FP instruction before this is a NOCP UsageFault and then a lock-up.
+///  1. FPU on (CPACR CP10/CP11): the compiler may use FP registers anywhere (hard-float ABI),
+///     and in QEMU an FP instruction before this is a NOCP UsageFault and then a lock-up.
 ///  2. Copy .data from flash, zero .bss (DTCM) and .sram_bss (SRAM1), paint the unused stack
 ///     (stack_watermark.hpp). No C environment before
 ///     this: no globals, no library calls (the loops below are volatile so that the compiler does
 ///     not turn them into memcpy/memset calls).
 ///  3. VTOR = our vector table: behind the PX4 bootloader the table is at 0x08008000, not 0.
 ///  4. Configurable faults on (MemManage, BusFault, UsageFault get their own handlers instead of
-///  all
-///     escalating to HardFault), DIV_0_TRP so an integer divide by zero faults instead of giving 0.
+///     all escalating to HardFault), DIV_0_TRP so an integer divide by zero faults instead of
+///     giving 0.
 ///  5. MPU on: the stack guard (stack_guard.hpp), a no-access region below the main stack, so an
 ///     overflow is a MemManage fault the handler reports instead of a write over memory; the
 ///     privileged default map everywhere else. After step 4, so the fault has its own handler.

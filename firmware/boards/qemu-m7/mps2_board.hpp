@@ -31,7 +31,7 @@ class Mps2An500Board {
 
   using Watchdog = hal::mps2::CmsdkWatchdog<kWatchdogTimeoutUs>;
 
-  /// Starts SysTick and the UART, reads the command line, prints the reset cause. Call once, from
+  /// Starts SysTick and the UART, reads the command line, prints the reset cause. Once, from
   /// app_main.
   Mps2An500Board();
 

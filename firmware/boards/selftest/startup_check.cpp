@@ -31,8 +31,7 @@ FW_SELF_TEST(startup_enables_fpu_and_traps) {
   t.check(SHCSR::test<shcsr::USGFAULTENA>() && SHCSR::test<shcsr::BUSFAULTENA>() &&
               SHCSR::test<shcsr::MEMFAULTENA>(),
           "UsageFault, BusFault and MemManage enabled");
-  // Hard-float arithmetic works (it would have faulted with the FPU off): 1.5 * 2.25 = 3.375
-  // exactly.
+  // Hard-float arithmetic works (it would have faulted with the FPU off): 1.5 * 2.25 = 3.375.
   volatile float a = 1.5F;
   volatile float b = 2.25F;
   t.check(a * b == 3.375F, "single-precision multiply");
