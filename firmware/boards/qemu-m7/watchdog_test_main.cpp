@@ -24,7 +24,7 @@ constexpr std::uint32_t kGapMargin = 4;
 
 /// Virtual microseconds from the CMSDK timer (the cost counter, 1 count per ns under -icount
 /// shift=0), which runs on the same virtual clock as the watchdog. The board clock (SysTick) is not
-/// used for this: in QEMU 7.2 it loses interrupts while the core sleeps in WFI (README.md).
+/// used for this: in QEMU 7.2 it advances half as fast while the core sleeps in WFI (README.md).
 std::uint64_t virtual_us(std::uint32_t from_ns, std::uint32_t to_ns) {
   return (to_ns - from_ns) / 1000U;
 }
