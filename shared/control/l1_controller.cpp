@@ -5,6 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "shared/core/fast_atan2.hpp"
+#include "shared/core/sin_cos.hpp"
+
 namespace fc {
 namespace {
 
@@ -13,6 +16,8 @@ constexpr float kGravity = 9.80665F;  ///< m/s^2
 constexpr float kSinEta1Max =
     0.7071F;  ///< PX4's constant: |eta1| <= ~45 deg, capture at most at 45 deg
 constexpr float kGroundSpeedMin = 0.1F;  ///< m/s, keeps L1 > 0 when standing still
+// The angles come from fc::fast_atan2 / fc::fast_asin / fc::sin_cos (within 4e-7 rad of libm, a
+// fraction of the cost on the Cortex-M7): L1 runs them five times per navigation update.
 
 /// z component of the 2-D cross product a x b (north/east): positive when b is clockwise of a.
 float cross(const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
@@ -70,30 +75,30 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   Eigen::Vector2f b_to_p = pos_ne - b_ne;
   const float dist_b = b_to_p.norm();
   b_to_p = dist_b > 1.0e-6F ? Eigen::Vector2f(b_to_p / dist_b) : Eigen::Vector2f(-ab);
-  const float ab_to_bp_bearing = std::atan2(cross(b_to_p, ab), b_to_p.dot(ab));
+  const float ab_to_bp_bearing = fast_atan2(cross(b_to_p, ab), b_to_p.dot(ab));
 
   float eta = 0.0F;
   if (dist_a > l1_distance_m_ && along / std::max(dist_a, 1.0F) < -kSinEta1Max) {
     // Far behind A: head for A first (bearing from the aircraft to A).
     const Eigen::Vector2f to_a = -a_to_p / dist_a;
-    eta = std::atan2(cross(vel_ne, to_a), vel_ne.dot(to_a));
-    nav_bearing_rad_ = std::atan2(to_a.y(), to_a.x());
+    eta = fast_atan2(cross(vel_ne, to_a), vel_ne.dot(to_a));
+    nav_bearing_rad_ = fast_atan2(to_a.y(), to_a.x());
   } else if (std::fabs(ab_to_bp_bearing) < 100.0F * kPi / 180.0F) {
     // Past B (B lies behind the aircraft relative to the track): turn back to B.
     const Eigen::Vector2f to_b = -b_to_p;
-    eta = std::atan2(cross(vel_ne, to_b), vel_ne.dot(to_b));
-    nav_bearing_rad_ = std::atan2(to_b.y(), to_b.x());
+    eta = fast_atan2(cross(vel_ne, to_b), vel_ne.dot(to_b));
+    nav_bearing_rad_ = fast_atan2(to_b.y(), to_b.x());
   } else {
     // On the segment: eta2 is the velocity's angle to the track, eta1 the L1 point's.
-    const float eta2 = std::atan2(cross(vel_ne, ab), vel_ne.dot(ab));
+    const float eta2 = fast_atan2(cross(vel_ne, ab), vel_ne.dot(ab));
     const float sin_eta1 =
         std::clamp(xtrack_left / std::max(l1_distance_m_, 0.1F), -kSinEta1Max, kSinEta1Max);
-    const float eta1 = std::asin(sin_eta1);
+    const float eta1 = fast_asin(sin_eta1);
     eta = eta1 + eta2;
-    nav_bearing_rad_ = wrap_pi(std::atan2(ab.y(), ab.x()) + eta1);
+    nav_bearing_rad_ = wrap_pi(fast_atan2(ab.y(), ab.x()) + eta1);
   }
   eta = std::clamp(eta, -kPi / 2.0F, kPi / 2.0F);
-  lateral_accel_ = k_l1_ * gs * gs / l1_distance_m_ * std::sin(eta);
+  lateral_accel_ = k_l1_ * gs * gs / l1_distance_m_ * sin_cos(eta).sin;
   bearing_error_rad_ = eta;
   circle_mode_ = false;
   update_roll_setpoint(dt_s);
@@ -120,8 +125,8 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
   const float xtrack_vel_center = cross(c_to_p_unit, vel_ne);  // tangential speed, + clockwise
   const float ltrack_vel_center = -vel_ne.dot(c_to_p_unit);    // speed towards the centre
   const float eta =
-      std::clamp(std::atan2(xtrack_vel_center, ltrack_vel_center), -kPi / 2.0F, kPi / 2.0F);
-  const float accel_center = k_l1_ * gs * gs / l1_distance_m_ * std::sin(eta);
+      std::clamp(fast_atan2(xtrack_vel_center, ltrack_vel_center), -kPi / 2.0F, kPi / 2.0F);
+  const float accel_center = k_l1_ * gs * gs / l1_distance_m_ * sin_cos(eta).sin;
 
   // Circle law: PD on the radial error plus the centripetal term.
   const float xtrack_vel_circle = -ltrack_vel_center;  // outward speed
@@ -135,7 +140,7 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
   const float accel_circle = dir * (accel_circle_pd + accel_centripetal);
 
   crosstrack_error_m_ = xtrack_err_circle;
-  nav_bearing_rad_ = std::atan2(-c_to_p_unit.y(), -c_to_p_unit.x());
+  nav_bearing_rad_ = fast_atan2(-c_to_p_unit.y(), -c_to_p_unit.x());
   // PX4: outside the circle, capture while the capture law turns less in the loiter direction
   // than the circle law (dir * a_capture < dir * a_circle); far out heading in, capture gives 0.
   if (xtrack_err_circle > 0.0F && dir * accel_center < dir * accel_circle) {
@@ -157,7 +162,7 @@ void L1Controller::navigate_heading(float heading_sp_rad, float heading_rad,
   const float gs = vel_ne.norm();
   // PX4 keeps the L1 distance current here too (gs / omega_h), so switch_distance() is not stale.
   l1_distance_m_ = gs / heading_omega_;
-  lateral_accel_ = 2.0F * std::sin(eta) * gs * heading_omega_;
+  lateral_accel_ = 2.0F * sin_cos(eta).sin * gs * heading_omega_;
   nav_bearing_rad_ = wrap_pi(heading_sp_rad);
   bearing_error_rad_ = eta_raw;  // PX4 reports the error before the +-90 deg clamp
   crosstrack_error_m_ = 0.0F;
@@ -175,7 +180,7 @@ void L1Controller::navigate_level_flight(float heading_rad, float dt_s) {
 }
 
 void L1Controller::update_roll_setpoint(float dt_s) {
-  float roll = std::atan(lateral_accel_ / kGravity);
+  float roll = fast_atan2(lateral_accel_ / kGravity, 1.0F);
   if (!std::isfinite(roll)) return;  // keep the last good setpoint
   roll = std::clamp(roll, -config_.roll_limit_rad, config_.roll_limit_rad);
   if (dt_s > 0.0F && config_.roll_slew_max_rad_s > 0.0F) {

@@ -3,10 +3,13 @@
 // are called in failure_effect_output.cpp.
 #include "shared/failure/failure_injector.hpp"
 
+#include <bit>
+
 namespace fc {
 namespace {
 
 constexpr std::size_t kThrottle = index_of(Actuator::Thr);  // throttle channel too
+constexpr unsigned kAllActuators = (1U << kActuatorCount) - 1U;
 
 }  // namespace
 
@@ -26,7 +29,10 @@ ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::
   const auto onset = static_cast<std::uint8_t>(mask & ~mask_);
   mask_ = mask;
   ActuatorCommands out = commanded;
-  for (std::size_t i = 0; i < kActuatorCount; ++i) {
+  // Only the failed actuators are visited (onset is a subset of mask): nothing failed costs no
+  // loop.
+  for (unsigned rest = mask & kAllActuators; rest != 0U; rest &= rest - 1U) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(rest));
     const auto bit = static_cast<std::uint8_t>(1U << i);
     if ((onset & bit) != 0U) {
       const std::uint32_t u = rng_.next();
@@ -50,10 +56,8 @@ ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::
           break;
       }
     }
-    if ((mask & bit) != 0U) {
-      out.value[i] = effect_[i] == FailureEffect::Loe ? loe_output(commanded.value[i], loe_k_)
-                                                      : held_.value[i];
-    }
+    out.value[i] =
+        effect_[i] == FailureEffect::Loe ? loe_output(commanded.value[i], loe_k_) : held_.value[i];
   }
   return out;
 }

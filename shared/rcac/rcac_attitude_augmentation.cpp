@@ -18,13 +18,23 @@ RcacConfigError RcacAttitudeAugmentation::configure(const RcacAttitudeConfig& c,
   }
   cfg_ = c;
   for (std::size_t i = 0; i < kRcacAxisCount; ++i) (void)ch_[i].configure(c.channel[i].rcac);
+  derive();
   return RcacConfigError::None;
+}
+
+void RcacAttitudeAugmentation::derive() {
+  for (std::size_t i = 0; i < kRcacAxisCount; ++i) {
+    switched_on_[i] = cfg_.enabled && cfg_.channel[i].enabled;
+    alpha_[i] = active_[i] && rcac_axis_has_alpha(i) ? cfg_.channel[i].alpha : 1.0F;
+  }
 }
 
 float RcacAttitudeAugmentation::step_axis(RcacAxis axis, float e, float r, float dt, bool enabled) {
   const std::size_t i = index_of(axis);
-  const bool on = enabled && cfg_.enabled && cfg_.channel[i].enabled;
+  const bool on = enabled && switched_on_[i];
   active_[i] = on;
+  // The mixing weight of this tick: the configured alpha while the channel runs, else 1.
+  alpha_[i] = on && rcac_axis_has_alpha(i) ? cfg_.channel[i].alpha : 1.0F;
   return ch_[i].step(e, r, dt, on);
 }
 
@@ -43,12 +53,6 @@ RateAugment RcacAttitudeAugmentation::rate_step(float e_p, float r_p, float e_q,
   out.u_q = step_axis(RcacAxis::PitchRate, e_q, r_q, dt, enabled);
   out.u_r = step_axis(RcacAxis::YawRate, e_r, r_r, dt, enabled);
   return out;
-}
-
-float RcacAttitudeAugmentation::alpha(RcacAxis axis) const {
-  const std::size_t i = index_of(axis);
-  if (!rcac_axis_has_alpha(i)) return 1.0F;
-  return active_[i] ? cfg_.channel[i].alpha : 1.0F;
 }
 
 }  // namespace fc

@@ -30,8 +30,11 @@ struct RateAugment {
 /// unchanged.
 class RcacAttitudeAugmentation {
  public:
-  RcacAttitudeAugmentation() = default;
-  explicit RcacAttitudeAugmentation(const RcacAttitudeConfig& c) { (void)configure(c); }
+  RcacAttitudeAugmentation() { derive(); }
+  explicit RcacAttitudeAugmentation(const RcacAttitudeConfig& c) {
+    derive();
+    (void)configure(c);
+  }
 
   /// Validates every channel first; on a problem changes nothing and returns it (and which
   /// channel via `bad_axis`). Learned gains survive a reconfiguration.
@@ -48,9 +51,9 @@ class RcacAttitudeAugmentation {
 
   /// Mixing weight of a rate axis' PID output: the configured alpha while that channel runs,
   /// else 1. Always 1 for the angle axes (no alpha there).
-  float alpha(RcacAxis axis) const;
+  float alpha(RcacAxis axis) const { return alpha_[index_of(axis)]; }
   /// out = alpha(axis) * pid + u.
-  float mix(RcacAxis axis, float pid, float u) const { return alpha(axis) * pid + u; }
+  float mix(RcacAxis axis, float pid, float u) const { return rcac_mix(alpha(axis), pid, u); }
 
   /// Whether `axis` ran on its last tick.
   bool active(RcacAxis axis) const { return active_[index_of(axis)]; }
@@ -60,10 +63,14 @@ class RcacAttitudeAugmentation {
 
  private:
   float step_axis(RcacAxis axis, float e, float r, float dt, bool enabled);
+  /// What follows from the configuration alone (the per-axis switches), set when it changes.
+  void derive();
 
   RcacAttitudeConfig cfg_{};
   std::array<RcacChannel<float>, kRcacAxisCount> ch_{};
   std::array<bool, kRcacAxisCount> active_{};
+  std::array<bool, kRcacAxisCount> switched_on_{};  ///< master and channel switch both on
+  std::array<float, kRcacAxisCount> alpha_{};       ///< alpha(axis) of the last tick
 };
 
 }  // namespace fc

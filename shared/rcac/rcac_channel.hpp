@@ -83,6 +83,13 @@ class RcacChannel {
     if (err == RcacConfigError::None) {
       cfg_ = c;
       derive();
+      // The kept P_k gamma_{k-1} is the two-row symmetric update's by-product; the next tick may
+      // use it after a change of form or of R_u, so it is recomputed here, off the tick.
+      for (int i = 0; i < 4; ++i) {
+        Scalar h = Scalar(0);
+        for (int j = 0; j < 4; ++j) h += p_[packed(i, j)] * g1_(j);
+        pg1_[i] = h;
+      }
     }
     return err;
   }
@@ -103,15 +110,15 @@ class RcacChannel {
       reinitialise();
       running_ = true;
     }
-    if (!rcac_finite(e) || !rcac_finite(r) || !rcac_finite(dt) || dt < Scalar(0)) {
+    if (!rcac_all_finite(e, r, dt) || dt < Scalar(0)) {
       ++rejected_;
       fault();
       return u_;
     }
     if (cfg_.covariance == RcacCovarianceForm::Joseph) {
-      return two_rows_ ? update<true, true>(e, r, dt) : update<false, true>(e, r, dt);
+      return two_rows_ ? update_joseph<true>(e, r, dt) : update_joseph<false>(e, r, dt);
     }
-    return two_rows_ ? update<true, false>(e, r, dt) : update<false, false>(e, r, dt);
+    return two_rows_ ? update_sequential<true>(e, r, dt) : update_sequential<false>(e, r, dt);
   }
 
   /// Back to P0 / rho0 with an empty history (not counted as a fault). Cheap (it runs on the
@@ -122,6 +129,7 @@ class RcacChannel {
     for (int i = 0; i < 4; ++i) p_[packed(i, i)] = cfg_.p0;
     trace_p0_ = Scalar(4) * cfg_.p0;
     g1_.setZero();
+    for (int i = 0; i < 4; ++i) pg1_[i] = Scalar(0);
     e1_ = e2_ = nu1_ = u1_ = u_ = Scalar(0);
     steps_ = 0;
   }
@@ -167,13 +175,158 @@ class RcacChannel {
   static_assert(packed(0, 0) == 0 && packed(0, 3) == 3 && packed(1, 1) == 4 && packed(3, 2) == 8 &&
                 packed(3, 3) == kPackedSize - 1);
 
-  /// The update after the input checks. kTwoRows: R_u > 0, Gamma has the control row gamma_k
-  /// (b = gamma_k); otherwise b = 0 and everything that multiplies it is left out. kJoseph: the
-  /// Joseph-form covariance update (its own instance, so the default path takes no addresses).
-  /// Plain loops over the 4x4, fully unrolled: this is the 250 Hz hot path (5 channels per tick),
-  /// written to keep P (10 numbers) and the 4-vectors in FPU registers.
-  template <bool kTwoRows, bool kJoseph>
-  Scalar update(Scalar e, Scalar r, Scalar dt) {
+  /// The default (symmetric) update after the input checks, as two rank-one RLS steps: the block
+  /// update with R = diag(R_e, R_u) equals processing Gamma's rows one after the other (the
+  /// measurement noise lambda R^-1 is diagonal), with lambda applied once at the end:
+  ///   row a = sigma gamma_{k-1}: h = P a, s = lambda / R_e + a h, k = h / s,
+  ///                              rho -= k ehat, P -= k h^T
+  ///   row b = gamma_k (R_u > 0): the same on the updated rho and P, residual gamma_k rho.
+  /// det(S) > 0 is s_a s_b > 0 (s_b is S's Schur complement). After the b row,
+  /// P_{k+1} gamma_k = h_b lambda R_u^-1 / s_b (divided by lambda with it), which is the next
+  /// tick's P gamma_{k-1}: the 4x4 product for the a row is left out (kept in pg1_).
+  /// Fully unrolled loops over the packed upper triangle: the 250 Hz hot path (5 channels).
+  template <bool kTwoRows>
+  Scalar update_sequential(Scalar e, Scalar r, Scalar dt) {
+    Scalar g[4] = {e1_, nu1_, e1_ - e2_, r};  // gamma_k
+    if (partial_terms_) {
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) g[i] *= mask_(i);
+    }
+    const Scalar sigma = sigma_;
+    Scalar rho[4];
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) rho[i] = rho_(i);
+    Scalar p[kPackedSize];
+    FC_RCAC_UNROLL
+    for (int k = 0; k < kPackedSize; ++k) p[k] = p_[k];
+    // Row a = sigma gamma_{k-1}. With q = P gamma_{k-1} and sigma^2 = 1: a P a = gamma_{k-1} q,
+    // the gain is sigma q / s_a and the covariance step q q^T / s_a, so sigma only scales ehat.
+    Scalar q[4];
+    if constexpr (kTwoRows) {
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) q[i] = pg1_[i];
+    } else {
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        q[i] = p[packed(i, 0)] * g1_(0);
+        FC_RCAC_UNROLL
+        for (int j = 1; j < 4; ++j) q[i] += p[packed(i, j)] * g1_(j);
+      }
+    }
+    // Sums start from their first product: "0 + x" is not free without -ffast-math.
+    Scalar u_raw = g[0] * rho[0];
+    Scalar g1_rho = g1_(0) * rho[0];
+    Scalar s_a = lam_rinv_e_;
+    FC_RCAC_UNROLL
+    for (int i = 1; i < 4; ++i) {
+      u_raw += g[i] * rho[i];
+      g1_rho += g1_(i) * rho[i];
+    }
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) s_a += g1_(i) * q[i];
+    const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
+    // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
+    const Scalar ehat = e + sigma * (g1_rho - u1_);
+    if (!(s_a > Scalar(0)) || !rcac_all_finite(s_a, ehat, u_raw)) {
+      fault();
+      return u_;
+    }
+    Scalar check = Scalar(0);
+    {
+      const Scalar inv_s = Scalar(1) / s_a;
+      const Scalar t = sigma * ehat * inv_s;
+      Scalar k[4];  // q / s_a
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        k[i] = q[i] * inv_s;
+        rho[i] -= q[i] * t;
+      }
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        FC_RCAC_UNROLL
+        for (int j = i; j < 4; ++j) p[packed(i, j)] -= k[i] * q[j];
+      }
+    }
+    [[maybe_unused]] Scalar kb[4];  // the b row's gain
+    if constexpr (kTwoRows) {
+      Scalar hb[4];  // P b, b = gamma_k, on the P after the a row
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        hb[i] = p[packed(i, 0)] * g[0];
+        FC_RCAC_UNROLL
+        for (int j = 1; j < 4; ++j) hb[i] += p[packed(i, j)] * g[j];
+      }
+      Scalar s_b = lam_rinv_u_;
+      Scalar resid = g[0] * rho[0];  // gamma_k rho after the a row
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) s_b += g[i] * hb[i];
+      FC_RCAC_UNROLL
+      for (int i = 1; i < 4; ++i) resid += g[i] * rho[i];
+      if (!(s_b > Scalar(0)) || !rcac_finite(s_b)) {
+        fault();
+        return u_;
+      }
+      const Scalar inv_s = Scalar(1) / s_b;
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        kb[i] = hb[i] * inv_s;
+        rho[i] -= kb[i] * resid;
+      }
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) {
+        FC_RCAC_UNROLL
+        for (int j = i; j < 4; ++j) p[packed(i, j)] -= kb[i] * hb[j];
+      }
+    }
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) check += rho[i];
+    const Scalar trace = p[packed(0, 0)] + p[packed(1, 1)] + p[packed(2, 2)] + p[packed(3, 3)];
+    const Scalar min_diag = std::min(std::min(p[packed(0, 0)], p[packed(1, 1)]),
+                                     std::min(p[packed(2, 2)], p[packed(3, 3)]));
+    FC_RCAC_UNROLL
+    for (int k = 0; k < kPackedSize; ++k) check += p[k];
+    if (!rcac_finite(check) || !(min_diag > Scalar(0))) {
+      fault();
+      return u_;
+    }
+    const Scalar lam = cfg_.lambda;
+    const bool unwind = lam < Scalar(1) && trace < lam * trace_p0_;
+    if (unwind) {
+      FC_RCAC_UNROLL
+      for (int k = 0; k < kPackedSize; ++k) p[k] *= inv_lambda_;
+    }
+    FC_RCAC_UNROLL
+    for (int k = 0; k < kPackedSize; ++k) p_[k] = p[k];
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) rho_(i) = rho[i];
+    if constexpr (kTwoRows) {
+      // P_{k+1} gamma_k = lambda R_u^-1 kb (over lambda when P is divided by it).
+      const Scalar c = unwind ? rinv_u_ : lam_rinv_u_;
+      FC_RCAC_UNROLL
+      for (int i = 0; i < 4; ++i) pg1_[i] = c * kb[i];
+    }
+
+    e2_ = e1_;
+    e1_ = e;
+    nu1_ = std::clamp(nu1_ + e * dt, -cfg_.nu_max, cfg_.nu_max);
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) g1_(i) = g[i];
+    u1_ = u;
+    u_ = u;
+    faulted_ = false;
+    ++steps_;
+
+    log_.zhat = static_cast<float>(ehat);
+    log_.u = static_cast<float>(u);
+    return u;
+  }
+
+  /// The Joseph-form update after the input checks (the block form: S, K = G S^-1 and the
+  /// explicit (I - K Gamma) P (I - K Gamma)^T + K lambda R^-1 K^T). kTwoRows: R_u > 0, Gamma has
+  /// the control row gamma_k (b = gamma_k); otherwise b = 0 and everything that multiplies it is
+  /// left out.
+  template <bool kTwoRows>
+  Scalar update_joseph(Scalar e, Scalar r, Scalar dt) {
     Scalar g[4] = {e1_, nu1_, e1_ - e2_, r};  // gamma_k
     if (partial_terms_) {
       FC_RCAC_UNROLL
@@ -241,8 +394,8 @@ class RcacChannel {
       }
       check += rho_(i);
     }
-    if constexpr (kJoseph) {
-      // One struct for the (rare, non-inlined) Joseph step; the default instance never has it.
+    {
+      // One struct for the non-inlined Joseph step.
       JosephTerms t;
       for (int i = 0; i < 4; ++i) {
         t.ka[i] = ka[i];
@@ -255,17 +408,6 @@ class RcacChannel {
       for (int k = 0; k < kPackedSize; ++k) t.p[k] = p[k];
       joseph_update(t);
       for (int k = 0; k < kPackedSize; ++k) p[k] = t.p[k];
-    } else {
-      // P - K G^T = P - G S^-1 G^T, on the upper triangle.
-      FC_RCAC_UNROLL
-      for (int i = 0; i < 4; ++i) {
-        FC_RCAC_UNROLL
-        for (int j = i; j < 4; ++j) {
-          Scalar pij = p[packed(i, j)] - ka[i] * ga[j];
-          if constexpr (kTwoRows) pij -= kb[i] * gb[j];
-          p[packed(i, j)] = pij;
-        }
-      }
     }
     const Scalar trace = p[packed(0, 0)] + p[packed(1, 1)] + p[packed(2, 2)] + p[packed(3, 3)];
     const Scalar min_diag = std::min(std::min(p[packed(0, 0)], p[packed(1, 1)]),
@@ -304,6 +446,8 @@ class RcacChannel {
     rinv_e_ = Scalar(1) / cfg_.r_e;
     rinv_u_ = two_rows_ ? Scalar(1) / cfg_.r_u : Scalar(1);  // unused with one row
     inv_lambda_ = Scalar(1) / cfg_.lambda;
+    lam_rinv_e_ = cfg_.lambda * rinv_e_;
+    lam_rinv_u_ = cfg_.lambda * rinv_u_;
   }
 
   /// P <- (I - K Gamma) P (I - K Gamma)^T + K (lambda R^-1) K^T, on the upper triangle of `p`.
@@ -366,7 +510,10 @@ class RcacChannel {
   Scalar rinv_e_ = Scalar(1);      ///< 1 / R_e
   Scalar rinv_u_ = Scalar(1);      ///< 1 / R_u (1 when R_u = 0)
   Scalar inv_lambda_ = Scalar(1);  ///< 1 / lambda
+  Scalar lam_rinv_e_ = Scalar(1);  ///< lambda / R_e
+  Scalar lam_rinv_u_ = Scalar(1);  ///< lambda / R_u
   Vec g1_ = Vec::Zero();           ///< gamma_{k-1}
+  Scalar pg1_[4] = {0, 0, 0, 0};   ///< P_k gamma_{k-1} (two-row symmetric form keeps it current)
   Scalar e1_ = Scalar(0);          ///< e_{k-1}
   Scalar e2_ = Scalar(0);          ///< e_{k-2}
   Scalar nu1_ = Scalar(0);         ///< nu_{k-1}

@@ -10,23 +10,23 @@ namespace fc {
 
 /// How the covariance P is updated each tick (both keep P exactly symmetric).
 enum class RcacCovarianceForm : std::uint8_t {
-  Symmetric,  ///< P - G S^-1 G^T, upper triangle computed and mirrored (cheap; the default)
+  Symmetric,  ///< P - G S^-1 G^T as two rank-one steps on the upper triangle (cheap; the default)
   Joseph,     ///< (I - K Gamma) P (I - K Gamma)^T + K (lambda R^-1) K^T (PSD by construction)
 };
 
 /// Why a configuration was rejected (the first problem found).
 enum class RcacConfigError : std::uint8_t {
   None,
-  P0,       ///< p0 must be finite and > 0
-  Re,       ///< r_e must be finite and > 0
-  Ru,       ///< r_u must be finite and >= 0 (0 drops the control-weight row)
-  Lambda,   ///< lambda must be in (0, 1]
-  Sigma,    ///< sigma must be -1 or +1
-  Terms,    ///< terms mask must be a non-empty subset of the four terms (0x01..0x0F)
-  UMax,     ///< u_max must be finite and > 0
-  NuMax,    ///< nu_max must be finite and > 0
-  Rho0,     ///< rho0 must be finite
-  Alpha,    ///< alpha (mixing, set beside the channel) must be in [0, 1]
+  P0,      ///< p0 must be finite and > 0
+  Re,      ///< r_e must be finite and > 0
+  Ru,      ///< r_u must be finite and >= 0 (0 drops the control-weight row)
+  Lambda,  ///< lambda must be in (0, 1]
+  Sigma,   ///< sigma must be -1 or +1
+  Terms,   ///< terms mask must be a non-empty subset of the four terms (0x01..0x0F)
+  UMax,    ///< u_max must be finite and > 0
+  NuMax,   ///< nu_max must be finite and > 0
+  Rho0,    ///< rho0 must be finite
+  Alpha,   ///< alpha (mixing, set beside the channel) must be in [0, 1]
 };
 
 /// One RCAC channel's hyper-parameters. Scalar is float on target, double in tests.
@@ -38,8 +38,8 @@ struct RcacChannelConfig {
   Scalar lambda = Scalar(1);   ///< forgetting factor in (0, 1]; 1 = none (PX4)
   std::int8_t sigma = -1;      ///< filter sigma q^-1: sign of the u -> e Markov parameter
   std::uint8_t terms = kRcacAllTerms;  ///< RcacTerm bits
-  Scalar u_max = Scalar(1);    ///< |u| limit, units of the loop output
-  Scalar nu_max = Scalar(1);   ///< |nu| limit of the integrator state, units of e times s
+  Scalar u_max = Scalar(1);            ///< |u| limit, units of the loop output
+  Scalar nu_max = Scalar(1);           ///< |nu| limit of the integrator state, units of e times s
   std::array<Scalar, kRcacTermCount> rho0{};  ///< prior gains [Kp, Ki, Kd, Kff]
   RcacCovarianceForm covariance = RcacCovarianceForm::Symmetric;
 };
@@ -48,6 +48,13 @@ template <typename Scalar>
 constexpr bool rcac_finite(Scalar x) {
   // x - x is NaN for both NaN and +-Inf; written out so it stays usable in constexpr.
   return (x - x) == (x - x);
+}
+
+/// Whether every argument is finite, with one comparison: x - x is exactly 0 for a finite x and NaN
+/// for NaN or +-Inf, so the sum of those is 0 exactly when all are finite.
+template <typename Scalar, typename... More>
+constexpr bool rcac_all_finite(Scalar x, More... more) {
+  return ((x - x) + ... + (more - more)) == Scalar(0);
 }
 
 /// Validate-then-use: returns the first problem, or None.
@@ -71,17 +78,28 @@ constexpr RcacConfigError validate(const RcacChannelConfig<Scalar>& c) {
 
 constexpr const char* to_string(RcacConfigError e) {
   switch (e) {
-    case RcacConfigError::None: return "ok";
-    case RcacConfigError::P0: return "P0 must be finite and > 0";
-    case RcacConfigError::Re: return "R_e must be finite and > 0";
-    case RcacConfigError::Ru: return "R_u must be finite and >= 0";
-    case RcacConfigError::Lambda: return "lambda must be in (0, 1]";
-    case RcacConfigError::Sigma: return "sigma must be -1 or +1";
-    case RcacConfigError::Terms: return "terms mask must be in 1..15";
-    case RcacConfigError::UMax: return "u_max must be finite and > 0";
-    case RcacConfigError::NuMax: return "integrator limit must be finite and > 0";
-    case RcacConfigError::Rho0: return "rho0 must be finite";
-    case RcacConfigError::Alpha: return "alpha must be in [0, 1]";
+    case RcacConfigError::None:
+      return "ok";
+    case RcacConfigError::P0:
+      return "P0 must be finite and > 0";
+    case RcacConfigError::Re:
+      return "R_e must be finite and > 0";
+    case RcacConfigError::Ru:
+      return "R_u must be finite and >= 0";
+    case RcacConfigError::Lambda:
+      return "lambda must be in (0, 1]";
+    case RcacConfigError::Sigma:
+      return "sigma must be -1 or +1";
+    case RcacConfigError::Terms:
+      return "terms mask must be in 1..15";
+    case RcacConfigError::UMax:
+      return "u_max must be finite and > 0";
+    case RcacConfigError::NuMax:
+      return "integrator limit must be finite and > 0";
+    case RcacConfigError::Rho0:
+      return "rho0 must be finite";
+    case RcacConfigError::Alpha:
+      return "alpha must be in [0, 1]";
   }
   return "unknown";
 }
