@@ -25,7 +25,7 @@ endforeach()
 set(FW_BUDGET_OPT "-O2" CACHE STRING "Optimisation of the flight code in the budget image")
 set(boards ${PROJECT_SOURCE_DIR}/firmware/boards)
 add_executable(budget_image
-  budget_main.cpp law_bench.cpp semihost_file.cpp
+  budget_main.cpp failure_bench.cpp law_bench.cpp semihost_file.cpp
   ${boards}/qemu-m7/vectors.cpp ${boards}/qemu-m7/mps2_board.cpp
   ${FW_BUDGET_FLIGHT_SOURCES}
   $<TARGET_OBJECTS:fw_board_common>)

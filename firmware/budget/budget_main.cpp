@@ -3,7 +3,8 @@
 // real fw::FlightApp with the instruction counter on, and prints per-task and per-law costs:
 //   qemu-system-arm ... -kernel budget.elf -append "trace=/abs/path/trace.bin"
 // Exit 0: every task within its budget (firmware/app/task_budget.hpp); 1: a budget exceeded (the
-// task is named); 2: bad trace or parameters.
+// task is named); 2: bad trace or parameters; 3: the batch copies of the failure system diverged
+// from the application's (their timing would not be the application's).
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -19,6 +20,7 @@
 #include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
 #include "firmware/budget/budget_trace.hpp"
+#include "firmware/budget/failure_bench.hpp"
 #include "firmware/budget/law_bench.hpp"
 #include "firmware/budget/perf_report.hpp"
 #include "firmware/budget/semihost_file.hpp"
@@ -32,8 +34,11 @@ namespace {
 
 constexpr int kExitOverBudget = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitBenchDiverged = 3;
 
-std::uint32_t read_instructions() { return fw::Mps2An500Board::kCostCounter.count(); }
+std::uint32_t read_instructions() {
+  return fw::Mps2An500Board::kCostCounter.count();
+}
 
 int fail(fw::Mps2An500Board& board, std::string_view what, std::string_view why) {
   fw::TextBuffer<200> line;
@@ -70,9 +75,11 @@ int fw::app_main() {
   auto& console = board.console();
 
   const std::string_view path = board.option("trace");
-  if (path.empty()) return fail(board, "option trace", "missing (-append \"trace=/path/to/trace.bin\")");
+  if (path.empty())
+    return fail(board, "option trace", "missing (-append \"trace=/path/to/trace.bin\")");
   std::array<char, 200> path_z{};
-  if (path.size() >= path_z.size()) return fail(board, "option trace", "path longer than 199 characters");
+  if (path.size() >= path_z.size())
+    return fail(board, "option trace", "path longer than 199 characters");
   for (std::size_t i = 0; i < path.size(); ++i) path_z[i] = path[i];
   static SemihostFile file;
   if (!file.open(path_z.data(), path.size())) return fail(board, path, "cannot open");
@@ -80,7 +87,8 @@ int fw::app_main() {
   std::array<std::uint8_t, trace::kHeaderBytes> hbuf{};
   trace::Header header;
   if (!file.read_exact(hbuf)) return fail(board, path, "shorter than the header");
-  if (const trace::DecodeError e = trace::decode_header(hbuf, header); e != trace::DecodeError::None) {
+  if (const trace::DecodeError e = trace::decode_header(hbuf, header);
+      e != trace::DecodeError::None) {
     return fail(board, path, trace::to_string(e));
   }
 
@@ -96,7 +104,8 @@ int fw::app_main() {
   for (std::uint16_t i = 0; i < header.mission_count; ++i) {
     std::array<std::uint8_t, trace::kMissionBytes> mbuf{};
     if (!file.read_exact(mbuf)) return fail(board, path, "truncated in the mission");
-    if (const trace::DecodeError e = trace::decode_mission_item(mbuf, g_mission[i]); e != trace::DecodeError::None) {
+    if (const trace::DecodeError e = trace::decode_mission_item(mbuf, g_mission[i]);
+        e != trace::DecodeError::None) {
       return fail(board, path, trace::to_string(e));
     }
   }
@@ -105,15 +114,29 @@ int fw::app_main() {
 
   static FlightApp app(cfg.config);
   static LawBench bench(cfg.config);
-  if (!app.load_mission(std::span<const fc::MissionItem>(g_mission.data(), header.mission_count)).ok()) {
+  if (!app.load_mission(std::span<const fc::MissionItem>(g_mission.data(), header.mission_count))
+           .ok()) {
     return fail(board, path, "mission rejected by the flight application");
   }
   app.set_cost_reader(&read_instructions);
 
   static fc::mavlink::Parser parser;
   fc::mavlink::FrameEncoder encoder({1, 1});
+  static FailureBench failure_bench(cfg.config.failure);
   // The flight application's counters, plus the MAVLink parser's (the app does not parse).
-  BoardPerf<FlightApp> table{app};
+  BoardPerf<FlightApp> board_perf{app};
+  // The judged table: the failure chain and the injector from the batch bench (finer than the
+  // counter's step), the rest from the application's own counters.
+  struct {
+    const BoardPerf<FlightApp>& board;
+    const FailureBench& failure;
+    PerfCounter& parse_per_byte;
+    const PerfCounter& perf(Task t) const {
+      if (t == Task::FailureChain) return failure.decide();
+      if (t == Task::Injector) return failure.inject();
+      return board.perf(t);
+    }
+  } table{board_perf, failure_bench, board_perf.parse_per_byte};
   std::uint32_t frames_parsed = 0;
   std::uint32_t failure_events = 0;
   std::uint32_t max_failed = 0;
@@ -124,19 +147,28 @@ int fw::app_main() {
     if (!file.read_exact(rbuf)) return fail(board, path, "truncated in the records");
     const trace::Record rec = trace::decode_record(rbuf);
     const std::uint32_t position_calls = app.perf(Task::Position).count();
+    const std::uint32_t rejected_states = app.status().nonfinite_state_count;
     (void)app.tick(rec.now_us, rec.state, rec.rc);
     const FlightStatus& st = app.status();
+    failure_bench.on_tick(rec.now_us,
+                          std::span<const std::uint16_t>(
+                              rec.rc.pulse_us.data(),
+                              std::min<std::size_t>(rec.rc.channel_count, rec.rc.pulse_us.size())),
+                          st, st.nonfinite_state_count == rejected_states, &read_instructions);
     if (st.failure_event) ++failure_events;
-    max_failed = std::max<std::uint32_t>(max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
+    max_failed = std::max<std::uint32_t>(
+        max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
     const float dt_s = records == 0 ? 0.004F : static_cast<float>(rec.now_us - last_us) * 1e-6F;
-    bench.on_tick(rec.state, st, app.position_status(), app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
+    bench.on_tick(rec.state, st, app.position_status(),
+                  app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
     last_us = rec.now_us;
 
     // The MAVLink parser on the frame that carried this state: cost per byte of the frame.
     std::array<std::uint8_t, fc::mavlink::kMaxFrameLength> frame{};
     const std::size_t n = encoder.encode(hil_state(rec), frame);
     const std::uint32_t t0 = read_instructions();
-    parser.push(std::span<const std::uint8_t>(frame.data(), n), [&](const fc::mavlink::Frame&) { ++frames_parsed; });
+    parser.push(std::span<const std::uint8_t>(frame.data(), n),
+                [&](const fc::mavlink::Frame&) { ++frames_parsed; });
     const std::uint32_t cost = read_instructions() - t0;
     if (n != 0) table.parse_per_byte.add(cost / static_cast<std::uint32_t>(n));
   }
@@ -162,6 +194,21 @@ int fw::app_main() {
   console.write(line.view());
 
   write_perf_table(table, [&](std::string_view s) { console.write(s); });
+  // The application's own counters of the two batch-timed tasks, for comparison (not judged).
+  for (const Task t : {Task::FailureChain, Task::Injector}) {
+    const PerfCounter& c = app.perf(t);
+    line.clear();
+    line << "coarse task=" << budget_of(t).name << " count=";
+    line.dec(c.count()) << " mean=";
+    line.dec(c.mean()) << " max=";
+    line.dec(c.max()) << "\n";
+    console.write(line.view());
+  }
+  line.clear();
+  line << "budget: failure batch copies=";
+  line.dec(FailureBench::kCopies) << " mismatches=";
+  line.dec(failure_bench.mismatches()) << "\n";
+  console.write(line.view());
   for (const LawReference& r : kLawReferences) {
     const PerfCounter& c = bench.perf(r.law);
     line.clear();
@@ -194,6 +241,10 @@ int fw::app_main() {
   if (heap_requests() != 0U) {
     console.write("budget: heap used\n");
     code = kExitOverBudget;
+  }
+  if (failure_bench.mismatches() != 0U) {
+    console.write("budget: failure batch diverged from the application\n");
+    code = kExitBenchDiverged;
   }
   console.write(code == 0 ? "budget: PASS\n" : "budget: FAIL\n");
   return code;
