@@ -100,7 +100,7 @@ TEST(RcacChannel, SwitchingOnMidFlightReinitialises) {
   // First tick back on: empty history, so gamma = [0, 0, 0, r] and u = r * rho0(3) = 0.
   EXPECT_EQ(ch.step(0.4, 0.1, 0.01, true), 0.0);
   EXPECT_EQ(ch.steps(), 1U);
-  EXPECT_DOUBLE_EQ(ch.rho()(0), 0.1);       // not excited yet: still rho0
+  EXPECT_DOUBLE_EQ(ch.rho()(0), 0.1);  // not excited yet: still rho0
   EXPECT_DOUBLE_EQ(ch.covariance()(0, 0), 2.0);
   EXPECT_EQ(ch.resets(), 0U);  // a switch is not a fault
 }
@@ -182,6 +182,43 @@ TEST(RcacChannel, ConfigureValidatesAndKeepsOldOnError) {
 
 // Effective where eigen_assert is live (the Debug / host-asan build): an Eigen heap allocation
 // inside step() would abort there.
+// The default form carries P gamma_{k-1} over from the previous tick's control row; a change of
+// R_u (here from 0, where nothing is carried, to > 0) or of the form between ticks must recompute
+// it. Reference: the Joseph form, which forms P gamma_{k-1} from P every tick and equals the
+// default form in exact arithmetic; fed the same data both stay within double rounding.
+TEST(RcacChannel, CarriedCovarianceProductSurvivesReconfiguration) {
+  Cfg c = base_config();
+  c.r_u = 0.0;
+  c.rho0 = {0.1, 0.0, 0.05, 0.2};
+  Cfg joseph = c;
+  joseph.covariance = fc::RcacCovarianceForm::Joseph;
+  Ch fast(c);
+  Ch ref(joseph);
+  const auto feed = [&](int from, int to) {
+    for (int k = from; k < to; ++k) {
+      const double e = std::sin(0.37 * k) + 0.2 * std::cos(1.3 * k);
+      const double r = 0.5 * std::sin(0.11 * k);
+      const double uf = fast.step(e, r, 0.02, true);
+      const double ur = ref.step(e, r, 0.02, true);
+      ASSERT_NEAR(uf, ur, 1e-9 * (1.0 + std::fabs(ur))) << "tick " << k;
+    }
+  };
+  feed(0, 40);  // one row: nothing carried
+  c.r_u = 0.3;
+  joseph.r_u = 0.3;
+  ASSERT_EQ(fast.configure(c), fc::RcacConfigError::None);
+  ASSERT_EQ(ref.configure(joseph), fc::RcacConfigError::None);
+  feed(40, 120);  // two rows: the first tick needs P gamma_{k-1} of the one-row P
+  c.covariance = fc::RcacCovarianceForm::Joseph;
+  ASSERT_EQ(fast.configure(c), fc::RcacConfigError::None);
+  feed(120, 140);
+  c.covariance = fc::RcacCovarianceForm::Symmetric;
+  ASSERT_EQ(fast.configure(c), fc::RcacConfigError::None);
+  feed(140, 200);  // back from the Joseph form: recomputed again
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(fast.rho()(i), ref.rho()(i), 1e-9);
+  EXPECT_EQ(fast.resets(), 0U);
+}
+
 TEST(RcacChannel, StepDoesNotAllocate) {
   fc::RcacChannel<float> ch{fc::RcacChannelConfig<float>{}};
   fc::RcacChannelConfig<float> j;

@@ -114,7 +114,7 @@ fc::RcacChannelConfig<Scalar> generic_config() {
 constexpr int kSteps = 500;
 constexpr double kDt = 0.05;
 constexpr double kDoubleTol = 1e-9;
-// Float: stated tolerance 1e-5 relative; measured worst 6.8e-7 (symmetric form, two rank-one
+// Float: stated tolerance 1e-5 relative; measured worst 6.6e-7 (symmetric form, two rank-one
 // steps) and 4.5e-7
 // (Joseph form) on this data set.
 constexpr double kFloatTol = 1e-5;
