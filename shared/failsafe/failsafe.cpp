@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+#include "shared/failsafe/failsafe.hpp"
+
+namespace fc {
+namespace {
+
+/// More than `timeout_us` since `last_us` (a clock that went back counts as no time passed).
+constexpr bool older_than(std::uint64_t now_us, std::uint64_t last_us, std::uint32_t timeout_us) {
+  return now_us > last_us && now_us - last_us > timeout_us;
+}
+
+}  // namespace
+
+NavState Failsafe::update(const FailsafeInput& in) {
+  std::uint8_t causes = 0;
+  // PX4 commander: RC lost once manual_control_setpoint is older than COM_RC_LOSS_T; "lost" from
+  // the start until a first frame (status.rc_signal_lost starts true).
+  if (!in.rc_seen || older_than(in.now_us, in.rc_last_us, config_.rc_loss_timeout_us)) {
+    causes |= failsafe_cause::kRcLoss;
+  }
+  // Data link: only after a first GCS heartbeat, then COM_DL_LOSS_T without one.
+  if (in.gcs_seen && older_than(in.now_us, in.gcs_last_us, config_.dl_loss_timeout_us)) {
+    causes |= failsafe_cause::kDataLinkLoss;
+  }
+  if (!in.state_seen || older_than(in.now_us, in.state_last_us, config_.state_loss_timeout_us)) {
+    causes |= failsafe_cause::kStateLoss;
+  }
+  const std::uint8_t causes_before = causes_;
+  causes_ = causes;
+  const NavState before = nav_;
+  nav_ = decide(in);
+  if (nav_ != before || causes_ != causes_before) {
+    event_ = FailsafeEvent{in.now_us, causes_before, causes_, before, nav_};
+  } else if (event_) {
+    event_.reset();
+  }
+  return nav_;
+}
+
+NavState Failsafe::link_loss_state(LinkLossAction a, NavState fallback) {
+  switch (a) {
+    case LinkLossAction::Disabled:
+      return fallback;
+    case LinkLossAction::Hold:
+      return NavState::Hold;
+    case LinkLossAction::Terminate:
+      terminated_ = true;
+      return NavState::Termination;
+    case LinkLossAction::Lockdown:
+      return NavState::Lockdown;
+    case LinkLossAction::Return:
+    case LinkLossAction::Land:         // rejected by the loader; PX4's fall-through ends at
+    case LinkLossAction::AutoRecover:  // return when home and position are valid (always, v1)
+      break;
+  }
+  // PX4 switches the main state to RTL as well: the return goes on after the link is back.
+  mode_ = FlightMode::Return;
+  return NavState::Return;
+}
+
+NavState Failsafe::decide(const FailsafeInput& in) {
+  if (terminated_) return NavState::Termination;
+  if (state_lost()) return NavState::NoState;
+  const bool dl_action = config_.dl_loss_action != LinkLossAction::Disabled;
+  const bool airborne = !in.landed;
+  switch (mode_) {
+    case FlightMode::Stabilized:
+      return rc_lost() ? link_loss_state(config_.rc_loss_action, NavState::Stabilized)
+                       : NavState::Stabilized;
+    case FlightMode::Mission:
+      // RC loss alone never interrupts a mission; the data-link action does (armed, airborne).
+      if (data_link_lost() && dl_action && airborne) {
+        return link_loss_state(config_.dl_loss_action, NavState::Mission);
+      }
+      if (!dl_action && rc_lost() && data_link_lost() && airborne && in.mission_finished) {
+        return link_loss_state(config_.rc_loss_action, NavState::Mission);
+      }
+      return NavState::Mission;
+    case FlightMode::Hold:
+      if (data_link_lost() && dl_action && airborne) {
+        return link_loss_state(config_.dl_loss_action, NavState::Hold);
+      }
+      if (rc_lost() && !dl_action) return link_loss_state(config_.rc_loss_action, NavState::Hold);
+      return NavState::Hold;
+    case FlightMode::Return:
+      return NavState::Return;  // RTL ignores link loss
+  }
+  return NavState::Mission;
+}
+
+}  // namespace fc
