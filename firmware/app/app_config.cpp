@@ -31,6 +31,11 @@ AppConfigResult load_app_config(const fc::ParamStore& store) {
   } else {
     r.config.failure = f.config;
   }
+  if (const auto f = fc::load_failsafe_config(store); !f.ok()) {
+    return {{}, f.param, fc::to_string(f.error)};
+  } else {
+    r.config.failsafe = f.config;
+  }
   if (const auto c = fc::load_rcac_config(store, r.config.rcac); !c.ok) {
     return {{}, c.param, c.reason};
   }

@@ -5,6 +5,7 @@
 #include "shared/control/attitude_config.hpp"
 #include "shared/control/mixer_config.hpp"
 #include "shared/control/position_controller.hpp"
+#include "shared/failsafe/failsafe_config.hpp"
 #include "shared/failure/failure_config.hpp"
 #include "shared/params/param_store.hpp"
 #include "shared/rcac/rcac_attitude_config.hpp"
@@ -18,6 +19,7 @@ struct AppConfig {
   fc::PwmConfig pwm{};
   fc::PositionControllerConfig position{};
   fc::FailureConfig failure{};
+  fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
 };
 

@@ -21,6 +21,24 @@ float clamp_unit(float v) {
   return std::clamp(v, -1.0F, 1.0F);
 }
 
+/// A stick channel, us -> [-1, 1] about 1500 us (0 = absent -> centred).
+float stick(std::uint16_t us) {
+  return us == 0 ? 0.0F : clamp_unit((static_cast<float>(us) - 1500.0F) * (1.0F / 500.0F));
+}
+
+/// PX4 v1.10 fixed-wing Stabilized: roll = y FW_MAN_R_MAX + FW_RSP_OFF, pitch = -x FW_MAN_P_MAX +
+/// FW_PSP_OFF, thrust = z. Sticks in AETR order: channel 1 roll (above 1500 us = right), 2 pitch
+/// (above 1500 us = stick forward, nose down), 3 throttle (1000-2000 us).
+fc::PositionControlOutput stabilized_setpoint(const hal::RcFrame& rc, const fc::AttitudeConfig& c) {
+  fc::PositionControlOutput out;
+  out.roll_sp_rad = stick(rc.pulse_us[0]) * c.man_roll_max_rad + c.roll_sp_offset_rad;
+  out.pitch_sp_rad = -stick(rc.pulse_us[1]) * c.man_pitch_max_rad + c.pitch_sp_offset_rad;
+  const std::uint16_t thr = rc.pulse_us[fc::kThrottleChannel - 1U];
+  out.throttle_sp =
+      thr == 0 ? 0.0F : std::clamp((static_cast<float>(thr) - 1000.0F) * 1e-3F, 0.0F, 1.0F);
+  return out;
+}
+
 /// Seconds between two ticks; a clock that did not advance (or went back) counts as one base tick.
 float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nominal_us) {
   const std::uint64_t d = now_us > then_us ? now_us - then_us : nominal_us;
@@ -37,7 +55,8 @@ FlightApp::FlightApp(const AppConfig& config)
       position_(config.position),
       attitude_(config.attitude),
       rcac_(config.rcac),
-      mixer_(config.mixer) {
+      mixer_(config.mixer),
+      failsafe_(config.failsafe) {
   (void)failure_.configure(config.failure);  // rules come from range-checked parameters
 }
 
@@ -62,10 +81,14 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
     failure_.decide(now_us, channels);
   }
 
-  if (!finite(state)) {
-    // A corrupt state must not reach the integrators: hold the last commands, count it.
+  const bool state_ok = finite(state);
+  const fc::NavState nav = update_failsafe(now_us, state, state_ok, rc);
+  if (!state_ok) {
+    // A corrupt state must not reach the integrators: hold the last commands (for at most
+    // FW_FS_STATE_T, then the failsafe's safe outputs), count it.
     ++status_.nonfinite_state_count;
   } else {
+    if (nav != applied_nav_ && !fc::safe_outputs(nav)) apply_nav_state(nav, state);
     // One attitude conversion per tick, shared by both controllers.
     const fc::AttitudeSolution att = fc::attitude_solution(state.q_nb);
     if (fc::due(fc::Stage::PositionControl, tick) || !started_) {
@@ -73,11 +96,18 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
       const ScopedCost c(counter(Task::Position), cost_);
-      status_.attitude_sp = position_.update(state, att, dt_pos);
+      // It runs in every mode, so that a failsafe's hold or return starts from warm states.
+      const fc::PositionControlOutput& p = position_.update(state, att, dt_pos);
+      if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       last_position_us_ = now_us;
     }
+    if (nav == fc::NavState::Stabilized)
+      status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
     run_attitude(state, att, dt_s);
   }
+  // Safe outputs (termination, lockdown, no state): throttle off, surfaces centred, ahead of the
+  // injector, which models the actuators themselves (a stuck surface stays stuck).
+  if (fc::safe_outputs(nav)) status_.commanded = fc::ActuatorCommands{};
 
   // The actuator injector sits after the mixer, before the outputs, and runs on every tick (also
   // on a rejected state) so that the switch acts at once.
@@ -95,6 +125,58 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
   started_ = true;
   ++status_.tick;
   return status_.output;
+}
+
+fc::NavState FlightApp::update_failsafe(std::uint64_t now_us, const fc::VehicleState& state,
+                                        bool finite_state, const hal::RcFrame& rc) {
+  // A frame counts if it has channels, is newer than the last one and is not the receiver's
+  // failsafe value (PX4 then publishes no manual_control_setpoint: its age grows).
+  const std::size_t n = std::min<std::size_t>(rc.channel_count, rc.pulse_us.size());
+  if (n != 0 && (!rc_seen_ || rc.time_us > rc_last_us_) &&
+      !fc::rc_failsafe_value(std::span<const std::uint16_t>(rc.pulse_us.data(), n),
+                             config_.failsafe)) {
+    rc_seen_ = true;
+    rc_last_us_ = rc.time_us;
+  }
+  // A state counts if it is finite and newer than the last one that counted.
+  if (finite_state && (!state_seen_ || state.time_us > state_time_us_)) {
+    state_seen_ = true;
+    state_time_us_ = state.time_us;
+    state_last_us_ = now_us;
+  }
+  fc::FailsafeInput in;
+  in.now_us = now_us;
+  in.rc_seen = rc_seen_;
+  in.rc_last_us = rc_last_us_;
+  in.gcs_seen = gcs_seen_;
+  in.gcs_last_us = gcs_last_us_;
+  in.state_seen = state_seen_;
+  in.state_last_us = state_last_us_;
+  in.landed = state.landed;
+  in.mission_finished = position_.mission_finished();
+  const fc::NavState nav = failsafe_.update(in);
+  status_.nav_state = nav;
+  status_.failsafe_causes = failsafe_.causes();
+  if (failsafe_.event() || status_.failsafe_event) status_.failsafe_event = failsafe_.event();
+  return nav;
+}
+
+void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state) {
+  switch (nav) {
+    case fc::NavState::Hold:
+      position_.command_hold(state);
+      break;
+    case fc::NavState::Return:
+      position_.command_rtl(state);
+      break;
+    case fc::NavState::Mission:
+      position_.resume_mission(state);
+      break;
+    default:
+      break;  // Stabilized flies the sticks
+  }
+  if (nav != fc::NavState::Stabilized) status_.attitude_sp = position_.output();
+  applied_nav_ = nav;
 }
 
 void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att,

@@ -15,6 +15,7 @@
 #include "shared/core/actuator.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/core/vehicle_state.hpp"
+#include "shared/failsafe/failsafe.hpp"
 #include "shared/failure/failure_system.hpp"
 #include "shared/rcac/rcac_attitude_augmentation.hpp"
 
@@ -24,6 +25,8 @@ namespace fw {
 ///   state -> position control (L1 + TECS + mission, 50 Hz) -> attitude control (angle P -> rate
 ///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs
 ///   (with FW_AF_INJECT = 1 the injector acts on the control channels just before the mixer).
+/// The failsafe (fc::Failsafe, PX4 v1.10's link-loss rules) decides each tick what flies: the mode
+/// (Mission by default; Stabilized flies the sticks) or its action (hold, return, safe outputs).
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
 /// latest state and RC frame, and sends the returned commands to the outputs.
 /// Statically allocatable: no heap, nothing torn down.
@@ -41,6 +44,16 @@ class FlightApp {
                             const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
+
+  /// The pilot or the ground station selects a mode (PX4 main_state); effective next tick.
+  void set_mode(fc::FlightMode m) { failsafe_.set_mode(m); }
+  fc::FlightMode mode() const { return failsafe_.mode(); }
+  /// A GCS HEARTBEAT arrived at `time_us` (the clock tick() is given): the data link is alive.
+  void on_gcs_heartbeat(std::uint64_t time_us) {
+    gcs_seen_ = true;
+    gcs_last_us_ = time_us;
+  }
+  const fc::Failsafe& failsafe() const { return failsafe_; }
   /// L1 / TECS / mission internals after the last position-control tick, built on request (the
   /// struct is large: the 50 Hz tick does not pay for it).
   fc::PositionControlStatus position_status() const { return position_.status(); }
@@ -61,6 +74,11 @@ class FlightApp {
 
  private:
   void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s);
+  /// Feeds the failsafe this tick's RC, state and link times; returns what flies.
+  fc::NavState update_failsafe(std::uint64_t now_us, const fc::VehicleState& state, bool finite,
+                               const hal::RcFrame& rc);
+  /// Starts what a new nav state needs of the position controller (hold, return, resume).
+  void apply_nav_state(fc::NavState nav, const fc::VehicleState& state);
   PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;
@@ -69,11 +87,20 @@ class FlightApp {
   fc::RcacAttitudeAugmentation rcac_;
   fc::Mixer mixer_;
   fc::FailureSystem failure_;
+  fc::Failsafe failsafe_;
   FlightStatus status_{};
   std::array<PerfCounter, kTaskCount> perf_{};
   CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t last_position_us_ = 0;
+  std::uint64_t rc_last_us_ = 0;     ///< last usable RC frame's time
+  std::uint64_t gcs_last_us_ = 0;    ///< last GCS HEARTBEAT
+  std::uint64_t state_last_us_ = 0;  ///< tick time of the last finite, advancing state
+  std::uint64_t state_time_us_ = 0;  ///< that state's own time stamp
+  fc::NavState applied_nav_ = fc::NavState::Mission;  ///< nav state the position control flies
+  bool rc_seen_ = false;
+  bool gcs_seen_ = false;
+  bool state_seen_ = false;
   bool started_ = false;
 };
 

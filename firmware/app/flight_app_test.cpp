@@ -142,7 +142,9 @@ namespace {
 std::uint32_t g_fake_cost = 0;
 /// A cost counter that advances by 10 on every read: each measured scope costs exactly 10 per
 /// pair of reads, so the counters' arithmetic can be checked by hand.
-std::uint32_t fake_reader() { return g_fake_cost += 10; }
+std::uint32_t fake_reader() {
+  return g_fake_cost += 10;
+}
 
 TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
   App a;

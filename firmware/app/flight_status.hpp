@@ -7,19 +7,20 @@
 #include "shared/control/position_controller.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/control_demand.hpp"
+#include "shared/failsafe/failsafe_types.hpp"
 #include "shared/failure/failure_event.hpp"
 
 namespace fw {
 
 /// What one tick of the flight application decided, for logs and telemetry.
 struct FlightStatus {
-  std::uint64_t tick = 0;     ///< base ticks since start
-  std::uint64_t time_us = 0;  ///< time of the tick
-  fc::PositionControlOutput attitude_sp{};    ///< from position control (50 Hz, held between)
+  std::uint64_t tick = 0;                   ///< base ticks since start
+  std::uint64_t time_us = 0;                ///< time of the tick
+  fc::PositionControlOutput attitude_sp{};  ///< from position control (50 Hz, held between)
   Eigen::Vector3f euler_rate_sp = Eigen::Vector3f::Zero();  ///< rad/s, incl. RCAC angle terms
   Eigen::Vector3f body_rate_sp = Eigen::Vector3f::Zero();   ///< rad/s FRD, after limits
-  fc::ControlDemand pid{};      ///< rate-loop PID outputs
-  fc::ControlDemand demand{};   ///< after RCAC mixing and trims: the mixer input
+  fc::ControlDemand pid{};                                  ///< rate-loop PID outputs
+  fc::ControlDemand demand{};        ///< after RCAC mixing and trims: the mixer input
   fc::ActuatorCommands commanded{};  ///< mixer output (before the failure injector)
   fc::ActuatorCommands output{};     ///< after the injector: what the actuators get
   std::uint8_t failure_state = 0;    ///< index into the failure table (0 = ground)
@@ -27,7 +28,10 @@ struct FlightStatus {
   bool failure_switch = false;       ///< RC switch as seen this tick
   std::optional<fc::FailureEvent> failure_event{};  ///< a transition happened this tick
   bool rcac_active = false;  ///< RCAC adapting this tick (per-channel records: FlightApp::rcac_log)
-  std::uint32_t nonfinite_state_count = 0;  ///< ticks whose state input was rejected
+  std::uint32_t nonfinite_state_count = 0;            ///< ticks whose state input was rejected
+  fc::NavState nav_state = fc::NavState::Mission;     ///< what flies: the mode or the failsafe's
+  std::uint8_t failsafe_causes = 0;                   ///< fc::failsafe_cause bits in force
+  std::optional<fc::FailsafeEvent> failsafe_event{};  ///< an entry or exit happened this tick
 };
 
 }  // namespace fw

@@ -3,6 +3,7 @@
 #include "shared/control/attitude_params.hpp"
 #include "shared/control/mixer_params.hpp"
 #include "shared/control/position_params.hpp"
+#include "shared/failsafe/failsafe_params.hpp"
 #include "shared/failure/failure_params.hpp"
 #include "shared/params/param_def.hpp"
 #include "shared/plan/hilbert_mission.hpp"
@@ -11,10 +12,9 @@
 namespace fw {
 
 /// Every parameter of the flight application, one table: the module tables joined.
-inline constexpr auto kParamTable =
-    fc::join_param_tables(fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams,
-                          fc::kPositionParams, fc::kFailureParams, fc::kRcacParams,
-                          fc::kHilbertPlanParams);
+inline constexpr auto kParamTable = fc::join_param_tables(
+    fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams, fc::kPositionParams,
+    fc::kFailureParams, fc::kFailsafeParams, fc::kRcacParams, fc::kHilbertPlanParams);
 
 static_assert(fc::param_table_valid(kParamTable), "names unique across modules, defaults in range");
 static_assert(kParamTable.size() <= fc::ParamStore::kCapacity, "grow ParamStore::kCapacity");

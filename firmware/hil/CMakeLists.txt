@@ -2,7 +2,7 @@
 # fw_hil: the firmware's end of the MAVLink HIL link. Portable (every board and the host), no heap.
 add_library(fw_hil STATIC hil_link.cpp)
 target_include_directories(fw_hil PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fw_hil PUBLIC fc_mavlink fc_failure fc_params hal_interface fc_core PRIVATE fc_warnings)
+target_link_libraries(fw_hil PUBLIC fc_mavlink fc_failure fc_failsafe fc_params hal_interface fc_core PRIVATE fc_warnings)
 
 fc_add_test(hil_link_test SOURCES hil_link_test.cpp LIBS fw_hil)
 

@@ -26,7 +26,9 @@ constexpr float kMilliGToMps2 = 9.80665e-3F;
 constexpr std::uint16_t kRcUnused = 0xFFFF;  ///< RC_CHANNELS: channel not present
 constexpr std::uint16_t kRcMaxPulseUs = 3000;
 
-bool finite(float v) { return std::isfinite(v); }
+bool finite(float v) {
+  return std::isfinite(v);
+}
 
 /// Appends decimal `v` to `out` at `n`.
 void put_dec(std::span<char> out, std::size_t& n, std::uint64_t v) {
@@ -51,7 +53,9 @@ void put_hex2(std::span<char> out, std::size_t& n, std::uint8_t v) {
 }
 
 /// RC pulse as received: 0 (absent) for the "unused" marker and for values no receiver produces.
-std::uint16_t pulse(std::uint16_t raw) { return raw == kRcUnused || raw > kRcMaxPulseUs ? 0 : raw; }
+std::uint16_t pulse(std::uint16_t raw) {
+  return raw == kRcUnused || raw > kRcMaxPulseUs ? 0 : raw;
+}
 
 }  // namespace
 
@@ -72,13 +76,30 @@ void HilLink::reject(HilReject why) {
 
 void HilLink::handle(const mav::Frame& f) {
   switch (f.msgid) {
-    case mav::HilStateQuaternion::kId: on_state(f); break;
-    case mav::HilSensor::kId: on_sensor(f); break;
-    case mav::HilGps::kId: on_gps(f); break;
-    case mav::RcChannels::kId: on_rc_channels(f); break;
-    case mav::HilRcInputsRaw::kId: on_rc_inputs_raw(f); break;
-    case mav::CommandLong::kId: on_command(f); break;
-    default: ++stats_.ignored; break;
+    case mav::HilStateQuaternion::kId:
+      on_state(f);
+      break;
+    case mav::HilSensor::kId:
+      on_sensor(f);
+      break;
+    case mav::HilGps::kId:
+      on_gps(f);
+      break;
+    case mav::RcChannels::kId:
+      on_rc_channels(f);
+      break;
+    case mav::HilRcInputsRaw::kId:
+      on_rc_inputs_raw(f);
+      break;
+    case mav::CommandLong::kId:
+      on_command(f);
+      break;
+    case mav::Heartbeat::kId:
+      on_heartbeat(f);
+      break;
+    default:
+      ++stats_.ignored;
+      break;
   }
 }
 
@@ -113,8 +134,11 @@ void HilLink::on_state(const mav::Frame& f) {
   s.q_nb = q;
   s.rates_b = {m.rollspeed, m.pitchspeed, m.yawspeed};
   s.pos_ned = projection_.to_ned(fix);
-  s.vel_ned = Eigen::Vector3f(static_cast<float>(m.vx), static_cast<float>(m.vy), static_cast<float>(m.vz)) * kCmToM;
-  s.accel_b = Eigen::Vector3f(static_cast<float>(m.xacc), static_cast<float>(m.yacc), static_cast<float>(m.zacc)) *
+  s.vel_ned = Eigen::Vector3f(static_cast<float>(m.vx), static_cast<float>(m.vy),
+                              static_cast<float>(m.vz)) *
+              kCmToM;
+  s.accel_b = Eigen::Vector3f(static_cast<float>(m.xacc), static_cast<float>(m.yacc),
+                              static_cast<float>(m.zacc)) *
               kMilliGToMps2;
   s.airspeed_ias = static_cast<float>(m.ind_airspeed) * kCmToM;
   s.airspeed_tas = static_cast<float>(m.true_airspeed) * kCmToM;
@@ -128,8 +152,9 @@ void HilLink::on_state(const mav::Frame& f) {
 
 void HilLink::on_sensor(const mav::Frame& f) {
   const mav::HilSensor m = *mav::decode<mav::HilSensor>(f);
-  const std::array<float, 13> v{m.xacc, m.yacc, m.zacc, m.xgyro, m.ygyro, m.zgyro, m.xmag, m.ymag,
-                                m.zmag, m.abs_pressure, m.diff_pressure, m.pressure_alt, m.temperature};
+  const std::array<float, 13> v{
+      m.xacc, m.yacc, m.zacc,         m.xgyro,         m.ygyro,        m.zgyro,      m.xmag,
+      m.ymag, m.zmag, m.abs_pressure, m.diff_pressure, m.pressure_alt, m.temperature};
   if (!std::all_of(v.begin(), v.end(), finite)) {
     reject(HilReject::NonFinite);
     return;
@@ -198,10 +223,21 @@ void HilLink::on_command(const mav::Frame& f) {
       result = mav::MavResult::Denied;
     }
   }
-  if (ack_count_ < acks_.size()) acks_[ack_count_++] = Ack{m.command, static_cast<std::uint8_t>(result)};
+  if (ack_count_ < acks_.size())
+    acks_[ack_count_++] = Ack{m.command, static_cast<std::uint8_t>(result)};
 }
 
-HilLink::Encoded HilLink::encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed) {
+void HilLink::on_heartbeat(const mav::Frame& f) {
+  const mav::Heartbeat m = *mav::decode<mav::Heartbeat>(f);
+  if (m.type == static_cast<std::uint8_t>(mav::MavType::Gcs)) {
+    ++stats_.gcs_heartbeats;
+  } else {
+    ++stats_.ignored;
+  }
+}
+
+HilLink::Encoded HilLink::encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c,
+                                           bool armed) {
   mav::HilActuatorControls m;
   m.time_usec = time_us;
   m.flags = 1;  // lock-step: the simulator waits for this message before it steps
@@ -216,9 +252,11 @@ HilLink::Encoded HilLink::encode_heartbeat(bool armed) {
   mav::Heartbeat m;
   m.type = static_cast<std::uint8_t>(mav::MavType::FixedWing);
   m.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Generic);
-  m.base_mode = static_cast<std::uint8_t>(mav::mode_flag::kHilEnabled | mav::mode_flag::kAutoEnabled |
-                                          (armed ? mav::mode_flag::kSafetyArmed : 0));
-  m.system_status = static_cast<std::uint8_t>(armed ? mav::MavState::Active : mav::MavState::Standby);
+  m.base_mode =
+      static_cast<std::uint8_t>(mav::mode_flag::kHilEnabled | mav::mode_flag::kAutoEnabled |
+                                (armed ? mav::mode_flag::kSafetyArmed : 0));
+  m.system_status =
+      static_cast<std::uint8_t>(armed ? mav::MavState::Active : mav::MavState::Standby);
   Encoded e;
   e.length = encoder_.encode(m, e.bytes);
   return e;
@@ -246,10 +284,39 @@ HilLink::Encoded HilLink::encode_failure_event(const fc::FailureEvent& ev) {
   put_dec(text, n, t.to);
   put_str(text, n, " mask=");
   put_hex2(text, n, t.mask);
-  return encode_statustext(static_cast<std::uint8_t>(mav::MavSeverity::Warning), std::string_view(text.data(), n));
+  return encode_statustext(static_cast<std::uint8_t>(mav::MavSeverity::Warning),
+                           std::string_view(text.data(), n));
 }
 
-HilLink::Encoded HilLink::encode_named_value(std::uint64_t time_us, std::string_view name, float value) {
+HilLink::Encoded HilLink::encode_failsafe_event(const fc::FailsafeEvent& ev) {
+  std::array<char, mav::Statustext::kTextLength> text{};
+  std::size_t n = 0;
+  put_str(text, n, "FS t_ms=");
+  put_dec(text, n, ev.time_us / 1000U);
+  put_str(text, n, " ");
+  put_str(text, n, fc::to_string(ev.from));
+  put_str(text, n, "->");
+  put_str(text, n, fc::to_string(ev.to));
+  put_str(text, n, " lost=");
+  put_hex2(text, n, ev.causes_after);
+  const mav::MavSeverity sev =
+      ev.causes_after != 0 ? mav::MavSeverity::Critical : mav::MavSeverity::Info;
+  return encode_statustext(static_cast<std::uint8_t>(sev), std::string_view(text.data(), n));
+}
+
+HilLink::Encoded HilLink::encode_state_loss(fc::LossChange change, std::uint64_t board_us) {
+  std::array<char, mav::Statustext::kTextLength> text{};
+  std::size_t n = 0;
+  put_str(text, n, "FS board_ms=");
+  put_dec(text, n, board_us / 1000U);
+  const bool lost = change == fc::LossChange::Lost;
+  put_str(text, n, lost ? " HIL state lost, outputs safe" : " HIL state back");
+  const mav::MavSeverity sev = lost ? mav::MavSeverity::Critical : mav::MavSeverity::Info;
+  return encode_statustext(static_cast<std::uint8_t>(sev), std::string_view(text.data(), n));
+}
+
+HilLink::Encoded HilLink::encode_named_value(std::uint64_t time_us, std::string_view name,
+                                             float value) {
   mav::NamedValueFloat m;
   m.time_boot_ms = static_cast<std::uint32_t>(time_us / 1000U);
   m.value = value;

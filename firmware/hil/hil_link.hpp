@@ -4,9 +4,11 @@
 //   in:  HIL_STATE_QUATERNION -> fc::VehicleState (HITL: the state estimate; it closes a step)
 //        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
-//        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends HIL
-//   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions),
-//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change; perf counters, when asked).
+//        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends
+//        HIL HEARTBEAT from a GCS  -> counted (the data link is alive: PX4's data-link-loss source)
+//   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions, failsafes),
+//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change; perf counters, when
+//        asked).
 // Every rejected or stale input is counted. No heap, no clock: times come from the caller.
 #include <array>
 #include <cstddef>
@@ -20,6 +22,8 @@
 #include "hal/serial_port.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/vehicle_state.hpp"
+#include "shared/failsafe/failsafe_types.hpp"
+#include "shared/failsafe/loss_monitor.hpp"
 #include "shared/failure/failure_event.hpp"
 #include "shared/mavlink/frame.hpp"
 #include "shared/mavlink/frame_encoder.hpp"
@@ -31,16 +35,17 @@
 namespace fw {
 
 struct HilLinkStats {
-  std::uint32_t states = 0;           ///< HIL_STATE_QUATERNION accepted
-  std::uint32_t sensors = 0;          ///< HIL_SENSOR accepted
-  std::uint32_t gps = 0;              ///< HIL_GPS accepted
-  std::uint32_t rc_frames = 0;        ///< RC_CHANNELS / HIL_RC_INPUTS_RAW accepted
-  std::uint32_t commands = 0;         ///< COMMAND_LONG addressed to us
-  std::uint32_t rejected = 0;         ///< inputs with non-finite or out-of-range fields
-  std::uint32_t stale = 0;            ///< states/sensors whose time did not advance
-  std::uint32_t ignored = 0;          ///< valid frames of messages we do not use
+  std::uint32_t states = 0;          ///< HIL_STATE_QUATERNION accepted
+  std::uint32_t sensors = 0;         ///< HIL_SENSOR accepted
+  std::uint32_t gps = 0;             ///< HIL_GPS accepted
+  std::uint32_t rc_frames = 0;       ///< RC_CHANNELS / HIL_RC_INPUTS_RAW accepted
+  std::uint32_t commands = 0;        ///< COMMAND_LONG addressed to us
+  std::uint32_t gcs_heartbeats = 0;  ///< HEARTBEAT with MAV_TYPE_GCS
+  std::uint32_t rejected = 0;        ///< inputs with non-finite or out-of-range fields
+  std::uint32_t stale = 0;           ///< states/sensors whose time did not advance
+  std::uint32_t ignored = 0;         ///< valid frames of messages we do not use
   std::uint32_t actuators_sent = 0;
-  std::uint32_t tx_dropped_bytes = 0; ///< bytes the port did not take (link too slow)
+  std::uint32_t tx_dropped_bytes = 0;  ///< bytes the port did not take (link too slow)
 };
 
 /// Why a message was turned down (for tests and logs).
@@ -61,7 +66,8 @@ class HilLink {
 
   /// Reads what `port` has waiting; true when a new state arrived. Stops at the first new state so
   /// that each state is ticked once even if the next one is already in the port, and at a command
-  /// (its ack is owed now: the simulator waits for it, e.g. for the shutdown's, without sending more).
+  /// (its ack is owed now: the simulator waits for it, e.g. for the shutdown's, without sending
+  /// more).
   template <hal::SerialPort P>
   bool poll(P& port) {
     std::array<std::uint8_t, 1> b{};
@@ -95,7 +101,8 @@ class HilLink {
   /// board clock, when the link comes or goes): then it is due at once.
   template <hal::SerialPort P>
   void send_heartbeat_if_due(P& port, std::uint64_t now_us, bool armed) {
-    if (heartbeat_sent_ && now_us < next_heartbeat_us_ && next_heartbeat_us_ - now_us <= 2 * kHeartbeatPeriodUs) {
+    if (heartbeat_sent_ && now_us < next_heartbeat_us_ &&
+        next_heartbeat_us_ - now_us <= 2 * kHeartbeatPeriodUs) {
       return;
     }
     heartbeat_sent_ = true;
@@ -112,14 +119,28 @@ class HilLink {
   void send_failure_event(P& port, const fc::FailureEvent& e) {
     send(port, encode_failure_event(e));
   }
+  /// STATUSTEXT for a failsafe entry or exit of the flight application:
+  /// "FS t_ms=<ms> <from>-><to> lost=0x<causes>" (fc::failsafe_cause bits; CRITICAL while any
+  /// loss is in force, INFO when the last one ended).
+  template <hal::SerialPort P>
+  void send_failsafe_event(P& port, const fc::FailsafeEvent& e) {
+    send(port, encode_failsafe_event(e));
+  }
+  /// STATUSTEXT for the loss of the HIL state on the board's clock: "FS board_ms=<ms> HIL state
+  /// lost, outputs safe" (CRITICAL) or "FS board_ms=<ms> HIL state back" (INFO).
+  template <hal::SerialPort P>
+  void send_state_loss(P& port, fc::LossChange change, std::uint64_t board_us) {
+    send(port, encode_state_loss(change, board_us));
+  }
   /// NAMED_VALUE_FLOAT MIS_IDX, MIS_DONE, FAIL_ST, FAIL_MASK, each only when it changed (all on
   /// the first call), stamped with `time_us`. The simulator reads them as the autopilot's status.
   template <hal::SerialPort P>
   void send_status_if_changed(P& port, std::uint64_t time_us, std::uint32_t mission_index,
                               bool mission_finished, std::uint8_t failure_state,
                               std::uint8_t failure_mask) {
-    const std::array<float, 4> now{static_cast<float>(mission_index), mission_finished ? 1.0F : 0.0F,
-                                   static_cast<float>(failure_state), static_cast<float>(failure_mask)};
+    const std::array<float, 4> now{
+        static_cast<float>(mission_index), mission_finished ? 1.0F : 0.0F,
+        static_cast<float>(failure_state), static_cast<float>(failure_mask)};
     for (std::size_t i = 0; i < now.size(); ++i) {
       if (status_sent_ && now[i] == last_status_[i]) continue;
       send(port, encode_named_value(time_us, kStatusNames[i], now[i]));
@@ -132,8 +153,9 @@ class HilLink {
   /// has perf(Task) (fw::BoardPerf, fw::FlightApp). Two frames per task: send it every few seconds.
   template <hal::SerialPort P, class Source>
   void send_perf(P& port, const Source& source, std::uint64_t time_us) {
-    send_perf_values(source, static_cast<std::uint32_t>(time_us / 1000U),
-                     [&](const fc::mavlink::NamedValueFloat& m) { send(port, encode_named_value(m)); });
+    send_perf_values(
+        source, static_cast<std::uint32_t>(time_us / 1000U),
+        [&](const fc::mavlink::NamedValueFloat& m) { send(port, encode_named_value(m)); });
   }
   /// Writes any COMMAND_ACK owed for received commands.
   template <hal::SerialPort P>
@@ -174,12 +196,15 @@ class HilLink {
   void on_rc_channels(const fc::mavlink::Frame& f);
   void on_rc_inputs_raw(const fc::mavlink::Frame& f);
   void on_command(const fc::mavlink::Frame& f);
+  void on_heartbeat(const fc::mavlink::Frame& f);
   void reject(HilReject why);
 
   Encoded encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed);
   Encoded encode_heartbeat(bool armed);
   Encoded encode_statustext(std::uint8_t severity, std::string_view text);
   Encoded encode_failure_event(const fc::FailureEvent& e);
+  Encoded encode_failsafe_event(const fc::FailsafeEvent& e);
+  Encoded encode_state_loss(fc::LossChange change, std::uint64_t board_us);
   Encoded encode_named_value(std::uint64_t time_us, std::string_view name, float value);
   Encoded encode_named_value(const fc::mavlink::NamedValueFloat& m);
   Encoded encode_ack(const Ack& a);

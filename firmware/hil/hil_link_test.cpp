@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "shared/mavlink/hil_actuator_controls.hpp"
 #include "shared/mavlink/hil_rc_inputs_raw.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"
+#include "shared/mavlink/mav_enums.hpp"
 #include "shared/mavlink/named_value_float.hpp"
 #include "shared/mavlink/rc_channels.hpp"
 #include "shared/mavlink/statustext.hpp"
@@ -78,16 +80,16 @@ TEST_F(HilLinkTest, FirstStateIsHomeAndUnitsConvert) {
 
   mav::HilStateQuaternion m = home_state();
   m.time_usec = 8000;
-  m.lat += 1000;  // 1000 degE7 north: R * 1e-4 deg = 6371000 * 1.745329e-6 = 11.1195 m
+  m.lat += 1000;    // 1000 degE7 north: R * 1e-4 deg = 6371000 * 1.745329e-6 = 11.1195 m
   m.alt += 10'000;  // 10 m up
   // 30 deg yaw: q = (cos 15deg, 0, 0, sin 15deg)
   m.attitude_quaternion = {0.96592583F, 0.0F, 0.0F, 0.25881905F};
   m.rollspeed = 0.1F;
-  m.vx = 1500;   // 15 m/s north
-  m.vz = -120;   // climbing 1.2 m/s
+  m.vx = 1500;  // 15 m/s north
+  m.vz = -120;  // climbing 1.2 m/s
   m.ind_airspeed = 1480;
   m.true_airspeed = 1510;
-  m.xacc = 1000;   // 1 g forward = 9.80665 m/s^2
+  m.xacc = 1000;  // 1 g forward = 9.80665 m/s^2
   m.zacc = -1000;
   ASSERT_TRUE(feed(frame(m, sim_)));
   const fc::VehicleState& s = link_.state();
@@ -210,9 +212,10 @@ TEST_F(HilLinkTest, HeartbeatOncePerSecond) {
   link_.send_heartbeat_if_due(port, 999'999, false);
   link_.send_heartbeat_if_due(port, 1'000'000, true);
   link_.send_heartbeat_if_due(port, 1'500'000, true);  // not yet: next at 2 s
-  link_.send_heartbeat_if_due(port, 10'000, true);     // 1.99 s early: still the same clock, not yet
-  link_.send_heartbeat_if_due(port, 60'000'000, true); // sent; next at 61 s
-  link_.send_heartbeat_if_due(port, 200'000, false);   // 60.8 s early: the clock base changed, at once
+  link_.send_heartbeat_if_due(port, 10'000, true);  // 1.99 s early: still the same clock, not yet
+  link_.send_heartbeat_if_due(port, 60'000'000, true);  // sent; next at 61 s
+  link_.send_heartbeat_if_due(port, 200'000,
+                              false);  // 60.8 s early: the clock base changed, at once
   const auto frames = parse(port.out);
   ASSERT_EQ(frames.size(), 4U);
   EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[0])->type, 1);  // MAV_TYPE_FIXED_WING
@@ -261,6 +264,48 @@ TEST_F(HilLinkTest, FailureEventTextAndStatusOnChange) {
   const auto idx = mav::decode<mav::NamedValueFloat>(frames[5]);
   EXPECT_EQ(idx->value, 3.0F);
   EXPECT_EQ(idx->time_boot_ms, 3U);
+}
+
+TEST_F(HilLinkTest, FailsafeTextsCarryTimesStatesAndSeverity) {
+  FakePort port;
+  fc::FailsafeEvent e;
+  e.time_us = 12'504'000;
+  e.from = fc::NavState::Stabilized;
+  e.to = fc::NavState::Return;
+  e.causes_after = fc::failsafe_cause::kRcLoss;
+  link_.send_failsafe_event(port, e);
+  e.causes_before = e.causes_after;
+  e.causes_after = 0;
+  e.from = e.to;
+  link_.send_failsafe_event(port, e);
+  link_.send_state_loss(port, fc::LossChange::Lost, 7'250'000);
+  link_.send_state_loss(port, fc::LossChange::Regained, 9'000'000);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 4U);
+  const std::array<std::pair<const char*, std::uint8_t>, 4> want{{
+      {"FS t_ms=12504 stabilized->return lost=0x01", 2},
+      {"FS t_ms=12504 return->return lost=0x00", 6},
+      {"FS board_ms=7250 HIL state lost, outputs safe", 2},
+      {"FS board_ms=9000 HIL state back", 6},
+  }};
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    const auto t = mav::decode<mav::Statustext>(frames[i]);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_EQ(std::string(t->text.data(), strnlen(t->text.data(), t->text.size())), want[i].first);
+    EXPECT_EQ(t->severity, want[i].second);
+  }
+}
+
+TEST_F(HilLinkTest, GcsHeartbeatsAreCountedOthersIgnored) {
+  mav::Heartbeat gcs;
+  gcs.type = static_cast<std::uint8_t>(mav::MavType::Gcs);
+  mav::Heartbeat plane;
+  plane.type = static_cast<std::uint8_t>(mav::MavType::FixedWing);
+  feed(frame(gcs, sim_));
+  feed(frame(plane, sim_));
+  feed(frame(gcs, sim_));
+  EXPECT_EQ(link_.stats().gcs_heartbeats, 2U);
+  EXPECT_EQ(link_.stats().ignored, 1U);
 }
 
 TEST_F(HilLinkTest, PollTicksEachStateOnce) {
@@ -317,7 +362,8 @@ TEST_F(HilLinkTest, PerfValuesAreWorstAndMeanPerTaskInBudgetOrder) {
     const auto v = mav::decode<mav::NamedValueFloat>(frames[i]);
     ASSERT_TRUE(v.has_value()) << i;
     const std::string name(v->name.data(), std::find(v->name.begin(), v->name.end(), '\0'));
-    const std::string want = std::string(fw::kPerfShortNames[i / 2]) + (i % 2 == 0 ? "_max" : "_avg");
+    const std::string want =
+        std::string(fw::kPerfShortNames[i / 2]) + (i % 2 == 0 ? "_max" : "_avg");
     EXPECT_EQ(name, want);
     EXPECT_EQ(v->time_boot_ms, 20'000U);
     EXPECT_EQ(frames[i].source.system_id, 1);

@@ -201,7 +201,33 @@ void MissionController::start_hold(const PositionSetpoint& at) {
   sp_.current.valid = true;
 }
 
+void MissionController::command_hold(const Eigen::Vector2f& pos_ne, float alt_m) {
+  if (!commanded_hold_) {
+    held_phase_ = phase_;
+    held_sp_ = sp_;
+  }
+  commanded_hold_ = true;
+  PositionSetpoint at;
+  at.ne = pos_ne;
+  at.alt_m = alt_m;
+  at.loiter_radius_m = config_.loiter_radius_m;
+  start_hold(at);
+}
+
+void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_m) {
+  if (!commanded_hold_) return;
+  commanded_hold_ = false;
+  if (held_phase_ == MissionPhase::Items) {
+    sp_.current = held_sp_.current;
+    start_item(index_, pos_ne, pos_ne, alt_m);
+    return;
+  }
+  phase_ = held_phase_;
+  sp_ = held_sp_;
+}
+
 void MissionController::command_rtl(const Eigen::Vector2f& pos_ne, float alt_m) {
+  commanded_hold_ = false;
   if (phase_ == MissionPhase::RtlClimb || phase_ == MissionPhase::RtlReturn ||
       phase_ == MissionPhase::RtlDescend) {
     return;  // already returning

@@ -95,6 +95,12 @@ class MissionController {
 
   /// Leaves the mission and returns home (as an RTL item would).
   void command_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
+  /// Loiters at the aircraft's position and height, NAV_LOITER_RAD (PX4 AUTO_LOITER, a failsafe's
+  /// hold). resume_mission() goes back to what was being flown.
+  void command_hold(const Eigen::Vector2f& pos_ne, float alt_m);
+  /// Ends a commanded hold: the item being flown starts again from the aircraft's position (the
+  /// take-off, a return or the final loiter go on as they were). Nothing to do without a hold.
+  void resume_mission(const Eigen::Vector2f& pos_ne, float alt_m);
 
   /// One navigator step: checks acceptance of the current setpoint, advances, returns the pair.
   /// switch_distance_m: L1's switch distance (the position controller's acceptance radius).
@@ -130,6 +136,9 @@ class MissionController {
   float rtl_alt_m_ = 0.0F;
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
+  bool commanded_hold_ = false;  ///< in a hold of command_hold(), not the mission's own
+  MissionPhase held_phase_ = MissionPhase::Takeoff;  ///< what command_hold() interrupted
+  SetpointPair held_sp_;
 };
 
 }  // namespace fc

@@ -47,6 +47,16 @@ void PositionController::command_rtl(const VehicleState& state) {
   mission_.command_rtl(state.pos_ned.head<2>(), -state.pos_ned.z());
 }
 
+void PositionController::command_hold(const VehicleState& state) {
+  if (!finite_state(state)) return;
+  mission_.command_hold(state.pos_ned.head<2>(), -state.pos_ned.z());
+}
+
+void PositionController::resume_mission(const VehicleState& state) {
+  if (!finite_state(state)) return;
+  mission_.resume_mission(state.pos_ned.head<2>(), -state.pos_ned.z());
+}
+
 float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
                                           bool airspeed_valid) const {
   // Stall speed grows with sqrt(load factor) = 1/sqrt(cos(roll)): raise the floor in turns.

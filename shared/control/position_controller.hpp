@@ -89,6 +89,9 @@ class PositionController {
 
   /// Abandons the mission and returns to launch.
   void command_rtl(const VehicleState& state);
+  /// Loiters where the aircraft is (MissionController::command_hold); resume_mission() ends it.
+  void command_hold(const VehicleState& state);
+  void resume_mission(const VehicleState& state);
 
   /// One step. dt_s is the time since the previous call (0.02 s at 50 Hz).
   /// A non-finite state or dt <= 0 holds the previous output and is counted.

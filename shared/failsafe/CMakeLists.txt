@@ -5,3 +5,4 @@ target_link_libraries(fc_failsafe PUBLIC fc_core fc_params PRIVATE fc_warnings)
 
 fc_add_test(failsafe_test SOURCES failsafe_test.cpp LIBS fc_failsafe)
 fc_add_test(failsafe_config_test SOURCES failsafe_config_test.cpp LIBS fc_failsafe)
+fc_add_test(loss_monitor_test SOURCES loss_monitor_test.cpp LIBS fc_failsafe)
