@@ -11,6 +11,20 @@ constexpr bool older_than(std::uint64_t now_us, std::uint64_t last_us, std::uint
 
 }  // namespace
 
+NavState nominal(FlightMode m) {
+  switch (m) {
+    case FlightMode::Stabilized:
+      return NavState::Stabilized;
+    case FlightMode::Mission:
+      return NavState::Mission;
+    case FlightMode::Hold:
+      return NavState::Hold;
+    case FlightMode::Return:
+      return NavState::Return;
+  }
+  return NavState::Mission;
+}
+
 NavState Failsafe::update(const FailsafeInput& in) {
   std::uint8_t causes = 0;
   // PX4 commander: RC lost once manual_control_setpoint is older than COM_RC_LOSS_T; "lost" from
@@ -28,8 +42,13 @@ NavState Failsafe::update(const FailsafeInput& in) {
   const std::uint8_t causes_before = causes_;
   causes_ = causes;
   const NavState before = nav_;
+  const bool overridden_before = nav_ != nominal(decided_mode_);
   nav_ = decide(in);
-  if (nav_ != before || causes_ != causes_before) {
+  decided_mode_ = mode_;
+  const bool overridden = nav_ != nominal(mode_);
+  // Events are the failsafe's: a loss starts or ends, or its override of the mode changes. A
+  // mode the pilot selects is not one.
+  if (causes_ != causes_before || (nav_ != before && (overridden || overridden_before))) {
     event_ = FailsafeEvent{in.now_us, causes_before, causes_, before, nav_};
   } else if (event_) {
     event_.reset();

@@ -36,6 +36,9 @@ constexpr bool rc_failsafe_value(std::span<const std::uint16_t> pulse_us, const 
   return v != 0 && v < c.rc_fails_thr_us;
 }
 
+/// The nav state of a mode when no failsafe acts.
+NavState nominal(FlightMode m);
+
 class Failsafe {
  public:
   explicit Failsafe(const FailsafeConfig& config = {}) : config_(config) {}
@@ -63,6 +66,7 @@ class Failsafe {
 
   FailsafeConfig config_;
   FlightMode mode_ = FlightMode::Mission;
+  FlightMode decided_mode_ = FlightMode::Mission;  ///< mode_ as of the last update()
   NavState nav_ = NavState::Mission;
   std::uint8_t causes_ = 0;
   bool terminated_ = false;

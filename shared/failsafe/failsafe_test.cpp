@@ -224,6 +224,21 @@ TEST(Failsafe, StateLossOverridesEveryModeAndEnds) {
   EXPECT_FALSE(fs.event().has_value());
 }
 
+TEST(Failsafe, AModeSelectedIsNoEventAFailsafeOverrideIs) {
+  fc::Failsafe fs;
+  fs.set_mode(FlightMode::Stabilized);
+  EXPECT_EQ(fs.update(healthy(0)), NavState::Stabilized);
+  EXPECT_FALSE(fs.event().has_value());
+  fs.set_mode(FlightMode::Hold);
+  EXPECT_EQ(fs.update(healthy(4000)), NavState::Hold);
+  EXPECT_FALSE(fs.event().has_value());
+  fc::FailsafeInput in = healthy(10 * kS);
+  in.state_last_us = 0;
+  EXPECT_EQ(fs.update(in), NavState::NoState);
+  ASSERT_TRUE(fs.event().has_value());
+  EXPECT_EQ(fs.event()->from, NavState::Hold);
+}
+
 TEST(Failsafe, NoStateYetIsStateLoss) {
   fc::Failsafe fs;
   fc::FailsafeInput in = healthy(0);

@@ -156,6 +156,12 @@ function checkFirmware(packets, sim) {
       // (before the first and after the last), follow the board's own clock and are not counted.
       if ((m.baseMode & 128) !== 0) heartbeats++;
     } else if (name === 'STATUSTEXT') {
+      // A HIL state loss on the board's clock (no state for FW_FS_STATE_T: the simulator paused
+      // or ended) is logged but, like the disarmed heartbeats, not part of the lock-stepped flight.
+      if (/^FS board_ms=\d+ HIL state (lost, outputs safe|back)$/.test(m.text)) {
+        if (m.severity !== 2 && m.severity !== 6) fail(`firmware STATUSTEXT severity ${m.severity}`);
+        continue;
+      }
       const r = /^FAIL t_ms=(\d+) (\d+)->(\d+) mask=0x([0-9a-f]{2})$/.exec(m.text);
       if (!r) { fail(`firmware STATUSTEXT text: '${m.text}'`); continue; }
       const t = BigInt(r[1]) * 1000n;

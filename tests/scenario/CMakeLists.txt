@@ -10,3 +10,5 @@ fc_add_test(energy_test SOURCES energy_test.cpp LIBS ${SCENARIO_LIBS} LABELS sce
 fc_add_test(controller_flight_test SOURCES controller_flight_test.cpp LIBS ${SCENARIO_LIBS} fc_plan
             LABELS "scenario;slow" TIMEOUT 900)
 fc_add_test(failure_effect_flight_test SOURCES failure_effect_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+# Link-loss and state-loss failsafes in closed loop (about 12 minutes of flight, a few seconds).
+fc_add_test(failsafe_flight_test SOURCES failsafe_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)

@@ -9,7 +9,10 @@
 //      flight does not depend on how long the simulator took), send STATUSTEXT for a failure
 //      transition, the status values that changed, acks, heartbeat, and last
 //      HIL_ACTUATOR_CONTROLS (it releases the simulator); AUX PWM armed;
-//      without one for kLinkLostUs: AUX PWM disarmed;
+//      without one for FW_FS_STATE_T (board clock): the HIL state is lost, AUX PWM disarmed (the
+//      safe values), the entry and the exit logged on the console and as STATUSTEXT; a GCS
+//      HEARTBEAT is passed to the app (data-link failsafe), the app's failsafe events are sent
+//      as STATUSTEXT and printed, and its safe nav states disarm the outputs too;
 //   3. kick the watchdog, print a status line every 250 periods.
 // Perf counters (issue 8): the app counts its tasks with the board's cost counter (cycles() as
 // fw::CostReader), the loop counts the parser per byte over each period's polls. Every
@@ -43,14 +46,17 @@ struct MainLoopStats {
   std::uint64_t loops = 0;      ///< periods run (with or without a state)
   std::uint64_t hil_steps = 0;  ///< periods that ticked the app on a new state
   std::uint64_t overruns = 0;   ///< periods whose work ended after their deadline
-  std::uint32_t max_cost = 0;   ///< worst period's work, in cycle-counter units (cycles, or QEMU instructions)
+  std::uint32_t max_cost =
+      0;  ///< worst period's work, in cycle-counter units (cycles, or QEMU instructions)
   std::uint64_t telemetry_bytes = 0;  ///< bytes the parser saw
-  bool shutdown = false;        ///< ended by the simulator's shutdown command
-  bool config_error = false;    ///< the parameters did not make a configuration: nothing ran
+  bool shutdown = false;              ///< ended by the simulator's shutdown command
+  bool config_error = false;          ///< the parameters did not make a configuration: nothing ran
 };
 
-inline constexpr std::uint32_t kMainLoopPeriodUs = fc::kBaseTickUs;  // 250 Hz, the attitude/RCAC rate
-/// Without a state for this long the link counts as lost and the outputs disarm.
+inline constexpr std::uint32_t kMainLoopPeriodUs =
+    fc::kBaseTickUs;  // 250 Hz, the attitude/RCAC rate
+/// Without received bytes for this long the loop stops waiting for states within a period. (The
+/// outputs' failsafe is FW_FS_STATE_T, fc::FailsafeConfig::state_loss_timeout_us.)
 inline constexpr std::uint64_t kLinkLostUs = 500'000;
 
 namespace detail {
@@ -79,6 +85,25 @@ void print_status(B& board, const MainLoopStats& stats, const HilLink& link, std
   line.dec(stats.max_cost) << " heap_requests=";
   line.dec(heap_requests()) << " stack_used=";
   line.dec(stack_used_bytes()) << "\n";
+  board.console().write(line.view());
+}
+
+/// Console line of a failsafe entry or exit (the same facts as its STATUSTEXT).
+template <Board B>
+void print_failsafe(B& board, const fc::FailsafeEvent& e) {
+  TextBuffer<128> line;
+  line << "failsafe: t_us=";
+  line.dec(e.time_us) << " " << fc::to_string(e.from) << "->" << fc::to_string(e.to) << " lost=";
+  line.dec(e.causes_after) << "\n";
+  board.console().write(line.view());
+}
+template <Board B>
+void print_state_loss(B& board, fc::LossChange change, std::uint64_t board_us) {
+  TextBuffer<128> line;
+  line << "failsafe: board_us=";
+  line.dec(board_us) << (change == fc::LossChange::Lost
+                             ? " HIL state lost, outputs safe (PWM disarmed)\n"
+                             : " HIL state back\n");
   board.console().write(line.view());
 }
 }  // namespace detail
@@ -117,7 +142,7 @@ MainLoopStats run_main_loop(B& board) {
   ParseTimer parse_timer;
   PeriodicDue console_perf_due(kPerfReportPeriodUs);  // board clock
   PeriodicDue link_perf_due(kPerfReportPeriodUs);     // the states' time
-  (void)app.load_mission(kHilMission);  // constexpr mission, checked by tests/hil
+  (void)app.load_mission(kHilMission);                // constexpr mission, checked by tests/hil
   fs.link = HilLink{};
   HilLink& link = fs.link;
   fc::PwmMapper pwm_mapper(cfg.config.pwm);
@@ -129,7 +154,8 @@ MainLoopStats run_main_loop(B& board) {
   }
 
   std::uint64_t deadline = clock.now_us();
-  std::uint64_t last_state_board_us = 0;
+  fc::LossMonitor hil_state(cfg.config.failsafe.state_loss_timeout_us);  // board clock
+  std::uint32_t gcs_heartbeats = 0;
   std::uint64_t last_rx_board_us = 0;
   std::uint32_t rx_bytes = 0;
   bool have_state = false;
@@ -154,32 +180,47 @@ MainLoopStats run_main_loop(B& board) {
     if (fresh) {
       const fc::VehicleState& state = link.state();
       const std::uint64_t t = state.time_us;
+      if (link.stats().gcs_heartbeats != gcs_heartbeats) {
+        gcs_heartbeats = link.stats().gcs_heartbeats;
+        app.on_gcs_heartbeat(t);  // on the states' clock, the one the app's failsafe reads
+      }
       const fc::ActuatorCommands cmd = app.tick(t, state, link.rc());
       const FlightStatus& st = app.status();
       if (st.failure_event.has_value()) {
         link.send_failure_event(port, *st.failure_event);
       }
+      if (st.failsafe_event.has_value()) {
+        link.send_failsafe_event(port, *st.failsafe_event);
+        detail::print_failsafe(board, *st.failsafe_event);
+      }
+      const bool safe = fc::safe_outputs(st.nav_state);
       const fc::PositionControlStatus pos = app.position_status();  // built on request: once
       link.send_status_if_changed(port, t, static_cast<std::uint32_t>(pos.mission_index),
                                   pos.mission_finished, st.failure_state, st.failure_mask);
       link.send_pending_acks(port);
       link.send_heartbeat_if_due(port, t, true);
       if (link_perf_due.due(t)) link.send_perf(port, perf, t);
-      link.send_actuators(port, t, cmd, true);
-      const fc::PwmFrame frame = pwm_mapper.map(cmd, /*armed=*/true);
+      link.send_actuators(port, t, cmd, !safe);
+      const fc::PwmFrame frame = safe ? pwm_mapper.disarmed() : pwm_mapper.map(cmd, /*armed=*/true);
       for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
       pwm.commit();
       have_state = true;
-      last_state_board_us = board_now;
+      hil_state.arrived(board_now);
       ++stats.hil_steps;
       // Lock-step: the next period starts when this step's reply is out.
       deadline = clock.now_us();
-    } else {
+    }
+    if (const fc::LossChange c = hil_state.update(board_now); c != fc::LossChange::None) {
+      link.send_state_loss(port, c, board_now);
+      detail::print_state_loss(board, c, board_now);
+    }
+    if (!fresh) {
       link.send_pending_acks(port);
-      if (!have_state || board_now - last_state_board_us >= kLinkLostUs) {
+      if (!have_state || hil_state.lost()) {
         // No simulator (or it went away): disarmed outputs, heartbeats on the board clock.
         const fc::PwmFrame frame = pwm_mapper.disarmed();
-        for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
+        for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch)
+          pwm.set_pulse_us(ch, frame.pulse_us[ch]);
         pwm.commit();
         link.send_heartbeat_if_due(port, board_now, false);
       }
