@@ -5,6 +5,8 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include "firmware/app/param_table.hpp"
 #include "shared/core/schedule.hpp"
@@ -188,6 +190,81 @@ TEST(FlightApp, TickAllocatesNothingWithRcacAndFailuresOn) {
   }
   EXPECT_EQ(scope.allocations(), 0U);
   EXPECT_TRUE(app.status().rcac_active);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(FlightApp, StabilizedFliesTheSticks) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  a.app.set_mode(fc::FlightMode::Stabilized);
+  hal::RcFrame rc = rc_with_switch(1000);
+  rc.pulse_us[0] = 2000;  // roll stick full right
+  rc.pulse_us[1] = 1250;  // pitch stick half back: nose up
+  rc.pulse_us[2] = 1500;  // throttle half
+  a.app.tick(0, cruising(0), rc);
+  const auto& sp = a.app.status().attitude_sp;
+  EXPECT_EQ(a.app.status().nav_state, fc::NavState::Stabilized);
+  EXPECT_NEAR(sp.roll_sp_rad, 0.78539816F, 1e-6F);   // FW_MAN_R_MAX 45 deg
+  EXPECT_NEAR(sp.pitch_sp_rad, 0.39269908F, 1e-6F);  // half of FW_MAN_P_MAX 45 deg
+  EXPECT_FLOAT_EQ(sp.throttle_sp, 0.5F);
+  EXPECT_FALSE(a.app.status().failsafe_event.has_value());  // selecting a mode is not a failsafe
+}
+
+TEST(FlightApp, DataLinkLossWithNavDllActReturnIsLoggedAndFlown) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("NAV_DLL_ACT", 2.0F), fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  ASSERT_TRUE(cfg.ok());
+  fw::FlightApp app{cfg.config};
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  app.on_gcs_heartbeat(0);
+  std::uint64_t t = 0;
+  std::optional<fc::FailsafeEvent> entry;
+  for (; t <= 10'100'000; t += fc::kBaseTickUs) {
+    hal::RcFrame rc = rc_with_switch(1000);
+    rc.time_us = t;
+    app.tick(t, cruising(t), rc);
+    if (app.status().failsafe_event && !entry) entry = app.status().failsafe_event;
+  }
+  ASSERT_TRUE(entry.has_value());
+  EXPECT_EQ(entry->time_us, 10'004'000U);  // first tick more than COM_DL_LOSS_T after it
+  EXPECT_EQ(entry->to, fc::NavState::Return);
+  EXPECT_EQ(entry->causes_after, fc::failsafe_cause::kDataLinkLoss);
+  EXPECT_EQ(app.position_status().phase, fc::MissionPhase::RtlClimb);
+}
+
+TEST(FlightApp, StateLostLongerThanTheBoundGivesSafeOutputs) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto rc = rc_with_switch(1000);
+  const fc::ActuatorCommands first = a.app.tick(0, cruising(0), rc);
+  bool first_moves = false;
+  for (float v : first.value) first_moves = first_moves || v != 0.0F;
+  ASSERT_TRUE(first_moves);
+  fc::VehicleState bad = cruising(0);
+  bad.pos_ned.x() = std::numeric_limits<float>::infinity();
+  for (std::uint64_t t = 4000; t <= 500'000; t += 4000) {
+    bad.time_us = t;
+    const fc::ActuatorCommands c = a.app.tick(t, bad, rc);
+    EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission) << t;  // within FW_FS_STATE_T
+    EXPECT_EQ(c.value, first.value) << t;  // held
+  }
+  const fc::ActuatorCommands c = a.app.tick(504'000, bad, rc);
+  EXPECT_EQ(a.app.status().nav_state, fc::NavState::NoState);
+  for (float v : c.value) EXPECT_EQ(v, 0.0F);  // throttle off, surfaces centred
+  a.app.tick(508'000, cruising(508'000), rc);
+  EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission);
+}
+
+TEST(FlightApp, ActionsNotFlownAreRejectedAtStart) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("NAV_RCL_ACT", 3.0F), fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  EXPECT_FALSE(cfg.ok());
+  EXPECT_EQ(cfg.param, "NAV_RCL_ACT");
 }
 
 }  // namespace

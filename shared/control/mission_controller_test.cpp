@@ -311,3 +311,48 @@ TEST(MissionController, EmptyMissionHoldsOverHome) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(MissionController, CommandedHoldLoitersWhereItIsAndResumesTheItem) {
+  std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 50),
+                               item(MissionCommand::Waypoint, 300, 0, 50),
+                               item(MissionCommand::Waypoint, 300, 300, 50)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 50.0F, 30.0F, 0.1F);
+  ASSERT_EQ(mc.current_index(), 1U);
+  mc.command_hold(V2(120, 5), 48.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Hold);
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Loiter);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.ne.x(), 120.0F);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 48.0F);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.loiter_radius_m, 50.0F);  // NAV_LOITER_RAD
+  mc.command_hold(V2(200, 0), 40.0F);  // a second hold: still resumes the mission's item
+  mc.update(V2(150, 40), 48.0F, 30.0F, 0.1F);
+  EXPECT_EQ(mc.current_index(), 1U);
+  mc.resume_mission(V2(150, 40), 48.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Items);
+  EXPECT_EQ(mc.current_index(), 1U);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.ne.x(), 300.0F);
+  EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.y(), 40.0F);  // the line starts where it is
+  mc.resume_mission(V2(150, 40), 48.0F);                   // no hold: nothing changes
+  EXPECT_EQ(mc.current_index(), 1U);
+}
+
+TEST(MissionController, HoldDuringTakeoffResumesTheTakeoffAndRtlEndsAHold) {
+  std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 300, 0, 50)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.command_hold(V2(0, 0), 10.0F);
+  mc.resume_mission(V2(0, 0), 12.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Takeoff);
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Takeoff);
+  mc.command_hold(V2(0, 0), 12.0F);
+  mc.command_rtl(V2(0, 0), 12.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);
+  mc.resume_mission(V2(0, 0), 12.0F);  // the return is not a hold: it goes on
+  EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);
+}
+
+}  // namespace

@@ -242,6 +242,16 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             s.failure_event->transition.to,
                             mask_names(s.failure_event->transition.mask)));
     }
+    if (s.failsafe_event) {
+      // Failsafe entries and exits (fc::Failsafe): what flies, and which losses are in force.
+      const fc::FailsafeEvent& e = *s.failsafe_event;
+      ulog.text(e.time_us,
+                fmt::format("failsafe: {} -> {}, lost{}{}{}{}", fc::to_string(e.from),
+                            fc::to_string(e.to), e.causes_after == 0 ? " nothing" : "",
+                            (e.causes_after & fc::failsafe_cause::kRcLoss) ? " rc" : "",
+                            (e.causes_after & fc::failsafe_cause::kDataLinkLoss) ? " datalink" : "",
+                            (e.causes_after & fc::failsafe_cause::kStateLoss) ? " state" : ""));
+    }
     if (ticks % ulog_div == 0) {
       ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
                   autopilot.app().failure().held(), transitions);

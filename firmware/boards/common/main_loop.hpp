@@ -97,13 +97,23 @@ void print_failsafe(B& board, const fc::FailsafeEvent& e) {
   line.dec(e.causes_after) << "\n";
   board.console().write(line.view());
 }
+/// `pwm`: the pulses the outputs get from now on (printed on a loss: the safe values).
 template <Board B>
-void print_state_loss(B& board, fc::LossChange change, std::uint64_t board_us) {
-  TextBuffer<128> line;
+void print_state_loss(B& board, fc::LossChange change, std::uint64_t board_us,
+                      const fc::PwmFrame& pwm) {
+  TextBuffer<160> line;
   line << "failsafe: board_us=";
-  line.dec(board_us) << (change == fc::LossChange::Lost
-                             ? " HIL state lost, outputs safe (PWM disarmed)\n"
-                             : " HIL state back\n");
+  line.dec(board_us);
+  if (change == fc::LossChange::Lost) {
+    line << " HIL state lost, outputs safe, PWM disarmed (us):";
+    for (const std::uint16_t p : pwm.pulse_us) {
+      line << " ";
+      line.dec(p);
+    }
+    line << "\n";
+  } else {
+    line << " HIL state back\n";
+  }
   board.console().write(line.view());
 }
 }  // namespace detail
@@ -212,7 +222,7 @@ MainLoopStats run_main_loop(B& board) {
     }
     if (const fc::LossChange c = hil_state.update(board_now); c != fc::LossChange::None) {
       link.send_state_loss(port, c, board_now);
-      detail::print_state_loss(board, c, board_now);
+      detail::print_state_loss(board, c, board_now, pwm_mapper.disarmed());
     }
     if (!fresh) {
       link.send_pending_acks(port);
