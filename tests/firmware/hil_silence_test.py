@@ -6,7 +6,10 @@
 # for FW_FS_STATE_T (0.5 s of its instruction-counted clock) it must set the outputs to their
 # safe values and log the loss, on the console and as a STATUSTEXT on the link.
 #   hil_silence_test.py QEMU IMAGE
-# Time is QEMU's instruction count (-icount shift=0, sleep=off): every run is the same.
+# The board's clock is QEMU's instruction count (-icount shift=6: 64 ns an instruction, so that the
+# 0.5 s the firmware polls the silent UART costs few instructions). QEMU hands the stdin bytes to
+# the UART at its own pace, so the board time of the last state (and a state loss while bytes are
+# still coming, which the firmware must log too) may vary; what is checked does not depend on it.
 import re
 import struct
 import subprocess
@@ -14,7 +17,9 @@ import sys
 import tempfile
 
 STATES = 100          # 0.4 s of flight
-LOOPS = STATES + 400  # 1.6 s more of board time: the loss (after 0.5 s) is inside
+LOOPS = STATES + 500  # 2 s more of board time: the loss (0.5 s after the last state) is inside
+# Disarmed pulses with PX4 v1.10 defaults: PWM_AUX_DISARMED 1500, the throttle (AUX4) PWM_MOTOR_OFF.
+SAFE_US = [1500, 1500, 1500, 900, 1500, 1500, 1500, 1500]
 
 
 def crc_x25(data, crc=0xFFFF):
@@ -48,6 +53,13 @@ def stream():
     return bytes(out)
 
 
+def last(matches):
+    found = None
+    for found in matches:
+        pass
+    return found
+
+
 def main():
     qemu, image = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryFile() as src:
@@ -55,7 +67,7 @@ def main():
         src.seek(0)
         args = [qemu, "-M", "mps2-an500", "-cpu", "cortex-m7", "-display", "none", "-serial", "stdio",
                 "-monitor", "none", "-semihosting-config", "enable=on,target=native",
-                "-icount", "shift=0,align=off,sleep=off", "-kernel", image, "-append", f"loops={LOOPS}"]
+                "-icount", "shift=6,align=off,sleep=off", "-kernel", image, "-append", f"loops={LOOPS}"]
         run = subprocess.run(args, stdin=src, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=120)
     out = run.stdout  # the console (semihosting) and the firmware's MAVLink bytes, interleaved
     text = out.decode("latin-1")
@@ -66,13 +78,13 @@ def main():
     if not m or int(m.group(1)) != STATES:
         fails.append(f"expected {STATES} states taken, got {m.group(1) if m else 'no summary'}")
     # The console line: board time of the loss, and the safe (disarmed) pulses, PWM_AUX_DISARMED.
-    line = re.search(r"failsafe: board_us=(\d+) HIL state lost, outputs safe, PWM disarmed \(us\):((?: \d+){8})", text)
+    line = last(re.finditer(r"failsafe: board_us=(\d+) HIL state lost, outputs safe, PWM disarmed \(us\):((?: \d+){8})", text))
     if not line:
         fails.append("no console line 'failsafe: ... HIL state lost, outputs safe'")
-    elif any(int(p) != 1500 for p in line.group(2).split()):
-        fails.append(f"safe pulses {line.group(2).strip()}, expected PWM_AUX_DISARMED 1500 on every AUX")
+    elif [int(p) for p in line.group(2).split()] != SAFE_US:
+        fails.append(f"safe pulses {line.group(2).strip()}, expected the disarmed {SAFE_US}")
     # The same on the link: STATUSTEXT (#253), severity CRITICAL (2), after the last actuator reply.
-    sent = re.search(rb"\xfd(.)\x00\x00.\x01\x01\xfd\x00\x00\x02FS board_ms=(\d+) HIL state lost, outputs safe", out, re.S)
+    sent = last(re.finditer(rb"\xfd(.)\x00\x00.\x01\x01\xfd\x00\x00\x02FS board_ms=(\d+) HIL state lost, outputs safe", out, re.S))
     if not sent:
         fails.append("no STATUSTEXT 'FS board_ms=... HIL state lost, outputs safe' (CRITICAL) on the link")
     elif line and int(sent.group(2)) != int(line.group(1)) // 1000:
@@ -80,8 +92,13 @@ def main():
     if line:
         loss_us = int(line.group(1))
         print(f"hil_silence: {STATES} states, then silence; loss logged at board time {loss_us} us")
-    if text.count("HIL state lost") != 2:  # once on the console, once in the STATUSTEXT
-        fails.append("the loss must be logged exactly once on each path")
+    # Each loss is logged once on each path, and the flight ends in the loss (nothing came back).
+    lost_console = text.count("HIL state lost, outputs safe, PWM")
+    lost_link = len(re.findall(rb"FS board_ms=\d+ HIL state lost, outputs safe", out))
+    if lost_console != lost_link or lost_console < 1:
+        fails.append(f"losses logged: {lost_console} on the console, {lost_link} on the link")
+    if text.rfind("HIL state back") > text.rfind("HIL state lost"):
+        fails.append("the last failsafe line is a return of the state, not the final loss")
     for f in fails:
         print("hil_silence: FAIL: " + f)
     if fails:
