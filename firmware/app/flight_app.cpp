@@ -129,29 +129,31 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
 
 fc::NavState FlightApp::update_failsafe(std::uint64_t now_us, const fc::VehicleState& state,
                                         bool finite_state, const hal::RcFrame& rc) {
-  // A frame counts if it has channels, is newer than the last one and is not the receiver's
-  // failsafe value (PX4 then publishes no manual_control_setpoint: its age grows).
+  // Every tick: a state counts if it is finite and newer than the last one that counted.
+  fc::FailsafeInput& in = failsafe_in_;
+  if (finite_state && (!in.state_seen || state.time_us > state_time_us_)) {
+    in.state_seen = true;
+    state_time_us_ = state.time_us;
+    in.state_last_us = now_us;
+  }
+  // The decision at 50 Hz (PX4's commander runs slower still), on the ticks without position
+  // control, so that the worst tick does not carry it; and on the first.
+  const bool decide = failsafe_phase_ == kFailsafePhase || !started_;
+  if (++failsafe_phase_ == kFailsafeDivider) failsafe_phase_ = 0;
+  if (!decide) {
+    if (status_.failsafe_event) status_.failsafe_event.reset();
+    return status_.nav_state;
+  }
+  // The receiver's latest frame counts if it has channels, is newer than the last one and is not
+  // the receiver's failsafe value (PX4 then publishes no manual_control_setpoint: its age grows).
   const std::size_t n = std::min<std::size_t>(rc.channel_count, rc.pulse_us.size());
-  if (n != 0 && (!rc_seen_ || rc.time_us > rc_last_us_) &&
+  if (n != 0 && (!in.rc_seen || rc.time_us > in.rc_last_us) &&
       !fc::rc_failsafe_value(std::span<const std::uint16_t>(rc.pulse_us.data(), n),
                              config_.failsafe)) {
-    rc_seen_ = true;
-    rc_last_us_ = rc.time_us;
+    in.rc_seen = true;
+    in.rc_last_us = rc.time_us;
   }
-  // A state counts if it is finite and newer than the last one that counted.
-  if (finite_state && (!state_seen_ || state.time_us > state_time_us_)) {
-    state_seen_ = true;
-    state_time_us_ = state.time_us;
-    state_last_us_ = now_us;
-  }
-  fc::FailsafeInput in;
   in.now_us = now_us;
-  in.rc_seen = rc_seen_;
-  in.rc_last_us = rc_last_us_;
-  in.gcs_seen = gcs_seen_;
-  in.gcs_last_us = gcs_last_us_;
-  in.state_seen = state_seen_;
-  in.state_last_us = state_last_us_;
   in.landed = state.landed;
   in.mission_finished = position_.mission_finished();
   const fc::NavState nav = failsafe_.update(in);

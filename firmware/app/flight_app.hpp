@@ -14,6 +14,7 @@
 #include "shared/control/position_controller.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/mission_item.hpp"
+#include "shared/core/schedule.hpp"
 #include "shared/core/vehicle_state.hpp"
 #include "shared/failsafe/failsafe.hpp"
 #include "shared/failure/failure_system.hpp"
@@ -30,6 +31,14 @@ namespace fw {
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
 /// latest state and RC frame, and sends the returned commands to the outputs.
 /// Statically allocatable: no heap, nothing torn down.
+/// The failsafe decides on one tick in kFailsafeDivider (50 Hz), this phase: not the position
+/// control's, which is the worst tick.
+inline constexpr std::uint8_t kFailsafeDivider = 5;
+inline constexpr std::uint8_t kFailsafePhase = 4;
+static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &&
+                  fc::stage_def(fc::Stage::PositionControl).phase_ticks != kFailsafePhase,
+              "the failsafe must not share the position control's tick");
+
 class FlightApp {
  public:
   explicit FlightApp(const AppConfig& config);
@@ -50,8 +59,8 @@ class FlightApp {
   fc::FlightMode mode() const { return failsafe_.mode(); }
   /// A GCS HEARTBEAT arrived at `time_us` (the clock tick() is given): the data link is alive.
   void on_gcs_heartbeat(std::uint64_t time_us) {
-    gcs_seen_ = true;
-    gcs_last_us_ = time_us;
+    failsafe_in_.gcs_seen = true;
+    failsafe_in_.gcs_last_us = time_us;
   }
   const fc::Failsafe& failsafe() const { return failsafe_; }
   /// L1 / TECS / mission internals after the last position-control tick, built on request (the
@@ -93,14 +102,11 @@ class FlightApp {
   CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t last_position_us_ = 0;
-  std::uint64_t rc_last_us_ = 0;     ///< last usable RC frame's time
-  std::uint64_t gcs_last_us_ = 0;    ///< last GCS HEARTBEAT
-  std::uint64_t state_last_us_ = 0;  ///< tick time of the last finite, advancing state
-  std::uint64_t state_time_us_ = 0;  ///< that state's own time stamp
+  /// The failsafe's inputs, kept up to date every tick (arrival times of RC, GCS, state).
+  fc::FailsafeInput failsafe_in_{};
+  std::uint64_t state_time_us_ = 0;                   ///< the last counted state's own time stamp
   fc::NavState applied_nav_ = fc::NavState::Mission;  ///< nav state the position control flies
-  bool rc_seen_ = false;
-  bool gcs_seen_ = false;
-  bool state_seen_ = false;
+  std::uint8_t failsafe_phase_ = 0;                   ///< tick index modulo kFailsafeDivider
   bool started_ = false;
 };
 

@@ -230,7 +230,7 @@ TEST(FlightApp, DataLinkLossWithNavDllActReturnIsLoggedAndFlown) {
     if (app.status().failsafe_event && !entry) entry = app.status().failsafe_event;
   }
   ASSERT_TRUE(entry.has_value());
-  EXPECT_EQ(entry->time_us, 10'004'000U);  // first tick more than COM_DL_LOSS_T after it
+  EXPECT_EQ(entry->time_us, 10'016'000U);  // first decision (50 Hz) more than COM_DL_LOSS_T after
   EXPECT_EQ(entry->to, fc::NavState::Return);
   EXPECT_EQ(entry->causes_after, fc::failsafe_cause::kDataLinkLoss);
   EXPECT_EQ(app.position_status().phase, fc::MissionPhase::RtlClimb);
@@ -246,16 +246,17 @@ TEST(FlightApp, StateLostLongerThanTheBoundGivesSafeOutputs) {
   ASSERT_TRUE(first_moves);
   fc::VehicleState bad = cruising(0);
   bad.pos_ned.x() = std::numeric_limits<float>::infinity();
-  for (std::uint64_t t = 4000; t <= 500'000; t += 4000) {
+  // Lost after FW_FS_STATE_T (0.5 s), decided on the failsafe's 50 Hz ticks (index 4 mod 5).
+  for (std::uint64_t t = 4000; t <= 512'000; t += 4000) {
     bad.time_us = t;
     const fc::ActuatorCommands c = a.app.tick(t, bad, rc);
-    EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission) << t;  // within FW_FS_STATE_T
+    EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission) << t;
     EXPECT_EQ(c.value, first.value) << t;  // held
   }
-  const fc::ActuatorCommands c = a.app.tick(504'000, bad, rc);
+  const fc::ActuatorCommands c = a.app.tick(516'000, bad, rc);
   EXPECT_EQ(a.app.status().nav_state, fc::NavState::NoState);
   for (float v : c.value) EXPECT_EQ(v, 0.0F);  // throttle off, surfaces centred
-  a.app.tick(508'000, cruising(508'000), rc);
+  for (std::uint64_t t = 520'000; t <= 536'000; t += 4000) a.app.tick(t, cruising(t), rc);
   EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission);
 }
 

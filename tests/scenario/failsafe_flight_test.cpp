@@ -115,8 +115,9 @@ TEST(FailsafeFlight, RcFramesStopInAMissionAndTheMissionGoesOn) {
   const Flight clean = fly(Faults{}, 300.0, {}, true);
   ASSERT_EQ(lost.faults->events.size(), 1U);
   const fc::FailsafeEvent& e = lost.faults->events[0];
-  // Last frame at 19.996 s; lost once older than COM_RC_LOSS_T = 0.5 s: the tick at 20.500 s.
-  EXPECT_EQ(e.time_us, 20'500'000U);
+  // Last frame at 19.996 s; lost once older than COM_RC_LOSS_T = 0.5 s, decided on the next of
+  // the failsafe's 50 Hz ticks (tick index 4 modulo 5): 20.516 s.
+  EXPECT_EQ(e.time_us, 20'516'000U);
   EXPECT_EQ(e.causes_after, fc::failsafe_cause::kRcLoss);
   EXPECT_EQ(e.from, fc::NavState::Mission);
   EXPECT_EQ(e.to, fc::NavState::Mission);
@@ -141,7 +142,7 @@ TEST(FailsafeFlight, RcLossInStabilizedReturnsHome) {
   EXPECT_TRUE(g.faults->events.empty());
   ASSERT_FALSE(r.faults->events.empty());
   const fc::FailsafeEvent& e = r.faults->events[0];
-  EXPECT_EQ(e.time_us, 5'500'000U);
+  EXPECT_EQ(e.time_us, 5'516'000U);
   EXPECT_EQ(e.from, fc::NavState::Stabilized);
   EXPECT_EQ(e.to, fc::NavState::Return);
   EXPECT_EQ(r.app->app().mode(), fc::FlightMode::Return);
@@ -151,7 +152,7 @@ TEST(FailsafeFlight, RcLossInStabilizedReturnsHome) {
       << to_string(phase);
   EXPECT_LT(r.ne_m.back().norm(), 150.0);  // over home, on the loiter circle
   // The glide has the motor off and sinks; the return climbs towards RTL_RETURN_ALT (100 m).
-  const std::size_t at_loss = tick_at(5'500'000);
+  const std::size_t at_loss = tick_at(5'516'000);
   for (std::size_t k = 0; k < at_loss; ++k)
     EXPECT_EQ(g.faults->commands[k][fc::Actuator::Thr], 0.0F);
   EXPECT_LT(g.alt_m.back(), g.alt_m[at_loss] - 20.0);
@@ -167,13 +168,13 @@ TEST(FailsafeFlight, RcLossHoldLoitersAndEndsWhenRcIsBack) {
   const Flight h = fly(f, 50.0, {{"NAV_RCL_ACT", 1.0F}});
   ASSERT_EQ(h.faults->events.size(), 2U);
   EXPECT_EQ(h.faults->events[0].to, fc::NavState::Hold);
-  EXPECT_EQ(h.faults->events[0].time_us, 5'500'000U);
-  EXPECT_EQ(h.faults->events[1].time_us, 45'000'000U);  // the first frame back
+  EXPECT_EQ(h.faults->events[0].time_us, 5'516'000U);
+  EXPECT_EQ(h.faults->events[1].time_us, 45'016'000U);  // the decision after the first frame back
   EXPECT_EQ(h.faults->events[1].from, fc::NavState::Hold);
   EXPECT_EQ(h.faults->events[1].to, fc::NavState::Stabilized);
   EXPECT_EQ(h.faults->events[1].causes_after, 0U);
   // Hold: a NAV_LOITER_RAD (50 m) circle about the point of loss, so never far from it.
-  const Eigen::Vector2d at = h.ne_m[tick_at(5'500'000)];
+  const Eigen::Vector2d at = h.ne_m[tick_at(5'516'000)];
   double farthest = 0.0;
   for (std::size_t k = tick_at(15 * kS); k < tick_at(45 * kS); ++k)
     farthest = std::max(farthest, (h.ne_m[k] - at).norm());
@@ -191,10 +192,10 @@ TEST(FailsafeFlight, RcLossTerminateGivesSafeOutputsLatched) {
   const Flight t = fly(f, 8.0, {{"NAV_RCL_ACT", 5.0F}});
   ASSERT_EQ(t.faults->events.size(), 2U);  // RC loss -> termination; RC back, still terminated
   EXPECT_EQ(t.faults->events[0].to, fc::NavState::Termination);
-  EXPECT_EQ(t.faults->events[0].time_us, 5'500'000U);
-  EXPECT_EQ(t.faults->events[1].time_us, 6'000'000U);
+  EXPECT_EQ(t.faults->events[0].time_us, 5'516'000U);
+  EXPECT_EQ(t.faults->events[1].time_us, 6'016'000U);
   EXPECT_EQ(t.faults->events[1].to, fc::NavState::Termination);
-  const std::size_t at = tick_at(5'500'000);
+  const std::size_t at = tick_at(5'516'000);
   ASSERT_EQ(t.faults->commands.size(), g.faults->commands.size());
   for (std::size_t k = 0; k < at; ++k) {
     ASSERT_EQ(t.faults->commands[k].value, g.faults->commands[k].value) << "tick " << k;
@@ -208,20 +209,20 @@ TEST(FailsafeFlight, RcLossTerminateGivesSafeOutputsLatched) {
 }
 
 TEST(FailsafeFlight, DataLinkLossInAMissionTakesNavDllAct) {
-  // GCS heartbeats from 0 to 19 s; COM_DL_LOSS_T 10 s: lost at the first tick after 29 s.
+  // GCS heartbeats from 0 to 19 s; COM_DL_LOSS_T 10 s: lost at the first decision after 29 s.
   Faults f;
   f.gcs_from_us = 0;
   f.gcs_stop_us = 20 * kS;
   const Flight off = fly(f, 60.0);  // NAV_DLL_ACT default 0: the mission goes on
   ASSERT_EQ(off.faults->events.size(), 1U);
-  EXPECT_EQ(off.faults->events[0].time_us, 29'004'000U);
+  EXPECT_EQ(off.faults->events[0].time_us, 29'016'000U);
   EXPECT_EQ(off.faults->events[0].causes_after, fc::failsafe_cause::kDataLinkLoss);
   EXPECT_EQ(off.faults->events[0].to, fc::NavState::Mission);
   EXPECT_EQ(off.app->app().position_status().phase, fc::MissionPhase::Items);
 
   const Flight rtl = fly(f, 60.0, {{"NAV_DLL_ACT", 2.0F}});
   ASSERT_EQ(rtl.faults->events.size(), 1U);
-  EXPECT_EQ(rtl.faults->events[0].time_us, 29'004'000U);
+  EXPECT_EQ(rtl.faults->events[0].time_us, 29'016'000U);
   EXPECT_EQ(rtl.faults->events[0].to, fc::NavState::Return);
   const fc::MissionPhase phase = rtl.app->app().position_status().phase;
   EXPECT_TRUE(phase == fc::MissionPhase::RtlClimb || phase == fc::MissionPhase::RtlReturn)
@@ -238,19 +239,21 @@ TEST(FailsafeFlight, NonFiniteStateHoldsThenGivesSafeOutputsThenRecovers) {
   // Within FW_FS_STATE_T (0.5 s) the last commands are held; then throttle off, surfaces centred.
   const std::size_t first_bad = tick_at(20 * kS);
   for (std::size_t k = first_bad; k < tick_at(22 * kS); ++k) {
-    // The last good state at 19.996 s: lost at the first tick more than 0.5 s later.
-    if (k <= tick_at(20'496'000)) {
+    // The last good state at 19.996 s: lost at the first decision more than 0.5 s later.
+    if (k < tick_at(20'516'000)) {
       EXPECT_EQ(c[k].value, c[first_bad - 1].value) << "tick " << k;
     } else {
       EXPECT_TRUE(all_zero(c[k])) << "tick " << k;
       EXPECT_EQ(n.faults->nav[k], fc::NavState::NoState);
     }
   }
-  EXPECT_FALSE(all_zero(c[tick_at(22 * kS)]));  // a good state: flying again at once
+  // Good states from 22 s: flying again at the next decision.
+  EXPECT_TRUE(all_zero(c[tick_at(22'012'000)]));
+  EXPECT_FALSE(all_zero(c[tick_at(22'016'000)]));
   ASSERT_EQ(n.faults->events.size(), 2U);
-  EXPECT_EQ(n.faults->events[0].time_us, 20'500'000U);
+  EXPECT_EQ(n.faults->events[0].time_us, 20'516'000U);
   EXPECT_EQ(n.faults->events[0].to, fc::NavState::NoState);
-  EXPECT_EQ(n.faults->events[1].time_us, 22'000'000U);
+  EXPECT_EQ(n.faults->events[1].time_us, 22'016'000U);
   EXPECT_EQ(n.faults->events[1].to, fc::NavState::Mission);
   EXPECT_FALSE(n.summary.crashed);
   EXPECT_EQ(n.app->app().status().nonfinite_state_count, 500U);
