@@ -26,7 +26,7 @@ namespace fw {
 ///   state -> position control (L1 + TECS + mission, 50 Hz) -> attitude control (angle P -> rate
 ///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs
 ///   (with FW_AF_INJECT = 1 the injector acts on the control channels just before the mixer).
-/// The failsafe (fc::Failsafe, PX4 v1.10's link-loss rules) decides each tick what flies: the mode
+/// The failsafe (fc::Failsafe, PX4 v1.10's link-loss rules) decides at 50 Hz what flies: the mode
 /// (Mission by default; Stabilized flies the sticks) or its action (hold, return, safe outputs).
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
 /// latest state and RC frame, and sends the returned commands to the outputs.
