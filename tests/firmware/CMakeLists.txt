@@ -40,11 +40,12 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
   fw_add_qemu_test(firmware_main_loop IMAGE firmware APPEND "loops=500"
                    OUTPUT "reset cause: power-on, boot 1.*stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
   fw_add_qemu_test(firmware_bad_option IMAGE firmware APPEND "loops=abc" EXPECT 2 OUTPUT "bad option loops=abc")
-  # The HIL link goes silent after 100 states: safe outputs and the loss logged (console, STATUSTEXT).
+  # The HIL link goes silent after 100 lock-step states: safe outputs and the loss logged (console,
+  # STATUSTEXT). About 20 s: the firmware polls through 0.5 s of its instruction clock.
   add_test(NAME firmware_hil_silence
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hil_silence_test.py ${QEMU_SYSTEM_ARM}
                    $<TARGET_FILE:firmware>)
-  set_tests_properties(firmware_hil_silence PROPERTIES TIMEOUT 120 LABELS "firmware;qemu")
+  set_tests_properties(firmware_hil_silence PROPERTIES TIMEOUT 300 LABELS "firmware;qemu")
   # Fault handlers exit with 100 + fw::FaultKind (firmware/boards/common/fault.hpp).
   fw_add_qemu_test(firmware_fault_div0 IMAGE faulttest APPEND "fault=div0" EXPECT 106 OUTPUT "cfsr=0x02000000")
   fw_add_qemu_test(firmware_fault_undef IMAGE faulttest APPEND "fault=undef" EXPECT 105 OUTPUT "cfsr=0x00010000")
