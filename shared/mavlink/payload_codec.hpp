@@ -14,6 +14,19 @@ namespace fc::mavlink {
 /// Writing past the end is a programming error in a message definition; the static_asserts beside
 /// each message prove at compile time that every encode() writes exactly its declared length.
 class PayloadWriter {
+ private:
+  // Defined ahead of its callers: clang 14 and 16 do not instantiate a member template in a
+  // constant expression when an in-class member that uses it comes before its definition, and
+  // the static_asserts beside each message need these cursors to be constant expressions.
+  template <little_endian::Scalar T>
+  constexpr PayloadWriter& put(T v) {
+    little_endian::store(out_, pos_, v);
+    return *this;
+  }
+
+  std::span<std::uint8_t> out_;
+  std::size_t pos_ = 0;
+
  public:
   constexpr explicit PayloadWriter(std::span<std::uint8_t> out) : out_(out) {}
 
@@ -33,20 +46,20 @@ class PayloadWriter {
   }
 
   constexpr std::size_t position() const { return pos_; }
-
- private:
-  template <little_endian::Scalar T>
-  constexpr PayloadWriter& put(T v) {
-    little_endian::store(out_, pos_, v);
-    return *this;
-  }
-
-  std::span<std::uint8_t> out_;
-  std::size_t pos_ = 0;
 };
 
 /// Cursor that reads little-endian fields from a zero-filled payload of the message's full length.
 class PayloadReader {
+ private:
+  // Ahead of its callers, as PayloadWriter::put.
+  template <little_endian::Scalar T>
+  constexpr T get() {
+    return little_endian::load<T>(in_, pos_);
+  }
+
+  std::span<const std::uint8_t> in_;
+  std::size_t pos_ = 0;
+
  public:
   constexpr explicit PayloadReader(std::span<const std::uint8_t> in) : in_(in) {}
 
@@ -63,15 +76,6 @@ class PayloadReader {
   constexpr void chars(std::array<char, N>& s) {
     for (char& c : s) c = static_cast<char>(u8());
   }
-
- private:
-  template <little_endian::Scalar T>
-  constexpr T get() {
-    return little_endian::load<T>(in_, pos_);
-  }
-
-  std::span<const std::uint8_t> in_;
-  std::size_t pos_ = 0;
 };
 
 /// Copies text into a fixed MAVLink char field; MAVLink strings are NUL-terminated only when

@@ -13,6 +13,19 @@ namespace fc::ulog {
 /// Bounded: a write past the end is dropped, and the static_assert beside each topic proves its
 /// serialize() writes exactly the size its format declares.
 class FieldWriter {
+ private:
+  // Defined ahead of its callers: clang 14 and 16 do not instantiate a member template in a
+  // constant expression when an in-class member that uses it comes before its definition, and
+  // the static_assert beside each topic needs this cursor to be a constant expression.
+  template <little_endian::Scalar T>
+  constexpr FieldWriter& put(T v) {
+    little_endian::store(out_, pos_, v);
+    return *this;
+  }
+
+  std::span<std::uint8_t> out_;
+  std::size_t pos_ = 0;
+
  public:
   constexpr explicit FieldWriter(std::span<std::uint8_t> out) : out_(out) {}
 
@@ -32,16 +45,6 @@ class FieldWriter {
   }
 
   constexpr std::size_t position() const { return pos_; }
-
- private:
-  template <little_endian::Scalar T>
-  constexpr FieldWriter& put(T v) {
-    little_endian::store(out_, pos_, v);
-    return *this;
-  }
-
-  std::span<std::uint8_t> out_;
-  std::size_t pos_ = 0;
 };
 
 }  // namespace fc::ulog
