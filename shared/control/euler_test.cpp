@@ -91,8 +91,9 @@ TEST(Euler, AttitudeSolutionAgreesWithTheLibraryConversion) {
         const fc::EulerAngles e = fc::euler_from_quaternion(q);
         const fc::AttitudeSolution a = fc::attitude_solution(q);
         // Roll near +-180 deg may come out as either sign: compare on the circle.
-        const auto circ = [](double x, double ref) {
-          return static_cast<float>(std::fabs(std::remainder(x - ref, 6.283185307179586)));
+        const auto circ = [](float x, double ref) {
+          return static_cast<float>(
+              std::fabs(std::remainder(static_cast<double>(x) - ref, 6.283185307179586)));
         };
         worst = std::max({worst, circ(a.roll_rad, roll), circ(a.pitch_rad, pitch),
                           circ(a.yaw_rad(), yaw), circ(e.roll, roll), circ(e.yaw, yaw)});

@@ -295,7 +295,8 @@ TEST(PositionController, FliesAWholeMissionOnAPointMass) {
   EXPECT_NEAR(pm.v, 15.0F, 1.5F);
   std::printf(
       "mission finished at t = %.1f s; hold radius %.1f m, altitude %.1f m, speed %.1f m/s\n",
-      double{finish_time}, double{r}, double{-pm.pos.z()}, double{pm.v});
+      static_cast<double>(finish_time), static_cast<double>(r), static_cast<double>(-pm.pos.z()),
+      static_cast<double>(pm.v));
 }
 
 }  // namespace

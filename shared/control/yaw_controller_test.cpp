@@ -7,7 +7,6 @@
 
 namespace {
 
-constexpr float kG = 9.80665F;
 constexpr float kDeg = 0.017453292F;
 // PX4 v1.10 defaults FW_YR_P 0.05, FW_YR_I 0.1, FW_YR_FF 0.3, FW_YR_IMAX 0.2.
 const fc::RateGains kYaw{0.05F, 0.1F, 0.3F, 0.2F};

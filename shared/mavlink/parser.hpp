@@ -48,6 +48,10 @@ class Parser {
 
   const ParserStats& stats() const { return stats_; }
 
+  /// Bytes held for a frame not decided yet: stats().bytes is always the accepted frames' bytes
+  /// plus garbage_bytes plus this.
+  std::size_t buffered() const { return n_; }
+
   /// Forgets any partial frame (e.g. after a link reconnect); the statistics stay.
   void reset() {
     n_ = 0;

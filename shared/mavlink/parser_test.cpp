@@ -52,9 +52,8 @@ struct Harness {
   /// bytes = accepted + discarded + still buffered (at most one frame's worth).
   void expect_accounting() const {
     const ParserStats& s = parser.stats();
-    const std::uint64_t pending = s.bytes - accepted_bytes - s.garbage_bytes;
-    EXPECT_LE(accepted_bytes + s.garbage_bytes, s.bytes);
-    EXPECT_LT(pending, kMaxFrameLength);
+    EXPECT_EQ(accepted_bytes + s.garbage_bytes + parser.buffered(), s.bytes);
+    EXPECT_LT(parser.buffered(), kMaxFrameLength);
     EXPECT_EQ(s.frames, frames.size());
   }
 };

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -52,7 +53,7 @@ double tracking_error_integral(const Plant& p, double kp, double ki, bool rcac, 
     y1 = y;
     y = yn;
     iae += std::abs(e_true) * kDt;
-    if (!std::isfinite(y)) return INFINITY;
+    if (!std::isfinite(y)) return std::numeric_limits<double>::infinity();
   }
   EXPECT_EQ(ch.resets(), 0U);
   return iae;

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -41,7 +42,7 @@ class NoisyLoopData {
 
 struct Health {
   bool symmetric = true, finite = true, positive_definite = true;
-  double min_eig = INFINITY, max_rho = 0.0, max_trace = 0.0;
+  double min_eig = std::numeric_limits<double>::infinity(), max_rho = 0.0, max_trace = 0.0;
 };
 
 void check(const fc::RcacChannel<float>& ch, Health& h) {

@@ -135,7 +135,7 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 
   std::array<double, fc::kActuatorCount> angle{};
   for (fc::Actuator a : {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
-    angle[fc::index_of(a)] = servos_[fc::index_of(a)].step(cmd[a], dt_s);
+    angle[fc::index_of(a)] = servos_[fc::index_of(a)].step(static_cast<double>(cmd[a]), dt_s);
   }
 
   // Forces at each centre of pressure; the pure couples (surface moments, propeller reaction) are
@@ -156,7 +156,8 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 
   const PropellerDef& pd = airframe_.propeller;
   const Eigen::Vector3d v_prop = ode_frame::point_velocity_frd(body_, pd.position_frd) - wind_frd;
-  const double thrust = propeller_.step(cmd[fc::Actuator::Thr], v_prop.dot(pd.axis_frd), dt_s);
+  const double thrust =
+      propeller_.step(static_cast<double>(cmd[fc::Actuator::Thr]), v_prop.dot(pd.axis_frd), dt_s);
   couple += propeller_.reaction_torque_nm() * pd.axis_frd;
   const Eigen::Vector3d thrust_frd = thrust * pd.axis_frd;
   // The torque ODE forms from each force about the CG must be finite too.

@@ -37,7 +37,7 @@ void write_plan(const WriteOptions& o) {
   }
   sim::LocalPlan plan;
   plan.home = o.home;
-  plan.cruise_speed_m_s = o.cfg.cruise_speed_m_s;
+  plan.cruise_speed_m_s = static_cast<double>(o.cfg.cruise_speed_m_s);
   plan.items = std::move(items);
   try {
     sim::write_plan_file(o.output, plan);

@@ -268,7 +268,7 @@ json plan_to_json(const LocalPlan& plan) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
     } else {
-      const LatLon ll = proj.reproject(m.north_m, m.east_m);
+      const LatLon ll = proj.reproject(static_cast<double>(m.north_m), static_cast<double>(m.east_m));
       json p1 = 0.0;
       json p3 = 0.0;
       json p4 = nullptr;  // yaw: unset
