@@ -3,16 +3,13 @@
 # one per input the project reads from outside. Each is registered as a short CTest run (label
 # fuzz) over its seed corpus in corpus/<target>/, bounded by a number of runs, not by time, so it
 # does not depend on the machine's speed; toolchain/fuzz runs them for as long as asked.
-set(FC_FUZZ_RUNS 20000 CACHE STRING "Inputs each fuzz target's CTest run tries")
 
-# fc_add_fuzzer(<name> SOURCES <files...> LIBS <targets...> [MAX_LEN <bytes>] [RUNS <n>])
+# fc_add_fuzzer(<name> SOURCES <files...> LIBS <targets...> RUNS <n> [MAX_LEN <bytes>]): RUNS inputs
+# for the CTest run, chosen so that each run takes about 10 s on one busy core of this machine.
 function(fc_add_fuzzer name)
   cmake_parse_arguments(F "" "MAX_LEN;RUNS" "SOURCES;LIBS" ${ARGN})
   if(NOT F_MAX_LEN)
     set(F_MAX_LEN 8192)
-  endif()
-  if(NOT F_RUNS)
-    set(F_RUNS ${FC_FUZZ_RUNS})
   endif()
   add_executable(${name} ${F_SOURCES})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -32,9 +29,9 @@ function(fc_add_fuzzer name)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.options "-max_len=${F_MAX_LEN} -timeout=10\n")
 endfunction()
 
-fc_add_fuzzer(mavlink_parser_fuzz SOURCES mavlink_parser_fuzz.cpp LIBS fc_mavlink MAX_LEN 4096)
-fc_add_fuzzer(failure_table_fuzz SOURCES failure_table_fuzz.cpp LIBS sim_failure)
-fc_add_fuzzer(plan_fuzz SOURCES plan_fuzz.cpp LIBS sim_plan sim_io)
+fc_add_fuzzer(mavlink_parser_fuzz SOURCES mavlink_parser_fuzz.cpp LIBS fc_mavlink MAX_LEN 4096 RUNS 20000)
+fc_add_fuzzer(failure_table_fuzz SOURCES failure_table_fuzz.cpp LIBS sim_failure RUNS 5000)
+fc_add_fuzzer(plan_fuzz SOURCES plan_fuzz.cpp LIBS sim_plan sim_io RUNS 3000)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 # The airframe loader and its physical checks, without the ODE model and sensors of sim_physics.
@@ -43,7 +40,8 @@ fc_add_fuzzer(airframe_fuzz
           ${PROJECT_SOURCE_DIR}/sim/physics/airframe_loader.cpp
           ${PROJECT_SOURCE_DIR}/sim/physics/airframe_check.cpp
           ${PROJECT_SOURCE_DIR}/sim/physics/airframe.cpp
-  LIBS sim_io fc_core fc_eigen nlohmann_json::nlohmann_json fmt::fmt)
+  LIBS sim_io fc_core fc_eigen nlohmann_json::nlohmann_json fmt::fmt
+  RUNS 2000)
 # The design file's reader and the design's validation, without the rest of sim_experiment (the
 # ensemble runner, flights, reports) and of sim_sitl: only the SITL parameter table is needed.
 find_package(tomlplusplus REQUIRED)
@@ -54,4 +52,6 @@ fc_add_fuzzer(design_file_fuzz
           ${PROJECT_SOURCE_DIR}/sim/experiment/controller_spec.cpp
           ${PROJECT_SOURCE_DIR}/sim/experiment/failure_profile_adapter.cpp
           ${PROJECT_SOURCE_DIR}/sim/sitl/flight_app_autopilot.cpp
-  LIBS sim_io sim_cli_params fw_app fc_failure tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  LIBS sim_io sim_cli_params fw_app fc_failure tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+       fmt::fmt
+  RUNS 1500)
