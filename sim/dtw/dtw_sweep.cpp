@@ -168,7 +168,13 @@ __attribute__((target("avx2,fma"))) DtwSweepResult dtw_sweep_avx2(const DtwSweep
   return with_length ? sweep<true>(s, work) : sweep<false>(s, work);
 }
 
-__attribute__((target("avx512f,avx512dq,avx512vl,prefer-vector-width=512"))) DtwSweepResult dtw_sweep_avx512(
+// clang 14 has no prefer-vector-width target attribute (only the -mprefer-vector-width option).
+#if defined(__clang__)
+#define FC_DTW_AVX512_TARGET "avx512f,avx512dq,avx512vl"
+#else
+#define FC_DTW_AVX512_TARGET "avx512f,avx512dq,avx512vl,prefer-vector-width=512"
+#endif
+__attribute__((target(FC_DTW_AVX512_TARGET))) DtwSweepResult dtw_sweep_avx512(
     const DtwSweep& s, bool with_length, double* work) {
   return with_length ? sweep<true>(s, work) : sweep<false>(s, work);
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -56,7 +57,7 @@ TEST(Resample, BadInputIsNamed) {
   };
   EXPECT_EQ(message({}, 3), "resample: polyline is empty");
   EXPECT_EQ(message({{0, 0}}, 0), "resample: point count is 0");
-  EXPECT_EQ(message({{0, 0}, {1, 0}, {INFINITY, 0}}, 3), "resample: polyline vertex 2 is not finite");
+  EXPECT_EQ(message({{0, 0}, {1, 0}, {std::numeric_limits<double>::infinity(), 0}}, 3), "resample: polyline vertex 2 is not finite");
 }
 
 }  // namespace

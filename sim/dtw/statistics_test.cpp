@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -55,7 +56,7 @@ TEST(Statistics, QuantileEnds) {
 
 TEST(Statistics, NonFiniteIsNamed) {
   try {
-    sim::summarize(std::vector<double>{1, 2, NAN});
+    sim::summarize(std::vector<double>{1, 2, std::numeric_limits<double>::quiet_NaN()});
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "summarize: value 2 is not finite");
