@@ -8,6 +8,7 @@ target_link_libraries(sim_physics PUBLIC fc_core PkgConfig::ODE nlohmann_json::n
 target_compile_definitions(sim_physics PUBLIC FWSIM_AIRFRAME_DIR="${PROJECT_SOURCE_DIR}/sim/airframes")
 
 fc_add_test(aero_surface_test SOURCES aero_surface_test.cpp LIBS sim_physics)
+fc_add_test(fast_atan2d_test SOURCES fast_atan2d_test.cpp LIBS sim_physics)
 fc_add_test(airframe_loader_test SOURCES airframe_loader_test.cpp LIBS sim_physics)
 fc_add_test(dryden_turbulence_test SOURCES dryden_turbulence_test.cpp LIBS sim_physics)
 fc_add_test(aircraft_model_test SOURCES aircraft_model_test.cpp LIBS sim_physics)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "shared/core/fast_atan2.hpp"
 #include "sim/physics/aero_surface.hpp"
 #include "sim/physics/airframe_check.hpp"
 #include "sim/physics/atmosphere.hpp"
@@ -34,12 +35,25 @@ const Airframe& checked(const Airframe& a) {
 }  // namespace
 
 AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
-    : airframe_(checked(airframe)), home_alt_msl_m_(home_alt_msl_m), propeller_(airframe.propeller) {
+    : airframe_(checked(airframe)),
+      home_alt_msl_m_(home_alt_msl_m),
+      propeller_(airframe.propeller) {
   if (!std::isfinite(home_alt_msl_m)) throw std::invalid_argument("home altitude must be finite");
   ensure_ode_initialised();
   world_ = dWorldCreate();
+  // Per-step set-up, through ODE's own API. Without an implementation of its own, a world looks
+  // the default one up (a virtual call) on each of the ~10 threading calls of every dWorldStep;
+  // given ODE's self-threaded implementation explicitly it does not, and the stepping is the same
+  // (all on this thread, in the same order). One island of one body: one stepping thread.
+  // Measured on one body (callgrind, fwsim bench-sim's floor): 3,865 -> 3,799 instructions a step;
+  // a working-memory reservation policy or memory manager changes nothing per step (the arenas
+  // are only reallocated when they grow), and dWorldQuickStep costs the same (3,859).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
+  dWorldSetStepIslandsProcessingMaxThreadCount(world_, 1);
   dWorldSetGravity(world_, 0.0, 0.0, -Atmosphere::kGravity);  // NWU: z up
-  dWorldSetLinearDamping(world_, 0.0);   // aerodynamics provides all damping
+  dWorldSetLinearDamping(world_, 0.0);                        // aerodynamics provides all damping
   dWorldSetAngularDamping(world_, 0.0);
   dWorldSetContactSurfaceLayer(world_, 0.001);
   dWorldSetContactMaxCorrectingVel(world_, 1.0);
@@ -63,6 +77,9 @@ AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
   contact_radius_m_ = airframe_.contact.box_offset_frd.norm() + 0.5 * size.norm() + 0.05;
 
   for (std::size_t i = 0; i < fc::kActuatorCount; ++i) servos_[i] = Servo(airframe_.servos[i]);
+  for (std::size_t i = 0; i < airframe_.surfaces.size(); ++i) {
+    spans_[i] = airframe_.surfaces[i].forward_frd.cross(airframe_.surfaces[i].up_frd);
+  }
   reset(InitialState{});
 }
 
@@ -70,6 +87,7 @@ AircraftModel::~AircraftModel() {
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(space_);  // destroys the geoms in it
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);  // after the world, which holds its call waits
 }
 
 double AircraftModel::rest_height_m() const {
@@ -80,7 +98,9 @@ void AircraftModel::reset(const InitialState& s) {
   bool finite = s.pos_ned.allFinite() && s.q_nb.coeffs().allFinite() && s.q_nb.norm() > 0.0 &&
                 s.vel_ned.allFinite() && s.rates_frd.allFinite() && std::isfinite(s.rotor_throttle);
   for (double a : s.surfaces_rad) finite = finite && std::isfinite(a);
-  if (!finite) throw std::invalid_argument("initial state: every value must be finite (and the attitude non-zero)");
+  if (!finite)
+    throw std::invalid_argument(
+        "initial state: every value must be finite (and the attitude non-zero)");
   Eigen::Vector3d pos = s.pos_ned;
   pos.z() = std::min(pos.z(), -rest_height_m());
   ode_frame::set_position_ned(body_, pos);
@@ -127,54 +147,48 @@ void AircraftModel::collide() {
   if (-truth_.pos_ned.z() < contact_radius_m_) dSpaceCollide(space_, this, &near_callback);
 }
 
-bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned, double dt_s,
-                         std::uint64_t time_us) {
+bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned,
+                         double dt_s, std::uint64_t time_us) {
   if (faulted_) return false;
-  const Eigen::Matrix3d r_nb = truth_.q_nb.toRotationMatrix();
-  const Eigen::Vector3d wind_frd = r_nb.transpose() * wind_ned;
+  // One body-frame state per step (the truth of the last step, read from ODE once): every point
+  // velocity, force and moment is formed here, and ODE gets one force and one torque.
+  const Eigen::Vector3d v_air_cg = to_body(truth_.vel_ned - wind_ned);  // m/s, FRD
+  const Eigen::Vector3d& w = truth_.rates_frd;
 
   std::array<double, fc::kActuatorCount> angle{};
-  for (fc::Actuator a : {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
+  for (fc::Actuator a :
+       {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
     angle[fc::index_of(a)] = servos_[fc::index_of(a)].step(cmd[a], dt_s);
   }
 
-  // Forces at each centre of pressure; the pure couples (surface moments, propeller reaction) are
-  // summed and applied once. Every load is checked before ODE gets any: a non-finite one (a NaN
-  // command, a broken polar) would enter ODE's state for good, and some ODE paths assert on it.
-  Eigen::Vector3d couple = Eigen::Vector3d::Zero();
-  std::array<Eigen::Vector3d, AirframeLimits::kMaxSurfaces> forces;  // check_airframe bounds the count
-  std::size_t n_forces = 0;
-  bool finite = std::isfinite(dt_s) && dt_s > 0.0 && wind_frd.allFinite() && external_force_frd_.allFinite();
-  for (const SurfaceDef& s : airframe_.surfaces) {
-    const Eigen::Vector3d v_air = ode_frame::point_velocity_frd(body_, s.cp_frd) - wind_frd;
+  // Forces at each centre of pressure, summed with their moments about the CG; pure couples
+  // (surface moments, propeller reaction) added once. A non-finite load anywhere makes the sums
+  // non-finite, and they are checked before ODE gets any: a NaN (a NaN command, a broken polar)
+  // would enter ODE's state for good, and some ODE paths assert on it.
+  Eigen::Vector3d force = external_force_frd_;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < airframe_.surfaces.size(); ++i) {
+    const SurfaceDef& s = airframe_.surfaces[i];
+    const Eigen::Vector3d v_air = v_air_cg + w.cross(s.cp_frd);
     const double delta = s.actuator ? s.actuator_sign * angle[fc::index_of(*s.actuator)] : 0.0;
-    const SurfaceLoad load = surface_load(s, v_air, truth_.density, delta);
-    finite = finite && load.force_frd.allFinite() && load.couple_frd.allFinite();
-    forces[n_forces++] = load.force_frd;
-    couple += load.couple_frd;
+    const SurfaceLoad load = surface_load(s, spans_[i], v_air, truth_.density, delta);
+    force += load.force_frd;
+    moment += s.cp_frd.cross(load.force_frd) + load.couple_frd;
   }
 
   const PropellerDef& pd = airframe_.propeller;
-  const Eigen::Vector3d v_prop = ode_frame::point_velocity_frd(body_, pd.position_frd) - wind_frd;
+  const Eigen::Vector3d v_prop = v_air_cg + w.cross(pd.position_frd);
   const double thrust = propeller_.step(cmd[fc::Actuator::Thr], v_prop.dot(pd.axis_frd), dt_s);
-  couple += propeller_.reaction_torque_nm() * pd.axis_frd;
   const Eigen::Vector3d thrust_frd = thrust * pd.axis_frd;
-  // The torque ODE forms from each force about the CG must be finite too.
-  for (std::size_t i = 0; i < n_forces && finite; ++i) {
-    finite = airframe_.surfaces[i].cp_frd.cross(forces[i]).allFinite();
-  }
-  finite = finite && thrust_frd.allFinite() && pd.position_frd.cross(thrust_frd).allFinite() && couple.allFinite();
-  if (!finite) {
+  force += thrust_frd;
+  moment += pd.position_frd.cross(thrust_frd) + propeller_.reaction_torque_nm() * pd.axis_frd;
+  if (!(std::isfinite(dt_s) && dt_s > 0.0 && force.allFinite() && moment.allFinite())) {
     ++nonfinite_loads_;
     faulted_ = true;
     return false;
   }
-  for (std::size_t i = 0; i < n_forces; ++i) {
-    ode_frame::add_force_at_point_frd(body_, forces[i], airframe_.surfaces[i].cp_frd);
-  }
-  ode_frame::add_force_at_point_frd(body_, thrust_frd, pd.position_frd);
-  ode_frame::add_torque_frd(body_, couple);
-  if (!external_force_frd_.isZero()) ode_frame::add_force_frd(body_, external_force_frd_);
+  ode_frame::add_force_frd(body_, force);
+  ode_frame::add_torque_frd(body_, moment);
 
   collide();
   dWorldStep(world_, dt_s);
@@ -197,7 +211,7 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 
   if (!airborne_ && -truth_.pos_ned.z() > kAirborneHeightM) airborne_ = true;
   if (airborne_ && truth_.in_contact && ground_event_ == GroundEvent::None) {
-    const double tilt = std::acos(std::clamp(r_nb(2, 2), -1.0, 1.0));
+    const double tilt = std::acos(std::clamp(r_nb_(2, 2), -1.0, 1.0));
     const bool hard = truth_.vel_ned.norm() > airframe_.contact.crash_speed_m_s ||
                       tilt > airframe_.contact.crash_tilt_rad;
     ground_event_ = hard ? GroundEvent::Crash : GroundEvent::Touchdown;
@@ -205,19 +219,20 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
   return true;
 }
 
-void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s, std::uint64_t time_us) {
+void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s,
+                                 std::uint64_t time_us) {
   TruthState& t = truth_;
   t.time_us = time_us;
   t.q_nb = ode_frame::attitude_from_ode(dBodyGetQuaternion(body_));
+  r_nb_ = ode_frame::rotation_from_ode(dBodyGetRotation(body_));
   t.pos_ned = ode_frame::position_ned(body_);
   t.vel_ned = ode_frame::velocity_ned(body_);
-  t.rates_frd = ode_frame::rates_frd(body_);
+  t.rates_frd = to_body(ode_frame::from_ode(dBodyGetAngularVel(body_)));
   t.wind_ned = wind_ned;
-  const Eigen::Matrix3d r_nb = t.q_nb.toRotationMatrix();
   const Eigen::Vector3d g_ned(0.0, 0.0, Atmosphere::kGravity);
-  const Eigen::Vector3d accel_ned = dt_s > 0.0 ? Eigen::Vector3d((t.vel_ned - prev_vel_ned_) / dt_s)
-                                               : Eigen::Vector3d::Zero();
-  t.accel_frd = r_nb.transpose() * (accel_ned - g_ned);
+  const Eigen::Vector3d accel_ned =
+      dt_s > 0.0 ? Eigen::Vector3d((t.vel_ned - prev_vel_ned_) / dt_s) : Eigen::Vector3d::Zero();
+  t.accel_frd = to_body(accel_ned - g_ned);
   prev_vel_ned_ = t.vel_ned;
 
   const double alt = -t.pos_ned.z();
@@ -225,11 +240,16 @@ void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s, s
     t.density = Atmosphere::density(home_alt_msl_m_ + alt);
     density_alt_m_ = alt;
   }
-  const Eigen::Vector3d v_air = r_nb.transpose() * (t.vel_ned - wind_ned);
+  const Eigen::Vector3d v_air = to_body(t.vel_ned - wind_ned);
   t.airspeed_tas = v_air.norm();
   t.airspeed_ias = t.airspeed_tas * std::sqrt(t.density / Atmosphere::kSeaLevelDensity);
-  t.alpha_rad = std::atan2(v_air.z(), v_air.x());
-  t.beta_rad = t.airspeed_tas > 1e-6 ? std::asin(std::clamp(v_air.y() / t.airspeed_tas, -1.0, 1.0)) : 0.0;
+  // Reported angles only (the loads use each surface's own flow): the flight code's float
+  // arctangent, within kReportedAngleErrorRad of the exact angles. Sideslip as
+  // atan2(v, hypot(u, w)) = asin(v / V), which stays well conditioned near +-90 degrees.
+  t.alpha_rad = fc::fast_atan2(static_cast<float>(v_air.z()), static_cast<float>(v_air.x()));
+  t.beta_rad =
+      fc::fast_atan2(static_cast<float>(v_air.y()),
+                     static_cast<float>(std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z())));
   t.thrust_n = propeller_.thrust_n();
   t.in_contact = contact_count_ > 0;
 }
@@ -244,8 +264,8 @@ std::array<double, fc::kActuatorCount> AircraftModel::actuator_state() const {
 double AircraftModel::total_energy_j() const {
   const double m = airframe_.mass_kg;
   Eigen::Matrix3d inertia;
-  inertia << airframe_.ixx, airframe_.ixy, airframe_.ixz, airframe_.ixy, airframe_.iyy, airframe_.iyz,
-      airframe_.ixz, airframe_.iyz, airframe_.izz;
+  inertia << airframe_.ixx, airframe_.ixy, airframe_.ixz, airframe_.ixy, airframe_.iyy,
+      airframe_.iyz, airframe_.ixz, airframe_.iyz, airframe_.izz;
   const Eigen::Vector3d& w = truth_.rates_frd;
   return m * Atmosphere::kGravity * -truth_.pos_ned.z() + 0.5 * m * truth_.vel_ned.squaredNorm() +
          0.5 * w.dot(inertia * w);

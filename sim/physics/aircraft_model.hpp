@@ -9,6 +9,7 @@
 
 #include "shared/core/actuator.hpp"
 #include "sim/physics/airframe.hpp"
+#include "sim/physics/airframe_check.hpp"
 #include "sim/physics/propeller.hpp"
 #include "sim/physics/servo.hpp"
 #include "sim/physics/truth_state.hpp"
@@ -28,8 +29,9 @@ struct InitialState {
 enum class GroundEvent : std::uint8_t { None, Touchdown, Crash };
 
 /// One rigid body on ODE (dWorldStep, body origin = CG, full inertia, finite rotation mode,
-/// gyroscopic term on, no ODE damping), with per-surface aerodynamics applied at each centre of
-/// pressure, a propeller, servos, and a box touching a ground plane.
+/// gyroscopic term on, no ODE damping), with per-surface aerodynamics at each centre of pressure
+/// (formed from one body-frame state per step and handed to ODE as one force and one torque about
+/// the CG), a propeller, servos, and a box touching a ground plane.
 class AircraftModel {
  public:
   /// Throws std::invalid_argument for an airframe outside its physical ranges (check_airframe).
@@ -50,6 +52,10 @@ class AircraftModel {
   bool step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned, double dt_s,
             std::uint64_t time_us);
 
+  /// Largest error of TruthState::alpha_rad and beta_rad against the exact angles of the
+  /// reported air velocity, rad (float arithmetic; aircraft_model_test checks it).
+  static constexpr double kReportedAngleErrorRad = 1e-6;
+
   const TruthState& truth() const { return truth_; }
   const Airframe& airframe() const { return airframe_; }
   /// Current servo angles, rad (THR entry: rotor speed / max).
@@ -69,11 +75,17 @@ class AircraftModel {
 
  private:
   void collide();
+  /// NED vector -> FRD with the current attitude (R_nb^T v, as three column dot products).
+  Eigen::Vector3d to_body(const Eigen::Vector3d& v_ned) const {
+    return {r_nb_.col(0).dot(v_ned), r_nb_.col(1).dot(v_ned), r_nb_.col(2).dot(v_ned)};
+  }
   void update_truth(const Eigen::Vector3d& wind_ned, double dt_s, std::uint64_t time_us);
   static void near_callback(void* data, dGeomID a, dGeomID b);
 
   Airframe airframe_;
   double home_alt_msl_m_;
+  /// ODE's own self-threaded implementation, given to the world explicitly (see the constructor).
+  dThreadingImplementationID threading_ = nullptr;
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
@@ -85,6 +97,10 @@ class AircraftModel {
   Eigen::Vector3d external_force_frd_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_vel_ned_ = Eigen::Vector3d::Zero();
   TruthState truth_;
+  /// truth_'s attitude as a rotation FRD->NED.
+  Eigen::Matrix3d r_nb_ = Eigen::Matrix3d::Identity();
+  /// Each surface's span axis, forward x up (check_airframe bounds the count).
+  std::array<Eigen::Vector3d, AirframeLimits::kMaxSurfaces> spans_{};
   double density_alt_m_ = -1e9;
   double contact_radius_m_ = 1.0;
   int contact_count_ = 0;

@@ -37,7 +37,8 @@ TEST(AircraftModel, RestsOnTheGround) {
   EXPECT_NEAR(-s.pos_ned.z(), m.rest_height_m(), 0.01);
   EXPECT_TRUE(s.in_contact);
   EXPECT_NEAR(s.accel_frd.z(), -9.80665, 0.05) << "at rest the IMU feels 1 g up";
-  EXPECT_EQ(m.ground_event(), sim::GroundEvent::None) << "never airborne: neither landing nor crash";
+  EXPECT_EQ(m.ground_event(), sim::GroundEvent::None)
+      << "never airborne: neither landing nor crash";
 }
 
 TEST(AircraftModel, FreeFallFeelsNoSpecificForce) {
@@ -85,8 +86,8 @@ TEST(AircraftModel, RollRateIsDampedByTheWings) {
 
 TEST(AircraftModel, GlideMatchesThePolars) {
   // Hand calculation of the steady glide with neutral surfaces, motor off, from the polars:
-  // air along (cos a, 0, sin a) in FRD; lift direction (sin a, 0, -cos a), drag (-cos a, 0, -sin a).
-  // Wings (a0 0.05984, cp x -0.05 z -0.05, 2 x 0.12 m^2), tail (a0 -0.2, cp x -0.5, 0.01 m^2),
+  // air along (cos a, 0, sin a) in FRD; lift direction (sin a, 0, -cos a), drag (-cos a, 0, -sin
+  // a). Wings (a0 0.05984, cp x -0.05 z -0.05, 2 x 0.12 m^2), tail (a0 -0.2, cp x -0.5, 0.01 m^2),
   // fin (0.02 m^2 at x -0.5 z -0.05, sees only the x component of the flow: drag cd0 only).
   // CL = 4.7528 (a + a0), CD = 0.02 + 0.6417 |a + a0|. Trim: pitching moment about the CG = 0.
   struct Force {
@@ -136,9 +137,11 @@ TEST(AircraftModel, GlideMatchesThePolars) {
   const auto& tr = m.truth();
   const double sim_ratio = std::hypot(tr.vel_ned.x(), tr.vel_ned.y()) / tr.vel_ned.z();
   const double v_expected = std::sqrt(2.0 * q / tr.density);
-  std::printf("glide: alpha %.5f rad (polars %.5f), L/D %.4f (polars %.4f), TAS %.3f m/s (polars %.3f)\n",
-              tr.alpha_rad, alpha_trim, sim_ratio, glide_ratio, tr.airspeed_tas, v_expected);
-  EXPECT_NEAR(tr.alpha_rad / alpha_trim, 1.0, 0.03) << "alpha " << tr.alpha_rad << " vs " << alpha_trim;
+  std::printf(
+      "glide: alpha %.5f rad (polars %.5f), L/D %.4f (polars %.4f), TAS %.3f m/s (polars %.3f)\n",
+      tr.alpha_rad, alpha_trim, sim_ratio, glide_ratio, tr.airspeed_tas, v_expected);
+  EXPECT_NEAR(tr.alpha_rad / alpha_trim, 1.0, 0.03)
+      << "alpha " << tr.alpha_rad << " vs " << alpha_trim;
   EXPECT_NEAR(sim_ratio / glide_ratio, 1.0, 0.03) << "L/D " << sim_ratio << " vs " << glide_ratio;
   EXPECT_NEAR(tr.airspeed_tas / v_expected, 1.0, 0.03) << tr.airspeed_tas << " vs " << v_expected;
 }
@@ -217,13 +220,41 @@ TEST(AircraftModel, RefusesAirframesOutsideThePhysicalRanges) {
     sim::AircraftModel m(a);
     FAIL() << "accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "airframe 'px4_v1.10_plane': surfaces[0].cp_frd_m: component 0 = 1e+308 m is beyond "
-                           "+-100 m of the CG");
+    EXPECT_STREQ(
+        e.what(),
+        "airframe 'px4_v1.10_plane': surfaces[0].cp_frd_m: component 0 = 1e+308 m is beyond "
+        "+-100 m of the CG");
   }
   sim::AircraftModel ok(sim::default_airframe());
   sim::InitialState s = level(100.0, 15.0);
   s.vel_ned.x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(ok.reset(s), std::invalid_argument);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(AircraftModel, ReportedAnglesWithinTheirBoundOfTheExactOnes) {
+  // alpha and beta come from the flight code's float arctangent: compare them with libm's double
+  // angles of the same air velocity over three seconds of a tumbling flight.
+  sim::AircraftModel m(sim::default_airframe());
+  sim::InitialState s;
+  s.pos_ned = {0.0, 0.0, -500.0};
+  s.vel_ned = {12.0, -4.0, 6.0};
+  s.rates_frd = {3.0, -2.0, 1.5};
+  m.reset(s);
+  const Eigen::Vector3d wind(3.0, -1.0, 0.5);
+  double worst = 0.0;
+  for (int k = 1; k <= 3000; ++k) {
+    ASSERT_TRUE(m.step({}, wind, kDt, static_cast<std::uint64_t>(k) * 1000));
+    const sim::TruthState& t = m.truth();
+    const Eigen::Vector3d v = t.q_nb.conjugate() * (t.vel_ned - t.wind_ned);
+    worst = std::max(worst, std::abs(t.alpha_rad - std::atan2(v.z(), v.x())));
+    worst = std::max(worst, std::abs(t.beta_rad - std::asin(v.y() / v.norm())));
+  }
+  std::printf("reported alpha/beta: worst error %.3g rad\n", worst);
+  EXPECT_LT(worst, sim::AircraftModel::kReportedAngleErrorRad);
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ namespace sim {
 class DrydenTurbulence {
  public:
   struct Intensity {
-    double sigma_u = 0.0, sigma_v = 0.0, sigma_w = 0.0;  ///< m/s
+    double sigma_u = 0.0, sigma_v = 0.0, sigma_w = 0.0;     ///< m/s
     double length_u = 0.0, length_v = 0.0, length_w = 0.0;  ///< m
   };
 
@@ -31,15 +31,17 @@ class DrydenTurbulence {
     const double d = 0.177 + 0.000823 * h_ft;
     Intensity i;
     i.sigma_w = 0.1 * w20_m_s;
-    i.sigma_u = i.sigma_v = i.sigma_w / std::pow(d, 0.4);
+    const double d04 = std::pow(d, 0.4);  // d^1.2 = (d^0.4)^3: one pow per step
+    i.sigma_u = i.sigma_v = i.sigma_w / d04;
     i.length_w = h_ft * kFt;
-    i.length_u = i.length_v = h_ft / std::pow(d, 1.2) * kFt;
+    i.length_u = i.length_v = h_ft / (d04 * d04 * d04) * kFt;
     return i;
   }
 
   explicit DrydenTurbulence(double w20_m_s) : w20_m_s_(w20_m_s) {}
 
-  /// Advances by dt_s at altitude `alt_m` and airspeed `airspeed_m_s`; returns the gust, m/s, body axes.
+  /// Advances by dt_s at altitude `alt_m` and airspeed `airspeed_m_s`; returns the gust, m/s, body
+  /// axes.
   const Eigen::Vector3d& step(double alt_m, double airspeed_m_s, double dt_s, Random& rng) {
     if (w20_m_s_ <= 0.0) return gust_;
     const Intensity in = intensity(w20_m_s_, alt_m);
@@ -50,8 +52,10 @@ class DrydenTurbulence {
     const double a = std::exp(-dt_s / tu);
     u_ = a * u_ + std::sqrt(1.0 - a * a) * rng.gaussian();
     gust_.x() = in.sigma_u * u_;
-    gust_.y() = second_order(v1_, v2_, in.length_v / v, in.sigma_v, dt_s, rng.gaussian() * sqdt_inv);
-    gust_.z() = second_order(w1_, w2_, in.length_w / v, in.sigma_w, dt_s, rng.gaussian() * sqdt_inv);
+    gust_.y() =
+        second_order(v1_, v2_, in.length_v / v, in.sigma_v, dt_s, rng.gaussian() * sqdt_inv);
+    gust_.z() =
+        second_order(w1_, w2_, in.length_w / v, in.sigma_w, dt_s, rng.gaussian() * sqdt_inv);
     return gust_;
   }
   const Eigen::Vector3d& gust() const { return gust_; }

@@ -24,7 +24,8 @@ SensorSuite::Config sensor_config(const Scenario& s) {
 }
 
 /// Distance from p to the segment ab (north/east only), m.
-double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                        const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -58,13 +59,16 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
       wind_(scenario.wind_ned, scenario.turbulence_w20_m_s, scenario.seed ^ kWindStream),
       sensors_(sensor_config(scenario), scenario.seed ^ kSensorStream),
       rc_(scenario.failure_switch) {
-  require(sc_.physics_rate_hz >= 100 && sc_.physics_rate_hz <= 100'000 && 1'000'000 % sc_.physics_rate_hz == 0,
-          "physics_rate_hz must divide 1000000 and lie in [100, 100000], got " + std::to_string(sc_.physics_rate_hz));
+  require(sc_.physics_rate_hz >= 100 && sc_.physics_rate_hz <= 100'000 &&
+              1'000'000 % sc_.physics_rate_hz == 0,
+          "physics_rate_hz must divide 1000000 and lie in [100, 100000], got " +
+              std::to_string(sc_.physics_rate_hz));
   require(sc_.control_divider >= 1, "control_divider must be >= 1");
   require(sc_.log_divider >= 1, "log_divider must be >= 1");
   require(std::isfinite(sc_.duration_s) && sc_.duration_s > 0.0, "duration_s must be > 0");
   require(sc_.wind_ned.allFinite(), "wind must be finite");
-  require(std::isfinite(sc_.turbulence_w20_m_s) && sc_.turbulence_w20_m_s >= 0.0, "turbulence W20 must be >= 0");
+  require(std::isfinite(sc_.turbulence_w20_m_s) && sc_.turbulence_w20_m_s >= 0.0,
+          "turbulence W20 must be >= 0");
   physics_dt_us_ = 1'000'000 / sc_.physics_rate_hz;
   end_us_ = static_cast<std::uint64_t>(std::llround(sc_.duration_s * 1e6));
 
@@ -78,14 +82,17 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
     init.vel_ned = q * Eigen::Vector3d(sc_.in_air_speed_m_s, 0.0, 0.0);
     init.rotor_throttle = sc_.in_air_throttle;
   } else {
-    require(sc_.catapult_accel_m_s2 >= 0.0 && sc_.catapult_duration_s >= 0.0, "catapult values must be >= 0");
+    require(sc_.catapult_accel_m_s2 >= 0.0 && sc_.catapult_duration_s >= 0.0,
+            "catapult values must be >= 0");
     catapult_on_us_ = static_cast<std::uint64_t>(std::llround(sc_.launch_time_s * 1e6));
-    catapult_off_us_ = catapult_on_us_ + static_cast<std::uint64_t>(std::llround(sc_.catapult_duration_s * 1e6));
+    catapult_off_us_ =
+        catapult_on_us_ + static_cast<std::uint64_t>(std::llround(sc_.catapult_duration_s * 1e6));
   }
   model_.reset(init);
   last_pos_ = model_.truth().pos_ned;
   launch_ne_ = last_pos_.head<2>();
-  while (first_waypoint_ < mission_.size() && mission_[first_waypoint_].command == fc::MissionCommand::Takeoff) {
+  while (first_waypoint_ < mission_.size() &&
+         mission_[first_waypoint_].command == fc::MissionCommand::Takeoff) {
     ++first_waypoint_;
   }
 }
@@ -96,19 +103,19 @@ void SitlRunner::end(FlightEnd why) {
   summary_.crashed = why == FlightEnd::Crash;
 }
 
-void SitlRunner::track_cross_track() {
+void SitlRunner::track_cross_track(const AutopilotStatus& st) {
   // The planned path: from the launch point to the first waypoint, then waypoint to waypoint.
   // Measured once the take-off items are done (the climb-out is not path following).
-  const AutopilotStatus st = autopilot_.status();
   if (first_waypoint_ >= mission_.size() || st.mission_index < first_waypoint_) return;
   // The legs around the one being flown (the previous, the current and the next): the nearest
   // part of the path without scanning a long mission every tick.
   const Eigen::Vector2d p = model_.truth().pos_ned.head<2>();
-  const std::size_t first = std::max(first_waypoint_, st.mission_index >= 2 ? st.mission_index - 2 : 0);
+  const std::size_t first =
+      std::max(first_waypoint_, st.mission_index >= 2 ? st.mission_index - 2 : 0);
   const std::size_t last = std::min(mission_.size(), st.mission_index + 2);
-  Eigen::Vector2d a = first == first_waypoint_
-                          ? launch_ne_
-                          : Eigen::Vector2d(mission_[first - 1].north_m, mission_[first - 1].east_m);
+  Eigen::Vector2d a = first == first_waypoint_ ? launch_ne_
+                                               : Eigen::Vector2d(mission_[first - 1].north_m,
+                                                                 mission_[first - 1].east_m);
   double best = 1e300;
   for (std::size_t i = first; i < last; ++i) {
     const Eigen::Vector2d b(mission_[i].north_m, mission_[i].east_m);
@@ -127,25 +134,31 @@ bool SitlRunner::step() {
   rc_.update(now);
   hal::RcFrame frame;
   rc_.latest(frame);
-  const SensorSample& sensed = sensors_.update(truth, summary_.control_ticks == 0 ? 0.0 : control_dt);
+  const SensorSample& sensed =
+      sensors_.update(truth, summary_.control_ticks == 0 ? 0.0 : control_dt);
   const bool landed = truth.in_contact || -truth.pos_ned.z() < model_.rest_height_m() + 0.05;
   const fc::ActuatorCommands cmd = autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
   sink_.write(cmd);
+  // Read once a tick: the physics steps below do not change the autopilot.
   const AutopilotStatus status = autopilot_.status();
 
   if (log_ != nullptr && summary_.control_ticks % sc_.log_divider == 0) {
-    log_->write(LogRow{&truth, &sensed, cmd, model_.actuator_state(), rc_.switch_on(), status.failure_mask,
-                       status.mission_index});
+    log_->write(LogRow{&truth, &sensed, cmd, model_.actuator_state(), rc_.switch_on(),
+                       status.failure_mask, status.mission_index});
   }
   ++summary_.control_ticks;
 
   const double dt = static_cast<double>(physics_dt_us_) * 1e-6;
   const double catapult_force = model_.airframe().mass_kg * sc_.catapult_accel_m_s2;
+  // The wind of this control period (WindField says why its rate suffices).
+  const Eigen::Vector3d wind =
+      wind_.step(-truth.pos_ned.z(), truth.airspeed_tas, truth.q_nb, control_dt);
   for (std::uint32_t k = 0; k < sc_.control_divider; ++k) {
     const std::uint64_t t = clock_.now_us();
-    const bool catapult = sc_.launch == LaunchMode::Catapult && t >= catapult_on_us_ && t < catapult_off_us_;
-    model_.set_external_force_frd(catapult ? Eigen::Vector3d(catapult_force, 0.0, 0.0) : Eigen::Vector3d::Zero());
-    const Eigen::Vector3d wind = wind_.step(-truth.pos_ned.z(), truth.airspeed_tas, truth.q_nb, dt);
+    const bool catapult =
+        sc_.launch == LaunchMode::Catapult && t >= catapult_on_us_ && t < catapult_off_us_;
+    model_.set_external_force_frd(catapult ? Eigen::Vector3d(catapult_force, 0.0, 0.0)
+                                           : Eigen::Vector3d::Zero());
     clock_.advance_us(physics_dt_us_);
     ++summary_.physics_steps;
     if (!model_.step(sink_.latched(), wind, dt, clock_.now_us())) {
@@ -167,9 +180,9 @@ bool SitlRunner::step() {
     }
   }
   summary_.duration_s = static_cast<double>(clock_.now_us()) * 1e-6;
-  summary_.mission_index = autopilot_.status().mission_index;
-  summary_.mission_finished = autopilot_.status().mission_finished;
-  track_cross_track();
+  summary_.mission_index = status.mission_index;
+  summary_.mission_finished = status.mission_finished;
+  track_cross_track(status);
   if (!ended_) {
     if (sc_.stop_when_mission_finished && summary_.mission_finished) {
       end(FlightEnd::MissionFinished);

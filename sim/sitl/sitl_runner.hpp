@@ -51,7 +51,7 @@ class SitlRunner {
 
  private:
   void end(FlightEnd why);
-  void track_cross_track();
+  void track_cross_track(const AutopilotStatus& st);
 
   Scenario sc_;
   Autopilot& autopilot_;
