@@ -41,8 +41,8 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::FailureChain, "failure_chain", 200},
     {Task::Injector, "injector", 200},
     // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
-    // 40-instruction resolution cannot time one byte. Starting budget of ours (issue 8 names the
-    // task, no number).
+    // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
+    // the parser no number).
     {Task::MavlinkParse, "mavlink_parse_byte", 150},
 }};
 

@@ -10,7 +10,7 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(FW_TOOLS_DIR ${PROJECT_SOURCE_DIR}/firmware/tools)
 
-# Budgets (issue 6): the pixhawk4 image at most 256 KiB flash and 96 KiB static RAM, no heap.
+# Budgets: the pixhawk4 image at most 256 KiB flash and 96 KiB static RAM, no heap.
 set(FW_FLASH_BUDGET_KIB 256 CACHE STRING "Flash budget of a firmware image, KiB")
 set(FW_RAM_BUDGET_KIB 96 CACHE STRING "Static RAM budget (data + bss + noinit, stack excluded), KiB")
 

@@ -28,8 +28,7 @@ inline constexpr std::size_t kLawCount = 3;
 struct LawReference {
   Law law;
   std::string_view name;
-  std::uint32_t
-      px4_instructions;  ///< PX4 v1.10 ECL, arm-none-eabi-g++ -O2, Cortex-M7 hard float (issue 8)
+  std::uint32_t px4_instructions;  ///< PX4 v1.10 ECL, arm-none-eabi-g++ -O2, Cortex-M7 hard float
 };
 inline constexpr std::array<LawReference, kLawCount> kLawReferences{{
     {Law::AttitudeRate, "attitude_rate", 885},

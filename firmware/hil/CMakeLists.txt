@@ -6,5 +6,5 @@ target_link_libraries(fw_hil PUBLIC fc_mavlink fc_failure fc_failsafe fc_params 
 
 fc_add_test(hil_link_test SOURCES hil_link_test.cpp LIBS fw_hil)
 
-# On target, the self-test image also checks the RCAC float/double equivalence (issue 6).
+# On target, the self-test image also checks the RCAC float/double equivalence.
 set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/rcac_float_check.cpp)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The firmware's end of the MAVLink HIL link (PX4 HITL conventions, reference/px4-v1.10.md s. 4):
+// The firmware's end of the MAVLink HIL link (PX4 v1.10's HITL conventions):
 //   in:  HIL_STATE_QUATERNION -> fc::VehicleState (HITL: the state estimate; it closes a step)
 //        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)

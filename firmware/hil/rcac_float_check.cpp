@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 6, on target: RCAC float equivalence. The float channel the firmware flies and a double
+// On target: RCAC float equivalence. The float channel the firmware flies and a double
 // channel, fed the same excited data on the Cortex-M7 (its FPU: single in hardware, double in
 // the FPv5-D16 unit), stay together: after 10 s at 250 Hz the gains agree to 1e-3 relative and
 // every output to 1e-3 of full scale (u_max = 1). The host's rcac_equivalence_test shows both
@@ -26,7 +26,7 @@ struct Excitation {
 }  // namespace
 
 FW_SELF_TEST(rcac_float_matches_double_on_target) {
-  static fc::RcacChannel<float> f;   // static: off the 16 KiB stack
+  static fc::RcacChannel<float> f;  // static: off the 16 KiB stack
   static fc::RcacChannel<double> d;
   f.reinitialise();
   d.reinitialise();
@@ -38,7 +38,8 @@ FW_SELF_TEST(rcac_float_matches_double_on_target) {
     const float e = 0.2F * x.next();
     const float r = 0.5F * x.next();
     const float uf = f.step(e, r, kDt, true);
-    const double ud = d.step(static_cast<double>(e), static_cast<double>(r), static_cast<double>(kDt), true);
+    const double ud =
+        d.step(static_cast<double>(e), static_cast<double>(r), static_cast<double>(kDt), true);
     finite = finite && std::isfinite(uf) && std::isfinite(ud);
     worst_u = std::fmax(worst_u, std::fabs(uf - static_cast<float>(ud)));
   }

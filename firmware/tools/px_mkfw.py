@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 """Writes a PX4 bootloader firmware file (.px4): JSON with the zlib-compressed, base64 image.
 
-Fields as PX4 v1.10's firmware files have them (reference/px4-v1.10.md section 6): board_id,
+Fields as PX4 v1.10's firmware files have them (px_mkfw.py of v1.10): board_id,
 magic "PX4FWv1", description, summary, version, build_time, image_size, image_maxsize, git_identity,
 git_hash, board_revision, mav_autopilot (12 = MAV_AUTOPILOT_PX4), image. The image is padded to a
 multiple of 4 bytes with 0xFF (as the uploader would) and must fit image_maxsize.

@@ -49,7 +49,8 @@ std::vector<FailureTimelineEntry> read_golden() {
 }
 
 // --- An independent re-implementation of the documented algorithm, written from the comments
-// --- (not the code): SplitMix64 seeding, xoshiro128**, the SPEC rule, first-threshold sampling.
+// --- (not the code): SplitMix64 seeding, xoshiro128**, the transition rule of
+// shared/failure/README.md, first-threshold sampling.
 struct IndependentChain {
   std::uint32_t s[4];
   std::vector<unsigned> masks;

@@ -47,8 +47,8 @@ class FailureSystem {
                                const ActuatorCommands& commanded);
 
   /// Stage 1, the chain's decision: reads the switch and steps the chain when its period is due.
-  /// The two stages are separate calls so that the application can time each (issue 8 budgets
-  /// the chain step and the injector separately).
+  /// The two stages are separate calls so that the application can time each (the budget
+  /// table has the chain step and the injector as tasks of their own).
   void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us);
   void decide_switch(std::uint64_t now_us, bool switch_on);
   /// Stage 2, the injector: applies the current failure mask to the actuator commands (injection

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Known-good frames and CRC_EXTRA values derived by hand from the MAVLink specification.
 //
-// How the expected bytes were made: the header and payload bytes are written out field by field from
-// the wire layout (little-endian, fields sorted by size, extensions last); the checksums were computed
-// outside this code base with a bit-serial reflected CRC-16 (poly 0x8408, init 0xFFFF, no final xor),
-// over bytes 1..end-of-payload followed by the message's CRC_EXTRA. CRC_EXTRA itself is recomputed
-// here from the common.xml field list (name, then "type name " of every base field, plus the array
-// length byte for arrays; low byte xor high byte), so a wrong constant or field order fails.
+// How the expected bytes were made: the header and payload bytes are written out field by field
+// from the wire layout (little-endian, fields sorted by size, extensions last); the checksums were
+// computed outside this code base with a bit-serial reflected CRC-16 (poly 0x8408, init 0xFFFF, no
+// final xor), over bytes 1..end-of-payload followed by the message's CRC_EXTRA. CRC_EXTRA itself is
+// recomputed here from the common.xml field list (name, then "type name " of every base field, plus
+// the array length byte for arrays; low byte xor high byte), so a wrong constant or field order
+// fails.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -54,41 +55,73 @@ TEST(CrcX25, CheckValueAndOneByte) {
 }
 
 TEST(CrcExtra, MatchesCommonXmlFieldLists) {
-  EXPECT_EQ(Heartbeat::kCrcExtra,
-            crc_extra_of("HEARTBEAT", {{"uint32_t", "custom_mode"}, {"uint8_t", "type"},
-                                       {"uint8_t", "autopilot"}, {"uint8_t", "base_mode"},
-                                       {"uint8_t", "system_status"}, {"uint8_t", "mavlink_version"}}));
-  EXPECT_EQ(HilSensor::kCrcExtra,
-            crc_extra_of("HIL_SENSOR",
-                         {{"uint64_t", "time_usec"}, {"float", "xacc"}, {"float", "yacc"},
-                          {"float", "zacc"}, {"float", "xgyro"}, {"float", "ygyro"}, {"float", "zgyro"},
-                          {"float", "xmag"}, {"float", "ymag"}, {"float", "zmag"},
-                          {"float", "abs_pressure"}, {"float", "diff_pressure"},
-                          {"float", "pressure_alt"}, {"float", "temperature"},
-                          {"uint32_t", "fields_updated"}}));
-  EXPECT_EQ(HilGps::kCrcExtra,
-            crc_extra_of("HIL_GPS", {{"uint64_t", "time_usec"}, {"int32_t", "lat"}, {"int32_t", "lon"},
-                                     {"int32_t", "alt"}, {"uint16_t", "eph"}, {"uint16_t", "epv"},
-                                     {"uint16_t", "vel"}, {"int16_t", "vn"}, {"int16_t", "ve"},
-                                     {"int16_t", "vd"}, {"uint16_t", "cog"}, {"uint8_t", "fix_type"},
-                                     {"uint8_t", "satellites_visible"}}));
+  EXPECT_EQ(Heartbeat::kCrcExtra, crc_extra_of("HEARTBEAT", {{"uint32_t", "custom_mode"},
+                                                             {"uint8_t", "type"},
+                                                             {"uint8_t", "autopilot"},
+                                                             {"uint8_t", "base_mode"},
+                                                             {"uint8_t", "system_status"},
+                                                             {"uint8_t", "mavlink_version"}}));
+  EXPECT_EQ(HilSensor::kCrcExtra, crc_extra_of("HIL_SENSOR", {{"uint64_t", "time_usec"},
+                                                              {"float", "xacc"},
+                                                              {"float", "yacc"},
+                                                              {"float", "zacc"},
+                                                              {"float", "xgyro"},
+                                                              {"float", "ygyro"},
+                                                              {"float", "zgyro"},
+                                                              {"float", "xmag"},
+                                                              {"float", "ymag"},
+                                                              {"float", "zmag"},
+                                                              {"float", "abs_pressure"},
+                                                              {"float", "diff_pressure"},
+                                                              {"float", "pressure_alt"},
+                                                              {"float", "temperature"},
+                                                              {"uint32_t", "fields_updated"}}));
+  EXPECT_EQ(HilGps::kCrcExtra, crc_extra_of("HIL_GPS", {{"uint64_t", "time_usec"},
+                                                        {"int32_t", "lat"},
+                                                        {"int32_t", "lon"},
+                                                        {"int32_t", "alt"},
+                                                        {"uint16_t", "eph"},
+                                                        {"uint16_t", "epv"},
+                                                        {"uint16_t", "vel"},
+                                                        {"int16_t", "vn"},
+                                                        {"int16_t", "ve"},
+                                                        {"int16_t", "vd"},
+                                                        {"uint16_t", "cog"},
+                                                        {"uint8_t", "fix_type"},
+                                                        {"uint8_t", "satellites_visible"}}));
   EXPECT_EQ(HilStateQuaternion::kCrcExtra,
-            crc_extra_of("HIL_STATE_QUATERNION",
-                         {{"uint64_t", "time_usec"}, {"float", "attitude_quaternion", 4},
-                          {"float", "rollspeed"}, {"float", "pitchspeed"}, {"float", "yawspeed"},
-                          {"int32_t", "lat"}, {"int32_t", "lon"}, {"int32_t", "alt"},
-                          {"int16_t", "vx"}, {"int16_t", "vy"}, {"int16_t", "vz"},
-                          {"uint16_t", "ind_airspeed"}, {"uint16_t", "true_airspeed"},
-                          {"int16_t", "xacc"}, {"int16_t", "yacc"}, {"int16_t", "zacc"}}));
+            crc_extra_of("HIL_STATE_QUATERNION", {{"uint64_t", "time_usec"},
+                                                  {"float", "attitude_quaternion", 4},
+                                                  {"float", "rollspeed"},
+                                                  {"float", "pitchspeed"},
+                                                  {"float", "yawspeed"},
+                                                  {"int32_t", "lat"},
+                                                  {"int32_t", "lon"},
+                                                  {"int32_t", "alt"},
+                                                  {"int16_t", "vx"},
+                                                  {"int16_t", "vy"},
+                                                  {"int16_t", "vz"},
+                                                  {"uint16_t", "ind_airspeed"},
+                                                  {"uint16_t", "true_airspeed"},
+                                                  {"int16_t", "xacc"},
+                                                  {"int16_t", "yacc"},
+                                                  {"int16_t", "zacc"}}));
   EXPECT_EQ(HilActuatorControls::kCrcExtra,
-            crc_extra_of("HIL_ACTUATOR_CONTROLS", {{"uint64_t", "time_usec"}, {"uint64_t", "flags"},
-                                                   {"float", "controls", 16}, {"uint8_t", "mode"}}));
-  EXPECT_EQ(CommandLong::kCrcExtra,
-            crc_extra_of("COMMAND_LONG",
-                         {{"float", "param1"}, {"float", "param2"}, {"float", "param3"},
-                          {"float", "param4"}, {"float", "param5"}, {"float", "param6"},
-                          {"float", "param7"}, {"uint16_t", "command"}, {"uint8_t", "target_system"},
-                          {"uint8_t", "target_component"}, {"uint8_t", "confirmation"}}));
+            crc_extra_of("HIL_ACTUATOR_CONTROLS", {{"uint64_t", "time_usec"},
+                                                   {"uint64_t", "flags"},
+                                                   {"float", "controls", 16},
+                                                   {"uint8_t", "mode"}}));
+  EXPECT_EQ(CommandLong::kCrcExtra, crc_extra_of("COMMAND_LONG", {{"float", "param1"},
+                                                                  {"float", "param2"},
+                                                                  {"float", "param3"},
+                                                                  {"float", "param4"},
+                                                                  {"float", "param5"},
+                                                                  {"float", "param6"},
+                                                                  {"float", "param7"},
+                                                                  {"uint16_t", "command"},
+                                                                  {"uint8_t", "target_system"},
+                                                                  {"uint8_t", "target_component"},
+                                                                  {"uint8_t", "confirmation"}}));
   EXPECT_EQ(CommandAck::kCrcExtra,
             crc_extra_of("COMMAND_ACK", {{"uint16_t", "command"}, {"uint8_t", "result"}}));
   EXPECT_EQ(Statustext::kCrcExtra,
@@ -114,15 +147,15 @@ TEST(CrcExtra, MatchesCommonXmlFieldLists) {
 }
 
 TEST(CrcExtra, CatalogueAgreesWithReferenceTable) {
-  // reference/px4-v1.10.md section 4 and common.xml: id, CRC_EXTRA, full length.
+  // MAVLink's common.xml (the dialect PX4 v1.10 builds): id, CRC_EXTRA, full length.
   struct Row {
     std::uint32_t id;
     std::uint8_t extra;
     std::uint8_t len;
   };
-  for (Row r : {Row{0, 50, 9}, Row{65, 118, 42}, Row{76, 152, 33}, Row{77, 143, 10}, Row{92, 54, 33},
-                Row{93, 47, 81}, Row{107, 108, 65}, Row{113, 124, 39}, Row{115, 4, 64}, Row{251, 170, 18},
-                Row{253, 83, 54}}) {
+  for (Row r : {Row{0, 50, 9}, Row{65, 118, 42}, Row{76, 152, 33}, Row{77, 143, 10},
+                Row{92, 54, 33}, Row{93, 47, 81}, Row{107, 108, 65}, Row{113, 124, 39},
+                Row{115, 4, 64}, Row{251, 170, 18}, Row{253, 83, 54}}) {
     const MessageInfo* m = find_message(r.id);
     ASSERT_NE(m, nullptr) << r.id;
     EXPECT_EQ(m->crc_extra, r.extra) << r.id;
@@ -134,30 +167,33 @@ TEST(CrcExtra, CatalogueAgreesWithReferenceTable) {
 
 TEST(FrameEncoder, HeartbeatMatchesHandBuiltFrame) {
   Heartbeat hb;
-  hb.type = 1;            // MAV_TYPE_FIXED_WING
-  hb.autopilot = 12;      // MAV_AUTOPILOT_PX4
-  hb.base_mode = 0xA0;    // SAFETY_ARMED | HIL_ENABLED
-  hb.system_status = 4;   // MAV_STATE_ACTIVE
+  hb.type = 1;           // MAV_TYPE_FIXED_WING
+  hb.autopilot = 12;     // MAV_AUTOPILOT_PX4
+  hb.base_mode = 0xA0;   // SAFETY_ARMED | HIL_ENABLED
+  hb.system_status = 4;  // MAV_STATE_ACTIVE
   const std::array<std::uint8_t, 21> expected{
-      0xFD, 0x09, 0x00, 0x00, 0x2A, 0x01, 0x01, 0x00, 0x00, 0x00,  // magic len flags seq=42 sys comp id
-      0x00, 0x00, 0x00, 0x00, 0x01, 0x0C, 0xA0, 0x04, 0x03,        // custom_mode, type..version
-      0x02, 0x1C};                                                 // CRC 0x1C02, little-endian
+      0xFD, 0x09, 0x00, 0x00, 0x2A, 0x01, 0x01, 0x00, 0x00,
+      0x00,                                                  // magic len flags seq=42 sys comp id
+      0x00, 0x00, 0x00, 0x00, 0x01, 0x0C, 0xA0, 0x04, 0x03,  // custom_mode, type..version
+      0x02, 0x1C};                                           // CRC 0x1C02, little-endian
   std::array<std::uint8_t, kMaxFrameLength> out{};
-  const std::size_t n = encode_frame(Heartbeat::kId, Heartbeat::kCrcExtra,
-                                     [&] {
-                                       std::array<std::uint8_t, 9> p{};
-                                       PayloadWriter w{p};
-                                       hb.encode(w);
-                                       return p;
-                                     }(),
-                                     42, LinkAddress{1, 1}, out);
+  const std::size_t n = encode_frame(
+      Heartbeat::kId, Heartbeat::kCrcExtra,
+      [&] {
+        std::array<std::uint8_t, 9> p{};
+        PayloadWriter w{p};
+        hb.encode(w);
+        return p;
+      }(),
+      42, LinkAddress{1, 1}, out);
   ASSERT_EQ(n, expected.size());
   for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(out[i], expected[i]) << "byte " << i;
 }
 
 TEST(FrameEncoder, TrimsTrailingZerosAndReceiverZeroFills) {
-  // COMMAND_ACK command=511 result=ACCEPTED, all extensions zero: payload FF 01 00 ... trims to FF 01.
-  // Its CRC (0xC4FD) contains the v2 magic byte, which the parser must not mistake for a frame start.
+  // COMMAND_ACK command=511 result=ACCEPTED, all extensions zero: payload FF 01 00 ... trims to FF
+  // 01. Its CRC (0xC4FD) contains the v2 magic byte, which the parser must not mistake for a frame
+  // start.
   FrameEncoder enc{LinkAddress{255, 190}};
   for (int i = 0; i < 7; ++i) {
     std::array<std::uint8_t, kMaxFrameLength> scratch{};

@@ -20,7 +20,7 @@
 
 namespace fc {
 
-/// Retrospective Cost Adaptive Control for one SISO loop (SPEC.md "RCAC"; paper section
+/// Retrospective Cost Adaptive Control for one SISO loop (shared/rcac/README.md; paper section
 /// "Adaptive Control Law", its two typos resolved). Fixed-size Eigen, no heap, no exceptions.
 ///
 /// Tick k (k = 0 after each (re)initialisation) receives e_k (setpoint - measured), r_k (setpoint)
@@ -49,7 +49,7 @@ namespace fc {
 ///                    = P0^-1 rho0 - sum_n R_e sigma gamma_{n-1}^T (e_n - sigma u_{n-1}).
 ///   R_u = 0 drops the second row (plain RLS on the retrospective error).
 ///   The paper's printed update lacks the trailing P_k in P_{k+1} and prints rho_k where gamma_k
-///   belongs in Gamma_k; both are corrected above (SPEC.md).
+///   belongs in Gamma_k; both are corrected above (shared/rcac/README.md).
 ///
 /// Safety: the 2x2 inverse is skipped unless det(S) > 0 and finite; any non-finite e, r, dt,
 /// S, rho or P, or a non-positive diagonal of P, resets rho to rho0 and P to P0, clears the

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The recursive rho equals the minimiser of the retrospective batch cost (SPEC.md "RCAC"),
+// The recursive rho equals the minimiser of the retrospective batch cost (shared/rcac/README.md),
 // which this test solves itself from the normal equations in double precision:
 //   J_k(rho) = sum_{n=0..k} lambda^{k-n} [R_e ehat_n(rho)^2 + R_u (gamma_n rho)^2]
 //            + lambda^{k+1} (rho - rho0)^T P0^-1 (rho - rho0),
@@ -39,8 +39,8 @@ std::vector<Sample> excited_data(unsigned seed, int n) {
 
 /// Batch minimiser of J_k for every k, compared with the recursive channel after each tick.
 /// Returns the worst relative error ||rho_rec - rho_batch|| / ||rho_batch||.
-/// Which cost the batch minimises: SPEC.md's, or the paper's printed one, whose R_u term has only
-/// the latest gamma_k (used to show the check can tell the two apart).
+/// Which cost the batch minimises: ours (shared/rcac/README.md), or the paper's printed one, whose
+/// R_u term has only the latest gamma_k (used to show the check can tell the two apart).
 enum class BatchCost { Spec, PaperPrintedRu };
 
 template <typename Scalar>
@@ -57,10 +57,10 @@ double worst_relative_error(const fc::RcacChannelConfig<Scalar>& cfg, const std:
   V4 mask;
   for (int i = 0; i < 4; ++i) mask(i) = ((cfg.terms >> i) & 1U) != 0U ? 1.0 : 0.0;
 
-  M4 sum_a = M4::Zero();  // R_e part of A, already discounted to step k
+  M4 sum_a = M4::Zero();   // R_e part of A, already discounted to step k
   M4 sum_ru = M4::Zero();  // R_u part of A
   V4 sum_b = V4::Zero();
-  double prior_w = 1.0;   // lambda^{k+1}
+  double prior_w = 1.0;  // lambda^{k+1}
   double e1 = 0, e2 = 0, nu1 = 0, u1 = 0;
   V4 g1 = V4::Zero();
   double worst = 0.0;
@@ -106,7 +106,7 @@ fc::RcacChannelConfig<Scalar> generic_config() {
   c.r_e = Scalar(1);
   c.r_u = Scalar(0.1);
   c.rho0 = {Scalar(0.1), Scalar(-0.2), Scalar(0.05), Scalar(0.3)};
-  c.u_max = Scalar(1e6);   // the bounds are not part of the cost: keep them out of the way
+  c.u_max = Scalar(1e6);  // the bounds are not part of the cost: keep them out of the way
   c.nu_max = Scalar(1e6);
   return c;
 }
@@ -177,7 +177,8 @@ TEST(RcacEquivalence, FloatMatchesBatchMinimiserWithinStatedTolerance) {
 // recursion is far off, and so is a channel run with the wrong filter sign.
 TEST(RcacEquivalence, CheckTellsCostsAndSignsApart) {
   const auto d = excited_data(8, kSteps);
-  EXPECT_GT(worst_relative_error(generic_config<double>(), d, kDt, BatchCost::PaperPrintedRu), 1e-3);
+  EXPECT_GT(worst_relative_error(generic_config<double>(), d, kDt, BatchCost::PaperPrintedRu),
+            1e-3);
   auto wrong = generic_config<double>();
   wrong.sigma = 1;  // the batch below still uses sigma = -1
   fc::RcacChannel<double> a(generic_config<double>());

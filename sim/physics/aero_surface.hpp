@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Per-surface lift, drag and moment over the full angle-of-attack range, after PX4's fork of the
-// Gazebo LiftDrag plugin, with its defects fixed (reference/design-notes.md 5.2):
+// Gazebo LiftDrag plugin, with its defects fixed:
 //  - the velocity is projected into the lift-drag plane by removing its component along the span;
 //  - alpha comes from atan2 over the full circle (fast_atan2d: libm's precision, fewer
 //    instructions), and the "past 90 degrees" branch tests radians;

@@ -4,7 +4,7 @@
 namespace sim {
 namespace {
 
-// Shared by all four surfaces of the v1.10 plane.sdf (reference/px4-v1.10.md section 7).
+// Shared by all four surfaces of PX4 v1.10's Gazebo plane.sdf.
 SurfaceDef v110_surface() {
   SurfaceDef s;
   s.cla = 4.752798721;
@@ -38,8 +38,8 @@ Airframe default_airframe() {
     w.up_frd = {0.0, 0.0, -1.0};
     w.alpha0_rad = 0.05984281113;
     w.cl_delta = 0.5;
-    w.cd_delta = 0.1;    // v1.10: none ("TODO: also change cm and cd"); a plain flap's extra drag
-    w.cm_delta = -0.1;   // trailing edge down pitches the section nose down
+    w.cd_delta = 0.1;   // v1.10: none ("TODO: also change cm and cd"); a plain flap's extra drag
+    w.cm_delta = -0.1;  // trailing edge down pitches the section nose down
     w.actuator = side < 0.0 ? fc::Actuator::AilL : fc::Actuator::AilR;
     // Positive AIL_L lowers the left trailing edge (more lift); positive AIL_R raises the right.
     w.actuator_sign = side < 0.0 ? 1.0 : -1.0;

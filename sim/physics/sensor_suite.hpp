@@ -3,8 +3,8 @@
 // Sensors produced from the true state with seeded noise and bias, at their own rates:
 // IMU every update (the 250 Hz control tick), baro 50 Hz, mag 20 Hz, airspeed 50 Hz,
 // GPS 5 Hz reporting the state of `gps_delay_us` earlier. Noise densities and random walks from
-// PX4 v1.10's Gazebo plane (reference/px4-v1.10.md section 7). With noise off every output is
-// the exact truth (bias zero), for repeatable tests.
+// PX4 v1.10's Gazebo plane model (its sensor plugins' rates and noise). With noise off every output
+// is the exact truth (bias zero), for repeatable tests.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -22,7 +22,7 @@ struct SensorNoise {
   double mag_noise_gauss = 4e-4;
   double baro_noise_pa = 1.0;
   double diff_pressure_noise_pa = 0.5;
-  double gps_pos_noise_m = 0.5;          ///< per horizontal axis; vertical is 1.5x
+  double gps_pos_noise_m = 0.5;  ///< per horizontal axis; vertical is 1.5x
   double gps_vel_noise_m_s = 0.1;
 };
 
@@ -32,11 +32,11 @@ struct SensorSample {
   Eigen::Vector3d accel_frd = Eigen::Vector3d::Zero();  ///< specific force, m/s^2
   Eigen::Vector3d mag_frd = Eigen::Vector3d::Zero();    ///< gauss
   double baro_pressure_pa = 0.0;
-  double baro_alt_m = 0.0;                              ///< pressure altitude, MSL
+  double baro_alt_m = 0.0;  ///< pressure altitude, MSL
   double baro_temperature_c = 0.0;
-  double diff_pressure_pa = 0.0;                        ///< pitot - static
-  Eigen::Vector3d gps_pos_ned = Eigen::Vector3d::Zero();///< m from home
-  Eigen::Vector3d gps_vel_ned = Eigen::Vector3d::Zero();///< m/s
+  double diff_pressure_pa = 0.0;                          ///< pitot - static
+  Eigen::Vector3d gps_pos_ned = Eigen::Vector3d::Zero();  ///< m from home
+  Eigen::Vector3d gps_vel_ned = Eigen::Vector3d::Zero();  ///< m/s
   bool baro_fresh = false, mag_fresh = false, airspeed_fresh = false, gps_fresh = false;
 };
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Timing and memory budget tests (issue 8).
+# Timing and memory budget tests.
 find_package(Python3 COMPONENTS Interpreter)
 
 if(FC_BOARD STREQUAL "qemu-m7" AND TARGET budget_image)

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 6, HIL test 1: the simulator's HIL endpoint <-> the firmware's real main loop
+// HIL test 1: the simulator's HIL endpoint <-> the firmware's real main loop
 // (fw::run_main_loop: fw::HilLink + fw::FlightApp) over a socketpair, flying fw::kHilMission with
 // the failure chain on; compared with the in-process SITL flight of the same seed.
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 #include "firmware/boards/common/main_loop.hpp"
 #include "firmware/hil/hil_mission.hpp"
 #include "firmware/hil/hil_params.hpp"
-#include "sim/hil/hil_flight.hpp"
 #include "shared/mavlink/named_value_float.hpp"
 #include "shared/mavlink/parser.hpp"
+#include "sim/hil/hil_flight.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "tests/hil/host_board.hpp"
 
@@ -27,13 +27,15 @@ std::uint32_t __stack_bottom[1];
 std::uint32_t __stack_top[1];
 }
 namespace fw {
-std::uint32_t heap_requests() { return 0; }
+std::uint32_t heap_requests() {
+  return 0;
+}
 }  // namespace fw
 
 namespace {
 
 /// Track tolerance: the link carries position in degE7/mm, velocity and airspeed in cm/s and
-/// acceleration in mG (reference/px4-v1.10.md s. 4), and home is the first fix (on the gear, not
+/// acceleration in mG (as PX4 v1.10's HIL reads it), and home is the first fix (on the gear, not
 /// the simulator's NED origin), so the closed loop sees a slightly different state than SITL's
 /// exact one; the tracks stay within this of each other.
 constexpr double kTrackToleranceM = 5.0;
@@ -51,7 +53,8 @@ struct HilRun {
   fw::MainLoopStats firmware;
   std::string console;
   std::vector<std::uint8_t> sent, received;
-  std::uint64_t board_waits_expired = 0;  ///< the firmware's reads that gave up waiting (none in lock-step)
+  std::uint64_t board_waits_expired =
+      0;  ///< the firmware's reads that gave up waiting (none in lock-step)
 };
 
 /// The endpoint's real-time waits only bound a broken peer; on a loaded host a thread may wait
@@ -84,7 +87,8 @@ HilRun fly_through_link() {
 std::vector<fc::mavlink::Frame> frames_of(const std::vector<std::uint8_t>& bytes) {
   std::vector<fc::mavlink::Frame> frames;
   fc::mavlink::Parser parser;
-  parser.push(std::span<const std::uint8_t>(bytes), [&](const fc::mavlink::Frame& f) { frames.push_back(f); });
+  parser.push(std::span<const std::uint8_t>(bytes),
+              [&](const fc::mavlink::Frame& f) { frames.push_back(f); });
   return frames;
 }
 
@@ -111,15 +115,16 @@ TEST(HilSetup, FirmwareFliesWhatSitlFlies) {
 
 TEST(HilLoopback, FlightMatchesInProcessSitl) {
   const HilRun hil = fly_through_link();
-  const sim::hil::RecordedFlight sitl = sim::hil::fly_in_process(scenario(), sim::default_airframe());
+  const sim::hil::RecordedFlight sitl =
+      sim::hil::fly_in_process(scenario(), sim::default_airframe());
   const sim::hil::FlightComparison c = sim::hil::compare_flights(hil.flight, sitl);
   std::printf("%s\n", c.describe().c_str());
   std::printf("sitl: end %s at %.2f s, mission item %zu, max alt %.1f m\n",
               std::string(sim::sitl::to_string(sitl.summary.end)).c_str(), sitl.summary.duration_s,
               sitl.summary.mission_index, sitl.summary.max_alt_m);
   for (const auto& e : hil.flight.failures) {
-    std::printf("hil failure event t=%llu ms %u->%u mask=0x%02x\n", static_cast<unsigned long long>(e.time_ms),
-                e.from, e.to, e.mask);
+    std::printf("hil failure event t=%llu ms %u->%u mask=0x%02x\n",
+                static_cast<unsigned long long>(e.time_ms), e.from, e.to, e.mask);
   }
   std::printf("firmware: %s", console_from_last(hil.console, "t_us=").c_str());
 
@@ -146,11 +151,13 @@ TEST(HilLoopback, FlightMatchesInProcessSitl) {
   // Perf counters: NAMED_VALUE_FLOAT max and mean per task every 10 s of sim time (the first state
   // is at 0), and the table on the console at the end, one line per task.
   const std::uint64_t last_state_us = (hil.flight.link.steps - 1) * fc::kBaseTickUs;
-  EXPECT_EQ(hil.flight.link.perf_values, 2 * fw::kTaskCount * (last_state_us / fw::kPerfReportPeriodUs));
+  EXPECT_EQ(hil.flight.link.perf_values,
+            2 * fw::kTaskCount * (last_state_us / fw::kPerfReportPeriodUs));
   const std::string table = console_from_last(hil.console, "perf: t_us=");
   EXPECT_NE(table.find(" unit=counts budget_unit=instructions\n"), std::string::npos) << table;
   for (const fw::TaskBudget& b : fw::kTaskBudgets) {
-    EXPECT_NE(table.find("\nperf task=" + std::string(b.name) + " count="), std::string::npos) << b.name;
+    EXPECT_NE(table.find("\nperf task=" + std::string(b.name) + " count="), std::string::npos)
+        << b.name;
   }
   EXPECT_EQ(table.find("count=0 "), std::string::npos) << "every task ran\n" << table;
 
@@ -181,8 +188,9 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
   }
   EXPECT_EQ(a.received, b.received);
   EXPECT_EQ(a.sent, b.sent);
-  std::printf("firmware frames: %zu and %zu, %zu and %zu bytes; loops %llu and %llu\n", fa.size(), fb.size(),
-              a.received.size(), b.received.size(), static_cast<unsigned long long>(a.firmware.loops),
+  std::printf("firmware frames: %zu and %zu, %zu and %zu bytes; loops %llu and %llu\n", fa.size(),
+              fb.size(), a.received.size(), b.received.size(),
+              static_cast<unsigned long long>(a.firmware.loops),
               static_cast<unsigned long long>(b.firmware.loops));
 }
 

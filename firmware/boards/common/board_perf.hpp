@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The board's per-task perf counters (issue 8, like PX4's `perf`): the flight application's, plus
+// The board's per-task perf counters (like PX4's `perf`): the flight application's, plus
 // the MAVLink parser's per-byte cost, which the main loop times on the link (fw::FlightApp never
 // sees the bytes), and their console report. Units: the board's cost counter (B::kCostUnit).
 #include <cstdint>

@@ -14,7 +14,7 @@
 //      HEARTBEAT is passed to the app (data-link failsafe), the app's failsafe events are sent
 //      as STATUSTEXT and printed, and its safe nav states disarm the outputs too;
 //   3. kick the watchdog, print a status line every 250 periods.
-// Perf counters (issue 8): the app counts its tasks with the board's cost counter (cycles() as
+// Perf counters: the app counts its tasks with the board's cost counter (cycles() as
 // fw::CostReader), the loop counts the parser per byte over each period's polls. Every
 // kPerfReportPeriodUs the table goes to the console (board clock) and, as NAMED_VALUE_FLOATs, to
 // the simulator (on the states' time, as the heartbeat: a lock-stepped flight sends the same

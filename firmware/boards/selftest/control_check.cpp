@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The control core on the target, against values derived by hand from the PX4 v1.10 laws
-// (reference/px4-v1.10.md section 1) and the project's mixer/PWM conventions.
+// (PX4 v1.10's parameter defaults) and the project's mixer/PWM conventions.
 #include "firmware/boards/common/self_test.hpp"
 #include "shared/control/attitude_controller.hpp"
 #include "shared/control/mixer.hpp"
@@ -20,8 +20,10 @@ FW_SELF_TEST(attitude_angle_loops_by_hand) {
   // ECL roll/pitch: rate setpoint = angle error / time constant.
   t.check_near(out.roll_error_rad, 0.2F, 1e-6F, "roll error = 0.2 - 0");
   t.check_near(out.pitch_error_rad, 0.1F, 1e-6F, "pitch error = 0.1 - 0");
-  t.check_near(out.euler_rate_sp.x(), 0.2F / 0.4F, 1e-5F, "roll rate sp = 0.2 rad / 0.4 s = 0.5 rad/s");
-  t.check_near(out.euler_rate_sp.y(), 0.1F / 0.4F, 1e-5F, "pitch rate sp = 0.1 rad / 0.4 s = 0.25 rad/s");
+  t.check_near(out.euler_rate_sp.x(), 0.2F / 0.4F, 1e-5F,
+               "roll rate sp = 0.2 rad / 0.4 s = 0.5 rad/s");
+  t.check_near(out.euler_rate_sp.y(), 0.1F / 0.4F, 1e-5F,
+               "pitch rate sp = 0.1 rad / 0.4 s = 0.25 rad/s");
 }
 
 FW_SELF_TEST(level_flight_gives_neutral_surfaces) {
@@ -54,5 +56,6 @@ FW_SELF_TEST(mixer_and_pwm_by_hand) {
   t.check(f.pulse_us[2] >= 1399 && f.pulse_us[2] <= 1401, "AUX3 ELE -0.2 -> 1400 us");
   t.check(f.pulse_us[3] >= 1699 && f.pulse_us[3] <= 1701, "AUX4 THR 0.7 -> 1700 us");
   const fc::PwmFrame off = mapper.map(c, /*armed=*/false);
-  t.check(off.pulse_us[3] == fc::kPwmMotorOffUs && off.pulse_us[0] == 1500, "disarmed: motor off, surfaces 1500 us");
+  t.check(off.pulse_us[3] == fc::kPwmMotorOffUs && off.pulse_us[0] == 1500,
+          "disarmed: motor off, surfaces 1500 us");
 }

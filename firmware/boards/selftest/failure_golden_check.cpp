@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue 2, on target: the failure chain for seed 42 draws, on the Cortex-M7, the same state
+// On target: the failure chain for seed 42 draws, on the Cortex-M7, the same state
 // sequence at the same times as the host's golden file (shared/failure/testdata, mirrored in
 // failure_golden.hpp and checked against the file by the host test).
 #include <array>
