@@ -2,7 +2,9 @@
 #include "sim/experiment/experiment_summary.hpp"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include <limits>
 
 #include <fmt/core.h>
 #include <cmath>
@@ -10,6 +12,7 @@
 
 #include "sim/experiment/ensemble_runner.hpp"
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 namespace ex = sim::experiment;
 namespace fs = std::filesystem;
 
@@ -71,7 +74,7 @@ TEST(ExperimentSummary, StatisticsCountsAndBaseline) {
       {{0, 10}, {10, 10}, {20, 10}});
   put(tmp.path, result("pid_clean_s3", C::Clean, 3, O::Completed, 600.0, 6.0),
       {{0, 30}, {10, 30}, {20, 30}});
-  ex::FlightResult crash = result("pid_failure_s1", C::Failure, 1, O::Crash, NAN, NAN);
+  ex::FlightResult crash = result("pid_failure_s1", C::Failure, 1, O::Crash, kNaN, kNaN);
   crash.crash_time_s = 42.0;
   put(tmp.path, crash, {{0, 0}});
   put(tmp.path, result("pid_failure_s2", C::Failure, 2, O::Completed, 500.0, 5.0), {{0, 0}});
@@ -118,7 +121,7 @@ TEST(ExperimentSummary, FlagsDifferentFailureTimelinesForOneSeed) {
   using O = ex::FlightOutcome;
   ex::FlightResult a = result("pid_failure_s1", C::Failure, 1, O::Completed, 1.0, 1.0);
   a.timeline = {{41.0, 2, 2}, {42.0, 0, 0}, {80.0, 1, 1}};
-  ex::FlightResult b = result("rcac1_failure_s1", C::Failure, 1, O::Crash, NAN, NAN);
+  ex::FlightResult b = result("rcac1_failure_s1", C::Failure, 1, O::Crash, kNaN, kNaN);
   b.controller = "rcac1";
   b.duration_s = 60.0;  // crashed before the third event: the common part agrees
   b.timeline = {{41.0, 2, 2}, {42.0, 0, 0}};
@@ -131,7 +134,7 @@ TEST(ExperimentSummary, FlagsDifferentFailureTimelinesForOneSeed) {
 }
 
 TEST(FlightResult, JsonRoundTripKeepsNoValueAsNull) {
-  ex::FlightResult r = result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Crash, NAN, NAN);
+  ex::FlightResult r = result("pid_clean_s1", C::Clean, 1, ex::FlightOutcome::Crash, kNaN, kNaN);
   r.crash_time_s = 12.5;
   r.timeline = {{1.0, 3, 4}};
   const nlohmann::json j = ex::to_json(r);
@@ -187,7 +190,7 @@ TEST(ExperimentSummary, PairedDifferencesRankingAndCrashes) {
     f.controller = "rcac1";
     if (s == 2) {
       f.outcome = O::Crash;
-      f.dtw_m = NAN;
+      f.dtw_m = kNaN;
       f.crash_time_s = 300.0;
       f.crash_state = 4;
       f.crash_mask = 0b101;

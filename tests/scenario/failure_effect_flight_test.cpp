@@ -65,11 +65,12 @@ Window fly(fc::Actuator actuator, std::uint8_t state, int mode, int seed, bool f
     const std::uint64_t t = run.now_us();
     const fw::FlightStatus& s = app.app().status();
     if (t >= kFailUs - 5'000'000 && t < kFailUs) {
-      w.ele_before += double{s.output[fc::Actuator::Ele]};
+      w.ele_before += static_cast<double>(s.output[fc::Actuator::Ele]);
       ++n_before;
     }
     if (t >= kFailUs + 8000 && t < kReleaseUs) {
-      const double err = scenario::roll_of(run.truth().q_nb) - double{s.attitude_sp.roll_sp_rad};
+      const double err =
+          scenario::roll_of(run.truth().q_nb) - static_cast<double>(s.attitude_sp.roll_sp_rad);
       if (std::abs(err) > w.max_bank_err_rad) {
         w.max_bank_err_rad = std::abs(err);
         w.signed_peak_rad = err;
@@ -103,11 +104,11 @@ TEST(FailureEffectFlight, HardOverAileronAtCruiseIsARollDisturbanceTheController
   for (const int seed : {1, 2, 3, 4}) {
     const Window w = fly(fc::Actuator::AilL, 1, 3, seed, true, kAileronHeldUs);
     std::printf("seed %d: AIL_L hard-over at %+.0f, max |bank error| %.2f deg (peak %+.2f)\n", seed,
-                double{w.stuck}, w.max_bank_err_rad / kDeg, w.signed_peak_rad / kDeg);
+                static_cast<double>(w.stuck), w.max_bank_err_rad / kDeg, w.signed_peak_rad / kDeg);
     ASSERT_EQ(std::abs(w.stuck), 1.0F) << "hard-over: at a travel limit";
     EXPECT_GT(w.max_bank_err_rad, 10.0 * kDeg) << "seed " << seed;
     // AIL_L > 0 rolls right (positive): the disturbance has the sign of the hard-over.
-    EXPECT_GT(w.signed_peak_rad * double{w.stuck}, 0.0) << "seed " << seed;
+    EXPECT_GT(w.signed_peak_rad * static_cast<double>(w.stuck), 0.0) << "seed " << seed;
     EXPECT_TRUE(w.released) << "pass-through again after the return to ground";
     signs += w.stuck > 0.0F ? 1 : -1;
   }
