@@ -306,19 +306,7 @@ class RcacChannel {
       for (int i = 0; i < 4; ++i) pg1_[i] = c * kb[i];
     }
 
-    e2_ = e1_;
-    e1_ = e;
-    nu1_ = std::clamp(nu1_ + e * dt, -cfg_.nu_max, cfg_.nu_max);
-    FC_RCAC_UNROLL
-    for (int i = 0; i < 4; ++i) g1_(i) = g[i];
-    u1_ = u;
-    u_ = u;
-    faulted_ = false;
-    ++steps_;
-
-    log_.zhat = static_cast<float>(ehat);
-    log_.u = static_cast<float>(u);
-    return u;
+    return accept_step(e, dt, g, u, ehat);
   }
 
   /// The Joseph-form update after the input checks (the block form: S, K = G S^-1 and the
@@ -422,6 +410,13 @@ class RcacChannel {
     FC_RCAC_UNROLL
     for (int k = 0; k < kPackedSize; ++k) p_[k] = unwind ? p[k] * inv_lambda_ : p[k];
 
+    return accept_step(e, dt, g, u, ehat);
+  }
+
+  /// The end of an accepted step (both update forms): shift the regressor history, keep the
+  /// output, log it.
+  [[gnu::always_inline]] Scalar accept_step(Scalar e, Scalar dt, const Scalar (&g)[4], Scalar u,
+                                            Scalar ehat) {
     e2_ = e1_;
     e1_ = e;
     nu1_ = std::clamp(nu1_ + e * dt, -cfg_.nu_max, cfg_.nu_max);
