@@ -110,7 +110,11 @@ class MissionController {
   const SetpointPair& setpoints() const { return sp_; }
   MissionPhase phase() const { return phase_; }
   std::size_t current_index() const { return index_; }  ///< item being flown (clamped to size-1)
-  bool finished() const { return phase_ == MissionPhase::Hold; }
+  /// The mission's own end was reached (its final hold), also while a commanded hold interrupts
+  /// that end; a commanded hold during the mission is not its end.
+  bool finished() const {
+    return commanded_hold_ ? held_phase_ == MissionPhase::Hold : phase_ == MissionPhase::Hold;
+  }
   float acceptance_radius() const { return acceptance_radius_m_; }  ///< m, horizontal, last step
   float distance_to_current() const { return distance_m_; }         ///< m, horizontal, last step
   float loiter_time_left() const { return loiter_time_left_s_; }    ///< s, LoiterTime items

@@ -324,6 +324,7 @@ TEST(MissionController, CommandedHoldLoitersWhereItIsAndResumesTheItem) {
   ASSERT_EQ(mc.current_index(), 1U);
   mc.command_hold(V2(120, 5), 48.0F);
   EXPECT_EQ(mc.phase(), MissionPhase::Hold);
+  EXPECT_FALSE(mc.finished()) << "a commanded hold is not the mission's end";
   EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Loiter);
   EXPECT_FLOAT_EQ(mc.setpoints().current.ne.x(), 120.0F);
   EXPECT_FLOAT_EQ(mc.setpoints().current.alt_m, 48.0F);
@@ -338,6 +339,19 @@ TEST(MissionController, CommandedHoldLoitersWhereItIsAndResumesTheItem) {
   EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.y(), 40.0F);  // the line starts where it is
   mc.resume_mission(V2(150, 40), 48.0F);                   // no hold: nothing changes
   EXPECT_EQ(mc.current_index(), 1U);
+}
+
+TEST(MissionController, AHoldAfterTheMissionsEndKeepsItFinished) {
+  std::array<MissionItem, 1> m{item(MissionCommand::Takeoff, 0, 0, 50)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 50.0F, 30.0F, 0.1F);  // take-off reached, the last item: the mission's hold
+  ASSERT_EQ(mc.phase(), MissionPhase::Hold);
+  ASSERT_TRUE(mc.finished());
+  mc.command_hold(V2(100, 0), 50.0F);
+  EXPECT_TRUE(mc.finished());
+  mc.resume_mission(V2(100, 0), 50.0F);
+  EXPECT_TRUE(mc.finished());
 }
 
 TEST(MissionController, HoldDuringTakeoffResumesTheTakeoffAndRtlEndsAHold) {
