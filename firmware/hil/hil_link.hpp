@@ -5,7 +5,7 @@
 //        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
 //        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends
-//        HIL HEARTBEAT from a GCS  -> counted (the data link is alive: PX4's data-link-loss source)
+//        HEARTBEAT from a GCS -> counted (the data link is alive: PX4's data-link-loss source)
 //   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions, failsafes),
 //        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change; perf counters, when
 //        asked).

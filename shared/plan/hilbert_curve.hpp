@@ -21,7 +21,7 @@ constexpr std::size_t hilbert_point_count(int order) {
   return std::size_t{1} << (2 * static_cast<unsigned>(order));
 }
 
-/// The paper's Hilbert recursion in complex form (as its public code writes it):
+/// The paper's Hilbert recursion in complex form:
 ///   a = 1+i, b = 1-i, z = 0;  for k = 1..n:  w = i*conj(z);  z = [w-a; z-b; z+a; b-w] / 2.
 /// Writes the 4^n vertices of the order-n curve into `out` (x = Re z, y = Im z). They lie on the
 /// grid of cell centres of the square [-1, 1]^2 split into 2^n x 2^n cells: consecutive vertices

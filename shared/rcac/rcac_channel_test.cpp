@@ -180,8 +180,6 @@ TEST(RcacChannel, ConfigureValidatesAndKeepsOldOnError) {
   EXPECT_STREQ(fc::to_string(fc::RcacConfigError::Sigma), "sigma must be -1 or +1");
 }
 
-// Effective where eigen_assert is live (the Debug / host-asan build): an Eigen heap allocation
-// inside step() would abort there.
 // The default form carries P gamma_{k-1} over from the previous tick's control row; a change of
 // R_u (here from 0, where nothing is carried, to > 0) or of the form between ticks must recompute
 // it. Reference: the Joseph form, which forms P gamma_{k-1} from P every tick and equals the
@@ -219,6 +217,8 @@ TEST(RcacChannel, CarriedCovarianceProductSurvivesReconfiguration) {
   EXPECT_EQ(fast.resets(), 0U);
 }
 
+// Effective where eigen_assert is live (the Debug / host-asan build): an Eigen heap allocation
+// inside step() would abort there.
 TEST(RcacChannel, StepDoesNotAllocate) {
   fc::RcacChannel<float> ch{fc::RcacChannelConfig<float>{}};
   fc::RcacChannelConfig<float> j;

@@ -12,7 +12,7 @@ namespace {
 
 TEST(FastAtan2d, WithinOneEMinus15AllAroundTheCircle) {
   double worst = 0.0;
-  // Directions every ~1e-5 rad at radii over 24 decades, so every octant, both halves of the
+  // Directions every ~1e-5 rad at radii over 312 decades, so every octant, both halves of the
   // range reduction and the fix-ups are covered.
   for (const double radius : {1e-300, 1e-12, 0.3, 1.0, 17.0, 1e12}) {
     for (int i = 0; i <= 628'318; ++i) {

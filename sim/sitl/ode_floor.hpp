@@ -3,7 +3,8 @@
 // The physics floor of `fwsim bench-sim`: what a bare program pays for ODE alone. One body with
 // the airframe's mass and inertia, ODE's default world set-up, finite rotation and gyroscopic
 // modes as the simulator uses them, dWorldStep at a fixed rate, and three force calls a step
-// (two body-frame forces at points, one torque) for the simulator's loads.
+// (two body-frame forces at points, one torque): more than the simulator itself now makes (one
+// force and one torque a step), so the floor does not flatter the ratio.
 #include <cstdint>
 
 namespace sim::sitl {

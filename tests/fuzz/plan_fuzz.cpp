@@ -21,8 +21,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::check_error_names_input(e.what(), "fuzz.plan");
     return 0;
   }
+  sim::LocalPlan plan;
   try {
-    const sim::LocalPlan plan = sim::plan_from_json(doc);
+    plan = sim::plan_from_json(doc);
+  } catch (const sim::PlanFileError&) {
+    return 0;  // refused: plan_from_json's messages name the item; read_plan_file adds the file
+  }
+  // Accepted: what it writes must read back, with no error at all.
+  try {
     const sim::LocalPlan back = sim::plan_from_json(sim::plan_to_json(plan));
     fuzz::check(back.items.size() == plan.items.size(),
                 "written plan reads back with another item count");
@@ -36,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                   "written plan reads back at another position");
     }
   } catch (const sim::PlanFileError&) {
-    // plan_from_json's messages name the item; read_plan_file puts the file name in front.
+    fuzz::check(false, "an accepted plan, written, is refused on reading back");
   }
   return 0;
 }
