@@ -16,7 +16,12 @@ fc_add_test(statistics_test SOURCES statistics_test.cpp LIBS sim_dtw)
 fc_add_test(track_comparison_test SOURCES track_comparison_test.cpp LIBS sim_dtw)
 
 if(FC_BUILD_TESTS)
-  # Small sizes keep it quick; n = 10^4 still checks the 1e9 cells/s requirement.
-  add_test(NAME bench_dtw COMMAND fwsim bench-dtw --sizes 1000,10000 --require-rate 1e9)
+  # The suite runs the benchmark and its gate but gates on no speed: a slow or shared CI machine
+  # must not fail it. The 1e9 cells/s check is a command of its own (README.md in this folder).
+  add_test(NAME bench_dtw COMMAND fwsim bench-dtw --sizes 1000,10000)
   set_tests_properties(bench_dtw PROPERTIES LABELS "benchmark" TIMEOUT 120)
+  # A rate no machine reaches: the gate must refuse it, by name.
+  add_test(NAME bench_dtw_gate COMMAND fwsim bench-dtw --sizes 10000 --require-rate 1e15)
+  set_tests_properties(bench_dtw_gate PROPERTIES LABELS "benchmark" TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "ran below --require-rate 1e\\+15")
 endif()
