@@ -5,7 +5,8 @@
 
 namespace hal {
 
-/// Monotonic time source. Boards: SysTick/timer since boot. SITL: an integer tick the simulator advances.
+/// Monotonic time source. Boards: SysTick/timer since boot. SITL: an integer tick the simulator
+/// advances.
 template <class T>
 concept Clock = requires(const T& c) {
   { c.now_us() } -> std::same_as<std::uint64_t>;  ///< microseconds since start, never decreasing

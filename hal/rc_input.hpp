@@ -9,7 +9,7 @@ namespace hal {
 /// One decoded RC frame. Channel 8 (index 7) carries the failure switch (> 1500 us = on).
 struct RcFrame {
   static constexpr std::size_t kMaxChannels = 18;
-  std::uint64_t time_us = 0;                        ///< when the frame was received
+  std::uint64_t time_us = 0;                           ///< when the frame was received
   std::array<std::uint16_t, kMaxChannels> pulse_us{};  ///< 0 = channel absent
   std::uint8_t channel_count = 0;
 };

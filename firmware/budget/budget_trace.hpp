@@ -45,7 +45,8 @@ struct Param {
   std::array<char, kParamNameBytes> name{};
   float value = 0.0F;
   std::string_view name_view() const {
-    return {name.data(), static_cast<std::size_t>(std::find(name.begin(), name.end(), '\0') - name.begin())};
+    return {name.data(),
+            static_cast<std::size_t>(std::find(name.begin(), name.end(), '\0') - name.begin())};
   }
 };
 
@@ -56,16 +57,29 @@ struct Record {
   hal::RcFrame rc{};
 };
 
-enum class DecodeError : std::uint8_t { None, BadMagic, BadVersion, TooManyParams, TooManyItems, BadCommand };
+enum class DecodeError : std::uint8_t {
+  None,
+  BadMagic,
+  BadVersion,
+  TooManyParams,
+  TooManyItems,
+  BadCommand
+};
 
 constexpr std::string_view to_string(DecodeError e) {
   switch (e) {
-    case DecodeError::None: return "ok";
-    case DecodeError::BadMagic: return "not a budget trace (magic is not FWBT)";
-    case DecodeError::BadVersion: return "unsupported trace version";
-    case DecodeError::TooManyParams: return "more parameters than kMaxParams";
-    case DecodeError::TooManyItems: return "more mission items than kMaxMission";
-    case DecodeError::BadCommand: return "mission item with an unknown command";
+    case DecodeError::None:
+      return "ok";
+    case DecodeError::BadMagic:
+      return "not a budget trace (magic is not FWBT)";
+    case DecodeError::BadVersion:
+      return "unsupported trace version";
+    case DecodeError::TooManyParams:
+      return "more parameters than kMaxParams";
+    case DecodeError::TooManyItems:
+      return "more mission items than kMaxMission";
+    case DecodeError::BadCommand:
+      return "mission item with an unknown command";
   }
   return "?";
 }
@@ -184,7 +198,8 @@ inline Param decode_param(std::span<const std::uint8_t, kParamBytes> in) {
   return p;
 }
 
-inline void encode_mission_item(const fc::MissionItem& m, std::span<std::uint8_t, kMissionBytes> out) {
+inline void encode_mission_item(const fc::MissionItem& m,
+                                std::span<std::uint8_t, kMissionBytes> out) {
   detail::Writer w(out);
   w.u16(static_cast<std::uint16_t>(m.command));
   w.f32(m.north_m);
@@ -195,7 +210,8 @@ inline void encode_mission_item(const fc::MissionItem& m, std::span<std::uint8_t
   w.f32(m.loiter_time_s);
 }
 
-inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionBytes> in, fc::MissionItem& m) {
+inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionBytes> in,
+                                       fc::MissionItem& m) {
   detail::Reader r(in);
   const std::uint16_t cmd = r.u16();
   switch (static_cast<fc::MissionCommand>(cmd)) {
@@ -204,8 +220,10 @@ inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionByt
     case fc::MissionCommand::LoiterTime:
     case fc::MissionCommand::ReturnToLaunch:
     case fc::MissionCommand::Land:
-    case fc::MissionCommand::Takeoff: break;
-    default: return DecodeError::BadCommand;
+    case fc::MissionCommand::Takeoff:
+      break;
+    default:
+      return DecodeError::BadCommand;
   }
   m.command = static_cast<fc::MissionCommand>(cmd);
   m.north_m = r.f32();
@@ -234,7 +252,8 @@ inline void encode_record(const Record& rec, std::span<std::uint8_t, kRecordByte
   w.f32(s.airspeed_tas);
   w.u8(static_cast<std::uint8_t>((s.airspeed_valid ? 1U : 0U) | (s.landed ? 2U : 0U)));
   w.u64(rec.rc.time_us);
-  w.u8(static_cast<std::uint8_t>(rec.rc.channel_count < kRcChannels ? rec.rc.channel_count : kRcChannels));
+  w.u8(static_cast<std::uint8_t>(rec.rc.channel_count < kRcChannels ? rec.rc.channel_count
+                                                                    : kRcChannels));
   for (std::size_t i = 0; i < kRcChannels; ++i) w.u16(rec.rc.pulse_us[i]);
 }
 

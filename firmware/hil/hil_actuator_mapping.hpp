@@ -29,8 +29,9 @@ inline std::array<float, fc::mavlink::HilActuatorControls::kControls> to_hil_con
 }
 
 /// The receiving side: false (and `out` untouched) when a value is not finite or out of range.
-inline bool from_hil_controls(std::span<const float, fc::mavlink::HilActuatorControls::kControls> in,
-                              fc::ActuatorCommands& out) {
+inline bool from_hil_controls(
+    std::span<const float, fc::mavlink::HilActuatorControls::kControls> in,
+    fc::ActuatorCommands& out) {
   fc::ActuatorCommands c;
   for (std::size_t i = 0; i < fc::kActuatorCount; ++i) {
     const float lo = i == kHilThrottleIndex ? 0.0F : -1.0F;

@@ -45,8 +45,10 @@ class LocalProjection {
   /// The inverse (the simulator's side), rounded to the wire quantum.
   Fix to_fix(const Eigen::Vector3d& ned_m) const {
     Fix f;
-    f.lat_e7 = home_.lat_e7 + static_cast<std::int32_t>(std::lround(ned_m.x() / static_cast<double>(north_m_per_e7_)));
-    f.lon_e7 = home_.lon_e7 + static_cast<std::int32_t>(std::lround(ned_m.y() / static_cast<double>(east_m_per_e7_)));
+    f.lat_e7 = home_.lat_e7 + static_cast<std::int32_t>(
+                                  std::lround(ned_m.x() / static_cast<double>(north_m_per_e7_)));
+    f.lon_e7 = home_.lon_e7 + static_cast<std::int32_t>(
+                                  std::lround(ned_m.y() / static_cast<double>(east_m_per_e7_)));
     f.alt_mm = home_.alt_mm + static_cast<std::int32_t>(std::lround(-ned_m.z() * 1e3));
     return f;
   }

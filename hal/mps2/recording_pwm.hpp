@@ -28,7 +28,9 @@ class RecordingPwm {
     latched_ = pending_;
     ++commits_;
   }
-  std::uint16_t latched(std::size_t channel) const { return channel < kChannels ? latched_[channel] : 0; }
+  std::uint16_t latched(std::size_t channel) const {
+    return channel < kChannels ? latched_[channel] : 0;
+  }
   std::uint32_t commits() const { return commits_; }
   std::uint32_t rejected() const { return rejected_; }
 

@@ -21,7 +21,9 @@ class SysTickClock {
 
   std::uint64_t now_us() const { return base_.now_us(); }
   /// Instructions retired under -icount shift=0 (resolution kNsPerTick), wraps at 2^32.
-  std::uint32_t count() const { return static_cast<std::uint32_t>(base_.ticks() * an500::kNsPerTick); }
+  std::uint32_t count() const {
+    return static_cast<std::uint32_t>(base_.ticks() * an500::kNsPerTick);
+  }
 
  private:
   hal::cm7::SysTickTimebase<an500::kCpuClockHz> base_;

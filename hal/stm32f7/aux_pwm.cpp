@@ -53,12 +53,14 @@ void AuxPwm::set_pulse_us(std::size_t channel, std::uint16_t pulse_us) {
 
 void AuxPwm::commit() {
   if (!started_) return;
-  for (const PwmTimer& t : timers_) reg(t.base, tim::kCr1) = reg(t.base, tim::kCr1) | tim::cr1::UDIS::kMask;
+  for (const PwmTimer& t : timers_)
+    reg(t.base, tim::kCr1) = reg(t.base, tim::kCr1) | tim::cr1::UDIS::kMask;
   for (std::size_t i = 0; i < kChannels; ++i) {
     const PwmChannel& c = channels_[i];
     reg(timers_[c.timer].base, tim::kCcr1 + 4U * (c.channel - 1U)) = pending_[i];
   }
-  for (const PwmTimer& t : timers_) reg(t.base, tim::kCr1) = reg(t.base, tim::kCr1) & ~tim::cr1::UDIS::kMask;
+  for (const PwmTimer& t : timers_)
+    reg(t.base, tim::kCr1) = reg(t.base, tim::kCr1) & ~tim::cr1::UDIS::kMask;
 }
 
 }  // namespace hal::stm32f7

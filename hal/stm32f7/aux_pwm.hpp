@@ -15,7 +15,7 @@ struct PwmTimer {
   std::uint32_t clock_hz;          ///< timer kernel clock (2 x APB when the APB divides)
   std::uintptr_t enable_register;  ///< RCC APBxENR
   std::uint32_t enable_mask;
-  bool advanced;  ///< TIM1/TIM8: outputs also need BDTR.MOE
+  bool advanced;          ///< TIM1/TIM8: outputs also need BDTR.MOE
   std::uint8_t channels;  ///< how many compare channels the timer has
 };
 
@@ -39,7 +39,8 @@ class AuxPwm {
   static constexpr std::uint32_t kMaxRateHz = 400;
   static constexpr std::uint32_t kTickHz = 1'000'000;  // 1 us per count
 
-  constexpr AuxPwm(const std::array<PwmTimer, kTimers>& timers, const std::array<PwmChannel, kChannels>& channels)
+  constexpr AuxPwm(const std::array<PwmTimer, kTimers>& timers,
+                   const std::array<PwmChannel, kChannels>& channels)
       : timers_(timers), channels_(channels) {}
 
   /// False (nothing started) when `rate_hz` is outside 50..400 Hz.
@@ -64,7 +65,8 @@ constexpr bool pwm_table_valid(const std::array<PwmTimer, AuxPwm::kTimers>& time
     if (t.clock_hz % AuxPwm::kTickHz != 0U || t.clock_hz / AuxPwm::kTickHz > 65536U) return false;
   }
   for (const PwmChannel& c : channels) {
-    if (c.timer >= timers.size() || c.channel < 1U || c.channel > timers[c.timer].channels || !gpio::valid(c.pin)) {
+    if (c.timer >= timers.size() || c.channel < 1U || c.channel > timers[c.timer].channels ||
+        !gpio::valid(c.pin)) {
       return false;
     }
   }

@@ -32,7 +32,7 @@ using ICIALLU = Reg32<0xE000'EF50>;
 using DCISW = Reg32<0xE000'EF60>;
 
 namespace ccr {
-using DIV_0_TRP = Bit<4>;   ///< integer divide by zero raises UsageFault (instead of returning 0)
+using DIV_0_TRP = Bit<4>;  ///< integer divide by zero raises UsageFault (instead of returning 0)
 using UNALIGN_TRP = Bit<3>;
 using DC = Bit<16>;  ///< data cache enable
 using IC = Bit<17>;  ///< instruction cache enable
@@ -104,18 +104,30 @@ inline constexpr std::uintptr_t kNvicIcer = 0xE000'E180;
 inline constexpr std::uintptr_t kNvicIcpr = 0xE000'E280;
 inline constexpr std::uintptr_t kNvicIpr = 0xE000'E400;
 
-inline void dsb() { asm volatile("dsb 0xF" ::: "memory"); }
-inline void isb() { asm volatile("isb 0xF" ::: "memory"); }
-inline void disable_irq() { asm volatile("cpsid i" ::: "memory"); }
-inline void enable_irq() { asm volatile("cpsie i" ::: "memory"); }
+inline void dsb() {
+  asm volatile("dsb 0xF" ::: "memory");
+}
+inline void isb() {
+  asm volatile("isb 0xF" ::: "memory");
+}
+inline void disable_irq() {
+  asm volatile("cpsid i" ::: "memory");
+}
+inline void enable_irq() {
+  asm volatile("cpsie i" ::: "memory");
+}
 /// Masks interrupts and returns the previous PRIMASK, for restore_irq.
 inline std::uint32_t save_and_disable_irq() {
   std::uint32_t primask;
   asm volatile("mrs %0, primask\n cpsid i" : "=r"(primask)::"memory");
   return primask;
 }
-inline void restore_irq(std::uint32_t primask) { asm volatile("msr primask, %0" ::"r"(primask) : "memory"); }
-inline void wait_for_interrupt() { asm volatile("wfi"); }
+inline void restore_irq(std::uint32_t primask) {
+  asm volatile("msr primask, %0" ::"r"(primask) : "memory");
+}
+inline void wait_for_interrupt() {
+  asm volatile("wfi");
+}
 
 inline void nvic_enable(unsigned irq, std::uint8_t priority) {
   *reinterpret_cast<volatile std::uint8_t*>(kNvicIpr + irq) = priority;
@@ -142,8 +154,8 @@ inline void enable_icache() {
   isb();
 }
 
-/// Invalidates the L1 data cache by set/way, then enables it. Anything a DMA engine touches must live
-/// in uncached memory (DTCM) or be cleaned/invalidated around each transfer.
+/// Invalidates the L1 data cache by set/way, then enables it. Anything a DMA engine touches must
+/// live in uncached memory (DTCM) or be cleaned/invalidated around each transfer.
 inline void enable_dcache() {
   CSSELR::write(0);  // level 1 data cache
   dsb();

@@ -21,7 +21,9 @@ using ARTEN = Bit<9>;
 }  // namespace acr
 
 /// Wait states for HCLK at 2.7-3.6 V (RM0410 table 7): one per started 30 MHz.
-constexpr std::uint32_t wait_states(std::uint32_t hclk_hz) { return (hclk_hz - 1U) / 30'000'000U; }
+constexpr std::uint32_t wait_states(std::uint32_t hclk_hz) {
+  return (hclk_hz - 1U) / 30'000'000U;
+}
 static_assert(wait_states(30'000'000) == 0);
 static_assert(wait_states(30'000'001) == 1);
 static_assert(wait_states(216'000'000) == 7);

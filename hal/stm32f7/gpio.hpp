@@ -20,9 +20,13 @@ struct AltPin {
   std::uint8_t af;
 };
 
-constexpr bool valid(AltPin p) { return p.pin.number <= 15U && p.af <= 15U; }
+constexpr bool valid(AltPin p) {
+  return p.pin.number <= 15U && p.af <= 15U;
+}
 
-constexpr std::uintptr_t port_base(Port p) { return 0x4002'0000U + 0x400U * static_cast<std::uintptr_t>(p); }
+constexpr std::uintptr_t port_base(Port p) {
+  return 0x4002'0000U + 0x400U * static_cast<std::uintptr_t>(p);
+}
 
 inline constexpr std::uintptr_t kModer = 0x00;
 inline constexpr std::uintptr_t kOtyper = 0x04;

@@ -39,7 +39,9 @@ struct Reg32 {
   static_assert(Address % 4 == 0, "32-bit registers are word aligned");
   static constexpr std::uintptr_t kAddress = Address;
 
-  static volatile std::uint32_t& ref() { return *reinterpret_cast<volatile std::uint32_t*>(Address); }
+  static volatile std::uint32_t& ref() {
+    return *reinterpret_cast<volatile std::uint32_t*>(Address);
+  }
   static std::uint32_t read() { return ref(); }
   static void write(std::uint32_t v) { ref() = v; }
   static void set_bits(std::uint32_t mask) { ref() = ref() | mask; }

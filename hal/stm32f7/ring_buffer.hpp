@@ -29,7 +29,9 @@ class RingBuffer {
     tail_.store(tail + 1U, std::memory_order_release);
     return true;
   }
-  std::size_t size() const { return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire); }
+  std::size_t size() const {
+    return head_.load(std::memory_order_acquire) - tail_.load(std::memory_order_acquire);
+  }
   bool empty() const { return size() == 0U; }
   static constexpr std::size_t capacity() { return N; }
 

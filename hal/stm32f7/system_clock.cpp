@@ -11,7 +11,9 @@ namespace {
 constexpr std::uint32_t kHseStartupPolls = 500'000;  // crystal start-up, typ. 2 ms
 constexpr std::uint32_t kLockPolls = 100'000;
 
-constexpr std::uint32_t pllp_code(std::uint32_t p) { return p / 2U - 1U; }
+constexpr std::uint32_t pllp_code(std::uint32_t p) {
+  return p / 2U - 1U;
+}
 static_assert(pllp_code(2) == 0 && pllp_code(8) == 3);
 }  // namespace
 
@@ -23,15 +25,19 @@ ClockError configure_system_clock() {
   // off, so fall back to the HSI first.
   if (rcc::CFGR::get<rcc::cfgr::SWS>() == rcc::cfgr::kSwPll) {
     rcc::CR::set_bits(rcc::cr::HSION::kMask);
-    if (!wait_for([] { return rcc::CR::test<rcc::cr::HSIRDY>(); }, kLockPolls)) return ClockError::SwitchTimeout;
+    if (!wait_for([] { return rcc::CR::test<rcc::cr::HSIRDY>(); }, kLockPolls))
+      return ClockError::SwitchTimeout;
     rcc::CFGR::put<rcc::cfgr::SW>(0);
-    if (!wait_for([] { return rcc::CFGR::get<rcc::cfgr::SWS>() == 0U; }, kLockPolls)) return ClockError::SwitchTimeout;
+    if (!wait_for([] { return rcc::CFGR::get<rcc::cfgr::SWS>() == 0U; }, kLockPolls))
+      return ClockError::SwitchTimeout;
   }
   rcc::CR::clear_bits(rcc::cr::PLLON::kMask);
-  if (!wait_for([] { return !rcc::CR::test<rcc::cr::PLLRDY>(); }, kLockPolls)) return ClockError::PllTimeout;
+  if (!wait_for([] { return !rcc::CR::test<rcc::cr::PLLRDY>(); }, kLockPolls))
+    return ClockError::PllTimeout;
 
   rcc::CR::set_bits(rcc::cr::HSEON::kMask);  // a crystal, not a bypass clock (HSEBYP = 0)
-  if (!wait_for([] { return rcc::CR::test<rcc::cr::HSERDY>(); }, kHseStartupPolls)) return ClockError::HseTimeout;
+  if (!wait_for([] { return rcc::CR::test<rcc::cr::HSERDY>(); }, kHseStartupPolls))
+    return ClockError::HseTimeout;
 
   // Regulator scale 1 (the reset value on the F7; written to be explicit).
   rcc::APB1ENR::set_bits(rcc::apb1enr::PWREN::kMask);
@@ -46,26 +52,32 @@ ClockError configure_system_clock() {
   rcc::PLLCFGR::write(pll);
   rcc::CR::set_bits(rcc::cr::PLLON::kMask);
 
-  // Over-drive may be enabled while the PLL locks (RM0410 5.1.4: ODEN, wait ODRDY, ODSWEN, wait ODSWRDY).
+  // Over-drive may be enabled while the PLL locks (RM0410 5.1.4: ODEN, wait ODRDY, ODSWEN, wait
+  // ODSWRDY).
   if constexpr (C::kOverDrive) {
     pwr::CR1::set_bits(pwr::cr1::ODEN::kMask);
-    if (!wait_for([] { return pwr::CSR1::test<pwr::csr1::ODRDY>(); }, kLockPolls)) return ClockError::OverDriveTimeout;
+    if (!wait_for([] { return pwr::CSR1::test<pwr::csr1::ODRDY>(); }, kLockPolls))
+      return ClockError::OverDriveTimeout;
     pwr::CR1::set_bits(pwr::cr1::ODSWEN::kMask);
     if (!wait_for([] { return pwr::CSR1::test<pwr::csr1::ODSWRDY>(); }, kLockPolls)) {
       return ClockError::OverDriveTimeout;
     }
   }
-  if (!wait_for([] { return rcc::CR::test<rcc::cr::PLLRDY>(); }, kLockPolls)) return ClockError::PllTimeout;
+  if (!wait_for([] { return rcc::CR::test<rcc::cr::PLLRDY>(); }, kLockPolls))
+    return ClockError::PllTimeout;
 
   // More wait states before the clock goes up; the ART accelerator and prefetch hide them.
   flash::ACR::write(flash::acr::LATENCY::value<C::kFlashWaitStates>() | flash::acr::ARTEN::kMask |
                     flash::acr::PRFTEN::kMask);
-  if (flash::ACR::get<flash::acr::LATENCY>() != C::kFlashWaitStates) return ClockError::FlashLatency;
+  if (flash::ACR::get<flash::acr::LATENCY>() != C::kFlashWaitStates)
+    return ClockError::FlashLatency;
 
   std::uint32_t cfgr = rcc::CFGR::read();
-  cfgr &= ~(rcc::cfgr::HPRE::kMask | rcc::cfgr::PPRE1::kMask | rcc::cfgr::PPRE2::kMask | rcc::cfgr::SW::kMask);
+  cfgr &= ~(rcc::cfgr::HPRE::kMask | rcc::cfgr::PPRE1::kMask | rcc::cfgr::PPRE2::kMask |
+            rcc::cfgr::SW::kMask);
   static_assert(C::kAhbDiv == 1 && C::kApb1Div == 4 && C::kApb2Div == 2, "prescaler codes below");
-  cfgr |= rcc::cfgr::PPRE1::value<rcc::cfgr::kApbDiv4>() | rcc::cfgr::PPRE2::value<rcc::cfgr::kApbDiv2>();
+  cfgr |= rcc::cfgr::PPRE1::value<rcc::cfgr::kApbDiv4>() |
+          rcc::cfgr::PPRE2::value<rcc::cfgr::kApbDiv2>();
   rcc::CFGR::write(cfgr);
   rcc::CFGR::put<rcc::cfgr::SW>(rcc::cfgr::kSwPll);
   if (!wait_for([] { return rcc::CFGR::get<rcc::cfgr::SWS>() == rcc::cfgr::kSwPll; }, kLockPolls)) {

@@ -48,7 +48,14 @@ struct SystemClock {
 };
 
 /// What went wrong while switching clocks; the board stays on the 16 MHz HSI and reports it.
-enum class ClockError : std::uint8_t { None, HseTimeout, PllTimeout, OverDriveTimeout, FlashLatency, SwitchTimeout };
+enum class ClockError : std::uint8_t {
+  None,
+  HseTimeout,
+  PllTimeout,
+  OverDriveTimeout,
+  FlashLatency,
+  SwitchTimeout
+};
 
 /// HSE -> PLL -> over-drive -> flash wait states -> bus prescalers -> switch SYSCLK to the PLL.
 /// Run once, early (before any baud rate or timer is set up).

@@ -19,7 +19,8 @@ class SysTickTimebase {
     SYST_CSR::write(0);
     SYST_RVR::write(kTicksPerMs - 1U);
     SYST_CVR::write(0);
-    SYST_CSR::write(syst_csr::ENABLE::kMask | syst_csr::TICKINT::kMask | syst_csr::CLKSOURCE::kMask);
+    SYST_CSR::write(syst_csr::ENABLE::kMask | syst_csr::TICKINT::kMask |
+                    syst_csr::CLKSOURCE::kMask);
   }
   /// From SysTick_Handler only.
   void on_tick() { ms_ = ms_ + 1U; }
@@ -32,7 +33,7 @@ class SysTickTimebase {
   /// (cvr == 0 is the end of a period: with pending set it is the period's last count, without it
   /// the interrupt has already counted that period).
   std::uint64_t ticks() const {
-    constexpr std::uint32_t kPendStSet = 1U << 26;  // ICSR
+    constexpr std::uint32_t kPendStSet = 1U << 26;         // ICSR
     const std::uint32_t primask = save_and_disable_irq();  // ms_ cannot change while masked
     std::uint32_t cvr = 0;
     bool pending = false;
@@ -42,7 +43,8 @@ class SysTickTimebase {
       pending = (ICSR::read() & kPendStSet) != 0U;
       if (before == pending) break;  // no wrap between the reads: cvr and pending agree
     }
-    const std::uint64_t t = ms_ * kTicksPerMs + (cvr == 0U ? 0U : kTicksPerMs - cvr) + (pending ? kTicksPerMs : 0U);
+    const std::uint64_t t =
+        ms_ * kTicksPerMs + (cvr == 0U ? 0U : kTicksPerMs - cvr) + (pending ? kTicksPerMs : 0U);
     restore_irq(primask);
     return t;
   }

@@ -51,7 +51,9 @@ constexpr std::uint32_t ccmr_mask(unsigned channel) {
   return (0xFFU << shift) | (1U << (16U + shift));
 }
 static_assert(ccmr_pwm1(1) == 0x68 && ccmr_pwm1(2) == 0x6800);
-constexpr std::uint32_t ccer_enable(unsigned channel) { return 1U << (4U * (channel - 1U)); }
+constexpr std::uint32_t ccer_enable(unsigned channel) {
+  return 1U << (4U * (channel - 1U));
+}
 static_assert(ccer_enable(4) == 1U << 12);
 
 }  // namespace hal::stm32f7::tim

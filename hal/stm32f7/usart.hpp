@@ -56,7 +56,7 @@ constexpr std::uint32_t brr() {
   static_assert(err * 100U <= Baud, "baud rate error above 1 %");
   return div;
 }
-static_assert(brr<54'000'000, 57'600>() == 938);    // 57569 baud, -0.05 %
-static_assert(brr<54'000'000, 921'600>() == 59);    // 915254 baud, -0.7 %
+static_assert(brr<54'000'000, 57'600>() == 938);  // 57569 baud, -0.05 %
+static_assert(brr<54'000'000, 921'600>() == 59);  // 915254 baud, -0.7 %
 
 }  // namespace hal::stm32f7::usart

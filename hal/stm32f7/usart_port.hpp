@@ -38,7 +38,8 @@ class UsartPort {
   std::size_t read(std::span<std::uint8_t> in);
   std::uint32_t dropped() const { return dropped_; }
   void write(std::string_view s) {
-    const std::size_t n = write(std::span{reinterpret_cast<const std::uint8_t*>(s.data()), s.size()});
+    const std::size_t n =
+        write(std::span{reinterpret_cast<const std::uint8_t*>(s.data()), s.size()});
     if (n < s.size()) console_dropped_ += static_cast<std::uint32_t>(s.size() - n);
   }
   std::uint32_t console_dropped() const { return console_dropped_; }

@@ -15,7 +15,8 @@ void UsartPort<C, R, T>::start(std::uint32_t brr, std::uint8_t irq_priority) {
   reg(usart::kCr1) = 0;
   reg(usart::kBrr) = brr;
   reg(usart::kCr3) = usart::cr3::EIE::kMask;
-  reg(usart::kCr1) = usart::cr1::UE::kMask | usart::cr1::RE::kMask | usart::cr1::TE::kMask | usart::cr1::RXNEIE::kMask;
+  reg(usart::kCr1) = usart::cr1::UE::kMask | usart::cr1::RE::kMask | usart::cr1::TE::kMask |
+                     usart::cr1::RXNEIE::kMask;
   hal::cm7::nvic_enable(kConfig.irq, irq_priority);
 }
 
@@ -42,8 +43,8 @@ std::size_t UsartPort<C, R, T>::read(std::span<std::uint8_t> in) {
 template <const UsartConfig& C, std::size_t R, std::size_t T>
 void UsartPort<C, R, T>::on_interrupt() {
   const std::uint32_t isr = reg(usart::kIsr);
-  constexpr std::uint32_t kErrors = usart::isr::ORE::kMask | usart::isr::FE::kMask | usart::isr::NF::kMask |
-                                    usart::isr::PE::kMask;
+  constexpr std::uint32_t kErrors = usart::isr::ORE::kMask | usart::isr::FE::kMask |
+                                    usart::isr::NF::kMask | usart::isr::PE::kMask;
   if ((isr & kErrors) != 0U) {
     dropped_ = dropped_ + 1U;
     reg(usart::kIcr) = usart::icr::kClearErrors;

@@ -11,13 +11,17 @@ namespace fc {
 enum class Actuator : std::uint8_t { AilL = 0, AilR = 1, Ele = 2, Thr = 3, Rud = 4 };
 
 inline constexpr std::size_t kActuatorCount = 5;
-inline constexpr std::array<std::string_view, kActuatorCount> kActuatorNames{"AIL_L", "AIL_R", "ELE",
-                                                                             "THR", "RUD"};
+inline constexpr std::array<std::string_view, kActuatorCount> kActuatorNames{"AIL_L", "AIL_R",
+                                                                             "ELE", "THR", "RUD"};
 
-constexpr std::size_t index_of(Actuator a) { return static_cast<std::size_t>(a); }
+constexpr std::size_t index_of(Actuator a) {
+  return static_cast<std::size_t>(a);
+}
 
 /// Bit of an actuator in a failure mask (bit i = actuator i).
-constexpr std::uint8_t bit_of(Actuator a) { return static_cast<std::uint8_t>(1U << index_of(a)); }
+constexpr std::uint8_t bit_of(Actuator a) {
+  return static_cast<std::uint8_t>(1U << index_of(a));
+}
 
 /// Physical actuator commands after the mixer: surfaces normalised to [-1, 1], THR to [0, 1].
 /// Sign convention (fixed for the whole project, servo reversal is the mixer's job): a positive

@@ -17,12 +17,12 @@ enum class MissionCommand : std::uint16_t {
 /// One mission item in the local frame of home (plans in lat/lon are projected by the host tools).
 struct MissionItem {
   MissionCommand command = MissionCommand::Waypoint;
-  float north_m = 0.0F;             ///< from home, m
-  float east_m = 0.0F;              ///< from home, m
-  float alt_m = 0.0F;               ///< above home, m (positive up)
-  float acceptance_radius_m = 0.0F; ///< 0 = NAV_ACC_RAD
-  float loiter_radius_m = 0.0F;     ///< 0 = NAV_LOITER_RAD; negative = counter-clockwise
-  float loiter_time_s = 0.0F;       ///< LoiterTime only
+  float north_m = 0.0F;              ///< from home, m
+  float east_m = 0.0F;               ///< from home, m
+  float alt_m = 0.0F;                ///< above home, m (positive up)
+  float acceptance_radius_m = 0.0F;  ///< 0 = NAV_ACC_RAD
+  float loiter_radius_m = 0.0F;      ///< 0 = NAV_LOITER_RAD; negative = counter-clockwise
+  float loiter_time_s = 0.0F;        ///< LoiterTime only
 };
 
 }  // namespace fc

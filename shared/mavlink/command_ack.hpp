@@ -13,15 +13,20 @@ struct CommandAck {
   static constexpr std::size_t kBaseLength = 3;
   static constexpr std::size_t kLength = 10;
 
-  std::uint16_t command = 0;        ///< MAV_CMD acknowledged
-  std::uint8_t result = 0;          ///< MAV_RESULT
-  std::uint8_t progress = 0;        ///< extension: percent while in progress
-  std::int32_t result_param2 = 0;   ///< extension
-  std::uint8_t target_system = 0;   ///< extension
+  std::uint16_t command = 0;          ///< MAV_CMD acknowledged
+  std::uint8_t result = 0;            ///< MAV_RESULT
+  std::uint8_t progress = 0;          ///< extension: percent while in progress
+  std::int32_t result_param2 = 0;     ///< extension
+  std::uint8_t target_system = 0;     ///< extension
   std::uint8_t target_component = 0;  ///< extension
 
   constexpr void encode(PayloadWriter& w) const {
-    w.u16(command).u8(result).u8(progress).i32(result_param2).u8(target_system).u8(target_component);
+    w.u16(command)
+        .u8(result)
+        .u8(progress)
+        .i32(result_param2)
+        .u8(target_system)
+        .u8(target_component);
   }
   static constexpr CommandAck decode(PayloadReader& r) {
     CommandAck m;

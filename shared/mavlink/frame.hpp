@@ -33,9 +33,9 @@ struct Frame {
   std::uint32_t msgid = 0;
   std::uint8_t seq = 0;
   LinkAddress source{};
-  std::uint8_t version = 2;        ///< 1 or 2
-  bool is_signed = false;          ///< the signature was present and skipped, not verified
-  std::uint8_t payload_length = 0; ///< bytes on the wire, before zero-fill
+  std::uint8_t version = 2;         ///< 1 or 2
+  bool is_signed = false;           ///< the signature was present and skipped, not verified
+  std::uint8_t payload_length = 0;  ///< bytes on the wire, before zero-fill
   std::array<std::uint8_t, kMaxPayloadLength> payload{};
 };
 

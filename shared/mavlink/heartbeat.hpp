@@ -14,11 +14,11 @@ struct Heartbeat {
   static constexpr std::size_t kLength = 9;
 
   std::uint32_t custom_mode = 0;
-  std::uint8_t type = 0;            ///< MAV_TYPE
-  std::uint8_t autopilot = 0;       ///< MAV_AUTOPILOT
-  std::uint8_t base_mode = 0;       ///< MAV_MODE_FLAG bits
-  std::uint8_t system_status = 0;   ///< MAV_STATE
-  std::uint8_t mavlink_version = 3; ///< fixed by the protocol
+  std::uint8_t type = 0;             ///< MAV_TYPE
+  std::uint8_t autopilot = 0;        ///< MAV_AUTOPILOT
+  std::uint8_t base_mode = 0;        ///< MAV_MODE_FLAG bits
+  std::uint8_t system_status = 0;    ///< MAV_STATE
+  std::uint8_t mavlink_version = 3;  ///< fixed by the protocol
 
   constexpr void encode(PayloadWriter& w) const {
     w.u32(custom_mode).u8(type).u8(autopilot).u8(base_mode).u8(system_status).u8(mavlink_version);

@@ -7,7 +7,8 @@
 
 namespace fc::mavlink {
 
-/// HIL_ACTUATOR_CONTROLS (#93): the autopilot's outputs, normalised (surfaces [-1,1], throttle [0,1]).
+/// HIL_ACTUATOR_CONTROLS (#93): the autopilot's outputs, normalised (surfaces [-1,1], throttle
+/// [0,1]).
 struct HilActuatorControls {
   static constexpr std::uint32_t kId = 93;
   static constexpr std::uint8_t kCrcExtra = 47;
@@ -18,7 +19,7 @@ struct HilActuatorControls {
   std::uint64_t time_usec = 0;  ///< us
   std::uint64_t flags = 0;      ///< bit 0: lock-step
   std::array<float, kControls> controls{};
-  std::uint8_t mode = 0;        ///< MAV_MODE_FLAG bits
+  std::uint8_t mode = 0;  ///< MAV_MODE_FLAG bits
 
   constexpr void encode(PayloadWriter& w) const {
     w.u64(time_usec).u64(flags);

@@ -26,8 +26,8 @@ struct HilGps {
   std::uint16_t cog = 0xFFFF;   ///< course over ground, cdeg (65535 unknown)
   std::uint8_t fix_type = 0;    ///< 3 = 3D fix
   std::uint8_t satellites_visible = 0xFF;
-  std::uint8_t id = 0;          ///< extension: receiver instance
-  std::uint16_t yaw = 0;        ///< extension: cdeg, 0 = not available
+  std::uint8_t id = 0;    ///< extension: receiver instance
+  std::uint16_t yaw = 0;  ///< extension: cdeg, 0 = not available
 
   constexpr void encode(PayloadWriter& w) const {
     w.u64(time_usec).i32(lat).i32(lon).i32(alt).u16(eph).u16(epv).u16(vel);

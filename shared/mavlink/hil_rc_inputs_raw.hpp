@@ -15,9 +15,9 @@ struct HilRcInputsRaw {
   static constexpr std::size_t kLength = 33;
   static constexpr std::size_t kChannels = 12;
 
-  std::uint64_t time_usec = 0;                   ///< us
+  std::uint64_t time_usec = 0;                      ///< us
   std::array<std::uint16_t, kChannels> chan_raw{};  ///< chan1_raw..chan12_raw, us (0 unused)
-  std::uint8_t rssi = 255;                        ///< 0..254, 255 unknown
+  std::uint8_t rssi = 255;                          ///< 0..254, 255 unknown
 
   constexpr void encode(PayloadWriter& w) const {
     w.u64(time_usec);
@@ -32,6 +32,7 @@ struct HilRcInputsRaw {
     return m;
   }
 };
-static_assert(Message<HilRcInputsRaw> && encoded_length<HilRcInputsRaw>() == HilRcInputsRaw::kLength);
+static_assert(Message<HilRcInputsRaw> &&
+              encoded_length<HilRcInputsRaw>() == HilRcInputsRaw::kLength);
 
 }  // namespace fc::mavlink

@@ -13,16 +13,16 @@ struct HilSensor {
   static constexpr std::size_t kBaseLength = 64;
   static constexpr std::size_t kLength = 65;
 
-  std::uint64_t time_usec = 0;  ///< simulation time, us
+  std::uint64_t time_usec = 0;            ///< simulation time, us
   float xacc = 0, yacc = 0, zacc = 0;     ///< specific force, m/s^2, body FRD
   float xgyro = 0, ygyro = 0, zgyro = 0;  ///< body rate, rad/s, FRD
   float xmag = 0, ymag = 0, zmag = 0;     ///< magnetic field, gauss, body FRD
-  float abs_pressure = 0;   ///< static pressure, hPa
-  float diff_pressure = 0;  ///< pitot differential pressure, hPa
-  float pressure_alt = 0;   ///< barometric altitude, m
-  float temperature = 0;    ///< degC
-  std::uint32_t fields_updated = 0;  ///< bitmask, see kHilSensorAllFields
-  std::uint8_t id = 0;               ///< extension: sensor instance
+  float abs_pressure = 0;                 ///< static pressure, hPa
+  float diff_pressure = 0;                ///< pitot differential pressure, hPa
+  float pressure_alt = 0;                 ///< barometric altitude, m
+  float temperature = 0;                  ///< degC
+  std::uint32_t fields_updated = 0;       ///< bitmask, see kHilSensorAllFields
+  std::uint8_t id = 0;                    ///< extension: sensor instance
 
   constexpr void encode(PayloadWriter& w) const {
     w.u64(time_usec).f32(xacc).f32(yacc).f32(zacc).f32(xgyro).f32(ygyro).f32(zgyro);

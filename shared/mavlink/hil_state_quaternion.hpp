@@ -14,16 +14,16 @@ struct HilStateQuaternion {
   static constexpr std::size_t kBaseLength = 64;
   static constexpr std::size_t kLength = 64;
 
-  std::uint64_t time_usec = 0;  ///< us
+  std::uint64_t time_usec = 0;                                       ///< us
   std::array<float, 4> attitude_quaternion{1.0F, 0.0F, 0.0F, 0.0F};  ///< w, x, y, z; FRD -> NED
-  float rollspeed = 0, pitchspeed = 0, yawspeed = 0;  ///< body rate, rad/s, FRD
-  std::int32_t lat = 0;  ///< degE7
-  std::int32_t lon = 0;  ///< degE7
-  std::int32_t alt = 0;  ///< mm
-  std::int16_t vx = 0, vy = 0, vz = 0;  ///< ground velocity, cm/s, NED
-  std::uint16_t ind_airspeed = 0;   ///< cm/s
-  std::uint16_t true_airspeed = 0;  ///< cm/s
-  std::int16_t xacc = 0, yacc = 0, zacc = 0;  ///< mG, body FRD
+  float rollspeed = 0, pitchspeed = 0, yawspeed = 0;                 ///< body rate, rad/s, FRD
+  std::int32_t lat = 0;                                              ///< degE7
+  std::int32_t lon = 0;                                              ///< degE7
+  std::int32_t alt = 0;                                              ///< mm
+  std::int16_t vx = 0, vy = 0, vz = 0;                               ///< ground velocity, cm/s, NED
+  std::uint16_t ind_airspeed = 0;                                    ///< cm/s
+  std::uint16_t true_airspeed = 0;                                   ///< cm/s
+  std::int16_t xacc = 0, yacc = 0, zacc = 0;                         ///< mG, body FRD
 
   constexpr void encode(PayloadWriter& w) const {
     w.u64(time_usec);

@@ -8,8 +8,16 @@ namespace fc::mavlink {
 
 enum class MavType : std::uint8_t { Generic = 0, FixedWing = 1, Gcs = 6 };
 enum class MavAutopilot : std::uint8_t { Generic = 0, Px4 = 12, Invalid = 8 };
-enum class MavState : std::uint8_t { Uninit = 0, Boot = 1, Calibrating = 2, Standby = 3, Active = 4,
-                                     Critical = 5, Emergency = 6, Poweroff = 7 };
+enum class MavState : std::uint8_t {
+  Uninit = 0,
+  Boot = 1,
+  Calibrating = 2,
+  Standby = 3,
+  Active = 4,
+  Critical = 5,
+  Emergency = 6,
+  Poweroff = 7
+};
 
 /// MAV_MODE_FLAG bits of HEARTBEAT.base_mode and HIL_ACTUATOR_CONTROLS.mode.
 namespace mode_flag {
@@ -23,11 +31,25 @@ inline constexpr std::uint8_t kManualInputEnabled = 64;
 inline constexpr std::uint8_t kSafetyArmed = 128;
 }  // namespace mode_flag
 
-enum class MavResult : std::uint8_t { Accepted = 0, TemporarilyRejected = 1, Denied = 2,
-                                      Unsupported = 3, Failed = 4, InProgress = 5 };
+enum class MavResult : std::uint8_t {
+  Accepted = 0,
+  TemporarilyRejected = 1,
+  Denied = 2,
+  Unsupported = 3,
+  Failed = 4,
+  InProgress = 5
+};
 
-enum class MavSeverity : std::uint8_t { Emergency = 0, Alert = 1, Critical = 2, Error = 3,
-                                        Warning = 4, Notice = 5, Info = 6, Debug = 7 };
+enum class MavSeverity : std::uint8_t {
+  Emergency = 0,
+  Alert = 1,
+  Critical = 2,
+  Error = 3,
+  Warning = 4,
+  Notice = 5,
+  Info = 6,
+  Debug = 7
+};
 
 /// MAV_CMD values used over COMMAND_LONG.
 namespace mav_cmd {

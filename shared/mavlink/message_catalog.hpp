@@ -34,21 +34,23 @@ constexpr MessageInfo info_of() {
 
 /// Every message this codec knows, sorted by id.
 inline constexpr std::array<MessageInfo, 11> kMessageCatalog{
-    info_of<Heartbeat>(),          info_of<RcChannels>(),       info_of<CommandLong>(),
-    info_of<CommandAck>(),         info_of<HilRcInputsRaw>(),   info_of<HilActuatorControls>(),
-    info_of<HilSensor>(),          info_of<HilGps>(),           info_of<HilStateQuaternion>(),
-    info_of<NamedValueFloat>(),    info_of<Statustext>(),
+    info_of<Heartbeat>(),       info_of<RcChannels>(),     info_of<CommandLong>(),
+    info_of<CommandAck>(),      info_of<HilRcInputsRaw>(), info_of<HilActuatorControls>(),
+    info_of<HilSensor>(),       info_of<HilGps>(),         info_of<HilStateQuaternion>(),
+    info_of<NamedValueFloat>(), info_of<Statustext>(),
 };
 
-static_assert([] {
-  for (std::size_t i = 1; i < kMessageCatalog.size(); ++i) {
-    if (kMessageCatalog[i - 1].id >= kMessageCatalog[i].id) return false;
-  }
-  for (const MessageInfo& m : kMessageCatalog) {
-    if (m.base_length == 0 || m.base_length > m.length) return false;
-  }
-  return true;
-}(), "catalogue must be sorted by id, unique, with 0 < base length <= length");
+static_assert(
+    [] {
+      for (std::size_t i = 1; i < kMessageCatalog.size(); ++i) {
+        if (kMessageCatalog[i - 1].id >= kMessageCatalog[i].id) return false;
+      }
+      for (const MessageInfo& m : kMessageCatalog) {
+        if (m.base_length == 0 || m.base_length > m.length) return false;
+      }
+      return true;
+    }(),
+    "catalogue must be sorted by id, unique, with 0 < base length <= length");
 
 /// The catalogue entry for an id, or nullptr if the id is unknown.
 constexpr const MessageInfo* find_message(std::uint32_t id) {

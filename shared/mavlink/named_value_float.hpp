@@ -15,7 +15,7 @@ struct NamedValueFloat {
   static constexpr std::size_t kLength = 18;
   static constexpr std::size_t kNameLength = 10;
 
-  std::uint32_t time_boot_ms = 0;        ///< ms
+  std::uint32_t time_boot_ms = 0;  ///< ms
   float value = 0;
   std::array<char, kNameLength> name{};  ///< NUL-terminated only when shorter than 10
 
@@ -28,6 +28,7 @@ struct NamedValueFloat {
     return m;
   }
 };
-static_assert(Message<NamedValueFloat> && encoded_length<NamedValueFloat>() == NamedValueFloat::kLength);
+static_assert(Message<NamedValueFloat> &&
+              encoded_length<NamedValueFloat>() == NamedValueFloat::kLength);
 
 }  // namespace fc::mavlink

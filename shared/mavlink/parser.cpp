@@ -9,7 +9,9 @@
 namespace fc::mavlink {
 namespace {
 
-constexpr bool is_magic(std::uint8_t b) { return b == kMagicV2 || b == kMagicV1; }
+constexpr bool is_magic(std::uint8_t b) {
+  return b == kMagicV2 || b == kMagicV1;
+}
 
 }  // namespace
 
@@ -20,7 +22,8 @@ const Frame* Parser::push(std::uint8_t byte) {
     ++stats_.garbage_bytes;
     return nullptr;
   }
-  // Cannot happen while poll() leaves the buffer short of a frame; kept so no input can overflow it.
+  // Cannot happen while poll() leaves the buffer short of a frame; kept so no input can overflow
+  // it.
   if (n_ == buf_.size()) discard_to_next_magic();
   buf_[n_++] = byte;
   // Inside a frame whose header was already checked: nothing to decide until its last byte.
@@ -68,7 +71,8 @@ Parser::Verdict Parser::examine(std::size_t& frame_length) {
     ++stats_.unknown_msgid;
     return Verdict::Reject;
   }
-  // v2 may trim trailing zeros but never exceed the full length; v1 carries exactly the base fields.
+  // v2 may trim trailing zeros but never exceed the full length; v1 carries exactly the base
+  // fields.
   if (v2 ? len > info->length : len != info->base_length) {
     ++stats_.bad_length;
     return Verdict::Reject;
@@ -83,7 +87,8 @@ Parser::Verdict Parser::examine(std::size_t& frame_length) {
   CrcX25 crc;
   crc.add(std::span<const std::uint8_t>(buf_.data() + 1, header - 1 + len));
   crc.add(info->crc_extra);
-  const std::uint16_t wire = static_cast<std::uint16_t>(buf_[header + len] | (buf_[header + len + 1] << 8));
+  const std::uint16_t wire =
+      static_cast<std::uint16_t>(buf_[header + len] | (buf_[header + len + 1] << 8));
   if (wire != crc.value()) {
     ++stats_.crc_errors;
     return Verdict::Reject;
@@ -100,12 +105,14 @@ void Parser::take_frame(std::size_t frame_length) {
   frame_.seq = buf_[v2 ? 4 : 2];
   frame_.source.system_id = buf_[v2 ? 5 : 3];
   frame_.source.component_id = buf_[v2 ? 6 : 4];
-  frame_.msgid = v2 ? (static_cast<std::uint32_t>(buf_[7]) | (static_cast<std::uint32_t>(buf_[8]) << 8) |
-                       (static_cast<std::uint32_t>(buf_[9]) << 16))
-                    : buf_[5];
+  frame_.msgid =
+      v2 ? (static_cast<std::uint32_t>(buf_[7]) | (static_cast<std::uint32_t>(buf_[8]) << 8) |
+            (static_cast<std::uint32_t>(buf_[9]) << 16))
+         : buf_[5];
   frame_.payload_length = static_cast<std::uint8_t>(len);
   std::copy_n(buf_.begin() + static_cast<std::ptrdiff_t>(header), len, frame_.payload.begin());
-  std::fill(frame_.payload.begin() + static_cast<std::ptrdiff_t>(len), frame_.payload.end(), std::uint8_t{0});
+  std::fill(frame_.payload.begin() + static_cast<std::ptrdiff_t>(len), frame_.payload.end(),
+            std::uint8_t{0});
 
   ++stats_.frames;
   if (!v2) ++stats_.frames_v1;
@@ -120,8 +127,8 @@ void Parser::take_frame(std::size_t frame_length) {
 void Parser::discard(std::size_t count) {
   expected_ = 0;
   stats_.garbage_bytes += static_cast<std::uint32_t>(count);
-  std::copy(buf_.begin() + static_cast<std::ptrdiff_t>(count), buf_.begin() + static_cast<std::ptrdiff_t>(n_),
-            buf_.begin());
+  std::copy(buf_.begin() + static_cast<std::ptrdiff_t>(count),
+            buf_.begin() + static_cast<std::ptrdiff_t>(n_), buf_.begin());
   n_ -= count;
 }
 

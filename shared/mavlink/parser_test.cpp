@@ -171,8 +171,9 @@ TEST(ParserFuzz, RandomBytesNeverCrashAndAreAllAccounted) {
   h.feed(noise);
   h.expect_accounting();
   EXPECT_EQ(h.parser.stats().bytes, noise.size());
-  EXPECT_GT(h.parser.stats().unknown_msgid + h.parser.stats().bad_length + h.parser.stats().crc_errors,
-            1000U);
+  EXPECT_GT(
+      h.parser.stats().unknown_msgid + h.parser.stats().bad_length + h.parser.stats().crc_errors,
+      1000U);
 }
 
 TEST(ParserFuzz, MutatedFramesAmongGoodOnesLoseOnlyTheMutated) {
@@ -221,8 +222,8 @@ TEST(ParserFuzz, HeavyCorruptionNeverYieldsAFrameThatWasNotSent) {
     Bytes f = frame_of(sensor(i), enc);
     if (i % 7 == 0) {
       // The same message as a hand-made v1 frame (base fields only, no trimming).
-      Bytes v1{kMagicV1, static_cast<std::uint8_t>(HilSensor::kBaseLength), f[4], 3, 4,
-               static_cast<std::uint8_t>(HilSensor::kId)};
+      Bytes v1{kMagicV1, static_cast<std::uint8_t>(HilSensor::kBaseLength), f[4], 3,
+               4,        static_cast<std::uint8_t>(HilSensor::kId)};
       std::array<std::uint8_t, HilSensor::kLength> p{};
       PayloadWriter w{p};
       sensor(i).encode(w);
@@ -239,9 +240,15 @@ TEST(ParserFuzz, HeavyCorruptionNeverYieldsAFrameThatWasNotSent) {
       for (int e = 0; e < edits && !f.empty(); ++e) {
         const std::size_t at = rng() % f.size();
         switch (rng() % 3) {
-          case 0: f[at] ^= static_cast<std::uint8_t>(1U + rng() % 255); break;
-          case 1: f.insert(f.begin() + static_cast<std::ptrdiff_t>(at), static_cast<std::uint8_t>(rng())); break;
-          default: f.erase(f.begin() + static_cast<std::ptrdiff_t>(at)); break;
+          case 0:
+            f[at] ^= static_cast<std::uint8_t>(1U + rng() % 255);
+            break;
+          case 1:
+            f.insert(f.begin() + static_cast<std::ptrdiff_t>(at), static_cast<std::uint8_t>(rng()));
+            break;
+          default:
+            f.erase(f.begin() + static_cast<std::ptrdiff_t>(at));
+            break;
         }
       }
     } else {
@@ -263,9 +270,11 @@ TEST(ParserFuzz, HeavyCorruptionNeverYieldsAFrameThatWasNotSent) {
     received.push_back(s->time_usec);
   }
   // A damaged frame may swallow the start of the clean one after it, but the rescan gives those
-  // bytes back, so every clean frame arrives (a damaged one may too, if the edit was undone by luck).
+  // bytes back, so every clean frame arrives (a damaged one may too, if the edit was undone by
+  // luck).
   for (std::uint64_t t : clean_sent) {
-    EXPECT_TRUE(std::find(received.begin(), received.end(), t) != received.end()) << "lost clean frame " << t;
+    EXPECT_TRUE(std::find(received.begin(), received.end(), t) != received.end())
+        << "lost clean frame " << t;
   }
   EXPECT_GT(h.parser.stats().frames_v1, 300U);
 }

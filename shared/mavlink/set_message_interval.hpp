@@ -33,10 +33,12 @@ struct SetMessageInterval {
     if (c.command != mav_cmd::kSetMessageInterval) return std::nullopt;
     const float id = c.param[0];
     const float iv = c.param[1];
-    if (!(id >= 0.0F && id < 16777216.0F) || static_cast<float>(static_cast<std::uint32_t>(id)) != id) {
+    if (!(id >= 0.0F && id < 16777216.0F) ||
+        static_cast<float>(static_cast<std::uint32_t>(id)) != id) {
       return std::nullopt;
     }
-    if (!(iv >= -1.0F && iv < 2147483520.0F) || static_cast<float>(static_cast<std::int32_t>(iv)) != iv) {
+    if (!(iv >= -1.0F && iv < 2147483520.0F) ||
+        static_cast<float>(static_cast<std::int32_t>(iv)) != iv) {
       return std::nullopt;
     }
     return SetMessageInterval{static_cast<std::uint32_t>(id), static_cast<std::int32_t>(iv),

@@ -20,7 +20,9 @@ struct Statustext {
   std::uint16_t id = 0;                  ///< extension: groups chunks of one long text, 0 = single
   std::uint8_t chunk_seq = 0;            ///< extension
 
-  constexpr void encode(PayloadWriter& w) const { w.u8(severity).chars(text).u16(id).u8(chunk_seq); }
+  constexpr void encode(PayloadWriter& w) const {
+    w.u8(severity).chars(text).u16(id).u8(chunk_seq);
+  }
   static constexpr Statustext decode(PayloadReader& r) {
     Statustext m;
     m.severity = r.u8();

@@ -7,11 +7,16 @@ namespace fc {
 
 std::string_view to_string(ParamError e) {
   switch (e) {
-    case ParamError::None: return "ok";
-    case ParamError::UnknownName: return "unknown parameter name";
-    case ParamError::NotFinite: return "value is not a finite number";
-    case ParamError::OutOfRange: return "value out of range";
-    case ParamError::NotInteger: return "value must be an integer";
+    case ParamError::None:
+      return "ok";
+    case ParamError::UnknownName:
+      return "unknown parameter name";
+    case ParamError::NotFinite:
+      return "value is not a finite number";
+    case ParamError::OutOfRange:
+      return "value out of range";
+    case ParamError::NotInteger:
+      return "value must be an integer";
   }
   return "unknown error";
 }

@@ -48,8 +48,8 @@ TEST(ParamStore, BatchIsAllOrNothing) {
 }
 
 TEST(ParamTable, CompileTimeChecksCatchBadTables) {
-  constexpr std::array<fc::ParamDef, 2> dup{{{"A", fc::ParamType::Float, 0, 0, 1, "", ""},
-                                             {"A", fc::ParamType::Float, 0, 0, 1, "", ""}}};
+  constexpr std::array<fc::ParamDef, 2> dup{
+      {{"A", fc::ParamType::Float, 0, 0, 1, "", ""}, {"A", fc::ParamType::Float, 0, 0, 1, "", ""}}};
   static_assert(!fc::param_table_valid(dup));
   constexpr std::array<fc::ParamDef, 1> out{{{"B", fc::ParamType::Float, 2, 0, 1, "", ""}}};
   static_assert(!fc::param_table_valid(out));

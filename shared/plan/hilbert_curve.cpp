@@ -7,8 +7,8 @@ std::size_t hilbert_curve(int order, std::span<PlanPoint> out) {
   const std::size_t total = hilbert_point_count(order);
   if (total == 0 || out.size() < total) return 0;
 
-  // In place, no scratch buffer: blocks 3, 2, 1 are written behind the current curve z = out[0, len),
-  // which they only read; block 0 then maps z onto itself element by element.
+  // In place, no scratch buffer: blocks 3, 2, 1 are written behind the current curve z = out[0,
+  // len), which they only read; block 0 then maps z onto itself element by element.
   out[0] = PlanPoint{0.0F, 0.0F};
   std::size_t len = 1;
   for (int k = 0; k < order; ++k) {

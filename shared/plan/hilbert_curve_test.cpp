@@ -29,7 +29,8 @@ TEST(HilbertCurve, PointCountIsFourToTheOrder) {
 TEST(HilbertCurve, OrderOneFromTheRecursion) {
   // z = 0, w = 0: z = [-a, -b, a, b]/2.
   const auto p = curve(1);
-  const std::array<std::pair<float, float>, 4> want{{{-0.5F, -0.5F}, {-0.5F, 0.5F}, {0.5F, 0.5F}, {0.5F, -0.5F}}};
+  const std::array<std::pair<float, float>, 4> want{
+      {{-0.5F, -0.5F}, {-0.5F, 0.5F}, {0.5F, 0.5F}, {0.5F, -0.5F}}};
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(p[i].x, want[i].first) << i;
     EXPECT_EQ(p[i].y, want[i].second) << i;
@@ -37,12 +38,23 @@ TEST(HilbertCurve, OrderOneFromTheRecursion) {
 }
 
 TEST(HilbertCurve, OrderTwoFromTheRecursion) {
-  // Blocks (w-a)/2, (z-b)/2, (z+a)/2, (b-w)/2 of the order-1 curve, with w = (y, x), worked by hand.
-  const std::array<std::pair<float, float>, 16> want{{{-0.75F, -0.75F}, {-0.25F, -0.75F}, {-0.25F, -0.25F},
-                                                      {-0.75F, -0.25F}, {-0.75F, 0.25F}, {-0.75F, 0.75F},
-                                                      {-0.25F, 0.75F}, {-0.25F, 0.25F}, {0.25F, 0.25F},
-                                                      {0.25F, 0.75F}, {0.75F, 0.75F}, {0.75F, 0.25F},
-                                                      {0.75F, -0.25F}, {0.25F, -0.25F}, {0.25F, -0.75F},
+  // Blocks (w-a)/2, (z-b)/2, (z+a)/2, (b-w)/2 of the order-1 curve, with w = (y, x), worked by
+  // hand.
+  const std::array<std::pair<float, float>, 16> want{{{-0.75F, -0.75F},
+                                                      {-0.25F, -0.75F},
+                                                      {-0.25F, -0.25F},
+                                                      {-0.75F, -0.25F},
+                                                      {-0.75F, 0.25F},
+                                                      {-0.75F, 0.75F},
+                                                      {-0.25F, 0.75F},
+                                                      {-0.25F, 0.25F},
+                                                      {0.25F, 0.25F},
+                                                      {0.25F, 0.75F},
+                                                      {0.75F, 0.75F},
+                                                      {0.75F, 0.25F},
+                                                      {0.75F, -0.25F},
+                                                      {0.25F, -0.25F},
+                                                      {0.25F, -0.75F},
                                                       {0.75F, -0.75F}}};
   const auto p = curve(2);
   for (std::size_t i = 0; i < want.size(); ++i) {

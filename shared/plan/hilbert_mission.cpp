@@ -11,15 +11,21 @@ namespace {
 constexpr float kGravity = 9.80665F;  // m/s^2
 constexpr float kPi = 3.14159265358979F;
 
-bool in_bounds(float v, const ParamDef& def) { return std::isfinite(v) && v >= def.min && v <= def.max; }
+bool in_bounds(float v, const ParamDef& def) {
+  return std::isfinite(v) && v >= def.min && v <= def.max;
+}
 
 /// The recursion's placement of sub-curve `quadrant` (0..3) in [-1, 1]^2 (see hilbert_curve.hpp).
 PlanPoint place(int quadrant, PlanPoint p) {
   switch (quadrant) {
-    case 0: return {0.5F * (p.y - 1.0F), 0.5F * (p.x - 1.0F)};   // (w - a)/2, south-west
-    case 1: return {0.5F * (p.x - 1.0F), 0.5F * (p.y + 1.0F)};   // (z - b)/2, north-west
-    case 2: return {0.5F * (p.x + 1.0F), 0.5F * (p.y + 1.0F)};   // (z + a)/2, north-east
-    default: return {0.5F * (1.0F - p.y), 0.5F * (-1.0F - p.x)}; // (b - w)/2, south-east
+    case 0:
+      return {0.5F * (p.y - 1.0F), 0.5F * (p.x - 1.0F)};  // (w - a)/2, south-west
+    case 1:
+      return {0.5F * (p.x - 1.0F), 0.5F * (p.y + 1.0F)};  // (z - b)/2, north-west
+    case 2:
+      return {0.5F * (p.x + 1.0F), 0.5F * (p.y + 1.0F)};  // (z + a)/2, north-east
+    default:
+      return {0.5F * (1.0F - p.y), 0.5F * (-1.0F - p.x)};  // (b - w)/2, south-east
   }
 }
 
@@ -27,12 +33,18 @@ PlanPoint place(int quadrant, PlanPoint p) {
 
 std::string_view to_string(HilbertPlanError e) {
   switch (e) {
-    case HilbertPlanError::None: return "ok";
-    case HilbertPlanError::FieldSize: return "PLN_FIELD_SIZE: not finite or out of range [100, 100000] m";
-    case HilbertPlanError::Altitude: return "PLN_ALT: not finite or out of range [5, 1000] m";
-    case HilbertPlanError::CruiseSpeed: return "PLN_SPEED: not finite or out of range [5, 40] m/s";
-    case HilbertPlanError::LeadIn: return "PLN_LEAD_IN: not finite or out of range [0, 10000] m";
-    case HilbertPlanError::BufferTooSmall: return "mission buffer smaller than kHilbertMissionSize";
+    case HilbertPlanError::None:
+      return "ok";
+    case HilbertPlanError::FieldSize:
+      return "PLN_FIELD_SIZE: not finite or out of range [100, 100000] m";
+    case HilbertPlanError::Altitude:
+      return "PLN_ALT: not finite or out of range [5, 1000] m";
+    case HilbertPlanError::CruiseSpeed:
+      return "PLN_SPEED: not finite or out of range [5, 40] m/s";
+    case HilbertPlanError::LeadIn:
+      return "PLN_LEAD_IN: not finite or out of range [0, 10000] m";
+    case HilbertPlanError::BufferTooSmall:
+      return "mission buffer smaller than kHilbertMissionSize";
   }
   return "unknown";
 }
@@ -54,7 +66,8 @@ HilbertPlanError validate(const HilbertPlanConfig& cfg) {
   return HilbertPlanError::None;
 }
 
-HilbertMissionResult build_hilbert_mission(const HilbertPlanConfig& cfg, std::span<MissionItem> out) {
+HilbertMissionResult build_hilbert_mission(const HilbertPlanConfig& cfg,
+                                           std::span<MissionItem> out) {
   if (const HilbertPlanError e = validate(cfg); e != HilbertPlanError::None) return {e, 0};
   if (out.size() < kHilbertMissionSize) return {HilbertPlanError::BufferTooSmall, 0};
 
@@ -69,7 +82,8 @@ HilbertMissionResult build_hilbert_mission(const HilbertPlanConfig& cfg, std::sp
   out[k++] = takeoff;
 
   for (int q = 0; q < 4; ++q) {
-    // 2 KiB of stack for the largest curve: no heap, and the caller's buffer stays MissionItem-typed.
+    // 2 KiB of stack for the largest curve: no heap, and the caller's buffer stays
+    // MissionItem-typed.
     const int order = kHilbertPlanOrders[static_cast<std::size_t>(q)];
     std::array<PlanPoint, hilbert_point_count(4)> curve{};
     const std::size_t n = hilbert_curve(order, curve);
@@ -85,7 +99,8 @@ HilbertMissionResult build_hilbert_mission(const HilbertPlanConfig& cfg, std::sp
   }
 
   MissionItem rtl;
-  rtl.command = MissionCommand::ReturnToLaunch;  // position and altitude unused (PX4: RTL_RETURN_ALT)
+  rtl.command =
+      MissionCommand::ReturnToLaunch;  // position and altitude unused (PX4: RTL_RETURN_ALT)
   out[k++] = rtl;
   return {HilbertPlanError::None, k};
 }

@@ -60,7 +60,8 @@ TEST(HilbertMission, QuadrantPlacementAndSpacing) {
       }
     }
   }
-  // Order-1 start: (-0.5, -0.5) mirrored into the south-west quadrant is (-0.75, -0.75) of the field.
+  // Order-1 start: (-0.5, -0.5) mirrored into the south-west quadrant is (-0.75, -0.75) of the
+  // field.
   EXPECT_FLOAT_EQ(m[1].east_m, -960.0F);
   EXPECT_FLOAT_EQ(m[1].north_m, centre_north - 960.0F);
   // Order-4 end: (15/16, -15/16) anti-mirrored into the south-east quadrant is (31/32, -31/32).

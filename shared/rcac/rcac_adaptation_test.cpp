@@ -22,13 +22,15 @@ struct Plant {
   double a1, a2, b;
 };
 
-constexpr Plant kFirstOrder{0.98, 0.0, 0.02};      // tau = 1 s at dt = 0.02 s, DC gain 1
-constexpr Plant kSecondOrder{1.8, -0.85, 0.05};    // poles 0.9 +- 0.2i, lightly damped, DC gain 1
-constexpr Plant kWeakActuator{0.98, 0.0, 0.002};   // sign-correct, gain 10x too small
+constexpr Plant kFirstOrder{0.98, 0.0, 0.02};     // tau = 1 s at dt = 0.02 s, DC gain 1
+constexpr Plant kSecondOrder{1.8, -0.85, 0.05};   // poles 0.9 +- 0.2i, lightly damped, DC gain 1
+constexpr Plant kWeakActuator{0.98, 0.0, 0.002};  // sign-correct, gain 10x too small
 constexpr double kDt = 0.02;
 constexpr int kSteps = 20000;  // 400 s
 
-double reference(int k) { return ((k / 500) % 2 == 0) ? 1.0 : -1.0; }
+double reference(int k) {
+  return ((k / 500) % 2 == 0) ? 1.0 : -1.0;
+}
 
 /// Integral of |e| dt over the run.
 double tracking_error_integral(const Plant& p, double kp, double ki, bool rcac, float alpha) {
@@ -47,8 +49,10 @@ double tracking_error_integral(const Plant& p, double kp, double ki, bool rcac, 
     const double e = e_true - noise(rng);
     integ += e * kDt;
     const double pid = kp * e + ki * integ;
-    const float u = ch.step(static_cast<float>(e), static_cast<float>(r), static_cast<float>(kDt), rcac);
-    const double v = rcac ? static_cast<double>(fc::rcac_mix(alpha, static_cast<float>(pid), u)) : pid;
+    const float u =
+        ch.step(static_cast<float>(e), static_cast<float>(r), static_cast<float>(kDt), rcac);
+    const double v =
+        rcac ? static_cast<double>(fc::rcac_mix(alpha, static_cast<float>(pid), u)) : pid;
     const double yn = p.a1 * y + p.a2 * y1 + p.b * v;
     y1 = y;
     y = yn;
@@ -75,20 +79,22 @@ TEST_P(RcacAdaptation, ImprovesPoorPiAndDoesNotSpoilGoodPi) {
   const double poor_rcac_half = tracking_error_integral(c.plant, 0.2, 0.1, true, 0.5F);
   const double good = tracking_error_integral(c.plant, c.kp_good, c.ki_good, false, 1.0F);
   const double good_rcac = tracking_error_integral(c.plant, c.kp_good, c.ki_good, true, 1.0F);
-  std::printf("%s: IAE poor PI %.2f, +RCAC a=1 %.2f (x%.3f), a=0.5 %.2f (x%.3f); "
-              "good PI %.2f, +RCAC %.2f (x%.3f)\n",
-              c.name, poor, poor_rcac, poor_rcac / poor, poor_rcac_half, poor_rcac_half / poor,
-              good, good_rcac, good_rcac / good);
+  std::printf(
+      "%s: IAE poor PI %.2f, +RCAC a=1 %.2f (x%.3f), a=0.5 %.2f (x%.3f); "
+      "good PI %.2f, +RCAC %.2f (x%.3f)\n",
+      c.name, poor, poor_rcac, poor_rcac / poor, poor_rcac_half, poor_rcac_half / poor, good,
+      good_rcac, good_rcac / good);
   EXPECT_LT(poor_rcac, c.poor_factor * poor);
   EXPECT_LT(poor_rcac_half, c.poor_factor * poor);
   EXPECT_LT(good_rcac, 1.15 * good);  // "not materially worse": at most 15 % more
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Plants, RcacAdaptation,
-    ::testing::Values(Case{"first_order", kFirstOrder, 34.7, 33.1, 0.25},
-                      Case{"second_order", kSecondOrder, 1.9, 6.9, 0.25},
-                      Case{"weak_actuator", kWeakActuator, 347.0, 331.0, 0.5}),
-    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Plants, RcacAdaptation,
+                         ::testing::Values(Case{"first_order", kFirstOrder, 34.7, 33.1, 0.25},
+                                           Case{"second_order", kSecondOrder, 1.9, 6.9, 0.25},
+                                           Case{"weak_actuator", kWeakActuator, 347.0, 331.0, 0.5}),
+                         [](const ::testing::TestParamInfo<Case>& p) {
+                           return std::string(p.param.name);
+                         });
 
 }  // namespace

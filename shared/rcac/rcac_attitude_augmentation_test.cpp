@@ -79,8 +79,8 @@ TEST(RcacAttitudeAugmentation, RejectsBadConfigNamingTheChannel) {
 TEST(RcacAttitudeAugmentation, NanOnOneAxisResetsOnlyThatChannel) {
   fc::RcacAttitudeAugmentation aug(enabled_config());
   (void)aug.rate_step(0.1F, 0.6F, 0.1F, 0.8F, 0.1F, 1.0F, 0.004F, true);
-  const fc::RateAugment r = aug.rate_step(std::numeric_limits<float>::quiet_NaN(), 0.6F, 0.1F,
-                                          0.8F, 0.1F, 1.0F, 0.004F, true);
+  const fc::RateAugment r = aug.rate_step(std::numeric_limits<float>::quiet_NaN(), 0.6F, 0.1F, 0.8F,
+                                          0.1F, 1.0F, 0.004F, true);
   EXPECT_EQ(r.u_p, 0.0F);
   EXPECT_TRUE(std::isfinite(r.u_q));
   EXPECT_EQ(aug.log(fc::RcacAxis::RollRate).resets, 1U);

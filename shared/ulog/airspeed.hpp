@@ -23,7 +23,11 @@ struct Airspeed {
   float confidence = 0;               ///< [0, 1]; 0 when the sensor is invalid
 
   constexpr void serialize(FieldWriter& w) const {
-    w.u64(timestamp).f32(indicated_airspeed_m_s).f32(true_airspeed_m_s).f32(air_temperature_celsius).f32(confidence);
+    w.u64(timestamp)
+        .f32(indicated_airspeed_m_s)
+        .f32(true_airspeed_m_s)
+        .f32(air_temperature_celsius)
+        .f32(confidence);
   }
 };
 static_assert(topic_consistent<Airspeed>());

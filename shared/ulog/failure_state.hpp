@@ -14,15 +14,16 @@ namespace fc::ulog {
 struct FailureState {
   static constexpr std::string_view kName = "failure_state";
   static constexpr std::string_view kFormat =
-      "failure_state:uint64_t timestamp;uint32_t transitions;float[5] held_value;uint8_t state_index;"
+      "failure_state:uint64_t timestamp;uint32_t transitions;float[5] held_value;uint8_t "
+      "state_index;"
       "uint8_t failed_mask;";
   static constexpr std::size_t kSize = 34;
 
-  std::uint64_t timestamp = 0;    ///< us
-  std::uint32_t transitions = 0;  ///< chain transitions since launch
+  std::uint64_t timestamp = 0;                     ///< us
+  std::uint32_t transitions = 0;                   ///< chain transitions since launch
   std::array<float, kActuatorCount> held_value{};  ///< value a failed actuator is held at
-  std::uint8_t state_index = 0;   ///< chain state
-  std::uint8_t failed_mask = 0;   ///< bit i = actuator i failed (fc::bit_of)
+  std::uint8_t state_index = 0;                    ///< chain state
+  std::uint8_t failed_mask = 0;                    ///< bit i = actuator i failed (fc::bit_of)
 
   constexpr void serialize(FieldWriter& w) const {
     w.u64(timestamp).u32(transitions).f32(held_value).u8(state_index).u8(failed_mask);

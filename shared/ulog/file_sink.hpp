@@ -41,7 +41,8 @@ class FileSink {
  private:
   static bool append(void* self, std::span<const std::uint8_t> bytes) {
     auto* s = static_cast<FileSink*>(self);
-    if (s->file_ == nullptr || std::fwrite(bytes.data(), 1, bytes.size(), s->file_) != bytes.size()) {
+    if (s->file_ == nullptr ||
+        std::fwrite(bytes.data(), 1, bytes.size(), s->file_) != bytes.size()) {
       s->ok_ = false;
     }
     return s->ok_;

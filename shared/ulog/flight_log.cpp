@@ -6,16 +6,17 @@ namespace fc::ulog {
 WriteError FlightLog::begin(std::uint64_t start_timestamp_us, const FlightLogInfo& info,
                             const ParamStore* params) {
   if (info.rcac_channels > kMaxRcacChannels) return WriteError::TooMany;
-  // Stops at the first error; the caller reports it (the writer has counted it).
-#define FC_ULOG_TRY(expr)                                 \
-  do {                                                    \
+    // Stops at the first error; the caller reports it (the writer has counted it).
+#define FC_ULOG_TRY(expr)                                                \
+  do {                                                                   \
     if (const WriteError e_ = (expr); e_ != WriteError::None) return e_; \
   } while (false)
   FC_ULOG_TRY(writer_.write_header(start_timestamp_us));
   FC_ULOG_TRY(writer_.write_info_string("sys_name", info.sys_name));
   FC_ULOG_TRY(writer_.write_info_string("ver_hw", info.ver_hw));
   if (!info.ver_sw.empty()) FC_ULOG_TRY(writer_.write_info_string("ver_sw", info.ver_sw));
-  if (!info.sys_toolchain.empty()) FC_ULOG_TRY(writer_.write_info_string("sys_toolchain", info.sys_toolchain));
+  if (!info.sys_toolchain.empty())
+    FC_ULOG_TRY(writer_.write_info_string("sys_toolchain", info.sys_toolchain));
   if (!info.log_type.empty()) FC_ULOG_TRY(writer_.write_info_string("log_type", info.log_type));
   for (std::string_view f : kTestbedFormats) FC_ULOG_TRY(writer_.write_format(f));
   if (params != nullptr) {
@@ -31,10 +32,10 @@ WriteError FlightLog::begin(std::uint64_t start_timestamp_us, const FlightLogInf
   FC_ULOG_TRY(writer_.add_subscription<VehicleAttitude>(0, ids_.attitude));
   FC_ULOG_TRY(writer_.add_subscription<VehicleAttitudeSetpoint>(0, ids_.attitude_setpoint));
   FC_ULOG_TRY(writer_.add_subscription<VehicleLocalPosition>(0, ids_.local_position));
-  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(ActuatorOutputs::kCommanded,
-                                                         ids_.actuator_outputs[ActuatorOutputs::kCommanded]));
-  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(ActuatorOutputs::kApplied,
-                                                         ids_.actuator_outputs[ActuatorOutputs::kApplied]));
+  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(
+      ActuatorOutputs::kCommanded, ids_.actuator_outputs[ActuatorOutputs::kCommanded]));
+  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(
+      ActuatorOutputs::kApplied, ids_.actuator_outputs[ActuatorOutputs::kApplied]));
   FC_ULOG_TRY(writer_.add_subscription<FailureState>(0, ids_.failure_state));
   for (std::uint8_t c = 0; c < info.rcac_channels; ++c) {
     FC_ULOG_TRY(writer_.add_subscription<RcacStatus>(c, ids_.rcac[c]));

@@ -17,7 +17,7 @@ struct FlightLogInfo {
   std::string_view ver_sw;               ///< "ver_sw": git revision, empty = not logged
   std::string_view sys_toolchain;        ///< "sys_toolchain", empty = not logged
   std::string_view log_type;             ///< "log_type" e.g. "flight", empty = not logged
-  std::uint8_t rcac_channels = 3;        ///< rcac_status instances to subscribe (<= kMaxRcacChannels)
+  std::uint8_t rcac_channels = 3;  ///< rcac_status instances to subscribe (<= kMaxRcacChannels)
 };
 
 /// One flight's ULog: every testbed topic, its info and parameters, in a fixed layout.
@@ -32,10 +32,13 @@ class FlightLog {
   explicit FlightLog(ByteSink sink) : writer_(sink) {}
 
   /// Writes the definitions section and subscribes every topic. `params` may be null.
-  WriteError begin(std::uint64_t start_timestamp_us, const FlightLogInfo& info, const ParamStore* params);
+  WriteError begin(std::uint64_t start_timestamp_us, const FlightLogInfo& info,
+                   const ParamStore* params);
 
   WriteError log(const VehicleAttitude& s) { return writer_.write(ids_.attitude, s); }
-  WriteError log(const VehicleAttitudeSetpoint& s) { return writer_.write(ids_.attitude_setpoint, s); }
+  WriteError log(const VehicleAttitudeSetpoint& s) {
+    return writer_.write(ids_.attitude_setpoint, s);
+  }
   WriteError log(const VehicleLocalPosition& s) { return writer_.write(ids_.local_position, s); }
   WriteError log(const FailureState& s) { return writer_.write(ids_.failure_state, s); }
   WriteError log(const Airspeed& s) { return writer_.write(ids_.airspeed, s); }

@@ -24,7 +24,8 @@ struct RcacStatus {
   std::array<float, 4> rho{};   ///< controller coefficients
   float trace_p = 0;            ///< trace of the RLS covariance
   std::uint32_t resets = 0;     ///< covariance resets so far
-  std::uint8_t channel = 0;     ///< fc::RcacAxis: 0 pitch angle, 1 roll angle, 2 pitch rate, 3 roll rate, 4 yaw rate
+  std::uint8_t channel =
+      0;  ///< fc::RcacAxis: 0 pitch angle, 1 roll angle, 2 pitch rate, 3 roll rate, 4 yaw rate
 
   constexpr void serialize(FieldWriter& w) const {
     w.u64(timestamp).f32(z).f32(u).f32(rho).f32(trace_p).u32(resets).u8(channel);

@@ -11,9 +11,12 @@ namespace {
 
 TEST(TopicFormat, SizesCountedByHand) {
   // 8 (timestamp) + 4 (uint32) + 5*4 (floats) + 1 + 1 = 34.
-  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;uint32_t a;float[5] b;uint8_t c;int8_t d;"), 34U);
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;uint32_t a;float[5] b;uint8_t c;int8_t d;"),
+            34U);
   // 8 + 2 + 2 + 8 + 1 + 3 = 24.
-  EXPECT_EQ(format_payload_size("t:uint64_t timestamp;int16_t a;uint16_t b;double c;bool d;char[3] e;"), 24U);
+  EXPECT_EQ(
+      format_payload_size("t:uint64_t timestamp;int16_t a;uint16_t b;double c;bool d;char[3] e;"),
+      24U);
   EXPECT_EQ(format_payload_size("t:uint64_t timestamp;"), 8U);
 }
 
@@ -21,7 +24,7 @@ TEST(TopicFormat, MalformedFormatsAreRejected) {
   EXPECT_EQ(format_payload_size(""), 0U);
   EXPECT_EQ(format_payload_size("t:"), 0U);
   EXPECT_EQ(format_payload_size(":uint64_t timestamp;"), 0U);
-  EXPECT_EQ(format_payload_size("t:uint64_t timestamp"), 0U);         // no ';'
+  EXPECT_EQ(format_payload_size("t:uint64_t timestamp"), 0U);          // no ';'
   EXPECT_EQ(format_payload_size("t:uint64_t timestamp;quat q;"), 0U);  // nested type
   EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float[] a;"), 0U);
   EXPECT_EQ(format_payload_size("t:uint64_t timestamp;float[0] a;"), 0U);
@@ -51,11 +54,11 @@ TEST(Topics, FailureStateSerializesInFormatOrder) {
   FieldWriter w{buf};
   s.serialize(w);
   const std::array<std::uint8_t, FailureState::kSize> expected{
-      0x88, 0x77, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11,  // timestamp
-      3,    0,    0,    0,                             // transitions
-      0x00, 0x00, 0x80, 0x3E,                          // 0.25f = 0x3E800000
-      0,    0,    0,    0,    0, 0, 0, 0, 0, 0, 0, 0,  // 0, 0, 0
-      0x00, 0x00, 0x80, 0xBF,                          // -1.0f = 0xBF800000
+      0x88, 0x77, 0x66, 0x55, 0x44, 0x33, 0x22, 0x11,              // timestamp
+      3,    0,    0,    0,                                         // transitions
+      0x00, 0x00, 0x80, 0x3E,                                      // 0.25f = 0x3E800000
+      0,    0,    0,    0,    0,    0,    0,    0,    0, 0, 0, 0,  // 0, 0, 0
+      0x00, 0x00, 0x80, 0xBF,                                      // -1.0f = 0xBF800000
       7,    0x11};
   EXPECT_EQ(buf, expected);
 }

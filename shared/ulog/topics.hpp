@@ -14,9 +14,12 @@
 namespace fc::ulog {
 
 /// The formats of every testbed topic, written at the start of each flight log.
-inline constexpr std::array<std::string_view, 7> kTestbedFormats{
-    VehicleAttitude::kFormat,     VehicleAttitudeSetpoint::kFormat, VehicleLocalPosition::kFormat,
-    ActuatorOutputs::kFormat,     FailureState::kFormat,            RcacStatus::kFormat,
-    Airspeed::kFormat};
+inline constexpr std::array<std::string_view, 7> kTestbedFormats{VehicleAttitude::kFormat,
+                                                                 VehicleAttitudeSetpoint::kFormat,
+                                                                 VehicleLocalPosition::kFormat,
+                                                                 ActuatorOutputs::kFormat,
+                                                                 FailureState::kFormat,
+                                                                 RcacStatus::kFormat,
+                                                                 Airspeed::kFormat};
 
 }  // namespace fc::ulog

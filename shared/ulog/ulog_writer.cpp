@@ -68,20 +68,34 @@ class KeyBuilder {
 
 std::string_view to_string(WriteError e) {
   switch (e) {
-    case WriteError::None: return "ok";
-    case WriteError::NoSink: return "no sink";
-    case WriteError::NotStarted: return "header not written yet";
-    case WriteError::AlreadyStarted: return "header already written";
-    case WriteError::DefinitionsClosed: return "definition after the data section started";
-    case WriteError::BadName: return "name is not an identifier";
-    case WriteError::BadFormat: return "malformed format string";
-    case WriteError::DuplicateFormat: return "format for this message name already written";
-    case WriteError::TooLong: return "message longer than 65535 bytes";
-    case WriteError::TooMany: return "too many formats or subscriptions";
-    case WriteError::UnknownFormat: return "subscription to a message with no format";
-    case WriteError::UnknownSubscription: return "data for an unknown msg_id";
-    case WriteError::WrongSize: return "data size differs from the format";
-    case WriteError::SinkFailed: return "sink refused bytes";
+    case WriteError::None:
+      return "ok";
+    case WriteError::NoSink:
+      return "no sink";
+    case WriteError::NotStarted:
+      return "header not written yet";
+    case WriteError::AlreadyStarted:
+      return "header already written";
+    case WriteError::DefinitionsClosed:
+      return "definition after the data section started";
+    case WriteError::BadName:
+      return "name is not an identifier";
+    case WriteError::BadFormat:
+      return "malformed format string";
+    case WriteError::DuplicateFormat:
+      return "format for this message name already written";
+    case WriteError::TooLong:
+      return "message longer than 65535 bytes";
+    case WriteError::TooMany:
+      return "too many formats or subscriptions";
+    case WriteError::UnknownFormat:
+      return "subscription to a message with no format";
+    case WriteError::UnknownSubscription:
+      return "data for an unknown msg_id";
+    case WriteError::WrongSize:
+      return "data size differs from the format";
+    case WriteError::SinkFailed:
+      return "sink refused bytes";
   }
   return "unknown error";
 }
@@ -102,11 +116,12 @@ bool UlogWriter::append(std::span<const std::uint8_t> bytes) {
   return true;
 }
 
-WriteError UlogWriter::emit(char type, std::span<const std::uint8_t> a, std::span<const std::uint8_t> b,
-                            std::span<const std::uint8_t> c) {
+WriteError UlogWriter::emit(char type, std::span<const std::uint8_t> a,
+                            std::span<const std::uint8_t> b, std::span<const std::uint8_t> c) {
   const std::size_t size = a.size() + b.size() + c.size();
   if (size > kMaxMessageSize) return reject(WriteError::TooLong);
-  const std::array<std::uint8_t, 3> header{static_cast<std::uint8_t>(size), static_cast<std::uint8_t>(size >> 8),
+  const std::array<std::uint8_t, 3> header{static_cast<std::uint8_t>(size),
+                                           static_cast<std::uint8_t>(size >> 8),
                                            static_cast<std::uint8_t>(type)};
   if (!append(header) || !append(a) || !append(b) || !append(c)) return WriteError::SinkFailed;
   ++stats_.messages;
@@ -129,7 +144,8 @@ WriteError UlogWriter::write_header(std::uint64_t start_timestamp_us) {
 
 WriteError UlogWriter::check_started() {
   if (phase_ == Phase::Failed) return WriteError::SinkFailed;
-  if (phase_ == Phase::Empty) return reject(sink_.valid() ? WriteError::NotStarted : WriteError::NoSink);
+  if (phase_ == Phase::Empty)
+    return reject(sink_.valid() ? WriteError::NotStarted : WriteError::NoSink);
   return WriteError::None;
 }
 
@@ -198,7 +214,8 @@ WriteError UlogWriter::add_subscription(std::string_view topic_name, std::uint8_
   if (format == nullptr) return reject(WriteError::UnknownFormat);
   if (subscription_count_ == subscription_size_.size()) return reject(WriteError::TooMany);
   const auto id = static_cast<std::uint16_t>(subscription_count_);
-  const std::array<std::uint8_t, 3> head{multi_id, static_cast<std::uint8_t>(id), static_cast<std::uint8_t>(id >> 8)};
+  const std::array<std::uint8_t, 3> head{multi_id, static_cast<std::uint8_t>(id),
+                                         static_cast<std::uint8_t>(id >> 8)};
   const WriteError e = emit('A', head, bytes_of(topic_name));
   if (e == WriteError::None) {
     phase_ = Phase::Data;
@@ -216,7 +233,8 @@ WriteError UlogWriter::write_data(std::uint16_t msg_id, std::span<const std::uin
   return emit('D', id, payload);
 }
 
-WriteError UlogWriter::write_log(LogLevel level, std::uint64_t timestamp_us, std::string_view text) {
+WriteError UlogWriter::write_log(LogLevel level, std::uint64_t timestamp_us,
+                                 std::string_view text) {
   if (const WriteError e = check_started(); e != WriteError::None) return e;
   // PX4 writes the level as an ASCII digit ('0' emergency .. '7' debug).
   const std::uint8_t lvl = static_cast<std::uint8_t>('0' + static_cast<std::uint8_t>(level));

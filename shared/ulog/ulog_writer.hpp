@@ -12,23 +12,32 @@
 namespace fc::ulog {
 
 /// Syslog levels, as ULog's 'L' message uses them.
-enum class LogLevel : std::uint8_t { Emergency = 0, Alert, Critical, Error, Warning, Notice, Info, Debug };
+enum class LogLevel : std::uint8_t {
+  Emergency = 0,
+  Alert,
+  Critical,
+  Error,
+  Warning,
+  Notice,
+  Info,
+  Debug
+};
 
 enum class WriteError : std::uint8_t {
   None,
-  NoSink,              ///< the sink has no append function
-  NotStarted,          ///< write_header() has not been called
-  AlreadyStarted,      ///< write_header() called twice
-  DefinitionsClosed,   ///< a definition ('F', 'I', 'P') after the first subscription or data
-  BadName,             ///< a key or topic name that is not an identifier
-  BadFormat,           ///< a format string format_payload_size() rejects
-  DuplicateFormat,     ///< a second format for the same message name
-  TooLong,             ///< the message would exceed ULog's 65535-byte message size
-  TooMany,             ///< more formats or subscriptions than the fixed tables hold
-  UnknownFormat,       ///< a subscription to a message name with no format
-  UnknownSubscription, ///< data for a msg_id that was never subscribed
-  WrongSize,           ///< data whose size differs from its format's
-  SinkFailed,          ///< the sink refused bytes; the log is truncated and the writer stops
+  NoSink,               ///< the sink has no append function
+  NotStarted,           ///< write_header() has not been called
+  AlreadyStarted,       ///< write_header() called twice
+  DefinitionsClosed,    ///< a definition ('F', 'I', 'P') after the first subscription or data
+  BadName,              ///< a key or topic name that is not an identifier
+  BadFormat,            ///< a format string format_payload_size() rejects
+  DuplicateFormat,      ///< a second format for the same message name
+  TooLong,              ///< the message would exceed ULog's 65535-byte message size
+  TooMany,              ///< more formats or subscriptions than the fixed tables hold
+  UnknownFormat,        ///< a subscription to a message name with no format
+  UnknownSubscription,  ///< data for a msg_id that was never subscribed
+  WrongSize,            ///< data whose size differs from its format's
+  SinkFailed,           ///< the sink refused bytes; the log is truncated and the writer stops
 };
 
 std::string_view to_string(WriteError e);
@@ -75,7 +84,8 @@ class UlogWriter {
 
   /// 'A': subscribes one instance (multi_id) of a topic whose format was written; on success
   /// `msg_id` is the id to pass to write_data().
-  WriteError add_subscription(std::string_view topic_name, std::uint8_t multi_id, std::uint16_t& msg_id);
+  WriteError add_subscription(std::string_view topic_name, std::uint8_t multi_id,
+                              std::uint16_t& msg_id);
   template <Topic T>
   WriteError add_subscription(std::uint8_t multi_id, std::uint16_t& msg_id) {
     return add_subscription(T::kName, multi_id, msg_id);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Expected bytes are written out by hand from the ULog specification (docs.px4.io "ULog File
-// Format"): 16-byte file header, then messages of {uint16 size, uint8 type, payload}, little-endian.
+// Format"): 16-byte file header, then messages of {uint16 size, uint8 type, payload},
+// little-endian.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -28,7 +29,9 @@ struct MemorySink {
   ByteSink sink() { return {this, &MemorySink::append}; }
 };
 
-Bytes text(std::string_view s) { return Bytes(s.begin(), s.end()); }
+Bytes text(std::string_view s) {
+  return Bytes(s.begin(), s.end());
+}
 
 Bytes cat(std::initializer_list<Bytes> parts) {
   Bytes out;
@@ -44,10 +47,10 @@ TEST(UlogWriter, HeaderAndFlagBits) {
   MemorySink m;
   UlogWriter w{m.sink()};
   ASSERT_EQ(w.write_header(0x0102030405060708ULL), WriteError::None);
-  Bytes expected{'U', 'L', 'o', 'g', 0x01, 0x12, 0x35, 0x01,    // magic, version 1
+  Bytes expected{'U',  'L',  'o',  'g',  0x01, 0x12, 0x35, 0x01,  // magic, version 1
                  0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x01,  // start time, us
-                 40, 0, 'B'};                                   // flag bits: size 40
-  expected.resize(expected.size() + 40, 0);                      // no flags, no appended data
+                 40,   0,    'B'};                                // flag bits: size 40
+  expected.resize(expected.size() + 40, 0);                       // no flags, no appended data
   EXPECT_EQ(m.bytes, expected);
   EXPECT_EQ(w.stats().bytes, expected.size());
   EXPECT_EQ(w.stats().messages, 1U);
@@ -66,7 +69,8 @@ TEST(UlogWriter, InfoParameterFormatSubscriptionDataLogSync) {
 
   // 'P' float: key "float FW_RR_P" (13 bytes), value 0.5f = 0x3F000000: size 1 + 13 + 4 = 18.
   ASSERT_EQ(w.write_parameter_float("FW_RR_P", 0.5F), WriteError::None);
-  EXPECT_EQ(tail(m.bytes, mark), cat({{18, 0, 'P', 13}, text("float FW_RR_P"), {0x00, 0x00, 0x00, 0x3F}}));
+  EXPECT_EQ(tail(m.bytes, mark),
+            cat({{18, 0, 'P', 13}, text("float FW_RR_P"), {0x00, 0x00, 0x00, 0x3F}}));
   mark = m.bytes.size();
 
   // 'P' int32: key "int32_t SYS_AUTOSTART" (21 bytes), -2 = 0xFFFFFFFE.
@@ -106,11 +110,13 @@ TEST(UlogWriter, InfoParameterFormatSubscriptionDataLogSync) {
 
   // 'L': level as ASCII digit ('4' = warning), timestamp, text: size 1 + 8 + 2 = 11.
   ASSERT_EQ(w.write_log(LogLevel::Warning, 258, "hi"), WriteError::None);
-  EXPECT_EQ(tail(m.bytes, mark), cat({{11, 0, 'L', '4', 0x02, 0x01, 0, 0, 0, 0, 0, 0}, text("hi")}));
+  EXPECT_EQ(tail(m.bytes, mark),
+            cat({{11, 0, 'L', '4', 0x02, 0x01, 0, 0, 0, 0, 0, 0}, text("hi")}));
   mark = m.bytes.size();
 
   ASSERT_EQ(w.write_sync(), WriteError::None);
-  EXPECT_EQ(tail(m.bytes, mark), (Bytes{8, 0, 'S', 0x2F, 0x73, 0x13, 0x20, 0x25, 0x0C, 0xBB, 0x12}));
+  EXPECT_EQ(tail(m.bytes, mark),
+            (Bytes{8, 0, 'S', 0x2F, 0x73, 0x13, 0x20, 0x25, 0x0C, 0xBB, 0x12}));
   EXPECT_EQ(w.stats().rejected, 0U);
 }
 
@@ -130,7 +136,8 @@ TEST(UlogWriter, RefusesBadOrderAndBadInputWithoutWriting) {
   EXPECT_EQ(w.write_data(0, Bytes(24)), WriteError::UnknownSubscription);
   ASSERT_EQ(w.add_subscription<Airspeed>(0, id), WriteError::None);
   EXPECT_EQ(w.write_data(id, Bytes(23)), WriteError::WrongSize);
-  EXPECT_EQ(w.write_data(static_cast<std::uint16_t>(id + 1), Bytes(24)), WriteError::UnknownSubscription);
+  EXPECT_EQ(w.write_data(static_cast<std::uint16_t>(id + 1), Bytes(24)),
+            WriteError::UnknownSubscription);
   EXPECT_EQ(w.write_parameter_float("FW_RR_P", 1.0F), WriteError::DefinitionsClosed);
   EXPECT_EQ(w.write_format<VehicleAttitude>(), WriteError::DefinitionsClosed);
   const std::size_t before = m.bytes.size();

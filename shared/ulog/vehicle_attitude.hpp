@@ -15,13 +15,14 @@ namespace fc::ulog {
 struct VehicleAttitude {
   static constexpr std::string_view kName = "vehicle_attitude";
   static constexpr std::string_view kFormat =
-      "vehicle_attitude:uint64_t timestamp;float rollspeed;float pitchspeed;float yawspeed;float[4] q;";
+      "vehicle_attitude:uint64_t timestamp;float rollspeed;float pitchspeed;float "
+      "yawspeed;float[4] q;";
   static constexpr std::size_t kSize = 36;
 
-  std::uint64_t timestamp = 0;  ///< us
-  float rollspeed = 0;          ///< body rate, rad/s, FRD x
-  float pitchspeed = 0;         ///< body rate, rad/s, FRD y
-  float yawspeed = 0;           ///< body rate, rad/s, FRD z
+  std::uint64_t timestamp = 0;                     ///< us
+  float rollspeed = 0;                             ///< body rate, rad/s, FRD x
+  float pitchspeed = 0;                            ///< body rate, rad/s, FRD y
+  float yawspeed = 0;                              ///< body rate, rad/s, FRD z
   std::array<float, 4> q{1.0F, 0.0F, 0.0F, 0.0F};  ///< w, x, y, z; rotates FRD to NED
 
   constexpr void serialize(FieldWriter& w) const {

@@ -13,14 +13,15 @@ namespace fc::ulog {
 struct VehicleAttitudeSetpoint {
   static constexpr std::string_view kName = "vehicle_attitude_setpoint";
   static constexpr std::string_view kFormat =
-      "vehicle_attitude_setpoint:uint64_t timestamp;float roll_body;float pitch_body;float yaw_body;"
+      "vehicle_attitude_setpoint:uint64_t timestamp;float roll_body;float pitch_body;float "
+      "yaw_body;"
       "float[3] thrust_body;";
   static constexpr std::size_t kSize = 32;
 
-  std::uint64_t timestamp = 0;  ///< us
-  float roll_body = 0;          ///< rad
-  float pitch_body = 0;         ///< rad
-  float yaw_body = 0;           ///< rad
+  std::uint64_t timestamp = 0;         ///< us
+  float roll_body = 0;                 ///< rad
+  float pitch_body = 0;                ///< rad
+  float yaw_body = 0;                  ///< rad
   std::array<float, 3> thrust_body{};  ///< normalised thrust, body FRD (fixed-wing: x only, [0, 1])
 
   constexpr void serialize(FieldWriter& w) const {

@@ -37,7 +37,8 @@ struct RecordOptions {
 
 void run_record(const RecordOptions& o) {
   const std::vector<fc::MissionItem> mission = sim::sitl::mission_by_name(o.mission);
-  if (mission.empty()) throw sim::cli::CommandError{2, "--mission '" + o.mission + "': unknown mission"};
+  if (mission.empty())
+    throw sim::cli::CommandError{2, "--mission '" + o.mission + "': unknown mission"};
   if (!(o.failure_on_s >= 0.0 && o.failure_on_s < o.duration_s)) {
     throw sim::cli::CommandError{2, "--failure-on: must be in [0, --duration)"};
   }
@@ -51,7 +52,8 @@ void run_record(const RecordOptions& o) {
   sim::sitl::Scenario sc;
   sc.seed = o.seed;
   sc.duration_s = o.duration_s;
-  sc.failure_switch = {{static_cast<std::uint64_t>(o.failure_on_s * 1e6), static_cast<std::uint64_t>(o.duration_s * 1e6) + 1}};
+  sc.failure_switch = {{static_cast<std::uint64_t>(o.failure_on_s * 1e6),
+                        static_cast<std::uint64_t>(o.duration_s * 1e6) + 1}};
 
   std::unique_ptr<sim::sitl::FlightAppAutopilot> app;
   try {
@@ -74,10 +76,12 @@ void run_record(const RecordOptions& o) {
   } catch (const std::exception& e) {
     throw sim::cli::CommandError{2, std::string("-o: ") + e.what()};
   }
-  fmt::print("budget trace: {} ({} ticks, {} bytes), seed {}, mission {}, end: {}, {:.1f} s flown, "
-             "failure switch on from {:.0f} s, {} failure state changes\n",
-             o.output, recorder.record_count(), bytes.size(), o.seed, o.mission, sim::sitl::to_string(s.end),
-             s.duration_s, o.failure_on_s, app->app().failure().counters().changes);
+  fmt::print(
+      "budget trace: {} ({} ticks, {} bytes), seed {}, mission {}, end: {}, {:.1f} s flown, "
+      "failure switch on from {:.0f} s, {} failure state changes\n",
+      o.output, recorder.record_count(), bytes.size(), o.seed, o.mission,
+      sim::sitl::to_string(s.end), s.duration_s, o.failure_on_s,
+      app->app().failure().counters().changes);
 }
 
 void run_report(const std::string& path) {
@@ -103,18 +107,25 @@ const sim::cli::CommandRegistrar kBudget{sim::cli::Command{
     [](CLI::App& sub) {
       sub.require_subcommand(1);
       auto r = std::make_shared<RecordOptions>();
-      CLI::App* record = sub.add_subcommand("record", "Fly the mission (failures and RCAC on) and write its trace");
+      CLI::App* record = sub.add_subcommand(
+          "record", "Fly the mission (failures and RCAC on) and write its trace");
       record->add_option("-o,--output", r->output, "trace file to write")->required();
       record->add_option("--seed", r->seed, "SITL seed")->capture_default_str();
-      record->add_option("--duration", r->duration_s, "flight length, s")->capture_default_str()->check(CLI::PositiveNumber);
-      record->add_option("--failure-on", r->failure_on_s, "failure switch on from this time to the end, s")
+      record->add_option("--duration", r->duration_s, "flight length, s")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      record
+          ->add_option("--failure-on", r->failure_on_s,
+                       "failure switch on from this time to the end, s")
           ->capture_default_str();
-      record->add_option("--mission", r->mission, "rect | rect10 | square | line")->capture_default_str();
+      record->add_option("--mission", r->mission, "rect | rect10 | square | line")
+          ->capture_default_str();
       record->add_option("--param", r->params, "parameter NAME=VALUE (repeatable)");
       record->callback([r] { run_record(*r); });
 
       auto log = std::make_shared<std::string>();
-      CLI::App* report = sub.add_subcommand("report", "Print the budget report of the budget image's QEMU output");
+      CLI::App* report =
+          sub.add_subcommand("report", "Print the budget report of the budget image's QEMU output");
       report->add_option("--qemu-log", *log, "QEMU output of budget.elf")->required();
       report->callback([log] { run_report(*log); });
     }}};

@@ -21,7 +21,8 @@ Fields split_fields(std::string_view rest) {
     const std::size_t end = rest.find(' ');
     const std::string_view word = rest.substr(0, end);
     const std::size_t eq = word.find('=');
-    if (eq != std::string_view::npos) f.emplace(std::string(word.substr(0, eq)), std::string(word.substr(eq + 1)));
+    if (eq != std::string_view::npos)
+      f.emplace(std::string(word.substr(0, eq)), std::string(word.substr(eq + 1)));
     if (end == std::string_view::npos) break;
     rest.remove_prefix(end + 1);
   }
@@ -37,7 +38,8 @@ std::uint32_t number(const Fields& f, std::string_view key, std::size_t line_no)
   const std::string& s = it->second;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (ec != std::errc{} || end != s.data() + s.size()) {
-    throw std::invalid_argument(fmt::format("line {}: field {}='{}' is not a non-negative integer", line_no, key, s));
+    throw std::invalid_argument(
+        fmt::format("line {}: field {}='{}' is not a non-negative integer", line_no, key, s));
   }
   return v;
 }
@@ -50,7 +52,9 @@ std::string text(const Fields& f, std::string_view key, std::size_t line_no) {
   return it->second;
 }
 
-bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+bool starts_with(std::string_view s, std::string_view p) {
+  return s.substr(0, p.size()) == p;
+}
 
 }  // namespace
 
@@ -66,13 +70,14 @@ BudgetLog parse_budget_log(std::string_view all) {
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (starts_with(line, "perf ")) {
       const Fields f = split_fields(line.substr(5));
-      log.tasks.push_back({text(f, "task", line_no), number(f, "count", line_no), number(f, "min", line_no),
-                           number(f, "mean", line_no), number(f, "max", line_no)});
+      log.tasks.push_back({text(f, "task", line_no), number(f, "count", line_no),
+                           number(f, "min", line_no), number(f, "mean", line_no),
+                           number(f, "max", line_no)});
     } else if (starts_with(line, "law ")) {
       const Fields f = split_fields(line.substr(4));
-      log.laws.push_back({text(f, "name", line_no), number(f, "count", line_no), number(f, "mean", line_no),
-                          number(f, "max", line_no), number(f, "overhead", line_no),
-                          number(f, "reference", line_no)});
+      log.laws.push_back({text(f, "name", line_no), number(f, "count", line_no),
+                          number(f, "mean", line_no), number(f, "max", line_no),
+                          number(f, "overhead", line_no), number(f, "reference", line_no)});
     } else if (starts_with(line, "budget: replayed ")) {
       const Fields f = split_fields(line.substr(17));
       log.records = number(f, "records", line_no);
@@ -90,7 +95,9 @@ BudgetLog parse_budget_log(std::string_view all) {
       log.stack_reserved = number(f, "reserved", line_no);
     }
   }
-  if (!replayed) throw std::invalid_argument("no 'budget: replayed' line: not the budget image's output, or it failed early");
+  if (!replayed)
+    throw std::invalid_argument(
+        "no 'budget: replayed' line: not the budget image's output, or it failed early");
   if (log.tasks.empty()) throw std::invalid_argument("no 'perf task=' lines");
   return log;
 }
@@ -113,10 +120,11 @@ BudgetReport evaluate(const BudgetLog& log) {
       v.count = found->count;
       v.margin = static_cast<std::int64_t>(b.budget) - static_cast<std::int64_t>(found->max);
       v.ok = found->count > 0 && v.margin >= 0;
-      if (found->count == 0) r.problems.push_back(fmt::format("task {}: never ran in the flight", b.name));
+      if (found->count == 0)
+        r.problems.push_back(fmt::format("task {}: never ran in the flight", b.name));
       if (v.margin < 0) {
-        r.problems.push_back(fmt::format("task {}: over budget, worst {} > budget {} instructions", b.name,
-                                         found->max, b.budget));
+        r.problems.push_back(fmt::format("task {}: over budget, worst {} > budget {} instructions",
+                                         b.name, found->max, b.budget));
       }
     }
     r.tasks.push_back(v);
@@ -129,8 +137,9 @@ BudgetReport evaluate(const BudgetLog& log) {
     v.ratio = l.reference > 0 ? static_cast<double>(v.ours) / l.reference : 0.0;
     v.ok = l.count > 0 && l.reference > 0 && v.ours <= l.reference;
     if (!v.ok) {
-      r.problems.push_back(fmt::format("law {}: {} instructions per call > PX4 v1.10 ECL's {} (ratio {:.2f})",
-                                       l.name, v.ours, l.reference, v.ratio));
+      r.problems.push_back(
+          fmt::format("law {}: {} instructions per call > PX4 v1.10 ECL's {} (ratio {:.2f})",
+                      l.name, v.ours, l.reference, v.ratio));
     }
     r.laws.push_back(v);
   }
@@ -139,31 +148,36 @@ BudgetReport evaluate(const BudgetLog& log) {
 
 std::string format_report(const BudgetLog& log, const BudgetReport& r) {
   std::string out;
-  out += fmt::format("budget report: {} ticks replayed in QEMU mps2-an500 (Cortex-M7), flight code at {}\n",
-                     log.records, log.opt);
-  out += fmt::format("  unit: instructions (QEMU -icount shift=0), counter resolution {} instructions\n",
-                     log.resolution);
-  out += fmt::format("  flight: {} failure transitions, up to {} actuators failed at once, RCAC {}\n",
-                     log.failure_events, log.max_failed, log.rcac_enabled ? "on" : "off");
-  out += fmt::format("\n  {:<24} {:>8} {:>8} {:>8} {:>8} {:>8}  {}\n", "task", "budget", "worst", "mean", "margin",
-                     "calls", "");
+  out += fmt::format(
+      "budget report: {} ticks replayed in QEMU mps2-an500 (Cortex-M7), flight code at {}\n",
+      log.records, log.opt);
+  out += fmt::format(
+      "  unit: instructions (QEMU -icount shift=0), counter resolution {} instructions\n",
+      log.resolution);
+  out +=
+      fmt::format("  flight: {} failure transitions, up to {} actuators failed at once, RCAC {}\n",
+                  log.failure_events, log.max_failed, log.rcac_enabled ? "on" : "off");
+  out += fmt::format("\n  {:<24} {:>8} {:>8} {:>8} {:>8} {:>8}  {}\n", "task", "budget", "worst",
+                     "mean", "margin", "calls", "");
   for (const TaskVerdict& t : r.tasks) {
-    out += fmt::format("  {:<24} {:>8} {:>8} {:>8} {:>8} {:>8}  {}\n", t.task, t.budget, t.worst, t.mean, t.margin,
-                       t.count, t.ok ? "ok" : "OVER");
+    out += fmt::format("  {:<24} {:>8} {:>8} {:>8} {:>8} {:>8}  {}\n", t.task, t.budget, t.worst,
+                       t.mean, t.margin, t.count, t.ok ? "ok" : "OVER");
   }
   if (!r.laws.empty()) {
-    out += fmt::format("\n  {:<24} {:>8} {:>8} {:>8}  (mean per call, counter overhead subtracted)\n", "law",
-                       "ours", "PX4", "ratio");
+    out +=
+        fmt::format("\n  {:<24} {:>8} {:>8} {:>8}  (mean per call, counter overhead subtracted)\n",
+                    "law", "ours", "PX4", "ratio");
     for (const LawVerdict& l : r.laws) {
-      out += fmt::format("  {:<24} {:>8} {:>8} {:>8.2f}  {}\n", l.name, l.ours, l.reference, l.ratio,
-                         l.ok ? "ok" : "ABOVE PX4");
+      out += fmt::format("  {:<24} {:>8} {:>8} {:>8.2f}  {}\n", l.name, l.ours, l.reference,
+                         l.ratio, l.ok ? "ok" : "ABOVE PX4");
     }
   }
   if (log.stack_used && log.stack_reserved) {
-    out += fmt::format("\n  stack high-water (painted, whole replay): {} of {} B reserved\n", *log.stack_used,
-                       *log.stack_reserved);
+    out += fmt::format("\n  stack high-water (painted, whole replay): {} of {} B reserved\n",
+                       *log.stack_used, *log.stack_reserved);
   }
-  out += "  failure chain and injector integer-only: see ctest failure_no_float_m3 (qemu-m7 build)\n";
+  out +=
+      "  failure chain and injector integer-only: see ctest failure_no_float_m3 (qemu-m7 build)\n";
   for (const std::string& p : r.problems) out += "  FAIL: " + p + "\n";
   out += r.ok() ? "  result: within budget\n" : "  result: BUDGET EXCEEDED\n";
   return out;

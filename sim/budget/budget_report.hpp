@@ -48,7 +48,7 @@ struct LawVerdict {
   std::string name;
   std::uint32_t ours = 0;  ///< mean per call minus the counter overhead
   std::uint32_t reference = 0;
-  double ratio = 0.0;      ///< ours / reference
+  double ratio = 0.0;  ///< ours / reference
   bool ok = false;
 };
 
@@ -60,7 +60,8 @@ struct BudgetReport {
 };
 
 /// Judges the log against the source budget table (firmware/app/task_budget.hpp): every task of the
-/// table must be present and called, and its worst case within budget; every law at most PX4's cost.
+/// table must be present and called, and its worst case within budget; every law at most PX4's
+/// cost.
 BudgetReport evaluate(const BudgetLog& log);
 
 /// The human-readable report (task, budget, measured worst, mean, margin; laws and ratios).

@@ -9,16 +9,18 @@
 namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
-// table: tick 6000, position 3000, attitude 1200, rcac 2500, mixer 300, chain 200, injector 200, parse 150.
+// table: tick 6000, position 3000, attitude 1200, rcac 2500, mixer 300, chain 200, injector 200,
+// parse 150.
 std::string log_with(std::string_view mixer_max) {
-  return std::string("qemu noise\n"
-                     "budget: replayed records=100 seed=3 unit=instructions resolution=40 opt=-O2\n"
-                     "budget: failures events=4 max_failed_at_once=2 rcac_enabled=1\n"
-                     "perf task=tick count=100 min=3000 mean=4000 max=5960 budget=6000\n"
-                     "perf task=position_control count=20 min=1000 mean=1500 max=2000 budget=3000\n"
-                     "perf task=attitude_rate count=100 min=500 mean=700 max=900 budget=1200\n"
-                     "perf task=rcac count=100 min=800 mean=1200 max=2400 budget=2500\n"
-                     "perf task=mixer count=100 min=40 mean=80 max=") +
+  return std::string(
+             "qemu noise\n"
+             "budget: replayed records=100 seed=3 unit=instructions resolution=40 opt=-O2\n"
+             "budget: failures events=4 max_failed_at_once=2 rcac_enabled=1\n"
+             "perf task=tick count=100 min=3000 mean=4000 max=5960 budget=6000\n"
+             "perf task=position_control count=20 min=1000 mean=1500 max=2000 budget=3000\n"
+             "perf task=attitude_rate count=100 min=500 mean=700 max=900 budget=1200\n"
+             "perf task=rcac count=100 min=800 mean=1200 max=2400 budget=2500\n"
+             "perf task=mixer count=100 min=40 mean=80 max=") +
          std::string(mixer_max) +
          " budget=300\r\n"
          "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=200\n"
@@ -66,7 +68,8 @@ TEST(BudgetReport, OverBudgetNamesTheTask) {
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.tasks[4].margin, -1);
   EXPECT_FALSE(r.tasks[4].ok);
-  EXPECT_NE(r.problems[0].find("task mixer: over budget, worst 301 > budget 300"), std::string::npos);
+  EXPECT_NE(r.problems[0].find("task mixer: over budget, worst 301 > budget 300"),
+            std::string::npos);
   const std::string text = sim::budget::format_report(log, r);
   EXPECT_NE(text.find("OVER"), std::string::npos);
   EXPECT_NE(text.find("BUDGET EXCEEDED"), std::string::npos);

@@ -11,8 +11,8 @@ fc::ActuatorCommands TraceRecorder::tick(std::uint64_t now_us, const fc::Vehicle
                                          const hal::RcFrame& rc) {
   const std::size_t at = records_.size();
   records_.resize(at + fw::trace::kRecordBytes);
-  fw::trace::encode_record({now_us, state, rc},
-                           std::span<std::uint8_t, fw::trace::kRecordBytes>(records_.data() + at, fw::trace::kRecordBytes));
+  fw::trace::encode_record({now_us, state, rc}, std::span<std::uint8_t, fw::trace::kRecordBytes>(
+                                                    records_.data() + at, fw::trace::kRecordBytes));
   return inner_.tick(now_us, state, rc);
 }
 
@@ -24,15 +24,18 @@ std::vector<std::uint8_t> TraceRecorder::serialize(const fc::ParamStore& params,
   for (std::size_t i = 0; i < defs.size(); ++i) {
     if (params.value(i) == defs[i].default_value) continue;
     if (defs[i].name.size() > fw::trace::kParamNameBytes) {
-      throw std::invalid_argument("parameter " + std::string(defs[i].name) + ": name longer than 16 characters");
+      throw std::invalid_argument("parameter " + std::string(defs[i].name) +
+                                  ": name longer than 16 characters");
     }
     fw::trace::Param p;
     for (std::size_t k = 0; k < defs[i].name.size(); ++k) p.name[k] = defs[i].name[k];
     p.value = params.value(i);
     changed.push_back(p);
   }
-  if (changed.size() > fw::trace::kMaxParams) throw std::invalid_argument("more than 64 changed parameters");
-  if (mission.size() > fw::trace::kMaxMission) throw std::invalid_argument("mission longer than 64 items");
+  if (changed.size() > fw::trace::kMaxParams)
+    throw std::invalid_argument("more than 64 changed parameters");
+  if (mission.size() > fw::trace::kMaxMission)
+    throw std::invalid_argument("mission longer than 64 items");
 
   fw::trace::Header h;
   h.param_count = static_cast<std::uint16_t>(changed.size());
@@ -41,7 +44,8 @@ std::vector<std::uint8_t> TraceRecorder::serialize(const fc::ParamStore& params,
   h.seed = seed;
 
   using namespace fw::trace;
-  std::vector<std::uint8_t> out(kHeaderBytes + changed.size() * kParamBytes + mission.size() * kMissionBytes);
+  std::vector<std::uint8_t> out(kHeaderBytes + changed.size() * kParamBytes +
+                                mission.size() * kMissionBytes);
   std::uint8_t* p = out.data();
   encode_header(h, std::span<std::uint8_t, kHeaderBytes>(p, kHeaderBytes));
   p += kHeaderBytes;

@@ -18,14 +18,16 @@ class TraceRecorder final : public sitl::Autopilot {
  public:
   explicit TraceRecorder(sitl::Autopilot& inner) : inner_(inner) {}
 
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override;
   sitl::AutopilotStatus status() const override { return inner_.status(); }
 
   std::size_t record_count() const { return records_.size() / fw::trace::kRecordBytes; }
 
   /// The whole trace: header, every parameter of `params` that differs from its default, the
   /// mission, the records. Throws std::invalid_argument naming what does not fit the format.
-  std::vector<std::uint8_t> serialize(const fc::ParamStore& params, std::span<const fc::MissionItem> mission,
+  std::vector<std::uint8_t> serialize(const fc::ParamStore& params,
+                                      std::span<const fc::MissionItem> mission,
                                       std::uint64_t seed) const;
 
  private:

@@ -9,7 +9,8 @@ namespace {
 
 class CountingAutopilot final : public sim::sitl::Autopilot {
  public:
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState&, const hal::RcFrame&) override {
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState&,
+                            const hal::RcFrame&) override {
     ++ticks;
     fc::ActuatorCommands c{};
     c.value[0] = static_cast<float>(now_us) * 1e-6F;
@@ -37,24 +38,27 @@ TEST(TraceRecorder, PassesThroughAndSerializesChangedParamsMissionAndRecords) {
 
   fc::ParamStore params{fw::kParamTable};
   ASSERT_EQ(params.set("FW_RCAC_EN", 1.0F), fc::ParamError::None);
-  const std::array<fc::MissionItem, 2> mission{{{fc::MissionCommand::Takeoff, 250.0F, 0.0F, 40.0F},
-                                                {fc::MissionCommand::Waypoint, 550.0F, 0.0F, 40.0F}}};
+  const std::array<fc::MissionItem, 2> mission{
+      {{fc::MissionCommand::Takeoff, 250.0F, 0.0F, 40.0F},
+       {fc::MissionCommand::Waypoint, 550.0F, 0.0F, 40.0F}}};
   const std::vector<std::uint8_t> bytes = rec.serialize(params, mission, 42);
   using namespace fw::trace;
   ASSERT_EQ(bytes.size(), kHeaderBytes + 1 * kParamBytes + 2 * kMissionBytes + 3 * kRecordBytes);
   Header h;
-  ASSERT_EQ(decode_header(std::span<const std::uint8_t, kHeaderBytes>(bytes.data(), kHeaderBytes), h),
-            DecodeError::None);
+  ASSERT_EQ(
+      decode_header(std::span<const std::uint8_t, kHeaderBytes>(bytes.data(), kHeaderBytes), h),
+      DecodeError::None);
   EXPECT_EQ(h.param_count, 1);  // only the parameter that differs from its default
   EXPECT_EQ(h.mission_count, 2);
   EXPECT_EQ(h.record_count, 3U);
   EXPECT_EQ(h.seed, 42U);
-  const Param p = decode_param(std::span<const std::uint8_t, kParamBytes>(bytes.data() + kHeaderBytes, kParamBytes));
+  const Param p = decode_param(
+      std::span<const std::uint8_t, kParamBytes>(bytes.data() + kHeaderBytes, kParamBytes));
   EXPECT_EQ(p.name_view(), "FW_RCAC_EN");
   EXPECT_EQ(p.value, 1.0F);
   const std::size_t first = kHeaderBytes + kParamBytes + 2 * kMissionBytes;
-  const Record r2 = decode_record(std::span<const std::uint8_t, kRecordBytes>(bytes.data() + first + 2 * kRecordBytes,
-                                                                              kRecordBytes));
+  const Record r2 = decode_record(std::span<const std::uint8_t, kRecordBytes>(
+      bytes.data() + first + 2 * kRecordBytes, kRecordBytes));
   EXPECT_EQ(r2.now_us, 8000U);
   EXPECT_EQ(r2.state.pos_ned.x(), 2.0F);
   EXPECT_EQ(r2.rc.pulse_us[7], 2000);

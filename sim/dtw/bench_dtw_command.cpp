@@ -51,19 +51,23 @@ sim::DtwKernel parse_kernel(const std::string& s) {
   if (s == "portable") return sim::DtwKernel::Portable;
   if (s == "avx2") return sim::DtwKernel::Avx2;
   if (s == "avx512") return sim::DtwKernel::Avx512;
-  throw sim::cli::CommandError{2, "bench-dtw: --kernel '" + s + "' is not one of auto, portable, avx2, avx512"};
+  throw sim::cli::CommandError{
+      2, "bench-dtw: --kernel '" + s + "' is not one of auto, portable, avx2, avx512"};
 }
 
 void run(const BenchOptions& o) {
   sim::DtwOptions base;
   base.kernel = parse_kernel(o.kernel);
   if (!sim::dtw_kernel_available(base.kernel)) {
-    throw sim::cli::CommandError{2, "bench-dtw: --kernel " + o.kernel + " is not supported by this CPU"};
+    throw sim::cli::CommandError{
+        2, "bench-dtw: --kernel " + o.kernel + " is not supported by this CPU"};
   }
-  const sim::DtwKernel used = base.kernel == sim::DtwKernel::Auto ? sim::dtw_best_kernel() : base.kernel;
-  fmt::print("DTW sweep, kernel {}, one thread, double precision, Euclidean cost\n", sim::to_string(used));
-  fmt::print("{:>8} {:<13} {:>7} {:>10} {:>9} {:>11} {:>11} {:>12}\n", "n", "mode", "window", "cells", "wall s",
-             "cells/s", "cells/cpu-s", "DTW (m)");
+  const sim::DtwKernel used =
+      base.kernel == sim::DtwKernel::Auto ? sim::dtw_best_kernel() : base.kernel;
+  fmt::print("DTW sweep, kernel {}, one thread, double precision, Euclidean cost\n",
+             sim::to_string(used));
+  fmt::print("{:>8} {:<13} {:>7} {:>10} {:>9} {:>11} {:>11} {:>12}\n", "n", "mode", "window",
+             "cells", "wall s", "cells/s", "cells/cpu-s", "DTW (m)");
   std::mt19937_64 rng(o.seed);
   bool slow = false;
   for (std::size_t n : o.sizes) {
@@ -93,8 +97,8 @@ void run(const BenchOptions& o) {
       const double rate = cells / s;
       const double cpu_rate = cells / cpu;
       fmt::print("{:>8} {:<13} {:>7} {:>10.4g} {:>9.4f} {:>11.3e} {:>11.3e} {:>12.6g}\n", n, c.mode,
-                 c.window == sim::kNoWindow ? std::string("-") : std::to_string(c.window), cells, s, rate, cpu_rate,
-                 r.distance_m);
+                 c.window == sim::kNoWindow ? std::string("-") : std::to_string(c.window), cells, s,
+                 rate, cpu_rate, r.distance_m);
       // Judged on CPU time: the requirement is per core, and other jobs may share the machine.
       if (o.require_rate > 0.0 && n >= 10000 && c.window == sim::kNoWindow && !c.length &&
           cpu_rate < o.require_rate) {
@@ -103,22 +107,28 @@ void run(const BenchOptions& o) {
     }
   }
   if (slow) {
-    throw sim::cli::CommandError{1, fmt::format("bench-dtw: exact DTW for n >= 10^4 ran below --require-rate {:.3g} "
-                                                "cells per CPU second", o.require_rate)};
+    throw sim::cli::CommandError{
+        1, fmt::format("bench-dtw: exact DTW for n >= 10^4 ran below --require-rate {:.3g} "
+                       "cells per CPU second",
+                       o.require_rate)};
   }
 }
 
 const sim::cli::CommandRegistrar kBenchDtw{sim::cli::Command{
-    "bench-dtw", "Benchmark the DTW sweep (cell updates per second, exact and windowed)", [](CLI::App& sub) {
+    "bench-dtw", "Benchmark the DTW sweep (cell updates per second, exact and windowed)",
+    [](CLI::App& sub) {
       auto o = std::make_shared<BenchOptions>();
-      sub.add_option("--sizes", o->sizes, "Track lengths n (n x n cells each)")->delimiter(',')->capture_default_str();
+      sub.add_option("--sizes", o->sizes, "Track lengths n (n x n cells each)")
+          ->delimiter(',')
+          ->capture_default_str();
       sub.add_option("--window", o->window, "Sakoe-Chiba half-width for the windowed case, samples")
           ->capture_default_str();
       sub.add_option("--seed", o->seed, "Seed of the random-walk tracks")->capture_default_str();
       sub.add_option("--require-rate", o->require_rate,
                      "Fail (status 1) if exact DTW at n >= 10^4 is slower than this many cells/s")
           ->capture_default_str();
-      sub.add_option("--kernel", o->kernel, "auto, portable, avx2 or avx512")->capture_default_str();
+      sub.add_option("--kernel", o->kernel, "auto, portable, avx2 or avx512")
+          ->capture_default_str();
       sub.add_option("--strip-rows", o->strip_rows, "Rows per cache-blocking strip (0 = default)")
           ->capture_default_str();
       sub.callback([o] { run(*o); });

@@ -20,8 +20,8 @@ void check_track(std::span<const Point2> t, const char* name) {
   }
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (!std::isfinite(t[k].x) || !std::isfinite(t[k].y)) {
-      throw std::invalid_argument(std::string("dtw: track ") + name + " point " + std::to_string(k) +
-                                  " is not finite");
+      throw std::invalid_argument(std::string("dtw: track ") + name + " point " +
+                                  std::to_string(k) + " is not finite");
     }
   }
 }
@@ -29,8 +29,9 @@ void check_track(std::span<const Point2> t, const char* name) {
 /// The window as the integer band |i (m-1) - j (n-1)| <= band, or -1 for none.
 std::int64_t band_of(std::size_t window, std::size_t n, std::size_t m) {
   if (window == 0 && n != m) {
-    throw std::invalid_argument("dtw: window 0 needs tracks of equal length (got " + std::to_string(n) +
-                                " and " + std::to_string(m) + "); use a window of at least 1");
+    throw std::invalid_argument("dtw: window 0 needs tracks of equal length (got " +
+                                std::to_string(n) + " and " + std::to_string(m) +
+                                "); use a window of at least 1");
   }
   if (window == kNoWindow || window >= std::max(n, m)) return -1;
   return static_cast<std::int64_t>(window) * static_cast<std::int64_t>(std::max(n, m) - 1);
@@ -47,15 +48,18 @@ double cost(const Point2& p, const Point2& q) {
 bool dtw_kernel_available(DtwKernel k) {
   switch (k) {
     case DtwKernel::Auto:
-    case DtwKernel::Portable: return true;
+    case DtwKernel::Portable:
+      return true;
 #if defined(__x86_64__)
-    case DtwKernel::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    case DtwKernel::Avx2:
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case DtwKernel::Avx512:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
              __builtin_cpu_supports("avx512vl");
 #else
     case DtwKernel::Avx2:
-    case DtwKernel::Avx512: return false;
+    case DtwKernel::Avx512:
+      return false;
 #endif
   }
   return false;
@@ -69,10 +73,14 @@ DtwKernel dtw_best_kernel() {
 
 std::string_view to_string(DtwKernel k) {
   switch (k) {
-    case DtwKernel::Auto: return "auto";
-    case DtwKernel::Portable: return "portable";
-    case DtwKernel::Avx2: return "avx2";
-    case DtwKernel::Avx512: return "avx512";
+    case DtwKernel::Auto:
+      return "auto";
+    case DtwKernel::Portable:
+      return "portable";
+    case DtwKernel::Avx2:
+      return "avx2";
+    case DtwKernel::Avx512:
+      return "avx512";
   }
   return "unknown";
 }
@@ -85,7 +93,8 @@ DtwResult dtw(std::span<const Point2> a, std::span<const Point2> b, const DtwOpt
   const std::int64_t band = band_of(options.window, n, m);
   DtwKernel kernel = options.kernel == DtwKernel::Auto ? dtw_best_kernel() : options.kernel;
   if (!dtw_kernel_available(kernel)) {
-    throw std::invalid_argument("dtw: kernel " + std::string(to_string(kernel)) + " is not supported by this CPU");
+    throw std::invalid_argument("dtw: kernel " + std::string(to_string(kernel)) +
+                                " is not supported by this CPU");
   }
 
   DtwResult r;
@@ -116,16 +125,23 @@ DtwResult dtw(std::span<const Point2> a, std::span<const Point2> b, const DtwOpt
   s.n = static_cast<std::int64_t>(n);
   s.m = static_cast<std::int64_t>(m);
   s.band = band;
-  // A window keeps each diagonal short and in cache by itself; strips would only add empty diagonals.
+  // A window keeps each diagonal short and in cache by itself; strips would only add empty
+  // diagonals.
   if (band >= 0) s.strip_rows = s.n;
   if (options.strip_rows > 0) s.strip_rows = static_cast<std::int64_t>(options.strip_rows);
   std::vector<double> work(detail::dtw_sweep_work_size(s));
 
   detail::DtwSweepResult sr;
   switch (kernel) {
-    case DtwKernel::Avx512: sr = detail::dtw_sweep_avx512(s, options.path_length, work.data()); break;
-    case DtwKernel::Avx2: sr = detail::dtw_sweep_avx2(s, options.path_length, work.data()); break;
-    default: sr = detail::dtw_sweep_portable(s, options.path_length, work.data()); break;
+    case DtwKernel::Avx512:
+      sr = detail::dtw_sweep_avx512(s, options.path_length, work.data());
+      break;
+    case DtwKernel::Avx2:
+      sr = detail::dtw_sweep_avx2(s, options.path_length, work.data());
+      break;
+    default:
+      sr = detail::dtw_sweep_portable(s, options.path_length, work.data());
+      break;
   }
   r.distance_m = sr.distance;
   r.path_length = options.path_length ? static_cast<std::size_t>(sr.path_length) : 0;
@@ -150,7 +166,8 @@ DtwPathResult dtw_path(std::span<const Point2> a, std::span<const Point2> b, std
       const std::int64_t c = i * (m - 1);
       const std::int64_t lo_num = c - band;  // j >= (c - band)/(n-1)
       const std::int64_t hi_num = c + band;
-      lo = std::max<std::int64_t>(lo, lo_num >= 0 ? (lo_num + n - 2) / (n - 1) : -((-lo_num) / (n - 1)));
+      lo = std::max<std::int64_t>(
+          lo, lo_num >= 0 ? (lo_num + n - 2) / (n - 1) : -((-lo_num) / (n - 1)));
       hi = std::min<std::int64_t>(hi, hi_num / (n - 1));
     }
     jlo[static_cast<std::size_t>(i)] = lo;
@@ -206,8 +223,8 @@ DtwPathResult dtw_path(std::span<const Point2> a, std::span<const Point2> b, std
   while (true) {
     out.path.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
     if (i == 0 && j == 0) break;
-    const std::uint8_t f =
-        from[row_start[static_cast<std::size_t>(i)] + static_cast<std::size_t>(j - jlo[static_cast<std::size_t>(i)])];
+    const std::uint8_t f = from[row_start[static_cast<std::size_t>(i)] +
+                                static_cast<std::size_t>(j - jlo[static_cast<std::size_t>(i)])];
     if (f == 0) {
       --i;
       --j;

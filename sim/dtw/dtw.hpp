@@ -24,19 +24,22 @@ namespace sim {
 /// No window: exact DTW.
 inline constexpr std::size_t kNoWindow = std::numeric_limits<std::size_t>::max();
 
-/// Which sweep implementation runs (all give bit-identical results; Auto picks the fastest the CPU has).
+/// Which sweep implementation runs (all give bit-identical results; Auto picks the fastest the CPU
+/// has).
 enum class DtwKernel : std::uint8_t { Auto, Portable, Avx2, Avx512 };
 
 struct DtwOptions {
   std::size_t window = kNoWindow;  ///< Sakoe-Chiba half-width, samples
   bool path_length = true;         ///< also find |pi| (costs ~30%); needed for mean_deviation_m
   DtwKernel kernel = DtwKernel::Auto;
-  std::size_t strip_rows = 0;      ///< cache blocking of the sweep, rows; 0 = default. Never changes results.
+  std::size_t strip_rows =
+      0;  ///< cache blocking of the sweep, rows; 0 = default. Never changes results.
 };
 
 struct DtwResult {
-  double distance_m = 0.0;       ///< sum of matched distances along the optimal path, m
-  std::size_t path_length = 0;   ///< cells on the optimal path, max(n, m) .. n + m - 1 (0 if not asked)
+  double distance_m = 0.0;  ///< sum of matched distances along the optimal path, m
+  std::size_t path_length =
+      0;  ///< cells on the optimal path, max(n, m) .. n + m - 1 (0 if not asked)
   /// DTW / |pi|: the mean matched deviation, m (NaN if the path length was not asked for).
   double mean_deviation_m() const {
     return path_length > 0 ? distance_m / static_cast<double>(path_length)
@@ -63,7 +66,8 @@ DtwResult dtw(std::span<const Point2> a, std::span<const Point2> b, const DtwOpt
 
 /// DTW and its warping path. Memory: one byte per cell inside the window (n m for exact DTW).
 /// Ties prefer the diagonal step, then (i-1, j), then (i, j-1), as dtw() does for path_length.
-DtwPathResult dtw_path(std::span<const Point2> a, std::span<const Point2> b, std::size_t window = kNoWindow);
+DtwPathResult dtw_path(std::span<const Point2> a, std::span<const Point2> b,
+                       std::size_t window = kNoWindow);
 
 bool dtw_kernel_available(DtwKernel k);
 /// The kernel Auto resolves to on this CPU.

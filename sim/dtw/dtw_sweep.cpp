@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The DTW recurrence swept by anti-diagonals d = i + j. Every cell of a diagonal depends only on the
-// two previous diagonals, so the serial min+add chain of a row-by-row loop disappears and the cost
-// sqrt((ax-bx)^2 + (ay-by)^2) of a whole diagonal runs in SIMD lanes (double throughout: correctly
-// rounded sqrt, no FMA contraction, so every kernel gives the textbook's values bit for bit).
-// Buffers are indexed by i with one guard cell on each side. The cells [lo, hi] of a diagonal inside
-// the matrix and the window each grow by 0 or 1 per diagonal, which is what makes two guard writes
-// per diagonal sufficient.
-// This file is built with -O3 -fno-math-errno -ffp-contract=off (see CMakeLists.txt).
+// The DTW recurrence swept by anti-diagonals d = i + j. Every cell of a diagonal depends only on
+// the two previous diagonals, so the serial min+add chain of a row-by-row loop disappears and the
+// cost sqrt((ax-bx)^2 + (ay-by)^2) of a whole diagonal runs in SIMD lanes (double throughout:
+// correctly rounded sqrt, no FMA contraction, so every kernel gives the textbook's values bit for
+// bit). Buffers are indexed by i with one guard cell on each side. The cells [lo, hi] of a diagonal
+// inside the matrix and the window each grow by 0 or 1 per diagonal, which is what makes two guard
+// writes per diagonal sufficient. This file is built with -O3 -fno-math-errno -ffp-contract=off
+// (see CMakeLists.txt).
 #include "sim/dtw/dtw_sweep.hpp"
 
 #include <algorithm>
@@ -20,32 +20,33 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t floor_div(std::int64_t a, std::int64_t b) {  // b > 0
   return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
-constexpr std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+constexpr std::int64_t ceil_div(std::int64_t a, std::int64_t b) {
+  return -floor_div(-a, b);
+}
 
 /// One diagonal, distance only. p1 = diagonal d-1, p2 = diagonal d-2, all offset to cell lo.
-[[gnu::always_inline]] inline void diagonal(std::int64_t count, double* __restrict out,
-                                            const double* __restrict p1, const double* __restrict p2,
-                                            const double* __restrict ax, const double* __restrict ay,
-                                            const double* __restrict bx, const double* __restrict by) {
+[[gnu::always_inline]] inline void diagonal(
+    std::int64_t count, double* __restrict out, const double* __restrict p1,
+    const double* __restrict p2, const double* __restrict ax, const double* __restrict ay,
+    const double* __restrict bx, const double* __restrict by) {
   for (std::int64_t k = 0; k < count; ++k) {
     const double dx = ax[k] - bx[k];
     const double dy = ay[k] - by[k];
     const double cost = __builtin_sqrt(dx * dx + dy * dy);
-    double best = p2[k - 1];                        // D(i-1, j-1)
-    best = p1[k - 1] < best ? p1[k - 1] : best;     // D(i-1, j)
-    best = p1[k] < best ? p1[k] : best;             // D(i, j-1)
+    double best = p2[k - 1];                     // D(i-1, j-1)
+    best = p1[k - 1] < best ? p1[k - 1] : best;  // D(i-1, j)
+    best = p1[k] < best ? p1[k] : best;          // D(i, j-1)
     out[k] = cost + best;
   }
 }
 
 /// One diagonal with path lengths: the same choice (ties to diagonal, then up, then left), and the
 /// chosen predecessor's length + 1.
-[[gnu::always_inline]] inline void diagonal_len(std::int64_t count, double* __restrict out,
-                                                double* __restrict lout, const double* __restrict p1,
-                                                const double* __restrict p2, const double* __restrict l1,
-                                                const double* __restrict l2, const double* __restrict ax,
-                                                const double* __restrict ay, const double* __restrict bx,
-                                                const double* __restrict by) {
+[[gnu::always_inline]] inline void diagonal_len(
+    std::int64_t count, double* __restrict out, double* __restrict lout,
+    const double* __restrict p1, const double* __restrict p2, const double* __restrict l1,
+    const double* __restrict l2, const double* __restrict ax, const double* __restrict ay,
+    const double* __restrict bx, const double* __restrict by) {
   for (std::int64_t k = 0; k < count; ++k) {
     const double dx = ax[k] - bx[k];
     const double dy = ay[k] - by[k];
@@ -66,8 +67,8 @@ constexpr std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_
 template <bool kLength>
 [[gnu::always_inline]] inline DtwSweepResult sweep(const DtwSweep& s, double* work) {
   // Rows go in strips of h; inside a strip, by anti-diagonals. The strip's buffers (its diagonals
-  // and its rows of a) stay in L1/L2 however long the tracks are; `top` carries the strip's last row
-  // D(r0 + h - 1, j) to the next strip, and feeds the guard cell -1 of each diagonal, which is
+  // and its rows of a) stay in L1/L2 however long the tracks are; `top` carries the strip's last
+  // row D(r0 + h - 1, j) to the next strip, and feeds the guard cell -1 of each diagonal, which is
   // the row above the strip: at diagonal e, index -1 is cell (r0 - 1, e + 1).
   const std::int64_t n = s.n;
   const std::int64_t m = s.m;
@@ -75,10 +76,10 @@ template <bool kLength>
   const std::int64_t stride = strip + 2;
   double* diag[3] = {work + 1, work + stride + 1, work + 2 * stride + 1};  // e-2, e-1, e
   double* lens[3] = {work + 3 * stride + 1, work + 4 * stride + 1, work + 5 * stride + 1};
-  double* top = work + 6 * stride + 1;           // index -1 .. m-1
-  double* top_len = top + (m + 1);               // index -1 .. m-1
+  double* top = work + 6 * stride + 1;  // index -1 .. m-1
+  double* top_len = top + (m + 1);      // index -1 .. m-1
   std::fill(top - 1, top + m, kInf);
-  top[-1] = 0.0;                                 // D(-1, -1)
+  top[-1] = 0.0;  // D(-1, -1)
   if constexpr (kLength) std::fill(top_len - 1, top_len + m, 0.0);
   auto top_at = [&](std::int64_t j) { return j < m ? top[j] : kInf; };
   auto top_len_at = [&](std::int64_t j) { return j < m ? top_len[j] : 0.0; };
@@ -115,8 +116,8 @@ template <bool kLength>
         const double* ax = s.ax + r0 + lo;
         const double* ay = s.ay + r0 + lo;
         if constexpr (kLength) {
-          diagonal_len(count, out + lo, lout + lo, diag[1] + lo, diag[0] + lo, lens[1] + lo, lens[0] + lo, ax, ay,
-                       s.rbx + rb0, s.rby + rb0);
+          diagonal_len(count, out + lo, lout + lo, diag[1] + lo, diag[0] + lo, lens[1] + lo,
+                       lens[0] + lo, ax, ay, s.rbx + rb0, s.rby + rb0);
         } else {
           diagonal(count, out + lo, diag[1] + lo, diag[0] + lo, ax, ay, s.rbx + rb0, s.rby + rb0);
         }
@@ -163,8 +164,8 @@ DtwSweepResult dtw_sweep_portable(const DtwSweep& s, bool with_length, double* w
 }
 
 #if defined(__x86_64__)
-__attribute__((target("avx2,fma"))) DtwSweepResult dtw_sweep_avx2(const DtwSweep& s, bool with_length,
-                                                                   double* work) {
+__attribute__((target("avx2,fma"))) DtwSweepResult dtw_sweep_avx2(const DtwSweep& s,
+                                                                  bool with_length, double* work) {
   return with_length ? sweep<true>(s, work) : sweep<false>(s, work);
 }
 
@@ -174,8 +175,9 @@ __attribute__((target("avx2,fma"))) DtwSweepResult dtw_sweep_avx2(const DtwSweep
 #else
 #define FC_DTW_AVX512_TARGET "avx512f,avx512dq,avx512vl,prefer-vector-width=512"
 #endif
-__attribute__((target(FC_DTW_AVX512_TARGET))) DtwSweepResult dtw_sweep_avx512(
-    const DtwSweep& s, bool with_length, double* work) {
+__attribute__((target(FC_DTW_AVX512_TARGET))) DtwSweepResult dtw_sweep_avx512(const DtwSweep& s,
+                                                                              bool with_length,
+                                                                              double* work) {
   return with_length ? sweep<true>(s, work) : sweep<false>(s, work);
 }
 #else

@@ -27,7 +27,8 @@ bool allowed(long i, long j, long n, long m, std::size_t w) {
   return std::labs(i * (m - 1) - j * (n - 1)) <= static_cast<long>(w) * std::max(n - 1, m - 1);
 }
 
-Textbook textbook(const std::vector<Point2>& a, const std::vector<Point2>& b, std::size_t w = sim::kNoWindow) {
+Textbook textbook(const std::vector<Point2>& a, const std::vector<Point2>& b,
+                  std::size_t w = sim::kNoWindow) {
   const long n = static_cast<long>(a.size());
   const long m = static_cast<long>(b.size());
   std::vector<std::vector<double>> D(n + 1, std::vector<double>(m + 1, kInf));
@@ -98,7 +99,8 @@ TEST(Dtw, EqualsTextbookForRandomSeriesLengthsWindowsAndKernels) {
   struct Case {
     std::size_t n, m;
   };
-  const Case cases[] = {{1, 1}, {1, 7}, {7, 1}, {2, 3}, {17, 17}, {64, 65}, {100, 73}, {73, 100}, {257, 300}, {600, 600}};
+  const Case cases[] = {{1, 1},   {1, 7},    {7, 1},    {2, 3},     {17, 17},
+                        {64, 65}, {100, 73}, {73, 100}, {257, 300}, {600, 600}};
   const std::size_t windows[] = {0, 1, 2, 5, 17, 60, sim::kNoWindow};
   int compared = 0;
   for (const auto& c : cases) {
@@ -126,7 +128,8 @@ TEST(Dtw, EqualsTextbookForRandomSeriesLengthsWindowsAndKernels) {
         }
       }
       const auto p = sim::dtw_path(a, b, w);
-      EXPECT_NEAR(p.result.distance_m, want.distance, 1e-9 * want.distance) << c.n << "x" << c.m << " w " << w;
+      EXPECT_NEAR(p.result.distance_m, want.distance, 1e-9 * want.distance)
+          << c.n << "x" << c.m << " w " << w;
       EXPECT_EQ(p.result.path_length, want.path_length);
     }
   }
@@ -138,8 +141,14 @@ TEST(Dtw, StripBoundariesDoNotChangeTheResult) {
   struct Case {
     std::size_t n, m, w;
   };
-  const Case cases[] = {{1, 5, sim::kNoWindow}, {5, 1, sim::kNoWindow}, {9, 9, 0}, {9, 9, 2}, {33, 20, 3},
-                        {20, 33, 3}, {50, 61, sim::kNoWindow}, {64, 64, 5}};
+  const Case cases[] = {{1, 5, sim::kNoWindow},
+                        {5, 1, sim::kNoWindow},
+                        {9, 9, 0},
+                        {9, 9, 2},
+                        {33, 20, 3},
+                        {20, 33, 3},
+                        {50, 61, sim::kNoWindow},
+                        {64, 64, 5}};
   for (const auto& c : cases) {
     const auto a = random_track(c.n, rng);
     const auto b = random_track(c.m, rng);
@@ -168,7 +177,8 @@ TEST(Dtw, KernelsAgreeOnLongTrack) {
     sim::DtwOptions o;
     o.kernel = k;
     o.window = 300;
-    EXPECT_NEAR(sim::dtw(a, b, o).distance_m, want.distance, 1e-9 * want.distance) << sim::to_string(k);
+    EXPECT_NEAR(sim::dtw(a, b, o).distance_m, want.distance, 1e-9 * want.distance)
+        << sim::to_string(k);
   }
 }
 
@@ -196,13 +206,17 @@ TEST(Dtw, WindowSemantics) {
   EXPECT_EQ(sim::dtw(a, b, o).distance_m, sim::dtw(a, b).distance_m);
   // The path of a windowed DTW stays inside the band |i - j| <= w.
   const auto p = sim::dtw_path(a, b, 3);
-  for (const auto& s : p.path) EXPECT_LE(std::abs(static_cast<int>(s.i) - static_cast<int>(s.j)), 3);
+  for (const auto& s : p.path)
+    EXPECT_LE(std::abs(static_cast<int>(s.i) - static_cast<int>(s.j)), 3);
 }
 
 TEST(Dtw, PathIsValid) {
   std::mt19937_64 rng(9);
   for (auto [n, m, w] : {std::tuple<std::size_t, std::size_t, std::size_t>{50, 80, sim::kNoWindow},
-                         {80, 50, 6}, {120, 120, 10}, {1, 9, sim::kNoWindow}, {9, 1, sim::kNoWindow}}) {
+                         {80, 50, 6},
+                         {120, 120, 10},
+                         {1, 9, sim::kNoWindow},
+                         {9, 1, sim::kNoWindow}}) {
     const auto a = random_track(n, rng);
     const auto b = random_track(m, rng);
     const auto p = sim::dtw_path(a, b, w);
@@ -245,7 +259,8 @@ TEST(Dtw, BadInputIsNamed) {
   EXPECT_EQ(message([&] { sim::dtw(one, bad); }), "dtw: track b point 1 is not finite");
   sim::DtwOptions o;
   o.window = 0;
-  EXPECT_NE(message([&] { sim::dtw(one, two, o); }).find("window 0 needs tracks of equal length"), std::string::npos);
+  EXPECT_NE(message([&] { sim::dtw(one, two, o); }).find("window 0 needs tracks of equal length"),
+            std::string::npos);
   EXPECT_NE(message([&] { sim::dtw_path(one, two, 0); }).find("window 0"), std::string::npos);
 }
 

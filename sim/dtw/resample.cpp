@@ -20,7 +20,8 @@ std::vector<Point2> resample_by_arc_length(std::span<const Point2> polyline, std
   if (count == 0) throw std::invalid_argument("resample: point count is 0");
   for (std::size_t k = 0; k < polyline.size(); ++k) {
     if (!std::isfinite(polyline[k].x) || !std::isfinite(polyline[k].y)) {
-      throw std::invalid_argument("resample: polyline vertex " + std::to_string(k) + " is not finite");
+      throw std::invalid_argument("resample: polyline vertex " + std::to_string(k) +
+                                  " is not finite");
     }
   }
   std::vector<Point2> out;
@@ -40,11 +41,13 @@ std::vector<Point2> resample_by_arc_length(std::span<const Point2> polyline, std
     while (seg + 1 < polyline.size() && s > seg_start + seg_len) {
       seg_start += seg_len;
       ++seg;
-      seg_len = std::hypot(polyline[seg].x - polyline[seg - 1].x, polyline[seg].y - polyline[seg - 1].y);
+      seg_len =
+          std::hypot(polyline[seg].x - polyline[seg - 1].x, polyline[seg].y - polyline[seg - 1].y);
     }
     const Point2& p = polyline[seg - 1];
     const Point2& q = polyline[seg];
-    const double t = seg_len > 0.0 ? std::fmin(1.0, std::fmax(0.0, (s - seg_start) / seg_len)) : 0.0;
+    const double t =
+        seg_len > 0.0 ? std::fmin(1.0, std::fmax(0.0, (s - seg_start) / seg_len)) : 0.0;
     out.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
   }
   out.push_back(polyline.back());  // exactly the end, whatever the rounding of the sums

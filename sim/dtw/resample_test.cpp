@@ -27,7 +27,8 @@ TEST(Resample, LShapeAtEqualArcLength) {
   // 20 m in 4 gaps of 5 m; the corner is a sample.
   expect_points(sim::resample_by_arc_length(poly, 5), {{0, 0}, {5, 0}, {10, 0}, {10, 5}, {10, 10}});
   // 3 gaps of 20/3 m: the second sample is 10/3 m past the corner.
-  expect_points(sim::resample_by_arc_length(poly, 4), {{0, 0}, {20.0 / 3.0, 0}, {10, 10.0 / 3.0}, {10, 10}});
+  expect_points(sim::resample_by_arc_length(poly, 4),
+                {{0, 0}, {20.0 / 3.0, 0}, {10, 10.0 / 3.0}, {10, 10}});
 }
 
 TEST(Resample, IrregularVerticesOnALineBecomeEvenlySpaced) {
@@ -38,11 +39,14 @@ TEST(Resample, IrregularVerticesOnALineBecomeEvenlySpaced) {
 }
 
 TEST(Resample, DegenerateInputs) {
-  expect_points(sim::resample_by_arc_length(std::vector<Point2>{{3, 4}}, 3), {{3, 4}, {3, 4}, {3, 4}});
-  expect_points(sim::resample_by_arc_length(std::vector<Point2>{{3, 4}, {3, 4}}, 2), {{3, 4}, {3, 4}});
+  expect_points(sim::resample_by_arc_length(std::vector<Point2>{{3, 4}}, 3),
+                {{3, 4}, {3, 4}, {3, 4}});
+  expect_points(sim::resample_by_arc_length(std::vector<Point2>{{3, 4}, {3, 4}}, 2),
+                {{3, 4}, {3, 4}});
   expect_points(sim::resample_by_arc_length(std::vector<Point2>{{1, 1}, {5, 5}}, 1), {{1, 1}});
   // Down-sampling keeps both ends.
-  const auto r = sim::resample_by_arc_length(std::vector<Point2>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, 2);
+  const auto r =
+      sim::resample_by_arc_length(std::vector<Point2>{{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}, 2);
   expect_points(r, {{0, 0}, {4, 0}});
 }
 
@@ -57,7 +61,8 @@ TEST(Resample, BadInputIsNamed) {
   };
   EXPECT_EQ(message({}, 3), "resample: polyline is empty");
   EXPECT_EQ(message({{0, 0}}, 0), "resample: point count is 0");
-  EXPECT_EQ(message({{0, 0}, {1, 0}, {std::numeric_limits<double>::infinity(), 0}}, 3), "resample: polyline vertex 2 is not finite");
+  EXPECT_EQ(message({{0, 0}, {1, 0}, {std::numeric_limits<double>::infinity(), 0}}, 3),
+            "resample: polyline vertex 2 is not finite");
 }
 
 }  // namespace

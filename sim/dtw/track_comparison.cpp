@@ -19,13 +19,15 @@ std::vector<Point2> mission_polyline(std::span<const fc::MissionItem> items) {
   return path;
 }
 
-DtwResult compare_track_to_plan(std::span<const Point2> track, std::span<const Point2> plan_polyline,
-                                const DtwOptions& options) {
-  const std::vector<Point2> plan = resample_by_arc_length(plan_polyline, track.empty() ? 1 : track.size());
+DtwResult compare_track_to_plan(std::span<const Point2> track,
+                                std::span<const Point2> plan_polyline, const DtwOptions& options) {
+  const std::vector<Point2> plan =
+      resample_by_arc_length(plan_polyline, track.empty() ? 1 : track.size());
   return dtw(track, plan, options);
 }
 
-std::vector<TrackPair> self_similarity(std::span<const std::vector<Point2>> tracks, const DtwOptions& options) {
+std::vector<TrackPair> self_similarity(std::span<const std::vector<Point2>> tracks,
+                                       const DtwOptions& options) {
   std::vector<TrackPair> pairs;
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks.size(); ++j) {

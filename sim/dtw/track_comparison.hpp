@@ -14,9 +14,10 @@ namespace sim {
 /// (RETURN_TO_LAUNCH goes back to home, and ends the path as PX4 ends the mission there).
 std::vector<Point2> mission_polyline(std::span<const fc::MissionItem> items);
 
-/// Flown track against its plan, the paper's way: the plan polyline is resampled by arc length to as
-/// many points as the track has, then DTW (options.window etc.) with Euclidean cost in metres.
-DtwResult compare_track_to_plan(std::span<const Point2> track, std::span<const Point2> plan_polyline,
+/// Flown track against its plan, the paper's way: the plan polyline is resampled by arc length to
+/// as many points as the track has, then DTW (options.window etc.) with Euclidean cost in metres.
+DtwResult compare_track_to_plan(std::span<const Point2> track,
+                                std::span<const Point2> plan_polyline,
                                 const DtwOptions& options = {});
 
 /// One pair of the self-similarity baseline.

@@ -16,7 +16,8 @@ struct ControllerSpec {
 };
 
 /// "pid" (PX4 v1.10 PID, FW_RCAC_EN = 0) or "rcac<alpha>" with 0 < alpha <= 1 (FW_RCAC_EN = 1 and
-/// each rate channel's FW_RCAC_{PR,RR,YR}_ALF = alpha), e.g. "rcac0.5", "rcac1". Empty for any other name.
+/// each rate channel's FW_RCAC_{PR,RR,YR}_ALF = alpha), e.g. "rcac0.5", "rcac1". Empty for any
+/// other name.
 std::optional<ControllerSpec> controller_by_name(std::string_view name);
 
 /// The paper's three: PX4 PID, RCAC alpha = 0.5, RCAC alpha = 1.

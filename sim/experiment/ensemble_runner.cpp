@@ -28,8 +28,10 @@ namespace {
 /// The worker: one flight, then _exit (never return into the parent's stack or run its atexit).
 /// It dies with its parent (a killed run leaves no workers racing the next one).
 [[noreturn]] void worker(const ExperimentDesign& design, const FlightSpec& f,
-                         const ExperimentPlan& plan, const std::filesystem::path& dir, pid_t parent) {
-  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(4);  // parent already gone
+                         const ExperimentPlan& plan, const std::filesystem::path& dir,
+                         pid_t parent) {
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent)
+    ::_exit(4);  // parent already gone
   int status = 0;
   try {
     fly_flight(design, f, plan, dir);
@@ -73,10 +75,12 @@ bool transient_fault(const FlightResult& r) {
 
 /// Removes temporaries a killed run left in `dir`: NAME.tmp<pid> of a process that no longer
 /// exists, and the ULog temporaries of the flights about to be flown (no one else flies them).
-void remove_stale_temporaries(const std::filesystem::path& dir, const std::deque<FlightSpec>& pending,
+void remove_stale_temporaries(const std::filesystem::path& dir,
+                              const std::deque<FlightSpec>& pending,
                               const ExperimentDesign& design) {
   std::error_code ec;
-  for (const FlightSpec& f : pending) std::filesystem::remove(dir / (flight_id(design, f) + ".ulg.tmp"), ec);
+  for (const FlightSpec& f : pending)
+    std::filesystem::remove(dir / (flight_id(design, f) + ".ulg.tmp"), ec);
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
     const std::size_t at = name.rfind(".tmp");
@@ -103,12 +107,15 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
     std::optional<std::string> bad;
     if (r) {
       bad = integrity_problem(flights_dir, id, design_fnv);
-      if (!bad && (r->id != id || r->seed != f.seed || r->condition != design.conditions[f.condition].name)) bad = "the result names another flight";
+      if (!bad &&
+          (r->id != id || r->seed != f.seed || r->condition != design.conditions[f.condition].name))
+        bad = "the result names another flight";
     }
     if (r && !bad && !transient_fault(*r)) {
       ++c.resumed;
     } else {
-      if (r && bad && progress) fmt::print(stderr, "resume: flight {}: {}; flying it again\n", id, *bad);
+      if (r && bad && progress)
+        fmt::print(stderr, "resume: flight {}: {}; flying it again\n", id, *bad);
       pending.push_back(f);
     }
   }

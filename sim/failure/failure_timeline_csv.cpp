@@ -4,9 +4,9 @@
 #include <fmt/core.h>
 
 #include <charconv>
-#include <sstream>
 #include <istream>
 #include <ostream>
+#include <sstream>
 
 #include "sim/failure/failure_input_error.hpp"
 #include "sim/io/input_file.hpp"

@@ -5,8 +5,8 @@
 #include <fmt/core.h>
 
 #include <cstdio>
-#include <span>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,21 +41,24 @@ struct HilOptions {
   std::string capture_received;
 };
 
-std::vector<hal::host::ScriptedRcInput::Window> parse_windows(const std::vector<std::string>& specs) {
+std::vector<hal::host::ScriptedRcInput::Window> parse_windows(
+    const std::vector<std::string>& specs) {
   std::vector<hal::host::ScriptedRcInput::Window> out;
   for (const std::string& s : specs) {
     double on = 0.0;
     double off = 0.0;
     char extra = 0;
     if (std::sscanf(s.c_str(), "%lf:%lf%c", &on, &off, &extra) != 2 || !(on >= 0.0 && off > on)) {
-      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': expected ON_S:OFF_S with 0 <= ON_S < OFF_S"};
+      throw sim::cli::CommandError{
+          2, "--failure-switch '" + s + "': expected ON_S:OFF_S with 0 <= ON_S < OFF_S"};
     }
     out.push_back({static_cast<std::uint64_t>(on * 1e6), static_cast<std::uint64_t>(off * 1e6)});
   }
   return out;
 }
 
-void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes, const char* option) {
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes,
+                 const char* option) {
   try {
     sim::io::write_file(path, std::span<const std::uint8_t>(bytes));
   } catch (const sim::io::OutputError& e) {
@@ -65,17 +68,22 @@ void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes
 
 void print_flight(const char* what, const sim::hil::RecordedFlight& f) {
   const auto& s = f.summary;
-  fmt::print("{}: end {}, {:.2f} s, {:.1f} m flown, max alt {:.1f} m, mission item {} of {}{}, {} failure events\n",
-             what, sim::sitl::to_string(s.end), s.duration_s, s.distance_m, s.max_alt_m, s.mission_index,
-             fw::kHilMission.size(), s.mission_finished ? " (finished)" : "", f.failures.size());
+  fmt::print(
+      "{}: end {}, {:.2f} s, {:.1f} m flown, max alt {:.1f} m, mission item {} of {}{}, {} failure "
+      "events\n",
+      what, sim::sitl::to_string(s.end), s.duration_s, s.distance_m, s.max_alt_m, s.mission_index,
+      fw::kHilMission.size(), s.mission_finished ? " (finished)" : "", f.failures.size());
   for (const auto& e : f.failures) {
-    fmt::print("  failure t={:.3f} s {}->{} mask=0x{:02x}\n", static_cast<double>(e.time_ms) * 1e-3, e.from, e.to, e.mask);
+    fmt::print("  failure t={:.3f} s {}->{} mask=0x{:02x}\n", static_cast<double>(e.time_ms) * 1e-3,
+               e.from, e.to, e.mask);
   }
 }
 
 void run_hil(const HilOptions& o) {
-  if (o.home.size() != 2 || !(o.home[0] >= -90.0 && o.home[0] <= 90.0) || !(o.home[1] >= -180.0 && o.home[1] <= 180.0)) {
-    throw sim::cli::CommandError{2, "--home: expected LAT LON in degrees within [-90, 90] and [-180, 180]"};
+  if (o.home.size() != 2 || !(o.home[0] >= -90.0 && o.home[0] <= 90.0) ||
+      !(o.home[1] >= -180.0 && o.home[1] <= 180.0)) {
+    throw sim::cli::CommandError{
+        2, "--home: expected LAT LON in degrees within [-90, 90] and [-180, 180]"};
   }
   sim::sitl::Scenario sc;
   sc.seed = o.seed;
@@ -87,7 +95,8 @@ void run_hil(const HilOptions& o) {
   const sim::Airframe airframe = sim::default_airframe();
 
   sim::hil::HilEndpointConfig cfg;
-  cfg.home = {static_cast<std::int32_t>(std::lround(o.home[0] * 1e7)), static_cast<std::int32_t>(std::lround(o.home[1] * 1e7)),
+  cfg.home = {static_cast<std::int32_t>(std::lround(o.home[0] * 1e7)),
+              static_cast<std::int32_t>(std::lround(o.home[1] * 1e7)),
               static_cast<std::int32_t>(std::lround(sc.home_alt_msl_m * 1e3))};
   cfg.reply_timeout_ms = o.reply_timeout_ms;
   cfg.first_reply_timeout_ms = static_cast<int>(o.boot_timeout_s * 1000.0);
@@ -107,11 +116,12 @@ void run_hil(const HilOptions& o) {
       port = sim::hil::SocketPort::open_serial(o.serial, o.baud);
       fmt::print("hil: serial {} at {} baud\n", o.serial, o.baud);
     } else {
-      port = sim::hil::SocketPort::accept_tcp(o.listen, o.port, static_cast<int>(o.accept_timeout_s * 1000.0),
-                                              [&](std::uint16_t bound) {
-                                                fmt::print("hil: listening on {}:{}\n", o.listen, bound);
-                                                std::fflush(stdout);
-                                              });
+      port = sim::hil::SocketPort::accept_tcp(
+          o.listen, o.port, static_cast<int>(o.accept_timeout_s * 1000.0),
+          [&](std::uint16_t bound) {
+            fmt::print("hil: listening on {}:{}\n", o.listen, bound);
+            std::fflush(stdout);
+          });
       fmt::print("hil: firmware connected\n");
     }
   } catch (const sim::hil::LinkError& e) {
@@ -122,7 +132,8 @@ void run_hil(const HilOptions& o) {
   std::vector<std::uint8_t> sent;
   std::vector<std::uint8_t> received;
   sim::hil::HilEndpoint endpoint(port, cfg);
-  endpoint.capture(o.capture_sent.empty() ? nullptr : &sent, o.capture_received.empty() ? nullptr : &received);
+  endpoint.capture(o.capture_sent.empty() ? nullptr : &sent,
+                   o.capture_received.empty() ? nullptr : &received);
   endpoint.set_notice([](const std::string& line) {
     std::fflush(stdout);
     fmt::print(stderr, "{}\n", line);
@@ -146,23 +157,29 @@ void run_hil(const HilOptions& o) {
 
   print_flight("hil", hil);
   const auto& st = hil.link;
-  fmt::print("hil link: {} steps, {} replies, {} timeouts, {} stale, {} duplicate, {} rejected, {} heartbeats, "
-             "{} texts ({} not kept, {} bad failure texts), {} unknown values; "
-             "parser {} frames, {} crc errors, {} garbage bytes\n",
-             st.steps, st.replies, st.timeouts, st.stale_replies, st.duplicate_replies, st.rejected_replies,
-             st.heartbeats, st.statustexts, st.texts_dropped, st.bad_failure_texts, st.ignored_values,
-             endpoint.parser_stats().frames, endpoint.parser_stats().crc_errors, endpoint.parser_stats().garbage_bytes);
+  fmt::print(
+      "hil link: {} steps, {} replies, {} timeouts, {} stale, {} duplicate, {} rejected, {} "
+      "heartbeats, "
+      "{} texts ({} not kept, {} bad failure texts), {} unknown values; "
+      "parser {} frames, {} crc errors, {} garbage bytes\n",
+      st.steps, st.replies, st.timeouts, st.stale_replies, st.duplicate_replies,
+      st.rejected_replies, st.heartbeats, st.statustexts, st.texts_dropped, st.bad_failure_texts,
+      st.ignored_values, endpoint.parser_stats().frames, endpoint.parser_stats().crc_errors,
+      endpoint.parser_stats().garbage_bytes);
   if (st.capture_dropped_bytes > 0) {
-    fmt::print("hil capture: {} bytes beyond the {} byte limit per direction not written\n", st.capture_dropped_bytes,
-               cfg.max_capture_bytes);
+    fmt::print("hil capture: {} bytes beyond the {} byte limit per direction not written\n",
+               st.capture_dropped_bytes, cfg.max_capture_bytes);
   }
   if (!endpoint.perf().empty()) {
     std::string line;
-    for (const auto& [name, value] : endpoint.perf()) line += fmt::format(" {}={:.0f}", name, value);
-    fmt::print("hil firmware perf ({} values, last of each, firmware counter units):{}\n", st.perf_values, line);
+    for (const auto& [name, value] : endpoint.perf())
+      line += fmt::format(" {}={:.0f}", name, value);
+    fmt::print("hil firmware perf ({} values, last of each, firmware counter units):{}\n",
+               st.perf_values, line);
   }
-  if (hil.link_lost) throw sim::cli::CommandError{3, "hil: link lost at step " + std::to_string(st.steps) + ": " +
-                                                         endpoint.loss_text()};
+  if (hil.link_lost)
+    throw sim::cli::CommandError{
+        3, "hil: link lost at step " + std::to_string(st.steps) + ": " + endpoint.loss_text()};
 
   if (o.compare) {
     sim::hil::RecordedFlight ref;
@@ -176,9 +193,13 @@ void run_hil(const HilOptions& o) {
     const sim::hil::FlightComparison c = sim::hil::compare_flights(hil, ref);
     fmt::print("compare: {}\n", c.describe());
     const bool ok = c.timeline_equal && c.max_track_error_m <= o.track_tolerance_m &&
-                    hil.summary.end == ref.summary.end && hil.summary.crashed == ref.summary.crashed;
-    fmt::print("compare: {} (track tolerance {:.2f} m)\n", ok ? "PASS" : "FAIL", o.track_tolerance_m);
-    if (!ok) throw sim::cli::CommandError{4, "hil: the HIL flight differs from the in-process SITL flight"};
+                    hil.summary.end == ref.summary.end &&
+                    hil.summary.crashed == ref.summary.crashed;
+    fmt::print("compare: {} (track tolerance {:.2f} m)\n", ok ? "PASS" : "FAIL",
+               o.track_tolerance_m);
+    if (!ok)
+      throw sim::cli::CommandError{4,
+                                   "hil: the HIL flight differs from the in-process SITL flight"};
   }
 }
 
@@ -187,31 +208,47 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
     [](CLI::App& sub) {
       auto o = std::make_shared<HilOptions>();
       sub.add_option("--listen", o->listen, "address to listen on")->capture_default_str();
-      sub.add_option("--port", o->port, "TCP port (PX4's convention: 4560; 0 = any free)")->capture_default_str();
+      sub.add_option("--port", o->port, "TCP port (PX4's convention: 4560; 0 = any free)")
+          ->capture_default_str();
       sub.add_option("--serial", o->serial, "serial device instead of TCP (e.g. /dev/ttyUSB0)");
       sub.add_option("--baud", o->baud, "serial rate")->capture_default_str();
-      sub.add_option("--accept-timeout", o->accept_timeout_s, "wait this long for the firmware to connect, s")
-          ->capture_default_str()->check(CLI::PositiveNumber);
-      sub.add_option("--reply-timeout", o->reply_timeout_ms, "wait this long for each actuator reply, ms")
-          ->capture_default_str()->check(CLI::Range(1, 3'600'000));
-      sub.add_option("--boot-timeout", o->boot_timeout_s,
-                     "wait this long for the reply to the first state (the firmware may be booting), s; "
-                     "never shorter than --reply-timeout; no reply = link lost")
-          ->capture_default_str()->check(CLI::Range(0.001, 3600.0));
+      sub.add_option("--accept-timeout", o->accept_timeout_s,
+                     "wait this long for the firmware to connect, s")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--reply-timeout", o->reply_timeout_ms,
+                     "wait this long for each actuator reply, ms")
+          ->capture_default_str()
+          ->check(CLI::Range(1, 3'600'000));
+      sub.add_option(
+             "--boot-timeout", o->boot_timeout_s,
+             "wait this long for the reply to the first state (the firmware may be booting), s; "
+             "never shorter than --reply-timeout; no reply = link lost")
+          ->capture_default_str()
+          ->check(CLI::Range(0.001, 3600.0));
       sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
-      sub.add_option("--duration", o->duration_s, "longest flight, s")->capture_default_str()->check(CLI::PositiveNumber);
-      sub.add_option("--failure-switch", o->failure_switch, "RC ch 8 on between ON_S:OFF_S (repeatable)");
+      sub.add_option("--duration", o->duration_s, "longest flight, s")
+          ->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      sub.add_option("--failure-switch", o->failure_switch,
+                     "RC ch 8 on between ON_S:OFF_S (repeatable)");
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--wind", o->wind, "steady wind N E D, m/s")->expected(3);
-      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s")->check(CLI::NonNegativeNumber);
+      sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s")
+          ->check(CLI::NonNegativeNumber);
       sub.add_option("--home", o->home, "home LAT LON, degrees")->expected(2);
       sub.add_option("--log", o->log, "CSV log of the HIL flight (the `fwsim fly` format)");
-      sub.add_flag("--compare", o->compare, "also fly the in-process SITL reference and compare (exit 4 if different)");
-      sub.add_option("--track-tolerance", o->track_tolerance_m, "largest allowed track difference, m")
-          ->capture_default_str()->check(CLI::NonNegativeNumber);
+      sub.add_flag("--compare", o->compare,
+                   "also fly the in-process SITL reference and compare (exit 4 if different)");
+      sub.add_option("--track-tolerance", o->track_tolerance_m,
+                     "largest allowed track difference, m")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
       sub.add_option("--sitl-log", o->sitl_log, "CSV log of the SITL reference (with --compare)");
-      sub.add_option("--capture-sent", o->capture_sent, "write every byte sent to the firmware to this file");
-      sub.add_option("--capture-received", o->capture_received, "write every byte received from the firmware");
+      sub.add_option("--capture-sent", o->capture_sent,
+                     "write every byte sent to the firmware to this file");
+      sub.add_option("--capture-received", o->capture_received,
+                     "write every byte received from the firmware");
       sub.callback([o] { run_hil(*o); });
     }}};
 

@@ -40,7 +40,9 @@ T saturate(double v) {
 }
 
 /// ISA static pressure at `alt_m` MSL, Pa (only when no sensor sample is attached).
-double isa_pressure_pa(double alt_m) { return 101325.0 * std::pow(1.0 - 2.25577e-5 * alt_m, 5.25588); }
+double isa_pressure_pa(double alt_m) {
+  return 101325.0 * std::pow(1.0 - 2.25577e-5 * alt_m, 5.25588);
+}
 
 std::string name_of(const mav::NamedValueFloat& m) {
   return std::string(m.name.data(), std::find(m.name.begin(), m.name.end(), '\0'));
@@ -51,12 +53,14 @@ std::string name_of(const mav::NamedValueFloat& m) {
 bool is_perf_name(const std::string& name) {
   if (!(name.ends_with("_max") || name.ends_with("_avg"))) return false;
   const std::string_view base = std::string_view(name).substr(0, name.size() - 4);
-  return std::find(fw::kPerfShortNames.begin(), fw::kPerfShortNames.end(), base) != fw::kPerfShortNames.end();
+  return std::find(fw::kPerfShortNames.begin(), fw::kPerfShortNames.end(), base) !=
+         fw::kPerfShortNames.end();
 }
 
 }  // namespace
 
-HilEndpoint::HilEndpoint(SocketPort& port, const HilEndpointConfig& config) : port_(port), cfg_(config) {
+HilEndpoint::HilEndpoint(SocketPort& port, const HilEndpointConfig& config)
+    : port_(port), cfg_(config) {
   projection_.set_origin(cfg_.home);
 }
 
@@ -94,8 +98,10 @@ LinkLoss HilEndpoint::loss() const {
 
 std::string HilEndpoint::loss_text() const {
   switch (loss()) {
-    case LinkLoss::None: return "link up";
-    case LinkLoss::Closed: return "the firmware closed the connection (" + port_.close_reason() + ")";
+    case LinkLoss::None:
+      return "link up";
+    case LinkLoss::Closed:
+      return "the firmware closed the connection (" + port_.close_reason() + ")";
     case LinkLoss::NoFirstReply:
       return fmt::format("no answer to the first state within {} ms (is the firmware running HIL?)",
                          std::max(cfg_.first_reply_timeout_ms, cfg_.reply_timeout_ms));
@@ -115,7 +121,8 @@ std::optional<ReportedFailure> parse_failure_text(std::string_view text) {
       out = out * 10U + static_cast<std::uint64_t>(text[n] - '0');
       ++n;
     }
-    const bool ok = n > 0 && !(n > 1 && text[0] == '0') && !(n < text.size() && text[n] >= '0' && text[n] <= '9');
+    const bool ok = n > 0 && !(n > 1 && text[0] == '0') &&
+                    !(n < text.size() && text[n] >= '0' && text[n] <= '9');
     text.remove_prefix(n);
     return ok;
   };
@@ -132,21 +139,23 @@ std::optional<ReportedFailure> parse_failure_text(std::string_view text) {
   std::uint64_t t_ms = 0;
   std::uint64_t from = 0;
   std::uint64_t to = 0;
-  if (!(literal("FAIL t_ms=") && number(t_ms, 15) && literal(" ") && number(from, 2) && literal("->") &&
-        number(to, 2) && literal(" mask=0x") && text.size() == 2)) {
+  if (!(literal("FAIL t_ms=") && number(t_ms, 15) && literal(" ") && number(from, 2) &&
+        literal("->") && number(to, 2) && literal(" mask=0x") && text.size() == 2)) {
     return std::nullopt;
   }
   const int hi = hex(text[0]);
   const int lo = hex(text[1]);
   if (hi < 0 || lo < 0) return std::nullopt;
   const unsigned mask = static_cast<unsigned>(hi * 16 + lo);
-  if (from >= fc::kMaxFailureStates || to >= fc::kMaxFailureStates || mask >= (1U << fc::kActuatorCount)) {
+  if (from >= fc::kMaxFailureStates || to >= fc::kMaxFailureStates ||
+      mask >= (1U << fc::kActuatorCount)) {
     return std::nullopt;
   }
   return ReportedFailure{t_ms, static_cast<unsigned>(from), static_cast<unsigned>(to), mask};
 }
 
-fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) {
+fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleState& state,
+                                       const hal::RcFrame& rc) {
   const Eigen::Vector3d pos = state.pos_ned.cast<double>();
   const Eigen::Vector3d vel = state.vel_ned.cast<double>();
   const double alt_msl = static_cast<double>(cfg_.home.alt_mm) * 1e-3 - pos.z();
@@ -204,7 +213,8 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
     gps.vd = saturate<std::int16_t>(gvel.z() * 100.0);
     double cog_deg = std::atan2(gvel.y(), gvel.x()) * 180.0 / kPi;
     if (cog_deg < 0.0) cog_deg += 360.0;
-    gps.cog = ground_speed > 0.5 ? saturate<std::uint16_t>(std::fmod(cog_deg, 360.0) * 100.0) : 0xFFFF;
+    gps.cog =
+        ground_speed > 0.5 ? saturate<std::uint16_t>(std::fmod(cog_deg, 360.0) * 100.0) : 0xFFFF;
     gps.fix_type = 3;
     gps.satellites_visible = 10;
     send(gps);
@@ -213,7 +223,8 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
   mav::RcChannels rcm;
   rcm.time_boot_ms = static_cast<std::uint32_t>(now_us / 1000U);
   rcm.chan_raw.fill(0xFFFF);  // UINT16_MAX: channel not present
-  rcm.chancount = static_cast<std::uint8_t>(std::min<std::size_t>(rc.channel_count, mav::RcChannels::kChannels));
+  rcm.chancount = static_cast<std::uint8_t>(
+      std::min<std::size_t>(rc.channel_count, mav::RcChannels::kChannels));
   for (std::size_t i = 0; i < rcm.chancount; ++i) rcm.chan_raw[i] = rc.pulse_us[i];
   send(rcm);
 
@@ -244,18 +255,22 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
 
   bool got = false;
   const bool first = stats_.steps == 1;
-  const int timeout = first ? std::max(cfg_.first_reply_timeout_ms, cfg_.reply_timeout_ms) : cfg_.reply_timeout_ms;
-  const std::uint64_t stale_before = stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies;
+  const int timeout =
+      first ? std::max(cfg_.first_reply_timeout_ms, cfg_.reply_timeout_ms) : cfg_.reply_timeout_ms;
+  const std::uint64_t stale_before =
+      stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies;
   if (pump(timeout, now_us, got)) {
     consecutive_timeouts_ = 0;
   } else if (!port_.closed()) {
     ++stats_.timeouts;
     ++consecutive_timeouts_;  // hold the last commands, as a servo would
     if (first) first_reply_missed_ = true;
-    notice(fmt::format("hil: step {} (t={:.3f} s): no actuator reply within {} ms ({} unusable replies meanwhile); "
+    notice(fmt::format("hil: step {} (t={:.3f} s): no actuator reply within {} ms ({} unusable "
+                       "replies meanwhile); "
                        "holding the last commands ({} of {} in a row)",
                        stats_.steps, static_cast<double>(now_us) * 1e-6, timeout,
-                       stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies - stale_before,
+                       stats_.stale_replies + stats_.duplicate_replies + stats_.rejected_replies -
+                           stale_before,
                        consecutive_timeouts_, cfg_.max_consecutive_timeouts),
            timeout_notices_);
   }
@@ -267,7 +282,8 @@ bool HilEndpoint::pump(int timeout_ms, std::uint64_t now_us, bool& got_reply) {
   const auto end = Clock::now() + std::chrono::milliseconds(timeout_ms);
   std::array<std::uint8_t, 512> buf{};
   while (!got_reply && !port_.closed()) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(end - Clock::now()).count();
     if (left <= 0) break;
     if (!port_.wait_readable(static_cast<int>(std::min<long long>(left, 1'000'000)))) continue;
     receive(std::span<const std::uint8_t>(buf.data(), port_.read(buf)), now_us, got_reply);
@@ -275,7 +291,8 @@ bool HilEndpoint::pump(int timeout_ms, std::uint64_t now_us, bool& got_reply) {
   return got_reply;
 }
 
-void HilEndpoint::receive(std::span<const std::uint8_t> bytes, std::uint64_t now_us, bool& got_reply) {
+void HilEndpoint::receive(std::span<const std::uint8_t> bytes, std::uint64_t now_us,
+                          bool& got_reply) {
   capture_into(received_capture_, bytes);
   parser_.push(bytes, [&](const mav::Frame& f) { handle(f, now_us, got_reply); });
 }
@@ -320,14 +337,17 @@ void HilEndpoint::handle_text(const mav::Frame& f) {
   const std::optional<ReportedFailure> r = parse_failure_text(text);
   bool ok = r.has_value() && t.severity == static_cast<std::uint8_t>(mav::MavSeverity::Warning);
   if (ok) {
-    const std::size_t sent = static_cast<std::size_t>(std::min<std::uint64_t>(stats_.steps, recent_states_us_.size()));
-    ok = std::any_of(recent_states_us_.begin(), recent_states_us_.begin() + static_cast<std::ptrdiff_t>(sent),
+    const std::size_t sent =
+        static_cast<std::size_t>(std::min<std::uint64_t>(stats_.steps, recent_states_us_.size()));
+    ok = std::any_of(recent_states_us_.begin(),
+                     recent_states_us_.begin() + static_cast<std::ptrdiff_t>(sent),
                      [&](std::uint64_t us) { return us / 1000U == r->time_ms; }) &&
          (!last_failure_ms_ || r->time_ms > *last_failure_ms_);
   }
   if (!ok) {
     ++stats_.bad_failure_texts;
-    notice(fmt::format("hil: ignored STATUSTEXT '{}' (not a failure event of this flight)", text), text_notices_);
+    notice(fmt::format("hil: ignored STATUSTEXT '{}' (not a failure event of this flight)", text),
+           text_notices_);
     return;
   }
   last_failure_ms_ = r->time_ms;
@@ -339,7 +359,9 @@ void HilEndpoint::handle(const mav::Frame& f, std::uint64_t now_us, bool& got_re
     handle_reply(f, now_us, got_reply);
   } else if (const auto v = mav::decode<mav::NamedValueFloat>(f)) {
     const std::string name = name_of(*v);
-    const auto as_uint = [](float x) { return std::isfinite(x) && x >= 0.0F ? static_cast<unsigned>(x) : 0U; };
+    const auto as_uint = [](float x) {
+      return std::isfinite(x) && x >= 0.0F ? static_cast<unsigned>(x) : 0U;
+    };
     if (name == "MIS_IDX") {
       status_.mission_index = as_uint(v->value);
     } else if (name == "MIS_DONE") {
@@ -365,7 +387,7 @@ void HilEndpoint::handle(const mav::Frame& f, std::uint64_t now_us, bool& got_re
 
 bool HilEndpoint::shutdown() {
   mav::CommandLong cmd;
-  cmd.command = 246;  // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
+  cmd.command = 246;    // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
   cmd.param[0] = 2.0F;  // shut down the autopilot
   cmd.target_system = 1;
   cmd.target_component = 1;

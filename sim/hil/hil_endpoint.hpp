@@ -27,30 +27,33 @@
 namespace sim::hil {
 
 struct HilEndpointConfig {
-  fw::LocalProjection::Fix home{473977418, 85455939, 0};  ///< NED origin (lat/lon degE7, alt mm MSL)
-  int reply_timeout_ms = 2000;        ///< wait for each HIL_ACTUATOR_CONTROLS (real time)
+  fw::LocalProjection::Fix home{473977418, 85455939,
+                                0};  ///< NED origin (lat/lon degE7, alt mm MSL)
+  int reply_timeout_ms = 2000;       ///< wait for each HIL_ACTUATOR_CONTROLS (real time)
   /// The first state's wait (the firmware may still be booting): never shorter than
   /// reply_timeout_ms. No answer to it ends the flight at once: the firmware is not there.
   int first_reply_timeout_ms = 30000;
   std::uint64_t gps_period_us = 200'000;  ///< HIL_GPS at 5 Hz
-  int max_consecutive_timeouts = 3;   ///< then the link counts as lost
-  std::size_t max_texts = 1000;       ///< STATUSTEXTs kept for texts(); the rest are only counted
+  int max_consecutive_timeouts = 3;       ///< then the link counts as lost
+  std::size_t max_texts = 1000;  ///< STATUSTEXTs kept for texts(); the rest are only counted
   std::size_t max_capture_bytes = std::size_t{64} << 20U;  ///< per direction; the rest is counted
 };
 
 struct HilEndpointStats {
-  std::uint64_t steps = 0;            ///< ticks sent
-  std::uint64_t replies = 0;          ///< matching HIL_ACTUATOR_CONTROLS taken (at most one per step)
-  std::uint64_t timeouts = 0;         ///< ticks without a reply in time (last commands held)
-  std::uint64_t stale_replies = 0;    ///< replies for an earlier tick (late, after a time-out)
+  std::uint64_t steps = 0;          ///< ticks sent
+  std::uint64_t replies = 0;        ///< matching HIL_ACTUATOR_CONTROLS taken (at most one per step)
+  std::uint64_t timeouts = 0;       ///< ticks without a reply in time (last commands held)
+  std::uint64_t stale_replies = 0;  ///< replies for an earlier tick (late, after a time-out)
   std::uint64_t duplicate_replies = 0;  ///< a second reply for a tick already answered (ignored)
-  std::uint64_t rejected_replies = 0; ///< replies with a bad value (non-finite, out of range, a time never sent)
-  std::uint64_t heartbeats = 0;       ///< HEARTBEATs from the firmware
-  std::uint64_t statustexts = 0;      ///< every STATUSTEXT received
-  std::uint64_t texts_dropped = 0;    ///< STATUSTEXTs beyond max_texts (counted, not kept)
-  std::uint64_t bad_failure_texts = 0;  ///< "FAIL ..." texts that are not a failure event of this flight
-  std::uint64_t perf_values = 0;      ///< NAMED_VALUE_FLOAT `*_max` / `*_avg` (firmware perf counters)
-  std::uint64_t ignored_values = 0;   ///< NAMED_VALUE_FLOATs with a name the link does not define
+  std::uint64_t rejected_replies =
+      0;  ///< replies with a bad value (non-finite, out of range, a time never sent)
+  std::uint64_t heartbeats = 0;     ///< HEARTBEATs from the firmware
+  std::uint64_t statustexts = 0;    ///< every STATUSTEXT received
+  std::uint64_t texts_dropped = 0;  ///< STATUSTEXTs beyond max_texts (counted, not kept)
+  std::uint64_t bad_failure_texts =
+      0;                          ///< "FAIL ..." texts that are not a failure event of this flight
+  std::uint64_t perf_values = 0;  ///< NAMED_VALUE_FLOAT `*_max` / `*_avg` (firmware perf counters)
+  std::uint64_t ignored_values = 0;  ///< NAMED_VALUE_FLOATs with a name the link does not define
   std::uint64_t capture_dropped_bytes = 0;  ///< bytes beyond max_capture_bytes, both directions
 };
 
@@ -84,7 +87,8 @@ class HilEndpoint final : public sitl::Autopilot {
     received_capture_ = received;
   }
 
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override;
   sitl::AutopilotStatus status() const override { return status_; }
 
   /// Where the endpoint says what goes wrong while it happens (time-outs, ignored texts, the

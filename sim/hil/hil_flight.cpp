@@ -19,10 +19,12 @@ class RecordingAutopilot final : public sitl::Autopilot {
  public:
   RecordingAutopilot(const fc::ParamStore& params, std::vector<ReportedFailure>& out)
       : inner_(params, fw::kHilMission), out_(out) {}
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override {
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override {
     const fc::ActuatorCommands c = inner_.tick(now_us, state, rc);
     if (const auto& e = inner_.app().status().failure_event) {
-      out_.push_back({e->transition.time_us / 1000U, e->transition.from, e->transition.to, e->transition.mask});
+      out_.push_back({e->transition.time_us / 1000U, e->transition.from, e->transition.to,
+                      e->transition.mask});
     }
     return c;
   }
@@ -48,7 +50,8 @@ void run(sitl::SitlRunner& runner, RecordedFlight& r, const HilEndpoint* endpoin
 
 }  // namespace
 
-RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe, sitl::CsvLogWriter* log) {
+RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe,
+                              sitl::CsvLogWriter* log) {
   fc::ParamStore params{fw::kParamTable};
   params.set_all(fw::kHilParamOverrides);
   RecordedFlight r;
@@ -58,8 +61,8 @@ RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& ai
   return r;
 }
 
-RecordedFlight fly_hil(HilEndpoint& endpoint, const sitl::Scenario& scenario, const Airframe& airframe,
-                       sitl::CsvLogWriter* log, bool shutdown_at_end) {
+RecordedFlight fly_hil(HilEndpoint& endpoint, const sitl::Scenario& scenario,
+                       const Airframe& airframe, sitl::CsvLogWriter* log, bool shutdown_at_end) {
   RecordedFlight r;
   sitl::SitlRunner runner(scenario, airframe, endpoint, fw::kHilMission, log);
   endpoint.attach_sensors(&runner.sensors());
@@ -76,7 +79,8 @@ FlightComparison compare_flights(const RecordedFlight& a, const RecordedFlight& 
   c.failures_b = b.failures.size();
   c.timeline_equal = a.failures == b.failures;
   if (!c.timeline_equal) {
-    const auto [ia, ib] = std::mismatch(a.failures.begin(), a.failures.end(), b.failures.begin(), b.failures.end());
+    const auto [ia, ib] =
+        std::mismatch(a.failures.begin(), a.failures.end(), b.failures.begin(), b.failures.end());
     c.first_timeline_difference = static_cast<std::size_t>(ia - a.failures.begin());
     (void)ib;
   }
@@ -99,11 +103,13 @@ FlightComparison compare_flights(const RecordedFlight& a, const RecordedFlight& 
 }
 
 std::string FlightComparison::describe() const {
-  std::string s = fmt::format("failure timeline: {} ({} vs {} events", timeline_equal ? "identical" : "DIFFERENT",
-                              failures_a, failures_b);
-  if (!timeline_equal) s += fmt::format(", first difference at event {}", first_timeline_difference);
-  s += fmt::format(")\ntrack: max error {:.3f} m, mean {:.3f} m over {} common points (lengths {} and {})",
-                   max_track_error_m, mean_track_error_m, compared_points, length_a, length_b);
+  std::string s = fmt::format("failure timeline: {} ({} vs {} events",
+                              timeline_equal ? "identical" : "DIFFERENT", failures_a, failures_b);
+  if (!timeline_equal)
+    s += fmt::format(", first difference at event {}", first_timeline_difference);
+  s += fmt::format(
+      ")\ntrack: max error {:.3f} m, mean {:.3f} m over {} common points (lengths {} and {})",
+      max_track_error_m, mean_track_error_m, compared_points, length_a, length_b);
   return s;
 }
 

@@ -24,10 +24,10 @@ struct TrackPoint {
 
 struct RecordedFlight {
   sitl::FlightSummary summary{};
-  std::vector<TrackPoint> track;           ///< one point per control tick
-  std::vector<ReportedFailure> failures;   ///< every failure-chain event, in order
-  HilEndpointStats link{};                 ///< HIL flights only
-  bool link_lost = false;                  ///< HIL flight ended because the firmware stopped answering
+  std::vector<TrackPoint> track;          ///< one point per control tick
+  std::vector<ReportedFailure> failures;  ///< every failure-chain event, in order
+  HilEndpointStats link{};                ///< HIL flights only
+  bool link_lost = false;  ///< HIL flight ended because the firmware stopped answering
 };
 
 /// The reference: fw::FlightApp in-process with PX4 v1.10 defaults + fw::kHilParamOverrides.
@@ -36,14 +36,15 @@ RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& ai
 
 /// Through `endpoint` (already connected); ends like SITL, or when the link is lost. Sends the
 /// shutdown command at the end when `shutdown_at_end`.
-RecordedFlight fly_hil(HilEndpoint& endpoint, const sitl::Scenario& scenario, const Airframe& airframe,
-                       sitl::CsvLogWriter* log = nullptr, bool shutdown_at_end = true);
+RecordedFlight fly_hil(HilEndpoint& endpoint, const sitl::Scenario& scenario,
+                       const Airframe& airframe, sitl::CsvLogWriter* log = nullptr,
+                       bool shutdown_at_end = true);
 
 struct FlightComparison {
   bool timeline_equal = false;
   std::size_t failures_a = 0, failures_b = 0;
   std::size_t first_timeline_difference = 0;  ///< index, when not equal
-  double max_track_error_m = 0.0;   ///< largest 3-D distance between the tracks at equal times
+  double max_track_error_m = 0.0;  ///< largest 3-D distance between the tracks at equal times
   double mean_track_error_m = 0.0;
   std::size_t compared_points = 0;
   std::size_t length_a = 0, length_b = 0;

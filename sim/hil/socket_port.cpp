@@ -2,8 +2,6 @@
 #include "sim/hil/socket_port.hpp"
 
 #include <arpa/inet.h>
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
@@ -12,11 +10,15 @@
 #include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
 
 namespace sim::hil {
 namespace {
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+  return std::strerror(errno);
+}
 
 void set_nonblocking(int fd) {
   const int flags = ::fcntl(fd, F_GETFL, 0);
@@ -25,14 +27,22 @@ void set_nonblocking(int fd) {
 
 speed_t baud_constant(std::uint32_t baud) {
   switch (baud) {
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
-    case 460800: return B460800;
-    case 921600: return B921600;
-    case 1500000: return B1500000;
-    case 3000000: return B3000000;
-    default: return B0;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
+    case 460800:
+      return B460800;
+    case 921600:
+      return B921600;
+    case 1500000:
+      return B1500000;
+    case 3000000:
+      return B3000000;
+    default:
+      return B0;
   }
 }
 
@@ -114,7 +124,8 @@ std::pair<int, std::uint16_t> SocketPort::listen_tcp(const std::string& host, st
   if (fd < 0) throw LinkError("socket: " + errno_text());
   const int one = 1;
   ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 || ::listen(fd, 1) != 0) {
+  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 ||
+      ::listen(fd, 1) != 0) {
     const std::string why = errno_text();
     ::close(fd);
     throw LinkError("listen on " + host + ":" + std::to_string(port) + ": " + why);
@@ -124,16 +135,18 @@ std::pair<int, std::uint16_t> SocketPort::listen_tcp(const std::string& host, st
   return {fd, ntohs(addr.sin_port)};
 }
 
-SocketPort SocketPort::accept_one(int listen_fd, const std::string& host, std::uint16_t port, int timeout_ms) {
+SocketPort SocketPort::accept_one(int listen_fd, const std::string& host, std::uint16_t port,
+                                  int timeout_ms) {
   pollfd p{listen_fd, POLLIN, 0};
   if (::poll(&p, 1, timeout_ms) <= 0) {
     ::close(listen_fd);
-    throw LinkError("listen on " + host + ":" + std::to_string(port) + ": no client connected within " +
-                    std::to_string(timeout_ms) + " ms");
+    throw LinkError("listen on " + host + ":" + std::to_string(port) +
+                    ": no client connected within " + std::to_string(timeout_ms) + " ms");
   }
   const int fd = ::accept(listen_fd, nullptr, nullptr);
   ::close(listen_fd);
-  if (fd < 0) throw LinkError("accept on " + host + ":" + std::to_string(port) + ": " + errno_text());
+  if (fd < 0)
+    throw LinkError("accept on " + host + ":" + std::to_string(port) + ": " + errno_text());
   const int one = 1;
   ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);  // lock-step: every frame at once
   return SocketPort(fd);
@@ -160,7 +173,8 @@ SocketPort SocketPort::open_serial(const std::string& path, std::uint32_t baud) 
 
 std::pair<SocketPort, SocketPort> SocketPort::pair() {
   int fds[2] = {-1, -1};
-  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0) throw LinkError("socketpair: " + errno_text());
+  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0)
+    throw LinkError("socketpair: " + errno_text());
   return {SocketPort(fds[0]), SocketPort(fds[1])};
 }
 

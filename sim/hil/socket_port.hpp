@@ -24,7 +24,9 @@ class SocketPort {
   explicit SocketPort(int fd);
   ~SocketPort();
   SocketPort(SocketPort&& o) noexcept
-      : fd_(std::exchange(o.fd_, -1)), closed_(o.closed_), is_socket_(o.is_socket_),
+      : fd_(std::exchange(o.fd_, -1)),
+        closed_(o.closed_),
+        is_socket_(o.is_socket_),
         close_reason_(std::move(o.close_reason_)) {}
   SocketPort& operator=(SocketPort&& o) noexcept;
   SocketPort(const SocketPort&) = delete;
@@ -57,13 +59,15 @@ class SocketPort {
 
  private:
   static std::pair<int, std::uint16_t> listen_tcp(const std::string& host, std::uint16_t port);
-  static SocketPort accept_one(int listen_fd, const std::string& host, std::uint16_t port, int timeout_ms);
+  static SocketPort accept_one(int listen_fd, const std::string& host, std::uint16_t port,
+                               int timeout_ms);
 
   void mark_closed(std::string reason);
 
   int fd_ = -1;
   bool closed_ = false;
-  bool is_socket_ = false;  ///< writes use send(MSG_NOSIGNAL): a reset peer is an error, not SIGPIPE
+  bool is_socket_ =
+      false;  ///< writes use send(MSG_NOSIGNAL): a reset peer is an error, not SIGPIPE
   std::string close_reason_;
 };
 

@@ -41,7 +41,8 @@ TEST(SurfaceCoefficients, PostStallLineThenFlatPlateFloor) {
   // alpha 0.6: line 0.60744 < plate 0.7 sin(1.2) = 0.65243 -> the plate
   EXPECT_NEAR(sim::surface_coefficients(wing(), 0.6, 0.0).cl, 0.7 * std::sin(1.2), 1e-9);
   // Past stall drag rises to the flat plate: 0.02 + 2 sin^2(0.6) = 0.02 + 0.63768
-  EXPECT_NEAR(sim::surface_coefficients(wing(), 0.6, 0.0).cd, 0.02 + 2.0 * std::pow(std::sin(0.6), 2), 1e-9);
+  EXPECT_NEAR(sim::surface_coefficients(wing(), 0.6, 0.0).cd,
+              0.02 + 2.0 * std::pow(std::sin(0.6), 2), 1e-9);
 }
 
 TEST(SurfaceCoefficients, BeyondNinetyDegreesIsAFlatPlateInRadians) {

@@ -20,7 +20,8 @@ using nlohmann::json;
 /// Walks a JSON object, remembering the key path for messages.
 class Reader {
  public:
-  Reader(const json& j, std::string source, std::string path) : j_(j), source_(std::move(source)), path_(std::move(path)) {}
+  Reader(const json& j, std::string source, std::string path)
+      : j_(j), source_(std::move(source)), path_(std::move(path)) {}
 
   [[noreturn]] void fail(std::string_view key, std::string_view problem) const {
     throw AirframeError(source_ + ": " + join(key) + ": " + std::string(problem));
@@ -75,7 +76,9 @@ class Reader {
     return v;
   }
   Reader child(std::string_view key) const { return Reader(at(key), source_, join(key)); }
-  Reader element(std::size_t i) const { return Reader(j_[i], source_, path_ + "[" + std::to_string(i) + "]"); }
+  Reader element(std::size_t i) const {
+    return Reader(j_[i], source_, path_ + "[" + std::to_string(i) + "]");
+  }
   const json& raw() const { return j_; }
 
  private:
@@ -100,9 +103,27 @@ std::optional<fc::Actuator> actuator_by_name(std::string_view name) {
 }
 
 SurfaceDef read_surface(const Reader& r) {
-  r.expect_keys({"name", "area_m2", "chord_m", "cp_frd_m", "forward_frd", "up_frd", "alpha0_rad", "cla",
-                 "alpha_stall_rad", "cla_stall", "cd0", "cda", "cda_stall", "cm0", "cma", "plate_cl_factor",
-                 "cl_delta", "cd_delta", "cm_delta", "actuator", "actuator_sign"});
+  r.expect_keys({"name",
+                 "area_m2",
+                 "chord_m",
+                 "cp_frd_m",
+                 "forward_frd",
+                 "up_frd",
+                 "alpha0_rad",
+                 "cla",
+                 "alpha_stall_rad",
+                 "cla_stall",
+                 "cd0",
+                 "cda",
+                 "cda_stall",
+                 "cm0",
+                 "cma",
+                 "plate_cl_factor",
+                 "cl_delta",
+                 "cd_delta",
+                 "cm_delta",
+                 "actuator",
+                 "actuator_sign"});
   SurfaceDef s;
   s.name = r.string("name");
   s.area_m2 = r.positive("area_m2");
@@ -110,7 +131,8 @@ SurfaceDef read_surface(const Reader& r) {
   s.cp_frd = r.vec3("cp_frd_m");
   s.forward_frd = r.unit("forward_frd");
   s.up_frd = r.unit("up_frd");
-  if (std::abs(s.forward_frd.dot(s.up_frd)) > 1e-6) r.fail("up_frd", "must be perpendicular to forward_frd");
+  if (std::abs(s.forward_frd.dot(s.up_frd)) > 1e-6)
+    r.fail("up_frd", "must be perpendicular to forward_frd");
   s.alpha0_rad = r.number("alpha0_rad", -std::numbers::pi / 2, std::numbers::pi / 2);
   s.cla = r.number("cla", 0.0, 20.0);
   s.alpha_stall_rad = r.number("alpha_stall_rad", 0.01, std::numbers::pi / 2);
@@ -136,7 +158,9 @@ SurfaceDef read_surface(const Reader& r) {
   return s;
 }
 
-json vec_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec_json(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 }  // namespace
 
@@ -157,12 +181,14 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   a.iyz = in.number("iyz");
   Eigen::Matrix3d inertia;
   inertia << a.ixx, a.ixy, a.ixz, a.ixy, a.iyy, a.iyz, a.ixz, a.iyz, a.izz;
-  if (inertia.llt().info() != Eigen::Success) in.fail("", "inertia tensor must be positive definite");
+  if (inertia.llt().info() != Eigen::Success)
+    in.fail("", "inertia tensor must be positive definite");
 
   const json& surfaces = r.at("surfaces");
   if (!surfaces.is_array() || surfaces.empty()) r.fail("surfaces", "must be a non-empty array");
   const Reader sr = r.child("surfaces");
-  for (std::size_t i = 0; i < surfaces.size(); ++i) a.surfaces.push_back(read_surface(sr.element(i)));
+  for (std::size_t i = 0; i < surfaces.size(); ++i)
+    a.surfaces.push_back(read_surface(sr.element(i)));
 
   const Reader servos = r.child("servos");
   servos.expect_keys({"AIL_L", "AIL_R", "ELE", "RUD"});
@@ -175,8 +201,8 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   }
 
   const Reader p = r.child("propeller");
-  p.expect_keys({"position_frd_m", "axis_frd", "thrust_coeff", "max_rate_rad_s", "zero_thrust_speed_m_s",
-                 "tau_up_s", "tau_down_s", "moment_coeff"});
+  p.expect_keys({"position_frd_m", "axis_frd", "thrust_coeff", "max_rate_rad_s",
+                 "zero_thrust_speed_m_s", "tau_up_s", "tau_down_s", "moment_coeff"});
   a.propeller.position_frd = p.vec3("position_frd_m");
   a.propeller.axis_frd = p.unit("axis_frd");
   a.propeller.thrust_coeff = p.number("thrust_coeff", 0.0, 1.0);
@@ -187,7 +213,8 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   a.propeller.moment_coeff = p.number("moment_coeff", -1.0, 1.0);
 
   const Reader c = r.child("contact");
-  c.expect_keys({"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"});
+  c.expect_keys(
+      {"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"});
   a.contact.box_size_m = c.vec3("box_size_m");
   if (!(a.contact.box_size_m.minCoeff() > 0.0)) c.fail("box_size_m", "every size must be > 0");
   a.contact.box_offset_frd = c.vec3("box_offset_frd_m");
@@ -213,7 +240,8 @@ json airframe_to_json(const Airframe& a) {
   json j;
   j["name"] = a.name;
   j["mass_kg"] = a.mass_kg;
-  j["inertia_kg_m2"] = {{"ixx", a.ixx}, {"iyy", a.iyy}, {"izz", a.izz}, {"ixy", a.ixy}, {"ixz", a.ixz}, {"iyz", a.iyz}};
+  j["inertia_kg_m2"] = {{"ixx", a.ixx}, {"iyy", a.iyy}, {"izz", a.izz},
+                        {"ixy", a.ixy}, {"ixz", a.ixz}, {"iyz", a.iyz}};
   j["surfaces"] = json::array();
   for (const SurfaceDef& s : a.surfaces) {
     json js;
@@ -236,23 +264,31 @@ json airframe_to_json(const Airframe& a) {
     js["cl_delta"] = s.cl_delta;
     js["cd_delta"] = s.cd_delta;
     js["cm_delta"] = s.cm_delta;
-    js["actuator"] = s.actuator ? json(std::string(fc::kActuatorNames[fc::index_of(*s.actuator)])) : json(nullptr);
+    js["actuator"] = s.actuator ? json(std::string(fc::kActuatorNames[fc::index_of(*s.actuator)]))
+                                : json(nullptr);
     js["actuator_sign"] = s.actuator_sign;
     j["surfaces"].push_back(js);
   }
-  for (fc::Actuator act : {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
+  for (fc::Actuator act :
+       {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
     const ServoDef& s = a.servos[fc::index_of(act)];
-    j["servos"][std::string(fc::kActuatorNames[fc::index_of(act)])] = {{"limit_rad", s.limit_rad},
-                                                                       {"rate_rad_s", s.rate_rad_s}};
+    j["servos"][std::string(fc::kActuatorNames[fc::index_of(act)])] = {
+        {"limit_rad", s.limit_rad}, {"rate_rad_s", s.rate_rad_s}};
   }
   const PropellerDef& p = a.propeller;
-  j["propeller"] = {{"position_frd_m", vec_json(p.position_frd)}, {"axis_frd", vec_json(p.axis_frd)},
-                    {"thrust_coeff", p.thrust_coeff}, {"max_rate_rad_s", p.max_rate_rad_s},
-                    {"zero_thrust_speed_m_s", p.zero_thrust_speed_m_s}, {"tau_up_s", p.tau_up_s},
-                    {"tau_down_s", p.tau_down_s}, {"moment_coeff", p.moment_coeff}};
+  j["propeller"] = {{"position_frd_m", vec_json(p.position_frd)},
+                    {"axis_frd", vec_json(p.axis_frd)},
+                    {"thrust_coeff", p.thrust_coeff},
+                    {"max_rate_rad_s", p.max_rate_rad_s},
+                    {"zero_thrust_speed_m_s", p.zero_thrust_speed_m_s},
+                    {"tau_up_s", p.tau_up_s},
+                    {"tau_down_s", p.tau_down_s},
+                    {"moment_coeff", p.moment_coeff}};
   const ContactDef& c = a.contact;
-  j["contact"] = {{"box_size_m", vec_json(c.box_size_m)}, {"box_offset_frd_m", vec_json(c.box_offset_frd)},
-                  {"friction", c.friction}, {"crash_speed_m_s", c.crash_speed_m_s},
+  j["contact"] = {{"box_size_m", vec_json(c.box_size_m)},
+                  {"box_offset_frd_m", vec_json(c.box_offset_frd)},
+                  {"friction", c.friction},
+                  {"crash_speed_m_s", c.crash_speed_m_s},
                   {"crash_tilt_rad", c.crash_tilt_rad}};
   return j;
 }

@@ -31,7 +31,8 @@ TEST(AirframeLoader, ShippedFileIsTheBuiltInDefault) {
 
 TEST(AirframeLoader, RoundTrips) {
   const sim::Airframe a = sim::default_airframe();
-  EXPECT_EQ(sim::airframe_to_json(sim::airframe_from_json(sim::airframe_to_json(a), "x")), sim::airframe_to_json(a));
+  EXPECT_EQ(sim::airframe_to_json(sim::airframe_from_json(sim::airframe_to_json(a), "x")),
+            sim::airframe_to_json(a));
 }
 
 TEST(AirframeLoader, MissingKeyIsNamed) {
@@ -57,7 +58,8 @@ TEST(AirframeLoader, BadValuesAreNamedWithTheProblem) {
 
   j = sim::airframe_to_json(sim::default_airframe());
   j["surfaces"][1]["actuator"] = "THR";
-  EXPECT_EQ(error_of(j), "test.json: surfaces[1].actuator: must be null or one of AIL_L, AIL_R, ELE, RUD");
+  EXPECT_EQ(error_of(j),
+            "test.json: surfaces[1].actuator: must be null or one of AIL_L, AIL_R, ELE, RUD");
 
   j = sim::airframe_to_json(sim::default_airframe());
   j["inertia_kg_m2"]["ixy"] = 1.0;  // |Ixy| > sqrt(Ixx Iyy): not positive definite
@@ -93,23 +95,30 @@ TEST(AirframeLoader, PhysicallyMeaninglessValuesAreRefusedWithTheirKey) {
     edit(j);
     return error_of(j);
   };
-  EXPECT_EQ(with([](auto& j) { j["mass_kg"] = 1e-300; }), "test.json: mass_kg: 1e-300 kg is outside [0.01, 10000] kg");
+  EXPECT_EQ(with([](auto& j) { j["mass_kg"] = 1e-300; }),
+            "test.json: mass_kg: 1e-300 kg is outside [0.01, 10000] kg");
   EXPECT_EQ(with([](auto& j) {
               for (const char* k : {"ixx", "iyy", "izz"}) j["inertia_kg_m2"][k] = 1e-300;
             }),
             "test.json: inertia_kg_m2.ixx: 1e-300 kg m^2 is outside [1e-07, 1e+06] kg m^2");
-  EXPECT_EQ(with([](auto& j) { j["surfaces"][1]["cp_frd_m"] = {1e308, 0.0, 0.0}; }),
+  EXPECT_EQ(with([](auto& j) {
+              j["surfaces"][1]["cp_frd_m"] = {1e308, 0.0, 0.0};
+            }),
             "test.json: surfaces[1].cp_frd_m: component 0 = 1e+308 m is beyond +-100 m of the CG");
-  EXPECT_EQ(with([](auto& j) { j["inertia_kg_m2"]["izz"] = 1.0; }),  // > ixx + iyy
-            "test.json: inertia_kg_m2: principal moments 0.145893, 0.197563, 1 kg m^2 break the triangle "
-            "inequality (no mass distribution has them)");
+  EXPECT_EQ(
+      with([](auto& j) { j["inertia_kg_m2"]["izz"] = 1.0; }),  // > ixx + iyy
+      "test.json: inertia_kg_m2: principal moments 0.145893, 0.197563, 1 kg m^2 break the triangle "
+      "inequality (no mass distribution has them)");
   EXPECT_EQ(with([](auto& j) { j["surfaces"][0]["cm0"] = 1e300; }),
             "test.json: surfaces[0].cm0: 1e+300 is outside [-5, 5]");
   EXPECT_EQ(with([](auto& j) { j["propeller"]["thrust_coeff"] = 0.5; }),
-            "test.json: propeller.thrust_coeff: static thrust k w_max^2 is 416384 times the weight, at most 100");
+            "test.json: propeller.thrust_coeff: static thrust k w_max^2 is 416384 times the "
+            "weight, at most 100");
   EXPECT_EQ(with([](auto& j) { j["propeller"]["tau_up_s"] = 1e-300; }),
             "test.json: propeller.tau_up_s: 1e-300 s is outside [0.0001, 100] s");
-  EXPECT_EQ(with([](auto& j) { j["contact"]["box_size_m"] = {0.8, 1e-300, 0.1}; }),
+  EXPECT_EQ(with([](auto& j) {
+              j["contact"]["box_size_m"] = {0.8, 1e-300, 0.1};
+            }),
             "test.json: contact.box_size_m[1]: 1e-300 m is outside [0.001, 100] m");
   EXPECT_EQ(with([](auto& j) { j["servos"]["RUD"]["rate_rad_s"] = 1e300; }),
             "test.json: servos.RUD.rate_rad_s: 1e+300 rad/s is outside [0.001, 1000] rad/s");
@@ -129,11 +138,14 @@ TEST(AirframeLoader, FileProblemsAreErrorsNotAborts) {
   text.replace(text.find("\"mass_kg\":1.5"), 14, "\"mass_kg\":1e309");
   const std::string path = dir + "/huge_mass.json";
   std::ofstream(path) << text;
-  EXPECT_EQ(error_loading(path).rfind(path + ": mass_kg: number 1e309 is beyond the range of a double", 0), 0U)
+  EXPECT_EQ(error_loading(path).rfind(
+                path + ": mass_kg: number 1e309 is beyond the range of a double", 0),
+            0U)
       << error_loading(path);
   EXPECT_EQ(error_loading(dir), dir + ": is a directory, not a file");
   const std::string deep = dir + "/deep.json";
-  std::ofstream(deep) << "{\"surfaces\": " << std::string(100000, '[') << std::string(100000, ']') << "}";
+  std::ofstream(deep) << "{\"surfaces\": " << std::string(100000, '[') << std::string(100000, ']')
+                      << "}";
   const std::string e = error_loading(deep);
   EXPECT_NE(e.find("nested deeper than 64 levels"), std::string::npos) << e.substr(0, 300);
   EXPECT_LT(e.size(), 300U);

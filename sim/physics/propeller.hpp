@@ -26,7 +26,8 @@ class Propeller {
       gain_dt_s_ = dt_s;
     }
     rate_rad_s_ += (target - rate_rad_s_) * (target > rate_rad_s_ ? gain_up_ : gain_down_);
-    const double falloff = std::clamp(1.0 - std::abs(axial_speed_m_s) / def_.zero_thrust_speed_m_s, 0.0, 1.0);
+    const double falloff =
+        std::clamp(1.0 - std::abs(axial_speed_m_s) / def_.zero_thrust_speed_m_s, 0.0, 1.0);
     thrust_n_ = def_.thrust_coeff * rate_rad_s_ * rate_rad_s_ * falloff;
     return thrust_n_;
   }

@@ -65,7 +65,8 @@ TEST(SensorSuite, GyroWhiteNoiseMatchesTheDensity) {
   double sum = 0.0, sum2 = 0.0;
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
-    const double e = s.update(flying(static_cast<std::uint64_t>(k) * 4000), 0.004).gyro_frd.x() - 0.1;
+    const double e =
+        s.update(flying(static_cast<std::uint64_t>(k) * 4000), 0.004).gyro_frd.x() - 0.1;
     sum += e;
     sum2 += e * e;
   }

@@ -22,7 +22,7 @@ struct TruthState {
   double beta_rad = 0.0;                                     ///< sideslip
   double density = 1.225;                                    ///< kg/m^3
   double thrust_n = 0.0;
-  bool in_contact = false;                                   ///< touching the ground this step
+  bool in_contact = false;  ///< touching the ground this step
 };
 
 }  // namespace sim

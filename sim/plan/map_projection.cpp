@@ -25,7 +25,8 @@ LocalNorthEast MapProjection::project(double lat_deg, double lon_deg) const {
   const double cos_lat = std::cos(lat);
   const double cos_dlon = std::cos(dlon);
   // Clamp: rounding can push the cosine of the angular distance just past 1.
-  const double cos_c = std::clamp(sin_ref_lat_ * sin_lat + cos_ref_lat_ * cos_lat * cos_dlon, -1.0, 1.0);
+  const double cos_c =
+      std::clamp(sin_ref_lat_ * sin_lat + cos_ref_lat_ * cos_lat * cos_dlon, -1.0, 1.0);
   const double c = std::acos(cos_c);
   const double k = c > 0.0 ? c / std::sin(c) : 1.0;
   return {k * (cos_ref_lat_ * sin_lat - sin_ref_lat_ * cos_lat * cos_dlon) * kEarthRadiusM,
@@ -39,8 +40,10 @@ LatLon MapProjection::reproject(double north_m, double east_m) const {
   if (c == 0.0) return {ref_lat_deg_, ref_lon_deg_};
   const double sin_c = std::sin(c);
   const double cos_c = std::cos(c);
-  const double lat = std::asin(std::clamp(cos_c * sin_ref_lat_ + x * sin_c * cos_ref_lat_ / c, -1.0, 1.0));
-  const double lon = ref_lon_rad_ + std::atan2(y * sin_c, c * cos_ref_lat_ * cos_c - x * sin_ref_lat_ * sin_c);
+  const double lat =
+      std::asin(std::clamp(cos_c * sin_ref_lat_ + x * sin_c * cos_ref_lat_ / c, -1.0, 1.0));
+  const double lon =
+      ref_lon_rad_ + std::atan2(y * sin_c, c * cos_ref_lat_ * cos_c - x * sin_ref_lat_ * sin_c);
   return {lat / kDegToRad, std::remainder(lon / kDegToRad, 360.0)};  // longitude in [-180, 180]
 }
 

@@ -19,9 +19,9 @@ struct LatLon {
 
 /// PX4's local map projection (lib/geo map_projection_*): the azimuthal equidistant projection of a
 /// sphere of radius kEarthRadiusM about the reference (home). Distances and bearings from the
-/// reference are exact on the sphere (the great-circle distance is the local distance), so plans of a
-/// few km convert both ways with sub-millimetre error, and a plan drawn in QGroundControl lands where
-/// PX4 itself would put it.
+/// reference are exact on the sphere (the great-circle distance is the local distance), so plans of
+/// a few km convert both ways with sub-millimetre error, and a plan drawn in QGroundControl lands
+/// where PX4 itself would put it.
 ///   forward:  cos c = sin p0 sin p + cos p0 cos p cos dl,  k = c / sin c,
 ///             north = R k (cos p0 sin p - sin p0 cos p cos dl),  east = R k cos p sin dl
 ///   inverse:  c = |(north, east)| / R,

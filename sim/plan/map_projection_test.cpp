@@ -16,8 +16,9 @@ constexpr double kHomeLon = -71.089067;
 double haversine_m(double lat1, double lon1, double lat2, double lon2) {
   const double dphi = (lat2 - lat1) * kDeg;
   const double dl = (lon2 - lon1) * kDeg;
-  const double h = std::sin(dphi / 2) * std::sin(dphi / 2) +
-                   std::cos(lat1 * kDeg) * std::cos(lat2 * kDeg) * std::sin(dl / 2) * std::sin(dl / 2);
+  const double h =
+      std::sin(dphi / 2) * std::sin(dphi / 2) +
+      std::cos(lat1 * kDeg) * std::cos(lat2 * kDeg) * std::sin(dl / 2) * std::sin(dl / 2);
   return 2.0 * sim::kEarthRadiusM * std::asin(std::sqrt(h));
 }
 
@@ -45,11 +46,12 @@ TEST(MapProjection, MeridianArcIsExact) {
 
 TEST(MapProjection, DistancesFromHomeAreGreatCircleDistances) {
   const sim::MapProjection p(kHomeLat, kHomeLon);
-  // Due east: the parallel's arc is 1111.949 m * cos(42.3596 deg) = 821.658 m; the great circle is a
-  // few mm shorter and leaves home slightly north of east (it runs poleward of the parallel).
+  // Due east: the parallel's arc is 1111.949 m * cos(42.3596 deg) = 821.658 m; the great circle is
+  // a few mm shorter and leaves home slightly north of east (it runs poleward of the parallel).
   const auto e = p.project(kHomeLat, kHomeLon + 0.01);
   EXPECT_NEAR(std::hypot(e.north_m, e.east_m), 821.655, 0.005);
-  EXPECT_NEAR(std::hypot(e.north_m, e.east_m), haversine_m(kHomeLat, kHomeLon, kHomeLat, kHomeLon + 0.01), 1e-6);
+  EXPECT_NEAR(std::hypot(e.north_m, e.east_m),
+              haversine_m(kHomeLat, kHomeLon, kHomeLat, kHomeLon + 0.01), 1e-6);
   EXPECT_GT(e.north_m, 0.0);
   EXPECT_LT(e.north_m, 0.1);
   for (auto [dlat, dlon] : {std::pair{0.02, 0.03}, std::pair{-0.05, 0.01}, std::pair{0.3, -0.4}}) {
@@ -61,7 +63,8 @@ TEST(MapProjection, DistancesFromHomeAreGreatCircleDistances) {
 
 TEST(MapProjection, RoundTrip) {
   const sim::MapProjection p(kHomeLat, kHomeLon);
-  for (auto [n, e] : {std::pair{2560.0, -1280.0}, std::pair{-300.0, 40.0}, std::pair{50000.0, 30000.0}}) {
+  for (auto [n, e] :
+       {std::pair{2560.0, -1280.0}, std::pair{-300.0, 40.0}, std::pair{50000.0, 30000.0}}) {
     const auto ll = p.reproject(n, e);
     const auto back = p.project(ll.lat_deg, ll.lon_deg);
     EXPECT_NEAR(back.north_m, n, 1e-6);

@@ -26,7 +26,8 @@ void write_plan(const WriteOptions& o) {
   std::vector<fc::MissionItem> items(fc::kHilbertMissionSize);
   const auto r = fc::build_hilbert_mission(o.cfg, items);
   if (r.error != fc::HilbertPlanError::None) {
-    throw sim::cli::CommandError{2, std::string("plan write: ") + std::string(fc::to_string(r.error))};
+    throw sim::cli::CommandError{2,
+                                 std::string("plan write: ") + std::string(fc::to_string(r.error))};
   }
   items.resize(r.count);
   if (!std::isfinite(o.home.lat_deg) || std::fabs(o.home.lat_deg) > 89.0) {
@@ -46,13 +47,16 @@ void write_plan(const WriteOptions& o) {
   }
   const fc::Flyability f = fc::check_flyable(o.cfg);
   const double length = sim::polyline_length(sim::mission_polyline(plan.items));
-  fmt::print("wrote {} ({} items: takeoff, Hilbert orders 1-4, return)\n", o.output, plan.items.size());
+  fmt::print("wrote {} ({} items: takeoff, Hilbert orders 1-4, return)\n", o.output,
+             plan.items.size());
   fmt::print("field {:.0f} m, altitude {:.0f} m, speed {:.1f} m/s; path {:.1f} km, ~{:.0f} min\n",
              o.cfg.field_size_m, o.cfg.altitude_m, o.cfg.cruise_speed_m_s, length / 1000.0,
              length / static_cast<double>(o.cfg.cruise_speed_m_s) / 60.0);
-  fmt::print("order-4 leg {:.1f} m vs needed {:.1f} m (2 x turn radius {:.1f} m, acceptance radius {:.1f} m): {}\n",
-             f.order4_spacing_m, f.min_spacing_m, f.min_turn_radius_m, f.acceptance_radius_m,
-             f.ok ? "flyable" : "TOO TIGHT for PX4 defaults");
+  fmt::print(
+      "order-4 leg {:.1f} m vs needed {:.1f} m (2 x turn radius {:.1f} m, acceptance radius {:.1f} "
+      "m): {}\n",
+      f.order4_spacing_m, f.min_spacing_m, f.min_turn_radius_m, f.acceptance_radius_m,
+      f.ok ? "flyable" : "TOO TIGHT for PX4 defaults");
 }
 
 void show_plan(const std::string& path) {
@@ -62,36 +66,50 @@ void show_plan(const std::string& path) {
   } catch (const sim::PlanFileError& e) {
     throw sim::cli::CommandError{2, e.what()};
   }
-  fmt::print("{}: home {:.7f}, {:.7f}, {:.1f} m AMSL; cruise {:.1f} m/s; {} items\n", path, plan.home.lat_deg,
-             plan.home.lon_deg, plan.home.alt_amsl_m, plan.cruise_speed_m_s, plan.items.size());
-  fmt::print("{:>5} {:<22} {:>11} {:>11} {:>8}\n", "item", "command", "north (m)", "east (m)", "alt (m)");
+  fmt::print("{}: home {:.7f}, {:.7f}, {:.1f} m AMSL; cruise {:.1f} m/s; {} items\n", path,
+             plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m, plan.cruise_speed_m_s,
+             plan.items.size());
+  fmt::print("{:>5} {:<22} {:>11} {:>11} {:>8}\n", "item", "command", "north (m)", "east (m)",
+             "alt (m)");
   for (std::size_t k = 0; k < plan.items.size(); ++k) {
     const auto& it = plan.items[k];
-    fmt::print("{:>5} {:<22} {:>11.2f} {:>11.2f} {:>8.1f}\n", k, sim::mission_command_name(it.command), it.north_m,
-               it.east_m, it.alt_m);
+    fmt::print("{:>5} {:<22} {:>11.2f} {:>11.2f} {:>8.1f}\n", k,
+               sim::mission_command_name(it.command), it.north_m, it.east_m, it.alt_m);
   }
-  fmt::print("path length {:.1f} m (home, items, return)\n", sim::polyline_length(sim::mission_polyline(plan.items)));
+  fmt::print("path length {:.1f} m (home, items, return)\n",
+             sim::polyline_length(sim::mission_polyline(plan.items)));
 }
 
 const sim::cli::CommandRegistrar kPlan{sim::cli::Command{
-    "plan", "Write the default Hilbert mission as a QGroundControl .plan, or show a .plan", [](CLI::App& sub) {
+    "plan", "Write the default Hilbert mission as a QGroundControl .plan, or show a .plan",
+    [](CLI::App& sub) {
       sub.require_subcommand(1);
       auto w = std::make_shared<WriteOptions>();
-      CLI::App* write = sub.add_subcommand("write", "Write the Hilbert mission (orders 1-4 in four quadrants)");
+      CLI::App* write =
+          sub.add_subcommand("write", "Write the Hilbert mission (orders 1-4 in four quadrants)");
       write->add_option("-o,--output", w->output, "Output .plan file")->capture_default_str();
-      write->add_option("--field-size", w->cfg.field_size_m, "Side of the square field, m (PLN_FIELD_SIZE)")
+      write
+          ->add_option("--field-size", w->cfg.field_size_m,
+                       "Side of the square field, m (PLN_FIELD_SIZE)")
           ->capture_default_str();
-      write->add_option("--altitude", w->cfg.altitude_m, "Altitude above home, m (PLN_ALT)")->capture_default_str();
-      write->add_option("--speed", w->cfg.cruise_speed_m_s, "Cruise speed, m/s (PLN_SPEED)")->capture_default_str();
-      write->add_option("--lead-in", w->cfg.lead_in_m, "Home to the field's south edge, m (PLN_LEAD_IN)")
+      write->add_option("--altitude", w->cfg.altitude_m, "Altitude above home, m (PLN_ALT)")
+          ->capture_default_str();
+      write->add_option("--speed", w->cfg.cruise_speed_m_s, "Cruise speed, m/s (PLN_SPEED)")
+          ->capture_default_str();
+      write
+          ->add_option("--lead-in", w->cfg.lead_in_m,
+                       "Home to the field's south edge, m (PLN_LEAD_IN)")
           ->capture_default_str();
       write->add_option("--home-lat", w->home.lat_deg, "Home latitude, deg")->capture_default_str();
-      write->add_option("--home-lon", w->home.lon_deg, "Home longitude, deg")->capture_default_str();
-      write->add_option("--home-alt", w->home.alt_amsl_m, "Home altitude AMSL, m")->capture_default_str();
+      write->add_option("--home-lon", w->home.lon_deg, "Home longitude, deg")
+          ->capture_default_str();
+      write->add_option("--home-alt", w->home.alt_amsl_m, "Home altitude AMSL, m")
+          ->capture_default_str();
       write->callback([w] { write_plan(*w); });
 
       auto path = std::make_shared<std::string>();
-      CLI::App* show = sub.add_subcommand("show", "Validate a .plan and print its items in metres from home");
+      CLI::App* show =
+          sub.add_subcommand("show", "Validate a .plan and print its items in metres from home");
       show->add_option("plan", *path, "The .plan file")->required();
       show->callback([path] { show_plan(*path); });
     }}};

@@ -18,17 +18,22 @@ namespace {
 using nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-[[noreturn]] void fail(const std::string& where, const std::string& what) { throw PlanFileError(where + ": " + what); }
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw PlanFileError(where + ": " + what);
+}
 
 /// Never the value's content when it is an object or array (it may be nested arbitrarily deep).
-std::string describe(const json& v) { return io::describe_value(v); }
+std::string describe(const json& v) {
+  return io::describe_value(v);
+}
 
 /// An integer-valued JSON number (QGC writes integers, users sometimes 16.0).
 std::optional<long long> as_integer(const json& v) {
   if (v.is_number_integer()) return v.get<long long>();
   if (v.is_number_float()) {
     const double d = v.get<double>();
-    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e15) return static_cast<long long>(d);
+    if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e15)
+      return static_cast<long long>(d);
   }
   return std::nullopt;
 }
@@ -61,46 +66,59 @@ AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string
       return AltRef::AboveSeaLevel;
     case 10:
     case 11:
-      fail(where, fmt::format("field 'frame' = {} (terrain-relative altitude) is not supported; use 3 "
-                              "(relative to home)",
-                              frame));
+      fail(where,
+           fmt::format("field 'frame' = {} (terrain-relative altitude) is not supported; use 3 "
+                       "(relative to home)",
+                       frame));
     default:
-      fail(where, fmt::format("field 'frame' = {} is not supported; use 3 (MAV_FRAME_GLOBAL_RELATIVE_ALT), "
-                              "6, 0 or 5",
-                              frame));
+      fail(where, fmt::format(
+                      "field 'frame' = {} is not supported; use 3 (MAV_FRAME_GLOBAL_RELATIVE_ALT), "
+                      "6, 0 or 5",
+                      frame));
   }
 }
 
 std::optional<fc::MissionCommand> known_command(long long c) {
   switch (c) {
-    case 16: return fc::MissionCommand::Waypoint;
-    case 17: return fc::MissionCommand::LoiterUnlimited;
-    case 19: return fc::MissionCommand::LoiterTime;
-    case 20: return fc::MissionCommand::ReturnToLaunch;
-    case 21: return fc::MissionCommand::Land;
-    case 22: return fc::MissionCommand::Takeoff;
-    default: return std::nullopt;
+    case 16:
+      return fc::MissionCommand::Waypoint;
+    case 17:
+      return fc::MissionCommand::LoiterUnlimited;
+    case 19:
+      return fc::MissionCommand::LoiterTime;
+    case 20:
+      return fc::MissionCommand::ReturnToLaunch;
+    case 21:
+      return fc::MissionCommand::Land;
+    case 22:
+      return fc::MissionCommand::Takeoff;
+    default:
+      return std::nullopt;
   }
 }
 
-fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& home, const MapProjection& proj) {
+fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& home,
+                           const MapProjection& proj) {
   std::string where = fmt::format("mission.items[{}]", index);
   if (!it.is_object()) fail(where, "must be an object, got " + describe(it));
   const json& type = member(it, "type", where);
   if (!type.is_string()) fail(where, "field 'type' must be a string");
   if (type.get<std::string>() != "SimpleItem") {
-    fail(where, "field 'type' = \"" + type.get<std::string>() +
-                    "\" is not supported (surveys, corridor and structure scans must be converted to "
-                    "waypoints in QGroundControl)");
+    fail(where,
+         "field 'type' = \"" + type.get<std::string>() +
+             "\" is not supported (surveys, corridor and structure scans must be converted to "
+             "waypoints in QGroundControl)");
   }
   const auto code = as_integer(member(it, "command", where));
   if (!code) fail(where, "field 'command' must be an integer, got " + describe(it["command"]));
   const auto cmd = known_command(*code);
   if (!cmd) {
-    fail(where, fmt::format("field 'command' = {} is not supported; supported: 16 NAV_WAYPOINT, 17 "
-                            "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
-                            "NAV_TAKEOFF",
-                            *code));
+    fail(where,
+         fmt::format(
+             "field 'command' = {} is not supported; supported: 16 NAV_WAYPOINT, 17 "
+             "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
+             "NAV_TAKEOFF",
+             *code));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
   const auto frame = as_integer(member(it, "frame", where));
@@ -121,7 +139,8 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
     } else if (params[k].is_number()) {
       p[k] = params[k].get<double>();
     } else {
-      fail(where, fmt::format("field 'params[{}]' must be a number or null, got {}", k, describe(params[k])));
+      fail(where, fmt::format("field 'params[{}]' must be a number or null, got {}", k,
+                              describe(params[k])));
     }
   }
 
@@ -133,26 +152,33 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   const bool no_position = (std::isnan(p[4]) && std::isnan(p[5])) || (p[4] == 0.0 && p[5] == 0.0);
   if (!(takeoff && no_position)) {
     if (!std::isfinite(p[4]) || p[4] < -90.0 || p[4] > 90.0) {
-      fail(where, fmt::format("field 'params[4]' (latitude) = {} must be a number in [-90, 90] deg", p[4]));
+      fail(where, fmt::format("field 'params[4]' (latitude) = {} must be a number in [-90, 90] deg",
+                              p[4]));
     }
     if (!std::isfinite(p[5]) || p[5] < -180.0 || p[5] > 180.0) {
-      fail(where, fmt::format("field 'params[5]' (longitude) = {} must be a number in [-180, 180] deg", p[5]));
+      fail(where,
+           fmt::format("field 'params[5]' (longitude) = {} must be a number in [-180, 180] deg",
+                       p[5]));
     }
     const LocalNorthEast ne = proj.project(p[4], p[5]);
     const double r = std::hypot(ne.north_m, ne.east_m);
     if (r > kMaxPlanRadiusM) {
-      fail(where, fmt::format("params[4], params[5] (position) is {:.1f} km from the planned home; at most "
-                              "{:.0f} km is supported",
-                              r / 1000.0, kMaxPlanRadiusM / 1000.0));
+      fail(where, fmt::format(
+                      "params[4], params[5] (position) is {:.1f} km from the planned home; at most "
+                      "{:.0f} km is supported",
+                      r / 1000.0, kMaxPlanRadiusM / 1000.0));
     }
     out.north_m = static_cast<float>(ne.north_m);
     out.east_m = static_cast<float>(ne.east_m);
   }
-  if (!std::isfinite(p[6])) fail(where, fmt::format("field 'params[6]' (altitude) = {} must be a number", p[6]));
+  if (!std::isfinite(p[6]))
+    fail(where, fmt::format("field 'params[6]' (altitude) = {} must be a number", p[6]));
   const double alt = alt_ref == AltRef::AboveSeaLevel ? p[6] - home.alt_amsl_m : p[6];
   if (alt < -1000.0 || alt > 10000.0) {
-    fail(where, fmt::format("field 'params[6]' (altitude) = {} gives {} m above home, outside [-1000, 10000]",
-                            p[6], alt));
+    fail(where,
+         fmt::format(
+             "field 'params[6]' (altitude) = {} gives {} m above home, outside [-1000, 10000]",
+             p[6], alt));
   }
   out.alt_m = static_cast<float>(alt);
 
@@ -165,17 +191,23 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   };
   auto finite_or_zero = [&](std::size_t k, const char* what) -> float {
     if (std::isnan(p[k])) return 0.0F;
-    if (!std::isfinite(p[k])) fail(where, fmt::format("field 'params[{}]' ({}) = {} must be finite", k, what, p[k]));
+    if (!std::isfinite(p[k]))
+      fail(where, fmt::format("field 'params[{}]' ({}) = {} must be finite", k, what, p[k]));
     return static_cast<float>(p[k]);
   };
   switch (*cmd) {
-    case fc::MissionCommand::Waypoint: out.acceptance_radius_m = non_negative(1, "acceptance radius"); break;
-    case fc::MissionCommand::LoiterUnlimited: out.loiter_radius_m = finite_or_zero(2, "loiter radius"); break;
+    case fc::MissionCommand::Waypoint:
+      out.acceptance_radius_m = non_negative(1, "acceptance radius");
+      break;
+    case fc::MissionCommand::LoiterUnlimited:
+      out.loiter_radius_m = finite_or_zero(2, "loiter radius");
+      break;
     case fc::MissionCommand::LoiterTime:
       out.loiter_time_s = non_negative(0, "loiter time");
       out.loiter_radius_m = finite_or_zero(2, "loiter radius");
       break;
-    default: break;
+    default:
+      break;
   }
   return out;
 }
@@ -184,12 +216,18 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
 
 const char* mission_command_name(fc::MissionCommand c) {
   switch (c) {
-    case fc::MissionCommand::Waypoint: return "NAV_WAYPOINT";
-    case fc::MissionCommand::LoiterUnlimited: return "NAV_LOITER_UNLIM";
-    case fc::MissionCommand::LoiterTime: return "NAV_LOITER_TIME";
-    case fc::MissionCommand::ReturnToLaunch: return "NAV_RETURN_TO_LAUNCH";
-    case fc::MissionCommand::Land: return "NAV_LAND";
-    case fc::MissionCommand::Takeoff: return "NAV_TAKEOFF";
+    case fc::MissionCommand::Waypoint:
+      return "NAV_WAYPOINT";
+    case fc::MissionCommand::LoiterUnlimited:
+      return "NAV_LOITER_UNLIM";
+    case fc::MissionCommand::LoiterTime:
+      return "NAV_LOITER_TIME";
+    case fc::MissionCommand::ReturnToLaunch:
+      return "NAV_RETURN_TO_LAUNCH";
+    case fc::MissionCommand::Land:
+      return "NAV_LAND";
+    case fc::MissionCommand::Takeoff:
+      return "NAV_TAKEOFF";
   }
   return "unknown";
 }
@@ -201,42 +239,51 @@ LocalPlan plan_from_json(const json& doc) {
     fail("plan", "field 'fileType' must be \"Plan\", got " + describe(file_type));
   }
   const auto version = as_integer(member(doc, "version", "plan"));
-  if (!version || *version != 1) fail("plan", "field 'version' = " + describe(doc["version"]) + " is not supported (1 is)");
+  if (!version || *version != 1)
+    fail("plan", "field 'version' = " + describe(doc["version"]) + " is not supported (1 is)");
   const json& mission = member(doc, "mission", "plan");
   if (!mission.is_object()) fail("mission", "must be an object");
   if (const auto mv = mission.find("version"); mv != mission.end()) {
     const auto v = as_integer(*mv);
-    if (!v || *v != 2) fail("mission", "field 'version' = " + describe(*mv) + " is not supported (2 is)");
+    if (!v || *v != 2)
+      fail("mission", "field 'version' = " + describe(*mv) + " is not supported (2 is)");
   }
 
   LocalPlan plan;
   const json& home = member(mission, "plannedHomePosition", "mission");
   if (!home.is_array() || home.size() != 3 || !home[0].is_number() || !home[1].is_number() ||
       !home[2].is_number()) {
-    fail("mission", "field 'plannedHomePosition' must be [latitude, longitude, altitude AMSL], got " + describe(home));
+    fail("mission",
+         "field 'plannedHomePosition' must be [latitude, longitude, altitude AMSL], got " +
+             describe(home));
   }
   plan.home.lat_deg = home[0].get<double>();
   plan.home.lon_deg = home[1].get<double>();
   plan.home.alt_amsl_m = home[2].get<double>();
   if (!std::isfinite(plan.home.lat_deg) || std::fabs(plan.home.lat_deg) > 89.0) {
-    fail("mission", fmt::format("field 'plannedHomePosition[0]' (latitude) = {} must be in [-89, 89] deg",
-                                plan.home.lat_deg));
+    fail("mission",
+         fmt::format("field 'plannedHomePosition[0]' (latitude) = {} must be in [-89, 89] deg",
+                     plan.home.lat_deg));
   }
   if (!std::isfinite(plan.home.lon_deg) || std::fabs(plan.home.lon_deg) > 180.0) {
-    fail("mission", fmt::format("field 'plannedHomePosition[1]' (longitude) = {} must be in [-180, 180] deg",
-                                plan.home.lon_deg));
+    fail("mission",
+         fmt::format("field 'plannedHomePosition[1]' (longitude) = {} must be in [-180, 180] deg",
+                     plan.home.lon_deg));
   }
-  if (!std::isfinite(plan.home.alt_amsl_m)) fail("mission", "field 'plannedHomePosition[2]' (altitude) must be finite");
+  if (!std::isfinite(plan.home.alt_amsl_m))
+    fail("mission", "field 'plannedHomePosition[2]' (altitude) must be finite");
   plan.cruise_speed_m_s = number_or(mission, "cruiseSpeed", plan.cruise_speed_m_s, "mission");
   plan.hover_speed_m_s = number_or(mission, "hoverSpeed", plan.hover_speed_m_s, "mission");
-  if (plan.cruise_speed_m_s <= 0.0) fail("mission", fmt::format("field 'cruiseSpeed' = {} must be > 0", plan.cruise_speed_m_s));
+  if (plan.cruise_speed_m_s <= 0.0)
+    fail("mission", fmt::format("field 'cruiseSpeed' = {} must be > 0", plan.cruise_speed_m_s));
 
   const json& items = member(mission, "items", "mission");
   if (!items.is_array()) fail("mission", "field 'items' must be an array");
   if (items.empty()) fail("mission", "field 'items' is empty: nothing to fly");
   const MapProjection proj(plan.home.lat_deg, plan.home.lon_deg);
   plan.items.reserve(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k) plan.items.push_back(parse_item(items[k], k, plan.home, proj));
+  for (std::size_t k = 0; k < items.size(); ++k)
+    plan.items.push_back(parse_item(items[k], k, plan.home, proj));
   return plan;
 }
 
@@ -268,23 +315,30 @@ json plan_to_json(const LocalPlan& plan) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
     } else {
-      const LatLon ll = proj.reproject(static_cast<double>(m.north_m), static_cast<double>(m.east_m));
+      const LatLon ll =
+          proj.reproject(static_cast<double>(m.north_m), static_cast<double>(m.east_m));
       json p1 = 0.0;
       json p3 = 0.0;
       json p4 = nullptr;  // yaw: unset
       json p0 = 0.0;
       switch (m.command) {
-        case fc::MissionCommand::Waypoint: p1 = m.acceptance_radius_m; break;
-        case fc::MissionCommand::LoiterUnlimited: p3 = m.loiter_radius_m; break;
+        case fc::MissionCommand::Waypoint:
+          p1 = m.acceptance_radius_m;
+          break;
+        case fc::MissionCommand::LoiterUnlimited:
+          p3 = m.loiter_radius_m;
+          break;
         case fc::MissionCommand::LoiterTime:
           p0 = m.loiter_time_s;
           p3 = m.loiter_radius_m;
           p4 = 0.0;  // xtrack location
           break;
-        default: break;
+        default:
+          break;
       }
       it["frame"] = 3;  // MAV_FRAME_GLOBAL_RELATIVE_ALT
-      it["params"] = json::array({p0, p1, p3, p4, ll.lat_deg, ll.lon_deg, static_cast<double>(m.alt_m)});
+      it["params"] =
+          json::array({p0, p1, p3, p4, ll.lat_deg, ll.lon_deg, static_cast<double>(m.alt_m)});
       it["Altitude"] = m.alt_m;
       it["AltitudeMode"] = 1;  // QGC: relative to home
       it["AMSLAltAboveTerrain"] = nullptr;
@@ -295,13 +349,14 @@ json plan_to_json(const LocalPlan& plan) {
   doc["fileType"] = "Plan";
   doc["version"] = 1;
   doc["groundStation"] = "fwsim";
-  doc["mission"] = {{"version", 2},
-                    {"firmwareType", 12},  // MAV_AUTOPILOT_PX4
-                    {"vehicleType", 1},    // MAV_TYPE_FIXED_WING
-                    {"cruiseSpeed", plan.cruise_speed_m_s},
-                    {"hoverSpeed", plan.hover_speed_m_s},
-                    {"plannedHomePosition", {plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m}},
-                    {"items", items}};
+  doc["mission"] = {
+      {"version", 2},
+      {"firmwareType", 12},  // MAV_AUTOPILOT_PX4
+      {"vehicleType", 1},    // MAV_TYPE_FIXED_WING
+      {"cruiseSpeed", plan.cruise_speed_m_s},
+      {"hoverSpeed", plan.hover_speed_m_s},
+      {"plannedHomePosition", {plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m}},
+      {"items", items}};
   doc["geoFence"] = {{"version", 2}, {"circles", json::array()}, {"polygons", json::array()}};
   doc["rallyPoints"] = {{"version", 2}, {"points", json::array()}};
   return doc;

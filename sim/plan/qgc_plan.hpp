@@ -18,20 +18,22 @@ namespace sim {
 // Read: every SimpleItem with a command fc::MissionCommand knows (MAV_CMD_NAV_WAYPOINT 16,
 // LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22); params[4..6] are
 // latitude, longitude and altitude. Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above
-// home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL altitude
-// is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with frame 2).
-// TAKEOFF with no position (null or 0, 0) takes off above home. Terrain frames, ComplexItems
-// (surveys, corridor scans) and other commands are rejected: convert them to waypoints in QGC.
-// Positions are projected to metres around the planned home with PX4's azimuthal-equidistant
-// projection (map_projection.hpp); items farther than kMaxPlanRadiusM from home are rejected.
+// home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL
+// altitude is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with
+// frame 2). TAKEOFF with no position (null or 0, 0) takes off above home. Terrain frames,
+// ComplexItems (surveys, corridor scans) and other commands are rejected: convert them to waypoints
+// in QGC. Positions are projected to metres around the planned home with PX4's
+// azimuthal-equidistant projection (map_projection.hpp); items farther than kMaxPlanRadiusM from
+// home are rejected.
 //
-// Write: fileType "Plan", version 1, groundStation "fwsim", mission version 2, firmwareType 12 (PX4),
-// vehicleType 1 (fixed wing), cruiseSpeed, hoverSpeed, plannedHomePosition [lat, lon, alt AMSL],
-// SimpleItems in frame 3 (RTL in frame 2) with doJumpId = index + 1, empty geoFence and rallyPoints.
+// Write: fileType "Plan", version 1, groundStation "fwsim", mission version 2, firmwareType 12
+// (PX4), vehicleType 1 (fixed wing), cruiseSpeed, hoverSpeed, plannedHomePosition [lat, lon, alt
+// AMSL], SimpleItems in frame 3 (RTL in frame 2) with doJumpId = index + 1, empty geoFence and
+// rallyPoints.
 
 /// Home of a plan: QGC's plannedHomePosition.
 struct PlanHome {
-  double lat_deg = 42.359623;    ///< the paper's SITL home (MIT)
+  double lat_deg = 42.359623;  ///< the paper's SITL home (MIT)
   double lon_deg = -71.089067;
   double alt_amsl_m = 50.0;
 };

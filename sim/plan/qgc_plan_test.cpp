@@ -15,7 +15,8 @@ namespace {
 using nlohmann::json;
 
 std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("qgc_plan_test_" + std::to_string(::getpid()) + "_" + name);
+  return std::filesystem::temp_directory_path() /
+         ("qgc_plan_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
 sim::LocalPlan hilbert_plan() {
@@ -115,7 +116,8 @@ TEST(QgcPlan, ReadsAUserAuthoredPlan) {
   EXPECT_EQ(p.items[1].command, fc::MissionCommand::Waypoint);
   EXPECT_EQ(p.items[1].alt_m, 50.0F);
   EXPECT_EQ(p.items[1].acceptance_radius_m, 12.0F);
-  EXPECT_NEAR(p.items[1].east_m, 0.0013292 * 111194.9266 * std::cos(47.3986419 * 3.14159265358979 / 180), 0.01);
+  EXPECT_NEAR(p.items[1].east_m,
+              0.0013292 * 111194.9266 * std::cos(47.3986419 * 3.14159265358979 / 180), 0.01);
   EXPECT_EQ(p.items[2].command, fc::MissionCommand::LoiterTime);
   EXPECT_EQ(p.items[2].loiter_time_s, 30.0F);
   EXPECT_EQ(p.items[2].loiter_radius_m, -60.0F);
@@ -125,22 +127,27 @@ TEST(QgcPlan, ReadsAUserAuthoredPlan) {
 TEST(QgcPlan, ErrorsNameTheItemAndField) {
   json d = user_plan();
   d["mission"]["items"][1]["command"] = 178;
-  EXPECT_EQ(error_of(d).rfind("mission.items[1]: field 'command' = 178 is not supported", 0), 0U) << error_of(d);
+  EXPECT_EQ(error_of(d).rfind("mission.items[1]: field 'command' = 178 is not supported", 0), 0U)
+      << error_of(d);
 
   d = user_plan();
   d["mission"]["items"][2]["params"][4] = 95.0;
-  EXPECT_EQ(error_of(d), "mission.items[2] (NAV_LOITER_TIME): field 'params[4]' (latitude) = 95 must be a number in "
-                         "[-90, 90] deg");
+  EXPECT_EQ(
+      error_of(d),
+      "mission.items[2] (NAV_LOITER_TIME): field 'params[4]' (latitude) = 95 must be a number in "
+      "[-90, 90] deg");
 
   d = user_plan();
   d["mission"]["items"][1]["params"].erase(6);
-  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'params' must be an array of 7"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'params' must be an array of 7"),
+      std::string::npos)
       << error_of(d);
 
   d = user_plan();
   d["mission"]["items"][1]["params"][5] = "east";
-  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'params[5]' must be a number or null"),
+  EXPECT_NE(error_of(d).find(
+                "mission.items[1] (NAV_WAYPOINT): field 'params[5]' must be a number or null"),
             std::string::npos)
       << error_of(d);
 
@@ -150,23 +157,27 @@ TEST(QgcPlan, ErrorsNameTheItemAndField) {
 
   d = user_plan();
   d["mission"]["items"][1]["frame"] = 10;
-  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'frame' = 10 (terrain-relative"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'frame' = 10 (terrain-relative"),
+      std::string::npos)
       << error_of(d);
 
   d = user_plan();
   d["mission"]["items"][0] = json{{"type", "ComplexItem"}, {"complexItemType", "survey"}};
-  EXPECT_NE(error_of(d).find("mission.items[0]: field 'type' = \"ComplexItem\" is not supported"), std::string::npos);
+  EXPECT_NE(error_of(d).find("mission.items[0]: field 'type' = \"ComplexItem\" is not supported"),
+            std::string::npos);
 
   d = user_plan();
   d["mission"]["items"][1]["params"][4] = 48.5;  // ~123 km north of home
-  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): params[4], params[5] (position) is 122"),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(d).find("mission.items[1] (NAV_WAYPOINT): params[4], params[5] (position) is 122"),
+      std::string::npos)
       << error_of(d);
 
   d = user_plan();
   d["mission"]["items"][1]["autoContinue"] = "yes";
-  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'autoContinue'"), std::string::npos);
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'autoContinue'"),
+            std::string::npos);
 
   d = user_plan();
   d["fileType"] = "Mission";

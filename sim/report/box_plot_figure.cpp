@@ -29,7 +29,8 @@ std::string box_plot_figure(const BoxPlotData& data) {
   plot.set_margins(80, 250, 40, 55);
   plot.set_ranges(-0.5, static_cast<double>(nc) - 0.5, lo, hi + pad);
   std::vector<Tick> ticks;
-  for (std::size_t c = 0; c < data.categories.size(); ++c) ticks.push_back({static_cast<double>(c), data.categories[c]});
+  for (std::size_t c = 0; c < data.categories.size(); ++c)
+    ticks.push_back({static_cast<double>(c), data.categories[c]});
   plot.axes("controller", data.y_label, &ticks);
   plot.title(data.title);
   const double slot = 0.8 / static_cast<double>(ns);
@@ -44,7 +45,8 @@ std::string box_plot_figure(const BoxPlotData& data) {
         continue;
       }
       std::sort(v.begin(), v.end());
-      const double q1 = quantile_sorted(v, 0.25), med = quantile_sorted(v, 0.5), q3 = quantile_sorted(v, 0.75);
+      const double q1 = quantile_sorted(v, 0.25), med = quantile_sorted(v, 0.5),
+                   q3 = quantile_sorted(v, 0.75);
       const double iqr = q3 - q1;
       double wlo = q1, whi = q3;
       for (const double x : v) {
@@ -68,7 +70,8 @@ std::string box_plot_figure(const BoxPlotData& data) {
     }
   }
   std::vector<SvgPlot::LegendEntry> legend;
-  for (std::size_t s = 0; s < data.series.size(); ++s) legend.push_back({data.series[s], std::string(palette(s)), "", true});
+  for (std::size_t s = 0; s < data.series.size(); ++s)
+    legend.push_back({data.series[s], std::string(palette(s)), "", true});
   plot.legend(legend, SvgPlot::LegendPlace::OutsideRight);
   return plot.str();
 }

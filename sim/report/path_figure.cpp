@@ -30,12 +30,15 @@ std::string path_figure(const PathPanel& panel) {
   for (std::size_t i = 0; i < panel.flights.size(); ++i) {
     const FlownPath& f = panel.flights[i];
     plot.polyline(f.points, palette(i), 1.3, {}, 0.85);
-    if (f.crashed && !f.points.empty()) plot.marker_x(f.points.back().first, f.points.back().second, palette(i), 7);
-    legend.push_back({f.label + (f.crashed ? " (crash, X)" : ""), std::string(palette(i)), "", false});
+    if (f.crashed && !f.points.empty())
+      plot.marker_x(f.points.back().first, f.points.back().second, palette(i), 7);
+    legend.push_back(
+        {f.label + (f.crashed ? " (crash, X)" : ""), std::string(palette(i)), "", false});
   }
   if (legend.size() > 9) {  // many seeds: one entry for the flights
     legend.resize(1);
-    legend.push_back({std::to_string(panel.flights.size()) + " flights, one colour per seed", std::string(palette(0)), "", false});
+    legend.push_back({std::to_string(panel.flights.size()) + " flights, one colour per seed",
+                      std::string(palette(0)), "", false});
   }
   plot.circle(0.0, 0.0, 4.5, "black");
   plot.text(0.0, 0.0, "  home", 12, "start");

@@ -33,21 +33,24 @@ class SvgPlot {
   double py(double y) const;
 
   /// Frame, grid, ticks (numeric unless `x_ticks` given) and axis labels.
-  void axes(std::string_view x_label, std::string_view y_label, const std::vector<Tick>* x_ticks = nullptr,
-            bool y_ticks = true);
+  void axes(std::string_view x_label, std::string_view y_label,
+            const std::vector<Tick>* x_ticks = nullptr, bool y_ticks = true);
   void title(std::string_view text);
-  void polyline(const std::vector<std::pair<double, double>>& pts, std::string_view color, double width_px,
-                std::string_view dash = {}, double opacity = 1.0);
-  void rect(double x0, double y0, double x1, double y1, std::string_view fill, std::string_view stroke = "none",
-            double opacity = 1.0);
-  void line(double x0, double y0, double x1, double y1, std::string_view color, double width_px, std::string_view dash = {});
+  void polyline(const std::vector<std::pair<double, double>>& pts, std::string_view color,
+                double width_px, std::string_view dash = {}, double opacity = 1.0);
+  void rect(double x0, double y0, double x1, double y1, std::string_view fill,
+            std::string_view stroke = "none", double opacity = 1.0);
+  void line(double x0, double y0, double x1, double y1, std::string_view color, double width_px,
+            std::string_view dash = {});
   void marker_x(double x, double y, std::string_view color, double size_px = 5.0);
-  void circle(double x, double y, double r_px, std::string_view fill, std::string_view stroke = "none");
+  void circle(double x, double y, double r_px, std::string_view fill,
+              std::string_view stroke = "none");
   /// Text at data coordinates; anchor "start", "middle" or "end".
-  void text(double x, double y, std::string_view s, double size_px = 12.0, std::string_view anchor = "middle");
+  void text(double x, double y, std::string_view s, double size_px = 12.0,
+            std::string_view anchor = "middle");
   /// Text at pixel coordinates.
-  void text_px(double x, double y, std::string_view s, double size_px = 12.0, std::string_view anchor = "middle",
-               bool bold = false);
+  void text_px(double x, double y, std::string_view s, double size_px = 12.0,
+               std::string_view anchor = "middle", bool bold = false);
 
   /// Legend box in the top-right corner of the plot area: (label, color, dash, is_box).
   struct LegendEntry {

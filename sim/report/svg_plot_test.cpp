@@ -44,10 +44,13 @@ TEST(SvgPlot, EscapesText) {
 }
 
 TEST(BoxPlot, DrawsOneBoxPerNonEmptySample) {
-  r::BoxPlotData d{"t", "y", "b", {"A", "B"}, {"clean", "failure"}, {{{1, 2, 3, 4}, {}}, {{5}, {6, 7}}}};
+  r::BoxPlotData d{
+      "t", "y", "b", {"A", "B"}, {"clean", "failure"}, {{{1, 2, 3, 4}, {}}, {{5}, {6, 7}}}};
   const std::string svg = r::box_plot_figure(d);
   std::size_t boxes = 0;
-  for (std::size_t at = svg.find("opacity=\"0.55\""); at != std::string::npos; at = svg.find("opacity=\"0.55\"", at + 1)) ++boxes;
+  for (std::size_t at = svg.find("opacity=\"0.55\""); at != std::string::npos;
+       at = svg.find("opacity=\"0.55\"", at + 1))
+    ++boxes;
   EXPECT_EQ(boxes, 3U);
   EXPECT_NE(svg.find(">none<"), std::string::npos);
 }

@@ -7,8 +7,8 @@
 
 namespace sim::report {
 
-std::string timeline_figure(const std::vector<TimelineRow>& rows, const std::vector<std::string>& actuator_names,
-                            double duration_s) {
+std::string timeline_figure(const std::vector<TimelineRow>& rows,
+                            const std::vector<std::string>& actuator_names, double duration_s) {
   const double lanes = static_cast<double>(std::max<std::size_t>(1, actuator_names.size()));
   const double block = lanes + 1.0;  // one empty lane between seeds
   const double n = static_cast<double>(std::max<std::size_t>(1, rows.size()));
@@ -16,7 +16,8 @@ std::string timeline_figure(const std::vector<TimelineRow>& rows, const std::vec
   SvgPlot plot(1100, height);
   plot.set_margins(150, 210, 40, 55);
   plot.set_ranges(0.0, duration_s, 0.0, block * n - 1.0);
-  // y grows downwards in rows: row r lane k occupies [top - (r block + k) - 1, top - (r block + k)].
+  // y grows downwards in rows: row r lane k occupies [top - (r block + k) - 1, top - (r block +
+  // k)].
   const double top = block * n - 1.0;
   plot.axes("simulated time (s)", "", nullptr, false);
   plot.title("Failure timeline per seed (the same for every controller)");
@@ -35,7 +36,8 @@ std::string timeline_figure(const std::vector<TimelineRow>& rows, const std::vec
     plot.text_px(plot.px(0.0) - 60, plot.py(base - lanes / 2.0) + 4, row.label, 12, "end", true);
   }
   std::vector<SvgPlot::LegendEntry> legend;
-  for (std::size_t k = 0; k < actuator_names.size(); ++k) legend.push_back({actuator_names[k] + " failed", std::string(palette(k)), "", true});
+  for (std::size_t k = 0; k < actuator_names.size(); ++k)
+    legend.push_back({actuator_names[k] + " failed", std::string(palette(k)), "", true});
   legend.push_back({"switch on (RC ch 8)", "#000", "3,2", false});
   legend.push_back({"flight (no failure)", "#f2f2f2", "", true});
   plot.legend(legend, SvgPlot::LegendPlace::OutsideRight);

@@ -11,15 +11,17 @@ namespace {
 constexpr float kG = 9.80665F;
 constexpr float kPi = std::numbers::pi_v<float>;
 
-float cross2(float ax, float ay, float bx, float by) { return ax * by - ay * bx; }
+float cross2(float ax, float ay, float bx, float by) {
+  return ax * by - ay * bx;
+}
 
 }  // namespace
 
 BasicAutopilot::BasicAutopilot(std::span<const fc::MissionItem> mission, const Config& config)
     : mission_(mission.begin(), mission.end()), cfg_(config) {}
 
-float BasicAutopilot::RatePi::update(float err, float sp, float p, float i, float ff, float scaler, float dt,
-                                     bool integrate) {
+float BasicAutopilot::RatePi::update(float err, float sp, float p, float i, float ff, float scaler,
+                                     float dt, bool integrate) {
   if (integrate) integ = std::clamp(integ + err * i * dt * scaler * scaler, -0.4F, 0.4F);
   return sp * ff * scaler + err * p * scaler * scaler + integ;
 }
@@ -50,7 +52,8 @@ float BasicAutopilot::l1_roll(const fc::VehicleState& s, float& target_alt) {
   const float dn = wp.north_m - pn;
   const float de = wp.east_m - pe;
   const float dist = std::hypot(dn, de);
-  if (dist < std::max(cfg_.acceptance_radius_m, wp.acceptance_radius_m > 0 ? wp.acceptance_radius_m : l1)) {
+  if (dist < std::max(cfg_.acceptance_radius_m,
+                      wp.acceptance_radius_m > 0 ? wp.acceptance_radius_m : l1)) {
     prev_north_ = wp.north_m;
     prev_east_ = wp.east_m;
     ++status_.mission_index;
@@ -96,8 +99,10 @@ float BasicAutopilot::l1_roll(const fc::VehicleState& s, float& target_alt) {
   return std::atan(a_lat / kG);
 }
 
-fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::VehicleState& s, const hal::RcFrame&) {
-  const float dt = have_last_ ? std::clamp(static_cast<float>(now_us - last_us_) * 1e-6F, 1e-4F, 0.05F) : 0.004F;
+fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::VehicleState& s,
+                                          const hal::RcFrame&) {
+  const float dt =
+      have_last_ ? std::clamp(static_cast<float>(now_us - last_us_) * 1e-6F, 1e-4F, 0.05F) : 0.004F;
   last_us_ = now_us;
   have_last_ = true;
 
@@ -156,12 +161,16 @@ fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::Vehicl
 
   const float scaler = std::clamp(cfg_.cruise_speed_m_s / v, 0.5F, 2.0F);
   const bool integrate = alt > 2.0F;
-  out[fc::Actuator::AilL] = roll_pi_.update(p_sp - s.rates_b.x(), p_sp, 0.05F, 0.1F, 0.5F, scaler, dt, integrate);
+  out[fc::Actuator::AilL] =
+      roll_pi_.update(p_sp - s.rates_b.x(), p_sp, 0.05F, 0.1F, 0.5F, scaler, dt, integrate);
   out[fc::Actuator::AilR] = out[fc::Actuator::AilL];
-  out[fc::Actuator::Ele] = pitch_pi_.update(q_sp - s.rates_b.y(), q_sp, 0.08F, 0.1F, 0.5F, scaler, dt, integrate);
-  out[fc::Actuator::Rud] = yaw_pi_.update(r_sp - s.rates_b.z(), r_sp, 0.05F, 0.0F, 0.3F, scaler, dt, integrate);
+  out[fc::Actuator::Ele] =
+      pitch_pi_.update(q_sp - s.rates_b.y(), q_sp, 0.08F, 0.1F, 0.5F, scaler, dt, integrate);
+  out[fc::Actuator::Rud] =
+      yaw_pi_.update(r_sp - s.rates_b.z(), r_sp, 0.05F, 0.0F, 0.3F, scaler, dt, integrate);
   out[fc::Actuator::Thr] = std::clamp(thr, 0.0F, 1.0F);
-  for (fc::Actuator a : {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
+  for (fc::Actuator a :
+       {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {
     out[a] = std::clamp(out[a], -1.0F, 1.0F);
   }
   return out;

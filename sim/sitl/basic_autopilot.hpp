@@ -20,18 +20,20 @@ class BasicAutopilot final : public Autopilot {
     float trim_throttle = 0.3F;
     float l1_period_s = 15.0F;
     float l1_damping = 0.75F;
-    float roll_limit_rad = 0.61F;          ///< 35 deg
+    float roll_limit_rad = 0.61F;  ///< 35 deg
     float acceptance_radius_m = 20.0F;
     float climbout_pitch_rad = 0.2F;
-    float launch_accel_m_s2 = 30.0F;       ///< PX4 LAUN_CAT_A
-    float launch_accel_time_s = 0.05F;     ///< PX4 LAUN_CAT_T
-    bool loop_mission = false;             ///< after the last item, start again at the first
+    float launch_accel_m_s2 = 30.0F;    ///< PX4 LAUN_CAT_A
+    float launch_accel_time_s = 0.05F;  ///< PX4 LAUN_CAT_T
+    bool loop_mission = false;          ///< after the last item, start again at the first
   };
 
   BasicAutopilot(std::span<const fc::MissionItem> mission, const Config& config);
-  explicit BasicAutopilot(std::span<const fc::MissionItem> mission) : BasicAutopilot(mission, Config{}) {}
+  explicit BasicAutopilot(std::span<const fc::MissionItem> mission)
+      : BasicAutopilot(mission, Config{}) {}
 
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state, const hal::RcFrame& rc) override;
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override;
   AutopilotStatus status() const override { return status_; }
 
   /// Test hooks: hold this bank angle (rad, + right) instead of the L1 demand; hold this altitude.
@@ -45,7 +47,8 @@ class BasicAutopilot final : public Autopilot {
 
   struct RatePi {
     float integ = 0.0F;
-    float update(float err, float sp, float p, float i, float ff, float scaler, float dt, bool integrate);
+    float update(float err, float sp, float p, float i, float ff, float scaler, float dt,
+                 bool integrate);
   };
 
   float l1_roll(const fc::VehicleState& s, float& target_alt);

@@ -16,11 +16,16 @@ enum class FlightEnd : std::uint8_t {
 
 constexpr std::string_view to_string(FlightEnd e) {
   switch (e) {
-    case FlightEnd::DurationElapsed: return "duration elapsed";
-    case FlightEnd::MissionFinished: return "mission finished";
-    case FlightEnd::Touchdown: return "touchdown";
-    case FlightEnd::Crash: return "crash";
-    case FlightEnd::Fault: return "fault (non-finite state)";
+    case FlightEnd::DurationElapsed:
+      return "duration elapsed";
+    case FlightEnd::MissionFinished:
+      return "mission finished";
+    case FlightEnd::Touchdown:
+      return "touchdown";
+    case FlightEnd::Crash:
+      return "crash";
+    case FlightEnd::Fault:
+      return "fault (non-finite state)";
   }
   return "?";
 }
@@ -28,14 +33,15 @@ constexpr std::string_view to_string(FlightEnd e) {
 /// What `fwsim fly` prints after a flight.
 struct FlightSummary {
   FlightEnd end = FlightEnd::DurationElapsed;
-  double duration_s = 0.0;         ///< simulated
-  double distance_m = 0.0;         ///< flown over the ground (3-D path length)
-  double max_cross_track_m = 0.0;  ///< from the planned path (launch point, waypoints), after take-off
+  double duration_s = 0.0;  ///< simulated
+  double distance_m = 0.0;  ///< flown over the ground (3-D path length)
+  double max_cross_track_m =
+      0.0;  ///< from the planned path (launch point, waypoints), after take-off
   double max_alt_m = 0.0;
   std::size_t mission_index = 0;
   bool mission_finished = false;
   bool crashed = false;
-  std::uint32_t faults = 0;        ///< non-finite physics states (the flight ends at the first)
+  std::uint32_t faults = 0;  ///< non-finite physics states (the flight ends at the first)
   std::uint64_t physics_steps = 0;
   std::uint64_t control_ticks = 0;
 };

@@ -8,8 +8,11 @@ constexpr float kLeadIn = 250.0F;
 
 std::vector<fc::MissionItem> rectangle_mission(float north_m, float east_m, float alt_m, int laps) {
   using fc::MissionCommand;
-  auto wp = [alt_m](float n, float e) { return fc::MissionItem{MissionCommand::Waypoint, n, e, alt_m}; };
-  std::vector<fc::MissionItem> m{fc::MissionItem{MissionCommand::Takeoff, 0.0F, 0.0F, alt_m}, wp(kLeadIn, 0.0F)};
+  auto wp = [alt_m](float n, float e) {
+    return fc::MissionItem{MissionCommand::Waypoint, n, e, alt_m};
+  };
+  std::vector<fc::MissionItem> m{fc::MissionItem{MissionCommand::Takeoff, 0.0F, 0.0F, alt_m},
+                                 wp(kLeadIn, 0.0F)};
   for (int lap = 0; lap < laps; ++lap) {
     m.push_back(wp(kLeadIn + north_m, 0.0F));
     m.push_back(wp(kLeadIn + north_m, east_m));

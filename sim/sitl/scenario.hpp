@@ -30,16 +30,16 @@ struct Scenario {
   std::vector<hal::host::ScriptedRcInput::Window> failure_switch;
 
   LaunchMode launch = LaunchMode::Catapult;
-  double launch_time_s = 1.0;           ///< catapult fires at this time
-  double catapult_accel_m_s2 = 40.0;    ///< along body x
+  double launch_time_s = 1.0;         ///< catapult fires at this time
+  double catapult_accel_m_s2 = 40.0;  ///< along body x
   double catapult_duration_s = 0.35;
-  double launch_pitch_rad = 0.0;        ///< attitude on the ground / in the air
-  double launch_heading_rad = 0.0;      ///< 0 = north
+  double launch_pitch_rad = 0.0;    ///< attitude on the ground / in the air
+  double launch_heading_rad = 0.0;  ///< 0 = north
   double in_air_alt_m = 50.0;
   double in_air_speed_m_s = 15.0;
   double in_air_throttle = 0.3;
 
-  std::uint32_t log_divider = 5;        ///< one CSV row every N control ticks (50 Hz)
+  std::uint32_t log_divider = 5;  ///< one CSV row every N control ticks (50 Hz)
 };
 
 }  // namespace sim::sitl

@@ -15,7 +15,8 @@ namespace {
 /// Records what the runner hands the flight application; commands neutral, motor off.
 class Recorder final : public sim::sitl::Autopilot {
  public:
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& s, const hal::RcFrame& rc) override {
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& s,
+                            const hal::RcFrame& rc) override {
     times.push_back(now_us);
     state_times.push_back(s.time_us);
     ch8.push_back(rc.pulse_us[7]);

@@ -38,7 +38,8 @@ struct CountingCycles {
 /// on the board clock and a test should say so.
 class WaitingPort {
  public:
-  static constexpr int kMaxWaitMs = 120'000;  ///< far beyond any scheduling delay; only ends a hung test
+  static constexpr int kMaxWaitMs =
+      120'000;  ///< far beyond any scheduling delay; only ends a hung test
   explicit WaitingPort(sim::hil::SocketPort& port) : port_(port) {}
   std::size_t write(std::span<const std::uint8_t> out) { return port_.write(out); }
   std::size_t read(std::span<std::uint8_t> in) {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Writes sample MAVLink frames and a sample ULog with known field values, and decodes frames made by
-// node-mavlink, for the independent-reader checks (check_mavlink.cjs, check_ulog.cjs).
+// Writes sample MAVLink frames and a sample ULog with known field values, and decodes frames made
+// by node-mavlink, for the independent-reader checks (check_mavlink.cjs, check_ulog.cjs).
 //
 //   interop_writer mavlink-write <out.bin>   every message we send, once, with the values below
-//   interop_writer mavlink-read <in.bin>     decode frames with our parser, print one line per message
-//   interop_writer ulog-write <out.ulg>      a flight log with every testbed topic
+//   interop_writer mavlink-read <in.bin>     decode frames with our parser, print one line per
+//   message interop_writer ulog-write <out.ulg>      a flight log with every testbed topic
 //
 // The values here are restated by hand in the node scripts; change both together.
 #include <array>
@@ -45,7 +45,8 @@ int write_mavlink(const std::string& path) {
   hb.custom_mode = (4U << 16) | (4U << 24);  // PX4 AUTO.MISSION
   hb.type = static_cast<std::uint8_t>(mav::MavType::FixedWing);
   hb.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Px4);
-  hb.base_mode = mav::mode_flag::kSafetyArmed | mav::mode_flag::kHilEnabled | mav::mode_flag::kCustomModeEnabled;
+  hb.base_mode = mav::mode_flag::kSafetyArmed | mav::mode_flag::kHilEnabled |
+                 mav::mode_flag::kCustomModeEnabled;
   hb.system_status = static_cast<std::uint8_t>(mav::MavState::Active);
 
   mav::HilSensor s;
@@ -100,7 +101,8 @@ int write_mavlink(const std::string& path) {
 
   mav::HilRcInputsRaw hrc;
   hrc.time_usec = kTimeUs;
-  for (std::size_t i = 0; i < hrc.chan_raw.size(); ++i) hrc.chan_raw[i] = static_cast<std::uint16_t>(1000 + 50 * i);
+  for (std::size_t i = 0; i < hrc.chan_raw.size(); ++i)
+    hrc.chan_raw[i] = static_cast<std::uint16_t>(1000 + 50 * i);
   hrc.rssi = 200;
 
   mav::RcChannels rc;
@@ -120,7 +122,8 @@ int write_mavlink(const std::string& path) {
   act.controls[4] = -1.0F;
   act.mode = mav::mode_flag::kSafetyArmed | mav::mode_flag::kCustomModeEnabled;
 
-  const mav::CommandLong interval = mav::SetMessageInterval{mav::HilStateQuaternion::kId, 5000, 1, 1}.to_command();
+  const mav::CommandLong interval =
+      mav::SetMessageInterval{mav::HilStateQuaternion::kId, 5000, 1, 1}.to_command();
 
   mav::CommandAck ack;  // extensions zero: trimmed to two bytes on the wire
   ack.command = mav::mav_cmd::kSetMessageInterval;
@@ -131,7 +134,8 @@ int write_mavlink(const std::string& path) {
   st.text = mav::to_char_field<mav::Statustext::kTextLength>("failure: AIL_L stuck at 0.25");
   mav::Statustext full;  // exactly 50 characters: no terminating NUL on the wire
   full.severity = static_cast<std::uint8_t>(mav::MavSeverity::Info);
-  full.text = mav::to_char_field<mav::Statustext::kTextLength>("0123456789abcdefghijABCDEFGHIJ0123456789abcdefghij");
+  full.text = mav::to_char_field<mav::Statustext::kTextLength>(
+      "0123456789abcdefghijABCDEFGHIJ0123456789abcdefghij");
   full.id = 7;
   full.chunk_seq = 1;
 
@@ -140,14 +144,15 @@ int write_mavlink(const std::string& path) {
   nv.value = 3.14159F;
   nv.name = mav::to_char_field<mav::NamedValueFloat::kNameLength>("rcac_z_0");
 
-  const bool ok = add(hb) && add(s) && add(g) && add(q) && add(hrc) && add(rc) && add(act) && add(interval) &&
-                  add(ack) && add(st) && add(full) && add(nv);
+  const bool ok = add(hb) && add(s) && add(g) && add(q) && add(hrc) && add(rc) && add(act) &&
+                  add(interval) && add(ack) && add(st) && add(full) && add(nv);
   if (!ok) {
     std::fprintf(stderr, "interop_writer: encoding failed\n");
     return 1;
   }
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr || std::fwrite(out.data(), 1, out.size(), f) != out.size() || std::fclose(f) != 0) {
+  if (f == nullptr || std::fwrite(out.data(), 1, out.size(), f) != out.size() ||
+      std::fclose(f) != 0) {
     std::fprintf(stderr, "interop_writer: cannot write '%s'\n", path.c_str());
     return 1;
   }
@@ -157,31 +162,40 @@ int write_mavlink(const std::string& path) {
 // One line per decoded message: "NAME field=value ...", floats with 9 significant digits (exact
 // for float32 round trips).
 void print_frame(const mav::Frame& fr) {
-  std::printf("#%u v%u seq=%u sys=%u comp=%u len=%u ", static_cast<unsigned>(fr.msgid), fr.version, fr.seq,
-              fr.source.system_id, fr.source.component_id, fr.payload_length);
+  std::printf("#%u v%u seq=%u sys=%u comp=%u len=%u ", static_cast<unsigned>(fr.msgid), fr.version,
+              fr.seq, fr.source.system_id, fr.source.component_id, fr.payload_length);
   if (auto m = mav::decode<mav::HilActuatorControls>(fr)) {
-    std::printf("HIL_ACTUATOR_CONTROLS time_usec=%" PRIu64 " flags=%" PRIu64 " mode=%u controls=", m->time_usec,
-                m->flags, m->mode);
+    std::printf("HIL_ACTUATOR_CONTROLS time_usec=%" PRIu64 " flags=%" PRIu64 " mode=%u controls=",
+                m->time_usec, m->flags, m->mode);
     for (float c : m->controls) std::printf("%.9g,", static_cast<double>(c));
   } else if (auto h = mav::decode<mav::Heartbeat>(fr)) {
-    std::printf("HEARTBEAT custom_mode=%u type=%u autopilot=%u base_mode=%u system_status=%u mavlink_version=%u",
-                h->custom_mode, h->type, h->autopilot, h->base_mode, h->system_status, h->mavlink_version);
+    std::printf(
+        "HEARTBEAT custom_mode=%u type=%u autopilot=%u base_mode=%u system_status=%u "
+        "mavlink_version=%u",
+        h->custom_mode, h->type, h->autopilot, h->base_mode, h->system_status, h->mavlink_version);
   } else if (auto c = mav::decode<mav::CommandLong>(fr)) {
-    std::printf("COMMAND_LONG command=%u target_system=%u target_component=%u confirmation=%u params=", c->command,
-                c->target_system, c->target_component, c->confirmation);
+    std::printf(
+        "COMMAND_LONG command=%u target_system=%u target_component=%u confirmation=%u params=",
+        c->command, c->target_system, c->target_component, c->confirmation);
     for (float p : c->param) std::printf("%.9g,", static_cast<double>(p));
     if (auto smi = mav::SetMessageInterval::from_command(*c)) {
       std::printf(" set_message_interval=%u,%d", smi->message_id, smi->interval_us);
     }
   } else if (auto a = mav::decode<mav::CommandAck>(fr)) {
-    std::printf("COMMAND_ACK command=%u result=%u progress=%u result_param2=%d target_system=%u target_component=%u",
-                a->command, a->result, a->progress, a->result_param2, a->target_system, a->target_component);
+    std::printf(
+        "COMMAND_ACK command=%u result=%u progress=%u result_param2=%d target_system=%u "
+        "target_component=%u",
+        a->command, a->result, a->progress, a->result_param2, a->target_system,
+        a->target_component);
   } else if (auto s = mav::decode<mav::HilSensor>(fr)) {
-    std::printf("HIL_SENSOR time_usec=%" PRIu64 " zacc=%.9g abs_pressure=%.9g fields_updated=%u id=%u", s->time_usec,
-                static_cast<double>(s->zacc), static_cast<double>(s->abs_pressure), s->fields_updated, s->id);
+    std::printf("HIL_SENSOR time_usec=%" PRIu64
+                " zacc=%.9g abs_pressure=%.9g fields_updated=%u id=%u",
+                s->time_usec, static_cast<double>(s->zacc), static_cast<double>(s->abs_pressure),
+                s->fields_updated, s->id);
   } else if (auto t = mav::decode<mav::Statustext>(fr)) {
     const std::string_view text = mav::char_field_view(t->text);
-    std::printf("STATUSTEXT severity=%u text=%.*s", t->severity, static_cast<int>(text.size()), text.data());
+    std::printf("STATUSTEXT severity=%u text=%.*s", t->severity, static_cast<int>(text.size()),
+                text.data());
   } else {
     std::printf("OTHER");
   }
@@ -196,14 +210,16 @@ int read_mavlink(const std::string& path) {
   }
   mav::Parser parser;
   for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) {
-    for (const mav::Frame* fr = parser.push(static_cast<std::uint8_t>(c)); fr != nullptr; fr = parser.poll()) {
+    for (const mav::Frame* fr = parser.push(static_cast<std::uint8_t>(c)); fr != nullptr;
+         fr = parser.poll()) {
       print_frame(*fr);
     }
   }
   std::fclose(f);
   const mav::ParserStats& st = parser.stats();
-  std::printf("STATS bytes=%u frames=%u garbage=%u crc_errors=%u bad_length=%u unknown=%u\n", st.bytes, st.frames,
-              st.garbage_bytes, st.crc_errors, st.bad_length, st.unknown_msgid);
+  std::printf("STATS bytes=%u frames=%u garbage=%u crc_errors=%u bad_length=%u unknown=%u\n",
+              st.bytes, st.frames, st.garbage_bytes, st.crc_errors, st.bad_length,
+              st.unknown_msgid);
   return 0;
 }
 
@@ -221,7 +237,8 @@ int write_ulog(const std::string& path) {
     return 1;
   }
   fc::ParamStore params{kParams};
-  if (params.set("FW_RR_P", 0.125F) != fc::ParamError::None || params.set("FW_ARSP_MODE", 1.0F) != fc::ParamError::None) {
+  if (params.set("FW_RR_P", 0.125F) != fc::ParamError::None ||
+      params.set("FW_ARSP_MODE", 1.0F) != fc::ParamError::None) {
     std::fprintf(stderr, "interop_writer: parameter set failed\n");
     return 1;
   }
@@ -231,8 +248,8 @@ int write_ulog(const std::string& path) {
   info.rcac_channels = 2;
   auto check = [](ul::WriteError e, const char* what) {
     if (e != ul::WriteError::None) {
-      std::fprintf(stderr, "interop_writer: %s: %.*s\n", what, static_cast<int>(ul::to_string(e).size()),
-                   ul::to_string(e).data());
+      std::fprintf(stderr, "interop_writer: %s: %.*s\n", what,
+                   static_cast<int>(ul::to_string(e).size()), ul::to_string(e).data());
       return false;
     }
     return true;
@@ -280,7 +297,8 @@ int write_ulog(const std::string& path) {
     as.true_airspeed_m_s = 15.0F;
     as.air_temperature_celsius = 15.0F;
     as.confidence = 1.0F;
-    bool ok = check(log.log(att), "vehicle_attitude") && check(log.log(sp), "vehicle_attitude_setpoint") &&
+    bool ok = check(log.log(att), "vehicle_attitude") &&
+              check(log.log(sp), "vehicle_attitude_setpoint") &&
               check(log.log(pos), "vehicle_local_position") &&
               check(log.log(cmd, ul::ActuatorOutputs::kCommanded), "actuator_outputs 0") &&
               check(log.log(applied, ul::ActuatorOutputs::kApplied), "actuator_outputs 1") &&
@@ -297,7 +315,9 @@ int write_ulog(const std::string& path) {
       ok = check(log.log(r), "rcac_status");
     }
     if (!ok) return 1;
-    if (k == 5 && !check(log.log_text(ul::LogLevel::Warning, t, "failure: AIL_L stuck at 0"), "log text")) return 1;
+    if (k == 5 &&
+        !check(log.log_text(ul::LogLevel::Warning, t, "failure: AIL_L stuck at 0"), "log text"))
+      return 1;
   }
   if (!file.close()) {
     std::fprintf(stderr, "interop_writer: writing '%s' failed\n", path.c_str());
@@ -317,7 +337,9 @@ int main(int argc, char** argv) {
   if (mode == "mavlink-write") return write_mavlink(argv[2]);
   if (mode == "mavlink-read") return read_mavlink(argv[2]);
   if (mode == "ulog-write") return write_ulog(argv[2]);
-  std::fprintf(stderr, "interop_writer: unknown mode '%s' (expected mavlink-write, mavlink-read or ulog-write)\n",
-               argv[1]);
+  std::fprintf(
+      stderr,
+      "interop_writer: unknown mode '%s' (expected mavlink-write, mavlink-read or ulog-write)\n",
+      argv[1]);
   return 2;
 }

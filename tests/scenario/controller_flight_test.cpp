@@ -19,9 +19,8 @@ struct Controller {
   bool rcac;
   float alpha;
 };
-constexpr std::array<Controller, 3> kControllers{{{"PX4 PID", false, 1.0F},
-                                                  {"RCAC alpha=1", true, 1.0F},
-                                                  {"RCAC alpha=0.5", true, 0.5F}}};
+constexpr std::array<Controller, 3> kControllers{
+    {{"PX4 PID", false, 1.0F}, {"RCAC alpha=1", true, 1.0F}, {"RCAC alpha=0.5", true, 0.5F}}};
 
 fc::ParamStore params_for(const Controller& c, std::uint32_t failure_seed) {
   fc::ParamStore p{fw::kParamTable};
@@ -36,9 +35,9 @@ fc::ParamStore params_for(const Controller& c, std::uint32_t failure_seed) {
 
 struct Flight {
   sim::sitl::FlightSummary summary;
-  std::uint8_t failed_ever = 0;       ///< OR of every failure mask seen
-  std::uint32_t transitions = 0;      ///< ticks on which the chain changed state
-  std::vector<std::uint8_t> states;   ///< failure state at every chain step time (1 s)
+  std::uint8_t failed_ever = 0;      ///< OR of every failure mask seen
+  std::uint32_t transitions = 0;     ///< ticks on which the chain changed state
+  std::vector<std::uint8_t> states;  ///< failure state at every chain step time (1 s)
 };
 
 Flight fly(const Controller& c, std::span<const fc::MissionItem> mission, std::uint64_t seed,
@@ -58,10 +57,11 @@ Flight fly(const Controller& c, std::span<const fc::MissionItem> mission, std::u
     if (s.time_us % 1'000'000 == 0) f.states.push_back(s.failure_state);
   }
   f.summary = run.summary();
-  std::printf("%-15s seed %llu %s: %s after %.0f s, %.0f m, max cross-track %.1f m, failed mask %02x\n",
-              c.name, static_cast<unsigned long long>(seed), failures ? "failure" : "clean  ",
-              std::string(sim::sitl::to_string(f.summary.end)).c_str(), f.summary.duration_s,
-              f.summary.distance_m, f.summary.max_cross_track_m, f.failed_ever);
+  std::printf(
+      "%-15s seed %llu %s: %s after %.0f s, %.0f m, max cross-track %.1f m, failed mask %02x\n",
+      c.name, static_cast<unsigned long long>(seed), failures ? "failure" : "clean  ",
+      std::string(sim::sitl::to_string(f.summary.end)).c_str(), f.summary.duration_s,
+      f.summary.distance_m, f.summary.max_cross_track_m, f.failed_ever);
   return f;
 }
 

@@ -16,7 +16,8 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(LevelFlight, TrimHoldsAltitudeWithin2mAndAirspeedWithin1mps) {
   // A waypoint 5 km ahead at the start altitude: straight and level at FW_AIRSPD_TRIM (15 m/s).
-  const std::array<fc::MissionItem, 1> mission{{{fc::MissionCommand::Waypoint, 5000.0F, 0.0F, 50.0F}}};
+  const std::array<fc::MissionItem, 1> mission{
+      {{fc::MissionCommand::Waypoint, 5000.0F, 0.0F, 50.0F}}};
   auto app = scenario::flight_app(mission, true);
   sim::sitl::Scenario sc = scenario::in_air(50.0, 15.0);
   sc.duration_s = 90.0;
@@ -30,13 +31,15 @@ TEST(LevelFlight, TrimHoldsAltitudeWithin2mAndAirspeedWithin1mps) {
   EXPECT_EQ(run.summary().end, sim::sitl::FlightEnd::DurationElapsed);
   EXPECT_LE(alt_err, 2.0);
   EXPECT_LE(speed_err, 1.0);
-  std::printf("level flight over 60 s: max |alt error| %.3f m, max |airspeed error| %.3f m/s\n", alt_err, speed_err);
+  std::printf("level flight over 60 s: max |alt error| %.3f m, max |airspeed error| %.3f m/s\n",
+              alt_err, speed_err);
 }
 
 TEST(LevelFlight, CoordinatedThirtyDegreeTurnHoldsAltitudeWithin5m) {
   // A loiter of radius R = V^2 / (g tan 30 deg) = 15^2 / (9.81 * 0.5774) = 39.7 m needs a
   // 30-degree bank at 15 m/s.
-  std::array<fc::MissionItem, 1> mission{{{fc::MissionCommand::LoiterUnlimited, 0.0F, 100.0F, 50.0F}}};
+  std::array<fc::MissionItem, 1> mission{
+      {{fc::MissionCommand::LoiterUnlimited, 0.0F, 100.0F, 50.0F}}};
   mission[0].loiter_radius_m = 40.0F;
   auto app = scenario::flight_app(mission, true);
   sim::sitl::Scenario sc = scenario::in_air(50.0, 15.0);
@@ -52,8 +55,8 @@ TEST(LevelFlight, CoordinatedThirtyDegreeTurnHoldsAltitudeWithin5m) {
     ++n;
   }
   const double mean_roll = roll_sum / n;
-  std::printf("loiter: mean bank %.2f deg, max |alt error| %.3f m, max |sideslip| %.2f deg\n", mean_roll / kDeg,
-              alt_err, beta_max / kDeg);
+  std::printf("loiter: mean bank %.2f deg, max |alt error| %.3f m, max |sideslip| %.2f deg\n",
+              mean_roll / kDeg, alt_err, beta_max / kDeg);
   EXPECT_NEAR(std::abs(mean_roll) / kDeg, 30.0, 5.0);
   EXPECT_LE(alt_err, 5.0);
   EXPECT_LE(beta_max, 5.0 * kDeg) << "coordinated: little sideslip";
@@ -62,7 +65,8 @@ TEST(LevelFlight, CoordinatedThirtyDegreeTurnHoldsAltitudeWithin5m) {
 TEST(LevelFlight, HeldThirtyDegreeBankWithTheReferenceAutopilot) {
   // Physics-level check of a coordinated turn at exactly 30 degrees: bank held by the sim's small
   // reference autopilot, altitude held by pitch.
-  const std::array<fc::MissionItem, 1> mission{{{fc::MissionCommand::Waypoint, 5000.0F, 0.0F, 50.0F}}};
+  const std::array<fc::MissionItem, 1> mission{
+      {{fc::MissionCommand::Waypoint, 5000.0F, 0.0F, 50.0F}}};
   sim::sitl::BasicAutopilot ap(mission);
   ap.start_airborne();
   ap.set_bank_override(static_cast<float>(30.0 * kDeg));

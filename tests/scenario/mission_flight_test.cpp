@@ -19,11 +19,13 @@ TEST(MissionFlight, CatapultLaunchClimbAndRectangleWithBoundedCrossTrack) {
   double max_alt_after_climb = 0.0;
   while (run.step()) {
     launched = launched || run.truth().accel_frd.x() > 30.0;  // PX4's LAUN_CAT_A sees the catapult
-    if (run.now_us() > 30'000'000) max_alt_after_climb = std::max(max_alt_after_climb, -run.truth().pos_ned.z());
+    if (run.now_us() > 30'000'000)
+      max_alt_after_climb = std::max(max_alt_after_climb, -run.truth().pos_ned.z());
   }
   const auto& s = run.summary();
   std::printf("mission: %s after %.1f s, %.0f m flown, max cross-track %.1f m\n",
-              std::string(sim::sitl::to_string(s.end)).c_str(), s.duration_s, s.distance_m, s.max_cross_track_m);
+              std::string(sim::sitl::to_string(s.end)).c_str(), s.duration_s, s.distance_m,
+              s.max_cross_track_m);
   EXPECT_TRUE(launched);
   EXPECT_EQ(s.end, sim::sitl::FlightEnd::MissionFinished);
   EXPECT_FALSE(s.crashed);

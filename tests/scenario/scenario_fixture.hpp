@@ -13,8 +13,8 @@
 namespace scenario {
 
 /// `in_air`: the flight starts in the air, so launch detection is switched off (LAUN_ALL_ON 0).
-inline std::unique_ptr<sim::sitl::FlightAppAutopilot> flight_app(std::span<const fc::MissionItem> mission,
-                                                                 bool in_air = false) {
+inline std::unique_ptr<sim::sitl::FlightAppAutopilot> flight_app(
+    std::span<const fc::MissionItem> mission, bool in_air = false) {
   fc::ParamStore params{fw::kParamTable};
   params.set_all(sim::sitl::sitl_param_overrides());
   if (in_air) params.set("LAUN_ALL_ON", 0.0F);
@@ -25,7 +25,9 @@ inline std::unique_ptr<sim::sitl::FlightAppAutopilot> flight_app(std::span<const
 class FixedCommands final : public sim::sitl::Autopilot {
  public:
   explicit FixedCommands(const fc::ActuatorCommands& c) : c_(c) {}
-  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override { return c_; }
+  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
+    return c_;
+  }
   sim::sitl::AutopilotStatus status() const override { return {}; }
 
  private:

@@ -123,9 +123,9 @@ TEST(PeriodicDue, OnTheGridOfTheFirstCall) {
   EXPECT_FALSE(due.due(9'996'000));
   EXPECT_TRUE(due.due(10'000'000));
   EXPECT_FALSE(due.due(10'004'000));
-  EXPECT_TRUE(due.due(20'003'000));   // late by 3 ms: the next is still at 30 s
+  EXPECT_TRUE(due.due(20'003'000));  // late by 3 ms: the next is still at 30 s
   EXPECT_TRUE(due.due(30'000'000));
-  EXPECT_TRUE(due.due(95'000'000));   // a gap of several periods: once, then from here
+  EXPECT_TRUE(due.due(95'000'000));  // a gap of several periods: once, then from here
   EXPECT_FALSE(due.due(104'999'999));
   EXPECT_TRUE(due.due(105'000'000));
 }
@@ -150,7 +150,9 @@ TEST(PrintPerf, HeaderWithUnitThenOneLinePerTask) {
   EXPECT_EQ(lines[0], "perf: t_us=10000000 unit=cycles budget_unit=instructions");
   EXPECT_EQ(lines[1], "perf task=tick count=2 min=3000 mean=4000 max=5000 budget=6000");
   for (std::size_t i = 0; i < fw::kTaskCount; ++i) {
-    EXPECT_EQ(lines[1 + i].rfind("perf task=" + std::string(fw::kTaskBudgets[i].name) + " count=", 0), 0U);
+    EXPECT_EQ(
+        lines[1 + i].rfind("perf task=" + std::string(fw::kTaskBudgets[i].name) + " count=", 0),
+        0U);
   }
   EXPECT_EQ(lines[1 + static_cast<std::size_t>(fw::Task::MavlinkParse)],
             "perf task=mavlink_parse_byte count=1 min=60 mean=60 max=60 budget=150");

@@ -15,7 +15,8 @@
 ///     }
 ///
 /// and, when the file lives outside firmware/boards/selftest/, one line in its CMakeLists.txt:
-///     set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/x_check.cpp)
+///     set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES
+///     ${CMAKE_CURRENT_SOURCE_DIR}/x_check.cpp)
 /// The registration is a constant in the .fw_self_tests section: no constructor, no heap.
 namespace fw {
 
@@ -33,7 +34,8 @@ class SelfTestContext {
   /// |actual - expected| <= tolerance, and both finite.
   bool check_near(float actual, float expected, float tolerance, std::string_view what) {
     ++checks_;
-    const bool ok = std::isfinite(actual) && std::isfinite(expected) && std::fabs(actual - expected) <= tolerance;
+    const bool ok = std::isfinite(actual) && std::isfinite(expected) &&
+                    std::fabs(actual - expected) <= tolerance;
     if (!ok) {
       TextBuffer<160> line;
       line << "    " << what << ": got ";
@@ -73,8 +75,9 @@ std::uint32_t run_self_tests(SelfTestContext::Writer write);
 
 }  // namespace fw
 
-#define FW_SELF_TEST(ident)                                                                      \
-  static void fw_self_test_##ident(::fw::SelfTestContext& t);                                    \
-  [[gnu::used, gnu::section(".fw_self_tests")]] static const ::fw::SelfTest fw_self_test_entry_##ident{ \
-      #ident, &fw_self_test_##ident};                                                            \
+#define FW_SELF_TEST(ident)                                                                  \
+  static void fw_self_test_##ident(::fw::SelfTestContext& t);                                \
+  [[gnu::used,                                                                               \
+    gnu::section(".fw_self_tests")]] static const ::fw::SelfTest fw_self_test_entry_##ident{ \
+      #ident, &fw_self_test_##ident};                                                        \
   static void fw_self_test_##ident([[maybe_unused]] ::fw::SelfTestContext& t)

@@ -20,7 +20,8 @@ inline void paint_stack(const volatile std::uint32_t* below) {
 inline std::uint32_t stack_used_bytes() {
   const std::uint32_t* p = __stack_bottom;
   while (p < __stack_top && *p == kStackPaint) ++p;
-  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) - reinterpret_cast<std::uintptr_t>(p));
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) -
+                                    reinterpret_cast<std::uintptr_t>(p));
 }
 
 inline std::uint32_t stack_reserved_bytes() {

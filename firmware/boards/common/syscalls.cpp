@@ -14,7 +14,9 @@ volatile std::uint32_t g_heap_requests = 0;  // written from library code paths 
 }
 
 namespace fw {
-std::uint32_t heap_requests() { return g_heap_requests; }
+std::uint32_t heap_requests() {
+  return g_heap_requests;
+}
 }  // namespace fw
 
 extern "C" {
@@ -25,15 +27,21 @@ void* _sbrk(std::ptrdiff_t /*increment*/) {
   return reinterpret_cast<void*>(-1);
 }
 
-void _exit(int status) { fw_board_exit(status); }
+void _exit(int status) {
+  fw_board_exit(status);
+}
 
-[[noreturn]] void abort() { fw_board_exit(134); }  // 128 + SIGABRT, as a shell would report
+[[noreturn]] void abort() {
+  fw_board_exit(134);
+}  // 128 + SIGABRT, as a shell would report
 
 int _kill(int /*pid*/, int /*sig*/) {
   errno = EINVAL;
   return -1;
 }
-int _getpid() { return 1; }
+int _getpid() {
+  return 1;
+}
 int _write(int /*fd*/, const char* /*buf*/, int /*len*/) {
   errno = ENOSYS;
   return -1;
@@ -42,17 +50,27 @@ int _read(int /*fd*/, char* /*buf*/, int /*len*/) {
   errno = ENOSYS;
   return -1;
 }
-int _close(int /*fd*/) { return -1; }
-int _lseek(int /*fd*/, int /*off*/, int /*whence*/) { return -1; }
-int _isatty(int /*fd*/) { return 0; }
+int _close(int /*fd*/) {
+  return -1;
+}
+int _lseek(int /*fd*/, int /*off*/, int /*whence*/) {
+  return -1;
+}
+int _isatty(int /*fd*/) {
+  return 0;
+}
 int _fstat(int /*fd*/, struct stat* st) {
   st->st_mode = S_IFCHR;
   return 0;
 }
 // Static destructors never run (main never returns on hardware): registering them would only
 // cost RAM.
-int atexit(void (*/*fn*/)()) { return 0; }
-void __cxa_pure_virtual() { fw_board_exit(135); }
+int atexit(void (* /*fn*/)()) {
+  return 0;
+}
+void __cxa_pure_virtual() {
+  fw_board_exit(135);
+}
 void* __dso_handle = nullptr;
 
 }  // extern "C"

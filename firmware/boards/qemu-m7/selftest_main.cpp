@@ -11,6 +11,7 @@
 int fw::app_main() {
   static Mps2An500Board board;  // clock running, so checks can measure time and cost
   hal::mps2::semihosting::write("mps2-an500 self-test\n");
-  const std::uint32_t failed = run_self_tests([](std::string_view s) { hal::mps2::semihosting::write(s); });
+  const std::uint32_t failed =
+      run_self_tests([](std::string_view s) { hal::mps2::semihosting::write(s); });
   return failed == 0U ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The board clock and cycle counter on the target (QEMU: SysTick; -icount shift=0 makes 1 insn = 1 ns).
+// The board clock and cycle counter on the target (QEMU: SysTick; -icount shift=0 makes 1 insn = 1
+// ns).
 #include <cstdint>
 
 #include "firmware/boards/common/self_test.hpp"

@@ -24,9 +24,11 @@ FW_SELF_TEST(param_store_defaults_and_validation) {
   t.check(std::isnan(store.get("NO_SUCH_PARAM")), "unknown name reads NaN");
 
   const std::uint32_t gen = store.generation();
-  t.check(store.set("T_MIN", 1500.0F) == fc::ParamError::OutOfRange, "1500 above T_MIN's 1400 rejected");
+  t.check(store.set("T_MIN", 1500.0F) == fc::ParamError::OutOfRange,
+          "1500 above T_MIN's 1400 rejected");
   t.check(store.get("T_MIN") == 1000.0F, "rejected value changed nothing");
-  t.check(store.set("T_RATE", 100.5F) == fc::ParamError::NotInteger, "fractional integer parameter rejected");
+  t.check(store.set("T_RATE", 100.5F) == fc::ParamError::NotInteger,
+          "fractional integer parameter rejected");
   t.check(store.set("T_GAIN", NAN) == fc::ParamError::NotFinite, "NaN rejected");
   t.check(store.set("NOPE", 1.0F) == fc::ParamError::UnknownName, "unknown name rejected");
   t.check(store.generation() == gen, "generation unchanged by rejections");
@@ -37,5 +39,6 @@ FW_SELF_TEST(param_store_defaults_and_validation) {
   t.check(store.get("T_GAIN") == 0.5F, "failed batch is all-or-nothing");
 
   t.check(store.set("T_RATE", 400.0F) == fc::ParamError::None, "400 accepted");
-  t.check(store.get_int("T_RATE") == 400 && store.generation() == gen + 1U, "value and generation updated");
+  t.check(store.get_int("T_RATE") == 400 && store.generation() == gen + 1U,
+          "value and generation updated");
 }

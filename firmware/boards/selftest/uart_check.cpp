@@ -30,7 +30,8 @@ FW_SELF_TEST(uart0_receives_and_transmits) {
   constexpr std::string_view kPrefix = "echo:";
   std::size_t sent = 0;
   for (std::string_view part : {kPrefix, received, std::string_view{"\n"}}) {
-    sent += board->telemetry().write(std::span{reinterpret_cast<const std::uint8_t*>(part.data()), part.size()});
+    sent += board->telemetry().write(
+        std::span{reinterpret_cast<const std::uint8_t*>(part.data()), part.size()});
   }
   t.check(sent == kPrefix.size() + n + 1U, "UART0 accepted the whole reply");
 }

@@ -53,7 +53,9 @@ inline constexpr bool kCountsMalloc = FC_COUNTS_MALLOC != 0;
   ++g_operator_new_calls;
   return std::malloc(size == 0 ? 1 : size);
 }
-[[gnu::noinline]] inline void release(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] inline void release(void* p) noexcept {
+  std::free(p);
+}
 
 /// Forbids Eigen heap use while alive and counts every allocation made meanwhile.
 class NoAllocationScope {
@@ -79,14 +81,24 @@ void* operator new(std::size_t size) {
   if (void* p = fc::testing::counted_alloc(size)) return p;
   throw std::bad_alloc();
 }
-void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
   return fc::testing::counted_alloc(size);
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
   return fc::testing::counted_alloc(size);
 }
-void operator delete(void* p) noexcept { fc::testing::release(p); }
-void operator delete[](void* p) noexcept { fc::testing::release(p); }
-void operator delete(void* p, std::size_t) noexcept { fc::testing::release(p); }
-void operator delete[](void* p, std::size_t) noexcept { fc::testing::release(p); }
+void operator delete(void* p) noexcept {
+  fc::testing::release(p);
+}
+void operator delete[](void* p) noexcept {
+  fc::testing::release(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  fc::testing::release(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  fc::testing::release(p);
+}
