@@ -37,6 +37,7 @@ class FieldWriter {
   constexpr FieldWriter& i32(std::int32_t v) { return put(v); }
   constexpr FieldWriter& u64(std::uint64_t v) { return put(v); }
   constexpr FieldWriter& f32(float v) { return put(v); }
+  constexpr FieldWriter& f64(double v) { return put(v); }
 
   template <std::size_t N>
   constexpr FieldWriter& f32(const std::array<float, N>& v) {

@@ -15,6 +15,8 @@ WriteError FlightLog::begin(std::uint64_t start_timestamp_us, const FlightLogInf
   FC_ULOG_TRY(writer_.write_info_string("sys_name", info.sys_name));
   FC_ULOG_TRY(writer_.write_info_string("ver_hw", info.ver_hw));
   if (!info.ver_sw.empty()) FC_ULOG_TRY(writer_.write_info_string("ver_sw", info.ver_sw));
+  if (!info.sys_uuid.empty()) FC_ULOG_TRY(writer_.write_info_string("sys_uuid", info.sys_uuid));
+  FC_ULOG_TRY(writer_.write_info_int32("time_ref_utc", info.time_ref_utc));
   if (!info.sys_toolchain.empty())
     FC_ULOG_TRY(writer_.write_info_string("sys_toolchain", info.sys_toolchain));
   if (!info.log_type.empty()) FC_ULOG_TRY(writer_.write_info_string("log_type", info.log_type));
@@ -30,25 +32,24 @@ WriteError FlightLog::begin(std::uint64_t start_timestamp_us, const FlightLogInf
     }
   }
   FC_ULOG_TRY(writer_.add_subscription<VehicleAttitude>(0, ids_.attitude));
+  FC_ULOG_TRY(writer_.add_subscription<VehicleAngularVelocity>(0, ids_.angular_velocity));
   FC_ULOG_TRY(writer_.add_subscription<VehicleAttitudeSetpoint>(0, ids_.attitude_setpoint));
+  FC_ULOG_TRY(writer_.add_subscription<VehicleRatesSetpoint>(0, ids_.rates_setpoint));
   FC_ULOG_TRY(writer_.add_subscription<VehicleLocalPosition>(0, ids_.local_position));
-  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(
-      ActuatorOutputs::kCommanded, ids_.actuator_outputs[ActuatorOutputs::kCommanded]));
-  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(
-      ActuatorOutputs::kApplied, ids_.actuator_outputs[ActuatorOutputs::kApplied]));
+  FC_ULOG_TRY(writer_.add_subscription<VehicleGlobalPosition>(0, ids_.global_position));
+  FC_ULOG_TRY(writer_.add_subscription<VehicleGpsPosition>(0, ids_.gps_position));
+  FC_ULOG_TRY(writer_.add_subscription<VehicleStatus>(0, ids_.status));
+  FC_ULOG_TRY(writer_.add_subscription<Airspeed>(0, ids_.airspeed));
+  FC_ULOG_TRY(writer_.add_subscription<SensorCombined>(0, ids_.sensor_combined));
+  FC_ULOG_TRY(writer_.add_subscription<ActuatorOutputs>(0, ids_.actuator_outputs));
+  FC_ULOG_TRY(writer_.add_subscription<ActuatorNormalised>(0, ids_.actuator_normalised));
   FC_ULOG_TRY(writer_.add_subscription<FailureState>(0, ids_.failure_state));
   for (std::uint8_t c = 0; c < info.rcac_channels; ++c) {
     FC_ULOG_TRY(writer_.add_subscription<RcacStatus>(c, ids_.rcac[c]));
   }
-  FC_ULOG_TRY(writer_.add_subscription<Airspeed>(0, ids_.airspeed));
 #undef FC_ULOG_TRY
   rcac_channels_ = info.rcac_channels;
   return WriteError::None;
-}
-
-WriteError FlightLog::log(const ActuatorOutputs& s, std::uint8_t instance) {
-  if (instance >= ids_.actuator_outputs.size()) return WriteError::UnknownSubscription;
-  return writer_.write(ids_.actuator_outputs[instance], s);
 }
 
 WriteError FlightLog::log(const RcacStatus& s) {

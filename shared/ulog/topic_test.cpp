@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -61,6 +62,51 @@ TEST(Topics, FailureStateSerializesInFormatOrder) {
       0x00, 0x00, 0x80, 0xBF,                                      // -1.0f = 0xBF800000
       7,    0x11};
   EXPECT_EQ(buf, expected);
+}
+
+TEST(Topics, GpsPositionSerializesIntegersFloatsAndBytesInFormatOrder) {
+  VehicleGpsPosition g;
+  g.timestamp = 1;
+  g.lat = -2;  // 0xFFFFFFFE
+  g.lon = 0x01020304;
+  g.alt = 150000;     // 0x000249F0
+  g.cog_rad = -1.0F;  // 0xBF800000, the last float
+  g.fix_type = 3;
+  g.vel_ned_valid = true;  // one byte, 1
+  g.satellites_used = 10;
+  std::array<std::uint8_t, VehicleGpsPosition::kSize> buf{};
+  FieldWriter w{buf};
+  g.serialize(w);
+  const std::array<std::uint8_t, 20> head{1,    0,    0,    0,    0,    0,    0,
+                                          0,    0xFE, 0xFF, 0xFF, 0xFF, 0x04, 0x03,
+                                          0x02, 0x01, 0xF0, 0x49, 0x02, 0x00};
+  EXPECT_TRUE(std::equal(head.begin(), head.end(), buf.begin()));
+  const std::array<std::uint8_t, 7> tail{0x00, 0x00, 0x80, 0xBF, 3, 1, 10};
+  EXPECT_TRUE(std::equal(tail.begin(), tail.end(), buf.end() - 7));
+}
+
+TEST(Topics, LocalPositionReferenceIsDoubleAfterTheTimestamps) {
+  VehicleLocalPosition p;
+  p.ref_lat = 1.0;  // 0x3FF0000000000000
+  p.z_global = true;
+  std::array<std::uint8_t, VehicleLocalPosition::kSize> buf{};
+  FieldWriter w{buf};
+  p.serialize(w);
+  const std::array<std::uint8_t, 8> one{0, 0, 0, 0, 0, 0, 0xF0, 0x3F};
+  EXPECT_TRUE(std::equal(one.begin(), one.end(), buf.begin() + 16));  // after two uint64
+  EXPECT_EQ(buf.back(), 1U);                                          // z_global is last
+}
+
+TEST(Topics, NavStatesArePx4Values) {
+  // PX4 v1.10 vehicle_status.msg: AUTO_MISSION 3, AUTO_LOITER 4, AUTO_RTL 5, TERMINATION 13,
+  // STAB 15.
+  EXPECT_EQ(px4_nav_state(NavState::Mission), 3U);
+  EXPECT_EQ(px4_nav_state(NavState::Hold), 4U);
+  EXPECT_EQ(px4_nav_state(NavState::Return), 5U);
+  EXPECT_EQ(px4_nav_state(NavState::Termination), 13U);
+  EXPECT_EQ(px4_nav_state(NavState::Lockdown), 13U);
+  EXPECT_EQ(px4_nav_state(NavState::NoState), 13U);
+  EXPECT_EQ(px4_nav_state(NavState::Stabilized), 15U);
 }
 
 }  // namespace

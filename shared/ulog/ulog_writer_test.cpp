@@ -4,6 +4,7 @@
 // little-endian.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string_view>
 #include <vector>
@@ -92,20 +93,17 @@ TEST(UlogWriter, InfoParameterFormatSubscriptionDataLogSync) {
   EXPECT_EQ(tail(m.bytes, mark), cat({{19, 0, 'A', 1, 0, 0}, text("vehicle_attitude")}));
   mark = m.bytes.size();
 
-  // 'D': msg_id, timestamp 1000 us, rates 1.0 / -2.0 / 0.5, q = (1, 0, 0, 0): size 2 + 36 = 38.
+  // 'D': msg_id, timestamp 1000 us, q = (1.0, -2.0, 0.5, 1.0): size 2 + 24 = 26.
   VehicleAttitude a;
   a.timestamp = 1000;
-  a.rollspeed = 1.0F;
-  a.pitchspeed = -2.0F;
-  a.yawspeed = 0.5F;
+  a.q = {1.0F, -2.0F, 0.5F, 1.0F};
   ASSERT_EQ(w.write(id, a), WriteError::None);
-  EXPECT_EQ(tail(m.bytes, mark), cat({{38, 0, 'D', 0, 0},
+  EXPECT_EQ(tail(m.bytes, mark), cat({{26, 0, 'D', 0, 0},
                                       {0xE8, 0x03, 0, 0, 0, 0, 0, 0},
                                       {0x00, 0x00, 0x80, 0x3F},
                                       {0x00, 0x00, 0x00, 0xC0},
                                       {0x00, 0x00, 0x00, 0x3F},
-                                      {0x00, 0x00, 0x80, 0x3F},
-                                      {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}}));
+                                      {0x00, 0x00, 0x80, 0x3F}}));
   mark = m.bytes.size();
 
   // 'L': level as ASCII digit ('4' = warning), timestamp, text: size 1 + 8 + 2 = 11.
@@ -167,18 +165,36 @@ TEST(FlightLog, SubscribesEveryTopicAndRoutesInstances) {
   info.ver_sw = "abc123";
   info.rcac_channels = 2;
   ASSERT_EQ(log.begin(5, info, nullptr), WriteError::None);
-  // 7 formats, 3 info, and subscriptions: 1+1+1+2+1+2+1 = 9 -> msg ids 0..8.
-  ActuatorOutputs out;
-  EXPECT_EQ(log.log(out, ActuatorOutputs::kApplied), WriteError::None);
-  EXPECT_EQ(log.log(out, 2), WriteError::UnknownSubscription);
+  // 4 info (sys_name, ver_hw, ver_sw, time_ref_utc; no sys_uuid), 14 formats, and subscriptions:
+  // 13 topics + 2 RCAC channels = 15 -> msg ids 0..14.
+  EXPECT_EQ(log.log(ActuatorOutputs{}), WriteError::None);
   RcacStatus r;
   r.channel = 1;
   EXPECT_EQ(log.log(r), WriteError::None);
   r.channel = 2;  // only two channels subscribed
   EXPECT_EQ(log.log(r), WriteError::UnknownSubscription);
   EXPECT_EQ(log.log(VehicleAttitude{}), WriteError::None);
-  EXPECT_EQ(log.writer().stats().messages, 1U + 3U + 7U + 9U + 3U);
+  EXPECT_EQ(log.log(VehicleStatus{}), WriteError::None);
+  EXPECT_EQ(log.writer().stats().messages, 1U + 4U + 14U + 15U + 4U);
   EXPECT_EQ(log.writer().stats().rejected, 0U);
+}
+
+TEST(FlightLog, LogsPx4InfoKeys) {
+  MemorySink m;
+  FlightLog log{m.sink()};
+  FlightLogInfo info;
+  info.ver_sw = "0.1.0";
+  info.sys_uuid = "0001";
+  info.time_ref_utc = -7200;
+  ASSERT_EQ(log.begin(0, info, nullptr), WriteError::None);
+  const auto find = [&](const Bytes& needle) {
+    return std::search(m.bytes.begin(), m.bytes.end(), needle.begin(), needle.end()) !=
+           m.bytes.end();
+  };
+  // 'I' messages with PX4 v1.10's keys and types; time_ref_utc -7200 = 0xFFFFE3E0.
+  EXPECT_TRUE(find(cat({{'I', 14}, text("char[5] ver_sw"), text("0.1.0")})));
+  EXPECT_TRUE(find(cat({{'I', 16}, text("char[4] sys_uuid"), text("0001")})));
+  EXPECT_TRUE(find(cat({{'I', 20}, text("int32_t time_ref_utc"), {0xE0, 0xE3, 0xFF, 0xFF}})));
 }
 
 }  // namespace

@@ -11,6 +11,10 @@ target_include_directories(sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_experiment PUBLIC sim_sitl sim_dtw sim_plan sim_report sim_cli_params fc_plan fc_ulog fw_app
                                             nlohmann_json::nlohmann_json fmt::fmt PRIVATE tomlplusplus::tomlplusplus sim_io fc_warnings)
 
+# ver_sw of the flight logs: the project's version (a git hash would change the logs' bytes with
+# every commit and go stale between configures).
+set_source_files_properties(flight_runner.cpp PROPERTIES COMPILE_DEFINITIONS FWFAIL_VERSION="${PROJECT_VERSION}")
+
 target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/experiment_command.cpp ${CMAKE_CURRENT_SOURCE_DIR}/merge_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_experiment)
 

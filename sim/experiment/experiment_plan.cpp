@@ -2,6 +2,7 @@
 #include "sim/experiment/experiment_plan.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "shared/plan/hilbert_mission.hpp"
 #include "sim/dtw/track_comparison.hpp"
@@ -24,7 +25,9 @@ ExperimentPlan load_experiment_plan(const std::string& plan) {
     p.mission = std::move(m);
   } else {
     try {
-      p.mission = read_plan_file(plan).items;
+      LocalPlan local = read_plan_file(plan);
+      p.mission = std::move(local.items);
+      p.home = local.home;
     } catch (const PlanFileError& e) {
       throw std::invalid_argument(std::string("plan: ") + e.what());
     }

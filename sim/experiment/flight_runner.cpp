@@ -7,19 +7,25 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "firmware/app/param_table.hpp"
+#include "shared/control/euler.hpp"
+#include "shared/control/pwm_mapper.hpp"
 #include "shared/core/schedule.hpp"
+#include "shared/failsafe/failsafe_types.hpp"
 #include "shared/params/param_store.hpp"
-#include "shared/ulog/file_sink.hpp"
 #include "shared/ulog/flight_log.hpp"
 #include "sim/dtw/track_comparison.hpp"
 #include "sim/experiment/controller_spec.hpp"
 #include "sim/experiment/experiment_summary.hpp"
 #include "sim/experiment/track_metrics.hpp"
+#include "sim/io/ulog_file_sink.hpp"
 #include "sim/physics/airframe.hpp"
+#include "sim/physics/sensor_suite.hpp"
+#include "sim/plan/map_projection.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "sim/sitl/sitl_runner.hpp"
 
@@ -63,13 +69,36 @@ void set_params(fc::ParamStore& params, const std::string& what, const ParamList
     throw std::runtime_error(fmt::format("FW_AF_SEED = {}: {}", af_seed, fc::to_string(e)));
 }
 
-/// Logs one tick of the flight application and the true state.
+/// Software version logged as ver_sw (the project's version; CMake passes it).
+constexpr std::string_view kVersion = FWFAIL_VERSION;
+/// sys_uuid: every experiment flight flies the same simulated vehicle, so one id for all of them
+/// (Flight Review groups logs by it).
+constexpr std::string_view kSitlUuid = "000000000000000000000001";
+
+/// Logs the flight application, the true state and the simulated sensors in PX4 v1.10's topics.
+/// Nothing is logged at time 0 (the first tick): PX4's clock never reads 0, and Flight Review
+/// takes a sample stamped 0 for an invalid one (kInvalidTime).
 class UlogRecorder {
  public:
-  UlogRecorder(const std::filesystem::path& path, const fc::ParamStore& params) : path_(path) {
-    if (!file_.open(path.string()))
-      throw std::runtime_error(fmt::format("{}: cannot create", path.string()));
+  static constexpr std::uint64_t kInvalidTime = 0;
+
+  UlogRecorder(const std::filesystem::path& path, const fc::ParamStore& params,
+               const fc::PwmConfig& pwm, const PlanHome& home, bool sensor_noise,
+               std::uint32_t tick_us)
+      : file_(path),
+        pwm_(pwm),
+        home_(home),
+        projection_(home.lat_deg, home.lon_deg),
+        tick_us_(tick_us) {
+    if (sensor_noise) {
+      // The SITL sensors' noise (SensorSuite's defaults) as the receiver's accuracy, 1 sigma.
+      const SensorNoise n{};
+      gps_pos_sigma_m_ = n.gps_pos_noise_m;
+      gps_vel_sigma_m_s_ = n.gps_vel_noise_m_s;
+    }
     fc::ulog::FlightLogInfo info;
+    info.ver_sw = kVersion;
+    info.sys_uuid = kSitlUuid;
     info.log_type = "flight";
     info.rcac_channels = fc::ulog::FlightLog::kMaxRcacChannels;
     if (log_.begin(0, info, &params) != fc::ulog::WriteError::None) {
@@ -80,32 +109,55 @@ class UlogRecorder {
   /// `v` is the true state after the tick's physics steps, at `state_us`; the app's topics carry
   /// the tick's own time.
   void sample(const fw::FlightApp& app, const fc::VehicleState& v, std::uint64_t state_us,
-              const fc::ActuatorCommands& held, std::uint32_t transitions) {
+              const SensorSample& sensors, std::uint32_t transitions) {
     const fw::FlightStatus& s = app.status();
     const std::uint64_t t = s.time_us;
+    if (t == kInvalidTime) return;
+    const float yaw = fc::euler_from_quaternion(v.q_nb).yaw;
     fc::ulog::VehicleAttitude att;
     att.timestamp = state_us;
-    att.rollspeed = v.rates_b.x();
-    att.pitchspeed = v.rates_b.y();
-    att.yawspeed = v.rates_b.z();
     att.q = {v.q_nb.w(), v.q_nb.x(), v.q_nb.y(), v.q_nb.z()};
     log_.log(att);
-    fc::ulog::VehicleAttitudeSetpoint sp;
-    sp.timestamp = t;
-    sp.roll_body = s.attitude_sp.roll_sp_rad;
-    sp.pitch_body = s.attitude_sp.pitch_sp_rad;
-    sp.yaw_body = s.attitude_sp.yaw_sp_rad;
-    sp.thrust_body = {s.attitude_sp.throttle_sp, 0.0F, 0.0F};
-    log_.log(sp);
+    fc::ulog::VehicleAngularVelocity rates;
+    rates.timestamp = state_us;
+    rates.timestamp_sample = state_us;
+    rates.xyz = {v.rates_b.x(), v.rates_b.y(), v.rates_b.z()};
+    log_.log(rates);
+    log_.log(attitude_setpoint(s));
+    fc::ulog::VehicleRatesSetpoint rsp;
+    rsp.timestamp = t;
+    rsp.roll = s.body_rate_sp.x();
+    rsp.pitch = s.body_rate_sp.y();
+    rsp.yaw = s.body_rate_sp.z();
+    rsp.thrust_body = {s.attitude_sp.throttle_sp, 0.0F, 0.0F};
+    log_.log(rsp);
     fc::ulog::VehicleLocalPosition pos;
     pos.timestamp = state_us;
+    pos.ref_lat = home_.lat_deg;
+    pos.ref_lon = home_.lon_deg;
+    pos.ref_alt = static_cast<float>(home_.alt_amsl_m);
     pos.x = v.pos_ned.x();
     pos.y = v.pos_ned.y();
     pos.z = v.pos_ned.z();
     pos.vx = v.vel_ned.x();
     pos.vy = v.vel_ned.y();
     pos.vz = v.vel_ned.z();
+    pos.yaw = yaw;
+    pos.xy_valid = pos.z_valid = pos.v_xy_valid = pos.v_z_valid = true;
+    pos.xy_global = pos.z_global = true;
     log_.log(pos);
+    const LatLon ll = projection_.reproject(v.pos_ned.x(), v.pos_ned.y());
+    fc::ulog::VehicleGlobalPosition gpos;
+    gpos.timestamp = state_us;
+    gpos.lat = ll.lat_deg;
+    gpos.lon = ll.lon_deg;
+    gpos.alt = static_cast<float>(home_.alt_amsl_m - static_cast<double>(v.pos_ned.z()));
+    gpos.vel_n = v.vel_ned.x();
+    gpos.vel_e = v.vel_ned.y();
+    gpos.vel_d = v.vel_ned.z();
+    gpos.yaw = yaw;
+    log_.log(gpos);
+    status(t, s);
     fc::ulog::Airspeed as;
     as.timestamp = state_us;
     as.indicated_airspeed_m_s = v.airspeed_ias;
@@ -113,13 +165,33 @@ class UlogRecorder {
     as.air_temperature_celsius = 15.0F;  // ISA sea level: the simulator has no temperature model
     as.confidence = v.airspeed_valid ? 1.0F : 0.0F;
     log_.log(as);
+    fc::ulog::SensorCombined imu;
+    imu.timestamp = sensors.time_us;
+    imu.gyro_rad = {static_cast<float>(sensors.gyro_frd.x()),
+                    static_cast<float>(sensors.gyro_frd.y()),
+                    static_cast<float>(sensors.gyro_frd.z())};
+    imu.accelerometer_m_s2 = {static_cast<float>(sensors.accel_frd.x()),
+                              static_cast<float>(sensors.accel_frd.y()),
+                              static_cast<float>(sensors.accel_frd.z())};
+    // One IMU sample per control tick: it spans the tick.
+    imu.gyro_integral_dt = imu.accelerometer_integral_dt = tick_us_;
+    log_.log(imu);
+    // PWM as the board drives it: AUX pulses of the commands after the injector, disarmed
+    // pulses while the outputs are safe (fc::safe_outputs), as the firmware's main loop does.
+    const fc::PwmFrame frame =
+        fc::safe_outputs(s.nav_state) ? pwm_.disarmed() : pwm_.map(s.output, /*armed=*/true);
     fc::ulog::ActuatorOutputs out;
     out.timestamp = t;
-    out.output = s.commanded.value;
-    log_.log(out, fc::ulog::ActuatorOutputs::kCommanded);
-    out.output = s.output.value;
-    log_.log(out, fc::ulog::ActuatorOutputs::kApplied);
-    failure(s, held, transitions);
+    out.noutputs = static_cast<std::uint32_t>(frame.pulse_us.size());
+    for (std::size_t i = 0; i < frame.pulse_us.size(); ++i)
+      out.output[i] = static_cast<float>(frame.pulse_us[i]);
+    log_.log(out);
+    fc::ulog::ActuatorNormalised norm;
+    norm.timestamp = t;
+    norm.commanded = s.commanded.value;
+    norm.applied = s.output.value;
+    log_.log(norm);
+    failure(s, app.failure().held(), transitions);
     // One rcac_status instance per RCAC channel, in fc::RcacAxis order; the channel field names it.
     for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount;
          ++c) {
@@ -136,6 +208,45 @@ class UlogRecorder {
     }
   }
 
+  /// A fix of the simulated GPS (at its own rate, as PX4 logs every vehicle_gps_position).
+  void gps(const SensorSample& sensors) {
+    if (sensors.time_us == kInvalidTime) return;
+    const LatLon ll = projection_.reproject(sensors.gps_pos_ned.x(), sensors.gps_pos_ned.y());
+    const Eigen::Vector3d& vel = sensors.gps_vel_ned;
+    fc::ulog::VehicleGpsPosition g;
+    g.timestamp = sensors.time_us;
+    g.lat = static_cast<std::int32_t>(std::llround(ll.lat_deg * 1e7));
+    g.lon = static_cast<std::int32_t>(std::llround(ll.lon_deg * 1e7));
+    g.alt = static_cast<std::int32_t>(
+        std::llround((home_.alt_amsl_m - sensors.gps_pos_ned.z()) * 1000.0));
+    g.eph = static_cast<float>(gps_pos_sigma_m_);
+    g.epv = static_cast<float>(1.5 * gps_pos_sigma_m_);  // the vertical noise is 1.5x
+    g.s_variance_m_s = static_cast<float>(gps_vel_sigma_m_s_);
+    g.vel_m_s = static_cast<float>(std::hypot(vel.x(), vel.y()));
+    g.vel_n_m_s = static_cast<float>(vel.x());
+    g.vel_e_m_s = static_cast<float>(vel.y());
+    g.vel_d_m_s = static_cast<float>(vel.z());
+    g.cog_rad = static_cast<float>(std::atan2(vel.y(), vel.x()));
+    g.fix_type = 3;  // 3D
+    g.vel_ned_valid = true;
+    g.satellites_used = kSatellites;
+    log_.log(g);
+  }
+
+  /// What flies and why, at `t_us` (every sample, and at once when the failsafe changes it).
+  void status(std::uint64_t t_us, const fw::FlightStatus& s) {
+    if (t_us == kInvalidTime) return;
+    fc::ulog::VehicleStatus st;
+    st.timestamp = t_us;
+    st.nav_state = fc::ulog::px4_nav_state(s.nav_state);
+    st.failsafe = s.failsafe_causes != 0;
+    st.rc_signal_lost = (s.failsafe_causes & fc::failsafe_cause::kRcLoss) != 0;
+    st.data_link_lost = (s.failsafe_causes & fc::failsafe_cause::kDataLinkLoss) != 0;
+    log_.log(st);
+  }
+
+  /// Logs the failure state if it differs from the last one logged (the first call always logs):
+  /// one sample per change.
   void failure(const fw::FlightStatus& s, const fc::ActuatorCommands& held,
                std::uint32_t transitions) {
     fc::ulog::FailureState f;
@@ -144,22 +255,67 @@ class UlogRecorder {
     f.held_value = held.value;
     f.state_index = s.failure_state;
     f.failed_mask = s.failure_mask;
+    if (last_failure_ && same_failure(*last_failure_, f)) return;
     log_.log(f);
+    last_failure_ = f;
   }
 
   void text(std::uint64_t t_us, const std::string& msg) {
     log_.log_text(fc::ulog::LogLevel::Warning, t_us, msg);
   }
 
-  /// Closes the file; throws if any write failed.
-  void finish() {
-    if (!file_.close()) throw std::runtime_error(fmt::format("{}: write failed", path_.string()));
+  /// Logs the final failure state at the flight's end `end_us` (so a plot runs to the end, as
+  /// the CSV track does), then closes the file; throws if any write failed.
+  void finish(std::uint64_t end_us) {
+    if (last_failure_ && end_us > last_failure_->timestamp) {
+      fc::ulog::FailureState f = *last_failure_;
+      f.timestamp = end_us;
+      log_.log(f);
+    }
+    file_.close();
+    if (log_.writer().failed() || log_.writer().stats().rejected != 0) {
+      throw std::runtime_error(fmt::format("ULog writer: {} call(s) refused, sink failed: {}",
+                                           log_.writer().stats().rejected, log_.writer().failed()));
+    }
   }
 
  private:
-  std::filesystem::path path_;
-  fc::ulog::FileSink file_;
+  static constexpr std::uint8_t kSatellites = 10;  ///< the simulated receiver's fix
+
+  static bool same_failure(const fc::ulog::FailureState& a, const fc::ulog::FailureState& b) {
+    return a.transitions == b.transitions && a.held_value == b.held_value &&
+           a.state_index == b.state_index && a.failed_mask == b.failed_mask;
+  }
+
+  /// PX4's fixed-wing position controller publishes q_d = Quatf(Eulerf(roll, pitch, yaw)).
+  static fc::ulog::VehicleAttitudeSetpoint attitude_setpoint(const fw::FlightStatus& s) {
+    fc::ulog::VehicleAttitudeSetpoint sp;
+    sp.timestamp = s.time_us;
+    sp.roll_body = s.attitude_sp.roll_sp_rad;
+    sp.pitch_body = s.attitude_sp.pitch_sp_rad;
+    sp.yaw_body = s.attitude_sp.yaw_sp_rad;
+    const Eigen::Quaternionf q_d = Eigen::AngleAxisf(sp.yaw_body, Eigen::Vector3f::UnitZ()) *
+                                   Eigen::AngleAxisf(sp.pitch_body, Eigen::Vector3f::UnitY()) *
+                                   Eigen::AngleAxisf(sp.roll_body, Eigen::Vector3f::UnitX());
+    sp.q_d = {q_d.w(), q_d.x(), q_d.y(), q_d.z()};
+    sp.q_d_valid = true;
+    sp.thrust_body = {s.attitude_sp.throttle_sp, 0.0F, 0.0F};
+    // PX4 resets all three while waiting for launch and the roll one when it leaves a loiter.
+    sp.roll_reset_integral = s.attitude_sp.reset_integrals || s.attitude_sp.reset_roll_integral;
+    sp.pitch_reset_integral = s.attitude_sp.reset_integrals;
+    sp.yaw_reset_integral = s.attitude_sp.reset_integrals;
+    return sp;
+  }
+
+  io::UlogFileSink file_;
   fc::ulog::FlightLog log_{file_.sink()};
+  fc::PwmMapper pwm_;
+  PlanHome home_;
+  MapProjection projection_;
+  std::uint32_t tick_us_;           ///< control tick: the span of one IMU sample
+  double gps_pos_sigma_m_ = 0.0;    ///< per horizontal axis; 0 with the sensor noise off
+  double gps_vel_sigma_m_s_ = 0.0;  ///< per axis
+  std::optional<fc::ulog::FailureState> last_failure_;
 };
 
 std::string track_csv(const std::vector<TrackSample>& track) {
@@ -216,7 +372,8 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
 
   const std::filesystem::path ulog_path = flights_dir / (r.id + ".ulg");
   const std::filesystem::path ulog_tmp = flights_dir / (r.id + ".ulg.tmp");
-  UlogRecorder ulog{ulog_tmp, params};
+  UlogRecorder ulog{ulog_tmp,  params,          autopilot.app().config().pwm,
+                    plan.home, sc.sensor_noise, static_cast<std::uint32_t>(1'000'000U / tick_hz)};
 
   const Airframe airframe = default_airframe();
   sitl::SitlRunner runner(sc, airframe, autopilot, plan.mission);
@@ -228,10 +385,10 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     running = runner.step();
     const fw::FlightStatus& s = autopilot.app().status();
     const TruthState& truth = runner.truth();
-    // Every chain step is an event; the timeline keeps the ones that change the failure state.
+    // Every chain step is an event (a switch-on too, which re-seeds the chain in the ground
+    // state); the timeline keeps the ones that change the failure state.
     const bool changed =
-        s.failure_event && (s.failure_event->transition.from != s.failure_event->transition.to ||
-                            s.failure_event->transition.kind != fc::ChainEventKind::Step);
+        s.failure_event && s.failure_event->transition.from != s.failure_event->transition.to;
     if (changed) {
       ++transitions;
       const double t_s = static_cast<double>(s.time_us) * 1e-6;
@@ -243,6 +400,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             mask_names(s.failure_event->transition.mask)));
     }
     if (s.failsafe_event) {
+      ulog.status(s.failsafe_event->time_us, s);
       // Failsafe entries and exits (fc::Failsafe): what flies, and which losses are in force.
       const fc::FailsafeEvent& e = *s.failsafe_event;
       ulog.text(e.time_us,
@@ -254,8 +412,9 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     }
     if (ticks % ulog_div == 0) {
       ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
-                  autopilot.app().failure().held(), transitions);
+                  runner.sensors(), transitions);
     }
+    if (runner.sensors().gps_fresh) ulog.gps(runner.sensors());
     if (ticks % track_div == 0 || !running) {
       track.push_back({static_cast<double>(runner.now_us()) * 1e-6, truth.pos_ned.x(),
                        truth.pos_ned.y(), -truth.pos_ned.z(), s.failure_mask,
@@ -310,7 +469,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     r.dtw_norm_m = d.mean_deviation_m();
     r.dtw_path_length = d.path_length;
   }
-  ulog.finish();
+  ulog.finish(runner.now_us());
   std::filesystem::rename(ulog_tmp, ulog_path);
   write_file_atomically(flights_dir / (r.id + ".csv"), track_csv(track));
   write_file_atomically(flights_dir / (r.id + ".json"), to_json(r).dump(1) + "\n");

@@ -7,6 +7,7 @@
 #include "sim/dtw/point2.hpp"
 #include "sim/experiment/experiment_design.hpp"
 #include "sim/experiment/flight_result.hpp"
+#include "sim/plan/qgc_plan.hpp"
 
 namespace sim::experiment {
 
@@ -14,11 +15,13 @@ namespace sim::experiment {
 struct ExperimentPlan {
   std::vector<fc::MissionItem> mission;
   std::vector<Point2> polyline;  ///< home, then every item (sim::mission_polyline)
+  PlanHome home;  ///< the plan's home on the globe (the default home for a built-in mission)
 };
 
 /// Flies one flight of the ensemble in this process and writes, in `flights_dir`:
-///   <id>.ulg   PX4 ULog: attitude, attitude setpoint, local position, airspeed, actuator outputs
-///              before (multi 0) and after (multi 1) the injector, failure state, RCAC channels
+///   <id>.ulg   PX4 ULog with PX4 v1.10's topics (attitude, rates, setpoints, local, global and
+///              GPS position around plan.home, status, airspeed, IMU, PWM outputs) and the
+///              testbed's (normalised actuator commands, failure state, RCAC channels)
 ///   <id>.csv   the track: t_s, north_m, east_m, alt_m, failure_mask at design.track_rate_hz
 ///   <id>.json  the FlightResult, last, so its presence means the flight is complete.
 /// Every file is written through a temporary name and renamed. Throws std::runtime_error naming

@@ -4,7 +4,8 @@
 // against what the flight says elsewhere: the topics and instances we subscribe, parameters that
 // make the controller (FW_RCAC_EN, FW_RCAC_*_ALF) and the failure sequence (FW_AF_SEED), position
 // samples equal to the CSV track at the same timestamps, failure_state samples for every failure
-// transition in the result, and one text message per transition.
+// transition in the result (one per change, none repeated, the last at the flight's end as the
+// CSV's last row), and one text message per transition, none from a state to itself.
 // Usage: node check_experiment_ulog.cjs <experiment output dir>
 'use strict';
 const path = require('node:path');
@@ -28,9 +29,10 @@ if (!dir) {
 let failures = 0;
 const fail = (m) => { failures++; console.error('FAIL: ' + m); };
 
-const TOPICS = ['vehicle_attitude/0', 'vehicle_attitude_setpoint/0', 'vehicle_local_position/0', 'airspeed/0',
-  'actuator_outputs/0', 'actuator_outputs/1', 'failure_state/0',
-  'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
+const TOPICS = ['vehicle_attitude/0', 'vehicle_angular_velocity/0', 'vehicle_attitude_setpoint/0',
+  'vehicle_rates_setpoint/0', 'vehicle_local_position/0', 'vehicle_global_position/0', 'vehicle_gps_position/0',
+  'vehicle_status/0', 'airspeed/0', 'sensor_combined/0', 'actuator_outputs/0', 'actuator_normalised/0',
+  'failure_state/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
 
 function readCsv(file) {
   const lines = fs.readFileSync(file, 'utf8').trim().split('\n').slice(1);
@@ -61,6 +63,7 @@ function readCsv(file) {
     }
     if (param('FW_AF_SEED') !== result.failure_seed) fail(`${id}: FW_AF_SEED = ${param('FW_AF_SEED')}, want ${result.failure_seed}`);
     if (h.information.get('sys_name') !== 'fwfail') fail(`${id}: sys_name ${h.information.get('sys_name')}`);
+    for (const key of ['ver_sw', 'sys_uuid', 'time_ref_utc']) if (!h.information.has(key)) fail(`${id}: no info ${key}`);
 
     const keyOf = new Map();
     for (const [mid, sub] of ulog.subscriptions) keyOf.set(mid, `${sub.name}/${sub.multiId}`);
@@ -71,7 +74,8 @@ function readCsv(file) {
     const pos = new Map();  // timestamp (us) -> [x, y, z]
     const failureStates = [];
     const texts = [];
-    const applied = [];
+    const normalised = [];
+    const pwm = [];
     for await (const msg of ulog.readMessages()) {
       if (msg.type === MessageType.Log) { texts.push(msg); continue; }
       if (msg.type !== MessageType.Data) continue;
@@ -81,7 +85,8 @@ function readCsv(file) {
       const v = msg.value;
       if (key === 'vehicle_local_position/0') pos.set(v.timestamp, [v.x, v.y, v.z]);
       if (key === 'failure_state/0') failureStates.push(v);
-      if (key === 'actuator_outputs/1') applied.push(v);
+      if (key === 'actuator_normalised/0') normalised.push(v);
+      if (key === 'actuator_outputs/0') pwm.push(v);
     }
     for (const t of TOPICS) if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
     // ULog at 10 Hz over the flight.
@@ -108,12 +113,33 @@ function readCsv(file) {
         fail(`${id}: no failure_state sample for the transition at ${ev[0]} s to state ${ev[1]}`);
       }
     }
+    // One failure_state sample per change: never the same state twice in a row.
+    const sameState = (a, b) => a.transitions === b.transitions && a.state_index === b.state_index &&
+      a.failed_mask === b.failed_mask && a.held_value.every((x, i) => x === b.held_value[i]);
+    for (let i = 1; i < failureStates.length - 1; i++) {
+      if (sameState(failureStates[i - 1], failureStates[i])) {
+        fail(`${id}: failure_state at ${failureStates[i].timestamp} us repeats the previous sample`);
+        break;
+      }
+    }
+    // ... and the last one at the flight's end, with the CSV's last row (and its mask).
+    const lastRow = track[track.length - 1];
+    const lastState = failureStates[failureStates.length - 1];
+    if (!lastState || lastState.timestamp !== BigInt(Math.round(lastRow[0] * 1e6)) || lastState.failed_mask !== lastRow[4]) {
+      fail(`${id}: last failure_state ${lastState && lastState.timestamp} us mask ${lastState && lastState.failed_mask}, ` +
+        `CSV ends at ${lastRow[0]} s with mask ${lastRow[4]}`);
+    }
     const transitionTexts = texts.filter((m) => m.message.startsWith('failure: state'));
+    for (const m of transitionTexts) {
+      const ft = /^failure: state (\d+) -> (\d+)/.exec(m.message);
+      if (ft && ft[1] === ft[2]) fail(`${id}: "${m.message}": a transition from a state to itself`);
+    }
     if (transitionTexts.length !== result.timeline.length) {
       fail(`${id}: ${transitionTexts.length} transition messages, result has ${result.timeline.length}`);
     }
     if (result.condition === 'clean' && failureStates.some((f) => f.failed_mask !== 0)) fail(`${id}: clean flight with a failure`);
-    if (applied.some((a) => a.noutputs !== 5 || a.output.length !== 5)) fail(`${id}: actuator_outputs not 5 wide`);
+    if (normalised.some((a) => a.commanded.length !== 5 || a.applied.length !== 5)) fail(`${id}: actuator_normalised not 5 wide`);
+    if (pwm.some((a) => a.noutputs !== 8 || a.output.length !== 16)) fail(`${id}: actuator_outputs not 8 of 16 PWM outputs`);
   }
   if (failures > 0) {
     console.error(`check_experiment_ulog: ${failures} failure(s)`);

@@ -6,7 +6,7 @@ if(NOT FC_HOST)
 endif()
 
 add_executable(interop_writer interop_writer.cpp)
-target_link_libraries(interop_writer PRIVATE fc_mavlink fc_ulog fc_params fc_warnings)
+target_link_libraries(interop_writer PRIVATE fc_mavlink fc_ulog fc_params sim_io fc_warnings)
 
 find_program(FC_NODE node)
 if(NOT FC_NODE)
@@ -20,3 +20,12 @@ foreach(check mavlink ulog)
                    ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(interop_${check} PROPERTIES LABELS "interop" TIMEOUT 60)
 endforeach()
+
+# Flight Review's first steps on real flight logs: the quick experiment's (it flies nothing itself).
+if(FC_BUILD_TESTS)
+  add_test(NAME interop_flight_review
+           COMMAND ${FC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/check_flight_review.cjs
+                   ${CMAKE_BINARY_DIR}/tests/experiment/quick_run/quick/flights)
+  set_tests_properties(interop_flight_review PROPERTIES LABELS "experiment;interop" TIMEOUT 120
+                                                        FIXTURES_REQUIRED experiment_quick_out)
+endif()

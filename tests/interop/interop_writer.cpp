@@ -4,7 +4,8 @@
 //
 //   interop_writer mavlink-write <out.bin>   every message we send, once, with the values below
 //   interop_writer mavlink-read <in.bin>     decode frames with our parser, print one line per
-//   message interop_writer ulog-write <out.ulg>      a flight log with every testbed topic
+//   message
+//   interop_writer ulog-write <out.ulg>      a flight log with every testbed topic
 //
 // The values here are restated by hand in the node scripts; change both together.
 #include <array>
@@ -21,8 +22,8 @@
 #include "shared/mavlink/set_message_interval.hpp"
 #include "shared/params/param_def.hpp"
 #include "shared/params/param_store.hpp"
-#include "shared/ulog/file_sink.hpp"
 #include "shared/ulog/flight_log.hpp"
+#include "sim/io/ulog_file_sink.hpp"
 
 namespace {
 
@@ -231,21 +232,12 @@ constexpr std::array<fc::ParamDef, 2> kParams{{
 static_assert(fc::param_table_valid(kParams));
 
 int write_ulog(const std::string& path) {
-  ul::FileSink file;
-  if (!file.open(path)) {
-    std::fprintf(stderr, "interop_writer: cannot create '%s'\n", path.c_str());
-    return 1;
-  }
   fc::ParamStore params{kParams};
   if (params.set("FW_RR_P", 0.125F) != fc::ParamError::None ||
       params.set("FW_ARSP_MODE", 1.0F) != fc::ParamError::None) {
     std::fprintf(stderr, "interop_writer: parameter set failed\n");
     return 1;
   }
-  ul::FlightLog log{file.sink()};
-  ul::FlightLogInfo info;
-  info.ver_sw = "interop";
-  info.rcac_channels = 2;
   auto check = [](ul::WriteError e, const char* what) {
     if (e != ul::WriteError::None) {
       std::fprintf(stderr, "interop_writer: %s: %.*s\n", what,
@@ -254,73 +246,159 @@ int write_ulog(const std::string& path) {
     }
     return true;
   };
-  if (!check(log.begin(1000, info, &params), "begin")) return 1;
+  try {
+    sim::io::UlogFileSink file{path};
+    ul::FlightLog log{file.sink()};
+    ul::FlightLogInfo info;
+    info.ver_sw = "interop";
+    info.sys_uuid = "0123456789abcdef";
+    info.time_ref_utc = -3600;
+    info.rcac_channels = 2;
+    if (!check(log.begin(1000, info, &params), "begin")) return 1;
 
-  // Sample k (k = 0..9) at t = 1000 + 4000 k us; every value is k-dependent and exact in float.
-  for (std::uint32_t k = 0; k < 10; ++k) {
-    const std::uint64_t t = 1000 + 4000ULL * k;
-    const float fk = static_cast<float>(k);
-    ul::VehicleAttitude att;
-    att.timestamp = t;
-    att.rollspeed = 0.5F * fk;
-    att.pitchspeed = -0.25F * fk;
-    att.yawspeed = 0.125F;
-    att.q = {1.0F, 0.0F, 0.0F, 0.0F};
-    ul::VehicleAttitudeSetpoint sp;
-    sp.timestamp = t;
-    sp.roll_body = 0.25F;
-    sp.pitch_body = 0.0625F * fk;
-    sp.yaw_body = -1.5F;
-    sp.thrust_body = {0.5F, 0.0F, 0.0F};
-    ul::VehicleLocalPosition pos;
-    pos.timestamp = t;
-    pos.x = 10.0F * fk;
-    pos.y = -2.0F * fk;
-    pos.z = -100.0F;
-    pos.vx = 15.0F;
-    pos.vy = -0.5F;
-    pos.vz = 0.25F;
-    ul::ActuatorOutputs cmd;
-    cmd.timestamp = t;
-    cmd.output = {0.125F * fk, -0.125F * fk, 0.25F, 0.75F, -0.5F};
-    ul::ActuatorOutputs applied = cmd;
-    applied.output[0] = 0.0F;  // AIL_L held at 0 by the injector
-    ul::FailureState fs;
-    fs.timestamp = t;
-    fs.transitions = k / 5;
-    fs.state_index = static_cast<std::uint8_t>(k / 5);
-    fs.failed_mask = k >= 5 ? fc::bit_of(fc::Actuator::AilL) : std::uint8_t{0};
-    fs.held_value = {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
-    ul::Airspeed as;
-    as.timestamp = t;
-    as.indicated_airspeed_m_s = 14.5F;
-    as.true_airspeed_m_s = 15.0F;
-    as.air_temperature_celsius = 15.0F;
-    as.confidence = 1.0F;
-    bool ok = check(log.log(att), "vehicle_attitude") &&
-              check(log.log(sp), "vehicle_attitude_setpoint") &&
-              check(log.log(pos), "vehicle_local_position") &&
-              check(log.log(cmd, ul::ActuatorOutputs::kCommanded), "actuator_outputs 0") &&
-              check(log.log(applied, ul::ActuatorOutputs::kApplied), "actuator_outputs 1") &&
-              check(log.log(fs), "failure_state") && check(log.log(as), "airspeed");
-    for (std::uint8_t c = 0; c < 2 && ok; ++c) {
-      ul::RcacStatus r;
-      r.timestamp = t;
-      r.channel = c;
-      r.z = 0.5F * fk + static_cast<float>(c);
-      r.u = -0.25F * fk;
-      r.rho = {1.0F, 2.0F, 3.0F, 4.0F * static_cast<float>(c)};
-      r.trace_p = 100.0F - fk;
-      r.resets = k;
-      ok = check(log.log(r), "rcac_status");
+    // Sample k (k = 0..9) at t = 1000 + 4000 k us; every value is k-dependent and exact in float.
+    for (std::uint32_t k = 0; k < 10; ++k) {
+      const std::uint64_t t = 1000 + 4000ULL * k;
+      const float fk = static_cast<float>(k);
+      ul::VehicleAttitude att;
+      att.timestamp = t;
+      att.q = {0.5F, 0.5F, -0.5F, 0.5F};
+      ul::VehicleAngularVelocity av;
+      av.timestamp = t;
+      av.timestamp_sample = t - 500;
+      av.xyz = {0.5F * fk, -0.25F * fk, 0.125F};
+      ul::VehicleAttitudeSetpoint sp;
+      sp.timestamp = t;
+      sp.roll_body = 0.25F;
+      sp.pitch_body = 0.0625F * fk;
+      sp.yaw_body = -1.5F;
+      sp.yaw_sp_move_rate = 0.0F;
+      sp.q_d = {1.0F, 0.0F, 0.0F, 0.0F};
+      sp.q_d_valid = k % 2 == 0;
+      sp.thrust_body = {0.5F, 0.0F, 0.0F};
+      sp.roll_reset_integral = k == 0;
+      sp.pitch_reset_integral = k == 0;
+      sp.yaw_reset_integral = k == 1;
+      ul::VehicleRatesSetpoint rsp;
+      rsp.timestamp = t;
+      rsp.roll = 0.25F * fk;
+      rsp.pitch = -0.5F;
+      rsp.yaw = 0.0625F;
+      rsp.thrust_body = {0.75F, 0.0F, 0.0F};
+      ul::VehicleLocalPosition pos;
+      pos.timestamp = t;
+      pos.ref_timestamp = 1000;
+      pos.ref_lat = 42.359623;
+      pos.ref_lon = -71.089067;
+      pos.ref_alt = 50.0F;
+      pos.x = 10.0F * fk;
+      pos.y = -2.0F * fk;
+      pos.z = -100.0F;
+      pos.vx = 15.0F;
+      pos.vy = -0.5F;
+      pos.vz = 0.25F;
+      pos.yaw = 1.5F;
+      pos.xy_valid = pos.z_valid = pos.v_xy_valid = pos.v_z_valid = true;
+      pos.xy_global = true;
+      pos.z_global = false;
+      ul::VehicleGlobalPosition gp;
+      gp.timestamp = t;
+      gp.lat = 42.359623 + 1e-6 * k;
+      gp.lon = -71.089067;
+      gp.alt = 150.0F;
+      gp.vel_n = 15.0F;
+      gp.vel_e = -0.5F;
+      gp.vel_d = 0.25F;
+      gp.yaw = 1.5F;
+      ul::VehicleGpsPosition gps;
+      gps.timestamp = t;
+      gps.lat = 423596230 + static_cast<std::int32_t>(k);
+      gps.lon = -710890670;
+      gps.alt = 150000;
+      gps.s_variance_m_s = 0.125F;
+      gps.eph = 0.5F;
+      gps.epv = 0.75F;
+      gps.vel_m_s = 15.0F;
+      gps.vel_n_m_s = 15.0F;
+      gps.vel_e_m_s = -0.5F;
+      gps.vel_d_m_s = 0.25F;
+      gps.cog_rad = -0.03125F;
+      gps.fix_type = 3;
+      gps.vel_ned_valid = true;
+      gps.satellites_used = 10;
+      ul::VehicleStatus st;
+      st.timestamp = t;
+      st.nav_state = k < 5 ? ul::VehicleStatus::kNavAutoMission : ul::VehicleStatus::kNavAutoRtl;
+      st.failsafe = k >= 5;
+      st.data_link_lost = k >= 5;
+      ul::Airspeed as;
+      as.timestamp = t;
+      as.indicated_airspeed_m_s = 14.5F;
+      as.true_airspeed_m_s = 15.0F;
+      as.air_temperature_celsius = 15.0F;
+      as.confidence = 1.0F;
+      ul::SensorCombined imu;
+      imu.timestamp = t;
+      imu.gyro_rad = {0.5F * fk, 0.0F, -0.25F};
+      imu.gyro_integral_dt = 4000;
+      imu.accelerometer_timestamp_relative = -2;
+      imu.accelerometer_m_s2 = {0.5F, -0.25F, -9.75F};
+      imu.accelerometer_integral_dt = 4000;
+      ul::ActuatorOutputs pwm;
+      pwm.timestamp = t;
+      pwm.noutputs = 8;
+      pwm.output = {1500.0F + 10.0F * fk,
+                    1500.0F,
+                    1250.0F,
+                    1000.0F + 100.0F * fk,
+                    1750.0F,
+                    1500.0F,
+                    1500.0F,
+                    1500.0F};
+      ul::ActuatorNormalised norm;
+      norm.timestamp = t;
+      norm.commanded = {0.125F * fk, -0.125F * fk, 0.25F, 0.75F, -0.5F};
+      norm.applied = norm.commanded;
+      norm.applied[0] = 0.0F;  // AIL_L held at 0 by the injector
+      bool ok = check(log.log(att), "vehicle_attitude") &&
+                check(log.log(av), "vehicle_angular_velocity") &&
+                check(log.log(sp), "vehicle_attitude_setpoint") &&
+                check(log.log(rsp), "vehicle_rates_setpoint") &&
+                check(log.log(pos), "vehicle_local_position") &&
+                check(log.log(gp), "vehicle_global_position") &&
+                check(log.log(gps), "vehicle_gps_position") &&
+                check(log.log(st), "vehicle_status") && check(log.log(as), "airspeed") &&
+                check(log.log(imu), "sensor_combined") && check(log.log(pwm), "actuator_outputs") &&
+                check(log.log(norm), "actuator_normalised");
+      // failure_state: one sample per change, as the experiment logs it.
+      if (ok && (k == 0 || k == 5)) {
+        ul::FailureState fs;
+        fs.timestamp = t;
+        fs.transitions = k / 5;
+        fs.state_index = static_cast<std::uint8_t>(k / 5);
+        fs.failed_mask = k >= 5 ? fc::bit_of(fc::Actuator::AilL) : std::uint8_t{0};
+        fs.held_value = {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
+        ok = check(log.log(fs), "failure_state");
+      }
+      for (std::uint8_t c = 0; c < 2 && ok; ++c) {
+        ul::RcacStatus r;
+        r.timestamp = t;
+        r.channel = c;
+        r.z = 0.5F * fk + static_cast<float>(c);
+        r.u = -0.25F * fk;
+        r.rho = {1.0F, 2.0F, 3.0F, 4.0F * static_cast<float>(c)};
+        r.trace_p = 100.0F - fk;
+        r.resets = k;
+        ok = check(log.log(r), "rcac_status");
+      }
+      if (!ok) return 1;
+      if (k == 5 &&
+          !check(log.log_text(ul::LogLevel::Warning, t, "failure: AIL_L stuck at 0"), "log text"))
+        return 1;
     }
-    if (!ok) return 1;
-    if (k == 5 &&
-        !check(log.log_text(ul::LogLevel::Warning, t, "failure: AIL_L stuck at 0"), "log text"))
-      return 1;
-  }
-  if (!file.close()) {
-    std::fprintf(stderr, "interop_writer: writing '%s' failed\n", path.c_str());
+    file.close();
+  } catch (const sim::io::OutputError& e) {
+    std::fprintf(stderr, "interop_writer: %s\n", e.what());
     return 1;
   }
   return 0;
