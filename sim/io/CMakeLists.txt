@@ -9,3 +9,4 @@ target_link_libraries(sim_io PUBLIC nlohmann_json::nlohmann_json PRIVATE tomlplu
 
 fc_add_test(input_file_test SOURCES input_file_test.cpp LIBS sim_io tomlplusplus::tomlplusplus)
 fc_add_test(output_file_test SOURCES output_file_test.cpp LIBS sim_io)
+fc_add_test(ulog_file_sink_test SOURCES ulog_file_sink_test.cpp LIBS sim_io)
