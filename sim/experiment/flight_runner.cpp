@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "firmware/app/param_table.hpp"
 #include "shared/control/euler.hpp"

@@ -3,9 +3,8 @@
 // by node-mavlink, for the independent-reader checks (check_mavlink.cjs, check_ulog.cjs).
 //
 //   interop_writer mavlink-write <out.bin>   every message we send, once, with the values below
-//   interop_writer mavlink-read <in.bin>     decode frames with our parser, print one line per
-//   message
-//   interop_writer ulog-write <out.ulg>      a flight log with every testbed topic
+//   interop_writer mavlink-read <in.bin>     decode frames with our parser, one line per message
+//   interop_writer ulog-write <out.ulg>      a flight log with every topic we log
 //
 // The values here are restated by hand in the node scripts; change both together.
 #include <array>
