@@ -247,10 +247,11 @@ void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s,
   // Reported angles only (the loads use each surface's own flow): the flight code's float
   // arctangent, within kReportedAngleErrorRad of the exact angles. Sideslip as
   // atan2(v, hypot(u, w)) = asin(v / V), which stays well conditioned near +-90 degrees.
-  t.alpha_rad = fc::fast_atan2(static_cast<float>(v_air.z()), static_cast<float>(v_air.x()));
-  t.beta_rad =
+  t.alpha_rad = static_cast<double>(
+      fc::fast_atan2(static_cast<float>(v_air.z()), static_cast<float>(v_air.x())));
+  t.beta_rad = static_cast<double>(
       fc::fast_atan2(static_cast<float>(v_air.y()),
-                     static_cast<float>(std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z())));
+                     static_cast<float>(std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z()))));
   t.thrust_n = propeller_.thrust_n();
   t.in_contact = contact_count_ > 0;
 }
