@@ -2,8 +2,8 @@
 #pragma once
 #include <cstdint>
 
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
-#include "hal/stm32f7/mmio.hpp"
 #include "hal/watchdog.hpp"
 
 namespace hal::mps2 {

@@ -3,9 +3,9 @@
 #include <cstdint>
 
 #include "hal/clock.hpp"
+#include "hal/cortex_m7/systick_timebase.hpp"
 #include "hal/cycle_counter.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
-#include "hal/stm32f7/systick_timebase.hpp"
 
 namespace hal::mps2 {
 

@@ -1,5 +1,9 @@
 # SPDX-License-Identifier: MIT
 # STM32F765 backend (Pixhawk 4): registers from RM0410 as typed constants, clock tree, GPIO, USART
-# with interrupt ring buffers, AUX PWM on TIM1/TIM4/TIM12, IWDG, SysTick, DWT cycle counter.
+# with interrupt ring buffers, AUX PWM on TIM1/TIM4/TIM12, IWDG, SysTick.
+fc_add_test(ring_buffer_test SOURCES ring_buffer_test.cpp LIBS hal_interface)
+if(NOT FC_BOARD STREQUAL "pixhawk4")
+  return()
+endif()
 add_library(hal_stm32f7 STATIC aux_pwm.cpp gpio.cpp system_clock.cpp)
-target_link_libraries(hal_stm32f7 PUBLIC hal_interface PRIVATE fc_warnings)
+target_link_libraries(hal_stm32f7 PUBLIC hal_cortex_m7 PRIVATE fc_warnings)

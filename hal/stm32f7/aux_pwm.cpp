@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/stm32f7/tim.hpp"
 
 namespace hal::stm32f7 {

@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x embedded flash interface (RM0410 section 3.7).
 namespace hal::stm32f7::flash {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "hal/stm32f7/gpio.hpp"
 
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/stm32f7/rcc.hpp"
 
 namespace hal::stm32f7::gpio {

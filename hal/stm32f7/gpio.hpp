@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x GPIO (RM0410 section 6.4): pins as constexpr data, configured for alternate functions.
 namespace hal::stm32f7::gpio {

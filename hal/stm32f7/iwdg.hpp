@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x independent watchdog (RM0410 section 31.4), clocked by the ~32 kHz LSI.
 namespace hal::stm32f7::iwdg {

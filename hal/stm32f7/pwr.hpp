@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x power controller (RM0410 section 4.4): regulator scale and over-drive, needed above
 /// 180 MHz.

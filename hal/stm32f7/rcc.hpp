@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/reset_cause.hpp"
-#include "hal/stm32f7/mmio.hpp"
 
 /// STM32F76x reset and clock control (RM0410 section 5.3).
 namespace hal::stm32f7::rcc {

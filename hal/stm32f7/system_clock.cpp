@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "hal/stm32f7/system_clock.hpp"
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/stm32f7/pwr.hpp"
 #include "hal/stm32f7/rcc.hpp"
 

@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "hal/clock.hpp"
+#include "hal/cortex_m7/systick_timebase.hpp"
 #include "hal/stm32f7/system_clock.hpp"
-#include "hal/stm32f7/systick_timebase.hpp"
 
 namespace hal::stm32f7 {
 

@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x general-purpose / advanced timer registers used for PWM (RM0410 sections 22.4, 24.4),
 /// offsets from a timer's base.

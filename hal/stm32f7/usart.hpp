@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// STM32F76x USART register layout (RM0410 section 34.8), offsets from a USART's base.
 namespace hal::stm32f7::usart {

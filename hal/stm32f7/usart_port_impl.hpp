@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Template definitions of UsartPort (included by usart_port.hpp).
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/stm32f7/usart.hpp"
 
 namespace hal::stm32f7 {

@@ -78,7 +78,6 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
 endif()
 
 # Host unit tests of the portable pieces of the board code (they sit beside that code).
-fc_add_test(ring_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/hal/stm32f7/ring_buffer_test.cpp LIBS hal_interface)
 fc_add_test(text_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/text_buffer_test.cpp
             LIBS hal_interface)
 fc_add_test(board_perf_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/board_perf_test.cpp

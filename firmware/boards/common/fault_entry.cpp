@@ -8,7 +8,7 @@
 
 #include "firmware/boards/common/fault.hpp"
 #include "firmware/boards/common/linker_symbols.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 
 #define FW_FAULT_ENTRY(name, kind_literal)       \
   extern "C" [[gnu::naked]] void name() {        \

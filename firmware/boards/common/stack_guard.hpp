@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "firmware/boards/common/linker_symbols.hpp"
-#include "hal/stm32f7/mpu.hpp"
+#include "hal/cortex_m7/mpu.hpp"
 
 namespace fw {
 

@@ -5,7 +5,7 @@
 #include "firmware/boards/common/linker_symbols.hpp"
 #include "firmware/boards/common/stack_guard.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 
 namespace fw {
 

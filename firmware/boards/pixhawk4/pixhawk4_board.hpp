@@ -6,8 +6,8 @@
 #include "firmware/boards/common/fault.hpp"
 #include "firmware/boards/common/watchdog_timeout.hpp"
 #include "firmware/boards/pixhawk4/pixhawk4_pins.hpp"
+#include "hal/cortex_m7/dwt_cycle_counter.hpp"
 #include "hal/stm32f7/aux_pwm.hpp"
-#include "hal/stm32f7/dwt_cycle_counter.hpp"
 #include "hal/stm32f7/independent_watchdog.hpp"
 #include "hal/stm32f7/system_clock.hpp"
 #include "hal/stm32f7/systick_clock.hpp"
@@ -34,7 +34,7 @@ class Pixhawk4Board {
   Pixhawk4Board();
 
   hal::stm32f7::SysTickClock& clock();
-  hal::stm32f7::DwtCycleCounter& cycles() { return cycles_; }
+  hal::cm7::DwtCycleCounter& cycles() { return cycles_; }
   ConsolePort& console();
   Telem2Port& telemetry();
   hal::stm32f7::AuxPwm& pwm();
@@ -48,7 +48,7 @@ class Pixhawk4Board {
 
  private:
   hal::stm32f7::ClockError clock_error_ = hal::stm32f7::ClockError::None;
-  hal::stm32f7::DwtCycleCounter cycles_;
+  hal::cm7::DwtCycleCounter cycles_;
   Watchdog watchdog_;
 };
 static_assert(Board<Pixhawk4Board>);

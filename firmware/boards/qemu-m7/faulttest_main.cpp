@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "firmware/boards/common/app_main.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/mps2/semihosting.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
 
 namespace {
 

@@ -18,10 +18,10 @@
 
 namespace fw {
 
-/// QEMU mps2-an500: SysTick clock and instruction counter, semihosting console, CMSDK UART0 for
-/// MAVLink (QEMU's first -serial), PWM recorded in memory, the CMSDK watchdog. QEMU keeps no reset
-/// cause in any register, so the board keeps one in no-init RAM (mps2_board.cpp). Options come
-/// from QEMU's -append:
+/// QEMU mps2-an500: SysTick clock, CMSDK timer 0 as instruction counter, semihosting console, CMSDK
+/// UART0 for MAVLink (QEMU's first -serial), PWM recorded in memory, the CMSDK watchdog. QEMU keeps
+/// no reset cause in any register, so the board keeps one in no-init RAM (mps2_board.cpp). Options
+/// come from QEMU's -append:
 ///   loops=N          stop the main loop after N ticks and exit (tests); default: run forever
 ///   uart_expect=S    (self-test) bytes S arrive on UART0 and are echoed back as "echo:S"
 class Mps2An500Board {

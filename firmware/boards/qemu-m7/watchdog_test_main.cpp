@@ -13,8 +13,8 @@
 #include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/common/watchdog_timeout.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/mps2/semihosting.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include "firmware/boards/common/stack_guard.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
 #include "firmware/boards/common/syscalls.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
-#include "hal/stm32f7/mpu.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
+#include "hal/cortex_m7/mpu.hpp"
 
 namespace {
 // One initialised and one zero-initialised object: start-up must have copied / cleared them.

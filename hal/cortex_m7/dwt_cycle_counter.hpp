@@ -2,12 +2,12 @@
 #pragma once
 #include <cstdint>
 
+#include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/cycle_counter.hpp"
-#include "hal/stm32f7/cortex_m7.hpp"
 
-namespace hal::stm32f7 {
+namespace hal::cm7 {
 
-/// DWT CYCCNT: CPU cycles at 216 MHz, wraps every 19.9 s.
+/// DWT CYCCNT: processor clock cycles, 32 bits (wraps every 19.9 s at the FMUv5's 216 MHz).
 class DwtCycleCounter {
  public:
   void start() {
@@ -20,4 +20,4 @@ class DwtCycleCounter {
 };
 static_assert(hal::CycleCounter<DwtCycleCounter>);
 
-}  // namespace hal::stm32f7
+}  // namespace hal::cm7

@@ -2,8 +2,8 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/cortex_m7.hpp"
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// ARMv7-M protected memory system (PMSAv7, ARMv7-M ARM B3.5), as on the Cortex-M7 of the STM32F7
 /// and of QEMU's mps2-an500.

@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/mmio.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 
 /// Cortex-M7 core peripherals (ARMv7-M ARM, Cortex-M7 TRM). Used by both Cortex-M7 boards: the
 /// STM32F765 of the Pixhawk 4 and QEMU's mps2-an500.

@@ -2,7 +2,7 @@
 #pragma once
 #include <cstdint>
 
-#include "hal/stm32f7/cortex_m7.hpp"
+#include "hal/cortex_m7/cortex_m7.hpp"
 
 namespace hal::cm7 {
 
