@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: MIT
-# STM32F765 backend (Pixhawk 4): registers from RM0410 as typed constants, clock tree, GPIO, USART
-# with interrupt ring buffers, AUX PWM on TIM1/TIM4/TIM12, IWDG, SysTick.
+# STM32F765 backend (Pixhawk 4): registers from RM0410 as typed constants, the clock-tree driver
+# (the board declares its tree), GPIO, USART with interrupt ring buffers, AUX PWM on
+# TIM1/TIM4/TIM12, IWDG, SysTick clock.
 fc_add_test(ring_buffer_test SOURCES ring_buffer_test.cpp LIBS hal_interface)
 if(NOT FC_BOARD STREQUAL "pixhawk4")
   return()
 endif()
-add_library(hal_stm32f7 STATIC aux_pwm.cpp gpio.cpp system_clock.cpp)
+add_library(hal_stm32f7 STATIC aux_pwm.cpp gpio.cpp)
 target_link_libraries(hal_stm32f7 PUBLIC hal_cortex_m7 PRIVATE fc_warnings)

@@ -6,46 +6,51 @@
 
 namespace hal::stm32f7 {
 
-/// The Pixhawk 4 clock tree (PX4 fmu-v5): 16 MHz HSE crystal -> PLL -> 216 MHz SYSCLK/HCLK,
-/// APB1 54 MHz (timers 108 MHz), APB2 108 MHz (timers 216 MHz), PLLQ 48 MHz. Drivers static_assert
-/// their baud rates and timer resolutions against these constants.
-struct SystemClock {
-  static constexpr std::uint32_t kHseHz = 16'000'000;
-  static constexpr std::uint32_t kPllM = 8;
-  static constexpr std::uint32_t kPllN = 216;
-  static constexpr std::uint32_t kPllP = 2;
-  static constexpr std::uint32_t kPllQ = 9;
-  static constexpr std::uint32_t kAhbDiv = 1;
-  static constexpr std::uint32_t kApb1Div = 4;
-  static constexpr std::uint32_t kApb2Div = 2;
+/// An STM32F7 clock tree: HSE crystal -> PLL (M, N, P, Q) -> SYSCLK -> AHB -> APB1/APB2. A board
+/// declares its own as a constexpr value and passes it to the driver below, which configures it;
+/// everything else (rates, wait states, over-drive) is derived here.
+struct ClockTree {
+  std::uint32_t hse_hz;
+  std::uint32_t pll_m;
+  std::uint32_t pll_n;
+  std::uint32_t pll_p;
+  std::uint32_t pll_q;
+  std::uint32_t ahb_div;
+  std::uint32_t apb1_div;
+  std::uint32_t apb2_div;
 
-  static constexpr std::uint32_t kVcoInHz = kHseHz / kPllM;
-  static constexpr std::uint32_t kVcoOutHz = kVcoInHz * kPllN;
-  static constexpr std::uint32_t kSysclkHz = kVcoOutHz / kPllP;
-  static constexpr std::uint32_t kPll48Hz = kVcoOutHz / kPllQ;
-  static constexpr std::uint32_t kHclkHz = kSysclkHz / kAhbDiv;
-  static constexpr std::uint32_t kApb1Hz = kHclkHz / kApb1Div;
-  static constexpr std::uint32_t kApb2Hz = kHclkHz / kApb2Div;
+  constexpr std::uint32_t vco_in_hz() const { return hse_hz / pll_m; }
+  constexpr std::uint32_t vco_out_hz() const { return vco_in_hz() * pll_n; }
+  constexpr std::uint32_t sysclk_hz() const { return vco_out_hz() / pll_p; }
+  constexpr std::uint32_t pll48_hz() const { return vco_out_hz() / pll_q; }
+  constexpr std::uint32_t hclk_hz() const { return sysclk_hz() / ahb_div; }
+  constexpr std::uint32_t apb1_hz() const { return hclk_hz() / apb1_div; }
+  constexpr std::uint32_t apb2_hz() const { return hclk_hz() / apb2_div; }
   /// Timers run at twice their APB clock when the APB prescaler is not 1 (TIMPRE = 0).
-  static constexpr std::uint32_t kApb1TimerHz = kApb1Div == 1 ? kApb1Hz : 2U * kApb1Hz;
-  static constexpr std::uint32_t kApb2TimerHz = kApb2Div == 1 ? kApb2Hz : 2U * kApb2Hz;
-  static constexpr std::uint32_t kFlashWaitStates = flash::wait_states(kHclkHz);
+  constexpr std::uint32_t apb1_timer_hz() const {
+    return apb1_div == 1 ? apb1_hz() : 2U * apb1_hz();
+  }
+  constexpr std::uint32_t apb2_timer_hz() const {
+    return apb2_div == 1 ? apb2_hz() : 2U * apb2_hz();
+  }
+  constexpr std::uint32_t flash_wait_states() const { return flash::wait_states(hclk_hz()); }
   /// Over-drive is required above 180 MHz (RM0410 5.1.4).
-  static constexpr bool kOverDrive = kHclkHz > 180'000'000U;
-
-  // RM0410 limits (section 5.3.2 and the datasheet).
-  static_assert(kPllM >= 2 && kPllM <= 63);
-  static_assert(kPllN >= 50 && kPllN <= 432);
-  static_assert(kPllP == 2 || kPllP == 4 || kPllP == 6 || kPllP == 8);
-  static_assert(kPllQ >= 2 && kPllQ <= 15);
-  static_assert(kVcoInHz >= 1'000'000 && kVcoInHz <= 2'000'000, "VCO input 1..2 MHz");
-  static_assert(kVcoOutHz >= 100'000'000 && kVcoOutHz <= 432'000'000, "VCO output 100..432 MHz");
-  static_assert(kSysclkHz == 216'000'000, "PX4 fmu-v5 runs at 216 MHz");
-  static_assert(kPll48Hz == 48'000'000, "USB needs exactly 48 MHz");
-  static_assert(kApb1Hz <= 54'000'000 && kApb2Hz <= 108'000'000, "APB limits");
-  static_assert(kApb1TimerHz == 108'000'000 && kApb2TimerHz == 216'000'000);
-  static_assert(kFlashWaitStates == 7, "7 wait states at 216 MHz, 2.7-3.6 V");
+  constexpr bool over_drive() const { return hclk_hz() > 180'000'000U; }
 };
+
+/// RM0410 limits (section 5.3.2 and the datasheet), for a board's static_assert. The driver also
+/// supports only the prescalers it has codes for (AHB /1, APB /1, /2, /4, /8, /16).
+constexpr bool within_limits(const ClockTree& t) {
+  const auto apb_ok = [](std::uint32_t d) {
+    return d == 1 || d == 2 || d == 4 || d == 8 || d == 16;
+  };
+  return t.pll_m >= 2 && t.pll_m <= 63 && t.pll_n >= 50 && t.pll_n <= 432 &&
+         (t.pll_p == 2 || t.pll_p == 4 || t.pll_p == 6 || t.pll_p == 8) && t.pll_q >= 2 &&
+         t.pll_q <= 15 && t.vco_in_hz() >= 1'000'000 && t.vco_in_hz() <= 2'000'000 &&
+         t.vco_out_hz() >= 100'000'000 && t.vco_out_hz() <= 432'000'000 &&
+         t.sysclk_hz() <= 216'000'000 && t.ahb_div == 1 && apb_ok(t.apb1_div) &&
+         apb_ok(t.apb2_div) && t.apb1_hz() <= 54'000'000 && t.apb2_hz() <= 108'000'000;
+}
 
 /// What went wrong while switching clocks; the board stays on the 16 MHz HSI and reports it.
 enum class ClockError : std::uint8_t {
@@ -57,8 +62,11 @@ enum class ClockError : std::uint8_t {
   SwitchTimeout
 };
 
-/// HSE -> PLL -> over-drive -> flash wait states -> bus prescalers -> switch SYSCLK to the PLL.
-/// Run once, early (before any baud rate or timer is set up).
+/// HSE -> PLL -> over-drive -> flash wait states -> bus prescalers -> switch SYSCLK to the PLL,
+/// for the board's tree. Run once, early (before any baud rate or timer is set up).
+template <ClockTree kTree>
 ClockError configure_system_clock();
 
 }  // namespace hal::stm32f7
+
+#include "hal/stm32f7/system_clock_impl.hpp"

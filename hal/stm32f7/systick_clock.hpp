@@ -8,7 +8,8 @@
 
 namespace hal::stm32f7 {
 
-/// hal::Clock on SysTick at HCLK (216 MHz), 1 ms interrupt, microsecond resolution.
+/// hal::Clock on SysTick at the tree's HCLK, 1 ms interrupt, microsecond resolution.
+template <ClockTree kTree>
 class SysTickClock {
  public:
   void start() { base_.start(); }
@@ -16,8 +17,7 @@ class SysTickClock {
   std::uint64_t now_us() const { return base_.now_us(); }
 
  private:
-  hal::cm7::SysTickTimebase<SystemClock::kHclkHz> base_;
+  hal::cm7::SysTickTimebase<kTree.hclk_hz()> base_;
 };
-static_assert(hal::Clock<SysTickClock>);
 
 }  // namespace hal::stm32f7

@@ -35,7 +35,8 @@ struct MixerConfig {
   }};
 };
 
-/// Number of FMU AUX PWM outputs on Pixhawk 4 (AUX1-8).
+/// Channels of the PWM stage: PX4's PWM_AUX_* parameter set (PWM_AUX_DIS1..8, PWM_AUX_TRIM1..8).
+/// A board's own output count lives in its folder and is checked against this one.
 inline constexpr std::size_t kAuxChannels = 8;
 
 /// PWM_MOTOR_OFF, us (drv_pwm_output.h): a throttle channel without its own disarmed value.

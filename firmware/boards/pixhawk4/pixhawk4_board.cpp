@@ -15,7 +15,7 @@ namespace {
 // so the clock never lags; the UARTs come next.
 constexpr std::uint8_t kUartIrqPriority = 0x40;
 
-constinit hal::stm32f7::SysTickClock g_systick;
+constinit SysTickClock g_systick;
 constinit ConsolePort g_console;
 constinit Telem2Port g_telem2;
 constinit hal::stm32f7::AuxPwm g_aux_pwm{pixhawk4::kPwmTimers, pixhawk4::kAuxChannels};
@@ -46,7 +46,7 @@ void report_reset_cause(ConsolePort& console) {
 }  // namespace
 
 Pixhawk4Board::Pixhawk4Board() {
-  clock_error_ = hal::stm32f7::configure_system_clock();
+  clock_error_ = hal::stm32f7::configure_system_clock<pixhawk4::kClockTree>();
   const bool pll = clock_error_ == hal::stm32f7::ClockError::None;
   g_systick.start();
   cycles_.start();
@@ -74,7 +74,7 @@ Pixhawk4Board::Pixhawk4Board() {
   }
 }
 
-hal::stm32f7::SysTickClock& Pixhawk4Board::clock() {
+SysTickClock& Pixhawk4Board::clock() {
   return g_systick;
 }
 ConsolePort& Pixhawk4Board::console() {

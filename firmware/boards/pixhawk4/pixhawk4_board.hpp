@@ -9,15 +9,20 @@
 #include "hal/cortex_m7/dwt_cycle_counter.hpp"
 #include "hal/stm32f7/aux_pwm.hpp"
 #include "hal/stm32f7/independent_watchdog.hpp"
-#include "hal/stm32f7/system_clock.hpp"
 #include "hal/stm32f7/systick_clock.hpp"
 #include "hal/stm32f7/usart_port.hpp"
+#include "shared/control/mixer_config.hpp"
 
 namespace fw {
 
 using ConsolePort = hal::stm32f7::UsartPort<pixhawk4::kConsoleUart, 64, 1024>;
 using Telem2Port = hal::stm32f7::UsartPort<pixhawk4::kTelem2Uart, 1024, 1024>;
 static_assert(hal::SerialPort<Telem2Port> && hal::Console<ConsolePort>);
+using SysTickClock = hal::stm32f7::SysTickClock<pixhawk4::kClockTree>;
+static_assert(hal::Clock<SysTickClock>);
+static_assert(pixhawk4::kAuxOutputCount == fc::kAuxChannels &&
+                  pixhawk4::kAuxOutputCount == hal::stm32f7::AuxPwm::kChannels,
+              "every AUX output has its PWM_AUX_* parameters and a timer channel");
 
 /// Pixhawk 4 (FMUv5): 216 MHz, SysTick clock, DWT cycles, UART7 console, TELEM2 (USART3) for
 /// MAVLink, AUX1-8 PWM, IWDG. The drivers are static objects (their interrupt handlers need them);
@@ -33,7 +38,7 @@ class Pixhawk4Board {
   /// crash dump a previous fault left in SRAM2, if any.
   Pixhawk4Board();
 
-  hal::stm32f7::SysTickClock& clock();
+  SysTickClock& clock();
   hal::cm7::DwtCycleCounter& cycles() { return cycles_; }
   ConsolePort& console();
   Telem2Port& telemetry();

@@ -1,24 +1,34 @@
 // SPDX-License-Identifier: MIT
-#include "hal/stm32f7/system_clock.hpp"
-
+#pragma once
+// Template definition of configure_system_clock (included by system_clock.hpp).
 #include "hal/cortex_m7/mmio.hpp"
 #include "hal/stm32f7/pwr.hpp"
 #include "hal/stm32f7/rcc.hpp"
 
 namespace hal::stm32f7 {
-namespace {
+namespace clock_detail {
 // Poll limits: generous multiples of the datasheet start-up times at the 16 MHz HSI.
-constexpr std::uint32_t kHseStartupPolls = 500'000;  // crystal start-up, typ. 2 ms
-constexpr std::uint32_t kLockPolls = 100'000;
+inline constexpr std::uint32_t kHseStartupPolls = 500'000;  // crystal start-up, typ. 2 ms
+inline constexpr std::uint32_t kLockPolls = 100'000;
 
 constexpr std::uint32_t pllp_code(std::uint32_t p) {
   return p / 2U - 1U;
 }
 static_assert(pllp_code(2) == 0 && pllp_code(8) == 3);
-}  // namespace
+/// PPRE code of an APB prescaler: 0b0xx = /1, 0b100 = /2 ... 0b111 = /16.
+constexpr std::uint32_t ppre_code(std::uint32_t div) {
+  return div == 1 ? 0U : div == 2 ? 0b100U : div == 4 ? 0b101U : div == 8 ? 0b110U : 0b111U;
+}
+static_assert(ppre_code(2) == rcc::cfgr::kApbDiv2 && ppre_code(4) == rcc::cfgr::kApbDiv4);
+}  // namespace clock_detail
 
+template <ClockTree kTree>
 ClockError configure_system_clock() {
-  using C = SystemClock;
+  static_assert(within_limits(kTree), "the clock tree is outside the STM32F7's limits");
+  using clock_detail::kHseStartupPolls;
+  using clock_detail::kLockPolls;
+  using clock_detail::pllp_code;
+  using clock_detail::ppre_code;
   using mmio::wait_for;
 
   // The PX4 bootloader leaves the PLL running as SYSCLK; PLLCFGR can only be written with the PLL
@@ -46,15 +56,15 @@ ClockError configure_system_clock() {
   std::uint32_t pll = rcc::PLLCFGR::read();
   pll &= ~(rcc::pllcfgr::PLLM::kMask | rcc::pllcfgr::PLLN::kMask | rcc::pllcfgr::PLLP::kMask |
            rcc::pllcfgr::PLLQ::kMask | rcc::pllcfgr::PLLSRC::kMask);
-  pll |= rcc::pllcfgr::PLLM::value<C::kPllM>() | rcc::pllcfgr::PLLN::value<C::kPllN>() |
-         rcc::pllcfgr::PLLP::value<pllp_code(C::kPllP)>() | rcc::pllcfgr::PLLQ::value<C::kPllQ>() |
-         rcc::pllcfgr::PLLSRC::kMask;
+  pll |= rcc::pllcfgr::PLLM::value<kTree.pll_m>() | rcc::pllcfgr::PLLN::value<kTree.pll_n>() |
+         rcc::pllcfgr::PLLP::value<pllp_code(kTree.pll_p)>() |
+         rcc::pllcfgr::PLLQ::value<kTree.pll_q>() | rcc::pllcfgr::PLLSRC::kMask;
   rcc::PLLCFGR::write(pll);
   rcc::CR::set_bits(rcc::cr::PLLON::kMask);
 
   // Over-drive may be enabled while the PLL locks (RM0410 5.1.4: ODEN, wait ODRDY, ODSWEN, wait
   // ODSWRDY).
-  if constexpr (C::kOverDrive) {
+  if constexpr (kTree.over_drive()) {
     pwr::CR1::set_bits(pwr::cr1::ODEN::kMask);
     if (!wait_for([] { return pwr::CSR1::test<pwr::csr1::ODRDY>(); }, kLockPolls))
       return ClockError::OverDriveTimeout;
@@ -67,17 +77,16 @@ ClockError configure_system_clock() {
     return ClockError::PllTimeout;
 
   // More wait states before the clock goes up; the ART accelerator and prefetch hide them.
-  flash::ACR::write(flash::acr::LATENCY::value<C::kFlashWaitStates>() | flash::acr::ARTEN::kMask |
-                    flash::acr::PRFTEN::kMask);
-  if (flash::ACR::get<flash::acr::LATENCY>() != C::kFlashWaitStates)
+  flash::ACR::write(flash::acr::LATENCY::value<kTree.flash_wait_states()>() |
+                    flash::acr::ARTEN::kMask | flash::acr::PRFTEN::kMask);
+  if (flash::ACR::get<flash::acr::LATENCY>() != kTree.flash_wait_states())
     return ClockError::FlashLatency;
 
   std::uint32_t cfgr = rcc::CFGR::read();
   cfgr &= ~(rcc::cfgr::HPRE::kMask | rcc::cfgr::PPRE1::kMask | rcc::cfgr::PPRE2::kMask |
             rcc::cfgr::SW::kMask);
-  static_assert(C::kAhbDiv == 1 && C::kApb1Div == 4 && C::kApb2Div == 2, "prescaler codes below");
-  cfgr |= rcc::cfgr::PPRE1::value<rcc::cfgr::kApbDiv4>() |
-          rcc::cfgr::PPRE2::value<rcc::cfgr::kApbDiv2>();
+  cfgr |= rcc::cfgr::PPRE1::value<ppre_code(kTree.apb1_div)>() |
+          rcc::cfgr::PPRE2::value<ppre_code(kTree.apb2_div)>();  // HPRE = 0: AHB /1
   rcc::CFGR::write(cfgr);
   rcc::CFGR::put<rcc::cfgr::SW>(rcc::cfgr::kSwPll);
   if (!wait_for([] { return rcc::CFGR::get<rcc::cfgr::SWS>() == rcc::cfgr::kSwPll; }, kLockPolls)) {
