@@ -6,7 +6,8 @@
 
 namespace hal {
 
-/// One decoded RC frame. Channel 8 (index 7) carries the failure switch (> 1500 us = on).
+/// One decoded RC frame. Which channel carries the failure switch is the flight application's
+/// parameter FW_AF_RC_CHAN (1-based, 8 by default).
 struct RcFrame {
   static constexpr std::size_t kMaxChannels = 18;
   std::uint64_t time_us = 0;                           ///< when the frame was received

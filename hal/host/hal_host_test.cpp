@@ -54,6 +54,29 @@ TEST(ScriptedRcInput, FailureSwitchOnChannel8InsideWindows) {
   EXPECT_EQ(f.pulse_us[7], 1000) << "the window is half-open";
 }
 
+TEST(ScriptedRcInput, FailureSwitchOnTheChannelGiven) {
+  const std::array<hal::host::ScriptedRcInput::Window, 1> w{{{0, 10}}};
+  hal::host::ScriptedRcInput rc5(w, 5);
+  hal::RcFrame f;
+  rc5.update(0);
+  ASSERT_TRUE(rc5.latest(f));
+  EXPECT_EQ(f.channel_count, 8U);
+  EXPECT_EQ(f.pulse_us[4], 2000) << "1-based channel 5 is index 4";
+  EXPECT_EQ(f.pulse_us[7], 1500) << "channel 8 is an ordinary centred channel then";
+  // A switch above channel 8 widens the frame to reach it.
+  hal::host::ScriptedRcInput rc12(w, 12);
+  rc12.update(5);
+  rc12.latest(f);
+  EXPECT_EQ(f.channel_count, 12U);
+  EXPECT_EQ(f.pulse_us[11], 2000);
+  // Outside 1..18 no switch is sent at all.
+  hal::host::ScriptedRcInput none(w, 0);
+  none.update(0);
+  none.latest(f);
+  EXPECT_EQ(f.channel_count, 8U);
+  for (std::size_t i = 3; i < 8; ++i) EXPECT_EQ(f.pulse_us[i], 1500) << i;
+}
+
 TEST(StdoutConsole, WritesTheText) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);

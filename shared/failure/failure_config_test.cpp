@@ -57,6 +57,19 @@ TEST(FailureConfig, ProbabilitiesAboveOneAreAnErrorNamingTheParameter) {
   EXPECT_EQ(r.param, "FW_AF_GS_PROB");
 }
 
+TEST(FailureConfig, SwitchChannelIsAParameterOffTheSticks) {
+  fc::ParamStore store(fc::kFailureParams);
+  // Channels 1-4 are roll, pitch, throttle and yaw (AETR): a switch there would fail the airframe
+  // whenever a stick moved, so the range is 5..18 (the RC frame's 18 channels).
+  EXPECT_EQ(store.set("FW_AF_RC_CHAN", 4.0F), fc::ParamError::OutOfRange);
+  EXPECT_EQ(store.set("FW_AF_RC_CHAN", 19.0F), fc::ParamError::OutOfRange);
+  EXPECT_EQ(store.set("FW_AF_RC_CHAN", 6.5F), fc::ParamError::NotInteger);
+  ASSERT_EQ(store.set("FW_AF_RC_CHAN", 5.0F), fc::ParamError::None);
+  EXPECT_EQ(fc::load_failure_config(store).config.rc_channel, 5U);
+  ASSERT_EQ(store.set("FW_AF_RC_CHAN", 18.0F), fc::ParamError::None);
+  EXPECT_EQ(fc::load_failure_config(store).config.rc_channel, 18U);
+}
+
 TEST(FailureConfig, MissingParameterIsNamed) {
   static constexpr std::array<fc::ParamDef, 1> kOnly{fc::kFailureParams[0]};  // FW_AF_EN alone
   const fc::ParamStore store(kOnly);

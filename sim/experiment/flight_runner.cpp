@@ -203,6 +203,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   sc.duration_s = design.duration_s;
   sc.wind_ned = {design.wind_north_m_s, design.wind_east_m_s, 0.0};
   sc.turbulence_w20_m_s = design.turbulence_w20_m_s;
+  sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
   if (condition.failure) {
     // On from failure_on_s to past the end: the same window for every controller of this seed.
     const auto on_us = static_cast<std::uint64_t>(std::llround(design.failure_on_s * 1e6));

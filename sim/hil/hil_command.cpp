@@ -12,6 +12,7 @@
 
 #include "firmware/hil/hil_mission.hpp"
 #include "sim/cli/command_registry.hpp"
+#include "sim/cli/switch_windows.hpp"
 #include "sim/hil/hil_flight.hpp"
 #include "sim/io/output_file.hpp"
 #include "sim/physics/airframe_loader.hpp"
@@ -40,22 +41,6 @@ struct HilOptions {
   std::string capture_sent;
   std::string capture_received;
 };
-
-std::vector<hal::host::ScriptedRcInput::Window> parse_windows(
-    const std::vector<std::string>& specs) {
-  std::vector<hal::host::ScriptedRcInput::Window> out;
-  for (const std::string& s : specs) {
-    double on = 0.0;
-    double off = 0.0;
-    char extra = 0;
-    if (std::sscanf(s.c_str(), "%lf:%lf%c", &on, &off, &extra) != 2 || !(on >= 0.0 && off > on)) {
-      throw sim::cli::CommandError{
-          2, "--failure-switch '" + s + "': expected ON_S:OFF_S with 0 <= ON_S < OFF_S"};
-    }
-    out.push_back({static_cast<std::uint64_t>(on * 1e6), static_cast<std::uint64_t>(off * 1e6)});
-  }
-  return out;
-}
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes,
                  const char* option) {
@@ -88,7 +73,7 @@ void run_hil(const HilOptions& o) {
   sim::sitl::Scenario sc;
   sc.seed = o.seed;
   sc.duration_s = o.duration_s;
-  sc.failure_switch = parse_windows(o.failure_switch);
+  sc.failure_switch = sim::cli::parse_switch_windows(o.failure_switch);
   sc.sensor_noise = !o.no_noise;
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
@@ -231,7 +216,8 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       sub.add_option("--failure-switch", o->failure_switch,
-                     "RC ch 8 on between ON_S:OFF_S (repeatable)");
+                     "failure switch (RC channel 8, the firmware's FW_AF_RC_CHAN) on between "
+                     "ON_S:OFF_S, seconds (repeatable)");
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--wind", o->wind, "steady wind N E D, m/s")->expected(3);
       sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s")

@@ -11,6 +11,7 @@
 #include "firmware/app/param_table.hpp"
 #include "sim/cli/command_registry.hpp"
 #include "sim/cli/param_overrides.hpp"
+#include "sim/cli/switch_windows.hpp"
 #include "sim/experiment/experiment_plan.hpp"
 #include "sim/physics/airframe_loader.hpp"
 #include "sim/sitl/basic_autopilot.hpp"
@@ -36,33 +37,6 @@ struct FlyOptions {
   std::string autopilot = "app";
   std::vector<std::string> params;
 };
-
-std::vector<hal::host::ScriptedRcInput::Window> parse_windows(
-    const std::vector<std::string>& specs) {
-  std::vector<hal::host::ScriptedRcInput::Window> out;
-  for (const std::string& s : specs) {
-    const auto colon = s.find(':');
-    double on = 0.0;
-    double off = 0.0;
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no colon");
-      std::size_t used = 0;
-      on = std::stod(s.substr(0, colon), &used);
-      if (used != colon) throw std::invalid_argument("trailing");
-      const std::string rest = s.substr(colon + 1);
-      off = std::stod(rest, &used);
-      if (used != rest.size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      throw sim::cli::CommandError{
-          2, "--failure-switch '" + s + "': expected ON_S:OFF_S, e.g. 60:120"};
-    }
-    if (!(on >= 0.0 && off > on)) {
-      throw sim::cli::CommandError{2, "--failure-switch '" + s + "': need 0 <= ON_S < OFF_S"};
-    }
-    out.push_back({static_cast<std::uint64_t>(on * 1e6), static_cast<std::uint64_t>(off * 1e6)});
-  }
-  return out;
-}
 
 void run_fly(const FlyOptions& o) {
   if (o.seed < 0) throw sim::cli::CommandError{2, fmt::format("--seed {}: must be >= 0", o.seed)};
@@ -99,7 +73,7 @@ void run_fly(const FlyOptions& o) {
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
   sc.sensor_noise = !o.no_noise;
-  sc.failure_switch = parse_windows(o.failure_switch);
+  sc.failure_switch = sim::cli::parse_switch_windows(o.failure_switch);
   sc.physics_rate_hz = o.physics_rate_hz;
   if (o.launch == "air") {
     sc.launch = sim::sitl::LaunchMode::InAir;
@@ -122,6 +96,7 @@ void run_fly(const FlyOptions& o) {
     fc::ParamStore params{fw::kParamTable};
     params.set_all(sim::sitl::sitl_param_overrides());  // the table's own values: cannot fail
     sim::cli::apply_overrides(params, o.params);
+    sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
     try {
       autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission);
     } catch (const std::invalid_argument& e) {
@@ -188,7 +163,8 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
           fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--failure-switch", o->failure_switch,
-                     "RC ch 8 on between ON_S:OFF_S (repeatable)");
+                     "failure switch (RC channel FW_AF_RC_CHAN) on between ON_S:OFF_S, seconds "
+                     "(repeatable)");
       sub.add_option("--launch", o->launch, "catapult | air")->capture_default_str();
       sub.add_option("--airframe", o->airframe,
                      "airframe JSON file (default: built-in PX4 v1.10 plane)");

@@ -26,8 +26,10 @@ struct Scenario {
   bool sensor_noise = true;
   double home_alt_msl_m = 0.0;
 
-  /// Failure switch (RC channel 8) on inside these [on, off) windows of sim time.
+  /// Failure switch on inside these [on, off) windows of sim time, on this 1-based RC channel (the
+  /// flight application's FW_AF_RC_CHAN).
   std::vector<hal::host::ScriptedRcInput::Window> failure_switch;
+  std::size_t failure_switch_channel = hal::host::ScriptedRcInput::kDefaultSwitchChannel;
 
   LaunchMode launch = LaunchMode::Catapult;
   double launch_time_s = 1.0;         ///< catapult fires at this time

@@ -58,7 +58,7 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
       model_(airframe, scenario.home_alt_msl_m),
       wind_(scenario.wind_ned, scenario.turbulence_w20_m_s, scenario.seed ^ kWindStream),
       sensors_(sensor_config(scenario), scenario.seed ^ kSensorStream),
-      rc_(scenario.failure_switch) {
+      rc_(scenario.failure_switch, scenario.failure_switch_channel) {
   require(sc_.physics_rate_hz >= 100 && sc_.physics_rate_hz <= 100'000 &&
               1'000'000 % sc_.physics_rate_hz == 0,
           "physics_rate_hz must divide 1000000 and lie in [100, 100000], got " +

@@ -20,12 +20,14 @@ class Recorder final : public sim::sitl::Autopilot {
     times.push_back(now_us);
     state_times.push_back(s.time_us);
     ch8.push_back(rc.pulse_us[7]);
+    ch6.push_back(rc.pulse_us[5]);
     accel_x.push_back(s.accel_b.x());
     return {};
   }
   sim::sitl::AutopilotStatus status() const override { return {}; }
   std::vector<std::uint64_t> times, state_times;
   std::vector<std::uint16_t> ch8;
+  std::vector<std::uint16_t> ch6;
   std::vector<float> accel_x;
 };
 
@@ -68,6 +70,22 @@ TEST(SitlRunner, FailureSwitchDrivesRcChannel8) {
   for (std::size_t i = 0; i < r.times.size(); ++i) {
     const bool on = r.times[i] >= 40'000 && r.times[i] < 80'000;
     EXPECT_EQ(r.ch8[i], on ? 2000 : 1000) << r.times[i];
+  }
+}
+
+TEST(SitlRunner, FailureSwitchOnTheScenarioChannel) {
+  Recorder r;
+  sim::sitl::Scenario sc;
+  sc.duration_s = 0.1;
+  sc.failure_switch = {{40'000, 80'000}};
+  sc.failure_switch_channel = 6;  // FW_AF_RC_CHAN = 6
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), r, {});
+  run.run();
+  ASSERT_FALSE(r.ch6.empty());
+  for (std::size_t i = 0; i < r.times.size(); ++i) {
+    const bool on = r.times[i] >= 40'000 && r.times[i] < 80'000;
+    EXPECT_EQ(r.ch6[i], on ? 2000 : 1000) << r.times[i];
+    EXPECT_EQ(r.ch8[i], 1500) << "channel 8 is not the switch";
   }
 }
 
