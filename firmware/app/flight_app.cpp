@@ -54,10 +54,22 @@ FlightApp::FlightApp(const AppConfig& config)
     : config_(config),
       position_(config.position),
       attitude_(config.attitude),
-      rcac_(config.rcac),
       mixer_(config.mixer),
       failsafe_(config.failsafe) {
-  (void)failure_.configure(config.failure);  // rules come from range-checked parameters
+  config_check_.failure = failure_.configure(config.failure);
+  if (!config_check_.failure.ok()) {
+    // Off, on the default rules (which build: the failure tests check them).
+    fc::FailureConfig off{};
+    off.enabled = false;
+    config_check_.failure_fallback = failure_.configure(off);
+    status_.config_fault = ConfigFault::FailureTable;
+    config_.failure = off;
+  }
+  config_check_.rcac = rcac_.configure(config.rcac, &config_check_.rcac_axis);
+  if (config_check_.rcac != fc::RcacConfigError::None) {
+    status_.config_fault = ConfigFault::Rcac;
+    config_.rcac = fc::RcacAttitudeConfig{};
+  }
 }
 
 fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> mission) {

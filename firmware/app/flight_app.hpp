@@ -39,8 +39,19 @@ static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &
                   fc::stage_def(fc::Stage::PositionControl).phase_ticks != kFailsafePhase,
               "the failsafe must not share the position control's tick");
 
+/// Why the constructor refused part of its configuration (status().config_fault says which).
+struct ConfigCheck {
+  fc::FailureTableCheck failure{};           ///< the failure table built from the rules
+  fc::FailureTableCheck failure_fallback{};  ///< the default rules, switched off, after a refusal
+  fc::RcacConfigError rcac = fc::RcacConfigError::None;  ///< RCAC's configure()
+  fc::RcacAxis rcac_axis = fc::RcacAxis::PitchAngle;     ///< the offending RCAC channel
+  bool ok() const { return failure.ok() && rcac == fc::RcacConfigError::None; }
+};
+
 class FlightApp {
  public:
+  /// A configuration a module refuses is not dropped: status().config_fault and config_check()
+  /// report it on every tick, and the refused module is left safe (see ConfigFault).
   explicit FlightApp(const AppConfig& config);
   FlightApp(const FlightApp&) = delete;
   FlightApp& operator=(const FlightApp&) = delete;
@@ -72,6 +83,7 @@ class FlightApp {
   void set_cost_reader(CostReader read) { cost_ = read; }
   const PerfCounter& perf(Task t) const { return perf_[static_cast<std::size_t>(t)]; }
   const AppConfig& config() const { return config_; }
+  const ConfigCheck& config_check() const { return config_check_; }
   const fc::FailureSystem& failure() const { return failure_; }
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
@@ -98,6 +110,7 @@ class FlightApp {
   fc::FailureSystem failure_;
   fc::Failsafe failsafe_;
   FlightStatus status_{};
+  ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};
   CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;

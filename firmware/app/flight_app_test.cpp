@@ -121,6 +121,49 @@ TEST(FlightApp, FailureSwitchInjectsAndReleasesInTheSameTick) {
   }
 }
 
+TEST(FlightApp, DefaultConfigurationIsTakenWhole) {
+  App a;
+  EXPECT_TRUE(a.app.config_check().ok());
+  EXPECT_EQ(a.app.status().config_fault, fw::ConfigFault::None);
+}
+
+TEST(FlightApp, RefusedFailureTableIsReportedAndInjectsNothing) {
+  App a;
+  fw::AppConfig bad = a.cfg.config;
+  bad.failure.max_order = 0;  // no table from rules of order 0
+  fw::FlightApp app{bad};
+  EXPECT_FALSE(app.config_check().ok());
+  EXPECT_EQ(app.config_check().failure.error, fc::FailureTableError::BadOrder);
+  EXPECT_TRUE(app.config_check().failure_fallback.ok());
+  EXPECT_FALSE(app.config().failure.enabled);
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  const auto on = rc_with_switch(2000);
+  std::uint64_t t = 0;
+  for (int k = 0; k < 20 * 250; ++k, t += fc::kBaseTickUs) {
+    app.tick(t, cruising(t), on);
+    ASSERT_EQ(app.status().config_fault, fw::ConfigFault::FailureTable) << "on every tick";
+    ASSERT_EQ(app.status().failure_mask, 0) << "the refused chain is off, not the default one";
+  }
+}
+
+TEST(FlightApp, RefusedRcacConfigurationIsReportedAndRcacStaysOff) {
+  App a;
+  fw::AppConfig bad = a.cfg.config;
+  bad.rcac.enabled = true;
+  bad.rcac.channel[static_cast<std::size_t>(fc::RcacAxis::RollRate)].rcac.p0 = -1.0F;
+  fw::FlightApp app{bad};
+  EXPECT_EQ(app.config_check().rcac, fc::RcacConfigError::P0);
+  EXPECT_EQ(app.config_check().rcac_axis, fc::RcacAxis::RollRate);
+  EXPECT_FALSE(app.config().rcac.enabled);
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  std::uint64_t t = 0;
+  for (int k = 0; k < 250; ++k, t += fc::kBaseTickUs) {
+    app.tick(t, cruising(t), rc_with_switch(1000));
+    ASSERT_EQ(app.status().config_fault, fw::ConfigFault::Rcac);
+    ASSERT_FALSE(app.status().rcac_active);
+  }
+}
+
 TEST(FlightApp, RcacOffLeavesThePidPathUnchanged) {
   App a;  // FW_RCAC_EN defaults to 0
   ASSERT_FALSE(a.cfg.config.rcac.enabled);

@@ -12,6 +12,12 @@
 
 namespace fw {
 
+/// Which part of the configuration FlightApp refused at construction (FlightApp::config_check()
+/// says why). The refused module does not fall back silently to what it had: the failure system is
+/// then off (no failure is injected from a configuration nobody asked for), RCAC keeps its
+/// defaults (off: the PX4 laws alone).
+enum class ConfigFault : std::uint8_t { None, FailureTable, Rcac };
+
 /// What one tick of the flight application decided, for logs and telemetry.
 struct FlightStatus {
   std::uint64_t tick = 0;                   ///< base ticks since start
@@ -29,6 +35,7 @@ struct FlightStatus {
   std::optional<fc::FailureEvent> failure_event{};  ///< a transition happened this tick
   bool rcac_active = false;  ///< RCAC adapting this tick (per-channel records: FlightApp::rcac_log)
   std::uint32_t nonfinite_state_count = 0;            ///< ticks whose state input was rejected
+  ConfigFault config_fault = ConfigFault::None;       ///< a refused configuration, every tick
   fc::NavState nav_state = fc::NavState::Mission;     ///< what flies: the mode or the failsafe's
   std::uint8_t failsafe_causes = 0;                   ///< fc::failsafe_cause bits in force
   std::optional<fc::FailsafeEvent> failsafe_event{};  ///< an entry or exit happened this tick

@@ -22,6 +22,13 @@ FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
                                 std::string(cfg.reason));
   }
   app_ = std::make_unique<fw::FlightApp>(cfg.config);
+  if (const fw::ConfigCheck& c = app_->config_check(); !c.ok()) {
+    throw std::invalid_argument(
+        !c.failure.ok() ? "the failure table: " + std::string(fc::to_string(c.failure.error)) +
+                              " (state " + std::to_string(c.failure.state) + ")"
+                        : "RCAC channel " + std::to_string(static_cast<unsigned>(c.rcac_axis)) +
+                              ": " + fc::to_string(c.rcac));
+  }
   const fc::MissionCheck check = app_->load_mission(mission_);
   if (!check.ok()) {
     throw std::invalid_argument("mission item " + std::to_string(check.index) + ": " +
