@@ -86,7 +86,8 @@ void write_perf_table(const Source& source, Write&& write) {
 }
 
 /// All tasks as NAMED_VALUE_FLOAT (max then mean per task), through `send(const NamedValueFloat&)`.
-/// At 2 x 6 messages of 30 bytes, send it at 1 Hz or slower: the telemetry link is shared.
+/// Two messages of 30 bytes per task (16 for the 8 tasks of kTaskBudgets): send them at 1 Hz or
+/// slower, the telemetry link is shared.
 template <class Source, class Send>
 void send_perf_values(const Source& source, std::uint32_t time_boot_ms, Send&& send) {
   for (const TaskBudget& b : kTaskBudgets) {

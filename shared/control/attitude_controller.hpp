@@ -69,7 +69,7 @@ struct AttitudeFaultCounts {
       0;  ///< non-finite rate-loop or final outputs (integrator reset)
 };
 
-/// PX4 v1.10 fixed-wing attitude control (fw_att_control + ECL attitude_fw) in two stages:
+/// PX4 v1.10 fixed-wing attitude control (fw_att_control + ECL attitude_fw) in three stages:
 ///   1. angle_step(): roll/pitch angle P loops, coordinated-turn yaw rate, Euler -> body rates,
 ///      body-rate limits;
 ///   2. rate_step(): roll/pitch/yaw rate PI + FF with airspeed scaling (integrators reset when

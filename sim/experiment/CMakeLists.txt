@@ -18,3 +18,5 @@ fc_add_test(paired_statistics_test SOURCES paired_statistics_test.cpp LIBS sim_e
 fc_add_test(track_metrics_test SOURCES track_metrics_test.cpp LIBS sim_experiment)
 fc_add_test(design_file_test SOURCES design_file_test.cpp LIBS sim_experiment)
 fc_add_test(flight_result_test SOURCES flight_result_test.cpp LIBS sim_experiment)
+fc_add_test(experiment_design_test SOURCES experiment_design_test.cpp LIBS sim_experiment)
+fc_add_test(experiment_summary_test SOURCES experiment_summary_test.cpp LIBS sim_experiment)

@@ -1,12 +1,9 @@
 # SPDX-License-Identifier: MIT
-# The ensemble: design, results and summary (unit tests), then a tiny experiment end to end, its
-# ULogs read by @foxglove/ulog, its report in headless Chromium, and sharding on a real Slurm.
+# A tiny experiment end to end (the unit tests sit in sim/experiment), its ULogs read by
+# @foxglove/ulog, its report in headless Chromium, and sharding on a real Slurm.
 if(NOT FC_HOST)
   return()
 endif()
-
-fc_add_test(experiment_design_test SOURCES experiment_design_test.cpp LIBS sim_experiment)
-fc_add_test(experiment_summary_test SOURCES experiment_summary_test.cpp LIBS sim_experiment)
 
 if(NOT FC_BUILD_TESTS)
   return()
