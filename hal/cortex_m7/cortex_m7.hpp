@@ -130,9 +130,9 @@ inline void wait_for_interrupt() {
 }
 
 inline void nvic_enable(unsigned irq, std::uint8_t priority) {
-  *reinterpret_cast<volatile std::uint8_t*>(kNvicIpr + irq) = priority;
-  *reinterpret_cast<volatile std::uint32_t*>(kNvicIcpr + 4U * (irq / 32U)) = 1U << (irq % 32U);
-  *reinterpret_cast<volatile std::uint32_t*>(kNvicIser + 4U * (irq / 32U)) = 1U << (irq % 32U);
+  mmio::Reg8At{kNvicIpr + irq}.write(priority);
+  mmio::reg_at(kNvicIcpr, 4U * (irq / 32U)).write(1U << (irq % 32U));
+  mmio::reg_at(kNvicIser, 4U * (irq / 32U)).write(1U << (irq % 32U));
 }
 
 /// Full access to CP10/CP11. Must run before the first floating-point instruction.

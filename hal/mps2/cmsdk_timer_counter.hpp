@@ -2,6 +2,7 @@
 #pragma once
 #include <cstdint>
 
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/cycle_counter.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
 
@@ -16,15 +17,16 @@ class CmsdkTimerCounter {
   explicit constexpr CmsdkTimerCounter(std::uintptr_t base) : base_(base) {}
 
   void start() const {
-    reg(kCtrl) = 0;
-    reg(kReload) = 0xFFFF'FFFFU;  // a period of 2^32 counts: differences stay exact modulo 2^32
-    reg(kValue) = 0xFFFF'FFFFU;
-    reg(kCtrl) = kEnable;  // no interrupt, internal clock
+    reg(kCtrl).write(0);
+    reg(kReload).write(
+        0xFFFF'FFFFU);  // a period of 2^32 counts: differences stay exact modulo 2^32
+    reg(kValue).write(0xFFFF'FFFFU);
+    reg(kCtrl).write(kEnable);  // no interrupt, internal clock
   }
 
   /// Instructions retired under -icount shift=0 (resolution kNsPerTick), wraps at 2^32. The
   /// timer counts down; the product stays exact modulo 2^32, so differences are right.
-  std::uint32_t count() const { return ~reg(kValue) * an500::kNsPerTick; }
+  std::uint32_t count() const { return ~reg(kValue).read() * an500::kNsPerTick; }
 
  private:
   static constexpr std::uintptr_t kCtrl = 0x00;
@@ -32,9 +34,7 @@ class CmsdkTimerCounter {
   static constexpr std::uintptr_t kReload = 0x08;
   static constexpr std::uint32_t kEnable = 1U << 0;
 
-  volatile std::uint32_t& reg(std::uintptr_t offset) const {
-    return *reinterpret_cast<volatile std::uint32_t*>(base_ + offset);
-  }
+  constexpr mmio::Reg32At reg(std::uintptr_t offset) const { return mmio::reg_at(base_, offset); }
   std::uintptr_t base_;
 };
 static_assert(hal::CycleCounter<CmsdkTimerCounter>);

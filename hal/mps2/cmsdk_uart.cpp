@@ -18,15 +18,15 @@ constexpr std::uint32_t kMinBaudDiv = 16;
 
 bool CmsdkUart::start(std::uint32_t bauddiv) {
   if (bauddiv < kMinBaudDiv) return false;
-  reg(kBaudDiv) = bauddiv;
-  reg(kCtrl) = kCtrlTxEn | kCtrlRxEn;
+  reg(kBaudDiv).write(bauddiv);
+  reg(kCtrl).write(kCtrlTxEn | kCtrlRxEn);
   return true;
 }
 
 std::size_t CmsdkUart::write(std::span<const std::uint8_t> out) {
   std::size_t n = 0;
-  while (n < out.size() && (reg(kState) & kStateTxFull) == 0U) {
-    reg(kData) = out[n++];
+  while (n < out.size() && (reg(kState).read() & kStateTxFull) == 0U) {
+    reg(kData).write(out[n++]);
   }
   return n;
 }
@@ -38,13 +38,13 @@ void CmsdkUart::write(std::string_view s) {
 std::size_t CmsdkUart::read(std::span<std::uint8_t> in) {
   std::size_t n = 0;
   while (n < in.size()) {
-    const std::uint32_t state = reg(kState);
+    const std::uint32_t state = reg(kState).read();
     if ((state & kStateRxOverrun) != 0U) {
       ++dropped_;
-      reg(kState) = kStateRxOverrun;  // write-one-to-clear
+      reg(kState).write(kStateRxOverrun);  // write-one-to-clear
     }
     if ((state & kStateRxFull) == 0U) break;
-    in[n++] = static_cast<std::uint8_t>(reg(kData));
+    in[n++] = static_cast<std::uint8_t>(reg(kData).read());
   }
   return n;
 }

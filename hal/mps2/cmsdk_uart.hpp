@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "hal/console.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/serial_port.hpp"
 
 namespace hal::mps2 {
@@ -26,9 +27,7 @@ class CmsdkUart {
   void write(std::string_view s);
 
  private:
-  volatile std::uint32_t& reg(std::uintptr_t offset) const {
-    return *reinterpret_cast<volatile std::uint32_t*>(base_ + offset);
-  }
+  mmio::Reg32At reg(std::uintptr_t offset) const { return mmio::reg_at(base_, offset); }
   std::uintptr_t base_;
   std::uint32_t dropped_ = 0;
 };

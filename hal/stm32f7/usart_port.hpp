@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "hal/console.hpp"
+#include "hal/cortex_m7/mmio.hpp"
 #include "hal/serial_port.hpp"
 #include "hal/stm32f7/gpio.hpp"
 #include "hal/stm32f7/ring_buffer.hpp"
@@ -48,8 +49,8 @@ class UsartPort {
   void on_interrupt();
 
  private:
-  volatile std::uint32_t& reg(std::uintptr_t offset) const {
-    return *reinterpret_cast<volatile std::uint32_t*>(kConfig.base + offset);
+  static constexpr mmio::Reg32At reg(std::uintptr_t offset) {
+    return mmio::reg_at(kConfig.base, offset);
   }
   RingBuffer<RxSize> rx_;
   RingBuffer<TxSize> tx_;
