@@ -67,7 +67,8 @@ FlightApp::FlightApp(const AppConfig& config)
   }
   config_check_.rcac = rcac_.configure(config.rcac, &config_check_.rcac_axis);
   if (config_check_.rcac != fc::RcacConfigError::None) {
-    status_.config_fault = ConfigFault::Rcac;
+    // Both refused: the status names the first, config_check() both.
+    if (status_.config_fault == ConfigFault::None) status_.config_fault = ConfigFault::Rcac;
     config_.rcac = fc::RcacAttitudeConfig{};
   }
 }

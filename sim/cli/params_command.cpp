@@ -15,14 +15,14 @@ namespace sim::cli {
 namespace {
 
 struct Options {
-  std::vector<std::string> set;
+  std::vector<std::string> params;  ///< --param NAME=VALUE
   bool json = false;
   std::string filter;
 };
 
 void run(const Options& o) {
   fc::ParamStore store(fw::kParamTable);
-  apply_overrides(store, o.set);
+  apply_overrides(store, o.params);
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
     for (std::size_t i = 0; i < store.defs().size(); ++i) {
@@ -55,7 +55,7 @@ void run(const Options& o) {
 const CommandRegistrar kRegistrar{
     {"params", "Print the parameter table (PX4 names and defaults)", [](CLI::App& sub) {
        auto o = std::make_shared<Options>();
-       sub.add_option("--param", o->set,
+       sub.add_option("--param", o->params,
                       "flight application parameter NAME=VALUE (repeatable; "
                       "checked as `fwsim fly` and `fwsim experiment` check it)");
        sub.add_option("--filter", o->filter, "Only names containing this text");
