@@ -1,8 +1,6 @@
 # SPDX-License-Identifier: MIT
-# Closed-loop scenario, firmware-in-QEMU, interoperability and budget tests.
+# Closed-loop scenario, firmware-in-QEMU, interoperability, budget, CLI, load and layering tests.
 # (Host unit tests sit beside the code they test.)
 foreach(dir scenario firmware hil interop experiment budget cli load layering)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
