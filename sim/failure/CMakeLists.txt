@@ -4,15 +4,19 @@ find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 
 add_library(sim_failure STATIC failure_analysis.cpp failure_table_file.cpp failure_timeline_csv.cpp
-                               linear_solve.cpp)
+                               linear_solve.cpp failure_model.cpp failure_observations.cpp
+                               failure_log_reader.cpp failure_fit.cpp special_functions.cpp)
 target_include_directories(sim_failure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_failure PUBLIC fc_failure nlohmann_json::nlohmann_json fmt::fmt
-                                  PRIVATE sim_io fc_warnings)
+                                  PRIVATE sim_io sim_cli_params fc_warnings)
 
-target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/failure_command.cpp)
+target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/failure_command.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/failure_fit_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_failure)
 
 fc_add_test(failure_analysis_test SOURCES failure_analysis_test.cpp LIBS sim_failure TIMEOUT 60)
+fc_add_test(failure_fit_test SOURCES failure_fit_test.cpp LIBS sim_failure fc_ulog TIMEOUT 120)
+fc_add_test(failure_model_test SOURCES failure_model_test.cpp LIBS sim_failure fw_app sim_cli_params)
 fc_add_test(failure_table_file_test SOURCES failure_table_file_test.cpp LIBS sim_failure)
 fc_add_test(failure_timeline_csv_test SOURCES failure_timeline_csv_test.cpp LIBS sim_failure)
 if(TARGET failure_table_file_test)
@@ -52,4 +56,33 @@ if(FC_BUILD_TESTS)
                        PASS_REGULAR_EXPRESSION "FW_AF_(LB|GS)_PROB.*nothing was changed")
   set_tests_properties(fwsim_failure_bad_param PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "--param 'FW_AF_MODE_ELE=6': 6 out of range \\[0, 5\\]")
+endif()
+
+# `fwsim failure fit`: the subcommand, its bad input, its benchmark run small (no speed gate: the
+# 2 s for 10^7 steps is `fwsim failure fit --bench 10000000 --bench-max-s 2`, sim/failure/README.md).
+if(FC_BUILD_TESTS)
+  set(fit_data ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
+  add_test(NAME fwsim_failure_fit_labelled
+           COMMAND fwsim failure fit --param FW_AF_TRANS_FREQ=1 ${fit_data}/labelled_fleet.csv)
+  set_tests_properties(fwsim_failure_fit_labelled PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "p_loop +0\\.[0-9]+ +\\[.*Likelihood-ratio test")
+  add_test(NAME fwsim_failure_fit_unknown_component
+           COMMAND fwsim failure fit ${fit_data}/bad_component.csv)
+  set_tests_properties(fwsim_failure_fit_unknown_component PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "bad_component.csv:4: unknown component \"AIL_X\"")
+  add_test(NAME fwsim_failure_fit_widen
+           COMMAND fwsim failure fit --param FW_AF_MAX_ORDER=1 ${fit_data}/labelled_fleet.csv)
+  set_tests_properties(fwsim_failure_fit_widen PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "labelled_fleet.csv:[0-9]+: state [A-Z_+]+ is outside the valid set.*FW_AF_MAX_ORDER=2")
+  add_test(NAME fwsim_failure_fit_too_few
+           COMMAND fwsim failure fit --param FW_AF_TRANS_FREQ=1 ${fit_data}/too_few.csv)
+  set_tests_properties(fwsim_failure_fit_too_few PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "too few transitions to fit: 2 steps \\(2 from ground, 0 from a failed state\\)")
+  add_test(NAME fwsim_failure_fit_bench_small COMMAND fwsim failure fit --bench 100000)
+  set_tests_properties(fwsim_failure_fit_bench_small PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "bench: 100000 observed steps")
+  add_test(NAME failure_fit_experiment
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_experiment_test.sh $<TARGET_FILE:fwsim>
+                   ${CMAKE_BINARY_DIR}/test_work/failure_fit_experiment)
+  set_tests_properties(failure_fit_experiment PROPERTIES LABELS "scenario" TIMEOUT 300)
 endif()

@@ -12,24 +12,18 @@
 #include <vector>
 
 #include "shared/failure/failure_config.hpp"
-#include "shared/failure/failure_params.hpp"
-#include "shared/failure/failure_profile.hpp"
-#include "shared/failure/failure_system.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "sim/cli/command_registry.hpp"
-#include "sim/cli/param_overrides.hpp"
 #include "sim/failure/failure_analysis.hpp"
+#include "sim/failure/failure_fit_command.hpp"
 #include "sim/failure/failure_input_error.hpp"
-#include "sim/failure/failure_table_file.hpp"
+#include "sim/failure/failure_model.hpp"
 
 namespace sim::failure_cli {
 namespace {
 
 struct Options {
-  std::string profile;              // empty: the defaults (the "physical" profile)
-  std::vector<std::string> params;  // NAME=VALUE over the profile
-  std::string table_file;
-  bool allow_unreachable = false;
+  FailureModelOptions model;
   bool json = false;
 };
 
@@ -39,41 +33,6 @@ struct Options {
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
-}
-
-/// The profile whose every value the store holds, or "custom".
-std::string profile_in_force(const fc::ParamStore& store) {
-  for (const fc::FailureProfile& p : fc::failure_profiles()) {
-    bool all = true;
-    for (const fc::ParamAssignment& a : p.params) all = all && store.get(a.name) == a.value;
-    if (all) return std::string(p.name);
-  }
-  return "custom";
-}
-
-/// The failure module's own check across its parameters (a store of kFailureParams only).
-std::string check_failure_params(const fc::ParamStore& store) {
-  const fc::FailureConfigResult r = fc::load_failure_config(store);
-  if (r.ok()) return {};
-  return fmt::format("parameter {}: {}", r.param, fc::to_string(r.error));
-}
-
-fc::ParamStore failure_params(const Options& o) {
-  fc::ParamStore store(fc::kFailureParams);
-  if (!o.profile.empty()) {
-    const fc::FailureProfile* p = fc::find_failure_profile(o.profile);
-    if (p == nullptr) {
-      std::string names;
-      for (const fc::FailureProfile& q : fc::failure_profiles()) {
-        names += names.empty() ? "" : ", ";
-        names += q.name;
-      }
-      bad(fmt::format("--failure-profile {}: unknown profile (known: {})", o.profile, names));
-    }
-    (void)store.set_all(p->params);  // profiles hold in-range values (checked by a unit test)
-  }
-  sim::cli::apply_overrides(store, o.params, check_failure_params);
-  return store;
 }
 
 /// "hard-over (sign drawn at onset)" etc. for index k.
@@ -101,43 +60,13 @@ std::string effect_text(const fc::FailureConfig& c, std::size_t k) {
 }
 
 void run(const Options& o) {
-  const fc::ParamStore store = failure_params(o);
-  const fc::FailureConfigResult loaded_config = fc::load_failure_config(store);
-  if (!loaded_config.ok()) {
-    bad(fmt::format("{}: {}", loaded_config.param, fc::to_string(loaded_config.error)));
-  }
-  const fc::FailureConfig& config = loaded_config.config;
-  const std::string profile = profile_in_force(store);
-  fc::FailureTable table;
-  std::vector<std::string> warnings;
+  const FailureModel model = resolve_failure_model(o.model);
+  const fc::ParamStore& store = model.store;
+  const fc::FailureConfig& config = model.config;
+  const std::string& profile = model.profile;
+  const fc::FailureTable& table = model.table;
+  const std::vector<std::string>& warnings = model.warnings;
   const std::uint32_t period_us = config.step_period_us;
-  const auto warn_unreachable = [&](const fc::FailureTableCheck& c) {
-    if (!c.ok())
-      warnings.push_back(fmt::format("state {} ({}) is unreachable from ground", c.state,
-                                     mask_name(table.mask(c.state))));
-  };
-  if (!o.table_file.empty()) {
-    try {
-      LoadedFailureTable loaded = load_failure_table_file(o.table_file, o.allow_unreachable);
-      table = loaded.table;
-      warnings = std::move(loaded.warnings);
-    } catch (const FailureInputError& e) {
-      bad(e.what());
-    }
-  } else if (config.table == fc::FailureTableKind::Paper2023) {
-    const fc::FailureTableCheck c = table.build_paper2023(config.p_loop_ppm, config.p_ground_ppm);
-    if (!c.ok() && c.error != fc::FailureTableError::Unreachable) {
-      bad(fmt::format("failure table: {}", fc::to_string(c.error)));
-    }
-    warn_unreachable(c);
-  } else {
-    const fc::FailureTableCheck c =
-        table.build_default(config.max_order, config.p_loop_ppm, config.p_ground_ppm);
-    if (!c.ok() && c.error != fc::FailureTableError::Unreachable) {
-      bad(fmt::format("failure rules: {}", fc::to_string(c.error)));
-    }
-    warn_unreachable(c);
-  }
 
   ChainAnalysis a;
   try {
@@ -151,7 +80,7 @@ void run(const Options& o) {
     nlohmann::ordered_json j;
     j["profile"] = profile;
     j["injection_point"] = fc::to_string(config.inject);
-    j["source"] = !o.table_file.empty() ? nlohmann::ordered_json{{"file", o.table_file}}
+    j["source"] = !o.model.table_file.empty() ? nlohmann::ordered_json{{"file", o.model.table_file}}
                   : config.table == fc::FailureTableKind::Paper2023
                       ? nlohmann::ordered_json{{"paper2023",
                                                 {{"p_loop", store.get("FW_AF_LB_PROB")},
@@ -225,8 +154,8 @@ void run(const Options& o) {
   for (std::size_t i = 0; i < store.defs().size(); ++i) {
     fmt::print("  {:<18} {:g}\n", store.defs()[i].name, store.value(i));
   }
-  if (!o.table_file.empty()) {
-    fmt::print("\nFailure table: {} states from {}\n", n, o.table_file);
+  if (!o.model.table_file.empty()) {
+    fmt::print("\nFailure table: {} states from {}\n", n, o.model.table_file);
   } else if (config.table == fc::FailureTableKind::Paper2023) {
     fmt::print("\nFailure table: the 2023 module's {} states (p_loop {}, p_ground {})\n", n,
                store.get("FW_AF_LB_PROB"), store.get("FW_AF_GS_PROB"));
@@ -267,16 +196,19 @@ const sim::cli::CommandRegistrar kRegistrar{sim::cli::Command{
     "Compound failure chain: table, matrix, stationary distribution, dwell, failed fractions",
     [](CLI::App& sub) {
       auto o = std::make_shared<Options>();
-      sub.add_option("--failure-profile", o->profile,
+      sub.add_option("--failure-profile", o->model.profile,
                      "Named failure profile over the defaults (physical, lock, paper2023)");
-      sub.add_option("--param", o->params,
+      sub.add_option("--param", o->model.params,
                      "NAME=VALUE, a FW_AF_* parameter over the profile (repeatable)");
-      sub.add_option("--table", o->table_file,
+      sub.add_option("--table", o->model.table_file,
                      "User table + matrix, JSON (see sim/failure/README.md); replaces the rules");
-      sub.add_flag("--allow-unreachable", o->allow_unreachable,
+      sub.add_flag("--allow-unreachable", o->model.allow_unreachable,
                    "Accept a table file with states unreachable from ground (still reported)");
       sub.add_flag("--json", o->json, "Print JSON instead of text");
-      sub.callback([o] { run(*o); });
+      CLI::App* fit = add_fit_command(sub);
+      sub.callback([o, fit] {
+        if (!fit->parsed()) run(*o);
+      });
     }}};
 
 }  // namespace
