@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "shared/failure/split_mix64.hpp"
 #include "sim/failure/special_functions.hpp"
 
 namespace sim {
@@ -144,7 +145,8 @@ RuleFamily derive_rule_family(std::string name, std::uint8_t max_order, const Ta
       r.kind = RuleRowKind::Fixed;
       for (std::size_t j = 0; j < k; ++j) {
         if (a.weight(i, j) != b.weight(i, j) || a.weight(i, j) != g.weight(i, j))
-          throw std::logic_error(fmt::format("rule family {}: row {} is of no known kind", f.name, i));
+          throw std::logic_error(
+              fmt::format("rule family {}: row {} is of no known kind", f.name, i));
         r.fixed.push_back(w(a, i, j) / one);
       }
     } else {
@@ -169,25 +171,39 @@ RuleFamily derive_rule_family(std::string name, std::uint8_t max_order, const Ta
 std::vector<RuleFamily> rule_families(const fc::FailureConfig& config) {
   std::vector<RuleFamily> out;
   if (config.table == fc::FailureTableKind::Paper2023) {
-    out.push_back(derive_rule_family(
-        "paper2023", 0, [](fc::FailureTable& t, std::uint32_t lp, std::uint32_t gp) {
-          return t.build_paper2023(lp, gp);
-        }));
+    out.push_back(derive_rule_family("paper2023", 0,
+                                     [](fc::FailureTable& t, std::uint32_t lp, std::uint32_t gp) {
+                                       return t.build_paper2023(lp, gp);
+                                     }));
     return out;
   }
   for (std::uint8_t order = 1; order <= config.max_order; ++order) {
-    RuleFamily f = derive_rule_family(
-        fmt::format("rules, max order {}", order), order,
-        [order](fc::FailureTable& t, std::uint32_t lp, std::uint32_t gp) {
-          return t.build_default(order, lp, gp);
-        });
+    RuleFamily f =
+        derive_rule_family(fmt::format("rules, max order {}", order), order,
+                           [order](fc::FailureTable& t, std::uint32_t lp, std::uint32_t gp) {
+                             return t.build_default(order, lp, gp);
+                           });
     if (!out.empty() && out.back().masks == f.masks) break;  // forbidden pairs cap the order
     out.push_back(std::move(f));
   }
   return out;
 }
 
-RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double level) {
+double free_log_likelihood(const TransitionCounts& c, std::span<const std::uint8_t> masks) {
+  double ll = 0.0;
+  for (const std::uint8_t i : masks) {
+    std::uint64_t total = 0;
+    for (const std::uint8_t j : masks) total += c.n[i][j];
+    for (const std::uint8_t j : masks) {
+      const auto n = static_cast<double>(c.n[i][j]);
+      ll += xlogp(n, n / static_cast<double>(total));
+    }
+  }
+  return ll;
+}
+
+RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double level,
+                        bool intervals) {
   RuleFit r;
   r.family = f;
   r.covers = true;
@@ -241,12 +257,11 @@ RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double l
   const double q = r.p_ground_identified ? G / (G + E) : 0.0;
   r.p_ground = q * (1.0 - r.p_loop);
 
-  const double crit = chi_square_1_quantile(level);
+  const double crit = intervals ? chi_square_1_quantile(level) : 0.0;
   // lp: its likelihood factor alone (the q factor does not depend on it).
-  if (r.p_loop_identified) {
-    r.p_loop_ci = lr_interval(r.p_loop, 0.0, 1.0, crit, [&](double lp) {
-      return xlogp(S, lp) + xlogp(M + G + E, 1.0 - lp);
-    });
+  if (intervals && r.p_loop_identified) {
+    r.p_loop_ci = lr_interval(r.p_loop, 0.0, 1.0, crit,
+                              [&](double lp) { return xlogp(S, lp) + xlogp(M + G + E, 1.0 - lp); });
   }
   // gp: profile likelihood, lp maximised for each gp.
   const auto l_joint = [&](double lp, double gp) {
@@ -275,7 +290,7 @@ RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double l
     }
     return l_joint(lp, gp);
   };
-  if (r.p_ground_identified) {
+  if (intervals && r.p_ground_identified) {
     r.p_ground_ci = lr_interval(r.p_ground, 0.0, 1.0, crit, profile_gp);
   }
   r.log_likelihood = r.impossible > 0 ? -kInf : 0.0;
@@ -292,8 +307,8 @@ RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double l
 
 LikelihoodRatioTest likelihood_ratio_test(const FreeMatrixFit& free, const RuleFit& rule) {
   LikelihoodRatioTest t;
-  const double identified = (rule.p_loop_identified ? 1.0 : 0.0) +
-                            (rule.p_ground_identified ? 1.0 : 0.0);
+  const double identified =
+      (rule.p_loop_identified ? 1.0 : 0.0) + (rule.p_ground_identified ? 1.0 : 0.0);
   t.df = static_cast<double>(rule.positive_entries_minus_one) - identified;
   t.possible = t.df > 0.0;
   if (std::isinf(rule.log_likelihood)) {
@@ -304,6 +319,43 @@ LikelihoodRatioTest likelihood_ratio_test(const FreeMatrixFit& free, const RuleF
   t.statistic = std::max(0.0, 2.0 * (free.log_likelihood - rule.log_likelihood));
   t.p_value = t.possible ? chi_square_survival(t.statistic, t.df) : 1.0;
   return t;
+}
+
+void bootstrap_likelihood_ratio_test(LikelihoodRatioTest& t, const TransitionCounts& c,
+                                     const RuleFit& rule, std::span<const std::uint8_t> free_masks,
+                                     std::size_t replicates, std::uint64_t seed) {
+  if (replicates == 0 || std::isinf(rule.log_likelihood) || !t.possible) return;
+  const RuleFamily& f = rule.family;
+  const std::size_t k = f.masks.size();
+  // Cumulative rows at the fitted probabilities.
+  std::vector<std::vector<double>> cum(k, std::vector<double>(k, 0.0));
+  for (std::size_t i = 0; i < k; ++i) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < k; ++j)
+      cum[i][j] = sum += f.probability(i, j, rule.p_loop, rule.p_ground);
+  }
+  fc::SplitMix64 rng(seed);
+  std::size_t at_least = 0;
+  for (std::size_t b = 0; b < replicates; ++b) {
+    TransitionCounts sim{};
+    for (const auto& [start, steps] : c.segment_steps) {
+      auto state = static_cast<std::size_t>(f.index_of(start));
+      sim.observed_masks |= 1U << f.masks[state];
+      for (std::uint64_t s = 0; s < steps; ++s) {
+        const double u = static_cast<double>(rng.next() >> 11U) * 0x1.0p-53 * cum[state][k - 1];
+        std::size_t next = 0;
+        while (next + 1 < k && cum[state][next] <= u) ++next;
+        ++sim.n[f.masks[state]][f.masks[next]];
+        sim.observed_masks |= 1U << f.masks[next];
+        state = next;
+      }
+    }
+    const RuleFit refit = fit_rule_family(sim, f, 0.95, false);
+    const double stat = 2.0 * (free_log_likelihood(sim, free_masks) - refit.log_likelihood);
+    if (stat >= t.statistic - 1e-9 * std::max(1.0, t.statistic)) ++at_least;
+  }
+  t.replicates = replicates;
+  t.bootstrap_p_value = static_cast<double>(1 + at_least) / static_cast<double>(1 + replicates);
 }
 
 }  // namespace sim

@@ -25,11 +25,11 @@ struct FitInterval {
 /// with the lower end 0 when n_ij = 0 and the upper end 1 when n_ij = n_i (so that a transition
 /// never seen, or always seen, keeps the bound the data cannot move).
 struct FreeMatrixFit {
-  std::vector<std::uint8_t> masks;               ///< the states, in table order
-  std::vector<std::vector<std::uint64_t>> n;     ///< counts [from][to]
-  std::vector<std::uint64_t> row_total;          ///< n_i
-  std::vector<std::vector<double>> ml;           ///< n_ij / n_i (NaN for a row never left)
-  std::vector<std::vector<double>> mean;         ///< posterior mean (n_ij + a) / (n_i + prior)
+  std::vector<std::uint8_t> masks;            ///< the states, in table order
+  std::vector<std::vector<std::uint64_t>> n;  ///< counts [from][to]
+  std::vector<std::uint64_t> row_total;       ///< n_i
+  std::vector<std::vector<double>> ml;        ///< n_ij / n_i (NaN for a row never left)
+  std::vector<std::vector<double>> mean;      ///< posterior mean (n_ij + a) / (n_i + prior)
   std::vector<std::vector<FitInterval>> interval;
   double prior = 1.0;  ///< per row
   double level = 0.95;
@@ -58,8 +58,8 @@ struct RuleRow {
 /// parameter points, each row's dependence read off and checked against the kinds above), so the
 /// fitted family is exactly the one the flight code builds.
 struct RuleFamily {
-  std::string name;           ///< "rules, max order 2" or "paper2023"
-  std::uint8_t max_order = 0; ///< 0 for the 2023 table
+  std::string name;            ///< "rules, max order 2" or "paper2023"
+  std::uint8_t max_order = 0;  ///< 0 for the 2023 table
   std::vector<std::uint8_t> masks;
   std::vector<RuleRow> rows;
   /// Probability of i -> j at (lp, gp), the exact real-valued rule (before integer weights).
@@ -68,8 +68,8 @@ struct RuleFamily {
   int index_of(std::uint8_t mask) const;
 };
 
-using TableBuilder =
-    std::function<fc::FailureTableCheck(fc::FailureTable&, std::uint32_t lp_ppm, std::uint32_t gp_ppm)>;
+using TableBuilder = std::function<fc::FailureTableCheck(fc::FailureTable&, std::uint32_t lp_ppm,
+                                                         std::uint32_t gp_ppm)>;
 RuleFamily derive_rule_family(std::string name, std::uint8_t max_order, const TableBuilder& build);
 
 /// The families the configuration's table kind spans: the rules for max order 1 .. the
@@ -81,7 +81,7 @@ std::vector<RuleFamily> rule_families(const fc::FailureConfig& config);
 /// likelihood-ratio interval.
 struct RuleFit {
   RuleFamily family;
-  bool covers = false;  ///< every observed state is in the family's state set
+  bool covers = false;             ///< every observed state is in the family's state set
   std::uint64_t stays = 0;         ///< S: self-loops of the rows that depend on lp
   std::uint64_t rest_moves = 0;    ///< M: other steps of the LoopRest rows
   std::uint64_t ground_moves = 0;  ///< G: steps to ground of the LoopGroundRest rows
@@ -92,25 +92,45 @@ struct RuleFit {
   FitInterval p_ground_ci;
   bool p_loop_identified = false;
   bool p_ground_identified = false;
-  double log_likelihood = 0.0;  ///< -inf when a step has probability 0 under the family
+  double log_likelihood = 0.0;   ///< -inf when a step has probability 0 under the family
   std::uint64_t impossible = 0;  ///< steps the family cannot make
   std::uint8_t impossible_from = 0, impossible_to = 0;  ///< the first such (masks)
   std::size_t positive_entries_minus_one = 0;  ///< sum over observed rows of (entries > 0) - 1
 };
 
-RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double level = 0.95);
+/// `intervals` false skips the intervals (the bootstrap refits thousands of times).
+RuleFit fit_rule_family(const TransitionCounts& c, const RuleFamily& f, double level = 0.95,
+                        bool intervals = true);
+
+/// The free matrix's log-likelihood at its ML over `masks`: sum n_ij log(n_ij / n_i).
+double free_log_likelihood(const TransitionCounts& c, std::span<const std::uint8_t> masks);
 
 /// Likelihood-ratio test of the rule family (null) against the free matrix: statistic
 /// 2 (l_free - l_rule), chi-square with sum over observed rows of (d_i - 1) minus the rule's
 /// identified parameters degrees of freedom, where d_i counts the entries the rules give a
 /// positive probability (entries the rules forbid are not free under the null).
+///
+/// With few steps per row the chi-square approximation is too liberal (on 1678 steps of the
+/// experiment's own logs it gave p = 0.023 for the very rules flown), so the test also has a
+/// parametric bootstrap p-value: `replicates` data sets of the same segments (start states and
+/// step counts) simulated from the fitted rules, each refitted, p = (1 + #{T* >= T}) / (1 + B).
 struct LikelihoodRatioTest {
   double statistic = 0.0;
   double df = 0.0;
-  double p_value = 1.0;
-  bool possible = false;  ///< df > 0
+  double p_value = 1.0;        ///< chi-square
+  bool possible = false;       ///< df > 0
+  std::size_t replicates = 0;  ///< bootstrap data sets (0: not run)
+  double bootstrap_p_value = 1.0;
+  /// The p-value the verdict uses: the bootstrap's when it ran.
+  double p() const { return replicates > 0 ? bootstrap_p_value : p_value; }
 };
 LikelihoodRatioTest likelihood_ratio_test(const FreeMatrixFit& free, const RuleFit& rule);
+
+/// Adds the parametric bootstrap to `t` (same seed, same answer). Skipped for a rule fit of
+/// likelihood 0 (nothing to simulate: the test already rejects).
+void bootstrap_likelihood_ratio_test(LikelihoodRatioTest& t, const TransitionCounts& c,
+                                     const RuleFit& rule, std::span<const std::uint8_t> free_masks,
+                                     std::size_t replicates, std::uint64_t seed = 20'231);
 
 /// chi-square(1) quantile at `level`: the profile likelihood interval's threshold.
 double chi_square_1_quantile(double level);

@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +34,7 @@ struct FitOptions {
   std::vector<std::string> files;
   double prior = 1.0;
   double max_gap_s = -1.0;  // < 0: one step period
+  std::size_t bootstrap = 999;
   std::string table_out;
   std::string design_out;
   bool json = false;
@@ -64,8 +67,12 @@ struct FitResult {
   LikelihoodRatioTest test;
 };
 
+/// Bootstrap data sets are simulated steps: at most this many in all (2 x 10^8 take ~2 s).
+constexpr double kBootstrapStepBudget = 2e8;
+constexpr std::size_t kMinReplicates = 99;
+
 FitResult fit_counts(TransitionCounts counts, const fc::FailureTable& table,
-                     const fc::FailureConfig& config, double prior) {
+                     const fc::FailureConfig& config, double prior, std::size_t replicates) {
   FitResult r;
   r.counts = counts;
   std::vector<std::uint8_t> masks;
@@ -81,6 +88,11 @@ FitResult fit_counts(TransitionCounts counts, const fc::FailureTable& table,
     }
   }
   r.test = likelihood_ratio_test(r.free, r.rules[r.best]);
+  // Enough steps per row make the chi-square approximation good; the bootstrap is for few.
+  const double budget = kBootstrapStepBudget / std::max(1.0, static_cast<double>(r.counts.steps));
+  replicates = std::min<std::size_t>(replicates, static_cast<std::size_t>(budget));
+  if (replicates >= kMinReplicates)
+    bootstrap_likelihood_ratio_test(r.test, r.counts, r.rules[r.best], masks, replicates);
   return r;
 }
 
@@ -88,7 +100,8 @@ FitResult fit_counts(TransitionCounts counts, const fc::FailureTable& table,
 void check_enough(const TransitionCounts& c, std::size_t files) {
   const std::uint64_t from_failed = c.steps - c.from_ground;
   if (c.from_ground == 0 || from_failed == 0) {
-    bad(fmt::format("too few transitions to fit: {} steps ({} from ground, {} from a failed state) "
+    bad(
+        fmt::format("too few transitions to fit: {} steps ({} from ground, {} from a failed state) "
                     "in {} segments of {} files; the fit needs at least one step from ground and "
                     "one from a failed state",
                     c.steps, c.from_ground, from_failed, c.segments, files));
@@ -122,9 +135,8 @@ std::pair<double, double> ppm_pair(double lp, double gp) {
 std::string design_toml(const FitResult& r, const FailureModel& model, std::size_t files) {
   const RuleFit& b = r.rules[r.best];
   const auto [lp, gp] = ppm_pair(b.p_loop, b.p_ground);
-  std::string params =
-      fmt::format("FW_AF_LB_PROB = {}, FW_AF_GS_PROB = {}, FW_AF_TRANS_FREQ = {}", lp, gp,
-                  model.store.get("FW_AF_TRANS_FREQ"));
+  std::string params = fmt::format("FW_AF_LB_PROB = {}, FW_AF_GS_PROB = {}, FW_AF_TRANS_FREQ = {}",
+                                   lp, gp, model.store.get("FW_AF_TRANS_FREQ"));
   params += b.family.max_order > 0 ? fmt::format(", FW_AF_MAX_ORDER = {}", b.family.max_order)
                                    : std::string(", FW_AF_TABLE = 1");
   const std::string which =
@@ -137,7 +149,7 @@ std::string design_toml(const FitResult& r, const FailureModel& model, std::size
       "[[condition]]\nname = \"clean\"\n\n"
       "[[condition]]\nname = \"fitted\"\n{}\nparams = {{ {} }}\n",
       files, r.counts.steps, b.family.name, b.p_loop, interval_text(b.p_loop_ci), b.p_ground,
-      interval_text(b.p_ground_ci), r.test.statistic, r.test.df, r.test.p_value, which, params);
+      interval_text(b.p_ground_ci), r.test.statistic, r.test.df, r.test.p(), which, params);
 }
 
 nlohmann::ordered_json result_json(const FitResult& r, const FailureModel& model,
@@ -210,10 +222,15 @@ nlohmann::ordered_json result_json(const FitResult& r, const FailureModel& model
                      {"impossible_steps", x.impossible}});
   }
   j["rule_family"] = rules;
-  j["likelihood_ratio_test"] = {{"statistic", num(r.test.statistic)},
-                                {"df", r.test.df},
-                                {"p_value", r.test.p_value},
-                                {"possible", r.test.possible}};
+  j["likelihood_ratio_test"] = {
+      {"statistic", num(r.test.statistic)},
+      {"df", r.test.df},
+      {"chi_square_p_value", r.test.p_value},
+      {"bootstrap_replicates", r.test.replicates},
+      {"bootstrap_p_value", num(r.test.replicates > 0 ? r.test.bootstrap_p_value
+                                                      : std::numeric_limits<double>::quiet_NaN())},
+      {"p_value", r.test.p()},
+      {"possible", r.test.possible}};
   j["profile"] = model.profile;
   return j;
 }
@@ -227,9 +244,10 @@ void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
   fmt::print("Step grid: every {:g} s; {} cells, {} steps ({} from ground)\n", step_s, c.cells,
              c.steps, c.from_ground);
   if (c.collapsed > 0) {
-    fmt::print("Note: {} state changes fell in a cell that already changed and were merged into "
-               "its last state (observations finer than the step grid)\n",
-               c.collapsed);
+    fmt::print(
+        "Note: {} state changes fell in a cell that already changed and were merged into "
+        "its last state (observations finer than the step grid)\n",
+        c.collapsed);
   }
   fmt::print("\nStates ({} valid):\n{:>3}  {:<16} {:>10}\n", f.masks.size(), "#", "state",
              "steps out");
@@ -242,8 +260,9 @@ void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
   }
   fmt::print("States never observed: {}\n", never.empty() ? "none" : never);
 
-  fmt::print("\nRule family (p_loop, p_ground; state set from the max order and the forbidden "
-             "pairs), maximum likelihood, 95% likelihood-ratio intervals:\n");
+  fmt::print(
+      "\nRule family (p_loop, p_ground; state set from the max order and the forbidden "
+      "pairs), maximum likelihood, 95% likelihood-ratio intervals:\n");
   for (std::size_t k = 0; k < r.rules.size(); ++k) {
     const RuleFit& x = r.rules[k];
     if (!x.covers) {
@@ -254,14 +273,16 @@ void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
                k == r.best ? "  <- best" : "");
   }
   const RuleFit& b = r.rules[r.best];
-  fmt::print("  counts: stays {}, other steps of rows without p_ground {}, to ground {}, to a "
-             "neighbour {}\n",
-             b.stays, b.rest_moves, b.ground_moves, b.other_moves);
+  fmt::print(
+      "  counts: stays {}, other steps of rows without p_ground {}, to ground {}, to a "
+      "neighbour {}\n",
+      b.stays, b.rest_moves, b.ground_moves, b.other_moves);
   fmt::print("  p_loop   {:.6f}  {}\n", b.p_loop,
              b.p_loop_identified ? interval_text(b.p_loop_ci) : "not identified");
   fmt::print("  p_ground {:.6f}  {}\n", b.p_ground,
-             b.p_ground_identified ? interval_text(b.p_ground_ci)
-                                   : "not identified (no step from a failed state with neighbours)");
+             b.p_ground_identified
+                 ? interval_text(b.p_ground_ci)
+                 : "not identified (no step from a failed state with neighbours)");
   if (b.impossible > 0) {
     const TransitionSite& s = c.first[b.impossible_from][b.impossible_to];
     fmt::print("  {} steps the rules cannot make, first {} -> {} at {}\n", b.impossible,
@@ -269,20 +290,27 @@ void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
                where_text(segs[s.segment], s.where));
   }
 
-  fmt::print("\nLikelihood-ratio test, rule family against the free matrix: statistic {:.3f}, df "
-             "{:g}, p = {:.4g}: ",
-             r.test.statistic, r.test.df, r.test.p_value);
+  fmt::print(
+      "\nLikelihood-ratio test, rule family against the free matrix: statistic {:.3f}, df "
+      "{:g}, chi-square p = {:.4g}",
+      r.test.statistic, r.test.df, r.test.p_value);
+  if (r.test.replicates > 0) {
+    fmt::print(", parametric bootstrap p = {:.4g} ({} data sets simulated from the fitted rules)",
+               r.test.bootstrap_p_value, r.test.replicates);
+  }
+  fmt::print(": ");
   if (!r.test.possible && std::isfinite(r.test.statistic)) {
     fmt::print("no degrees of freedom (the data cannot tell the two apart)\n");
-  } else if (r.test.p_value < 0.05) {
+  } else if (r.test.p() < 0.05) {
     fmt::print("the rules do not explain the data (p < 0.05)\n");
   } else {
     fmt::print("the rules explain the data (p >= 0.05)\n");
   }
 
-  fmt::print("\nFree matrix (Dirichlet prior {:g} per row), observed steps: from -> to: count, "
-             "ML, 95% credible interval\n",
-             f.prior);
+  fmt::print(
+      "\nFree matrix (Dirichlet prior {:g} per row), observed steps: from -> to: count, "
+      "ML, 95% credible interval\n",
+      f.prior);
   for (std::size_t i = 0; i < f.masks.size(); ++i) {
     for (std::size_t k = 0; k < f.masks.size(); ++k) {
       if (f.n[i][k] == 0) continue;
@@ -308,19 +336,26 @@ void run_bench(const FitOptions& o, const FailureModel& model) {
   entries.clear();
   entries.shrink_to_fit();
 
-  FitInputModel in{&model.table, model.config, model.store.get("FW_AF_TRANS_FREQ"), {}, 0};
-  const auto t0 = std::chrono::steady_clock::now();
+  // CPU time of this one thread (the machine may be shared: wall time is printed beside it).
+  const FitInputModel in{&model.table, model.config, model.store.get("FW_AF_TRANS_FREQ"), {}, 0};
+  const auto cpu = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = cpu();
   const std::vector<ObservedSegment> segs = parse_fit_input(csv, "bench.csv", in);
-  const auto t1 = std::chrono::steady_clock::now();
-  const FitResult r = fit_counts(count_transitions(segs, period), model.table, model.config, o.prior);
-  const auto t2 = std::chrono::steady_clock::now();
-  const double parse_s = std::chrono::duration<double>(t1 - t0).count();
-  const double fit_s = std::chrono::duration<double>(t2 - t1).count();
+  const double c1 = cpu();
+  const FitResult r =
+      fit_counts(count_transitions(segs, period), model.table, model.config, o.prior, o.bootstrap);
+  const double c2 = cpu();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  const double parse_s = c1 - c0;
+  const double fit_s = c2 - c1;
   const RuleFit& b = r.rules[r.best];
-  fmt::print("bench: {} observed steps ({:.1f} MB of timeline CSV); parse {:.3f} s, count and fit "
-             "{:.3f} s, total {:.3f} s on one core\n",
-             r.counts.steps, static_cast<double>(csv.size()) / 1e6, parse_s, fit_s,
-             parse_s + fit_s);
+  fmt::print(
+      "bench: {} observed steps ({:.1f} MB of timeline CSV); CPU time on one core: parse "
+      "{:.3f} s, count and fit {:.3f} s, total {:.3f} s (wall {:.3f} s)\n",
+      r.counts.steps, static_cast<double>(csv.size()) / 1e6, parse_s, fit_s, parse_s + fit_s,
+      wall_s);
   fmt::print("bench: p_loop {:.6f} {}, p_ground {:.6f} {}\n", b.p_loop, interval_text(b.p_loop_ci),
              b.p_ground, interval_text(b.p_ground_ci));
   if (o.bench_max_s > 0.0) {
@@ -332,7 +367,8 @@ void run_bench(const FitOptions& o, const FailureModel& model) {
 
 void run_fit(const FitOptions& o) {
   const FailureModel model = resolve_failure_model(o.model);
-  if (!(o.prior > 0.0) || !std::isfinite(o.prior)) bad(fmt::format("--prior {}: must be > 0", o.prior));
+  if (!(o.prior > 0.0) || !std::isfinite(o.prior))
+    bad(fmt::format("--prior {}: must be > 0", o.prior));
   if (o.bench > 0) {
     run_bench(o, model);
     return;
@@ -357,14 +393,15 @@ void run_fit(const FitOptions& o) {
   }
   const TransitionCounts counts = count_transitions(segs, period);
   check_enough(counts, o.files.size());
-  const FitResult r = fit_counts(counts, model.table, model.config, o.prior);
+  const FitResult r = fit_counts(counts, model.table, model.config, o.prior, o.bootstrap);
 
   // Every output is made, and the table read back as `--table` reads it, before any is written.
   std::string table_text, design_text;
   if (!o.table_out.empty()) {
     for (const std::uint8_t m : r.free.masks) {
       if (fc::is_forbidden(m))
-        bad(fmt::format("--table-out: state {} holds a forbidden pair, which a table file cannot "
+        bad(
+            fmt::format("--table-out: state {} holds a forbidden pair, which a table file cannot "
                         "hold (the 2023 table's states)",
                         mask_name(m)));
     }
@@ -401,10 +438,17 @@ CLI::App* add_fit_command(CLI::App& failure) {
                   "The valid states (and timeline indices) from a table file instead of the rules");
   fit->add_flag("--allow-unreachable", o->model.allow_unreachable,
                 "Accept a --table with states unreachable from ground");
-  fit->add_option("--prior", o->prior, "Dirichlet prior of the free matrix: total strength per row, split over its entries (> 0)")
+  fit->add_option(
+         "--prior", o->prior,
+         "Dirichlet prior of the free matrix: total strength per row, split over its entries (> 0)")
       ->capture_default_str();
   fit->add_option("--max-gap", o->max_gap_s,
                   "ULog: a silence longer than this splits a log, s (default: one step period)");
+  fit->add_option(
+         "--bootstrap", o->bootstrap,
+         "Parametric bootstrap data sets of the likelihood-ratio test (0: chi-square only; "
+         "fewer when they would exceed 2e8 simulated steps, none below 99)")
+      ->capture_default_str();
   fit->add_option("--table-out", o->table_out,
                   "Write the free matrix as a table file (fwsim failure --table)");
   fit->add_option("--design-out", o->design_out,
@@ -412,8 +456,9 @@ CLI::App* add_fit_command(CLI::App& failure) {
   fit->add_flag("--json", o->json, "Print JSON instead of text");
   fit->add_option("--bench", o->bench,
                   "Benchmark: fit N steps sampled from the configured chain (no files)");
-  fit->add_option("--bench-max-s", o->bench_max_s,
-                  "With --bench: fail (status 1) when parse + fit take longer, s (0: no limit)");
+  fit->add_option(
+      "--bench-max-s", o->bench_max_s,
+      "With --bench: fail (status 1) when parse + fit take more CPU time, s (0: no limit)");
   fit->callback([o] { run_fit(*o); });
   return fit;
 }

@@ -16,17 +16,20 @@ namespace {
 
 constexpr std::uint32_t kPeriod = 1'000'000;
 
-/// `steps` sampled steps of `t` as a recorded run's timeline: one observation per step.
-std::vector<sim::ObservedSegment> sampled(const fc::FailureTable& t, std::uint32_t seed,
-                                          std::uint64_t steps) {
+/// `steps` sampled steps of `t` as a recorded run's timeline: one observation per step (in one
+/// buffer kept across calls: the coverage test samples 400 of them).
+std::span<const sim::ObservedSegment> sampled(const fc::FailureTable& t, std::uint32_t seed,
+                                              std::uint64_t steps) {
+  static std::vector<sim::ObservedSegment> s(1);
   fc::FailureChain chain(t);
   chain.configure(seed, kPeriod);
   chain.restart();
-  sim::ObservedSegment s;
-  s.source = "sampled";
-  s.obs.reserve(steps);
-  for (std::uint64_t k = 1; k <= steps; ++k) s.obs.push_back({k * kPeriod, t.mask(chain.step()), k});
-  return {s};
+  s[0].source = "sampled";
+  s[0].obs.clear();
+  s[0].obs.reserve(steps);
+  for (std::uint64_t k = 1; k <= steps; ++k)
+    s[0].obs.push_back({k * kPeriod, t.mask(chain.step()), k});
+  return s;
 }
 
 std::vector<std::uint8_t> masks_of(const fc::FailureTable& t) {
@@ -97,13 +100,13 @@ TEST(RuleFamily, DerivedFromTheBuilderAsTheRulesSay) {
   EXPECT_EQ(f.rows[0].kind, sim::RuleRowKind::LoopRest);
   EXPECT_EQ(f.rows[0].targets.size(), 5U);  // ground -> the singles
   for (std::size_t i = 1; i < 18; ++i) EXPECT_EQ(f.rows[i].kind, sim::RuleRowKind::LoopGroundRest);
-  EXPECT_EQ(f.rows[1].targets.size(), 3U);   // AIL_L -> AIL_L+ELE, AIL_L+THR, AIL_L+RUD
+  EXPECT_EQ(f.rows[1].targets.size(), 3U);  // AIL_L -> AIL_L+ELE, AIL_L+THR, AIL_L+RUD
   EXPECT_EQ(fams[0].rows[1].kind, sim::RuleRowKind::LoopRest);  // order 1: the rest to ground
   EXPECT_EQ(fams[0].rows[1].targets, std::vector<std::uint8_t>{0});
   fc::FailureConfig paper = rules_config(3);
   paper.table = fc::FailureTableKind::Paper2023;
   const sim::RuleFamily p = sim::rule_families(paper).at(0);
-  EXPECT_EQ(p.rows[6].kind, sim::RuleRowKind::Fixed);  // INVALID_1: ground with 1
+  EXPECT_EQ(p.rows[6].kind, sim::RuleRowKind::Fixed);      // INVALID_1: ground with 1
   EXPECT_EQ(p.rows[13].kind, sim::RuleRowKind::LoopRest);  // MASSIVE_1: lp, the rest to ground
 }
 
@@ -142,13 +145,13 @@ TEST(FailureFit, HandComputedSmallTimeline) {
   EXPECT_DOUBLE_EQ(r2.p_loop, 4.0 / 7.0);
   EXPECT_DOUBLE_EQ(r2.p_ground, 3.0 / 14.0);
   // l = 4 log lp + log((1 - lp) / 5) + log((1 - lp - gp) / 3) + log gp, 1 - lp - gp = 3/14.
-  const double ll = 4 * std::log(4.0 / 7.0) + std::log(3.0 / 35.0) + std::log(1.0 / 14.0) +
-                    std::log(3.0 / 14.0);
+  const double ll =
+      4 * std::log(4.0 / 7.0) + std::log(3.0 / 35.0) + std::log(1.0 / 14.0) + std::log(3.0 / 14.0);
   EXPECT_NEAR(r2.log_likelihood, ll, 1e-12);
   // The interval ends have deviance 3.84 exactly; the estimate is inside.
   const auto dev = [](double lp) {
-    const auto l = [](double x) { return 4 * std::log(x) + 3 * std::log(1 - x); };
-    return 2 * (l(4.0 / 7.0) - l(lp));
+    const auto ll1 = [](double x) { return 4 * std::log(x) + 3 * std::log(1 - x); };
+    return 2 * (ll1(4.0 / 7.0) - ll1(lp));
   };
   EXPECT_NEAR(dev(r2.p_loop_ci.lo), 3.841458820694124, 1e-6);
   EXPECT_NEAR(dev(r2.p_loop_ci.hi), 3.841458820694124, 1e-6);
@@ -253,8 +256,56 @@ TEST(FailureFit, IntervalCoverage) {
   }
   const double free_cov = pooled / (25.0 * kRepeats);
   EXPECT_NEAR(free_cov, 0.95, 0.03);
-  std::printf("coverage over %d repeats: p_loop %.3f, p_ground %.3f, free matrix (25 entries) %.4f\n",
-              kRepeats, lp_cov, gp_cov, free_cov);
+  std::printf(
+      "coverage over %d repeats: p_loop %.3f, p_ground %.3f, free matrix (25 entries) %.4f\n",
+      kRepeats, lp_cov, gp_cov, free_cov);
+}
+
+// The test's calibration with few steps: 100 data sets of 1500 steps from the rules. The
+// chi-square p-value rejects the true rules too often there; the bootstrap's holds its 5%.
+TEST(FailureFit, BootstrapTestHoldsItsLevelWithFewSteps) {
+  fc::FailureTable table;
+  ASSERT_TRUE(table.build_default(3, 300'000, 400'000).ok());
+  const sim::RuleFamily fam = sim::rule_families(rules_config(3)).back();
+  const std::vector<std::uint8_t> masks = masks_of(table);
+  int chi_rejects = 0, boot_rejects = 0;
+  constexpr int kSets = 100;
+  for (int r = 0; r < kSets; ++r) {
+    const sim::TransitionCounts c =
+        sim::count_transitions(sampled(table, static_cast<std::uint32_t>(5000 + r), 1500), kPeriod);
+    const sim::RuleFit x = sim::fit_rule_family(c, fam, 0.95, false);
+    sim::LikelihoodRatioTest t = sim::likelihood_ratio_test(sim::fit_free_matrix(c, masks, 1.0), x);
+    sim::bootstrap_likelihood_ratio_test(t, c, x, masks, 199, static_cast<std::uint64_t>(r));
+    chi_rejects += t.p_value < 0.05 ? 1 : 0;
+    boot_rejects += t.bootstrap_p_value < 0.05 ? 1 : 0;
+  }
+  std::printf(
+      "true rules, 1500 steps: rejected at 5%% by chi-square %d, by the bootstrap %d of %d\n",
+      chi_rejects, boot_rejects, kSets);
+  EXPECT_LE(boot_rejects, 11);  // 5 expected; 11 is beyond 2.7 standard errors
+}
+
+// Rules whose ground row stays more than the others (0.6 against 0.3): no single p_loop fits,
+// and 10^4 steps show it.
+TEST(FailureFit, TestRejectsAChainOutsideTheRules) {
+  fc::FailureTable rules;
+  ASSERT_TRUE(rules.build_default(3, 300'000, 400'000).ok());
+  fc::FailureTable sticky;
+  ASSERT_TRUE(sticky.build_default(3, 600'000, 300'000).ok());  // only its ground row is used
+  fc::FailureWeights w{};
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    for (std::size_t j = 0; j < rules.size(); ++j)
+      w[i][j] = i == 0 ? sticky.weight(i, j) : rules.weight(i, j);
+  }
+  fc::FailureTable mixed;
+  const std::vector<std::uint8_t> masks = masks_of(rules);
+  ASSERT_TRUE(mixed.build(masks, w).ok());
+  const sim::TransitionCounts c = sim::count_transitions(sampled(mixed, 3, 10'000), kPeriod);
+  const sim::RuleFit x = sim::fit_rule_family(c, sim::rule_families(rules_config(3)).back());
+  sim::LikelihoodRatioTest t = sim::likelihood_ratio_test(sim::fit_free_matrix(c, masks, 1.0), x);
+  sim::bootstrap_likelihood_ratio_test(t, c, x, masks, 199);
+  EXPECT_LT(t.p_value, 0.01);
+  EXPECT_LT(t.bootstrap_p_value, 0.01);
 }
 
 TEST(FailureFit, ImpossibleStepsRejectTheRules) {
@@ -297,7 +348,8 @@ TEST(FailureFitInput, BadInputNamesFileLineAndProblem) {
                "in.csv:3: state AIL_L+AIL_R is outside the valid set: it fails both ailerons");
   expect_error("time_s,failed\n2,\n1,AIL_L\n", rules_config(3), "in.csv:3: time 1 s is before");
   expect_error("time_s,failed\nx,AIL_L\n", rules_config(3), "in.csv:2: time_s \"x\" is not");
-  expect_error("time_us,state\n1000000,18\n", rules_config(3), "state 18 outside the failure table");
+  expect_error("time_us,state\n1000000,18\n", rules_config(3),
+               "state 18 outside the failure table");
   expect_error("hello\n", rules_config(3), "in.csv: not a ULog, a timeline CSV");
 }
 

@@ -41,7 +41,8 @@ void check_valid(std::uint8_t mask, const FitInputModel& model, const std::strin
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -151,7 +152,8 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
       if (sub != subscriptions.end() && sub->second == fc::ulog::FailureState::kName) {
         if (!layout) {
           const auto f = formats.find(std::string(fc::ulog::FailureState::kName));
-          if (f == formats.end()) fail(fmt::format("{}: failure_state data without its format", src));
+          if (f == formats.end())
+            fail(fmt::format("{}: failure_state data without its format", src));
           const auto fields = field_offsets(f->second);
           const auto need = [&](const char* name, const char* t) {
             const auto it = fields.find(name);
@@ -171,9 +173,10 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
           }
           if (model.table_file.empty() && table_kind &&
               *table_kind != static_cast<std::int32_t>(model.config.table)) {
-            fail(fmt::format("{}: flown with FW_AF_TABLE = {}, the fit's is {} (give --param "
-                             "FW_AF_TABLE={})",
-                             src, *table_kind, static_cast<int>(model.config.table), *table_kind));
+            fail(
+                fmt::format("{}: flown with FW_AF_TABLE = {}, the fit's is {} (give --param "
+                            "FW_AF_TABLE={})",
+                            src, *table_kind, static_cast<int>(model.config.table), *table_kind));
           }
         }
         const std::string_view p = m.substr(2);
@@ -209,7 +212,8 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
     }
     pos = body + size;
   }
-  if (pos != b.size()) fail(fmt::format("{}: byte {}: the log ends inside a message header", src, pos));
+  if (pos != b.size())
+    fail(fmt::format("{}: byte {}: the log ends inside a message header", src, pos));
   return out;
 }
 
@@ -217,15 +221,15 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
 
 std::vector<ObservedSegment> parse_timeline(std::string_view text, std::string_view source,
                                             const FitInputModel& model) {
-  std::istringstream in{std::string(text)};
   const std::vector<fc::FailureTimelineEntry> entries =
-      read_timeline_csv(in, source, model.table->size());
+      read_timeline_csv(text, source, model.table->size());
   ObservedSegment s;
   s.source = std::string(source);
   s.where_kind = ObservedSegment::Where::Entry;
   s.obs.reserve(entries.size());
   std::uint64_t k = 0;
-  for (const fc::FailureTimelineEntry& e : entries) s.obs.push_back({e.since_on_us, model.table->mask(e.state), ++k});
+  for (const fc::FailureTimelineEntry& e : entries)
+    s.obs.push_back({e.since_on_us, model.table->mask(e.state), ++k});
   return {std::move(s)};
 }
 
@@ -239,9 +243,10 @@ std::optional<std::uint8_t> parse_failed_set(std::string_view s, const std::stri
     const std::string_view name = trim(s.substr(0, plus));
     const auto it = std::find(fc::kActuatorNames.begin(), fc::kActuatorNames.end(), name);
     if (it == fc::kActuatorNames.end()) {
-      fail(fmt::format("{}: unknown component \"{}\" (known: AIL_L, AIL_R, ELE, THR, RUD; "
-                       "\"none\" or empty for no failure, \"end\" to end the observed span)",
-                       where, name));
+      fail(
+          fmt::format("{}: unknown component \"{}\" (known: AIL_L, AIL_R, ELE, THR, RUD; "
+                      "\"none\" or empty for no failure, \"end\" to end the observed span)",
+                      where, name));
     }
     const auto bit = static_cast<std::uint8_t>(1U << (it - fc::kActuatorNames.begin()));
     if (mask & bit) fail(fmt::format("{}: component {} listed twice", where, name));
@@ -281,7 +286,8 @@ std::vector<ObservedSegment> parse_labelled(std::string_view text, std::string_v
         std::from_chars(time_text.data(), time_text.data() + time_text.size(), t_s);
     if (ec != std::errc{} || ptr != time_text.data() + time_text.size() || !std::isfinite(t_s) ||
         t_s < 0.0 || t_s > 1e12) {
-      fail(fmt::format("{}: time_s \"{}\" is not a number of seconds in [0, 1e12]", where, time_text));
+      fail(fmt::format("{}: time_s \"{}\" is not a number of seconds in [0, 1e12]", where,
+                       time_text));
     }
     const auto t_us = static_cast<std::uint64_t>(std::llround(t_s * 1e6));
     if (t_us < last_us) {
@@ -336,9 +342,10 @@ std::string invalid_state_reason(std::uint8_t mask, const FitInputModel& model) 
     return "it fails both ailerons, or the elevator with the throttle, a pair the rules forbid "
            "(no max order or table file admits it)";
   }
-  return fmt::format("{} actuators failed at once, beyond FW_AF_MAX_ORDER = {} (widen the rules "
-                     "with --param FW_AF_MAX_ORDER={})",
-                     popcount(mask), model.config.max_order, popcount(mask));
+  return fmt::format(
+      "{} actuators failed at once, beyond FW_AF_MAX_ORDER = {} (widen the rules "
+      "with --param FW_AF_MAX_ORDER={})",
+      popcount(mask), model.config.max_order, popcount(mask));
 }
 
 std::vector<ObservedSegment> parse_fit_input(std::string_view bytes, std::string_view source,
@@ -347,9 +354,10 @@ std::vector<ObservedSegment> parse_fit_input(std::string_view bytes, std::string
   const std::string_view first = first_content_line(bytes);
   if (first == "time_us,state") return parse_timeline(bytes, source, model);
   if (first == "time_s,failed") return parse_labelled(bytes, source, model);
-  fail(fmt::format("{}: not a ULog, a timeline CSV (\"time_us,state\") or a labelled CSV "
-                   "(\"time_s,failed\")",
-                   source));
+  fail(
+      fmt::format("{}: not a ULog, a timeline CSV (\"time_us,state\") or a labelled CSV "
+                  "(\"time_s,failed\")",
+                  source));
 }
 
 std::vector<ObservedSegment> read_fit_input(const std::string& path, const FitInputModel& model) {

@@ -47,9 +47,9 @@ TEST(FailureModel, AnalysedTableIsTheFlownOne) {
         const std::string assignment = fmt::format("{}={:.9g}", which, p);
         sim::FailureModelOptions o;
         o.params = {assignment, fmt::format("FW_AF_TABLE={}", table_kind)};
-        if (p > 0.6F) o.params.push_back(fmt::format("{}=0.1", std::string(which) == "FW_AF_LB_PROB"
-                                                                  ? "FW_AF_GS_PROB"
-                                                                  : "FW_AF_LB_PROB"));
+        if (p > 0.6F)
+          o.params.push_back(fmt::format(
+              "{}=0.1", std::string(which) == "FW_AF_LB_PROB" ? "FW_AF_GS_PROB" : "FW_AF_LB_PROB"));
         const sim::FailureModel m = sim::resolve_failure_model(o);
 
         fc::ParamStore app_params(fw::kParamTable);
@@ -64,7 +64,8 @@ TEST(FailureModel, AnalysedTableIsTheFlownOne) {
         for (std::size_t i = 0; i < flown.size(); ++i) {
           EXPECT_EQ(m.table.mask(i), flown.mask(i));
           for (std::size_t j = 0; j < flown.size(); ++j)
-            ASSERT_EQ(m.table.weight(i, j), flown.weight(i, j)) << assignment << " " << i << "," << j;
+            ASSERT_EQ(m.table.weight(i, j), flown.weight(i, j))
+                << assignment << " " << i << "," << j;
         }
       }
     }

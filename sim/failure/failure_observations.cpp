@@ -23,8 +23,8 @@ TransitionCounts count_transitions(std::span<const ObservedSegment> segments,
   const std::uint64_t period = step_period_us;
   for (std::size_t si = 0; si < segments.size(); ++si) {
     const ObservedSegment& s = segments[si];
-    const auto add = [&](std::uint8_t from, std::uint8_t to, std::uint64_t k,
-                         std::uint64_t where) {
+    const std::uint64_t steps_before = c.steps;
+    const auto add = [&](std::uint8_t from, std::uint8_t to, std::uint64_t k, std::uint64_t where) {
       if (k == 0) return;
       if (c.n[from][to] == 0) c.first[from][to] = {static_cast<std::uint32_t>(si), where};
       c.n[from][to] += k;
@@ -62,6 +62,7 @@ TransitionCounts count_transitions(std::span<const ObservedSegment> segments,
     if (cell > 0) add(last, cur, 1, where);
     c.cells += 1;  // cell 0
     ++c.segments;
+    c.segment_steps.emplace_back(s.initial_mask, c.steps - steps_before);
   }
   return c;
 }

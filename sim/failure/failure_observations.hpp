@@ -21,7 +21,7 @@ struct FailureObservation {
 /// A stretch of one file observed without a gap: the chain's steps fall at origin_us + k * period
 /// (k = 1, 2, ...). Cell k is [origin + k T, origin + (k + 1) T): the state after step k.
 struct ObservedSegment {
-  std::string source;         ///< the file
+  std::string source;  ///< the file
   enum class Where : std::uint8_t { Line, Entry, Byte };
   Where where_kind = Where::Line;  ///< what FailureObservation::where counts
   std::uint64_t origin_us = 0;
@@ -50,6 +50,8 @@ struct TransitionCounts {
   std::uint64_t collapsed = 0;  ///< state changes lost because a cell held more than one
   std::size_t segments = 0;
   std::uint64_t from_ground = 0;  ///< steps whose from-state is ground
+  /// Per segment: the state of its cell 0 and its steps (what a simulation of the data needs).
+  std::vector<std::pair<std::uint8_t, std::uint64_t>> segment_steps;
 };
 
 /// Aggregates observations to the step grid. The rule: an observation at t belongs to cell

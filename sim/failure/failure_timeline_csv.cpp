@@ -48,15 +48,19 @@ void write_timeline_csv_file(const std::string& path,
   }
 }
 
-std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::string_view source,
+std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::string_view text,
+                                                        std::string_view source,
                                                         std::size_t table_size) {
+  // One pass over the text, no copies: a recorded run of 10^7 steps is 170 MB.
   std::vector<fc::FailureTimelineEntry> out;
-  std::string line;
   std::size_t n = 0;
   bool header = false;
-  while (std::getline(in, line)) {
+  while (!text.empty()) {
+    const std::size_t nl = text.find('\n');
+    std::string_view line = text.substr(0, nl);
+    text.remove_prefix(nl == std::string_view::npos ? text.size() : nl + 1);
     ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line.front() == '#') continue;
     if (!header) {
       if (line != "time_us,state") fail(source, n, "header must be \"time_us,state\"");
@@ -64,14 +68,14 @@ std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::s
       continue;
     }
     const auto comma = line.find(',');
-    if (comma == std::string::npos) fail(source, n, "expected \"time_us,state\"");
+    if (comma == std::string_view::npos) fail(source, n, "expected \"time_us,state\"");
     fc::FailureTimelineEntry e{};
     unsigned state = 0;
-    if (!parse_uint(std::string_view(line).substr(0, comma), e.since_on_us)) {
+    if (!parse_uint(line.substr(0, comma), e.since_on_us)) {
       fail(source, n,
            fmt::format("time_us \"{}\" is not a non-negative integer", line.substr(0, comma)));
     }
-    if (!parse_uint(std::string_view(line).substr(comma + 1), state)) {
+    if (!parse_uint(line.substr(comma + 1), state)) {
       fail(source, n,
            fmt::format("state \"{}\" is not a non-negative integer", line.substr(comma + 1)));
     }
@@ -91,6 +95,13 @@ std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::s
   return out;
 }
 
+std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::string_view source,
+                                                        std::size_t table_size) {
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_timeline_csv(text.str(), source, table_size);
+}
+
 std::vector<fc::FailureTimelineEntry> read_timeline_csv_file(const std::string& path,
                                                              std::size_t table_size) {
   std::string text;
@@ -99,8 +110,7 @@ std::vector<fc::FailureTimelineEntry> read_timeline_csv_file(const std::string& 
   } catch (const io::InputError& e) {
     throw FailureInputError(e.what());
   }
-  std::istringstream in(text);
-  return read_timeline_csv(in, path, table_size);
+  return read_timeline_csv(std::string_view(text), path, table_size);
 }
 
 std::optional<fc::FailureTimelineEntry> timeline_entry_of(const fc::ChainTransition& t) {

@@ -24,6 +24,9 @@ void write_timeline_csv_file(const std::string& path,
 /// FailureInputError naming the line and the problem.
 std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::istream& in, std::string_view source,
                                                         std::size_t table_size);
+std::vector<fc::FailureTimelineEntry> read_timeline_csv(std::string_view text,
+                                                        std::string_view source,
+                                                        std::size_t table_size);
 std::vector<fc::FailureTimelineEntry> read_timeline_csv_file(const std::string& path,
                                                              std::size_t table_size);
 

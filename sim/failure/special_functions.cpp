@@ -21,8 +21,9 @@ double beta_fraction(double a, double b, double x) {
   for (int m = 1; m <= kMaxIterations; ++m) {
     const double dm = static_cast<double>(m);
     // Even term d_{2m}, then odd term d_{2m+1}.
-    for (const double num : {dm * (b - dm) * x / ((a + 2.0 * dm - 1.0) * (a + 2.0 * dm)),
-                             -(a + dm) * (a + b + dm) * x / ((a + 2.0 * dm) * (a + 2.0 * dm + 1.0))}) {
+    for (const double num :
+         {dm * (b - dm) * x / ((a + 2.0 * dm - 1.0) * (a + 2.0 * dm)),
+          -(a + dm) * (a + b + dm) * x / ((a + 2.0 * dm) * (a + 2.0 * dm + 1.0))}) {
       d = 1.0 + num * d;
       d = 1.0 / (std::fabs(d) < kTiny ? kTiny : d);
       c = 1.0 + num / c;
