@@ -78,11 +78,11 @@ if(FC_BUILD_TESTS)
            COMMAND fwsim failure fit --param FW_AF_TRANS_FREQ=1 ${fit_data}/too_few.csv)
   set_tests_properties(fwsim_failure_fit_too_few PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "too few transitions to fit: 2 steps \\(2 from ground, 0 from a failed state\\)")
-  add_test(NAME fwsim_failure_fit_bench_small COMMAND fwsim failure fit --bench 100000)
+  add_test(NAME fwsim_failure_fit_bench_small COMMAND fwsim failure fit --bench 100000 --bootstrap 0)
   set_tests_properties(fwsim_failure_fit_bench_small PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "bench: 100000 observed steps")
   add_test(NAME failure_fit_experiment
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fit_experiment_test.sh $<TARGET_FILE:fwsim>
-                   ${CMAKE_BINARY_DIR}/test_work/failure_fit_experiment)
+                   ${CMAKE_CURRENT_BINARY_DIR}/fit_experiment)
   set_tests_properties(failure_fit_experiment PROPERTIES LABELS "scenario" TIMEOUT 300)
 endif()

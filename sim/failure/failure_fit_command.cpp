@@ -67,8 +67,8 @@ struct FitResult {
   LikelihoodRatioTest test;
 };
 
-/// Bootstrap data sets are simulated steps: at most this many in all (2 x 10^8 take ~2 s).
-constexpr double kBootstrapStepBudget = 2e8;
+/// Bootstrap data sets are simulated steps: at most this many in all (about a second).
+constexpr double kBootstrapStepBudget = 5e7;
 constexpr std::size_t kMinReplicates = 99;
 
 FitResult fit_counts(TransitionCounts counts, const fc::FailureTable& table,
@@ -353,9 +353,9 @@ void run_bench(const FitOptions& o, const FailureModel& model) {
   const RuleFit& b = r.rules[r.best];
   fmt::print(
       "bench: {} observed steps ({:.1f} MB of timeline CSV); CPU time on one core: parse "
-      "{:.3f} s, count and fit {:.3f} s, total {:.3f} s (wall {:.3f} s)\n",
-      r.counts.steps, static_cast<double>(csv.size()) / 1e6, parse_s, fit_s, parse_s + fit_s,
-      wall_s);
+      "{:.3f} s, count and fit {:.3f} s ({} bootstrap data sets), total {:.3f} s (wall {:.3f} s)\n",
+      r.counts.steps, static_cast<double>(csv.size()) / 1e6, parse_s, fit_s, r.test.replicates,
+      parse_s + fit_s, wall_s);
   fmt::print("bench: p_loop {:.6f} {}, p_ground {:.6f} {}\n", b.p_loop, interval_text(b.p_loop_ci),
              b.p_ground, interval_text(b.p_ground_ci));
   if (o.bench_max_s > 0.0) {
@@ -447,7 +447,7 @@ CLI::App* add_fit_command(CLI::App& failure) {
   fit->add_option(
          "--bootstrap", o->bootstrap,
          "Parametric bootstrap data sets of the likelihood-ratio test (0: chi-square only; "
-         "fewer when they would exceed 2e8 simulated steps, none below 99)")
+         "fewer when they would exceed 5e7 simulated steps, none below 99)")
       ->capture_default_str();
   fit->add_option("--table-out", o->table_out,
                   "Write the free matrix as a table file (fwsim failure --table)");
