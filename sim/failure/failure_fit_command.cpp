@@ -235,6 +235,45 @@ nlohmann::ordered_json result_json(const FitResult& r, const FailureModel& model
   return j;
 }
 
+void print_rule_fit(const RuleFit& b, const TransitionCounts& c,
+                    const std::vector<ObservedSegment>& segs) {
+  fmt::print(
+      "  counts: stays {}, other steps of rows without p_ground {}, to ground {}, to a "
+      "neighbour {}\n",
+      b.stays, b.rest_moves, b.ground_moves, b.other_moves);
+  fmt::print("  p_loop   {:.6f}  {}\n", b.p_loop,
+             b.p_loop_identified ? interval_text(b.p_loop_ci) : "not identified");
+  fmt::print("  p_ground {:.6f}  {}\n", b.p_ground,
+             b.p_ground_identified
+                 ? interval_text(b.p_ground_ci)
+                 : "not identified (no step from a failed state with neighbours)");
+  if (b.impossible > 0) {
+    const TransitionSite& s = c.first[b.impossible_from][b.impossible_to];
+    fmt::print("  {} steps the rules cannot make, first {} -> {} at {}\n", b.impossible,
+               mask_name(b.impossible_from), mask_name(b.impossible_to),
+               where_text(segs[s.segment], s.where));
+  }
+}
+
+void print_test(const LikelihoodRatioTest& t) {
+  fmt::print(
+      "\nLikelihood-ratio test, rule family against the free matrix: statistic {:.3f}, df "
+      "{:g}, chi-square p = {:.4g}",
+      t.statistic, t.df, t.p_value);
+  if (t.replicates > 0) {
+    fmt::print(", parametric bootstrap p = {:.4g} ({} data sets simulated from the fitted rules)",
+               t.bootstrap_p_value, t.replicates);
+  }
+  fmt::print(": ");
+  if (!t.possible && std::isfinite(t.statistic)) {
+    fmt::print("no degrees of freedom (the data cannot tell the two apart)\n");
+  } else if (t.p() < 0.05) {
+    fmt::print("the rules do not explain the data (p < 0.05)\n");
+  } else {
+    fmt::print("the rules explain the data (p >= 0.05)\n");
+  }
+}
+
 void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
                   const std::vector<std::string>& files, double step_s) {
   const TransitionCounts& c = r.counts;
@@ -273,40 +312,14 @@ void print_report(const FitResult& r, const std::vector<ObservedSegment>& segs,
                k == r.best ? "  <- best" : "");
   }
   const RuleFit& b = r.rules[r.best];
-  fmt::print(
-      "  counts: stays {}, other steps of rows without p_ground {}, to ground {}, to a "
-      "neighbour {}\n",
-      b.stays, b.rest_moves, b.ground_moves, b.other_moves);
-  fmt::print("  p_loop   {:.6f}  {}\n", b.p_loop,
-             b.p_loop_identified ? interval_text(b.p_loop_ci) : "not identified");
-  fmt::print("  p_ground {:.6f}  {}\n", b.p_ground,
-             b.p_ground_identified
-                 ? interval_text(b.p_ground_ci)
-                 : "not identified (no step from a failed state with neighbours)");
-  if (b.impossible > 0) {
-    const TransitionSite& s = c.first[b.impossible_from][b.impossible_to];
-    fmt::print("  {} steps the rules cannot make, first {} -> {} at {}\n", b.impossible,
-               mask_name(b.impossible_from), mask_name(b.impossible_to),
-               where_text(segs[s.segment], s.where));
-  }
-
-  fmt::print(
-      "\nLikelihood-ratio test, rule family against the free matrix: statistic {:.3f}, df "
-      "{:g}, chi-square p = {:.4g}",
-      r.test.statistic, r.test.df, r.test.p_value);
-  if (r.test.replicates > 0) {
-    fmt::print(", parametric bootstrap p = {:.4g} ({} data sets simulated from the fitted rules)",
-               r.test.bootstrap_p_value, r.test.replicates);
-  }
-  fmt::print(": ");
-  if (!r.test.possible && std::isfinite(r.test.statistic)) {
-    fmt::print("no degrees of freedom (the data cannot tell the two apart)\n");
-  } else if (r.test.p() < 0.05) {
-    fmt::print("the rules do not explain the data (p < 0.05)\n");
+  if (!b.covers) {
+    fmt::print(
+        "  no rule family holds the observed states (a --table file's states): the free "
+        "matrix only\n");
   } else {
-    fmt::print("the rules explain the data (p >= 0.05)\n");
+    print_rule_fit(b, c, segs);
   }
-
+  print_test(r.test);
   fmt::print(
       "\nFree matrix (Dirichlet prior {:g} per row), observed steps: from -> to: count, "
       "ML, 95% credible interval\n",
@@ -412,7 +425,11 @@ void run_fit(const FitOptions& o) {
       throw std::logic_error(fmt::format("the fitted table does not read back: {}", e.what()));
     }
   }
-  if (!o.design_out.empty()) design_text = design_toml(r, model, o.files.size());
+  if (!o.design_out.empty()) {
+    if (!r.rules[r.best].covers)
+      bad("--design-out: no rule family holds the observed states (they are a --table file's)");
+    design_text = design_toml(r, model, o.files.size());
+  }
   for (const auto& w : model.warnings) fmt::print(stderr, "fwsim failure fit: warning: {}\n", w);
   if (o.json) {
     fmt::print("{}\n", result_json(r, model, o.files, step_s).dump(2));
