@@ -12,6 +12,7 @@
 #include <ctime>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -78,7 +79,7 @@ FitResult fit_counts(TransitionCounts counts, const fc::FailureTable& table,
   std::vector<std::uint8_t> masks;
   for (std::size_t i = 0; i < table.size(); ++i) masks.push_back(table.mask(i));
   r.free = fit_free_matrix(r.counts, masks, prior);
-  double best_ll = -INFINITY;
+  double best_ll = -std::numeric_limits<double>::infinity();
   for (const RuleFamily& f : rule_families(config)) {
     r.rules.push_back(fit_rule_family(r.counts, f));
     const RuleFit& x = r.rules.back();

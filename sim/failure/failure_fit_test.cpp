@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "shared/failure/failure_chain.hpp"
 #include "shared/failure/failure_params.hpp"
@@ -182,7 +183,7 @@ TEST(FailureFit, RoundTripRuleChain) {
   const sim::TransitionCounts c = sim::count_transitions(sampled(table, 7, 100'000), kPeriod);
   EXPECT_EQ(c.steps, 100'000U);
   sim::RuleFit best;
-  best.log_likelihood = -INFINITY;
+  best.log_likelihood = -std::numeric_limits<double>::infinity();
   for (const sim::RuleFamily& f : sim::rule_families(rules_config(3))) {
     const sim::RuleFit r = sim::fit_rule_family(c, f);
     if (r.covers && r.log_likelihood > best.log_likelihood) best = r;

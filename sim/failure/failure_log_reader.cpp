@@ -9,7 +9,6 @@
 #include <cstring>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "shared/core/actuator.hpp"
 #include "shared/ulog/failure_state.hpp"
