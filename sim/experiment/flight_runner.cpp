@@ -147,7 +147,8 @@ class UlogRecorder {
     pos.xy_valid = pos.z_valid = pos.v_xy_valid = pos.v_z_valid = true;
     pos.xy_global = pos.z_global = true;
     log_.log(pos);
-    const LatLon ll = projection_.reproject(v.pos_ned.x(), v.pos_ned.y());
+    const LatLon ll = projection_.reproject(static_cast<double>(v.pos_ned.x()),
+                                            static_cast<double>(v.pos_ned.y()));
     fc::ulog::VehicleGlobalPosition gpos;
     gpos.timestamp = state_us;
     gpos.lat = ll.lat_deg;
