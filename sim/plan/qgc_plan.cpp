@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "shared/control/mission_controller.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
 #include "sim/plan/map_projection.hpp"
@@ -97,6 +98,48 @@ std::optional<fc::MissionCommand> known_command(long long c) {
   }
 }
 
+/// Commands PX4 v1.10 refuses at upload (mavlink_mission.cpp answers MAV_MISSION_UNSUPPORTED), and
+/// those it accepts that this simulator does not fly: refused here with the reason, so a plan that
+/// loads is a plan that flies.
+const char* refused_command_reason(long long c) {
+  switch (c) {
+    case 18:
+      return "NAV_LOITER_TURNS is refused by PX4 v1.10 at upload (MAV_MISSION_UNSUPPORTED); use "
+             "NAV_LOITER_TIME";
+    case 84:
+    case 85:
+      return "VTOL take-off and landing are not flown by a fixed-wing";
+    case 93:
+      return "NAV_DELAY is not simulated";
+    case 177:
+      return "DO_JUMP is not simulated";
+    case 178:
+      return "DO_CHANGE_SPEED is not simulated";
+    case 183:
+      return "DO_SET_SERVO is not simulated";
+    case 189:
+      return "DO_LAND_START is not simulated";
+    case 201:
+    case 195:
+    case 197:
+      return "region-of-interest items are not simulated";
+    case 200:
+    case 202:
+    case 203:
+    case 206:
+    case 214:
+    case 530:
+    case 2000:
+    case 2001:
+    case 2500:
+    case 2501:
+    case 205:
+      return "camera and gimbal items are not simulated";
+    default:
+      return nullptr;
+  }
+}
+
 fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& home,
                            const MapProjection& proj) {
   std::string where = fmt::format("mission.items[{}]", index);
@@ -113,12 +156,13 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   if (!code) fail(where, "field 'command' must be an integer, got " + describe(it["command"]));
   const auto cmd = known_command(*code);
   if (!cmd) {
+    const char* reason = refused_command_reason(*code);
     fail(where,
          fmt::format(
-             "field 'command' = {} is not supported; supported: 16 NAV_WAYPOINT, 17 "
+             "field 'command' = {} is not supported{}{}; supported: 16 NAV_WAYPOINT, 17 "
              "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
              "NAV_TAKEOFF",
-             *code));
+             *code, reason != nullptr ? ": " : "", reason != nullptr ? reason : ""));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
   const auto frame = as_integer(member(it, "frame", where));
@@ -284,6 +328,18 @@ LocalPlan plan_from_json(const json& doc) {
   plan.items.reserve(items.size());
   for (std::size_t k = 0; k < items.size(); ++k)
     plan.items.push_back(parse_item(items[k], k, plan.home, proj));
+  // The flight's own check (the navigator refuses the same mission at start): one item of the
+  // file is one mission item, so the index names the file's item.
+  const fc::MissionCheck check = fc::check_mission(plan.items);
+  if (!check.ok()) {
+    if (check.error == fc::MissionError::TooLong) {
+      fail("mission", fmt::format("field 'items' has {} items; at most {} are flown", items.size(),
+                                  fc::MissionController::kMaxItems));
+    }
+    fail(fmt::format("mission.items[{}] ({})", check.index,
+                     mission_command_name(plan.items[check.index].command)),
+         std::string(fc::to_string(check.error)));
+  }
   return plan;
 }
 

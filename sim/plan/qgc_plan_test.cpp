@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "shared/control/mission_controller.hpp"
 #include "shared/plan/hilbert_mission.hpp"
 
 namespace {
@@ -190,6 +191,35 @@ TEST(QgcPlan, ErrorsNameTheItemAndField) {
   d = user_plan();
   d["mission"]["items"] = json::array();
   EXPECT_EQ(error_of(d), "mission: field 'items' is empty: nothing to fly");
+}
+
+// One rule at load: an item the flight would refuse is refused when the plan is read, with its
+// index and the reason, so no plan passes `fwsim plan show` and then faults every flight.
+TEST(QgcPlan, RefusesAtLoadWhatTheFlightRefuses) {
+  json d = user_plan();
+  d["mission"]["items"][2]["command"] = 18;  // NAV_LOITER_TURNS
+  EXPECT_NE(error_of(d).find("mission.items[2]: field 'command' = 18 is not supported: "
+                             "NAV_LOITER_TURNS is refused by PX4 v1.10 at upload"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][2]["params"][2] = 10.0;  // loiter radius below NAV_LOITER_RAD's bounds
+  EXPECT_EQ(error_of(d),
+            "mission.items[2] (NAV_LOITER_TIME): acceptance radius < 0 or loiter radius not 0 nor "
+            "in [25, 1000] m");
+
+  d = user_plan();
+  d["mission"]["items"][1]["frame"] = 3;  // 538 m above home: fine; below home is not
+  d["mission"]["items"][1]["params"][6] = -5.0;
+  EXPECT_EQ(error_of(d), "mission.items[1] (NAV_WAYPOINT): altitude below home");
+
+  d = user_plan();
+  json many = json::array();
+  for (std::size_t k = 0; k <= fc::MissionController::kMaxItems; ++k)
+    many.push_back(d["mission"]["items"][1]);
+  d["mission"]["items"] = many;
+  EXPECT_EQ(error_of(d), "mission: field 'items' has 1025 items; at most 1024 are flown");
 }
 
 TEST(QgcPlan, FileErrorsNameTheFile) {
