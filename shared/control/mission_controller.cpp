@@ -18,6 +18,10 @@ bool finite_item(const MissionItem& it) {
          std::isfinite(it.loiter_time_s);
 }
 
+bool next_is_land(std::span<const MissionItem> items, std::size_t i) {
+  return i + 1 < items.size() && items[i + 1].command == MissionCommand::Land;
+}
+
 bool is_loiter(MissionCommand c) {
   return c == MissionCommand::LoiterUnlimited || c == MissionCommand::LoiterTime;
 }
@@ -38,6 +42,8 @@ std::string_view to_string(MissionPhase p) {
       return "rtl-descend";
     case MissionPhase::Hold:
       return "hold";
+    case MissionPhase::Land:
+      return "land";
   }
   return "unknown";
 }
@@ -51,18 +57,25 @@ std::string_view to_string(MissionError e) {
     case MissionError::NotFinite:
       return "position, altitude, radius or time is not a finite number";
     case MissionError::UnsupportedCommand:
-      return "command not supported (land is not flown)";
+      return "command not supported";
     case MissionError::BadRadius:
       return "acceptance radius < 0 or loiter radius not 0 nor in [25, 1000] m";
     case MissionError::BadTime:
       return "loiter time < 0";
     case MissionError::BadAltitude:
       return "altitude below home";
+    case MissionError::LandNoApproach:
+      return "NAV_LAND needs a waypoint before it (the start of the approach line)";
+    case MissionError::LandApproach:
+      return "the item before NAV_LAND must be farther than the flare length, higher than the "
+             "landing and no higher than the landing slope + 1 m (adjust landing approach)";
+    case MissionError::AfterLand:
+      return "items after NAV_LAND are not flown (the flight ends at touchdown)";
   }
   return "unknown error";
 }
 
-MissionCheck check_mission(std::span<const MissionItem> items) {
+MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config) {
   if (items.size() > MissionController::kMaxItems)
     return {MissionError::TooLong, MissionController::kMaxItems};
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -73,10 +86,12 @@ MissionCheck check_mission(std::span<const MissionItem> items) {
       case MissionCommand::LoiterTime:
       case MissionCommand::ReturnToLaunch:
       case MissionCommand::Takeoff:
+      case MissionCommand::Land:
         break;
       default:
         return {MissionError::UnsupportedCommand, i};
     }
+    if (i > 0 && items[i - 1].command == MissionCommand::Land) return {MissionError::AfterLand, i};
     if (!finite_item(it)) return {MissionError::NotFinite, i};
     const float r = std::fabs(it.loiter_radius_m);
     if (it.acceptance_radius_m < 0.0F || (r != 0.0F && (r < MissionController::kMinLoiterRadius ||
@@ -86,6 +101,18 @@ MissionCheck check_mission(std::span<const MissionItem> items) {
     if (it.loiter_time_s < 0.0F) return {MissionError::BadTime, i};
     if (it.command != MissionCommand::ReturnToLaunch && it.alt_m < 0.0F)
       return {MissionError::BadAltitude, i};
+    if (it.command == MissionCommand::Land) {
+      if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch)
+        return {MissionError::LandNoApproach, i};
+      // mission_feasibility_checker: the approach must start outside the flare, above the
+      // landing, and on or below the slope (1 m margin).
+      const MissionItem& prev = items[i - 1];
+      const LandingSlope slope = config.landing.slope();
+      const float d = std::hypot(prev.north_m - it.north_m, prev.east_m - it.east_m);
+      const float dh = prev.alt_m - it.alt_m;
+      if (!(d > slope.flare_length_m()) || !(dh > 0.0F) || dh > slope.slope_altitude(d) + 1.0F)
+        return {MissionError::LandApproach, i};
+    }
   }
   return {};
 }
@@ -99,7 +126,7 @@ void MissionController::configure(const MissionConfig& config) {
 }
 
 MissionCheck MissionController::load(std::span<const MissionItem> items) {
-  const MissionCheck check = check_mission(items);
+  const MissionCheck check = check_mission(items, config_);
   if (!check.ok()) return check;
   items_ = items;
   start_takeoff();
@@ -134,7 +161,9 @@ int MissionController::loiter_direction_of(const MissionItem& item) const {
 
 PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
   PositionSetpoint sp;
-  sp.type = is_loiter(item.command) ? SetpointType::Loiter : SetpointType::Position;
+  sp.type = is_loiter(item.command)                ? SetpointType::Loiter
+            : item.command == MissionCommand::Land ? SetpointType::Land
+                                                   : SetpointType::Position;
   sp.ne = Eigen::Vector2f(item.north_m, item.east_m);
   sp.alt_m = item.alt_m;
   sp.loiter_radius_m =
@@ -160,7 +189,7 @@ void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne
     start_rtl(pos_ne, alt_m);  // RTL starts where the aircraft is
     return;
   }
-  phase_ = MissionPhase::Items;
+  phase_ = it.command == MissionCommand::Land ? MissionPhase::Land : MissionPhase::Items;
   sp_.previous = sp_.current;
   sp_.previous.ne = from_ne;
   sp_.current = setpoint_of(it);
@@ -217,7 +246,7 @@ void MissionController::command_hold(const Eigen::Vector2f& pos_ne, float alt_m)
 void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_m) {
   if (!commanded_hold_) return;
   commanded_hold_ = false;
-  if (held_phase_ == MissionPhase::Items) {
+  if (held_phase_ == MissionPhase::Items || held_phase_ == MissionPhase::Land) {
     sp_.current = held_sp_.current;
     start_item(index_, pos_ne, pos_ne, alt_m);
     return;
@@ -282,7 +311,10 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
         const float item_radius =
             it.acceptance_radius_m > 0.0F ? it.acceptance_radius_m : config_.acceptance_radius_m;
         acceptance_radius_m_ = std::max(item_radius, switch_distance_m);
-        reached = distance_m_ <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+        // PX4: the waypoint before a landing is reached closer in height (NAV_FW_ALTL_RAD).
+        const float alt_acc =
+            next_is_land(items_, index_) ? config_.alt_acceptance_land_m : config_.alt_acceptance_m;
+        reached = distance_m_ <= acceptance_radius_m_ && alt_err <= alt_acc;
         // PX4 fixed-wing rule: within 100 m but more than 20 m off in height, climb or descend in
         // a NAV_LOITER_RAD clockwise loiter around the waypoint until it is reached.
         if (!reached && cur.type == SetpointType::Position && distance_m_ < kClimbLoiterDistance &&
@@ -327,6 +359,11 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
 
     case MissionPhase::Hold:
       acceptance_radius_m_ = kLoiterAcceptanceFactor * cur.loiter_radius_m;
+      break;
+
+    case MissionPhase::Land:
+      // Reached on the ground (PX4: when the land detector says landed), never in the air.
+      acceptance_radius_m_ = 0.0F;
       break;
   }
   return sp_;

@@ -6,22 +6,25 @@
 #include <span>
 #include <string_view>
 
+#include "shared/control/landing_config.hpp"
 #include "shared/core/mission_item.hpp"
 
 namespace fc {
 
 /// Navigator settings, SI units (PX4 v1.10 fixed-wing defaults).
 struct MissionConfig {
-  float acceptance_radius_m = 10.0F;  ///< NAV_ACC_RAD (fixed-wing default)
-  float loiter_radius_m = 50.0F;      ///< NAV_LOITER_RAD
-  float alt_acceptance_m = 10.0F;     ///< NAV_FW_ALT_RAD
+  float acceptance_radius_m = 10.0F;   ///< NAV_ACC_RAD (fixed-wing default)
+  float loiter_radius_m = 50.0F;       ///< NAV_LOITER_RAD
+  float alt_acceptance_m = 10.0F;      ///< NAV_FW_ALT_RAD
+  float alt_acceptance_land_m = 5.0F;  ///< NAV_FW_ALTL_RAD: for the waypoint before a landing
   float takeoff_alt_m = 25.0F;  ///< MIS_TAKEOFF_ALT (fixed-wing default), minimum take-off height
   float rtl_return_alt_m = 100.0F;   ///< RTL_RETURN_ALT, above home (rc.fw_defaults)
   float rtl_descend_alt_m = 100.0F;  ///< RTL_DESCEND_ALT, loiter height over home (rc.fw_defaults)
+  LandingConfig landing;             ///< FW_LND_*: the landing slope the feasibility check uses
 };
 
 /// How the position controller must fly the current setpoint (PX4's position_setpoint types).
-enum class SetpointType : std::uint8_t { Position, Loiter, Takeoff };
+enum class SetpointType : std::uint8_t { Position, Loiter, Takeoff, Land };
 
 /// One position setpoint in the home frame.
 struct PositionSetpoint {
@@ -47,6 +50,7 @@ enum class MissionPhase : std::uint8_t {
   RtlReturn,   ///< RTL: flying home at the return height
   RtlDescend,  ///< RTL: loitering over home down to RTL_DESCEND_ALT
   Hold,        ///< finished: loitering (over home after RTL, else at the last item)
+  Land,        ///< NAV_LAND: approach on the landing slope, flare, touchdown
 };
 
 std::string_view to_string(MissionPhase p);
@@ -56,10 +60,13 @@ enum class MissionError : std::uint8_t {
   None,
   TooLong,             ///< more than MissionController::kMaxItems
   NotFinite,           ///< a position, altitude, radius or time is NaN or infinite
-  UnsupportedCommand,  ///< Land, or a number that is not a MissionCommand we fly
+  UnsupportedCommand,  ///< a number that is not a MissionCommand we fly
   BadRadius,           ///< acceptance radius < 0, or |loiter radius| not 0 nor in [25, 1000] m
   BadTime,             ///< loiter time < 0
   BadAltitude,         ///< altitude below 0 m above home
+  LandNoApproach,      ///< NAV_LAND without a waypoint before it (the approach line's start)
+  LandApproach,        ///< the item before NAV_LAND is too close, too low or above the slope
+  AfterLand,           ///< an item after NAV_LAND (the flight ends at touchdown)
 };
 
 std::string_view to_string(MissionError e);
@@ -71,8 +78,11 @@ struct MissionCheck {
   bool ok() const { return error == MissionError::None; }
 };
 
-/// Checks every item; nothing is flown from a rejected mission.
-MissionCheck check_mission(std::span<const MissionItem> items);
+/// Checks every item; nothing is flown from a rejected mission. A landing is checked as PX4 v1.10's
+/// mission feasibility checker does, against config.landing's slope: the item before NAV_LAND has
+/// a position, is farther than the flare length from it, higher than it, and no higher than the
+/// landing slope at its distance + 1 m.
+MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config = {});
 
 /// Mission logic after PX4 v1.10's navigator for fixed wings: take-off (3-D distance within
 /// max(NAV_ACC_RAD, L1 switch distance)), waypoints with acceptance radius max(item or
@@ -80,6 +90,8 @@ MissionCheck check_mission(std::span<const MissionItem> items);
 /// than 20 m off in height within 100 m), loiter items (3-D distance within max(1.2 R, L1 switch
 /// distance)), loiter time, return to launch, and a final loiter.
 /// A mission that does not start with Takeoff gets one inserted (over home, MIS_TAKEOFF_ALT).
+/// NAV_LAND gives a Land setpoint on the line from the previous item; the position controller flies
+/// the approach, flare and touchdown, and the item is never "reached" in the air.
 class MissionController {
  public:
   static constexpr std::size_t kMaxItems = 1024;

@@ -34,8 +34,10 @@ TEST(MissionCheck, RejectsBadItemsNamingTheFirst) {
   std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 30),
                                item(MissionCommand::Waypoint, 100, 0, 30),
                                item(MissionCommand::Land, 0, 0, 0)};
+  // NAV_LAND is flown now (it was refused before the landing existed); this one is refused by
+  // PX4's feasibility rule: 30 m up at 100 m out is far above the 5 deg slope (8.3 m there).
   auto r = fc::check_mission(m);
-  EXPECT_EQ(r.error, fc::MissionError::UnsupportedCommand);
+  EXPECT_EQ(r.error, fc::MissionError::LandApproach);
   EXPECT_EQ(r.index, 2U);
 
   m[2] = item(MissionCommand::Waypoint, 0, 0, 30);
@@ -65,6 +67,68 @@ TEST(MissionCheck, RejectsBadItemsNamingTheFirst) {
   std::vector<MissionItem> too_long(fc::MissionController::kMaxItems + 1,
                                     item(MissionCommand::Waypoint, 0, 0, 30));
   EXPECT_EQ(fc::check_mission(too_long).error, fc::MissionError::TooLong);
+}
+
+// PX4 v1.10's mission feasibility rule for a landing (FW_LND_ANG 5, FLALT 3, HVIRT 10: the slope
+// reaches 0 at 4.7 m, the flare is 39.0 m long).
+TEST(MissionCheck, LandingApproachAsPx4ChecksIt) {
+  std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 30),
+                               item(MissionCommand::Waypoint, 400, 0, 30),
+                               item(MissionCommand::Land, 800, 0, 0)};
+  EXPECT_TRUE(fc::check_mission(m).ok());  // slope at 400 m: 34.6 m
+  m[1].alt_m = 36.0F;                      // above the slope + 1 m
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::LandApproach);
+  m[1].alt_m = 35.5F;  // within the 1 m margin
+  EXPECT_TRUE(fc::check_mission(m).ok());
+  m[1] = item(MissionCommand::Waypoint, 770, 0, 2);  // inside the flare length
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::LandApproach);
+  m[1] = item(MissionCommand::Waypoint, 400, 0, 0);  // not above the landing
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::LandApproach);
+  // A steeper FW_LND_ANG accepts a higher approach.
+  m[1] = item(MissionCommand::Waypoint, 400, 0, 50);
+  fc::MissionConfig steep;
+  steep.landing.slope_rad = 8.0F * 3.14159265F / 180.0F;
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::LandApproach);
+  EXPECT_TRUE(fc::check_mission(m, steep).ok());
+
+  std::array<MissionItem, 2> first{item(MissionCommand::Land, 800, 0, 0),
+                                   item(MissionCommand::Waypoint, 0, 0, 30)};
+  auto r = fc::check_mission(first);
+  EXPECT_EQ(r.error, fc::MissionError::LandNoApproach);
+  EXPECT_EQ(r.index, 0U);
+  std::array<MissionItem, 3> after{item(MissionCommand::Waypoint, 400, 0, 30),
+                                   item(MissionCommand::Land, 800, 0, 0),
+                                   item(MissionCommand::Waypoint, 0, 0, 30)};
+  r = fc::check_mission(after);
+  EXPECT_EQ(r.error, fc::MissionError::AfterLand);
+  EXPECT_EQ(r.index, 2U);
+  std::array<MissionItem, 3> rtl{item(MissionCommand::Waypoint, 400, 0, 30),
+                                 item(MissionCommand::ReturnToLaunch, 0, 0, 0),
+                                 item(MissionCommand::Land, 800, 0, 0)};
+  EXPECT_EQ(fc::check_mission(rtl).error, fc::MissionError::LandNoApproach);
+}
+
+TEST(MissionController, LandItemGivesALandSetpointOnTheApproachLine) {
+  std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                               item(MissionCommand::Land, 800, 0, 0)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  // Take-off over home (inserted), then the waypoint; at 400 m the land item starts.
+  mc.update({0, 0}, 30.0F, 50.0F, 0.02F);
+  ASSERT_EQ(mc.phase(), MissionPhase::Items);
+  // 4 m too high: NAV_FW_ALTL_RAD (5 m) applies before a landing, not NAV_FW_ALT_RAD (10 m).
+  mc.update({399, 0}, 36.0F, 50.0F, 0.02F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Items);
+  mc.update({399, 0}, 34.0F, 50.0F, 0.02F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Land);
+  EXPECT_EQ(mc.setpoints().current.type, fc::SetpointType::Land);
+  EXPECT_EQ(mc.setpoints().current.ne, Eigen::Vector2f(800, 0));
+  EXPECT_EQ(mc.setpoints().previous.ne, Eigen::Vector2f(400, 0));
+  EXPECT_EQ(mc.setpoints().previous.alt_m, 30.0F);
+  // Never reached in the air, not even over the landing point.
+  mc.update({800, 0}, 0.5F, 50.0F, 0.02F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Land);
+  EXPECT_FALSE(mc.finished());
 }
 
 TEST(MissionController, RejectedMissionChangesNothing) {

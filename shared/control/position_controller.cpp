@@ -34,6 +34,7 @@ void PositionController::configure(const PositionControllerConfig& config) {
   tecs_.configure(config_.tecs);
   launch_.configure(config_.launch);
   mission_.configure(config_.mission);
+  landing_slope_ = config_.mission.landing.slope();
 }
 
 MissionCheck PositionController::load_mission(std::span<const MissionItem> items) {
@@ -223,6 +224,108 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
            dt_s);
 }
 
+void PositionController::control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb,
+                                         float pitch_rad, float yaw_rad,
+                                         const PositionSetpoint& prev, const PositionSetpoint& curr,
+                                         float dt_s) {
+  out_.reset_integrals = false;
+  const LandingConfig& lc = config_.mission.landing;
+  if (!landing_.active) {
+    landing_ = LandingState{};
+    landing_.active = true;
+  }
+  const Eigen::Vector2f pos = s.pos_ned.head<2>();
+  const Eigen::Vector2f vel = nav_velocity(s, r_nb);
+  const float alt = -s.pos_ned.z();
+
+  // The approach line: from the previous item to the landing point.
+  const Eigen::Vector2f prev_ne = prev.valid ? prev.ne : curr.ne;
+  Eigen::Vector2f approach = curr.ne - prev_ne;
+  const float approach_len = approach.norm();
+  approach = approach_len > 1.0e-3F ? Eigen::Vector2f(approach / approach_len)
+                                    : Eigen::Vector2f(r_nb(0, 0), r_nb(1, 0)).normalized();
+  const Eigen::Vector2f to_wp = curr.ne - pos;
+  const float wp_distance = to_wp.norm();
+  // PX4's "save" distances: the landing point is behind once the bearing to it differs from the
+  // approach bearing by 90 deg or more.
+  const bool passed = to_wp.dot(approach) <= 0.0F;
+  const float wp_distance_save = passed ? 0.0F : wp_distance;
+
+  // Lateral: L1 on the approach line towards a point 1000 m past the landing point (so it is
+  // never "reached"); close in, hold the approach bearing with at most 10 deg of bank.
+  if ((lc.heading_hold_distance_m > 0.0F && wp_distance < lc.heading_hold_distance_m) ||
+      landing_.noreturn_horizontal) {
+    if (!landing_.noreturn_horizontal) {
+      landing_.target_bearing_rad = std::atan2(approach.y(), approach.x());
+      landing_.noreturn_horizontal = true;
+    }
+    l1_.navigate_heading(landing_.target_bearing_rad, yaw_rad, vel, dt_s);
+    constexpr float kRollLimit = 0.17453292F;  // 10 deg: the wing tips stay off the ground
+    out_.roll_sp_rad = std::clamp(l1_.roll_setpoint(), -kRollLimit, kRollLimit);
+  } else {
+    l1_.navigate_waypoints(prev_ne, curr.ne + 1000.0F * approach, pos, vel, dt_s);
+    out_.roll_sp_rad = l1_.roll_setpoint();
+  }
+  out_.yaw_sp_rad = l1_.nav_bearing();
+  update_groundspeed_undershoot(s, curr, r_nb);
+
+  // Vertical. Over the flat simulated ground the terrain is the landing item's altitude.
+  const float terrain = curr.alt_m;
+  const float airspeed_land = lc.airspeed_scale * config_.airspeed_min_m_s;
+  const float throttle_land =
+      config_.throttle_min + (config_.throttle_max - config_.throttle_min) * 0.1F;
+  const float airspeed_sp = target_airspeed(airspeed_land, out_.roll_sp_rad, airspeed_usable(s));
+
+  if (alt < terrain + landing_slope_.flare_alt_m() || landing_.noreturn_vertical) {
+    // Flare (no return): the height demand follows the flare curve and never rises again.
+    float throttle_max = config_.throttle_max;
+    if (landing_.motor_limited || (alt < terrain + landing_slope_.motor_limit_alt_m() &&
+                                   wp_distance_save < landing_slope_.flare_length_m() + 5.0F)) {
+      throttle_max = std::min(throttle_max, lc.throttle_max);
+      landing_.motor_limited = true;
+    }
+    float flare_alt = landing_slope_.flare_altitude_save(wp_distance, passed);
+    if ((landing_.noreturn_vertical && flare_alt > landing_.flare_curve_alt_last_m) ||
+        landing_.stay_on_ground) {
+      flare_alt = landing_.flare_curve_alt_last_m;
+      landing_.stay_on_ground = true;
+    }
+    TecsDemand d = base_demand(terrain + flare_alt, airspeed_sp);
+    d.pitch_min_rad = lc.flare_pitch_min_rad;
+    d.pitch_max_rad = lc.flare_pitch_max_rad;
+    d.throttle_min = 0.0F;
+    d.throttle_max = throttle_max;
+    d.throttle_cruise = throttle_land;
+    d.pitch_min_climbout_rad =
+        landing_.motor_limited ? lc.flare_pitch_min_rad : config_.pitch_min_rad;
+    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+    const float height = alt - terrain;
+    if (!landing_.noreturn_vertical) {
+      landing_.flare_pitch_sp_rad = 0.0F;
+      landing_.flare_height_m = height;
+      landing_.noreturn_vertical = true;
+    } else if (s.vel_ned.z() > 0.1F && landing_.flare_height_m > 0.0F) {
+      // The pitch sent is not TECS's: it rises from 0 to FW_LND_FL_PMIN with the height lost
+      // since the flare began, and is held while the aircraft does not sink.
+      landing_.flare_pitch_sp_rad =
+          lc.flare_pitch_min_rad *
+          std::clamp((landing_.flare_height_m - height) / landing_.flare_height_m, 0.0F, 1.0F);
+    }
+    out_.pitch_sp_rad = landing_.flare_pitch_sp_rad;
+    landing_.flare_curve_alt_last_m = flare_alt;
+  } else {
+    // Approach: on the slope once above it (and from then on), else hold the previous item's
+    // height until the slope is met.
+    const float slope_alt = landing_slope_.slope_altitude_save(wp_distance, passed);
+    float alt_desired = prev.valid ? prev.alt_m : alt;
+    if (alt > terrain + slope_alt || landing_.on_slope) {
+      alt_desired = terrain + slope_alt;
+      landing_.on_slope = true;
+    }
+    run_tecs(s, r_nb, pitch_rad, base_demand(alt_desired, airspeed_sp), dt_s);
+  }
+}
+
 const PositionControlOutput& PositionController::update(const VehicleState& state, float dt_s) {
   return update(state, attitude_solution(state.q_nb), dt_s);
 }
@@ -245,8 +348,11 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
       launch_.launched() ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
                          : mission_.setpoints();
   const bool was_circle_mode = l1_.circle_mode();
+  if (sp.current.type != SetpointType::Land) landing_.active = false;
   if (sp.current.type == SetpointType::Takeoff) {
     control_takeoff(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
+  } else if (sp.current.type == SetpointType::Land) {
+    control_landing(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
   } else {
     control_position(state, r_nb, att.pitch_rad, sp.previous, sp.current, dt_s);
   }
@@ -278,6 +384,10 @@ PositionControlStatus PositionController::status() const {
   s.l1_distance_m = l1_.l1_distance();
   s.circle_mode = l1_.circle_mode();
   s.groundspeed_undershoot_m_s = groundspeed_undershoot_;
+  s.land_on_slope = landing_.active && landing_.on_slope;
+  s.land_flaring = landing_.active && landing_.noreturn_vertical;
+  s.land_heading_hold = landing_.active && landing_.noreturn_horizontal;
+  s.land_throttle_limited = landing_.active && landing_.motor_limited;
   s.tecs = tecs_.status();
   return s;
 }

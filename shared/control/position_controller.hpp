@@ -5,6 +5,7 @@
 
 #include "shared/control/euler.hpp"
 #include "shared/control/l1_controller.hpp"
+#include "shared/control/landing_slope.hpp"
 #include "shared/control/launch_detector.hpp"
 #include "shared/control/mission_controller.hpp"
 #include "shared/control/tecs.hpp"
@@ -68,6 +69,10 @@ struct PositionControlStatus {
   float l1_distance_m = 0.0F;
   bool circle_mode = false;
   bool climbout = false;
+  bool land_on_slope = false;      ///< landing: the glide slope was captured
+  bool land_flaring = false;       ///< landing: the flare started (no return)
+  bool land_heading_hold = false;  ///< landing: heading hold on the approach bearing (no return)
+  bool land_throttle_limited = false;       ///< landing: below FW_LND_TLALT, FW_THR_LND_MAX applies
   float groundspeed_undershoot_m_s = 0.0F;  ///< added to the airspeed demand (head wind)
   TecsStatus tecs;
   std::uint32_t invalid_input_count = 0;  ///< updates skipped for non-finite state or dt
@@ -124,12 +129,32 @@ class PositionController {
                        float dt_s);
   void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
                         const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
+  /// PX4 v1.10 control_landing: the approach on the landing slope, the flare, the throttle limit.
+  void control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
+                       float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
+                       float dt_s);
+
+  /// One landing's latched decisions (PX4's _land_* flags), cleared when a landing starts.
+  struct LandingState {
+    bool active = false;
+    bool noreturn_horizontal = false;  ///< heading hold engaged
+    bool noreturn_vertical = false;    ///< flare engaged
+    bool on_slope = false;
+    bool motor_limited = false;
+    bool stay_on_ground = false;
+    float flare_pitch_sp_rad = 0.0F;
+    float flare_height_m = 0.0F;  ///< height above the landing point where the flare began
+    float flare_curve_alt_last_m = 0.0F;
+    float target_bearing_rad = 0.0F;
+  };
 
   PositionControllerConfig config_;
   L1Controller l1_;
   Tecs tecs_;
   LaunchDetector launch_;
   MissionController mission_;
+  LandingSlope landing_slope_;
+  LandingState landing_;
   PositionControlOutput out_;
   Eigen::Vector2f last_pos_ne_ = Eigen::Vector2f::Zero();  ///< position at the last update, m
   PositionControlStatus status_;

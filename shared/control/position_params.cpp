@@ -42,6 +42,8 @@ std::string_view to_string(PositionConfigError e) {
       return "need FW_T_SINK_MIN <= FW_T_SINK_MAX";
     case PositionConfigError::RtlOrder:
       return "need RTL_DESCEND_ALT <= RTL_RETURN_ALT";
+    case PositionConfigError::FlarePitchOrder:
+      return "need FW_LND_FL_PMIN <= FW_LND_FL_PMAX";
   }
   return "unknown error";
 }
@@ -85,6 +87,16 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.mission.takeoff_alt_m = r.get("MIS_TAKEOFF_ALT");
   c.mission.rtl_return_alt_m = r.get("RTL_RETURN_ALT");
   c.mission.rtl_descend_alt_m = r.get("RTL_DESCEND_ALT");
+  c.mission.alt_acceptance_land_m = r.get("NAV_FW_ALTL_RAD");
+  c.mission.landing.slope_rad = r.get("FW_LND_ANG") * kDegToRad;
+  c.mission.landing.h_virtual_m = r.get("FW_LND_HVIRT");
+  c.mission.landing.flare_alt_m = r.get("FW_LND_FLALT");
+  c.mission.landing.throttle_limit_alt_m = r.get("FW_LND_TLALT");
+  c.mission.landing.heading_hold_distance_m = r.get("FW_LND_HHDIST");
+  c.mission.landing.flare_pitch_min_rad = r.get("FW_LND_FL_PMIN") * kDegToRad;
+  c.mission.landing.flare_pitch_max_rad = r.get("FW_LND_FL_PMAX") * kDegToRad;
+  c.mission.landing.airspeed_scale = r.get("FW_LND_AIRSPD_SC");
+  c.mission.landing.throttle_max = r.get("FW_THR_LND_MAX");
 
   c.ground_speed_min_m_s = r.get("FW_GND_SPD_MIN");
   c.airspeed_min_m_s = r.get("FW_AIRSPD_MIN");
@@ -125,6 +137,9 @@ PositionConfigResult position_config(const ParamStore& store) {
   } else if (!(c.mission.rtl_descend_alt_m <= c.mission.rtl_return_alt_m)) {
     result.error = PositionConfigError::RtlOrder;
     result.offending_name = "RTL_DESCEND_ALT";
+  } else if (!(c.mission.landing.flare_pitch_min_rad <= c.mission.landing.flare_pitch_max_rad)) {
+    result.error = PositionConfigError::FlarePitchOrder;
+    result.offending_name = "FW_LND_FL_PMIN";
   }
   if (result.ok()) result.config = c;
   return result;

@@ -19,7 +19,7 @@ namespace fc {
 /// FW_TKO_PITCH_MIN is the later PX4 name of the
 /// 10 deg that v1.10 hard-codes. RWTO_NAV_ALT (a runway take-off parameter in PX4) is used here
 /// as the height below which the wings are held level after a catapult launch.
-inline constexpr std::array<ParamDef, 41> kPositionParams{{
+inline constexpr std::array<ParamDef, 51> kPositionParams{{
     // L1 lateral guidance
     {"FW_L1_PERIOD", ParamType::Float, 20.0F, 1.0F, 50.0F, "s", "L1 period"},
     {"FW_L1_DAMPING", ParamType::Float, 0.75F, 0.6F, 0.9F, "", "L1 damping"},
@@ -60,9 +60,26 @@ inline constexpr std::array<ParamDef, 41> kPositionParams{{
     {"NAV_LOITER_RAD", ParamType::Float, 50.0F, 25.0F, 1000.0F, "m", "Loiter radius"},
     {"NAV_FW_ALT_RAD", ParamType::Float, 10.0F, 0.05F, 200.0F, "m",
      "FW altitude acceptance radius"},
+    {"NAV_FW_ALTL_RAD", ParamType::Float, 5.0F, 0.05F, 200.0F, "m",
+     "FW altitude acceptance radius of the waypoint before a landing"},
     {"MIS_TAKEOFF_ALT", ParamType::Float, 25.0F, 0.0F, 80.0F, "m", "Minimum take-off altitude"},
     {"RTL_RETURN_ALT", ParamType::Float, 100.0F, 0.0F, 150.0F, "m", "RTL return altitude"},
     {"RTL_DESCEND_ALT", ParamType::Float, 100.0F, 2.0F, 100.0F, "m", "RTL loiter altitude"},
+    // landing (FW_LND_FLALT's minimum is 0.5 m, not PX4's 0: the slope geometry divides by it)
+    {"FW_LND_ANG", ParamType::Float, 5.0F, 1.0F, 15.0F, "deg", "Landing slope angle"},
+    {"FW_LND_HVIRT", ParamType::Float, 10.0F, 1.0F, 15.0F, "m",
+     "Flare: virtual height below ground the curve aims at"},
+    {"FW_LND_FLALT", ParamType::Float, 3.0F, 0.5F, 25.0F, "m", "Landing flare altitude"},
+    {"FW_LND_TLALT", ParamType::Float, -1.0F, -1.0F, 30.0F, "m",
+     "Landing throttle limit altitude (< 0: 0.66 FW_LND_FLALT)"},
+    {"FW_LND_HHDIST", ParamType::Float, 15.0F, 0.0F, 30.0F, "m",
+     "Landing heading hold horizontal distance (0: off)"},
+    {"FW_LND_FL_PMIN", ParamType::Float, 2.5F, 0.0F, 15.0F, "deg", "Flare, min pitch"},
+    {"FW_LND_FL_PMAX", ParamType::Float, 15.0F, 0.0F, 45.0F, "deg", "Flare, max pitch"},
+    {"FW_LND_AIRSPD_SC", ParamType::Float, 1.3F, 1.0F, 1.5F, "",
+     "Landing airspeed: this times FW_AIRSPD_MIN"},
+    {"FW_THR_LND_MAX", ParamType::Float, 1.0F, 0.0F, 1.0F, "",
+     "Throttle limit below the landing throttle limit altitude"},
     // catapult / hand launch
     {"LAUN_ALL_ON", ParamType::Int32, 0.0F, 0.0F, 1.0F, "", "Launch detection on"},
     {"LAUN_CAT_A", ParamType::Float, 30.0F, 0.0F, 100.0F, "m/s^2",
@@ -76,11 +93,12 @@ static_assert(param_table_valid(kPositionParams));
 
 enum class PositionConfigError : std::uint8_t {
   None,
-  MissingParam,   ///< the store lacks a name of kPositionParams or FW_AIRSPD_MIN/TRIM/MAX
-  AirspeedOrder,  ///< not FW_AIRSPD_MIN <= FW_AIRSPD_TRIM <= FW_AIRSPD_MAX with MIN < MAX
-  ThrottleOrder,  ///< not FW_THR_MIN <= FW_THR_CRUISE <= FW_THR_MAX with MIN < MAX
-  SinkOrder,      ///< FW_T_SINK_MIN > FW_T_SINK_MAX
-  RtlOrder,       ///< RTL_DESCEND_ALT > RTL_RETURN_ALT
+  MissingParam,     ///< the store lacks a name of kPositionParams or FW_AIRSPD_MIN/TRIM/MAX
+  AirspeedOrder,    ///< not FW_AIRSPD_MIN <= FW_AIRSPD_TRIM <= FW_AIRSPD_MAX with MIN < MAX
+  ThrottleOrder,    ///< not FW_THR_MIN <= FW_THR_CRUISE <= FW_THR_MAX with MIN < MAX
+  SinkOrder,        ///< FW_T_SINK_MIN > FW_T_SINK_MAX
+  RtlOrder,         ///< RTL_DESCEND_ALT > RTL_RETURN_ALT
+  FlarePitchOrder,  ///< FW_LND_FL_PMIN > FW_LND_FL_PMAX
 };
 
 std::string_view to_string(PositionConfigError e);

@@ -213,8 +213,11 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
   if (!airborne_ && -truth_.pos_ned.z() > kAirborneHeightM) airborne_ = true;
   if (airborne_ && truth_.in_contact && ground_event_ == GroundEvent::None) {
     const double tilt = std::acos(std::clamp(r_nb_(2, 2), -1.0, 1.0));
-    const bool hard = truth_.vel_ned.norm() > airframe_.contact.crash_speed_m_s ||
-                      tilt > airframe_.contact.crash_tilt_rad;
+    // A slow touch is gentle; a fast one only when it sinks slowly, as a landing does (a 10 m/s
+    // stall speed puts every landing above crash_speed_m_s).
+    const bool fast = truth_.vel_ned.norm() > airframe_.contact.crash_speed_m_s &&
+                      truth_.vel_ned.z() > airframe_.contact.crash_sink_rate_m_s;
+    const bool hard = fast || tilt > airframe_.contact.crash_tilt_rad;
     ground_event_ = hard ? GroundEvent::Crash : GroundEvent::Touchdown;
   }
   return true;

@@ -59,9 +59,11 @@ struct PropellerDef {
 struct ContactDef {
   Eigen::Vector3d box_size_m{0.8, 0.3, 0.1};
   Eigen::Vector3d box_offset_frd{0.0, 0.0, 0.05};
-  double friction = 0.1;         ///< Coulomb mu (a skid or launch rail)
-  double crash_speed_m_s = 5.0;  ///< touching the ground faster than this is a crash
-  double crash_tilt_rad = 0.8;   ///< touching the ground tilted more than this is a crash
+  double friction = 0.1;             ///< Coulomb mu (a skid or launch rail)
+  double crash_speed_m_s = 5.0;      ///< touching the ground faster than this is a crash, unless
+                                     ///< the sink rate is at most crash_sink_rate_m_s (a landing)
+  double crash_tilt_rad = 0.8;       ///< touching the ground tilted more than this is a crash
+  double crash_sink_rate_m_s = 2.0;  ///< a level touch sinking no faster than this is a landing
 };
 
 /// Everything the physics needs to know about an airframe. Loaded from a JSON file

@@ -213,8 +213,15 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   a.propeller.moment_coeff = p.number("moment_coeff", -1.0, 1.0);
 
   const Reader c = r.child("contact");
-  c.expect_keys(
-      {"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"});
+  // crash_sink_rate_m_s is optional (files written before it keep the default).
+  if (c.raw().is_object() && c.raw().contains("crash_sink_rate_m_s")) {
+    c.expect_keys({"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s",
+                   "crash_tilt_rad", "crash_sink_rate_m_s"});
+    a.contact.crash_sink_rate_m_s = c.positive("crash_sink_rate_m_s");
+  } else {
+    c.expect_keys(
+        {"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"});
+  }
   a.contact.box_size_m = c.vec3("box_size_m");
   if (!(a.contact.box_size_m.minCoeff() > 0.0)) c.fail("box_size_m", "every size must be > 0");
   a.contact.box_offset_frd = c.vec3("box_offset_frd_m");
@@ -289,7 +296,8 @@ json airframe_to_json(const Airframe& a) {
                   {"box_offset_frd_m", vec_json(c.box_offset_frd)},
                   {"friction", c.friction},
                   {"crash_speed_m_s", c.crash_speed_m_s},
-                  {"crash_tilt_rad", c.crash_tilt_rad}};
+                  {"crash_tilt_rad", c.crash_tilt_rad},
+                  {"crash_sink_rate_m_s", c.crash_sink_rate_m_s}};
   return j;
 }
 
