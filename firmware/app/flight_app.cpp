@@ -171,6 +171,9 @@ void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state)
     case fc::NavState::Return:
       position_.command_rtl(state);
       break;
+    case fc::NavState::Land:
+      position_.command_land(state);
+      break;
     case fc::NavState::Mission:
       position_.resume_mission(state);
       break;

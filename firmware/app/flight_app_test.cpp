@@ -262,7 +262,7 @@ TEST(FlightApp, StateLostLongerThanTheBoundGivesSafeOutputs) {
 
 TEST(FlightApp, ActionsNotFlownAreRejectedAtStart) {
   fc::ParamStore params{fw::kParamTable};
-  ASSERT_EQ(params.set("NAV_RCL_ACT", 3.0F), fc::ParamError::None);
+  ASSERT_EQ(params.set("NAV_RCL_ACT", 4.0F), fc::ParamError::None);  // 3 (land) is flown
   const fw::AppConfigResult cfg = fw::load_app_config(params);
   EXPECT_FALSE(cfg.ok());
   EXPECT_EQ(cfg.param, "NAV_RCL_ACT");

@@ -243,6 +243,23 @@ void MissionController::command_hold(const Eigen::Vector2f& pos_ne, float alt_m)
   start_hold(at);
 }
 
+void MissionController::command_land(const Eigen::Vector2f& pos_ne) {
+  if (!commanded_hold_) {
+    held_phase_ = phase_;
+    held_sp_ = sp_;
+  }
+  commanded_hold_ = true;
+  phase_ = MissionPhase::Land;
+  loiter_time_left_s_ = 0.0F;
+  sp_.previous = PositionSetpoint{};  // invalid: no approach line
+  sp_.current = PositionSetpoint{};
+  sp_.current.type = SetpointType::Land;
+  sp_.current.ne = pos_ne;
+  sp_.current.alt_m = 0.0F;
+  sp_.current.loiter_radius_m = config_.loiter_radius_m;
+  sp_.current.valid = true;
+}
+
 void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_m) {
   if (!commanded_hold_) return;
   commanded_hold_ = false;

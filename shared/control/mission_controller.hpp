@@ -110,8 +110,13 @@ class MissionController {
   /// Loiters at the aircraft's position and height, NAV_LOITER_RAD (PX4 AUTO_LOITER, a failsafe's
   /// hold). resume_mission() goes back to what was being flown.
   void command_hold(const Eigen::Vector2f& pos_ne, float alt_m);
-  /// Ends a commanded hold: the item being flown starts again from the aircraft's position (the
-  /// take-off, a return or the final loiter go on as they were). Nothing to do without a hold.
+  /// PX4 AUTO_LAND for a fixed wing: a landing point where the aircraft is, at home's height (the
+  /// flat ground), with no approach line, so the position controller holds the heading and descends
+  /// to the flare. resume_mission() goes back to what was being flown.
+  void command_land(const Eigen::Vector2f& pos_ne);
+  /// Ends a commanded hold or landing: the item being flown starts again from the aircraft's
+  /// position (the take-off, a return or the final loiter go on as they were). Nothing to do
+  /// without a hold.
   void resume_mission(const Eigen::Vector2f& pos_ne, float alt_m);
 
   /// One navigator step: checks acceptance of the current setpoint, advances, returns the pair.
@@ -152,7 +157,8 @@ class MissionController {
   float rtl_alt_m_ = 0.0F;
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
-  bool commanded_hold_ = false;  ///< in a hold of command_hold(), not the mission's own
+  bool commanded_hold_ =
+      false;  ///< in a hold or landing commanded by the failsafe, not the mission's own
   MissionPhase held_phase_ = MissionPhase::Takeoff;  ///< what command_hold() interrupted
   SetpointPair held_sp_;
 };

@@ -53,6 +53,11 @@ void PositionController::command_hold(const VehicleState& state) {
   mission_.command_hold(state.pos_ned.head<2>(), -state.pos_ned.z());
 }
 
+void PositionController::command_land(const VehicleState& state) {
+  if (!finite_state(state)) return;
+  mission_.command_land(state.pos_ned.head<2>());
+}
+
 void PositionController::resume_mission(const VehicleState& state) {
   if (!finite_state(state)) return;
   mission_.resume_mission(state.pos_ned.head<2>(), -state.pos_ned.z());

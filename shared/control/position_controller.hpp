@@ -96,6 +96,8 @@ class PositionController {
   void command_rtl(const VehicleState& state);
   /// Loiters where the aircraft is (MissionController::command_hold); resume_mission() ends it.
   void command_hold(const VehicleState& state);
+  /// Lands straight ahead (MissionController::command_land); resume_mission() ends it.
+  void command_land(const VehicleState& state);
   void resume_mission(const VehicleState& state);
 
   /// One step. dt_s is the time since the previous call (0.02 s at 50 Hz).

@@ -67,10 +67,11 @@ NavState Failsafe::link_loss_state(LinkLossAction a, NavState fallback) {
       return NavState::Termination;
     case LinkLossAction::Lockdown:
       return NavState::Lockdown;
+    case LinkLossAction::Land:  // PX4: nav state AUTO_LAND, the main state is kept
+      return NavState::Land;
     case LinkLossAction::Return:
-    case LinkLossAction::Land:         // rejected by the loader; PX4's fall-through ends at
-    case LinkLossAction::AutoRecover:  // return when home and position are valid (always, v1)
-      break;
+    case LinkLossAction::AutoRecover:  // rejected by the loader; PX4's fall-through ends at
+      break;                           // return when home and position are valid (always, v1)
   }
   // PX4 switches the main state to RTL as well: the return goes on after the link is back.
   mode_ = FlightMode::Return;

@@ -13,8 +13,7 @@ std::uint32_t seconds_to_us(float s) {
 }
 
 bool flown(std::int32_t action) {
-  return action != static_cast<std::int32_t>(LinkLossAction::Land) &&
-         action != static_cast<std::int32_t>(LinkLossAction::AutoRecover);
+  return action != static_cast<std::int32_t>(LinkLossAction::AutoRecover);
 }
 
 }  // namespace
@@ -26,8 +25,7 @@ std::string_view to_string(FailsafeConfigError e) {
     case FailsafeConfigError::MissingParam:
       return "parameter missing from the store";
     case FailsafeConfigError::ActionNotFlown:
-      return "3 (land) and 4 (auto-recovery) are not flown by this application; use 0, 1, 2, 5 "
-             "or 6";
+      return "4 (auto-recovery) is not flown by this application; use 0, 1, 2, 3, 5 or 6";
   }
   return "?";
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string_view>
+
 #include "shared/failsafe/failsafe_params.hpp"
 
 namespace {
@@ -36,7 +38,17 @@ TEST(FailsafeConfig, ValuesConvert) {
 
 TEST(FailsafeConfig, ActionsNotFlownAreRejectedByName) {
   for (const char* name : {"NAV_RCL_ACT", "NAV_DLL_ACT"}) {
-    for (float v : {3.0F, 4.0F}) {
+    // 3 (Land) is flown since the fixed-wing landing exists (this test refused it before).
+    {
+      fc::ParamStore p{fc::kFailsafeParams};
+      ASSERT_EQ(p.set(name, 3.0F), fc::ParamError::None);
+      const fc::FailsafeConfigResult r = fc::load_failsafe_config(p);
+      ASSERT_TRUE(r.ok()) << name;
+      EXPECT_EQ(std::string_view(name) == "NAV_RCL_ACT" ? r.config.rc_loss_action
+                                                        : r.config.dl_loss_action,
+                fc::LinkLossAction::Land);
+    }
+    for (float v : {4.0F}) {
       fc::ParamStore p{fc::kFailsafeParams};
       ASSERT_EQ(p.set(name, v), fc::ParamError::None);
       const fc::FailsafeConfigResult r = fc::load_failsafe_config(p);

@@ -18,9 +18,10 @@ inline constexpr std::array<ParamDef, 7> kFailsafeParams{{
     {"COM_DL_LOSS_T", ParamType::Int32, 10.0F, 5.0F, 300.0F, "s",
      "Data-link loss time-out: no GCS HEARTBEAT for this long (after a first one)"},
     {"NAV_RCL_ACT", ParamType::Int32, 2.0F, 0.0F, kLinkLossActionMaxF, "",
-     "RC loss action: 0 off, 1 hold, 2 return, 5 terminate, 6 lockdown (3, 4 not flown here)"},
+     "RC loss action: 0 off, 1 hold, 2 return, 3 land, 5 terminate, 6 lockdown (4 not flown)"},
     {"NAV_DLL_ACT", ParamType::Int32, 0.0F, 0.0F, kLinkLossActionMaxF, "",
-     "Data-link loss action: 0 off, 1 hold, 2 return, 5 terminate, 6 lockdown (3, 4 not flown)"},
+     "Data-link loss action: 0 off, 1 hold, 2 return, 3 land, 5 terminate, 6 lockdown (4 not "
+     "flown)"},
     {"RC_FAILS_THR", ParamType::Int32, 0.0F, 0.0F, 2200.0F, "us",
      "RC failsafe value: a frame with the failsafe channel below this is no frame (0 = off)"},
     {"RC_MAP_FAILSAFE", ParamType::Int32, 0.0F, 0.0F, 18.0F, "",

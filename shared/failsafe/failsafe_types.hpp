@@ -6,13 +6,13 @@
 namespace fc {
 
 /// What NAV_RCL_ACT and NAV_DLL_ACT ask for, numbered as PX4 v1.10 (link_loss_actions_t).
-/// 3 (Land) and 4 (auto-recovery, the CASA Outback rules) are PX4's too but not flown here (the
-/// position controller has no landing yet): the loader rejects them by name.
+/// 4 (auto-recovery, the CASA Outback rules) is PX4's too but not flown here: the loader rejects
+/// it by name.
 enum class LinkLossAction : std::uint8_t {
   Disabled = 0,
   Hold = 1,    ///< loiter where the loss happened (AUTO_LOITER)
   Return = 2,  ///< return to launch; the mode becomes Return (PX4 switches main_state)
-  Land = 3,
+  Land = 3,    ///< land straight ahead where the loss happened (AUTO_LAND)
   AutoRecover = 4,
   Terminate = 5,  ///< flight termination: outputs to their safe values, latched
   Lockdown = 6,   ///< outputs to their safe values while the loss lasts
@@ -36,6 +36,7 @@ enum class NavState : std::uint8_t {
   Termination = 4,  ///< latched until the application restarts
   Lockdown = 5,
   NoState = 6,  ///< no usable vehicle state: nothing can be flown, outputs safe
+  Land = 7,     ///< AUTO_LAND: the fixed-wing landing, straight ahead on the flat ground
 };
 
 /// Why the failsafe acts; a bit set (several losses can overlap).
@@ -70,6 +71,8 @@ constexpr std::string_view to_string(NavState s) {
       return "lockdown";
     case NavState::NoState:
       return "no-state";
+    case NavState::Land:
+      return "land";
   }
   return "?";
 }

@@ -68,7 +68,8 @@ AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string
     case 10:
     case 11:
       fail(where,
-           fmt::format("field 'frame' = {} (terrain-relative altitude) is not supported; use 3 "
+           fmt::format("field 'frame' = {} (terrain-relative altitude) is not supported: PX4 "
+                       "v1.10 refuses it at upload (MAV_MISSION_UNSUPPORTED_FRAME); use 3 "
                        "(relative to home)",
                        frame));
     default:

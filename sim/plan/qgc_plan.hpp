@@ -20,7 +20,9 @@ namespace sim {
 // latitude, longitude and altitude. Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above
 // home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL
 // altitude is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with
-// frame 2). TAKEOFF with no position (null or 0, 0) takes off above home. Terrain frames,
+// frame 2). TAKEOFF with no position (null or 0, 0) takes off above home. A plan is then checked
+// with fc::check_mission (what the flight refuses is refused here, with the item's index), and
+// NAV_LOITER_TURNS is refused as PX4 v1.10 refuses it at upload. Terrain frames,
 // ComplexItems (surveys, corridor scans) and other commands are rejected: convert them to waypoints
 // in QGC. Positions are projected to metres around the planned home with PX4's
 // azimuthal-equidistant projection (map_projection.hpp); items farther than kMaxPlanRadiusM from

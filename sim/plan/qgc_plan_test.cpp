@@ -222,6 +222,36 @@ TEST(QgcPlan, RefusesAtLoadWhatTheFlightRefuses) {
   EXPECT_EQ(error_of(d), "mission: field 'items' has 1025 items; at most 1024 are flown");
 }
 
+// NAV_LAND as QGC writes it (frame 3, params[3] yaw NaN, altitude 0 above home), after a waypoint
+// on PX4's landing slope: flown; the same landing after a waypoint far above the slope: refused as
+// PX4's feasibility checker refuses it.
+TEST(QgcPlan, LandingLoadsWhenPx4WouldFlyIt) {
+  json d = user_plan();
+  json& items = d["mission"]["items"];
+  // 0.0036 deg north of home at 30 m, then the landing 0.0072 deg north (400 m further).
+  items[1] = json::parse(R"({"type": "SimpleItem", "command": 16, "frame": 3, "doJumpId": 2,
+      "autoContinue": true, "params": [0, 0, 0, null, 47.4013419, 8.5455938, 30]})");
+  items[2] = json::parse(R"({"type": "SimpleItem", "command": 21, "frame": 3, "doJumpId": 3,
+      "autoContinue": true, "params": [0, 0, 0, null, 47.4049419, 8.5455938, 0]})");
+  items.erase(3);
+  const sim::LocalPlan p = sim::plan_from_json(d);
+  ASSERT_EQ(p.items.size(), 3U);
+  EXPECT_EQ(p.items[2].command, fc::MissionCommand::Land);
+  EXPECT_NEAR(p.items[2].north_m - p.items[1].north_m, 400.3, 0.1);
+  EXPECT_EQ(p.items[2].alt_m, 0.0F);
+
+  items[1]["params"][6] = 50;  // 50 m up at 400 m: the 5 deg slope is at 34.6 m there
+  EXPECT_EQ(error_of(d),
+            "mission.items[2] (NAV_LAND): the item before NAV_LAND must be farther than the flare "
+            "length, higher than the landing and no higher than the landing slope + 1 m (adjust "
+            "landing approach)");
+  items[1]["params"][6] = 30;
+  items.push_back(items[1]);  // nothing is flown after a landing
+  EXPECT_EQ(error_of(d),
+            "mission.items[3] (NAV_WAYPOINT): items after NAV_LAND are not flown (the flight ends "
+            "at touchdown)");
+}
+
 TEST(QgcPlan, FileErrorsNameTheFile) {
   const auto path = temp_path("broken.plan");
   {

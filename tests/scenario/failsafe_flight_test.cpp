@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "scenario_fixture.hpp"
@@ -180,6 +182,26 @@ TEST(FailsafeFlight, RcLossHoldLoitersAndEndsWhenRcIsBack) {
     farthest = std::max(farthest, (h.ne_m[k] - at).norm());
   EXPECT_LT(farthest, 150.0);
   EXPECT_FALSE(h.summary.crashed);
+}
+
+TEST(FailsafeFlight, RcLossLandLandsStraightAhead) {
+  // NAV_RCL_ACT 3: PX4 AUTO_LAND for a fixed wing: the landing point is where the loss happened,
+  // no approach line: hold the heading, descend, flare, touch down.
+  Faults f;
+  f.stabilized = true;
+  f.rc_stop_us = 5 * kS;
+  const Flight l = fly(f, 200.0, {{"NAV_RCL_ACT", 3.0F}});
+  ASSERT_EQ(l.faults->events.size(), 1U);
+  EXPECT_EQ(l.faults->events[0].to, fc::NavState::Land);
+  EXPECT_EQ(l.faults->events[0].time_us, 5'516'000U);
+  const Eigen::Vector2d at = l.ne_m[tick_at(5'516'000)];
+  const Eigen::Vector2d end = l.ne_m.back();
+  std::printf("land failsafe: %s after %.1f s, %.0f m from the point of loss\n",
+              std::string(sim::sitl::to_string(l.summary.end)).c_str(), l.summary.duration_s,
+              (end - at).norm());
+  EXPECT_EQ(l.summary.end, sim::sitl::FlightEnd::Touchdown);
+  EXPECT_FALSE(l.summary.crashed);
+  EXPECT_LT((end - at).norm(), 1500.0);
 }
 
 TEST(FailsafeFlight, RcLossTerminateGivesSafeOutputsLatched) {
