@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "shared/control/mission_controller.hpp"
 #include "shared/plan/hilbert_mission.hpp"
 
 namespace {
@@ -190,6 +191,65 @@ TEST(QgcPlan, ErrorsNameTheItemAndField) {
   d = user_plan();
   d["mission"]["items"] = json::array();
   EXPECT_EQ(error_of(d), "mission: field 'items' is empty: nothing to fly");
+}
+
+// One rule at load: an item the flight would refuse is refused when the plan is read, with its
+// index and the reason, so no plan passes `fwsim plan show` and then faults every flight.
+TEST(QgcPlan, RefusesAtLoadWhatTheFlightRefuses) {
+  json d = user_plan();
+  d["mission"]["items"][2]["command"] = 18;  // NAV_LOITER_TURNS
+  EXPECT_NE(error_of(d).find("mission.items[2]: field 'command' = 18 is not supported: "
+                             "NAV_LOITER_TURNS is refused by PX4 v1.10 at upload"),
+            std::string::npos)
+      << error_of(d);
+
+  d = user_plan();
+  d["mission"]["items"][2]["params"][2] = 10.0;  // loiter radius below NAV_LOITER_RAD's bounds
+  EXPECT_EQ(error_of(d),
+            "mission.items[2] (NAV_LOITER_TIME): acceptance radius < 0 or loiter radius not 0 nor "
+            "in [25, 1000] m");
+
+  d = user_plan();
+  d["mission"]["items"][1]["frame"] = 3;  // 538 m above home: fine; below home is not
+  d["mission"]["items"][1]["params"][6] = -5.0;
+  EXPECT_EQ(error_of(d), "mission.items[1] (NAV_WAYPOINT): altitude below home");
+
+  d = user_plan();
+  json many = json::array();
+  for (std::size_t k = 0; k <= fc::MissionController::kMaxItems; ++k)
+    many.push_back(d["mission"]["items"][1]);
+  d["mission"]["items"] = many;
+  EXPECT_EQ(error_of(d), "mission: field 'items' has 1025 items; at most 1024 are flown");
+}
+
+// NAV_LAND as QGC writes it (frame 3, params[3] yaw NaN, altitude 0 above home), after a waypoint
+// on PX4's landing slope: flown; the same landing after a waypoint far above the slope: refused as
+// PX4's feasibility checker refuses it.
+TEST(QgcPlan, LandingLoadsWhenPx4WouldFlyIt) {
+  json d = user_plan();
+  json& items = d["mission"]["items"];
+  // 0.0036 deg north of home at 30 m, then the landing 0.0072 deg north (400 m further).
+  items[1] = json::parse(R"({"type": "SimpleItem", "command": 16, "frame": 3, "doJumpId": 2,
+      "autoContinue": true, "params": [0, 0, 0, null, 47.4013419, 8.5455938, 30]})");
+  items[2] = json::parse(R"({"type": "SimpleItem", "command": 21, "frame": 3, "doJumpId": 3,
+      "autoContinue": true, "params": [0, 0, 0, null, 47.4049419, 8.5455938, 0]})");
+  items.erase(3);
+  const sim::LocalPlan p = sim::plan_from_json(d);
+  ASSERT_EQ(p.items.size(), 3U);
+  EXPECT_EQ(p.items[2].command, fc::MissionCommand::Land);
+  EXPECT_NEAR(p.items[2].north_m - p.items[1].north_m, 400.3, 0.1);
+  EXPECT_EQ(p.items[2].alt_m, 0.0F);
+
+  items[1]["params"][6] = 50;  // 50 m up at 400 m: the 5 deg slope is at 34.6 m there
+  EXPECT_EQ(error_of(d),
+            "mission.items[2] (NAV_LAND): the item before NAV_LAND must be farther than the flare "
+            "length, higher than the landing and no higher than the landing slope + 1 m (adjust "
+            "landing approach)");
+  items[1]["params"][6] = 30;
+  items.push_back(items[1]);  // nothing is flown after a landing
+  EXPECT_EQ(error_of(d),
+            "mission.items[3] (NAV_WAYPOINT): items after NAV_LAND are not flown (the flight ends "
+            "at touchdown)");
 }
 
 TEST(QgcPlan, FileErrorsNameTheFile) {
