@@ -28,12 +28,16 @@ float stick(std::uint16_t us) {
 
 /// PX4 v1.10 fixed-wing Stabilized: roll = y FW_MAN_R_MAX + FW_RSP_OFF, pitch = -x FW_MAN_P_MAX +
 /// FW_PSP_OFF, thrust = z. Sticks in AETR order: channel 1 roll (above 1500 us = right), 2 pitch
-/// (above 1500 us = stick forward, nose down), 3 throttle (1000-2000 us).
+/// (above 1500 us = stick forward, nose down), 3 throttle (1000-2000 us). A channel beyond the
+/// frame's channel_count is absent (centred sticks, throttle off), whatever the array holds.
 fc::PositionControlOutput stabilized_setpoint(const hal::RcFrame& rc, const fc::AttitudeConfig& c) {
+  const auto channel = [&rc](std::size_t i) -> std::uint16_t {
+    return i < rc.channel_count && i < rc.pulse_us.size() ? rc.pulse_us[i] : 0;
+  };
   fc::PositionControlOutput out;
-  out.roll_sp_rad = stick(rc.pulse_us[0]) * c.man_roll_max_rad + c.roll_sp_offset_rad;
-  out.pitch_sp_rad = -stick(rc.pulse_us[1]) * c.man_pitch_max_rad + c.pitch_sp_offset_rad;
-  const std::uint16_t thr = rc.pulse_us[fc::kThrottleChannel - 1U];
+  out.roll_sp_rad = stick(channel(0)) * c.man_roll_max_rad + c.roll_sp_offset_rad;
+  out.pitch_sp_rad = -stick(channel(1)) * c.man_pitch_max_rad + c.pitch_sp_offset_rad;
+  const std::uint16_t thr = channel(fc::kThrottleChannel - 1U);
   out.throttle_sp =
       thr == 0 ? 0.0F : std::clamp((static_cast<float>(thr) - 1000.0F) * 1e-3F, 0.0F, 1.0F);
   return out;
@@ -103,7 +107,9 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
     }
     if (nav == fc::NavState::Stabilized)
       status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
-    run_attitude(state, att, dt_s);
+    // With the outputs safe the surfaces do not move: integrating would wind the integrators
+    // (and RCAC) up against an error nothing corrects, released as a jolt when flying resumes.
+    run_attitude(state, att, dt_s, /*hold_integrators=*/fc::safe_outputs(nav));
   }
   // Safe outputs (termination, lockdown, no state): throttle off, surfaces centred, ahead of the
   // injector, which models the actuators themselves (a stuck surface stays stuck).
@@ -182,14 +188,15 @@ void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state)
 }
 
 void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att,
-                             float dt_s) {
+                             float dt_s, bool hold_integrators) {
   using fc::RcacAxis;
   const fc::AttitudeMeasurement m = fc::attitude_measurement(state, att);
   const fc::PositionControlOutput& p = status_.attitude_sp;
-  const fc::AttitudeSetpoint sp{p.roll_sp_rad,     p.pitch_sp_rad, p.throttle_sp,
-                                p.reset_integrals, true,           p.reset_roll_integral};
+  const bool reset = p.reset_integrals || hold_integrators;
+  const fc::AttitudeSetpoint sp{p.roll_sp_rad, p.pitch_sp_rad, p.throttle_sp,
+                                reset,         true,           p.reset_roll_integral};
   // RCAC adapts only in flight: while waiting for launch the PX4 integrators are held at zero too.
-  const bool adapt = config_.rcac.enabled && !p.reset_integrals && !state.landed;
+  const bool adapt = config_.rcac.enabled && !reset && !state.landed;
 
   // Angle loops (paper eqs. rcacptch/rcacroll): Euler-rate setpoint = k (sp - measured) + u, no
   // alpha (only the rate loops mix alpha * PID + u).

@@ -82,7 +82,9 @@ class FlightApp {
   }
 
  private:
-  void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s);
+  /// hold_integrators: rate integrators at zero and RCAC not adapting (outputs safe).
+  void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s,
+                    bool hold_integrators);
   /// Feeds the failsafe this tick's RC, state and link times; returns what flies.
   fc::NavState update_failsafe(std::uint64_t now_us, const fc::VehicleState& state, bool finite,
                                const hal::RcFrame& rc);

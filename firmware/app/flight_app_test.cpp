@@ -269,3 +269,83 @@ TEST(FlightApp, ActionsNotFlownAreRejectedAtStart) {
 }
 
 }  // namespace
+
+namespace {
+
+fw::FlightApp make_app(fc::ParamStore& params, fw::AppConfigResult& cfg) {
+  cfg = fw::load_app_config(params);
+  return fw::FlightApp{cfg.config};
+}
+
+TEST(FlightApp, StabilizedReadsNoChannelBeyondTheFramesCount) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  a.app.set_mode(fc::FlightMode::Stabilized);
+  hal::RcFrame rc = rc_with_switch(1000);
+  rc.channel_count = 1;   // roll only
+  rc.pulse_us[0] = 2000;  // full right
+  rc.pulse_us[1] = 1000;  // not in the frame: must read as centred
+  rc.pulse_us[2] = 2000;  // not in the frame: must read as throttle off
+  a.app.tick(0, cruising(0), rc);
+  const auto& sp = a.app.status().attitude_sp;
+  EXPECT_NEAR(sp.roll_sp_rad, 0.78539816F, 1e-6F);
+  EXPECT_FLOAT_EQ(sp.pitch_sp_rad, 0.0F);  // FW_PSP_OFF 0
+  EXPECT_FLOAT_EQ(sp.throttle_sp, 0.0F);
+}
+
+TEST(FlightApp, LockdownHoldsTheRateIntegratorsAtZero) {
+  // Data-link loss with NAV_DLL_ACT 6 (lockdown): outputs safe. With a constant roll-rate error
+  // the rate PID must not drift while nothing moves the surfaces (it would wind up otherwise).
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("NAV_DLL_ACT", 6.0F), fc::ParamError::None);
+  fw::AppConfigResult cfg;
+  fw::FlightApp app = make_app(params, cfg);
+  ASSERT_TRUE(cfg.ok());
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  app.on_gcs_heartbeat(0);
+  std::optional<float> first_roll;
+  int lockdown_ticks = 0;
+  for (std::uint64_t t = 0; t <= 12'000'000; t += fc::kBaseTickUs) {
+    hal::RcFrame rc = rc_with_switch(1000);
+    rc.time_us = t;
+    fc::VehicleState s = cruising(t);
+    // From the lockdown on (not before: the integrator would already be at its limit), rolling
+    // right at 0.3 rad/s: a steady rate error.
+    if (app.status().nav_state == fc::NavState::Lockdown) s.rates_b = {0.3F, 0.0F, 0.0F};
+    const fc::ActuatorCommands c = app.tick(t, s, rc);
+    if (app.status().nav_state != fc::NavState::Lockdown) continue;
+    for (float v : c.value) EXPECT_EQ(v, 0.0F) << t;
+    if (++lockdown_ticks < 10) continue;  // past the position controller's first step
+    if (!first_roll) first_roll = app.status().pid.roll;
+    EXPECT_FLOAT_EQ(app.status().pid.roll, *first_roll) << "integrating at t=" << t;
+  }
+  EXPECT_GT(lockdown_ticks, 400);  // about 2 s
+}
+
+TEST(FlightApp, MissionAfterAFailsafeReturnFliesTheMissionAgain) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("NAV_DLL_ACT", 2.0F), fc::ParamError::None);
+  fw::AppConfigResult cfg;
+  fw::FlightApp app = make_app(params, cfg);
+  ASSERT_TRUE(cfg.ok());
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  app.on_gcs_heartbeat(0);
+  std::uint64_t t = 0;
+  const auto fly_until = [&](std::uint64_t end_us) {
+    for (; t <= end_us; t += fc::kBaseTickUs) {
+      hal::RcFrame rc = rc_with_switch(1000);
+      rc.time_us = t;
+      app.tick(t, cruising(t), rc);
+    }
+  };
+  fly_until(10'100'000);
+  ASSERT_EQ(app.status().nav_state, fc::NavState::Return);
+  ASSERT_EQ(app.mode(), fc::FlightMode::Return);  // PX4 switches the mode to RTL
+  app.on_gcs_heartbeat(t);                        // the link is back
+  app.set_mode(fc::FlightMode::Mission);          // the ground station selects Mission again
+  fly_until(t + 100'000);
+  EXPECT_EQ(app.status().nav_state, fc::NavState::Mission);
+  EXPECT_EQ(app.position_status().phase, fc::MissionPhase::Items);  // not the return
+}
+
+}  // namespace

@@ -202,11 +202,12 @@ void MissionController::start_hold(const PositionSetpoint& at) {
 }
 
 void MissionController::command_hold(const Eigen::Vector2f& pos_ne, float alt_m) {
-  if (!commanded_hold_) {
+  if (!commanded_hold_ && !commanded_rtl_) {
     held_phase_ = phase_;
     held_sp_ = sp_;
   }
   commanded_hold_ = true;
+  commanded_rtl_ = false;
   PositionSetpoint at;
   at.ne = pos_ne;
   at.alt_m = alt_m;
@@ -215,8 +216,9 @@ void MissionController::command_hold(const Eigen::Vector2f& pos_ne, float alt_m)
 }
 
 void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_m) {
-  if (!commanded_hold_) return;
+  if (!commanded_hold_ && !commanded_rtl_) return;
   commanded_hold_ = false;
+  commanded_rtl_ = false;
   if (held_phase_ == MissionPhase::Items) {
     sp_.current = held_sp_.current;
     start_item(index_, pos_ne, pos_ne, alt_m);
@@ -227,11 +229,18 @@ void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_
 }
 
 void MissionController::command_rtl(const Eigen::Vector2f& pos_ne, float alt_m) {
-  commanded_hold_ = false;
   if (phase_ == MissionPhase::RtlClimb || phase_ == MissionPhase::RtlReturn ||
       phase_ == MissionPhase::RtlDescend) {
-    return;  // already returning
+    return;  // already returning (the mission's own return item, or a commanded one)
   }
+  // PX4: a failsafe's return switches the mode to RTL; switching back to Mission goes on with
+  // the mission where it was left, so the interrupted item is kept as a hold keeps it.
+  if (!commanded_hold_ && !commanded_rtl_) {
+    held_phase_ = phase_;
+    held_sp_ = sp_;
+  }
+  commanded_hold_ = false;
+  commanded_rtl_ = true;
   start_rtl(pos_ne, alt_m);
 }
 

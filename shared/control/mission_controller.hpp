@@ -93,13 +93,14 @@ class MissionController {
   /// A rejected mission changes nothing. An empty mission means: take off, then hold over home.
   MissionCheck load(std::span<const MissionItem> items);
 
-  /// Leaves the mission and returns home (as an RTL item would).
+  /// Leaves the mission and returns home (as an RTL item would); resume_mission() goes back.
   void command_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
   /// Loiters at the aircraft's position and height, NAV_LOITER_RAD (PX4 AUTO_LOITER, a failsafe's
   /// hold). resume_mission() goes back to what was being flown.
   void command_hold(const Eigen::Vector2f& pos_ne, float alt_m);
-  /// Ends a commanded hold: the item being flown starts again from the aircraft's position (the
-  /// take-off, a return or the final loiter go on as they were). Nothing to do without a hold.
+  /// Ends a commanded hold or return: the item being flown starts again from the aircraft's
+  /// position (the take-off, the mission's own return or the final loiter go on as they were).
+  /// Nothing to do without one.
   void resume_mission(const Eigen::Vector2f& pos_ne, float alt_m);
 
   /// One navigator step: checks acceptance of the current setpoint, advances, returns the pair.
@@ -141,7 +142,8 @@ class MissionController {
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
   bool commanded_hold_ = false;  ///< in a hold of command_hold(), not the mission's own
-  MissionPhase held_phase_ = MissionPhase::Takeoff;  ///< what command_hold() interrupted
+  bool commanded_rtl_ = false;   ///< in a return of command_rtl(), not the mission's own
+  MissionPhase held_phase_ = MissionPhase::Takeoff;  ///< what command_hold/rtl() interrupted
   SetpointPair held_sp_;
 };
 

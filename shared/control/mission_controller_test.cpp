@@ -365,8 +365,42 @@ TEST(MissionController, HoldDuringTakeoffResumesTheTakeoffAndRtlEndsAHold) {
   mc.command_hold(V2(0, 0), 12.0F);
   mc.command_rtl(V2(0, 0), 12.0F);
   EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);
-  mc.resume_mission(V2(0, 0), 12.0F);  // the return is not a hold: it goes on
-  EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);
+  // Back to Mission after a commanded return (PX4: the mode goes from RTL to Mission): the
+  // take-off the hold interrupted goes on, not the return.
+  mc.resume_mission(V2(0, 0), 12.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Takeoff);
+}
+
+TEST(MissionController, ResumeAfterACommandedReturnFliesTheInterruptedItem) {
+  std::array<MissionItem, 3> m{item(MissionCommand::Takeoff, 0, 0, 50),
+                               item(MissionCommand::Waypoint, 300, 0, 50),
+                               item(MissionCommand::Waypoint, 300, 300, 50)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 50.0F, 30.0F, 0.1F);
+  ASSERT_EQ(mc.current_index(), 1U);
+  mc.command_rtl(V2(150, 10), 50.0F);
+  ASSERT_EQ(mc.phase(), MissionPhase::RtlClimb);  // below RTL_RETURN_ALT: climbs first
+  EXPECT_FALSE(mc.finished());
+  mc.resume_mission(V2(100, 10), 60.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::Items);
+  EXPECT_EQ(mc.current_index(), 1U);
+  EXPECT_FLOAT_EQ(mc.setpoints().current.ne.x(), 300.0F);
+  EXPECT_FLOAT_EQ(mc.setpoints().previous.ne.y(), 10.0F);  // the line starts where it is
+  mc.resume_mission(V2(100, 10), 60.0F);                   // nothing interrupted: no change
+  EXPECT_EQ(mc.phase(), MissionPhase::Items);
+}
+
+TEST(MissionController, TheMissionsOwnReturnIsNotInterruptedByACommandedOne) {
+  std::array<MissionItem, 2> m{item(MissionCommand::Takeoff, 0, 0, 50),
+                               item(MissionCommand::ReturnToLaunch, 0, 0, 0)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update(V2(0, 0), 50.0F, 30.0F, 0.1F);
+  ASSERT_EQ(mc.phase(), MissionPhase::RtlClimb);
+  mc.command_rtl(V2(0, 0), 50.0F);
+  mc.resume_mission(V2(0, 0), 50.0F);
+  EXPECT_EQ(mc.phase(), MissionPhase::RtlClimb);  // its own return goes on
 }
 
 }  // namespace
