@@ -98,7 +98,7 @@ void HilLink::handle(const mav::Frame& f) {
       on_heartbeat(f);
       break;
     default:
-      ++stats_.ignored;
+      if (gcs_ == nullptr || !gcs_->handle(f, encoder_)) ++stats_.ignored;
       break;
   }
 }
@@ -145,6 +145,7 @@ void HilLink::on_state(const mav::Frame& f) {
   s.airspeed_valid = true;  // the wire has no "invalid" for airspeed; the simulator always has one
   s.landed = -s.pos_ned.z() < kLandedHeightM;
   state_ = s;
+  fix_ = fix;
   last_state_us_ = m.time_usec;
   ++stats_.states;
   pending_state_ = true;
@@ -222,6 +223,8 @@ void HilLink::on_command(const mav::Frame& f) {
     } else {
       result = mav::MavResult::Denied;
     }
+  } else if (gcs_ != nullptr) {
+    result = gcs_->on_command(m, encoder_);
   }
   if (ack_count_ < acks_.size())
     acks_[ack_count_++] = Ack{m.command, static_cast<std::uint8_t>(result)};
@@ -231,6 +234,7 @@ void HilLink::on_heartbeat(const mav::Frame& f) {
   const mav::Heartbeat m = *mav::decode<mav::Heartbeat>(f);
   if (m.type == static_cast<std::uint8_t>(mav::MavType::Gcs)) {
     ++stats_.gcs_heartbeats;
+    if (gcs_ != nullptr) gcs_->on_gcs_heartbeat();
   } else {
     ++stats_.ignored;
   }
@@ -248,15 +252,16 @@ HilLink::Encoded HilLink::encode_actuators(std::uint64_t time_us, const fc::Actu
   return e;
 }
 
-HilLink::Encoded HilLink::encode_heartbeat(bool armed) {
+HilLink::Encoded HilLink::encode_heartbeat(bool armed, fc::NavState nav, bool failsafe) {
   mav::Heartbeat m;
   m.type = static_cast<std::uint8_t>(mav::MavType::FixedWing);
-  m.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Generic);
-  m.base_mode =
-      static_cast<std::uint8_t>(mav::mode_flag::kHilEnabled | mav::mode_flag::kAutoEnabled |
-                                (armed ? mav::mode_flag::kSafetyArmed : 0));
-  m.system_status =
-      static_cast<std::uint8_t>(armed ? mav::MavState::Active : mav::MavState::Standby);
+  m.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Px4);
+  m.custom_mode = GcsServer::custom_mode(nav);
+  m.base_mode = GcsServer::base_mode(nav, armed);
+  const mav::MavState st = failsafe ? mav::MavState::Critical
+                           : armed  ? mav::MavState::Active
+                                    : mav::MavState::Standby;
+  m.system_status = static_cast<std::uint8_t>(st);
   Encoded e;
   e.length = encoder_.encode(m, e.bytes);
   return e;

@@ -4,11 +4,13 @@
 //   in:  HIL_STATE_QUATERNION -> fc::VehicleState (HITL: the state estimate; it closes a step)
 //        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
-//        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends
+//        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends,
+//                                the others go to the ground-station server (fw::GcsServer)
 //        HEARTBEAT from a GCS -> counted (the data link is alive: PX4's data-link-loss source)
-//   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz), STATUSTEXT (failure transitions, failsafes),
-//        NAMED_VALUE_FLOAT (mission item, failure state/mask, on change; perf counters, when
-//        asked).
+//        parameter and mission protocols -> fw::GcsServer, when one is attached
+//   out: HIL_ACTUATOR_CONTROLS, HEARTBEAT (1 Hz, PX4's autopilot type and custom modes),
+//        STATUSTEXT (failure transitions, failsafes), NAMED_VALUE_FLOAT (mission item, failure
+//        state/mask, on change; perf counters, when asked), the GcsServer's replies and streams.
 // Every rejected or stale input is counted. No heap, no clock: times come from the caller.
 #include <array>
 #include <cstddef>
@@ -17,6 +19,7 @@
 #include <string_view>
 
 #include "firmware/budget/perf_report.hpp"
+#include "firmware/hil/gcs_server.hpp"
 #include "firmware/hil/local_projection.hpp"
 #include "hal/rc_input.hpp"
 #include "hal/serial_port.hpp"
@@ -61,6 +64,9 @@ class HilLink {
 
   explicit HilLink(fc::mavlink::LinkAddress self = {1, 1}) : encoder_(self) {}
 
+  /// Serves a ground station on this link (null: none). `gcs` must outlive the link.
+  void attach_gcs(GcsServer* gcs) { gcs_ = gcs; }
+
   /// Feeds received bytes; returns true if a new state arrived (the caller then ticks once).
   bool receive(std::span<const std::uint8_t> bytes);
 
@@ -72,12 +78,16 @@ class HilLink {
   bool poll(P& port) {
     std::array<std::uint8_t, 1> b{};
     while (!pending_state_ && ack_count_ == 0 && port.read(b) == 1U) receive(b);
+    flush_gcs(port);  // replies to what was just read (parameters, mission items)
     const bool fresh = pending_state_;
     pending_state_ = false;
     return fresh;
   }
 
   const fc::VehicleState& state() const { return state_; }
+  /// The last state's own position (lat/lon degE7, alt mm AMSL).
+  const LocalProjection::Fix& fix() const { return fix_; }
+  bool ack_pending() const { return ack_count_ != 0; }
   const hal::RcFrame& rc() const { return rc_; }
   bool has_rc() const { return stats_.rc_frames > 0; }
   const fc::mavlink::HilSensor& sensor() const { return sensor_; }
@@ -98,16 +108,27 @@ class HilLink {
   }
   /// HEARTBEAT when a second has passed since the last one (first call: at once). A `now_us` more
   /// than two periods before the due time means the caller switched time base (simulated <->
-  /// board clock, when the link comes or goes): then it is due at once.
+  /// board clock, when the link comes or goes): then it is due at once. As PX4 v1.10 sends it:
+  /// MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_PX4, the custom mode of `nav` (px4_custom_mode), system
+  /// status CRITICAL while a failsafe acts (`failsafe`).
   template <hal::SerialPort P>
-  void send_heartbeat_if_due(P& port, std::uint64_t now_us, bool armed) {
+  void send_heartbeat_if_due(P& port, std::uint64_t now_us, bool armed,
+                             fc::NavState nav = fc::NavState::Mission, bool failsafe = false) {
     if (heartbeat_sent_ && now_us < next_heartbeat_us_ &&
         next_heartbeat_us_ - now_us <= 2 * kHeartbeatPeriodUs) {
       return;
     }
     heartbeat_sent_ = true;
     next_heartbeat_us_ = now_us + kHeartbeatPeriodUs;
-    send(port, encode_heartbeat(armed));
+    send(port, encode_heartbeat(armed, nav, failsafe));
+  }
+  /// The ground-station server's streams for this period (`v`: the vehicle as it is), and its
+  /// replies; nothing without a server.
+  template <hal::SerialPort P>
+  void send_gcs(P& port, const GcsVehicle& v) {
+    if (gcs_ == nullptr) return;
+    gcs_->service(v, encoder_);
+    flush_gcs(port);
   }
   /// STATUSTEXT (severity MAV_SEVERITY) with `text` cut to 50 characters.
   template <hal::SerialPort P>
@@ -162,6 +183,7 @@ class HilLink {
   void send_pending_acks(P& port) {
     for (std::size_t i = 0; i < ack_count_; ++i) send(port, encode_ack(acks_[i]));
     ack_count_ = 0;
+    flush_gcs(port);
   }
 
   static constexpr std::array<std::string_view, 4> kStatusNames{"MIS_IDX", "MIS_DONE", "FAIL_ST",
@@ -178,15 +200,25 @@ class HilLink {
   };
 
   template <hal::SerialPort P>
+  void flush_gcs(P& port) {
+    if (gcs_ == nullptr || gcs_->outbox().empty()) return;
+    write_all(port, gcs_->outbox());
+    gcs_->clear_outbox();
+  }
+  template <hal::SerialPort P>
   void send(P& port, const Encoded& e) {
+    write_all(port, std::span<const std::uint8_t>(e.bytes.data(), e.length));
+  }
+  template <hal::SerialPort P>
+  void write_all(P& port, std::span<const std::uint8_t> bytes) {
     // A UART with a full FIFO takes bytes a few at a time: retry a bounded number of times, then
     // count what is left rather than stall the control loop.
     constexpr int kMaxSpins = 100'000;
     std::size_t sent = 0;
-    for (int spin = 0; sent < e.length && spin < kMaxSpins; ++spin) {
-      sent += port.write(std::span<const std::uint8_t>(e.bytes.data() + sent, e.length - sent));
+    for (int spin = 0; sent < bytes.size() && spin < kMaxSpins; ++spin) {
+      sent += port.write(bytes.subspan(sent));
     }
-    stats_.tx_dropped_bytes += static_cast<std::uint32_t>(e.length - sent);
+    stats_.tx_dropped_bytes += static_cast<std::uint32_t>(bytes.size() - sent);
   }
 
   void handle(const fc::mavlink::Frame& f);
@@ -200,7 +232,7 @@ class HilLink {
   void reject(HilReject why);
 
   Encoded encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed);
-  Encoded encode_heartbeat(bool armed);
+  Encoded encode_heartbeat(bool armed, fc::NavState nav, bool failsafe);
   Encoded encode_statustext(std::uint8_t severity, std::string_view text);
   Encoded encode_failure_event(const fc::FailureEvent& e);
   Encoded encode_failsafe_event(const fc::FailsafeEvent& e);
@@ -213,6 +245,8 @@ class HilLink {
   fc::mavlink::FrameEncoder encoder_;
   LocalProjection projection_;
   fc::VehicleState state_{};
+  LocalProjection::Fix fix_{};
+  GcsServer* gcs_ = nullptr;
   hal::RcFrame rc_{};
   fc::mavlink::HilSensor sensor_{};
   fc::mavlink::HilGps gps_{};

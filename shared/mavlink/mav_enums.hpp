@@ -53,9 +53,63 @@ enum class MavSeverity : std::uint8_t {
 
 /// MAV_CMD values used over COMMAND_LONG.
 namespace mav_cmd {
+inline constexpr std::uint16_t kDoSetMode = 176;  ///< p1 base mode, p2 custom main, p3 sub
+inline constexpr std::uint16_t kPreflightRebootShutdown = 246;
+inline constexpr std::uint16_t kComponentArmDisarm = 400;  ///< p1 1 arm / 0 disarm
+inline constexpr std::uint16_t kInjectFailure = 420;       ///< p1 unit, p2 type (0 = ok)
 inline constexpr std::uint16_t kSetMessageInterval = 511;
-inline constexpr std::uint16_t kComponentArmDisarm = 400;
 }  // namespace mav_cmd
+
+/// MAV_PARAM_TYPE values PX4 uses.
+enum class MavParamType : std::uint8_t { Int32 = 6, Real32 = 9 };
+
+/// MAV_MISSION_RESULT (MISSION_ACK.type).
+enum class MavMissionResult : std::uint8_t {
+  Accepted = 0,
+  Error = 1,
+  UnsupportedFrame = 2,
+  Unsupported = 3,
+  NoSpace = 4,
+  Invalid = 5,
+  InvalidParam1 = 6,
+  InvalidParam2 = 7,
+  InvalidParam3 = 8,
+  InvalidParam4 = 9,
+  InvalidParam5X = 10,
+  InvalidParam6Y = 11,
+  InvalidParam7 = 12,
+  InvalidSequence = 13,
+  Denied = 14,
+  OperationCancelled = 15,
+};
+
+/// MAV_MISSION_TYPE.
+enum class MavMissionType : std::uint8_t { Mission = 0, Fence = 1, Rally = 2, All = 255 };
+
+/// MAV_FRAME values of mission items.
+namespace mav_frame {
+inline constexpr std::uint8_t kGlobal = 0;             ///< AMSL
+inline constexpr std::uint8_t kMission = 2;            ///< no position (DO_ items, RTL)
+inline constexpr std::uint8_t kGlobalRelativeAlt = 3;  ///< above home
+inline constexpr std::uint8_t kGlobalInt = 5;
+inline constexpr std::uint8_t kGlobalRelativeAltInt = 6;
+inline constexpr std::uint8_t kGlobalTerrainAlt = 10;
+inline constexpr std::uint8_t kGlobalTerrainAltInt = 11;
+}  // namespace mav_frame
+
+/// PX4's custom_mode of HEARTBEAT (px4_custom_mode.h): main mode in bits 16-23, sub mode 24-31.
+namespace px4_mode {
+inline constexpr std::uint8_t kMainManual = 1;
+inline constexpr std::uint8_t kMainAuto = 4;
+inline constexpr std::uint8_t kMainStabilized = 7;
+inline constexpr std::uint8_t kAutoLoiter = 3;
+inline constexpr std::uint8_t kAutoMission = 4;
+inline constexpr std::uint8_t kAutoRtl = 5;
+constexpr std::uint32_t custom_mode(std::uint8_t main, std::uint8_t sub = 0) {
+  return (static_cast<std::uint32_t>(main) << 16U) | (static_cast<std::uint32_t>(sub) << 24U);
+}
+static_assert(custom_mode(kMainAuto, kAutoMission) == 0x04040000U);
+}  // namespace px4_mode
 
 /// HIL_SENSOR.fields_updated: bits 0..12 = acc xyz, gyro xyz, mag xyz, abs, diff, alt, temperature.
 inline constexpr std::uint32_t kHilSensorAllFields = 0x1FFF;

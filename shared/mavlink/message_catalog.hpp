@@ -12,9 +12,12 @@
 #include "shared/mavlink/hil_rc_inputs_raw.hpp"
 #include "shared/mavlink/hil_sensor.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"
+#include "shared/mavlink/mission_protocol.hpp"
 #include "shared/mavlink/named_value_float.hpp"
+#include "shared/mavlink/param_protocol.hpp"
 #include "shared/mavlink/rc_channels.hpp"
 #include "shared/mavlink/statustext.hpp"
+#include "shared/mavlink/telemetry.hpp"
 
 namespace fc::mavlink {
 
@@ -33,11 +36,33 @@ constexpr MessageInfo info_of() {
 }
 
 /// Every message this codec knows, sorted by id.
-inline constexpr std::array<MessageInfo, 11> kMessageCatalog{
-    info_of<Heartbeat>(),       info_of<RcChannels>(),     info_of<CommandLong>(),
-    info_of<CommandAck>(),      info_of<HilRcInputsRaw>(), info_of<HilActuatorControls>(),
-    info_of<HilSensor>(),       info_of<HilGps>(),         info_of<HilStateQuaternion>(),
-    info_of<NamedValueFloat>(), info_of<Statustext>(),
+inline constexpr std::array<MessageInfo, 26> kMessageCatalog{
+    info_of<Heartbeat>(),
+    info_of<SysStatus>(),
+    info_of<ParamRequestRead>(),
+    info_of<ParamRequestList>(),
+    info_of<ParamValue>(),
+    info_of<ParamSet>(),
+    info_of<Attitude>(),
+    info_of<GlobalPositionInt>(),
+    info_of<MissionRequest>(),
+    info_of<MissionRequestList>(),
+    info_of<MissionCount>(),
+    info_of<MissionClearAll>(),
+    info_of<MissionAck>(),
+    info_of<MissionRequestInt>(),
+    info_of<RcChannels>(),
+    info_of<MissionItemInt>(),
+    info_of<VfrHud>(),
+    info_of<CommandLong>(),
+    info_of<CommandAck>(),
+    info_of<HilRcInputsRaw>(),
+    info_of<HilActuatorControls>(),
+    info_of<HilSensor>(),
+    info_of<HilGps>(),
+    info_of<HilStateQuaternion>(),
+    info_of<NamedValueFloat>(),
+    info_of<Statustext>(),
 };
 
 static_assert(
