@@ -219,7 +219,11 @@ TEST_F(HilLinkTest, HeartbeatOncePerSecond) {
   const auto frames = parse(port.out);
   ASSERT_EQ(frames.size(), 4U);
   EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[0])->type, 1);  // MAV_TYPE_FIXED_WING
-  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[1])->base_mode, 128 | 32 | 4);
+  // PX4 v1.10 in an auto mode: CUSTOM_MODE_ENABLED, AUTO | GUIDED | STABILIZE, HIL, armed;
+  // autopilot MAV_AUTOPILOT_PX4 and custom mode AUTO/MISSION (QGC picks its PX4 plugin by these).
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[1])->base_mode, 128 | 32 | 16 | 8 | 4 | 1);
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[1])->autopilot, 12);
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(frames[1])->custom_mode, 0x04040000U);
 }
 
 TEST_F(HilLinkTest, ShutdownCommandIsAcknowledged) {
