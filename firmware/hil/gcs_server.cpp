@@ -566,7 +566,8 @@ void GcsServer::service(const GcsVehicle& v, mav::FrameEncoder& enc) {
   flight_started_ = v.flight_started;
   on_ground_ = v.state == nullptr || v.state->landed;
   if (param_next_ && params_ != nullptr) {
-    for (std::size_t k = 0; k < kParamsPerService && *param_next_ < params_->defs().size(); ++k) {
+    const std::size_t n = v.flight_started ? kParamsPerService : kParamsPerServiceOnGround;
+    for (std::size_t k = 0; k < n && *param_next_ < params_->defs().size(); ++k) {
       send_param((*param_next_)++);
     }
     if (*param_next_ >= params_->defs().size()) param_next_.reset();

@@ -115,8 +115,11 @@ struct GcsStats {
 class GcsServer {
  public:
   static constexpr std::size_t kOutboxBytes = 1024;
-  static constexpr std::size_t kParamsPerService = 3;        ///< PX4 on a serial link: 3 per cycle
-  static constexpr std::uint64_t kMissionRetryUs = 250'000;  ///< PX4 re-requests an item
+  /// In flight PX4's serial rate (3 per cycle), so that a list leaves the lock-step's bytes small;
+  /// before the flight as many as the outbox holds.
+  static constexpr std::size_t kParamsPerService = 3;
+  static constexpr std::size_t kParamsPerServiceOnGround = 20;
+  static constexpr std::uint64_t kMissionRetryUs = 250'000;      ///< PX4 re-requests an item
   static constexpr std::uint64_t kMissionTimeoutUs = 5'000'000;  ///< then the transfer is dropped
 
   explicit GcsServer(GcsMissionStore& missions) : missions_(&missions) {}

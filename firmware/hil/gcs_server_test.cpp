@@ -75,6 +75,7 @@ TEST(GcsServer, ListsEveryParameterAFewPerCallWithPx4Encoding) {
   Bench b;
   b.send(mav::ParamRequestList{1, 1});
   fw::GcsVehicle v;
+  v.flight_started = true;  // in flight: PX4's serial rate
   for (int i = 0; i < 200 && b.sent<mav::ParamValue>().size() < fw::kParamTable.size(); ++i) {
     const std::size_t before = b.sent<mav::ParamValue>().size();
     b.service(v);

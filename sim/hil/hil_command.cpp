@@ -39,6 +39,7 @@ struct HilOptions {
   std::string sitl_log;
   std::string capture_sent;
   std::string capture_received;
+  double gcs_heartbeat_until_s = -1.0;  ///< < 0: no ground-station heartbeat
 };
 
 std::vector<hal::host::ScriptedRcInput::Window> parse_windows(
@@ -100,6 +101,10 @@ void run_hil(const HilOptions& o) {
               static_cast<std::int32_t>(std::lround(sc.home_alt_msl_m * 1e3))};
   cfg.reply_timeout_ms = o.reply_timeout_ms;
   cfg.first_reply_timeout_ms = static_cast<int>(o.boot_timeout_s * 1000.0);
+  if (o.gcs_heartbeat_until_s >= 0.0) {
+    cfg.gcs_heartbeat_until_us =
+        static_cast<std::uint64_t>(std::llround(o.gcs_heartbeat_until_s * 1e6));
+  }
 
   std::unique_ptr<sim::sitl::CsvLogWriter> log;
   std::unique_ptr<sim::sitl::CsvLogWriter> sitl_log;
@@ -233,6 +238,10 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
       sub.add_option("--failure-switch", o->failure_switch,
                      "RC ch 8 on between ON_S:OFF_S (repeatable)");
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
+      sub.add_option("--gcs-heartbeat-until", o->gcs_heartbeat_until_s,
+                     "send a ground station's HEARTBEAT (1 Hz of simulated time) until this time, "
+                     "s; then the firmware's data-link-loss failsafe (NAV_DLL_ACT) sees it stop")
+          ->check(CLI::Range(0.0, 1e6));
       sub.add_option("--wind", o->wind, "steady wind N E D, m/s")->expected(3);
       sub.add_option("--turbulence", o->turbulence, "Dryden W20, m/s")
           ->check(CLI::NonNegativeNumber);

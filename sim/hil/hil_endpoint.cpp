@@ -66,8 +66,13 @@ HilEndpoint::HilEndpoint(SocketPort& port, const HilEndpointConfig& config)
 
 template <class M>
 void HilEndpoint::send(const M& m) {
+  send_with(encoder_, m);
+}
+
+template <class M>
+void HilEndpoint::send_with(mav::FrameEncoder& enc, const M& m) {
   std::array<std::uint8_t, mav::kMaxFrameLength> buf{};
-  const std::size_t n = encoder_.encode(m, buf);
+  const std::size_t n = enc.encode(m, buf);
   const std::span<const std::uint8_t> frame(buf.data(), n);
   port_.write(frame);
   capture_into(sent_capture_, frame);
@@ -159,6 +164,17 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
   const Eigen::Vector3d pos = state.pos_ned.cast<double>();
   const Eigen::Vector3d vel = state.vel_ned.cast<double>();
   const double alt_msl = static_cast<double>(cfg_.home.alt_mm) * 1e-3 - pos.z();
+
+  if (cfg_.gcs_heartbeat_until_us && now_us < *cfg_.gcs_heartbeat_until_us &&
+      now_us >= next_gcs_heartbeat_us_) {
+    next_gcs_heartbeat_us_ = now_us + 1'000'000;  // QGC: 1 Hz
+    mav::Heartbeat hb;
+    hb.type = static_cast<std::uint8_t>(mav::MavType::Gcs);
+    hb.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Invalid);
+    hb.system_status = static_cast<std::uint8_t>(mav::MavState::Active);
+    send_with(gcs_encoder_, hb);
+    ++stats_.gcs_heartbeats;
+  }
 
   mav::HilSensor sensor;
   sensor.time_usec = now_us;

@@ -37,6 +37,11 @@ struct HilEndpointConfig {
   int max_consecutive_timeouts = 3;       ///< then the link counts as lost
   std::size_t max_texts = 1000;  ///< STATUSTEXTs kept for texts(); the rest are only counted
   std::size_t max_capture_bytes = std::size_t{64} << 20U;  ///< per direction; the rest is counted
+  /// A ground station's HEARTBEAT (MAV_TYPE_GCS, system 255, component 190, as QGC) once per
+  /// second of simulated time, before the step's state, while the time is below this; none by
+  /// default. The firmware's data-link-loss failsafe (COM_DL_LOSS_T, NAV_DLL_ACT) then sees the
+  /// heartbeats stop.
+  std::optional<std::uint64_t> gcs_heartbeat_until_us;
 };
 
 struct HilEndpointStats {
@@ -55,6 +60,7 @@ struct HilEndpointStats {
   std::uint64_t perf_values = 0;  ///< NAMED_VALUE_FLOAT `*_max` / `*_avg` (firmware perf counters)
   std::uint64_t ignored_values = 0;  ///< NAMED_VALUE_FLOATs with a name the link does not define
   std::uint64_t capture_dropped_bytes = 0;  ///< bytes beyond max_capture_bytes, both directions
+  std::uint64_t gcs_heartbeats = 0;         ///< ground-station HEARTBEATs sent
 };
 
 /// Why the link counts as lost.
@@ -113,6 +119,8 @@ class HilEndpoint final : public sitl::Autopilot {
  private:
   template <class M>
   void send(const M& m);
+  template <class M>
+  void send_with(fc::mavlink::FrameEncoder& enc, const M& m);
   void handle(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
   void handle_reply(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
   void handle_text(const fc::mavlink::Frame& f);
@@ -127,6 +135,9 @@ class HilEndpoint final : public sitl::Autopilot {
   fw::LocalProjection projection_;
   /// System 1, component 200: how PX4's Gazebo plugin signs its HIL messages (0 is broadcast).
   fc::mavlink::FrameEncoder encoder_{{1, 200}};
+  /// The ground station's own address (QGC's): its heartbeats are not the simulator's.
+  fc::mavlink::FrameEncoder gcs_encoder_{{255, 190}};
+  std::uint64_t next_gcs_heartbeat_us_ = 0;
   fc::mavlink::Parser parser_;
   const SensorSample* sensors_ = nullptr;
   std::vector<std::uint8_t>* sent_capture_ = nullptr;

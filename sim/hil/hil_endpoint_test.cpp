@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "shared/mavlink/frame_encoder.hpp"
+#include "shared/mavlink/heartbeat.hpp"
 #include "shared/mavlink/hil_actuator_controls.hpp"
 #include "shared/mavlink/mav_enums.hpp"
 #include "shared/mavlink/named_value_float.hpp"
@@ -241,6 +242,48 @@ TEST(FailureText, OnlyTheFirmwaresExactFormat) {
         "fail t_ms=1 0->3 mask=0x05", ""}) {
     EXPECT_FALSE(parse_failure_text(bad).has_value()) << bad;
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HilEndpointGcs, HeartbeatsOncePerSimulatedSecondUntilTheConfiguredTime) {
+  auto [sim, fw] = SocketPort::pair();
+  HilEndpointConfig cfg = quick();
+  cfg.gcs_heartbeat_until_us = 2'500'000;
+  HilEndpoint ep(sim, cfg);
+  std::vector<std::uint8_t> sent;
+  ep.capture(&sent, nullptr);
+  mav::FrameEncoder enc{{1, 1}};
+  for (std::uint64_t t = 0; t <= 4'000'000; t += 4000) {
+    const std::vector<std::uint8_t> r = reply(t, enc);
+    ASSERT_EQ(fw.write(r), r.size());
+    ep.tick(t, fc::VehicleState{}, hal::RcFrame{});
+  }
+  // At 0, 1 and 2 s (not at 3 s: past 2.5 s), from QGC's address, typed MAV_TYPE_GCS.
+  EXPECT_EQ(ep.stats().gcs_heartbeats, 3U);
+  mav::Parser p;
+  std::vector<mav::Frame> hb;
+  p.push(sent, [&](const mav::Frame& f) {
+    if (f.msgid == mav::Heartbeat::kId) hb.push_back(f);
+  });
+  ASSERT_EQ(hb.size(), 3U);
+  for (const mav::Frame& f : hb) {
+    EXPECT_EQ(f.source.system_id, 255);
+    EXPECT_EQ(f.source.component_id, 190);
+    EXPECT_EQ(mav::decode<mav::Heartbeat>(f)->type, 6);
+  }
+}
+
+TEST(HilEndpointGcs, NoHeartbeatByDefault) {
+  auto [sim, fw] = SocketPort::pair();
+  HilEndpoint ep(sim, quick());
+  mav::FrameEncoder enc{{1, 1}};
+  const std::vector<std::uint8_t> r = reply(0, enc);
+  ASSERT_EQ(fw.write(r), r.size());
+  ep.tick(0, fc::VehicleState{}, hal::RcFrame{});
+  EXPECT_EQ(ep.stats().gcs_heartbeats, 0U);
 }
 
 }  // namespace

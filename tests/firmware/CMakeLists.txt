@@ -46,6 +46,20 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hil_silence_test.py ${QEMU_SYSTEM_ARM}
                    $<TARGET_FILE:firmware>)
   set_tests_properties(firmware_hil_silence PROPERTIES TIMEOUT 300 LABELS "firmware;qemu")
+  # A node-mavlink ground station runs QGroundControl's sequence against the image (parameters,
+  # the Hilbert mission up and down, modes) and a short lock-stepped HIL flight in which its
+  # heartbeats stop: data-link loss, return, then Mission again by MAV_CMD_DO_SET_MODE.
+  find_program(FC_NODE node)
+  find_program(FW_FWSIM_FOR_PLAN fwsim PATHS ${PROJECT_SOURCE_DIR}/build/host/sim NO_DEFAULT_PATH)
+  if(FC_NODE AND FW_FWSIM_FOR_PLAN)
+    add_test(NAME firmware_gcs_session
+             COMMAND ${FC_NODE} ${PROJECT_SOURCE_DIR}/tests/interop/gcs_session.cjs ${QEMU_SYSTEM_ARM}
+                     $<TARGET_FILE:firmware> ${FW_FWSIM_FOR_PLAN} ${CMAKE_CURRENT_BINARY_DIR}/gcs_session)
+    set_tests_properties(firmware_gcs_session PROPERTIES TIMEOUT 900 LABELS "firmware;qemu;interop"
+                         ENVIRONMENT "NODE_PATH=${PROJECT_SOURCE_DIR}/tests/interop/node_modules")
+  else()
+    message(STATUS "firmware_gcs_session not added: needs node and the host preset's fwsim (build/host/sim/fwsim)")
+  endif()
   # Fault handlers exit with 100 + fw::FaultKind (firmware/boards/common/fault.hpp).
   fw_add_qemu_test(firmware_fault_div0 IMAGE faulttest APPEND "fault=div0" EXPECT 106 OUTPUT "cfsr=0x02000000")
   fw_add_qemu_test(firmware_fault_undef IMAGE faulttest APPEND "fault=undef" EXPECT 105 OUTPUT "cfsr=0x00010000")

@@ -19,6 +19,12 @@
 // kPerfReportPeriodUs the table goes to the console (board clock) and, as NAMED_VALUE_FLOATs, to
 // the simulator (on the states' time, as the heartbeat: a lock-stepped flight sends the same
 // frames at the same times); the table is printed once more at the end.
+// Ground station (fw::GcsServer on the same link): parameters and the mission may be changed
+// until the first state; the flight then starts from them (the application is re-made from the
+// parameters if they changed, and flies the uploaded mission about home, the first state's fix,
+// instead of kHilMission). Modes, arming and the failure switch act at the next tick. Telemetry
+// goes out on the states' time once a ground station has spoken (before the first state: the
+// board clock). Disarmed by command, the outputs are disarmed as with no state.
 // The loop ends when board.keep_running() says so (QEMU `loops=N`) or when the simulator sends
 // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2) at the end of its flight.
 #include <array>
@@ -65,7 +71,21 @@ struct FlightStorage {
   std::optional<fc::ParamStore> params;
   std::optional<FlightApp> app;
   HilLink link;
+  GcsMissionStore missions;  ///< the ground station's uploads (two slots)
+  std::optional<GcsServer> gcs;
+  std::array<fc::MissionItem, kGcsMissionCapacity> mission_local{};  ///< the upload about home
 };
+
+/// The uploaded mission about home, into `out`; its check, or a bad item's result.
+inline fc::mavlink::MavMissionResult localise_mission(std::span<const GcsMissionItem> in,
+                                                      const LocalProjection& home,
+                                                      std::span<fc::MissionItem> out) {
+  for (std::size_t i = 0; i < in.size() && i < out.size(); ++i) {
+    const fc::mavlink::MavMissionResult r = to_local(in[i], home, out[i]);
+    if (r != fc::mavlink::MavMissionResult::Accepted) return r;
+  }
+  return fc::mavlink::MavMissionResult::Accepted;
+}
 inline FlightStorage& flight_storage() {
   static FlightStorage s;
   return s;
@@ -147,6 +167,7 @@ MainLoopStats run_main_loop(B& board) {
   }
   fs.app.emplace(cfg.config);
   FlightApp& app = *fs.app;
+  const std::uint32_t params_built = fs.params->generation();
   app.set_cost_reader(bind_cost_reader(cycles));
   BoardPerf<FlightApp> perf{app};
   ParseTimer parse_timer;
@@ -155,6 +176,13 @@ MainLoopStats run_main_loop(B& board) {
   (void)app.load_mission(kHilMission);                // constexpr mission, checked by tests/hil
   fs.link = HilLink{};
   HilLink& link = fs.link;
+  fs.gcs.emplace(fs.missions);
+  GcsServer& gcs = *fs.gcs;
+  gcs.attach_params(&*fs.params);
+  gcs.set_config_check([](const fc::ParamStore& p) { return load_app_config(p).reason; });
+  link.attach_gcs(&gcs);
+  const std::uint32_t missions_at_boot = fs.missions.generation();
+  bool armed = true;  // HIL: armed when states flow, unless a ground station disarms
   fc::PwmMapper pwm_mapper(cfg.config.pwm);
 
   {
@@ -177,6 +205,7 @@ MainLoopStats run_main_loop(B& board) {
     if (!linked) board.idle_until_us(deadline);
     bool fresh = parse_timer.poll(link, port, cycles);
     while (linked && !fresh && !link.shutdown_requested() && clock.now_us() < deadline) {
+      if (link.ack_pending()) link.send_pending_acks(port);  // a command stops the poll
       fresh = parse_timer.poll(link, port, cycles);
     }
     parse_timer.end_period(perf.parse_per_byte);
@@ -187,6 +216,31 @@ MainLoopStats run_main_loop(B& board) {
 
     const std::uint32_t start = cycles.count();
     const std::uint64_t board_now = clock.now_us();
+    if (fresh && !have_state) {
+      // The flight starts: from what the ground station set (parameters, mission) until now.
+      if (fs.params->generation() != params_built) {
+        const AppConfigResult now_cfg = load_app_config(*fs.params);  // checked at each set
+        fs.app.emplace(now_cfg.config);
+        app.set_cost_reader(bind_cost_reader(cycles));
+        pwm_mapper = fc::PwmMapper(now_cfg.config.pwm);
+        (void)app.load_mission(kHilMission);
+      }
+      if (fs.missions.generation() != missions_at_boot) {
+        const std::span<const GcsMissionItem> up = fs.missions.active();
+        const std::span<fc::MissionItem> local(fs.mission_local.data(), up.size());
+        const bool ok = detail::localise_mission(up, link.projection(), local) ==
+                            fc::mavlink::MavMissionResult::Accepted &&
+                        app.load_mission(local).ok();
+        link.send_statustext(port,
+                             static_cast<std::uint8_t>(ok ? fc::mavlink::MavSeverity::Info
+                                                          : fc::mavlink::MavSeverity::Error),
+                             ok ? "mission: flying the uploaded mission"
+                                : "mission: uploaded mission not flyable here; flying the HIL one");
+      }
+    }
+    if (const std::optional<fc::FlightMode> m = gcs.take_mode_request()) app.set_mode(*m);
+    if (const std::optional<bool> a = gcs.take_arm_request()) armed = *a;
+    app.set_failure_switch(gcs.failure_switch());
     if (fresh) {
       const fc::VehicleState& state = link.state();
       const std::uint64_t t = state.time_us;
@@ -203,13 +257,26 @@ MainLoopStats run_main_loop(B& board) {
         link.send_failsafe_event(port, *st.failsafe_event);
         detail::print_failsafe(board, *st.failsafe_event);
       }
-      const bool safe = fc::safe_outputs(st.nav_state);
+      const bool safe = fc::safe_outputs(st.nav_state) || !armed;
       const fc::PositionControlStatus pos = app.position_status();  // built on request: once
       link.send_status_if_changed(port, t, static_cast<std::uint32_t>(pos.mission_index),
                                   pos.mission_finished, st.failure_state, st.failure_mask);
       link.send_pending_acks(port);
-      link.send_heartbeat_if_due(port, t, true);
+      link.send_heartbeat_if_due(port, t, !safe, st.nav_state, st.failsafe_causes != 0);
       if (link_perf_due.due(t)) link.send_perf(port, perf, t);
+      GcsVehicle v;
+      v.time_us = t;
+      v.state = &state;
+      v.fix = link.fix();
+      v.home_alt_mm = link.projection().origin().alt_mm;
+      v.throttle = cmd.value[static_cast<std::size_t>(fc::Actuator::Thr)];
+      v.armed = !safe;
+      v.flight_started = true;
+      v.nav = st.nav_state;
+      v.failsafe_causes = st.failsafe_causes;
+      v.comm_errors = static_cast<std::uint16_t>(
+          std::min<std::uint32_t>(link.parser_stats().crc_errors, 0xFFFF));
+      link.send_gcs(port, v);
       link.send_actuators(port, t, cmd, !safe);
       const fc::PwmFrame frame = safe ? pwm_mapper.disarmed() : pwm_mapper.map(cmd, /*armed=*/true);
       for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch) pwm.set_pulse_us(ch, frame.pulse_us[ch]);
@@ -232,7 +299,12 @@ MainLoopStats run_main_loop(B& board) {
         for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch)
           pwm.set_pulse_us(ch, frame.pulse_us[ch]);
         pwm.commit();
-        link.send_heartbeat_if_due(port, board_now, false);
+        link.send_heartbeat_if_due(port, board_now, false, app.status().nav_state, have_state);
+        GcsVehicle v;
+        v.time_us = board_now;
+        v.flight_started = have_state;
+        v.nav = app.status().nav_state;
+        link.send_gcs(port, v);
       }
     }
 
