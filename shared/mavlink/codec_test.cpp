@@ -153,15 +153,22 @@ TEST(CrcExtra, CatalogueAgreesWithReferenceTable) {
     std::uint8_t extra;
     std::uint8_t len;
   };
-  for (Row r : {Row{0, 50, 9}, Row{65, 118, 42}, Row{76, 152, 33}, Row{77, 143, 10},
-                Row{92, 54, 33}, Row{93, 47, 81}, Row{107, 108, 65}, Row{113, 124, 39},
-                Row{115, 4, 64}, Row{251, 170, 18}, Row{253, 83, 54}}) {
+  for (Row r :
+       {Row{0, 50, 9}, Row{65, 118, 42}, Row{76, 152, 33}, Row{77, 143, 10}, Row{92, 54, 33},
+        Row{93, 47, 81}, Row{107, 108, 65}, Row{113, 124, 39}, Row{115, 4, 64}, Row{251, 170, 18},
+        Row{253, 83, 54},
+        // The ground-station messages (values as node-mavlink's mavlink-mappings has
+        // them; SYS_STATUS without the MAVLink 2 extended sensor masks, MISSION_COUNT and
+        // MISSION_ACK with opaque_id).
+        Row{1, 124, 31}, Row{20, 214, 20}, Row{21, 159, 2}, Row{22, 220, 25}, Row{23, 168, 23},
+        Row{30, 39, 28}, Row{33, 104, 28}, Row{40, 230, 5}, Row{43, 132, 3}, Row{44, 221, 9},
+        Row{45, 232, 3}, Row{47, 153, 8}, Row{51, 196, 5}, Row{73, 38, 38}, Row{74, 20, 20}}) {
     const MessageInfo* m = find_message(r.id);
     ASSERT_NE(m, nullptr) << r.id;
     EXPECT_EQ(m->crc_extra, r.extra) << r.id;
     EXPECT_EQ(m->length, r.len) << r.id;
   }
-  EXPECT_EQ(find_message(1), nullptr);
+  EXPECT_EQ(find_message(2), nullptr);  // SYSTEM_TIME: not used here
   EXPECT_EQ(find_message(0xFFFFFF), nullptr);
 }
 

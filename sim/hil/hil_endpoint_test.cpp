@@ -256,7 +256,8 @@ TEST(HilEndpointGcs, HeartbeatsOncePerSimulatedSecondUntilTheConfiguredTime) {
   std::vector<std::uint8_t> sent;
   ep.capture(&sent, nullptr);
   mav::FrameEncoder enc{{1, 1}};
-  for (std::uint64_t t = 0; t <= 4'000'000; t += 4000) {
+  // 100 ms steps (the firmware side is not read: the socket's buffer must not fill).
+  for (std::uint64_t t = 0; t <= 4'000'000; t += 100'000) {
     const std::vector<std::uint8_t> r = reply(t, enc);
     ASSERT_EQ(fw.write(r), r.size());
     ep.tick(t, fc::VehicleState{}, hal::RcFrame{});
