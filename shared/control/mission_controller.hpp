@@ -105,7 +105,7 @@ class MissionController {
   /// A rejected mission changes nothing. An empty mission means: take off, then hold over home.
   MissionCheck load(std::span<const MissionItem> items);
 
-  /// Leaves the mission and returns home (as an RTL item would).
+  /// Leaves the mission and returns home (as an RTL item would); resume_mission() goes back.
   void command_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
   /// Loiters at the aircraft's position and height, NAV_LOITER_RAD (PX4 AUTO_LOITER, a failsafe's
   /// hold). resume_mission() goes back to what was being flown.
@@ -114,9 +114,9 @@ class MissionController {
   /// flat ground), with no approach line, so the position controller holds the heading and descends
   /// to the flare. resume_mission() goes back to what was being flown.
   void command_land(const Eigen::Vector2f& pos_ne);
-  /// Ends a commanded hold or landing: the item being flown starts again from the aircraft's
-  /// position (the take-off, a return or the final loiter go on as they were). Nothing to do
-  /// without a hold.
+  /// Ends a commanded hold, landing or return: the item being flown starts again from the
+  /// aircraft's position (the take-off, the mission's own return or the final loiter go on as they
+  /// were). Nothing to do without one.
   void resume_mission(const Eigen::Vector2f& pos_ne, float alt_m);
 
   /// One navigator step: checks acceptance of the current setpoint, advances, returns the pair.
@@ -157,9 +157,11 @@ class MissionController {
   float rtl_alt_m_ = 0.0F;
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
-  bool commanded_hold_ =
-      false;  ///< in a hold or landing commanded by the failsafe, not the mission's own
-  MissionPhase held_phase_ = MissionPhase::Takeoff;  ///< what command_hold() interrupted
+  /// in a hold or landing of command_hold/land(), not the mission's own
+  bool commanded_hold_ = false;
+  bool commanded_rtl_ = false;  ///< in a return of command_rtl(), not the mission's own
+  /// what command_hold/land/rtl() interrupted
+  MissionPhase held_phase_ = MissionPhase::Takeoff;
   SetpointPair held_sp_;
 };
 

@@ -26,6 +26,7 @@ struct VehicleStatus {
   static constexpr std::uint8_t kNavAutoRtl = 5;
   static constexpr std::uint8_t kNavTermination = 13;
   static constexpr std::uint8_t kNavStab = 15;
+  static constexpr std::uint8_t kNavAutoLand = 18;
 
   std::uint64_t timestamp = 0;  ///< us
   std::uint8_t arming_state = kArmingStateArmed;
@@ -62,6 +63,8 @@ constexpr std::uint8_t px4_nav_state(NavState s) {
       return VehicleStatus::kNavAutoLoiter;
     case NavState::Return:
       return VehicleStatus::kNavAutoRtl;
+    case NavState::Land:
+      return VehicleStatus::kNavAutoLand;
     case NavState::Termination:
     case NavState::Lockdown:
     case NavState::NoState:
