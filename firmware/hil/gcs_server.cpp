@@ -58,6 +58,9 @@ MavMissionResult result_of(fc::MissionError e) {
     case fc::MissionError::BadAltitude:
       return MavMissionResult::InvalidParam7;
     case fc::MissionError::NotFinite:
+    case fc::MissionError::LandNoApproach:  // PX4's feasibility check: the mission is invalid
+    case fc::MissionError::LandApproach:
+    case fc::MissionError::AfterLand:
       break;
   }
   return MavMissionResult::Invalid;
@@ -77,6 +80,7 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
     case static_cast<std::uint16_t>(fc::MissionCommand::LoiterTime):
     case static_cast<std::uint16_t>(fc::MissionCommand::ReturnToLaunch):
     case static_cast<std::uint16_t>(fc::MissionCommand::Takeoff):
+    case static_cast<std::uint16_t>(fc::MissionCommand::Land):
       break;
     default:
       return MavMissionResult::Unsupported;  // PX4 v1.10 answers an unknown command so too

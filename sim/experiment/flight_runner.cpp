@@ -392,11 +392,13 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     // state); the timeline keeps the ones that change the failure state.
     const bool changed =
         s.failure_event && s.failure_event->transition.from != s.failure_event->transition.to;
+    if (changed) ++transitions;
+    // The first event (the switch-on, in ground) and every change are failure_state samples: a
+    // reader of the log finds where the chain's step grid starts.
+    if (s.failure_event) ulog.failure(s, autopilot.app().failure().held(), transitions);
     if (changed) {
-      ++transitions;
       const double t_s = static_cast<double>(s.time_us) * 1e-6;
       r.timeline.push_back({t_s, s.failure_event->transition.to, s.failure_event->transition.mask});
-      ulog.failure(s, autopilot.app().failure().held(), transitions);
       ulog.text(s.time_us,
                 fmt::format("failure: state {} -> {}, failed {}", s.failure_event->transition.from,
                             s.failure_event->transition.to,

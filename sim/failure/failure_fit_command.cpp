@@ -34,7 +34,7 @@ struct FitOptions {
   FailureModelOptions model;
   std::vector<std::string> files;
   double prior = 1.0;
-  double max_gap_s = -1.0;  // < 0: one step period
+  double max_gap_s = 0.0;  // 0: silence never splits (the experiment logs on change)
   std::size_t bootstrap = 999;
   std::string table_out;
   std::string design_out;
@@ -390,12 +390,10 @@ void run_fit(const FitOptions& o) {
   if (o.files.empty()) bad("no input files (fwsim failure fit FILE...)");
   const std::uint32_t period = model.config.step_period_us;
   const double step_s = static_cast<double>(period) * 1e-6;
-  if (o.max_gap_s >= 0.0 && !(o.max_gap_s > 0.0 && o.max_gap_s <= 1e6))
-    bad(fmt::format("--max-gap {}: must be in (0, 1e6] s", o.max_gap_s));
+  if (!(o.max_gap_s >= 0.0 && o.max_gap_s <= 1e6))
+    bad(fmt::format("--max-gap {}: must be in [0, 1e6] s (0: off)", o.max_gap_s));
   FitInputModel in{&model.table, model.config, model.store.get("FW_AF_TRANS_FREQ"),
-                   o.model.table_file,
-                   o.max_gap_s < 0.0 ? std::uint64_t{period}
-                                     : static_cast<std::uint64_t>(std::llround(o.max_gap_s * 1e6))};
+                   o.model.table_file, static_cast<std::uint64_t>(std::llround(o.max_gap_s * 1e6))};
   std::vector<ObservedSegment> segs;
   for (const std::string& path : o.files) {
     try {
@@ -461,7 +459,8 @@ CLI::App* add_fit_command(CLI::App& failure) {
          "Dirichlet prior of the free matrix: total strength per row, split over its entries (> 0)")
       ->capture_default_str();
   fit->add_option("--max-gap", o->max_gap_s,
-                  "ULog: a silence longer than this splits a log, s (default: one step period)");
+                  "ULog: a silence longer than this splits a log, s, for a recorder that logs "
+                  "every step (default 0, off: the experiment logs failure_state on change)");
   fit->add_option(
          "--bootstrap", o->bootstrap,
          "Parametric bootstrap data sets of the likelihood-ratio test (0: chi-square only; "

@@ -390,34 +390,43 @@ TEST(FailureFitInput, UlogFailureStateFromSwitchOn) {
     f.failed_mask = mask;
     ASSERT_EQ(log.log(f), fc::ulog::WriteError::None);
   };
-  // Before the switch: not the chain. On at 10 s; steps at 11, 12, ...: 11 AIL_L, 12 stays, 13
-  // ground; samples every 0.5 s; a 3 s silence after 14 s splits the log.
-  sample(5'000'000, 0, 0);
-  sample(10'000'000, 1, 0);
-  sample(10'500'000, 1, 0);
-  sample(11'000'000, 2, 1);
-  sample(11'500'000, 2, 1);
-  sample(12'000'000, 2, 1);
-  sample(12'500'000, 2, 1);
-  sample(13'000'000, 3, 0);
-  sample(14'000'000, 3, 0);
-  sample(17'000'000, 4, 16);
-  sample(18'000'000, 4, 16);
+  // As the experiment's recorder writes it: the first sample at the switch-on (10 s, ground),
+  // then one per change (11 s AIL_L, 13 s ground), the end sample at 15 s; steps at 11, 12, ...
+  // After a 2 s silence, RUD from 17 s.
+  sample(10'000'000, 0, 0);
+  sample(11'000'000, 1, 1);
+  sample(13'000'000, 2, 0);
+  sample(15'000'000, 2, 0);
+  sample(17'000'000, 3, 16);
+  sample(18'000'000, 3, 16);
   fc::FailureTable table;
   ASSERT_TRUE(table.build_default(3, 300'000, 400'000).ok());
-  const sim::FitInputModel in{&table, rules_config(3), 1.0F, {}, 1'000'000};
   const std::string_view bytes(reinterpret_cast<const char*>(g_bytes.data()), g_bytes.size());
+  {
+    // Silence is no gap (max_gap 0): the state holds between samples.
+    const sim::FitInputModel in{&table, rules_config(3), 1.0F, {}, 0};
+    const auto segs = sim::parse_fit_input(bytes, "f.ulg", in);
+    ASSERT_EQ(segs.size(), 1U);
+    EXPECT_EQ(segs[0].origin_us, 10'000'000U);
+    const sim::TransitionCounts c = sim::count_transitions(segs, kPeriod);
+    // 10->11 g->AIL_L, 11->12 stay, 12->13 AIL_L->g, 13..16 g->g (3), 16->17 g->RUD, 17->18 stay.
+    EXPECT_EQ(c.steps, 8U);
+    EXPECT_EQ(c.n[0][1], 1U);
+    EXPECT_EQ(c.n[1][1], 1U);
+    EXPECT_EQ(c.n[1][0], 1U);
+    EXPECT_EQ(c.n[0][0], 3U);
+    EXPECT_EQ(c.n[0][16], 1U);
+    EXPECT_EQ(c.n[16][16], 1U);
+  }
+  // A recorder that logs every step gives --max-gap: the 2 s silence splits the log.
+  const sim::FitInputModel in{&table, rules_config(3), 1.0F, {}, 1'000'000};
   const auto segs = sim::parse_fit_input(bytes, "f.ulg", in);
   ASSERT_EQ(segs.size(), 2U);
   EXPECT_EQ(segs[0].origin_us, 10'000'000U);
   EXPECT_EQ(segs[1].origin_us, 17'000'000U);
   const sim::TransitionCounts c = sim::count_transitions(segs, kPeriod);
-  // 10->11 g->AIL_L, 11->12 stay, 12->13 AIL_L->g, 13->14 g->g; then 17->18 RUD->RUD.
-  EXPECT_EQ(c.steps, 5U);
-  EXPECT_EQ(c.n[0][1], 1U);
-  EXPECT_EQ(c.n[1][1], 1U);
-  EXPECT_EQ(c.n[1][0], 1U);
-  EXPECT_EQ(c.n[0][0], 1U);
+  EXPECT_EQ(c.steps, 6U);
+  EXPECT_EQ(c.n[0][0], 2U);
   EXPECT_EQ(c.n[16][16], 1U);
   // A log flown at another step rate is refused, naming both.
   const sim::FitInputModel other{&table, rules_config(3), 0.5F, {}, 1'000'000};

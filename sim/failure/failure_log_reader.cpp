@@ -101,7 +101,7 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
   std::optional<float> trans_freq;
   std::optional<std::int32_t> table_kind;
   struct Layout {
-    std::size_t ts = 0, transitions = 0, state = 0, mask = 0, size = 0;
+    std::size_t ts = 0, state = 0, mask = 0, size = 0;
   };
   std::optional<Layout> layout;
   std::vector<ObservedSegment> out;
@@ -160,9 +160,8 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
               fail(fmt::format("{}: failure_state has no field \"{} {}\"", src, t, name));
             return it->second.second;
           };
-          layout = Layout{need("timestamp", "uint64_t"), need("transitions", "uint32_t"),
-                          need("state_index", "uint8_t"), need("failed_mask", "uint8_t"),
-                          fc::ulog::format_payload_size(f->second)};
+          layout = Layout{need("timestamp", "uint64_t"), need("state_index", "uint8_t"),
+                          need("failed_mask", "uint8_t"), fc::ulog::format_payload_size(f->second)};
           // Checked once the parameters (all before the data) are known.
           if (trans_freq && *trans_freq != model.trans_freq_hz) {
             fail(fmt::format(
@@ -184,9 +183,8 @@ std::vector<ObservedSegment> parse_ulog(std::string_view b, std::string_view sou
                            pos, p.size(), layout->size));
         }
         const auto t = le<std::uint64_t>(p, layout->ts);
-        const auto transitions = le<std::uint32_t>(p, layout->transitions);
         const auto mask = static_cast<std::uint8_t>(p[layout->mask]);
-        if (!active && transitions > 0) {
+        if (!active) {  // the recorder's first sample is the switch-on, in ground
           active = true;
           on_us = t;
           last_us = t;

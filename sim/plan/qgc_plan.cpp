@@ -59,23 +59,18 @@ enum class AltRef { AboveHome, AboveSeaLevel, None };
 AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string& where) {
   if (cmd == fc::MissionCommand::ReturnToLaunch) return AltRef::None;
   switch (frame) {
-    case 3:  // MAV_FRAME_GLOBAL_RELATIVE_ALT
-    case 6:  // MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
+    case 3:   // MAV_FRAME_GLOBAL_RELATIVE_ALT
+    case 6:   // MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
+    case 10:  // MAV_FRAME_GLOBAL_TERRAIN_ALT: the simulated ground is flat, at home's height
+    case 11:  // MAV_FRAME_GLOBAL_TERRAIN_ALT_INT
       return AltRef::AboveHome;
     case 0:  // MAV_FRAME_GLOBAL
     case 5:  // MAV_FRAME_GLOBAL_INT
       return AltRef::AboveSeaLevel;
-    case 10:
-    case 11:
-      fail(where,
-           fmt::format("field 'frame' = {} (terrain-relative altitude) is not supported: PX4 "
-                       "v1.10 refuses it at upload (MAV_MISSION_UNSUPPORTED_FRAME); use 3 "
-                       "(relative to home)",
-                       frame));
     default:
       fail(where, fmt::format(
                       "field 'frame' = {} is not supported; use 3 (MAV_FRAME_GLOBAL_RELATIVE_ALT), "
-                      "6, 0 or 5",
+                      "6, 0, 5, 10 or 11",
                       frame));
   }
 }

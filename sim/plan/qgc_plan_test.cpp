@@ -156,11 +156,16 @@ TEST(QgcPlan, ErrorsNameTheItemAndField) {
   d["mission"]["items"][0].erase("frame");
   EXPECT_EQ(error_of(d), "mission.items[0] (NAV_TAKEOFF): missing field 'frame'");
 
+  // Terrain frames fly as heights above home: the simulated ground is flat, at home's height.
   d = user_plan();
-  d["mission"]["items"][1]["frame"] = 10;
-  EXPECT_NE(
-      error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'frame' = 10 (terrain-relative"),
-      std::string::npos)
+  const float relative_alt = sim::plan_from_json(d).items.at(1).alt_m;
+  for (const int frame : {10, 11}) {
+    d["mission"]["items"][1]["frame"] = frame;
+    EXPECT_EQ(sim::plan_from_json(d).items.at(1).alt_m, relative_alt) << frame;
+  }
+  d["mission"]["items"][1]["frame"] = 7;
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'frame' = 7 is not supported"),
+            std::string::npos)
       << error_of(d);
 
   d = user_plan();
