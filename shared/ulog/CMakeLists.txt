@@ -6,3 +6,4 @@ target_link_libraries(fc_ulog PUBLIC fc_core fc_params fc_failsafe PRIVATE fc_wa
 
 fc_add_test(ulog_writer_test SOURCES ulog_writer_test.cpp LIBS fc_ulog)
 fc_add_test(ulog_topic_test SOURCES topic_test.cpp LIBS fc_ulog)
+fc_add_test(ulog_log_schedule_test SOURCES log_schedule_test.cpp LIBS fc_ulog)

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "shared/failsafe/failsafe_types.hpp"
 #include "shared/params/param_store.hpp"
 #include "shared/ulog/flight_log.hpp"
+#include "shared/ulog/log_schedule.hpp"
 #include "sim/dtw/track_comparison.hpp"
 #include "sim/experiment/controller_spec.hpp"
 #include "sim/experiment/experiment_summary.hpp"
@@ -76,21 +78,23 @@ constexpr std::string_view kVersion = FWFAIL_VERSION;
 /// (Flight Review groups logs by it).
 constexpr std::string_view kSitlUuid = "000000000000000000000001";
 
-/// Logs the flight application, the true state and the simulated sensors in PX4 v1.10's topics.
-/// Nothing is logged at time 0 (the first tick): PX4's clock never reads 0, and Flight Review
-/// takes a sample stamped 0 for an invalid one (kInvalidTime).
+/// Logs the flight application, the true state and the simulated sensors in PX4 v1.10's topics,
+/// each at PX4 v1.10's logging interval (fc::ulog::LogSchedule), and the testbed's own topics at
+/// the design's ULog rate. Nothing is logged at time 0 (the first tick): PX4's clock never reads 0,
+/// and Flight Review takes a sample stamped 0 for an invalid one (kInvalidTime).
 class UlogRecorder {
  public:
   static constexpr std::uint64_t kInvalidTime = 0;
 
   UlogRecorder(const std::filesystem::path& path, const fc::ParamStore& params,
                const fc::PwmConfig& pwm, const PlanHome& home, bool sensor_noise,
-               std::uint32_t tick_us)
+               std::uint32_t tick_us, std::uint32_t research_interval_us)
       : file_(path),
         pwm_(pwm),
         home_(home),
         projection_(home.lat_deg, home.lon_deg),
-        tick_us_(tick_us) {
+        tick_us_(tick_us),
+        schedule_(research_interval_us) {
     if (sensor_noise) {
       // The SITL sensors' noise (SensorSuite's defaults) as the receiver's accuracy, 1 sigma.
       const SensorNoise n{};
@@ -107,131 +111,133 @@ class UlogRecorder {
     }
   }
 
-  /// `v` is the true state after the tick's physics steps, at `state_us`; the app's topics carry
-  /// the tick's own time.
+  /// Called every tick: writes the topics the schedule has due at the tick's time. `v` is the
+  /// true state after the tick's physics steps, at `state_us`; the app's topics carry the tick's
+  /// own time. A GPS fix is logged when the simulated receiver has a fresh one.
   void sample(const fw::FlightApp& app, const fc::VehicleState& v, std::uint64_t state_us,
               const SensorSample& sensors, std::uint32_t transitions) {
+    using fc::ulog::LoggedTopic;
     const fw::FlightStatus& s = app.status();
     const std::uint64_t t = s.time_us;
+    const fc::ulog::LogSchedule::Mask due = schedule_.due(t);
+    const auto is_due = [due](LoggedTopic topic) { return fc::ulog::LogSchedule::has(due, topic); };
     if (t == kInvalidTime) return;
-    const float yaw = fc::euler_from_quaternion(v.q_nb).yaw;
-    fc::ulog::VehicleAttitude att;
-    att.timestamp = state_us;
-    att.q = {v.q_nb.w(), v.q_nb.x(), v.q_nb.y(), v.q_nb.z()};
-    log_.log(att);
-    fc::ulog::VehicleAngularVelocity rates;
-    rates.timestamp = state_us;
-    rates.timestamp_sample = state_us;
-    rates.xyz = {v.rates_b.x(), v.rates_b.y(), v.rates_b.z()};
-    log_.log(rates);
-    log_.log(attitude_setpoint(s));
-    fc::ulog::VehicleRatesSetpoint rsp;
-    rsp.timestamp = t;
-    rsp.roll = s.body_rate_sp.x();
-    rsp.pitch = s.body_rate_sp.y();
-    rsp.yaw = s.body_rate_sp.z();
-    rsp.thrust_body = {s.attitude_sp.throttle_sp, 0.0F, 0.0F};
-    log_.log(rsp);
-    fc::ulog::VehicleLocalPosition pos;
-    pos.timestamp = state_us;
-    pos.ref_lat = home_.lat_deg;
-    pos.ref_lon = home_.lon_deg;
-    pos.ref_alt = static_cast<float>(home_.alt_amsl_m);
-    pos.x = v.pos_ned.x();
-    pos.y = v.pos_ned.y();
-    pos.z = v.pos_ned.z();
-    pos.vx = v.vel_ned.x();
-    pos.vy = v.vel_ned.y();
-    pos.vz = v.vel_ned.z();
-    pos.yaw = yaw;
-    pos.xy_valid = pos.z_valid = pos.v_xy_valid = pos.v_z_valid = true;
-    pos.xy_global = pos.z_global = true;
-    log_.log(pos);
-    const LatLon ll = projection_.reproject(v.pos_ned.x(), v.pos_ned.y());
-    fc::ulog::VehicleGlobalPosition gpos;
-    gpos.timestamp = state_us;
-    gpos.lat = ll.lat_deg;
-    gpos.lon = ll.lon_deg;
-    gpos.alt = static_cast<float>(home_.alt_amsl_m - static_cast<double>(v.pos_ned.z()));
-    gpos.vel_n = v.vel_ned.x();
-    gpos.vel_e = v.vel_ned.y();
-    gpos.vel_d = v.vel_ned.z();
-    gpos.yaw = yaw;
-    log_.log(gpos);
-    status(t, s);
-    fc::ulog::Airspeed as;
-    as.timestamp = state_us;
-    as.indicated_airspeed_m_s = v.airspeed_ias;
-    as.true_airspeed_m_s = v.airspeed_tas;
-    as.air_temperature_celsius = 15.0F;  // ISA sea level: the simulator has no temperature model
-    as.confidence = v.airspeed_valid ? 1.0F : 0.0F;
-    log_.log(as);
-    fc::ulog::SensorCombined imu;
-    imu.timestamp = sensors.time_us;
-    imu.gyro_rad = {static_cast<float>(sensors.gyro_frd.x()),
-                    static_cast<float>(sensors.gyro_frd.y()),
-                    static_cast<float>(sensors.gyro_frd.z())};
-    imu.accelerometer_m_s2 = {static_cast<float>(sensors.accel_frd.x()),
-                              static_cast<float>(sensors.accel_frd.y()),
-                              static_cast<float>(sensors.accel_frd.z())};
-    // One IMU sample per control tick: it spans the tick.
-    imu.gyro_integral_dt = imu.accelerometer_integral_dt = tick_us_;
-    log_.log(imu);
-    // PWM as the board drives it: AUX pulses of the commands after the injector, disarmed
-    // pulses while the outputs are safe (fc::safe_outputs), as the firmware's main loop does.
-    const fc::PwmFrame frame =
-        fc::safe_outputs(s.nav_state) ? pwm_.disarmed() : pwm_.map(s.output, /*armed=*/true);
-    fc::ulog::ActuatorOutputs out;
-    out.timestamp = t;
-    out.noutputs = static_cast<std::uint32_t>(frame.pulse_us.size());
-    for (std::size_t i = 0; i < frame.pulse_us.size(); ++i)
-      out.output[i] = static_cast<float>(frame.pulse_us[i]);
-    log_.log(out);
-    fc::ulog::ActuatorNormalised norm;
-    norm.timestamp = t;
-    norm.commanded = s.commanded.value;
-    norm.applied = s.output.value;
-    log_.log(norm);
-    failure(s, app.failure().held(), transitions);
-    // One rcac_status instance per RCAC channel, in fc::RcacAxis order; the channel field names it.
-    for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount;
-         ++c) {
-      const fc::RcacLogRecord r = app.rcac_log(static_cast<fc::RcacAxis>(c));
-      fc::ulog::RcacStatus st;
-      st.timestamp = t;
-      st.z = r.z;
-      st.u = r.u;
-      st.rho = r.rho;
-      st.trace_p = r.trace_p;
-      st.resets = r.resets;
-      st.channel = c;
-      log_.log(st);
+    if (is_due(LoggedTopic::VehicleAttitude)) {
+      fc::ulog::VehicleAttitude att;
+      att.timestamp = state_us;
+      att.q = {v.q_nb.w(), v.q_nb.x(), v.q_nb.y(), v.q_nb.z()};
+      log_.log(att);
     }
-  }
-
-  /// A fix of the simulated GPS (at its own rate, as PX4 logs every vehicle_gps_position).
-  void gps(const SensorSample& sensors) {
-    if (sensors.time_us == kInvalidTime) return;
-    const LatLon ll = projection_.reproject(sensors.gps_pos_ned.x(), sensors.gps_pos_ned.y());
-    const Eigen::Vector3d& vel = sensors.gps_vel_ned;
-    fc::ulog::VehicleGpsPosition g;
-    g.timestamp = sensors.time_us;
-    g.lat = static_cast<std::int32_t>(std::llround(ll.lat_deg * 1e7));
-    g.lon = static_cast<std::int32_t>(std::llround(ll.lon_deg * 1e7));
-    g.alt = static_cast<std::int32_t>(
-        std::llround((home_.alt_amsl_m - sensors.gps_pos_ned.z()) * 1000.0));
-    g.eph = static_cast<float>(gps_pos_sigma_m_);
-    g.epv = static_cast<float>(1.5 * gps_pos_sigma_m_);  // the vertical noise is 1.5x
-    g.s_variance_m_s = static_cast<float>(gps_vel_sigma_m_s_);
-    g.vel_m_s = static_cast<float>(std::hypot(vel.x(), vel.y()));
-    g.vel_n_m_s = static_cast<float>(vel.x());
-    g.vel_e_m_s = static_cast<float>(vel.y());
-    g.vel_d_m_s = static_cast<float>(vel.z());
-    g.cog_rad = static_cast<float>(std::atan2(vel.y(), vel.x()));
-    g.fix_type = 3;  // 3D
-    g.vel_ned_valid = true;
-    g.satellites_used = kSatellites;
-    log_.log(g);
+    if (is_due(LoggedTopic::VehicleAngularVelocity)) {
+      fc::ulog::VehicleAngularVelocity rates;
+      rates.timestamp = state_us;
+      rates.timestamp_sample = state_us;
+      rates.xyz = {v.rates_b.x(), v.rates_b.y(), v.rates_b.z()};
+      log_.log(rates);
+    }
+    if (is_due(LoggedTopic::VehicleAttitudeSetpoint)) log_.log(attitude_setpoint(s));
+    if (is_due(LoggedTopic::VehicleRatesSetpoint)) {
+      fc::ulog::VehicleRatesSetpoint rsp;
+      rsp.timestamp = t;
+      rsp.roll = s.body_rate_sp.x();
+      rsp.pitch = s.body_rate_sp.y();
+      rsp.yaw = s.body_rate_sp.z();
+      rsp.thrust_body = {s.attitude_sp.throttle_sp, 0.0F, 0.0F};
+      log_.log(rsp);
+    }
+    if (is_due(LoggedTopic::VehicleLocalPosition)) {
+      fc::ulog::VehicleLocalPosition pos;
+      pos.timestamp = state_us;
+      pos.ref_lat = home_.lat_deg;
+      pos.ref_lon = home_.lon_deg;
+      pos.ref_alt = static_cast<float>(home_.alt_amsl_m);
+      pos.x = v.pos_ned.x();
+      pos.y = v.pos_ned.y();
+      pos.z = v.pos_ned.z();
+      pos.vx = v.vel_ned.x();
+      pos.vy = v.vel_ned.y();
+      pos.vz = v.vel_ned.z();
+      pos.yaw = fc::euler_from_quaternion(v.q_nb).yaw;
+      pos.xy_valid = pos.z_valid = pos.v_xy_valid = pos.v_z_valid = true;
+      pos.xy_global = pos.z_global = true;
+      log_.log(pos);
+    }
+    if (is_due(LoggedTopic::VehicleGlobalPosition)) {
+      const LatLon ll = projection_.reproject(v.pos_ned.x(), v.pos_ned.y());
+      fc::ulog::VehicleGlobalPosition gpos;
+      gpos.timestamp = state_us;
+      gpos.lat = ll.lat_deg;
+      gpos.lon = ll.lon_deg;
+      gpos.alt = static_cast<float>(home_.alt_amsl_m - static_cast<double>(v.pos_ned.z()));
+      gpos.vel_n = v.vel_ned.x();
+      gpos.vel_e = v.vel_ned.y();
+      gpos.vel_d = v.vel_ned.z();
+      gpos.yaw = fc::euler_from_quaternion(v.q_nb).yaw;
+      log_.log(gpos);
+    }
+    if (is_due(LoggedTopic::VehicleGpsPosition) && sensors.gps_fresh) gps(sensors);
+    if (is_due(LoggedTopic::VehicleStatus)) status(t, s);
+    if (is_due(LoggedTopic::Airspeed)) {
+      fc::ulog::Airspeed as;
+      as.timestamp = state_us;
+      as.indicated_airspeed_m_s = v.airspeed_ias;
+      as.true_airspeed_m_s = v.airspeed_tas;
+      as.air_temperature_celsius = 15.0F;  // ISA sea level: the simulator has no temperature model
+      as.confidence = v.airspeed_valid ? 1.0F : 0.0F;
+      log_.log(as);
+    }
+    if (is_due(LoggedTopic::SensorCombined)) {
+      fc::ulog::SensorCombined imu;
+      imu.timestamp = sensors.time_us;
+      imu.gyro_rad = {static_cast<float>(sensors.gyro_frd.x()),
+                      static_cast<float>(sensors.gyro_frd.y()),
+                      static_cast<float>(sensors.gyro_frd.z())};
+      imu.accelerometer_m_s2 = {static_cast<float>(sensors.accel_frd.x()),
+                                static_cast<float>(sensors.accel_frd.y()),
+                                static_cast<float>(sensors.accel_frd.z())};
+      // One IMU sample per control tick: it spans the tick.
+      imu.gyro_integral_dt = imu.accelerometer_integral_dt = tick_us_;
+      log_.log(imu);
+    }
+    if (is_due(LoggedTopic::ActuatorOutputs)) {
+      // PWM as the board drives it: AUX pulses of the commands after the injector, disarmed
+      // pulses while the outputs are safe (fc::safe_outputs), as the firmware's main loop does.
+      const fc::PwmFrame frame =
+          fc::safe_outputs(s.nav_state) ? pwm_.disarmed() : pwm_.map(s.output, /*armed=*/true);
+      fc::ulog::ActuatorOutputs out;
+      out.timestamp = t;
+      out.noutputs = static_cast<std::uint32_t>(frame.pulse_us.size());
+      for (std::size_t i = 0; i < frame.pulse_us.size(); ++i)
+        out.output[i] = static_cast<float>(frame.pulse_us[i]);
+      log_.log(out);
+    }
+    if (is_due(LoggedTopic::ActuatorNormalised)) {
+      fc::ulog::ActuatorNormalised norm;
+      norm.timestamp = t;
+      norm.commanded = s.commanded.value;
+      norm.applied = s.output.value;
+      log_.log(norm);
+      // Held values that change without a chain transition are seen at this rate (transitions
+      // themselves are logged at once, by the caller).
+      failure(s, app.failure().held(), transitions);
+    }
+    if (is_due(LoggedTopic::RcacStatus)) {
+      // One rcac_status instance per RCAC channel, in fc::RcacAxis order; the channel field
+      // names it.
+      for (std::uint8_t c = 0; c < fc::ulog::FlightLog::kMaxRcacChannels && c < fc::kRcacAxisCount;
+           ++c) {
+        const fc::RcacLogRecord r = app.rcac_log(static_cast<fc::RcacAxis>(c));
+        fc::ulog::RcacStatus st;
+        st.timestamp = t;
+        st.z = r.z;
+        st.u = r.u;
+        st.rho = r.rho;
+        st.trace_p = r.trace_p;
+        st.resets = r.resets;
+        st.channel = c;
+        log_.log(st);
+      }
+    }
   }
 
   /// What flies and why, at `t_us` (every sample, and at once when the failsafe changes it).
@@ -283,6 +289,31 @@ class UlogRecorder {
  private:
   static constexpr std::uint8_t kSatellites = 10;  ///< the simulated receiver's fix
 
+  /// A fix of the simulated GPS (at its own rate, as PX4 v1.10 logs every vehicle_gps_position).
+  void gps(const SensorSample& sensors) {
+    if (sensors.time_us == kInvalidTime) return;
+    const LatLon ll = projection_.reproject(sensors.gps_pos_ned.x(), sensors.gps_pos_ned.y());
+    const Eigen::Vector3d& vel = sensors.gps_vel_ned;
+    fc::ulog::VehicleGpsPosition g;
+    g.timestamp = sensors.time_us;
+    g.lat = static_cast<std::int32_t>(std::llround(ll.lat_deg * 1e7));
+    g.lon = static_cast<std::int32_t>(std::llround(ll.lon_deg * 1e7));
+    g.alt = static_cast<std::int32_t>(
+        std::llround((home_.alt_amsl_m - sensors.gps_pos_ned.z()) * 1000.0));
+    g.eph = static_cast<float>(gps_pos_sigma_m_);
+    g.epv = static_cast<float>(1.5 * gps_pos_sigma_m_);  // the vertical noise is 1.5x
+    g.s_variance_m_s = static_cast<float>(gps_vel_sigma_m_s_);
+    g.vel_m_s = static_cast<float>(std::hypot(vel.x(), vel.y()));
+    g.vel_n_m_s = static_cast<float>(vel.x());
+    g.vel_e_m_s = static_cast<float>(vel.y());
+    g.vel_d_m_s = static_cast<float>(vel.z());
+    g.cog_rad = static_cast<float>(std::atan2(vel.y(), vel.x()));
+    g.fix_type = 3;  // 3D
+    g.vel_ned_valid = true;
+    g.satellites_used = kSatellites;
+    log_.log(g);
+  }
+
   static bool same_failure(const fc::ulog::FailureState& a, const fc::ulog::FailureState& b) {
     return a.transitions == b.transitions && a.held_value == b.held_value &&
            a.state_index == b.state_index && a.failed_mask == b.failed_mask;
@@ -314,6 +345,7 @@ class UlogRecorder {
   PlanHome home_;
   MapProjection projection_;
   std::uint32_t tick_us_;           ///< control tick: the span of one IMU sample
+  fc::ulog::LogSchedule schedule_;  ///< which topics each tick writes
   double gps_pos_sigma_m_ = 0.0;    ///< per horizontal axis; 0 with the sensor noise off
   double gps_vel_sigma_m_s_ = 0.0;  ///< per axis
   std::optional<fc::ulog::FailureState> last_failure_;
@@ -368,13 +400,21 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     sc.failure_switch.push_back({on_us, off_us});
   }
   const std::uint64_t tick_hz = sc.physics_rate_hz / sc.control_divider;
-  const std::uint64_t ulog_div = divider_for(design.ulog_rate_hz, tick_hz);
+  // The design's ULog rate sets the testbed's own topics' interval (validated: at most 250 Hz).
+  const auto research_interval_us = static_cast<std::uint32_t>(
+      std::min(std::llround(1e6 / design.ulog_rate_hz),
+               static_cast<long long>(std::numeric_limits<std::uint32_t>::max())));
   const std::uint64_t track_div = divider_for(design.track_rate_hz, tick_hz);
 
   const std::filesystem::path ulog_path = flights_dir / (r.id + ".ulg");
   const std::filesystem::path ulog_tmp = flights_dir / (r.id + ".ulg.tmp");
-  UlogRecorder ulog{ulog_tmp,  params,          autopilot.app().config().pwm,
-                    plan.home, sc.sensor_noise, static_cast<std::uint32_t>(1'000'000U / tick_hz)};
+  UlogRecorder ulog{ulog_tmp,
+                    params,
+                    autopilot.app().config().pwm,
+                    plan.home,
+                    sc.sensor_noise,
+                    static_cast<std::uint32_t>(1'000'000U / tick_hz),
+                    research_interval_us};
 
   const Airframe airframe = default_airframe();
   sitl::SitlRunner runner(sc, airframe, autopilot, plan.mission);
@@ -411,11 +451,8 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             (e.causes_after & fc::failsafe_cause::kDataLinkLoss) ? " datalink" : "",
                             (e.causes_after & fc::failsafe_cause::kStateLoss) ? " state" : ""));
     }
-    if (ticks % ulog_div == 0) {
-      ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
-                  runner.sensors(), transitions);
-    }
-    if (runner.sensors().gps_fresh) ulog.gps(runner.sensors());
+    ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
+                runner.sensors(), transitions);
     if (ticks % track_div == 0 || !running) {
       track.push_back({static_cast<double>(runner.now_us()) * 1e-6, truth.pos_ned.x(),
                        truth.pos_ned.y(), -truth.pos_ned.z(), s.failure_mask,
