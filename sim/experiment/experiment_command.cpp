@@ -264,7 +264,9 @@ const sim::cli::CommandRegistrar kExperiment{sim::cli::Command{
           fmt::format("Dryden W20, m/s, 0 .. {:g} (default 2)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_option("--track-rate", o->track_rate_hz,
                      "track samples per second for DTW and CSV (default 2)");
-      sub.add_option("--ulog-rate", o->ulog_rate_hz, "ULog samples per second (default 10)");
+      sub.add_option("--ulog-rate", o->ulog_rate_hz,
+                     "ULog samples per second of rcac_status and actuator_normalised (default "
+                     "10; PX4's topics at PX4 v1.10's logging intervals)");
       sub.add_option("--jobs,-j", o->jobs, "worker processes, 1 .. 256 (default: all cores)");
       sub.add_option("--shard", o->shard,
                      "run slice K/N only (0 <= K < N); combine with fwsim merge");

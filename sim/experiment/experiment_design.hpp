@@ -67,7 +67,9 @@ struct ExperimentDesign {
   /// (v1), so without it a seed would change nothing in a clean flight and the baseline would be 0.
   double turbulence_w20_m_s = 2.0;
   double track_rate_hz = 2.0;  ///< track samples per second, for DTW and the CSV track
-  double ulog_rate_hz = 10.0;  ///< ULog samples per second (failure events always)
+  /// ULog samples per second of the testbed's periodic topics (rcac_status, actuator_normalised);
+  /// PX4's topics at PX4 v1.10's intervals (fc::ulog::kPx4DefaultIntervals), failure events always
+  double ulog_rate_hz = 10.0;
 };
 
 inline constexpr std::uint32_t kMaxSeeds = 10000;

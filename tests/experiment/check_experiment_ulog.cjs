@@ -5,7 +5,9 @@
 // make the controller (FW_RCAC_EN, FW_RCAC_*_ALF) and the failure sequence (FW_AF_SEED), position
 // samples equal to the CSV track at the same timestamps, failure_state samples for every failure
 // transition in the result (one per change, none repeated, the last at the flight's end as the
-// CSV's last row), and one text message per transition, none from a state to itself.
+// CSV's last row), one text message per transition, none from a state to itself, and each
+// topic's sample count over the flight at its logging interval (PX4 v1.10's logger default
+// profile for PX4's topics, the design's ULog rate for the testbed's own).
 // Usage: node check_experiment_ulog.cjs <experiment output dir>
 'use strict';
 const path = require('node:path');
@@ -34,12 +36,22 @@ const TOPICS = ['vehicle_attitude/0', 'vehicle_angular_velocity/0', 'vehicle_att
   'vehicle_status/0', 'airspeed/0', 'sensor_combined/0', 'actuator_outputs/0', 'actuator_normalised/0',
   'failure_state/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
 
+// PX4 v1.10 logger, default profile: interval in ms per topic (0: every sample, the GPS's 5 Hz).
+const PX4_INTERVAL_MS = {
+  'vehicle_attitude/0': 50, 'vehicle_angular_velocity/0': 20, 'vehicle_attitude_setpoint/0': 100,
+  'vehicle_rates_setpoint/0': 20, 'vehicle_local_position/0': 100, 'vehicle_global_position/0': 200,
+  'vehicle_status/0': 200, 'airspeed/0': 200, 'sensor_combined/0': 100, 'actuator_outputs/0': 100,
+};
+const GPS_HZ = 5;
+
 function readCsv(file) {
   const lines = fs.readFileSync(file, 'utf8').trim().split('\n').slice(1);
   return lines.map((l) => l.split(',').map(Number));
 }
 
 (async () => {
+  const design = JSON.parse(fs.readFileSync(path.join(dir, 'experiment.json'), 'utf8'));
+  if (!design || !(design.ulog_rate_hz > 0)) fail(`${dir}/experiment.json: no ulog_rate_hz`);
   const flights = path.join(dir, 'flights');
   const logs = fs.readdirSync(flights).filter((f) => f.endsWith('.ulg')).sort();
   if (logs.length === 0) fail(`no .ulg files in ${flights}`);
@@ -89,11 +101,21 @@ function readCsv(file) {
       if (key === 'actuator_outputs/0') pwm.push(v);
     }
     for (const t of TOPICS) if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
-    // ULog at 10 Hz over the flight.
-    const want = Math.floor(result.duration_s * 10);
-    const got = count.get('vehicle_local_position/0') || 0;
-    if (Math.abs(got - want) > 2) fail(`${id}: ${got} position samples, want about ${want}`);
-    // Track rows (2 Hz) fall on ULog sample times (10 Hz): same position to the CSV's mm.
+    // Each topic at its interval: one sample per multiple of it after time 0 (time 0 is never
+    // logged); vehicle_status also at each failsafe change.
+    const expected = { ...Object.fromEntries(Object.entries(PX4_INTERVAL_MS).map(([t, ms]) => [t, result.duration_s * 1e3 / ms])),
+      'vehicle_gps_position/0': result.duration_s * GPS_HZ, 'actuator_normalised/0': result.duration_s * design.ulog_rate_hz };
+    for (let c = 0; c < 5; c++) expected[`rcac_status/${c}`] = result.duration_s * design.ulog_rate_hz;
+    const failsafeTexts = texts.filter((m) => m.message.startsWith('failsafe:')).length;
+    for (const [t, want] of Object.entries(expected)) {
+      const got = count.get(t) || 0;
+      const extra = t === 'vehicle_status/0' ? failsafeTexts : 0;
+      if (got < Math.floor(want) - 1 || got > Math.floor(want) + 1 + extra) {
+        fail(`${id}: ${got} samples of ${t} over ${result.duration_s} s, want ${Math.floor(want)}`);
+      }
+    }
+    // Track rows (2 Hz) fall on vehicle_local_position's sample times (10 Hz): same position to
+    // the CSV's mm.
     let matched = 0;
     for (const [t, n, e, alt] of track) {
       const p = pos.get(BigInt(Math.round(t * 1e6)));
