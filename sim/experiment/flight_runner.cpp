@@ -240,7 +240,7 @@ class UlogRecorder {
     }
   }
 
-  /// What flies and why, at `t_us` (every sample, and at once when the failsafe changes it).
+  /// What flies and why, at `t_us` (at its interval, and at once when the failsafe changes it).
   void status(std::uint64_t t_us, const fw::FlightStatus& s) {
     if (t_us == kInvalidTime) return;
     fc::ulog::VehicleStatus st;
