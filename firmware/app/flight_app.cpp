@@ -61,7 +61,9 @@ FlightApp::FlightApp(const AppConfig& config)
       mixer_(config.mixer),
       failsafe_(config.failsafe) {
   config_check_.failure = failure_.configure(config.failure);
-  if (!config_check_.failure.ok()) {
+  // Unreachable states are built and flown (the user's choice, reported by the check).
+  if (!config_check_.failure.ok() &&
+      config_check_.failure.error != fc::FailureTableError::Unreachable) {
     // Off, on the default rules (which build: the failure tests check them).
     fc::FailureConfig off{};
     off.enabled = false;

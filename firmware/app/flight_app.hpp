@@ -46,7 +46,11 @@ struct ConfigCheck {
   fc::FailureTableCheck failure_fallback{};  ///< the default rules, switched off, after a refusal
   fc::RcacConfigError rcac = fc::RcacConfigError::None;  ///< RCAC's configure()
   fc::RcacAxis rcac_axis = fc::RcacAxis::PitchAngle;     ///< the offending RCAC channel
-  bool ok() const { return failure.ok() && rcac == fc::RcacConfigError::None; }
+  /// Unreachable failure states are flown (the user's choice): reported in `failure`, not refused.
+  bool ok() const {
+    return (failure.ok() || failure.error == fc::FailureTableError::Unreachable) &&
+           rcac == fc::RcacConfigError::None;
+  }
 };
 
 class FlightApp {

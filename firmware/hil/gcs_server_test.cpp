@@ -124,8 +124,8 @@ TEST(GcsServer, SetsInRangeAndAnswersARejectedValueWithTheUnchangedOne) {
   EXPECT_EQ(b.params.get_int("NAV_DLL_ACT"), 2);
   b.send(set_msg("FW_R_TC", 50.0F, mav::MavParamType::Real32));     // out of range
   b.send(set_msg("NAV_DLL_ACT", 2.0F, mav::MavParamType::Real32));  // wrong type
-  // In range, but a configuration the application does not fly (land is not flown).
-  b.send(set_msg("NAV_DLL_ACT", std::bit_cast<float>(std::int32_t{3}), mav::MavParamType::Int32));
+  // In range, but a configuration the application does not fly (4, terminate, is not flown).
+  b.send(set_msg("NAV_DLL_ACT", std::bit_cast<float>(std::int32_t{4}), mav::MavParamType::Int32));
   const auto v = b.sent<mav::ParamValue>();
   ASSERT_EQ(v.size(), 5U);
   EXPECT_FLOAT_EQ(v[0].param_value, 0.5F);

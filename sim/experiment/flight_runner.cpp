@@ -253,8 +253,9 @@ class UlogRecorder {
     log_.log(st);
   }
 
-  /// Logs the failure state if it differs from the last one logged (the first call always logs):
-  /// one sample per change.
+  /// Called every tick. Logs the failure state at the switch-on (where the chain's step grid
+  /// starts, in ground) and then whenever it differs from the last one logged: one sample per
+  /// change. Nothing while the switch is off.
   void failure(const fw::FlightStatus& s, const fc::ActuatorCommands& held,
                std::uint32_t transitions) {
     fc::ulog::FailureState f;
@@ -263,7 +264,10 @@ class UlogRecorder {
     f.held_value = held.value;
     f.state_index = s.failure_state;
     f.failed_mask = s.failure_mask;
-    if (last_failure_ && same_failure(*last_failure_, f)) return;
+    const bool switched_on = s.failure_switch && !switch_on_;
+    switch_on_ = s.failure_switch;
+    if (!s.failure_switch) return;  // the chain runs only while the switch is on
+    if (!switched_on && last_failure_ && same_failure(*last_failure_, f)) return;
     log_.log(f);
     last_failure_ = f;
   }
@@ -350,6 +354,7 @@ class UlogRecorder {
   double gps_pos_sigma_m_ = 0.0;    ///< per horizontal axis; 0 with the sensor noise off
   double gps_vel_sigma_m_s_ = 0.0;  ///< per axis
   std::optional<fc::ulog::FailureState> last_failure_;
+  bool switch_on_ = false;  ///< the failure switch at the last failure() call
 };
 
 std::string track_csv(const std::vector<TrackSample>& track) {
@@ -432,9 +437,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     const bool changed =
         s.failure_event && s.failure_event->transition.from != s.failure_event->transition.to;
     if (changed) ++transitions;
-    // The first event (the switch-on, in ground) and every change are failure_state samples: a
-    // reader of the log finds where the chain's step grid starts.
-    if (s.failure_event) ulog.failure(s, autopilot.app().failure().held(), transitions);
+    ulog.failure(s, autopilot.app().failure().held(), transitions);
     if (changed) {
       const double t_s = static_cast<double>(s.time_us) * 1e-6;
       r.timeline.push_back({t_s, s.failure_event->transition.to, s.failure_event->transition.mask});

@@ -110,8 +110,8 @@ double free_log_likelihood(const TransitionCounts& c, std::span<const std::uint8
 /// identified parameters degrees of freedom, where d_i counts the entries the rules give a
 /// positive probability (entries the rules forbid are not free under the null).
 ///
-/// With few steps per row the chi-square approximation is too liberal (on 1678 steps of the
-/// experiment's own logs it gave p = 0.023 for the very rules flown), so the test also has a
+/// With few steps per row the chi-square approximation is too liberal (on 1680 steps of the
+/// experiment's own logs it gave p = 0.024 for the very rules flown), so the test also has a
 /// parametric bootstrap p-value: `replicates` data sets of the same segments (start states and
 /// step counts) simulated from the fitted rules, each refitted, p = (1 + #{T* >= T}) / (1 + B).
 struct LikelihoodRatioTest {

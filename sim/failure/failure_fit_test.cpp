@@ -392,13 +392,13 @@ TEST(FailureFitInput, UlogFailureStateFromSwitchOn) {
   };
   // As the experiment's recorder writes it: the first sample at the switch-on (10 s, ground),
   // then one per change (11 s AIL_L, 13 s ground), the end sample at 15 s; steps at 11, 12, ...
-  // After a 2 s silence, RUD from 17 s.
+  // After a 4 s silence, RUD from 19 s.
   sample(10'000'000, 0, 0);
   sample(11'000'000, 1, 1);
   sample(13'000'000, 2, 0);
   sample(15'000'000, 2, 0);
-  sample(17'000'000, 3, 16);
-  sample(18'000'000, 3, 16);
+  sample(19'000'000, 3, 16);
+  sample(20'000'000, 3, 16);
   fc::FailureTable table;
   ASSERT_TRUE(table.build_default(3, 300'000, 400'000).ok());
   const std::string_view bytes(reinterpret_cast<const char*>(g_bytes.data()), g_bytes.size());
@@ -409,21 +409,22 @@ TEST(FailureFitInput, UlogFailureStateFromSwitchOn) {
     ASSERT_EQ(segs.size(), 1U);
     EXPECT_EQ(segs[0].origin_us, 10'000'000U);
     const sim::TransitionCounts c = sim::count_transitions(segs, kPeriod);
-    // 10->11 g->AIL_L, 11->12 stay, 12->13 AIL_L->g, 13..16 g->g (3), 16->17 g->RUD, 17->18 stay.
-    EXPECT_EQ(c.steps, 8U);
+    // 10->11 g->AIL_L, 11->12 stay, 12->13 AIL_L->g, 13..18 g->g (5), 18->19 g->RUD, 19->20 stay.
+    EXPECT_EQ(c.steps, 10U);
     EXPECT_EQ(c.n[0][1], 1U);
     EXPECT_EQ(c.n[1][1], 1U);
     EXPECT_EQ(c.n[1][0], 1U);
-    EXPECT_EQ(c.n[0][0], 3U);
+    EXPECT_EQ(c.n[0][0], 5U);
     EXPECT_EQ(c.n[0][16], 1U);
     EXPECT_EQ(c.n[16][16], 1U);
   }
-  // A recorder that logs every step gives --max-gap: the 2 s silence splits the log.
-  const sim::FitInputModel in{&table, rules_config(3), 1.0F, {}, 1'000'000};
+  // A recorder that logs every step gives --max-gap: the 4 s silence splits the log (the 2 s
+  // ones do not).
+  const sim::FitInputModel in{&table, rules_config(3), 1.0F, {}, 3'000'000};
   const auto segs = sim::parse_fit_input(bytes, "f.ulg", in);
   ASSERT_EQ(segs.size(), 2U);
   EXPECT_EQ(segs[0].origin_us, 10'000'000U);
-  EXPECT_EQ(segs[1].origin_us, 17'000'000U);
+  EXPECT_EQ(segs[1].origin_us, 19'000'000U);
   const sim::TransitionCounts c = sim::count_transitions(segs, kPeriod);
   EXPECT_EQ(c.steps, 6U);
   EXPECT_EQ(c.n[0][0], 2U);

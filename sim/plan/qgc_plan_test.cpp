@@ -158,6 +158,7 @@ TEST(QgcPlan, ErrorsNameTheItemAndField) {
 
   // Terrain frames fly as heights above home: the simulated ground is flat, at home's height.
   d = user_plan();
+  d["mission"]["items"][1]["frame"] = 3;
   const float relative_alt = sim::plan_from_json(d).items.at(1).alt_m;
   for (const int frame : {10, 11}) {
     d["mission"]["items"][1]["frame"] = frame;

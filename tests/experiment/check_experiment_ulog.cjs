@@ -100,7 +100,15 @@ function readCsv(file) {
       if (key === 'actuator_normalised/0') normalised.push(v);
       if (key === 'actuator_outputs/0') pwm.push(v);
     }
-    for (const t of TOPICS) if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
+    // The chain runs from the failure switch-on: a clean flight (or one that ends before the
+    // switch) has no failure_state sample at all.
+    const cond = (design.conditions || []).find((c) => c.name === result.condition);
+    const chainRan = !!(cond && cond.failure) && result.duration_s > design.failure_on_s;
+    for (const t of TOPICS) {
+      if (t === 'failure_state/0' && !chainRan) {
+        if (count.get(t) > 0) fail(`${id}: ${count.get(t)} failure_state samples, but the chain never ran`);
+      } else if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
+    }
     // Each topic at its interval: one sample per multiple of it after time 0 (time 0 is never
     // logged); vehicle_status also at each failsafe change.
     const expected = { ...Object.fromEntries(Object.entries(PX4_INTERVAL_MS).map(([t, ms]) => [t, result.duration_s * 1e3 / ms])),
@@ -147,7 +155,12 @@ function readCsv(file) {
     // ... and the last one at the flight's end, with the CSV's last row (and its mask).
     const lastRow = track[track.length - 1];
     const lastState = failureStates[failureStates.length - 1];
-    if (!lastState || lastState.timestamp !== BigInt(Math.round(lastRow[0] * 1e6)) || lastState.failed_mask !== lastRow[4]) {
+    // The first at the switch-on, in ground.
+    const onUs = BigInt(Math.round(design.failure_on_s * 1e6));
+    if (chainRan && (!failureStates[0] || failureStates[0].timestamp < onUs || failureStates[0].failed_mask !== 0)) {
+      fail(`${id}: first failure_state ${failureStates[0] && failureStates[0].timestamp} us is not the switch-on at ${onUs} us in ground`);
+    }
+    if (chainRan && (!lastState || lastState.timestamp !== BigInt(Math.round(lastRow[0] * 1e6)) || lastState.failed_mask !== lastRow[4])) {
       fail(`${id}: last failure_state ${lastState && lastState.timestamp} us mask ${lastState && lastState.failed_mask}, ` +
         `CSV ends at ${lastRow[0]} s with mask ${lastRow[4]}`);
     }
