@@ -7,6 +7,7 @@
 #include "shared/control/position_controller.hpp"
 #include "shared/failsafe/failsafe_config.hpp"
 #include "shared/failure/failure_config.hpp"
+#include "shared/failure/failure_table.hpp"
 #include "shared/params/param_store.hpp"
 #include "shared/rcac/rcac_attitude_config.hpp"
 
@@ -21,6 +22,9 @@ struct AppConfig {
   fc::FailureConfig failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
+  /// A user failure table (a host loads it from a file), flown instead of the one FW_AF_TABLE
+  /// builds; null = FW_AF_TABLE's. Read once by FlightApp's constructor, which copies it.
+  const fc::FailureTable* failure_table = nullptr;
 };
 
 /// On failure `param` names the offending parameter and `reason` says what is wrong.

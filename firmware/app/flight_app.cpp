@@ -56,7 +56,9 @@ FlightApp::FlightApp(const AppConfig& config)
       attitude_(config.attitude),
       mixer_(config.mixer),
       failsafe_(config.failsafe) {
-  config_check_.failure = failure_.configure(config.failure);
+  config_check_.failure = config.failure_table != nullptr
+                              ? failure_.configure(config.failure, *config.failure_table)
+                              : failure_.configure(config.failure);
   if (!config_check_.failure.ok()) {
     // Off, on the default rules (which build: the failure tests check them).
     fc::FailureConfig off{};
@@ -64,6 +66,7 @@ FlightApp::FlightApp(const AppConfig& config)
     config_check_.failure_fallback = failure_.configure(off);
     status_.config_fault = ConfigFault::FailureTable;
     config_.failure = off;
+    config_.failure_table = nullptr;
   }
   config_check_.rcac = rcac_.configure(config.rcac, &config_check_.rcac_axis);
   if (config_check_.rcac != fc::RcacConfigError::None) {

@@ -41,7 +41,7 @@ static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &
 
 /// Why the constructor refused part of its configuration (status().config_fault says which).
 struct ConfigCheck {
-  fc::FailureTableCheck failure{};           ///< the failure table built from the rules
+  fc::FailureTableCheck failure{};  ///< the failure table: the rules' or AppConfig::failure_table
   fc::FailureTableCheck failure_fallback{};  ///< the default rules, switched off, after a refusal
   fc::RcacConfigError rcac = fc::RcacConfigError::None;  ///< RCAC's configure()
   fc::RcacAxis rcac_axis = fc::RcacAxis::PitchAngle;     ///< the offending RCAC channel

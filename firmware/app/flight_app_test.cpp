@@ -146,6 +146,47 @@ TEST(FlightApp, RefusedFailureTableIsReportedAndInjectsNothing) {
   }
 }
 
+TEST(FlightApp, UserFailureTableIsFlownAndOnlyItsStatesAreVisited) {
+  // Ground <-> AIL_L (bit 0) only: the rules' table would also visit the other singles.
+  const std::array<std::uint8_t, 2> masks{0x00, 0x01};
+  fc::FailureWeights w{};
+  w[0][0] = w[0][1] = w[1][0] = w[1][1] = 1ULL << 31;
+  fc::FailureTable table;
+  ASSERT_TRUE(table.build(masks, w).ok());
+  App a;
+  fw::AppConfig cfg = a.cfg.config;
+  cfg.failure_table = &table;
+  fw::FlightApp app{cfg};
+  ASSERT_TRUE(app.config_check().ok());
+  EXPECT_EQ(app.failure().table().size(), 2U);
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  const auto on = rc_with_switch(2000);
+  bool failed = false;
+  std::uint64_t t = 0;
+  for (int k = 0; k < 30 * 250; ++k, t += fc::kBaseTickUs) {
+    app.tick(t, cruising(t), on);
+    const std::uint8_t m = app.status().failure_mask;
+    ASSERT_TRUE(m == 0x00 || m == 0x01) << "mask " << int{m} << " is not a state of the table";
+    failed = failed || m == 0x01;
+  }
+  EXPECT_TRUE(failed) << "the table's failure state was never visited";
+}
+
+TEST(FlightApp, UserFailureTableReplacesTheRules) {
+  const std::array<std::uint8_t, 2> masks{0x00, 0x01};
+  fc::FailureWeights w{};
+  w[0][0] = w[0][1] = w[1][0] = w[1][1] = 1ULL << 31;
+  fc::FailureTable table;
+  ASSERT_TRUE(table.build(masks, w).ok());
+  App a;
+  fw::AppConfig cfg = a.cfg.config;
+  cfg.failure.max_order = 0;  // a rule error that the rules' table would refuse (BadOrder)
+  cfg.failure_table = &table;
+  fw::FlightApp app{cfg};
+  EXPECT_TRUE(app.config_check().ok()) << "the user table is flown, the rules are not built";
+  EXPECT_EQ(app.status().config_fault, fw::ConfigFault::None);
+}
+
 TEST(FlightApp, RefusedRcacConfigurationIsReportedAndRcacStaysOff) {
   App a;
   fw::AppConfig bad = a.cfg.config;
