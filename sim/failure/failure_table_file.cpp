@@ -185,4 +185,20 @@ LoadedFailureTable load_failure_table_file(const std::string& path, bool allow_u
   return parse_failure_table(text, path, allow_unreachable);
 }
 
+std::uint64_t failure_table_fnv1a64(const fc::FailureTable& table) {
+  std::uint64_t h = 14695981039346656037ULL;
+  const auto add = [&h](std::uint64_t v, int bytes) {
+    for (int b = 0; b < bytes; ++b) {
+      h ^= (v >> (8 * b)) & 0xFFU;
+      h *= 1099511628211ULL;
+    }
+  };
+  const std::size_t n = table.size();
+  add(n, 1);
+  for (std::size_t i = 0; i < n; ++i) add(table.mask(i), 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) add(table.weight(i, j), 8);
+  return h;
+}
+
 }  // namespace sim

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,11 @@ struct LoadedFailureTable {
 LoadedFailureTable parse_failure_table(std::string_view json_text, std::string_view source,
                                        bool allow_unreachable = false);
 LoadedFailureTable load_failure_table_file(const std::string& path, bool allow_unreachable = false);
+
+/// FNV-1a 64 of the table as flown (the state count, each state's mask, then every weight
+/// [from][to] as 8 bytes, little-endian): the same for two files that load to the same table,
+/// whatever their spacing or number format. Flights record it, and resume and merge compare it.
+std::uint64_t failure_table_fnv1a64(const fc::FailureTable& table);
 
 /// Row-sum tolerance of the file's probabilities.
 inline constexpr double kRowSumTolerance = 1e-6;

@@ -104,3 +104,20 @@ TEST(FailureTableFile, OtherMistakesGetClearErrors) {
 }
 
 }  // namespace
+
+TEST(FailureTableFile, HashIsOfTheTableFlownNotOfTheText) {
+  const auto a = sim::parse_failure_table(R"({"states": [[], ["RUD"]],
+    "matrix": [[0.5, 0.5], [0.25, 0.75]]})",
+                                          "a.json");
+  const auto b = sim::parse_failure_table(
+      R"({"comment": "same", "states":[[],["RUD"]],"matrix":[[5e-1,0.5],[0.250,0.75]]})", "b.json");
+  const auto c = sim::parse_failure_table(R"({"states": [[], ["RUD"]],
+    "matrix": [[0.5, 0.5], [0.26, 0.74]]})",
+                                          "c.json");
+  const auto d = sim::parse_failure_table(R"({"states": [[], ["ELE"]],
+    "matrix": [[0.5, 0.5], [0.25, 0.75]]})",
+                                          "d.json");
+  EXPECT_EQ(sim::failure_table_fnv1a64(a.table), sim::failure_table_fnv1a64(b.table));
+  EXPECT_NE(sim::failure_table_fnv1a64(a.table), sim::failure_table_fnv1a64(c.table));
+  EXPECT_NE(sim::failure_table_fnv1a64(a.table), sim::failure_table_fnv1a64(d.table));
+}

@@ -14,13 +14,15 @@ std::span<const fc::ParamAssignment> sitl_param_overrides() {
 }
 
 FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
-                                       std::span<const fc::MissionItem> mission)
+                                       std::span<const fc::MissionItem> mission,
+                                       const fc::FailureTable* failure_table)
     : mission_(mission.begin(), mission.end()) {
-  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  fw::AppConfigResult cfg = fw::load_app_config(params);
   if (!cfg.ok()) {
     throw std::invalid_argument("parameter " + std::string(cfg.param) + ": " +
                                 std::string(cfg.reason));
   }
+  cfg.config.failure_table = failure_table;  // FlightApp copies it
   app_ = std::make_unique<fw::FlightApp>(cfg.config);
   if (const fw::ConfigCheck& c = app_->config_check(); !c.ok()) {
     throw std::invalid_argument(

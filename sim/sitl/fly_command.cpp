@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "sim/cli/param_overrides.hpp"
 #include "sim/cli/switch_windows.hpp"
 #include "sim/experiment/experiment_plan.hpp"
+#include "sim/failure/failure_input_error.hpp"
+#include "sim/failure/failure_table_file.hpp"
 #include "sim/physics/airframe_loader.hpp"
 #include "sim/sitl/basic_autopilot.hpp"
 #include "sim/sitl/environment_limits.hpp"
@@ -36,6 +39,7 @@ struct FlyOptions {
   std::uint32_t physics_rate_hz = 1000;
   std::string autopilot = "app";
   std::vector<std::string> params;
+  std::string failure_table;
 };
 
 void run_fly(const FlyOptions& o) {
@@ -81,6 +85,19 @@ void run_fly(const FlyOptions& o) {
     throw sim::cli::CommandError{2, "--launch '" + o.launch + "': expected catapult or air"};
   }
 
+  // A user table (e.g. `fwsim failure fit --table-out`), read before anything is written.
+  std::optional<fc::FailureTable> table;
+  if (!o.failure_table.empty()) {
+    if (o.autopilot != "app")
+      throw sim::cli::CommandError{
+          2, "--failure-table: only the flight application (--autopilot app) flies failures"};
+    try {
+      table = sim::load_failure_table_file(o.failure_table).table;
+    } catch (const sim::FailureInputError& e) {
+      throw sim::cli::CommandError{2, std::string("--failure-table: ") + e.what()};
+    }
+  }
+
   std::unique_ptr<sim::sitl::CsvLogWriter> log;
   if (!o.log.empty()) {
     try {
@@ -98,7 +115,8 @@ void run_fly(const FlyOptions& o) {
     sim::cli::apply_overrides(params, o.params);
     sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
     try {
-      autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission);
+      autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission,
+                                                                  table ? &*table : nullptr);
     } catch (const std::invalid_argument& e) {
       throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
@@ -124,6 +142,10 @@ void run_fly(const FlyOptions& o) {
   }
   fmt::print("flight: seed {} plan {} airframe {} autopilot {}\n", o.seed, o.plan, airframe.name,
              o.autopilot);
+  if (table) {
+    fmt::print("  failure table:     {} ({} states, fnv1a64 {:016x}; FW_AF_TABLE unused)\n",
+               o.failure_table, table->size(), sim::failure_table_fnv1a64(*table));
+  }
   fmt::print("  end:               {}\n", sim::sitl::to_string(s.end));
   fmt::print("  duration:          {:.1f} s\n", s.duration_s);
   fmt::print("  distance:          {:.1f} m\n", s.distance_m);
@@ -165,6 +187,9 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
       sub.add_option("--failure-switch", o->failure_switch,
                      "failure switch (RC channel FW_AF_RC_CHAN) on between ON_S:OFF_S, seconds "
                      "(repeatable)");
+      sub.add_option("--failure-table", o->failure_table,
+                     "failure table file to fly instead of FW_AF_TABLE's (JSON, e.g. from "
+                     "`fwsim failure fit --table-out`)");
       sub.add_option("--launch", o->launch, "catapult | air")->capture_default_str();
       sub.add_option("--airframe", o->airframe,
                      "airframe JSON file (default: built-in PX4 v1.10 plane)");

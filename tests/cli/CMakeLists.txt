@@ -35,3 +35,9 @@ add_test(NAME fwsim_failure_table_directory
 set_tests_properties(fwsim_fly_log_dev_full fwsim_fly_stdout_dev_full fwsim_plan_write_dev_full
                      fwsim_budget_record_dev_full fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
                      fwsim_failure_table_directory PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+
+# A user failure table flies: only its states are visited (40 s simulated, under a second).
+add_test(NAME fwsim_fly_failure_table
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fly_failure_table_test.sh $<TARGET_FILE:fwsim>
+                 ${PROJECT_SOURCE_DIR}/shared/failure/testdata/example_table.json ${work}/fly_failure_table)
+set_tests_properties(fwsim_fly_failure_table PROPERTIES LABELS "unit;cli" TIMEOUT 120)
