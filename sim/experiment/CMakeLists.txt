@@ -8,7 +8,7 @@ add_library(sim_experiment STATIC controller_spec.cpp experiment_design.cpp desi
                                   progress_bar.cpp ensemble_runner.cpp flight_integrity.cpp experiment_summary.cpp experiment_plan.cpp
                                   experiment_report.cpp experiment_output.cpp)
 target_include_directories(sim_experiment PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_experiment PUBLIC sim_sitl sim_dtw sim_plan sim_report sim_cli_params fc_plan fc_ulog fw_app
+target_link_libraries(sim_experiment PUBLIC sim_sitl sim_failure sim_dtw sim_plan sim_report sim_cli_params fc_plan fc_ulog fw_app
                                             nlohmann_json::nlohmann_json fmt::fmt PRIVATE tomlplusplus::tomlplusplus sim_io fc_warnings)
 
 # ver_sw of the flight logs: the project's version (a git hash would change the logs' bytes with

@@ -6,10 +6,13 @@
 
 #include <toml++/toml.h>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <set>
 #include <string>
 
+#include "sim/failure/failure_input_error.hpp"
+#include "sim/failure/failure_table_file.hpp"
 #include "sim/io/input_file.hpp"
 #include "sim/io/toml_input.hpp"
 
@@ -170,7 +173,7 @@ ExperimentDesign parse_design_toml(std::string_view text, std::string_view name)
     for (std::size_t i = 0; i < a.size(); ++i) {
       const std::string p = fmt::format("condition[{}]", i);
       const toml::table& t = r.table(*a.get(i), p);
-      r.only_keys(t, p, {"name", "failure", "profile", "params"});
+      r.only_keys(t, p, {"name", "failure", "profile", "params", "failure_table"});
       ConditionDef c;
       const toml::node* nm = t.get("name");
       if (nm == nullptr) r.fail(p, "no name");
@@ -179,6 +182,18 @@ ExperimentDesign parse_design_toml(std::string_view text, std::string_view name)
       c.failure = !c.profile.empty();
       if (const toml::node* m = t.get("failure")) c.failure = r.boolean(*m, p + ".failure");
       if (const toml::node* m = t.get("params")) c.params = r.params(*m, p + ".params");
+      if (const toml::node* m = t.get("failure_table")) {
+        // Relative to the design file; read now so that a bad table is a design error.
+        std::filesystem::path f = r.string(*m, p + ".failure_table");
+        if (f.empty()) r.fail(p + ".failure_table", "empty (leave it out for FW_AF_TABLE's table)");
+        if (f.is_relative()) f = std::filesystem::path(name).parent_path() / f;
+        c.failure_table = f.lexically_normal().string();
+        try {
+          (void)load_failure_table_file(c.failure_table);
+        } catch (const FailureInputError& e) {
+          r.fail(p + ".failure_table", e.what());
+        }
+      }
       d.conditions.push_back(std::move(c));
     }
   }
@@ -270,6 +285,8 @@ std::string design_toml(const ExperimentDesign& d) {
                    c.failure);
     if (!c.profile.empty()) fmt::format_to(out, "profile = {}\n", toml_string(c.profile));
     fmt::format_to(out, "params = {}\n", inline_params(c.params));
+    if (!c.failure_table.empty())
+      fmt::format_to(out, "failure_table = {}\n", toml_string(c.failure_table));
   }
   for (const SweepDef& s : d.sweeps) {
     fmt::format_to(out, "\n[[sweep]]\nparam = {}\nvalues = [", toml_string(s.param));

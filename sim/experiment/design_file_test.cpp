@@ -3,7 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <fmt/core.h>
+
+#include "sim/experiment/experiment_design.hpp"
 
 namespace ex = sim::experiment;
 
@@ -151,4 +157,53 @@ TEST(DesignFile, UnreadableFileIsNamed) {
   } catch (const ex::DesignFileError& e) {
     EXPECT_EQ(std::string(e.what()), "/tmp: is a directory, not a file");
   }
+}
+
+TEST(DesignFile, ConditionFailureTableIsResolvedAgainstTheDesignAndChecked) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "design_file_failure_table";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "tables");
+  const auto write = [](const std::filesystem::path& p, const std::string& text) {
+    std::ofstream(p) << text;
+  };
+  write(dir / "tables" / "good.json",
+        R"({"states": [[], ["RUD"]], "matrix": [[0.5, 0.5], [0.5, 0.5]]})");
+  write(dir / "tables" / "bad.json",
+        R"({"states": [[], ["AIL_X"]], "matrix": [[0.5, 0.5], [0.5, 0.5]]})");
+  const auto design = [](const std::string& table, bool failure = true) {
+    return fmt::format("[[condition]]\nname = \"fitted\"\nfailure = {}\nfailure_table = \"{}\"\n",
+                       failure, table);
+  };
+  write(dir / "good.toml", design("tables/good.json"));
+  const ex::ExperimentDesign d = ex::read_design_file(dir / "good.toml");
+  ASSERT_EQ(d.conditions.size(), 1U);
+  EXPECT_EQ(d.conditions[0].failure_table, (dir / "tables" / "good.json").string());
+  // The printed design names the resolved file and reads back to the same design.
+  write(dir / "printed.toml", ex::design_toml(d));
+  EXPECT_EQ(ex::read_design_file(dir / "printed.toml").conditions, d.conditions);
+  // ... and so does the stored form (experiment.json).
+  EXPECT_EQ(ex::design_from_json(ex::to_json(d)).conditions, d.conditions);
+
+  const auto error = [&](const std::string& name, const std::string& text) {
+    write(dir / name, text);
+    try {
+      ex::read_design_file(dir / name);
+    } catch (const ex::DesignFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  const std::string f = (dir / "f.toml").string();
+  EXPECT_EQ(error("f.toml", design("tables/none.json")),
+            f + ": condition[0].failure_table: " + (dir / "tables" / "none.json").string() +
+                ": no such file");
+  EXPECT_EQ(error("f.toml", design("tables/bad.json")),
+            f + ": condition[0].failure_table: " + (dir / "tables" / "bad.json").string() +
+                ": state 1: unknown actuator \"AIL_X\" (known: AIL_L, AIL_R, ELE, THR, RUD)");
+  EXPECT_EQ(error("f.toml", design("")),
+            f + ": condition[0].failure_table: empty (leave it out for FW_AF_TABLE's table)");
+  EXPECT_EQ(error("f.toml", design("tables/good.json", false)),
+            f + ": condition 'fitted': a failure table needs the failure switch (failure = true)");
+  std::filesystem::remove_all(dir);
 }

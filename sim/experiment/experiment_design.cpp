@@ -20,7 +20,7 @@
 namespace sim::experiment {
 
 std::vector<ConditionDef> default_conditions() {
-  return {ConditionDef{"clean", false, "", {}}, ConditionDef{"failure", true, "", {}}};
+  return {ConditionDef{"clean", false, "", {}, ""}, ConditionDef{"failure", true, "", {}, ""}};
 }
 
 std::vector<ControllerDef> builtin_controllers(const std::vector<std::string>& names) {
@@ -192,6 +192,10 @@ std::string validate(const ExperimentDesign& d) {
       return fmt::format("condition '{}': unknown failure profile '{}' (known: {})", c.name,
                          c.profile, fmt::join(profile_names(), ", "));
     }
+    if (!c.failure_table.empty() && !c.failure) {
+      return fmt::format(
+          "condition '{}': a failure table needs the failure switch (failure = true)", c.name);
+    }
     if (!c.profile.empty() && !c.failure) {
       return fmt::format(
           "condition '{}': a failure profile needs the failure switch (failure = true)", c.name);
@@ -307,7 +311,8 @@ nlohmann::json to_json(const ExperimentDesign& d) {
     conditions.push_back({{"name", c.name},
                           {"failure", c.failure},
                           {"profile", c.profile},
-                          {"params", params_json(c.params)}});
+                          {"params", params_json(c.params)},
+                          {"failure_table", c.failure_table}});
   }
   nlohmann::json sweeps = nlohmann::json::array();
   for (const SweepDef& s : d.sweeps) {
@@ -342,7 +347,8 @@ ExperimentDesign design_from_json(const nlohmann::json& j) {
     field = "conditions";
     for (const auto& c : j.at("conditions")) {
       d.conditions.push_back({c.at("name").get<std::string>(), c.at("failure").get<bool>(),
-                              c.at("profile").get<std::string>(), params_from(c.at("params"))});
+                              c.at("profile").get<std::string>(), params_from(c.at("params")),
+                              c.value("failure_table", std::string())});
     }
     field = "params";
     d.params = params_from(j.at("params"));

@@ -32,6 +32,9 @@ struct ConditionDef {
   bool failure = false;  ///< failure switch (RC ch 8) on from failure_on_s
   std::string profile;   ///< failure profile applied first (empty = the parameter defaults)
   ParamList params;
+  /// A failure table file flown instead of FW_AF_TABLE's (empty = none); a design file's relative
+  /// path is resolved against the design file's folder when it is read.
+  std::string failure_table;
   bool operator==(const ConditionDef&) const = default;
 };
 

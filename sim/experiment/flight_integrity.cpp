@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "sim/failure/failure_input_error.hpp"
+#include "sim/failure/failure_table_file.hpp"
 #include "sim/io/input_file.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
@@ -33,6 +35,17 @@ std::uint64_t design_hash(const ExperimentDesign& design) {
       h = fnv1a(io::read_text_file(design.plan), h);
     } catch (const io::InputError&) {
       h = fnv1a("(unreadable plan)", h);
+    }
+  }
+  // Each condition's failure table as it loads now (the hash its flights record).
+  for (const ConditionDef& c : design.conditions) {
+    if (c.failure_table.empty()) continue;
+    try {
+      h = fnv1a(fmt::format("{:016x}",
+                            failure_table_fnv1a64(load_failure_table_file(c.failure_table).table)),
+                h);
+    } catch (const FailureInputError&) {
+      h = fnv1a("(unreadable failure table)", h);
     }
   }
   return h;
@@ -65,7 +78,8 @@ std::optional<std::string> integrity_problem(const std::filesystem::path& flight
       return fmt::format("{}: names flight '{}'", sum.filename().string(),
                          j.value("id", std::string()));
     if (j.value("design_fnv1a64", std::string()) != fmt::format("{:016x}", design)) {
-      return "recorded for another design or .plan (the design or the plan's content changed)";
+      return "recorded for another design, .plan or failure table (the design, the plan's or a "
+             "failure table's content changed)";
     }
     const nlohmann::json& files = j.at("files");
     if (!files.is_object() || !files.contains(id + ".json")) return "no record of the result file";

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // What a finished flight depends on and what it wrote, recorded beside its result when its
-// worker ends (flights/<id>.sum) and checked on resume: the design (and the .plan's content), the
-// flight's own identity, and the size and hash of its result, track and log. A result whose
-// files were truncated, edited, swapped or renamed, or that belongs to another design, is flown
-// again instead of entering the summary.
+// worker ends (flights/<id>.sum) and checked on resume: the design (and the .plan's and the
+// failure tables' content), the flight's own identity, and the size and hash of its result, track
+// and log. A result whose files were truncated, edited, swapped or renamed, or that belongs to
+// another design, is flown again instead of entering the summary.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -14,8 +14,8 @@
 
 namespace sim::experiment {
 
-/// FNV-1a 64 of the design as stored (experiment.json) and, when the plan names a file, of its
-/// bytes.
+/// FNV-1a 64 of the design as stored (experiment.json), when the plan names a file of its bytes,
+/// and of each condition's failure table as it loads (sim::failure_table_fnv1a64).
 std::uint64_t design_hash(const ExperimentDesign& design);
 
 /// Records flights/<id>.sum for the files <id>.json, <id>.csv and <id>.ulg that exist.

@@ -52,6 +52,7 @@ nlohmann::json to_json(const FlightResult& r) {
                         {"condition", r.condition},
                         {"seed", r.seed},
                         {"failure_seed", r.failure_seed},
+                        {"failure_table_fnv1a64", r.failure_table_fnv1a64},
                         {"outcome", to_string(r.outcome)},
                         {"end_reason", r.end_reason},
                         {"duration_s", r.duration_s},
@@ -81,6 +82,8 @@ FlightResult result_from_json(const nlohmann::json& j) {
   read_field(j, kRecord, "condition", r.condition);
   read_field(j, kRecord, "seed", r.seed);
   read_field(j, kRecord, "failure_seed", r.failure_seed);
+  if (j.contains("failure_table_fnv1a64"))  // results written before tables flew have none
+    read_field(j, kRecord, "failure_table_fnv1a64", r.failure_table_fnv1a64);
   std::string outcome;
   read_field(j, kRecord, "outcome", outcome);
   r.outcome = outcome_from(outcome);

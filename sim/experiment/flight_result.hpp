@@ -37,6 +37,9 @@ struct FlightResult {
   std::string condition;   ///< condition name
   std::uint64_t seed = 0;
   std::uint32_t failure_seed = 0;  ///< FW_AF_SEED used
+  /// The condition's failure table file as flown (sim::failure_table_fnv1a64, 16 hex digits);
+  /// empty when the flight flew FW_AF_TABLE's table.
+  std::string failure_table_fnv1a64;
   FlightOutcome outcome = FlightOutcome::Completed;
   std::string end_reason;   ///< sim::sitl::to_string(FlightEnd) or the fault's cause
   double duration_s = 0.0;  ///< simulated, s

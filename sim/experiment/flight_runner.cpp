@@ -23,6 +23,8 @@
 #include "sim/experiment/controller_spec.hpp"
 #include "sim/experiment/experiment_summary.hpp"
 #include "sim/experiment/track_metrics.hpp"
+#include "sim/failure/failure_input_error.hpp"
+#include "sim/failure/failure_table_file.hpp"
 #include "sim/io/ulog_file_sink.hpp"
 #include "sim/physics/airframe.hpp"
 #include "sim/physics/sensor_suite.hpp"
@@ -347,9 +349,19 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   fc::ParamStore params{fw::kParamTable};
   set_params(params, fmt::format("{} in {}", controller.name, condition.name),
              flight_params(design, controller, flight.condition), r.failure_seed);
+  std::optional<fc::FailureTable> table;
+  if (!condition.failure_table.empty()) {
+    try {
+      table = load_failure_table_file(condition.failure_table).table;
+    } catch (const FailureInputError& e) {
+      throw std::runtime_error(fmt::format("condition '{}': {}", condition.name, e.what()));
+    }
+    r.failure_table_fnv1a64 = fmt::format("{:016x}", failure_table_fnv1a64(*table));
+  }
   std::unique_ptr<sitl::FlightAppAutopilot> autopilot_owner;
   try {
-    autopilot_owner = std::make_unique<sitl::FlightAppAutopilot>(params, plan.mission);
+    autopilot_owner =
+        std::make_unique<sitl::FlightAppAutopilot>(params, plan.mission, table ? &*table : nullptr);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(e.what());
   }
