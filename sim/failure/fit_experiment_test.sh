@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # End to end: a tiny experiment (pid, the lock profile, 2 seeds, 900 s) flies the rule chain
 # (p_loop 0.3, p_ground 0.4, max order 3, 1 Hz); `fwsim failure fit` on its ULogs gets the chain
-# back within its intervals (and the max order flown), and its table file and design are accepted
-# as they are.
+# back within its intervals (and the max order flown), and its table file (analysed and flown) and
+# design are accepted as they are.
 # Usage: fit_experiment_test.sh <fwsim> <work dir>
 set -euo pipefail
 fwsim=$1
@@ -49,6 +49,9 @@ print(f"steps {r['steps']}, {best['family']}: p_loop {best['p_loop']:.4f} {best[
 PY
 # The outputs are accepted as they are.
 "$fwsim" failure --table "$work/fitted.json" > "$work/table.txt" || fail "fitted table refused"
+"$fwsim" fly --duration 120 --failure-switch 10:120 --failure-table "$work/fitted.json" \
+  > "$work/fly.txt" || fail "fitted table not flown"
+grep -q "failure table:" "$work/fly.txt" || fail "the flight does not name the fitted table"
 "$fwsim" experiment --design "$work/fitted.toml" --print-design > "$work/design.txt" \
   || fail "fitted design refused"
 grep -q "FW_AF_LB_PROB" "$work/design.txt" || fail "fitted design lost its parameters"

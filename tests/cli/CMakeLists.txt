@@ -36,7 +36,8 @@ set_tests_properties(fwsim_fly_log_dev_full fwsim_fly_stdout_dev_full fwsim_plan
                      fwsim_budget_record_dev_full fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
                      fwsim_failure_table_directory PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 
-# A user failure table flies: only its states are visited (40 s simulated, under a second).
+# A user failure table flies in fwsim fly and in an experiment condition: only its states are
+# visited, the hash is recorded and checked on resume (40 s + 3 x 60 s simulated, under a second).
 add_test(NAME fwsim_fly_failure_table
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fly_failure_table_test.sh $<TARGET_FILE:fwsim>
                  ${PROJECT_SOURCE_DIR}/shared/failure/testdata/example_table.json ${work}/fly_failure_table)
