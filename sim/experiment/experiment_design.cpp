@@ -308,11 +308,13 @@ nlohmann::json to_json(const ExperimentDesign& d) {
   }
   nlohmann::json conditions = nlohmann::json::array();
   for (const ConditionDef& c : d.conditions) {
-    conditions.push_back({{"name", c.name},
-                          {"failure", c.failure},
-                          {"profile", c.profile},
-                          {"params", params_json(c.params)},
-                          {"failure_table", c.failure_table}});
+    nlohmann::json cj{{"name", c.name},
+                      {"failure", c.failure},
+                      {"profile", c.profile},
+                      {"params", params_json(c.params)}};
+    // Only when set: designs without tables keep their stored form (and design_hash).
+    if (!c.failure_table.empty()) cj["failure_table"] = c.failure_table;
+    conditions.push_back(std::move(cj));
   }
   nlohmann::json sweeps = nlohmann::json::array();
   for (const SweepDef& s : d.sweeps) {

@@ -47,31 +47,33 @@ FlightOutcome outcome_from(const std::string& s) {
 nlohmann::json to_json(const FlightResult& r) {
   nlohmann::json timeline = nlohmann::json::array();
   for (const TimelineEvent& e : r.timeline) timeline.push_back({e.t_s, e.state, e.mask});
-  return nlohmann::json{{"id", r.id},
-                        {"controller", r.controller},
-                        {"condition", r.condition},
-                        {"seed", r.seed},
-                        {"failure_seed", r.failure_seed},
-                        {"failure_table_fnv1a64", r.failure_table_fnv1a64},
-                        {"outcome", to_string(r.outcome)},
-                        {"end_reason", r.end_reason},
-                        {"duration_s", r.duration_s},
-                        {"crash_time_s", num_or_null(r.crash_time_s)},
-                        {"crash_state", r.crash_state},
-                        {"crash_mask", r.crash_mask},
-                        {"distance_m", r.distance_m},
-                        {"mission_finished", r.mission_finished},
-                        {"mission_index", r.mission_index},
-                        {"track_points", r.track_points},
-                        {"dtw_m", num_or_null(r.dtw_m)},
-                        {"dtw_norm_m", num_or_null(r.dtw_norm_m)},
-                        {"dtw_path_length", r.dtw_path_length},
-                        {"rms_xtrack_m", num_or_null(r.rms_xtrack_m)},
-                        {"max_xtrack_m", num_or_null(r.max_xtrack_m)},
-                        {"off_track_fraction", num_or_null(r.off_track_fraction)},
-                        {"onset_deviation_m", num_or_null(r.onset_deviation_m)},
-                        {"onsets", r.onsets},
-                        {"timeline", timeline}};
+  nlohmann::json j{{"id", r.id},
+                   {"controller", r.controller},
+                   {"condition", r.condition},
+                   {"seed", r.seed},
+                   {"failure_seed", r.failure_seed},
+                   {"outcome", to_string(r.outcome)},
+                   {"end_reason", r.end_reason},
+                   {"duration_s", r.duration_s},
+                   {"crash_time_s", num_or_null(r.crash_time_s)},
+                   {"crash_state", r.crash_state},
+                   {"crash_mask", r.crash_mask},
+                   {"distance_m", r.distance_m},
+                   {"mission_finished", r.mission_finished},
+                   {"mission_index", r.mission_index},
+                   {"track_points", r.track_points},
+                   {"dtw_m", num_or_null(r.dtw_m)},
+                   {"dtw_norm_m", num_or_null(r.dtw_norm_m)},
+                   {"dtw_path_length", r.dtw_path_length},
+                   {"rms_xtrack_m", num_or_null(r.rms_xtrack_m)},
+                   {"max_xtrack_m", num_or_null(r.max_xtrack_m)},
+                   {"off_track_fraction", num_or_null(r.off_track_fraction)},
+                   {"onset_deviation_m", num_or_null(r.onset_deviation_m)},
+                   {"onsets", r.onsets},
+                   {"timeline", timeline}};
+  // Only for a flight of a table file: other results keep their bytes.
+  if (!r.failure_table_fnv1a64.empty()) j["failure_table_fnv1a64"] = r.failure_table_fnv1a64;
+  return j;
 }
 
 FlightResult result_from_json(const nlohmann::json& j) {
