@@ -10,7 +10,8 @@
 namespace fc::ulog {
 
 /// vehicle_status (PX4 v1.10 names and types, the fields the testbed has): what flies and why, so
-/// Flight Review shades its plots by flight mode. Fields in PX4 v1.10's .msg order.
+/// Flight Review shades its plots by flight mode. The one-byte fields are not in the .msg's order
+/// (v1.10 declares nav_state before arming_state); readers look fields up by name.
 struct VehicleStatus {
   static constexpr std::string_view kName = "vehicle_status";
   static constexpr std::string_view kFormat =

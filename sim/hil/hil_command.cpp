@@ -221,7 +221,8 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       sub.add_option("--failure-switch", o->failure_switch,
-                     "failure switch (RC channel 8, the firmware's FW_AF_RC_CHAN) on between "
+                     "failure switch (RC channel 8, FW_AF_RC_CHAN's default: the firmware must "
+                     "keep it) on between "
                      "ON_S:OFF_S, seconds (repeatable)");
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--gcs-heartbeat-until", o->gcs_heartbeat_until_s,
