@@ -44,9 +44,24 @@ struct RefMessage {
   std::size_t length;
 };
 
-constexpr std::array<RefMessage, 11> kRefMessages{{
+constexpr std::array<RefMessage, 26> kRefMessages{{
     {0, 50, 9, 9},       // HEARTBEAT
+    {1, 124, 31, 31},    // SYS_STATUS (the extended sensor fields are not read)
+    {20, 214, 20, 20},   // PARAM_REQUEST_READ
+    {21, 159, 2, 2},     // PARAM_REQUEST_LIST
+    {22, 220, 25, 25},   // PARAM_VALUE
+    {23, 168, 23, 23},   // PARAM_SET
+    {30, 39, 28, 28},    // ATTITUDE
+    {33, 104, 28, 28},   // GLOBAL_POSITION_INT
+    {40, 230, 4, 5},     // MISSION_REQUEST (+ mission_type)
+    {43, 132, 2, 3},     // MISSION_REQUEST_LIST (+ mission_type)
+    {44, 221, 4, 9},     // MISSION_COUNT (+ mission_type, opaque_id)
+    {45, 232, 2, 3},     // MISSION_CLEAR_ALL (+ mission_type)
+    {47, 153, 3, 8},     // MISSION_ACK (+ mission_type, opaque_id)
+    {51, 196, 4, 5},     // MISSION_REQUEST_INT (+ mission_type)
     {65, 118, 42, 42},   // RC_CHANNELS
+    {73, 38, 37, 38},    // MISSION_ITEM_INT (+ mission_type)
+    {74, 20, 20, 20},    // VFR_HUD
     {76, 152, 33, 33},   // COMMAND_LONG
     {77, 143, 3, 10},    // COMMAND_ACK (+ progress, result_param2, target_system/component)
     {92, 54, 33, 33},    // HIL_RC_INPUTS_RAW
