@@ -2,9 +2,16 @@
 cmake_minimum_required(VERSION 3.25)
 project(fwfail VERSION 0.1.0 LANGUAGES C CXX ASM)
 
-# Which target this build tree is for: host (SITL, tools, tests), pixhawk4 (FMUv5), qemu-m7 (mps2-an500).
-set(FC_BOARD "host" CACHE STRING "host | pixhawk4 | qemu-m7")
-set_property(CACHE FC_BOARD PROPERTY STRINGS host pixhawk4 qemu-m7)
+# Which target this build tree is for: host (SITL, tools, tests) or a board, i.e. a folder
+# firmware/boards/<board>/ that declares itself (CMakeLists.txt with fw_board, CMakePresets.json).
+file(GLOB fc_board_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/firmware/boards
+     CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/firmware/boards/*/CMakeLists.txt)
+list(TRANSFORM fc_board_files REPLACE "/CMakeLists.txt$" "")
+set(FC_BOARD "host" CACHE STRING "host | ${fc_board_files}")
+set_property(CACHE FC_BOARD PROPERTY STRINGS host ${fc_board_files})
+if(NOT FC_BOARD STREQUAL "host" AND NOT FC_BOARD IN_LIST fc_board_files)
+  message(FATAL_ERROR "FC_BOARD=${FC_BOARD}: no such board (host or one of: ${fc_board_files})")
+endif()
 option(FC_BUILD_TESTS "Build the test suite" ON)
 # The `fuzz` preset: clang, libFuzzer targets only (tests/fuzz); the rest of the tree is declared
 # (so the targets can link its libraries) but not built.

@@ -1,7 +1,6 @@
 # SPDX-License-Identifier: MIT
-# The flight application (one scheduler and task graph for every board), board support, image tools.
-foreach(dir app hil boards budget tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# The flight application (one scheduler and task graph for every board), the HIL link, board
+# support and images (firmware/tools holds the image scripts they run), the budget image.
+foreach(dir app hil boards budget)
+  add_subdirectory(${dir})
 endforeach()

@@ -11,7 +11,7 @@ if(FC_HOST)
 else()
   add_subdirectory(cortex_m7)
 endif()
-# Each chip folder declares its library for its own board only; its portable pieces' unit tests
-# build on the host.
+# Each chip folder declares its library on every Arm build (a board links the one it names in
+# fw_board); its portable pieces' unit tests build on the host.
 add_subdirectory(stm32f7)
 add_subdirectory(mps2)

@@ -13,7 +13,5 @@ target_include_directories(fwsim PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fwsim PRIVATE fc_warnings CLI11::CLI11 fmt::fmt)
 
 foreach(dir io cli physics sitl hil failure dtw plan experiment report budget)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()

@@ -37,13 +37,15 @@ if(FC_HOST AND FC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 
-# fc_add_test(<name> SOURCES <files...> LIBS <targets...>): one GoogleTest executable, one CTest entry.
+# fc_add_test(<name> SOURCES <files...> LIBS <targets...> [DEFINITIONS <defs...>] [TIMEOUT <s>]
+#             [LABELS <labels...>]): one GoogleTest executable, one CTest entry (host builds only).
 function(fc_add_test name)
   if(NOT (FC_HOST AND FC_BUILD_TESTS))
     return()
   endif()
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS;DEFINITIONS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  target_compile_definitions(${name} PRIVATE ${T_DEFINITIONS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} fc_warnings GTest::gtest GTest::gtest_main)
   add_test(NAME ${name} COMMAND ${name})
   if(NOT T_TIMEOUT)

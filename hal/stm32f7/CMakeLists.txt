@@ -3,8 +3,9 @@
 # (the board declares its tree), GPIO, USART with interrupt ring buffers, AUX PWM on
 # TIM1/TIM4/TIM12, IWDG, SysTick clock.
 fc_add_test(ring_buffer_test SOURCES ring_buffer_test.cpp LIBS hal_interface)
-if(NOT FC_BOARD STREQUAL "pixhawk4")
+if(FC_HOST)
   return()
 endif()
-add_library(hal_stm32f7 STATIC aux_pwm.cpp gpio.cpp)
+# Declared in every Arm build, built only when a board links it.
+add_library(hal_stm32f7 STATIC EXCLUDE_FROM_ALL aux_pwm.cpp gpio.cpp)
 target_link_libraries(hal_stm32f7 PUBLIC hal_cortex_m7 PRIVATE fc_warnings)

@@ -16,15 +16,12 @@ target_link_libraries(fc_failure PUBLIC fc_core fc_params PRIVATE fc_warnings)
 set(FC_FAILURE_TESTDATA ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
 fc_add_test(xoshiro128ss_test SOURCES xoshiro128ss_test.cpp LIBS fc_failure)
 fc_add_test(failure_table_test SOURCES failure_table_test.cpp LIBS fc_failure)
-fc_add_test(failure_chain_test SOURCES failure_chain_test.cpp LIBS fc_failure)
+fc_add_test(failure_chain_test SOURCES failure_chain_test.cpp LIBS fc_failure
+            DEFINITIONS FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")
 fc_add_test(failure_injector_test SOURCES failure_injector_test.cpp LIBS fc_failure)
 fc_add_test(failure_system_test SOURCES failure_system_test.cpp LIBS fc_failure)
 fc_add_test(failure_config_test SOURCES failure_config_test.cpp LIBS fc_failure)
 fc_add_test(failure_profile_test SOURCES failure_profile_test.cpp LIBS fc_failure)
-if(TARGET failure_chain_test)
-  target_compile_definitions(failure_chain_test PRIVATE
-                             FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")
-endif()
 
 # Cortex-M3 proof (no FPU, soft-float ABI): the decision sources compiled for an M3 must reference
 # no float or double helper (__aeabi_f*, __aeabi_d*, ...). Our options come after the global

@@ -6,11 +6,7 @@ target_link_libraries(fc_rcac PUBLIC fc_core fc_params PRIVATE fc_warnings)
 
 foreach(t rcac_channel_test rcac_equivalence_test rcac_adaptation_test rcac_params_test
           rcac_attitude_augmentation_test)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    fc_add_test(${t} SOURCES ${t}.cpp LIBS fc_rcac)
-  endif()
+  fc_add_test(${t} SOURCES ${t}.cpp LIBS fc_rcac)
 endforeach()
 # 10^6 float steps: runs in the normal host preset; excluded from host-asan by its label.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rcac_long_run_test.cpp)
-  fc_add_test(rcac_long_run_test SOURCES rcac_long_run_test.cpp LIBS fc_rcac TIMEOUT 300 LABELS slow)
-endif()
+fc_add_test(rcac_long_run_test SOURCES rcac_long_run_test.cpp LIBS fc_rcac TIMEOUT 300 LABELS slow)

@@ -17,14 +17,11 @@ target_link_libraries(fwsim PRIVATE sim_failure)
 fc_add_test(failure_analysis_test SOURCES failure_analysis_test.cpp LIBS sim_failure TIMEOUT 60)
 fc_add_test(failure_fit_test SOURCES failure_fit_test.cpp LIBS sim_failure fc_ulog TIMEOUT 120)
 fc_add_test(failure_model_test SOURCES failure_model_test.cpp LIBS sim_failure fw_app sim_cli_params)
-fc_add_test(failure_table_file_test SOURCES failure_table_file_test.cpp LIBS sim_failure)
-fc_add_test(failure_timeline_csv_test SOURCES failure_timeline_csv_test.cpp LIBS sim_failure)
-if(TARGET failure_table_file_test)
-  target_compile_definitions(failure_table_file_test PRIVATE
-                             FC_FAILURE_TESTDATA="${PROJECT_SOURCE_DIR}/shared/failure/testdata")
-  target_compile_definitions(failure_timeline_csv_test PRIVATE
-                             FC_FAILURE_TESTDATA="${PROJECT_SOURCE_DIR}/shared/failure/testdata")
-endif()
+set(testdata FC_FAILURE_TESTDATA="${PROJECT_SOURCE_DIR}/shared/failure/testdata")
+fc_add_test(failure_table_file_test SOURCES failure_table_file_test.cpp LIBS sim_failure
+            DEFINITIONS ${testdata})
+fc_add_test(failure_timeline_csv_test SOURCES failure_timeline_csv_test.cpp LIBS sim_failure
+            DEFINITIONS ${testdata})
 
 # The subcommand itself: runs, and rejects a bad table with a message naming the problem.
 if(FC_BUILD_TESTS)

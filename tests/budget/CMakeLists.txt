@@ -2,7 +2,8 @@
 # Timing and memory budget tests.
 find_package(Python3 COMPONENTS Interpreter)
 
-if(FC_BOARD STREQUAL "qemu-m7" AND TARGET budget_image)
+get_property(qemu_machine GLOBAL PROPERTY FW_BOARD_QEMU_MACHINE)
+if(qemu_machine)
   # Worst-case stack per task from -fstack-usage and the call graph, against the 16 KiB main stack
   # of memory-mps2-an500.ld / memory-pixhawk4.ld (__stack_size).
   set(stack_cmd ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/firmware/budget/stack_report.py
@@ -17,19 +18,13 @@ if(FC_BOARD STREQUAL "qemu-m7" AND TARGET budget_image)
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/firmware/tools/memory_report.py
                    --elf $<TARGET_FILE:budget_image> --flash-budget-kib 256 --ram-budget-kib 96)
   set_tests_properties(budget_image_memory PROPERTIES LABELS "firmware;budget")
-  if(COMMAND fw_add_qemu_test)
-    # fw_add_qemu_test (tests/firmware) reads these two from the calling directory's scope.
-    find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
-    set(run ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM})
-    set(script ${PROJECT_SOURCE_DIR}/tests/firmware/run_qemu.cmake)
-    # Bad input is refused with the input named (exit 2), before anything is measured.
-    fw_add_qemu_test(budget_image_no_trace IMAGE budget_image EXPECT 2 OUTPUT "budget: option trace: missing")
-    fw_add_qemu_test(budget_image_bad_trace IMAGE budget_image APPEND "trace=/nonexistent/trace.bin" EXPECT 2
-                     OUTPUT "budget: /nonexistent/trace.bin: cannot open")
-  endif()
+  # Bad input is refused with the input named (exit 2), before anything is measured.
+  fw_add_qemu_test(budget_image_no_trace IMAGE budget_image EXPECT 2 OUTPUT "budget: option trace: missing")
+  fw_add_qemu_test(budget_image_bad_trace IMAGE budget_image APPEND "trace=/nonexistent/trace.bin" EXPECT 2
+                   OUTPUT "budget: /nonexistent/trace.bin: cannot open")
 endif()
 
-if(FC_HOST AND TARGET fwsim)
+if(FC_HOST)
   # The worst case over a real flight: host records, the qemu-m7 image replays (host tests run after
   # every preset is built, see toolchain/test). Skipped (77) when the image has not been built.
   set(FW_BUDGET_IMAGE ${PROJECT_SOURCE_DIR}/build/qemu-m7/firmware/budget/budget.elf CACHE FILEPATH

@@ -4,14 +4,17 @@
 find_package(Python3 COMPONENTS Interpreter)
 set(FW_TOOLS_DIR ${PROJECT_SOURCE_DIR}/firmware/tools)
 
-if(FC_BOARD STREQUAL "qemu-m7" AND TARGET selftest)
+# On a board QEMU emulates (its fw_board declares QEMU_MACHINE): the images run in QEMU.
+get_property(qemu_machine GLOBAL PROPERTY FW_BOARD_QEMU_MACHINE)
+if(qemu_machine)
   find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
-  set(run ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM})
-  set(script ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
 
   # fw_add_qemu_test(<name> IMAGE <target> [APPEND <cmdline>] [EXPECT <code>] [OUTPUT <regex>])
+  # (also used by tests/budget)
   function(fw_add_qemu_test name)
     cmake_parse_arguments(Q "" "IMAGE;APPEND;EXPECT;OUTPUT;TIMEOUT;SERIAL_INPUT" "" ${ARGN})
+    set(run ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM} -DMACHINE=${qemu_machine})
+    set(script ${PROJECT_SOURCE_DIR}/tests/firmware/run_qemu.cmake)
     set(defs -DIMAGE=$<TARGET_FILE:${Q_IMAGE}>)
     if(DEFINED Q_APPEND)
       list(APPEND defs "-DAPPEND=${Q_APPEND}")
