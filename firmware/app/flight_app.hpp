@@ -7,8 +7,8 @@
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
-#include "firmware/app/perf_counter.hpp"
-#include "firmware/app/task_budget.hpp"
+#include "firmware/perf/perf_counter.hpp"
+#include "firmware/perf/task_budget.hpp"
 #include "hal/rc_input.hpp"
 #include "shared/control/attitude_controller.hpp"
 #include "shared/control/mixer.hpp"

@@ -2,7 +2,7 @@
 // Budget image (QEMU mps2-an500): replays a recorded SITL flight (fwsim budget record) through a
 // real fw::FlightApp with the instruction counter on, and prints per-task and per-law costs:
 //   qemu-system-arm ... -kernel budget.elf -append "trace=/abs/path/trace.bin"
-// Exit 0: every task within its budget (firmware/app/task_budget.hpp); 1: a budget exceeded (the
+// Exit 0: every task within its budget (firmware/perf/task_budget.hpp); 1: a budget exceeded (the
 // task is named); 2: bad trace or parameters; 3: the batch copies of the failure system diverged
 // from the application's (their timing would not be the application's).
 #include <algorithm>
@@ -19,11 +19,11 @@
 #include "firmware/boards/common/syscalls.hpp"
 #include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
-#include "firmware/budget/budget_trace.hpp"
 #include "firmware/budget/failure_bench.hpp"
 #include "firmware/budget/law_bench.hpp"
-#include "firmware/budget/perf_report.hpp"
 #include "firmware/budget/semihost_file.hpp"
+#include "firmware/perf/budget_trace.hpp"
+#include "firmware/perf/perf_report.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
 #include "shared/mavlink/frame_encoder.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"

@@ -5,7 +5,7 @@
 #include <span>
 
 #include "firmware/app/flight_status.hpp"
-#include "firmware/app/perf_counter.hpp"
+#include "firmware/perf/perf_counter.hpp"
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_system.hpp"
 

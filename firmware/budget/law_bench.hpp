@@ -8,7 +8,7 @@
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
-#include "firmware/app/perf_counter.hpp"
+#include "firmware/perf/perf_counter.hpp"
 #include "shared/control/attitude_controller.hpp"
 #include "shared/control/l1_controller.hpp"
 #include "shared/control/tecs.hpp"

@@ -17,7 +17,7 @@ NODE = re.compile(r'node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
 BYTES = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)')
 
-# Task (as in firmware/app/task_budget.hpp) -> qualified functions that are its entries.
+# Task (as in firmware/perf/task_budget.hpp) -> qualified functions that are its entries.
 TASKS = [
     ("tick", ["fw::FlightApp::tick"]),
     ("position_control", ["fc::PositionController::update"]),

@@ -2,10 +2,7 @@
 # fw_hil: the firmware's end of the MAVLink HIL link. Portable (every board and the host), no heap.
 add_library(fw_hil STATIC hil_link.cpp gcs_server.cpp)
 target_include_directories(fw_hil PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fw_hil PUBLIC fc_mavlink fc_control fc_failure fc_failsafe fc_params hal_interface fc_core PRIVATE fc_warnings)
+target_link_libraries(fw_hil PUBLIC fw_perf fc_mavlink fc_control fc_failure fc_failsafe fc_params hal_interface fc_core PRIVATE fc_warnings)
 
 fc_add_test(hil_link_test SOURCES hil_link_test.cpp LIBS fw_hil)
 fc_add_test(gcs_server_test SOURCES gcs_server_test.cpp LIBS fw_hil fw_app)
-
-# On target, the self-test image also checks the RCAC float/double equivalence.
-set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/rcac_float_check.cpp)

@@ -18,9 +18,9 @@
 #include <span>
 #include <string_view>
 
-#include "firmware/budget/perf_report.hpp"
 #include "firmware/hil/gcs_server.hpp"
 #include "firmware/hil/local_projection.hpp"
+#include "firmware/perf/perf_report.hpp"
 #include "hal/rc_input.hpp"
 #include "hal/serial_port.hpp"
 #include "shared/core/actuator.hpp"
@@ -170,8 +170,9 @@ class HilLink {
     status_sent_ = true;
   }
   /// NAMED_VALUE_FLOAT `<short>_max` and `<short>_avg` per task of fw::kTaskBudgets (names:
-  /// fw::kPerfShortNames), values in the board's counter units, stamped with `time_us`. `source`
-  /// has perf(Task) (fw::BoardPerf, fw::FlightApp). Two frames per task: send it every few seconds.
+  /// fw::kTaskBudgets' short names), values in the board's counter units, stamped with `time_us`.
+  /// `source` has perf(Task) (fw::BoardPerf, fw::FlightApp). Two frames per task: send it every few
+  /// seconds.
   template <hal::SerialPort P, class Source>
   void send_perf(P& port, const Source& source, std::uint64_t time_us) {
     send_perf_values(

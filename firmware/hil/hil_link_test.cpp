@@ -367,7 +367,7 @@ TEST_F(HilLinkTest, PerfValuesAreWorstAndMeanPerTaskInBudgetOrder) {
     ASSERT_TRUE(v.has_value()) << i;
     const std::string name(v->name.data(), std::find(v->name.begin(), v->name.end(), '\0'));
     const std::string want =
-        std::string(fw::kPerfShortNames[i / 2]) + (i % 2 == 0 ? "_max" : "_avg");
+        std::string(fw::kTaskBudgets[i / 2].short_name) + (i % 2 == 0 ? "_max" : "_avg");
     EXPECT_EQ(name, want);
     EXPECT_EQ(v->time_boot_ms, 20'000U);
     EXPECT_EQ(frames[i].source.system_id, 1);

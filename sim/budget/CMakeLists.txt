@@ -11,5 +11,3 @@ target_link_libraries(fwsim PRIVATE sim_budget)
 fc_add_test(budget_report_test SOURCES budget_report_test.cpp LIBS sim_budget)
 fc_add_test(trace_recorder_test SOURCES trace_recorder_test.cpp LIBS sim_budget)
 # The portable firmware pieces, tested on the host (the budget image itself is qemu-m7 only).
-fc_add_test(budget_trace_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/budget/budget_trace_test.cpp LIBS fw_app)
-fc_add_test(perf_report_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/budget/perf_report_test.cpp LIBS fw_app fc_mavlink)

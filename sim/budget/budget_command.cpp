@@ -2,8 +2,8 @@
 // `fwsim budget record`: flies the default mission in-process with the failure chain and RCAC on
 //   and writes the flight application's exact inputs as a budget trace (firmware/budget).
 // `fwsim budget report --qemu-log FILE`: judges the budget image's QEMU output against the task
-//   budgets (firmware/app/task_budget.hpp) and PX4's reference costs; exit 1 naming the task when a
-//   budget is exceeded.
+//   budgets (firmware/perf/task_budget.hpp) and PX4's reference costs; exit 1 naming the task when
+//   a budget is exceeded.
 #include <fmt/core.h>
 
 #include <fstream>

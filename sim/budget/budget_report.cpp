@@ -7,7 +7,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "firmware/app/task_budget.hpp"
+#include "firmware/perf/task_budget.hpp"
 
 namespace sim::budget {
 namespace {

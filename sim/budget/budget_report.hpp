@@ -59,8 +59,8 @@ struct BudgetReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Judges the log against the source budget table (firmware/app/task_budget.hpp): every task of the
-/// table must be present and called, and its worst case within budget; every law at most PX4's
+/// Judges the log against the source budget table (firmware/perf/task_budget.hpp): every task of
+/// the table must be present and called, and its worst case within budget; every law at most PX4's
 /// cost.
 BudgetReport evaluate(const BudgetLog& log);
 

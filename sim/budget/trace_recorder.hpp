@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/budget/budget_trace.hpp"
+#include "firmware/perf/budget_trace.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/params/param_store.hpp"
 #include "sim/sitl/autopilot.hpp"
@@ -13,7 +13,7 @@
 namespace sim::budget {
 
 /// An Autopilot that passes every tick to `inner` and records its exact inputs, for the budget
-/// image to replay in QEMU (firmware/budget/budget_trace.hpp).
+/// image to replay in QEMU (firmware/perf/budget_trace.hpp).
 class TraceRecorder final : public sitl::Autopilot {
  public:
   explicit TraceRecorder(sitl::Autopilot& inner) : inner_(inner) {}

@@ -10,8 +10,8 @@
 
 #include <fmt/core.h>
 
-#include "firmware/budget/perf_report.hpp"
 #include "firmware/hil/hil_actuator_mapping.hpp"
+#include "firmware/perf/perf_report.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "shared/mavlink/command_ack.hpp"
 #include "shared/mavlink/command_long.hpp"
@@ -48,13 +48,13 @@ std::string name_of(const mav::NamedValueFloat& m) {
   return std::string(m.name.data(), std::find(m.name.begin(), m.name.end(), '\0'));
 }
 
-/// The firmware's perf counters: `<task>_max` / `<task>_avg` of fw::kPerfShortNames
+/// The firmware's perf counters: `<short>_max` / `<short>_avg` of fw::kTaskBudgets' short names
 /// (fw::HilLink::send_perf); other names would let a peer grow perf() without bound.
 bool is_perf_name(const std::string& name) {
   if (!(name.ends_with("_max") || name.ends_with("_avg"))) return false;
   const std::string_view base = std::string_view(name).substr(0, name.size() - 4);
-  return std::find(fw::kPerfShortNames.begin(), fw::kPerfShortNames.end(), base) !=
-         fw::kPerfShortNames.end();
+  return std::any_of(fw::kTaskBudgets.begin(), fw::kTaskBudgets.end(),
+                     [&](const fw::TaskBudget& b) { return b.short_name == base; });
 }
 
 }  // namespace

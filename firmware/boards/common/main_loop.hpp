@@ -34,8 +34,6 @@
 #include "firmware/app/flight_app.hpp"
 #include "firmware/app/param_table.hpp"
 #include "firmware/boards/common/board.hpp"
-#include "firmware/boards/common/board_perf.hpp"
-#include "firmware/boards/common/cost_reader.hpp"
 #include "firmware/boards/common/periodic_due.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
 #include "firmware/boards/common/syscalls.hpp"
@@ -43,6 +41,8 @@
 #include "firmware/hil/hil_link.hpp"
 #include "firmware/hil/hil_mission.hpp"
 #include "firmware/hil/hil_params.hpp"
+#include "firmware/perf/board_perf.hpp"
+#include "firmware/perf/cost_reader.hpp"
 #include "shared/control/pwm_mapper.hpp"
 #include "shared/core/schedule.hpp"
 

@@ -8,15 +8,13 @@
 
 /// Target-side unit checks, run by the self-test image in QEMU (exit status 0 = all passed).
 ///
-/// Adding a check is one registration in any source file of the self-test image:
+/// Adding a check is one registration in a source file of firmware/boards/selftest/ (every file
+/// there is in the self-test image):
 ///
 ///     FW_SELF_TEST(param_store_rejects_out_of_range) {
 ///       t.check(store.set("FW_RR_P", 5.0F) == fc::ParamError::OutOfRange, "FW_RR_P=5 rejected");
 ///     }
 ///
-/// and, when the file lives outside firmware/boards/selftest/, one line in its CMakeLists.txt:
-///     set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES
-///     ${CMAKE_CURRENT_SOURCE_DIR}/x_check.cpp)
 /// The registration is a constant in the .fw_self_tests section: no constructor, no heap.
 namespace fw {
 

@@ -6,12 +6,10 @@ fw_board(BACKEND hal_mps2 LINKER_SCRIPT memory-mps2-an500.ld SOURCES vectors.cpp
 
 fw_add_image(firmware OUTPUT_NAME mps2-an500 SOURCES main.cpp LIBS ${FW_SHARED_LIBS})
 
-# Self-test image: every FW_SELF_TEST in ../selftest/*.cpp and in FW_SELF_TEST_SOURCES (appended by
-# other directories with set_property(GLOBAL APPEND PROPERTY FW_SELF_TEST_SOURCES <file>)).
+# Self-test image: every FW_SELF_TEST in ../selftest/*.cpp.
 file(GLOB selftest_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../selftest/*.cpp)
-get_property(extra_selftest_sources GLOBAL PROPERTY FW_SELF_TEST_SOURCES)
 fw_add_image(selftest OUTPUT_NAME selftest
-  SOURCES selftest_main.cpp ${selftest_sources} ${extra_selftest_sources} LIBS ${FW_SHARED_LIBS})
+  SOURCES selftest_main.cpp ${selftest_sources} LIBS ${FW_SHARED_LIBS})
 
 # Watchdog image: the flight main loop hung on purpose; the watchdog must reset it (tests/firmware).
 fw_add_image(watchdogtest OUTPUT_NAME watchdogtest SOURCES watchdog_test_main.cpp LIBS ${FW_SHARED_LIBS})

@@ -3,7 +3,7 @@
 // The board's cost counter (hal::CycleCounter: DWT cycles, QEMU instructions) as the captureless
 // function pointer fw::FlightApp takes (fw::CostReader): one static pointer per counter type,
 // set by the main loop. Captureless because the app calls it in its hot path without a context.
-#include "firmware/app/perf_counter.hpp"
+#include "firmware/perf/perf_counter.hpp"
 #include "hal/cycle_counter.hpp"
 
 namespace fw {

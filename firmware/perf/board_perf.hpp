@@ -6,11 +6,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/app/perf_counter.hpp"
-#include "firmware/app/task_budget.hpp"
 #include "firmware/boards/common/text_buffer.hpp"
-#include "firmware/budget/perf_report.hpp"
-#include "firmware/hil/hil_link.hpp"
+#include "firmware/perf/perf_counter.hpp"
+#include "firmware/perf/perf_report.hpp"
+#include "firmware/perf/task_budget.hpp"
 #include "hal/console.hpp"
 #include "hal/cycle_counter.hpp"
 #include "hal/serial_port.hpp"
@@ -27,12 +26,13 @@ inline constexpr std::uint64_t kPerfReportPeriodUs = 10'000'000;
 /// instructions on mps2, cannot time one byte). Over a period rather than one poll because a UART
 /// may hand over a byte per poll (QEMU's CMSDK UART does): the byte that completes a frame would
 /// then carry the frame's handling alone. A poll that finds nothing adds nothing: waiting is not
-/// parsing. The cost includes the port reads and HilLink's handling of the frames.
+/// parsing. The cost includes the port reads and the link's handling of the frames. `Link` is
+/// anything with poll(port) and parser_stats().bytes (fw::HilLink).
 class ParseTimer {
  public:
   /// link.poll(port), timed.
-  template <hal::SerialPort P, hal::CycleCounter C>
-  bool poll(HilLink& link, P& port, const C& counter) {
+  template <class Link, hal::SerialPort P, hal::CycleCounter C>
+  bool poll(Link& link, P& port, const C& counter) {
     const std::uint32_t bytes_before = link.parser_stats().bytes;
     const std::uint32_t start = counter.count();
     const bool fresh = link.poll(port);

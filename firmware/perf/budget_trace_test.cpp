@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "firmware/budget/budget_trace.hpp"
+#include "firmware/perf/budget_trace.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/app/perf_counter.hpp"
-#include "firmware/app/task_budget.hpp"
 #include "firmware/boards/common/text_buffer.hpp"
+#include "firmware/perf/perf_counter.hpp"
+#include "firmware/perf/task_budget.hpp"
 #include "shared/mavlink/named_value_float.hpp"
 
 namespace fw {
@@ -33,18 +33,8 @@ inline void format_perf_line(PerfLine& out, std::string_view task, const PerfCou
   out.dec(budget) << "\n";
 }
 
-/// Short MAVLink names per task (NAMED_VALUE_FLOAT names hold 10 characters; a suffix of 4 is
-/// appended: "_max" or "_avg").
-inline constexpr std::array<std::string_view, kTaskCount> kPerfShortNames{
-    "tick", "pos", "att", "rcac", "mix", "fchn", "inj", "mav"};
-
-constexpr bool short_names_fit() {
-  for (std::string_view n : kPerfShortNames) {
-    if (n.empty() || n.size() + 4 > fc::mavlink::NamedValueFloat::kNameLength) return false;
-  }
-  return true;
-}
-static_assert(short_names_fit(), "name + suffix must fit NAMED_VALUE_FLOAT's 10 characters");
+static_assert(kPerfShortNameMax + 4 <= fc::mavlink::NamedValueFloat::kNameLength,
+              "a short name and its suffix fit NAMED_VALUE_FLOAT's name");
 
 enum class PerfStat : std::uint8_t { Max, Mean };
 
@@ -55,7 +45,7 @@ inline fc::mavlink::NamedValueFloat perf_named_value(Task task, PerfStat stat, c
   fc::mavlink::NamedValueFloat m;
   m.time_boot_ms = time_boot_ms;
   m.value = static_cast<float>(stat == PerfStat::Max ? c.max() : c.mean());
-  const std::string_view base = kPerfShortNames[static_cast<std::size_t>(task)];
+  const std::string_view base = budget_of(task).short_name;
   const std::string_view suffix = stat == PerfStat::Max ? "_max" : "_avg";
   std::size_t n = 0;
   for (char ch : base) m.name[n++] = ch;

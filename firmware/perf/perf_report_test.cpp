@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "firmware/budget/perf_report.hpp"
+#include "firmware/perf/perf_report.hpp"
 
 #include <gtest/gtest.h>
 

@@ -25,6 +25,8 @@ inline constexpr std::size_t kTaskCount = 8;
 struct TaskBudget {
   Task task;
   std::string_view name;
+  /// MAVLink name: NAMED_VALUE_FLOAT names hold 10 characters and "_max" / "_avg" is appended
+  std::string_view short_name;
   std::uint32_t budget;  ///< worst case allowed, Cortex-M7 instructions (QEMU -icount) per call
 };
 
@@ -33,28 +35,33 @@ struct TaskBudget {
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
-    {Task::Tick, "tick", 6000},
-    {Task::Position, "position_control", 3000},
-    {Task::Attitude, "attitude_rate", 1200},
-    {Task::Rcac, "rcac", 2500},
-    {Task::Mixer, "mixer", 300},
-    {Task::FailureChain, "failure_chain", 200},
-    {Task::Injector, "injector", 200},
+    {Task::Tick, "tick", "tick", 6000},
+    {Task::Position, "position_control", "pos", 3000},
+    {Task::Attitude, "attitude_rate", "att", 1200},
+    {Task::Rcac, "rcac", "rcac", 2500},
+    {Task::Mixer, "mixer", "mix", 300},
+    {Task::FailureChain, "failure_chain", "fchn", 200},
+    {Task::Injector, "injector", "inj", 200},
     // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
     // the parser no number).
-    {Task::MavlinkParse, "mavlink_parse_byte", 150},
+    {Task::MavlinkParse, "mavlink_parse_byte", "mav", 150},
 }};
+
+/// Longest short name: NAMED_VALUE_FLOAT's 10 characters less the 4 of "_max" / "_avg".
+inline constexpr std::size_t kPerfShortNameMax = 6;
 
 constexpr bool budgets_valid() {
   for (std::size_t i = 0; i < kTaskCount; ++i) {
-    if (static_cast<std::size_t>(kTaskBudgets[i].task) != i || kTaskBudgets[i].budget == 0) {
+    const TaskBudget& b = kTaskBudgets[i];
+    if (static_cast<std::size_t>(b.task) != i || b.budget == 0 || b.name.empty() ||
+        b.short_name.empty() || b.short_name.size() > kPerfShortNameMax) {
       return false;
     }
   }
   return true;
 }
-static_assert(budgets_valid(), "indexed by Task, every budget set");
+static_assert(budgets_valid(), "indexed by Task, every budget, name and short name set");
 
 constexpr const TaskBudget& budget_of(Task t) {
   return kTaskBudgets[static_cast<std::size_t>(t)];

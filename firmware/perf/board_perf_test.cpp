@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The board's perf counters: the cost reader, the parser's per-byte timing, the report period and
 // the console table.
-#include "firmware/boards/common/board_perf.hpp"
+#include "firmware/perf/board_perf.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "firmware/boards/common/cost_reader.hpp"
 #include "firmware/boards/common/periodic_due.hpp"
+#include "firmware/hil/hil_link.hpp"
+#include "firmware/perf/cost_reader.hpp"
 #include "shared/mavlink/frame_encoder.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"
 
