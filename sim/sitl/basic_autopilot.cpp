@@ -3,57 +3,47 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace sim::sitl {
 namespace {
 
 constexpr float kG = 9.80665F;
-constexpr float kPi = std::numbers::pi_v<float>;
-
-float cross2(float ax, float ay, float bx, float by) {
-  return ax * by - ay * bx;
-}
 
 }  // namespace
 
 BasicAutopilot::BasicAutopilot(std::span<const fc::MissionItem> mission, const Config& config)
-    : mission_(mission.begin(), mission.end()), cfg_(config) {}
-
-float BasicAutopilot::RatePi::update(float err, float sp, float p, float i, float ff, float scaler,
-                                     float dt, bool integrate) {
-  if (integrate) integ = std::clamp(integ + err * i * dt * scaler * scaler, -0.4F, 0.4F);
-  return sp * ff * scaler + err * p * scaler * scaler + integ;
+    : mission_(mission.begin(), mission.end()), cfg_(config) {
+  fc::L1Config l1;
+  l1.period_s = cfg_.l1_period_s;
+  l1.damping = cfg_.l1_damping;
+  l1.roll_limit_rad = cfg_.roll_limit_rad;
+  l1_.configure(l1);
+  // Rate PI+FF gains (per rad/s, normalised output), integrators bounded at 0.4.
+  roll_pi_.set_gains({.p = 0.05F, .i = 0.1F, .ff = 0.5F, .imax = 0.4F});
+  pitch_pi_.set_gains({.p = 0.08F, .i = 0.1F, .ff = 0.5F, .imax = 0.4F});
+  yaw_pi_.set_gains({.p = 0.05F, .i = 0.0F, .ff = 0.3F, .imax = 0.4F});
 }
 
-float BasicAutopilot::l1_roll(const fc::VehicleState& s, float& target_alt) {
-  const float pn = s.pos_ned.x();
-  const float pe = s.pos_ned.y();
-  const float vn = s.vel_ned.x();
-  const float ve = s.vel_ned.y();
-  const float vg = std::max(std::hypot(vn, ve), 3.0F);
-  const float l1_ratio = cfg_.l1_damping * cfg_.l1_period_s / kPi;
-  const float l1 = l1_ratio * vg;
-  const float k_l1 = 4.0F * cfg_.l1_damping * cfg_.l1_damping;
+float BasicAutopilot::l1_roll(const fc::VehicleState& s, float dt, float& target_alt) {
+  const Eigen::Vector2f pos(s.pos_ned.x(), s.pos_ned.y());
+  const Eigen::Vector2f vel(s.vel_ned.x(), s.vel_ned.y());
 
   if (status_.mission_finished || mission_.empty()) return 0.0F;
   const fc::MissionItem& wp = mission_[status_.mission_index];
   target_alt = wp.alt_m;
   if (wp.command == fc::MissionCommand::Takeoff) {
     if (-s.pos_ned.z() > wp.alt_m - 5.0F) {
-      prev_north_ = pn;
-      prev_east_ = pe;
+      prev_north_ = pos.x();
+      prev_east_ = pos.y();
       ++status_.mission_index;
       if (status_.mission_index >= mission_.size()) status_.mission_finished = true;
     }
     return 0.0F;  // climb on the launch heading
   }
 
-  const float dn = wp.north_m - pn;
-  const float de = wp.east_m - pe;
-  const float dist = std::hypot(dn, de);
-  if (dist < std::max(cfg_.acceptance_radius_m,
-                      wp.acceptance_radius_m > 0 ? wp.acceptance_radius_m : l1)) {
+  const Eigen::Vector2f b(wp.north_m, wp.east_m);
+  const float radius = wp.acceptance_radius_m > 0 ? wp.acceptance_radius_m : l1_.l1_distance();
+  if ((b - pos).norm() < std::max(cfg_.acceptance_radius_m, radius)) {
     prev_north_ = wp.north_m;
     prev_east_ = wp.east_m;
     ++status_.mission_index;
@@ -71,32 +61,9 @@ float BasicAutopilot::l1_roll(const fc::VehicleState& s, float& target_alt) {
     }
     return 0.0F;
   }
-
-  // L1 (PX4 ecl_l1): track the line from the previous waypoint A to this one B.
-  float abn = wp.north_m - prev_north_;
-  float abe = wp.east_m - prev_east_;
-  const float ab_len = std::hypot(abn, abe);
-  float eta = 0.0F;
-  if (ab_len < 1.0F) {
-    eta = std::atan2(cross2(vn, ve, dn, de), vn * dn + ve * de);
-  } else {
-    abn /= ab_len;
-    abe /= ab_len;
-    const float apn = pn - prev_north_;
-    const float ape = pe - prev_east_;
-    const float ap_len = std::hypot(apn, ape);
-    if (ap_len > l1 && (apn * abn + ape * abe) / ap_len < -0.7071F) {
-      eta = std::atan2(cross2(vn, ve, -apn, -ape), -(vn * apn + ve * ape));  // back to A first
-    } else {
-      const float xtrack = cross2(abn, abe, apn, ape);  // + right of the track
-      const float eta1 = std::asin(std::clamp(-xtrack / l1, -0.7071F, 0.7071F));
-      const float eta2 = std::atan2(cross2(vn, ve, abn, abe), vn * abn + ve * abe);
-      eta = eta1 + eta2;
-    }
-  }
-  eta = std::clamp(eta, -kPi / 2.0F, kPi / 2.0F);
-  const float a_lat = k_l1 * vg * vg / l1 * std::sin(eta);
-  return std::atan(a_lat / kG);
+  // PX4's L1 on the line from the previous waypoint to this one.
+  l1_.navigate_waypoints(Eigen::Vector2f(prev_north_, prev_east_), b, pos, vel, dt);
+  return l1_.roll_setpoint();
 }
 
 fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::VehicleState& s,
@@ -134,7 +101,7 @@ fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::Vehicl
     thr = 1.0F;
     if (alt > 10.0F) phase_ = Phase::Mission;
   } else {
-    roll_sp = l1_roll(s, target_alt);
+    roll_sp = l1_roll(s, dt, target_alt);
     if (alt_override_) target_alt = *alt_override_;
     if (bank_override_) roll_sp = *bank_override_;
     // Altitude: climb-rate demand, then pitch from the climb-rate error (plus its integral).
@@ -160,14 +127,11 @@ fc::ActuatorCommands BasicAutopilot::tick(std::uint64_t now_us, const fc::Vehicl
   const float r_sp = -std::sin(roll) * pitch_dot + std::cos(roll) * std::cos(pitch) * yaw_dot;
 
   const float scaler = std::clamp(cfg_.cruise_speed_m_s / v, 0.5F, 2.0F);
-  const bool integrate = alt > 2.0F;
-  out[fc::Actuator::AilL] =
-      roll_pi_.update(p_sp - s.rates_b.x(), p_sp, 0.05F, 0.1F, 0.5F, scaler, dt, integrate);
+  const bool lock_integrators = alt <= 2.0F;
+  out[fc::Actuator::AilL] = roll_pi_.update(p_sp, s.rates_b.x(), scaler, dt, lock_integrators);
   out[fc::Actuator::AilR] = out[fc::Actuator::AilL];
-  out[fc::Actuator::Ele] =
-      pitch_pi_.update(q_sp - s.rates_b.y(), q_sp, 0.08F, 0.1F, 0.5F, scaler, dt, integrate);
-  out[fc::Actuator::Rud] =
-      yaw_pi_.update(r_sp - s.rates_b.z(), r_sp, 0.05F, 0.0F, 0.3F, scaler, dt, integrate);
+  out[fc::Actuator::Ele] = pitch_pi_.update(q_sp, s.rates_b.y(), scaler, dt, lock_integrators);
+  out[fc::Actuator::Rud] = yaw_pi_.update(r_sp, s.rates_b.z(), scaler, dt, lock_integrators);
   out[fc::Actuator::Thr] = std::clamp(thr, 0.0F, 1.0F);
   for (fc::Actuator a :
        {fc::Actuator::AilL, fc::Actuator::AilR, fc::Actuator::Ele, fc::Actuator::Rud}) {

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// A small reference autopilot for the simulator's own tests and for flying before the firmware's
-// flight application is linked in: launch detection, climb-out, L1 waypoint guidance, altitude and
-// airspeed hold, angle -> body-rate PI+FF loops with airspeed scaling and coordinated turns, and a
-// direct mixer in the project's actuator sign convention. Gains follow PX4 v1.10's defaults.
+// A small reference autopilot for the simulator's own physics tests (a bank held exactly, an
+// altitude held without TECS): launch detection, climb-out, waypoint sequencing, altitude and
+// airspeed hold of its own, and the flight code's laws where they exist (shared/control: PX4's L1
+// guidance and the body-rate PI+FF controllers), with coordinated-turn rates and a direct mixer in
+// the project's actuator sign convention.
 #include <optional>
 #include <span>
 #include <vector>
 
+#include "shared/control/l1_controller.hpp"
+#include "shared/control/rate_pi_controller.hpp"
 #include "shared/core/mission_item.hpp"
 #include "sim/sitl/autopilot.hpp"
 
@@ -45,13 +48,7 @@ class BasicAutopilot final : public Autopilot {
  private:
   enum class Phase { Ground, Climbout, Mission };
 
-  struct RatePi {
-    float integ = 0.0F;
-    float update(float err, float sp, float p, float i, float ff, float scaler, float dt,
-                 bool integrate);
-  };
-
-  float l1_roll(const fc::VehicleState& s, float& target_alt);
+  float l1_roll(const fc::VehicleState& s, float dt, float& target_alt);
 
   std::vector<fc::MissionItem> mission_;
   Config cfg_;
@@ -62,7 +59,8 @@ class BasicAutopilot final : public Autopilot {
   float launch_timer_s_ = 0.0F;
   float speed_integ_ = 0.0F;
   float alt_integ_ = 0.0F;
-  RatePi roll_pi_, pitch_pi_, yaw_pi_;
+  fc::L1Controller l1_;
+  fc::RatePiController roll_pi_, pitch_pi_, yaw_pi_;
   std::uint64_t last_us_ = 0;
   bool have_last_ = false;
   float prev_north_ = 0.0F, prev_east_ = 0.0F;  ///< start of the current leg
