@@ -49,6 +49,38 @@ inline AeroCoefficients surface_coefficients(const SurfaceDef& s, double alpha_r
   return c;
 }
 
+/// A surface's load in its own axes: the forces along forward_frd and up_frd (lift and drag
+/// both lie in that plane) and the couple about the span axis forward x up.
+struct PlaneLoad {
+  double force_forward = 0.0;  ///< N, along forward_frd, acts at the cp
+  double force_up = 0.0;       ///< N, along up_frd, acts at the cp
+  double couple_span = 0.0;    ///< N m, about forward x up, pure moment
+  double alpha_rad = 0.0;      ///< effective angle of attack
+};
+
+/// Load on a surface whose cp moves through the air at `u_forward` along forward_frd and `u_up`
+/// along up_frd (m/s; the spanwise component carries no load), at air density `rho` (kg/m^3),
+/// with flap deflection `delta_rad`. The flow in the lift-drag plane is u_f f + u_u u with speed
+/// V; drag acts along -(u_f f + u_u u) / V and lift along (drag direction) x span =
+/// (u_f u - u_u f) / V, which gives the two components below with q A / V = rho A V / 2.
+inline PlaneLoad surface_plane_load(const SurfaceDef& s, double u_forward, double u_up, double rho,
+                                    double delta_rad) {
+  PlaneLoad out;
+  const double v2 = u_forward * u_forward + u_up * u_up;
+  if (!(v2 > 1e-8)) return out;
+  double alpha = fast_atan2d(-u_up, u_forward) + s.alpha0_rad;
+  while (alpha > std::numbers::pi) alpha -= 2.0 * std::numbers::pi;
+  while (alpha <= -std::numbers::pi) alpha += 2.0 * std::numbers::pi;
+  const AeroCoefficients c = surface_coefficients(s, alpha, delta_rad);
+  const double half_rho_area = 0.5 * rho * s.area_m2;
+  const double k = half_rho_area * std::sqrt(v2);  // q A / V
+  out.force_forward = k * (-c.cl * u_up - c.cd * u_forward);
+  out.force_up = k * (c.cl * u_forward - c.cd * u_up);
+  out.couple_span = half_rho_area * v2 * s.chord_m * c.cm;
+  out.alpha_rad = alpha;
+  return out;
+}
+
 struct SurfaceLoad {
   Eigen::Vector3d force_frd = Eigen::Vector3d::Zero();   ///< N, body axes, acts at the cp
   Eigen::Vector3d couple_frd = Eigen::Vector3d::Zero();  ///< N m, body axes, pure moment
@@ -56,26 +88,18 @@ struct SurfaceLoad {
 };
 
 /// Load on a surface whose cp moves through the air at `v_air_frd` (cp velocity minus wind, body
-/// axes, m/s), at air density `rho` (kg/m^3), with flap deflection `delta_rad`. `span_frd` is
-/// forward x up (unit: check_airframe makes them perpendicular unit vectors), passed in so a
-/// caller stepping many times forms it once.
+/// axes, m/s), at air density `rho` (kg/m^3), with flap deflection `delta_rad`, in body axes.
+/// `span_frd` is forward x up (unit: check_airframe makes them perpendicular unit vectors).
+/// Projecting onto forward and up removes the spanwise component (Gazebo classic subtracted
+/// along the velocity instead).
 inline SurfaceLoad surface_load(const SurfaceDef& s, const Eigen::Vector3d& span_frd,
                                 const Eigen::Vector3d& v_air_frd, double rho, double delta_rad) {
+  const PlaneLoad p =
+      surface_plane_load(s, v_air_frd.dot(s.forward_frd), v_air_frd.dot(s.up_frd), rho, delta_rad);
   SurfaceLoad out;
-  // Remove the spanwise component (Gazebo classic subtracted along the velocity instead).
-  const Eigen::Vector3d v_ld = v_air_frd - v_air_frd.dot(span_frd) * span_frd;
-  const double v2 = v_ld.squaredNorm();
-  if (!(v2 > 1e-8)) return out;
-  double alpha = fast_atan2d(-v_ld.dot(s.up_frd), v_ld.dot(s.forward_frd)) + s.alpha0_rad;
-  while (alpha > std::numbers::pi) alpha -= 2.0 * std::numbers::pi;
-  while (alpha <= -std::numbers::pi) alpha += 2.0 * std::numbers::pi;
-  const AeroCoefficients c = surface_coefficients(s, alpha, delta_rad);
-  const double qa = 0.5 * rho * v2 * s.area_m2;
-  const Eigen::Vector3d drag_dir = v_ld * (-1.0 / std::sqrt(v2));
-  const Eigen::Vector3d lift_dir = drag_dir.cross(span_frd);  // = up when the flow is along forward
-  out.force_frd = qa * (c.cl * lift_dir + c.cd * drag_dir);
-  out.couple_frd = (qa * s.chord_m * c.cm) * span_frd;
-  out.alpha_rad = alpha;
+  out.force_frd = p.force_forward * s.forward_frd + p.force_up * s.up_frd;
+  out.couple_frd = p.couple_span * span_frd;
+  out.alpha_rad = p.alpha_rad;
   return out;
 }
 

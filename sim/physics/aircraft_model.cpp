@@ -78,8 +78,17 @@ AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
 
   for (std::size_t i = 0; i < fc::kActuatorCount; ++i) servos_[i] = Servo(airframe_.servos[i]);
   for (std::size_t i = 0; i < airframe_.surfaces.size(); ++i) {
-    spans_[i] = airframe_.surfaces[i].forward_frd.cross(airframe_.surfaces[i].up_frd);
+    const SurfaceDef& d = airframe_.surfaces[i];
+    SurfaceTerms& t = surfaces_[i];
+    t.forward = d.forward_frd;
+    t.up = d.up_frd;
+    t.span = d.forward_frd.cross(d.up_frd);
+    t.cp_x_forward = d.cp_frd.cross(d.forward_frd);
+    t.cp_x_up = d.cp_frd.cross(d.up_frd);
+    t.servo = d.actuator ? fc::index_of(*d.actuator) : 0;
+    t.flap_sign = d.actuator ? d.actuator_sign : 0.0;
   }
+  prop_arm_ = airframe_.propeller.position_frd.cross(airframe_.propeller.axis_frd);
   reset(InitialState{});
 }
 
@@ -118,7 +127,6 @@ void AircraftModel::reset(const InitialState& s) {
     propeller_ = p;
   }
   external_force_frd_.setZero();
-  prev_vel_ned_ = s.vel_ned;
   airborne_ = -pos.z() > kAirborneHeightM;
   ground_event_ = GroundEvent::None;
   faulted_ = false;
@@ -167,22 +175,22 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
   // would enter ODE's state for good, and some ODE paths assert on it.
   Eigen::Vector3d force = external_force_frd_;
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  const double rho = truth_.density;
   for (std::size_t i = 0; i < airframe_.surfaces.size(); ++i) {
-    const SurfaceDef& s = airframe_.surfaces[i];
-    const Eigen::Vector3d v_air = v_air_cg + w.cross(s.cp_frd);
-    const double delta = s.actuator ? s.actuator_sign * angle[fc::index_of(*s.actuator)] : 0.0;
-    const SurfaceLoad load = surface_load(s, spans_[i], v_air, truth_.density, delta);
-    force += load.force_frd;
-    moment += s.cp_frd.cross(load.force_frd) + load.couple_frd;
+    const SurfaceTerms& t = surfaces_[i];
+    const PlaneLoad load = surface_plane_load(
+        airframe_.surfaces[i], v_air_cg.dot(t.forward) + w.dot(t.cp_x_forward),
+        v_air_cg.dot(t.up) + w.dot(t.cp_x_up), rho, t.flap_sign * angle[t.servo]);
+    force += load.force_forward * t.forward + load.force_up * t.up;
+    moment +=
+        load.force_forward * t.cp_x_forward + load.force_up * t.cp_x_up + load.couple_span * t.span;
   }
 
   const PropellerDef& pd = airframe_.propeller;
-  const Eigen::Vector3d v_prop = v_air_cg + w.cross(pd.position_frd);
-  const double thrust =
-      propeller_.step(static_cast<double>(cmd[fc::Actuator::Thr]), v_prop.dot(pd.axis_frd), dt_s);
-  const Eigen::Vector3d thrust_frd = thrust * pd.axis_frd;
-  force += thrust_frd;
-  moment += pd.position_frd.cross(thrust_frd) + propeller_.reaction_torque_nm() * pd.axis_frd;
+  const double thrust = propeller_.step(static_cast<double>(cmd[fc::Actuator::Thr]),
+                                        v_air_cg.dot(pd.axis_frd) + w.dot(prop_arm_), dt_s);
+  force += thrust * pd.axis_frd;
+  moment += thrust * prop_arm_ + propeller_.reaction_torque_nm() * pd.axis_frd;
   if (!(std::isfinite(dt_s) && dt_s > 0.0 && force.allFinite() && moment.allFinite())) {
     ++nonfinite_loads_;
     faulted_ = true;
@@ -193,17 +201,18 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 
   collide();
   dWorldStep(world_, dt_s);
-  dJointGroupEmpty(contacts_);
+  if (contact_count_ > 0) dJointGroupEmpty(contacts_);
 
-  // Check ODE's own state before converting it, so the truth never holds a NaN.
-  const auto finite4 = [](const dReal* v, int n) {
-    for (int i = 0; i < n; ++i) {
-      if (!std::isfinite(v[i])) return false;
-    }
-    return true;
+  // Check ODE's own state before converting it, so the truth never holds a NaN (x - x is 0 for
+  // every finite x and NaN for an infinity or a NaN, and a NaN stays in the sum).
+  const auto residue = [](const dReal* v, int n) {
+    double r = 0.0;
+    for (int i = 0; i < n; ++i) r += v[i] - v[i];
+    return r;
   };
-  if (!(finite4(dBodyGetPosition(body_), 3) && finite4(dBodyGetQuaternion(body_), 4) &&
-        finite4(dBodyGetLinearVel(body_), 3) && finite4(dBodyGetAngularVel(body_), 3))) {
+  if (!(residue(dBodyGetPosition(body_), 3) + residue(dBodyGetQuaternion(body_), 4) +
+            residue(dBodyGetLinearVel(body_), 3) + residue(dBodyGetAngularVel(body_), 3) ==
+        0.0)) {
     ++nonfinite_states_;
     faulted_ = true;
     return false;
@@ -226,25 +235,36 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s,
                                  std::uint64_t time_us) {
   TruthState& t = truth_;
+  prev_vel_ned_ = t.vel_ned;
   t.time_us = time_us;
-  t.q_nb = ode_frame::attitude_from_ode(dBodyGetQuaternion(body_));
+  // Copied now and normalised when read: ODE's state may be non-finite by then (a fault keeps
+  // the last finite truth).
+  const dReal* q = dBodyGetQuaternion(body_);
+  q_ode_ = {q[0], q[1], q[2], q[3]};
   r_nb_ = ode_frame::rotation_from_ode(dBodyGetRotation(body_));
   t.pos_ned = ode_frame::position_ned(body_);
   t.vel_ned = ode_frame::velocity_ned(body_);
   t.rates_frd = to_body(ode_frame::from_ode(dBodyGetAngularVel(body_)));
   t.wind_ned = wind_ned;
-  const Eigen::Vector3d g_ned(0.0, 0.0, Atmosphere::kGravity);
-  const Eigen::Vector3d accel_ned =
-      dt_s > 0.0 ? Eigen::Vector3d((t.vel_ned - prev_vel_ned_) / dt_s) : Eigen::Vector3d::Zero();
-  t.accel_frd = to_body(accel_ned - g_ned);
-  prev_vel_ned_ = t.vel_ned;
-
+  t.in_contact = contact_count_ > 0;
   const double alt = -t.pos_ned.z();
   if (std::abs(alt - density_alt_m_) > 0.5) {  // the ISA law is smooth; skip the pow() per step
     t.density = Atmosphere::density(home_alt_msl_m_ + alt);
     density_alt_m_ = alt;
   }
-  const Eigen::Vector3d v_air = to_body(t.vel_ned - wind_ned);
+  truth_dt_s_ = dt_s;
+  truth_stale_ = true;
+}
+
+void AircraftModel::complete_truth() const {
+  TruthState& t = truth_;
+  t.q_nb = ode_frame::attitude_from_ode(q_ode_.data());
+  const Eigen::Vector3d g_ned(0.0, 0.0, Atmosphere::kGravity);
+  const Eigen::Vector3d accel_ned = truth_dt_s_ > 0.0
+                                        ? Eigen::Vector3d((t.vel_ned - prev_vel_ned_) / truth_dt_s_)
+                                        : Eigen::Vector3d::Zero();
+  t.accel_frd = to_body(accel_ned - g_ned);
+  const Eigen::Vector3d v_air = to_body(t.vel_ned - t.wind_ned);
   t.airspeed_tas = v_air.norm();
   t.airspeed_ias = t.airspeed_tas * std::sqrt(t.density / Atmosphere::kSeaLevelDensity);
   // Reported angles only (the loads use each surface's own flow): the flight code's float
@@ -256,7 +276,7 @@ void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s,
       fc::fast_atan2(static_cast<float>(v_air.y()),
                      static_cast<float>(std::sqrt(v_air.x() * v_air.x() + v_air.z() * v_air.z()))));
   t.thrust_n = propeller_.thrust_n();
-  t.in_contact = contact_count_ > 0;
+  truth_stale_ = false;
 }
 
 std::array<double, fc::kActuatorCount> AircraftModel::actuator_state() const {

@@ -56,7 +56,14 @@ class AircraftModel {
   /// reported air velocity, rad (float arithmetic; aircraft_model_test checks it).
   static constexpr double kReportedAngleErrorRad = 1e-6;
 
-  const TruthState& truth() const { return truth_; }
+  /// The state after the last step (the parts only readers need are formed here, once per step
+  /// at most: the physics itself never uses them). Valid until the next step or reset.
+  const TruthState& truth() const {
+    if (truth_stale_) complete_truth();
+    return truth_;
+  }
+  /// The CG's position, m, NED: as truth().pos_ned, without forming the rest of the truth.
+  const Eigen::Vector3d& position_ned() const { return truth_.pos_ned; }
   const Airframe& airframe() const { return airframe_; }
   /// Current servo angles, rad (THR entry: rotor speed / max).
   std::array<double, fc::kActuatorCount> actuator_state() const;
@@ -79,7 +86,24 @@ class AircraftModel {
   Eigen::Vector3d to_body(const Eigen::Vector3d& v_ned) const {
     return {r_nb_.col(0).dot(v_ned), r_nb_.col(1).dot(v_ned), r_nb_.col(2).dot(v_ned)};
   }
+  /// Reads ODE's state into the parts of the truth the physics uses (position, velocity, attitude
+  /// matrix, body rates, density, contact); the rest waits for complete_truth.
   void update_truth(const Eigen::Vector3d& wind_ned, double dt_s, std::uint64_t time_us);
+  /// The readers' parts of the truth (attitude quaternion, specific force, air data, thrust).
+  void complete_truth() const;
+
+  /// One surface's per-step constants, formed once from its SurfaceDef (body axes, FRD). The cp's
+  /// velocity along an axis a is (v + w x cp) . a = v . a + w . (cp x a), and a force f along a at
+  /// the cp has the moment cp x (f a) = f (cp x a): the two cross products serve both.
+  struct SurfaceTerms {
+    Eigen::Vector3d forward = Eigen::Vector3d::Zero();
+    Eigen::Vector3d up = Eigen::Vector3d::Zero();
+    Eigen::Vector3d span = Eigen::Vector3d::Zero();          ///< forward x up
+    Eigen::Vector3d cp_x_forward = Eigen::Vector3d::Zero();  ///< m
+    Eigen::Vector3d cp_x_up = Eigen::Vector3d::Zero();       ///< m
+    std::size_t servo = 0;   ///< which servo moves the flap (any, with flap_sign 0, if none)
+    double flap_sign = 0.0;  ///< deflection = sign * servo angle; 0: no flap
+  };
   static void near_callback(void* data, dGeomID a, dGeomID b);
 
   Airframe airframe_;
@@ -96,11 +120,17 @@ class AircraftModel {
   Propeller propeller_;
   Eigen::Vector3d external_force_frd_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d prev_vel_ned_ = Eigen::Vector3d::Zero();
-  TruthState truth_;
+  /// Formed by update_truth (the physics' part) and complete_truth (the rest, on first read).
+  mutable TruthState truth_;
+  mutable bool truth_stale_ = false;
+  double truth_dt_s_ = 0.0;                         ///< the last step's dt, for the specific force
+  std::array<dReal, 4> q_ode_{1.0, 0.0, 0.0, 0.0};  ///< ODE's body quaternion after the last step
   /// truth_'s attitude as a rotation FRD->NED.
   Eigen::Matrix3d r_nb_ = Eigen::Matrix3d::Identity();
-  /// Each surface's span axis, forward x up (check_airframe bounds the count).
-  std::array<Eigen::Vector3d, AirframeLimits::kMaxSurfaces> spans_{};
+  /// check_airframe bounds the count.
+  std::array<SurfaceTerms, AirframeLimits::kMaxSurfaces> surfaces_{};
+  /// The propeller's position x axis, m: the moment arm of its thrust, and the axial flow term.
+  Eigen::Vector3d prop_arm_ = Eigen::Vector3d::Zero();
   double density_alt_m_ = -1e9;
   double contact_radius_m_ = 1.0;
   int contact_count_ = 0;

@@ -109,7 +109,7 @@ void SitlRunner::track_cross_track(const AutopilotStatus& st) {
   if (first_waypoint_ >= mission_.size() || st.mission_index < first_waypoint_) return;
   // The legs around the one being flown (the previous, the current and the next): the nearest
   // part of the path without scanning a long mission every tick.
-  const Eigen::Vector2d p = model_.truth().pos_ned.head<2>();
+  const Eigen::Vector2d p = model_.position_ned().head<2>();
   const std::size_t first =
       std::max(first_waypoint_, st.mission_index >= 2 ? st.mission_index - 2 : 0);
   const std::size_t last = std::min(mission_.size(), st.mission_index + 2);
@@ -166,7 +166,7 @@ bool SitlRunner::step() {
       end(FlightEnd::Fault);
       break;
     }
-    const Eigen::Vector3d& p = model_.truth().pos_ned;
+    const Eigen::Vector3d& p = model_.position_ned();
     summary_.distance_m += (p - last_pos_).norm();
     last_pos_ = p;
     summary_.max_alt_m = std::max(summary_.max_alt_m, -p.z());
