@@ -69,6 +69,8 @@ AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
   dBodySetFiniteRotationMode(body_, 1);
   dBodySetGyroscopicMode(body_, 1);
   dBodySetAutoDisableFlag(body_, 0);
+  ode_ = {dBodyGetPosition(body_), dBodyGetQuaternion(body_), dBodyGetRotation(body_),
+          dBodyGetLinearVel(body_), dBodyGetAngularVel(body_)};
 
   const Eigen::Vector3d& size = airframe_.contact.box_size_m;
   box_ = dCreateBox(space_, size.x(), size.y(), size.z());
@@ -210,8 +212,8 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
     for (int i = 0; i < n; ++i) r += v[i] - v[i];
     return r;
   };
-  if (!(residue(dBodyGetPosition(body_), 3) + residue(dBodyGetQuaternion(body_), 4) +
-            residue(dBodyGetLinearVel(body_), 3) + residue(dBodyGetAngularVel(body_), 3) ==
+  if (!(residue(ode_.pos, 3) + residue(ode_.quat, 4) + residue(ode_.vel, 3) +
+            residue(ode_.rates, 3) ==
         0.0)) {
     ++nonfinite_states_;
     faulted_ = true;
@@ -239,12 +241,11 @@ void AircraftModel::update_truth(const Eigen::Vector3d& wind_ned, double dt_s,
   t.time_us = time_us;
   // Copied now and normalised when read: ODE's state may be non-finite by then (a fault keeps
   // the last finite truth).
-  const dReal* q = dBodyGetQuaternion(body_);
-  q_ode_ = {q[0], q[1], q[2], q[3]};
-  r_nb_ = ode_frame::rotation_from_ode(dBodyGetRotation(body_));
-  t.pos_ned = ode_frame::position_ned(body_);
-  t.vel_ned = ode_frame::velocity_ned(body_);
-  t.rates_frd = to_body(ode_frame::from_ode(dBodyGetAngularVel(body_)));
+  q_ode_ = {ode_.quat[0], ode_.quat[1], ode_.quat[2], ode_.quat[3]};
+  r_nb_ = ode_frame::rotation_from_ode(ode_.rot);
+  t.pos_ned = ode_frame::from_ode(ode_.pos);
+  t.vel_ned = ode_frame::from_ode(ode_.vel);
+  t.rates_frd = to_body(ode_frame::from_ode(ode_.rates));
   t.wind_ned = wind_ned;
   t.in_contact = contact_count_ > 0;
   const double alt = -t.pos_ned.z();

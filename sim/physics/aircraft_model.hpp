@@ -116,6 +116,15 @@ class AircraftModel {
   dBodyID body_ = nullptr;
   dGeomID ground_ = nullptr;
   dGeomID box_ = nullptr;
+  /// Where ODE keeps the body's state (its getters return pointers into the body, valid while it
+  /// exists): read through these each step instead of five library calls.
+  struct OdeState {
+    const dReal* pos = nullptr;    ///< NWU, m
+    const dReal* quat = nullptr;   ///< FLU -> NWU, w x y z
+    const dReal* rot = nullptr;    ///< FLU -> NWU, 3x4 row-major
+    const dReal* vel = nullptr;    ///< NWU, m/s
+    const dReal* rates = nullptr;  ///< world axes (NWU), rad/s
+  } ode_;
   std::array<Servo, fc::kActuatorCount> servos_{};
   Propeller propeller_;
   Eigen::Vector3d external_force_frd_ = Eigen::Vector3d::Zero();
