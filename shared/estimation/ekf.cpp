@@ -1,0 +1,595 @@
+// SPDX-License-Identifier: MIT
+#include "shared/estimation/ekf.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fc {
+namespace {
+
+using ekf::kAccelBias;
+using ekf::kGravity;
+using ekf::kGyroBias;
+using ekf::kMagBody;
+using ekf::kMagEarth;
+using ekf::kNumStates;
+using ekf::kPos;
+using ekf::kTheta;
+using ekf::kVel;
+using ekf::kWind;
+
+constexpr float sq(float x) { return x * x; }
+
+bool finite_positive(float x) { return std::isfinite(x) && x > 0.0F; }
+
+/// Roll and pitch from the specific force at rest, yaw from the tilt-compensated field.
+Eigen::Quaternionf attitude_from(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag,
+                                 float declination_rad) {
+  const Eigen::Vector3f f = accel.normalized();
+  const float pitch = std::asin(std::clamp(f.x(), -1.0F, 1.0F));
+  const float roll = std::atan2(-f.y(), -f.z());
+  const Eigen::Quaternionf tilt = Eigen::AngleAxisf(pitch, Eigen::Vector3f::UnitY()) *
+                                  Eigen::AngleAxisf(roll, Eigen::Vector3f::UnitX());
+  const Eigen::Vector3f m = tilt * mag;  // the field in a level frame at zero yaw
+  const float yaw = std::atan2(-m.y(), m.x()) + declination_rad;
+  return (Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) * tilt).normalized();
+}
+
+Eigen::Vector3f rotation_vector(Eigen::Quaternionf q) {
+  if (q.w() < 0.0F) q.coeffs() = -q.coeffs();
+  const float s = q.vec().norm();
+  if (s < 1e-7F) return 2.0F * q.vec();
+  return 2.0F * std::atan2(s, q.w()) / s * q.vec();
+}
+
+}  // namespace
+
+EkfConfigError check(const EkfConfig& c) {
+  if (std::max({c.gps_delay_us, c.baro_delay_us, c.mag_delay_us, c.airspeed_delay_us}) >
+      kEkfMaxDelayUs)
+    return EkfConfigError::DelayTooLong;
+  for (float v : {c.gyro_noise_rad_s, c.accel_noise_m_s2, c.gyro_bias_noise_rad_s2,
+                  c.accel_bias_noise_m_s3, c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s,
+                  c.wind_noise_m_s2, c.gps_pos_noise_m, c.gps_vel_noise_m_s, c.baro_noise_m,
+                  c.mag_noise_gauss, c.eas_noise_m_s, c.mag_declination_noise_rad,
+                  c.angle_error_init_rad, c.heading_noise_rad, c.gyro_bias_init_rad_s,
+                  c.accel_bias_init_m_s2}) {
+    if (!finite_positive(v)) return EkfConfigError::NoiseNotPositive;
+  }
+  for (float v : {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate}) {
+    if (!finite_positive(v)) return EkfConfigError::GateNotPositive;
+  }
+  if (!std::isfinite(c.airspeed_threshold_m_s) || c.airspeed_threshold_m_s < 1.0F ||
+      !std::isfinite(c.mag_declination_rad) || std::fabs(c.mag_declination_rad) > 3.15F ||
+      !finite_positive(c.tau_vel_s) || !finite_positive(c.tau_pos_s))
+    return EkfConfigError::BadThreshold;
+  if (c.align_time_us == 0 || c.gps_reset_timeout_us == 0 || c.baro_reset_timeout_us == 0)
+    return EkfConfigError::BadTiming;
+  return EkfConfigError::None;
+}
+
+const char* to_string(EkfConfigError e) {
+  switch (e) {
+    case EkfConfigError::None: return "ok";
+    case EkfConfigError::DelayTooLong: return "a sensor delay (EKF2_*_DELAY) exceeds 200 ms";
+    case EkfConfigError::NoiseNotPositive: return "a noise or initial sigma is not finite and > 0";
+    case EkfConfigError::GateNotPositive: return "an innovation gate is not finite and > 0";
+    case EkfConfigError::BadThreshold:
+      return "airspeed threshold < 1 m/s, declination beyond pi, or a time constant <= 0";
+    case EkfConfigError::BadTiming: return "align time or reset timeout is zero";
+  }
+  return "unknown";
+}
+
+Ekf::Ekf(const EkfConfig& config) : cfg_(config), config_error_(check(config)) {
+  horizon_us_ = std::max({cfg_.gps_delay_us, cfg_.baro_delay_us, cfg_.mag_delay_us,
+                          cfg_.airspeed_delay_us});
+}
+
+// Arrival: a sample with a NaN or an infinity is counted and dropped; the rest is queued at its
+// time of validity.
+void Ekf::push_gps(const GpsSample& s) {
+  if (!s.pos_ned_m.allFinite() || !s.vel_ned_m_s.allFinite()) {
+    ++status_.gps_pos.non_finite;
+    ++status_.gps_vel.non_finite;
+    return;
+  }
+  GpsSample q = s;
+  q.time_us = s.time_us >= cfg_.gps_delay_us ? s.time_us - cfg_.gps_delay_us : 0;
+  gps_queue_.push(q);
+  last_gps_ = s;
+  have_gps_ = true;
+}
+
+void Ekf::push_baro(const BaroSample& s) {
+  if (!std::isfinite(s.alt_m)) {
+    ++status_.baro.non_finite;
+    return;
+  }
+  BaroSample q = s;
+  q.time_us = s.time_us >= cfg_.baro_delay_us ? s.time_us - cfg_.baro_delay_us : 0;
+  baro_queue_.push(q);
+  last_baro_alt_m_ = s.alt_m;
+  have_baro_ = true;
+}
+
+void Ekf::push_mag(const MagSample& s) {
+  if (!s.field_gauss.allFinite() || s.field_gauss.squaredNorm() < 1e-6F) {
+    ++status_.mag.non_finite;
+    return;
+  }
+  MagSample q = s;
+  q.time_us = s.time_us >= cfg_.mag_delay_us ? s.time_us - cfg_.mag_delay_us : 0;
+  mag_queue_.push(q);
+  last_mag_ = s.field_gauss;
+  have_mag_ = true;
+}
+
+void Ekf::push_airspeed(const AirspeedSample& s) {
+  if (!std::isfinite(s.tas_m_s) || s.tas_m_s < 0.0F) {
+    ++status_.airspeed.non_finite;
+    return;
+  }
+  AirspeedSample q = s;
+  q.time_us = s.time_us >= cfg_.airspeed_delay_us ? s.time_us - cfg_.airspeed_delay_us : 0;
+  airspeed_queue_.push(q);
+  last_tas_m_s_ = s.tas_m_s;
+}
+
+void Ekf::update(const ImuSample& in) {
+  if (config_error_ != EkfConfigError::None) return;
+  ImuSample imu = in;
+  const bool good = imu.gyro_rad_s.allFinite() && imu.accel_m_s2.allFinite() &&
+                    std::isfinite(imu.dt_s) && imu.dt_s > 0.0F && imu.dt_s < 0.1F;
+  if (!good) {
+    // The tick still happens (the horizon stays on the clock): the last good sample stands in.
+    ++status_.imu.non_finite;
+    if (!have_imu_) return;
+    imu.gyro_rad_s = last_imu_.gyro_rad_s;
+    imu.accel_m_s2 = last_imu_.accel_m_s2;
+    if (!(std::isfinite(imu.dt_s) && imu.dt_s > 0.0F && imu.dt_s < 0.1F)) imu.dt_s = last_imu_.dt_s;
+  } else {
+    ++status_.imu.fused;
+  }
+  last_imu_ = imu;
+  have_imu_ = true;
+  accel_filtered_ += 0.1F * (imu.accel_m_s2 - accel_filtered_);
+
+  if (!aligned_) {
+    align(imu);
+    return;
+  }
+
+  // Accelerometer-bias learning pauses under violent motion (EKF2: |w| > 3 rad/s, |a| > 25).
+  set_accel_bias_active(imu.gyro_rad_s.norm() < 3.0F && imu.accel_m_s2.norm() < 25.0F);
+
+  // Output predictor at the current time, with the filter's biases and the attitude correction.
+  out_.gyro_bias_rad_s = x_.gyro_bias_rad_s;
+  out_.accel_bias_m_s2 = x_.accel_bias_m_s2;
+  ekf::propagate(out_, imu.gyro_rad_s, imu.accel_m_s2, imu.dt_s);
+  const Eigen::Vector3f dtheta = att_correction_rad_s_ * imu.dt_s;
+  const float angle = dtheta.norm();
+  if (angle > 0.0F) {
+    out_.q_nb = (Eigen::Quaternionf(Eigen::AngleAxisf(angle, dtheta / angle)) * out_.q_nb)
+                    .normalized();
+  }
+  imu_buffer_.push(BufferedImu{imu, out_.q_nb, out_.vel_ned, out_.pos_ned});
+
+  // The filter steps through every buffered sample older than the horizon (one per tick once
+  // the buffer holds the horizon).
+  while (!imu_buffer_.empty() &&
+         (imu_buffer_.oldest().imu.time_us + horizon_us_ <= imu.time_us || imu_buffer_.full())) {
+    const BufferedImu delayed = imu_buffer_.oldest();
+    imu_buffer_.pop();
+    predict(delayed.imu);
+    fuse_due();
+    if (!healthy()) {
+      reset_from_sensors();
+      break;
+    }
+    correct_output(delayed);
+  }
+  publish_output(imu);
+}
+
+void Ekf::align(const ImuSample& imu) {
+  // At rest: |f| near g and little rotation; motion restarts the average.
+  const bool at_rest =
+      std::fabs(imu.accel_m_s2.norm() - kGravity) < 1.0F && imu.gyro_rad_s.norm() < 0.2F;
+  if (!at_rest || align_imu_count_ == 0) {
+    align_start_us_ = imu.time_us;
+    align_accel_sum_.setZero();
+    align_imu_count_ = 0;
+  }
+  if (at_rest) {
+    align_accel_sum_ += imu.accel_m_s2;
+    ++align_imu_count_;
+  }
+  // The sensors' queues are not needed before the filter starts: keep only the newest samples.
+  gps_queue_.clear();
+  baro_queue_.clear();
+  mag_queue_.clear();
+  airspeed_queue_.clear();
+  if (align_imu_count_ < 2 || imu.time_us < align_start_us_ + cfg_.align_time_us || !have_mag_ ||
+      !have_baro_)
+    return;
+  time_us_ = imu.time_us;
+  initialise(align_accel_sum_ / static_cast<float>(align_imu_count_), last_mag_, last_baro_alt_m_,
+             false);
+  x_.pos_ned.setZero();  // the origin is where the filter aligned
+  x_.vel_ned.setZero();
+  baro_offset_m_ = last_baro_alt_m_;
+  out_ = x_;
+  publish_output(imu);
+}
+
+void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, float baro_alt_m,
+                     bool keep_attitude) {
+  if (!keep_attitude || !x_.q_nb.coeffs().allFinite()) {
+    x_.q_nb = attitude_from(accel, mag, cfg_.mag_declination_rad);
+  }
+  x_.gyro_bias_rad_s.setZero();
+  x_.accel_bias_m_s2.setZero();
+  x_.mag_earth_gauss = x_.q_nb * mag;
+  x_.mag_body_gauss.setZero();
+  x_.wind_ne_m_s.setZero();
+  if (!x_.vel_ned.allFinite()) x_.vel_ned.setZero();
+  if (!x_.pos_ned.allFinite()) x_.pos_ned.setZero();
+  x_.pos_ned.z() = -(baro_alt_m - baro_offset_m_);
+
+  P_.setZero();
+  const float tilt_var = sq(cfg_.angle_error_init_rad);
+  P_(kTheta, kTheta) = tilt_var;
+  P_(kTheta + 1, kTheta + 1) = tilt_var;
+  P_(kTheta + 2, kTheta + 2) = sq(cfg_.heading_noise_rad);
+  for (int k = 0; k < 3; ++k) {
+    P_(kVel + k, kVel + k) = sq(cfg_.gps_vel_noise_m_s);
+    P_(kGyroBias + k, kGyroBias + k) = sq(cfg_.gyro_bias_init_rad_s);
+    P_(kAccelBias + k, kAccelBias + k) = sq(cfg_.accel_bias_init_m_s2);
+    P_(kMagEarth + k, kMagEarth + k) = sq(cfg_.mag_noise_gauss);
+    P_(kMagBody + k, kMagBody + k) = sq(cfg_.mag_noise_gauss);
+  }
+  P_(kPos, kPos) = P_(kPos + 1, kPos + 1) = sq(cfg_.gps_pos_noise_m);
+  P_(kPos + 2, kPos + 2) = sq(cfg_.baro_noise_m);
+  accel_bias_var_saved_ = P_.diagonal().segment<3>(kAccelBias);
+  active_ = ekf::ActiveStates{};
+
+  status_.tilt_align = true;
+  status_.yaw_align = true;
+  status_.gps = false;  // the next GPS sample starts aiding with a velocity/position reset
+  status_.wind = false;
+  status_.mag_3d = true;
+  status_.mag_dec = true;
+  status_.baro_hgt = true;
+  status_.fuse_aspd = false;
+  last_gps_fused_us_ = last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
+  aligned_ = true;
+}
+
+void Ekf::reset_from_sensors() {
+  // Attitude: kept in the air when still finite (the specific force is not gravity while
+  // manoeuvring); otherwise tilt from the filtered accelerometer and heading from the field.
+  const bool in_air = last_tas_m_s_ > cfg_.airspeed_threshold_m_s;
+  ++status_.filter_reset_count;
+  status_.reset_from_sensors = true;
+  status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Covariance);
+  if (!x_.all_finite()) {
+    const Eigen::Quaternionf q = x_.q_nb;
+    x_ = ekf::State{};
+    if (q.coeffs().allFinite()) x_.q_nb = q;
+  }
+  if (have_gps_) {
+    x_.pos_ned = last_gps_.pos_ned_m;
+    x_.vel_ned = last_gps_.vel_ned_m_s;
+  }
+  initialise(accel_filtered_, last_mag_, last_baro_alt_m_, in_air);
+  out_ = x_;
+  att_correction_rad_s_.setZero();
+  // Buffered outputs restart from the reset state.
+  for (std::size_t k = 0; k < imu_buffer_.size(); ++k) {
+    imu_buffer_.at(k).q_nb = x_.q_nb;
+    imu_buffer_.at(k).vel_ned = x_.vel_ned;
+    imu_buffer_.at(k).pos_ned = x_.pos_ned;
+  }
+}
+
+void Ekf::set_accel_bias_active(bool active) {
+  if (active == active_.accel_bias) return;
+  if (!active) {
+    // Frozen: the variances are kept aside and the rows and columns zeroed, so no fusion moves
+    // the biases (EKF2's inhibition during high rates or accelerations).
+    accel_bias_var_saved_ = P_.diagonal().segment<3>(kAccelBias);
+    P_.middleRows<3>(kAccelBias).setZero();
+    P_.middleCols<3>(kAccelBias).setZero();
+  } else {
+    for (int k = 0; k < 3; ++k) P_(kAccelBias + k, kAccelBias + k) = accel_bias_var_saved_(k);
+  }
+  active_.accel_bias = active;
+}
+
+void Ekf::predict(const ImuSample& imu) {
+  ekf::predict_covariance(P_, x_, imu.accel_m_s2, imu.dt_s, cfg_, active_);
+  ekf::propagate(x_, imu.gyro_rad_s, imu.accel_m_s2, imu.dt_s);
+  time_us_ = imu.time_us;
+}
+
+void Ekf::fuse_due() {
+  // Every observation whose time of validity the filter has reached; a queue's older samples
+  // are fused in order.
+  while (!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_) {
+    const GpsSample g = gps_queue_.oldest();
+    gps_queue_.pop();
+    fuse_gps(g);
+  }
+  while (!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_) {
+    const BaroSample b = baro_queue_.oldest();
+    baro_queue_.pop();
+    fuse_baro(b);
+  }
+  while (!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_) {
+    const MagSample m = mag_queue_.oldest();
+    mag_queue_.pop();
+    fuse_mag(m);
+  }
+  while (!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_) {
+    const AirspeedSample a = airspeed_queue_.oldest();
+    airspeed_queue_.pop();
+    fuse_airspeed(a);
+  }
+  status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
+}
+
+float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, float gate) const {
+  float s = var;
+  for (int j = 0; j < o.h.n; ++j) {
+    for (int k = 0; k < o.h.n; ++k) {
+      s += o.h.value[static_cast<std::size_t>(j)] * o.h.value[static_cast<std::size_t>(k)] *
+           P_(o.h.index[static_cast<std::size_t>(j)], o.h.index[static_cast<std::size_t>(k)]);
+    }
+  }
+  const float innov = measured - o.predicted;
+  return innov * innov / (gate * gate * s);
+}
+
+Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float var,
+                             bool wind_only) {
+  ekf::ErrorVector pht = ekf::ErrorVector::Zero();
+  for (int j = 0; j < o.h.n; ++j) {
+    pht += P_.col(o.h.index[static_cast<std::size_t>(j)]) * o.h.value[static_cast<std::size_t>(j)];
+  }
+  float s = var;
+  for (int j = 0; j < o.h.n; ++j) {
+    s += o.h.value[static_cast<std::size_t>(j)] * pht(o.h.index[static_cast<std::size_t>(j)]);
+  }
+  const float innov = measured - o.predicted;
+  if (!finite_positive(s) || !std::isfinite(innov)) return Fusion::Numerical;
+  ekf::ErrorVector k = pht / s;
+  if (wind_only) k.head<kWind>().setZero();
+  // Joseph form expanded, valid for a gain with zeroed rows too:
+  // (I - K H) P (I - K H)^T + K R K^T = P - K (PH^T)^T - (PH^T) K^T + S K K^T.
+  P_ -= k * pht.transpose() + pht * k.transpose() - s * k * k.transpose();
+  P_ = 0.5F * (P_ + P_.transpose()).eval();
+  ekf::inject(x_, k * innov);
+  return Fusion::Fused;
+}
+
+void Ekf::reset_velocity_position(const GpsSample& g) {
+  x_.vel_ned = g.vel_ned_m_s;
+  x_.pos_ned.head<2>() = g.pos_ned_m.head<2>();
+  P_.middleRows<3>(kVel).setZero();
+  P_.middleCols<3>(kVel).setZero();
+  P_.middleRows<2>(kPos).setZero();
+  P_.middleCols<2>(kPos).setZero();
+  for (int k = 0; k < 3; ++k) P_(kVel + k, kVel + k) = sq(cfg_.gps_vel_noise_m_s);
+  for (int k = 0; k < 2; ++k) P_(kPos + k, kPos + k) = sq(cfg_.gps_pos_noise_m);
+  last_gps_fused_us_ = time_us_;
+}
+
+void Ekf::fuse_gps(const GpsSample& g) {
+  if (!status_.gps) {
+    // Aiding starts with velocity and position reset to GPS (as EKF2 does).
+    reset_velocity_position(g);
+    status_.gps = true;
+    return;
+  }
+  const float var_v = sq(cfg_.gps_vel_noise_m_s);
+  const float var_p = sq(cfg_.gps_pos_noise_m);
+  // The velocity axes pass or fail together, as do north and east position.
+  const auto state_obs = [](int index, float value) {
+    ekf::Observation o = ekf::observe_state(index);
+    o.predicted = value;
+    return o;
+  };
+  float ratio_v = 0.0F;
+  for (int k = 0; k < 3; ++k) {
+    ratio_v = std::max(ratio_v, test_ratio(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k),
+                                           var_v, cfg_.gps_vel_gate));
+  }
+  float ratio_p = 0.0F;
+  for (int k = 0; k < 2; ++k) {
+    ratio_p = std::max(ratio_p, test_ratio(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k),
+                                           var_p, cfg_.gps_pos_gate));
+  }
+  status_.vel_test_ratio = std::sqrt(ratio_v);
+  status_.pos_test_ratio = std::sqrt(ratio_p);
+  const auto set_check = [this](InnovationCheck bit, bool failed) {
+    const auto b = static_cast<std::uint16_t>(bit);
+    status_.innovation_check_flags =
+        static_cast<std::uint16_t>(failed ? (status_.innovation_check_flags | b)
+                                          : (status_.innovation_check_flags & ~b));
+  };
+  set_check(InnovationCheck::Vel, ratio_v > 1.0F);
+  set_check(InnovationCheck::PosNe, ratio_p > 1.0F);
+  bool any = false;
+  if (ratio_v <= 1.0F) {
+    for (int k = 0; k < 3; ++k) {
+      if (fuse_scalar(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k), var_v, false) == Fusion::Numerical) {
+        status_.filter_fault_flags |= static_cast<std::uint16_t>(
+            static_cast<unsigned>(FilterFault::VelN) << static_cast<unsigned>(k));
+      }
+    }
+    ++status_.gps_vel.fused;
+    any = true;
+  } else {
+    ++status_.gps_vel.rejected;
+  }
+  if (ratio_p <= 1.0F) {
+    for (int k = 0; k < 2; ++k) {
+      if (fuse_scalar(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) == Fusion::Numerical) {
+        status_.filter_fault_flags |= static_cast<std::uint16_t>(
+            static_cast<unsigned>(FilterFault::PosN) << static_cast<unsigned>(k));
+      }
+    }
+    ++status_.gps_pos.fused;
+    any = true;
+  } else {
+    ++status_.gps_pos.rejected;
+  }
+  if (any) {
+    last_gps_fused_us_ = time_us_;
+  } else if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us) {
+    // Persistently refused: the filter has drifted from GPS, which wins (EKF2's reset).
+    reset_velocity_position(g);
+    ++status_.vel_reset_count;
+    ++status_.pos_reset_count;
+  }
+}
+
+void Ekf::fuse_baro(const BaroSample& b) {
+  const float height = b.alt_m - baro_offset_m_;
+  ekf::Observation o = ekf::observe_state(kPos + 2, -1.0F);
+  o.predicted = -x_.pos_ned.z();
+  const float var = sq(cfg_.baro_noise_m);
+  const float ratio = test_ratio(o, height, var, cfg_.baro_gate);
+  status_.hgt_test_ratio = std::sqrt(ratio);
+  const auto bit = static_cast<std::uint16_t>(InnovationCheck::PosD);
+  if (ratio <= 1.0F) {
+    status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+    if (fuse_scalar(o, height, var, false) == Fusion::Numerical) {
+      status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::PosD);
+    }
+    ++status_.baro.fused;
+    last_baro_fused_us_ = time_us_;
+    return;
+  }
+  status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
+  ++status_.baro.rejected;
+  if (time_us_ > last_baro_fused_us_ + cfg_.baro_reset_timeout_us) {
+    x_.pos_ned.z() = -height;
+    P_.middleRows<1>(kPos + 2).setZero();
+    P_.middleCols<1>(kPos + 2).setZero();
+    P_(kPos + 2, kPos + 2) = var;
+    last_baro_fused_us_ = time_us_;
+    ++status_.hgt_reset_count;
+  }
+}
+
+void Ekf::fuse_mag(const MagSample& m) {
+  const float var = sq(cfg_.mag_noise_gauss);
+  float ratio = 0.0F;
+  std::uint16_t failed = 0;
+  for (int k = 0; k < 3; ++k) {
+    const float r = test_ratio(ekf::observe_mag(x_, k), m.field_gauss(k), var, cfg_.mag_gate);
+    if (r > 1.0F) failed = static_cast<std::uint16_t>(failed | (8U << static_cast<unsigned>(k)));
+    ratio = std::max(ratio, r);
+  }
+  status_.mag_test_ratio = std::sqrt(ratio);
+  constexpr std::uint16_t kMagBits = 8U | 16U | 32U;
+  status_.innovation_check_flags =
+      static_cast<std::uint16_t>((status_.innovation_check_flags & ~kMagBits) | failed);
+  if (failed != 0) {
+    // Any axis over the gate refuses all three (EKF2).
+    ++status_.mag.rejected;
+    return;
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (fuse_scalar(ekf::observe_mag(x_, k), m.field_gauss(k), var, false) == Fusion::Numerical) {
+      status_.filter_fault_flags |= static_cast<std::uint16_t>(
+          static_cast<unsigned>(FilterFault::MagX) << static_cast<unsigned>(k));
+    }
+  }
+  // The declination pseudo-measurement keeps the earth field pointing where the world magnetic
+  // model says (EKF2 fuses it with 3-axis fusion, EKF2_DECL_TYPE bit 2).
+  if (fuse_scalar(ekf::observe_declination(x_), cfg_.mag_declination_rad,
+                  sq(cfg_.mag_declination_noise_rad), false) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Declination);
+  }
+  ++status_.mag.fused;
+}
+
+void Ekf::fuse_airspeed(const AirspeedSample& a) {
+  if (a.tas_m_s < cfg_.airspeed_threshold_m_s) return;  // EKF2_ARSP_THR: not flying yet
+  const float var = sq(cfg_.eas_noise_m_s);
+  if (!active_.wind) {
+    // Wind starts as the difference of ground velocity and airspeed along the heading.
+    const Eigen::Vector3f x_b = x_.q_nb * Eigen::Vector3f::UnitX();
+    const float yaw = std::atan2(x_b.y(), x_b.x());
+    x_.wind_ne_m_s = x_.vel_ned.head<2>() - a.tas_m_s * Eigen::Vector2f(std::cos(yaw), std::sin(yaw));
+    const float wind_var = var + std::max(P_(kVel, kVel), P_(kVel + 1, kVel + 1));
+    P_(kWind, kWind) = P_(kWind + 1, kWind + 1) = wind_var;
+    active_.wind = true;
+    status_.wind = true;
+  }
+  const ekf::Observation o = ekf::observe_airspeed(x_);
+  if (o.predicted < 1.0F) return;
+  const float ratio = test_ratio(o, a.tas_m_s, var, cfg_.tas_gate);
+  status_.tas_test_ratio = std::sqrt(ratio);
+  const auto bit = static_cast<std::uint16_t>(InnovationCheck::Airspeed);
+  if (ratio > 1.0F) {
+    status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
+    ++status_.airspeed.rejected;
+    return;
+  }
+  status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+  // With GPS aiding only the wind learns from airspeed (EKF2), so a pitot error cannot pull the
+  // navigation states; without GPS it carries velocity (dead reckoning on air data).
+  if (fuse_scalar(o, a.tas_m_s, var, status_.gps) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Airspeed);
+  }
+  ++status_.airspeed.fused;
+  last_airspeed_fused_us_ = time_us_;
+}
+
+bool Ekf::healthy() const {
+  if (!x_.all_finite() || !P_.allFinite()) return false;
+  for (int i = 0; i < kNumStates; ++i) {
+    const bool inactive = (!active_.accel_bias && i >= kAccelBias && i < kAccelBias + 3) ||
+                          (!active_.wind && i >= kWind);
+    if (inactive) continue;
+    if (!(P_(i, i) > 0.0F)) return false;
+  }
+  return true;
+}
+
+void Ekf::correct_output(const BufferedImu& delayed) {
+  const float dt = delayed.imu.dt_s;
+  // Attitude: a rate correction that removes half the error over the horizon (EKF2's gain
+  // 0.5 dt / delay), applied to the coming output steps.
+  const float delay_s = std::max(static_cast<float>(horizon_us_) * 1e-6F, dt);
+  att_correction_rad_s_ = rotation_vector(x_.q_nb * delayed.q_nb.conjugate()) * (0.5F / delay_s);
+  // Velocity and position: a share dt / tau of the error, added to every buffered output and the
+  // current one (EKF2_TAU_VEL, EKF2_TAU_POS).
+  const Eigen::Vector3f dv =
+      (x_.vel_ned - delayed.vel_ned) * (dt / std::max(cfg_.tau_vel_s, dt));
+  const Eigen::Vector3f dp =
+      (x_.pos_ned - delayed.pos_ned) * (dt / std::max(cfg_.tau_pos_s, dt));
+  for (std::size_t k = 0; k < imu_buffer_.size(); ++k) {
+    imu_buffer_.at(k).vel_ned += dv;
+    imu_buffer_.at(k).pos_ned += dp;
+  }
+  out_.vel_ned += dv;
+  out_.pos_ned += dp;
+}
+
+void Ekf::publish_output(const ImuSample& imu) {
+  output_.time_us = imu.time_us;
+  output_.q_nb = out_.q_nb;
+  output_.vel_ned = out_.vel_ned;
+  output_.pos_ned = out_.pos_ned;
+  output_.rates_b = imu.gyro_rad_s - x_.gyro_bias_rad_s;
+  output_.accel_b = imu.accel_m_s2 - x_.accel_bias_m_s2;
+  output_.wind_ne_m_s = x_.wind_ne_m_s;
+  output_.valid = aligned_ && out_.all_finite();
+}
+
+}  // namespace fc

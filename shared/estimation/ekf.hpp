@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The onboard estimator: an extended Kalman filter in the style of PX4 v1.10's EKF2 (see
+// README.md for what is copied from it, what differs and why).
+//
+// Time: the filter runs on a delayed horizon (the longest configured sensor delay behind the
+// newest IMU sample), so that every observation meets the state of its time of validity. A
+// fixed-size ring buffer holds the IMU samples and the output predictor's states over the horizon;
+// the output predictor integrates the newest IMU sample at the current time and is pulled towards
+// the filter by EKF2's complementary corrections.
+//
+// Use: push_*() the sensor samples as they arrive (any order, at any rate), then update() with
+// the IMU sample once per control tick. output() is what the controllers read.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+
+#include "shared/estimation/ekf_config.hpp"
+#include "shared/estimation/ekf_model.hpp"
+#include "shared/estimation/ekf_samples.hpp"
+#include "shared/estimation/ekf_status.hpp"
+#include "shared/estimation/ring_buffer.hpp"
+
+namespace fc {
+
+/// The estimate at the current time (the newest IMU sample's).
+struct EkfOutput {
+  std::uint64_t time_us = 0;
+  Eigen::Quaternionf q_nb = Eigen::Quaternionf::Identity();  ///< FRD body -> NED
+  Eigen::Vector3f rates_b = Eigen::Vector3f::Zero();         ///< bias-corrected, rad/s, FRD
+  Eigen::Vector3f accel_b = Eigen::Vector3f::Zero();         ///< bias-corrected, m/s^2, FRD
+  Eigen::Vector3f vel_ned = Eigen::Vector3f::Zero();         ///< m/s
+  Eigen::Vector3f pos_ned = Eigen::Vector3f::Zero();         ///< m from the origin
+  Eigen::Vector2f wind_ne_m_s = Eigen::Vector2f::Zero();     ///< air velocity, m/s
+  bool valid = false;  ///< aligned: attitude, velocity and position are usable
+};
+
+class Ekf {
+ public:
+  /// IMU/output samples over the horizon: kEkfMaxDelayUs at the 250 Hz control rate, and spare.
+  static constexpr std::size_t kImuBufferLength = 64;
+
+  /// The configuration must pass check(); a refused one leaves the filter unaligned for ever
+  /// (config_error() says why).
+  explicit Ekf(const EkfConfig& config = {});
+
+  void push_gps(const GpsSample& s);
+  void push_baro(const BaroSample& s);
+  void push_mag(const MagSample& s);
+  void push_airspeed(const AirspeedSample& s);
+  /// One control tick: aligns on the ground first, then predicts, fuses what is due on the
+  /// delayed horizon and runs the output predictor.
+  void update(const ImuSample& imu);
+
+  const EkfOutput& output() const { return output_; }
+  const EkfStatus& status() const { return status_; }
+  EkfConfigError config_error() const { return config_error_; }
+  /// The filter's state and covariance at the delayed horizon (time_delayed_us()).
+  const ekf::State& state() const { return x_; }
+  const ekf::Covariance& covariance() const { return P_; }
+  std::uint64_t time_delayed_us() const { return time_us_; }
+  std::uint32_t horizon_us() const { return horizon_us_; }
+
+ private:
+  struct BufferedImu {
+    ImuSample imu;
+    Eigen::Quaternionf q_nb = Eigen::Quaternionf::Identity();  ///< output state after `imu`
+    Eigen::Vector3f vel_ned = Eigen::Vector3f::Zero();
+    Eigen::Vector3f pos_ned = Eigen::Vector3f::Zero();
+  };
+  /// A scalar fusion's outcome.
+  enum class Fusion : std::uint8_t { Fused, Rejected, Numerical };
+
+  void align(const ImuSample& imu);
+  void initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, float baro_alt_m,
+                  bool keep_attitude);
+  void reset_from_sensors();
+  void set_accel_bias_active(bool active);
+  void predict(const ImuSample& imu);
+  void fuse_due();
+  void fuse_gps(const GpsSample& g);
+  void fuse_baro(const BaroSample& b);
+  void fuse_mag(const MagSample& m);
+  void fuse_airspeed(const AirspeedSample& a);
+  void reset_velocity_position(const GpsSample& g);
+  /// innov^2 / (gate^2 S) of a measurement against the current covariance.
+  float test_ratio(const ekf::Observation& o, float measured, float var, float gate) const;
+  Fusion fuse_scalar(const ekf::Observation& o, float measured, float var, bool wind_only);
+  bool healthy() const;
+  void correct_output(const BufferedImu& delayed);
+  void publish_output(const ImuSample& imu);
+
+  EkfConfig cfg_;
+  EkfConfigError config_error_ = EkfConfigError::None;
+  std::uint32_t horizon_us_ = 0;
+  ekf::State x_;
+  ekf::Covariance P_ = ekf::Covariance::Zero();
+  ekf::ActiveStates active_;
+  Eigen::Vector3f accel_bias_var_saved_ = Eigen::Vector3f::Zero();
+  std::uint64_t time_us_ = 0;  ///< the filter state's time (delayed horizon)
+  bool aligned_ = false;
+  float baro_offset_m_ = 0.0F;  ///< baro altitude at the origin's height
+
+  RingBuffer<BufferedImu, kImuBufferLength> imu_buffer_;
+  RingBuffer<GpsSample, 4> gps_queue_;
+  RingBuffer<BaroSample, 16> baro_queue_;
+  RingBuffer<MagSample, 16> mag_queue_;
+  RingBuffer<AirspeedSample, 16> airspeed_queue_;
+
+  // Output predictor.
+  ekf::State out_;                                      ///< q, v, p at the current time
+  Eigen::Vector3f att_correction_rad_s_ = Eigen::Vector3f::Zero();  ///< NED
+  EkfOutput output_;
+
+  // Alignment and the re-initialisation's sensor memory.
+  ImuSample last_imu_;
+  bool have_imu_ = false;
+  std::uint64_t align_start_us_ = 0;
+  Eigen::Vector3f align_accel_sum_ = Eigen::Vector3f::Zero();
+  std::uint32_t align_imu_count_ = 0;
+  Eigen::Vector3f accel_filtered_ = Eigen::Vector3f::Zero();  ///< low-passed specific force
+  Eigen::Vector3f last_mag_ = Eigen::Vector3f::Zero();
+  float last_baro_alt_m_ = 0.0F;
+  bool have_mag_ = false, have_baro_ = false, have_gps_ = false;
+  GpsSample last_gps_;
+  float last_tas_m_s_ = 0.0F;
+
+  // Persistent rejection and activity timers (delayed-horizon time, us).
+  std::uint64_t last_gps_fused_us_ = 0;
+  std::uint64_t last_baro_fused_us_ = 0;
+  std::uint64_t last_airspeed_fused_us_ = 0;
+
+  EkfStatus status_;
+};
+
+}  // namespace fc
