@@ -262,7 +262,8 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   status_.mag_dec = true;
   status_.baro_hgt = true;
   status_.fuse_aspd = false;
-  last_gps_fused_us_ = last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
+  last_gps_fused_us_ = last_gps_pos_fused_us_ = time_us_;
+  last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
   aligned_ = true;
 }
 
@@ -382,7 +383,7 @@ void Ekf::reset_velocity_position(const GpsSample& g) {
   P_.middleCols<2>(kPos).setZero();
   for (int k = 0; k < 3; ++k) P_(kVel + k, kVel + k) = sq(cfg_.gps_vel_noise_m_s);
   for (int k = 0; k < 2; ++k) P_(kPos + k, kPos + k) = sq(cfg_.gps_pos_noise_m);
-  last_gps_fused_us_ = time_us_;
+  last_gps_fused_us_ = last_gps_pos_fused_us_ = time_us_;
 }
 
 void Ekf::fuse_gps(const GpsSample& g) {
@@ -445,10 +446,12 @@ void Ekf::fuse_gps(const GpsSample& g) {
   } else {
     ++status_.gps_pos.rejected;
   }
-  if (any) {
-    last_gps_fused_us_ = time_us_;
-  } else if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us) {
-    // Persistently refused: the filter has drifted from GPS, which wins (EKF2's reset).
+  if (ratio_p <= 1.0F) last_gps_pos_fused_us_ = time_us_;
+  if (any) last_gps_fused_us_ = time_us_;
+  // Persistently refused, the filter has drifted from GPS, which wins (EKF2: no velocity or
+  // position fusion for the timeout, or no position fusion for twice that).
+  if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us ||
+      time_us_ > last_gps_pos_fused_us_ + 2ULL * cfg_.gps_reset_timeout_us) {
     reset_velocity_position(g);
     ++status_.vel_reset_count;
     ++status_.pos_reset_count;

@@ -126,7 +126,8 @@ class Ekf {
   float last_tas_m_s_ = 0.0F;
 
   // Persistent rejection and activity timers (delayed-horizon time, us).
-  std::uint64_t last_gps_fused_us_ = 0;
+  std::uint64_t last_gps_fused_us_ = 0;      ///< position or velocity
+  std::uint64_t last_gps_pos_fused_us_ = 0;
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;
 

@@ -54,8 +54,8 @@ struct EkfConfig {
 
   /// Ground alignment: IMU time averaged at rest before the filter starts, us.
   std::uint32_t align_time_us = 500'000;
-  /// Continuous rejection of GPS (pos and vel) that resets velocity and position to GPS, us
-  /// (EKF2: 7 s without GPS fusion).
+  /// GPS refused this long (position and velocity; or position alone for twice this) resets
+  /// velocity and position to it, us (EKF2: 7 s).
   std::uint32_t gps_reset_timeout_us = 7'000'000;
   /// Continuous rejection of the barometer that resets the height to it, us (EKF2: 5 s).
   std::uint32_t baro_reset_timeout_us = 5'000'000;

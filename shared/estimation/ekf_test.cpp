@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// The filter as a whole on exact synthetic sensors: configuration refusals, ground alignment,
+// the delayed horizon, convergence with wind, rejection of non-finite samples of every type,
+// the reset of a diverged filter and the reset after persistently rejected GPS.
+#include "shared/estimation/ekf.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "shared/estimation/testing/synthetic_flight.hpp"
+
+namespace {
+
+using fc::testing::SyntheticFlight;
+
+constexpr float kDeg = 3.14159265F / 180.0F;
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+fc::EkfConfig sim_config(const SyntheticFlight& f) {
+  fc::EkfConfig c;
+  c.gps_delay_us = f.gps_delay_us;
+  c.airspeed_delay_us = 0;
+  c.mag_declination_rad = std::atan2(f.earth_field_gauss.y(), f.earth_field_gauss.x());
+  return c;
+}
+
+SyntheticFlight turning_flight() {
+  SyntheticFlight f;
+  f.turn_start_s = 20.0F;
+  f.yaw_rate_rad_s = 0.15F;
+  f.wind_ne_m_s = {3.0F, -2.0F};
+  return f;
+}
+
+TEST(Ekf, RefusedConfigurationsAreNamed) {
+  fc::EkfConfig c;
+  EXPECT_EQ(fc::check(c), fc::EkfConfigError::None);
+  c.mag_gate = 0.0F;
+  EXPECT_EQ(fc::check(c), fc::EkfConfigError::GateNotPositive);
+  c = {};
+  c.gps_delay_us = 300'000;
+  EXPECT_EQ(fc::check(c), fc::EkfConfigError::DelayTooLong);
+  EXPECT_NE(std::string(fc::to_string(fc::check(c))).find("DELAY"), std::string::npos);
+  c = {};
+  c.baro_noise_m = kNaN;
+  EXPECT_EQ(fc::check(c), fc::EkfConfigError::NoiseNotPositive);
+  c = {};
+  c.airspeed_threshold_m_s = 0.0F;
+  EXPECT_EQ(fc::check(c), fc::EkfConfigError::BadThreshold);
+  // A refused configuration never produces an estimate.
+  SyntheticFlight rest;
+  rest.speed_m_s = 0.0F;
+  fc::Ekf ekf(c);
+  rest.run(ekf, 2.0F);
+  EXPECT_EQ(ekf.config_error(), fc::EkfConfigError::BadThreshold);
+  EXPECT_FALSE(ekf.output().valid);
+}
+
+TEST(Ekf, AlignsOnTheGroundFromAccelerometerAndMagnetometer) {
+  SyntheticFlight rest;
+  rest.speed_m_s = 0.0F;
+  rest.heading0_rad = 1.0F;
+  rest.pitch_rad = 5.0F * kDeg;
+  rest.roll_rad = -3.0F * kDeg;
+  fc::Ekf ekf(sim_config(rest));
+  rest.run(ekf, 0.4F);
+  EXPECT_FALSE(ekf.output().valid);  // the average takes EkfConfig::align_time_us
+  rest.run(ekf, 0.2F);
+  ASSERT_TRUE(ekf.output().valid);
+  EXPECT_TRUE(ekf.status().tilt_align);
+  EXPECT_TRUE(ekf.status().yaw_align);
+  EXPECT_LT(rest.attitude_error(ekf), 0.05F * kDeg);
+  // And it stays put at rest.
+  rest.run(ekf, 10.0F);
+  EXPECT_LT(rest.attitude_error(ekf), 0.2F * kDeg);
+  EXPECT_LT(ekf.output().pos_ned.norm(), 0.05F);
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
+}
+
+TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
+  SyntheticFlight rest;
+  rest.speed_m_s = 0.0F;
+  fc::Ekf ekf(sim_config(rest));
+  rest.run(ekf, 1.0F);
+  ASSERT_TRUE(ekf.output().valid);
+  EXPECT_EQ(ekf.horizon_us(), 100'000U);
+  EXPECT_EQ(ekf.time_delayed_us(), ekf.output().time_us - 100'000U);
+  // A GPS sample arriving now is valid 100 ms ago: it waits until the filter gets there.
+  ekf.update(rest.imu());  // keep the clock in step with the pushes below
+  rest.now_us += rest.tick_us;
+  const std::uint64_t arrival = rest.now_us;
+  const std::uint32_t fused0 = ekf.status().gps_pos.fused;
+  ekf.push_gps({arrival, Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()});
+  int ticks = 0;
+  while (ekf.status().gps_pos.fused == fused0 && ticks < 100) {
+    ekf.update(rest.imu());
+    rest.now_us += rest.tick_us;
+    ++ticks;
+    if (ekf.status().gps_pos.fused == fused0) {
+      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U);
+    }
+  }
+  EXPECT_EQ(ekf.status().gps_pos.fused, fused0 + 1);
+  EXPECT_GE(ekf.time_delayed_us(), arrival - 100'000U);
+  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + rest.tick_us);
+}
+
+TEST(Ekf, ConvergesInATurningFlightWithWind) {
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 80.0F);
+  ASSERT_TRUE(ekf.output().valid);
+  EXPECT_LT(f.attitude_error(ekf), 1.0F * kDeg);
+  EXPECT_LT(f.position_error(ekf), 0.5F);
+  EXPECT_LT((ekf.output().wind_ne_m_s - f.wind_ne_m_s).norm(), 0.5F);
+  EXPECT_TRUE(ekf.status().gps);
+  EXPECT_TRUE(ekf.status().wind);
+  EXPECT_TRUE(ekf.status().fuse_aspd);
+  EXPECT_GT(ekf.status().mag.fused, 1000U);
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
+  EXPECT_LT(ekf.status().pos_test_ratio, 1.0F);
+}
+
+TEST(Ekf, TheDelayedHorizonRemovesTheGpsLag) {
+  // GPS reports the state 100 ms old. Told so, the filter is exact; told 0 ms, it lags by about
+  // speed x delay (1.5 m at 15 m/s).
+  SyntheticFlight f = turning_flight();
+  fc::Ekf delayed(sim_config(f));
+  fc::EkfConfig no_delay = sim_config(f);
+  no_delay.gps_delay_us = 0;
+  fc::Ekf naive(no_delay);
+  SyntheticFlight g = f;
+  f.run(delayed, 60.0F);
+  g.run(naive, 60.0F);
+  EXPECT_LT(f.position_error(delayed), 0.3F);
+  EXPECT_GT(g.position_error(naive), 1.0F);
+}
+
+TEST(Ekf, NonFiniteSamplesOfEveryTypeAreCountedAndSkipped) {
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 40.0F);
+  for (int k = 0; k < 10; ++k) {
+    const std::uint64_t t = f.now_us;
+    ekf.push_gps({t, Eigen::Vector3f(kNaN, 0.0F, 0.0F), Eigen::Vector3f::Zero()});
+    ekf.push_gps({t, Eigen::Vector3f::Zero(), Eigen::Vector3f(0.0F, kNaN, 0.0F)});
+    ekf.push_baro({t, kNaN});
+    ekf.push_mag({t, Eigen::Vector3f(0.2F, kNaN, 0.4F)});
+    ekf.push_airspeed({t, std::numeric_limits<float>::infinity()});
+    fc::ImuSample bad = f.imu();
+    bad.gyro_rad_s.y() = kNaN;
+    ekf.update(bad);
+    f.now_us += f.tick_us;
+    bad = f.imu();
+    bad.accel_m_s2.z() = kNaN;
+    ekf.update(bad);
+    f.now_us += f.tick_us;
+    f.run(ekf, 1.0F);
+    ASSERT_TRUE(ekf.output().q_nb.coeffs().allFinite());
+    ASSERT_TRUE(ekf.output().pos_ned.allFinite());
+    ASSERT_TRUE(ekf.output().vel_ned.allFinite());
+    ASSERT_TRUE(ekf.output().rates_b.allFinite());
+  }
+  const fc::EkfStatus& s = ekf.status();
+  EXPECT_EQ(s.gps_pos.non_finite, 20U);  // a GPS sample carries both; either NaN drops it
+  EXPECT_EQ(s.baro.non_finite, 10U);
+  EXPECT_EQ(s.mag.non_finite, 10U);
+  EXPECT_EQ(s.airspeed.non_finite, 10U);
+  EXPECT_EQ(s.imu.non_finite, 20U);
+  EXPECT_EQ(s.filter_reset_count, 0U);
+  EXPECT_LT(f.attitude_error(ekf), 1.0F * kDeg);
+  EXPECT_LT(f.position_error(ekf), 0.5F);
+}
+
+TEST(Ekf, ADivergedFilterResetsFromTheSensorsAndSaysSo) {
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  ASSERT_EQ(ekf.status().filter_reset_count, 0U);
+  // A finite but absurd specific force overflows the prediction: the covariance stops being
+  // finite and positive once the sample reaches the delayed horizon.
+  fc::ImuSample absurd = f.imu();
+  absurd.accel_m_s2 = {3e30F, -3e30F, 3e30F};
+  ekf.update(absurd);
+  f.now_us += f.tick_us;
+  f.run(ekf, 0.5F);
+  EXPECT_EQ(ekf.status().filter_reset_count, 1U);
+  EXPECT_TRUE(ekf.status().reset_from_sensors);
+  EXPECT_NE(ekf.status().filter_fault_flags & static_cast<std::uint16_t>(fc::FilterFault::Covariance),
+            0);
+  EXPECT_TRUE(ekf.output().valid);
+  EXPECT_TRUE(ekf.output().pos_ned.allFinite());
+  // It recovers on the sensors.
+  f.run(ekf, 40.0F);
+  EXPECT_EQ(ekf.status().filter_reset_count, 1U);
+  EXPECT_LT(f.attitude_error(ekf), 2.0F * kDeg);
+  EXPECT_LT(f.position_error(ekf), 1.0F);
+}
+
+TEST(Ekf, PersistentlyRejectedGpsResetsVelocityAndPosition) {
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  // From now on GPS claims the aircraft is 200 m further north: every sample fails the gate
+  // until the reset (EkfConfig::gps_reset_timeout_us) moves the filter onto it.
+  const Eigen::Vector3f jump(200.0F, 0.0F, 0.0F);
+  const std::uint32_t rejected0 = ekf.status().gps_pos.rejected;
+  for (int k = 0; k < 16 * 250; ++k) {  // position alone: reset after 2 x 7 s
+    if (f.due(200'000)) {
+      const float tv = static_cast<float>(f.now_us - f.gps_delay_us) * 1e-6F;
+      ekf.push_gps({f.now_us, f.position(tv) + jump, f.velocity(tv)});
+    }
+    const float t = f.time_s();
+    if (f.due(20'000)) {
+      ekf.push_baro({f.now_us, f.baro_datum_m - f.position(t).z()});
+      ekf.push_airspeed({f.now_us, f.tas(t)});
+    }
+    if (f.due(50'000)) ekf.push_mag({f.now_us, f.attitude(t).conjugate() * f.earth_field_gauss});
+    ekf.update(f.imu());
+    f.now_us += f.tick_us;
+  }
+  EXPECT_GT(ekf.status().gps_pos.rejected, rejected0 + 60U);  // 14 s at 5 Hz
+  EXPECT_EQ(ekf.status().pos_reset_count, 1U);
+  const float t = static_cast<float>(f.now_us - f.tick_us) * 1e-6F;
+  EXPECT_LT((ekf.output().pos_ned - (f.position(t) + jump)).norm(), 1.0F);
+}
+
+}  // namespace
