@@ -16,13 +16,6 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("scenario: " + what);
 }
 
-SensorSuite::Config sensor_config(const Scenario& s) {
-  SensorSuite::Config c;
-  c.noise = s.sensor_noise;
-  c.home_alt_msl_m = s.home_alt_msl_m;
-  return c;
-}
-
 /// Distance from p to the segment ab (north/east only), m.
 double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                         const Eigen::Vector2d& b) {
@@ -33,6 +26,13 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 }
 
 }  // namespace
+
+SensorSuite::Config sensor_config(const Scenario& s) {
+  SensorSuite::Config c;
+  c.noise = s.sensor_noise;
+  c.home_alt_msl_m = s.home_alt_msl_m;
+  return c;
+}
 
 fc::VehicleState to_vehicle_state(const TruthState& t, bool landed) {
   fc::VehicleState s;

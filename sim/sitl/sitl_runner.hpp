@@ -25,6 +25,9 @@
 
 namespace sim::sitl {
 
+/// The sensor suite's configuration a scenario flies with.
+SensorSuite::Config sensor_config(const Scenario& s);
+
 /// The true state as the flight application's input (float, FRD/NED).
 fc::VehicleState to_vehicle_state(const TruthState& t, bool landed);
 

@@ -12,5 +12,7 @@ fc_add_test(controller_flight_test SOURCES controller_flight_test.cpp LIBS ${SCE
 fc_add_test(failure_effect_flight_test SOURCES failure_effect_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 # Link-loss and state-loss failsafes in closed loop (about 12 minutes of flight, a few seconds).
 fc_add_test(failsafe_flight_test SOURCES failsafe_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+# The estimator listening to the sensors while the rectangle mission flies on truth.
+fc_add_test(estimator_shadow_test SOURCES estimator_shadow_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 # NAV_LAND to touchdown (about a minute of flight).
 fc_add_test(landing_flight_test SOURCES landing_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)

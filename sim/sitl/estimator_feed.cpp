@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#include "sim/sitl/estimator_feed.hpp"
+
+#include <cmath>
+
+#include "sim/physics/atmosphere.hpp"
+
+namespace sim::sitl {
+
+fc::EkfConfig ekf_config_for(const SensorSuite::Config& sensors) {
+  fc::EkfConfig c;
+  c.gps_delay_us = static_cast<std::uint32_t>(sensors.gps_delay_us);
+  c.airspeed_delay_us = 0;
+  c.mag_declination_rad =
+      static_cast<float>(std::atan2(sensors.earth_field_ned.y(), sensors.earth_field_ned.x()));
+  return c;
+}
+
+double true_airspeed_m_s(double diff_pressure_pa, double static_pressure_pa, double temperature_c) {
+  if (!(diff_pressure_pa > 0.0)) return 0.0;
+  const double density = static_pressure_pa / (Atmosphere::kGasConstant * (temperature_c + 273.15));
+  return std::sqrt(2.0 * diff_pressure_pa / density);
+}
+
+void feed(fc::Ekf& ekf, const SensorSample& s, double dt_s) {
+  if (s.gps_fresh) {
+    ekf.push_gps({s.time_us, s.gps_pos_ned.cast<float>(), s.gps_vel_ned.cast<float>()});
+  }
+  if (s.baro_fresh) ekf.push_baro({s.time_us, static_cast<float>(s.baro_alt_m)});
+  if (s.mag_fresh) ekf.push_mag({s.time_us, s.mag_frd.cast<float>()});
+  if (s.airspeed_fresh) {
+    ekf.push_airspeed({s.time_us, static_cast<float>(true_airspeed_m_s(
+                                      s.diff_pressure_pa, s.baro_pressure_pa, s.baro_temperature_c))});
+  }
+  fc::ImuSample imu;
+  imu.time_us = s.time_us;
+  imu.dt_s = static_cast<float>(dt_s);
+  imu.gyro_rad_s = s.gyro_frd.cast<float>();
+  imu.accel_m_s2 = s.accel_frd.cast<float>();
+  ekf.update(imu);
+}
+
+}  // namespace sim::sitl

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// The onboard estimator in shadow mode: the flight application flies the rectangle mission on
+// the true state (as every SITL flight does today) while the estimator (shared/estimation) takes
+// the simulator's sensor samples each tick. Its output is compared with the truth of the same
+// instant: attitude error after alignment, horizontal position error, wind error from 60 s on,
+// and the normalised estimation error squared (NEES) of attitude and position against the 95%
+// chi-square interval for 3 degrees of freedom.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "scenario_fixture.hpp"
+#include "sim/sitl/estimator_feed.hpp"
+#include "sim/sitl/missions.hpp"
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+// The chi-square distribution with 3 degrees of freedom: its 2.5% and 97.5% quantiles.
+constexpr double kChi2Lo3 = 0.2158;
+constexpr double kChi2Hi3 = 9.3484;
+
+struct ShadowResult {
+  double align_s = -1.0;
+  double att_rms_deg = 0.0, att_max_deg = 0.0;
+  double pos_rms_m = 0.0;
+  double wind_max_err_m_s = 0.0;  ///< from 60 s on
+  double nees_att_inside = 0.0, nees_pos_inside = 0.0;
+  std::size_t samples = 0;
+  fc::EkfStatus status;
+  sim::sitl::FlightSummary summary;
+};
+
+Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
+  const Eigen::AngleAxisd aa(q.w() < 0.0 ? Eigen::Quaterniond(-q.coeffs()) : q);
+  return aa.angle() * aa.axis();
+}
+
+ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
+  const auto mission = sim::sitl::rectangle_mission();
+  auto app = scenario::flight_app(mission);
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
+  fc::Ekf ekf(sim::sitl::ekf_config_for(sim::sitl::sensor_config(sc)));
+  const double dt = 1.0 / (sc.physics_rate_hz / static_cast<double>(sc.control_divider));
+  ShadowResult r;
+  double att_sq = 0.0, pos_sq = 0.0;
+  std::size_t att_in = 0, pos_in = 0;
+  for (;;) {
+    const sim::TruthState truth = run.truth();  // the instant the sensors sample this tick
+    if (!run.step()) break;
+    sim::sitl::feed(ekf, run.sensors(), dt);
+    const fc::EkfOutput& out = ekf.output();
+    if (!out.valid) continue;
+    if (r.align_s < 0.0) r.align_s = static_cast<double>(truth.time_us) * 1e-6;
+    ++r.samples;
+    // Attitude error as a rotation vector in NED (the filter's error convention).
+    const Eigen::Vector3d e_att = rotation_vector(truth.q_nb * out.q_nb.cast<double>().conjugate());
+    const double att_deg = e_att.norm() * kRadToDeg;
+    att_sq += att_deg * att_deg;
+    r.att_max_deg = std::max(r.att_max_deg, att_deg);
+    const Eigen::Vector3d e_pos = truth.pos_ned - out.pos_ned.cast<double>();
+    pos_sq += e_pos.head<2>().squaredNorm();
+    if (truth.time_us >= 60'000'000) {
+      const Eigen::Vector2d e_wind = sc.wind_ned.head<2>() - out.wind_ne_m_s.cast<double>();
+      r.wind_max_err_m_s = std::max(r.wind_max_err_m_s, e_wind.norm());
+    }
+    const fc::ekf::Covariance& p = ekf.covariance();
+    const Eigen::Matrix3d p_att = p.block<3, 3>(fc::ekf::kTheta, fc::ekf::kTheta).cast<double>();
+    const Eigen::Matrix3d p_pos = p.block<3, 3>(fc::ekf::kPos, fc::ekf::kPos).cast<double>();
+    const double nees_att = e_att.dot(p_att.ldlt().solve(e_att));
+    const double nees_pos = e_pos.dot(p_pos.ldlt().solve(e_pos));
+    att_in += nees_att >= kChi2Lo3 && nees_att <= kChi2Hi3 ? 1 : 0;
+    pos_in += nees_pos >= kChi2Lo3 && nees_pos <= kChi2Hi3 ? 1 : 0;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(r.samples, 1));
+  r.att_rms_deg = std::sqrt(att_sq / n);
+  r.pos_rms_m = std::sqrt(pos_sq / n);
+  r.nees_att_inside = static_cast<double>(att_in) / n;
+  r.nees_pos_inside = static_cast<double>(pos_in) / n;
+  r.status = ekf.status();
+  r.summary = run.summary();
+  return r;
+}
+
+void print(const char* what, const ShadowResult& r) {
+  const fc::EkfStatus& s = r.status;
+  std::printf(
+      "estimator shadow (%s): %s after %.1f s; aligned at %.2f s; attitude error %.3f deg RMS, "
+      "%.3f deg max; horizontal position error %.3f m RMS; wind error from 60 s on %.3f m/s max; "
+      "NEES inside the 95%% chi-square(3) interval: attitude %.1f%%, position %.1f%%\n"
+      "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u; "
+      "resets %u (vel %u, pos %u, hgt %u)\n",
+      what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
+      r.align_s, r.att_rms_deg, r.att_max_deg, r.pos_rms_m, r.wind_max_err_m_s,
+      100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, s.gps_vel.fused, s.gps_vel.rejected,
+      s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused,
+      s.mag.rejected, s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count,
+      s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
+}
+
+sim::sitl::Scenario rectangle_scenario() {
+  sim::sitl::Scenario sc;
+  sc.seed = 11;
+  sc.duration_s = 200.0;
+  sc.wind_ned = {2.0, -3.0, 0.0};  // steady, 3.6 m/s
+  return sc;
+}
+
+TEST(EstimatorShadow, RectangleMissionOnTruthWithTheEstimatorListening) {
+  const ShadowResult r = fly_shadow(rectangle_scenario());
+  print("rectangle, steady wind, default sensor noise", r);
+  EXPECT_EQ(r.summary.end, sim::sitl::FlightEnd::MissionFinished);
+  EXPECT_GT(r.align_s, 0.0);
+  EXPECT_LT(r.align_s, 1.0);  // aligned on the ground before the catapult fires
+  EXPECT_LT(r.att_rms_deg, 1.0);
+  EXPECT_LT(r.att_max_deg, 3.0);
+  EXPECT_LT(r.pos_rms_m, 2.0);
+  EXPECT_LT(r.wind_max_err_m_s, 1.0);
+  EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+}  // namespace
