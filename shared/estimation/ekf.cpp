@@ -18,9 +18,13 @@ using ekf::kTheta;
 using ekf::kVel;
 using ekf::kWind;
 
-constexpr float sq(float x) { return x * x; }
+constexpr float sq(float x) {
+  return x * x;
+}
 
-bool finite_positive(float x) { return std::isfinite(x) && x > 0.0F; }
+bool finite_positive(float x) {
+  return std::isfinite(x) && x > 0.0F;
+}
 
 /// Roll and pitch from the specific force at rest, yaw from the tilt-compensated field.
 Eigen::Quaternionf attitude_from(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag,
@@ -48,12 +52,12 @@ EkfConfigError check(const EkfConfig& c) {
   if (std::max({c.gps_delay_us, c.baro_delay_us, c.mag_delay_us, c.airspeed_delay_us}) >
       kEkfMaxDelayUs)
     return EkfConfigError::DelayTooLong;
-  for (float v : {c.gyro_noise_rad_s, c.accel_noise_m_s2, c.gyro_bias_noise_rad_s2,
-                  c.accel_bias_noise_m_s3, c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s,
-                  c.wind_noise_m_s2, c.gps_pos_noise_m, c.gps_vel_noise_m_s, c.baro_noise_m,
-                  c.mag_noise_gauss, c.eas_noise_m_s, c.mag_declination_noise_rad,
-                  c.angle_error_init_rad, c.heading_noise_rad, c.gyro_bias_init_rad_s,
-                  c.accel_bias_init_m_s2}) {
+  for (float v :
+       {c.gyro_noise_rad_s, c.accel_noise_m_s2, c.gyro_bias_noise_rad_s2, c.accel_bias_noise_m_s3,
+        c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s, c.wind_noise_m_s2, c.gps_pos_noise_m,
+        c.gps_vel_noise_m_s, c.baro_noise_m, c.mag_noise_gauss, c.eas_noise_m_s,
+        c.mag_declination_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
+        c.gyro_bias_init_rad_s, c.accel_bias_init_m_s2}) {
     if (!finite_positive(v)) return EkfConfigError::NoiseNotPositive;
   }
   for (float v : {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate}) {
@@ -70,20 +74,25 @@ EkfConfigError check(const EkfConfig& c) {
 
 const char* to_string(EkfConfigError e) {
   switch (e) {
-    case EkfConfigError::None: return "ok";
-    case EkfConfigError::DelayTooLong: return "a sensor delay (EKF2_*_DELAY) exceeds 200 ms";
-    case EkfConfigError::NoiseNotPositive: return "a noise or initial sigma is not finite and > 0";
-    case EkfConfigError::GateNotPositive: return "an innovation gate is not finite and > 0";
+    case EkfConfigError::None:
+      return "ok";
+    case EkfConfigError::DelayTooLong:
+      return "a sensor delay (EKF2_*_DELAY) exceeds 200 ms";
+    case EkfConfigError::NoiseNotPositive:
+      return "a noise or initial sigma is not finite and > 0";
+    case EkfConfigError::GateNotPositive:
+      return "an innovation gate is not finite and > 0";
     case EkfConfigError::BadThreshold:
       return "airspeed threshold < 1 m/s, declination beyond pi, or a time constant <= 0";
-    case EkfConfigError::BadTiming: return "align time or reset timeout is zero";
+    case EkfConfigError::BadTiming:
+      return "align time or reset timeout is zero";
   }
   return "unknown";
 }
 
 Ekf::Ekf(const EkfConfig& config) : cfg_(config), config_error_(check(config)) {
-  horizon_us_ = std::max({cfg_.gps_delay_us, cfg_.baro_delay_us, cfg_.mag_delay_us,
-                          cfg_.airspeed_delay_us});
+  horizon_us_ =
+      std::max({cfg_.gps_delay_us, cfg_.baro_delay_us, cfg_.mag_delay_us, cfg_.airspeed_delay_us});
 }
 
 // Arrival: a sample with a NaN or an infinity is counted and dropped; the rest is queued at its
@@ -170,8 +179,8 @@ void Ekf::update(const ImuSample& in) {
   const Eigen::Vector3f dtheta = att_correction_rad_s_ * imu.dt_s;
   const float angle = dtheta.norm();
   if (angle > 0.0F) {
-    out_.q_nb = (Eigen::Quaternionf(Eigen::AngleAxisf(angle, dtheta / angle)) * out_.q_nb)
-                    .normalized();
+    out_.q_nb =
+        (Eigen::Quaternionf(Eigen::AngleAxisf(angle, dtheta / angle)) * out_.q_nb).normalized();
   }
   imu_buffer_.push(BufferedImu{imu, out_.q_nb, out_.vel_ned, out_.pos_ned});
 
@@ -352,8 +361,7 @@ float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, floa
   return innov * innov / (gate * gate * s);
 }
 
-Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float var,
-                             bool wind_only) {
+Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float var, bool wind_only) {
   ekf::ErrorVector pht = ekf::ErrorVector::Zero();
   for (int j = 0; j < o.h.n; ++j) {
     pht += P_.col(o.h.index[static_cast<std::size_t>(j)]) * o.h.value[static_cast<std::size_t>(j)];
@@ -415,16 +423,16 @@ void Ekf::fuse_gps(const GpsSample& g) {
   status_.pos_test_ratio = std::sqrt(ratio_p);
   const auto set_check = [this](InnovationCheck bit, bool failed) {
     const auto b = static_cast<std::uint16_t>(bit);
-    status_.innovation_check_flags =
-        static_cast<std::uint16_t>(failed ? (status_.innovation_check_flags | b)
-                                          : (status_.innovation_check_flags & ~b));
+    status_.innovation_check_flags = static_cast<std::uint16_t>(
+        failed ? (status_.innovation_check_flags | b) : (status_.innovation_check_flags & ~b));
   };
   set_check(InnovationCheck::Vel, ratio_v > 1.0F);
   set_check(InnovationCheck::PosNe, ratio_p > 1.0F);
   bool any = false;
   if (ratio_v <= 1.0F) {
     for (int k = 0; k < 3; ++k) {
-      if (fuse_scalar(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k), var_v, false) == Fusion::Numerical) {
+      if (fuse_scalar(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k), var_v, false) ==
+          Fusion::Numerical) {
         status_.filter_fault_flags |= static_cast<std::uint16_t>(
             static_cast<unsigned>(FilterFault::VelN) << static_cast<unsigned>(k));
       }
@@ -436,7 +444,8 @@ void Ekf::fuse_gps(const GpsSample& g) {
   }
   if (ratio_p <= 1.0F) {
     for (int k = 0; k < 2; ++k) {
-      if (fuse_scalar(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) == Fusion::Numerical) {
+      if (fuse_scalar(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) ==
+          Fusion::Numerical) {
         status_.filter_fault_flags |= static_cast<std::uint16_t>(
             static_cast<unsigned>(FilterFault::PosN) << static_cast<unsigned>(k));
       }
@@ -467,7 +476,8 @@ void Ekf::fuse_baro(const BaroSample& b) {
   status_.hgt_test_ratio = std::sqrt(ratio);
   const auto bit = static_cast<std::uint16_t>(InnovationCheck::PosD);
   if (ratio <= 1.0F) {
-    status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+    status_.innovation_check_flags =
+        static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
     if (fuse_scalar(o, height, var, false) == Fusion::Numerical) {
       status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::PosD);
     }
@@ -527,7 +537,8 @@ void Ekf::fuse_airspeed(const AirspeedSample& a) {
     // Wind starts as the difference of ground velocity and airspeed along the heading.
     const Eigen::Vector3f x_b = x_.q_nb * Eigen::Vector3f::UnitX();
     const float yaw = std::atan2(x_b.y(), x_b.x());
-    x_.wind_ne_m_s = x_.vel_ned.head<2>() - a.tas_m_s * Eigen::Vector2f(std::cos(yaw), std::sin(yaw));
+    x_.wind_ne_m_s =
+        x_.vel_ned.head<2>() - a.tas_m_s * Eigen::Vector2f(std::cos(yaw), std::sin(yaw));
     const float wind_var = var + std::max(P_(kVel, kVel), P_(kVel + 1, kVel + 1));
     P_(kWind, kWind) = P_(kWind + 1, kWind + 1) = wind_var;
     active_.wind = true;
@@ -539,11 +550,13 @@ void Ekf::fuse_airspeed(const AirspeedSample& a) {
   status_.tas_test_ratio = std::sqrt(ratio);
   const auto bit = static_cast<std::uint16_t>(InnovationCheck::Airspeed);
   if (ratio > 1.0F) {
-    status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
+    status_.innovation_check_flags =
+        static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
     ++status_.airspeed.rejected;
     return;
   }
-  status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+  status_.innovation_check_flags =
+      static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
   // With GPS aiding only the wind learns from airspeed (EKF2), so a pitot error cannot pull the
   // navigation states; without GPS it carries velocity (dead reckoning on air data).
   if (fuse_scalar(o, a.tas_m_s, var, status_.gps) == Fusion::Numerical) {
@@ -572,10 +585,8 @@ void Ekf::correct_output(const BufferedImu& delayed) {
   att_correction_rad_s_ = rotation_vector(x_.q_nb * delayed.q_nb.conjugate()) * (0.5F / delay_s);
   // Velocity and position: a share dt / tau of the error, added to every buffered output and the
   // current one (EKF2_TAU_VEL, EKF2_TAU_POS).
-  const Eigen::Vector3f dv =
-      (x_.vel_ned - delayed.vel_ned) * (dt / std::max(cfg_.tau_vel_s, dt));
-  const Eigen::Vector3f dp =
-      (x_.pos_ned - delayed.pos_ned) * (dt / std::max(cfg_.tau_pos_s, dt));
+  const Eigen::Vector3f dv = (x_.vel_ned - delayed.vel_ned) * (dt / std::max(cfg_.tau_vel_s, dt));
+  const Eigen::Vector3f dp = (x_.pos_ned - delayed.pos_ned) * (dt / std::max(cfg_.tau_pos_s, dt));
   for (std::size_t k = 0; k < imu_buffer_.size(); ++k) {
     imu_buffer_.at(k).vel_ned += dv;
     imu_buffer_.at(k).pos_ned += dp;

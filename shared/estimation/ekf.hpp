@@ -108,7 +108,7 @@ class Ekf {
   RingBuffer<AirspeedSample, 16> airspeed_queue_;
 
   // Output predictor.
-  ekf::State out_;                                      ///< q, v, p at the current time
+  ekf::State out_;                                                  ///< q, v, p at the current time
   Eigen::Vector3f att_correction_rad_s_ = Eigen::Vector3f::Zero();  ///< NED
   EkfOutput output_;
 
@@ -126,7 +126,7 @@ class Ekf {
   float last_tas_m_s_ = 0.0F;
 
   // Persistent rejection and activity timers (delayed-horizon time, us).
-  std::uint64_t last_gps_fused_us_ = 0;      ///< position or velocity
+  std::uint64_t last_gps_fused_us_ = 0;  ///< position or velocity
   std::uint64_t last_gps_pos_fused_us_ = 0;
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;

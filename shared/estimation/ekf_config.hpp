@@ -9,19 +9,19 @@ namespace fc {
 
 struct EkfConfig {
   // Sensor delays (EKF2_*_DELAY): the time of validity is the arrival stamp minus these, us.
-  std::uint32_t gps_delay_us = 110'000;     ///< EKF2_GPS_DELAY
-  std::uint32_t baro_delay_us = 0;          ///< EKF2_BARO_DELAY
-  std::uint32_t mag_delay_us = 0;           ///< EKF2_MAG_DELAY
+  std::uint32_t gps_delay_us = 110'000;       ///< EKF2_GPS_DELAY
+  std::uint32_t baro_delay_us = 0;            ///< EKF2_BARO_DELAY
+  std::uint32_t mag_delay_us = 0;             ///< EKF2_MAG_DELAY
   std::uint32_t airspeed_delay_us = 100'000;  ///< EKF2_ASP_DELAY
 
   // Process noise.
-  float gyro_noise_rad_s = 0.015F;         ///< EKF2_GYR_NOISE
-  float accel_noise_m_s2 = 0.35F;          ///< EKF2_ACC_NOISE
-  float gyro_bias_noise_rad_s2 = 1e-3F;    ///< EKF2_GYR_B_NOISE
-  float accel_bias_noise_m_s3 = 3e-3F;     ///< EKF2_ACC_B_NOISE
-  float mag_earth_noise_gauss_s = 1e-3F;   ///< EKF2_MAG_E_NOISE
-  float mag_body_noise_gauss_s = 1e-4F;    ///< EKF2_MAG_B_NOISE
-  float wind_noise_m_s2 = 0.1F;            ///< EKF2_WIND_NOISE
+  float gyro_noise_rad_s = 0.015F;        ///< EKF2_GYR_NOISE
+  float accel_noise_m_s2 = 0.35F;         ///< EKF2_ACC_NOISE
+  float gyro_bias_noise_rad_s2 = 1e-3F;   ///< EKF2_GYR_B_NOISE
+  float accel_bias_noise_m_s3 = 3e-3F;    ///< EKF2_ACC_B_NOISE
+  float mag_earth_noise_gauss_s = 1e-3F;  ///< EKF2_MAG_E_NOISE
+  float mag_body_noise_gauss_s = 1e-4F;   ///< EKF2_MAG_B_NOISE
+  float wind_noise_m_s2 = 0.1F;           ///< EKF2_WIND_NOISE
 
   // Measurement noise (one sigma).
   float gps_pos_noise_m = 0.5F;            ///< EKF2_GPS_P_NOISE
@@ -32,11 +32,11 @@ struct EkfConfig {
   float mag_declination_noise_rad = 0.5F;  ///< EKF2's declination pseudo-measurement, in flight
 
   // Innovation consistency gates, in standard deviations (EKF2_*_GATE).
-  float gps_pos_gate = 5.0F;   ///< EKF2_GPS_P_GATE
-  float gps_vel_gate = 5.0F;   ///< EKF2_GPS_V_GATE
-  float baro_gate = 5.0F;      ///< EKF2_BARO_GATE
-  float mag_gate = 3.0F;       ///< EKF2_MAG_GATE
-  float tas_gate = 3.0F;       ///< EKF2_TAS_GATE
+  float gps_pos_gate = 5.0F;  ///< EKF2_GPS_P_GATE
+  float gps_vel_gate = 5.0F;  ///< EKF2_GPS_V_GATE
+  float baro_gate = 5.0F;     ///< EKF2_BARO_GATE
+  float mag_gate = 3.0F;      ///< EKF2_MAG_GATE
+  float tas_gate = 3.0F;      ///< EKF2_TAS_GATE
 
   // Initial uncertainty (EKF2_*_INIT) and the tilt-alignment threshold.
   float angle_error_init_rad = 0.1F;  ///< EKF2_ANGERR_INIT (roll, pitch)
@@ -64,11 +64,11 @@ struct EkfConfig {
 /// Why a configuration is refused (None = accepted).
 enum class EkfConfigError : std::uint8_t {
   None,
-  DelayTooLong,     ///< a sensor delay beyond the buffer horizon (kEkfMaxDelayUs)
-  NoiseNotPositive, ///< a noise or an initial sigma that is not finite and > 0
-  GateNotPositive,  ///< a gate that is not finite and > 0
-  BadThreshold,     ///< airspeed threshold, declination or a time constant out of range
-  BadTiming,        ///< align or reset time of zero
+  DelayTooLong,      ///< a sensor delay beyond the buffer horizon (kEkfMaxDelayUs)
+  NoiseNotPositive,  ///< a noise or an initial sigma that is not finite and > 0
+  GateNotPositive,   ///< a gate that is not finite and > 0
+  BadThreshold,      ///< airspeed threshold, declination or a time constant out of range
+  BadTiming,         ///< align or reset time of zero
 };
 
 /// The longest sensor delay the fixed-size buffers hold, us.

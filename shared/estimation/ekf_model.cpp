@@ -94,7 +94,8 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
   const Eigen::Vector3f f_ned = r * (accel_m_s2 - s.accel_bias_m_s2);
   const Eigen::Matrix3f a = -r * dt_s;
   const Eigen::Matrix3f b = -skew(f_ned) * dt_s;
-  const Eigen::Matrix3f c = active.accel_bias ? Eigen::Matrix3f(-r * dt_s) : Eigen::Matrix3f::Zero();
+  const Eigen::Matrix3f c =
+      active.accel_bias ? Eigen::Matrix3f(-r * dt_s) : Eigen::Matrix3f::Zero();
   // P' = F P F^T = F (F P)^T for symmetric P: the same row operation twice.
   apply_transition_rows(P, a, b, c, dt_s);
   P.transposeInPlace();

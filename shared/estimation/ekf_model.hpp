@@ -33,14 +33,14 @@ using ErrorVector = Eigen::Matrix<float, kNumStates, 1>;
 using Covariance = Eigen::Matrix<float, kNumStates, kNumStates>;
 
 struct State {
-  Eigen::Quaternionf q_nb = Eigen::Quaternionf::Identity();      ///< FRD body -> NED
-  Eigen::Vector3f vel_ned = Eigen::Vector3f::Zero();             ///< m/s
-  Eigen::Vector3f pos_ned = Eigen::Vector3f::Zero();             ///< m from the origin
-  Eigen::Vector3f gyro_bias_rad_s = Eigen::Vector3f::Zero();     ///< FRD
-  Eigen::Vector3f accel_bias_m_s2 = Eigen::Vector3f::Zero();     ///< FRD
-  Eigen::Vector3f mag_earth_gauss = Eigen::Vector3f::Zero();     ///< NED
-  Eigen::Vector3f mag_body_gauss = Eigen::Vector3f::Zero();      ///< FRD
-  Eigen::Vector2f wind_ne_m_s = Eigen::Vector2f::Zero();         ///< air velocity, m/s
+  Eigen::Quaternionf q_nb = Eigen::Quaternionf::Identity();   ///< FRD body -> NED
+  Eigen::Vector3f vel_ned = Eigen::Vector3f::Zero();          ///< m/s
+  Eigen::Vector3f pos_ned = Eigen::Vector3f::Zero();          ///< m from the origin
+  Eigen::Vector3f gyro_bias_rad_s = Eigen::Vector3f::Zero();  ///< FRD
+  Eigen::Vector3f accel_bias_m_s2 = Eigen::Vector3f::Zero();  ///< FRD
+  Eigen::Vector3f mag_earth_gauss = Eigen::Vector3f::Zero();  ///< NED
+  Eigen::Vector3f mag_body_gauss = Eigen::Vector3f::Zero();   ///< FRD
+  Eigen::Vector2f wind_ne_m_s = Eigen::Vector2f::Zero();      ///< air velocity, m/s
   bool all_finite() const;
 };
 

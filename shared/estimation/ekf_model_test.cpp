@@ -90,8 +90,8 @@ TEST(EkfModel, CovariancePredictionHandDerivedCases) {
   EXPECT_NEAR(p(ekf::kVel + 1, ekf::kVel + 1),
               sq(ekf::kGravity * kDt) * 0.01F + sq(kDt * cfg.accel_noise_m_s2), 1e-8F);
   EXPECT_NEAR(p(ekf::kVel + 1, ekf::kTheta), ekf::kGravity * kDt * 0.01F, 1e-7F);
-  EXPECT_NEAR(p(ekf::kTheta + 2, ekf::kTheta + 2),
-              sq(kDt) * 1e-4F + sq(kDt * cfg.gyro_noise_rad_s), 1e-10F);
+  EXPECT_NEAR(p(ekf::kTheta + 2, ekf::kTheta + 2), sq(kDt) * 1e-4F + sq(kDt * cfg.gyro_noise_rad_s),
+              1e-10F);
   EXPECT_NEAR(p(ekf::kTheta + 2, ekf::kGyroBias + 2), -kDt * 1e-4F, 1e-10F);
   // Inactive wind: its rows stay zero.
   EXPECT_EQ(p(ekf::kWind, ekf::kWind), 0.0F);
@@ -99,8 +99,8 @@ TEST(EkfModel, CovariancePredictionHandDerivedCases) {
 
 /// Column i of the transition: the propagated error of a propagated perturbation (central).
 Eigen::Matrix<float, kNumStates, kNumStates> numerical_transition(const State& s,
-                                                                 const Eigen::Vector3f& gyro,
-                                                                 const Eigen::Vector3f& accel) {
+                                                                  const Eigen::Vector3f& gyro,
+                                                                  const Eigen::Vector3f& accel) {
   Eigen::Matrix<float, kNumStates, kNumStates> f;
   State nominal = s;
   ekf::propagate(nominal, gyro, accel, kDt);
@@ -169,18 +169,19 @@ TEST(EkfModel, MagnetometerJacobianMatchesNumerical) {
   const State s = general_state();
   for (int axis = 0; axis < 3; ++axis) {
     SCOPED_TRACE(axis);
-    expect_jacobian(s, [axis](const State& x) { return ekf::observe_mag(x, axis); }, 1e-3F, 2e-3F);
+    expect_jacobian(
+        s, [axis](const State& x) { return ekf::observe_mag(x, axis); }, 1e-3F, 2e-3F);
   }
 }
 
 TEST(EkfModel, AirspeedJacobianMatchesNumerical) {
-  expect_jacobian(general_state(), [](const State& x) { return ekf::observe_airspeed(x); }, 1e-2F,
-                  1e-3F);
+  expect_jacobian(
+      general_state(), [](const State& x) { return ekf::observe_airspeed(x); }, 1e-2F, 1e-3F);
 }
 
 TEST(EkfModel, DeclinationJacobianMatchesNumerical) {
-  expect_jacobian(general_state(), [](const State& x) { return ekf::observe_declination(x); },
-                  1e-4F, 2e-2F);
+  expect_jacobian(
+      general_state(), [](const State& x) { return ekf::observe_declination(x); }, 1e-4F, 2e-2F);
 }
 
 TEST(EkfModel, StateObservationsAreTheirStates) {

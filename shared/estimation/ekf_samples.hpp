@@ -9,9 +9,9 @@ namespace fc {
 
 struct ImuSample {
   std::uint64_t time_us = 0;
-  float dt_s = 0.0F;                                      ///< time since the previous sample
-  Eigen::Vector3f gyro_rad_s = Eigen::Vector3f::Zero();   ///< body rate, rad/s, FRD
-  Eigen::Vector3f accel_m_s2 = Eigen::Vector3f::Zero();   ///< specific force, m/s^2, FRD
+  float dt_s = 0.0F;                                     ///< time since the previous sample
+  Eigen::Vector3f gyro_rad_s = Eigen::Vector3f::Zero();  ///< body rate, rad/s, FRD
+  Eigen::Vector3f accel_m_s2 = Eigen::Vector3f::Zero();  ///< specific force, m/s^2, FRD
 };
 
 struct GpsSample {

@@ -188,8 +188,8 @@ TEST(Ekf, ADivergedFilterResetsFromTheSensorsAndSaysSo) {
   f.run(ekf, 0.5F);
   EXPECT_EQ(ekf.status().filter_reset_count, 1U);
   EXPECT_TRUE(ekf.status().reset_from_sensors);
-  EXPECT_NE(ekf.status().filter_fault_flags & static_cast<std::uint16_t>(fc::FilterFault::Covariance),
-            0);
+  EXPECT_NE(
+      ekf.status().filter_fault_flags & static_cast<std::uint16_t>(fc::FilterFault::Covariance), 0);
   EXPECT_TRUE(ekf.output().valid);
   EXPECT_TRUE(ekf.output().pos_ned.allFinite());
   // It recovers on the sensors.

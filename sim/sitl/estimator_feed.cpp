@@ -29,8 +29,9 @@ void feed(fc::Ekf& ekf, const SensorSample& s, double dt_s) {
   if (s.baro_fresh) ekf.push_baro({s.time_us, static_cast<float>(s.baro_alt_m)});
   if (s.mag_fresh) ekf.push_mag({s.time_us, s.mag_frd.cast<float>()});
   if (s.airspeed_fresh) {
-    ekf.push_airspeed({s.time_us, static_cast<float>(true_airspeed_m_s(
-                                      s.diff_pressure_pa, s.baro_pressure_pa, s.baro_temperature_c))});
+    ekf.push_airspeed(
+        {s.time_us, static_cast<float>(true_airspeed_m_s(s.diff_pressure_pa, s.baro_pressure_pa,
+                                                         s.baro_temperature_c))});
   }
   fc::ImuSample imu;
   imu.time_us = s.time_us;

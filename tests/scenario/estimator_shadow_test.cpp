@@ -24,6 +24,8 @@ constexpr double kChi2Hi3 = 9.3484;
 struct ShadowResult {
   double align_s = -1.0;
   double att_rms_deg = 0.0, att_max_deg = 0.0;
+  double att_max_at_s = 0.0;        ///< when the largest attitude error was seen
+  double att_max_flight_deg = 0.0;  ///< from 10 s on (after the launch transient)
   double pos_rms_m = 0.0;
   double wind_max_err_m_s = 0.0;  ///< from 60 s on
   double nees_att_inside = 0.0, nees_pos_inside = 0.0;
@@ -58,7 +60,11 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
     const Eigen::Vector3d e_att = rotation_vector(truth.q_nb * out.q_nb.cast<double>().conjugate());
     const double att_deg = e_att.norm() * kRadToDeg;
     att_sq += att_deg * att_deg;
-    r.att_max_deg = std::max(r.att_max_deg, att_deg);
+    if (att_deg > r.att_max_deg) {
+      r.att_max_deg = att_deg;
+      r.att_max_at_s = static_cast<double>(truth.time_us) * 1e-6;
+    }
+    if (truth.time_us >= 10'000'000) r.att_max_flight_deg = std::max(r.att_max_flight_deg, att_deg);
     const Eigen::Vector3d e_pos = truth.pos_ned - out.pos_ned.cast<double>();
     pos_sq += e_pos.head<2>().squaredNorm();
     if (truth.time_us >= 60'000'000) {
@@ -87,15 +93,16 @@ void print(const char* what, const ShadowResult& r) {
   const fc::EkfStatus& s = r.status;
   std::printf(
       "estimator shadow (%s): %s after %.1f s; aligned at %.2f s; attitude error %.3f deg RMS, "
-      "%.3f deg max; horizontal position error %.3f m RMS; wind error from 60 s on %.3f m/s max; "
+      "%.3f deg max (at %.1f s), %.3f deg max from 10 s on; horizontal position error %.3f m RMS; "
+      "wind error from 60 s on %.3f m/s max; "
       "NEES inside the 95%% chi-square(3) interval: attitude %.1f%%, position %.1f%%\n"
       "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u; "
       "resets %u (vel %u, pos %u, hgt %u)\n",
       what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
-      r.align_s, r.att_rms_deg, r.att_max_deg, r.pos_rms_m, r.wind_max_err_m_s,
-      100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, s.gps_vel.fused, s.gps_vel.rejected,
-      s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused,
-      s.mag.rejected, s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count,
+      r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
+      r.wind_max_err_m_s, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, s.gps_vel.fused,
+      s.gps_vel.rejected, s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused, s.baro.rejected,
+      s.mag.fused, s.mag.rejected, s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count,
       s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
 }
 
@@ -103,16 +110,33 @@ sim::sitl::Scenario rectangle_scenario() {
   sim::sitl::Scenario sc;
   sc.seed = 11;
   sc.duration_s = 200.0;
-  sc.wind_ned = {2.0, -3.0, 0.0};  // steady, 3.6 m/s
+  sc.wind_ned = {2.0, -3.0, 0.0};         // steady, 3.6 m/s
+  sc.stop_when_mission_finished = false;  // loiter on after the rectangle: 140 s of wind after 60 s
   return sc;
 }
 
 TEST(EstimatorShadow, RectangleMissionOnTruthWithTheEstimatorListening) {
   const ShadowResult r = fly_shadow(rectangle_scenario());
   print("rectangle, steady wind, default sensor noise", r);
-  EXPECT_EQ(r.summary.end, sim::sitl::FlightEnd::MissionFinished);
+  EXPECT_EQ(r.summary.end, sim::sitl::FlightEnd::DurationElapsed);
+  EXPECT_TRUE(r.summary.mission_finished);
   EXPECT_GT(r.align_s, 0.0);
   EXPECT_LT(r.align_s, 1.0);  // aligned on the ground before the catapult fires
+  EXPECT_LT(r.att_rms_deg, 1.0);
+  EXPECT_LT(r.att_max_deg, 3.0);
+  EXPECT_LT(r.pos_rms_m, 2.0);
+  EXPECT_LT(r.wind_max_err_m_s, 1.0);
+  EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
+  // The experiment's default light turbulence (Dryden W20 2 m/s) on top of the steady wind: the
+  // wind states follow the gusts, so the error against the steady part is larger (same bounds).
+  sim::sitl::Scenario sc = rectangle_scenario();
+  sc.turbulence_w20_m_s = 2.0;
+  const ShadowResult r = fly_shadow(sc);
+  print("rectangle, steady wind + W20 2 m/s turbulence, default sensor noise", r);
+  EXPECT_TRUE(r.summary.mission_finished);
   EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_LT(r.att_max_deg, 3.0);
   EXPECT_LT(r.pos_rms_m, 2.0);

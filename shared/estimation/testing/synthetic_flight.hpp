@@ -94,7 +94,8 @@ struct SyntheticFlight {
     }
     if (due(50'000)) ekf.push_mag({now_us, attitude(t).conjugate() * earth_field_gauss});
     if (due(200'000)) {
-      const float tv = static_cast<float>(now_us >= gps_delay_us ? now_us - gps_delay_us : 0) * 1e-6F;
+      const float tv =
+          static_cast<float>(now_us >= gps_delay_us ? now_us - gps_delay_us : 0) * 1e-6F;
       ekf.push_gps({now_us, position(tv), velocity(tv)});
     }
     ekf.update(imu());
