@@ -40,6 +40,7 @@ struct FlyOptions {
   std::string autopilot = "app";
   std::vector<std::string> params;
   std::string failure_table;
+  std::string state = "truth";
 };
 
 void run_fly(const FlyOptions& o) {
@@ -83,6 +84,14 @@ void run_fly(const FlyOptions& o) {
     sc.launch = sim::sitl::LaunchMode::InAir;
   } else if (o.launch != "catapult") {
     throw sim::cli::CommandError{2, "--launch '" + o.launch + "': expected catapult or air"};
+  }
+  if (o.state == "estimate") {
+    if (sc.launch != sim::sitl::LaunchMode::Catapult)
+      throw sim::cli::CommandError{
+          2, "--state estimate: the estimator aligns on the ground; it needs --launch catapult"};
+    sc.state_source = sim::sitl::StateSource::Estimate;
+  } else if (o.state != "truth") {
+    throw sim::cli::CommandError{2, "--state '" + o.state + "': expected truth or estimate"};
   }
 
   // A user table (e.g. `fwsim failure fit --table-out`), read before anything is written.
@@ -131,17 +140,19 @@ void run_fly(const FlyOptions& o) {
     throw sim::cli::CommandError{2, "--autopilot '" + o.autopilot + "': expected app or basic"};
   }
   sim::sitl::FlightSummary s;
+  std::optional<fc::EkfStatus> estimator;
   try {
     sim::sitl::SitlRunner runner(sc, airframe, *autopilot, mission, log.get());
     s = runner.run();
+    if (runner.estimator() != nullptr) estimator = runner.estimator()->status();
     if (log) log->close();
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
   } catch (const sim::io::OutputError& e) {
     throw sim::cli::CommandError{1, std::string("--log: ") + e.what()};
   }
-  fmt::print("flight: seed {} plan {} airframe {} autopilot {}\n", o.seed, o.plan, airframe.name,
-             o.autopilot);
+  fmt::print("flight: seed {} plan {} airframe {} autopilot {} state {}\n", o.seed, o.plan,
+             airframe.name, o.autopilot, o.state);
   if (table) {
     fmt::print("  failure table:     {} ({} states, fnv1a64 {:016x}; FW_AF_TABLE unused)\n",
                o.failure_table, table->size(), sim::failure_table_fnv1a64(*table));
@@ -155,6 +166,17 @@ void run_fly(const FlyOptions& o) {
              mission.size(), s.mission_finished ? " (finished)" : "");
   fmt::print("  crash:             {}\n", s.crashed ? "yes" : "no");
   fmt::print("  physics faults:    {}\n", s.faults);
+  if (estimator) {
+    const fc::EkfStatus& e = *estimator;
+    fmt::print(
+        "  estimator:         fused/rejected gps vel {}/{} pos {}/{}, baro {}/{}, mag {}/{}, "
+        "airspeed {}/{}; non-finite {}; resets {} (vel {}, pos {}, hgt {})\n",
+        e.gps_vel.fused, e.gps_vel.rejected, e.gps_pos.fused, e.gps_pos.rejected, e.baro.fused,
+        e.baro.rejected, e.mag.fused, e.mag.rejected, e.airspeed.fused, e.airspeed.rejected,
+        e.imu.non_finite + e.gps_pos.non_finite + e.baro.non_finite + e.mag.non_finite +
+            e.airspeed.non_finite,
+        e.filter_reset_count, e.vel_reset_count, e.pos_reset_count, e.hgt_reset_count);
+  }
   if (log) fmt::print("  log:               {} ({} rows)\n", o.log, log->rows());
   if (s.end == sim::sitl::FlightEnd::Fault)
     throw sim::cli::CommandError{3, "flight ended on a physics fault"};
@@ -184,6 +206,10 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
           "--turbulence", o->turbulence,
           fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
+      sub.add_option("--state", o->state,
+                     "what the controllers fly on: truth | estimate (the onboard estimator on "
+                     "the sensor samples)")
+          ->capture_default_str();
       sub.add_option("--failure-switch", o->failure_switch,
                      "failure switch (RC channel FW_AF_RC_CHAN) on between ON_S:OFF_S, seconds "
                      "(repeatable)");

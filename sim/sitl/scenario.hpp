@@ -13,6 +13,12 @@ enum class LaunchMode : std::uint8_t {
   InAir,     ///< placed in the air at a speed, trimmed
 };
 
+/// What the flight application flies on.
+enum class StateSource : std::uint8_t {
+  Truth,     ///< the simulator's true state (the default)
+  Estimate,  ///< the onboard estimator (shared/estimation) on the sensor samples
+};
+
 /// Everything that makes one flight different from another, except the autopilot and the plan.
 struct Scenario {
   std::uint64_t seed = 1;
@@ -24,6 +30,8 @@ struct Scenario {
   Eigen::Vector3d wind_ned = Eigen::Vector3d::Zero();  ///< steady wind (air velocity), m/s
   double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
   bool sensor_noise = true;
+  /// Estimate: the estimator aligns on the ground, so it needs LaunchMode::Catapult.
+  StateSource state_source = StateSource::Truth;
   double home_alt_msl_m = 0.0;
 
   /// Failure switch on inside these [on, off) windows of sim time, on this 1-based RC channel (the

@@ -14,6 +14,7 @@
 #include "hal/host/sim_clock.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/core/vehicle_state.hpp"
+#include "shared/estimation/ekf.hpp"
 #include "sim/physics/aircraft_model.hpp"
 #include "sim/physics/airframe.hpp"
 #include "sim/physics/sensor_suite.hpp"
@@ -24,6 +25,10 @@
 #include "sim/sitl/scenario.hpp"
 
 namespace sim::sitl {
+
+/// The estimate as the flight application's input: the estimator's output, airspeed from the
+/// latest pitot sample (IAS at sea-level density, TAS at the baro's density), `landed` as given.
+fc::VehicleState to_vehicle_state(const fc::EkfOutput& e, const SensorSample& s, bool landed);
 
 /// The sensor suite's configuration a scenario flies with.
 SensorSuite::Config sensor_config(const Scenario& s);
@@ -50,6 +55,8 @@ class SitlRunner {
   const fc::ActuatorCommands& commands() const { return sink_.latched(); }
   const FlightSummary& summary() const { return summary_; }
   AircraftModel& model() { return model_; }
+  /// The onboard estimator of a Scenario::state_source Estimate flight (nullptr on truth).
+  const fc::Ekf* estimator() const { return ekf_.get(); }
   bool ended() const { return ended_; }
 
  private:
@@ -63,6 +70,7 @@ class SitlRunner {
   AircraftModel model_;
   WindField wind_;
   SensorSuite sensors_;
+  std::unique_ptr<fc::Ekf> ekf_;  ///< only when flying on the estimate
   hal::host::SimClock clock_;
   hal::host::ScriptedRcInput rc_;
   hal::host::ActuatorSink sink_;

@@ -92,18 +92,20 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
 void print(const char* what, const ShadowResult& r) {
   const fc::EkfStatus& s = r.status;
   std::printf(
-      "estimator shadow (%s): %s after %.1f s; aligned at %.2f s; attitude error %.3f deg RMS, "
+      "estimator shadow (%s): %s after %.1f s, max cross-track %.1f m; aligned at %.2f s; attitude "
+      "error %.3f deg RMS, "
       "%.3f deg max (at %.1f s), %.3f deg max from 10 s on; horizontal position error %.3f m RMS; "
       "wind error from 60 s on %.3f m/s max; "
       "NEES inside the 95%% chi-square(3) interval: attitude %.1f%%, position %.1f%%\n"
       "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u; "
       "resets %u (vel %u, pos %u, hgt %u)\n",
       what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
-      r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
-      r.wind_max_err_m_s, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, s.gps_vel.fused,
-      s.gps_vel.rejected, s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused, s.baro.rejected,
-      s.mag.fused, s.mag.rejected, s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count,
-      s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
+      r.summary.max_cross_track_m, r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s,
+      r.att_max_flight_deg, r.pos_rms_m, r.wind_max_err_m_s, 100.0 * r.nees_att_inside,
+      100.0 * r.nees_pos_inside, s.gps_vel.fused, s.gps_vel.rejected, s.gps_pos.fused,
+      s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused, s.mag.rejected,
+      s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count, s.vel_reset_count,
+      s.pos_reset_count, s.hgt_reset_count);
 }
 
 sim::sitl::Scenario rectangle_scenario() {
@@ -142,6 +144,61 @@ TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
   EXPECT_LT(r.pos_rms_m, 2.0);
   EXPECT_LT(r.wind_max_err_m_s, 1.0);
   EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
+  // Opt-in (Scenario::state_source, fwsim fly --state estimate): the controllers fly on the
+  // estimator's output instead of the truth. Same mission, wind and seed as above.
+  const sim::sitl::Scenario sc_truth = rectangle_scenario();
+  sim::sitl::Scenario sc = sc_truth;
+  sc.state_source = sim::sitl::StateSource::Estimate;
+  const auto mission = sim::sitl::rectangle_mission();
+  auto app = scenario::flight_app(mission);
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
+  ASSERT_NE(run.estimator(), nullptr);
+  double max_alt_after_climb = 0.0, att_sq = 0.0, pos_sq = 0.0;
+  std::size_t n = 0;
+  for (;;) {
+    const sim::TruthState truth = run.truth();
+    if (!run.step()) break;
+    if (truth.time_us > 30'000'000)
+      max_alt_after_climb = std::max(max_alt_after_climb, -run.truth().pos_ned.z());
+    const fc::EkfOutput& out = run.estimator()->output();
+    if (!out.valid) continue;
+    const double att =
+        rotation_vector(truth.q_nb * out.q_nb.cast<double>().conjugate()).norm() * kRadToDeg;
+    att_sq += att * att;
+    pos_sq += (truth.pos_ned - out.pos_ned.cast<double>()).head<2>().squaredNorm();
+    ++n;
+  }
+  const auto& s = run.summary();
+  const double nd = static_cast<double>(std::max<std::size_t>(n, 1));
+  std::printf(
+      "flown on the estimate: %s after %.1f s, mission %s, max cross-track %.1f m, max altitude "
+      "after the climb %.1f m; estimator attitude error %.3f deg RMS, position %.3f m RMS; "
+      "resets %u\n",
+      std::string(sim::sitl::to_string(s.end)).c_str(), s.duration_s,
+      s.mission_finished ? "finished" : "not finished", s.max_cross_track_m, max_alt_after_climb,
+      std::sqrt(att_sq / nd), std::sqrt(pos_sq / nd), run.estimator()->status().filter_reset_count);
+  EXPECT_TRUE(s.mission_finished);
+  EXPECT_FALSE(s.crashed);
+  EXPECT_EQ(s.faults, 0U);
+  // The same flight on truth (the loiter after the rectangle is not on its legs, hence ~50 m).
+  const ShadowResult on_truth = fly_shadow(sc_truth);
+  std::printf("the same flight on truth: max cross-track %.1f m\n",
+              on_truth.summary.max_cross_track_m);
+  EXPECT_LT(s.max_cross_track_m, on_truth.summary.max_cross_track_m + 5.0);
+  EXPECT_NEAR(max_alt_after_climb, 40.0, 5.0);
+  EXPECT_LT(std::sqrt(att_sq / nd), 1.0);
+  EXPECT_LT(std::sqrt(pos_sq / nd), 2.0);
+  EXPECT_EQ(run.estimator()->status().filter_reset_count, 0U);
+}
+
+TEST(EstimatorFlight, EstimateNeedsAGroundAlignment) {
+  sim::sitl::Scenario sc = scenario::in_air(50.0, 15.0);
+  sc.state_source = sim::sitl::StateSource::Estimate;
+  scenario::FixedCommands idle(fc::ActuatorCommands{});
+  EXPECT_THROW(sim::sitl::SitlRunner(sc, sim::default_airframe(), idle, {}), std::invalid_argument);
 }
 
 }  // namespace
