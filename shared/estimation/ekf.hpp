@@ -69,7 +69,7 @@ class Ekf {
     Eigen::Vector3f pos_ned = Eigen::Vector3f::Zero();
   };
   /// A scalar fusion's outcome.
-  enum class Fusion : std::uint8_t { Fused, Rejected, Numerical };
+  enum class Fusion : std::uint8_t { Fused, Numerical };
 
   void align(const ImuSample& imu);
   void initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, float baro_alt_m,

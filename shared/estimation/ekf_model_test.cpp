@@ -45,9 +45,8 @@ TEST(EkfModel, PredictionAtRestKeepsTheState) {
 }
 
 TEST(EkfModel, PredictionIntegratesRateAndSpecificForce) {
-  // Level, heading north, 1 m/s^2 forward for 1 s and a 0.5 rad/s yaw rate minus its bias:
-  // v_N = t (the heading turns only after the force is applied... so the force is rotated: use
-  // zero rate for the translation case and zero force for the rotation case).
+  // Level, heading north: 1 m/s^2 forward for 1 s gives v_N = 1, p_N = 0.5; then a 0.6 rad/s
+  // yaw rate with a 0.1 rad/s bias turns the heading by 0.5 rad in 1 s.
   State s;
   for (int k = 0; k < 250; ++k) {
     ekf::propagate(s, Eigen::Vector3f::Zero(), Eigen::Vector3f(1.0F, 0.0F, -ekf::kGravity), kDt);
