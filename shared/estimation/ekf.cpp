@@ -18,6 +18,8 @@ using ekf::kTheta;
 using ekf::kVel;
 using ekf::kWind;
 
+constexpr std::uint64_t kGpsLostUs = 10'000'000;  ///< EKF2: GPS aiding ends after 10 s without it
+
 constexpr float sq(float x) {
   return x * x;
 }
@@ -271,7 +273,7 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   status_.mag_dec = true;
   status_.baro_hgt = true;
   status_.fuse_aspd = false;
-  last_gps_fused_us_ = last_gps_pos_fused_us_ = time_us_;
+  last_gps_fused_us_ = last_gps_pos_fused_us_ = last_gps_sample_us_ = time_us_;
   last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
   aligned_ = true;
 }
@@ -347,6 +349,8 @@ void Ekf::fuse_due() {
     fuse_airspeed(a);
   }
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
+  // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
+  if (status_.gps && time_us_ > last_gps_sample_us_ + kGpsLostUs) status_.gps = false;
 }
 
 float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, float gate) const {
@@ -395,6 +399,7 @@ void Ekf::reset_velocity_position(const GpsSample& g) {
 }
 
 void Ekf::fuse_gps(const GpsSample& g) {
+  last_gps_sample_us_ = time_us_;
   if (!status_.gps) {
     // Aiding starts with velocity and position reset to GPS (as EKF2 does).
     reset_velocity_position(g);
@@ -557,9 +562,11 @@ void Ekf::fuse_airspeed(const AirspeedSample& a) {
   }
   status_.innovation_check_flags =
       static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
-  // With GPS aiding only the wind learns from airspeed (EKF2), so a pitot error cannot pull the
-  // navigation states; without GPS it carries velocity (dead reckoning on air data).
-  if (fuse_scalar(o, a.tas_m_s, var, status_.gps) == Fusion::Numerical) {
+  // With GPS fused in the last second only the wind learns from airspeed (EKF2), so a pitot
+  // error cannot pull the navigation states; without it airspeed carries velocity (dead
+  // reckoning on air data and the wind).
+  const bool gps_aiding = status_.gps && time_us_ < last_gps_fused_us_ + 1'000'000;
+  if (fuse_scalar(o, a.tas_m_s, var, gps_aiding) == Fusion::Numerical) {
     status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Airspeed);
   }
   ++status_.airspeed.fused;

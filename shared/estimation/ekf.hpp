@@ -128,6 +128,7 @@ class Ekf {
   // Persistent rejection and activity timers (delayed-horizon time, us).
   std::uint64_t last_gps_fused_us_ = 0;  ///< position or velocity
   std::uint64_t last_gps_pos_fused_us_ = 0;
+  std::uint64_t last_gps_sample_us_ = 0;  ///< a sample reached the horizon (fused or not)
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;
 

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "shared/estimation/testing/synthetic_flight.hpp"
@@ -225,6 +227,36 @@ TEST(Ekf, PersistentlyRejectedGpsResetsVelocityAndPosition) {
   EXPECT_EQ(ekf.status().pos_reset_count, 1U);
   const float t = static_cast<float>(f.now_us - f.tick_us) * 1e-6F;
   EXPECT_LT((ekf.output().pos_ned - (f.position(t) + jump)).norm(), 1.0F);
+}
+
+TEST(Ekf, DeadReckonsThroughA30sGpsLossOnAirspeedAndWind) {
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 60.0F);  // wind learnt in the turn
+  ASSERT_LT(f.position_error(ekf), 0.5F);
+  // 30 s without GPS: every other sensor as before.
+  float worst = 0.0F;
+  for (int k = 0; k < 30 * 250; ++k) {
+    const float t = f.time_s();
+    if (f.due(20'000)) {
+      ekf.push_baro({f.now_us, f.baro_datum_m - f.position(t).z()});
+      ekf.push_airspeed({f.now_us, f.tas(t)});
+    }
+    if (f.due(50'000)) ekf.push_mag({f.now_us, f.attitude(t).conjugate() * f.earth_field_gauss});
+    ekf.update(f.imu());
+    f.now_us += f.tick_us;
+    worst = std::max(worst, f.position_error(ekf));
+  }
+  std::printf("30 s without GPS: position error %.2f m at the end, %.2f m worst\n",
+              static_cast<double>(f.position_error(ekf)), static_cast<double>(worst));
+  EXPECT_FALSE(ekf.status().gps);  // aiding ends after 10 s without GPS
+  EXPECT_TRUE(ekf.status().fuse_aspd);
+  EXPECT_LT(worst, 10.0F);
+  EXPECT_TRUE(ekf.output().pos_ned.allFinite());
+  // GPS returns: aiding restarts with a reset, and the error is back to GPS accuracy.
+  f.run(ekf, 5.0F);
+  EXPECT_TRUE(ekf.status().gps);
+  EXPECT_LT(f.position_error(ekf), 0.5F);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ struct ShadowResult {
   double att_max_at_s = 0.0;        ///< when the largest attitude error was seen
   double att_max_flight_deg = 0.0;  ///< from 10 s on (after the launch transient)
   double pos_rms_m = 0.0;
-  double wind_max_err_m_s = 0.0;  ///< from 60 s on
+  double outage_max_pos_err_m = 0.0;  ///< horizontal, during the GPS outage
+  double wind_max_err_m_s = 0.0;      ///< from 60 s on
   double nees_att_inside = 0.0, nees_pos_inside = 0.0;
   std::size_t samples = 0;
   fc::EkfStatus status;
@@ -39,7 +40,12 @@ Eigen::Vector3d rotation_vector(const Eigen::Quaterniond& q) {
   return aa.angle() * aa.axis();
 }
 
-ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
+/// GPS samples dropped inside [from, to), us (none by default).
+struct GpsOutage {
+  std::uint64_t from_us = 0, to_us = 0;
+};
+
+ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}) {
   const auto mission = sim::sitl::rectangle_mission();
   auto app = scenario::flight_app(mission);
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
@@ -51,7 +57,10 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
   for (;;) {
     const sim::TruthState truth = run.truth();  // the instant the sensors sample this tick
     if (!run.step()) break;
-    sim::sitl::feed(ekf, run.sensors(), dt);
+    sim::SensorSample sensed = run.sensors();
+    const bool no_gps = truth.time_us >= outage.from_us && truth.time_us < outage.to_us;
+    if (no_gps) sensed.gps_fresh = false;
+    sim::sitl::feed(ekf, sensed, dt);
     const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
     if (r.align_s < 0.0) r.align_s = static_cast<double>(truth.time_us) * 1e-6;
@@ -67,6 +76,7 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc) {
     if (truth.time_us >= 10'000'000) r.att_max_flight_deg = std::max(r.att_max_flight_deg, att_deg);
     const Eigen::Vector3d e_pos = truth.pos_ned - out.pos_ned.cast<double>();
     pos_sq += e_pos.head<2>().squaredNorm();
+    if (no_gps) r.outage_max_pos_err_m = std::max(r.outage_max_pos_err_m, e_pos.head<2>().norm());
     if (truth.time_us >= 60'000'000) {
       const Eigen::Vector2d e_wind = sc.wind_ned.head<2>() - out.wind_ne_m_s.cast<double>();
       r.wind_max_err_m_s = std::max(r.wind_max_err_m_s, e_wind.norm());
@@ -143,6 +153,19 @@ TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
   EXPECT_LT(r.att_max_deg, 3.0);
   EXPECT_LT(r.pos_rms_m, 2.0);
   EXPECT_LT(r.wind_max_err_m_s, 1.0);
+  EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
+  // GPS samples dropped from 80 s to 110 s (during the loiter): the filter carries position on
+  // airspeed, heading and the learnt wind, and takes GPS back with a reset.
+  const ShadowResult r = fly_shadow(rectangle_scenario(), GpsOutage{80'000'000, 110'000'000});
+  print("rectangle, steady wind, GPS lost 80-110 s", r);
+  std::printf("  horizontal position error during the 30 s outage: %.2f m max\n",
+              r.outage_max_pos_err_m);
+  EXPECT_GT(r.outage_max_pos_err_m, 0.0);
+  EXPECT_LT(r.outage_max_pos_err_m, 5.0);
+  EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_EQ(r.status.filter_reset_count, 0U);
 }
 
