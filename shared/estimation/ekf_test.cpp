@@ -259,4 +259,40 @@ TEST(Ekf, DeadReckonsThroughA30sGpsLossOnAirspeedAndWind) {
   EXPECT_LT(f.position_error(ekf), 0.5F);
 }
 
+TEST(Ekf, AMagnetometerOffsetIsLearntSlowlyAndCostsHeading) {
+  // From 30 s the magnetometer reads 0.08 G more on body x (a magnetised payload switched on):
+  // inside the gate, so it is fused; the body-field states take it up only slowly (EKF2_MAG_B_NOISE
+  // 1e-4 G/s) and meanwhile the heading absorbs part of it. Measured: 6.6 deg worst, 4.3 deg after
+  // 60 s, 0.056 of the 0.08 G learnt. The bounds are what this first version reaches, not a goal.
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  const Eigen::Vector3f offset(0.08F, 0.0F, 0.0F);
+  float worst = 0.0F;
+  for (int k = 0; k < 60 * 250; ++k) {
+    const float t = f.time_s();
+    if (f.due(20'000)) {
+      ekf.push_baro({f.now_us, f.baro_datum_m - f.position(t).z()});
+      ekf.push_airspeed({f.now_us, f.tas(t)});
+    }
+    if (f.due(50'000)) {
+      ekf.push_mag({f.now_us, f.attitude(t).conjugate() * f.earth_field_gauss + offset});
+    }
+    if (f.due(200'000)) {
+      const float tv = static_cast<float>(f.now_us - f.gps_delay_us) * 1e-6F;
+      ekf.push_gps({f.now_us, f.position(tv), f.velocity(tv)});
+    }
+    ekf.update(f.imu());
+    f.now_us += f.tick_us;
+    worst = std::max(worst, f.attitude_error(ekf));
+  }
+  std::printf("magnetometer offset 0.08 G: attitude error %.2f deg worst, body field x %.3f G\n",
+              static_cast<double>(worst / kDeg),
+              static_cast<double>(ekf.state().mag_body_gauss.x()));
+  EXPECT_LT(worst, 8.0F * kDeg);
+  EXPECT_LT(f.attitude_error(ekf), 5.0F * kDeg);
+  EXPECT_GT(ekf.state().mag_body_gauss.x(), 0.04F);
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
+}
+
 }  // namespace
