@@ -295,4 +295,38 @@ TEST(Ekf, AMagnetometerOffsetIsLearntSlowlyAndCostsHeading) {
   EXPECT_EQ(ekf.status().filter_reset_count, 0U);
 }
 
+TEST(Ekf, AStuckAirspeedSensorDoesNotPullTheNavigationStates) {
+  // From 30 s the pitot reads a constant 14 m/s. With GPS aiding only the wind learns from
+  // airspeed, so attitude and position stay as good as before (the wind states soak the error up,
+  // so the samples even pass the gate: measured 0 refused).
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  float worst_att = 0.0F, worst_pos = 0.0F;
+  for (int k = 0; k < 60 * 250; ++k) {
+    const float t = f.time_s();
+    if (f.due(20'000)) {
+      ekf.push_baro({f.now_us, f.baro_datum_m - f.position(t).z()});
+      ekf.push_airspeed({f.now_us, 14.0F});
+    }
+    if (f.due(50'000)) ekf.push_mag({f.now_us, f.attitude(t).conjugate() * f.earth_field_gauss});
+    if (f.due(200'000)) {
+      const float tv = static_cast<float>(f.now_us - f.gps_delay_us) * 1e-6F;
+      ekf.push_gps({f.now_us, f.position(tv), f.velocity(tv)});
+    }
+    ekf.update(f.imu());
+    f.now_us += f.tick_us;
+    worst_att = std::max(worst_att, f.attitude_error(ekf));
+    worst_pos = std::max(worst_pos, f.position_error(ekf));
+  }
+  std::printf(
+      "airspeed stuck at 14 m/s: attitude %.2f deg worst, position %.2f m worst, %u of "
+      "%u airspeed samples refused\n",
+      static_cast<double>(worst_att / kDeg), static_cast<double>(worst_pos),
+      ekf.status().airspeed.rejected, ekf.status().airspeed.rejected + ekf.status().airspeed.fused);
+  EXPECT_LT(worst_att, 1.0F * kDeg);
+  EXPECT_LT(worst_pos, 0.5F);
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
+}
+
 }  // namespace
