@@ -6,9 +6,9 @@
 
 namespace fc {
 
-/// What the controllers know about the vehicle. v1: truth from the simulator (or
-/// HIL_STATE_QUATERNION); later: an onboard estimator. Frames: NED world (origin at home), FRD
-/// body.
+/// What the controllers know about the vehicle: truth from the simulator (or
+/// HIL_STATE_QUATERNION), or in SITL the onboard estimator's output (shared/estimation). Frames:
+/// NED world (origin at home), FRD body.
 struct VehicleState {
   std::uint64_t time_us = 0;                                 ///< time of validity, us
   Eigen::Quaternionf q_nb = Eigen::Quaternionf::Identity();  ///< attitude, FRD body -> NED
