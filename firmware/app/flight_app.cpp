@@ -100,11 +100,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
       rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
   {
     const ScopedCost c(counter(Task::FailureChain), cost_);
-    if (switch_override_) {
-      failure_.decide_switch(now_us, *switch_override_);
-    } else {
-      failure_.decide(now_us, channels);
-    }
+    failure_.decide(now_us, channels);
   }
 
   const bool state_ok = finite(state);

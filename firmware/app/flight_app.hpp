@@ -79,8 +79,6 @@ class FlightApp {
     failsafe_in_.gcs_last_us = time_us;
   }
   const fc::Failsafe& failsafe() const { return failsafe_; }
-  /// The ground station's failure switch (MAV_CMD_INJECT_FAILURE); none = the RC channel decides.
-  void set_failure_switch(std::optional<bool> on) { switch_override_ = on; }
   /// L1 / TECS / mission internals after the last position-control tick, built on request (the
   /// struct is large: the 50 Hz tick does not pay for it).
   fc::PositionControlStatus position_status() const { return position_.status(); }
@@ -129,7 +127,6 @@ class FlightApp {
   std::uint64_t state_time_us_ = 0;                   ///< the last counted state's own time stamp
   fc::NavState applied_nav_ = fc::NavState::Mission;  ///< nav state the position control flies
   std::uint8_t failsafe_phase_ = 0;                   ///< tick index modulo kFailsafeDivider
-  std::optional<bool> switch_override_;               ///< set_failure_switch()
   bool started_ = false;
 };
 

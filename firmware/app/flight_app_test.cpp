@@ -433,3 +433,38 @@ TEST(FlightApp, MissionAfterAFailsafeReturnFliesTheMissionAgain) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FlightApp, LandModeFliesTheLandStraightAheadAndIgnoresLinkLoss) {
+  // MAV_CMD_DO_SET_MODE AUTO/LAND: PX4's AUTO_LAND, the landing the Land failsafe flies; its
+  // set_nav_state has no link-loss case for it, so a data-link loss (NAV_DLL_ACT 2) keeps it.
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("NAV_DLL_ACT", 2.0F), fc::ParamError::None);
+  fw::AppConfigResult cfg;
+  fw::FlightApp app = make_app(params, cfg);
+  ASSERT_TRUE(cfg.ok());
+  ASSERT_TRUE(app.load_mission(kMission).ok());
+  app.on_gcs_heartbeat(0);
+  std::uint64_t t = 0;
+  const auto fly_until = [&](std::uint64_t end_us) {
+    for (; t <= end_us; t += fc::kBaseTickUs) {
+      hal::RcFrame rc = rc_with_switch(1000);
+      rc.time_us = t;
+      app.tick(t, cruising(t), rc);
+    }
+  };
+  fly_until(1'000'000);
+  ASSERT_EQ(app.status().nav_state, fc::NavState::Mission);
+  app.set_mode(fc::FlightMode::Land);
+  fly_until(t + 100'000);
+  EXPECT_EQ(app.status().nav_state, fc::NavState::Land);
+  EXPECT_EQ(app.position_status().phase, fc::MissionPhase::Land);
+  EXPECT_FALSE(app.status().failsafe_event.has_value());  // a mode, not a failsafe
+  fly_until(12'000'000);  // past COM_DL_LOSS_T without a GCS heartbeat
+  EXPECT_TRUE(app.failsafe().data_link_lost());
+  EXPECT_EQ(app.status().nav_state, fc::NavState::Land);
+  EXPECT_EQ(app.mode(), fc::FlightMode::Land);
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "shared/control/mission_controller.hpp"
+#include "shared/control/position_params.hpp"
 #include "shared/mavlink/param_protocol.hpp"
 #include "shared/mavlink/statustext.hpp"
 #include "shared/mavlink/telemetry.hpp"
@@ -66,6 +67,16 @@ MavMissionResult result_of(fc::MissionError e) {
   return MavMissionResult::Invalid;
 }
 
+/// Decimal digits of `v` into `buf`; the view of them.
+std::string_view decimal(std::array<char, 10>& buf, std::size_t v) {
+  std::size_t n = buf.size();
+  do {
+    buf[--n] = static_cast<char>('0' + v % 10U);
+    v /= 10U;
+  } while (v != 0U && n > 0);
+  return {buf.data() + n, buf.size() - n};
+}
+
 std::int16_t cm(float m) {
   return static_cast<std::int16_t>(std::clamp(std::lround(m * 100.0F), -32767L, 32767L));
 }
@@ -118,6 +129,63 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
   return MavMissionResult::Accepted;
 }
 
+GcsMissionCheck check_uploaded(std::span<const GcsMissionItem> in, const LocalProjection& home,
+                               const fc::MissionConfig& config, std::span<fc::MissionItem> out) {
+  if (in.empty()) return {MavMissionResult::Invalid, 0, fc::MissionError::None};
+  if (in.size() > out.size())
+    return {MavMissionResult::NoSpace, out.size(), fc::MissionError::None};
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    if (const MavMissionResult r = to_local(in[i], home, out[i]); r != MavMissionResult::Accepted) {
+      return {r, i, fc::MissionError::None};
+    }
+  }
+  const fc::MissionCheck c = fc::check_mission(out.first(in.size()), config);
+  if (!c.ok()) return {result_of(c.error), c.index, c.error};
+  return {};
+}
+
+std::string_view short_reason(const GcsMissionCheck& c) {
+  switch (c.error) {
+    case fc::MissionError::None:
+      break;
+    case fc::MissionError::TooLong:
+      return "too many items";
+    case fc::MissionError::NotFinite:
+      return "not a finite number";
+    case fc::MissionError::UnsupportedCommand:
+      return "command not flown";
+    case fc::MissionError::BadRadius:
+      return "radius out of range";
+    case fc::MissionError::BadTime:
+      return "loiter time < 0";
+    case fc::MissionError::BadAltitude:
+      return "below home";
+    case fc::MissionError::LandNoApproach:
+      return "land needs a waypoint";
+    case fc::MissionError::LandApproach:
+      return "adjust landing approach";  // PX4's words
+    case fc::MissionError::AfterLand:
+      return "item after land";
+  }
+  switch (c.result) {
+    case MavMissionResult::Accepted:
+      return "ok";
+    case MavMissionResult::UnsupportedFrame:
+      return "frame not supported";
+    case MavMissionResult::Unsupported:
+      return "command not supported";
+    case MavMissionResult::NoSpace:
+      return "too many items";
+    case MavMissionResult::InvalidParam5X:
+      return "latitude out of range";
+    case MavMissionResult::InvalidParam6Y:
+      return "longitude out of range";
+    default:
+      break;
+  }
+  return "no mission items";
+}
+
 template <mav::Message M>
 bool GcsServer::push(const M& m) {
   if (outbox_len_ + mav::kMaxFrameLength > outbox_.size()) {
@@ -130,11 +198,11 @@ bool GcsServer::push(const M& m) {
 }
 
 void GcsServer::statustext(mav::MavSeverity sev, std::string_view a, std::string_view b,
-                           std::string_view c) {
+                           std::string_view c, std::string_view d) {
   mav::Statustext m;
   m.severity = static_cast<std::uint8_t>(sev);
   std::size_t n = 0;
-  for (std::string_view part : {a, b, c}) {
+  for (std::string_view part : {a, b, c, d}) {
     for (char ch : part) {
       if (n < m.text.size()) m.text[n++] = ch;
     }
@@ -284,6 +352,21 @@ void GcsServer::mission_ack(MavMissionResult r, std::uint8_t type) {
   push(a);
 }
 
+fc::MissionConfig GcsServer::mission_config() const {
+  if (params_ == nullptr) return {};
+  const fc::PositionConfigResult p = fc::position_config(*params_);
+  return p.config.mission;  // the defaults if the store does not load (each set is checked)
+}
+
+void GcsServer::reject_upload(const GcsMissionCheck& c) {
+  uploading_ = false;
+  ++stats_.mission_rejects;
+  std::array<char, 10> digits{};
+  statustext(mav::MavSeverity::Error, "mission item ", decimal(digits, c.index), ": ",
+             short_reason(c));
+  mission_ack(c.result, kMissionTypeMission);
+}
+
 void GcsServer::request_item(std::uint16_t seq) {
   mav::MissionRequestInt r;
   r.seq = seq;
@@ -328,7 +411,7 @@ void GcsServer::on_mission_count(const mav::Frame& f) {
   uploading_ = true;
   upload_count_ = m.count;
   upload_next_ = 0;
-  upload_last_us_ = now_us_;
+  upload_retries_ = 0;
   request_item(0);
 }
 
@@ -339,16 +422,16 @@ void GcsServer::on_mission_item(const mav::Frame& f) {
     ++stats_.ignored;
     return;
   }
-  upload_last_us_ = now_us_;
+  if (m.seq < upload_next_) {
+    // A retransmit (our repeated request crossed the item): already stored. Answering it with
+    // another request would make the ground station send the next item twice, and so on.
+    ++stats_.mission_repeats;
+    return;
+  }
   if (m.seq != upload_next_) {
-    // A repeat of an earlier item (our request crossed it): ask again for the one we need.
-    if (m.seq < upload_next_) {
-      request_item(upload_next_);
-    } else {
-      uploading_ = false;
-      ++stats_.mission_rejects;
-      mission_ack(MavMissionResult::InvalidSequence, kMissionTypeMission);
-    }
+    uploading_ = false;
+    ++stats_.mission_rejects;
+    mission_ack(MavMissionResult::InvalidSequence, kMissionTypeMission);
     return;
   }
   GcsMissionItem it;
@@ -359,44 +442,45 @@ void GcsServer::on_mission_item(const mav::Frame& f) {
   it.command = m.command;
   it.frame = m.frame;
   it.autocontinue = m.autocontinue;
-  // Checked now against a provisional home (the item's own position; the real one is the first
-  // state's), so that what cannot be flown is refused at upload with its reason.
+  // What the item itself says (command, frame, position) is checked as it arrives, about its own
+  // position; the mission as a whole once the last item is in.
   LocalProjection at;
   at.set_origin({m.x, m.y, 0});
   fc::MissionItem local;
-  MavMissionResult r = to_local(it, at, local);
-  if (r == MavMissionResult::Accepted) {
-    if (positional(it.command) &&
-        (it.frame == mav::mav_frame::kGlobal || it.frame == mav::mav_frame::kGlobalInt)) {
-      local.alt_m = 0.0F;  // above home is known only with home
+  if (const MavMissionResult r = to_local(it, at, local); r != MavMissionResult::Accepted) {
+    return reject_upload({r, m.seq, fc::MissionError::None});
+  }
+  const std::span<GcsMissionItem> staged = missions_->staging();
+  staged[upload_next_] = it;
+  upload_retries_ = 0;
+  if (++upload_next_ < upload_count_) {
+    request_item(upload_next_);
+    return;
+  }
+  // The whole mission, with the rules a plan is loaded with. Home is not known before the first
+  // state: it is taken at the first item with a position, AMSL heights relative to the lowest
+  // AMSL item (the flight's start checks again about the real home).
+  LocalProjection home;
+  LocalProjection::Fix h{};
+  bool have_position = false;
+  std::optional<float> lowest_amsl_m;
+  for (const GcsMissionItem& s : staged.first(upload_count_)) {
+    if (!positional(s.command)) continue;
+    if (!have_position) h = {s.x, s.y, 0};
+    have_position = true;
+    if (s.frame == mav::mav_frame::kGlobal || s.frame == mav::mav_frame::kGlobalInt) {
+      lowest_amsl_m = std::min(lowest_amsl_m.value_or(s.z), s.z);
     }
-    const fc::MissionCheck c = fc::check_mission(std::span<const fc::MissionItem>(&local, 1));
-    r = result_of(c.error);
   }
-  if (r != MavMissionResult::Accepted) {
-    uploading_ = false;
-    ++stats_.mission_rejects;
-    std::array<char, 6> seq{};
-    std::size_t n = seq.size();
-    std::uint32_t k = m.seq;
-    do {
-      seq[--n] = static_cast<char>('0' + k % 10U);
-      k /= 10U;
-    } while (k != 0U && n > 0);
-    statustext(mav::MavSeverity::Error, "mission: rejected item ",
-               std::string_view(seq.data() + n, seq.size() - n));
-    mission_ack(r, kMissionTypeMission);
-    return;
-  }
-  missions_->staging()[upload_next_] = it;
-  if (++upload_next_ == upload_count_) {
-    uploading_ = false;
-    missions_->commit(upload_count_);
-    ++stats_.mission_uploads;
-    mission_ack(MavMissionResult::Accepted, kMissionTypeMission);
-    return;
-  }
-  request_item(upload_next_);
+  if (lowest_amsl_m) h.alt_mm = static_cast<std::int32_t>(std::lround(*lowest_amsl_m * 1e3F));
+  home.set_origin(h);
+  const GcsMissionCheck c =
+      check_uploaded(staged.first(upload_count_), home, mission_config(), missions_->local());
+  if (!c.ok()) return reject_upload(c);
+  uploading_ = false;
+  missions_->commit(upload_count_);
+  ++stats_.mission_uploads;
+  mission_ack(MavMissionResult::Accepted, kMissionTypeMission);
 }
 
 void GcsServer::on_mission_request_list(const mav::Frame& f) {
@@ -484,11 +568,18 @@ mav::MavResult GcsServer::on_command(const mav::CommandLong& c, mav::FrameEncode
       if (main == mav::px4_mode::kMainStabilized) {
         mode_request_ = fc::FlightMode::Stabilized;
       } else if (main == mav::px4_mode::kMainAuto && sub == mav::px4_mode::kAutoMission) {
+        // PX4: AUTO_MISSION needs a valid mission (condition_auto_mission_available).
+        if (mission_refused_) {
+          statustext(mav::MavSeverity::Error, "mode: no valid mission");
+          return mav::MavResult::Denied;
+        }
         mode_request_ = fc::FlightMode::Mission;
       } else if (main == mav::px4_mode::kMainAuto && sub == mav::px4_mode::kAutoLoiter) {
         mode_request_ = fc::FlightMode::Hold;
       } else if (main == mav::px4_mode::kMainAuto && sub == mav::px4_mode::kAutoRtl) {
         mode_request_ = fc::FlightMode::Return;
+      } else if (main == mav::px4_mode::kMainAuto && sub == mav::px4_mode::kAutoLand) {
+        mode_request_ = fc::FlightMode::Land;  // straight ahead, as the Land failsafe
       } else {
         return mav::MavResult::Unsupported;  // a mode the fixed wing here does not fly
       }
@@ -500,13 +591,14 @@ mav::MavResult GcsServer::on_command(const mav::CommandLong& c, mav::FrameEncode
       // PX4 refuses to disarm in the air (unless forced with 21196, which kills the motor).
       constexpr float kForce = 21196.0F;
       if (!arm && !on_ground_ && c.param[1] != kForce) return mav::MavResult::Denied;
+      const fc::FlightMode mode = mode_request_.value_or(mode_);
+      if (arm && mission_refused_ && mode == fc::FlightMode::Mission) {
+        statustext(mav::MavSeverity::Error, "arming denied: no valid mission");
+        return mav::MavResult::Denied;
+      }
       arm_request_ = arm;
       return mav::MavResult::Accepted;
     }
-    case mav::mav_cmd::kInjectFailure:
-      // The failure chain's switch (RC channel 8's role): type 0 (FAILURE_TYPE_OK) = off.
-      failure_switch_ = c.param[1] != 0.0F;
-      return mav::MavResult::Accepted;
     default:
       return mav::MavResult::Unsupported;
   }
@@ -570,7 +662,14 @@ std::uint8_t GcsServer::base_mode(fc::NavState nav, bool armed) {
 void GcsServer::service(const GcsVehicle& v, mav::FrameEncoder& enc) {
   encoder_ = &enc;
   now_us_ = v.time_us;
+  if (v.flight_started && !flight_started_ && uploading_) {
+    // The flight flies what was committed; uploads are refused from now on.
+    uploading_ = false;
+    ++stats_.mission_dropped;
+    statustext(mav::MavSeverity::Error, "mission: upload unfinished at start, dropped");
+  }
   flight_started_ = v.flight_started;
+  mode_ = v.mode;
   on_ground_ = v.state == nullptr || v.state->landed;
   if (param_next_ && params_ != nullptr) {
     const std::size_t n = v.flight_started ? kParamsPerService : kParamsPerServiceOnGround;
@@ -580,15 +679,10 @@ void GcsServer::service(const GcsVehicle& v, mav::FrameEncoder& enc) {
     if (*param_next_ >= params_->defs().size()) param_next_.reset();
   }
   if (uploading_) {
-    // Times may restart when the clock changes (board <-> states): a time that went back counts
-    // as "just now".
-    if (now_us_ < upload_last_us_) upload_last_us_ = now_us_;
+    // A time that went back (the clock changed, board <-> states) counts as "just now".
     if (now_us_ < upload_request_us_) upload_request_us_ = now_us_;
-    if (now_us_ - upload_last_us_ > kMissionTimeoutUs) {
-      uploading_ = false;  // PX4: "Operation timeout", nothing changed
-      ++stats_.mission_rejects;
-      statustext(mav::MavSeverity::Error, "mission: upload timed out");
-    } else if (now_us_ - upload_request_us_ >= kMissionRetryUs) {
+    if (upload_retries_ < kMissionRetries && now_us_ - upload_request_us_ >= kMissionRetryUs) {
+      ++upload_retries_;
       request_item(upload_next_);
     }
   }
@@ -641,8 +735,11 @@ void GcsServer::send_telemetry(const GcsVehicle& v) {
     a.yawspeed = st.rates_b.z();
     if (push(a)) ++stats_.telemetry_sent;
   }
-  const float heading_rad = std::atan2(st.vel_ned.y(), st.vel_ned.x());
-  const float heading_deg = std::fmod(heading_rad * 57.2957795F + 360.0F, 360.0F);
+  // PX4 sends the vehicle's yaw as heading (both messages), not the course over ground.
+  const Eigen::Quaternionf& q = st.q_nb;
+  const float yaw_rad = std::atan2(2.0F * (q.w() * q.z() + q.x() * q.y()),
+                                   1.0F - 2.0F * (q.y() * q.y() + q.z() * q.z()));
+  const float heading_deg = std::fmod(yaw_rad * 57.2957795F + 360.0F, 360.0F);
   if (due(next_pos_us_, kPositionPeriodUs)) {
     mav::GlobalPositionInt p;
     p.time_boot_ms = boot_ms;

@@ -8,11 +8,13 @@
 //     a STATUSTEXT with the reason). INT32 values travel bytewise in the float, as PX4 sends them.
 //   missions: MISSION_COUNT / MISSION_REQUEST_INT / MISSION_ITEM_INT / MISSION_ACK upload,
 //     MISSION_REQUEST_LIST / MISSION_COUNT / MISSION_REQUEST(_INT) / MISSION_ITEM_INT download,
-//     MISSION_CLEAR_ALL. An upload fills the inactive slot and becomes the mission only when its
-//     last item is accepted: a bad mission is answered with its MISSION_ACK code and nothing
-//     changes (PX4's two dataman slots).
+//     MISSION_CLEAR_ALL. Each item is read as it arrives (command, frame, position); when the last
+//     one is in, the whole mission is checked with the rules a plan is loaded with
+//     (fc::check_mission and the parameters' MissionConfig, landing slope included). An upload
+//     fills the inactive slot and becomes the mission only then: a bad mission is answered with
+//     its MISSION_ACK code and nothing changes (PX4's two dataman slots).
 //   commands (COMMAND_LONG; the caller acks): MAV_CMD_DO_SET_MODE with PX4's custom modes,
-//     MAV_CMD_COMPONENT_ARM_DISARM, MAV_CMD_INJECT_FAILURE for the failure switch.
+//     MAV_CMD_COMPONENT_ARM_DISARM.
 //   telemetry, once a ground station has spoken: SYS_STATUS 1 Hz, ATTITUDE 15 Hz,
 //     GLOBAL_POSITION_INT 5 Hz, VFR_HUD 4 Hz (PX4's normal-mode rates), on the time the caller
 //     gives (the states' time in a lock-stepped flight: the same frames on every run).
@@ -26,6 +28,7 @@
 #include <string_view>
 
 #include "firmware/hil/local_projection.hpp"
+#include "shared/control/mission_controller.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/core/vehicle_state.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
@@ -62,7 +65,26 @@ struct GcsMissionItem {
 fc::mavlink::MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
                                        fc::MissionItem& out);
 
-/// The two mission slots: the active mission and the one being uploaded. Large (static storage).
+/// Why an uploaded mission cannot be flown: its MISSION_ACK code, the first offending item and,
+/// when the mission checker refused it, the checker's reason (None: the item itself could not be
+/// read, `result` says why).
+struct GcsMissionCheck {
+  fc::mavlink::MavMissionResult result = fc::mavlink::MavMissionResult::Accepted;
+  std::size_t index = 0;
+  fc::MissionError error = fc::MissionError::None;
+  bool ok() const { return result == fc::mavlink::MavMissionResult::Accepted; }
+};
+
+/// The items about `home` into `out` (at least as long), then the mission checker with `config`
+/// (the rules a plan is loaded with). An empty mission is refused (PX4: no mission available).
+GcsMissionCheck check_uploaded(std::span<const GcsMissionItem> in, const LocalProjection& home,
+                               const fc::MissionConfig& config, std::span<fc::MissionItem> out);
+
+/// A short reason (at most 23 characters, for a 50-character STATUSTEXT).
+std::string_view short_reason(const GcsMissionCheck& c);
+
+/// The two mission slots: the active mission and the one being uploaded, and the local items
+/// they are checked and flown as. Large (static storage).
 class GcsMissionStore {
  public:
   std::span<const GcsMissionItem> active() const {
@@ -77,9 +99,12 @@ class GcsMissionStore {
   }
   /// Bumped on every new mission (an upload or a clear): the caller then reloads.
   std::uint32_t generation() const { return generation_; }
+  /// Room for a mission about home: the upload's check, then the flight's mission.
+  std::span<fc::MissionItem> local() { return local_; }
 
  private:
   std::array<std::array<GcsMissionItem, kGcsMissionCapacity>, 2> slots_{};
+  std::array<fc::MissionItem, kGcsMissionCapacity> local_{};
   std::array<std::size_t, 2> counts_{};
   std::size_t active_ = 0;
   std::uint32_t generation_ = 0;
@@ -94,6 +119,7 @@ struct GcsVehicle {
   float throttle = 0.0F;                    ///< [0, 1] as commanded
   bool armed = false;
   bool flight_started = false;  ///< states flow: parameters and the mission are in use
+  fc::FlightMode mode = fc::FlightMode::Mission;  ///< the mode selected (PX4 main_state)
   fc::NavState nav = fc::NavState::Mission;
   std::uint8_t failsafe_causes = 0;
   std::uint16_t load_permille = 0;  ///< main loop
@@ -106,7 +132,10 @@ struct GcsStats {
   std::uint32_t param_sets_rejected = 0;  ///< answered with the unchanged value
   std::uint32_t mission_uploads = 0;      ///< accepted
   std::uint32_t mission_rejects = 0;      ///< upload answered with an error code
-  std::uint32_t mission_items_sent = 0;   ///< download
+  std::uint32_t mission_repeats = 0;      ///< items sent again (below the one requested): ignored
+  std::uint32_t mission_dropped = 0;      ///< uploads unfinished when the flight started
+  std::uint32_t mission_refused_at_start = 0;  ///< the flight's start refused the mission
+  std::uint32_t mission_items_sent = 0;        ///< download
   std::uint32_t telemetry_sent = 0;
   std::uint32_t outbox_dropped = 0;  ///< frames that did not fit the outbox
   std::uint32_t ignored = 0;         ///< addressed elsewhere, or out of protocol
@@ -119,8 +148,14 @@ class GcsServer {
   /// before the flight as many as the outbox holds.
   static constexpr std::size_t kParamsPerService = 3;
   static constexpr std::size_t kParamsPerServiceOnGround = 20;
-  static constexpr std::uint64_t kMissionRetryUs = 250'000;      ///< PX4 re-requests an item
-  static constexpr std::uint64_t kMissionTimeoutUs = 5'000'000;  ///< then the transfer is dropped
+  /// An item not come within this is requested again (PX4's 250 ms), at most kMissionRetries
+  /// times; then the transfer waits for the ground station (its own retries, a new count). No
+  /// time-out drops it: before the flight the board's clock races ahead whenever the link is
+  /// silent (an idle QEMU board sleeps, and virtual time jumps), so a time-out there would depend
+  /// on the host's speed. The flight's start drops an unfinished upload instead (uploads are
+  /// refused in flight).
+  static constexpr std::uint64_t kMissionRetryUs = 250'000;
+  static constexpr std::uint8_t kMissionRetries = 5;  ///< QGC's own retry count
 
   explicit GcsServer(GcsMissionStore& missions) : missions_(&missions) {}
 
@@ -150,8 +185,13 @@ class GcsServer {
   /// Requests for the application (each taken once).
   std::optional<fc::FlightMode> take_mode_request();
   std::optional<bool> take_arm_request();
-  /// The failure switch as the ground station last set it (none: the RC switch decides).
-  std::optional<bool> failure_switch() const { return failure_switch_; }
+  /// The flight's start refused the uploaded mission (PX4: no valid mission, so AUTO_MISSION is
+  /// not available): from now on Mission is not selected and not armed (DENIED).
+  void refuse_mission_start() {
+    mission_refused_ = true;
+    ++stats_.mission_refused_at_start;
+  }
+  bool mission_refused() const { return mission_refused_; }
 
   bool gcs_seen() const { return gcs_seen_; }
   const GcsStats& stats() const { return stats_; }
@@ -164,7 +204,7 @@ class GcsServer {
   template <fc::mavlink::Message M>
   bool push(const M& m);
   void statustext(fc::mavlink::MavSeverity sev, std::string_view a, std::string_view b = {},
-                  std::string_view c = {});
+                  std::string_view c = {}, std::string_view d = {});
   bool addressed_to_us(std::uint8_t system, std::uint8_t component) const;
   void send_param(std::size_t index);
   void on_param_request_read(const fc::mavlink::Frame& f);
@@ -178,6 +218,8 @@ class GcsServer {
   void on_mission_clear(const fc::mavlink::Frame& f);
   void mission_ack(fc::mavlink::MavMissionResult r, std::uint8_t type);
   void request_item(std::uint16_t seq);
+  void reject_upload(const GcsMissionCheck& c);
+  fc::MissionConfig mission_config() const;
   void send_telemetry(const GcsVehicle& v);
 
   fc::mavlink::FrameEncoder* encoder_ = nullptr;  ///< the caller's, for the call in progress
@@ -195,14 +237,15 @@ class GcsServer {
   std::uint16_t upload_next_ = 0;
   std::uint8_t peer_system_ = 0;
   std::uint8_t peer_component_ = 0;
-  std::uint64_t upload_last_us_ = 0;     ///< the last item (or the count) arrived
   std::uint64_t upload_request_us_ = 0;  ///< the last request went out
-  std::uint64_t now_us_ = 0;             ///< the last service()'s time (uploads time out on it)
+  std::uint8_t upload_retries_ = 0;      ///< requests sent again for upload_next_
+  std::uint64_t now_us_ = 0;             ///< the last service()'s time (retries run on it)
   bool flight_started_ = false;
   bool on_ground_ = true;
+  fc::FlightMode mode_ = fc::FlightMode::Mission;
+  bool mission_refused_ = false;
   std::optional<fc::FlightMode> mode_request_;
   std::optional<bool> arm_request_;
-  std::optional<bool> failure_switch_;
   bool gcs_seen_ = false;
   // Telemetry schedule (next due times on the caller's clock).
   std::uint64_t next_sys_us_ = 0;

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "firmware/app/app_config.hpp"
@@ -241,7 +243,9 @@ TEST(GcsServer, ABadMissionIsRejectedWithItsCodeAndNothingChanges) {
   EXPECT_EQ(b.server.stats().mission_rejects, 5U);
 }
 
-TEST(GcsServer, AnUploadThatStallsIsRequestedAgainThenDropped) {
+TEST(GcsServer, AnUploadThatStallsBeforeTheFlightIsRequestedAFewTimesAndNeverTimesOut) {
+  // Before the flight the board's clock races whenever the link is silent (an idle QEMU board
+  // sleeps): a minute of it must not drop the transfer, nor flood the link with requests.
   Bench b;
   fw::GcsVehicle v;
   v.time_us = 1'000'000;
@@ -256,14 +260,171 @@ TEST(GcsServer, AnUploadThatStallsIsRequestedAgainThenDropped) {
   b.service(v);
   ASSERT_EQ(b.sent<mav::MissionRequestInt>().size(), 3U);
   EXPECT_EQ(b.sent<mav::MissionRequestInt>().back().seq, 1);
-  v.time_us += fw::GcsServer::kMissionTimeoutUs + 1;
+  for (int i = 0; i < 240; ++i) {  // a minute
+    v.time_us += fw::GcsServer::kMissionRetryUs;
+    b.service(v);
+  }
+  EXPECT_EQ(b.sent<mav::MissionRequestInt>().size(), 2U + fw::GcsServer::kMissionRetries);
+  b.send(item(1, 16, 473997418, 85455939, 30.0F));  // late, but the transfer is still open
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);
+  EXPECT_EQ(b.missions->generation(), 1U);
+}
+
+TEST(GcsServer, RepeatedItemsAreIgnoredNotAnsweredWithAnotherRequest) {
+  // A repeated request crosses the item: the ground station sends it twice. Answering the repeat
+  // with a request for the next item made it send that one twice as well, and so on.
+  Bench b;
+  mav::MissionCount c;
+  c.count = 3;
+  c.target_system = 1;
+  b.send(c);
+  const std::vector<mav::MissionItemInt> items{item(0, 22, 473977418, 85455939, 30.0F),
+                                               item(1, 16, 473997418, 85455939, 30.0F),
+                                               item(2, 16, 473997418, 85475939, 40.0F)};
+  for (const auto& it : items) {
+    b.send(it);
+    b.send(it);
+  }
+  const auto req = b.sent<mav::MissionRequestInt>();
+  ASSERT_EQ(req.size(), 3U);
+  for (std::uint16_t i = 0; i < 3; ++i) EXPECT_EQ(req[i].seq, i);
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);
+  EXPECT_EQ(b.server.stats().mission_repeats, 2U);  // the last repeat comes after the transfer
+  EXPECT_EQ(b.missions->active().size(), 3U);
+}
+
+TEST(GcsServer, AnUploadUnfinishedWhenTheFlightStartsIsDropped) {
+  Bench b;
+  mav::MissionCount c;
+  c.count = 2;
+  c.target_system = 1;
+  b.send(c);
+  b.send(item(0, 22, 473977418, 85455939, 30.0F));
+  fw::GcsVehicle v;
+  v.flight_started = true;
   b.service(v);
+  EXPECT_EQ(b.server.stats().mission_dropped, 1U);
+  ASSERT_EQ(b.sent<mav::Statustext>().size(), 1U);
   b.send(item(1, 16, 473997418, 85455939, 30.0F));  // too late: no transfer any more
   EXPECT_TRUE(b.sent<mav::MissionAck>().empty());
   EXPECT_EQ(b.missions->generation(), 0U);
 }
 
-TEST(GcsServer, ModesArmingAndTheFailureSwitchByCommand) {
+/// degE7 of latitude for `m` metres north (the projection's sphere).
+std::int32_t north_e7(double m) {
+  return static_cast<std::int32_t>(std::lround(m / 6'371'000.0 * 180.0 / 3.14159265358979 * 1e7));
+}
+
+std::string text_of(const mav::Statustext& t) {
+  return std::string(mav::char_field_view(t.text));
+}
+
+TEST(GcsServer, AMissionIsCheckedWholeWithTheLandingParametersOfTheStore) {
+  // Take-off, the approach waypoint 500 m south of the landing, NAV_LAND. With FW_LND_ANG 5 deg
+  // the slope at 500 m is (500 - 4.7) tan 5 deg = 43.3 m: 40 m above the landing is on it, 60 m
+  // above it is not (PX4: "adjust landing approach"); with FW_LND_ANG 8 deg (69.6 m) 60 m is.
+  constexpr std::int32_t kLat = 473977418;
+  constexpr std::int32_t kLon = 85455939;
+  const auto landing = [&](float approach_alt) {
+    return std::vector<mav::MissionItemInt>{item(0, 22, kLat, kLon, 30.0F),
+                                            item(1, 16, kLat, kLon, approach_alt),
+                                            item(2, 21, kLat + north_e7(500.0), kLon, 0.0F)};
+  };
+  Bench b;
+  upload(b, landing(40.0F));
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);  // accepted: NAV_LAND with its approach
+  EXPECT_EQ(b.missions->generation(), 1U);
+
+  b.out.clear();
+  upload(b, landing(60.0F));
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 5);  // MAV_MISSION_INVALID
+  ASSERT_EQ(b.sent<mav::Statustext>().size(), 1U);
+  EXPECT_EQ(text_of(b.sent<mav::Statustext>()[0]), "mission item 2: adjust landing approach");
+  EXPECT_EQ(b.missions->generation(), 1U);  // nothing changed
+  EXPECT_EQ(b.missions->active()[1].z, 40.0F);
+
+  b.send(set_msg("FW_LND_ANG", 8.0F, mav::MavParamType::Real32));
+  b.out.clear();
+  upload(b, landing(60.0F));
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);
+  EXPECT_EQ(b.missions->generation(), 2U);
+
+  // A landing without a waypoint before it, and an item after the landing.
+  b.out.clear();
+  upload(b, {item(0, 21, kLat, kLon, 0.0F)});
+  EXPECT_EQ(b.sent<mav::MissionAck>().back().type, 5);
+  b.out.clear();
+  auto after = landing(40.0F);
+  after.push_back(item(3, 16, kLat, kLon, 30.0F));
+  upload(b, after);
+  EXPECT_EQ(b.sent<mav::MissionAck>().back().type, 5);
+  EXPECT_EQ(text_of(b.sent<mav::Statustext>().back()), "mission item 3: item after land");
+  EXPECT_EQ(b.missions->generation(), 2U);
+}
+
+TEST(GcsServer, TheFlightsStartChecksTheMissionAboutTheRealHome) {
+  // AMSL items: at upload home's height is not known (relative to the lowest item they pass);
+  // at the start home is the first state's fix, and an item below it is refused.
+  fw::GcsMissionItem takeoff;
+  takeoff.command = 22;
+  takeoff.frame = mav::mav_frame::kGlobalInt;
+  takeoff.x = 473977418;
+  takeoff.y = 85455939;
+  takeoff.z = 520.0F;  // m AMSL
+  fw::GcsMissionItem wp = takeoff;
+  wp.command = 16;
+  wp.x += north_e7(300.0);
+  wp.z = 530.0F;
+  const std::vector<fw::GcsMissionItem> mission{takeoff, wp};
+  std::vector<fc::MissionItem> local(fw::kGcsMissionCapacity);
+  fw::LocalProjection home;
+  home.set_origin({473977418, 85455939, 488000});
+  fw::GcsMissionCheck c = fw::check_uploaded(mission, home, {}, local);
+  EXPECT_TRUE(c.ok());
+  EXPECT_NEAR(local[1].alt_m, 42.0F, 1e-3F);
+  EXPECT_NEAR(local[1].north_m, 300.0F, 0.1F);
+  home.set_origin({473977418, 85455939, 525000});  // home above the take-off point
+  c = fw::check_uploaded(mission, home, {}, local);
+  EXPECT_FALSE(c.ok());
+  EXPECT_EQ(c.index, 0U);
+  EXPECT_EQ(c.error, fc::MissionError::BadAltitude);
+  EXPECT_EQ(c.result, mav::MavMissionResult::InvalidParam7);
+  EXPECT_EQ(fw::short_reason(c), "below home");
+  // A cleared mission is no mission (PX4: AUTO_MISSION not available).
+  c = fw::check_uploaded({}, home, {}, local);
+  EXPECT_FALSE(c.ok());
+  EXPECT_EQ(fw::short_reason(c), "no mission items");
+}
+
+TEST(GcsServer, AMissionRefusedAtTheStartCanBeNeitherSelectedNorArmed) {
+  Bench b;
+  b.server.refuse_mission_start();
+  EXPECT_EQ(b.server.stats().mission_refused_at_start, 1U);
+  mav::CommandLong arm;
+  arm.command = mav::mav_cmd::kComponentArmDisarm;
+  arm.param[0] = 1.0F;
+  EXPECT_EQ(b.server.on_command(arm, b.vehicle), mav::MavResult::Denied);  // in Mission
+  mav::CommandLong mode;
+  mode.command = mav::mav_cmd::kDoSetMode;
+  mode.param = {1.0F, 4.0F, 4.0F};  // AUTO/MISSION
+  EXPECT_EQ(b.server.on_command(mode, b.vehicle), mav::MavResult::Denied);
+  EXPECT_FALSE(b.server.take_mode_request().has_value());
+  b.drain();
+  ASSERT_EQ(b.sent<mav::Statustext>().size(), 2U);  // each says why
+  EXPECT_EQ(text_of(b.sent<mav::Statustext>()[0]), "arming denied: no valid mission");
+  mode.param = {1.0F, 7.0F, 0.0F};  // STABILIZED: the sticks fly, no mission
+  EXPECT_EQ(b.server.on_command(mode, b.vehicle), mav::MavResult::Accepted);
+  EXPECT_EQ(b.server.on_command(arm, b.vehicle), mav::MavResult::Accepted);
+  EXPECT_EQ(b.server.take_mode_request(), fc::FlightMode::Stabilized);
+  EXPECT_EQ(b.server.take_arm_request(), true);
+}
+
+TEST(GcsServer, ModesAndArmingByCommand) {
   Bench b;
   mav::CommandLong c;
   c.command = mav::mav_cmd::kDoSetMode;
@@ -280,6 +441,9 @@ TEST(GcsServer, ModesArmingAndTheFailureSwitchByCommand) {
   c.param = {1.0F, 4.0F, 5.0F};
   b.server.on_command(c, b.vehicle);
   EXPECT_EQ(b.server.take_mode_request(), fc::FlightMode::Return);
+  c.param = {1.0F, 4.0F, 6.0F};  // AUTO/LAND: straight ahead, as the Land failsafe
+  EXPECT_EQ(b.server.on_command(c, b.vehicle), mav::MavResult::Accepted);
+  EXPECT_EQ(b.server.take_mode_request(), fc::FlightMode::Land);
   c.param = {1.0F, 2.0F, 0.0F};  // ALTCTL: not flown here
   EXPECT_EQ(b.server.on_command(c, b.vehicle), mav::MavResult::Unsupported);
   EXPECT_FALSE(b.server.take_mode_request().has_value());
@@ -297,14 +461,12 @@ TEST(GcsServer, ModesArmingAndTheFailureSwitchByCommand) {
   EXPECT_EQ(b.server.on_command(c, b.vehicle), mav::MavResult::Accepted);
   EXPECT_EQ(b.server.take_arm_request(), false);
 
+  // MAV_CMD_INJECT_FAILURE (420) is not a v1.10 command: the failure switch is RC's
+  // (FW_AF_RC_CHAN).
   c = {};
-  c.command = mav::mav_cmd::kInjectFailure;
-  c.param[1] = 1.0F;  // FAILURE_TYPE_OFF
-  EXPECT_EQ(b.server.on_command(c, b.vehicle), mav::MavResult::Accepted);
-  EXPECT_EQ(b.server.failure_switch(), true);
-  c.param[1] = 0.0F;  // FAILURE_TYPE_OK
-  b.server.on_command(c, b.vehicle);
-  EXPECT_EQ(b.server.failure_switch(), false);
+  c.command = 420;
+  c.param[1] = 1.0F;
+  EXPECT_EQ(b.server.on_command(c, b.vehicle), mav::MavResult::Unsupported);
 }
 
 TEST(GcsServer, HeartbeatModesArePx4CustomModes) {
@@ -320,7 +482,9 @@ TEST(GcsServer, HeartbeatModesArePx4CustomModes) {
 TEST(GcsServer, TelemetryAtPx4RatesOnlyOnceAGroundStationSpoke) {
   Bench b;
   fc::VehicleState s;
-  s.vel_ned = {0.0F, 15.0F, -1.0F};  // east, climbing 1 m/s
+  // Nose east (yaw 90 deg), crabbing: the track is north-east. Heading is the yaw (PX4).
+  s.q_nb = Eigen::Quaternionf(Eigen::AngleAxisf(1.5707963F, Eigen::Vector3f::UnitZ()));
+  s.vel_ned = {15.0F, 15.0F, -1.0F};  // climbing 1 m/s
   s.airspeed_ias = 14.0F;
   s.landed = false;
   fw::GcsVehicle v;
@@ -347,11 +511,18 @@ TEST(GcsServer, TelemetryAtPx4RatesOnlyOnceAGroundStationSpoke) {
   const auto p = b.sent<mav::GlobalPositionInt>().back();
   EXPECT_EQ(p.relative_alt, 50000);
   EXPECT_EQ(p.vy, 1500);
-  EXPECT_EQ(p.hdg, 9000);
+  EXPECT_EQ(p.hdg, 9000);  // yaw, cdeg (the track would be 4500)
   const auto h = b.sent<mav::VfrHud>().back();
   EXPECT_FLOAT_EQ(h.airspeed, 14.0F);
   EXPECT_FLOAT_EQ(h.climb, 1.0F);
   EXPECT_EQ(h.heading, 90);
+  s.q_nb = Eigen::Quaternionf(Eigen::AngleAxisf(-0.5F * 3.1415926F, Eigen::Vector3f::UnitZ()));
+  for (std::uint64_t t = 12'000'000; t < 12'400'000; t += 4000) {
+    v.time_us = t;
+    b.service(v);
+  }
+  EXPECT_EQ(b.sent<mav::GlobalPositionInt>().back().hdg, 27000);  // 0..35999, not negative
+  EXPECT_EQ(b.sent<mav::VfrHud>().back().heading, 270);
   EXPECT_EQ(h.throttle, 60);
   EXPECT_EQ(b.server.stats().outbox_dropped, 0U);
 }

@@ -226,8 +226,12 @@ void HilLink::on_command(const mav::Frame& f) {
   } else if (gcs_ != nullptr) {
     result = gcs_->on_command(m, encoder_);
   }
-  if (ack_count_ < acks_.size())
-    acks_[ack_count_++] = Ack{m.command, static_cast<std::uint8_t>(result)};
+  if (ack_count_ < acks_.size()) {
+    acks_[ack_count_++] = Ack{m.command, static_cast<std::uint8_t>(result), f.source.system_id,
+                              f.source.component_id};
+  } else {
+    ++stats_.acks_dropped;  // the requester retries (QGC: 3 times)
+  }
 }
 
 void HilLink::on_heartbeat(const mav::Frame& f) {
@@ -252,15 +256,13 @@ HilLink::Encoded HilLink::encode_actuators(std::uint64_t time_us, const fc::Actu
   return e;
 }
 
-HilLink::Encoded HilLink::encode_heartbeat(bool armed, fc::NavState nav, bool failsafe) {
+HilLink::Encoded HilLink::encode_heartbeat(bool armed, fc::NavState nav) {
   mav::Heartbeat m;
   m.type = static_cast<std::uint8_t>(mav::MavType::FixedWing);
   m.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Px4);
   m.custom_mode = GcsServer::custom_mode(nav);
   m.base_mode = GcsServer::base_mode(nav, armed);
-  const mav::MavState st = failsafe ? mav::MavState::Critical
-                           : armed  ? mav::MavState::Active
-                                    : mav::MavState::Standby;
+  const mav::MavState st = armed ? mav::MavState::Active : mav::MavState::Standby;
   m.system_status = static_cast<std::uint8_t>(st);
   Encoded e;
   e.length = encoder_.encode(m, e.bytes);
@@ -339,6 +341,8 @@ HilLink::Encoded HilLink::encode_ack(const Ack& a) {
   mav::CommandAck m;
   m.command = a.command;
   m.result = a.result;
+  m.target_system = a.target_system;
+  m.target_component = a.target_component;
   Encoded e;
   e.length = encoder_.encode(m, e.bytes);
   return e;

@@ -49,6 +49,7 @@ struct HilLinkStats {
   std::uint32_t ignored = 0;         ///< valid frames of messages we do not use
   std::uint32_t actuators_sent = 0;
   std::uint32_t tx_dropped_bytes = 0;  ///< bytes the port did not take (link too slow)
+  std::uint32_t acks_dropped = 0;      ///< COMMAND_ACKs owed that did not fit the queue
 };
 
 /// Why a message was turned down (for tests and logs).
@@ -61,6 +62,8 @@ class HilLink {
   /// rest on the gear this is the SITL runner's rule (CG within 5 cm of its rest height).
   static constexpr float kLandedHeightM = 0.05F;
   static constexpr std::uint16_t kCmdRebootShutdown = 246;  ///< MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
+  /// COMMAND_ACKs owed at once (a read stops at each command, so one is the usual).
+  static constexpr std::size_t kAckQueue = 4;
 
   explicit HilLink(fc::mavlink::LinkAddress self = {1, 1}) : encoder_(self) {}
 
@@ -109,18 +112,26 @@ class HilLink {
   /// HEARTBEAT when a second has passed since the last one (first call: at once). A `now_us` more
   /// than two periods before the due time means the caller switched time base (simulated <->
   /// board clock, when the link comes or goes): then it is due at once. As PX4 v1.10 sends it:
-  /// MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_PX4, the custom mode of `nav` (px4_custom_mode), system
-  /// status CRITICAL while a failsafe acts (`failsafe`).
+  /// MAV_TYPE_FIXED_WING, MAV_AUTOPILOT_PX4, the custom mode of `nav` (px4_custom_mode), and
+  /// from the arming state (`armed`) base mode SAFETY_ARMED and system status ACTIVE (armed) or
+  /// STANDBY (get_mavlink_mode_state: a failsafe does not change it; a lockdown or termination
+  /// is armed with the outputs at their disarmed values).
   template <hal::SerialPort P>
   void send_heartbeat_if_due(P& port, std::uint64_t now_us, bool armed,
-                             fc::NavState nav = fc::NavState::Mission, bool failsafe = false) {
+                             fc::NavState nav = fc::NavState::Mission) {
     if (heartbeat_sent_ && now_us < next_heartbeat_us_ &&
         next_heartbeat_us_ - now_us <= 2 * kHeartbeatPeriodUs) {
       return;
     }
     heartbeat_sent_ = true;
     next_heartbeat_us_ = now_us + kHeartbeatPeriodUs;
-    send(port, encode_heartbeat(armed, nav, failsafe));
+    send(port, encode_heartbeat(armed, nav));
+  }
+  /// The arming state a heartbeat shows for the board's `armed` (HIL: armed while states flow,
+  /// unless disarmed by command) and `nav`: a lockdown or termination is armed with its outputs
+  /// at their disarmed values (PX4 keeps arming_state ARMED); without a state nothing is armed.
+  static constexpr bool reports_armed(bool armed, fc::NavState nav) {
+    return armed && nav != fc::NavState::NoState;
   }
   /// The ground-station server's streams for this period (`v`: the vehicle as it is), and its
   /// replies; nothing without a server.
@@ -178,7 +189,8 @@ class HilLink {
         source, static_cast<std::uint32_t>(time_us / 1000U),
         [&](const fc::mavlink::NamedValueFloat& m) { send(port, encode_named_value(m)); });
   }
-  /// Writes any COMMAND_ACK owed for received commands.
+  /// Writes any COMMAND_ACK owed for received commands (each addressed to its requester; one that
+  /// did not fit the queue of kAckQueue is counted in acks_dropped).
   template <hal::SerialPort P>
   void send_pending_acks(P& port) {
     for (std::size_t i = 0; i < ack_count_; ++i) send(port, encode_ack(acks_[i]));
@@ -197,6 +209,8 @@ class HilLink {
   struct Ack {
     std::uint16_t command = 0;
     std::uint8_t result = 0;
+    std::uint8_t target_system = 0;  ///< the requester
+    std::uint8_t target_component = 0;
   };
 
   template <hal::SerialPort P>
@@ -232,7 +246,7 @@ class HilLink {
   void reject(HilReject why);
 
   Encoded encode_actuators(std::uint64_t time_us, const fc::ActuatorCommands& c, bool armed);
-  Encoded encode_heartbeat(bool armed, fc::NavState nav, bool failsafe);
+  Encoded encode_heartbeat(bool armed, fc::NavState nav);
   Encoded encode_statustext(std::uint8_t severity, std::string_view text);
   Encoded encode_failure_event(const fc::FailureEvent& e);
   Encoded encode_failsafe_event(const fc::FailsafeEvent& e);
@@ -255,7 +269,7 @@ class HilLink {
   std::uint64_t last_state_us_ = 0;
   std::uint64_t last_sensor_us_ = 0;
   std::uint64_t next_heartbeat_us_ = 0;
-  std::array<Ack, 4> acks_{};
+  std::array<Ack, kAckQueue> acks_{};
   std::size_t ack_count_ = 0;
   std::array<float, 4> last_status_{};
   bool pending_state_ = false;

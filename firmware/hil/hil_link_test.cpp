@@ -247,6 +247,46 @@ TEST_F(HilLinkTest, ShutdownCommandIsAcknowledged) {
   EXPECT_EQ(link_.stats().ignored, 1U);
 }
 
+TEST_F(HilLinkTest, AcksAreAddressedToTheRequesterAndAFullQueueIsCounted) {
+  mav::FrameEncoder qgc{{255, 190}};
+  mav::CommandLong cmd;
+  cmd.command = 511;  // unsupported here: acked all the same
+  cmd.target_system = 1;
+  for (std::size_t i = 0; i < fw::HilLink::kAckQueue + 2; ++i) feed(frame(cmd, qgc));
+  EXPECT_EQ(link_.stats().acks_dropped, 2U);
+  FakePort port;
+  link_.send_pending_acks(port);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), fw::HilLink::kAckQueue);
+  for (const mav::Frame& f : frames) {
+    const mav::CommandAck a = *mav::decode<mav::CommandAck>(f);
+    EXPECT_EQ(a.command, 511);
+    EXPECT_EQ(a.target_system, 255);
+    EXPECT_EQ(a.target_component, 190);
+  }
+}
+
+TEST_F(HilLinkTest, HeartbeatSystemStatusIsTheArmingStateAsPx4V110) {
+  // get_mavlink_mode_state: ACTIVE when armed, STANDBY when not; a failsafe (here a lockdown,
+  // armed with its outputs at their disarmed values) changes neither.
+  EXPECT_TRUE(fw::HilLink::reports_armed(true, fc::NavState::Lockdown));
+  EXPECT_TRUE(fw::HilLink::reports_armed(true, fc::NavState::Termination));
+  EXPECT_FALSE(fw::HilLink::reports_armed(true, fc::NavState::NoState));
+  EXPECT_FALSE(fw::HilLink::reports_armed(false, fc::NavState::Mission));
+  FakePort port;
+  link_.send_heartbeat_if_due(port, 0, fw::HilLink::reports_armed(true, fc::NavState::Lockdown),
+                              fc::NavState::Lockdown);
+  link_.send_heartbeat_if_due(port, 1'000'000, false, fc::NavState::Mission);
+  const auto frames = parse(port.out);
+  ASSERT_EQ(frames.size(), 2U);
+  const mav::Heartbeat lockdown = *mav::decode<mav::Heartbeat>(frames[0]);
+  EXPECT_EQ(lockdown.base_mode & 128, 128);  // MAV_MODE_FLAG_SAFETY_ARMED
+  EXPECT_EQ(lockdown.system_status, 4);      // MAV_STATE_ACTIVE
+  const mav::Heartbeat standby = *mav::decode<mav::Heartbeat>(frames[1]);
+  EXPECT_EQ(standby.base_mode & 128, 0);
+  EXPECT_EQ(standby.system_status, 3);  // MAV_STATE_STANDBY
+}
+
 TEST_F(HilLinkTest, FailureEventTextAndStatusOnChange) {
   FakePort port;
   fc::FailureEvent e;

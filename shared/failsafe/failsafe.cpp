@@ -21,6 +21,8 @@ NavState nominal(FlightMode m) {
       return NavState::Hold;
     case FlightMode::Return:
       return NavState::Return;
+    case FlightMode::Land:
+      return NavState::Land;
   }
   return NavState::Mission;
 }
@@ -104,6 +106,8 @@ NavState Failsafe::decide(const FailsafeInput& in) {
       return NavState::Hold;
     case FlightMode::Return:
       return NavState::Return;  // RTL ignores link loss
+    case FlightMode::Land:
+      return NavState::Land;  // so does AUTO_LAND (set_nav_state has no link-loss case for it)
   }
   return NavState::Mission;
 }

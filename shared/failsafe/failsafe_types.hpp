@@ -25,6 +25,7 @@ enum class FlightMode : std::uint8_t {
   Mission = 1,     ///< AUTO_MISSION
   Hold = 2,        ///< AUTO_LOITER
   Return = 3,      ///< AUTO_RTL
+  Land = 4,        ///< AUTO_LAND: the fixed-wing landing straight ahead (as the Land failsafe)
 };
 
 /// What actually flies this tick (PX4's nav_state): the mode, or the failsafe's override.

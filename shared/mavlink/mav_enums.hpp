@@ -56,7 +56,6 @@ namespace mav_cmd {
 inline constexpr std::uint16_t kDoSetMode = 176;  ///< p1 base mode, p2 custom main, p3 sub
 inline constexpr std::uint16_t kPreflightRebootShutdown = 246;
 inline constexpr std::uint16_t kComponentArmDisarm = 400;  ///< p1 1 arm / 0 disarm
-inline constexpr std::uint16_t kInjectFailure = 420;       ///< p1 unit, p2 type (0 = ok)
 inline constexpr std::uint16_t kSetMessageInterval = 511;
 }  // namespace mav_cmd
 

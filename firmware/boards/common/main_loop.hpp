@@ -22,9 +22,14 @@
 // Ground station (fw::GcsServer on the same link): parameters and the mission may be changed
 // until the first state; the flight then starts from them (the application is re-made from the
 // parameters if they changed, and flies the uploaded mission about home, the first state's fix,
-// instead of kHilMission). Modes, arming and the failure switch act at the next tick. Telemetry
-// goes out on the states' time once a ground station has spoken (before the first state: the
-// board clock). Disarmed by command, the outputs are disarmed as with no state.
+// instead of kHilMission). An uploaded mission the start refuses (checked again about the real
+// home) is not replaced by kHilMission: as PX4 without a valid mission, AUTO_MISSION is not
+// started, the board stays disarmed (outputs disarmed, heartbeat STANDBY) and says why
+// (STATUSTEXT, console); Mission can then be neither armed nor selected. Modes and arming act at
+// the next tick. Telemetry goes out on the states' time once a ground station has spoken (before
+// the first state: the board clock). Disarmed by command, the outputs are disarmed as with no
+// state; the heartbeat shows the arming state (a lockdown or termination is armed, its outputs
+// at their disarmed values).
 // The loop ends when board.keep_running() says so (QEMU `loops=N`) or when the simulator sends
 // MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2) at the end of its flight.
 #include <array>
@@ -45,6 +50,7 @@
 #include "firmware/hil/hil_params.hpp"
 #include "shared/control/pwm_mapper.hpp"
 #include "shared/core/schedule.hpp"
+#include "shared/mavlink/statustext.hpp"
 
 namespace fw {
 
@@ -71,21 +77,10 @@ struct FlightStorage {
   std::optional<fc::ParamStore> params;
   std::optional<FlightApp> app;
   HilLink link;
-  GcsMissionStore missions;  ///< the ground station's uploads (two slots)
+  GcsMissionStore missions;  ///< the ground station's uploads (two slots, the local items)
   std::optional<GcsServer> gcs;
-  std::array<fc::MissionItem, kGcsMissionCapacity> mission_local{};  ///< the upload about home
 };
 
-/// The uploaded mission about home, into `out`; its check, or a bad item's result.
-inline fc::mavlink::MavMissionResult localise_mission(std::span<const GcsMissionItem> in,
-                                                      const LocalProjection& home,
-                                                      std::span<fc::MissionItem> out) {
-  for (std::size_t i = 0; i < in.size() && i < out.size(); ++i) {
-    const fc::mavlink::MavMissionResult r = to_local(in[i], home, out[i]);
-    if (r != fc::mavlink::MavMissionResult::Accepted) return r;
-  }
-  return fc::mavlink::MavMissionResult::Accepted;
-}
 inline FlightStorage& flight_storage() {
   static FlightStorage s;
   return s;
@@ -100,7 +95,8 @@ void print_status(B& board, const MainLoopStats& stats, const HilLink& link, std
   line.dec(stats.hil_steps) << " rejected=";
   line.dec(link.stats().rejected) << " stale=";
   line.dec(link.stats().stale) << " crc_errors=";
-  line.dec(link.parser_stats().crc_errors) << " overruns=";
+  line.dec(link.parser_stats().crc_errors) << " acks_dropped=";
+  line.dec(link.stats().acks_dropped) << " overruns=";
   line.dec(stats.overruns) << " max_cost=";
   line.dec(stats.max_cost) << " heap_requests=";
   line.dec(heap_requests()) << " stack_used=";
@@ -227,20 +223,30 @@ MainLoopStats run_main_loop(B& board) {
       }
       if (fs.missions.generation() != missions_at_boot) {
         const std::span<const GcsMissionItem> up = fs.missions.active();
-        const std::span<fc::MissionItem> local(fs.mission_local.data(), up.size());
-        const bool ok = detail::localise_mission(up, link.projection(), local) ==
-                            fc::mavlink::MavMissionResult::Accepted &&
-                        app.load_mission(local).ok();
-        link.send_statustext(port,
-                             static_cast<std::uint8_t>(ok ? fc::mavlink::MavSeverity::Info
-                                                          : fc::mavlink::MavSeverity::Error),
-                             ok ? "mission: flying the uploaded mission"
-                                : "mission: uploaded mission not flyable here; flying the HIL one");
+        const GcsMissionCheck c = check_uploaded(
+            up, link.projection(), app.config().position.mission, fs.missions.local());
+        if (c.ok() && app.load_mission(fs.missions.local().first(up.size())).ok()) {
+          link.send_statustext(port, static_cast<std::uint8_t>(fc::mavlink::MavSeverity::Info),
+                               "mission: flying the uploaded mission");
+        } else {
+          gcs.refuse_mission_start();
+          armed = false;
+          TextBuffer<fc::mavlink::Statustext::kTextLength> why;
+          why << "mission refused: item ";
+          why.dec(c.index) << ": " << short_reason(c);
+          link.send_statustext(port, static_cast<std::uint8_t>(fc::mavlink::MavSeverity::Critical),
+                               why.view());
+          link.send_statustext(port, static_cast<std::uint8_t>(fc::mavlink::MavSeverity::Critical),
+                               "mission: not started, disarmed");
+          TextBuffer<128> line;
+          line << "mission: the uploaded mission is refused at the start (item ";
+          line.dec(c.index) << ": " << short_reason(c) << "): not started, disarmed\n";
+          board.console().write(line.view());
+        }
       }
     }
     if (const std::optional<fc::FlightMode> m = gcs.take_mode_request()) app.set_mode(*m);
     if (const std::optional<bool> a = gcs.take_arm_request()) armed = *a;
-    app.set_failure_switch(gcs.failure_switch());
     if (fresh) {
       const fc::VehicleState& state = link.state();
       const std::uint64_t t = state.time_us;
@@ -262,7 +268,8 @@ MainLoopStats run_main_loop(B& board) {
       link.send_status_if_changed(port, t, static_cast<std::uint32_t>(pos.mission_index),
                                   pos.mission_finished, st.failure_state, st.failure_mask);
       link.send_pending_acks(port);
-      link.send_heartbeat_if_due(port, t, !safe, st.nav_state, st.failsafe_causes != 0);
+      link.send_heartbeat_if_due(port, t, HilLink::reports_armed(armed, st.nav_state),
+                                 st.nav_state);
       if (link_perf_due.due(t)) link.send_perf(port, perf, t);
       GcsVehicle v;
       v.time_us = t;
@@ -272,6 +279,7 @@ MainLoopStats run_main_loop(B& board) {
       v.throttle = cmd.value[static_cast<std::size_t>(fc::Actuator::Thr)];
       v.armed = !safe;
       v.flight_started = true;
+      v.mode = app.mode();
       v.nav = st.nav_state;
       v.failsafe_causes = st.failsafe_causes;
       v.comm_errors = static_cast<std::uint16_t>(
@@ -299,10 +307,11 @@ MainLoopStats run_main_loop(B& board) {
         for (std::size_t ch = 0; ch < Pwm::kChannels; ++ch)
           pwm.set_pulse_us(ch, frame.pulse_us[ch]);
         pwm.commit();
-        link.send_heartbeat_if_due(port, board_now, false, app.status().nav_state, have_state);
+        link.send_heartbeat_if_due(port, board_now, false, app.status().nav_state);
         GcsVehicle v;
         v.time_us = board_now;
         v.flight_started = have_state;
+        v.mode = app.mode();
         v.nav = app.status().nav_state;
         link.send_gcs(port, v);
       }
