@@ -8,16 +8,19 @@
 //      as QGC does), INT32 values bytewise;
 //   3. PARAM_SET in range (echoed), out of range (answered with the unchanged value and a
 //      STATUSTEXT), and the two the flight needs: NAV_DLL_ACT = 2 (return), COM_DL_LOSS_T = 5 s;
-//   4. upload the Hilbert mission (`fwsim plan write`, as QGC uploads a .plan: MISSION_COUNT,
-//      then each MISSION_ITEM_INT on request, ended by MISSION_ACK accepted), download it and
-//      compare item by item; a bad item (NAV_LOITER_TURNS) is refused with its MISSION_ACK code
-//      and the mission stays as it was;
+//   4. a landing mission (take-off, approach waypoint, NAV_LAND) is accepted, one whose approach
+//      is above the landing slope refused (MAV_MISSION_INVALID, "adjust landing approach"); upload the Hilbert mission (`fwsim plan write`, as QGC uploads a
+//      .plan: MISSION_COUNT, then each MISSION_ITEM_INT on request, ended by MISSION_ACK
+//      accepted), download it and compare item by item; a bad item (NAV_LOITER_TURNS) is refused
+//      with its MISSION_ACK code and the mission stays as it was;
 //   5. a short HIL flight, lock-stepped: this script sends the states (level flight 50 m over
-//      home, 15 m/s north) and waits for each HIL_ACTUATOR_CONTROLS. It watches SYS_STATUS,
-//      ATTITUDE, GLOBAL_POSITION_INT, VFR_HUD and the heartbeat's custom mode, stops its
+//      home, nose 10 deg right of north, moving 15 m/s north) and waits for each
+//      HIL_ACTUATOR_CONTROLS. It watches SYS_STATUS, ATTITUDE, GLOBAL_POSITION_INT, VFR_HUD
+//      (heading = the yaw, 10 deg, not the track) and the heartbeat's custom mode, stops its
 //      heartbeats after 1 s: after COM_DL_LOSS_T the firmware must enter data-link loss and
 //      return (AUTO/RTL); then the heartbeats resume and MAV_CMD_DO_SET_MODE AUTO/MISSION must
-//      bring the mission back (AUTO/MISSION, the uploaded mission's item index again advancing);
+//      bring the mission back (AUTO/MISSION), then AUTO/LAND must be accepted and shown; every
+//      COMMAND_ACK is addressed to this ground station (255/190);
 //   6. MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(2): the image exits 0.
 // Nothing depends on the host's speed: the flight is lock-stepped (every state answered before
 // the next), the ground-station exchanges are request/answer; real-time bounds are hang guards.
@@ -87,6 +90,7 @@ const telemetry = { SYS_STATUS: 0, ATTITUDE: 0, GLOBAL_POSITION_INT: 0, VFR_HUD:
 let lastPos = null;
 let lastHud = null;
 let lastAtt = null;
+const acks = [];
 
 function sendGcs(msg) {
   sock.write(gcs.serialize(msg, seqGcs++ & 0xff));
@@ -115,6 +119,7 @@ function onPacket(p) {
   if (name === 'GLOBAL_POSITION_INT') lastPos = m;
   if (name === 'VFR_HUD') lastHud = m;
   if (name === 'ATTITUDE') lastAtt = m;
+  if (name === 'COMMAND_ACK') acks.push(m);
   if (waiter && waiter.pred(name, m)) {
     const w = waiter;
     waiter = null;
@@ -143,6 +148,8 @@ function nextOrNull(pred, ms) {
 }
 
 // ---- the HIL states (lock-step) ----
+const YAW_DEG = 10;  // the nose 10 deg right of the track (north): heading is the yaw
+const YAW_Q = [Math.cos((YAW_DEG / 2) * Math.PI / 180), 0, 0, Math.sin((YAW_DEG / 2) * Math.PI / 180)];
 let simTimeUs = 0;
 function statePeriod(k, moving) {
   const t = k * 4000;
@@ -154,7 +161,7 @@ function statePeriod(k, moving) {
   const north_m = moving ? 15 * (t / 1e6) : 0;
   const lat = Math.round(HOME[0] * 1e7 + (north_m / 6371000) * (180 / Math.PI) * 1e7);
   sendSim(make('HilStateQuaternion', {
-    timeUsec: BigInt(t), attitudeQuaternion: [1, 0, 0, 0], rollspeed: 0, pitchspeed: 0, yawspeed: 0,
+    timeUsec: BigInt(t), attitudeQuaternion: YAW_Q, rollspeed: 0, pitchspeed: 0, yawspeed: 0,
     lat, lon: Math.round(HOME[1] * 1e7), alt: Math.round(HOME[2] * 1000) + (k > 1 ? 50000 : 0),
     vx: 1500, vy: 0, vz: 0, indAirspeed: 1500, trueAirspeed: 1500, xacc: 0, yacc: 0, zacc: -1000,
   }));
@@ -234,15 +241,32 @@ async function main() {
 
   // 4. the mission: upload, a rejected upload, download and compare
   const upload = async (list) => {
+    inbox.length = 0;  // requests left over from an earlier transfer are not this one's
     sendGcs(make('MissionCount', { targetSystem: 1, targetComponent: 1, count: list.length, missionType: 0, opaqueId: 0 }));
     for (;;) {
       const f = await next((n) => n === 'MISSION_REQUEST_INT' || n === 'MISSION_REQUEST' || n === 'MISSION_ACK',
         'mission request or ack', 5000);
       if (f.name === 'MISSION_ACK') return f.m.type;
       const it = list[f.m.seq];
+      if (!it) { fail(`request for item ${f.m.seq} of ${list.length}`); return null; }
       sendGcs(make('MissionItemInt', Object.assign({ targetSystem: 1, targetComponent: 1, current: 0, missionType: 0 }, it)));
     }
   };
+  // A landing 500 m north of home, its approach waypoint over home: on the slope at 40 m
+  // ((500 - 4.7) tan 5 deg = 43.3 m), above it at 60 m.
+  const lat7 = Math.round(HOME[0] * 1e7);
+  const lon7 = Math.round(HOME[1] * 1e7);
+  const north7 = (m) => Math.round((m / 6371000) * (180 / Math.PI) * 1e7);
+  const navItem = (seq, command, x, z) => ({ seq, command, frame: 6, autocontinue: 1, param1: 0, param2: 0,
+    param3: 0, param4: NaN, x, y: lon7, z });
+  const landing = (approachAlt) => [navItem(0, 22, lat7, 30), navItem(1, 16, lat7, approachAlt),
+    navItem(2, 21, lat7 + north7(500), 0)];
+  const textsBefore = texts.length;
+  check((await upload(landing(40))) === 0, 'a NAV_LAND mission accepted');
+  check((await upload(landing(60))) === 5, 'an approach above the landing slope refused with MAV_MISSION_INVALID');
+  await nextOrNull((n, m) => n === 'STATUSTEXT' && m.text.startsWith('mission item'), 2000);
+  check(texts.slice(textsBefore).includes('mission item 2: adjust landing approach'), 'the refusal names the item and the reason');
+  lap('landing missions: one accepted, one refused');
   check((await upload(items)) === 0, 'Hilbert mission upload accepted');
   const bad = items.slice(0, 3).map((it) => Object.assign({}, it));
   bad[2].command = 18;  // NAV_LOITER_TURNS: PX4 v1.10 refuses it for fixed wings
@@ -273,6 +297,7 @@ async function main() {
   let k = 1;
   let returnAt = null;
   let missionAgainAt = null;
+  let landAt = null;
   let modeCmdSent = false;
   const fly = async () => {
     const t = statePeriod(k++, true);
@@ -299,8 +324,15 @@ async function main() {
     if (modeCmdSent && missionAgainAt === null && modeOf() === 0x04040000) {
       missionAgainAt = t;
       console.log(`gcs_session: AUTO/MISSION again at t=${t / 1e6} s`);
+      sendGcs(make('CommandLong', { targetSystem: 1, targetComponent: 1, command: 176, confirmation: 0,
+        _param1: 1, _param2: 4, _param3: 6, _param4: 0, _param5: 0, _param6: 0, _param7: 0 }));
     }
-    if (missionAgainAt !== null && t >= missionAgainAt + 500000) break;
+    if (missionAgainAt !== null && landAt === null && modeOf() === 0x06040000) {
+      landAt = t;
+      console.log(`gcs_session: AUTO/LAND at t=${t / 1e6} s`);
+      break;
+    }
+    if (missionAgainAt !== null && t >= missionAgainAt + 1500000) break;
   }
   check(returnAt !== null, 'data-link loss: the heartbeat never showed AUTO/RTL');
   // The last heartbeat after the state at 0.8 s (counted at the next, 0.804 s): lost once
@@ -312,7 +344,9 @@ async function main() {
   check(fsMs > 5804 && fsMs <= 5828, `data-link loss at t_ms=${fsMs} (the last GCS heartbeat at 804 ms, COM_DL_LOSS_T 5 s)`);
   check(returnAt === null || (returnAt > fsMs * 1000 && returnAt <= fsMs * 1000 + 1004000), `AUTO/RTL in the heartbeat at ${returnAt} us`);
   check(missionAgainAt !== null, 'DO_SET_MODE AUTO/MISSION did not bring the mission back');
-  check(seen.COMMAND_ACK > 0, 'COMMAND_ACK for DO_SET_MODE');
+  check(landAt !== null, 'DO_SET_MODE AUTO/LAND: the heartbeat never showed AUTO/LAND');
+  check(acks.length >= 2 && acks.every((a) => a.command === 176 && a.result === 0), `COMMAND_ACKs for the two DO_SET_MODEs, accepted: ${JSON.stringify(acks.map((a) => [a.command, a.result]))}`);
+  check(acks.every((a) => a.targetSystem === 255 && a.targetComponent === 190), 'every COMMAND_ACK addressed to 255/190');
   check(texts.some((t) => t === 'mission: flying the uploaded mission'), 'the flight flies the uploaded mission');
   const secs = (k - 1) * 0.004;
   for (const [name, hz] of Object.entries({ SYS_STATUS: 1, ATTITUDE: 15, GLOBAL_POSITION_INT: 5, VFR_HUD: 4 })) {
@@ -320,7 +354,9 @@ async function main() {
     check(telemetry[name] >= Math.floor(hz * secs * 0.9), `${name}: ${telemetry[name]} in ${secs.toFixed(1)} s (${hz} Hz)`);
   }
   check(lastPos && Math.abs(lastPos.relativeAlt - 50000) <= 1, `GLOBAL_POSITION_INT relative_alt ${lastPos && lastPos.relativeAlt}`);
-  check(lastHud && Math.abs(lastHud.airspeed - 15) < 1e-3 && lastHud.heading === 0, 'VFR_HUD airspeed 15 m/s, heading 0');
+  check(lastHud && Math.abs(lastHud.airspeed - 15) < 1e-3 && lastHud.heading === YAW_DEG,
+    `VFR_HUD airspeed 15 m/s, heading ${lastHud && lastHud.heading} (the yaw, ${YAW_DEG} deg; the track is 0)`);
+  check(lastPos && lastPos.hdg === YAW_DEG * 100, `GLOBAL_POSITION_INT hdg ${lastPos && lastPos.hdg} (the yaw, cdeg)`);
   check(lastAtt && Math.abs(lastAtt.roll) < 1e-6 && Math.abs(lastAtt.pitch) < 1e-6, 'ATTITUDE level');
   console.log(`gcs_session: flew ${secs.toFixed(2)} s; telemetry ${JSON.stringify(telemetry)}`);
 
