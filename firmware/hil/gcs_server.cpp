@@ -108,7 +108,7 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
         break;
       case mav::mav_frame::kGlobal:
       case mav::mav_frame::kGlobalInt:
-        above_home = in.z - static_cast<float>(home.origin().alt_mm) * 1e-3F;
+        above_home = in.z - static_cast<float>(home.origin().alt_mm) / 1000.0F;  // exact in m
         break;
       default:
         return MavMissionResult::UnsupportedFrame;
@@ -458,8 +458,10 @@ void GcsServer::on_mission_item(const mav::Frame& f) {
     return;
   }
   // The whole mission, with the rules a plan is loaded with. Home is not known before the first
-  // state: it is taken at the first item with a position, AMSL heights relative to the lowest
-  // AMSL item (the flight's start checks again about the real home).
+  // state: it is taken at the first item with a position, 1 m below the lowest AMSL item (so
+  // that no AMSL item is judged below a home not yet known; the flight's start checks again
+  // about the real home). Heights between items, which the landing rule reads, do not depend on
+  // it.
   LocalProjection home;
   LocalProjection::Fix h{};
   bool have_position = false;
@@ -472,7 +474,9 @@ void GcsServer::on_mission_item(const mav::Frame& f) {
       lowest_amsl_m = std::min(lowest_amsl_m.value_or(s.z), s.z);
     }
   }
-  if (lowest_amsl_m) h.alt_mm = static_cast<std::int32_t>(std::lround(*lowest_amsl_m * 1e3F));
+  if (lowest_amsl_m) {
+    h.alt_mm = static_cast<std::int32_t>(std::lround((std::floor(*lowest_amsl_m) - 1.0F) * 1e3F));
+  }
   home.set_origin(h);
   const GcsMissionCheck c =
       check_uploaded(staged.first(upload_count_), home, mission_config(), missions_->local());

@@ -190,6 +190,7 @@ class GcsServer {
   void refuse_mission_start() {
     mission_refused_ = true;
     ++stats_.mission_refused_at_start;
+    arm_request_.reset();  // one that came with the first state: the start disarms all the same
   }
   bool mission_refused() const { return mission_refused_; }
 

@@ -368,8 +368,9 @@ TEST(GcsServer, AMissionIsCheckedWholeWithTheLandingParametersOfTheStore) {
 }
 
 TEST(GcsServer, TheFlightsStartChecksTheMissionAboutTheRealHome) {
-  // AMSL items: at upload home's height is not known (relative to the lowest item they pass);
-  // at the start home is the first state's fix, and an item below it is refused.
+  // AMSL items: at upload home's height is not known (the upload puts it 1 m below the lowest
+  // item, so they pass); at the start home is the first state's fix, and an item below it is
+  // refused.
   fw::GcsMissionItem takeoff;
   takeoff.command = 22;
   takeoff.frame = mav::mav_frame::kGlobalInt;
@@ -381,6 +382,17 @@ TEST(GcsServer, TheFlightsStartChecksTheMissionAboutTheRealHome) {
   wp.x += north_e7(300.0);
   wp.z = 530.0F;
   const std::vector<fw::GcsMissionItem> mission{takeoff, wp};
+  {
+    Bench b;
+    std::vector<mav::MissionItemInt> up;
+    for (std::uint16_t i = 0; i < 2; ++i) {
+      up.push_back(item(i, mission[i].command, mission[i].x, mission[i].y, mission[i].z));
+      up.back().frame = mav::mav_frame::kGlobalInt;
+    }
+    upload(b, up);
+    ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+    EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);
+  }
   std::vector<fc::MissionItem> local(fw::kGcsMissionCapacity);
   fw::LocalProjection home;
   home.set_origin({473977418, 85455939, 488000});

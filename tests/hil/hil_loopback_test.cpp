@@ -15,8 +15,15 @@
 #include "firmware/boards/common/main_loop.hpp"
 #include "firmware/hil/hil_mission.hpp"
 #include "firmware/hil/hil_params.hpp"
+#include "shared/mavlink/command_ack.hpp"
+#include "shared/mavlink/command_long.hpp"
+#include "shared/mavlink/heartbeat.hpp"
+#include "shared/mavlink/hil_actuator_controls.hpp"
+#include "shared/mavlink/hil_state_quaternion.hpp"
+#include "shared/mavlink/mission_protocol.hpp"
 #include "shared/mavlink/named_value_float.hpp"
 #include "shared/mavlink/parser.hpp"
+#include "shared/mavlink/statustext.hpp"
 #include "sim/hil/hil_flight.hpp"
 #include "sim/sitl/flight_app_autopilot.hpp"
 #include "tests/hil/host_board.hpp"
@@ -192,6 +199,142 @@ TEST(HilLoopback, LockStepMakesItRepeatable) {
               fb.size(), a.received.size(), b.received.size(),
               static_cast<unsigned long long>(a.firmware.loops),
               static_cast<unsigned long long>(b.firmware.loops));
+}
+
+/// A ground station and a simulator scripted by hand against the real main loop: frames go out
+/// from 255/190 and the replies are read until one satisfies a predicate.
+class ScriptedPeer {
+ public:
+  explicit ScriptedPeer(sim::hil::SocketPort& port) : port_(port) {}
+  template <class M>
+  void send(const M& m) {
+    std::array<std::uint8_t, fc::mavlink::kMaxFrameLength> buf{};
+    const std::size_t n = enc_.encode(m, buf);
+    std::size_t sent = 0;
+    while (sent < n)
+      sent += port_.write(std::span<const std::uint8_t>(buf.data() + sent, n - sent));
+  }
+  /// Frames until (and with) the first of id `msgid`; empty if the link closed or stayed silent
+  /// for two minutes (a hung firmware, not a slow host).
+  std::vector<fc::mavlink::Frame> until(std::uint32_t msgid) {
+    std::vector<fc::mavlink::Frame> got;
+    bool done = false;
+    std::array<std::uint8_t, 1> b{};
+    int silent_polls = 0;
+    while (!done) {
+      if (port_.read(b) == 0) {
+        if (port_.closed() || ++silent_polls > 1200) return {};
+        (void)port_.wait_readable(100);
+        continue;
+      }
+      silent_polls = 0;
+      parser_.push(b, [&](const fc::mavlink::Frame& f) {
+        got.push_back(f);
+        done = done || f.msgid == msgid;
+      });
+    }
+    return got;
+  }
+
+ private:
+  sim::hil::SocketPort& port_;
+  fc::mavlink::FrameEncoder enc_{{255, 190}};
+  fc::mavlink::Parser parser_;
+};
+
+std::vector<std::string> texts_of(const std::vector<fc::mavlink::Frame>& frames) {
+  std::vector<std::string> t;
+  for (const auto& f : frames) {
+    if (f.msgid == fc::mavlink::Statustext::kId) {
+      t.emplace_back(
+          fc::mavlink::char_field_view(fc::mavlink::decode<fc::mavlink::Statustext>(f)->text));
+    }
+  }
+  return t;
+}
+
+TEST(HilLoopback, AMissionTheStartRefusesIsNotFlownAndTheBoardStaysDisarmed) {
+  // An AMSL take-off at 400 m passes the upload (home's height is not known yet) and is below
+  // home (488 m, the first state) at the start: PX4 then has no valid mission and does not start
+  // AUTO_MISSION. The board used to fly its built-in mission instead.
+  namespace mav = fc::mavlink;
+  auto [sim_end, fw_end] = sim::hil::SocketPort::pair();
+  hiltest::HostBoard board(fw_end);
+  fw::MainLoopStats stats;
+  std::thread firmware([&] { stats = fw::run_main_loop(board); });
+  ScriptedPeer peer(sim_end);
+  // The upload and the first state in one go: the board's port waits for the next byte (it
+  // stands for a simulator that always sends), so the peer does not wait for the replies.
+  mav::MissionCount count;
+  count.target_system = 1;
+  count.count = 1;
+  peer.send(count);
+  mav::MissionItemInt takeoff;
+  takeoff.target_system = 1;
+  takeoff.command = 22;
+  takeoff.frame = mav::mav_frame::kGlobalInt;
+  takeoff.x = 473977418;
+  takeoff.y = 85455939;
+  takeoff.z = 400.0F;  // m AMSL
+  peer.send(takeoff);
+  mav::HilStateQuaternion st;
+  st.time_usec = 4000;
+  st.attitude_quaternion = {1.0F, 0.0F, 0.0F, 0.0F};
+  st.lat = 473977418;
+  st.lon = 85455939;
+  st.alt = 488000;  // mm AMSL: home
+  peer.send(st);
+  const auto step = peer.until(mav::HilActuatorControls::kId);
+  ASSERT_FALSE(step.empty());
+  const auto ack = std::find_if(step.begin(), step.end(), [](const mav::Frame& f) {
+    return f.msgid == mav::MissionAck::kId;
+  });
+  ASSERT_NE(ack, step.end());
+  EXPECT_EQ(mav::decode<mav::MissionAck>(*ack)->type, 0);  // accepted at upload
+  const std::vector<std::string> texts = texts_of(step);
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "mission refused: item 0: below home"),
+            texts.end());
+  EXPECT_NE(std::find(texts.begin(), texts.end(), "mission: not started, disarmed"), texts.end());
+  EXPECT_EQ(std::find(texts.begin(), texts.end(), "mission: flying the uploaded mission"),
+            texts.end());
+  // Disarmed: the simulator applies no command (the board's PWM is at its disarmed values).
+  EXPECT_EQ(mav::decode<mav::HilActuatorControls>(step.back())->mode & mav::mode_flag::kSafetyArmed,
+            0);
+  // The next state, two seconds on: its heartbeat (due on the states' clock) shows disarmed.
+  st.time_usec = 2'000'000;
+  peer.send(st);
+  const auto later = peer.until(mav::HilActuatorControls::kId);
+  const auto hb = std::find_if(later.begin(), later.end(),
+                               [](const mav::Frame& f) { return f.msgid == mav::Heartbeat::kId; });
+  ASSERT_NE(hb, later.end());
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(*hb)->base_mode & mav::mode_flag::kSafetyArmed, 0);
+  EXPECT_EQ(mav::decode<mav::Heartbeat>(*hb)->system_status, 3);  // MAV_STATE_STANDBY
+  EXPECT_EQ(
+      mav::decode<mav::HilActuatorControls>(later.back())->mode & mav::mode_flag::kSafetyArmed, 0);
+
+  mav::CommandLong arm;  // arming in Mission: denied, answered to the requester
+  arm.target_system = 1;
+  arm.command = mav::mav_cmd::kComponentArmDisarm;
+  arm.param[0] = 1.0F;
+  peer.send(arm);
+  const auto acked = peer.until(mav::CommandAck::kId);
+  ASSERT_FALSE(acked.empty());
+  const mav::CommandAck a = *mav::decode<mav::CommandAck>(acked.back());
+  EXPECT_EQ(a.result, static_cast<std::uint8_t>(mav::MavResult::Denied));
+  EXPECT_EQ(a.target_system, 255);
+  EXPECT_EQ(a.target_component, 190);
+
+  mav::CommandLong shutdown;
+  shutdown.target_system = 1;
+  shutdown.command = mav::mav_cmd::kPreflightRebootShutdown;
+  shutdown.param[0] = 2.0F;
+  peer.send(shutdown);
+  ASSERT_FALSE(peer.until(mav::CommandAck::kId).empty());
+  firmware.join();
+  EXPECT_TRUE(stats.shutdown);
+  EXPECT_NE(board.console().text.find("refused at the start (item 0: below home): not started"),
+            std::string::npos)
+      << board.console().text;
 }
 
 }  // namespace

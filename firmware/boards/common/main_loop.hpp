@@ -223,9 +223,14 @@ MainLoopStats run_main_loop(B& board) {
       }
       if (fs.missions.generation() != missions_at_boot) {
         const std::span<const GcsMissionItem> up = fs.missions.active();
-        const GcsMissionCheck c = check_uploaded(
-            up, link.projection(), app.config().position.mission, fs.missions.local());
-        if (c.ok() && app.load_mission(fs.missions.local().first(up.size())).ok()) {
+        GcsMissionCheck c = check_uploaded(up, link.projection(), app.config().position.mission,
+                                           fs.missions.local());
+        if (c.ok()) {
+          const fc::MissionCheck loaded = app.load_mission(fs.missions.local().first(up.size()));
+          if (!loaded.ok())
+            c = {fc::mavlink::MavMissionResult::Invalid, loaded.index, loaded.error};
+        }
+        if (c.ok()) {
           link.send_statustext(port, static_cast<std::uint8_t>(fc::mavlink::MavSeverity::Info),
                                "mission: flying the uploaded mission");
         } else {
