@@ -470,7 +470,9 @@ void GcsServer::on_mission_item(const mav::Frame& f) {
     if (!positional(s.command)) continue;
     if (!have_position) h = {s.x, s.y, 0};
     have_position = true;
-    if (s.frame == mav::mav_frame::kGlobal || s.frame == mav::mav_frame::kGlobalInt) {
+    // (A height no aircraft flies, or not a number, is left to the checker: it refuses it.)
+    const bool amsl = s.frame == mav::mav_frame::kGlobal || s.frame == mav::mav_frame::kGlobalInt;
+    if (amsl && std::isfinite(s.z) && std::fabs(s.z) < 1e5F) {
       lowest_amsl_m = std::min(lowest_amsl_m.value_or(s.z), s.z);
     }
   }
