@@ -10,6 +10,9 @@ namespace fw {
 namespace {
 
 constexpr float kUsToS = 1e-6F;
+/// PX4 mission_block: a loiter counts as reached within 1.2 times its radius (or L1's switch
+/// distance, if larger), as MissionController does for loiter items.
+constexpr float kLoiterAcceptanceFactor = 1.2F;
 
 bool finite(const fc::VehicleState& s) {
   return s.q_nb.coeffs().allFinite() && s.rates_b.allFinite() && s.pos_ned.allFinite() &&
@@ -59,7 +62,8 @@ FlightApp::FlightApp(const AppConfig& config)
       position_(config.position),
       attitude_(config.attitude),
       mixer_(config.mixer),
-      failsafe_(config.failsafe) {
+      failsafe_(config.failsafe),
+      recovery_(config.failsafe.recovery) {
   config_check_.failure = config.failure_table != nullptr
                               ? failure_.configure(config.failure, *config.failure_table)
                               : failure_.configure(config.failure);
@@ -122,6 +126,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
       const ScopedCost c(counter(Task::Position), cost_);
+      if (fc::auto_recovery(applied_nav_)) update_recovery(state, dt_pos);
       // It runs in every mode, so that a failsafe's hold or return starts from warm states.
       const fc::PositionControlOutput& p = position_.update(state, att, dt_pos);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
@@ -184,6 +189,8 @@ fc::NavState FlightApp::update_failsafe(std::uint64_t now_us, const fc::VehicleS
   in.now_us = now_us;
   in.landed = state.landed;
   in.mission_finished = position_.mission_finished();
+  in.stay_in_failsafe = recovery_.active() && recovery_.stay_in_failsafe();
+  in.flight_termination = recovery_.termination_requested();
   const fc::NavState nav = failsafe_.update(in);
   status_.nav_state = nav;
   status_.failsafe_causes = failsafe_.causes();
@@ -192,7 +199,17 @@ fc::NavState FlightApp::update_failsafe(std::uint64_t now_us, const fc::VehicleS
 }
 
 void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state) {
+  // PX4's navigator modes start afresh on each activation; leaving one ends it.
+  if (!fc::auto_recovery(nav)) recovery_.stop();
   switch (nav) {
+    case fc::NavState::RcRecover:
+      recovery_.start_rc(state.pos_ned.head<2>(), -state.pos_ned.z());
+      fly_recovery_stage();
+      break;
+    case fc::NavState::DataLinkRecover:
+      recovery_.start_dl(failsafe_.data_link_loss_count());
+      fly_recovery_stage();
+      break;
     case fc::NavState::Hold:
       position_.command_hold(state);
       break;
@@ -210,6 +227,31 @@ void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state)
   }
   if (nav != fc::NavState::Stabilized) status_.attitude_sp = position_.output();
   applied_nav_ = nav;
+  status_.recovery_stage = recovery_.stage();
+}
+
+void FlightApp::update_recovery(const fc::VehicleState& state, float dt_s) {
+  const fc::RecoveryStage before = recovery_.stage();
+  const float acceptance =
+      std::max(kLoiterAcceptanceFactor * config_.position.mission.loiter_radius_m,
+               position_.l1_switch_distance());
+  recovery_.update(dt_s, state.pos_ned.head<2>(), -state.pos_ned.z(), acceptance,
+                   config_.position.mission.alt_acceptance_m);
+  if (recovery_.stage() != before) fly_recovery_stage();
+}
+
+void FlightApp::fly_recovery_stage() {
+  status_.recovery_stage = recovery_.stage();
+  switch (recovery_.stage()) {
+    case fc::RecoveryStage::RcLoiter:
+    case fc::RecoveryStage::CommsHold:
+    case fc::RecoveryStage::AirfieldHome:
+      position_.command_hold_at(recovery_.target().ne, recovery_.target().alt_m);
+      break;
+    case fc::RecoveryStage::None:
+    case fc::RecoveryStage::Terminate:  // the failsafe's next decision terminates
+      break;
+  }
 }
 
 void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att,

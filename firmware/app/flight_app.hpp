@@ -28,7 +28,8 @@ namespace fw {
 ///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs
 ///   (with FW_AF_INJECT = 1 the injector acts on the control channels just before the mixer).
 /// The failsafe (fc::Failsafe, PX4 v1.10's link-loss rules) decides at 50 Hz what flies: the mode
-/// (Mission by default; Stabilized flies the sticks) or its action (hold, return, safe outputs).
+/// (Mission by default; Stabilized flies the sticks) or its action (hold, return, land, the
+/// auto-recovery of fc::AutoRecovery, safe outputs).
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
 /// latest state and RC frame, and sends the returned commands to the outputs.
 /// Statically allocatable: no heap, nothing torn down.
@@ -109,6 +110,10 @@ class FlightApp {
                                const hal::RcFrame& rc);
   /// Starts what a new nav state needs of the position controller (hold, return, resume).
   void apply_nav_state(fc::NavState nav, const fc::VehicleState& state);
+  /// One auto-recovery step (NAV_*_ACT 4) before the position control; a new stage is flown.
+  void update_recovery(const fc::VehicleState& state, float dt_s);
+  /// Flies the recovery's current stage: its loiter point, or the termination request.
+  void fly_recovery_stage();
   PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;
@@ -118,6 +123,7 @@ class FlightApp {
   fc::Mixer mixer_;
   fc::FailureSystem failure_;
   fc::Failsafe failsafe_;
+  fc::AutoRecovery recovery_;  ///< the navigator's side of NAV_RCL_ACT / NAV_DLL_ACT = 4
   FlightStatus status_{};
   ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};

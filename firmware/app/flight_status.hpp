@@ -7,6 +7,7 @@
 #include "shared/control/position_controller.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/control_demand.hpp"
+#include "shared/failsafe/auto_recovery.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
 #include "shared/failure/failure_event.hpp"
 
@@ -39,6 +40,8 @@ struct FlightStatus {
   fc::NavState nav_state = fc::NavState::Mission;     ///< what flies: the mode or the failsafe's
   std::uint8_t failsafe_causes = 0;                   ///< fc::failsafe_cause bits in force
   std::optional<fc::FailsafeEvent> failsafe_event{};  ///< an entry or exit happened this tick
+  /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
+  fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
 };
 
 }  // namespace fw

@@ -536,6 +536,10 @@ std::uint32_t GcsServer::custom_mode(fc::NavState nav) {
       return mav::px4_mode::custom_mode(kMainAuto, kAutoRtl);
     case fc::NavState::Land:
       return mav::px4_mode::custom_mode(kMainAuto, kAutoLand);
+    case fc::NavState::RcRecover:  // PX4 v1.10 reports AUTO_RCRECOVER as AUTO/RTL
+      return mav::px4_mode::custom_mode(kMainAuto, kAutoRtl);
+    case fc::NavState::DataLinkRecover:
+      return mav::px4_mode::custom_mode(kMainAuto, kAutoRtgs);
     case fc::NavState::Termination:  // PX4: TERMINATION -> MANUAL
     case fc::NavState::Lockdown:
     case fc::NavState::NoState:
@@ -553,6 +557,8 @@ std::uint8_t GcsServer::base_mode(fc::NavState nav, bool armed) {
     case fc::NavState::Hold:
     case fc::NavState::Return:
     case fc::NavState::Land:
+    case fc::NavState::RcRecover:
+    case fc::NavState::DataLinkRecover:
       b |= mf::kAutoEnabled | mf::kGuidedEnabled | mf::kStabilizeEnabled;
       break;
     case fc::NavState::Stabilized:

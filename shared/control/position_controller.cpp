@@ -53,6 +53,15 @@ void PositionController::command_hold(const VehicleState& state) {
   mission_.command_hold(state.pos_ned.head<2>(), -state.pos_ned.z());
 }
 
+void PositionController::command_hold_at(const Eigen::Vector2f& ne_m, float alt_m) {
+  if (!ne_m.allFinite() || !std::isfinite(alt_m)) return;
+  mission_.command_hold(ne_m, alt_m);
+}
+
+float PositionController::l1_switch_distance() const {
+  return l1_.switch_distance(kSwitchDistanceMax);
+}
+
 void PositionController::command_land(const VehicleState& state) {
   if (!finite_state(state)) return;
   mission_.command_land(state.pos_ned.head<2>());

@@ -96,6 +96,9 @@ class PositionController {
   void command_rtl(const VehicleState& state);
   /// Loiters where the aircraft is (MissionController::command_hold); resume_mission() ends it.
   void command_hold(const VehicleState& state);
+  /// Loiters about a given point and height, NAV_LOITER_RAD (a failsafe's auto-recovery);
+  /// resume_mission() ends it.
+  void command_hold_at(const Eigen::Vector2f& ne_m, float alt_m);
   /// Lands straight ahead (MissionController::command_land); resume_mission() ends it.
   void command_land(const VehicleState& state);
   void resume_mission(const VehicleState& state);
@@ -112,6 +115,8 @@ class PositionController {
   PositionControlStatus status() const;
   std::size_t mission_index() const { return mission_.current_index(); }
   bool mission_finished() const { return mission_.finished(); }
+  /// L1's switch distance now, m: with 1.2 NAV_LOITER_RAD the navigator's loiter acceptance.
+  float l1_switch_distance() const;
   const PositionControllerConfig& config() const { return config_; }
 
  private:

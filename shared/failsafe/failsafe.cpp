@@ -40,7 +40,13 @@ NavState Failsafe::update(const FailsafeInput& in) {
     causes |= failsafe_cause::kStateLoss;
   }
   const std::uint8_t causes_before = causes_;
+  if ((causes & failsafe_cause::kDataLinkLoss) != 0 &&
+      (causes_before & failsafe_cause::kDataLinkLoss) == 0) {
+    ++dl_loss_count_;
+  }
   causes_ = causes;
+  // PX4 commander: the navigator's termination request sets force_failsafe, which stays.
+  if (in.flight_termination) terminated_ = true;
   const NavState before = nav_;
   const bool overridden_before = nav_ != nominal(decided_mode_);
   nav_ = decide(in);
@@ -56,10 +62,12 @@ NavState Failsafe::update(const FailsafeInput& in) {
   return nav_;
 }
 
-NavState Failsafe::link_loss_state(LinkLossAction a, NavState fallback) {
+NavState Failsafe::link_loss_state(LinkLossAction a, NavState fallback, NavState recovery) {
   switch (a) {
     case LinkLossAction::Disabled:
       return fallback;
+    case LinkLossAction::AutoRecover:  // PX4: needs global position and home, always valid here
+      return recovery;
     case LinkLossAction::Hold:
       return NavState::Hold;
     case LinkLossAction::Terminate:
@@ -70,8 +78,7 @@ NavState Failsafe::link_loss_state(LinkLossAction a, NavState fallback) {
     case LinkLossAction::Land:  // PX4: nav state AUTO_LAND, the main state is kept
       return NavState::Land;
     case LinkLossAction::Return:
-    case LinkLossAction::AutoRecover:  // rejected by the loader; PX4's fall-through ends at
-      break;                           // return when home and position are valid (always, v1)
+      break;
   }
   // PX4 switches the main state to RTL as well: the return goes on after the link is back.
   mode_ = FlightMode::Return;
@@ -83,24 +90,27 @@ NavState Failsafe::decide(const FailsafeInput& in) {
   if (state_lost()) return NavState::NoState;
   const bool dl_action = config_.dl_loss_action != LinkLossAction::Disabled;
   const bool airborne = !in.landed;
+  const auto rc_action = [this](NavState fallback) {
+    return link_loss_state(config_.rc_loss_action, fallback, NavState::RcRecover);
+  };
+  const auto dl_action_state = [this](NavState fallback) {
+    return link_loss_state(config_.dl_loss_action, fallback, NavState::DataLinkRecover);
+  };
   switch (mode_) {
     case FlightMode::Stabilized:
-      return rc_lost() ? link_loss_state(config_.rc_loss_action, NavState::Stabilized)
-                       : NavState::Stabilized;
+      return rc_lost() ? rc_action(NavState::Stabilized) : NavState::Stabilized;
     case FlightMode::Mission:
       // RC loss alone never interrupts a mission; the data-link action does (armed, airborne).
-      if (data_link_lost() && dl_action && airborne) {
-        return link_loss_state(config_.dl_loss_action, NavState::Mission);
-      }
+      if (data_link_lost() && dl_action && airborne) return dl_action_state(NavState::Mission);
       if (!dl_action && rc_lost() && data_link_lost() && airborne && in.mission_finished) {
-        return link_loss_state(config_.rc_loss_action, NavState::Mission);
+        return rc_action(NavState::Mission);
       }
-      return NavState::Mission;
+      // PX4: with the navigator's stay_in_failsafe the nav state is left as it was (a recovery
+      // past its comms hold goes on after the link is back).
+      return in.stay_in_failsafe ? nav_ : NavState::Mission;
     case FlightMode::Hold:
-      if (data_link_lost() && dl_action && airborne) {
-        return link_loss_state(config_.dl_loss_action, NavState::Hold);
-      }
-      if (rc_lost() && !dl_action) return link_loss_state(config_.rc_loss_action, NavState::Hold);
+      if (data_link_lost() && dl_action && airborne) return dl_action_state(NavState::Hold);
+      if (rc_lost() && !dl_action) return rc_action(NavState::Hold);
       return NavState::Hold;
     case FlightMode::Return:
       return NavState::Return;  // RTL ignores link loss

@@ -23,6 +23,10 @@ struct FailsafeInput {
   std::uint64_t state_last_us = 0;  ///< time of the last one
   bool landed = true;
   bool mission_finished = false;
+  /// The navigator's auto-recovery (PX4 mission_result): stay in it in Mission when the link is
+  /// back, and the request to terminate (latched, as PX4's force_failsafe).
+  bool stay_in_failsafe = false;
+  bool flight_termination = false;
 };
 
 /// True if an RC frame carries the receiver's failsafe value (PX4 RC_FAILS_THR: the failsafe
@@ -55,20 +59,24 @@ class Failsafe {
   bool rc_lost() const { return (causes_ & failsafe_cause::kRcLoss) != 0; }
   bool data_link_lost() const { return (causes_ & failsafe_cause::kDataLinkLoss) != 0; }
   bool state_lost() const { return (causes_ & failsafe_cause::kStateLoss) != 0; }
+  /// Data-link losses since start (PX4 data_link_lost_counter): the auto-recovery's NAV_DLL_N.
+  std::uint32_t data_link_loss_count() const { return dl_loss_count_; }
   /// The change made by the last update(), if any.
   const std::optional<FailsafeEvent>& event() const { return event_; }
   const FailsafeConfig& config() const { return config_; }
 
  private:
   NavState decide(const FailsafeInput& in);
-  /// PX4 set_link_loss_nav_state: the action's nav state (Disabled keeps `fallback`).
-  NavState link_loss_state(LinkLossAction a, NavState fallback);
+  /// PX4 set_link_loss_nav_state: the action's nav state (Disabled keeps `fallback`, 4 gives
+  /// `recovery`, the loss's own auto-recovery state).
+  NavState link_loss_state(LinkLossAction a, NavState fallback, NavState recovery);
 
   FailsafeConfig config_;
   FlightMode mode_ = FlightMode::Mission;
   FlightMode decided_mode_ = FlightMode::Mission;  ///< mode_ as of the last update()
   NavState nav_ = NavState::Mission;
   std::uint8_t causes_ = 0;
+  std::uint32_t dl_loss_count_ = 0;
   bool terminated_ = false;
   std::optional<FailsafeEvent> event_{};
 };

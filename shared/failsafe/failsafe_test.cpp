@@ -271,4 +271,86 @@ TEST(Failsafe, FailsafeChannelValue) {
   EXPECT_TRUE(fc::rc_failsafe_value(ch, c));
 }
 
+TEST(Failsafe, AutoRecoveryNavStatesPerLossAndMode) {
+  const auto ar = LinkLossAction::AutoRecover;
+  {
+    // Data link in a mission: AUTO_RTGS; the mode is kept (no main-state switch as for RTL).
+    fc::Failsafe fs(config(LinkLossAction::Return, ar));
+    fc::FailsafeInput in = healthy(100 * kS);
+    in.gcs_last_us = 0;
+    EXPECT_EQ(fs.update(in), NavState::DataLinkRecover);
+    EXPECT_EQ(fs.mode(), FlightMode::Mission);
+    in.gcs_last_us = in.now_us;  // back in the comms hold (no stay_in_failsafe): the mission
+    EXPECT_EQ(fs.update(in), NavState::Mission);
+  }
+  {
+    // RC in Stabilized: AUTO_RCRECOVER, Stabilized again when RC is back.
+    fc::Failsafe fs(config(ar, LinkLossAction::Disabled));
+    fs.set_mode(FlightMode::Stabilized);
+    fc::FailsafeInput in = healthy(100 * kS);
+    in.rc_last_us = 0;
+    EXPECT_EQ(fs.update(in), NavState::RcRecover);
+    in.rc_last_us = in.now_us;
+    EXPECT_EQ(fs.update(in), NavState::Stabilized);
+  }
+  {
+    // Hold: the data-link recovery, or the RC one when no data-link action is set.
+    fc::Failsafe fs(config(ar, ar));
+    fs.set_mode(FlightMode::Hold);
+    fc::FailsafeInput in = healthy(100 * kS);
+    in.rc_last_us = 0;
+    EXPECT_EQ(fs.update(in), NavState::Hold);  // RC alone, NAV_DLL_ACT set: hold goes on
+    in.gcs_last_us = 0;
+    EXPECT_EQ(fs.update(in), NavState::DataLinkRecover);
+    fc::Failsafe rc_only(config(ar, LinkLossAction::Disabled));
+    rc_only.set_mode(FlightMode::Hold);
+    EXPECT_EQ(rc_only.update(in), NavState::RcRecover);
+  }
+}
+
+TEST(Failsafe, StayInFailsafeKeepsTheRecoveryInAMissionOnly) {
+  fc::Failsafe fs(config(LinkLossAction::Return, LinkLossAction::AutoRecover));
+  fc::FailsafeInput in = healthy(100 * kS);
+  in.gcs_last_us = 0;
+  ASSERT_EQ(fs.update(in), NavState::DataLinkRecover);
+  in.gcs_last_us = in.now_us;
+  in.stay_in_failsafe = true;  // past the comms hold
+  EXPECT_EQ(fs.update(in), NavState::DataLinkRecover);
+  EXPECT_FALSE(fs.data_link_lost());
+  // Another mode selected ends it (PX4's stay_in_failsafe is read in Mission only).
+  fs.set_mode(FlightMode::Hold);
+  EXPECT_EQ(fs.update(in), NavState::Hold);
+}
+
+TEST(Failsafe, TheNavigatorsTerminationRequestIsLatched) {
+  fc::Failsafe fs(config(LinkLossAction::AutoRecover, LinkLossAction::Disabled));
+  fs.set_mode(FlightMode::Stabilized);
+  fc::FailsafeInput in = healthy(100 * kS);
+  in.rc_last_us = 0;
+  ASSERT_EQ(fs.update(in), NavState::RcRecover);
+  in.flight_termination = true;
+  EXPECT_EQ(fs.update(in), NavState::Termination);
+  ASSERT_TRUE(fs.event().has_value());
+  EXPECT_EQ(fs.event()->from, NavState::RcRecover);
+  in.flight_termination = false;
+  in.rc_last_us = in.now_us;
+  EXPECT_EQ(fs.update(in), NavState::Termination);
+}
+
+TEST(Failsafe, DataLinkLossesAreCounted) {
+  fc::Failsafe fs;
+  fc::FailsafeInput in = healthy(100 * kS);
+  EXPECT_EQ(fs.data_link_loss_count(), 0U);
+  for (std::uint32_t n = 1; n <= 3; ++n) {
+    in.now_us += 20 * kS;  // 20 s without a heartbeat: lost
+    in.rc_last_us = in.state_last_us = in.now_us;
+    fs.update(in);
+    fs.update(in);  // still the same loss
+    EXPECT_EQ(fs.data_link_loss_count(), n);
+    in.gcs_last_us = in.now_us;  // back
+    fs.update(in);
+    EXPECT_FALSE(fs.data_link_lost());
+  }
+}
+
 }  // namespace

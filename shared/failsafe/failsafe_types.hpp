@@ -6,16 +6,14 @@
 namespace fc {
 
 /// What NAV_RCL_ACT and NAV_DLL_ACT ask for, numbered as PX4 v1.10 (link_loss_actions_t).
-/// 4 (auto-recovery, the CASA Outback rules) is PX4's too but not flown here: the loader rejects
-/// it by name.
 enum class LinkLossAction : std::uint8_t {
   Disabled = 0,
-  Hold = 1,    ///< loiter where the loss happened (AUTO_LOITER)
-  Return = 2,  ///< return to launch; the mode becomes Return (PX4 switches main_state)
-  Land = 3,    ///< land straight ahead where the loss happened (AUTO_LAND)
-  AutoRecover = 4,
-  Terminate = 5,  ///< flight termination: outputs to their safe values, latched
-  Lockdown = 6,   ///< outputs to their safe values while the loss lasts
+  Hold = 1,         ///< loiter where the loss happened (AUTO_LOITER)
+  Return = 2,       ///< return to launch; the mode becomes Return (PX4 switches main_state)
+  Land = 3,         ///< land straight ahead where the loss happened (AUTO_LAND)
+  AutoRecover = 4,  ///< CASA Outback rules: timed loiters, then termination (AutoRecovery)
+  Terminate = 5,    ///< flight termination: outputs to their safe values, latched
+  Lockdown = 6,     ///< outputs to their safe values while the loss lasts
 };
 inline constexpr std::uint8_t kLinkLossActionMax = 6;
 
@@ -35,8 +33,10 @@ enum class NavState : std::uint8_t {
   Return = 3,
   Termination = 4,  ///< latched until the application restarts
   Lockdown = 5,
-  NoState = 6,  ///< no usable vehicle state: nothing can be flown, outputs safe
-  Land = 7,     ///< AUTO_LAND: the fixed-wing landing, straight ahead on the flat ground
+  NoState = 6,          ///< no usable vehicle state: nothing can be flown, outputs safe
+  Land = 7,             ///< AUTO_LAND: the fixed-wing landing, straight ahead on the flat ground
+  RcRecover = 8,        ///< AUTO_RCRECOVER: RC loss auto-recovery (loiter, then terminate)
+  DataLinkRecover = 9,  ///< AUTO_RTGS: data-link loss auto-recovery (comms hold, airfield home)
 };
 
 /// Why the failsafe acts; a bit set (several losses can overlap).
@@ -73,8 +73,17 @@ constexpr std::string_view to_string(NavState s) {
       return "no-state";
     case NavState::Land:
       return "land";
+    case NavState::RcRecover:
+      return "rc-recover";
+    case NavState::DataLinkRecover:
+      return "datalink-recover";
   }
   return "?";
+}
+
+/// True for the auto-recovery nav states (their position setpoints come from AutoRecovery).
+constexpr bool auto_recovery(NavState s) {
+  return s == NavState::RcRecover || s == NavState::DataLinkRecover;
 }
 
 /// True when the outputs must be at their safe values (throttle off, surfaces centred).

@@ -106,6 +106,7 @@ inline constexpr std::uint8_t kAutoLoiter = 3;
 inline constexpr std::uint8_t kAutoMission = 4;
 inline constexpr std::uint8_t kAutoRtl = 5;
 inline constexpr std::uint8_t kAutoLand = 6;
+inline constexpr std::uint8_t kAutoRtgs = 7;
 constexpr std::uint32_t custom_mode(std::uint8_t main, std::uint8_t sub = 0) {
   return (static_cast<std::uint32_t>(main) << 16U) | (static_cast<std::uint32_t>(sub) << 24U);
 }

@@ -11,7 +11,8 @@ namespace fc {
 enum class ParamType : std::uint8_t { Float, Int32 };
 
 /// One entry of a parameter table: PX4 name, v1.10 default, unit and bounds.
-/// Int32 parameters are stored as float; every PX4 integer parameter fits exactly in 24 bits.
+/// Int32 parameters are stored as float; every PX4 integer parameter used here fits exactly in
+/// 24 bits except the degE7 coordinates (NAV_DLL_CH_LAT and the like), exact to 128 degE7.
 struct ParamDef {
   std::string_view name;  ///< PX4 name, at most 16 characters
   ParamType type = ParamType::Float;

@@ -25,6 +25,8 @@ struct VehicleStatus {
   static constexpr std::uint8_t kNavAutoMission = 3;
   static constexpr std::uint8_t kNavAutoLoiter = 4;
   static constexpr std::uint8_t kNavAutoRtl = 5;
+  static constexpr std::uint8_t kNavAutoRcRecover = 6;
+  static constexpr std::uint8_t kNavAutoRtgs = 7;
   static constexpr std::uint8_t kNavTermination = 13;
   static constexpr std::uint8_t kNavStab = 15;
   static constexpr std::uint8_t kNavAutoLand = 18;
@@ -66,6 +68,10 @@ constexpr std::uint8_t px4_nav_state(NavState s) {
       return VehicleStatus::kNavAutoRtl;
     case NavState::Land:
       return VehicleStatus::kNavAutoLand;
+    case NavState::RcRecover:
+      return VehicleStatus::kNavAutoRcRecover;
+    case NavState::DataLinkRecover:
+      return VehicleStatus::kNavAutoRtgs;
     case NavState::Termination:
     case NavState::Lockdown:
     case NavState::NoState:

@@ -25,6 +25,7 @@ struct Faults {
   std::uint64_t rc_back_us = kNever;   ///< frames again from here
   std::uint64_t gcs_from_us = kNever;  ///< GCS HEARTBEAT at 1 Hz from here ...
   std::uint64_t gcs_stop_us = kNever;  ///< ... until here
+  std::uint64_t gcs_back_us = kNever;  ///< and again from here
   std::uint64_t nan_from_us = kNever;  ///< state with a NaN body rate in [from, to)
   std::uint64_t nan_to_us = kNever;
   bool stabilized = false;  ///< the pilot selects Stabilized at the start
@@ -40,7 +41,8 @@ class LinkFaults final : public sim::sitl::Autopilot {
   fc::ActuatorCommands tick(std::uint64_t now, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override {
     if (now < f_.rc_stop_us || now >= f_.rc_back_us) last_rc_ = rc;
-    if (now >= f_.gcs_from_us && now < f_.gcs_stop_us && (now - f_.gcs_from_us) % kS == 0) {
+    const bool gcs_on = (now >= f_.gcs_from_us && now < f_.gcs_stop_us) || now >= f_.gcs_back_us;
+    if (gcs_on && (now - f_.gcs_from_us) % kS == 0) {
       inner_.app().on_gcs_heartbeat(now);
     }
     fc::VehicleState s = state;
@@ -50,6 +52,7 @@ class LinkFaults final : public sim::sitl::Autopilot {
     if (st.failsafe_event) events.push_back(*st.failsafe_event);
     commands.push_back(c);
     nav.push_back(st.nav_state);
+    stage.push_back(st.recovery_stage);
     return c;
   }
   sim::sitl::AutopilotStatus status() const override { return inner_.status(); }
@@ -57,6 +60,7 @@ class LinkFaults final : public sim::sitl::Autopilot {
   std::vector<fc::FailsafeEvent> events;
   std::vector<fc::ActuatorCommands> commands;  ///< one per tick (tick k at k * 4 ms)
   std::vector<fc::NavState> nav;
+  std::vector<fc::RecoveryStage> stage;
 
  private:
   sim::sitl::FlightAppAutopilot& inner_;
@@ -279,6 +283,136 @@ TEST(FailsafeFlight, NonFiniteStateHoldsThenGivesSafeOutputsThenRecovers) {
   EXPECT_EQ(n.faults->events[1].to, fc::NavState::Mission);
   EXPECT_FALSE(n.summary.crashed);
   EXPECT_EQ(n.app->app().status().nonfinite_state_count, 500U);
+}
+
+/// The first tick at or after `from` whose recovery stage is `s`; kNever if none.
+std::uint64_t first_stage_us(const LinkFaults& l, fc::RecoveryStage s, std::size_t from = 0) {
+  for (std::size_t k = from; k < l.stage.size(); ++k) {
+    if (l.stage[k] == s) return k * fc::kBaseTickUs;
+  }
+  return kNever;
+}
+
+/// degE7 of latitude for `north_m` north of the simulators' home (the HIL projection's scale).
+float lat_e7(double north_m) {
+  return static_cast<float>(fc::kSimulatorHome.lat_e7 +
+                            std::lround(north_m / (6'371'000.0 * 1e-7 * 3.14159265358979 / 180.0)));
+}
+
+TEST(FailsafeFlight, RcLossAutoRecoveryLoitersThenTerminates) {
+  // NAV_RCL_ACT 4 (CASA rules): loiter where RC was lost for NAV_RCL_LT, then terminate.
+  Faults f;
+  f.stabilized = true;
+  f.rc_stop_us = 5 * kS;
+  const Flight r = fly(f, 20.0, {{"NAV_RCL_ACT", 4.0F}, {"NAV_RCL_LT", 10.0F}});
+  ASSERT_EQ(r.faults->events.size(), 2U);
+  EXPECT_EQ(r.faults->events[0].time_us, 5'516'000U);
+  EXPECT_EQ(r.faults->events[0].from, fc::NavState::Stabilized);
+  EXPECT_EQ(r.faults->events[0].to, fc::NavState::RcRecover);
+  // The loiter point is reached at once (it is where the aircraft was); 10 s later the request,
+  // taken by the failsafe's next decision: within one position step and one decision of 15.516 s.
+  const std::uint64_t t_end = r.faults->events[1].time_us;
+  std::printf("rc auto-recovery: loiter from 5.516 s, termination at %.3f s\n", t_end * 1e-6);
+  EXPECT_GE(t_end, 15'516'000U);
+  EXPECT_LE(t_end, 15'556'000U);
+  EXPECT_EQ(r.faults->events[1].from, fc::NavState::RcRecover);
+  EXPECT_EQ(r.faults->events[1].to, fc::NavState::Termination);
+  // The loiter: a NAV_LOITER_RAD circle about the point of loss, at its height.
+  const std::size_t at = tick_at(5'516'000);
+  // The request comes on a position-control step, the failsafe acts on its next decision.
+  const std::uint64_t t_request = first_stage_us(*r.faults, fc::RecoveryStage::Terminate);
+  EXPECT_LT(t_request, t_end);
+  EXPECT_GE(t_request + 20'000U, t_end);
+  double farthest = 0.0;
+  for (std::size_t k = at; k < tick_at(t_end); ++k) {
+    if (k < tick_at(t_request)) {
+      EXPECT_EQ(r.faults->stage[k], fc::RecoveryStage::RcLoiter) << "tick " << k;
+    }
+    EXPECT_FALSE(all_zero(r.faults->commands[k])) << "tick " << k;
+    farthest = std::max(farthest, (r.ne_m[k] - r.ne_m[at]).norm());
+  }
+  EXPECT_LT(farthest, 150.0);
+  EXPECT_GT(farthest, 50.0);  // it circles, it does not glide on
+  for (std::size_t k = tick_at(t_end); k < r.faults->commands.size(); ++k) {
+    EXPECT_TRUE(all_zero(r.faults->commands[k])) << "tick " << k;
+  }
+}
+
+TEST(FailsafeFlight, DataLinkAutoRecoveryFliesCommsHoldAirfieldHomeThenTerminates) {
+  // NAV_DLL_ACT 4: the comms hold over home at 60 m for 5 s, the airfield home 300 m north at
+  // 80 m for 5 s, then termination. Heartbeats 0-19 s: lost at 29.016 s.
+  Faults f;
+  f.gcs_from_us = 0;
+  f.gcs_stop_us = 20 * kS;
+  const std::initializer_list<fc::ParamAssignment> params{
+      {"NAV_DLL_ACT", 4.0F},
+      {"NAV_DLL_CH_LAT", lat_e7(0.0)},
+      {"NAV_DLL_CH_LON", static_cast<float>(fc::kSimulatorHome.lon_e7)},
+      {"NAV_DLL_CH_ALT", 60.0F},
+      {"NAV_DLL_CH_T", 5.0F},
+      {"NAV_AH_LAT", lat_e7(300.0)},
+      {"NAV_AH_LON", static_cast<float>(fc::kSimulatorHome.lon_e7)},
+      {"NAV_AH_ALT", 80.0F},
+      {"NAV_DLL_AH_T", 5.0F}};
+  const Flight d = fly(f, 150.0, params);
+  const LinkFaults& l = *d.faults;
+  ASSERT_GE(l.events.size(), 2U);
+  EXPECT_EQ(l.events[0].time_us, 29'016'000U);
+  EXPECT_EQ(l.events[0].to, fc::NavState::DataLinkRecover);
+  EXPECT_EQ(first_stage_us(l, fc::RecoveryStage::CommsHold), 29'016'000U);
+  const std::uint64_t t_ah = first_stage_us(l, fc::RecoveryStage::AirfieldHome);
+  const std::uint64_t t_term = first_stage_us(l, fc::RecoveryStage::Terminate);
+  ASSERT_NE(t_ah, kNever);
+  ASSERT_NE(t_term, kNever);
+  std::printf(
+      "datalink auto-recovery: comms hold from 29.016 s, airfield home from %.2f s, "
+      "termination requested at %.2f s\n",
+      t_ah * 1e-6, t_term * 1e-6);
+  // Each stage ends 5 s after its circle was reached: over the comms hold point at 60 m, then
+  // over the airfield home at 80 m (within the acceptance: 1.2 * 50 m, 10 m in height).
+  const auto near_at = [&](std::uint64_t t, const Eigen::Vector2d& p, double alt) {
+    const std::size_t k = tick_at(t - 5 * kS);
+    EXPECT_LT((d.ne_m[k] - p).norm(), 75.0) << t;
+    EXPECT_NEAR(d.alt_m[k], alt, 10.5) << t;
+  };
+  near_at(t_ah, Eigen::Vector2d(0.0, 0.0), 60.0);
+  near_at(t_term, Eigen::Vector2d(300.0, 0.0), 80.0);
+  EXPECT_GT(t_ah, 29'016'000U + 5 * kS);
+  EXPECT_GT(t_term, t_ah + 5 * kS);
+  // The failsafe terminates at its next decision: safe outputs from then on, latched.
+  const fc::FailsafeEvent& e = l.events.back();
+  EXPECT_EQ(e.to, fc::NavState::Termination);
+  EXPECT_GE(e.time_us, t_term);
+  EXPECT_LE(e.time_us, t_term + 20'000U);
+  for (std::size_t k = tick_at(e.time_us); k < l.commands.size(); ++k) {
+    ASSERT_TRUE(all_zero(l.commands[k])) << "tick " << k;
+  }
+}
+
+TEST(FailsafeFlight, DataLinkBackInTheCommsHoldResumesTheMission) {
+  // PX4: regaining the link before the comms hold's wait ends returns to the mission (no
+  // stay_in_failsafe yet); the mission's interrupted item is flown again.
+  Faults f;
+  f.gcs_from_us = 0;
+  f.gcs_stop_us = 20 * kS;
+  f.gcs_back_us = 35 * kS;
+  const Flight d = fly(f, 45.0,
+                       {{"NAV_DLL_ACT", 4.0F},
+                        {"NAV_DLL_CH_LAT", lat_e7(0.0)},
+                        {"NAV_DLL_CH_LON", static_cast<float>(fc::kSimulatorHome.lon_e7)},
+                        {"NAV_DLL_CH_ALT", 60.0F},
+                        {"NAV_AH_LAT", lat_e7(300.0)},
+                        {"NAV_AH_LON", static_cast<float>(fc::kSimulatorHome.lon_e7)},
+                        {"NAV_AH_ALT", 80.0F}});
+  const LinkFaults& l = *d.faults;
+  ASSERT_EQ(l.events.size(), 2U);
+  EXPECT_EQ(l.events[0].to, fc::NavState::DataLinkRecover);
+  EXPECT_EQ(l.events[1].time_us, 35'016'000U);
+  EXPECT_EQ(l.events[1].from, fc::NavState::DataLinkRecover);
+  EXPECT_EQ(l.events[1].to, fc::NavState::Mission);
+  EXPECT_EQ(l.stage.back(), fc::RecoveryStage::None);
+  EXPECT_EQ(d.app->app().position_status().phase, fc::MissionPhase::Items);
+  EXPECT_EQ(d.app->app().failsafe().data_link_loss_count(), 1U);
 }
 
 }  // namespace
