@@ -20,8 +20,11 @@ if(FC_BUILD_TESTS)
   # must not fail it. The 1e9 cells/s check is a command of its own (README.md in this folder).
   add_test(NAME bench_dtw COMMAND fwsim bench-dtw --sizes 1000,10000)
   set_tests_properties(bench_dtw PROPERTIES LABELS "benchmark" TIMEOUT 120)
-  # A rate no machine reaches: the gate must refuse it, by name.
-  add_test(NAME bench_dtw_gate COMMAND fwsim bench-dtw --sizes 10000 --require-rate 1e15)
-  set_tests_properties(bench_dtw_gate PROPERTIES LABELS "benchmark" TIMEOUT 120
-                       PASS_REGULAR_EXPRESSION "ran below --require-rate 1e\\+15")
+  # A rate no machine reaches: the gate must refuse it, by name, with exit status 1 (a failed
+  # check; bad input is 2). tests/cli/expect_error.sh checks both.
+  add_test(NAME bench_dtw_gate
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/expect_error.sh 1
+                   "ran below --require-rate 1e\\+15"
+                   $<TARGET_FILE:fwsim> bench-dtw --sizes 10000 --require-rate 1e15)
+  set_tests_properties(bench_dtw_gate PROPERTIES LABELS "benchmark" TIMEOUT 120)
 endif()

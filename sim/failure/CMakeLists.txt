@@ -27,14 +27,17 @@ if(TARGET failure_table_file_test)
 endif()
 
 # The subcommand itself: runs, and rejects a bad table with a message naming the problem.
+# Bad input must exit 2 with the message on stderr: tests/cli/expect_error.sh checks both (CTest's
+# PASS_REGULAR_EXPRESSION alone ignores the exit status).
+set(fc_expect_error bash ${PROJECT_SOURCE_DIR}/tests/cli/expect_error.sh)
 if(FC_BUILD_TESTS)
   add_test(NAME fwsim_failure_json COMMAND fwsim failure --json)
   set_tests_properties(fwsim_failure_json PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "\"failed_fraction\"")
   add_test(NAME fwsim_failure_bad_table
-           COMMAND fwsim failure --table ${PROJECT_SOURCE_DIR}/shared/failure/testdata/bad_forbidden_table.json)
-  set_tests_properties(fwsim_failure_bad_table PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "state 2 \\(ELE\\+THR\\): forbidden combination")
+           COMMAND ${fc_expect_error} 2 "state 2 \\(ELE\\+THR\\): forbidden combination"
+                   $<TARGET_FILE:fwsim> failure --table ${PROJECT_SOURCE_DIR}/shared/failure/testdata/bad_forbidden_table.json)
+  set_tests_properties(fwsim_failure_bad_table PROPERTIES LABELS "unit")
   # Profiles: the default is "physical"; paper2023 prints its channel mapping; bad names and
   # values are errors naming them.
   add_test(NAME fwsim_failure_default_profile COMMAND fwsim failure)
@@ -46,16 +49,17 @@ if(FC_BUILD_TESTS)
   add_test(NAME fwsim_failure_custom COMMAND fwsim failure --failure-profile lock --param FW_AF_MODE_ELE=3)
   set_tests_properties(fwsim_failure_custom PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "Failure profile: custom.*ELE +hardover")
-  add_test(NAME fwsim_failure_bad_profile COMMAND fwsim failure --failure-profile nope)
-  set_tests_properties(fwsim_failure_bad_profile PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "--failure-profile nope: unknown profile")
-  add_test(NAME fwsim_failure_bad_param COMMAND fwsim failure --param FW_AF_MODE_ELE=6)
+  add_test(NAME fwsim_failure_bad_profile
+           COMMAND ${fc_expect_error} 2 "--failure-profile nope: unknown profile"
+                   $<TARGET_FILE:fwsim> failure --failure-profile nope)
+  add_test(NAME fwsim_failure_bad_param
+           COMMAND ${fc_expect_error} 2 "--param 'FW_AF_MODE_ELE=6': 6 out of range \\[0, 5\\]"
+                   $<TARGET_FILE:fwsim> failure --param FW_AF_MODE_ELE=6)
   add_test(NAME fwsim_failure_bad_param_set
-           COMMAND fwsim failure --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5)
-  set_tests_properties(fwsim_failure_bad_param_set PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "FW_AF_(LB|GS)_PROB.*nothing was changed")
-  set_tests_properties(fwsim_failure_bad_param PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "--param 'FW_AF_MODE_ELE=6': 6 out of range \\[0, 5\\]")
+           COMMAND ${fc_expect_error} 2 "FW_AF_(LB|GS)_PROB.*nothing was changed"
+                   $<TARGET_FILE:fwsim> failure --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5)
+  set_tests_properties(fwsim_failure_bad_profile fwsim_failure_bad_param fwsim_failure_bad_param_set
+                       PROPERTIES LABELS "unit")
 endif()
 
 # `fwsim failure fit`: the subcommand, its bad input, its benchmark run small (no speed gate: the
@@ -67,17 +71,19 @@ if(FC_BUILD_TESTS)
   set_tests_properties(fwsim_failure_fit_labelled PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "p_loop +0\\.[0-9]+ +\\[.*Likelihood-ratio test")
   add_test(NAME fwsim_failure_fit_unknown_component
-           COMMAND fwsim failure fit ${fit_data}/bad_component.csv)
-  set_tests_properties(fwsim_failure_fit_unknown_component PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "bad_component.csv:4: unknown component \"AIL_X\"")
+           COMMAND ${fc_expect_error} 2 "bad_component.csv:4: unknown component \"AIL_X\""
+                   $<TARGET_FILE:fwsim> failure fit ${fit_data}/bad_component.csv)
+  set_tests_properties(fwsim_failure_fit_unknown_component PROPERTIES LABELS "unit")
   add_test(NAME fwsim_failure_fit_widen
-           COMMAND fwsim failure fit --param FW_AF_MAX_ORDER=1 ${fit_data}/labelled_fleet.csv)
-  set_tests_properties(fwsim_failure_fit_widen PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "labelled_fleet.csv:[0-9]+: state [A-Z_+]+ is outside the valid set.*FW_AF_MAX_ORDER=2")
+           COMMAND ${fc_expect_error} 2
+                   "labelled_fleet.csv:[0-9]+: state [A-Z_+]+ is outside the valid set.*FW_AF_MAX_ORDER=2"
+                   $<TARGET_FILE:fwsim> failure fit --param FW_AF_MAX_ORDER=1 ${fit_data}/labelled_fleet.csv)
+  set_tests_properties(fwsim_failure_fit_widen PROPERTIES LABELS "unit")
   add_test(NAME fwsim_failure_fit_too_few
-           COMMAND fwsim failure fit --param FW_AF_TRANS_FREQ=1 ${fit_data}/too_few.csv)
-  set_tests_properties(fwsim_failure_fit_too_few PROPERTIES LABELS "unit"
-                       PASS_REGULAR_EXPRESSION "too few transitions to fit: 2 steps \\(2 from ground, 0 from a failed state\\)")
+           COMMAND ${fc_expect_error} 2
+                   "too few transitions to fit: 2 steps \\(2 from ground, 0 from a failed state\\)"
+                   $<TARGET_FILE:fwsim> failure fit --param FW_AF_TRANS_FREQ=1 ${fit_data}/too_few.csv)
+  set_tests_properties(fwsim_failure_fit_too_few PROPERTIES LABELS "unit")
   add_test(NAME fwsim_failure_fit_bench_small COMMAND fwsim failure fit --bench 100000 --bootstrap 0)
   set_tests_properties(fwsim_failure_fit_bench_small PROPERTIES LABELS "unit"
                        PASS_REGULAR_EXPRESSION "bench: 100000 observed steps")
