@@ -344,12 +344,17 @@ TEST(FlightApp, StateLostLongerThanTheBoundGivesSafeOutputs) {
   EXPECT_EQ(a.app.status().nav_state, fc::NavState::Mission);
 }
 
-TEST(FlightApp, ActionsNotFlownAreRejectedAtStart) {
+TEST(FlightApp, AutoRecoveryLoadsAndItsFarPointsAreRejectedAtStart) {
+  // 4 (auto-recovery) is flown now (this test refused NAV_RCL_ACT 4 before it was).
   fc::ParamStore params{fw::kParamTable};
-  ASSERT_EQ(params.set("NAV_RCL_ACT", 4.0F), fc::ParamError::None);  // 3 (land) is flown
+  ASSERT_EQ(params.set("NAV_RCL_ACT", 4.0F), fc::ParamError::None);
+  EXPECT_TRUE(fw::load_app_config(params).ok());
+  // NAV_DLL_ACT 4 flies to PX4's default comms hold, 16,000 km from the simulators' home.
+  ASSERT_EQ(params.set("NAV_DLL_ACT", 4.0F), fc::ParamError::None);
   const fw::AppConfigResult cfg = fw::load_app_config(params);
   EXPECT_FALSE(cfg.ok());
-  EXPECT_EQ(cfg.param, "NAV_RCL_ACT");
+  EXPECT_EQ(cfg.param, "NAV_DLL_CH_LAT");
+  EXPECT_NE(cfg.reason.find("more than 50 km from home"), std::string_view::npos) << cfg.reason;
 }
 
 }  // namespace
