@@ -190,6 +190,7 @@ void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne
     return;
   }
   phase_ = it.command == MissionCommand::Land ? MissionPhase::Land : MissionPhase::Items;
+  if (it.command == MissionCommand::Land) ++land_sequence_;
   sp_.previous = sp_.current;
   sp_.previous.ne = from_ne;
   sp_.current = setpoint_of(it);
@@ -252,6 +253,7 @@ void MissionController::command_land(const Eigen::Vector2f& pos_ne) {
   commanded_hold_ = true;
   commanded_rtl_ = false;
   phase_ = MissionPhase::Land;
+  ++land_sequence_;
   loiter_time_left_s_ = 0.0F;
   sp_.previous = PositionSetpoint{};  // invalid: no approach line
   sp_.current = PositionSetpoint{};
@@ -269,6 +271,11 @@ void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_
   if (held_phase_ == MissionPhase::Items || held_phase_ == MissionPhase::Land) {
     sp_.current = held_sp_.current;
     start_item(index_, pos_ne, pos_ne, alt_m);
+    // The line starts where the aircraft is, at its height (PX4: the hold's setpoint becomes the
+    // previous one): a resumed landing holds that height until it meets the slope, instead of
+    // taking the landing point's own altitude as the height to hold.
+    sp_.previous.alt_m = alt_m;
+    sp_.previous.valid = true;
     return;
   }
   phase_ = held_phase_;

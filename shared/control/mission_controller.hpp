@@ -135,6 +135,9 @@ class MissionController {
   float acceptance_radius() const { return acceptance_radius_m_; }  ///< m, horizontal, last step
   float distance_to_current() const { return distance_m_; }         ///< m, horizontal, last step
   float loiter_time_left() const { return loiter_time_left_s_; }    ///< s, LoiterTime items
+  /// Counts the landings started (a NAV_LAND item, command_land(), a landing resumed): each one
+  /// starts with none of the previous one's latched decisions.
+  std::uint32_t land_sequence() const { return land_sequence_; }
 
  private:
   /// from_ne: start of the next line (the item just reached); pos/alt: the aircraft (for RTL).
@@ -157,6 +160,7 @@ class MissionController {
   float rtl_alt_m_ = 0.0F;
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
+  std::uint32_t land_sequence_ = 0;
   /// in a hold or landing of command_hold/land(), not the mission's own
   bool commanded_hold_ = false;
   bool commanded_rtl_ = false;  ///< in a return of command_rtl(), not the mission's own

@@ -235,9 +235,12 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
                                          float dt_s) {
   out_.reset_integrals = false;
   const LandingConfig& lc = config_.mission.landing;
-  if (!landing_.active) {
+  if (!landing_.active || landing_.sequence != mission_.land_sequence()) {
+    // A new landing (also a Land after a Land, or a mission landing resumed after a failsafe's):
+    // nothing of the previous one's heading hold, slope capture or flare carries over.
     landing_ = LandingState{};
     landing_.active = true;
+    landing_.sequence = mission_.land_sequence();
   }
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
   const Eigen::Vector2f vel = nav_velocity(s, r_nb);
@@ -257,9 +260,11 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
   const float wp_distance_save = passed ? 0.0F : wp_distance;
 
   // Lateral: L1 on the approach line towards a point 1000 m past the landing point (so it is
-  // never "reached"); close in, hold the approach bearing with at most 10 deg of bank.
+  // never "reached"); close in or once flaring (v1.10: wp_distance < FW_LND_HHDIST ||
+  // land_noreturn_vertical, the flare decided on the previous step), hold the approach bearing
+  // with at most 10 deg of bank.
   if ((lc.heading_hold_distance_m > 0.0F && wp_distance < lc.heading_hold_distance_m) ||
-      landing_.noreturn_horizontal) {
+      landing_.noreturn_vertical || landing_.noreturn_horizontal) {
     if (!landing_.noreturn_horizontal) {
       landing_.target_bearing_rad = std::atan2(approach.y(), approach.x());
       landing_.noreturn_horizontal = true;

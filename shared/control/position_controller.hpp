@@ -136,9 +136,11 @@ class PositionController {
                        float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
                        float dt_s);
 
-  /// One landing's latched decisions (PX4's _land_* flags), cleared when a landing starts.
+  /// One landing's latched decisions (PX4's _land_* flags), cleared when a landing starts (each
+  /// one the navigator starts: MissionController::land_sequence()).
   struct LandingState {
     bool active = false;
+    std::uint32_t sequence = 0;        ///< the navigator's landing this state belongs to
     bool noreturn_horizontal = false;  ///< heading hold engaged
     bool noreturn_vertical = false;    ///< flare engaged
     bool on_slope = false;

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace {
@@ -297,6 +298,88 @@ TEST(PositionController, FliesAWholeMissionOnAPointMass) {
       "mission finished at t = %.1f s; hold radius %.1f m, altitude %.1f m, speed %.1f m/s\n",
       static_cast<double>(finish_time), static_cast<double>(r), static_cast<double>(-pm.pos.z()),
       static_cast<double>(pm.v));
+}
+
+// Landing decisions on single states (no plant): the aircraft is put where the case needs it.
+fc::VehicleState flying_at(float north_m, float east_m, float alt_m) {
+  PointMass pm;
+  pm.on_rail = false;
+  pm.v = 15.0F;
+  pm.pos = Eigen::Vector3f(north_m, east_m, -alt_m);
+  return pm.state(0);
+}
+
+/// A controller on the landing item of WP (400, 0, 30 m) -> NAV_LAND (800, 0, 0 m).
+void start_mission_landing(fc::PositionController& pc, std::span<const MissionItem> m) {
+  ASSERT_TRUE(pc.load_mission(m).ok());
+  pc.update(flying_at(0, 0, 30), kDt);    // the inserted take-off is reached at once
+  pc.update(flying_at(399, 0, 30), kDt);  // the waypoint: the landing starts
+  ASSERT_EQ(pc.status().phase, MissionPhase::Land);
+}
+
+TEST(PositionControllerLanding, ResumedLandingHoldsItsHeightUntilTheSlope) {
+  const std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Land, 800, 0, 0)};
+  fc::PositionController pc;
+  start_mission_landing(pc, m);
+  // A failsafe's hold 300 m before the landing point at 20 m, under the slope there (25.8 m).
+  pc.command_hold(flying_at(500, 0, 20));
+  pc.update(flying_at(500, 0, 20), kDt);
+  ASSERT_EQ(pc.status().phase, MissionPhase::Hold);
+  pc.resume_mission(flying_at(500, 0, 20));
+  pc.update(flying_at(500, 0, 20), kDt);
+  const fc::PositionControlStatus s = pc.status();
+  ASSERT_EQ(s.setpoint_type, fc::SetpointType::Land);
+  // The height is held until the slope comes down to it, not the landing point's 0 m.
+  EXPECT_NEAR(s.alt_sp_m, 20.0F, 1e-3F);
+  EXPECT_FALSE(s.land_on_slope);
+  EXPECT_FALSE(s.land_flaring);
+}
+
+TEST(PositionControllerLanding, EachLandingStartsWithoutThePreviousOnesLatches) {
+  const std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Land, 800, 0, 0)};
+  fc::PositionController pc;
+  start_mission_landing(pc, m);
+  // A failsafe's Land, low: it flares and holds its heading.
+  pc.command_land(flying_at(450, 0, 2));
+  pc.update(flying_at(450, 0, 2), kDt);
+  pc.update(flying_at(450, 0, 2), kDt);
+  ASSERT_TRUE(pc.status().land_flaring);
+  ASSERT_TRUE(pc.status().land_heading_hold);
+  // Another Land, high: a landing of its own, neither flaring nor holding a heading.
+  pc.command_land(flying_at(450, 0, 40));
+  pc.update(flying_at(450, 100, 40), kDt);
+  EXPECT_FALSE(pc.status().land_flaring);
+  EXPECT_FALSE(pc.status().land_heading_hold);
+  pc.command_land(flying_at(450, 0, 2));
+  pc.update(flying_at(450, 0, 2), kDt);
+  pc.update(flying_at(450, 0, 2), kDt);
+  ASSERT_TRUE(pc.status().land_flaring);
+  // The mission's landing resumed at 25 m, 350 m out: again nothing carried over.
+  pc.resume_mission(flying_at(450, 0, 25));
+  pc.update(flying_at(450, 0, 25), kDt);
+  const fc::PositionControlStatus s = pc.status();
+  ASSERT_EQ(s.setpoint_type, fc::SetpointType::Land);
+  EXPECT_FALSE(s.land_flaring);
+  EXPECT_FALSE(s.land_heading_hold);
+  EXPECT_GT(s.alt_sp_m, 20.0F);
+}
+
+TEST(PositionControllerLanding, HeadingHoldLatchesWhenTheFlareStarts) {
+  const std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Land, 800, 0, 0)};
+  fc::PositionController pc;
+  start_mission_landing(pc, m);
+  // Below the flare height 100 m short of the landing point (FW_LND_HHDIST is 15 m).
+  pc.update(flying_at(700, 0, 2), kDt);
+  ASSERT_TRUE(pc.status().land_flaring);
+  pc.update(flying_at(700, 0, 2), kDt);
+  EXPECT_TRUE(pc.status().land_heading_hold);
+  // Latched: no return to L1 once holding.
+  pc.update(flying_at(700, 5, 2), kDt);
+  EXPECT_TRUE(pc.status().land_heading_hold);
+  EXPECT_LE(std::fabs(pc.output().roll_sp_rad), 10.0F * kDeg + 1e-6F);
 }
 
 }  // namespace
