@@ -11,6 +11,8 @@ constexpr float kLoiterAcceptanceFactor = 1.2F;  ///< loiter items count as reac
 /// PX4 fixed-wing rule: a waypoint still this far below/above, this close, is flown as a loiter.
 constexpr float kClimbLoiterAltError = 20.0F;   ///< m
 constexpr float kClimbLoiterDistance = 100.0F;  ///< m, horizontal
+/// A NAV_LAND this close above home is on the ground (a plan's AMSL altitudes are rounded).
+constexpr float kLandGroundTolerance = 0.1F;  ///< m
 
 bool finite_item(const MissionItem& it) {
   return std::isfinite(it.north_m) && std::isfinite(it.east_m) && std::isfinite(it.alt_m) &&
@@ -75,6 +77,17 @@ std::string_view to_string(MissionError e) {
   return "unknown error";
 }
 
+std::string_view mission_check_reason(std::span<const MissionItem> items,
+                                      const MissionCheck& check) {
+  if (check.error == MissionError::BadAltitude && check.index < items.size() &&
+      items[check.index].command == MissionCommand::Land && items[check.index].alt_m > 0.0F) {
+    return "NAV_LAND above the ground: its altitude is the ground's at the landing point, 0 m "
+           "above home over the flat simulated ground (a landing higher up would level off in "
+           "the air)";
+  }
+  return to_string(check.error);
+}
+
 MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config) {
   if (items.size() > MissionController::kMaxItems)
     return {MissionError::TooLong, MissionController::kMaxItems};
@@ -102,6 +115,10 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
     if (it.command != MissionCommand::ReturnToLaunch && it.alt_m < 0.0F)
       return {MissionError::BadAltitude, i};
     if (it.command == MissionCommand::Land) {
+      // PX4 v1.10 takes the item's altitude for the ground at the landing point (FW_LND_USETER
+      // 0): the flare aims at it and ends there, so a landing above the simulated ground would
+      // level off in the air and never touch down.
+      if (it.alt_m > kLandGroundTolerance) return {MissionError::BadAltitude, i};
       if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch)
         return {MissionError::LandNoApproach, i};
       // mission_feasibility_checker: the approach must start outside the flare, above the

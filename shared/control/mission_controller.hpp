@@ -63,7 +63,7 @@ enum class MissionError : std::uint8_t {
   UnsupportedCommand,  ///< a number that is not a MissionCommand we fly
   BadRadius,           ///< acceptance radius < 0, or |loiter radius| not 0 nor in [25, 1000] m
   BadTime,             ///< loiter time < 0
-  BadAltitude,         ///< altitude below 0 m above home
+  BadAltitude,         ///< altitude below 0 m above home, or a NAV_LAND above 0.1 m
   LandNoApproach,      ///< NAV_LAND without a waypoint before it (the approach line's start)
   LandApproach,        ///< the item before NAV_LAND is too close, too low or above the slope
   AfterLand,           ///< an item after NAV_LAND (the flight ends at touchdown)
@@ -78,11 +78,18 @@ struct MissionCheck {
   bool ok() const { return error == MissionError::None; }
 };
 
-/// Checks every item; nothing is flown from a rejected mission. A landing is checked as PX4 v1.10's
+/// Checks every item; nothing is flown from a rejected mission. A NAV_LAND's altitude is the ground
+/// at the landing point (as PX4 v1.10 takes it): over the flat simulated ground it must be 0 m
+/// above home (0.1 m tolerance). A landing is checked as PX4 v1.10's
 /// mission feasibility checker does, against config.landing's slope: the item before NAV_LAND has
 /// a position, is farther than the flare length from it, higher than it, and no higher than the
 /// landing slope at its distance + 1 m.
 MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config = {});
+
+/// The reason of a failed check for a user: to_string(check.error), or what a NAV_LAND above the
+/// ground means (it shares BadAltitude, MAVLink's INVALID_PARAM7, with an item below home).
+std::string_view mission_check_reason(std::span<const MissionItem> items,
+                                      const MissionCheck& check);
 
 /// Mission logic after PX4 v1.10's navigator for fixed wings: take-off (3-D distance within
 /// max(NAV_ACC_RAD, L1 switch distance)), waypoints with acceptance radius max(item or

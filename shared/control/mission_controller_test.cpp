@@ -108,6 +108,20 @@ TEST(MissionCheck, LandingApproachAsPx4ChecksIt) {
   EXPECT_EQ(fc::check_mission(rtl).error, fc::MissionError::LandNoApproach);
 }
 
+// The landing point's altitude is the ground there (PX4 v1.10, FW_LND_USETER 0): a NAV_LAND above
+// the flat simulated ground would level off in the air, so it is refused with the altitude error.
+TEST(MissionCheck, LandingAboveTheGroundIsRefused) {
+  std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                               item(MissionCommand::Land, 800, 0, 10)};
+  const fc::MissionCheck r = fc::check_mission(m);
+  EXPECT_EQ(r.error, fc::MissionError::BadAltitude);
+  EXPECT_EQ(r.index, 1U);
+  m[1].alt_m = 0.05F;  // an AMSL plan's rounding
+  EXPECT_TRUE(fc::check_mission(m).ok());
+  m[1].alt_m = 0.2F;
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::BadAltitude);
+}
+
 TEST(MissionController, LandItemGivesALandSetpointOnTheApproachLine) {
   std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
                                item(MissionCommand::Land, 800, 0, 0)};

@@ -156,10 +156,13 @@ void run(const Options& o, const CLI::App& sub) {
   }
   ex::ExperimentPlan plan;
   try {
-    plan = ex::load_experiment_plan(d.plan);
+    plan = ex::load_experiment_plan(d.plan, sim::PlanCheck::Caller);
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", d.plan, e.what())};
   }
+  // Each condition's own FW_LND_* etc. decide whether its flights can fly the plan.
+  if (const std::string bad = ex::check_experiment_plan(d, plan); !bad.empty())
+    throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", d.plan, bad)};
 
   const std::filesystem::path out = o.output;
   ensure_writable(out, "--output");

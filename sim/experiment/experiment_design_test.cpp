@@ -6,6 +6,7 @@
 #include <set>
 
 #include "sim/experiment/controller_spec.hpp"
+#include "sim/experiment/experiment_plan.hpp"
 
 namespace ex = sim::experiment;
 
@@ -120,4 +121,25 @@ TEST(ExperimentDesign, JsonRoundTripAndDifference) {
   nlohmann::json j = ex::to_json(d);
   j.erase("plan");
   EXPECT_THROW(ex::design_from_json(j), std::invalid_argument);
+}
+
+// A plan's landing is checked with each condition's FW_LND_* (a design condition may set them),
+// not with the defaults only: a 45 m approach 400 m out is above the 5 deg slope (34.6 m there)
+// and under an 8 deg one.
+TEST(ExperimentPlan, LandingsAreCheckedWithEachConditionsParameters) {
+  ex::ExperimentDesign d = ex::default_design(true);
+  ex::ExperimentPlan plan;
+  plan.mission.resize(2);
+  plan.mission[0].north_m = 400.0F;
+  plan.mission[0].alt_m = 45.0F;
+  plan.mission[1].command = fc::MissionCommand::Land;
+  plan.mission[1].north_m = 800.0F;
+  for (ex::ConditionDef& k : d.conditions) k.params.emplace_back("FW_LND_ANG", 8.0);
+  ASSERT_EQ(ex::validate(d), "");
+  EXPECT_EQ(ex::check_experiment_plan(d, plan), "");
+  d.conditions.back().params.clear();  // this one flies the default 5 deg
+  const std::string bad = ex::check_experiment_plan(d, plan);
+  EXPECT_EQ(bad.rfind("condition '" + d.conditions.back().name + "', controller '", 0), 0U) << bad;
+  EXPECT_NE(bad.find("mission.items[1] (NAV_LAND): the item before NAV_LAND"), std::string::npos)
+      << bad;
 }

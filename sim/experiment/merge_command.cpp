@@ -100,7 +100,7 @@ void run(const Options& o) {
   }
   ex::ExperimentPlan plan;
   try {
-    plan = ex::load_experiment_plan(design->plan);
+    plan = ex::load_experiment_plan(design->plan, sim::PlanCheck::Caller);  // flown already
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, fmt::format("plan '{}': {}", design->plan, e.what())};
   }

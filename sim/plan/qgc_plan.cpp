@@ -8,7 +8,6 @@
 #include <limits>
 #include <optional>
 
-#include "shared/control/mission_controller.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
 #include "sim/plan/map_projection.hpp"
@@ -272,7 +271,7 @@ const char* mission_command_name(fc::MissionCommand c) {
   return "unknown";
 }
 
-LocalPlan plan_from_json(const json& doc) {
+LocalPlan plan_from_json(const json& doc, PlanCheck check) {
   if (!doc.is_object()) fail("plan", "the document must be a JSON object");
   const json& file_type = member(doc, "fileType", "plan");
   if (!file_type.is_string() || file_type.get<std::string>() != "Plan") {
@@ -324,22 +323,27 @@ LocalPlan plan_from_json(const json& doc) {
   plan.items.reserve(items.size());
   for (std::size_t k = 0; k < items.size(); ++k)
     plan.items.push_back(parse_item(items[k], k, plan.home, proj));
-  // The flight's own check (the navigator refuses the same mission at start): one item of the
-  // file is one mission item, so the index names the file's item.
-  const fc::MissionCheck check = fc::check_mission(plan.items);
-  if (!check.ok()) {
-    if (check.error == fc::MissionError::TooLong) {
-      fail("mission", fmt::format("field 'items' has {} items; at most {} are flown", items.size(),
-                                  fc::MissionController::kMaxItems));
-    }
-    fail(fmt::format("mission.items[{}] ({})", check.index,
-                     mission_command_name(plan.items[check.index].command)),
-         std::string(fc::to_string(check.error)));
+  // The flight's own check (the navigator refuses the same mission at start).
+  if (check == PlanCheck::Defaults) {
+    const fc::MissionCheck c = fc::check_mission(plan.items);
+    if (!c.ok()) throw PlanFileError(mission_check_message(plan.items, c));
   }
   return plan;
 }
 
-LocalPlan read_plan_file(const std::filesystem::path& path) {
+std::string mission_check_message(std::span<const fc::MissionItem> items,
+                                  const fc::MissionCheck& check) {
+  if (check.error == fc::MissionError::TooLong) {
+    return fmt::format("mission: field 'items' has {} items; at most {} are flown", items.size(),
+                       fc::MissionController::kMaxItems);
+  }
+  const char* name =
+      check.index < items.size() ? mission_command_name(items[check.index].command) : "?";
+  return fmt::format("mission.items[{}] ({}): {}", check.index, name,
+                     fc::mission_check_reason(items, check));
+}
+
+LocalPlan read_plan_file(const std::filesystem::path& path, PlanCheck check) {
   json doc;
   try {
     doc = io::load_json_file(path);
@@ -347,7 +351,7 @@ LocalPlan read_plan_file(const std::filesystem::path& path) {
     throw PlanFileError(e.what());
   }
   try {
-    return plan_from_json(doc);
+    return plan_from_json(doc, check);
   } catch (const PlanFileError& e) {
     throw PlanFileError(path.string() + ": " + e.what());
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "shared/control/mission_controller.hpp"
 #include "shared/core/mission_item.hpp"
 
 namespace sim {
@@ -56,10 +57,24 @@ class PlanFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Which flight check the reader runs on the items (fc::check_mission). A landing is checked
+/// against the FW_LND_* values of the flight, so a caller that flies other values than PX4 v1.10's
+/// defaults (a design condition, `fwsim fly --param`) checks the items itself with its own
+/// settings, naming the items with mission_check_message().
+enum class PlanCheck {
+  Defaults,  ///< fc::check_mission with PX4 v1.10's defaults (`fwsim plan show`)
+  Caller,    ///< only the file's own rules; the caller runs fc::check_mission with its settings
+};
+
 /// Validates and converts; throws PlanFileError.
-LocalPlan plan_from_json(const nlohmann::json& doc);
+LocalPlan plan_from_json(const nlohmann::json& doc, PlanCheck check = PlanCheck::Defaults);
 /// Reads a .plan file; PlanFileError messages start with the file name.
-LocalPlan read_plan_file(const std::filesystem::path& path);
+LocalPlan read_plan_file(const std::filesystem::path& path, PlanCheck check = PlanCheck::Defaults);
+
+/// The reader's message for a failed flight check: "mission.items[k] (NAV_LAND): reason" (one item
+/// of the file is one mission item, so k names the file's item).
+std::string mission_check_message(std::span<const fc::MissionItem> items,
+                                  const fc::MissionCheck& check);
 
 nlohmann::json plan_to_json(const LocalPlan& plan);
 /// Writes atomically (temporary file, then rename), so a reader never sees half a plan.

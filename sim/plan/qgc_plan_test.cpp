@@ -252,6 +252,18 @@ TEST(QgcPlan, LandingLoadsWhenPx4WouldFlyIt) {
             "length, higher than the landing and no higher than the landing slope + 1 m (adjust "
             "landing approach)");
   items[1]["params"][6] = 30;
+  items[2]["params"][6] = 10;  // the landing point is the ground: 10 m up it is never reached
+  EXPECT_EQ(error_of(d),
+            "mission.items[2] (NAV_LAND): NAV_LAND above the ground: its altitude is the ground's "
+            "at the landing point, 0 m above home over the flat simulated ground (a landing higher "
+            "up would level off in the air)");
+  items[2]["params"][6] = 0;
+  // A condition's FW_LND_ANG may accept what the defaults refuse: the experiment checks it with
+  // each condition's settings (PlanCheck::Caller), `fwsim plan show` with the defaults.
+  items[1]["params"][6] = 45;
+  EXPECT_NE(error_of(d).find("adjust landing approach"), std::string::npos);
+  EXPECT_EQ(sim::plan_from_json(d, sim::PlanCheck::Caller).items.size(), 3U);
+  items[1]["params"][6] = 30;
   items.push_back(items[1]);  // nothing is flown after a landing
   EXPECT_EQ(error_of(d),
             "mission.items[3] (NAV_WAYPOINT): items after NAV_LAND are not flown (the flight ends "

@@ -34,7 +34,7 @@ FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
   const fc::MissionCheck check = app_->load_mission(mission_);
   if (!check.ok()) {
     throw std::invalid_argument("mission item " + std::to_string(check.index) + ": " +
-                                std::string(fc::to_string(check.error)));
+                                std::string(fc::mission_check_reason(mission_, check)));
   }
 }
 

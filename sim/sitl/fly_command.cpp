@@ -56,10 +56,14 @@ void run_fly(const FlyOptions& o) {
         2, fmt::format("--wind {} {} {}: the speed must be at most {} m/s (FW_AIRSPD_MAX)",
                        o.wind[0], o.wind[1], o.wind[2], sim::sitl::kMaxWind_m_s)};
   }
-  // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file.
+  // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file. The
+  // flight application checks the mission with the flight's own parameters (--param FW_LND_*);
+  // the basic autopilot flies PX4 v1.10's defaults.
   std::vector<fc::MissionItem> mission;
   try {
-    mission = sim::experiment::load_experiment_plan(o.plan).mission;
+    mission = sim::experiment::load_experiment_plan(
+                  o.plan, o.autopilot == "app" ? sim::PlanCheck::Caller : sim::PlanCheck::Defaults)
+                  .mission;
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", o.plan, e.what())};
   }
