@@ -212,12 +212,21 @@ bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d&
 
   if (!airborne_ && -truth_.pos_ned.z() > kAirborneHeightM) airborne_ = true;
   if (airborne_ && truth_.in_contact && ground_event_ == GroundEvent::None) {
-    const double tilt = std::acos(std::clamp(r_nb_(2, 2), -1.0, 1.0));
-    // A slow touch is gentle; a fast one only when it sinks slowly, as a landing does (a 10 m/s
-    // stall speed puts every landing above crash_speed_m_s).
-    const bool fast = truth_.vel_ned.norm() > airframe_.contact.crash_speed_m_s &&
-                      truth_.vel_ned.z() > airframe_.contact.crash_sink_rate_m_s;
-    const bool hard = fast || tilt > airframe_.contact.crash_tilt_rad;
+    const ContactDef& cd = airframe_.contact;
+    GroundContact& g = ground_contact_;
+    g.speed_m_s = truth_.vel_ned.norm();
+    g.ground_speed_m_s = truth_.vel_ned.head<2>().norm();
+    g.sink_m_s = truth_.vel_ned.z();
+    g.bank_rad = std::abs(std::atan2(r_nb_(2, 1), r_nb_(2, 2)));
+    g.tilt_rad = std::acos(std::clamp(r_nb_(2, 2), -1.0, 1.0));
+    // A slow touch is gentle; a fast one only when it is a landing (a 10 m/s stall speed puts
+    // every landing above crash_speed_m_s): sinking slowly, not faster over the ground than a
+    // landing, wings near level.
+    const bool landing = g.sink_m_s <= cd.crash_sink_rate_m_s &&
+                         g.ground_speed_m_s <= cd.crash_ground_speed_m_s &&
+                         g.bank_rad <= cd.crash_bank_rad;
+    const bool fast = g.speed_m_s > cd.crash_speed_m_s && !landing;
+    const bool hard = fast || g.tilt_rad > cd.crash_tilt_rad;
     ground_event_ = hard ? GroundEvent::Crash : GroundEvent::Touchdown;
   }
   return true;

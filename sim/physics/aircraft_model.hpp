@@ -28,6 +28,15 @@ struct InitialState {
 
 enum class GroundEvent : std::uint8_t { None, Touchdown, Crash };
 
+/// The aircraft at its first ground contact after being airborne (what the crash rule judged).
+struct GroundContact {
+  double speed_m_s = 0.0;         ///< |v|, m/s
+  double ground_speed_m_s = 0.0;  ///< horizontal, m/s
+  double sink_m_s = 0.0;          ///< down, m/s
+  double bank_rad = 0.0;          ///< |roll|, rad
+  double tilt_rad = 0.0;          ///< body z axis from the vertical, rad
+};
+
 /// One rigid body on ODE (dWorldStep, body origin = CG, full inertia, finite rotation mode,
 /// gyroscopic term on, no ODE damping), with per-surface aerodynamics at each centre of pressure
 /// (formed from one body-frame state per step and handed to ODE as one force and one torque about
@@ -64,6 +73,8 @@ class AircraftModel {
   double rest_height_m() const;
   /// Latched at the first ground contact after the aircraft has been airborne.
   GroundEvent ground_event() const { return ground_event_; }
+  /// Valid once ground_event() is not None.
+  const GroundContact& ground_contact() const { return ground_contact_; }
   bool faulted() const { return faulted_; }
   /// Steps refused because a force or torque was non-finite (never handed to ODE).
   std::uint32_t nonfinite_loads() const { return nonfinite_loads_; }
@@ -106,6 +117,7 @@ class AircraftModel {
   int contact_count_ = 0;
   bool airborne_ = false;
   GroundEvent ground_event_ = GroundEvent::None;
+  GroundContact ground_contact_;
   bool faulted_ = false;
   std::uint32_t nonfinite_loads_ = 0;
   std::uint32_t nonfinite_states_ = 0;

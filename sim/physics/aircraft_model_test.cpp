@@ -167,6 +167,51 @@ TEST(AircraftModel, GentleContactIsATouchdownHardContactIsACrash) {
   }
 }
 
+/// Released 1 m above the ground sinking 1.2 m/s at `speed_m_s`, the nose `nose_down_rad` under the
+/// flight path (a fast glide needs a negative angle of attack to keep sinking), banked.
+sim::GroundContact contact_of(double speed_m_s, double bank_rad, double nose_down_rad,
+                              float elevator, sim::GroundEvent& event) {
+  sim::AircraftModel m(sim::default_airframe());
+  sim::InitialState s = level(m.rest_height_m() + 1.0, speed_m_s);
+  const double gamma = std::atan2(1.2, speed_m_s);
+  s.q_nb = Eigen::Quaterniond(Eigen::AngleAxisd(-gamma - nose_down_rad, Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(bank_rad, Eigen::Vector3d::UnitX()));
+  s.vel_ned = {speed_m_s, 0.0, 1.2};
+  m.reset(s);
+  std::uint64_t t = 0;
+  fc::ActuatorCommands c{};
+  c.value[fc::index_of(fc::Actuator::Ele)] = elevator;
+  for (int k = 0; k < 5000 && m.ground_event() == sim::GroundEvent::None; ++k) run(m, c, 1, t);
+  event = m.ground_event();
+  return m.ground_contact();
+}
+
+// A contact sinking slowly is a landing only as fast over the ground and as level as a landing:
+// measured landings touch at 5.6-17.6 m/s over the ground and at most 10 deg of bank (the
+// airframe README); the bounds are 20 m/s and 20 deg.
+TEST(AircraftModel, AFastOrBankedContactIsACrashEvenSinkingSlowly) {
+  sim::GroundEvent e = sim::GroundEvent::None;
+  sim::GroundContact g = contact_of(13.0, 0.05, 0.0, 0.0F, e);
+  std::printf("landing-like: %.1f m/s, sink %.2f m/s, bank %.1f deg\n", g.ground_speed_m_s,
+              g.sink_m_s, g.bank_rad * 57.29578);
+  EXPECT_EQ(e, sim::GroundEvent::Touchdown);
+  EXPECT_LE(g.sink_m_s, 2.0);
+
+  g = contact_of(26.0, 0.0, 0.05, -0.5F, e);  // a fast glide into the ground
+  std::printf("fast glide: %.1f m/s, sink %.2f m/s, bank %.1f deg\n", g.ground_speed_m_s,
+              g.sink_m_s, g.bank_rad * 57.29578);
+  EXPECT_GT(g.ground_speed_m_s, 20.0);
+  EXPECT_LE(g.sink_m_s, 2.0);  // the sink rate alone would call it a landing
+  EXPECT_EQ(e, sim::GroundEvent::Crash);
+
+  g = contact_of(13.0, 0.52, 0.0, 0.0F, e);  // 30 deg of bank: a wing tip first
+  std::printf("banked: %.1f m/s, sink %.2f m/s, bank %.1f deg\n", g.ground_speed_m_s, g.sink_m_s,
+              g.bank_rad * 57.29578);
+  EXPECT_GT(g.bank_rad, 0.35);
+  EXPECT_LT(g.tilt_rad, 0.8);  // the tilt bound alone would call it a landing
+  EXPECT_EQ(e, sim::GroundEvent::Crash);
+}
+
 TEST(AircraftModel, NonFiniteStateIsAFaultNotANaN) {
   sim::AircraftModel m(sim::default_airframe());
   m.reset(level(100.0, 15.0));

@@ -64,6 +64,8 @@ struct ContactDef {
                                      ///< the sink rate is at most crash_sink_rate_m_s (a landing)
   double crash_tilt_rad = 0.8;       ///< touching the ground tilted more than this is a crash
   double crash_sink_rate_m_s = 2.0;  ///< a level touch sinking no faster than this is a landing
+  double crash_ground_speed_m_s = 20.0;  ///< ... and no faster than this over the ground
+  double crash_bank_rad = 0.34906585;    ///< ... and banked no more than this (20 deg)
 };
 
 /// Everything the physics needs to know about an airframe. Loaded from a JSON file

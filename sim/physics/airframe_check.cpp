@@ -162,6 +162,9 @@ std::optional<AirframeProblem> check_airframe(const Airframe& a) {
   c.range("contact.crash_speed_m_s", ct.crash_speed_m_s, 1e-3, L::kMaxSpeedMS, " m/s");
   c.range("contact.crash_tilt_rad", ct.crash_tilt_rad, 0.0, std::numbers::pi, " rad");
   c.range("contact.crash_sink_rate_m_s", ct.crash_sink_rate_m_s, 1e-3, L::kMaxSpeedMS, " m/s");
+  c.range("contact.crash_ground_speed_m_s", ct.crash_ground_speed_m_s, 1e-3, L::kMaxSpeedMS,
+          " m/s");
+  c.range("contact.crash_bank_rad", ct.crash_bank_rad, 0.0, std::numbers::pi, " rad");
   return c.result();
 }
 

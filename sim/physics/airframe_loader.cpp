@@ -27,11 +27,13 @@ class Reader {
     throw AirframeError(source_ + ": " + join(key) + ": " + std::string(problem));
   }
 
-  void expect_keys(std::initializer_list<std::string_view> keys) const {
+  void expect_keys(std::initializer_list<std::string_view> keys,
+                   std::initializer_list<std::string_view> optional = {}) const {
     if (!j_.is_object()) fail("", "must be an object");
     for (auto it = j_.begin(); it != j_.end(); ++it) {
       bool known = false;
       for (std::string_view k : keys) known = known || it.key() == k;
+      for (std::string_view k : optional) known = known || it.key() == k;
       if (!known) fail(it.key(), "unknown key");
     }
     for (std::string_view k : keys) {
@@ -213,15 +215,15 @@ Airframe airframe_from_json(const json& j, const std::string& source) {
   a.propeller.moment_coeff = p.number("moment_coeff", -1.0, 1.0);
 
   const Reader c = r.child("contact");
-  // crash_sink_rate_m_s is optional (files written before it keep the default).
-  if (c.raw().is_object() && c.raw().contains("crash_sink_rate_m_s")) {
-    c.expect_keys({"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s",
-                   "crash_tilt_rad", "crash_sink_rate_m_s"});
+  // The landing bounds are optional (files written before them keep the defaults).
+  c.expect_keys({"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"},
+                {"crash_sink_rate_m_s", "crash_ground_speed_m_s", "crash_bank_rad"});
+  if (c.raw().contains("crash_sink_rate_m_s"))
     a.contact.crash_sink_rate_m_s = c.positive("crash_sink_rate_m_s");
-  } else {
-    c.expect_keys(
-        {"box_size_m", "box_offset_frd_m", "friction", "crash_speed_m_s", "crash_tilt_rad"});
-  }
+  if (c.raw().contains("crash_ground_speed_m_s"))
+    a.contact.crash_ground_speed_m_s = c.positive("crash_ground_speed_m_s");
+  if (c.raw().contains("crash_bank_rad"))
+    a.contact.crash_bank_rad = c.number("crash_bank_rad", 0.0, std::numbers::pi);
   a.contact.box_size_m = c.vec3("box_size_m");
   if (!(a.contact.box_size_m.minCoeff() > 0.0)) c.fail("box_size_m", "every size must be > 0");
   a.contact.box_offset_frd = c.vec3("box_offset_frd_m");
@@ -297,7 +299,9 @@ json airframe_to_json(const Airframe& a) {
                   {"friction", c.friction},
                   {"crash_speed_m_s", c.crash_speed_m_s},
                   {"crash_tilt_rad", c.crash_tilt_rad},
-                  {"crash_sink_rate_m_s", c.crash_sink_rate_m_s}};
+                  {"crash_sink_rate_m_s", c.crash_sink_rate_m_s},
+                  {"crash_ground_speed_m_s", c.crash_ground_speed_m_s},
+                  {"crash_bank_rad", c.crash_bank_rad}};
   return j;
 }
 

@@ -42,6 +42,10 @@ struct FlightSummary {
   bool mission_finished = false;
   bool crashed = false;
   std::uint32_t faults = 0;  ///< non-finite physics states (the flight ends at the first)
+  /// At the ground contact that ended the flight (touchdown or crash), else 0.
+  double contact_ground_speed_m_s = 0.0;
+  double contact_sink_m_s = 0.0;
+  double contact_bank_deg = 0.0;
   std::uint64_t physics_steps = 0;
   std::uint64_t control_ticks = 0;
 };

@@ -158,6 +158,11 @@ void run_fly(const FlyOptions& o) {
   fmt::print("  mission:           at item index {} of {} items{}\n", s.mission_index,
              mission.size(), s.mission_finished ? " (finished)" : "");
   fmt::print("  crash:             {}\n", s.crashed ? "yes" : "no");
+  if (s.end == sim::sitl::FlightEnd::Touchdown || s.end == sim::sitl::FlightEnd::Crash) {
+    fmt::print(
+        "  ground contact:    {:.1f} m/s over the ground, sinking {:.2f} m/s, bank {:.1f} deg\n",
+        s.contact_ground_speed_m_s, s.contact_sink_m_s, s.contact_bank_deg);
+  }
   fmt::print("  physics faults:    {}\n", s.faults);
   if (log) fmt::print("  log:               {} ({} rows)\n", o.log, log->rows());
   if (s.end == sim::sitl::FlightEnd::Fault)

@@ -2,6 +2,7 @@
 #include "sim/sitl/sitl_runner.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -170,6 +171,12 @@ bool SitlRunner::step() {
     summary_.distance_m += (p - last_pos_).norm();
     last_pos_ = p;
     summary_.max_alt_m = std::max(summary_.max_alt_m, -p.z());
+    if (model_.ground_event() != GroundEvent::None) {
+      const GroundContact& g = model_.ground_contact();
+      summary_.contact_ground_speed_m_s = g.ground_speed_m_s;
+      summary_.contact_sink_m_s = g.sink_m_s;
+      summary_.contact_bank_deg = g.bank_rad * 180.0 / std::numbers::pi;
+    }
     if (model_.ground_event() == GroundEvent::Crash) {
       end(FlightEnd::Crash);
       break;

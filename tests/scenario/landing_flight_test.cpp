@@ -46,6 +46,8 @@ TEST(LandingFlight, ApproachSlopeFlareAndTouchdownNearTheLandingPoint) {
       "m/s, ground speed %.1f m/s, airspeed %.1f m/s\n",
       std::string(sim::sitl::to_string(s.end)).c_str(), s.duration_s, t.pos_ned.x(), t.pos_ned.y(),
       sink, ground_speed, t.airspeed_ias);
+  std::printf("landing: ground contact %.1f m/s over the ground, sinking %.2f m/s, bank %.1f deg\n",
+              s.contact_ground_speed_m_s, s.contact_sink_m_s, s.contact_bank_deg);
   EXPECT_EQ(s.end, sim::sitl::FlightEnd::Touchdown);
   EXPECT_FALSE(s.crashed);
   EXPECT_EQ(s.faults, 0U);
