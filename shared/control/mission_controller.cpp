@@ -17,7 +17,7 @@ constexpr float kLandGroundTolerance = 0.1F;  ///< m
 bool finite_item(const MissionItem& it) {
   return std::isfinite(it.north_m) && std::isfinite(it.east_m) && std::isfinite(it.alt_m) &&
          std::isfinite(it.acceptance_radius_m) && std::isfinite(it.loiter_radius_m) &&
-         std::isfinite(it.loiter_time_s);
+         std::isfinite(it.loiter_time_s) && std::isfinite(it.speed_m_s);
 }
 
 bool next_is_land(std::span<const MissionItem> items, std::size_t i) {
@@ -100,6 +100,7 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       case MissionCommand::ReturnToLaunch:
       case MissionCommand::Takeoff:
       case MissionCommand::Land:
+      case MissionCommand::ChangeSpeed:
         break;
       default:
         return {MissionError::UnsupportedCommand, i};
@@ -112,14 +113,16 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       return {MissionError::BadRadius, i};
     }
     if (it.loiter_time_s < 0.0F) return {MissionError::BadTime, i};
-    if (it.command != MissionCommand::ReturnToLaunch && it.alt_m < 0.0F)
+    if (it.command != MissionCommand::ReturnToLaunch && it.command != MissionCommand::ChangeSpeed &&
+        it.alt_m < 0.0F)
       return {MissionError::BadAltitude, i};
     if (it.command == MissionCommand::Land) {
       // PX4 v1.10 takes the item's altitude for the ground at the landing point (FW_LND_USETER
       // 0): the flare aims at it and ends there, so a landing above the simulated ground would
       // level off in the air and never touch down.
       if (it.alt_m > kLandGroundTolerance) return {MissionError::BadAltitude, i};
-      if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch)
+      if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch ||
+          items[i - 1].command == MissionCommand::ChangeSpeed)
         return {MissionError::LandNoApproach, i};
       // mission_feasibility_checker: the approach must start outside the flare, above the
       // landing, and on or below the slope (1 m margin).
@@ -146,6 +149,7 @@ MissionCheck MissionController::load(std::span<const MissionItem> items) {
   const MissionCheck check = check_mission(items, config_);
   if (!check.ok()) return check;
   items_ = items;
+  cruise_airspeed_m_s_ = 0.0F;  // PX4: a new mission starts without a speed change
   start_takeoff();
   return check;
 }
@@ -192,6 +196,12 @@ PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
 
 void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne,
                                    const Eigen::Vector2f& pos_ne, float alt_m) {
+  // DO_CHANGE_SPEED (PX4 v1.10): done as soon as it is reached; the airspeed setpoint holds for
+  // the rest of the mission (param 1's speed type is not used by a fixed wing; <= 0: no change).
+  while (i < items_.size() && items_[i].command == MissionCommand::ChangeSpeed) {
+    if (items_[i].speed_m_s > 0.0F) cruise_airspeed_m_s_ = items_[i].speed_m_s;
+    ++i;
+  }
   index_ = i;
   loiter_reached_ = false;
   loiter_time_left_s_ = 0.0F;

@@ -145,6 +145,11 @@ class MissionController {
   /// Counts the landings started (a NAV_LAND item, command_land(), a landing resumed): each one
   /// starts with none of the previous one's latched decisions.
   std::uint32_t land_sequence() const { return land_sequence_; }
+  /// The mission's airspeed setpoint from its last DO_CHANGE_SPEED, m/s; 0 = none (FW_AIRSPD_TRIM).
+  /// Flown on the mission's items only (a return, a hold or a landing fly their own speeds).
+  float cruise_airspeed() const {
+    return phase_ == MissionPhase::Items ? cruise_airspeed_m_s_ : 0.0F;
+  }
 
  private:
   /// from_ne: start of the next line (the item just reached); pos/alt: the aircraft (for RTL).
@@ -168,6 +173,7 @@ class MissionController {
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
   std::uint32_t land_sequence_ = 0;
+  float cruise_airspeed_m_s_ = 0.0F;  ///< m/s, 0 = no DO_CHANGE_SPEED yet
   /// in a hold or landing of command_hold/land(), not the mission's own
   bool commanded_hold_ = false;
   bool commanded_rtl_ = false;  ///< in a return of command_rtl(), not the mission's own

@@ -482,3 +482,38 @@ TEST(MissionController, TheMissionsOwnReturnIsNotInterruptedByACommandedOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// DO_CHANGE_SPEED (PX4 v1.10): done when reached, its airspeed flown for the rest of the mission's
+// items; -1 changes nothing; a new mission starts without it.
+TEST(MissionController, ChangeSpeedSetsTheMissionsAirspeed) {
+  MissionItem fast = item(MissionCommand::ChangeSpeed, 0, 0, 0);
+  fast.speed_m_s = 18.0F;
+  MissionItem keep = item(MissionCommand::ChangeSpeed, 0, 0, 0);
+  keep.speed_m_s = -1.0F;
+  std::array<MissionItem, 4> m{item(MissionCommand::Waypoint, 400, 0, 30), fast, keep,
+                               item(MissionCommand::Waypoint, 400, 400, 30)};
+  ASSERT_TRUE(fc::check_mission(m).ok());
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  mc.update({0, 0}, 30.0F, 50.0F, 0.02F);  // take-off reached
+  ASSERT_EQ(mc.current_index(), 0U);
+  EXPECT_EQ(mc.cruise_airspeed(), 0.0F);
+  mc.update({399, 0}, 30.0F, 50.0F, 0.02F);  // waypoint 0 reached: both DO items done at once
+  EXPECT_EQ(mc.current_index(), 3U);
+  EXPECT_EQ(mc.setpoints().current.ne, Eigen::Vector2f(400, 400));
+  EXPECT_EQ(mc.setpoints().previous.ne, Eigen::Vector2f(400, 0));
+  EXPECT_EQ(mc.cruise_airspeed(), 18.0F);
+  ASSERT_TRUE(mc.load(m).ok());
+  EXPECT_EQ(mc.cruise_airspeed(), 0.0F);
+  // A landing needs a waypoint, not a DO item, before it.
+  std::array<MissionItem, 3> land{item(MissionCommand::Waypoint, 400, 0, 30), fast,
+                                  item(MissionCommand::Land, 800, 0, 0)};
+  EXPECT_EQ(fc::check_mission(land).error, fc::MissionError::LandNoApproach);
+  fast.speed_m_s = std::numeric_limits<float>::infinity();
+  m[1] = fast;
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::NotFinite);
+}
+
+}  // namespace

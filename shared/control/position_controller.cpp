@@ -223,9 +223,11 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
   update_groundspeed_undershoot(s, curr, r_nb);
+  // A mission's DO_CHANGE_SPEED replaces FW_AIRSPD_TRIM (PX4: the setpoint's cruising speed).
+  const float cruise =
+      mission_.cruise_airspeed() > 0.0F ? mission_.cruise_airspeed() : config_.airspeed_trim_m_s;
   run_tecs(s, r_nb, pitch_rad,
-           base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad,
-                                                   airspeed_usable(s))),
+           base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
            dt_s);
 }
 

@@ -12,6 +12,7 @@ enum class MissionCommand : std::uint16_t {
   ReturnToLaunch = 20,   ///< MAV_CMD_NAV_RETURN_TO_LAUNCH
   Land = 21,             ///< MAV_CMD_NAV_LAND
   Takeoff = 22,          ///< MAV_CMD_NAV_TAKEOFF
+  ChangeSpeed = 178,     ///< MAV_CMD_DO_CHANGE_SPEED: no position, done when reached
 };
 
 /// One mission item in the local frame of home (plans in lat/lon are projected by the host tools).
@@ -23,6 +24,7 @@ struct MissionItem {
   float acceptance_radius_m = 0.0F;  ///< 0 = NAV_ACC_RAD
   float loiter_radius_m = 0.0F;      ///< 0 = NAV_LOITER_RAD; negative = counter-clockwise
   float loiter_time_s = 0.0F;        ///< LoiterTime only
+  float speed_m_s = -1.0F;           ///< ChangeSpeed only: airspeed setpoint, m/s (<= 0: no change)
 };
 
 }  // namespace fc

@@ -14,6 +14,10 @@ std::vector<Point2> mission_polyline(std::span<const fc::MissionItem> items) {
       path.push_back({0.0, 0.0});
       break;
     }
+    if (it.command == fc::MissionCommand::ChangeSpeed) {
+      path.push_back(path.back());  // no position: item i's leg stays plan[i] -> plan[i + 1]
+      continue;
+    }
     path.push_back({static_cast<double>(it.north_m), static_cast<double>(it.east_m)});
   }
   return path;

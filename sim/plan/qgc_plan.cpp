@@ -56,7 +56,8 @@ double number_or(const json& obj, const char* key, double fallback, const std::s
 enum class AltRef { AboveHome, AboveSeaLevel, None };
 
 AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string& where) {
-  if (cmd == fc::MissionCommand::ReturnToLaunch) return AltRef::None;
+  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed)
+    return AltRef::None;
   switch (frame) {
     case 3:   // MAV_FRAME_GLOBAL_RELATIVE_ALT
     case 6:   // MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
@@ -88,6 +89,8 @@ std::optional<fc::MissionCommand> known_command(long long c) {
       return fc::MissionCommand::Land;
     case 22:
       return fc::MissionCommand::Takeoff;
+    case 178:
+      return fc::MissionCommand::ChangeSpeed;
     default:
       return std::nullopt;
   }
@@ -108,8 +111,6 @@ const char* refused_command_reason(long long c) {
       return "NAV_DELAY is not simulated";
     case 177:
       return "DO_JUMP is not simulated";
-    case 178:
-      return "DO_CHANGE_SPEED is not simulated";
     case 183:
       return "DO_SET_SERVO is not simulated";
     case 189:
@@ -156,7 +157,7 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
          fmt::format(
              "field 'command' = {} is not supported{}{}; supported: 16 NAV_WAYPOINT, 17 "
              "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
-             "NAV_TAKEOFF",
+             "NAV_TAKEOFF, 178 DO_CHANGE_SPEED",
              *code, reason != nullptr ? ": " : "", reason != nullptr ? reason : ""));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
@@ -185,6 +186,24 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
 
   fc::MissionItem out;
   out.command = *cmd;
+  if (*cmd == fc::MissionCommand::ChangeSpeed) {
+    // PX4 v1.10 (fixed wing): params[1] is the new airspeed setpoint, <= 0 (QGC's -1) no change;
+    // params[0]'s speed type is not used (a ground speed is flown as an airspeed, as v1.10 does).
+    if (!std::isnan(p[0]) && p[0] != 0.0 && p[0] != 1.0)
+      fail(where, fmt::format("field 'params[0]' (speed type) = {} must be 0 (airspeed) or 1 "
+                              "(ground speed)",
+                              p[0]));
+    if (!std::isfinite(p[1]) || p[1] > 1000.0)
+      fail(where, fmt::format("field 'params[1]' (speed) = {} must be a speed in m/s, or -1 (no "
+                              "change)",
+                              p[1]));
+    if (p[1] <= 0.0 && std::isfinite(p[2]) && p[2] > 0.0)
+      fail(where, fmt::format("field 'params[2]' (throttle) = {}: a throttle change without a "
+                              "speed is not simulated; give params[1] a speed",
+                              p[2]));
+    out.speed_m_s = p[1] > 0.0 ? static_cast<float>(p[1]) : -1.0F;
+    return out;
+  }
   if (alt_ref == AltRef::None) return out;  // RTL: position and altitude of the item are not used
 
   const bool takeoff = *cmd == fc::MissionCommand::Takeoff;
@@ -267,6 +286,8 @@ const char* mission_command_name(fc::MissionCommand c) {
       return "NAV_LAND";
     case fc::MissionCommand::Takeoff:
       return "NAV_TAKEOFF";
+    case fc::MissionCommand::ChangeSpeed:
+      return "DO_CHANGE_SPEED";
   }
   return "unknown";
 }
@@ -370,6 +391,9 @@ json plan_to_json(const LocalPlan& plan) {
     if (m.command == fc::MissionCommand::ReturnToLaunch) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
+    } else if (m.command == fc::MissionCommand::ChangeSpeed) {
+      it["frame"] = 2;  // as QGC writes it: airspeed type, the speed, throttle unchanged
+      it["params"] = json::array({0, m.speed_m_s > 0.0F ? m.speed_m_s : -1.0F, -1, 0, 0, 0, 0});
     } else {
       const LatLon ll =
           proj.reproject(static_cast<double>(m.north_m), static_cast<double>(m.east_m));

@@ -17,7 +17,8 @@ namespace sim {
 // QGroundControl .plan files (JSON, QGC's "Plan" file format version 1, mission format version 2).
 //
 // Read: every SimpleItem with a command fc::MissionCommand knows (MAV_CMD_NAV_WAYPOINT 16,
-// LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22); params[4..6] are
+// LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22, DO_CHANGE_SPEED 178:
+// params[1] the airspeed, frame and position unused); params[4..6] are
 // latitude, longitude and altitude. Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above
 // home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL
 // altitude is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with

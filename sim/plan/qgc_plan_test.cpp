@@ -127,8 +127,8 @@ TEST(QgcPlan, ReadsAUserAuthoredPlan) {
 
 TEST(QgcPlan, ErrorsNameTheItemAndField) {
   json d = user_plan();
-  d["mission"]["items"][1]["command"] = 178;
-  EXPECT_EQ(error_of(d).rfind("mission.items[1]: field 'command' = 178 is not supported", 0), 0U)
+  d["mission"]["items"][1]["command"] = 183;  // DO_SET_SERVO (DO_CHANGE_SPEED is flown now)
+  EXPECT_EQ(error_of(d).rfind("mission.items[1]: field 'command' = 183 is not supported", 0), 0U)
       << error_of(d);
 
   d = user_plan();
@@ -268,6 +268,26 @@ TEST(QgcPlan, LandingLoadsWhenPx4WouldFlyIt) {
   EXPECT_EQ(error_of(d),
             "mission.items[3] (NAV_WAYPOINT): items after NAV_LAND are not flown (the flight ends "
             "at touchdown)");
+}
+
+// DO_CHANGE_SPEED as QGC writes it (frame 2, params [type, speed, throttle -1, 0...]).
+TEST(QgcPlan, ReadsChangeSpeed) {
+  json d = user_plan();
+  json& items = d["mission"]["items"];
+  items.insert(items.begin() + 2, json::parse(R"({"type": "SimpleItem", "command": 178,
+      "frame": 2, "doJumpId": 3, "autoContinue": true, "params": [1, 18, -1, 0, 0, 0, 0]})"));
+  const sim::LocalPlan p = sim::plan_from_json(d);
+  ASSERT_EQ(p.items.size(), 5U);
+  EXPECT_EQ(p.items[2].command, fc::MissionCommand::ChangeSpeed);
+  EXPECT_EQ(p.items[2].speed_m_s, 18.0F);
+  const sim::LocalPlan back = sim::plan_from_json(sim::plan_to_json(p));
+  EXPECT_EQ(back.items[2].speed_m_s, 18.0F);
+  items[2]["params"] = json::array({0, -1, 50, 0, 0, 0, 0});
+  EXPECT_NE(error_of(d).find("mission.items[2] (DO_CHANGE_SPEED): field 'params[2]' (throttle)"),
+            std::string::npos)
+      << error_of(d);
+  items[2]["params"] = json::array({2, 18, -1, 0, 0, 0, 0});
+  EXPECT_NE(error_of(d).find("(speed type) = 2"), std::string::npos) << error_of(d);
 }
 
 TEST(QgcPlan, FileErrorsNameTheFile) {
