@@ -382,4 +382,20 @@ TEST(PositionControllerLanding, HeadingHoldLatchesWhenTheFlareStarts) {
   EXPECT_LE(std::fabs(pc.output().roll_sp_rad), 10.0F * kDeg + 1e-6F);
 }
 
+TEST(PositionController, ChangeSpeedIsTheAirspeedDemandOfTheRestOfTheMission) {
+  MissionItem speed = item(MissionCommand::ChangeSpeed, 0, 0, 0);
+  speed.speed_m_s = 18.0F;
+  const std::array<MissionItem, 3> m{item(MissionCommand::Waypoint, 400, 0, 30), speed,
+                                     item(MissionCommand::Waypoint, 800, 0, 30)};
+  fc::PositionController pc;
+  ASSERT_TRUE(pc.load_mission(m).ok());
+  pc.update(flying_at(0, 0, 30), kDt);    // the inserted take-off is reached at once
+  pc.update(flying_at(100, 0, 30), kDt);  // towards waypoint 0 at FW_AIRSPD_TRIM
+  EXPECT_NEAR(pc.status().airspeed_sp_m_s, 15.0F, 1e-3F);
+  pc.update(flying_at(399, 0, 30), kDt);  // waypoint 0 reached, the speed change done
+  pc.update(flying_at(420, 0, 30), kDt);
+  EXPECT_EQ(pc.status().mission_index, 2U);
+  EXPECT_NEAR(pc.status().airspeed_sp_m_s, 18.0F, 1e-3F);
+}
+
 }  // namespace
