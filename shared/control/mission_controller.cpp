@@ -11,11 +11,13 @@ constexpr float kLoiterAcceptanceFactor = 1.2F;  ///< loiter items count as reac
 /// PX4 fixed-wing rule: a waypoint still this far below/above, this close, is flown as a loiter.
 constexpr float kClimbLoiterAltError = 20.0F;   ///< m
 constexpr float kClimbLoiterDistance = 100.0F;  ///< m, horizontal
+/// A NAV_LAND this close above home is on the ground (a plan's AMSL altitudes are rounded).
+constexpr float kLandGroundTolerance = 0.1F;  ///< m
 
 bool finite_item(const MissionItem& it) {
   return std::isfinite(it.north_m) && std::isfinite(it.east_m) && std::isfinite(it.alt_m) &&
          std::isfinite(it.acceptance_radius_m) && std::isfinite(it.loiter_radius_m) &&
-         std::isfinite(it.loiter_time_s);
+         std::isfinite(it.loiter_time_s) && std::isfinite(it.speed_m_s);
 }
 
 bool next_is_land(std::span<const MissionItem> items, std::size_t i) {
@@ -75,6 +77,17 @@ std::string_view to_string(MissionError e) {
   return "unknown error";
 }
 
+std::string_view mission_check_reason(std::span<const MissionItem> items,
+                                      const MissionCheck& check) {
+  if (check.error == MissionError::BadAltitude && check.index < items.size() &&
+      items[check.index].command == MissionCommand::Land && items[check.index].alt_m > 0.0F) {
+    return "NAV_LAND above the ground: its altitude is the ground's at the landing point, 0 m "
+           "above home over the flat simulated ground (a landing higher up would level off in "
+           "the air)";
+  }
+  return to_string(check.error);
+}
+
 MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config) {
   if (items.size() > MissionController::kMaxItems)
     return {MissionError::TooLong, MissionController::kMaxItems};
@@ -87,6 +100,7 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       case MissionCommand::ReturnToLaunch:
       case MissionCommand::Takeoff:
       case MissionCommand::Land:
+      case MissionCommand::ChangeSpeed:
         break;
       default:
         return {MissionError::UnsupportedCommand, i};
@@ -99,10 +113,16 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       return {MissionError::BadRadius, i};
     }
     if (it.loiter_time_s < 0.0F) return {MissionError::BadTime, i};
-    if (it.command != MissionCommand::ReturnToLaunch && it.alt_m < 0.0F)
+    if (it.command != MissionCommand::ReturnToLaunch && it.command != MissionCommand::ChangeSpeed &&
+        it.alt_m < 0.0F)
       return {MissionError::BadAltitude, i};
     if (it.command == MissionCommand::Land) {
-      if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch)
+      // PX4 v1.10 takes the item's altitude for the ground at the landing point (FW_LND_USETER
+      // 0): the flare aims at it and ends there, so a landing above the simulated ground would
+      // level off in the air and never touch down.
+      if (it.alt_m > kLandGroundTolerance) return {MissionError::BadAltitude, i};
+      if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch ||
+          items[i - 1].command == MissionCommand::ChangeSpeed)
         return {MissionError::LandNoApproach, i};
       // mission_feasibility_checker: the approach must start outside the flare, above the
       // landing, and on or below the slope (1 m margin).
@@ -129,6 +149,7 @@ MissionCheck MissionController::load(std::span<const MissionItem> items) {
   const MissionCheck check = check_mission(items, config_);
   if (!check.ok()) return check;
   items_ = items;
+  cruise_airspeed_m_s_ = 0.0F;  // PX4: a new mission starts without a speed change
   start_takeoff();
   return check;
 }
@@ -175,6 +196,12 @@ PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
 
 void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne,
                                    const Eigen::Vector2f& pos_ne, float alt_m) {
+  // DO_CHANGE_SPEED (PX4 v1.10): done as soon as it is reached; the airspeed setpoint holds for
+  // the rest of the mission (param 1's speed type is not used by a fixed wing; <= 0: no change).
+  while (i < items_.size() && items_[i].command == MissionCommand::ChangeSpeed) {
+    if (items_[i].speed_m_s > 0.0F) cruise_airspeed_m_s_ = items_[i].speed_m_s;
+    ++i;
+  }
   index_ = i;
   loiter_reached_ = false;
   loiter_time_left_s_ = 0.0F;
@@ -190,6 +217,7 @@ void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne
     return;
   }
   phase_ = it.command == MissionCommand::Land ? MissionPhase::Land : MissionPhase::Items;
+  if (it.command == MissionCommand::Land) ++land_sequence_;
   sp_.previous = sp_.current;
   sp_.previous.ne = from_ne;
   sp_.current = setpoint_of(it);
@@ -252,6 +280,7 @@ void MissionController::command_land(const Eigen::Vector2f& pos_ne) {
   commanded_hold_ = true;
   commanded_rtl_ = false;
   phase_ = MissionPhase::Land;
+  ++land_sequence_;
   loiter_time_left_s_ = 0.0F;
   sp_.previous = PositionSetpoint{};  // invalid: no approach line
   sp_.current = PositionSetpoint{};
@@ -269,6 +298,11 @@ void MissionController::resume_mission(const Eigen::Vector2f& pos_ne, float alt_
   if (held_phase_ == MissionPhase::Items || held_phase_ == MissionPhase::Land) {
     sp_.current = held_sp_.current;
     start_item(index_, pos_ne, pos_ne, alt_m);
+    // The line starts where the aircraft is, at its height (PX4: the hold's setpoint becomes the
+    // previous one): a resumed landing holds that height until it meets the slope, instead of
+    // taking the landing point's own altitude as the height to hold.
+    sp_.previous.alt_m = alt_m;
+    sp_.previous.valid = true;
     return;
   }
   phase_ = held_phase_;

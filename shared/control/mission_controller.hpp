@@ -63,7 +63,7 @@ enum class MissionError : std::uint8_t {
   UnsupportedCommand,  ///< a number that is not a MissionCommand we fly
   BadRadius,           ///< acceptance radius < 0, or |loiter radius| not 0 nor in [25, 1000] m
   BadTime,             ///< loiter time < 0
-  BadAltitude,         ///< altitude below 0 m above home
+  BadAltitude,         ///< altitude below 0 m above home, or a NAV_LAND above 0.1 m
   LandNoApproach,      ///< NAV_LAND without a waypoint before it (the approach line's start)
   LandApproach,        ///< the item before NAV_LAND is too close, too low or above the slope
   AfterLand,           ///< an item after NAV_LAND (the flight ends at touchdown)
@@ -78,11 +78,18 @@ struct MissionCheck {
   bool ok() const { return error == MissionError::None; }
 };
 
-/// Checks every item; nothing is flown from a rejected mission. A landing is checked as PX4 v1.10's
+/// Checks every item; nothing is flown from a rejected mission. A NAV_LAND's altitude is the ground
+/// at the landing point (as PX4 v1.10 takes it): over the flat simulated ground it must be 0 m
+/// above home (0.1 m tolerance). A landing is checked as PX4 v1.10's
 /// mission feasibility checker does, against config.landing's slope: the item before NAV_LAND has
 /// a position, is farther than the flare length from it, higher than it, and no higher than the
 /// landing slope at its distance + 1 m.
 MissionCheck check_mission(std::span<const MissionItem> items, const MissionConfig& config = {});
+
+/// The reason of a failed check for a user: to_string(check.error), or what a NAV_LAND above the
+/// ground means (it shares BadAltitude, MAVLink's INVALID_PARAM7, with an item below home).
+std::string_view mission_check_reason(std::span<const MissionItem> items,
+                                      const MissionCheck& check);
 
 /// Mission logic after PX4 v1.10's navigator for fixed wings: take-off (3-D distance within
 /// max(NAV_ACC_RAD, L1 switch distance)), waypoints with acceptance radius max(item or
@@ -135,6 +142,14 @@ class MissionController {
   float acceptance_radius() const { return acceptance_radius_m_; }  ///< m, horizontal, last step
   float distance_to_current() const { return distance_m_; }         ///< m, horizontal, last step
   float loiter_time_left() const { return loiter_time_left_s_; }    ///< s, LoiterTime items
+  /// Counts the landings started (a NAV_LAND item, command_land(), a landing resumed): each one
+  /// starts with none of the previous one's latched decisions.
+  std::uint32_t land_sequence() const { return land_sequence_; }
+  /// The mission's airspeed setpoint from its last DO_CHANGE_SPEED, m/s; 0 = none (FW_AIRSPD_TRIM).
+  /// Flown on the mission's items only (a return, a hold or a landing fly their own speeds).
+  float cruise_airspeed() const {
+    return phase_ == MissionPhase::Items ? cruise_airspeed_m_s_ : 0.0F;
+  }
 
  private:
   /// from_ne: start of the next line (the item just reached); pos/alt: the aircraft (for RTL).
@@ -157,6 +172,8 @@ class MissionController {
   float rtl_alt_m_ = 0.0F;
   float acceptance_radius_m_ = 0.0F;
   float distance_m_ = 0.0F;
+  std::uint32_t land_sequence_ = 0;
+  float cruise_airspeed_m_s_ = 0.0F;  ///< m/s, 0 = no DO_CHANGE_SPEED yet
   /// in a hold or landing of command_hold/land(), not the mission's own
   bool commanded_hold_ = false;
   bool commanded_rtl_ = false;  ///< in a return of command_rtl(), not the mission's own

@@ -232,9 +232,11 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
   update_groundspeed_undershoot(s, curr, r_nb);
+  // A mission's DO_CHANGE_SPEED replaces FW_AIRSPD_TRIM (PX4: the setpoint's cruising speed).
+  const float cruise =
+      mission_.cruise_airspeed() > 0.0F ? mission_.cruise_airspeed() : config_.airspeed_trim_m_s;
   run_tecs(s, r_nb, pitch_rad,
-           base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s, out_.roll_sp_rad,
-                                                   airspeed_usable(s))),
+           base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
            dt_s);
 }
 
@@ -244,9 +246,12 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
                                          float dt_s) {
   out_.reset_integrals = false;
   const LandingConfig& lc = config_.mission.landing;
-  if (!landing_.active) {
+  if (!landing_.active || landing_.sequence != mission_.land_sequence()) {
+    // A new landing (also a Land after a Land, or a mission landing resumed after a failsafe's):
+    // nothing of the previous one's heading hold, slope capture or flare carries over.
     landing_ = LandingState{};
     landing_.active = true;
+    landing_.sequence = mission_.land_sequence();
   }
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
   const Eigen::Vector2f vel = nav_velocity(s, r_nb);
@@ -266,9 +271,11 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
   const float wp_distance_save = passed ? 0.0F : wp_distance;
 
   // Lateral: L1 on the approach line towards a point 1000 m past the landing point (so it is
-  // never "reached"); close in, hold the approach bearing with at most 10 deg of bank.
+  // never "reached"); close in or once flaring (v1.10: wp_distance < FW_LND_HHDIST ||
+  // land_noreturn_vertical, the flare decided on the previous step), hold the approach bearing
+  // with at most 10 deg of bank.
   if ((lc.heading_hold_distance_m > 0.0F && wp_distance < lc.heading_hold_distance_m) ||
-      landing_.noreturn_horizontal) {
+      landing_.noreturn_vertical || landing_.noreturn_horizontal) {
     if (!landing_.noreturn_horizontal) {
       landing_.target_bearing_rad = std::atan2(approach.y(), approach.x());
       landing_.noreturn_horizontal = true;

@@ -8,7 +8,6 @@
 #include <limits>
 #include <optional>
 
-#include "shared/control/mission_controller.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
 #include "sim/plan/map_projection.hpp"
@@ -57,7 +56,8 @@ double number_or(const json& obj, const char* key, double fallback, const std::s
 enum class AltRef { AboveHome, AboveSeaLevel, None };
 
 AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string& where) {
-  if (cmd == fc::MissionCommand::ReturnToLaunch) return AltRef::None;
+  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed)
+    return AltRef::None;
   switch (frame) {
     case 3:   // MAV_FRAME_GLOBAL_RELATIVE_ALT
     case 6:   // MAV_FRAME_GLOBAL_RELATIVE_ALT_INT
@@ -89,6 +89,8 @@ std::optional<fc::MissionCommand> known_command(long long c) {
       return fc::MissionCommand::Land;
     case 22:
       return fc::MissionCommand::Takeoff;
+    case 178:
+      return fc::MissionCommand::ChangeSpeed;
     default:
       return std::nullopt;
   }
@@ -109,8 +111,6 @@ const char* refused_command_reason(long long c) {
       return "NAV_DELAY is not simulated";
     case 177:
       return "DO_JUMP is not simulated";
-    case 178:
-      return "DO_CHANGE_SPEED is not simulated";
     case 183:
       return "DO_SET_SERVO is not simulated";
     case 189:
@@ -157,7 +157,7 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
          fmt::format(
              "field 'command' = {} is not supported{}{}; supported: 16 NAV_WAYPOINT, 17 "
              "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
-             "NAV_TAKEOFF",
+             "NAV_TAKEOFF, 178 DO_CHANGE_SPEED",
              *code, reason != nullptr ? ": " : "", reason != nullptr ? reason : ""));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
@@ -186,6 +186,24 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
 
   fc::MissionItem out;
   out.command = *cmd;
+  if (*cmd == fc::MissionCommand::ChangeSpeed) {
+    // PX4 v1.10 (fixed wing): params[1] is the new airspeed setpoint, <= 0 (QGC's -1) no change;
+    // params[0]'s speed type is not used (a ground speed is flown as an airspeed, as v1.10 does).
+    if (!std::isnan(p[0]) && p[0] != 0.0 && p[0] != 1.0)
+      fail(where, fmt::format("field 'params[0]' (speed type) = {} must be 0 (airspeed) or 1 "
+                              "(ground speed)",
+                              p[0]));
+    if (!std::isfinite(p[1]) || p[1] > 1000.0)
+      fail(where, fmt::format("field 'params[1]' (speed) = {} must be a speed in m/s, or -1 (no "
+                              "change)",
+                              p[1]));
+    if (p[1] <= 0.0 && std::isfinite(p[2]) && p[2] > 0.0)
+      fail(where, fmt::format("field 'params[2]' (throttle) = {}: a throttle change without a "
+                              "speed is not simulated; give params[1] a speed",
+                              p[2]));
+    out.speed_m_s = p[1] > 0.0 ? static_cast<float>(p[1]) : -1.0F;
+    return out;
+  }
   if (alt_ref == AltRef::None) return out;  // RTL: position and altitude of the item are not used
 
   const bool takeoff = *cmd == fc::MissionCommand::Takeoff;
@@ -268,11 +286,13 @@ const char* mission_command_name(fc::MissionCommand c) {
       return "NAV_LAND";
     case fc::MissionCommand::Takeoff:
       return "NAV_TAKEOFF";
+    case fc::MissionCommand::ChangeSpeed:
+      return "DO_CHANGE_SPEED";
   }
   return "unknown";
 }
 
-LocalPlan plan_from_json(const json& doc) {
+LocalPlan plan_from_json(const json& doc, PlanCheck check) {
   if (!doc.is_object()) fail("plan", "the document must be a JSON object");
   const json& file_type = member(doc, "fileType", "plan");
   if (!file_type.is_string() || file_type.get<std::string>() != "Plan") {
@@ -324,22 +344,27 @@ LocalPlan plan_from_json(const json& doc) {
   plan.items.reserve(items.size());
   for (std::size_t k = 0; k < items.size(); ++k)
     plan.items.push_back(parse_item(items[k], k, plan.home, proj));
-  // The flight's own check (the navigator refuses the same mission at start): one item of the
-  // file is one mission item, so the index names the file's item.
-  const fc::MissionCheck check = fc::check_mission(plan.items);
-  if (!check.ok()) {
-    if (check.error == fc::MissionError::TooLong) {
-      fail("mission", fmt::format("field 'items' has {} items; at most {} are flown", items.size(),
-                                  fc::MissionController::kMaxItems));
-    }
-    fail(fmt::format("mission.items[{}] ({})", check.index,
-                     mission_command_name(plan.items[check.index].command)),
-         std::string(fc::to_string(check.error)));
+  // The flight's own check (the navigator refuses the same mission at start).
+  if (check == PlanCheck::Defaults) {
+    const fc::MissionCheck c = fc::check_mission(plan.items);
+    if (!c.ok()) throw PlanFileError(mission_check_message(plan.items, c));
   }
   return plan;
 }
 
-LocalPlan read_plan_file(const std::filesystem::path& path) {
+std::string mission_check_message(std::span<const fc::MissionItem> items,
+                                  const fc::MissionCheck& check) {
+  if (check.error == fc::MissionError::TooLong) {
+    return fmt::format("mission: field 'items' has {} items; at most {} are flown", items.size(),
+                       fc::MissionController::kMaxItems);
+  }
+  const char* name =
+      check.index < items.size() ? mission_command_name(items[check.index].command) : "?";
+  return fmt::format("mission.items[{}] ({}): {}", check.index, name,
+                     fc::mission_check_reason(items, check));
+}
+
+LocalPlan read_plan_file(const std::filesystem::path& path, PlanCheck check) {
   json doc;
   try {
     doc = io::load_json_file(path);
@@ -347,7 +372,7 @@ LocalPlan read_plan_file(const std::filesystem::path& path) {
     throw PlanFileError(e.what());
   }
   try {
-    return plan_from_json(doc);
+    return plan_from_json(doc, check);
   } catch (const PlanFileError& e) {
     throw PlanFileError(path.string() + ": " + e.what());
   }
@@ -366,6 +391,9 @@ json plan_to_json(const LocalPlan& plan) {
     if (m.command == fc::MissionCommand::ReturnToLaunch) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
+    } else if (m.command == fc::MissionCommand::ChangeSpeed) {
+      it["frame"] = 2;  // as QGC writes it: airspeed type, the speed, throttle unchanged
+      it["params"] = json::array({0, m.speed_m_s > 0.0F ? m.speed_m_s : -1.0F, -1, 0, 0, 0, 0});
     } else {
       const LatLon ll =
           proj.reproject(static_cast<double>(m.north_m), static_cast<double>(m.east_m));

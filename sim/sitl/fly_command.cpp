@@ -57,10 +57,14 @@ void run_fly(const FlyOptions& o) {
         2, fmt::format("--wind {} {} {}: the speed must be at most {} m/s (FW_AIRSPD_MAX)",
                        o.wind[0], o.wind[1], o.wind[2], sim::sitl::kMaxWind_m_s)};
   }
-  // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file.
+  // The experiment's plans: hilbert, the built-in missions, or a QGroundControl .plan file. The
+  // flight application checks the mission with the flight's own parameters (--param FW_LND_*);
+  // the basic autopilot flies PX4 v1.10's defaults.
   std::vector<fc::MissionItem> mission;
   try {
-    mission = sim::experiment::load_experiment_plan(o.plan).mission;
+    mission = sim::experiment::load_experiment_plan(
+                  o.plan, o.autopilot == "app" ? sim::PlanCheck::Caller : sim::PlanCheck::Defaults)
+                  .mission;
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", o.plan, e.what())};
   }
@@ -165,6 +169,11 @@ void run_fly(const FlyOptions& o) {
   fmt::print("  mission:           at item index {} of {} items{}\n", s.mission_index,
              mission.size(), s.mission_finished ? " (finished)" : "");
   fmt::print("  crash:             {}\n", s.crashed ? "yes" : "no");
+  if (s.end == sim::sitl::FlightEnd::Touchdown || s.end == sim::sitl::FlightEnd::Crash) {
+    fmt::print(
+        "  ground contact:    {:.1f} m/s over the ground, sinking {:.2f} m/s, bank {:.1f} deg\n",
+        s.contact_ground_speed_m_s, s.contact_sink_m_s, s.contact_bank_deg);
+  }
   fmt::print("  physics faults:    {}\n", s.faults);
   if (estimator) {
     const fc::EkfStatus& e = *estimator;
