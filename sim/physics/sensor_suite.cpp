@@ -13,19 +13,11 @@ const SensorSample& SensorSuite::update(const TruthState& t, double dt_s) {
   s_.time_us = now;
   s_.baro_fresh = s_.mag_fresh = s_.airspeed_fresh = s_.gps_fresh = false;
 
-  // IMU: white noise sigma = density * sqrt(rate); bias random walk sigma = walk * sqrt(elapsed),
-  // stepped every kBiasPeriodUs (a random walk sampled at any rate has the same statistics at its
-  // samples, and a bias needs no more than 50 Hz: it drifts over minutes).
+  // IMU: white noise sigma = density * sqrt(rate); bias random walk sigma = walk * sqrt(dt).
   if (dt_s > 0.0) {
     const double rate_sqrt = std::sqrt(1.0 / dt_s);
-    if (due(now, next_bias_, kBiasPeriodUs)) {
-      if (bias_time_us_ != kNever) {
-        const double elapsed_sqrt = std::sqrt(static_cast<double>(now - bias_time_us_) * 1e-6);
-        gyro_bias_ += noise3(n.gyro_random_walk * elapsed_sqrt);
-        accel_bias_ += noise3(n.accel_random_walk * elapsed_sqrt);
-      }
-      bias_time_us_ = now;
-    }
+    gyro_bias_ += noise3(n.gyro_random_walk * std::sqrt(dt_s));
+    accel_bias_ += noise3(n.accel_random_walk * std::sqrt(dt_s));
     s_.gyro_frd = t.rates_frd + gyro_bias_ + noise3(n.gyro_noise_density * rate_sqrt);
     s_.accel_frd = t.accel_frd + accel_bias_ + noise3(n.accel_noise_density * rate_sqrt);
   } else {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Sensors produced from the true state with seeded noise and bias, at their own rates:
-// IMU every update (the 250 Hz control tick; its bias random walks stepped at 50 Hz), baro 50 Hz,
-// mag 20 Hz, airspeed 50 Hz, GPS 5 Hz reporting the state of `gps_delay_us` earlier. Noise
-// densities and random walks from PX4 v1.10's Gazebo plane model (its sensor plugins' rates and
-// noise). With noise off every output is the exact truth (bias zero), for repeatable tests.
+// IMU every update (the 250 Hz control tick), baro 50 Hz, mag 20 Hz, airspeed 50 Hz,
+// GPS 5 Hz reporting the state of `gps_delay_us` earlier. Noise densities and random walks from
+// PX4 v1.10's Gazebo plane model (its sensor plugins' rates and noise). With noise off every output
+// is the exact truth (bias zero), for repeatable tests.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -80,10 +80,6 @@ class SensorSuite {
   std::size_t history_head_ = 0;
   std::size_t history_count_ = 0;
   std::uint64_t next_baro_ = 0, next_mag_ = 0, next_airspeed_ = 0, next_gps_ = 0;
-  static constexpr std::uint64_t kBiasPeriodUs = 20'000;
-  static constexpr std::uint64_t kNever = ~std::uint64_t{0};
-  std::uint64_t next_bias_ = 0;
-  std::uint64_t bias_time_us_ = kNever;  ///< when the IMU biases were last stepped
 };
 
 }  // namespace sim

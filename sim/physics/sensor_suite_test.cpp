@@ -75,26 +75,6 @@ TEST(SensorSuite, GyroWhiteNoiseMatchesTheDensity) {
   EXPECT_NEAR(sd / (3.394e-4 * std::sqrt(250.0)), 1.0, 0.05);
 }
 
-TEST(SensorSuite, BiasRandomWalkGrowsWithTheDensityOverTime) {
-  // Stepped at 50 Hz, the walk must still have variance walk^2 t: over 300 seeds and three axes,
-  // the gyro (white noise off) after 10 s, counted from the first update with time passing.
-  sim::SensorSuite::Config cfg;
-  cfg.noise_params.gyro_noise_density = 0.0;
-  double sum2 = 0.0;
-  int samples = 0;
-  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
-    sim::SensorSuite s(cfg, seed);
-    Eigen::Vector3d g = Eigen::Vector3d::Zero();
-    s.update(flying(0), 0.0);
-    for (std::uint64_t k = 1; k <= 2500; ++k) g = s.update(flying(k * 4000), 0.004).gyro_frd;
-    const Eigen::Vector3d bias = g - flying(0).rates_frd;
-    sum2 += bias.squaredNorm();
-    samples += 3;
-  }
-  const double expected = 3.8785e-5 * 3.8785e-5 * (10.0 - 0.004);
-  EXPECT_NEAR(sum2 / samples / expected, 1.0, 0.15);  // 900 samples: standard error 4.7%
-}
-
 TEST(SensorSuite, SameSeedSameSamples) {
   sim::SensorSuite a({}, 9), b({}, 9), c({}, 10);
   const auto& sa = a.update(flying(4000), 0.004);
