@@ -10,9 +10,6 @@ namespace fw {
 namespace {
 
 constexpr float kUsToS = 1e-6F;
-/// PX4 mission_block: a loiter counts as reached within 1.2 times its radius (or L1's switch
-/// distance, if larger), as MissionController does for loiter items.
-constexpr float kLoiterAcceptanceFactor = 1.2F;
 
 bool finite(const fc::VehicleState& s) {
   return s.q_nb.coeffs().allFinite() && s.rates_b.allFinite() && s.pos_ned.allFinite() &&
@@ -229,7 +226,7 @@ void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state)
 void FlightApp::update_recovery(const fc::VehicleState& state, float dt_s) {
   const fc::RecoveryStage before = recovery_.stage();
   const float acceptance =
-      std::max(kLoiterAcceptanceFactor * config_.position.mission.loiter_radius_m,
+      std::max(fc::kLoiterAcceptanceFactor * config_.position.mission.loiter_radius_m,
                position_.l1_switch_distance());
   recovery_.update(dt_s, state.pos_ned.head<2>(), -state.pos_ned.z(), acceptance,
                    config_.position.mission.alt_acceptance_m);

@@ -7,7 +7,6 @@
 namespace fc {
 namespace {
 
-constexpr float kLoiterAcceptanceFactor = 1.2F;  ///< loiter items count as reached within 1.2 R
 /// PX4 fixed-wing rule: a waypoint still this far below/above, this close, is flown as a loiter.
 constexpr float kClimbLoiterAltError = 20.0F;   ///< m
 constexpr float kClimbLoiterDistance = 100.0F;  ///< m, horizontal

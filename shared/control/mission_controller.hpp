@@ -11,6 +11,10 @@
 
 namespace fc {
 
+/// PX4 mission_block: a loiter counts as reached within 1.2 times its radius (or L1's switch
+/// distance, if larger); the mission's loiter items and the failsafe recovery's loiters alike.
+inline constexpr float kLoiterAcceptanceFactor = 1.2F;
+
 /// Navigator settings, SI units (PX4 v1.10 fixed-wing defaults).
 struct MissionConfig {
   float acceptance_radius_m = 10.0F;   ///< NAV_ACC_RAD (fixed-wing default)
