@@ -41,7 +41,7 @@ if(qemu_machine)
                    SERIAL_INPUT ${CMAKE_CURRENT_BINARY_DIR}/uart0_input.txt
                    OUTPUT "echo:ping-fwfail.*self-test: [0-9]+/[0-9]+ passed|self-test: [0-9]+/[0-9]+ passed.*echo:ping-fwfail")
   fw_add_qemu_test(firmware_main_loop IMAGE firmware APPEND "loops=500"
-                   OUTPUT "reset cause: power-on, boot 1.*stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
+                   OUTPUT "reset cause: power-on, boot 1.*mps2-an500: configuration: failure table ok, RCAC ok.*stopped after 500 loops, overruns=0 .* heap_requests=0 stack_used=[0-9]+/16384 B")
   fw_add_qemu_test(firmware_bad_option IMAGE firmware APPEND "loops=abc" EXPECT 2 OUTPUT "bad option loops=abc")
   # The HIL link goes silent after 100 lock-step states: safe outputs and the loss logged (console,
   # STATUSTEXT). About 20 s: the firmware polls through 0.5 s of its instruction clock.
@@ -97,6 +97,8 @@ endif()
 # Host unit tests of the portable pieces of the board code (they sit beside that code).
 fc_add_test(text_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/text_buffer_test.cpp
             LIBS hal_interface)
+fc_add_test(board_console_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/board_console_test.cpp
+            LIBS fw_hil fw_app hal_interface)
 
 if(FC_HOST AND Python3_Interpreter_FOUND)
   add_test(NAME firmware_tools_test

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // What the board's main loop prints on its console: the boot line or why the configuration is
-// refused, failsafe entries and exits (the same facts as their STATUSTEXT), the HIL state's loss
+// refused, what the flight application's constructor refused of it (FlightApp::config_check()),
+// failsafe entries and exits (the same facts as their STATUSTEXT), the HIL state's loss
 // and return, a refused uploaded mission, a status line every kStatusEveryLoops periods, and the
 // link's counts at the end.
 #include <cstdint>
@@ -18,6 +19,9 @@
 #include "firmware/hil/hil_params.hpp"
 #include "shared/control/pwm_mapper.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
+#include "shared/failure/failure_table.hpp"
+#include "shared/rcac/rcac_axis.hpp"
+#include "shared/rcac/rcac_channel_config.hpp"
 
 namespace fw {
 
@@ -44,6 +48,34 @@ class BoardConsole {
     } else {
       line << boot.app.param << " " << boot.app.reason << "\n";
     }
+    write(line);
+  }
+
+  /// What FlightApp's constructor made of the configuration (FlightApp::config_check()): each
+  /// module `ok`, or what it refused and what flies instead (see fw::ConfigFault).
+  void config_check(const ConfigCheck& c) {
+    TextBuffer<256> line;
+    line << B::kName << ": configuration: failure table ";
+    if (c.failure.ok()) {
+      line << "ok";
+    } else if (c.failure.error == fc::FailureTableError::Unreachable) {
+      line << "flown with an unreachable state ";
+      line.dec(c.failure.state);
+    } else {
+      line << "refused (" << fc::to_string(c.failure.error) << ", state ";
+      line.dec(c.failure.state) << ", other ";
+      line.dec(c.failure.other) << "): failure injection off";
+      if (!c.failure_fallback.ok())
+        line << " (default rules: " << fc::to_string(c.failure_fallback.error) << ")";
+    }
+    line << ", RCAC ";
+    if (c.rcac == fc::RcacConfigError::None) {
+      line << "ok";
+    } else {
+      line << "refused (" << fc::to_string(c.rcac) << " on "
+           << fc::kRcacAxisNames[fc::index_of(c.rcac_axis)] << "): RCAC off, the PX4 laws alone";
+    }
+    line << "\n";
     write(line);
   }
 

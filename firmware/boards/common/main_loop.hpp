@@ -12,6 +12,8 @@
 //      safe values), the entry and the exit logged on the console (fw::BoardConsole) and as
 //      STATUSTEXT;
 //   3. kick the watchdog, print a status line every 250 periods and the perf table when due.
+// At boot, and again when the flight starts from parameters the ground station changed, the
+// console says what FlightApp's constructor refused of the configuration (config_check()).
 // Ground station (fw::GcsServer on the same link): parameters and the mission may be changed
 // until the first state; the flight then starts from them (fw::FlightStack). An uploaded mission
 // the start refuses is not replaced by kHilMission: as PX4 without a valid mission, AUTO_MISSION
@@ -62,6 +64,7 @@ MainLoopStats run_main_loop(B& board) {
   HilSession session(boot.app.config.failsafe.state_loss_timeout_us);
   bool armed = true;  // HIL: armed when states flow, unless a ground station disarms
   console.hello();
+  console.config_check(app.config_check());
 
   std::uint64_t deadline = clock.now_us();
   while (board.keep_running(stats.loops)) {
@@ -75,7 +78,10 @@ MainLoopStats run_main_loop(B& board) {
     const std::uint64_t board_now = clock.now_us();
     if (fresh && !session.have_state()) {
       // The flight starts: from what the ground station set (parameters, mission) until now.
-      if (stack.remake_if_params_changed(cycles)) pwm.reconfigure(app.config().pwm);
+      if (stack.remake_if_params_changed(cycles)) {
+        pwm.reconfigure(app.config().pwm);
+        console.config_check(app.config_check());
+      }
       if (stack.mission_uploaded()) {
         const GcsMissionCheck c = stack.load_uploaded_mission();
         telemetry.send_mission_start(c);
