@@ -8,3 +8,4 @@ target_sources(fwsim PRIVATE hil_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_hil)
 
 fc_add_test(hil_endpoint_test SOURCES hil_endpoint_test.cpp LIBS sim_hil LABELS "hil")
+fc_add_test(hil_flight_test SOURCES hil_flight_test.cpp LIBS sim_hil LABELS "hil")

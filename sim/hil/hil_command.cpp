@@ -75,6 +75,8 @@ void run_hil(const HilOptions& o) {
   sc.seed = o.seed;
   sc.duration_s = o.duration_s;
   sc.failure_switch = sim::cli::parse_switch_windows(o.failure_switch);
+  sc.failure_switch_channel =
+      sim::hil::hil_failure_switch_channel();  // the firmware's FW_AF_RC_CHAN
   sc.sensor_noise = !o.no_noise;
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
@@ -221,9 +223,8 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
           ->capture_default_str()
           ->check(CLI::PositiveNumber);
       sub.add_option("--failure-switch", o->failure_switch,
-                     "failure switch (RC channel 8, FW_AF_RC_CHAN's default: the firmware must "
-                     "keep it) on between "
-                     "ON_S:OFF_S, seconds (repeatable)");
+                     "failure switch (RC channel FW_AF_RC_CHAN, as the firmware boots with it) on "
+                     "between ON_S:OFF_S, seconds (repeatable)");
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--gcs-heartbeat-until", o->gcs_heartbeat_until_s,
                      "send a ground station's HEARTBEAT (1 Hz of simulated time) until this time, "

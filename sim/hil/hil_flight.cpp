@@ -4,7 +4,10 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
+#include "firmware/app/app_config.hpp"
 #include "firmware/app/param_table.hpp"
 #include "firmware/hil/hil_mission.hpp"
 #include "firmware/hil/hil_params.hpp"
@@ -49,6 +52,17 @@ void run(sitl::SitlRunner& runner, RecordedFlight& r, const HilEndpoint* endpoin
 }
 
 }  // namespace
+
+std::size_t hil_failure_switch_channel() {
+  fc::ParamStore params{fw::kParamTable};
+  params.set_all(fw::kHilParamOverrides);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  if (!cfg.ok()) {
+    throw std::invalid_argument("the HIL parameters make no configuration: " +
+                                std::string(cfg.param) + " " + std::string(cfg.reason));
+  }
+  return cfg.config.failure.rc_channel;
+}
 
 RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe,
                               sitl::CsvLogWriter* log) {

@@ -30,6 +30,11 @@ struct RecordedFlight {
   bool link_lost = false;  ///< HIL flight ended because the firmware stopped answering
 };
 
+/// The failure switch's 1-based RC channel as the HIL firmware reads it: FW_AF_RC_CHAN of PX4
+/// v1.10's defaults with fw::kHilParamOverrides (what the boards boot with and fly_in_process
+/// flies). The simulator drives the switch there (Scenario::failure_switch_channel).
+std::size_t hil_failure_switch_channel();
+
 /// The reference: fw::FlightApp in-process with PX4 v1.10 defaults + fw::kHilParamOverrides.
 RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe,
                               sitl::CsvLogWriter* log = nullptr);
