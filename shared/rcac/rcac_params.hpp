@@ -5,114 +5,10 @@
 #include <string_view>
 
 #include "shared/params/param_def.hpp"
+#include "shared/params/param_rows.hpp"
+#include "shared/rcac/rcac_axis.hpp"
 
 namespace fc {
-
-/// RCAC parameters, PX4-style names. Layout: FW_RCAC_EN, then per channel (in RcacAxis order
-/// PTCH, ROLL, PR, RR, YR) its entries in RcacParamField order: the angle channels have no _ALF
-/// (the paper's angle-loop equations add u with no alpha), so 9 entries, the rate channels 10.
-/// Defaults from the paper's table: angle loops P0 = 1, R_u = 0.001; rate loops P0 = 1e-4,
-/// R_u = 0.1, alpha = 1; R_e = 1.
-/// Per-channel switches default on, the global FW_RCAC_EN off: the PX4 PID path is unchanged
-/// until RCAC is enabled.
-inline constexpr std::array<ParamDef, 49> kRcacParams{{
-    {"FW_RCAC_EN", ParamType::Int32, 0.0F, 0.0F, 1.0F, "",
-     "RCAC on all enabled channels (0: PX4 PID only)"},
-    {"FW_RCAC_PTCH_SW", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
-     "pitch angle: RCAC switch (with FW_RCAC_EN)"},
-    {"FW_RCAC_PTCH_P0", ParamType::Float, 1.0F, 1e-9F, 100.0F, "",
-     "pitch angle: prior covariance P0 = P0 * I"},
-    {"FW_RCAC_PTCH_RE", ParamType::Float, 1.0F, 1e-6F, 1e6F, "",
-     "pitch angle: retrospective error weight R_e"},
-    {"FW_RCAC_PTCH_RU", ParamType::Float, 0.001F, 0.0F, 1e6F, "",
-     "pitch angle: control weight R_u (0: none)"},
-    {"FW_RCAC_PTCH_LAM", ParamType::Float, 1.0F, 0.9F, 1.0F, "",
-     "pitch angle: forgetting factor (1: none)"},
-    {"FW_RCAC_PTCH_SIG", ParamType::Int32, -1.0F, -1.0F, 1.0F, "",
-     "pitch angle: filter sign sigma, -1 or +1"},
-    {"FW_RCAC_PTCH_TRM", ParamType::Int32, 15.0F, 1.0F, 15.0F, "",
-     "pitch angle: terms 1 e, 2 integral, 4 diff, 8 ff"},
-    {"FW_RCAC_PTCH_UMX", ParamType::Float, 1.0F, 0.0F, 10.0F, "rad/s",
-     "pitch angle: |u| limit (0 < UMX)"},
-    {"FW_RCAC_PTCH_IMX", ParamType::Float, 1.0F, 0.0F, 100.0F, "rad s",
-     "pitch angle: |integral of e| limit"},
-    {"FW_RCAC_ROLL_SW", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
-     "roll angle: RCAC switch (with FW_RCAC_EN)"},
-    {"FW_RCAC_ROLL_P0", ParamType::Float, 1.0F, 1e-9F, 100.0F, "",
-     "roll angle: prior covariance P0 = P0 * I"},
-    {"FW_RCAC_ROLL_RE", ParamType::Float, 1.0F, 1e-6F, 1e6F, "",
-     "roll angle: retrospective error weight R_e"},
-    {"FW_RCAC_ROLL_RU", ParamType::Float, 0.001F, 0.0F, 1e6F, "",
-     "roll angle: control weight R_u (0: none)"},
-    {"FW_RCAC_ROLL_LAM", ParamType::Float, 1.0F, 0.9F, 1.0F, "",
-     "roll angle: forgetting factor (1: none)"},
-    {"FW_RCAC_ROLL_SIG", ParamType::Int32, -1.0F, -1.0F, 1.0F, "",
-     "roll angle: filter sign sigma, -1 or +1"},
-    {"FW_RCAC_ROLL_TRM", ParamType::Int32, 15.0F, 1.0F, 15.0F, "",
-     "roll angle: terms 1 e, 2 integral, 4 diff, 8 ff"},
-    {"FW_RCAC_ROLL_UMX", ParamType::Float, 1.0F, 0.0F, 10.0F, "rad/s",
-     "roll angle: |u| limit (0 < UMX)"},
-    {"FW_RCAC_ROLL_IMX", ParamType::Float, 1.0F, 0.0F, 100.0F, "rad s",
-     "roll angle: |integral of e| limit"},
-    {"FW_RCAC_PR_SW", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
-     "pitch rate: RCAC switch (with FW_RCAC_EN)"},
-    {"FW_RCAC_PR_P0", ParamType::Float, 0.0001F, 1e-9F, 100.0F, "",
-     "pitch rate: prior covariance P0 = P0 * I"},
-    {"FW_RCAC_PR_RE", ParamType::Float, 1.0F, 1e-6F, 1e6F, "",
-     "pitch rate: retrospective error weight R_e"},
-    {"FW_RCAC_PR_RU", ParamType::Float, 0.1F, 0.0F, 1e6F, "",
-     "pitch rate: control weight R_u (0: none)"},
-    {"FW_RCAC_PR_ALF", ParamType::Float, 1.0F, 0.0F, 1.0F, "",
-     "pitch rate: PID mixing, out = ALF * PID + u"},
-    {"FW_RCAC_PR_LAM", ParamType::Float, 1.0F, 0.9F, 1.0F, "",
-     "pitch rate: forgetting factor (1: none)"},
-    {"FW_RCAC_PR_SIG", ParamType::Int32, -1.0F, -1.0F, 1.0F, "",
-     "pitch rate: filter sign sigma, -1 or +1"},
-    {"FW_RCAC_PR_TRM", ParamType::Int32, 15.0F, 1.0F, 15.0F, "",
-     "pitch rate: terms 1 e, 2 integral, 4 diff, 8 ff"},
-    {"FW_RCAC_PR_UMX", ParamType::Float, 1.0F, 0.0F, 10.0F, "", "pitch rate: |u| limit (0 < UMX)"},
-    {"FW_RCAC_PR_IMX", ParamType::Float, 1.0F, 0.0F, 100.0F, "rad",
-     "pitch rate: |integral of e| limit"},
-    {"FW_RCAC_RR_SW", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
-     "roll rate: RCAC switch (with FW_RCAC_EN)"},
-    {"FW_RCAC_RR_P0", ParamType::Float, 0.0001F, 1e-9F, 100.0F, "",
-     "roll rate: prior covariance P0 = P0 * I"},
-    {"FW_RCAC_RR_RE", ParamType::Float, 1.0F, 1e-6F, 1e6F, "",
-     "roll rate: retrospective error weight R_e"},
-    {"FW_RCAC_RR_RU", ParamType::Float, 0.1F, 0.0F, 1e6F, "",
-     "roll rate: control weight R_u (0: none)"},
-    {"FW_RCAC_RR_ALF", ParamType::Float, 1.0F, 0.0F, 1.0F, "",
-     "roll rate: PID mixing, out = ALF * PID + u"},
-    {"FW_RCAC_RR_LAM", ParamType::Float, 1.0F, 0.9F, 1.0F, "",
-     "roll rate: forgetting factor (1: none)"},
-    {"FW_RCAC_RR_SIG", ParamType::Int32, -1.0F, -1.0F, 1.0F, "",
-     "roll rate: filter sign sigma, -1 or +1"},
-    {"FW_RCAC_RR_TRM", ParamType::Int32, 15.0F, 1.0F, 15.0F, "",
-     "roll rate: terms 1 e, 2 integral, 4 diff, 8 ff"},
-    {"FW_RCAC_RR_UMX", ParamType::Float, 1.0F, 0.0F, 10.0F, "", "roll rate: |u| limit (0 < UMX)"},
-    {"FW_RCAC_RR_IMX", ParamType::Float, 1.0F, 0.0F, 100.0F, "rad",
-     "roll rate: |integral of e| limit"},
-    {"FW_RCAC_YR_SW", ParamType::Int32, 1.0F, 0.0F, 1.0F, "",
-     "yaw rate: RCAC switch (with FW_RCAC_EN)"},
-    {"FW_RCAC_YR_P0", ParamType::Float, 0.0001F, 1e-9F, 100.0F, "",
-     "yaw rate: prior covariance P0 = P0 * I"},
-    {"FW_RCAC_YR_RE", ParamType::Float, 1.0F, 1e-6F, 1e6F, "",
-     "yaw rate: retrospective error weight R_e"},
-    {"FW_RCAC_YR_RU", ParamType::Float, 0.1F, 0.0F, 1e6F, "",
-     "yaw rate: control weight R_u (0: none)"},
-    {"FW_RCAC_YR_ALF", ParamType::Float, 1.0F, 0.0F, 1.0F, "",
-     "yaw rate: PID mixing, out = ALF * PID + u"},
-    {"FW_RCAC_YR_LAM", ParamType::Float, 1.0F, 0.9F, 1.0F, "",
-     "yaw rate: forgetting factor (1: none)"},
-    {"FW_RCAC_YR_SIG", ParamType::Int32, -1.0F, -1.0F, 1.0F, "",
-     "yaw rate: filter sign sigma, -1 or +1"},
-    {"FW_RCAC_YR_TRM", ParamType::Int32, 15.0F, 1.0F, 15.0F, "",
-     "yaw rate: terms 1 e, 2 integral, 4 diff, 8 ff"},
-    {"FW_RCAC_YR_UMX", ParamType::Float, 1.0F, 0.0F, 10.0F, "", "yaw rate: |u| limit (0 < UMX)"},
-    {"FW_RCAC_YR_IMX", ParamType::Float, 1.0F, 0.0F, 100.0F, "rad",
-     "yaw rate: |integral of e| limit"},
-}};
-static_assert(param_table_valid(kRcacParams));
 
 /// Order of a channel's entries in kRcacParams (Alf only on the rate channels).
 enum class RcacParamField : std::size_t { Sw, P0, Re, Ru, Alf, Lam, Sig, Trm, Umx, Imx };
@@ -139,21 +35,120 @@ constexpr std::size_t rcac_param_index(std::size_t axis, RcacParamField f) {
   return base + offset;
 }
 
+namespace detail {
+/// One field of every channel: the angle and rate loops differ in some defaults and units.
+struct RcacFieldRow {
+  ParamType type = ParamType::Float;
+  float angle_default = 0.0F;
+  float rate_default = 0.0F;
+  float min = 0.0F;
+  float max = 0.0F;
+  std::string_view angle_unit;
+  std::string_view rate_unit;
+  std::string_view description;  ///< after "<channel label>: "
+};
+/// In RcacParamField order. Defaults from the paper's table: angle loops P0 = 1, R_u = 0.001;
+/// rate loops P0 = 1e-4, R_u = 0.1, alpha = 1; R_e = 1. Per-channel switches default on.
+inline constexpr std::array<RcacFieldRow, kRcacParamFieldCount> kRcacFieldRows{{
+    {ParamType::Int32, 1.0F, 1.0F, 0.0F, 1.0F, "", "", "RCAC switch (with FW_RCAC_EN)"},
+    {ParamType::Float, 1.0F, 0.0001F, 1e-9F, 100.0F, "", "", "prior covariance P0 = P0 * I"},
+    {ParamType::Float, 1.0F, 1.0F, 1e-6F, 1e6F, "", "", "retrospective error weight R_e"},
+    {ParamType::Float, 0.001F, 0.1F, 0.0F, 1e6F, "", "", "control weight R_u (0: none)"},
+    {ParamType::Float, 1.0F, 1.0F, 0.0F, 1.0F, "", "", "PID mixing, out = ALF * PID + u"},
+    {ParamType::Float, 1.0F, 1.0F, 0.9F, 1.0F, "", "", "forgetting factor (1: none)"},
+    {ParamType::Int32, -1.0F, -1.0F, -1.0F, 1.0F, "", "", "filter sign sigma, -1 or +1"},
+    {ParamType::Int32, 15.0F, 15.0F, 1.0F, 15.0F, "", "", "terms 1 e, 2 integral, 4 diff, 8 ff"},
+    {ParamType::Float, 1.0F, 1.0F, 0.0F, 10.0F, "rad/s", "", "|u| limit (0 < UMX)"},
+    {ParamType::Float, 1.0F, 1.0F, 0.0F, 100.0F, "rad s", "rad", "|integral of e| limit"},
+}};
+/// Name code and description label of each channel, in RcacAxis order.
+inline constexpr std::array<std::string_view, kRcacAxisCount> kRcacChannelCodes{"PTCH", "ROLL",
+                                                                                "PR", "RR", "YR"};
+inline constexpr std::array<std::string_view, kRcacAxisCount> kRcacChannelLabels{
+    "pitch angle", "roll angle", "pitch rate", "roll rate", "yaw rate"};
+
+constexpr std::size_t rcac_param_count() {
+  return rcac_param_index(kRcacAxisCount - 1, RcacParamField::Imx) + 1;
+}
+/// The generated rows' names and descriptions, by kRcacParams index (0, FW_RCAC_EN, is written).
+constexpr std::array<ParamRowText, rcac_param_count()> rcac_row_texts() {
+  std::array<ParamRowText, rcac_param_count()> t{};
+  for (std::size_t a = 0; a < kRcacAxisCount; ++a) {
+    for (std::size_t f = 0; f < kRcacParamFieldCount; ++f) {
+      const auto field = static_cast<RcacParamField>(f);
+      if (!rcac_axis_has_alpha(a) && field == RcacParamField::Alf) continue;
+      ParamRowText& r = t[rcac_param_index(a, field)];
+      r.name = {"FW_RCAC_", kRcacChannelCodes[a], kRcacParamSuffix[f]};
+      r.description = {kRcacChannelLabels[a], ": ", kRcacFieldRows[f].description};
+    }
+  }
+  return t;
+}
+/// Built at compile time only: the table's strings point into the packed copy.
+inline constexpr auto kRcacTextsUnpacked = rcac_row_texts();
+inline constexpr auto kRcacTexts =
+    pack_param_texts<packed_size(kRcacTextsUnpacked)>(kRcacTextsUnpacked);
+
+constexpr std::array<ParamDef, rcac_param_count()> rcac_params() {
+  std::array<ParamDef, rcac_param_count()> p{};
+  p[0] = {"FW_RCAC_EN",
+          ParamType::Int32,
+          0.0F,
+          0.0F,
+          1.0F,
+          "",
+          "RCAC on all enabled channels (0: PX4 PID only)"};
+  for (std::size_t a = 0; a < kRcacAxisCount; ++a) {
+    const bool rate = rcac_axis_has_alpha(a);
+    for (std::size_t f = 0; f < kRcacParamFieldCount; ++f) {
+      const auto field = static_cast<RcacParamField>(f);
+      if (!rate && field == RcacParamField::Alf) continue;
+      const std::size_t i = rcac_param_index(a, field);
+      const RcacFieldRow& row = kRcacFieldRows[f];
+      p[i] = {kRcacTexts.name(i),
+              row.type,
+              rate ? row.rate_default : row.angle_default,
+              row.min,
+              row.max,
+              rate ? row.rate_unit : row.angle_unit,
+              kRcacTexts.description(i)};
+    }
+  }
+  return p;
+}
+
+}  // namespace detail
+
+/// RCAC parameters, PX4-style names. Layout: FW_RCAC_EN, then per channel (in RcacAxis order
+/// PTCH, ROLL, PR, RR, YR) its entries in RcacParamField order, FW_RCAC_<code><suffix>: the angle
+/// channels have no _ALF (the paper's angle-loop equations add u with no alpha), so 9 entries,
+/// the rate channels 10. Generated from the field rows above. Per-channel switches default on,
+/// the global FW_RCAC_EN off: the PX4 PID path is unchanged until RCAC is enabled.
+inline constexpr std::array<ParamDef, detail::rcac_param_count()> kRcacParams =
+    detail::rcac_params();
+static_assert(param_texts_fit(detail::kRcacTextsUnpacked),
+              "an RCAC parameter name or description is too long");
+static_assert(param_table_valid(kRcacParams));
+/// The table the generator replaced, field for field (names, order, defaults, bounds, units,
+/// descriptions): parameter files and logs keep their names and indices. A change meant to be
+/// made updates the constant (GCC's note "the comparison reduces to" gives the new value).
+static_assert(kRcacParams.size() == 49 &&
+                  param_table_fingerprint(kRcacParams) == 0x8f86e5ccf8059507ULL,
+              "kRcacParams changed: parameter files and logs would change");
+
 constexpr bool rcac_param_layout_valid() {
-  constexpr std::array<std::string_view, 5> codes{"PTCH", "ROLL", "PR", "RR", "YR"};
   if (kRcacParams[0].name != "FW_RCAC_EN") return false;
-  if (rcac_param_index(codes.size() - 1, RcacParamField::Imx) + 1 != kRcacParams.size())
-    return false;
-  for (std::size_t a = 0; a < codes.size(); ++a) {
+  for (std::size_t a = 0; a < kRcacAxisCount; ++a) {
     for (std::size_t f = 0; f < kRcacParamFieldCount; ++f) {
       if (!rcac_axis_has_alpha(a) && static_cast<RcacParamField>(f) == RcacParamField::Alf)
         continue;
       const std::string_view n =
           kRcacParams[rcac_param_index(a, static_cast<RcacParamField>(f))].name;
       const std::string_view head = "FW_RCAC_";
+      const std::string_view code = detail::kRcacChannelCodes[a];
       if (n.substr(0, head.size()) != head) return false;
-      if (n.substr(head.size(), codes[a].size()) != codes[a]) return false;
-      if (n.substr(head.size() + codes[a].size()) != kRcacParamSuffix[f]) return false;
+      if (n.substr(head.size(), code.size()) != code) return false;
+      if (n.substr(head.size() + code.size()) != kRcacParamSuffix[f]) return false;
     }
   }
   return true;
