@@ -205,8 +205,7 @@ class UlogRecorder {
     if (is_due(LoggedTopic::ActuatorOutputs)) {
       // PWM as the board drives it: AUX pulses of the commands after the injector, disarmed
       // pulses while the outputs are safe (fc::safe_outputs), as the firmware's main loop does.
-      const fc::PwmFrame frame =
-          fc::safe_outputs(s.nav_state) ? pwm_.disarmed() : pwm_.map(s.output, /*armed=*/true);
+      const fc::PwmFrame frame = pwm_.map(s.output, /*armed=*/!fc::safe_outputs(s.nav_state));
       fc::ulog::ActuatorOutputs out;
       out.timestamp = t;
       out.noutputs = static_cast<std::uint32_t>(frame.pulse_us.size());

@@ -14,6 +14,9 @@ struct AutopilotStatus {
   std::size_t mission_index = 0;  ///< item being flown to
   bool mission_finished = false;
   std::uint8_t failure_mask = 0;  ///< failed actuators (fc::bit_of)
+  /// What flies wants the outputs at their disarmed values (fc::safe_outputs: lockdown,
+  /// termination): a PWM stage outputs its disarmed pulses.
+  bool outputs_safe = false;
 };
 
 /// The flight application as the lock-step runner sees it: one call per control tick. The

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "firmware/hil/hil_params.hpp"
+#include "shared/failsafe/failsafe_types.hpp"
 
 namespace sim::sitl {
 
@@ -46,7 +47,8 @@ fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fc::Ve
 AutopilotStatus FlightAppAutopilot::status() const {
   const fw::FlightStatus& s = app_->status();
   const fc::PositionControlStatus p = app_->position_status();
-  return AutopilotStatus{p.mission_index, p.mission_finished, s.failure_mask};
+  return AutopilotStatus{p.mission_index, p.mission_finished, s.failure_mask,
+                         fc::safe_outputs(s.nav_state)};
 }
 
 }  // namespace sim::sitl

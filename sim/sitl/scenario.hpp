@@ -2,9 +2,11 @@
 #pragma once
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "hal/host/scripted_rc_input.hpp"
+#include "shared/control/mixer_config.hpp"
 
 namespace sim::sitl {
 
@@ -38,6 +40,13 @@ struct Scenario {
   /// flight application's FW_AF_RC_CHAN).
   std::vector<hal::host::ScriptedRcInput::Window> failure_switch;
   std::size_t failure_switch_channel = hal::host::ScriptedRcInput::kDefaultSwitchChannel;
+
+  /// The servos' input. Unset: the autopilot's commands, unquantised (the path every recorded
+  /// experiment flew). Set: the board's PWM stage with this configuration (fc::PwmMapper: trims,
+  /// reversals, AUX assignment, disarmed pulses while the outputs are safe), its AUX pulses read
+  /// back by the servo rail (hal::host::ActuatorSink: AUX1..5 = AIL_L, AIL_R, ELE, THR, RUD,
+  /// 1000..2000 us), as the airframe's servos would.
+  std::optional<fc::PwmConfig> servo_pwm;
 
   LaunchMode launch = LaunchMode::Catapult;
   double launch_time_s = 1.0;         ///< catapult fires at this time

@@ -80,6 +80,7 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
       wind_(scenario.wind_ned, scenario.turbulence_w20_m_s, scenario.seed ^ kWindStream),
       sensors_(sensor_config(scenario), scenario.seed ^ kSensorStream),
       rc_(scenario.failure_switch, scenario.failure_switch_channel) {
+  if (scenario.servo_pwm) pwm_.emplace(*scenario.servo_pwm);
   require(sc_.physics_rate_hz >= 100 && sc_.physics_rate_hz <= 100'000 &&
               1'000'000 % sc_.physics_rate_hz == 0,
           "physics_rate_hz must divide 1000000 and lie in [100, 100000], got " +
@@ -171,9 +172,16 @@ bool SitlRunner::step() {
     state = to_vehicle_state(truth, landed);
   }
   const fc::ActuatorCommands cmd = autopilot_.tick(now, state, frame);
-  sink_.write(cmd);
   // Read once a tick: the physics steps below do not change the autopilot.
   const AutopilotStatus status = autopilot_.status();
+  if (pwm_) {
+    const fc::PwmFrame pulses = pwm_->map(cmd, /*armed=*/!status.outputs_safe);
+    for (std::size_t ch = 0; ch < pulses.pulse_us.size(); ++ch)
+      sink_.set_pulse_us(ch, pulses.pulse_us[ch]);
+    sink_.commit();
+  } else {
+    sink_.write(cmd);
+  }
 
   if (log_ != nullptr && summary_.control_ticks % sc_.log_divider == 0) {
     log_->write(LogRow{&truth, &sensed, cmd, model_.actuator_state(), rc_.switch_on(),

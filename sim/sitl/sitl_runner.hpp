@@ -6,12 +6,14 @@
 // No threads and no wall clock: the same scenario and seed give the same flight.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "hal/host/actuator_sink.hpp"
 #include "hal/host/scripted_rc_input.hpp"
 #include "hal/host/sim_clock.hpp"
+#include "shared/control/pwm_mapper.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/core/vehicle_state.hpp"
 #include "shared/estimation/ekf.hpp"
@@ -74,6 +76,7 @@ class SitlRunner {
   hal::host::SimClock clock_;
   hal::host::ScriptedRcInput rc_;
   hal::host::ActuatorSink sink_;
+  std::optional<fc::PwmMapper> pwm_;  ///< Scenario::servo_pwm
   std::uint64_t physics_dt_us_ = 1000;
   std::uint64_t end_us_ = 0;
   std::uint64_t catapult_on_us_ = 0;

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -132,6 +134,88 @@ TEST(SitlRunner, ReferenceAutopilotFliesTheRectangle) {
   const auto s = run.run();
   EXPECT_EQ(s.end, sim::sitl::FlightEnd::MissionFinished);
   EXPECT_LT(s.max_cross_track_m, 60.0);
+}
+
+/// A sweep of commands over the surfaces' and the throttle's range, one per tick; `safe_from`:
+/// from this tick on the status asks for safe outputs.
+class Sweep final : public sim::sitl::Autopilot {
+ public:
+  explicit Sweep(std::size_t safe_from = ~std::size_t{0}) : safe_from_(safe_from) {}
+  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
+    const float x = static_cast<float>(ticks_ % 201) / 100.0F - 1.0F;  // -1 .. 1 in 0.01 steps
+    fc::ActuatorCommands c;
+    c.value = {x, -x, 0.5F * x, 0.5F * (x + 1.0F), 0.37F * x};
+    ++ticks_;
+    given.push_back(c);
+    return c;
+  }
+  sim::sitl::AutopilotStatus status() const override {
+    sim::sitl::AutopilotStatus st;
+    st.outputs_safe = ticks_ > safe_from_;
+    return st;
+  }
+  std::vector<fc::ActuatorCommands> given;
+
+ private:
+  std::size_t ticks_ = 0;
+  std::size_t safe_from_;
+};
+
+/// The servos' positions over a run, one per tick (what the physics flew).
+std::vector<fc::ActuatorCommands> fly_sweep(Sweep& ap, const sim::sitl::Scenario& sc) {
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), ap, {});
+  std::vector<fc::ActuatorCommands> servo;
+  while (run.step()) servo.push_back(run.commands());
+  servo.push_back(run.commands());
+  return servo;
+}
+
+TEST(SitlRunner, ServoPwmPathIsTheCommandsToTheMicrosecond) {
+  // The board's PWM stage (default PWM_AUX_*: AUX1..5 = the actuators, 1000..2000 us) read back
+  // by the servo rail: each servo is where the command puts it, to the 1 us step (surfaces 2/1000
+  // of their travel per us, throttle 1/1000).
+  Sweep ap;
+  sim::sitl::Scenario sc;
+  sc.duration_s = 0.5;
+  sc.servo_pwm = fc::PwmConfig{};
+  const std::vector<fc::ActuatorCommands> servo = fly_sweep(ap, sc);
+  ASSERT_EQ(servo.size(), ap.given.size());
+  ASSERT_GE(servo.size(), 125U);
+  for (std::size_t i = 0; i < servo.size(); ++i) {
+    for (std::size_t a = 0; a < fc::kActuatorCount; ++a) {
+      const float step = a == fc::index_of(fc::Actuator::Thr) ? 1e-3F : 2e-3F;
+      ASSERT_NEAR(servo[i].value[a], ap.given[i].value[a], 0.5F * step + 1e-6F)
+          << "tick " << i << " actuator " << a;
+    }
+  }
+  // Without the PWM stage the servos take the commands unquantised.
+  Sweep direct;
+  sc.servo_pwm.reset();
+  const std::vector<fc::ActuatorCommands> exact = fly_sweep(direct, sc);
+  for (std::size_t i = 0; i < exact.size(); ++i) EXPECT_EQ(exact[i].value, direct.given[i].value);
+}
+
+TEST(SitlRunner, ServoPwmPathAppliesTrimsReversalsAndDisarmedPulses) {
+  Sweep ap(/*safe_from=*/50);
+  sim::sitl::Scenario sc;
+  sc.duration_s = 0.4;
+  fc::PwmConfig pwm;
+  pwm.trim[0] = 0.1F;          // AUX1, AIL_L: +0.1
+  pwm.reverse_mask = 1U << 2;  // AUX3, ELE: reversed
+  sc.servo_pwm = pwm;
+  const std::vector<fc::ActuatorCommands> servo = fly_sweep(ap, sc);
+  ASSERT_EQ(servo.size(), ap.given.size());
+  ASSERT_EQ(servo.size(), 100U);  // 0.4 s at 250 Hz
+  for (std::size_t i = 0; i < 50; ++i) {
+    const auto& c = ap.given[i].value;
+    EXPECT_NEAR(servo[i].value[0], std::clamp(c[0] + 0.1F, -1.0F, 1.0F), 1.1e-3F) << i;
+    EXPECT_NEAR(servo[i].value[2], -c[2], 1.1e-3F) << i;
+  }
+  // Safe outputs: every channel at its disarmed pulse (surfaces centred, motor off).
+  for (std::size_t i = 50; i < servo.size(); ++i) {
+    EXPECT_EQ(servo[i].value, (std::array<float, fc::kActuatorCount>{0.0F, 0.0F, 0.0F, 0.0F, 0.0F}))
+        << i;
+  }
 }
 
 }  // namespace

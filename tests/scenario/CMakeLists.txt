@@ -16,3 +16,5 @@ fc_add_test(failsafe_flight_test SOURCES failsafe_flight_test.cpp LIBS ${SCENARI
 fc_add_test(estimator_shadow_test SOURCES estimator_shadow_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 # NAV_LAND to touchdown (about a minute of flight).
 fc_add_test(landing_flight_test SOURCES landing_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+# The board's PWM stage in closed loop against the direct path (two 40 s flights, about 2 s).
+fc_add_test(servo_pwm_flight_test SOURCES servo_pwm_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
