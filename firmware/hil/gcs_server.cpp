@@ -41,7 +41,13 @@ std::uint8_t wire_type(const fc::ParamDef& d) {
 }
 
 bool positional(std::uint16_t command) {
-  return command != static_cast<std::uint16_t>(fc::MissionCommand::ReturnToLaunch);
+  return command != static_cast<std::uint16_t>(fc::MissionCommand::ReturnToLaunch) &&
+         command != static_cast<std::uint16_t>(fc::MissionCommand::DoJump);
+}
+
+/// A DO_* item's whole-number parameter (PX4 v1.10 stores DO_JUMP's as unsigned 16-bit).
+bool whole_u16(float v) {
+  return std::isfinite(v) && v >= 0.0F && v <= 65535.0F && v == std::floor(v);
 }
 
 MavMissionResult result_of(fc::MissionError e) {
@@ -55,7 +61,13 @@ MavMissionResult result_of(fc::MissionError e) {
     case fc::MissionError::BadRadius:
       return MavMissionResult::InvalidParam3;
     case fc::MissionError::BadTime:
+    case fc::MissionError::BadPitch:
+    case fc::MissionError::JumpTarget:
+    case fc::MissionError::JumpLoop:
+    case fc::MissionError::JumpToLand:
       return MavMissionResult::InvalidParam1;
+    case fc::MissionError::TooManyJumps:
+      return MavMissionResult::NoSpace;
     case fc::MissionError::BadAltitude:
       return MavMissionResult::InvalidParam7;
     case fc::MissionError::NotFinite:
@@ -93,6 +105,17 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
     case static_cast<std::uint16_t>(fc::MissionCommand::Takeoff):
     case static_cast<std::uint16_t>(fc::MissionCommand::Land):
       break;
+    case static_cast<std::uint16_t>(fc::MissionCommand::DoJump):
+      // PX4 v1.10 takes DO_* items in MAV_FRAME_MISSION only; param 1 the item's sequence number,
+      // param 2 the repeat count.
+      if (in.frame != mav::mav_frame::kMission) return MavMissionResult::Unsupported;
+      if (!whole_u16(in.param[0])) return MavMissionResult::InvalidParam1;
+      if (!whole_u16(in.param[1])) return MavMissionResult::InvalidParam2;
+      out = fc::MissionItem{};
+      out.command = fc::MissionCommand::DoJump;
+      out.jump_target = static_cast<std::uint16_t>(in.param[0]);
+      out.jump_repeat = static_cast<std::uint16_t>(in.param[1]);
+      return MavMissionResult::Accepted;
     default:
       return MavMissionResult::Unsupported;  // PX4 v1.10 answers an unknown command so too
   }
@@ -126,6 +149,10 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
     out.loiter_radius_m = in.param[2];
   }
   if (cmd == fc::MissionCommand::LoiterTime) out.loiter_time_s = in.param[0];
+  // NAV_TAKEOFF param 1: the climbout's minimum pitch in degrees (NaN: unset, PX4's 10 deg).
+  if (cmd == fc::MissionCommand::Takeoff && !std::isnan(in.param[0])) {
+    out.takeoff_pitch_rad = in.param[0] * 0.017453292F;
+  }
   return MavMissionResult::Accepted;
 }
 
@@ -166,6 +193,16 @@ std::string_view short_reason(const GcsMissionCheck& c) {
       return "adjust landing approach";  // PX4's words
     case fc::MissionError::AfterLand:
       return "item after land";
+    case fc::MissionError::JumpTarget:
+      return "jump target out of range";
+    case fc::MissionError::JumpLoop:
+      return "jump loop flies nothing";
+    case fc::MissionError::JumpToLand:
+      return "jump onto land";
+    case fc::MissionError::TooManyJumps:
+      return "too many jumps";
+    case fc::MissionError::BadPitch:
+      return "take-off pitch out of range";
   }
   switch (c.result) {
     case MavMissionResult::Accepted:
@@ -180,6 +217,10 @@ std::string_view short_reason(const GcsMissionCheck& c) {
       return "latitude out of range";
     case MavMissionResult::InvalidParam6Y:
       return "longitude out of range";
+    case MavMissionResult::InvalidParam1:
+      return "param 1 out of range";
+    case MavMissionResult::InvalidParam2:
+      return "param 2 out of range";
     default:
       break;
   }

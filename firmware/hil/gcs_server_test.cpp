@@ -367,6 +367,53 @@ TEST(GcsServer, AMissionIsCheckedWholeWithTheLandingParametersOfTheStore) {
   EXPECT_EQ(b.missions->generation(), 2U);
 }
 
+mav::MissionItemInt do_item(std::uint16_t seq, std::uint16_t cmd, float p1, float p2) {
+  mav::MissionItemInt m = item(seq, cmd, 0, 0, 0.0F);
+  m.frame = mav::mav_frame::kMission;
+  m.param1 = p1;
+  m.param2 = p2;
+  return m;
+}
+
+// DO_JUMP (177) as PX4 v1.10 takes it: MAV_FRAME_MISSION, param 1 the target's sequence number,
+// param 2 the repeat count; downloaded as sent. A target out of the mission is refused with
+// INVALID_PARAM1 (v1.10 would end the mission there in flight), a global frame UNSUPPORTED.
+TEST(GcsServer, UploadsDoJump) {
+  constexpr std::int32_t kLat = 473977418;
+  constexpr std::int32_t kLon = 85455939;
+  Bench b;
+  upload(b, {item(0, 22, kLat, kLon, 30.0F), item(1, 16, kLat + north_e7(400.0), kLon, 30.0F),
+             item(2, 16, kLat + north_e7(400.0), kLon + north_e7(400.0), 30.0F),
+             do_item(3, 177, 1.0F, 2.0F)});
+  ASSERT_EQ(b.sent<mav::MissionAck>().size(), 1U);
+  EXPECT_EQ(b.sent<mav::MissionAck>()[0].type, 0);
+  ASSERT_EQ(b.missions->active().size(), 4U);
+  EXPECT_EQ(b.missions->local()[3].command, fc::MissionCommand::DoJump);
+  EXPECT_EQ(b.missions->local()[3].jump_target, 1U);
+  EXPECT_EQ(b.missions->local()[3].jump_repeat, 2U);
+  EXPECT_EQ(b.missions->active()[3].param[0], 1.0F);
+
+  const auto code_of_upload = [&b](const std::vector<mav::MissionItemInt>& items) {
+    b.out.clear();
+    upload(b, items);
+    const auto acks = b.sent<mav::MissionAck>();
+    return acks.empty() ? -1 : static_cast<int>(acks.back().type);
+  };
+  const auto with_jump = [&](mav::MissionItemInt j) {
+    return std::vector<mav::MissionItemInt>{item(0, 22, kLat, kLon, 30.0F),
+                                            item(1, 16, kLat + north_e7(400.0), kLon, 30.0F), j};
+  };
+  EXPECT_EQ(code_of_upload(with_jump(do_item(2, 177, 5.0F, 1.0F))), 6);  // INVALID_PARAM1
+  EXPECT_EQ(text_of(b.sent<mav::Statustext>().back()), "mission item 2: jump target out of range");
+  EXPECT_EQ(code_of_upload(with_jump(do_item(2, 177, 2.0F, 1.0F))), 6);   // to itself
+  EXPECT_EQ(code_of_upload(with_jump(do_item(2, 177, 0.5F, 1.0F))), 6);   // not a sequence number
+  EXPECT_EQ(code_of_upload(with_jump(do_item(2, 177, 1.0F, -1.0F))), 7);  // INVALID_PARAM2
+  mav::MissionItemInt global = do_item(2, 177, 1.0F, 1.0F);
+  global.frame = mav::mav_frame::kGlobalRelativeAltInt;
+  EXPECT_EQ(code_of_upload(with_jump(global)), 3);  // UNSUPPORTED
+  EXPECT_EQ(b.missions->generation(), 1U);          // nothing changed
+}
+
 TEST(GcsServer, TheFlightsStartChecksTheMissionAboutTheRealHome) {
   // AMSL items: at upload home's height is not known (the upload puts it 1 m below the lowest
   // item, so they pass); at the start home is the first state's fix, and an item below it is

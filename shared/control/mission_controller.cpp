@@ -27,6 +27,18 @@ bool is_loiter(MissionCommand c) {
   return c == MissionCommand::LoiterUnlimited || c == MissionCommand::LoiterTime;
 }
 
+/// An item the aircraft flies (not a DO_* item, which is done as soon as it is reached).
+bool is_flown(MissionCommand c) {
+  return c != MissionCommand::DoJump && c != MissionCommand::ChangeSpeed;
+}
+
+/// Which of the mission's DO_JUMPs item i is (its counter's slot).
+std::size_t jump_ordinal(std::span<const MissionItem> items, std::size_t i) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < i; ++k) n += items[k].command == MissionCommand::DoJump ? 1U : 0U;
+  return n;
+}
+
 }  // namespace
 
 std::string_view to_string(MissionPhase p) {
@@ -72,6 +84,16 @@ std::string_view to_string(MissionError e) {
              "landing and no higher than the landing slope + 1 m (adjust landing approach)";
     case MissionError::AfterLand:
       return "items after NAV_LAND are not flown (the flight ends at touchdown)";
+    case MissionError::JumpTarget:
+      return "DO_JUMP's target is not an item of the mission";
+    case MissionError::JumpLoop:
+      return "DO_JUMP back to itself or back over no item that is flown: the loop flies nothing";
+    case MissionError::JumpToLand:
+      return "DO_JUMP onto NAV_LAND: the landing approach is checked from the item before it";
+    case MissionError::TooManyJumps:
+      return "more than 32 DO_JUMP items";
+    case MissionError::BadPitch:
+      return "take-off pitch (param 1) < 0 deg or above FW_P_LIM_MAX";
   }
   return "unknown error";
 }
@@ -100,6 +122,7 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       case MissionCommand::Takeoff:
       case MissionCommand::Land:
       case MissionCommand::ChangeSpeed:
+      case MissionCommand::DoJump:
         break;
       default:
         return {MissionError::UnsupportedCommand, i};
@@ -112,16 +135,33 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
       return {MissionError::BadRadius, i};
     }
     if (it.loiter_time_s < 0.0F) return {MissionError::BadTime, i};
-    if (it.command != MissionCommand::ReturnToLaunch && it.command != MissionCommand::ChangeSpeed &&
-        it.alt_m < 0.0F)
+    if (it.command != MissionCommand::ReturnToLaunch && is_flown(it.command) && it.alt_m < 0.0F)
       return {MissionError::BadAltitude, i};
+    if (it.command == MissionCommand::Takeoff &&
+        (!std::isfinite(it.takeoff_pitch_rad) || it.takeoff_pitch_rad < 0.0F ||
+         it.takeoff_pitch_rad > config.pitch_max_rad))
+      return {MissionError::BadPitch, i};
+    if (it.command == MissionCommand::DoJump) {
+      if (jump_ordinal(items, i) >= MissionController::kMaxJumps)
+        return {MissionError::TooManyJumps, i};
+      // PX4 v1.10 takes any target at upload and ends the mission in flight on one out of range
+      // ("Mission item index out of bound"); refused here, with the loops that fly nothing.
+      const std::size_t t = it.jump_target;
+      if (t >= items.size()) return {MissionError::JumpTarget, i};
+      if (items[t].command == MissionCommand::Land) return {MissionError::JumpToLand, i};
+      if (t <= i) {
+        bool flies = false;
+        for (std::size_t k = t; k < i; ++k) flies = flies || is_flown(items[k].command);
+        if (!flies) return {MissionError::JumpLoop, i};
+      }
+    }
     if (it.command == MissionCommand::Land) {
       // PX4 v1.10 takes the item's altitude for the ground at the landing point (FW_LND_USETER
       // 0): the flare aims at it and ends there, so a landing above the simulated ground would
       // level off in the air and never touch down.
       if (it.alt_m > kLandGroundTolerance) return {MissionError::BadAltitude, i};
       if (i == 0 || items[i - 1].command == MissionCommand::ReturnToLaunch ||
-          items[i - 1].command == MissionCommand::ChangeSpeed)
+          !is_flown(items[i - 1].command))
         return {MissionError::LandNoApproach, i};
       // mission_feasibility_checker: the approach must start outside the flare, above the
       // landing, and on or below the slope (1 m margin).
@@ -134,6 +174,37 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
     }
   }
   return {};
+}
+
+NextItem next_flown_item(std::span<const MissionItem> items, std::size_t i,
+                         std::span<std::uint16_t> jump_counts, float& airspeed_m_s) {
+  // DO_CHANGE_SPEED (PX4 v1.10): done as soon as it is reached; the airspeed setpoint holds for
+  // the rest of the mission (param 1's speed type is not used by a fixed wing; <= 0: no change).
+  // DO_JUMP (Mission::read_mission_item): jumps while its count is below its repeat count, then
+  // the mission goes on after it; more than 10 jumps before an item to fly: the mission ends.
+  int jumps_followed = 0;
+  while (i < items.size() && !is_flown(items[i].command)) {
+    const MissionItem& it = items[i];
+    if (it.command == MissionCommand::ChangeSpeed) {
+      if (it.speed_m_s > 0.0F) airspeed_m_s = it.speed_m_s;
+      ++i;
+      continue;
+    }
+    if (++jumps_followed > MissionController::kMaxJumpsFollowed) return {items.size(), true};
+    const std::size_t slot = jump_ordinal(items, i);
+    if (slot < jump_counts.size() && jump_counts[slot] < it.jump_repeat) {
+      ++jump_counts[slot];
+      i = it.jump_target;
+    } else {
+      ++i;
+    }
+  }
+  return {i, false};
+}
+
+std::uint16_t MissionController::jump_count(std::size_t index) const {
+  if (index >= items_.size() || items_[index].command != MissionCommand::DoJump) return 0;
+  return jump_counts_[jump_ordinal(items_, index)];
 }
 
 MissionController::MissionController(const MissionConfig& config) : config_(config) {
@@ -149,6 +220,8 @@ MissionCheck MissionController::load(std::span<const MissionItem> items) {
   if (!check.ok()) return check;
   items_ = items;
   cruise_airspeed_m_s_ = 0.0F;  // PX4: a new mission starts without a speed change
+  jump_counts_.fill(0);         // PX4: the upload stores every DO_JUMP with no jumps made
+  jumps_gave_up_ = false;
   start_takeoff();
   return check;
 }
@@ -159,6 +232,7 @@ void MissionController::start_takeoff() {
   loiter_reached_ = false;
   loiter_time_left_s_ = 0.0F;
   takeoff_inserted_ = items_.empty() || items_[0].command != MissionCommand::Takeoff;
+  takeoff_pitch_rad_ = takeoff_inserted_ ? 0.0F : items_[0].takeoff_pitch_rad;
   // The line from home to the take-off point gives the climb direction; a take-off at home
   // leaves the direction to the position controller (launch heading).
   sp_.previous = PositionSetpoint{};
@@ -195,12 +269,9 @@ PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
 
 void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne,
                                    const Eigen::Vector2f& pos_ne, float alt_m) {
-  // DO_CHANGE_SPEED (PX4 v1.10): done as soon as it is reached; the airspeed setpoint holds for
-  // the rest of the mission (param 1's speed type is not used by a fixed wing; <= 0: no change).
-  while (i < items_.size() && items_[i].command == MissionCommand::ChangeSpeed) {
-    if (items_[i].speed_m_s > 0.0F) cruise_airspeed_m_s_ = items_[i].speed_m_s;
-    ++i;
-  }
+  const NextItem next = next_flown_item(items_, i, jump_counts_, cruise_airspeed_m_s_);
+  i = next.index;
+  jumps_gave_up_ = jumps_gave_up_ || next.gave_up;
   index_ = i;
   loiter_reached_ = false;
   loiter_time_left_s_ = 0.0F;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -25,6 +26,8 @@ struct MissionConfig {
   float rtl_return_alt_m = 100.0F;   ///< RTL_RETURN_ALT, above home (rc.fw_defaults)
   float rtl_descend_alt_m = 100.0F;  ///< RTL_DESCEND_ALT, loiter height over home (rc.fw_defaults)
   LandingConfig landing;             ///< FW_LND_*: the landing slope the feasibility check uses
+  /// FW_P_LIM_MAX: a take-off item's minimum pitch above it could not be flown (refused)
+  float pitch_max_rad = 0.78539816F;
 };
 
 /// How the position controller must fly the current setpoint (PX4's position_setpoint types).
@@ -71,6 +74,11 @@ enum class MissionError : std::uint8_t {
   LandNoApproach,      ///< NAV_LAND without a waypoint before it (the approach line's start)
   LandApproach,        ///< the item before NAV_LAND is too close, too low or above the slope
   AfterLand,           ///< an item after NAV_LAND (the flight ends at touchdown)
+  JumpTarget,          ///< DO_JUMP to an index that is not an item of the mission
+  JumpLoop,            ///< DO_JUMP back to itself, or back over no item that is flown
+  JumpToLand,          ///< DO_JUMP onto NAV_LAND (its approach is checked from the item before)
+  TooManyJumps,        ///< more than MissionController::kMaxJumps DO_JUMP items
+  BadPitch,            ///< take-off pitch < 0 or above FW_P_LIM_MAX
 };
 
 std::string_view to_string(MissionError e);
@@ -95,12 +103,30 @@ MissionCheck check_mission(std::span<const MissionItem> items, const MissionConf
 std::string_view mission_check_reason(std::span<const MissionItem> items,
                                       const MissionCheck& check);
 
+/// Where the mission goes on from item i: the item itself if it is flown, else the next one flown.
+struct NextItem {
+  std::size_t index = 0;  ///< items.size(): the end of the mission
+  bool gave_up = false;   ///< more than MissionController::kMaxJumpsFollowed jumps were followed
+};
+
+/// PX4 v1.10's Mission::read_mission_item from item i: a DO_CHANGE_SPEED is passed, its airspeed
+/// (> 0) into airspeed_m_s; a DO_JUMP jumps to its target while its count (jump_counts, one per
+/// DO_JUMP in list order) is below its repeat count, counting one, else the list goes on after it.
+/// The host tools unroll a plan's path with it, the mission controller flies it.
+NextItem next_flown_item(std::span<const MissionItem> items, std::size_t i,
+                         std::span<std::uint16_t> jump_counts, float& airspeed_m_s);
+
 /// Mission logic after PX4 v1.10's navigator for fixed wings: take-off (3-D distance within
 /// max(NAV_ACC_RAD, L1 switch distance)), waypoints with acceptance radius max(item or
 /// NAV_ACC_RAD, L1 switch distance) and NAV_FW_ALT_RAD (flown as a climb/descent loiter when more
 /// than 20 m off in height within 100 m), loiter items (3-D distance within max(1.2 R, L1 switch
 /// distance)), loiter time, return to launch, and a final loiter.
 /// A mission that does not start with Takeoff gets one inserted (over home, MIS_TAKEOFF_ALT).
+/// DO_JUMP as PX4 v1.10's Mission::read_mission_item: each DO_JUMP counts the jumps it made; while
+/// fewer than its repeat count it jumps to its target (and counts one), then the mission goes on
+/// with the item after it. Counts start at 0 with every load(). Following more than
+/// kMaxJumpsFollowed jumps from one flown item to the next ends the mission (PX4: "DO JUMP is
+/// cycling, giving up"), with a hold at the last setpoint; jumps_gave_up() says so.
 /// NAV_LAND gives a Land setpoint on the line from the previous item; the position controller flies
 /// the approach, flare and touchdown, and the item is never "reached" in the air.
 class MissionController {
@@ -108,6 +134,10 @@ class MissionController {
   static constexpr std::size_t kMaxItems = 1024;
   static constexpr float kMinLoiterRadius = 25.0F;    ///< m, as NAV_LOITER_RAD's bounds
   static constexpr float kMaxLoiterRadius = 1000.0F;  ///< m
+  /// DO_JUMP items a mission may have (each keeps its count here, PX4 keeps it in the item).
+  static constexpr std::size_t kMaxJumps = 32;
+  /// PX4 v1.10 follows at most 10 jumps while looking for the next item to fly.
+  static constexpr int kMaxJumpsFollowed = 10;
 
   explicit MissionController(const MissionConfig& config = {});
   void configure(const MissionConfig& config);
@@ -154,6 +184,14 @@ class MissionController {
   float cruise_airspeed() const {
     return phase_ == MissionPhase::Items ? cruise_airspeed_m_s_ : 0.0F;
   }
+  /// The jumps taken by the DO_JUMP at item `index` so far (0 for any other item).
+  std::uint16_t jump_count(std::size_t index) const;
+  /// The mission ended because its jumps cycled without an item to fly between them.
+  bool jumps_gave_up() const { return jumps_gave_up_; }
+  /// The climbout's minimum pitch of the take-off being flown, rad: the mission's NAV_TAKEOFF
+  /// param 1 (0 for an inserted take-off); the position controller flies at least max(this,
+  /// FW_TKO_PITCH_MIN).
+  float takeoff_pitch_min() const { return takeoff_pitch_rad_; }
 
  private:
   /// from_ne: start of the next line (the item just reached); pos/alt: the aircraft (for RTL).
@@ -178,6 +216,9 @@ class MissionController {
   float distance_m_ = 0.0F;
   std::uint32_t land_sequence_ = 0;
   float cruise_airspeed_m_s_ = 0.0F;  ///< m/s, 0 = no DO_CHANGE_SPEED yet
+  float takeoff_pitch_rad_ = 0.0F;
+  std::array<std::uint16_t, kMaxJumps> jump_counts_{};  ///< by DO_JUMP ordinal in the list
+  bool jumps_gave_up_ = false;
   /// in a hold or landing of command_hold/land(), not the mission's own
   bool commanded_hold_ = false;
   bool commanded_rtl_ = false;  ///< in a return of command_rtl(), not the mission's own

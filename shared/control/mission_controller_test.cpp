@@ -516,4 +516,149 @@ TEST(MissionController, ChangeSpeedSetsTheMissionsAirspeed) {
   EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::NotFinite);
 }
 
+MissionItem jump(std::uint16_t target, std::uint16_t repeat) {
+  MissionItem it = item(MissionCommand::DoJump, 0, 0, 0);
+  it.jump_target = target;
+  it.jump_repeat = repeat;
+  return it;
+}
+
+/// Flies the mission on its waypoints (each reached at once) and returns the item indices flown.
+std::vector<std::size_t> flown_order(fc::MissionController& mc, std::span<const MissionItem> m,
+                                     std::size_t max_steps) {
+  std::vector<std::size_t> order;
+  mc.update({0, 0}, 30.0F, 50.0F, 0.02F);  // take-off over home reached
+  for (std::size_t step = 0; step < max_steps && !mc.finished(); ++step) {
+    const std::size_t i = mc.current_index();
+    order.push_back(i);
+    mc.update({m[i].north_m, m[i].east_m}, m[i].alt_m, 50.0F, 0.02F);
+  }
+  return order;
+}
+
+// DO_JUMP (PX4 v1.10 Mission::read_mission_item): the jump is taken param2 times, so the loop is
+// flown repeat + 1 times, then the mission goes on after the jump; each DO_JUMP counts its own
+// jumps; a new mission starts with no jumps made.
+TEST(MissionController, DoJumpRepeatsTheLoopThenGoesOn) {
+  const std::array<MissionItem, 5> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Waypoint, 400, 400, 30), jump(0, 2),
+                                     item(MissionCommand::Waypoint, 0, 400, 30),
+                                     item(MissionCommand::Waypoint, 0, 0, 30)};
+  ASSERT_TRUE(fc::check_mission(m).ok());
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  EXPECT_EQ(flown_order(mc, m, 20), (std::vector<std::size_t>{0, 1, 0, 1, 0, 1, 3, 4}));
+  EXPECT_EQ(mc.jump_count(2), 2U);
+  EXPECT_EQ(mc.jump_count(1), 0U);  // not a DO_JUMP
+  EXPECT_FALSE(mc.jumps_gave_up());
+  // The leg after a jump starts at the item flown last (1), not at the item before the target.
+  ASSERT_TRUE(mc.load(m).ok());
+  EXPECT_EQ(mc.jump_count(2), 0U);
+  mc.update({0, 0}, 30.0F, 50.0F, 0.02F);
+  mc.update({400, 0}, 30.0F, 50.0F, 0.02F);
+  mc.update({400, 400}, 30.0F, 50.0F, 0.02F);
+  EXPECT_EQ(mc.current_index(), 0U);
+  EXPECT_EQ(mc.setpoints().previous.ne, Eigen::Vector2f(400, 400));
+  EXPECT_EQ(mc.setpoints().current.ne, Eigen::Vector2f(400, 0));
+  // Repeat 0: never jumps.
+  std::array<MissionItem, 5> none = m;
+  none[2] = jump(0, 0);
+  ASSERT_TRUE(mc.load(none).ok());
+  EXPECT_EQ(flown_order(mc, none, 20), (std::vector<std::size_t>{0, 1, 3, 4}));
+}
+
+// Nested loops: the inner DO_JUMP's count is not reset by the outer loop (PX4 keeps it in the
+// item until the mission is uploaded again), so the inner loop repeats on the first pass only.
+TEST(MissionController, NestedJumpsKeepTheirCounts) {
+  const std::array<MissionItem, 5> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Waypoint, 400, 400, 30), jump(1, 1),
+                                     jump(0, 1), item(MissionCommand::Waypoint, 0, 0, 30)};
+  ASSERT_TRUE(fc::check_mission(m).ok());
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  EXPECT_EQ(flown_order(mc, m, 20), (std::vector<std::size_t>{0, 1, 1, 0, 1, 4}));
+}
+
+// A forward jump skips items; jumps that bounce between themselves with nothing flown between them
+// end the mission after 10 jumps, as PX4 v1.10 gives up ("DO JUMP is cycling"), with a hold.
+TEST(MissionController, ForwardJumpsAndJumpCyclesAsPx4) {
+  const std::array<MissionItem, 4> skip{item(MissionCommand::Waypoint, 400, 0, 30), jump(3, 1),
+                                        item(MissionCommand::Waypoint, 400, 400, 30),
+                                        item(MissionCommand::Waypoint, 0, 0, 30)};
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(skip).ok());
+  EXPECT_EQ(flown_order(mc, skip, 20), (std::vector<std::size_t>{0, 3}));
+
+  // 1 -> 3 -> 1 -> ... with repeats 20: item 2 lies between them but is never reached.
+  const std::array<MissionItem, 5> cycle{item(MissionCommand::Waypoint, 400, 0, 30), jump(3, 20),
+                                         item(MissionCommand::Waypoint, 400, 400, 30), jump(1, 20),
+                                         item(MissionCommand::Waypoint, 0, 0, 30)};
+  ASSERT_TRUE(fc::check_mission(cycle).ok());  // PX4 v1.10 accepts it too
+  ASSERT_TRUE(mc.load(cycle).ok());
+  EXPECT_EQ(flown_order(mc, cycle, 20), (std::vector<std::size_t>{0}));
+  EXPECT_TRUE(mc.finished());
+  EXPECT_TRUE(mc.jumps_gave_up());
+  EXPECT_EQ(mc.phase(), MissionPhase::Hold);
+  EXPECT_EQ(mc.setpoints().current.ne, Eigen::Vector2f(400, 0));  // the last setpoint
+  EXPECT_EQ(mc.jump_count(1) + mc.jump_count(3), 10);             // the 11th jump gives up
+}
+
+// What the check refuses about DO_JUMP (PX4 v1.10 takes them all at upload and ends the mission in
+// flight on a target out of range): a target out of the list, a jump to itself, a loop back over
+// nothing that is flown, a jump onto NAV_LAND, a DO_JUMP right before NAV_LAND (no approach
+// start), more than 32 DO_JUMPs.
+TEST(MissionCheck, DoJumpRefusals) {
+  std::array<MissionItem, 4> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                               item(MissionCommand::Waypoint, 400, 400, 30), jump(0, 1),
+                               item(MissionCommand::Waypoint, 0, 0, 30)};
+  EXPECT_TRUE(fc::check_mission(m).ok());
+  m[2] = jump(4, 1);
+  auto r = fc::check_mission(m);
+  EXPECT_EQ(r.error, fc::MissionError::JumpTarget);
+  EXPECT_EQ(r.index, 2U);
+  m[2] = jump(2, 1);
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::JumpLoop);
+  MissionItem speed = item(MissionCommand::ChangeSpeed, 0, 0, 0);
+  speed.speed_m_s = 16.0F;
+  m[1] = speed;
+  m[2] = jump(1, 1);  // back over a speed change only
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::JumpLoop);
+  m[2] = jump(0, 1);  // the loop holds waypoint 0
+  EXPECT_TRUE(fc::check_mission(m).ok());
+
+  std::array<MissionItem, 4> land{item(MissionCommand::Waypoint, 400, 0, 30), jump(3, 1),
+                                  item(MissionCommand::Waypoint, 800, 0, 30),
+                                  item(MissionCommand::Land, 1200, 0, 0)};
+  land[2].alt_m = 30.0F;
+  r = fc::check_mission(land);
+  EXPECT_EQ(r.error, fc::MissionError::JumpToLand);
+  EXPECT_EQ(r.index, 1U);
+  std::array<MissionItem, 3> before_land{item(MissionCommand::Waypoint, 400, 0, 30), jump(0, 1),
+                                         item(MissionCommand::Land, 800, 0, 0)};
+  EXPECT_EQ(fc::check_mission(before_land).error, fc::MissionError::LandNoApproach);
+
+  std::vector<MissionItem> many{item(MissionCommand::Waypoint, 400, 0, 30)};
+  for (int k = 0; k < 33; ++k) many.push_back(jump(0, 1));
+  r = fc::check_mission(many);
+  EXPECT_EQ(r.error, fc::MissionError::TooManyJumps);
+  EXPECT_EQ(r.index, 33U);
+}
+
+// NAV_TAKEOFF's param 1 (QGC writes 15 deg): the take-off's climbout pitch floor, checked within
+// [0, FW_P_LIM_MAX]; an inserted take-off has none.
+TEST(MissionController, TakeoffPitchFromTheItem) {
+  std::array<MissionItem, 2> m{item(MissionCommand::Takeoff, 0, 0, 40),
+                               item(MissionCommand::Waypoint, 400, 0, 30)};
+  m[0].takeoff_pitch_rad = 15.0F * 0.017453292F;
+  fc::MissionController mc;
+  ASSERT_TRUE(mc.load(m).ok());
+  EXPECT_FLOAT_EQ(mc.takeoff_pitch_min(), 15.0F * 0.017453292F);
+  ASSERT_TRUE(mc.load(std::span<const MissionItem>(m).subspan(1)).ok());
+  EXPECT_EQ(mc.takeoff_pitch_min(), 0.0F);
+  m[0].takeoff_pitch_rad = 50.0F * 0.017453292F;  // above FW_P_LIM_MAX 45 deg
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::BadPitch);
+  m[0].takeoff_pitch_rad = -0.1F;
+  EXPECT_EQ(fc::check_mission(m).error, fc::MissionError::BadPitch);
+}
+
 }  // namespace

@@ -158,6 +158,9 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
                                          float pitch_rad, float yaw_rad,
                                          const PositionSetpoint& prev, const PositionSetpoint& curr,
                                          float dt_s) {
+  // PX4 v1.10: at least max(the NAV_TAKEOFF item's param 1, 10 deg) on the rail and in climbout.
+  const float takeoff_pitch_min =
+      std::max(config_.takeoff_pitch_min_rad, mission_.takeoff_pitch_min());
   if (!launch_.launched()) {
     // On the rail / in the hand: wings level, nose up, idle, integrators held at zero.
     launch_ne_ = s.pos_ned.head<2>();
@@ -165,7 +168,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     l1_.reset(0.0F);
     tecs_.reset();
     out_.roll_sp_rad = 0.0F;
-    out_.pitch_sp_rad = config_.takeoff_pitch_min_rad;
+    out_.pitch_sp_rad = takeoff_pitch_min;
     out_.yaw_sp_rad = yaw_rad;
     out_.throttle_sp = config_.throttle_idle;
     out_.reset_integrals = true;
@@ -203,7 +206,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     d.pitch_max_rad = pitch_max;
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
-    d.pitch_min_climbout_rad = config_.takeoff_pitch_min_rad;
+    d.pitch_min_climbout_rad = takeoff_pitch_min;
     run_tecs(s, r_nb, pitch_rad, d, dt_s);
     out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);

@@ -108,6 +108,7 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.throttle_idle = r.get("FW_THR_IDLE");
   c.pitch_min_rad = r.get("FW_P_LIM_MIN") * kDegToRad;
   c.pitch_max_rad = r.get("FW_P_LIM_MAX") * kDegToRad;
+  c.mission.pitch_max_rad = c.pitch_max_rad;  // the take-off item's pitch is checked against it
   c.climbout_diff_m = r.get("FW_CLMBOUT_DIFF");
   c.takeoff_pitch_min_rad = r.get("FW_TKO_PITCH_MIN") * kDegToRad;
   c.takeoff_nav_alt_m = r.get("RWTO_NAV_ALT");

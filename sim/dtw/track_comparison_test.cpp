@@ -33,6 +33,27 @@ TEST(TrackComparison, MissionPolylineStartsAndEndsAtHome) {
   EXPECT_EQ(p[3].y, 0.0);
 }
 
+// A DO_JUMP loop is in the plan's path as often as it is flown (repeat 1: twice).
+TEST(TrackComparison, MissionPolylineUnrollsJumps) {
+  std::vector<fc::MissionItem> items(4);
+  items[0].north_m = 100.0F;
+  items[1].north_m = 100.0F;
+  items[1].east_m = 100.0F;
+  items[2].command = fc::MissionCommand::DoJump;
+  items[2].jump_target = 0;
+  items[2].jump_repeat = 1;
+  items[3].north_m = 0.0F;
+  items[3].east_m = 100.0F;
+  const auto p = sim::mission_polyline(items);
+  ASSERT_EQ(p.size(), 7U);  // home, 0, 1, 0 again, 1 again, 1 (the jump, done), 3
+  EXPECT_EQ(p[3].x, 100.0);
+  EXPECT_EQ(p[3].y, 0.0);
+  EXPECT_EQ(p[4].y, 100.0);
+  EXPECT_EQ(p[5].y, 100.0);
+  EXPECT_EQ(p.back().x, 0.0);
+  EXPECT_EQ(p.back().y, 100.0);
+}
+
 TEST(TrackComparison, PlanIsResampledToTheTrack) {
   const std::vector<Point2> plan{{0, 0}, {10, 0}};
   const auto on = sim::compare_track_to_plan(line(0.0), plan);

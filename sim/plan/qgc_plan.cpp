@@ -56,7 +56,8 @@ double number_or(const json& obj, const char* key, double fallback, const std::s
 enum class AltRef { AboveHome, AboveSeaLevel, None };
 
 AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string& where) {
-  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed)
+  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed ||
+      cmd == fc::MissionCommand::DoJump)
     return AltRef::None;
   switch (frame) {
     case 3:   // MAV_FRAME_GLOBAL_RELATIVE_ALT
@@ -89,6 +90,8 @@ std::optional<fc::MissionCommand> known_command(long long c) {
       return fc::MissionCommand::Land;
     case 22:
       return fc::MissionCommand::Takeoff;
+    case 177:
+      return fc::MissionCommand::DoJump;
     case 178:
       return fc::MissionCommand::ChangeSpeed;
     default:
@@ -109,8 +112,6 @@ const char* refused_command_reason(long long c) {
       return "VTOL take-off and landing are not flown by a fixed-wing";
     case 93:
       return "NAV_DELAY is not simulated";
-    case 177:
-      return "DO_JUMP is not simulated";
     case 183:
       return "DO_SET_SERVO is not simulated";
     case 189:
@@ -157,7 +158,7 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
          fmt::format(
              "field 'command' = {} is not supported{}{}; supported: 16 NAV_WAYPOINT, 17 "
              "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
-             "NAV_TAKEOFF, 178 DO_CHANGE_SPEED",
+             "NAV_TAKEOFF, 177 DO_JUMP, 178 DO_CHANGE_SPEED",
              *code, reason != nullptr ? ": " : "", reason != nullptr ? reason : ""));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
@@ -202,6 +203,18 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
                               "speed is not simulated; give params[1] a speed",
                               p[2]));
     out.speed_m_s = p[1] > 0.0 ? static_cast<float>(p[1]) : -1.0F;
+    return out;
+  }
+  if (*cmd == fc::MissionCommand::DoJump) {
+    // QGC writes params[0] as the target's doJumpId (resolved to an index once all items are
+    // read) and params[1] as the repeat count; PX4 v1.10 keeps both as unsigned 16-bit numbers.
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (!std::isfinite(p[k]) || p[k] < 0.0 || p[k] > 65535.0 || p[k] != std::floor(p[k]))
+        fail(where, fmt::format("field 'params[{}]' ({}) = {} must be a whole number in [0, 65535]",
+                                k, k == 0 ? "target doJumpId" : "repeat count", p[k]));
+    }
+    out.jump_target = static_cast<std::uint16_t>(p[0]);  // a doJumpId until resolved
+    out.jump_repeat = static_cast<std::uint16_t>(p[1]);
     return out;
   }
   if (alt_ref == AltRef::None) return out;  // RTL: position and altitude of the item are not used
@@ -288,6 +301,8 @@ const char* mission_command_name(fc::MissionCommand c) {
       return "NAV_TAKEOFF";
     case fc::MissionCommand::ChangeSpeed:
       return "DO_CHANGE_SPEED";
+    case fc::MissionCommand::DoJump:
+      return "DO_JUMP";
   }
   return "unknown";
 }
@@ -342,8 +357,33 @@ LocalPlan plan_from_json(const json& doc, PlanCheck check) {
   if (items.empty()) fail("mission", "field 'items' is empty: nothing to fly");
   const MapProjection proj(plan.home.lat_deg, plan.home.lon_deg);
   plan.items.reserve(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k)
+  std::vector<std::optional<long long>> jump_ids;  // each item's doJumpId, if it has one
+  jump_ids.reserve(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) {
     plan.items.push_back(parse_item(items[k], k, plan.home, proj));
+    const auto id = items[k].find("doJumpId");
+    std::optional<long long> v;
+    if (id != items[k].end() && !id->is_null()) {
+      v = as_integer(*id);
+      if (!v)
+        fail(fmt::format("mission.items[{}]", k),
+             "field 'doJumpId' must be an integer, got " + describe(*id));
+    }
+    jump_ids.push_back(v);
+  }
+  // DO_JUMP: QGC resolves params[0] (a doJumpId) to the item that has it, as here.
+  for (std::size_t k = 0; k < plan.items.size(); ++k) {
+    fc::MissionItem& m = plan.items[k];
+    if (m.command != fc::MissionCommand::DoJump) continue;
+    const long long id = m.jump_target;
+    std::size_t t = 0;
+    while (t < jump_ids.size() && jump_ids[t] != id) ++t;
+    if (t == jump_ids.size())
+      fail(
+          fmt::format("mission.items[{}] (DO_JUMP)", k),
+          fmt::format("field 'params[0]' (target doJumpId) = {}: no item has doJumpId {}", id, id));
+    m.jump_target = static_cast<std::uint16_t>(t);
+  }
   // The flight's own check (the navigator refuses the same mission at start).
   if (check == PlanCheck::Defaults) {
     const fc::MissionCheck c = fc::check_mission(plan.items);
@@ -391,6 +431,9 @@ json plan_to_json(const LocalPlan& plan) {
     if (m.command == fc::MissionCommand::ReturnToLaunch) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
+    } else if (m.command == fc::MissionCommand::DoJump) {
+      it["frame"] = 2;  // MAV_FRAME_MISSION; params[0] is the target's doJumpId (index + 1)
+      it["params"] = json::array({m.jump_target + 1, m.jump_repeat, 0, 0, 0, 0, 0});
     } else if (m.command == fc::MissionCommand::ChangeSpeed) {
       it["frame"] = 2;  // as QGC writes it: airspeed type, the speed, throttle unchanged
       it["params"] = json::array({0, m.speed_m_s > 0.0F ? m.speed_m_s : -1.0F, -1, 0, 0, 0, 0});

@@ -290,6 +290,47 @@ TEST(QgcPlan, ReadsChangeSpeed) {
   EXPECT_NE(error_of(d).find("(speed type) = 2"), std::string::npos) << error_of(d);
 }
 
+// DO_JUMP as QGC writes it: params[0] the target's doJumpId (not its index), params[1] the repeat
+// count, frame 2. The reader resolves the id to the item's index (as QGC does before uploading)
+// and refuses what PX4 v1.10 would fault on in flight.
+TEST(QgcPlan, ReadsDoJumpByDoJumpId) {
+  json d = user_plan();
+  json& items = d["mission"]["items"];
+  // Ids need not be indices + 1: QGC keeps an item's id when items are moved.
+  items[1]["doJumpId"] = 7;
+  items.insert(items.begin() + 3, json::parse(R"({"type": "SimpleItem", "command": 177,
+      "frame": 2, "doJumpId": 8, "autoContinue": true, "params": [7, 3, 0, 0, 0, 0, 0]})"));
+  const sim::LocalPlan p = sim::plan_from_json(d);
+  ASSERT_EQ(p.items.size(), 5U);
+  EXPECT_EQ(p.items[3].command, fc::MissionCommand::DoJump);
+  EXPECT_EQ(p.items[3].jump_target, 1U);
+  EXPECT_EQ(p.items[3].jump_repeat, 3U);
+  // Written back with the writer's ids (index + 1) and read to the same item.
+  const json written = sim::plan_to_json(p);
+  EXPECT_EQ(written["mission"]["items"][3]["params"][0], 2);
+  EXPECT_EQ(written["mission"]["items"][3]["frame"], 2);
+  const sim::LocalPlan back = sim::plan_from_json(written);
+  EXPECT_EQ(back.items[3].jump_target, 1U);
+  EXPECT_EQ(back.items[3].jump_repeat, 3U);
+
+  items[3]["params"][0] = 9;
+  EXPECT_NE(error_of(d).find("mission.items[3] (DO_JUMP): field 'params[0]' (target doJumpId) = "
+                             "9: no item has doJumpId 9"),
+            std::string::npos)
+      << error_of(d);
+  items[3]["params"][0] = 8;  // itself
+  EXPECT_NE(error_of(d).find("mission.items[3] (DO_JUMP): DO_JUMP back to itself"),
+            std::string::npos)
+      << error_of(d);
+  items[3]["params"][0] = 7;
+  items[3]["params"][1] = -1;  // ArduPilot's "forever"; PX4 v1.10 keeps an unsigned count
+  EXPECT_NE(error_of(d).find("field 'params[1]' (repeat count) = -1 must be a whole number"),
+            std::string::npos)
+      << error_of(d);
+  items[3]["params"][1] = 1.5;
+  EXPECT_NE(error_of(d).find("(repeat count) = 1.5"), std::string::npos) << error_of(d);
+}
+
 TEST(QgcPlan, FileErrorsNameTheFile) {
   const auto path = temp_path("broken.plan");
   {
