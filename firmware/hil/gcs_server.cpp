@@ -42,7 +42,8 @@ std::uint8_t wire_type(const fc::ParamDef& d) {
 
 bool positional(std::uint16_t command) {
   return command != static_cast<std::uint16_t>(fc::MissionCommand::ReturnToLaunch) &&
-         command != static_cast<std::uint16_t>(fc::MissionCommand::DoJump);
+         command != static_cast<std::uint16_t>(fc::MissionCommand::DoJump) &&
+         command != static_cast<std::uint16_t>(fc::MissionCommand::ChangeSpeed);
 }
 
 /// A DO_* item's whole-number parameter (PX4 v1.10 stores DO_JUMP's as unsigned 16-bit).
@@ -115,6 +116,21 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
       out.command = fc::MissionCommand::DoJump;
       out.jump_target = static_cast<std::uint16_t>(in.param[0]);
       out.jump_repeat = static_cast<std::uint16_t>(in.param[1]);
+      return MavMissionResult::Accepted;
+    case static_cast<std::uint16_t>(fc::MissionCommand::ChangeSpeed):
+      // As a .plan is read: param 1 the speed type (0 airspeed, 1 ground speed, flown as an
+      // airspeed by a v1.10 fixed wing), param 2 the speed (<= 0: no change), a throttle change
+      // (param 3) without a speed is not simulated.
+      if (in.frame != mav::mav_frame::kMission) return MavMissionResult::Unsupported;
+      if (!std::isnan(in.param[0]) && in.param[0] != 0.0F && in.param[0] != 1.0F)
+        return MavMissionResult::InvalidParam1;
+      if (!std::isfinite(in.param[1]) || in.param[1] > 1000.0F)
+        return MavMissionResult::InvalidParam2;
+      if (in.param[1] <= 0.0F && std::isfinite(in.param[2]) && in.param[2] > 0.0F)
+        return MavMissionResult::InvalidParam3;
+      out = fc::MissionItem{};
+      out.command = fc::MissionCommand::ChangeSpeed;
+      out.speed_m_s = in.param[1] > 0.0F ? in.param[1] : -1.0F;
       return MavMissionResult::Accepted;
     default:
       return MavMissionResult::Unsupported;  // PX4 v1.10 answers an unknown command so too
@@ -221,6 +237,8 @@ std::string_view short_reason(const GcsMissionCheck& c) {
       return "param 1 out of range";
     case MavMissionResult::InvalidParam2:
       return "param 2 out of range";
+    case MavMissionResult::InvalidParam3:
+      return "param 3 out of range";
     default:
       break;
   }

@@ -414,6 +414,35 @@ TEST(GcsServer, UploadsDoJump) {
   EXPECT_EQ(b.missions->generation(), 1U);          // nothing changed
 }
 
+// DO_CHANGE_SPEED (178), which the upload used to refuse: MAV_FRAME_MISSION, param 2 the airspeed.
+TEST(GcsServer, UploadsChangeSpeed) {
+  constexpr std::int32_t kLat = 473977418;
+  constexpr std::int32_t kLon = 85455939;
+  Bench b;
+  const auto code_of_upload = [&b](mav::MissionItemInt speed) {
+    b.out.clear();
+    upload(b, {item(0, 22, kLat, kLon, 30.0F), speed,
+               item(2, 16, kLat + north_e7(400.0), kLon, 30.0F)});
+    const auto acks = b.sent<mav::MissionAck>();
+    return acks.empty() ? -1 : static_cast<int>(acks.back().type);
+  };
+  EXPECT_EQ(code_of_upload(do_item(1, 178, 0.0F, 18.0F)), 0);
+  ASSERT_EQ(b.missions->active().size(), 3U);
+  EXPECT_EQ(b.missions->local()[1].command, fc::MissionCommand::ChangeSpeed);
+  EXPECT_EQ(b.missions->local()[1].speed_m_s, 18.0F);
+  EXPECT_EQ(b.missions->active()[1].param[1], 18.0F);          // downloaded as sent
+  EXPECT_EQ(code_of_upload(do_item(1, 178, 0.0F, -1.0F)), 0);  // no change
+  EXPECT_EQ(b.missions->local()[1].speed_m_s, -1.0F);
+  EXPECT_EQ(code_of_upload(do_item(1, 178, 2.0F, 18.0F)), 6);  // speed type
+  mav::MissionItemInt throttle = do_item(1, 178, 0.0F, -1.0F);
+  throttle.param3 = 60.0F;
+  EXPECT_EQ(code_of_upload(throttle), 8);  // a throttle change is not simulated
+  mav::MissionItemInt global = do_item(1, 178, 0.0F, 18.0F);
+  global.frame = mav::mav_frame::kGlobalRelativeAltInt;
+  EXPECT_EQ(code_of_upload(global), 3);
+  EXPECT_EQ(b.missions->generation(), 2U);
+}
+
 TEST(GcsServer, TheFlightsStartChecksTheMissionAboutTheRealHome) {
   // AMSL items: at upload home's height is not known (the upload puts it 1 m below the lowest
   // item, so they pass); at the start home is the first state's fix, and an item below it is

@@ -20,11 +20,12 @@
 namespace fw::trace {
 
 inline constexpr std::array<char, 4> kMagic{'F', 'W', 'B', 'T'};
-inline constexpr std::uint16_t kVersion = 1;
+inline constexpr std::uint16_t kVersion = 2;  ///< 2: items carry speed, pitch and jumps
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::size_t kParamNameBytes = 16;  ///< MAVLink param_id length
 inline constexpr std::size_t kParamBytes = kParamNameBytes + 4;
-inline constexpr std::size_t kMissionBytes = 2 + 6 * 4;
+/// command, 8 floats (position, radii, loiter time, speed, take-off pitch), jump target and repeat
+inline constexpr std::size_t kMissionBytes = 2 + 8 * 4 + 2 * 2;
 inline constexpr std::size_t kRcChannels = 8;  ///< channels recorded (the failure switch is 8)
 /// now_us, state (time, q wxyz, rates, pos, vel, accel, ias, tas, flags), rc (time, count, pulses).
 inline constexpr std::size_t kRecordBytes = 8 + (8 + 18 * 4 + 1) + (8 + 1 + kRcChannels * 2);
@@ -208,6 +209,10 @@ inline void encode_mission_item(const fc::MissionItem& m,
   w.f32(m.acceptance_radius_m);
   w.f32(m.loiter_radius_m);
   w.f32(m.loiter_time_s);
+  w.f32(m.speed_m_s);
+  w.f32(m.takeoff_pitch_rad);
+  w.u16(m.jump_target);
+  w.u16(m.jump_repeat);
 }
 
 inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionBytes> in,
@@ -221,6 +226,8 @@ inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionByt
     case fc::MissionCommand::ReturnToLaunch:
     case fc::MissionCommand::Land:
     case fc::MissionCommand::Takeoff:
+    case fc::MissionCommand::DoJump:
+    case fc::MissionCommand::ChangeSpeed:
       break;
     default:
       return DecodeError::BadCommand;
@@ -232,6 +239,10 @@ inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionByt
   m.acceptance_radius_m = r.f32();
   m.loiter_radius_m = r.f32();
   m.loiter_time_s = r.f32();
+  m.speed_m_s = r.f32();
+  m.takeoff_pitch_rad = r.f32();
+  m.jump_target = r.u16();
+  m.jump_repeat = r.u16();
   return DecodeError::None;
 }
 

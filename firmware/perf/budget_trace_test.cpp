@@ -17,7 +17,7 @@ TEST(BudgetTrace, HeaderLayoutIsLittleEndianAtFixedOffsets) {
   encode_header(h, b);
   EXPECT_EQ(b[0], 'F');
   EXPECT_EQ(b[3], 'T');
-  EXPECT_EQ(b[4], 1);  // version 1
+  EXPECT_EQ(b[4], 2);  // version 2 (items with speed, take-off pitch and jumps)
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6], 0x02);  // param_count low byte first
   EXPECT_EQ(b[7], 0x01);
@@ -41,7 +41,7 @@ TEST(BudgetTrace, BadMagicAndVersionAreNamed) {
   std::array<std::uint8_t, kHeaderBytes> b{};
   encode_header(Header{}, b);
   Header h;
-  b[4] = 2;
+  b[4] = static_cast<std::uint8_t>(kVersion + 1);
   EXPECT_EQ(decode_header(b, h), DecodeError::BadVersion);
   b[0] = 'X';
   EXPECT_EQ(decode_header(b, h), DecodeError::BadMagic);
@@ -104,6 +104,30 @@ TEST(BudgetTrace, MissionItemAndParamRoundTrip) {
   EXPECT_EQ(d.loiter_time_s, 30.0F);
   b[0] = 99;
   EXPECT_EQ(decode_mission_item(b, d), DecodeError::BadCommand);
+
+  // DO_CHANGE_SPEED's speed, DO_JUMP's target and repeats, NAV_TAKEOFF's pitch.
+  fc::MissionItem speed;
+  speed.command = fc::MissionCommand::ChangeSpeed;
+  speed.speed_m_s = 18.5F;
+  encode_mission_item(speed, b);
+  ASSERT_EQ(decode_mission_item(b, d), DecodeError::None);
+  EXPECT_EQ(d.command, fc::MissionCommand::ChangeSpeed);
+  EXPECT_EQ(d.speed_m_s, 18.5F);
+  fc::MissionItem jump;
+  jump.command = fc::MissionCommand::DoJump;
+  jump.jump_target = 3;
+  jump.jump_repeat = 65535;
+  encode_mission_item(jump, b);
+  EXPECT_EQ(b[0], 177);
+  ASSERT_EQ(decode_mission_item(b, d), DecodeError::None);
+  EXPECT_EQ(d.jump_target, 3U);
+  EXPECT_EQ(d.jump_repeat, 65535U);
+  fc::MissionItem takeoff;
+  takeoff.command = fc::MissionCommand::Takeoff;
+  takeoff.takeoff_pitch_rad = 0.25F;
+  encode_mission_item(takeoff, b);
+  ASSERT_EQ(decode_mission_item(b, d), DecodeError::None);
+  EXPECT_EQ(d.takeoff_pitch_rad, 0.25F);
 
   Param p;
   p.name = {'F', 'W', '_', 'R', 'C', 'A', 'C', '_', 'E', 'N'};
