@@ -143,7 +143,11 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   if (!it.is_object()) fail(where, "must be an object, got " + describe(it));
   const json& type = member(it, "type", where);
   if (!type.is_string()) fail(where, "field 'type' must be a string");
-  if (type.get<std::string>() != "SimpleItem") {
+  // QGC's older item formats, which it still converts when it opens a plan: "missionItem" with
+  // param1..param4 keys (V1) and "SimpleItem" with params[4] (V2), both with the position in
+  // coordinate: [latitude, longitude, altitude].
+  const bool v1 = type.get<std::string>() == "missionItem";
+  if (type.get<std::string>() != "SimpleItem" && !v1) {
     fail(where,
          "field 'type' = \"" + type.get<std::string>() +
              "\" is not supported (surveys, corridor and structure scans must be converted to "
@@ -169,20 +173,41 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   if (const auto ac = it.find("autoContinue"); ac != it.end() && !ac->is_boolean()) {
     fail(where, "field 'autoContinue' must be true or false, got " + describe(*ac));
   }
-  const json& params = member(it, "params", where);
-  if (!params.is_array() || params.size() != 7) {
-    fail(where, "field 'params' must be an array of 7 numbers or nulls, got " + describe(params));
-  }
   std::array<double, 7> p{};
-  for (std::size_t k = 0; k < 7; ++k) {
-    if (params[k].is_null()) {
+  const auto read_param = [&](const json& v, std::size_t k, const std::string& field) {
+    if (v.is_null()) {
       p[k] = kNaN;  // QGC writes NaN ("unset") as null
-    } else if (params[k].is_number()) {
-      p[k] = params[k].get<double>();
+    } else if (v.is_number()) {
+      p[k] = v.get<double>();
     } else {
-      fail(where, fmt::format("field 'params[{}]' must be a number or null, got {}", k,
-                              describe(params[k])));
+      fail(where, fmt::format("field '{}' must be a number or null, got {}", field, describe(v)));
     }
+  };
+  const auto params_it = it.find("params");
+  const std::size_t n_params =
+      params_it != it.end() && params_it->is_array() ? params_it->size() : 0;
+  if (v1 || (n_params == 4 && it.contains("coordinate"))) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (v1) {
+        const std::string key = fmt::format("param{}", k + 1);
+        read_param(member(it, key.c_str(), where), k, key);
+      } else {
+        read_param((*params_it)[k], k, fmt::format("params[{}]", k));
+      }
+    }
+    const json& c = member(it, "coordinate", where);
+    if (!c.is_array() || c.size() != 3)
+      fail(where, "field 'coordinate' must be [latitude, longitude, altitude], got " + describe(c));
+    for (std::size_t k = 0; k < 3; ++k) read_param(c[k], 4 + k, fmt::format("coordinate[{}]", k));
+  } else {
+    const json& params = member(it, "params", where);
+    if (!params.is_array() || params.size() != 7) {
+      fail(where,
+           "field 'params' must be an array of 7 numbers or nulls (or 4 with a "
+           "'coordinate'), got " +
+               describe(params));
+    }
+    for (std::size_t k = 0; k < 7; ++k) read_param(params[k], k, fmt::format("params[{}]", k));
   }
 
   fc::MissionItem out;
@@ -277,6 +302,11 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
       out.loiter_time_s = non_negative(0, "loiter time");
       out.loiter_radius_m = finite_or_zero(2, "loiter radius");
       break;
+    case fc::MissionCommand::Takeoff:
+      // params[0]: the climbout's minimum pitch in degrees (QGC writes 15); PX4 v1.10 flies at
+      // least max(it, 10 deg) while more than FW_CLMBOUT_DIFF below the take-off height.
+      out.takeoff_pitch_rad = finite_or_zero(0, "take-off pitch") * 0.017453292F;
+      break;
     default:
       break;
   }
@@ -352,6 +382,17 @@ LocalPlan plan_from_json(const json& doc, PlanCheck check) {
   if (plan.cruise_speed_m_s <= 0.0)
     fail("mission", fmt::format("field 'cruiseSpeed' = {} must be > 0", plan.cruise_speed_m_s));
 
+  // QGC's planning mode (0 mixed, 1 relative, 2 AMSL, 3 AMSL from terrain data, 4 terrain
+  // frame): how its editor set each item's frame. The items' own frames decide their heights,
+  // as QGC sends them to the vehicle.
+  if (const auto m = mission.find("globalPlanAltitudeMode"); m != mission.end()) {
+    const auto v = as_integer(*m);
+    if (!v || *v < 0 || *v > 4)
+      fail("mission", "field 'globalPlanAltitudeMode' = " + describe(*m) +
+                          " must be 0 (mixed), 1 (relative), 2 (AMSL), 3 (calculated above "
+                          "terrain) or 4 (terrain frame)");
+    plan.altitude_mode = static_cast<int>(*v);
+  }
   const json& items = member(mission, "items", "mission");
   if (!items.is_array()) fail("mission", "field 'items' must be an array");
   if (items.empty()) fail("mission", "field 'items' is empty: nothing to fly");
@@ -456,6 +497,9 @@ json plan_to_json(const LocalPlan& plan) {
           p3 = m.loiter_radius_m;
           p4 = 0.0;  // xtrack location
           break;
+        case fc::MissionCommand::Takeoff:
+          p0 = static_cast<double>(m.takeoff_pitch_rad) / 0.017453292519943295;  // deg
+          break;
         default:
           break;
       }
@@ -477,6 +521,7 @@ json plan_to_json(const LocalPlan& plan) {
       {"firmwareType", 12},  // MAV_AUTOPILOT_PX4
       {"vehicleType", 1},    // MAV_TYPE_FIXED_WING
       {"cruiseSpeed", plan.cruise_speed_m_s},
+      {"globalPlanAltitudeMode", plan.altitude_mode},
       {"hoverSpeed", plan.hover_speed_m_s},
       {"plannedHomePosition", {plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m}},
       {"items", items}};

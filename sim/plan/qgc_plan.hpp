@@ -17,23 +17,27 @@ namespace sim {
 // QGroundControl .plan files (JSON, QGC's "Plan" file format version 1, mission format version 2).
 //
 // Read: every SimpleItem with a command fc::MissionCommand knows (MAV_CMD_NAV_WAYPOINT 16,
-// LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22, DO_CHANGE_SPEED 178:
-// params[1] the airspeed, frame and position unused); params[4..6] are
-// latitude, longitude and altitude. Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above
-// home, what QGC writes), 0 and 5 (GLOBAL[_INT]: altitude above mean sea level, home's AMSL
-// altitude is subtracted); RETURN_TO_LAUNCH ignores its frame and position (QGC writes it with
-// frame 2). TAKEOFF with no position (null or 0, 0) takes off above home. A plan is then checked
-// with fc::check_mission (what the flight refuses is refused here, with the item's index), and
-// NAV_LOITER_TURNS is refused as PX4 v1.10 refuses it at upload. Terrain frames,
-// ComplexItems (surveys, corridor scans) and other commands are rejected: convert them to waypoints
-// in QGC. Positions are projected to metres around the planned home with PX4's
-// azimuthal-equidistant projection (map_projection.hpp); items farther than kMaxPlanRadiusM from
-// home are rejected.
+// LOITER_UNLIM 17, LOITER_TIME 19, RETURN_TO_LAUNCH 20, LAND 21, TAKEOFF 22 with params[0] its
+// climbout pitch in degrees, DO_JUMP 177 with params[0] the target's doJumpId and params[1] the
+// repeat count, DO_CHANGE_SPEED 178 with params[1] the airspeed); params[4..6] are latitude,
+// longitude and altitude. QGC's older item formats are read as QGC converts them: params[4] plus
+// coordinate [lat, lon, alt], and type "missionItem" with param1..param4 plus coordinate.
+// Frames: 3 and 6 (GLOBAL_RELATIVE_ALT[_INT]: altitude above home, what QGC writes), 0 and 5
+// (GLOBAL[_INT]: altitude above mean sea level, home's AMSL altitude is subtracted), 10 and 11
+// (terrain: the simulated ground is flat at home's height, so as 3); DO items and
+// RETURN_TO_LAUNCH ignore their frame and position (QGC writes them with frame 2). TAKEOFF with no
+// position (null or 0, 0) takes off above home. globalPlanAltitudeMode (QGC's editor mode, 0..4)
+// is checked and kept; the items' frames decide their heights. A plan is then checked with
+// fc::check_mission (what the flight refuses is refused here, with the item's index), and
+// NAV_LOITER_TURNS is refused as PX4 v1.10 refuses it at upload. ComplexItems (surveys, corridor
+// scans) and other commands are rejected: convert them to waypoints in QGC. Positions are
+// projected to metres around the planned home with PX4's azimuthal-equidistant projection
+// (map_projection.hpp); items farther than kMaxPlanRadiusM from home are rejected.
 //
 // Write: fileType "Plan", version 1, groundStation "fwsim", mission version 2, firmwareType 12
 // (PX4), vehicleType 1 (fixed wing), cruiseSpeed, hoverSpeed, plannedHomePosition [lat, lon, alt
-// AMSL], SimpleItems in frame 3 (RTL in frame 2) with doJumpId = index + 1, empty geoFence and
-// rallyPoints.
+// AMSL], globalPlanAltitudeMode, SimpleItems in frame 3 (RTL and DO items in frame 2) with
+// doJumpId = index + 1, empty geoFence and rallyPoints.
 
 /// Home of a plan: QGC's plannedHomePosition.
 struct PlanHome {
@@ -47,6 +51,8 @@ struct LocalPlan {
   PlanHome home;
   double cruise_speed_m_s = 15.0;
   double hover_speed_m_s = 5.0;
+  /// QGC's globalPlanAltitudeMode (1: relative to home, what the writer's frame 3 items are)
+  int altitude_mode = 1;
   std::vector<fc::MissionItem> items;
 };
 

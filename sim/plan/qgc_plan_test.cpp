@@ -331,6 +331,64 @@ TEST(QgcPlan, ReadsDoJumpByDoJumpId) {
   EXPECT_NE(error_of(d).find("(repeat count) = 1.5"), std::string::npos) << error_of(d);
 }
 
+// QGC's older item formats, converted as QGC converts them (MissionItem::load): V2 "SimpleItem"
+// with params[4] and coordinate [lat, lon, alt]; V1 "missionItem" with param1..param4 keys.
+TEST(QgcPlan, ReadsTheOlderItemFormats) {
+  const json current = user_plan();
+  json d = current;
+  json& items = d["mission"]["items"];
+  items[1] = json::parse(R"({"type": "SimpleItem", "command": 16, "frame": 0, "autoContinue": true,
+      "doJumpId": 2, "params": [0, 12, 0, null], "coordinate": [47.3986419, 8.5469230, 538]})");
+  items[2] = json::parse(R"({"type": "missionItem", "command": 19, "frame": 6, "doJumpId": 3,
+      "autoContinue": true, "param1": 30, "param2": 0, "param3": -60, "param4": 0,
+      "coordinate": [47.3977419, 8.5469230, 45]})");
+  const sim::LocalPlan now = sim::plan_from_json(current);
+  const sim::LocalPlan old = sim::plan_from_json(d);
+  ASSERT_EQ(old.items.size(), now.items.size());
+  for (std::size_t k = 0; k < now.items.size(); ++k) {
+    EXPECT_EQ(old.items[k].command, now.items[k].command) << k;
+    EXPECT_EQ(old.items[k].north_m, now.items[k].north_m) << k;
+    EXPECT_EQ(old.items[k].east_m, now.items[k].east_m) << k;
+    EXPECT_EQ(old.items[k].alt_m, now.items[k].alt_m) << k;
+    EXPECT_EQ(old.items[k].acceptance_radius_m, now.items[k].acceptance_radius_m) << k;
+    EXPECT_EQ(old.items[k].loiter_radius_m, now.items[k].loiter_radius_m) << k;
+    EXPECT_EQ(old.items[k].loiter_time_s, now.items[k].loiter_time_s) << k;
+  }
+  items[1]["coordinate"] = json::array({47.39, 8.54});
+  EXPECT_NE(error_of(d).find("mission.items[1] (NAV_WAYPOINT): field 'coordinate' must be "
+                             "[latitude, longitude, altitude]"),
+            std::string::npos)
+      << error_of(d);
+  items[1]["coordinate"] = json::array({47.3986419, 8.5469230, 538});
+  items[2].erase("param3");
+  EXPECT_NE(error_of(d).find("mission.items[2] (NAV_LOITER_TIME): missing field 'param3'"),
+            std::string::npos)
+      << error_of(d);
+}
+
+// NAV_TAKEOFF params[0] as QGC writes it (15 deg): the climbout's pitch floor; and
+// globalPlanAltitudeMode, QGC's editor mode, checked and written.
+TEST(QgcPlan, TakeoffPitchAndGlobalPlanAltitudeMode) {
+  json d = user_plan();
+  d["mission"]["globalPlanAltitudeMode"] = 2;
+  const sim::LocalPlan p = sim::plan_from_json(d);
+  EXPECT_FLOAT_EQ(p.items[0].takeoff_pitch_rad, 15.0F * 0.017453292F);
+  EXPECT_EQ(p.altitude_mode, 2);
+  const json w = sim::plan_to_json(p);
+  EXPECT_EQ(w["mission"]["globalPlanAltitudeMode"], 2);
+  EXPECT_NEAR(w["mission"]["items"][0]["params"][0].get<double>(), 15.0, 1e-4);
+  d["mission"]["items"][0]["params"][0] = nullptr;  // unset: PX4's 10 deg floor alone
+  EXPECT_EQ(sim::plan_from_json(d).items[0].takeoff_pitch_rad, 0.0F);
+  d["mission"]["items"][0]["params"][0] = 60;  // above FW_P_LIM_MAX 45 deg
+  EXPECT_NE(error_of(d).find("mission.items[0] (NAV_TAKEOFF): take-off pitch"), std::string::npos)
+      << error_of(d);
+  d["mission"]["items"][0]["params"][0] = 15;
+  d["mission"]["globalPlanAltitudeMode"] = 7;
+  EXPECT_NE(error_of(d).find("mission: field 'globalPlanAltitudeMode' = 7 must be 0 (mixed)"),
+            std::string::npos)
+      << error_of(d);
+}
+
 TEST(QgcPlan, FileErrorsNameTheFile) {
   const auto path = temp_path("broken.plan");
   {
