@@ -16,3 +16,7 @@ fc_add_test(failsafe_flight_test SOURCES failsafe_flight_test.cpp LIBS ${SCENARI
 fc_add_test(estimator_shadow_test SOURCES estimator_shadow_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
 # NAV_LAND to touchdown (about a minute of flight).
 fc_add_test(landing_flight_test SOURCES landing_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
+# QGC-like plans (tests/plans): load, refusal messages, and a speed-change and a DO_JUMP plan
+# flown (about 5 minutes of flight together).
+fc_add_test(plan_flight_test SOURCES plan_flight_test.cpp LIBS ${SCENARIO_LIBS} sim_plan
+            DEFINITIONS FWFAIL_PLAN_DIR="${PROJECT_SOURCE_DIR}/tests/plans" LABELS scenario TIMEOUT 300)
