@@ -3,7 +3,7 @@
 # resampling, statistics and the self-similarity baseline; the `fwsim bench-dtw` benchmark.
 add_library(sim_dtw STATIC dtw.cpp dtw_sweep.cpp resample.cpp statistics.cpp track_comparison.cpp)
 target_include_directories(sim_dtw PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_dtw PUBLIC fc_core PRIVATE fc_control fc_warnings)
+target_link_libraries(sim_dtw PUBLIC fc_core PRIVATE fc_warnings)
 # The sweep vectorises its sqrt only without errno; no FMA contraction keeps every kernel bit-identical.
 set_source_files_properties(dtw_sweep.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-ffp-contract=off")
 

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "sim/dtw/track_comparison.hpp"
 
-#include "shared/control/mission_controller.hpp"
 #include "sim/dtw/resample.hpp"
 
 namespace sim {
@@ -10,24 +9,18 @@ std::vector<Point2> mission_polyline(std::span<const fc::MissionItem> items) {
   std::vector<Point2> path;
   path.reserve(items.size() + 1);
   path.push_back({0.0, 0.0});
-  // The items in the order they are flown: DO_JUMPs unrolled as the mission controller flies
-  // them (a jump's loop is in the path as many times as it is flown).
-  std::vector<std::uint16_t> jump_counts(fc::MissionController::kMaxJumps, 0);
-  float airspeed_m_s = 0.0F;
-  std::size_t i = 0;
-  while (true) {
-    const std::size_t from = i;
-    i = fc::next_flown_item(items, i, jump_counts, airspeed_m_s).index;
-    // An item without a position keeps item i's leg plan[i] -> plan[i + 1].
-    for (std::size_t k = from; k < i && k < items.size(); ++k) path.push_back(path.back());
-    if (i >= items.size()) break;
-    const fc::MissionItem& it = items[i];
+  for (const auto& it : items) {
     if (it.command == fc::MissionCommand::ReturnToLaunch) {
       path.push_back({0.0, 0.0});
       break;
     }
+    if (it.command == fc::MissionCommand::ChangeSpeed || it.command == fc::MissionCommand::DoJump) {
+      // No position: item i's leg stays plan[i] -> plan[i + 1] (the track metrics index legs by
+      // item). A DO_JUMP's loop is drawn once; the legs flown again after the jump are the same.
+      path.push_back(path.back());
+      continue;
+    }
     path.push_back({static_cast<double>(it.north_m), static_cast<double>(it.east_m)});
-    ++i;
   }
   return path;
 }

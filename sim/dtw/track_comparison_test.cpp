@@ -33,8 +33,9 @@ TEST(TrackComparison, MissionPolylineStartsAndEndsAtHome) {
   EXPECT_EQ(p[3].y, 0.0);
 }
 
-// A DO_JUMP loop is in the plan's path as often as it is flown (repeat 1: twice).
-TEST(TrackComparison, MissionPolylineUnrollsJumps) {
+// A DO_JUMP has no position: it keeps the item-indexed legs (item i's leg is plan[i] -> plan[i+1],
+// as the track metrics read them), and its loop is drawn once.
+TEST(TrackComparison, MissionPolylineKeepsItemLegsAtAJump) {
   std::vector<fc::MissionItem> items(4);
   items[0].north_m = 100.0F;
   items[1].north_m = 100.0F;
@@ -45,13 +46,11 @@ TEST(TrackComparison, MissionPolylineUnrollsJumps) {
   items[3].north_m = 0.0F;
   items[3].east_m = 100.0F;
   const auto p = sim::mission_polyline(items);
-  ASSERT_EQ(p.size(), 7U);  // home, 0, 1, 0 again, 1 again, 1 (the jump, done), 3
-  EXPECT_EQ(p[3].x, 100.0);
-  EXPECT_EQ(p[3].y, 0.0);
+  ASSERT_EQ(p.size(), 5U);
+  EXPECT_EQ(p[3].x, 100.0);  // the jump: where item 1 is
+  EXPECT_EQ(p[3].y, 100.0);
+  EXPECT_EQ(p[4].x, 0.0);
   EXPECT_EQ(p[4].y, 100.0);
-  EXPECT_EQ(p[5].y, 100.0);
-  EXPECT_EQ(p.back().x, 0.0);
-  EXPECT_EQ(p.back().y, 100.0);
 }
 
 TEST(TrackComparison, PlanIsResampledToTheTrack) {
