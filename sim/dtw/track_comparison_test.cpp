@@ -33,6 +33,26 @@ TEST(TrackComparison, MissionPolylineStartsAndEndsAtHome) {
   EXPECT_EQ(p[3].y, 0.0);
 }
 
+// A DO_JUMP has no position: it keeps the item-indexed legs (item i's leg is plan[i] -> plan[i+1],
+// as the track metrics read them), and its loop is drawn once.
+TEST(TrackComparison, MissionPolylineKeepsItemLegsAtAJump) {
+  std::vector<fc::MissionItem> items(4);
+  items[0].north_m = 100.0F;
+  items[1].north_m = 100.0F;
+  items[1].east_m = 100.0F;
+  items[2].command = fc::MissionCommand::DoJump;
+  items[2].jump_target = 0;
+  items[2].jump_repeat = 1;
+  items[3].north_m = 0.0F;
+  items[3].east_m = 100.0F;
+  const auto p = sim::mission_polyline(items);
+  ASSERT_EQ(p.size(), 5U);
+  EXPECT_EQ(p[3].x, 100.0);  // the jump: where item 1 is
+  EXPECT_EQ(p[3].y, 100.0);
+  EXPECT_EQ(p[4].x, 0.0);
+  EXPECT_EQ(p[4].y, 100.0);
+}
+
 TEST(TrackComparison, PlanIsResampledToTheTrack) {
   const std::vector<Point2> plan{{0, 0}, {10, 0}};
   const auto on = sim::compare_track_to_plan(line(0.0), plan);

@@ -56,7 +56,8 @@ double number_or(const json& obj, const char* key, double fallback, const std::s
 enum class AltRef { AboveHome, AboveSeaLevel, None };
 
 AltRef frame_altitude(long long frame, fc::MissionCommand cmd, const std::string& where) {
-  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed)
+  if (cmd == fc::MissionCommand::ReturnToLaunch || cmd == fc::MissionCommand::ChangeSpeed ||
+      cmd == fc::MissionCommand::DoJump)
     return AltRef::None;
   switch (frame) {
     case 3:   // MAV_FRAME_GLOBAL_RELATIVE_ALT
@@ -89,6 +90,8 @@ std::optional<fc::MissionCommand> known_command(long long c) {
       return fc::MissionCommand::Land;
     case 22:
       return fc::MissionCommand::Takeoff;
+    case 177:
+      return fc::MissionCommand::DoJump;
     case 178:
       return fc::MissionCommand::ChangeSpeed;
     default:
@@ -109,8 +112,6 @@ const char* refused_command_reason(long long c) {
       return "VTOL take-off and landing are not flown by a fixed-wing";
     case 93:
       return "NAV_DELAY is not simulated";
-    case 177:
-      return "DO_JUMP is not simulated";
     case 183:
       return "DO_SET_SERVO is not simulated";
     case 189:
@@ -142,7 +143,11 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   if (!it.is_object()) fail(where, "must be an object, got " + describe(it));
   const json& type = member(it, "type", where);
   if (!type.is_string()) fail(where, "field 'type' must be a string");
-  if (type.get<std::string>() != "SimpleItem") {
+  // QGC's older item formats, which it still converts when it opens a plan: "missionItem" with
+  // param1..param4 keys (V1) and "SimpleItem" with params[4] (V2), both with the position in
+  // coordinate: [latitude, longitude, altitude].
+  const bool v1 = type.get<std::string>() == "missionItem";
+  if (type.get<std::string>() != "SimpleItem" && !v1) {
     fail(where,
          "field 'type' = \"" + type.get<std::string>() +
              "\" is not supported (surveys, corridor and structure scans must be converted to "
@@ -157,7 +162,7 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
          fmt::format(
              "field 'command' = {} is not supported{}{}; supported: 16 NAV_WAYPOINT, 17 "
              "NAV_LOITER_UNLIM, 19 NAV_LOITER_TIME, 20 NAV_RETURN_TO_LAUNCH, 21 NAV_LAND, 22 "
-             "NAV_TAKEOFF, 178 DO_CHANGE_SPEED",
+             "NAV_TAKEOFF, 177 DO_JUMP, 178 DO_CHANGE_SPEED",
              *code, reason != nullptr ? ": " : "", reason != nullptr ? reason : ""));
   }
   where += fmt::format(" ({})", mission_command_name(*cmd));
@@ -168,20 +173,41 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   if (const auto ac = it.find("autoContinue"); ac != it.end() && !ac->is_boolean()) {
     fail(where, "field 'autoContinue' must be true or false, got " + describe(*ac));
   }
-  const json& params = member(it, "params", where);
-  if (!params.is_array() || params.size() != 7) {
-    fail(where, "field 'params' must be an array of 7 numbers or nulls, got " + describe(params));
-  }
   std::array<double, 7> p{};
-  for (std::size_t k = 0; k < 7; ++k) {
-    if (params[k].is_null()) {
+  const auto read_param = [&](const json& v, std::size_t k, const std::string& field) {
+    if (v.is_null()) {
       p[k] = kNaN;  // QGC writes NaN ("unset") as null
-    } else if (params[k].is_number()) {
-      p[k] = params[k].get<double>();
+    } else if (v.is_number()) {
+      p[k] = v.get<double>();
     } else {
-      fail(where, fmt::format("field 'params[{}]' must be a number or null, got {}", k,
-                              describe(params[k])));
+      fail(where, fmt::format("field '{}' must be a number or null, got {}", field, describe(v)));
     }
+  };
+  const auto params_it = it.find("params");
+  const std::size_t n_params =
+      params_it != it.end() && params_it->is_array() ? params_it->size() : 0;
+  if (v1 || (n_params == 4 && it.contains("coordinate"))) {
+    for (std::size_t k = 0; k < 4; ++k) {
+      if (v1) {
+        const std::string key = fmt::format("param{}", k + 1);
+        read_param(member(it, key.c_str(), where), k, key);
+      } else {
+        read_param((*params_it)[k], k, fmt::format("params[{}]", k));
+      }
+    }
+    const json& c = member(it, "coordinate", where);
+    if (!c.is_array() || c.size() != 3)
+      fail(where, "field 'coordinate' must be [latitude, longitude, altitude], got " + describe(c));
+    for (std::size_t k = 0; k < 3; ++k) read_param(c[k], 4 + k, fmt::format("coordinate[{}]", k));
+  } else {
+    const json& params = member(it, "params", where);
+    if (!params.is_array() || params.size() != 7) {
+      fail(where,
+           "field 'params' must be an array of 7 numbers or nulls (or 4 with a "
+           "'coordinate'), got " +
+               describe(params));
+    }
+    for (std::size_t k = 0; k < 7; ++k) read_param(params[k], k, fmt::format("params[{}]", k));
   }
 
   fc::MissionItem out;
@@ -202,6 +228,18 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
                               "speed is not simulated; give params[1] a speed",
                               p[2]));
     out.speed_m_s = p[1] > 0.0 ? static_cast<float>(p[1]) : -1.0F;
+    return out;
+  }
+  if (*cmd == fc::MissionCommand::DoJump) {
+    // QGC writes params[0] as the target's doJumpId (resolved to an index once all items are
+    // read) and params[1] as the repeat count; PX4 v1.10 keeps both as unsigned 16-bit numbers.
+    for (std::size_t k = 0; k < 2; ++k) {
+      if (!std::isfinite(p[k]) || p[k] < 0.0 || p[k] > 65535.0 || p[k] != std::floor(p[k]))
+        fail(where, fmt::format("field 'params[{}]' ({}) = {} must be a whole number in [0, 65535]",
+                                k, k == 0 ? "target doJumpId" : "repeat count", p[k]));
+    }
+    out.jump_target = static_cast<std::uint16_t>(p[0]);  // a doJumpId until resolved
+    out.jump_repeat = static_cast<std::uint16_t>(p[1]);
     return out;
   }
   if (alt_ref == AltRef::None) return out;  // RTL: position and altitude of the item are not used
@@ -264,6 +302,11 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
       out.loiter_time_s = non_negative(0, "loiter time");
       out.loiter_radius_m = finite_or_zero(2, "loiter radius");
       break;
+    case fc::MissionCommand::Takeoff:
+      // params[0]: the climbout's minimum pitch in degrees (QGC writes 15); PX4 v1.10 flies at
+      // least max(it, 10 deg) while more than FW_CLMBOUT_DIFF below the take-off height.
+      out.takeoff_pitch_rad = finite_or_zero(0, "take-off pitch") * 0.017453292F;
+      break;
     default:
       break;
   }
@@ -288,6 +331,8 @@ const char* mission_command_name(fc::MissionCommand c) {
       return "NAV_TAKEOFF";
     case fc::MissionCommand::ChangeSpeed:
       return "DO_CHANGE_SPEED";
+    case fc::MissionCommand::DoJump:
+      return "DO_JUMP";
   }
   return "unknown";
 }
@@ -337,13 +382,49 @@ LocalPlan plan_from_json(const json& doc, PlanCheck check) {
   if (plan.cruise_speed_m_s <= 0.0)
     fail("mission", fmt::format("field 'cruiseSpeed' = {} must be > 0", plan.cruise_speed_m_s));
 
+  // QGC's planning mode (0 mixed, 1 relative, 2 AMSL, 3 AMSL from terrain data, 4 terrain
+  // frame): how its editor set each item's frame. The items' own frames decide their heights,
+  // as QGC sends them to the vehicle.
+  if (const auto m = mission.find("globalPlanAltitudeMode"); m != mission.end()) {
+    const auto v = as_integer(*m);
+    if (!v || *v < 0 || *v > 4)
+      fail("mission", "field 'globalPlanAltitudeMode' = " + describe(*m) +
+                          " must be 0 (mixed), 1 (relative), 2 (AMSL), 3 (calculated above "
+                          "terrain) or 4 (terrain frame)");
+    plan.altitude_mode = static_cast<int>(*v);
+  }
   const json& items = member(mission, "items", "mission");
   if (!items.is_array()) fail("mission", "field 'items' must be an array");
   if (items.empty()) fail("mission", "field 'items' is empty: nothing to fly");
   const MapProjection proj(plan.home.lat_deg, plan.home.lon_deg);
   plan.items.reserve(items.size());
-  for (std::size_t k = 0; k < items.size(); ++k)
+  std::vector<std::optional<long long>> jump_ids;  // each item's doJumpId, if it has one
+  jump_ids.reserve(items.size());
+  for (std::size_t k = 0; k < items.size(); ++k) {
     plan.items.push_back(parse_item(items[k], k, plan.home, proj));
+    const auto id = items[k].find("doJumpId");
+    std::optional<long long> v;
+    if (id != items[k].end() && !id->is_null()) {
+      v = as_integer(*id);
+      if (!v)
+        fail(fmt::format("mission.items[{}]", k),
+             "field 'doJumpId' must be an integer, got " + describe(*id));
+    }
+    jump_ids.push_back(v);
+  }
+  // DO_JUMP: QGC resolves params[0] (a doJumpId) to the item that has it, as here.
+  for (std::size_t k = 0; k < plan.items.size(); ++k) {
+    fc::MissionItem& m = plan.items[k];
+    if (m.command != fc::MissionCommand::DoJump) continue;
+    const long long id = m.jump_target;
+    std::size_t t = 0;
+    while (t < jump_ids.size() && jump_ids[t] != id) ++t;
+    if (t == jump_ids.size())
+      fail(
+          fmt::format("mission.items[{}] (DO_JUMP)", k),
+          fmt::format("field 'params[0]' (target doJumpId) = {}: no item has doJumpId {}", id, id));
+    m.jump_target = static_cast<std::uint16_t>(t);
+  }
   // The flight's own check (the navigator refuses the same mission at start).
   if (check == PlanCheck::Defaults) {
     const fc::MissionCheck c = fc::check_mission(plan.items);
@@ -391,6 +472,9 @@ json plan_to_json(const LocalPlan& plan) {
     if (m.command == fc::MissionCommand::ReturnToLaunch) {
       it["frame"] = 2;  // MAV_FRAME_MISSION, as QGC writes RTL
       it["params"] = json::array({0, 0, 0, 0, 0, 0, 0});
+    } else if (m.command == fc::MissionCommand::DoJump) {
+      it["frame"] = 2;  // MAV_FRAME_MISSION; params[0] is the target's doJumpId (index + 1)
+      it["params"] = json::array({m.jump_target + 1, m.jump_repeat, 0, 0, 0, 0, 0});
     } else if (m.command == fc::MissionCommand::ChangeSpeed) {
       it["frame"] = 2;  // as QGC writes it: airspeed type, the speed, throttle unchanged
       it["params"] = json::array({0, m.speed_m_s > 0.0F ? m.speed_m_s : -1.0F, -1, 0, 0, 0, 0});
@@ -413,6 +497,9 @@ json plan_to_json(const LocalPlan& plan) {
           p3 = m.loiter_radius_m;
           p4 = 0.0;  // xtrack location
           break;
+        case fc::MissionCommand::Takeoff:
+          p0 = static_cast<double>(m.takeoff_pitch_rad) / 0.017453292519943295;  // deg
+          break;
         default:
           break;
       }
@@ -434,6 +521,7 @@ json plan_to_json(const LocalPlan& plan) {
       {"firmwareType", 12},  // MAV_AUTOPILOT_PX4
       {"vehicleType", 1},    // MAV_TYPE_FIXED_WING
       {"cruiseSpeed", plan.cruise_speed_m_s},
+      {"globalPlanAltitudeMode", plan.altitude_mode},
       {"hoverSpeed", plan.hover_speed_m_s},
       {"plannedHomePosition", {plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m}},
       {"items", items}};
