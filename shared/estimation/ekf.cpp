@@ -18,6 +18,8 @@ using ekf::kTheta;
 using ekf::kVel;
 using ekf::kWind;
 
+/// EKF2's declination sigma for the first fusion after the field's covariance is reset, rad.
+constexpr float kDeclinationInitSigmaRad = 0.02F;
 constexpr std::uint64_t kGpsLostUs = 10'000'000;  ///< EKF2: GPS aiding ends after 10 s without it
 
 constexpr float sq(float x) {
@@ -59,7 +61,7 @@ EkfConfigError check(const EkfConfig& c) {
         c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s, c.wind_noise_m_s2, c.gps_pos_noise_m,
         c.gps_vel_noise_m_s, c.baro_noise_m, c.mag_noise_gauss, c.eas_noise_m_s,
         c.mag_declination_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
-        c.gyro_bias_init_rad_s, c.accel_bias_init_m_s2}) {
+        c.gyro_bias_init_rad_s, c.align_gyro_bias_sigma_rad_s, c.accel_bias_init_m_s2}) {
     if (!finite_positive(v)) return EkfConfigError::NoiseNotPositive;
   }
   for (float v : {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate}) {
@@ -210,10 +212,12 @@ void Ekf::align(const ImuSample& imu) {
   if (!at_rest || align_imu_count_ == 0) {
     align_start_us_ = imu.time_us;
     align_accel_sum_.setZero();
+    align_gyro_sum_.setZero();
     align_imu_count_ = 0;
   }
   if (at_rest) {
     align_accel_sum_ += imu.accel_m_s2;
+    align_gyro_sum_ += imu.gyro_rad_s;
     ++align_imu_count_;
   }
   // The sensors' queues are not needed before the filter starts: keep only the newest samples.
@@ -227,6 +231,12 @@ void Ekf::align(const ImuSample& imu) {
   time_us_ = imu.time_us;
   initialise(align_accel_sum_ / static_cast<float>(align_imu_count_), last_mag_, last_baro_alt_m_,
              false);
+  // On the ground the gyro's average is its bias: the filter starts from it with a small sigma
+  // instead of EKF2's 0.1 rad/s, which the launch's GPS and magnetometer corrections would
+  // otherwise push about (a 0.025 rad/s yaw-rate bias, 5 deg in the climb-out, on some seeds).
+  x_.gyro_bias_rad_s = align_gyro_sum_ / static_cast<float>(align_imu_count_);
+  for (int k = 0; k < 3; ++k)
+    P_(kGyroBias + k, kGyroBias + k) = sq(cfg_.align_gyro_bias_sigma_rad_s);
   x_.pos_ned.setZero();  // the origin is where the filter aligned
   x_.vel_ned.setZero();
   baro_offset_m_ = last_baro_alt_m_;
@@ -264,6 +274,7 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   P_(kPos + 2, kPos + 2) = sq(cfg_.baro_noise_m);
   accel_bias_var_saved_ = P_.diagonal().segment<3>(kAccelBias);
   active_ = ekf::ActiveStates{};
+  decl_fused_ = false;
 
   status_.tilt_align = true;
   status_.yaw_align = true;
@@ -528,8 +539,12 @@ void Ekf::fuse_mag(const MagSample& m) {
   }
   // The declination pseudo-measurement keeps the earth field pointing where the world magnetic
   // model says (EKF2 fuses it with 3-axis fusion, EKF2_DECL_TYPE bit 2).
-  if (fuse_scalar(ekf::observe_declination(x_), cfg_.mag_declination_rad,
-                  sq(cfg_.mag_declination_noise_rad), false) == Fusion::Numerical) {
+  // The first one after the field's covariance was (re)initialised is tight (EKF2: 0.02 rad), so
+  // the learnt field starts pointing the model's way; later ones are loose (EKF2_MAG_DECL noise).
+  const float decl_sigma = decl_fused_ ? cfg_.mag_declination_noise_rad : kDeclinationInitSigmaRad;
+  decl_fused_ = true;
+  if (fuse_scalar(ekf::observe_declination(x_), cfg_.mag_declination_rad, sq(decl_sigma), false) ==
+      Fusion::Numerical) {
     status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Declination);
   }
   ++status_.mag.fused;

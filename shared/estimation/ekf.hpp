@@ -100,6 +100,7 @@ class Ekf {
   std::uint64_t time_us_ = 0;  ///< the filter state's time (delayed horizon)
   bool aligned_ = false;
   float baro_offset_m_ = 0.0F;  ///< baro altitude at the origin's height
+  bool decl_fused_ = false;     ///< a declination fused since the field's covariance was reset
 
   RingBuffer<BufferedImu, kImuBufferLength> imu_buffer_;
   RingBuffer<GpsSample, 4> gps_queue_;
@@ -117,6 +118,7 @@ class Ekf {
   bool have_imu_ = false;
   std::uint64_t align_start_us_ = 0;
   Eigen::Vector3f align_accel_sum_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f align_gyro_sum_ = Eigen::Vector3f::Zero();
   std::uint32_t align_imu_count_ = 0;
   Eigen::Vector3f accel_filtered_ = Eigen::Vector3f::Zero();  ///< low-passed specific force
   Eigen::Vector3f last_mag_ = Eigen::Vector3f::Zero();

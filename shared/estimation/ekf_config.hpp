@@ -41,7 +41,10 @@ struct EkfConfig {
   // Initial uncertainty (EKF2_*_INIT) and the tilt-alignment threshold.
   float angle_error_init_rad = 0.1F;  ///< EKF2_ANGERR_INIT (roll, pitch)
   float heading_noise_rad = 0.3F;     ///< EKF2_HEAD_NOISE (initial yaw sigma)
-  float gyro_bias_init_rad_s = 0.1F;  ///< EKF2_GBIAS_INIT
+  float gyro_bias_init_rad_s = 0.1F;  ///< EKF2_GBIAS_INIT (a re-initialisation in the air)
+  /// Gyro-bias sigma after a ground alignment, where the bias starts at the gyro's average over
+  /// the alignment (a vehicle on the ground does not rotate, even while it rolls forward), rad/s.
+  float align_gyro_bias_sigma_rad_s = 0.01F;
   float accel_bias_init_m_s2 = 0.2F;  ///< EKF2_ABIAS_INIT
 
   /// Airspeed is fused above this true airspeed (EKF2_ARSP_THR, fixed-wing default), m/s.
@@ -52,8 +55,9 @@ struct EkfConfig {
   float tau_vel_s = 0.25F;
   float tau_pos_s = 0.25F;
 
-  /// Ground alignment: IMU time averaged at rest before the filter starts, us.
-  std::uint32_t align_time_us = 500'000;
+  /// Ground alignment: IMU time averaged at rest before the filter starts, us (short, so that GPS
+  /// velocity corrects the tilt a ground roll puts into the average before a launch).
+  std::uint32_t align_time_us = 100'000;
   /// GPS refused this long (position and velocity; or position alone for twice this) resets
   /// velocity and position to it, us (EKF2: 7 s).
   std::uint32_t gps_reset_timeout_us = 7'000'000;

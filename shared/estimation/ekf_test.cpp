@@ -66,10 +66,12 @@ TEST(Ekf, AlignsOnTheGroundFromAccelerometerAndMagnetometer) {
   rest.heading0_rad = 1.0F;
   rest.pitch_rad = 5.0F * kDeg;
   rest.roll_rad = -3.0F * kDeg;
-  fc::Ekf ekf(sim_config(rest));
-  rest.run(ekf, 0.4F);
+  const fc::EkfConfig config = sim_config(rest);
+  const float align_s = static_cast<float>(config.align_time_us) * 1e-6F;
+  fc::Ekf ekf(config);
+  rest.run(ekf, 0.5F * align_s);
   EXPECT_FALSE(ekf.output().valid);  // the average takes EkfConfig::align_time_us
-  rest.run(ekf, 0.2F);
+  rest.run(ekf, align_s);
   ASSERT_TRUE(ekf.output().valid);
   EXPECT_TRUE(ekf.status().tilt_align);
   EXPECT_TRUE(ekf.status().yaw_align);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "scenario_fixture.hpp"
 #include "sim/sitl/estimator_feed.hpp"
@@ -141,6 +142,19 @@ TEST(EstimatorShadow, RectangleMissionOnTruthWithTheEstimatorListening) {
   EXPECT_EQ(r.status.filter_reset_count, 0U);
 }
 
+TEST(EstimatorShadow, RectangleMissionOnTheSweepsWorstSeed) {
+  // Seed 4 had the largest attitude RMS of seeds 1..10 (DISABLED_SeedSweep below); about 1 s.
+  sim::sitl::Scenario sc = rectangle_scenario();
+  sc.seed = 4;
+  const ShadowResult r = fly_shadow(sc);
+  print("rectangle, steady wind, seed 4", r);
+  EXPECT_LT(r.att_rms_deg, 1.0);
+  EXPECT_LT(r.att_max_deg, 3.0);
+  EXPECT_LT(r.pos_rms_m, 2.0);
+  EXPECT_LT(r.wind_max_err_m_s, 1.0);
+  EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
 TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
   // The experiment's default light turbulence (Dryden W20 2 m/s) on top of the steady wind: the
   // wind states follow the gusts, so the error against the steady part is larger (same bounds).
@@ -167,6 +181,52 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
   EXPECT_LT(r.outage_max_pos_err_m, 5.0);
   EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+// The seed sweep (not part of the suite; about 1 s of CPU per seed): the same shadow flight over
+// seeds 1..10, one line per seed, and the bounds asserted on every seed. Run with
+//   build/host/tests/scenario/estimator_shadow_test --gtest_also_run_disabled_tests
+//     --gtest_filter='*SeedSweep*'   (one command line)
+// (FWFAIL_SHADOW_SEEDS=first-last changes the range; FWFAIL_SHADOW_TURBULENCE=2 adds W20
+// turbulence).
+TEST(EstimatorShadow, DISABLED_SeedSweep) {
+  unsigned first = 1, last = 10;
+  if (const char* env = std::getenv("FWFAIL_SHADOW_SEEDS")) {
+    ASSERT_EQ(std::sscanf(env, "%u-%u", &first, &last), 2)
+        << "FWFAIL_SHADOW_SEEDS must be first-last, e.g. 1-10, not " << env;
+    ASSERT_LE(first, last) << "FWFAIL_SHADOW_SEEDS: first > last";
+  }
+  double turbulence = 0.0;
+  if (const char* env = std::getenv("FWFAIL_SHADOW_TURBULENCE")) turbulence = std::atof(env);
+  double worst_rms = 0.0, worst_max = 0.0, worst_pos = 0.0, worst_wind = 0.0;
+  std::printf(
+      "seed  att_rms_deg  att_max_deg (at s)  att_max_10s_deg  pos_rms_m  wind_err_m_s  "
+      "nees_att  nees_pos  resets  mag_rej  gps_rej\n");
+  for (unsigned seed = first; seed <= last; ++seed) {
+    sim::sitl::Scenario sc = rectangle_scenario();
+    sc.seed = seed;
+    sc.turbulence_w20_m_s = turbulence;
+    const ShadowResult r = fly_shadow(sc);
+    std::printf(
+        "%4u  %11.3f  %11.3f (%5.1f)  %15.3f  %9.3f  %12.3f  %7.1f%%  %7.1f%%  %6u  %7u  %7u\n",
+        seed, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
+        r.wind_max_err_m_s, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside,
+        r.status.filter_reset_count, r.status.mag.rejected,
+        r.status.gps_pos.rejected + r.status.gps_vel.rejected);
+    worst_rms = std::max(worst_rms, r.att_rms_deg);
+    worst_max = std::max(worst_max, r.att_max_deg);
+    worst_pos = std::max(worst_pos, r.pos_rms_m);
+    worst_wind = std::max(worst_wind, r.wind_max_err_m_s);
+    EXPECT_LT(r.att_rms_deg, 1.0) << "seed " << seed;
+    EXPECT_LT(r.att_max_deg, 3.0) << "seed " << seed;
+    EXPECT_LT(r.pos_rms_m, 2.0) << "seed " << seed;
+    EXPECT_LT(r.wind_max_err_m_s, 1.0) << "seed " << seed;
+    EXPECT_EQ(r.status.filter_reset_count, 0U) << "seed " << seed;
+  }
+  std::printf(
+      "worst over seeds %u-%u: attitude %.3f deg RMS, %.3f deg max; position %.3f m RMS; "
+      "wind %.3f m/s\n",
+      first, last, worst_rms, worst_max, worst_pos, worst_wind);
 }
 
 TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
