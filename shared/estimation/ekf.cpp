@@ -20,7 +20,9 @@ using ekf::kWind;
 
 /// EKF2's declination sigma for the first fusion after the field's covariance is reset, rad.
 constexpr float kDeclinationInitSigmaRad = 0.02F;
-constexpr std::uint64_t kGpsLostUs = 10'000'000;  ///< EKF2: GPS aiding ends after 10 s without it
+constexpr std::uint64_t kBetaIntervalUs = 150'000;  ///< EKF2: sideslip every 150 ms
+constexpr float kBetaMinAirspeedMs = 7.0F;          ///< EKF2: body-relative wind above 7 m/s
+constexpr std::uint64_t kGpsLostUs = 10'000'000;    ///< EKF2: GPS aiding ends after 10 s without it
 
 constexpr float sq(float x) {
   return x * x;
@@ -60,11 +62,12 @@ EkfConfigError check(const EkfConfig& c) {
        {c.gyro_noise_rad_s, c.accel_noise_m_s2, c.gyro_bias_noise_rad_s2, c.accel_bias_noise_m_s3,
         c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s, c.wind_noise_m_s2, c.gps_pos_noise_m,
         c.gps_vel_noise_m_s, c.baro_noise_m, c.mag_noise_gauss, c.eas_noise_m_s,
-        c.mag_declination_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
+        c.mag_declination_noise_rad, c.beta_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
         c.gyro_bias_init_rad_s, c.align_gyro_bias_sigma_rad_s, c.accel_bias_init_m_s2}) {
     if (!finite_positive(v)) return EkfConfigError::NoiseNotPositive;
   }
-  for (float v : {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate}) {
+  for (float v :
+       {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate, c.beta_gate}) {
     if (!finite_positive(v)) return EkfConfigError::GateNotPositive;
   }
   if (!std::isfinite(c.airspeed_threshold_m_s) || c.airspeed_threshold_m_s < 1.0F ||
@@ -285,7 +288,8 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   status_.baro_hgt = true;
   status_.fuse_aspd = false;
   last_gps_fused_us_ = last_gps_pos_fused_us_ = last_gps_sample_us_ = time_us_;
-  last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
+  last_baro_fused_us_ = last_airspeed_fused_us_ = last_beta_fused_us_ = time_us_;
+  status_.fuse_beta = false;
   aligned_ = true;
 }
 
@@ -360,6 +364,11 @@ void Ekf::fuse_due() {
     fuse_airspeed(a);
   }
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
+  // Sideslip: in the air (airspeed fused in the last second), every 150 ms.
+  if (cfg_.fuse_beta && active_.wind && status_.fuse_aspd &&
+      time_us_ >= last_beta_fused_us_ + kBetaIntervalUs) {
+    fuse_sideslip();
+  }
   // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
   if (status_.gps && time_us_ > last_gps_sample_us_ + kGpsLostUs) status_.gps = false;
 }
@@ -586,6 +595,34 @@ void Ekf::fuse_airspeed(const AirspeedSample& a) {
   }
   ++status_.airspeed.fused;
   last_airspeed_fused_us_ = time_us_;
+}
+
+void Ekf::fuse_sideslip() {
+  last_beta_fused_us_ = time_us_;
+  const ekf::Observation o = ekf::observe_sideslip(x_);
+  if (o.h.n == 0) return;
+  const Eigen::Vector3f rel(x_.vel_ned.x() - x_.wind_ne_m_s.x(),
+                            x_.vel_ned.y() - x_.wind_ne_m_s.y(), x_.vel_ned.z());
+  if (rel.norm() < kBetaMinAirspeedMs) return;
+  const float var = sq(cfg_.beta_noise_rad);
+  const float ratio = test_ratio(o, 0.0F, var, cfg_.beta_gate);
+  status_.beta_test_ratio = std::sqrt(ratio);
+  const auto bit = static_cast<std::uint16_t>(InnovationCheck::Sideslip);
+  if (ratio > 1.0F) {
+    status_.innovation_check_flags =
+        static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
+    ++status_.sideslip.rejected;
+    return;
+  }
+  status_.innovation_check_flags =
+      static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+  // The same rule as airspeed: with GPS aiding only the wind learns from it.
+  const bool gps_aiding = status_.gps && time_us_ < last_gps_fused_us_ + 1'000'000;
+  if (fuse_scalar(o, 0.0F, var, gps_aiding) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Sideslip);
+  }
+  ++status_.sideslip.fused;
+  status_.fuse_beta = true;
 }
 
 bool Ekf::healthy() const {

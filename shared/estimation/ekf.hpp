@@ -82,6 +82,7 @@ class Ekf {
   void fuse_baro(const BaroSample& b);
   void fuse_mag(const MagSample& m);
   void fuse_airspeed(const AirspeedSample& a);
+  void fuse_sideslip();
   void reset_velocity_position(const GpsSample& g);
   /// innov^2 / (gate^2 S) of a measurement against the current covariance.
   float test_ratio(const ekf::Observation& o, float measured, float var, float gate) const;
@@ -133,6 +134,7 @@ class Ekf {
   std::uint64_t last_gps_sample_us_ = 0;  ///< a sample reached the horizon (fused or not)
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;
+  std::uint64_t last_beta_fused_us_ = 0;  ///< last sideslip fusion attempt
 
   EkfStatus status_;
 };

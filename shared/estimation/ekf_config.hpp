@@ -30,6 +30,8 @@ struct EkfConfig {
   float mag_noise_gauss = 0.05F;           ///< EKF2_MAG_NOISE
   float eas_noise_m_s = 1.4F;              ///< EKF2_EAS_NOISE
   float mag_declination_noise_rad = 0.5F;  ///< EKF2's declination pseudo-measurement, in flight
+  /// EKF2_BETA_NOISE, rad (EKF2 uses the number as a variance; here it is a sigma like the rest).
+  float beta_noise_rad = 0.3F;
 
   // Innovation consistency gates, in standard deviations (EKF2_*_GATE).
   float gps_pos_gate = 5.0F;  ///< EKF2_GPS_P_GATE
@@ -37,6 +39,11 @@ struct EkfConfig {
   float baro_gate = 5.0F;     ///< EKF2_BARO_GATE
   float mag_gate = 3.0F;      ///< EKF2_MAG_GATE
   float tas_gate = 3.0F;      ///< EKF2_TAS_GATE
+  float beta_gate = 5.0F;     ///< EKF2_BETA_GATE
+
+  /// Synthetic sideslip fusion (EKF2_FUSE_BETA, 1 in the fixed-wing defaults): a sideslip of zero
+  /// fused every 150 ms in the air while the air-relative speed exceeds 7 m/s (EKF2's).
+  bool fuse_beta = true;
 
   // Initial uncertainty (EKF2_*_INIT) and the tilt-alignment threshold.
   float angle_error_init_rad = 0.1F;  ///< EKF2_ANGERR_INIT (roll, pitch)

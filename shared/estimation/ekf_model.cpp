@@ -147,6 +147,26 @@ Observation observe_airspeed(const State& s) {
   return o;
 }
 
+Observation observe_sideslip(const State& s) {
+  const Eigen::Vector3f rel(s.vel_ned.x() - s.wind_ne_m_s.x(), s.vel_ned.y() - s.wind_ne_m_s.y(),
+                            s.vel_ned.z());
+  const Eigen::Matrix3f rt = s.q_nb.toRotationMatrix().transpose();
+  const Eigen::Vector3f u = rt * rel;  // air-relative velocity, body
+  Observation o;
+  if (!(std::fabs(u.x()) > 1e-3F)) return o;  // no forward airspeed: no Jacobian (not fused)
+  const float inv_x = 1.0F / u.x();
+  o.predicted = u.y() * inv_x;
+  // d(beta)/du_body, then u_body = R^T rel: d/d(rel) = g^T R^T, d/d(dtheta) = g^T R^T [rel]x.
+  const Eigen::RowVector3f g(-u.y() * inv_x * inv_x, inv_x, 0.0F);
+  const Eigen::RowVector3f h_rel = g * rt;
+  const Eigen::RowVector3f h_theta = h_rel * skew(rel);
+  for (int k = 0; k < 3; ++k) o.h.add(kTheta + k, h_theta(k));
+  for (int k = 0; k < 3; ++k) o.h.add(kVel + k, h_rel(k));
+  o.h.add(kWind, -h_rel(0));
+  o.h.add(kWind + 1, -h_rel(1));
+  return o;
+}
+
 Observation observe_declination(const State& s) {
   const float n = s.mag_earth_gauss.x();
   const float e = s.mag_earth_gauss.y();

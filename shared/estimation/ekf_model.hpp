@@ -92,6 +92,9 @@ Observation observe_state(int index, float sign = 1.0F);
 Observation observe_mag(const State& s, int axis);
 /// True airspeed: |v - [wind_n, wind_e, 0]| (the air is assumed not to move vertically).
 Observation observe_airspeed(const State& s);
+/// Synthetic sideslip: v_y / v_x of the air-relative velocity in body axes (small-angle sideslip,
+/// as EKF2 fuses it for a fixed-wing against a measured value of zero).
+Observation observe_sideslip(const State& s);
 /// Declination of the earth field states: atan2(m_east, m_north).
 Observation observe_declination(const State& s);
 

@@ -178,6 +178,28 @@ TEST(EkfModel, AirspeedJacobianMatchesNumerical) {
       general_state(), [](const State& x) { return ekf::observe_airspeed(x); }, 1e-2F, 1e-3F);
 }
 
+TEST(EkfModel, SideslipJacobianMatchesNumerical) {
+  expect_jacobian(
+      general_state(), [](const State& x) { return ekf::observe_sideslip(x); }, 1e-3F, 1e-3F);
+  // And a small case by hand: level, heading north, no wind, 20 m/s north and 1 m/s east is a
+  // sideslip of 1/20; d(beta)/d(v_east) = 1/20, d(beta)/d(v_north) = -1/400, and a yaw error
+  // rotates the body: d(beta)/d(theta_z) = -(20 * 20 + 1 * 1)/400.
+  State s;
+  s.vel_ned = {20.0F, 1.0F, 0.0F};
+  const ekf::Observation o = ekf::observe_sideslip(s);
+  EXPECT_NEAR(o.predicted, 0.05F, 1e-6F);
+  Eigen::Matrix<float, 1, kNumStates> h = Eigen::Matrix<float, 1, kNumStates>::Zero();
+  for (int j = 0; j < o.h.n; ++j)
+    h(o.h.index[static_cast<std::size_t>(j)]) = o.h.value[static_cast<std::size_t>(j)];
+  EXPECT_NEAR(h(ekf::kVel), -1.0F / 400.0F, 1e-6F);
+  EXPECT_NEAR(h(ekf::kVel + 1), 1.0F / 20.0F, 1e-6F);
+  EXPECT_NEAR(h(ekf::kWind + 1), -1.0F / 20.0F, 1e-6F);
+  EXPECT_NEAR(h(ekf::kTheta + 2), -401.0F / 400.0F, 1e-5F);
+  // No forward airspeed: nothing to fuse.
+  State back;
+  EXPECT_EQ(ekf::observe_sideslip(back).h.n, 0);
+}
+
 TEST(EkfModel, DeclinationJacobianMatchesNumerical) {
   expect_jacobian(
       general_state(), [](const State& x) { return ekf::observe_declination(x); }, 1e-4F, 2e-2F);

@@ -17,6 +17,7 @@ enum class InnovationCheck : std::uint16_t {
   MagY = 1U << 4,
   MagZ = 1U << 5,
   Airspeed = 1U << 7,
+  Sideslip = 1U << 8,
 };
 
 /// estimator_status.filter_fault_flags bits (EKF2's): a fusion that met a non-positive innovation
@@ -27,6 +28,7 @@ enum class FilterFault : std::uint16_t {
   MagZ = 1U << 2,
   Declination = 1U << 4,
   Airspeed = 1U << 5,
+  Sideslip = 1U << 6,
   VelN = 1U << 9,
   VelE = 1U << 10,
   VelD = 1U << 11,
@@ -53,10 +55,12 @@ struct EkfStatus {
   bool wind = false;        ///< wind states estimated
   bool baro_hgt = false;    ///< height from the barometer
   bool fuse_aspd = false;   ///< airspeed fused in the last second
+  bool fuse_beta = false;   ///< synthetic sideslip fused
   std::uint32_t control_mode_flags() const {
     return (tilt_align ? 1U << 0 : 0U) | (yaw_align ? 1U << 1 : 0U) | (gps ? 1U << 2 : 0U) |
            (mag_3d ? 1U << 5 : 0U) | (mag_dec ? 1U << 6 : 0U) | (wind ? 1U << 8 : 0U) |
-           (baro_hgt ? 1U << 9 : 0U) | (1U << 17) /* fixed_wing */ | (fuse_aspd ? 1U << 19 : 0U);
+           (baro_hgt ? 1U << 9 : 0U) | (fuse_beta ? 1U << 15 : 0U) | (1U << 17) /* fixed_wing */ |
+           (fuse_aspd ? 1U << 19 : 0U);
   }
 
   float vel_test_ratio = 0.0F;
@@ -64,10 +68,12 @@ struct EkfStatus {
   float hgt_test_ratio = 0.0F;
   float mag_test_ratio = 0.0F;
   float tas_test_ratio = 0.0F;
+  float beta_test_ratio = 0.0F;
   std::uint16_t innovation_check_flags = 0;  ///< InnovationCheck bits of the last samples
   std::uint16_t filter_fault_flags = 0;      ///< FilterFault bits, sticky until the next reset
 
   SensorCounters imu, gps_vel, gps_pos, baro, mag, airspeed;
+  SensorCounters sideslip;               ///< synthetic (no sample arrives, so non_finite stays 0)
   std::uint32_t vel_reset_count = 0;     ///< velocity reset to GPS (persistent rejection)
   std::uint32_t pos_reset_count = 0;     ///< position reset to GPS (persistent rejection)
   std::uint32_t hgt_reset_count = 0;     ///< height reset to the barometer

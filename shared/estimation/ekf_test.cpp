@@ -127,6 +127,38 @@ TEST(Ekf, ConvergesInATurningFlightWithWind) {
   EXPECT_LT(ekf.status().pos_test_ratio, 1.0F);
 }
 
+TEST(Ekf, SyntheticSideslipIsFusedEvery150msInTheAirOnly) {
+  // The synthetic flight is coordinated (body x along the air-relative velocity): a sideslip of
+  // zero is the truth, so every sample passes the gate.
+  SyntheticFlight rest;
+  rest.speed_m_s = 0.0F;
+  fc::Ekf ground(sim_config(rest));
+  rest.run(ground, 5.0F);
+  EXPECT_EQ(ground.status().sideslip.fused, 0U);
+  EXPECT_EQ(ground.status().control_mode_flags() & (1U << 15), 0U);
+
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  const fc::EkfStatus& s = ekf.status();
+  std::printf("sideslip: %u fused, %u rejected in 30 s, test ratio %.3f\n", s.sideslip.fused,
+              s.sideslip.rejected, static_cast<double>(s.beta_test_ratio));
+  EXPECT_GT(s.sideslip.fused, 180U);  // 30 s / 150 ms = 200, less the time before airspeed
+  EXPECT_LE(s.sideslip.fused, 201U);
+  EXPECT_EQ(s.sideslip.rejected, 0U);
+  EXPECT_LT(s.beta_test_ratio, 1.0F);
+  EXPECT_NE(s.control_mode_flags() & (1U << 15), 0U);  // EKF2's fuse_beta bit
+  EXPECT_LT(f.attitude_error(ekf), 1.0F * kDeg);
+
+  // Off (EKF2_FUSE_BETA 0): never fused.
+  fc::EkfConfig off = sim_config(f);
+  off.fuse_beta = false;
+  fc::Ekf no_beta(off);
+  SyntheticFlight g = turning_flight();
+  g.run(no_beta, 10.0F);
+  EXPECT_EQ(no_beta.status().sideslip.fused, 0U);
+}
+
 TEST(Ekf, TheDelayedHorizonRemovesTheGpsLag) {
   // GPS reports the state 100 ms old. Told so, the filter is exact; told 0 ms, it lags by about
   // speed x delay (1.5 m at 15 m/s).

@@ -108,15 +108,15 @@ void print(const char* what, const ShadowResult& r) {
       "%.3f deg max (at %.1f s), %.3f deg max from 10 s on; horizontal position error %.3f m RMS; "
       "wind error from 60 s on %.3f m/s max; "
       "NEES inside the 95%% chi-square(3) interval: attitude %.1f%%, position %.1f%%\n"
-      "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u; "
-      "resets %u (vel %u, pos %u, hgt %u)\n",
+      "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u, "
+      "sideslip %u/%u; resets %u (vel %u, pos %u, hgt %u)\n",
       what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
       r.summary.max_cross_track_m, r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s,
       r.att_max_flight_deg, r.pos_rms_m, r.wind_max_err_m_s, 100.0 * r.nees_att_inside,
       100.0 * r.nees_pos_inside, s.gps_vel.fused, s.gps_vel.rejected, s.gps_pos.fused,
       s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused, s.mag.rejected,
-      s.airspeed.fused, s.airspeed.rejected, s.filter_reset_count, s.vel_reset_count,
-      s.pos_reset_count, s.hgt_reset_count);
+      s.airspeed.fused, s.airspeed.rejected, s.sideslip.fused, s.sideslip.rejected,
+      s.filter_reset_count, s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
 }
 
 sim::sitl::Scenario rectangle_scenario() {
