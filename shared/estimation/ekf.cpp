@@ -171,6 +171,7 @@ void Ekf::update(const ImuSample& in) {
   have_imu_ = true;
   accel_filtered_ += 0.1F * (imu.accel_m_s2 - accel_filtered_);
 
+  status_.last_tick_fusion = FusionGroup::None;
   if (!aligned_) {
     align(imu);
     return;
@@ -341,34 +342,75 @@ void Ekf::predict(const ImuSample& imu) {
 }
 
 void Ekf::fuse_due() {
-  // Every observation whose time of validity the filter has reached; a queue's older samples
-  // are fused in order.
-  while (!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_) {
-    const GpsSample g = gps_queue_.oldest();
-    gps_queue_.pop();
-    fuse_gps(g);
-  }
-  while (!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_) {
-    const BaroSample b = baro_queue_.oldest();
-    baro_queue_.pop();
-    fuse_baro(b);
-  }
-  while (!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_) {
-    const MagSample m = mag_queue_.oldest();
-    mag_queue_.pop();
-    fuse_mag(m);
-  }
-  while (!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_) {
-    const AirspeedSample a = airspeed_queue_.oldest();
-    airspeed_queue_.pop();
-    fuse_airspeed(a);
+  // One fusion group per tick (GPS, magnetometer, barometer, airspeed + sideslip), so that no
+  // tick carries two: the group whose oldest due sample has waited longest goes first (ties in
+  // that order), one sample of it; the others stay queued for the next ticks. The sensors'
+  // rates (5 + 20 + 50 + 50 Hz) leave half the 250 Hz ticks free, so a deferred sample waits a
+  // tick or two (a few ms of validity-time mismatch).
+  if (status_.last_tick_fusion == FusionGroup::None) {
+    FusionGroup group = FusionGroup::None;
+    std::uint64_t oldest = time_us_ + 1;
+    const auto consider = [&](bool due, std::uint64_t t, FusionGroup g) {
+      if (due && t < oldest) {
+        oldest = t;
+        group = g;
+      }
+    };
+    consider(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
+             gps_queue_.empty() ? 0 : gps_queue_.oldest().time_us, FusionGroup::Gps);
+    consider(!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
+             mag_queue_.empty() ? 0 : mag_queue_.oldest().time_us, FusionGroup::Mag);
+    consider(!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
+             baro_queue_.empty() ? 0 : baro_queue_.oldest().time_us, FusionGroup::Baro);
+    consider(!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_,
+             airspeed_queue_.empty() ? 0 : airspeed_queue_.oldest().time_us, FusionGroup::Air);
+    const auto due_count = [this](bool a, bool b, bool c, bool d) {
+      return static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b) +
+             static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(d);
+    };
+    const std::uint32_t due =
+        due_count(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
+                  !mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
+                  !baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
+                  !airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_);
+    if (due > 1) status_.fusion_deferred += due - 1;
+    switch (group) {
+      case FusionGroup::Gps: {
+        const GpsSample g = gps_queue_.oldest();
+        gps_queue_.pop();
+        fuse_gps(g);
+        break;
+      }
+      case FusionGroup::Mag: {
+        const MagSample m = mag_queue_.oldest();
+        mag_queue_.pop();
+        fuse_mag(m);
+        break;
+      }
+      case FusionGroup::Baro: {
+        const BaroSample b = baro_queue_.oldest();
+        baro_queue_.pop();
+        fuse_baro(b);
+        break;
+      }
+      case FusionGroup::Air: {
+        const AirspeedSample a = airspeed_queue_.oldest();
+        airspeed_queue_.pop();
+        fuse_airspeed(a);
+        // Sideslip rides with airspeed: in the air (airspeed fused in the last second), every
+        // 150 ms.
+        if (cfg_.fuse_beta && active_.wind && time_us_ < last_airspeed_fused_us_ + 1'000'000 &&
+            time_us_ >= last_beta_fused_us_ + kBetaIntervalUs) {
+          fuse_sideslip();
+        }
+        break;
+      }
+      case FusionGroup::None:
+        break;
+    }
+    status_.last_tick_fusion = group;
   }
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
-  // Sideslip: in the air (airspeed fused in the last second), every 150 ms.
-  if (cfg_.fuse_beta && active_.wind && status_.fuse_aspd &&
-      time_us_ >= last_beta_fused_us_ + kBetaIntervalUs) {
-    fuse_sideslip();
-  }
   // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
   if (status_.gps && time_us_ > last_gps_sample_us_ + kGpsLostUs) status_.gps = false;
 }

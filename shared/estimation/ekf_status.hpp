@@ -38,6 +38,9 @@ enum class FilterFault : std::uint16_t {
   Covariance = 1U << 15,  ///< a covariance diagonal not finite and > 0, or a non-finite state
 };
 
+/// The fusion groups the scheduler gives a tick to (at most one per tick).
+enum class FusionGroup : std::uint8_t { None, Gps, Mag, Baro, Air /* airspeed + sideslip */ };
+
 /// Counters of one sensor's samples.
 struct SensorCounters {
   std::uint32_t fused = 0;       ///< samples fused
@@ -79,6 +82,8 @@ struct EkfStatus {
   std::uint32_t hgt_reset_count = 0;     ///< height reset to the barometer
   std::uint32_t filter_reset_count = 0;  ///< whole filter re-initialised from the sensors
   bool reset_from_sensors = false;       ///< the filter has been re-initialised at least once
+  FusionGroup last_tick_fusion = FusionGroup::None;  ///< the group the last tick fused
+  std::uint32_t fusion_deferred = 0;  ///< due samples left for a later tick (one group a tick)
 };
 
 }  // namespace fc

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -103,12 +104,14 @@ TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
     rest.now_us += rest.tick_us;
     ++ticks;
     if (ekf.status().gps_pos.fused == fused0) {
-      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U);
+      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 3 * rest.tick_us);
     }
   }
   EXPECT_EQ(ekf.status().gps_pos.fused, fused0 + 1);
   EXPECT_GE(ekf.time_delayed_us(), arrival - 100'000U);
-  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + rest.tick_us);
+  // Fused in the tick the horizon reaches it, or a few ticks later when another sensor's older
+  // sample had that tick (one fusion group per tick).
+  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * rest.tick_us);
 }
 
 TEST(Ekf, ConvergesInATurningFlightWithWind) {
@@ -157,6 +160,45 @@ TEST(Ekf, SyntheticSideslipIsFusedEvery150msInTheAirOnly) {
   SyntheticFlight g = turning_flight();
   g.run(no_beta, 10.0F);
   EXPECT_EQ(no_beta.status().sideslip.fused, 0U);
+}
+
+TEST(Ekf, NoTickCarriesMoreThanOneFusionGroup) {
+  // The synthetic sensors arrive on the simulator's schedule: baro and airspeed on the same tick
+  // every 20 ms, the magnetometer every 50 ms and GPS every 200 ms on those ticks too, so without
+  // the scheduler most 20 ms ticks would carry two to four groups.
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  const auto counts = [](const fc::EkfStatus& s) {
+    const auto n = [](const fc::SensorCounters& c) { return c.fused + c.rejected; };
+    return std::array<std::uint32_t, 4>{n(s.gps_vel) + n(s.gps_pos), n(s.mag), n(s.baro),
+                                        n(s.airspeed) + n(s.sideslip)};
+  };
+  std::array<std::uint32_t, 4> groups_seen{};
+  std::uint32_t ticks = 0, busiest = 0;
+  for (int k = 0; k < 30 * 250; ++k) {
+    const auto before = counts(ekf.status());
+    f.tick(ekf);
+    const auto after = counts(ekf.status());
+    std::uint32_t groups = 0;
+    for (std::size_t g = 0; g < 4; ++g) {
+      if (after[g] != before[g]) {
+        ++groups;
+        ++groups_seen[g];
+      }
+    }
+    busiest = std::max(busiest, groups);
+    ++ticks;
+  }
+  std::printf("%u ticks: GPS %u, mag %u, baro %u, air %u fusion ticks; %u samples deferred\n",
+              ticks, groups_seen[0], groups_seen[1], groups_seen[2], groups_seen[3],
+              ekf.status().fusion_deferred);
+  EXPECT_EQ(busiest, 1U);
+  EXPECT_GT(ekf.status().fusion_deferred, 1000U);  // the contention is real
+  // And nothing is lost: every sample of the last 30 s is fused (the queues drain).
+  EXPECT_GE(groups_seen[1], 30U * 20U - 5U);   // magnetometer, 20 Hz
+  EXPECT_GE(groups_seen[2], 30U * 50U - 30U);  // barometer, 50 Hz (from alignment)
+  EXPECT_GE(groups_seen[0], 30U * 5U - 3U);    // GPS, 5 Hz (the first one resets instead)
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
 }
 
 TEST(Ekf, TheDelayedHorizonRemovesTheGpsLag) {
