@@ -114,7 +114,16 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
     add_diag(kMagBody, 3, sq(dt_s * cfg.mag_body_noise_gauss_s));
   }
   if (active.wind) add_diag(kWind, 2, sq(dt_s * cfg.wind_noise_m_s2));
-  P = 0.5F * (P + P.transpose()).eval();
+  // Only the 9 recomputed rows and columns can have lost symmetry to rounding.
+  for (const int first : {kTheta, kVel, kPos}) {
+    for (int row = first; row < first + 3; ++row) {
+      for (int col = 0; col < kNumStates; ++col) {
+        const float v = 0.5F * (P(row, col) + P(col, row));
+        P(row, col) = v;
+        P(col, row) = v;
+      }
+    }
+  }
 }
 
 Observation observe_state(int index, float sign) {

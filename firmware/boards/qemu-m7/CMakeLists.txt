@@ -16,3 +16,7 @@ fw_add_image(watchdogtest OUTPUT_NAME watchdogtest SOURCES watchdog_test_main.cp
 
 # Fault image: triggers the fault named on the command line; tests check the exit code.
 fw_add_image(faulttest OUTPUT_NAME faulttest SOURCES faulttest_main.cpp)
+
+# Estimator cost image: fc::Ekf on a sensor stream produced in the image, instructions per tick
+# and per fusion group (tests/firmware: firmware_ekf_cost; shared/estimation/README.md).
+fw_add_image(ekfbench OUTPUT_NAME ekfbench SOURCES ekfbench_main.cpp LIBS fc_estimation)
