@@ -443,12 +443,24 @@ Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float va
   // Joseph form expanded, valid for a gain with zeroed rows too:
   // (I - K H) P (I - K H)^T + K R K^T = P - K (PH^T)^T - (PH^T) K^T + S K K^T.
   // Symmetric: computed once per pair over the upper triangle and mirrored (no dense products).
-  for (int j = 0; j < kNumStates; ++j) {
-    const float kj = k(j), pj = pht(j), skj = s * kj;
-    for (int i = 0; i <= j; ++i) {
-      const float v = P_(i, j) - (k(i) * pj + pht(i) * kj - k(i) * skj);
-      P_(i, j) = v;
-      P_(j, i) = v;
+  // Unmasked (K = PH^T / S) it reduces to P - (PH^T) K^T, one product per element.
+  if (!wind_only) {
+    for (int j = 0; j < kNumStates; ++j) {
+      const float kj = k(j);
+      for (int i = 0; i <= j; ++i) {
+        const float v = P_(i, j) - pht(i) * kj;
+        P_(i, j) = v;
+        P_(j, i) = v;
+      }
+    }
+  } else {
+    for (int j = 0; j < kNumStates; ++j) {
+      const float kj = k(j), pj = pht(j), skj = s * kj;
+      for (int i = 0; i <= j; ++i) {
+        const float v = P_(i, j) - (k(i) * pj + pht(i) * kj - k(i) * skj);
+        P_(i, j) = v;
+        P_(j, i) = v;
+      }
     }
   }
   ekf::inject(x_, k * innov);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "shared/estimation/ekf_model.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace fc::ekf {
@@ -30,15 +31,21 @@ Eigen::Vector3f rotation_vector(Eigen::Quaternionf q) {
   return 2.0F * std::atan2(s, q.w()) / s * q.vec();
 }
 
-/// Rows [r, r+3) of X <- F X for the prediction's F (see predict_covariance): velocity rows first
-/// (they read the attitude rows before those change), then position, then attitude.
-void apply_transition_rows(Covariance& X, const Eigen::Matrix3f& a, const Eigen::Matrix3f& b,
-                           const Eigen::Matrix3f& c, float dt) {
-  const Eigen::Matrix<float, 3, kNumStates> vel_old = X.middleRows<3>(kVel);
-  X.middleRows<3>(kVel) += b * X.middleRows<3>(kTheta) + c * X.middleRows<3>(kAccelBias);
-  X.middleRows<3>(kPos) += 0.5F * dt * (vel_old + X.middleRows<3>(kVel));
-  X.middleRows<3>(kTheta) += a * X.middleRows<3>(kGyroBias);
+/// X <- F X on the rows F changes (any column count): velocity rows first (they read the attitude
+/// rows before those change), then position, then attitude.
+template <int Cols>
+void apply_transition_rows(Eigen::Matrix<float, kNumStates, Cols>& X, const Eigen::Matrix3f& a,
+                           const Eigen::Matrix3f& b, const Eigen::Matrix3f& c, float dt) {
+  const Eigen::Matrix<float, 3, Cols> vel_old = X.template middleRows<3>(kVel);
+  X.template middleRows<3>(kVel) +=
+      b * X.template middleRows<3>(kTheta) + c * X.template middleRows<3>(kAccelBias);
+  X.template middleRows<3>(kPos) += 0.5F * dt * (vel_old + X.template middleRows<3>(kVel));
+  X.template middleRows<3>(kTheta) += a * X.template middleRows<3>(kGyroBias);
 }
+
+/// The 9 states whose rows and columns the prediction changes.
+constexpr std::array<int, 9> kPredicted = {kTheta,   kTheta + 1, kTheta + 2, kVel,    kVel + 1,
+                                           kVel + 2, kPos,       kPos + 1,   kPos + 2};
 
 }  // namespace
 
@@ -96,10 +103,20 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
   const Eigen::Matrix3f b = -skew(f_ned) * dt_s;
   const Eigen::Matrix3f c =
       active.accel_bias ? Eigen::Matrix3f(-r * dt_s) : Eigen::Matrix3f::Zero();
-  // P' = F P F^T = F (F P)^T for symmetric P: the same row operation twice.
-  apply_transition_rows(P, a, b, c, dt_s);
-  P.transposeInPlace();
-  apply_transition_rows(P, a, b, c, dt_s);
+  // P' = F P F^T with F the identity outside the 9 predicted rows: A = F P changes only those
+  // rows; P' = A F^T then equals A outside the predicted columns, and its predicted rows are
+  // (F A^T)^T, F applied to the 23x9 matrix X = A(predicted rows, :)^T. The rest of P is
+  // untouched (no dense product, no full transpose).
+  apply_transition_rows<kNumStates>(P, a, b, c, dt_s);
+  Eigen::Matrix<float, kNumStates, 9> xt;
+  for (int m = 0; m < 9; ++m)
+    xt.col(m) = P.row(kPredicted[static_cast<std::size_t>(m)]).transpose();
+  apply_transition_rows<9>(xt, a, b, c, dt_s);
+  for (int m = 0; m < 9; ++m) {
+    const int t = kPredicted[static_cast<std::size_t>(m)];
+    P.row(t) = xt.col(m).transpose();
+    P.col(t) = xt.col(m);
+  }
 
   auto add_diag = [&P](int first, int count, float var) {
     for (int i = first; i < first + count; ++i) P(i, i) += var;
