@@ -18,7 +18,11 @@ using ekf::kTheta;
 using ekf::kVel;
 using ekf::kWind;
 
-constexpr std::uint64_t kGpsLostUs = 10'000'000;  ///< EKF2: GPS aiding ends after 10 s without it
+/// EKF2's declination sigma for the first fusion after the field's covariance is reset, rad.
+constexpr float kDeclinationInitSigmaRad = 0.02F;
+constexpr std::uint64_t kBetaIntervalUs = 150'000;  ///< EKF2: sideslip every 150 ms
+constexpr float kBetaMinAirspeedMs = 7.0F;          ///< EKF2: body-relative wind above 7 m/s
+constexpr std::uint64_t kGpsLostUs = 10'000'000;    ///< EKF2: GPS aiding ends after 10 s without it
 
 constexpr float sq(float x) {
   return x * x;
@@ -58,11 +62,12 @@ EkfConfigError check(const EkfConfig& c) {
        {c.gyro_noise_rad_s, c.accel_noise_m_s2, c.gyro_bias_noise_rad_s2, c.accel_bias_noise_m_s3,
         c.mag_earth_noise_gauss_s, c.mag_body_noise_gauss_s, c.wind_noise_m_s2, c.gps_pos_noise_m,
         c.gps_vel_noise_m_s, c.baro_noise_m, c.mag_noise_gauss, c.eas_noise_m_s,
-        c.mag_declination_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
-        c.gyro_bias_init_rad_s, c.accel_bias_init_m_s2}) {
+        c.mag_declination_noise_rad, c.beta_noise_rad, c.angle_error_init_rad, c.heading_noise_rad,
+        c.gyro_bias_init_rad_s, c.align_gyro_bias_sigma_rad_s, c.accel_bias_init_m_s2}) {
     if (!finite_positive(v)) return EkfConfigError::NoiseNotPositive;
   }
-  for (float v : {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate}) {
+  for (float v :
+       {c.gps_pos_gate, c.gps_vel_gate, c.baro_gate, c.mag_gate, c.tas_gate, c.beta_gate}) {
     if (!finite_positive(v)) return EkfConfigError::GateNotPositive;
   }
   if (!std::isfinite(c.airspeed_threshold_m_s) || c.airspeed_threshold_m_s < 1.0F ||
@@ -166,6 +171,7 @@ void Ekf::update(const ImuSample& in) {
   have_imu_ = true;
   accel_filtered_ += 0.1F * (imu.accel_m_s2 - accel_filtered_);
 
+  status_.last_tick_fusion = FusionGroup::None;
   if (!aligned_) {
     align(imu);
     return;
@@ -210,10 +216,12 @@ void Ekf::align(const ImuSample& imu) {
   if (!at_rest || align_imu_count_ == 0) {
     align_start_us_ = imu.time_us;
     align_accel_sum_.setZero();
+    align_gyro_sum_.setZero();
     align_imu_count_ = 0;
   }
   if (at_rest) {
     align_accel_sum_ += imu.accel_m_s2;
+    align_gyro_sum_ += imu.gyro_rad_s;
     ++align_imu_count_;
   }
   // The sensors' queues are not needed before the filter starts: keep only the newest samples.
@@ -227,6 +235,12 @@ void Ekf::align(const ImuSample& imu) {
   time_us_ = imu.time_us;
   initialise(align_accel_sum_ / static_cast<float>(align_imu_count_), last_mag_, last_baro_alt_m_,
              false);
+  // On the ground the gyro's average is its bias: the filter starts from it with a small sigma
+  // instead of EKF2's 0.1 rad/s, which the launch's GPS and magnetometer corrections would
+  // otherwise push about (a 0.025 rad/s yaw-rate bias, 5 deg in the climb-out, on some seeds).
+  x_.gyro_bias_rad_s = align_gyro_sum_ / static_cast<float>(align_imu_count_);
+  for (int k = 0; k < 3; ++k)
+    P_(kGyroBias + k, kGyroBias + k) = sq(cfg_.align_gyro_bias_sigma_rad_s);
   x_.pos_ned.setZero();  // the origin is where the filter aligned
   x_.vel_ned.setZero();
   baro_offset_m_ = last_baro_alt_m_;
@@ -264,6 +278,7 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   P_(kPos + 2, kPos + 2) = sq(cfg_.baro_noise_m);
   accel_bias_var_saved_ = P_.diagonal().segment<3>(kAccelBias);
   active_ = ekf::ActiveStates{};
+  decl_fused_ = false;
 
   status_.tilt_align = true;
   status_.yaw_align = true;
@@ -274,7 +289,8 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   status_.baro_hgt = true;
   status_.fuse_aspd = false;
   last_gps_fused_us_ = last_gps_pos_fused_us_ = last_gps_sample_us_ = time_us_;
-  last_baro_fused_us_ = last_airspeed_fused_us_ = time_us_;
+  last_baro_fused_us_ = last_airspeed_fused_us_ = last_beta_fused_us_ = time_us_;
+  status_.fuse_beta = false;
   aligned_ = true;
 }
 
@@ -326,27 +342,73 @@ void Ekf::predict(const ImuSample& imu) {
 }
 
 void Ekf::fuse_due() {
-  // Every observation whose time of validity the filter has reached; a queue's older samples
-  // are fused in order.
-  while (!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_) {
-    const GpsSample g = gps_queue_.oldest();
-    gps_queue_.pop();
-    fuse_gps(g);
-  }
-  while (!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_) {
-    const BaroSample b = baro_queue_.oldest();
-    baro_queue_.pop();
-    fuse_baro(b);
-  }
-  while (!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_) {
-    const MagSample m = mag_queue_.oldest();
-    mag_queue_.pop();
-    fuse_mag(m);
-  }
-  while (!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_) {
-    const AirspeedSample a = airspeed_queue_.oldest();
-    airspeed_queue_.pop();
-    fuse_airspeed(a);
+  // One fusion group per tick (GPS, magnetometer, barometer, airspeed + sideslip), so that no
+  // tick carries two: the group whose oldest due sample has waited longest goes first (ties in
+  // that order), one sample of it; the others stay queued for the next ticks. The sensors'
+  // rates (5 + 20 + 50 + 50 Hz) leave half the 250 Hz ticks free, so a deferred sample waits a
+  // tick or two (a few ms of validity-time mismatch).
+  if (status_.last_tick_fusion == FusionGroup::None) {
+    FusionGroup group = FusionGroup::None;
+    std::uint64_t oldest = time_us_ + 1;
+    const auto consider = [&](bool due, std::uint64_t t, FusionGroup g) {
+      if (due && t < oldest) {
+        oldest = t;
+        group = g;
+      }
+    };
+    consider(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
+             gps_queue_.empty() ? 0 : gps_queue_.oldest().time_us, FusionGroup::Gps);
+    consider(!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
+             mag_queue_.empty() ? 0 : mag_queue_.oldest().time_us, FusionGroup::Mag);
+    consider(!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
+             baro_queue_.empty() ? 0 : baro_queue_.oldest().time_us, FusionGroup::Baro);
+    consider(!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_,
+             airspeed_queue_.empty() ? 0 : airspeed_queue_.oldest().time_us, FusionGroup::Air);
+    const auto due_count = [this](bool a, bool b, bool c, bool d) {
+      return static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b) +
+             static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(d);
+    };
+    const std::uint32_t due =
+        due_count(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
+                  !mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
+                  !baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
+                  !airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_);
+    if (due > 1) status_.fusion_deferred += due - 1;
+    switch (group) {
+      case FusionGroup::Gps: {
+        const GpsSample g = gps_queue_.oldest();
+        gps_queue_.pop();
+        fuse_gps(g);
+        break;
+      }
+      case FusionGroup::Mag: {
+        const MagSample m = mag_queue_.oldest();
+        mag_queue_.pop();
+        fuse_mag(m);
+        break;
+      }
+      case FusionGroup::Baro: {
+        const BaroSample b = baro_queue_.oldest();
+        baro_queue_.pop();
+        fuse_baro(b);
+        break;
+      }
+      case FusionGroup::Air: {
+        const AirspeedSample a = airspeed_queue_.oldest();
+        airspeed_queue_.pop();
+        fuse_airspeed(a);
+        // Sideslip rides with airspeed: in the air (airspeed fused in the last second), every
+        // 150 ms.
+        if (cfg_.fuse_beta && active_.wind && time_us_ < last_airspeed_fused_us_ + 1'000'000 &&
+            time_us_ >= last_beta_fused_us_ + kBetaIntervalUs) {
+          fuse_sideslip();
+        }
+        break;
+      }
+      case FusionGroup::None:
+        break;
+    }
+    status_.last_tick_fusion = group;
   }
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
   // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
@@ -380,8 +442,27 @@ Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float va
   if (wind_only) k.head<kWind>().setZero();
   // Joseph form expanded, valid for a gain with zeroed rows too:
   // (I - K H) P (I - K H)^T + K R K^T = P - K (PH^T)^T - (PH^T) K^T + S K K^T.
-  P_ -= k * pht.transpose() + pht * k.transpose() - s * k * k.transpose();
-  P_ = 0.5F * (P_ + P_.transpose()).eval();
+  // Symmetric: computed once per pair over the upper triangle and mirrored (no dense products).
+  // Unmasked (K = PH^T / S) it reduces to P - (PH^T) K^T, one product per element.
+  if (!wind_only) {
+    for (int j = 0; j < kNumStates; ++j) {
+      const float kj = k(j);
+      for (int i = 0; i <= j; ++i) {
+        const float v = P_(i, j) - pht(i) * kj;
+        P_(i, j) = v;
+        P_(j, i) = v;
+      }
+    }
+  } else {
+    for (int j = 0; j < kNumStates; ++j) {
+      const float kj = k(j), pj = pht(j), skj = s * kj;
+      for (int i = 0; i <= j; ++i) {
+        const float v = P_(i, j) - (k(i) * pj + pht(i) * kj - k(i) * skj);
+        P_(i, j) = v;
+        P_(j, i) = v;
+      }
+    }
+  }
   ekf::inject(x_, k * innov);
   return Fusion::Fused;
 }
@@ -528,8 +609,12 @@ void Ekf::fuse_mag(const MagSample& m) {
   }
   // The declination pseudo-measurement keeps the earth field pointing where the world magnetic
   // model says (EKF2 fuses it with 3-axis fusion, EKF2_DECL_TYPE bit 2).
-  if (fuse_scalar(ekf::observe_declination(x_), cfg_.mag_declination_rad,
-                  sq(cfg_.mag_declination_noise_rad), false) == Fusion::Numerical) {
+  // The first one after the field's covariance was (re)initialised is tight (EKF2: 0.02 rad), so
+  // the learnt field starts pointing the model's way; later ones are loose (EKF2_MAG_DECL noise).
+  const float decl_sigma = decl_fused_ ? cfg_.mag_declination_noise_rad : kDeclinationInitSigmaRad;
+  decl_fused_ = true;
+  if (fuse_scalar(ekf::observe_declination(x_), cfg_.mag_declination_rad, sq(decl_sigma), false) ==
+      Fusion::Numerical) {
     status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Declination);
   }
   ++status_.mag.fused;
@@ -571,6 +656,34 @@ void Ekf::fuse_airspeed(const AirspeedSample& a) {
   }
   ++status_.airspeed.fused;
   last_airspeed_fused_us_ = time_us_;
+}
+
+void Ekf::fuse_sideslip() {
+  last_beta_fused_us_ = time_us_;
+  const ekf::Observation o = ekf::observe_sideslip(x_);
+  if (o.h.n == 0) return;
+  const Eigen::Vector3f rel(x_.vel_ned.x() - x_.wind_ne_m_s.x(),
+                            x_.vel_ned.y() - x_.wind_ne_m_s.y(), x_.vel_ned.z());
+  if (rel.norm() < kBetaMinAirspeedMs) return;
+  const float var = sq(cfg_.beta_noise_rad);
+  const float ratio = test_ratio(o, 0.0F, var, cfg_.beta_gate);
+  status_.beta_test_ratio = std::sqrt(ratio);
+  const auto bit = static_cast<std::uint16_t>(InnovationCheck::Sideslip);
+  if (ratio > 1.0F) {
+    status_.innovation_check_flags =
+        static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
+    ++status_.sideslip.rejected;
+    return;
+  }
+  status_.innovation_check_flags =
+      static_cast<std::uint16_t>(status_.innovation_check_flags & ~bit);
+  // The same rule as airspeed: with GPS aiding only the wind learns from it.
+  const bool gps_aiding = status_.gps && time_us_ < last_gps_fused_us_ + 1'000'000;
+  if (fuse_scalar(o, 0.0F, var, gps_aiding) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::Sideslip);
+  }
+  ++status_.sideslip.fused;
+  status_.fuse_beta = true;
 }
 
 bool Ekf::healthy() const {

@@ -82,6 +82,7 @@ class Ekf {
   void fuse_baro(const BaroSample& b);
   void fuse_mag(const MagSample& m);
   void fuse_airspeed(const AirspeedSample& a);
+  void fuse_sideslip();
   void reset_velocity_position(const GpsSample& g);
   /// innov^2 / (gate^2 S) of a measurement against the current covariance.
   float test_ratio(const ekf::Observation& o, float measured, float var, float gate) const;
@@ -100,6 +101,7 @@ class Ekf {
   std::uint64_t time_us_ = 0;  ///< the filter state's time (delayed horizon)
   bool aligned_ = false;
   float baro_offset_m_ = 0.0F;  ///< baro altitude at the origin's height
+  bool decl_fused_ = false;     ///< a declination fused since the field's covariance was reset
 
   RingBuffer<BufferedImu, kImuBufferLength> imu_buffer_;
   RingBuffer<GpsSample, 4> gps_queue_;
@@ -117,6 +119,7 @@ class Ekf {
   bool have_imu_ = false;
   std::uint64_t align_start_us_ = 0;
   Eigen::Vector3f align_accel_sum_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f align_gyro_sum_ = Eigen::Vector3f::Zero();
   std::uint32_t align_imu_count_ = 0;
   Eigen::Vector3f accel_filtered_ = Eigen::Vector3f::Zero();  ///< low-passed specific force
   Eigen::Vector3f last_mag_ = Eigen::Vector3f::Zero();
@@ -131,6 +134,7 @@ class Ekf {
   std::uint64_t last_gps_sample_us_ = 0;  ///< a sample reached the horizon (fused or not)
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;
+  std::uint64_t last_beta_fused_us_ = 0;  ///< last sideslip fusion attempt
 
   EkfStatus status_;
 };

@@ -30,6 +30,8 @@ struct EkfConfig {
   float mag_noise_gauss = 0.05F;           ///< EKF2_MAG_NOISE
   float eas_noise_m_s = 1.4F;              ///< EKF2_EAS_NOISE
   float mag_declination_noise_rad = 0.5F;  ///< EKF2's declination pseudo-measurement, in flight
+  /// EKF2_BETA_NOISE, rad (EKF2 uses the number as a variance; here it is a sigma like the rest).
+  float beta_noise_rad = 0.3F;
 
   // Innovation consistency gates, in standard deviations (EKF2_*_GATE).
   float gps_pos_gate = 5.0F;  ///< EKF2_GPS_P_GATE
@@ -37,11 +39,19 @@ struct EkfConfig {
   float baro_gate = 5.0F;     ///< EKF2_BARO_GATE
   float mag_gate = 3.0F;      ///< EKF2_MAG_GATE
   float tas_gate = 3.0F;      ///< EKF2_TAS_GATE
+  float beta_gate = 5.0F;     ///< EKF2_BETA_GATE
+
+  /// Synthetic sideslip fusion (EKF2_FUSE_BETA, 1 in the fixed-wing defaults): a sideslip of zero
+  /// fused every 150 ms in the air while the air-relative speed exceeds 7 m/s (EKF2's).
+  bool fuse_beta = true;
 
   // Initial uncertainty (EKF2_*_INIT) and the tilt-alignment threshold.
   float angle_error_init_rad = 0.1F;  ///< EKF2_ANGERR_INIT (roll, pitch)
   float heading_noise_rad = 0.3F;     ///< EKF2_HEAD_NOISE (initial yaw sigma)
-  float gyro_bias_init_rad_s = 0.1F;  ///< EKF2_GBIAS_INIT
+  float gyro_bias_init_rad_s = 0.1F;  ///< EKF2_GBIAS_INIT (a re-initialisation in the air)
+  /// Gyro-bias sigma after a ground alignment, where the bias starts at the gyro's average over
+  /// the alignment (a vehicle on the ground does not rotate, even while it rolls forward), rad/s.
+  float align_gyro_bias_sigma_rad_s = 0.01F;
   float accel_bias_init_m_s2 = 0.2F;  ///< EKF2_ABIAS_INIT
 
   /// Airspeed is fused above this true airspeed (EKF2_ARSP_THR, fixed-wing default), m/s.
@@ -52,8 +62,9 @@ struct EkfConfig {
   float tau_vel_s = 0.25F;
   float tau_pos_s = 0.25F;
 
-  /// Ground alignment: IMU time averaged at rest before the filter starts, us.
-  std::uint32_t align_time_us = 500'000;
+  /// Ground alignment: IMU time averaged at rest before the filter starts, us (short, so that GPS
+  /// velocity corrects the tilt a ground roll puts into the average before a launch).
+  std::uint32_t align_time_us = 100'000;
   /// GPS refused this long (position and velocity; or position alone for twice this) resets
   /// velocity and position to it, us (EKF2: 7 s).
   std::uint32_t gps_reset_timeout_us = 7'000'000;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "shared/estimation/ekf_model.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace fc::ekf {
@@ -30,15 +31,21 @@ Eigen::Vector3f rotation_vector(Eigen::Quaternionf q) {
   return 2.0F * std::atan2(s, q.w()) / s * q.vec();
 }
 
-/// Rows [r, r+3) of X <- F X for the prediction's F (see predict_covariance): velocity rows first
-/// (they read the attitude rows before those change), then position, then attitude.
-void apply_transition_rows(Covariance& X, const Eigen::Matrix3f& a, const Eigen::Matrix3f& b,
-                           const Eigen::Matrix3f& c, float dt) {
-  const Eigen::Matrix<float, 3, kNumStates> vel_old = X.middleRows<3>(kVel);
-  X.middleRows<3>(kVel) += b * X.middleRows<3>(kTheta) + c * X.middleRows<3>(kAccelBias);
-  X.middleRows<3>(kPos) += 0.5F * dt * (vel_old + X.middleRows<3>(kVel));
-  X.middleRows<3>(kTheta) += a * X.middleRows<3>(kGyroBias);
+/// X <- F X on the rows F changes (any column count): velocity rows first (they read the attitude
+/// rows before those change), then position, then attitude.
+template <int Cols>
+void apply_transition_rows(Eigen::Matrix<float, kNumStates, Cols>& X, const Eigen::Matrix3f& a,
+                           const Eigen::Matrix3f& b, const Eigen::Matrix3f& c, float dt) {
+  const Eigen::Matrix<float, 3, Cols> vel_old = X.template middleRows<3>(kVel);
+  X.template middleRows<3>(kVel) +=
+      b * X.template middleRows<3>(kTheta) + c * X.template middleRows<3>(kAccelBias);
+  X.template middleRows<3>(kPos) += 0.5F * dt * (vel_old + X.template middleRows<3>(kVel));
+  X.template middleRows<3>(kTheta) += a * X.template middleRows<3>(kGyroBias);
 }
+
+/// The 9 states whose rows and columns the prediction changes.
+constexpr std::array<int, 9> kPredicted = {kTheta,   kTheta + 1, kTheta + 2, kVel,    kVel + 1,
+                                           kVel + 2, kPos,       kPos + 1,   kPos + 2};
 
 }  // namespace
 
@@ -96,10 +103,20 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
   const Eigen::Matrix3f b = -skew(f_ned) * dt_s;
   const Eigen::Matrix3f c =
       active.accel_bias ? Eigen::Matrix3f(-r * dt_s) : Eigen::Matrix3f::Zero();
-  // P' = F P F^T = F (F P)^T for symmetric P: the same row operation twice.
-  apply_transition_rows(P, a, b, c, dt_s);
-  P.transposeInPlace();
-  apply_transition_rows(P, a, b, c, dt_s);
+  // P' = F P F^T with F the identity outside the 9 predicted rows: A = F P changes only those
+  // rows; P' = A F^T then equals A outside the predicted columns, and its predicted rows are
+  // (F A^T)^T, F applied to the 23x9 matrix X = A(predicted rows, :)^T. The rest of P is
+  // untouched (no dense product, no full transpose).
+  apply_transition_rows<kNumStates>(P, a, b, c, dt_s);
+  Eigen::Matrix<float, kNumStates, 9> xt;
+  for (int m = 0; m < 9; ++m)
+    xt.col(m) = P.row(kPredicted[static_cast<std::size_t>(m)]).transpose();
+  apply_transition_rows<9>(xt, a, b, c, dt_s);
+  for (int m = 0; m < 9; ++m) {
+    const int t = kPredicted[static_cast<std::size_t>(m)];
+    P.row(t) = xt.col(m).transpose();
+    P.col(t) = xt.col(m);
+  }
 
   auto add_diag = [&P](int first, int count, float var) {
     for (int i = first; i < first + count; ++i) P(i, i) += var;
@@ -114,7 +131,16 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
     add_diag(kMagBody, 3, sq(dt_s * cfg.mag_body_noise_gauss_s));
   }
   if (active.wind) add_diag(kWind, 2, sq(dt_s * cfg.wind_noise_m_s2));
-  P = 0.5F * (P + P.transpose()).eval();
+  // Only the 9 recomputed rows and columns can have lost symmetry to rounding.
+  for (const int first : {kTheta, kVel, kPos}) {
+    for (int row = first; row < first + 3; ++row) {
+      for (int col = 0; col < kNumStates; ++col) {
+        const float v = 0.5F * (P(row, col) + P(col, row));
+        P(row, col) = v;
+        P(col, row) = v;
+      }
+    }
+  }
 }
 
 Observation observe_state(int index, float sign) {
@@ -144,6 +170,26 @@ Observation observe_airspeed(const State& s) {
   for (int k = 0; k < 3; ++k) o.h.add(kVel + k, rel(k) * inv);
   o.h.add(kWind, -rel.x() * inv);
   o.h.add(kWind + 1, -rel.y() * inv);
+  return o;
+}
+
+Observation observe_sideslip(const State& s) {
+  const Eigen::Vector3f rel(s.vel_ned.x() - s.wind_ne_m_s.x(), s.vel_ned.y() - s.wind_ne_m_s.y(),
+                            s.vel_ned.z());
+  const Eigen::Matrix3f rt = s.q_nb.toRotationMatrix().transpose();
+  const Eigen::Vector3f u = rt * rel;  // air-relative velocity, body
+  Observation o;
+  if (!(std::fabs(u.x()) > 1e-3F)) return o;  // no forward airspeed: no Jacobian (not fused)
+  const float inv_x = 1.0F / u.x();
+  o.predicted = u.y() * inv_x;
+  // d(beta)/du_body, then u_body = R^T rel: d/d(rel) = g^T R^T, d/d(dtheta) = g^T R^T [rel]x.
+  const Eigen::RowVector3f g(-u.y() * inv_x * inv_x, inv_x, 0.0F);
+  const Eigen::RowVector3f h_rel = g * rt;
+  const Eigen::RowVector3f h_theta = h_rel * skew(rel);
+  for (int k = 0; k < 3; ++k) o.h.add(kTheta + k, h_theta(k));
+  for (int k = 0; k < 3; ++k) o.h.add(kVel + k, h_rel(k));
+  o.h.add(kWind, -h_rel(0));
+  o.h.add(kWind + 1, -h_rel(1));
   return o;
 }
 

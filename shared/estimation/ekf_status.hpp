@@ -17,6 +17,7 @@ enum class InnovationCheck : std::uint16_t {
   MagY = 1U << 4,
   MagZ = 1U << 5,
   Airspeed = 1U << 7,
+  Sideslip = 1U << 8,
 };
 
 /// estimator_status.filter_fault_flags bits (EKF2's): a fusion that met a non-positive innovation
@@ -27,6 +28,7 @@ enum class FilterFault : std::uint16_t {
   MagZ = 1U << 2,
   Declination = 1U << 4,
   Airspeed = 1U << 5,
+  Sideslip = 1U << 6,
   VelN = 1U << 9,
   VelE = 1U << 10,
   VelD = 1U << 11,
@@ -35,6 +37,9 @@ enum class FilterFault : std::uint16_t {
   PosD = 1U << 14,
   Covariance = 1U << 15,  ///< a covariance diagonal not finite and > 0, or a non-finite state
 };
+
+/// The fusion groups the scheduler gives a tick to (at most one per tick).
+enum class FusionGroup : std::uint8_t { None, Gps, Mag, Baro, Air /* airspeed + sideslip */ };
 
 /// Counters of one sensor's samples.
 struct SensorCounters {
@@ -53,10 +58,12 @@ struct EkfStatus {
   bool wind = false;        ///< wind states estimated
   bool baro_hgt = false;    ///< height from the barometer
   bool fuse_aspd = false;   ///< airspeed fused in the last second
+  bool fuse_beta = false;   ///< synthetic sideslip fused
   std::uint32_t control_mode_flags() const {
     return (tilt_align ? 1U << 0 : 0U) | (yaw_align ? 1U << 1 : 0U) | (gps ? 1U << 2 : 0U) |
            (mag_3d ? 1U << 5 : 0U) | (mag_dec ? 1U << 6 : 0U) | (wind ? 1U << 8 : 0U) |
-           (baro_hgt ? 1U << 9 : 0U) | (1U << 17) /* fixed_wing */ | (fuse_aspd ? 1U << 19 : 0U);
+           (baro_hgt ? 1U << 9 : 0U) | (fuse_beta ? 1U << 15 : 0U) | (1U << 17) /* fixed_wing */ |
+           (fuse_aspd ? 1U << 19 : 0U);
   }
 
   float vel_test_ratio = 0.0F;
@@ -64,15 +71,19 @@ struct EkfStatus {
   float hgt_test_ratio = 0.0F;
   float mag_test_ratio = 0.0F;
   float tas_test_ratio = 0.0F;
+  float beta_test_ratio = 0.0F;
   std::uint16_t innovation_check_flags = 0;  ///< InnovationCheck bits of the last samples
   std::uint16_t filter_fault_flags = 0;      ///< FilterFault bits, sticky until the next reset
 
   SensorCounters imu, gps_vel, gps_pos, baro, mag, airspeed;
+  SensorCounters sideslip;               ///< synthetic (no sample arrives, so non_finite stays 0)
   std::uint32_t vel_reset_count = 0;     ///< velocity reset to GPS (persistent rejection)
   std::uint32_t pos_reset_count = 0;     ///< position reset to GPS (persistent rejection)
   std::uint32_t hgt_reset_count = 0;     ///< height reset to the barometer
   std::uint32_t filter_reset_count = 0;  ///< whole filter re-initialised from the sensors
   bool reset_from_sensors = false;       ///< the filter has been re-initialised at least once
+  FusionGroup last_tick_fusion = FusionGroup::None;  ///< the group the last tick fused
+  std::uint32_t fusion_deferred = 0;  ///< due samples left for a later tick (one group a tick)
 };
 
 }  // namespace fc

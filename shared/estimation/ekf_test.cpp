@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -66,10 +67,12 @@ TEST(Ekf, AlignsOnTheGroundFromAccelerometerAndMagnetometer) {
   rest.heading0_rad = 1.0F;
   rest.pitch_rad = 5.0F * kDeg;
   rest.roll_rad = -3.0F * kDeg;
-  fc::Ekf ekf(sim_config(rest));
-  rest.run(ekf, 0.4F);
+  const fc::EkfConfig config = sim_config(rest);
+  const float align_s = static_cast<float>(config.align_time_us) * 1e-6F;
+  fc::Ekf ekf(config);
+  rest.run(ekf, 0.5F * align_s);
   EXPECT_FALSE(ekf.output().valid);  // the average takes EkfConfig::align_time_us
-  rest.run(ekf, 0.2F);
+  rest.run(ekf, align_s);
   ASSERT_TRUE(ekf.output().valid);
   EXPECT_TRUE(ekf.status().tilt_align);
   EXPECT_TRUE(ekf.status().yaw_align);
@@ -101,12 +104,14 @@ TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
     rest.now_us += rest.tick_us;
     ++ticks;
     if (ekf.status().gps_pos.fused == fused0) {
-      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U);
+      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 3 * rest.tick_us);
     }
   }
   EXPECT_EQ(ekf.status().gps_pos.fused, fused0 + 1);
   EXPECT_GE(ekf.time_delayed_us(), arrival - 100'000U);
-  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + rest.tick_us);
+  // Fused in the tick the horizon reaches it, or a few ticks later when another sensor's older
+  // sample had that tick (one fusion group per tick).
+  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * rest.tick_us);
 }
 
 TEST(Ekf, ConvergesInATurningFlightWithWind) {
@@ -123,6 +128,77 @@ TEST(Ekf, ConvergesInATurningFlightWithWind) {
   EXPECT_GT(ekf.status().mag.fused, 1000U);
   EXPECT_EQ(ekf.status().filter_reset_count, 0U);
   EXPECT_LT(ekf.status().pos_test_ratio, 1.0F);
+}
+
+TEST(Ekf, SyntheticSideslipIsFusedEvery150msInTheAirOnly) {
+  // The synthetic flight is coordinated (body x along the air-relative velocity): a sideslip of
+  // zero is the truth, so every sample passes the gate.
+  SyntheticFlight rest;
+  rest.speed_m_s = 0.0F;
+  fc::Ekf ground(sim_config(rest));
+  rest.run(ground, 5.0F);
+  EXPECT_EQ(ground.status().sideslip.fused, 0U);
+  EXPECT_EQ(ground.status().control_mode_flags() & (1U << 15), 0U);
+
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 30.0F);
+  const fc::EkfStatus& s = ekf.status();
+  std::printf("sideslip: %u fused, %u rejected in 30 s, test ratio %.3f\n", s.sideslip.fused,
+              s.sideslip.rejected, static_cast<double>(s.beta_test_ratio));
+  EXPECT_GT(s.sideslip.fused, 180U);  // 30 s / 150 ms = 200, less the time before airspeed
+  EXPECT_LE(s.sideslip.fused, 201U);
+  EXPECT_EQ(s.sideslip.rejected, 0U);
+  EXPECT_LT(s.beta_test_ratio, 1.0F);
+  EXPECT_NE(s.control_mode_flags() & (1U << 15), 0U);  // EKF2's fuse_beta bit
+  EXPECT_LT(f.attitude_error(ekf), 1.0F * kDeg);
+
+  // Off (EKF2_FUSE_BETA 0): never fused.
+  fc::EkfConfig off = sim_config(f);
+  off.fuse_beta = false;
+  fc::Ekf no_beta(off);
+  SyntheticFlight g = turning_flight();
+  g.run(no_beta, 10.0F);
+  EXPECT_EQ(no_beta.status().sideslip.fused, 0U);
+}
+
+TEST(Ekf, NoTickCarriesMoreThanOneFusionGroup) {
+  // The synthetic sensors arrive on the simulator's schedule: baro and airspeed on the same tick
+  // every 20 ms, the magnetometer every 50 ms and GPS every 200 ms on those ticks too, so without
+  // the scheduler most 20 ms ticks would carry two to four groups.
+  SyntheticFlight f = turning_flight();
+  fc::Ekf ekf(sim_config(f));
+  const auto counts = [](const fc::EkfStatus& s) {
+    const auto n = [](const fc::SensorCounters& c) { return c.fused + c.rejected; };
+    return std::array<std::uint32_t, 4>{n(s.gps_vel) + n(s.gps_pos), n(s.mag), n(s.baro),
+                                        n(s.airspeed) + n(s.sideslip)};
+  };
+  std::array<std::uint32_t, 4> groups_seen{};
+  std::uint32_t ticks = 0, busiest = 0;
+  for (int k = 0; k < 30 * 250; ++k) {
+    const auto before = counts(ekf.status());
+    f.tick(ekf);
+    const auto after = counts(ekf.status());
+    std::uint32_t groups = 0;
+    for (std::size_t g = 0; g < 4; ++g) {
+      if (after[g] != before[g]) {
+        ++groups;
+        ++groups_seen[g];
+      }
+    }
+    busiest = std::max(busiest, groups);
+    ++ticks;
+  }
+  std::printf("%u ticks: GPS %u, mag %u, baro %u, air %u fusion ticks; %u samples deferred\n",
+              ticks, groups_seen[0], groups_seen[1], groups_seen[2], groups_seen[3],
+              ekf.status().fusion_deferred);
+  EXPECT_EQ(busiest, 1U);
+  EXPECT_GT(ekf.status().fusion_deferred, 1000U);  // the contention is real
+  // And nothing is lost: every sample of the last 30 s is fused (the queues drain).
+  EXPECT_GE(groups_seen[1], 30U * 20U - 5U);   // magnetometer, 20 Hz
+  EXPECT_GE(groups_seen[2], 30U * 50U - 30U);  // barometer, 50 Hz (from alignment)
+  EXPECT_GE(groups_seen[0], 30U * 5U - 3U);    // GPS, 5 Hz (the first one resets instead)
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
 }
 
 TEST(Ekf, TheDelayedHorizonRemovesTheGpsLag) {
