@@ -262,7 +262,7 @@ void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSo
   // alpha (only the rate loops mix alpha * PID + u).
   PerfCounter& rcac_cost = counter(Task::Rcac);
   PerfCounter& law_cost = counter(Task::Attitude);
-  fc::AngleAugment ua;
+  fc::AngleAugmentation ua;
   std::uint32_t rcac_total = 0;
   std::uint32_t law_total = 0;
   // Two stages of each kind interleave, so costs are summed here and counted once per tick.
@@ -272,24 +272,29 @@ void FlightApp::run_attitude(const fc::VehicleState& state, const fc::AttitudeSo
     if (cost_) total += cost_() - t0;
   };
   timed(rcac_total, [&] {
-    ua = rcac_.angle_step(sp.roll_rad - m.roll_rad, sp.roll_rad, sp.pitch_rad - m.pitch_rad,
-                          sp.pitch_rad, dt_s, adapt);
+    ua = rcac_.angle_step({.roll = {.error = sp.roll_rad - m.roll_rad, .setpoint = sp.roll_rad},
+                           .pitch = {.error = sp.pitch_rad - m.pitch_rad, .setpoint = sp.pitch_rad},
+                           .dt_s = dt_s,
+                           .enabled = adapt});
   });
   fc::AngleLoopOutput a;
   fc::RateLoopOutput r;
   timed(law_total, [&] {
-    a = attitude_.angle_step(sp, m, {ua.u_phi, ua.u_theta});
+    a = attitude_.angle_step(sp, m, ua);
     // Rate loops (paper eq. rcacacc): out = alpha * PID + u_omega.
     r = attitude_.rate_step(a.body_rate_sp, sp, m, a.airspeed, dt_s);
   });
   fc::ControlDemand u = r.pid;
   timed(rcac_total, [&] {
     const fc::RateAugment ur =
-        rcac_.rate_step(r.rate_error.x(), a.body_rate_sp.x(), r.rate_error.y(), a.body_rate_sp.y(),
-                        r.rate_error.z(), a.body_rate_sp.z(), dt_s, adapt);
-    u.roll = clamp_unit(rcac_.mix(RcacAxis::RollRate, r.pid.roll, ur.u_p));
-    u.pitch = clamp_unit(rcac_.mix(RcacAxis::PitchRate, r.pid.pitch, ur.u_q));
-    u.yaw = clamp_unit(rcac_.mix(RcacAxis::YawRate, r.pid.yaw, ur.u_r));
+        rcac_.rate_step({.p = {.error = r.rate_error.x(), .setpoint = a.body_rate_sp.x()},
+                         .q = {.error = r.rate_error.y(), .setpoint = a.body_rate_sp.y()},
+                         .r = {.error = r.rate_error.z(), .setpoint = a.body_rate_sp.z()},
+                         .dt_s = dt_s,
+                         .enabled = adapt});
+    u.roll = clamp_unit(fc::rcac_mix(rcac_.alpha(RcacAxis::RollRate), r.pid.roll, ur.u_p));
+    u.pitch = clamp_unit(fc::rcac_mix(rcac_.alpha(RcacAxis::PitchRate), r.pid.pitch, ur.u_q));
+    u.yaw = clamp_unit(fc::rcac_mix(rcac_.alpha(RcacAxis::YawRate), r.pid.yaw, ur.u_r));
   });
   timed(law_total, [&] { status_.demand = attitude_.finalize(u, a.airspeed); });
   if (cost_) {

@@ -8,6 +8,7 @@
 #include "shared/control/pitch_controller.hpp"
 #include "shared/control/roll_controller.hpp"
 #include "shared/control/yaw_controller.hpp"
+#include "shared/core/angle_augmentation.hpp"
 #include "shared/core/control_demand.hpp"
 #include "shared/core/vehicle_state.hpp"
 
@@ -37,13 +38,6 @@ struct AttitudeSetpoint {
   bool reset_integrals = false;      ///< roll/pitch/yaw_reset_integral
   bool rate_control_enabled = true;  ///< false locks the integrators (flag_control_rates_enabled)
   bool reset_roll_integral = false;  ///< roll_reset_integral alone (left a loiter circle)
-};
-
-/// RCAC's angle-loop inputs u_phi, u_theta, rad/s, added to the Euler-rate setpoints before the
-/// Euler -> body conversion and the rate limits (the paper's modified equations).
-struct AngleAugmentation {
-  float u_phi = 0.0F;
-  float u_theta = 0.0F;
 };
 
 struct AngleLoopOutput {

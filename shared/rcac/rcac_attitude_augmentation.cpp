@@ -29,29 +29,28 @@ void RcacAttitudeAugmentation::derive() {
   }
 }
 
-float RcacAttitudeAugmentation::step_axis(RcacAxis axis, float e, float r, float dt, bool enabled) {
-  const std::size_t i = index_of(axis);
+template <RcacAxis kAxis>
+float RcacAttitudeAugmentation::step_axis(const RcacLoopInput& in, float dt, bool enabled) {
+  constexpr std::size_t i = index_of(kAxis);
   const bool on = enabled && switched_on_[i];
   active_[i] = on;
   // The mixing weight of this tick: the configured alpha while the channel runs, else 1.
-  alpha_[i] = on && rcac_axis_has_alpha(i) ? cfg_.channel[i].alpha : 1.0F;
-  return ch_[i].step(e, r, dt, on);
+  if constexpr (rcac_axis_has_alpha(i)) alpha_[i] = on ? cfg_.channel[i].alpha : 1.0F;
+  return ch_[i].step(in.error, in.setpoint, dt, on);
 }
 
-AngleAugment RcacAttitudeAugmentation::angle_step(float e_roll, float r_roll, float e_pitch,
-                                                  float r_pitch, float dt, bool enabled) {
-  AngleAugment out;
-  out.u_phi = step_axis(RcacAxis::RollAngle, e_roll, r_roll, dt, enabled);
-  out.u_theta = step_axis(RcacAxis::PitchAngle, e_pitch, r_pitch, dt, enabled);
+AngleAugmentation RcacAttitudeAugmentation::angle_step(const RcacAngleInput& in) {
+  AngleAugmentation out;
+  out.u_phi = step_axis<RcacAxis::RollAngle>(in.roll, in.dt_s, in.enabled);
+  out.u_theta = step_axis<RcacAxis::PitchAngle>(in.pitch, in.dt_s, in.enabled);
   return out;
 }
 
-RateAugment RcacAttitudeAugmentation::rate_step(float e_p, float r_p, float e_q, float r_q,
-                                                float e_r, float r_r, float dt, bool enabled) {
+RateAugment RcacAttitudeAugmentation::rate_step(const RcacRateInput& in) {
   RateAugment out;
-  out.u_p = step_axis(RcacAxis::RollRate, e_p, r_p, dt, enabled);
-  out.u_q = step_axis(RcacAxis::PitchRate, e_q, r_q, dt, enabled);
-  out.u_r = step_axis(RcacAxis::YawRate, e_r, r_r, dt, enabled);
+  out.u_p = step_axis<RcacAxis::RollRate>(in.p, in.dt_s, in.enabled);
+  out.u_q = step_axis<RcacAxis::PitchRate>(in.q, in.dt_s, in.enabled);
+  out.u_r = step_axis<RcacAxis::YawRate>(in.r, in.dt_s, in.enabled);
   return out;
 }
 

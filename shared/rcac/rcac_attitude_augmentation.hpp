@@ -2,18 +2,36 @@
 #pragma once
 #include <array>
 
+#include "shared/core/angle_augmentation.hpp"
 #include "shared/rcac/rcac_attitude_config.hpp"
 #include "shared/rcac/rcac_axis.hpp"
 #include "shared/rcac/rcac_channel.hpp"
 #include "shared/rcac/rcac_log_record.hpp"
+#include "shared/rcac/rcac_mix.hpp"
 
 namespace fc {
 
-/// Angle-loop RCAC outputs, added to the Euler-rate setpoints before the Euler -> body
-/// conversion (paper eqs. rcacptch, rcacroll; no alpha on these loops).
-struct AngleAugment {
-  float u_phi = 0.0F;    ///< roll, rad/s, added to the roll Euler-rate setpoint
-  float u_theta = 0.0F;  ///< pitch, rad/s, added to the pitch Euler-rate setpoint
+/// One loop's RCAC input: its performance variable and its setpoint (fed forward).
+struct RcacLoopInput {
+  float error = 0.0F;     ///< e = setpoint - measured
+  float setpoint = 0.0F;  ///< r
+};
+
+/// The angle loops' inputs of one tick: angles rad.
+struct RcacAngleInput {
+  RcacLoopInput roll{};
+  RcacLoopInput pitch{};
+  float dt_s = 0.0F;     ///< s since the last tick
+  bool enabled = false;  ///< the application's switch (e.g. flying, not landed)
+};
+
+/// The rate loops' inputs of one tick: body rates rad/s, FRD.
+struct RcacRateInput {
+  RcacLoopInput p{};
+  RcacLoopInput q{};
+  RcacLoopInput r{};
+  float dt_s = 0.0F;     ///< s since the last tick
+  bool enabled = false;  ///< the application's switch
 };
 
 /// Rate-loop RCAC outputs, added to the normalised rate-loop outputs (paper eq. rcacacc).
@@ -26,8 +44,8 @@ struct RateAugment {
 /// RCAC on PX4's fixed-wing attitude controller: five float channels. The application calls
 /// angle_step() before the angle loop's Euler -> body conversion (u added to the Euler-rate
 /// setpoints) and rate_step() after the rate loop, every 250 Hz tick, mixing the rate loops as
-/// out = alpha(axis) * PID + u. With RCAC off every u is 0 and alpha() is 1, so the PID path is
-/// unchanged.
+/// out = rcac_mix(alpha(axis), PID, u) = alpha * PID + u. With RCAC off every u is 0 and alpha() is
+/// 1, so the PID path is unchanged.
 class RcacAttitudeAugmentation {
  public:
   RcacAttitudeAugmentation() { derive(); }
@@ -40,20 +58,15 @@ class RcacAttitudeAugmentation {
   /// channel via `bad_axis`). Learned gains survive a reconfiguration.
   RcacConfigError configure(const RcacAttitudeConfig& c, RcacAxis* bad_axis = nullptr);
 
-  /// Angle loops. e_*: angle error setpoint - measured (rad), r_*: angle setpoint (rad),
-  /// dt: s since the last tick, enabled: the application's switch (e.g. flying, not landed).
-  AngleAugment angle_step(float e_roll, float r_roll, float e_pitch, float r_pitch, float dt,
-                          bool enabled);
+  /// Angle loops (u_phi, u_theta added to the Euler-rate setpoints; no alpha there).
+  AngleAugmentation angle_step(const RcacAngleInput& in);
 
-  /// Rate loops. e_*: body-rate error setpoint - measured (rad/s, FRD), r_*: rate setpoint.
-  RateAugment rate_step(float e_p, float r_p, float e_q, float r_q, float e_r, float r_r, float dt,
-                        bool enabled);
+  /// Rate loops (u added to the rate-loop outputs, mixed with rcac_mix(alpha(axis), pid, u)).
+  RateAugment rate_step(const RcacRateInput& in);
 
   /// Mixing weight of a rate axis' PID output: the configured alpha while that channel runs,
   /// else 1. Always 1 for the angle axes (no alpha there).
   float alpha(RcacAxis axis) const { return alpha_[index_of(axis)]; }
-  /// out = alpha(axis) * pid + u.
-  float mix(RcacAxis axis, float pid, float u) const { return rcac_mix(alpha(axis), pid, u); }
 
   /// Whether `axis` ran on its last tick.
   bool active(RcacAxis axis) const { return active_[index_of(axis)]; }
@@ -62,7 +75,9 @@ class RcacAttitudeAugmentation {
   const RcacAttitudeConfig& config() const { return cfg_; }
 
  private:
-  float step_axis(RcacAxis axis, float e, float r, float dt, bool enabled);
+  /// One channel's tick; the axis is a template argument so that its offsets are constants.
+  template <RcacAxis kAxis>
+  float step_axis(const RcacLoopInput& in, float dt, bool enabled);
   /// What follows from the configuration alone (the per-axis switches), set when it changes.
   void derive();
 

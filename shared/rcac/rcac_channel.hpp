@@ -56,8 +56,9 @@ namespace fc {
 /// history, counts the reset and outputs 0. A run of bad inputs counts one reset (and every
 /// bad tick as rejected). With lambda < 1 the division by lambda is skipped while trace(P) would
 /// exceed trace(P0), which bounds covariance wind-up under weak excitation.
-/// Switching on (enabled after a tick with enabled = false, or the first tick) re-initialises;
-/// off gives u = 0 and keeps nothing.
+/// Switching on (enabled after a tick with enabled = false, or the first tick) starts from P0 /
+/// rho0 with an empty history; off gives u = 0 and keeps nothing. The re-initialisation is done
+/// when the channel stops (and by configure() while it is off), not on the switch-on tick.
 template <typename Scalar>
 class RcacChannel {
  public:
@@ -77,12 +78,16 @@ class RcacChannel {
   }
 
   /// Validates, then takes the new hyper-parameters from the next tick; learned gains are kept
-  /// (P0 and rho0 apply at the next re-initialisation). A rejected config changes nothing.
+  /// while running (P0 and rho0 apply at the next re-initialisation, at once while off). A
+  /// rejected config changes nothing.
   RcacConfigError configure(const Config& c) {
     const RcacConfigError err = validate(c);
     if (err == RcacConfigError::None) {
       cfg_ = c;
       derive();
+      // Off, the channel waits at P0 / rho0 for its switch-on: the new ones take effect.
+      if (!running_) reinitialise();
+      lam_trace_p0_ = cfg_.lambda * trace_p0_;  // trace(P0) of the last re-initialisation
       // The kept P_k gamma_{k-1} is the two-row symmetric update's by-product; the next tick may
       // use it after a change of form or of R_u, so it is recomputed here, off the tick.
       for (int i = 0; i < 4; ++i) {
@@ -100,16 +105,15 @@ class RcacChannel {
     log_.enabled = enabled;
     log_.z = static_cast<float>(e);
     if (!enabled) {
+      // Off keeps nothing: back to P0 / rho0 on the switch-off tick (it does no update), so the
+      // switch-on tick, which does, pays nothing extra.
+      if (running_) reinitialise();
       running_ = false;
       u_ = Scalar(0);
-      log_.u = 0.0F;
       log_.zhat = 0.0F;
       return u_;
     }
-    if (!running_) {
-      reinitialise();
-      running_ = true;
-    }
+    running_ = true;
     if (!rcac_all_finite(e, r, dt) || dt < Scalar(0)) {
       ++rejected_;
       fault();
@@ -122,15 +126,20 @@ class RcacChannel {
   }
 
   /// Back to P0 / rho0 with an empty history (not counted as a fault). Cheap (it runs on the
-  /// switch-on tick, inside the budget): what follows from the configuration alone is derive()'s.
+  /// switch-off tick and after a fault): what follows from the configuration alone is derive()'s.
   void reinitialise() {
-    rho_ = Eigen::Map<const Vec>(cfg_.rho0.data());
-    for (int k = 0; k < kPackedSize; ++k) p_[k] = Scalar(0);
-    for (int i = 0; i < 4; ++i) p_[packed(i, i)] = cfg_.p0;
-    trace_p0_ = Scalar(4) * cfg_.p0;
-    g1_.setZero();
-    for (int i = 0; i < 4; ++i) pg1_[i] = Scalar(0);
-    e1_ = e2_ = nu1_ = u1_ = u_ = Scalar(0);
+    const Scalar p0 = cfg_.p0;
+    FC_RCAC_UNROLL
+    for (int i = 0; i < 4; ++i) {
+      rho_(i) = cfg_.rho0[static_cast<std::size_t>(i)];
+      FC_RCAC_UNROLL
+      for (int j = i; j < 4; ++j) p_[packed(i, j)] = i == j ? p0 : Scalar(0);
+      g1_(i) = Scalar(0);
+      pg1_[i] = Scalar(0);
+    }
+    trace_p0_ = Scalar(4) * p0;
+    lam_trace_p0_ = cfg_.lambda * trace_p0_;
+    e1_ = e2_ = nu1_ = u_ = Scalar(0);
     steps_ = 0;
   }
 
@@ -154,6 +163,7 @@ class RcacChannel {
   /// The per-tick log record (z, zhat, u, rho, trace P, counters) of the last tick.
   RcacLogRecord log() const {
     RcacLogRecord r = log_;
+    r.u = static_cast<float>(u_);  // 0 when off or after a fault, as u_
     for (int i = 0; i < 4; ++i) r.rho[static_cast<std::size_t>(i)] = static_cast<float>(rho_(i));
     Scalar trace = Scalar(0);
     for (int i = 0; i < 4; ++i) trace += p_[packed(i, i)];
@@ -226,7 +236,7 @@ class RcacChannel {
     for (int i = 0; i < 4; ++i) s_a += g1_(i) * q[i];
     const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
     // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
-    const Scalar ehat = e + sigma * (g1_rho - u1_);
+    const Scalar ehat = e + sigma * (g1_rho - u_);
     if (!(s_a > Scalar(0)) || !rcac_all_finite(s_a, ehat, u_raw)) {
       fault();
       return u_;
@@ -289,8 +299,7 @@ class RcacChannel {
       fault();
       return u_;
     }
-    const Scalar lam = cfg_.lambda;
-    const bool unwind = lam < Scalar(1) && trace < lam * trace_p0_;
+    const bool unwind = forgetting_ && trace < lam_trace_p0_;
     if (unwind) {
       FC_RCAC_UNROLL
       for (int k = 0; k < kPackedSize; ++k) p[k] *= inv_lambda_;
@@ -334,7 +343,7 @@ class RcacChannel {
     }
     const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
     const Scalar ehat =
-        e + a_rho - sigma * u1_;  // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
+        e + a_rho - sigma * u_;  // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
     // Second row of Gamma_k: b = gamma_k, whose residual gamma_k rho_k is u_raw.
 
     Scalar p[kPackedSize];
@@ -406,7 +415,7 @@ class RcacChannel {
       fault();
       return u_;
     }
-    const bool unwind = lam < Scalar(1) && trace < lam * trace_p0_;
+    const bool unwind = forgetting_ && trace < lam_trace_p0_;
     FC_RCAC_UNROLL
     for (int k = 0; k < kPackedSize; ++k) p_[k] = unwind ? p[k] * inv_lambda_ : p[k];
 
@@ -422,13 +431,11 @@ class RcacChannel {
     nu1_ = std::clamp(nu1_ + e * dt, -cfg_.nu_max, cfg_.nu_max);
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) g1_(i) = g[i];
-    u1_ = u;
     u_ = u;
     faulted_ = false;
     ++steps_;
 
     log_.zhat = static_cast<float>(ehat);
-    log_.u = static_cast<float>(u);
     return u;
   }
 
@@ -441,6 +448,7 @@ class RcacChannel {
     rinv_e_ = Scalar(1) / cfg_.r_e;
     rinv_u_ = two_rows_ ? Scalar(1) / cfg_.r_u : Scalar(1);  // unused with one row
     inv_lambda_ = Scalar(1) / cfg_.lambda;
+    forgetting_ = cfg_.lambda < Scalar(1);
     lam_rinv_e_ = cfg_.lambda * rinv_e_;
     lam_rinv_u_ = cfg_.lambda * rinv_u_;
   }
@@ -490,7 +498,6 @@ class RcacChannel {
     if (!faulted_) ++resets_;
     faulted_ = true;
     reinitialise();
-    log_.u = 0.0F;
     log_.zhat = 0.0F;
   }
 
@@ -498,22 +505,23 @@ class RcacChannel {
   Vec mask_ = Vec::Ones();
   Vec rho_ = Vec::Zero();
   Scalar p_[kPackedSize] = {1, 0, 0, 0, 1, 0, 0, 1, 0, 1};  ///< P, upper triangle (packed())
-  Scalar trace_p0_ = Scalar(4);
-  bool two_rows_ = true;           ///< R_u > 0: Gamma has the control row
-  bool partial_terms_ = false;     ///< some regressor terms are switched off (mask applied)
-  Scalar sigma_ = Scalar(-1);      ///< cfg_.sigma as a Scalar
-  Scalar rinv_e_ = Scalar(1);      ///< 1 / R_e
-  Scalar rinv_u_ = Scalar(1);      ///< 1 / R_u (1 when R_u = 0)
-  Scalar inv_lambda_ = Scalar(1);  ///< 1 / lambda
-  Scalar lam_rinv_e_ = Scalar(1);  ///< lambda / R_e
-  Scalar lam_rinv_u_ = Scalar(1);  ///< lambda / R_u
-  Vec g1_ = Vec::Zero();           ///< gamma_{k-1}
-  Scalar pg1_[4] = {0, 0, 0, 0};   ///< P_k gamma_{k-1} (two-row symmetric form keeps it current)
-  Scalar e1_ = Scalar(0);          ///< e_{k-1}
-  Scalar e2_ = Scalar(0);          ///< e_{k-2}
-  Scalar nu1_ = Scalar(0);         ///< nu_{k-1}
-  Scalar u1_ = Scalar(0);          ///< u_{k-1}
-  Scalar u_ = Scalar(0);           ///< u_k, last output
+  Scalar trace_p0_ = Scalar(4);      ///< trace(P0) of the last re-initialisation
+  Scalar lam_trace_p0_ = Scalar(4);  ///< lambda trace(P0): the unwinding bound
+  bool forgetting_ = false;          ///< lambda < 1
+  bool two_rows_ = true;             ///< R_u > 0: Gamma has the control row
+  bool partial_terms_ = false;       ///< some regressor terms are switched off (mask applied)
+  Scalar sigma_ = Scalar(-1);        ///< cfg_.sigma as a Scalar
+  Scalar rinv_e_ = Scalar(1);        ///< 1 / R_e
+  Scalar rinv_u_ = Scalar(1);        ///< 1 / R_u (1 when R_u = 0)
+  Scalar inv_lambda_ = Scalar(1);    ///< 1 / lambda
+  Scalar lam_rinv_e_ = Scalar(1);    ///< lambda / R_e
+  Scalar lam_rinv_u_ = Scalar(1);    ///< lambda / R_u
+  Vec g1_ = Vec::Zero();             ///< gamma_{k-1}
+  Scalar pg1_[4] = {0, 0, 0, 0};     ///< P_k gamma_{k-1} (two-row symmetric form keeps it current)
+  Scalar e1_ = Scalar(0);            ///< e_{k-1}
+  Scalar e2_ = Scalar(0);            ///< e_{k-2}
+  Scalar nu1_ = Scalar(0);           ///< nu_{k-1}
+  Scalar u_ = Scalar(0);  ///< u_k, the last output: u_{k-1} of the next tick (0 when off)
   bool running_ = false;
   bool faulted_ = false;
   std::uint32_t resets_ = 0;
