@@ -3,10 +3,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "shared/control/angle_channel.hpp"
 #include "shared/control/attitude_config.hpp"
 #include "shared/control/euler.hpp"
-#include "shared/control/pitch_controller.hpp"
-#include "shared/control/roll_controller.hpp"
 #include "shared/control/yaw_controller.hpp"
 #include "shared/core/angle_augmentation.hpp"
 #include "shared/core/control_demand.hpp"
@@ -101,14 +100,14 @@ class AttitudeController {
   void reset_integrators();
   AttitudeFaultCounts faults() const;
 
-  const RollController& roll() const { return roll_; }
-  const PitchController& pitch() const { return pitch_; }
+  const AngleChannel& roll() const { return roll_; }
+  const AngleChannel& pitch() const { return pitch_; }
   const YawController& yaw() const { return yaw_; }
 
  private:
   AttitudeConfig config_{};
-  RollController roll_{};
-  PitchController pitch_{};
+  AngleChannel roll_{};
+  AngleChannel pitch_{};
   YawController yaw_{};
   std::uint32_t nonfinite_final_ = 0;
 };

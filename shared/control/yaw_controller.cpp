@@ -34,36 +34,4 @@ float YawController::angle_step(float roll_rad, float pitch_rad, float roll_sp_r
   return rate_sp_;
 }
 
-float YawController::rate_step(float rate_sp, float rate, float scaler, float airspeed_mps,
-                               float airspeed_min_mps, float dt_s, bool lock_integrator) {
-  if (!(std::isfinite(rate_sp) && std::isfinite(rate) && std::isfinite(scaler) &&
-        std::isfinite(airspeed_mps) && std::isfinite(airspeed_min_mps))) {
-    ++nonfinite_inputs_;
-    return std::clamp(last_output_, -1.0F, 1.0F);
-  }
-  const bool lock = lock_integrator || !(dt_s > 0.0F) || dt_s > kIntegratorLockDtS;
-  rate_error_ = rate_sp - rate;
-
-  // PX4's gate "airspeed > 0.5 Vmin" reads the airspeed after it was raised to at least Vmin,
-  // so with Vmin > 0 it always passes.
-  const float v = std::max(airspeed_mps, airspeed_min_mps);
-  if (!lock && gains_.i > 0.0F && v > 0.5F * airspeed_min_mps) {
-    float di = rate_error_ * dt_s;
-    if (last_output_ < -1.0F) {
-      di = std::max(di, 0.0F);
-    } else if (last_output_ > 1.0F) {
-      di = std::min(di, 0.0F);
-    }
-    integrator_ = std::clamp(integrator_ + di * gains_.i, -gains_.imax, gains_.imax);
-  }
-
-  last_output_ = (rate_sp * gains_.ff + rate_error_ * gains_.p + integrator_) * scaler * scaler;
-  if (!std::isfinite(last_output_)) {
-    ++nonfinite_outputs_;
-    integrator_ = 0.0F;
-    last_output_ = 0.0F;
-  }
-  return std::clamp(last_output_, -1.0F, 1.0F);
-}
-
 }  // namespace fc

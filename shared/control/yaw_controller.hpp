@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <algorithm>
+#include <cmath>
+
 #include "shared/control/rate_pi_controller.hpp"
 
 namespace fc {
@@ -9,11 +12,12 @@ namespace fc {
 ///   angle:  psi_dot_sp = tan(phi_c) cos(theta) g / max(V, Vmin),
 ///           phi_c = roll clamped to +-80 deg and to +-|phi_sp|; when inverted (|phi| > 90 deg)
 ///           the previous setpoint is kept.
-///   rate:   e = r_sp - r;  I = clamp(I + ki e dt, +-IMAX), only while V > 0.5 Vmin (no S);
-///           u = (r_sp kff + e kp + I) S^2, clamped to [-1, 1]; same anti-windup and lock rules.
+///   rate:   RatePiController in its yaw form: e = r_sp - r;  I = clamp(I + ki e dt, +-IMAX),
+///           only while V > 0.5 Vmin (no S); u = (r_sp kff + e kp + I) S^2, clamped to [-1, 1];
+///           the same anti-windup and lock rules as roll and pitch.
 class YawController {
  public:
-  void set_rate_gains(const RateGains& g) { gains_ = g; }
+  void set_rate_gains(const RateGains& g) { rate_.set_gains(g); }
 
   /// Euler yaw-rate setpoint, rad/s. Angles rad; airspeed and its minimum, m/s.
   float angle_step(float roll_rad, float pitch_rad, float roll_sp_rad, float airspeed_mps,
@@ -21,23 +25,28 @@ class YawController {
 
   /// Normalised yaw demand in [-1, 1]. Rates rad/s; scaler S; airspeed m/s; dt s.
   float rate_step(float rate_sp, float rate, float scaler, float airspeed_mps,
-                  float airspeed_min_mps, float dt_s, bool lock_integrator);
+                  float airspeed_min_mps, float dt_s, bool lock_integrator) {
+    if (!(std::isfinite(airspeed_mps) && std::isfinite(airspeed_min_mps))) {
+      return rate_.reject_input();
+    }
+    // PX4's gate "airspeed > 0.5 Vmin" reads the airspeed after it was raised to at least Vmin,
+    // so with Vmin > 0 it always passes.
+    const float v = std::max(airspeed_mps, airspeed_min_mps);
+    return rate_.update(rate_sp, rate, scaler, dt_s,
+                        lock_integrator || !(v > 0.5F * airspeed_min_mps));
+  }
 
-  float rate_error() const { return rate_error_; }
-  float integrator() const { return integrator_; }
-  void reset_integrator() { integrator_ = 0.0F; }
-  float last_output() const { return last_output_; }
-  unsigned nonfinite_inputs() const { return nonfinite_inputs_; }
-  unsigned nonfinite_outputs() const { return nonfinite_outputs_; }
+  float rate_error() const { return rate_.rate_error(); }
+  float integrator() const { return rate_.integrator(); }
+  void reset_integrator() { rate_.reset_integrator(); }
+  float last_output() const { return rate_.last_output(); }
+  unsigned nonfinite_inputs() const { return rate_.nonfinite_inputs(); }
+  unsigned nonfinite_outputs() const { return rate_.nonfinite_outputs(); }
+  const YawRatePiController& rate_loop() const { return rate_; }
 
  private:
-  RateGains gains_{};
   float rate_sp_ = 0.0F;
-  float integrator_ = 0.0F;
-  float rate_error_ = 0.0F;
-  float last_output_ = 0.0F;
-  unsigned nonfinite_inputs_ = 0;
-  unsigned nonfinite_outputs_ = 0;
+  YawRatePiController rate_{};
 };
 
 }  // namespace fc
