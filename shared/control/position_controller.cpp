@@ -17,9 +17,15 @@ bool airspeed_usable(const VehicleState& s) {
   return s.airspeed_valid && std::isfinite(s.airspeed_ias) && s.airspeed_ias > 0.0F;
 }
 
+/// Every element finite, with one comparison: x - x is exactly 0 for a finite x and NaN for NaN or
+/// +-Inf, so the sum of those is 0 exactly when all are finite.
 bool finite_state(const VehicleState& s) {
-  return s.q_nb.coeffs().allFinite() && s.pos_ned.allFinite() && s.vel_ned.allFinite() &&
-         s.accel_b.allFinite();
+  const auto z = [](float x) { return x - x; };
+  const Eigen::Vector4f& q = s.q_nb.coeffs();
+  const float sum = z(q.x()) + z(q.y()) + z(q.z()) + z(q.w()) + z(s.pos_ned.x()) +
+                    z(s.pos_ned.y()) + z(s.pos_ned.z()) + z(s.vel_ned.x()) + z(s.vel_ned.y()) +
+                    z(s.vel_ned.z()) + z(s.accel_b.x()) + z(s.accel_b.y()) + z(s.accel_b.z());
+  return sum == 0.0F;
 }
 
 }  // namespace
