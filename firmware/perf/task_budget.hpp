@@ -31,14 +31,15 @@ struct TaskBudget {
 };
 
 /// The one place budgets live. Whole tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of
-/// the 4 ms period); RCAC <= 2,500; failure step and injector <= 200 each. The PX4 laws get the
+/// the 4 ms period; room kept for the onboard estimator); RCAC <= 1,800 (1,600 measured worst over
+/// the replay); failure step and injector <= 200 each. The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Tick, "tick", "tick", 6000},
     {Task::Position, "position_control", "pos", 3000},
     {Task::Attitude, "attitude_rate", "att", 1200},
-    {Task::Rcac, "rcac", "rcac", 2500},
+    {Task::Rcac, "rcac", "rcac", 1800},
     {Task::Mixer, "mixer", "mix", 300},
     {Task::FailureChain, "failure_chain", "fchn", 200},
     {Task::Injector, "injector", "inj", 200},
