@@ -6,11 +6,13 @@
 set(FC_FAILURE_DECISION_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_table.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_chain.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/joint_failure_table.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/failure_injector.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/failure_system.cpp)
+    ${CMAKE_CURRENT_SOURCE_DIR}/failure_system.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/sensor_failure_injector.cpp)
 
 add_library(fc_failure STATIC ${FC_FAILURE_DECISION_SOURCES} failure_config.cpp
-                              failure_effect_output.cpp)
+                              failure_effect_output.cpp sensor_effect_output.cpp)
 target_link_libraries(fc_failure PUBLIC fc_core fc_params PRIVATE fc_warnings)
 
 set(FC_FAILURE_TESTDATA ${CMAKE_CURRENT_SOURCE_DIR}/testdata)
@@ -18,6 +20,9 @@ fc_add_test(xoshiro128ss_test SOURCES xoshiro128ss_test.cpp LIBS fc_failure)
 fc_add_test(failure_table_test SOURCES failure_table_test.cpp LIBS fc_failure)
 fc_add_test(failure_chain_test SOURCES failure_chain_test.cpp LIBS fc_failure
             DEFINITIONS FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")
+fc_add_test(joint_failure_table_test SOURCES joint_failure_table_test.cpp LIBS fc_failure
+            DEFINITIONS FC_FAILURE_TESTDATA="${FC_FAILURE_TESTDATA}")
+fc_add_test(sensor_failure_injector_test SOURCES sensor_failure_injector_test.cpp LIBS fc_failure)
 fc_add_test(failure_injector_test SOURCES failure_injector_test.cpp LIBS fc_failure)
 fc_add_test(failure_system_test SOURCES failure_system_test.cpp LIBS fc_failure)
 fc_add_test(failure_config_test SOURCES failure_config_test.cpp LIBS fc_failure)

@@ -2,6 +2,8 @@
 // Integer only (part of the Cortex-M3 no-float proof): switch logic, timing, sampling, replay.
 #include "shared/failure/failure_chain.hpp"
 
+#include "shared/failure/joint_failure_table.hpp"
+
 namespace fc {
 
 std::string_view to_string(ChainEventKind k) {
@@ -30,7 +32,8 @@ std::string_view to_string(TimelineError e) {
   return "unknown error";
 }
 
-void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
+template <class Table>
+void BasicFailureChain<Table>::configure(std::uint32_t seed, std::uint32_t step_period_us) {
   seed_ = seed;
   period_us_ = step_period_us == 0U ? 1U : step_period_us;  // a zero period would step every tick
   active_ = false;
@@ -39,7 +42,8 @@ void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
   rng_ = seeded_;
 }
 
-TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> timeline) {
+template <class Table>
+TimelineError BasicFailureChain<Table>::set_replay(std::span<const FailureTimelineEntry> timeline) {
   for (std::size_t i = 0; i < timeline.size(); ++i) {
     if (timeline[i].state >= table_->size()) return TimelineError::StateOutOfRange;
     if (i > 0 && timeline[i].since_on_us < timeline[i - 1].since_on_us) {
@@ -51,8 +55,10 @@ TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> tim
   return TimelineError::None;
 }
 
-std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool switch_on) {
-  ChainTransition t{};
+template <class Table>
+auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
+    -> std::optional<Transition> {
+  Transition t{};
   t.time_us = now_us;
   t.from = state_;
 
@@ -116,5 +122,8 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
   t.mask = table_->mask(state_);
   return t;
 }
+
+template class BasicFailureChain<FailureTable>;
+template class BasicFailureChain<JointFailureTable>;
 
 }  // namespace fc

@@ -4,9 +4,11 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <utility>
 
 #include "shared/failure/failure_table.hpp"
 #include "shared/failure/failure_timeline_entry.hpp"
+#include "shared/failure/joint_failure_table.hpp"
 #include "shared/failure/xoshiro128ss.hpp"
 
 namespace fc {
@@ -20,16 +22,19 @@ enum class ChainEventKind : std::uint8_t {
 
 std::string_view to_string(ChainEventKind k);
 
-/// What one update of the chain did.
-struct ChainTransition {
+/// What one update of the chain did; Mask is the table's mask type (a byte of actuators, or the
+/// joint chain's ComponentMask).
+template <class Mask>
+struct BasicChainTransition {
   ChainEventKind kind = ChainEventKind::Step;
   std::uint64_t time_us = 0;      ///< the update's time (the caller's clock), us
   std::uint64_t since_on_us = 0;  ///< nominal time since switch-on (k * step_period for steps), us
   std::uint32_t step = 0;         ///< steps since switch-on (1 for the first)
   std::uint8_t from = 0;          ///< state index before
   std::uint8_t to = 0;            ///< state index after
-  std::uint8_t mask = 0;          ///< failed actuators after (bit i = actuator i)
+  Mask mask = 0;                  ///< failed components after (bit i = actuator i, then sensors)
 };
+using ChainTransition = BasicChainTransition<std::uint8_t>;
 
 enum class TimelineError : std::uint8_t { None, StateOutOfRange, TimeNotIncreasing };
 std::string_view to_string(TimelineError e);
@@ -47,10 +52,16 @@ struct ChainCounters {
 /// step_period of time since switch-on; at switch-on it re-seeds from `seed`, so the state sequence
 /// depends only on the seed and the time since switch-on (every controller meets the same one).
 /// One step per update: if the caller skips periods, the chain catches up one step per update.
-class FailureChain {
+/// Table is FailureTable (the actuator chain) or JointFailureTable (actuators and sensors); both
+/// instances are compiled in failure_chain.cpp.
+template <class Table>
+class BasicFailureChain {
  public:
+  using Mask = decltype(std::declval<const Table&>().mask(0));
+  using Transition = BasicChainTransition<Mask>;
+
   /// `table` must outlive the chain (it is a member of FailureSystem).
-  explicit FailureChain(const FailureTable& table) : table_(&table) {}
+  explicit BasicFailureChain(const Table& table) : table_(&table) {}
 
   /// Takes effect at once: back to ground, inactive until the next switch-on.
   void configure(std::uint32_t seed, std::uint32_t step_period_us);
@@ -60,7 +71,7 @@ class FailureChain {
   TimelineError set_replay(std::span<const FailureTimelineEntry> timeline);
 
   /// Call every tick with the switch state. Returns what happened, if anything.
-  std::optional<ChainTransition> update(std::uint64_t now_us, bool switch_on);
+  std::optional<Transition> update(std::uint64_t now_us, bool switch_on);
 
   /// One bare sampled step from the current state (statistics tests; no timing, no counters).
   std::uint8_t step() {
@@ -74,7 +85,7 @@ class FailureChain {
   }
 
   std::uint8_t state() const { return state_; }
-  std::uint8_t mask() const { return table_->mask(state_); }
+  Mask mask() const { return table_->mask(state_); }
   bool active() const { return active_; }
   bool replaying() const { return !timeline_.empty(); }
   std::uint32_t seed() const { return seed_; }
@@ -82,7 +93,7 @@ class FailureChain {
   const ChainCounters& counters() const { return counters_; }
 
  private:
-  const FailureTable* table_;
+  const Table* table_;
   Xoshiro128ss rng_{};
   /// The generator right after reseed(seed_), kept from configure(): a switch-on copies it
   /// instead of running SplitMix64 in the 250 Hz tick.
@@ -98,5 +109,10 @@ class FailureChain {
   bool active_ = false;
   ChainCounters counters_{};
 };
+
+using FailureChain = BasicFailureChain<FailureTable>;
+using JointFailureChain = BasicFailureChain<JointFailureTable>;
+extern template class BasicFailureChain<FailureTable>;
+extern template class BasicFailureChain<JointFailureTable>;
 
 }  // namespace fc

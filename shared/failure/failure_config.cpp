@@ -67,4 +67,32 @@ FailureConfigResult load_failure_config(const ParamStore& params) {
   return r;
 }
 
+SensorFailureConfigResult load_sensor_failure_config(const ParamStore& params,
+                                                     const FailureConfig& base) {
+  SensorFailureConfigResult r{};
+  for (const ParamDef& d : kSensorFailureParams) {
+    if (!params.find(d.name)) {
+      r.error = FailureConfigError::MissingParam;
+      r.param = d.name;
+      return r;
+    }
+  }
+  SensorFailureConfig& c = r.config;
+  c.joint = params.get_int("FW_AF_SNS_EN") != 0;
+  c.rules.max_order = static_cast<std::uint8_t>(params.get_int("FW_AF_SNS_ORDER"));
+  c.rules.max_actuators = base.max_order;
+  c.rules.p_loop_ppm = base.p_loop_ppm;
+  c.rules.p_ground_ppm = base.p_ground_ppm;
+  c.rules.sensor_weight_ppm = round_nonneg(params.get("FW_AF_SNS_W") * 1.0e6F);
+  for (std::size_t i = 0; i < kSensorCount; ++i) {
+    const SensorEffectChoice& choice = kSensorEffectChoices[i];
+    const ParamText name = param_text({"FW_AF_MODE_", kSensorNames[i]});
+    const std::size_t mode =
+        choice.count > 1U ? static_cast<std::size_t>(params.get_int(name.view())) : 0U;
+    c.injector.effect[i] = choice.effect[mode < choice.count ? mode : 0U];
+    c.injector.magnitude[i] = params.get(failure_params_detail::kSensorRows[i].magnitude_name);
+  }
+  return r;
+}
+
 }  // namespace fc

@@ -6,6 +6,8 @@
 
 #include "shared/core/actuator.hpp"
 #include "shared/failure/failure_effect.hpp"
+#include "shared/failure/joint_failure_table.hpp"
+#include "shared/failure/sensor_failure_injector.hpp"
 #include "shared/params/param_store.hpp"
 
 namespace fc {
@@ -42,5 +44,26 @@ struct FailureConfigResult {
 /// them to integers deterministically: probabilities p -> round(p * 1e6) ppm (one IEEE single
 /// multiply by the exact 1e6f, round half away from zero), period = round(1e6 / freq) us.
 FailureConfigResult load_failure_config(const ParamStore& params);
+
+/// The joint chain and the sensor injector, decided in integers (kSensorFailureParams).
+struct SensorFailureConfig {
+  bool joint = false;  ///< FW_AF_SNS_EN: the joint chain instead of the actuator-only one
+  /// FW_AF_SNS_ORDER, FW_AF_SNS_W (ppm of an actuator's weight), and the actuator chain's
+  /// FW_AF_MAX_ORDER, FW_AF_LB_PROB, FW_AF_GS_PROB
+  JointRules rules{};
+  SensorInjectorConfig injector{};  ///< FW_AF_MODE_<SNS> and the magnitudes
+};
+
+struct SensorFailureConfigResult {
+  SensorFailureConfig config{};
+  FailureConfigError error = FailureConfigError::None;
+  std::string_view param;
+  constexpr bool ok() const { return error == FailureConfigError::None; }
+};
+
+/// Reads kSensorFailureParams from a store that also holds kFailureParams, with `base` loaded
+/// from it (load_failure_config): the same integer conversions (weight ppm = round(w * 1e6)).
+SensorFailureConfigResult load_sensor_failure_config(const ParamStore& params,
+                                                     const FailureConfig& base);
 
 }  // namespace fc

@@ -19,6 +19,13 @@ inline constexpr std::array<std::uint8_t, 50> kGoldenStates{
     14, 12, 5, 5, 13, 16, 8, 4, 0, 0, 0, 3, 12, 0, 4, 4, 8, 0, 4, 4, 4, 0, 0, 0,  4,
 };
 
+/// The first 50 states of the joint chain (actuators and sensors, JointRules{}: order 3, at most 3
+/// actuators, p_loop 0.3, p_ground 0.4, equal class weights; 184 states) for the same seed, as
+/// testdata/golden_seed42_joint.csv.
+inline constexpr std::array<std::uint8_t, 50> kGoldenJointStates{
+    2,   55, 0,  4,  4,   4,   4,  4,  23, 23, 23, 0, 8,  8, 0, 2, 2,  0, 5, 0, 0, 0, 1, 54, 166,
+    166, 59, 59, 59, 176, 176, 30, 30, 0,  0,  0,  6, 43, 0, 8, 8, 32, 0, 9, 9, 9, 0, 0, 0,  7};
+
 }  // namespace fc
 
 namespace fc {

@@ -55,7 +55,7 @@ std::string_view to_string(FailureTableError e) {
     case FailureTableError::NoStates:
       return "the table has no states";
     case FailureTableError::TooManyStates:
-      return "more than 32 states";
+      return "more states than the table holds";
     case FailureTableError::GroundNotFirst:
       return "state 0 must be ground (no failed actuator)";
     case FailureTableError::MaskOutOfRange:

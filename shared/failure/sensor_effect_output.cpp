@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// The float steps of the sensor effects (not part of the Cortex-M3 no-float proof, like
+// failure_effect_output.cpp): the injector decides in integers which effect, which sign and how
+// long since onset; this file adds the offset or the drift.
+#include "shared/failure/sensor_failure_injector.hpp"
+
+namespace fc {
+
+float offset_output(float v, float m, bool negative) {
+  return negative ? v - m : v + m;
+}
+
+float drift_output(float v, float rate_per_s, std::uint32_t elapsed_us, bool negative) {
+  const float d = rate_per_s * (static_cast<float>(elapsed_us) * 1.0e-6F);
+  return negative ? v - d : v + d;
+}
+
+}  // namespace fc
