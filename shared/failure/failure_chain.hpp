@@ -110,9 +110,18 @@ class BasicFailureChain {
   ChainCounters counters_{};
 };
 
-using FailureChain = BasicFailureChain<FailureTable>;
-using JointFailureChain = BasicFailureChain<JointFailureTable>;
 extern template class BasicFailureChain<FailureTable>;
 extern template class BasicFailureChain<JointFailureTable>;
+
+/// The actuator-only chain (the default).
+class FailureChain : public BasicFailureChain<FailureTable> {
+ public:
+  using BasicFailureChain<FailureTable>::BasicFailureChain;
+};
+/// The joint chain over actuators and sensors.
+class JointFailureChain : public BasicFailureChain<JointFailureTable> {
+ public:
+  using BasicFailureChain<JointFailureTable>::BasicFailureChain;
+};
 
 }  // namespace fc

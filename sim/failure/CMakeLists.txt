@@ -57,6 +57,15 @@ if(FC_BUILD_TESTS)
                    $<TARGET_FILE:fwsim> failure --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5)
   set_tests_properties(fwsim_failure_bad_profile fwsim_failure_bad_param fwsim_failure_bad_param_set
                        PROPERTIES LABELS "unit")
+  # The joint chain over actuators and sensors (a sensor profile), with a short sampler check.
+  add_test(NAME fwsim_failure_joint
+           COMMAND fwsim failure --sensor-profile joint --simulate 200000)
+  set_tests_properties(fwsim_failure_joint PROPERTIES LABELS "unit"
+                       PASS_REGULAR_EXPRESSION "Joint chain over actuators and sensors: 184 states.*GPS +loss.*GPS +0\\.[0-9]+ +[0-9.]+.*Sampler check: 200000 steps")
+  add_test(NAME fwsim_failure_bad_sensor_profile
+           COMMAND ${fc_expect_error} 2 "--sensor-profile nope: unknown profile \\(known: joint, drift\\)"
+                   $<TARGET_FILE:fwsim> failure --sensor-profile nope)
+  set_tests_properties(fwsim_failure_bad_sensor_profile PROPERTIES LABELS "unit")
 endif()
 
 # `fwsim failure fit`: the subcommand, its bad input, its benchmark run small (no speed gate: the

@@ -7,6 +7,7 @@
 
 #include "shared/core/actuator.hpp"
 #include "shared/failure/failure_table.hpp"
+#include "shared/failure/joint_failure_table.hpp"
 #include "sim/failure/linear_solve.hpp"
 
 namespace sim {
@@ -33,5 +34,38 @@ ChainAnalysis analyse_chain(const fc::FailureTable& table, std::uint32_t step_pe
 
 /// "AIL_L+RUD", or "ground" for the empty mask.
 std::string mask_name(std::uint8_t mask);
+
+/// The joint chain (actuators and sensors) in the long run, solved exactly in double.
+struct JointChainAnalysis {
+  DenseMatrix matrix;
+  std::vector<double> stationary;
+  std::vector<double> dwell_s;  ///< mean dwell per state, s
+  /// Per component (actuators, then sensors): the stationary fraction of time it is failed, and
+  /// its mean failure length: that fraction over the rate of its onsets (steps from a state
+  /// without it to one with it), s.
+  std::array<double, fc::kComponentCount> failed_fraction{};
+  std::array<double, fc::kComponentCount> failure_dwell_s{};
+  double step_period_s = 1.0;
+};
+
+DenseMatrix transition_matrix(const fc::JointFailureTable& table);
+JointChainAnalysis analyse_joint_chain(const fc::JointFailureTable& table,
+                                       std::uint32_t step_period_us);
+
+/// The sampler against the exact chain: `steps` bare steps of fc::JointFailureChain from ground
+/// for `seed`; the largest |count - expected| / sigma over every edge (binomial within its row)
+/// and over every state's occupancy (the Markov-chain variance from the fundamental matrix).
+struct SamplerCheck {
+  std::uint64_t steps = 0;
+  double worst_edge_sigma = 0.0;
+  double worst_occupancy_sigma = 0.0;
+  std::size_t edges = 0;      ///< edges checked
+  std::size_t off_edges = 0;  ///< draws that took a transition the matrix does not have
+};
+SamplerCheck check_joint_sampler(const fc::JointFailureTable& table, std::uint32_t seed,
+                                 std::uint64_t steps);
+
+/// "AIL_L+GPS", or "ground".
+std::string component_mask_name(fc::ComponentMask mask);
 
 }  // namespace sim

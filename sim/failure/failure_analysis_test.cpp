@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "shared/failure/failure_chain.hpp"
@@ -175,6 +176,62 @@ TEST(FailureAnalysis, Paper2023StationaryDistributionIsTheModulesOwn) {
   for (const std::size_t i : {5, 9, 12}) EXPECT_EQ(a.stationary[i], 0.0) << "unreachable " << i;
   const std::array<double, 5> frac{0.258, 0.136, 0.219, 0.157, 0.065};
   for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(a.failed_fraction[k], frac[k], 5e-4) << k;
+}
+
+}  // namespace
+
+namespace {
+
+// The joint chain's sampler in the suite, bounded: 10^6 bare steps (about 0.1 s); the 10^7-step
+// run is `fwsim failure --sensor-profile joint --simulate 10000000` (sim/failure/README.md).
+TEST(JointChainAnalysis, AMillionStepsMatchTheMatrixWithinFiveSigma) {
+  auto t = std::make_unique<fc::JointFailureTable>();
+  ASSERT_TRUE(t->build(fc::JointRules{}).ok());
+  const sim::SamplerCheck c = sim::check_joint_sampler(*t, 20231213, 1'000'000);
+  EXPECT_EQ(c.off_edges, 0U);
+  EXPECT_GT(c.edges, 1000U);
+  EXPECT_LE(c.worst_edge_sigma, 5.0);
+  EXPECT_LE(c.worst_occupancy_sigma, 5.0);
+  EXPECT_GT(c.worst_edge_sigma, 1.0) << "a check that never deviates measures nothing";
+}
+
+TEST(JointChainAnalysis, ComponentFractionsAndFailureLengthsFollowTheStationaryChain) {
+  auto t = std::make_unique<fc::JointFailureTable>();
+  ASSERT_TRUE(t->build(fc::JointRules{}).ok());
+  const sim::JointChainAnalysis a = sim::analyse_joint_chain(*t, 2'000'000);
+  double sum = 0.0;
+  for (double p : a.stationary) sum += p;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  // Equal class weights: every actuator of a forbidden pair alike, GPS = airspeed = baro, and the
+  // three attitude-critical sensors alike (each excludes the other two), up to the remainder units
+  // (one in 2^32) that go to the first targets of a row.
+  EXPECT_NEAR(a.failed_fraction[0], a.failed_fraction[1], 1e-8);
+  EXPECT_NEAR(a.failed_fraction[5], a.failed_fraction[6], 1e-8);
+  EXPECT_NEAR(a.failed_fraction[8], a.failed_fraction[10], 1e-8);
+  EXPECT_LT(a.failed_fraction[8], a.failed_fraction[5]) << "attitude sensors are more limited";
+  // A lone failure from ground: stays with p_loop, so a failure lasts at least one step; every
+  // mean failure length is at least one period (2 s) and finite.
+  for (std::size_t c = 0; c < fc::kComponentCount; ++c) {
+    EXPECT_GE(a.failure_dwell_s[c], 2.0) << c;
+    EXPECT_TRUE(std::isfinite(a.failure_dwell_s[c]));
+  }
+  // Little's law against the sampler's empirical failure lengths for GPS.
+  fc::JointFailureChain chain(*t);
+  chain.configure(5, 2'000'000);
+  chain.restart();
+  std::uint64_t failed = 0;
+  std::uint64_t onsets = 0;
+  bool before = false;
+  constexpr std::uint64_t kSteps = 400'000;
+  for (std::uint64_t k = 0; k < kSteps; ++k) {
+    const bool now = (t->mask(chain.step()) & fc::bit_of_sensor(fc::Sensor::Gps)) != 0U;
+    failed += now ? 1U : 0U;
+    onsets += (now && !before) ? 1U : 0U;
+    before = now;
+  }
+  EXPECT_NEAR(double(failed) / double(kSteps), a.failed_fraction[5], 0.003);
+  EXPECT_NEAR(2.0 * double(failed) / double(onsets), a.failure_dwell_s[5], 0.05);
+  EXPECT_EQ(sim::component_mask_name(fc::bit_of_sensor(fc::Sensor::Gps) | 1U), "AIL_L+GPS");
 }
 
 }  // namespace

@@ -12,8 +12,11 @@
 #include <vector>
 
 #include "shared/failure/failure_config.hpp"
+#include "shared/failure/failure_params.hpp"
 #include "shared/failure/failure_table.hpp"
+#include "shared/failure/sensor_failure_profile.hpp"
 #include "sim/cli/command_registry.hpp"
+#include "sim/cli/param_overrides.hpp"
 #include "sim/failure/failure_analysis.hpp"
 #include "sim/failure/failure_fit_command.hpp"
 #include "sim/failure/failure_input_error.hpp"
@@ -24,12 +27,19 @@ namespace {
 
 struct Options {
   FailureModelOptions model;
+  std::string sensor_profile;              ///< the joint chain: a sensor failure profile
+  std::vector<std::string> sensor_params;  ///< FW_AF_SNS_* etc. over it
+  std::uint64_t simulate = 0;              ///< joint chain: sampler check over this many steps
   bool json = false;
 };
 
 [[noreturn]] void bad(const std::string& what) {
   throw sim::cli::CommandError{2, what};
 }
+
+/// The sampler check's bound: with some 2,600 edges and states checked at once, 5 sigma keeps a
+/// correct sampler's chance of one false alarm near 0.2 %.
+constexpr double kSamplerSigma = 5.0;
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
@@ -59,7 +69,177 @@ std::string effect_text(const fc::FailureConfig& c, std::size_t k) {
   return name;
 }
 
+std::string check_sensor_params(const fc::ParamStore& store) {
+  const fc::SensorFailureConfigResult r = fc::load_sensor_failure_config(store, {});
+  if (r.ok()) return {};
+  return fmt::format("parameter {}: {}", r.param, fc::to_string(r.error));
+}
+
+std::string sensor_effect_text(const fc::SensorFailureConfig& c, std::size_t i) {
+  const fc::SensorEffect e = c.injector.effect[i];
+  const double m = c.injector.magnitude[i];
+  const std::string unit(fc::failure_params_detail::kSensorRows[i].unit);
+  switch (e) {
+    case fc::SensorEffect::Stuck:
+      return "stuck: every sample the first after onset";
+    case fc::SensorEffect::Drift:
+      return fmt::format("drift: {:g} {} since onset, sign drawn at onset", m, unit);
+    case fc::SensorEffect::Offset:
+      return fmt::format("offset: +/- {:g} {} per axis, signs drawn at onset", m, unit);
+    case fc::SensorEffect::Loss:
+      return "loss: no sample";
+    case fc::SensorEffect::Jump:
+      return fmt::format("jump: +/- {:g} {} north and east, signs drawn at onset", m, unit);
+  }
+  return "?";
+}
+
+/// The joint chain over actuators and sensors (`--sensor-profile`): per-component stationary
+/// failed fraction and mean failure length, per-state stationary and dwell.
+void run_joint(const Options& o) {
+  if (!o.model.table_file.empty())
+    bad("--table: a table file is an actuator-only table; "
+        "it cannot be combined with --sensor-profile");
+  const FailureModel model = resolve_failure_model(o.model);
+  if (model.config.table == fc::FailureTableKind::Paper2023) {
+    bad("--sensor-profile: the joint chain is generated from the rules (FW_AF_TABLE 0), not the "
+        "2023 module's table");
+  }
+  fc::ParamStore store(fc::kSensorFailureParams);
+  const std::string profile = o.sensor_profile.empty() ? std::string("custom") : o.sensor_profile;
+  if (!o.sensor_profile.empty()) {
+    const fc::SensorFailureProfile* p = fc::find_sensor_failure_profile(o.sensor_profile);
+    if (p == nullptr) {
+      std::string names;
+      for (const fc::SensorFailureProfile& q : fc::sensor_failure_profiles()) {
+        names += names.empty() ? "" : ", ";
+        names += q.name;
+      }
+      bad(fmt::format("--sensor-profile {}: unknown profile (known: {})", o.sensor_profile, names));
+    }
+    (void)store.set_all(p->params);
+  }
+  sim::cli::apply_overrides(store, o.sensor_params, check_sensor_params);
+  const fc::SensorFailureConfigResult loaded = fc::load_sensor_failure_config(store, model.config);
+  if (!loaded.ok()) bad(fmt::format("{}: {}", loaded.param, fc::to_string(loaded.error)));
+  const fc::SensorFailureConfig& sc = loaded.config;
+  if (!sc.joint) bad("FW_AF_SNS_EN is 0: the sensors are not in the chain (actuator-only chain)");
+  auto table = std::make_unique<fc::JointFailureTable>();
+  const fc::FailureTableCheck c = table->build(sc.rules);
+  if (!c.ok() && c.error != fc::FailureTableError::Unreachable) {
+    bad(fmt::format("joint rules: {}", fc::to_string(c.error)));
+  }
+  std::vector<std::string> warnings = model.warnings;
+  if (!c.ok()) {
+    warnings.push_back(fmt::format("state {} ({}) is unreachable from ground", c.state,
+                                   component_mask_name(table->mask(c.state))));
+  }
+  JointChainAnalysis a;
+  std::optional<SamplerCheck> sampled;
+  try {
+    a = analyse_joint_chain(*table, model.config.step_period_us);
+    if (o.simulate > 0) sampled = check_joint_sampler(*table, model.config.seed, o.simulate);
+  } catch (const FailureInputError& e) {
+    bad(e.what());
+  }
+  const std::size_t n = table->size();
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["profile"] = model.profile;
+    j["sensor_profile"] = profile;
+    j["rules"] = {{"max_order", sc.rules.max_order},
+                  {"max_actuators", sc.rules.max_actuators},
+                  {"p_loop_ppm", sc.rules.p_loop_ppm},
+                  {"p_ground_ppm", sc.rules.p_ground_ppm},
+                  {"sensor_weight_ppm", sc.rules.sensor_weight_ppm}};
+    nlohmann::ordered_json eff;
+    for (std::size_t k = 0; k < fc::kActuatorCount; ++k)
+      eff[std::string(fc::kActuatorNames[k])] = effect_text(model.config, k);
+    for (std::size_t k = 0; k < fc::kSensorCount; ++k)
+      eff[std::string(fc::kSensorNames[k])] = sensor_effect_text(sc, k);
+    j["effects"] = eff;
+    j["step_period_s"] = a.step_period_s;
+    j["warnings"] = warnings;
+    nlohmann::ordered_json comps = nlohmann::ordered_json::array();
+    for (std::size_t k = 0; k < fc::kComponentCount; ++k) {
+      comps.push_back({{"name", fc::component_name(k)},
+                       {"failed_fraction", a.failed_fraction[k]},
+                       {"mean_failure_s", number_or_null(a.failure_dwell_s[k])}});
+    }
+    j["components"] = comps;
+    j["states"] = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+      j["states"].push_back({{"index", i},
+                             {"name", component_mask_name(table->mask(i))},
+                             {"mask", table->mask(i)},
+                             {"stationary", a.stationary[i]},
+                             {"dwell_s", number_or_null(a.dwell_s[i])}});
+    }
+    if (sampled) {
+      j["sampler_check"] = {{"steps", sampled->steps},
+                            {"edges", sampled->edges},
+                            {"off_edges", sampled->off_edges},
+                            {"worst_edge_sigma", sampled->worst_edge_sigma},
+                            {"worst_occupancy_sigma", sampled->worst_occupancy_sigma}};
+    }
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    for (const auto& w : warnings) fmt::print(stderr, "fwsim failure: warning: {}\n", w);
+    fmt::print("Failure profile: {} (actuators), {} (sensors)\n", model.profile, profile);
+    fmt::print(
+        "Joint chain over actuators and sensors: {} states (at most {} components, {} "
+        "actuators, one attitude-critical sensor; p_loop {:g}, p_ground {:g}, sensor weight "
+        "{:g} x an actuator's)\n",
+        n, sc.rules.max_order, sc.rules.max_actuators, sc.rules.p_loop_ppm * 1e-6,
+        sc.rules.p_ground_ppm * 1e-6, sc.rules.sensor_weight_ppm * 1e-6);
+    fmt::print("Effects:\n");
+    for (std::size_t k = 0; k < fc::kActuatorCount; ++k)
+      fmt::print("  {:<6} {}\n", fc::kActuatorNames[k], effect_text(model.config, k));
+    for (std::size_t k = 0; k < fc::kSensorCount; ++k)
+      fmt::print("  {:<6} {}\n", fc::kSensorNames[k], sensor_effect_text(sc, k));
+    fmt::print("Sensor parameters:\n");
+    for (std::size_t i = 0; i < store.defs().size(); ++i) {
+      fmt::print("  {:<18} {:g}\n", store.defs()[i].name, store.value(i));
+    }
+    fmt::print("\nPer component (stationary; step every {} s):\n{:<6} {:>15} {:>16}\n",
+               a.step_period_s, "", "failed_fraction", "mean_failure_s");
+    for (std::size_t k = 0; k < fc::kComponentCount; ++k) {
+      fmt::print("{:<6} {:>15.6f} {:>16.4f}\n", fc::component_name(k), a.failed_fraction[k],
+                 a.failure_dwell_s[k]);
+    }
+    fmt::print("\n{:>3}  {:<22} {:>5}  {:>10}  {:>9}\n", "#", "failed", "mask", "stationary",
+               "dwell_s");
+    for (std::size_t i = 0; i < n; ++i) {
+      fmt::print("{:>3}  {:<22} {:>5}  {:>10.6f}  {:>9.4f}\n", i,
+                 component_mask_name(table->mask(i)), table->mask(i), a.stationary[i],
+                 a.dwell_s[i]);
+    }
+    fmt::print(
+        "(the {} x {} transition matrix: --json prints the states; "
+        "the weights follow the rules in shared/failure/README.md)\n",
+        n, n);
+    if (sampled) {
+      fmt::print(
+          "\nSampler check: {} steps of the joint chain (seed {}): worst edge {:.2f} sigma "
+          "over {} edges, worst occupancy {:.2f} sigma over {} states, {} draws off the "
+          "matrix\n",
+          sampled->steps, model.config.seed, sampled->worst_edge_sigma, sampled->edges,
+          sampled->worst_occupancy_sigma, n, sampled->off_edges);
+    }
+  }
+  if (sampled && (sampled->off_edges != 0 || sampled->worst_edge_sigma > kSamplerSigma ||
+                  sampled->worst_occupancy_sigma > kSamplerSigma)) {
+    throw sim::cli::CommandError{
+        1, fmt::format("sampler check failed (bound {} sigma)", kSamplerSigma)};
+  }
+}
+
 void run(const Options& o) {
+  if (!o.sensor_profile.empty() || !o.sensor_params.empty()) {
+    run_joint(o);
+    return;
+  }
+  if (o.simulate > 0) bad("--simulate: checks the joint chain; give --sensor-profile");
   const FailureModel model = resolve_failure_model(o.model);
   const fc::ParamStore& store = model.store;
   const fc::FailureConfig& config = model.config;
@@ -204,6 +384,15 @@ const sim::cli::CommandRegistrar kRegistrar{sim::cli::Command{
                      "User table + matrix, JSON (see sim/failure/README.md); replaces the rules");
       sub.add_flag("--allow-unreachable", o->model.allow_unreachable,
                    "Accept a table file with states unreachable from ground (still reported)");
+      sub.add_option("--sensor-profile", o->sensor_profile,
+                     "Analyse the joint chain over actuators and sensors with this sensor "
+                     "failure profile (joint, drift)");
+      sub.add_option("--sensor-param", o->sensor_params,
+                     "NAME=VALUE, a sensor failure parameter (FW_AF_SNS_*, FW_AF_MODE_GPS, ...) "
+                     "over the sensor profile (repeatable)");
+      sub.add_option("--simulate", o->simulate,
+                     "Joint chain: also sample this many bare steps and check the counts against "
+                     "the matrix (exit 1 beyond 5 sigma)");
       sub.add_flag("--json", o->json, "Print JSON instead of text");
       CLI::App* fit = add_fit_command(sub);
       sub.callback([o, fit] {

@@ -11,6 +11,7 @@
 #include "shared/failure/failure_golden.hpp"
 #include "shared/failure/failure_system.hpp"
 #include "shared/failure/failure_table.hpp"
+#include "shared/failure/joint_failure_table.hpp"
 
 FW_SELF_TEST(failure_chain_matches_host_golden_sequence) {
   static fc::FailureTable table;  // static: the table is large and lives for the whole run
@@ -49,4 +50,30 @@ FW_SELF_TEST(failure_effects_match_host_golden_values) {
            got[k].bits == fc::kGoldenOnsets[k].bits;
   }
   t.check(same, "stuck values (hard-over signs, random positions) equal the host's bits");
+}
+
+// The joint chain (actuators and sensors, default joint rules: 184 states) for seed 42 draws on
+// the Cortex-M7 the host's joint golden sequence (testdata/golden_seed42_joint.csv).
+FW_SELF_TEST(joint_failure_chain_matches_host_golden_sequence) {
+  static fc::JointFailureTable table;  // static: about 12 KB, lives for the whole run
+  t.check(table.build(fc::JointRules{}).ok() && table.size() == 184U,
+          "default joint table (184 states)");
+  static fc::JointFailureChain chain{table};
+  constexpr std::uint32_t kSecond = 1'000'000;
+  chain.configure(fc::kGoldenSeed, kSecond);
+  std::size_t k = 0;
+  bool states_match = true;
+  bool sensors_failed = false;
+  for (std::uint64_t now = 0; k < fc::kGoldenJointStates.size() && now < 100ULL * kSecond;
+       now += 4000) {
+    const auto tr = chain.update(now, now >= 5ULL * kSecond);
+    if (!tr || tr->kind != fc::ChainEventKind::Step) continue;
+    if (tr->to != fc::kGoldenJointStates[k] || tr->since_on_us != (k + 1U) * std::uint64_t{kSecond})
+      states_match = false;
+    sensors_failed = sensors_failed || (tr->mask & fc::kSensorComponents) != 0U;
+    ++k;
+  }
+  t.check(k == fc::kGoldenJointStates.size(), "50 joint steps within 100 s");
+  t.check(states_match, "joint state sequence and times equal the host's golden sequence");
+  t.check(sensors_failed, "the sequence fails sensors");
 }
