@@ -61,8 +61,9 @@ struct SensorFailureConfigResult {
   constexpr bool ok() const { return error == FailureConfigError::None; }
 };
 
-/// Reads kSensorFailureParams from a store that also holds kFailureParams, with `base` loaded
-/// from it (load_failure_config): the same integer conversions (weight ppm = round(w * 1e6)).
+/// Reads kSensorFailureParams from a store holding them (alone or joined with kFailureParams); the
+/// joint rules take p_loop, p_ground and the most actuators from `base` (load_failure_config of
+/// the same parameters). The same integer conversions: weight ppm = round(FW_AF_SNS_W * 1e6).
 SensorFailureConfigResult load_sensor_failure_config(const ParamStore& params,
                                                      const FailureConfig& base);
 

@@ -79,3 +79,48 @@ TEST(FailureConfig, MissingParameterIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SensorFailureConfig, ReadsTheJointRulesAndTheSensorEffects) {
+  fc::ParamStore store(fc::kSensorFailureParams);
+  fc::FailureConfig base{};
+  base.p_loop_ppm = 250'000;
+  base.p_ground_ppm = 500'000;
+  base.max_order = 2;
+  fc::SensorFailureConfigResult d = fc::load_sensor_failure_config(store, base);
+  ASSERT_TRUE(d.ok());
+  EXPECT_FALSE(d.config.joint) << "the actuator-only chain is the default";
+  EXPECT_EQ(d.config.rules.max_order, 3U);
+  EXPECT_EQ(d.config.rules.sensor_weight_ppm, 1'000'000U);
+  EXPECT_EQ(d.config.injector.effect, fc::SensorInjectorConfig{}.effect) << "defaults agree";
+  EXPECT_EQ(d.config.injector.magnitude, fc::SensorInjectorConfig{}.magnitude);
+
+  ASSERT_EQ(store.set("FW_AF_SNS_EN", 1.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_SNS_W", 2.5F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_MODE_GPS", 1.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_MODE_GYRO", 0.0F), fc::ParamError::None);
+  ASSERT_EQ(store.set("FW_AF_GPS_JUMP", 20.0F), fc::ParamError::None);
+  const fc::SensorFailureConfigResult r = fc::load_sensor_failure_config(store, base);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.config.joint);
+  EXPECT_EQ(r.config.rules.sensor_weight_ppm, 2'500'000U);
+  EXPECT_EQ(r.config.rules.p_loop_ppm, 250'000U);
+  EXPECT_EQ(r.config.rules.p_ground_ppm, 500'000U);
+  EXPECT_EQ(r.config.rules.max_actuators, 2U);
+  EXPECT_EQ(r.config.injector.effect[fc::index_of(fc::Sensor::Gps)], fc::SensorEffect::Jump);
+  EXPECT_EQ(r.config.injector.effect[fc::index_of(fc::Sensor::Gyro)], fc::SensorEffect::Stuck);
+  EXPECT_EQ(r.config.injector.effect[fc::index_of(fc::Sensor::Mag)], fc::SensorEffect::Offset);
+  EXPECT_EQ(r.config.injector.magnitude[fc::index_of(fc::Sensor::Gps)], 20.0F);
+  fc::SensorInjector inj;
+  EXPECT_TRUE(inj.configure(r.config.injector, 1)) << "every loaded effect is the sensor's own";
+}
+
+TEST(SensorFailureConfig, AMissingParameterIsNamed) {
+  fc::ParamStore store(fc::kFailureParams);
+  const fc::SensorFailureConfigResult r = fc::load_sensor_failure_config(store, {});
+  EXPECT_EQ(r.error, fc::FailureConfigError::MissingParam);
+  EXPECT_EQ(r.param, "FW_AF_SNS_EN");
+}
+
+}  // namespace

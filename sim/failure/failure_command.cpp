@@ -37,8 +37,8 @@ struct Options {
   throw sim::cli::CommandError{2, what};
 }
 
-/// The sampler check's bound: with some 2,600 edges and states checked at once, 5 sigma keeps a
-/// correct sampler's chance of one false alarm near 0.2 %.
+/// The sampler check's bound: with some 1,500 edges and states checked at once (1,310 edges, 184
+/// states by default), 5 sigma keeps a correct sampler's chance of one false alarm near 0.1 %.
 constexpr double kSamplerSigma = 5.0;
 
 nlohmann::ordered_json number_or_null(double v) {
