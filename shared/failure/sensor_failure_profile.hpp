@@ -20,19 +20,37 @@ namespace sensor_profile_detail {
 /// Loss of GPS fix, blocked pitot, baro stuck, magnetometer offset, gyro and accelerometer bias
 /// jumps: the faults an estimator's innovation gates and stuck-value checks should catch.
 inline constexpr std::array<ParamAssignment, 14> kJoint{{
-    {"FW_AF_SNS_EN", 1.0F},       {"FW_AF_SNS_ORDER", 3.0F},    {"FW_AF_SNS_W", 1.0F},
-    {"FW_AF_MODE_GPS", 0.0F},     {"FW_AF_MODE_ARSP", 0.0F},    {"FW_AF_MODE_BARO", 0.0F},
-    {"FW_AF_MODE_GYRO", 1.0F},    {"FW_AF_MODE_ACC", 1.0F},     {"FW_AF_GPS_JUMP", 50.0F},
-    {"FW_AF_ARSP_DRIFT", 0.5F},   {"FW_AF_BARO_DRIFT", 0.5F},   {"FW_AF_MAG_OFS", 0.3F},
-    {"FW_AF_GYRO_BIAS", 0.05F},   {"FW_AF_ACC_BIAS", 0.5F},
+    {"FW_AF_SNS_EN", 1.0F},
+    {"FW_AF_SNS_ORDER", 3.0F},
+    {"FW_AF_SNS_W", 1.0F},
+    {"FW_AF_MODE_GPS", 0.0F},
+    {"FW_AF_MODE_ARSP", 0.0F},
+    {"FW_AF_MODE_BARO", 0.0F},
+    {"FW_AF_MODE_GYRO", 1.0F},
+    {"FW_AF_MODE_ACC", 1.0F},
+    {"FW_AF_GPS_JUMP", 50.0F},
+    {"FW_AF_ARSP_DRIFT", 0.5F},
+    {"FW_AF_BARO_DRIFT", 0.5F},
+    {"FW_AF_MAG_OFS", 0.3F},
+    {"FW_AF_GYRO_BIAS", 0.05F},
+    {"FW_AF_ACC_BIAS", 0.5F},
 }};
 /// The slow faults: GPS position jump, airspeed and baro drifting, gyro and accelerometer stuck.
 inline constexpr std::array<ParamAssignment, 14> kDrift{{
-    {"FW_AF_SNS_EN", 1.0F},       {"FW_AF_SNS_ORDER", 3.0F},    {"FW_AF_SNS_W", 1.0F},
-    {"FW_AF_MODE_GPS", 1.0F},     {"FW_AF_MODE_ARSP", 1.0F},    {"FW_AF_MODE_BARO", 1.0F},
-    {"FW_AF_MODE_GYRO", 0.0F},    {"FW_AF_MODE_ACC", 0.0F},     {"FW_AF_GPS_JUMP", 50.0F},
-    {"FW_AF_ARSP_DRIFT", 0.5F},   {"FW_AF_BARO_DRIFT", 0.5F},   {"FW_AF_MAG_OFS", 0.3F},
-    {"FW_AF_GYRO_BIAS", 0.05F},   {"FW_AF_ACC_BIAS", 0.5F},
+    {"FW_AF_SNS_EN", 1.0F},
+    {"FW_AF_SNS_ORDER", 3.0F},
+    {"FW_AF_SNS_W", 1.0F},
+    {"FW_AF_MODE_GPS", 1.0F},
+    {"FW_AF_MODE_ARSP", 1.0F},
+    {"FW_AF_MODE_BARO", 1.0F},
+    {"FW_AF_MODE_GYRO", 0.0F},
+    {"FW_AF_MODE_ACC", 0.0F},
+    {"FW_AF_GPS_JUMP", 50.0F},
+    {"FW_AF_ARSP_DRIFT", 0.5F},
+    {"FW_AF_BARO_DRIFT", 0.5F},
+    {"FW_AF_MAG_OFS", 0.3F},
+    {"FW_AF_GYRO_BIAS", 0.05F},
+    {"FW_AF_ACC_BIAS", 0.5F},
 }};
 inline constexpr std::array<SensorFailureProfile, 2> kProfiles{{
     {"joint", "GPS loss, pitot blocked, baro stuck, mag offset, gyro and accel bias jumps", kJoint},
