@@ -56,14 +56,12 @@ TimelineError BasicFailureChain<Table>::set_replay(std::span<const FailureTimeli
 }
 
 template <class Table>
-auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
-    -> std::optional<Transition> {
-  Transition t{};
+bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Transition& t) {
   t.time_us = now_us;
   t.from = state_;
 
   if (!switch_on) {
-    if (!active_) return std::nullopt;
+    if (!active_) return false;
     active_ = false;
     state_ = 0;
     t.kind = ChainEventKind::SwitchOff;
@@ -71,7 +69,7 @@ auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
     t.step = step_index_;
     t.to = 0;
     t.mask = table_->mask(0);
-    return t;
+    return true;
   }
 
   if (!active_) {
@@ -85,17 +83,18 @@ auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
     cursor_ = 0;
     ++counters_.switch_ons;
     t.kind = ChainEventKind::SwitchOn;
+    t.since_on_us = 0;
+    t.step = 0;
     t.to = 0;
     t.mask = table_->mask(0);
-    return t;
+    return true;
   }
 
   // A clock that went backwards would make the unsigned difference huge: treat it as no time.
   const std::uint64_t since_on = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
 
   if (!timeline_.empty()) {
-    if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us)
-      return std::nullopt;
+    if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us) return false;
     const FailureTimelineEntry& e = timeline_[cursor_++];
     state_ = e.state;
     ++counters_.replayed;
@@ -105,10 +104,10 @@ auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
     t.step = static_cast<std::uint32_t>(cursor_);
     t.to = state_;
     t.mask = table_->mask(state_);
-    return t;
+    return true;
   }
 
-  if (since_on < next_step_us_) return std::nullopt;
+  if (since_on < next_step_us_) return false;
   if (since_on >= next_step_us_ + period_us_) ++counters_.late_steps;
   t.since_on_us = next_step_us_;
   next_step_us_ += period_us_;
@@ -120,7 +119,7 @@ auto BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on)
   t.step = step_index_;
   t.to = state_;
   t.mask = table_->mask(state_);
-  return t;
+  return true;
 }
 
 template class BasicFailureChain<FailureTable>;

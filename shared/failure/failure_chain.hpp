@@ -70,8 +70,16 @@ class BasicFailureChain {
   /// Rejected (nothing changes) when a state is outside the table or times decrease.
   TimelineError set_replay(std::span<const FailureTimelineEntry> timeline);
 
-  /// Call every tick with the switch state. Returns what happened, if anything.
-  std::optional<Transition> update(std::uint64_t now_us, bool switch_on);
+  /// Call every tick with the switch state. True when something happened, written to `out`
+  /// (every field); false leaves `out` unspecified. The failure system's tick path: no optional
+  /// to build and copy.
+  bool update(std::uint64_t now_us, bool switch_on, Transition& out);
+  /// The same, returning what happened, if anything.
+  std::optional<Transition> update(std::uint64_t now_us, bool switch_on) {
+    Transition t{};
+    if (!update(now_us, switch_on, t)) return std::nullopt;
+    return t;
+  }
 
   /// One bare sampled step from the current state (statistics tests; no timing, no counters).
   std::uint8_t step() {

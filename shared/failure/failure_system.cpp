@@ -36,7 +36,7 @@ void FailureSystem::apply_config(const FailureConfig& config) {
   injector_.configure(config.effect, config.value, config.loe_k, config.stuck_frac_q16,
                       config.seed);
   event_.reset();
-  transition_.reset();
+  pending_ = false;
 }
 
 ActuatorCommands FailureSystem::tick(std::uint64_t now_us,
@@ -61,10 +61,10 @@ void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> 
 
 void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
   switch_on_ = switch_on;
-  transition_ = chain_.update(now_us, switch_on && config_.enabled);
+  pending_ = chain_.update(now_us, switch_on && config_.enabled, transition_);
   // The effect stream restarts with the state stream: the stuck values, too, depend only on the
   // seed and the time since switch-on.
-  if (transition_ && transition_->kind == ChainEventKind::SwitchOn) injector_.restart();
+  if (pending_ && transition_.kind == ChainEventKind::SwitchOn) injector_.restart();
 }
 
 ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {
@@ -78,9 +78,9 @@ ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
   const ActuatorCommands out = config_.inject == FailureInjectionPoint::Actuator
                                    ? injector_.apply(commanded, chain_.mask())
                                    : commanded;
-  if (transition_) {
-    event_ = FailureEvent{*transition_, injector_.held()};
-    transition_.reset();
+  if (pending_) {
+    event_ = FailureEvent{transition_, injector_.held()};
+    pending_ = false;
   } else {
     event_.reset();
   }

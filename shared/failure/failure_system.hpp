@@ -83,8 +83,9 @@ class FailureSystem {
   FailureInjector injector_{};
   FailureConfig config_{};
   std::optional<FailureEvent> event_{};
-  std::optional<ChainTransition> transition_{};  ///< decided, not yet injected
-  bool switch_on_ = false;                       ///< the switch as decide() read it
+  ChainTransition transition_{};  ///< decided, not yet injected (when pending_)
+  bool pending_ = false;
+  bool switch_on_ = false;  ///< the switch as decide() read it
 };
 
 }  // namespace fc

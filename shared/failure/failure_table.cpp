@@ -224,6 +224,11 @@ void FailureTable::set_row(std::size_t i, const std::array<std::uint64_t, kMaxFa
     r.cum[r.count] = cum;
     ++r.count;
   }
+  for (std::size_t g = 0; g < kSampleGuideSize; ++g) {
+    std::uint8_t k = 0;
+    while (k + 1U < r.count && r.cum[k] <= (std::uint64_t{g} << 28U)) ++k;
+    r.guide[g] = k;
+  }
 }
 
 FailureTableCheck FailureTable::check_masks(std::span<const std::uint8_t> masks,

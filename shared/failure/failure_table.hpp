@@ -17,6 +17,8 @@ inline constexpr std::size_t kMaxFailureStates = std::size_t{1} << kActuatorCoun
 inline constexpr std::uint64_t kProbabilityOne = std::uint64_t{1} << 32U;
 /// Probability 1 in parts per million, the scale of the rule parameters p_loop and p_ground.
 inline constexpr std::uint32_t kPpmOne = 1'000'000;
+/// Entries of a row's sampling guide: one per top 4 bits of the draw.
+inline constexpr std::size_t kSampleGuideSize = 16;
 /// Masks with bits outside the 5 actuators are invalid.
 inline constexpr std::uint8_t kAllActuatorsMask = (1U << kActuatorCount) - 1U;
 
@@ -82,6 +84,9 @@ class FailureTable {
     std::uint8_t count = 0;
     std::array<std::uint8_t, kMaxFailureStates> to{};
     std::array<std::uint64_t, kMaxFailureStates> cum{};
+    /// guide[g]: the first edge whose threshold exceeds g * 2^28, so that a draw u starts its walk
+    /// at guide[u >> 28] (every edge before it has a threshold <= u): the same edge, fewer steps.
+    std::array<std::uint8_t, kSampleGuideSize> guide{};
   };
 
   FailureTable();
@@ -132,7 +137,7 @@ class FailureTable {
     // Every threshold but the last is below 2^32 and the last is 2^32 > u: the walk compares
     // 32-bit words (one load each on a 32-bit core) and stops at the last edge at the latest.
     const std::uint8_t last = static_cast<std::uint8_t>(r.count - 1U);
-    std::uint8_t k = 0;
+    std::uint8_t k = r.guide[u >> 28U];
     while (k < last && static_cast<std::uint32_t>(r.cum[k]) <= u) ++k;
     return r.to[k];
   }

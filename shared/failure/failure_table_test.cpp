@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "shared/failure/failure_table.hpp"
 
+#include "shared/failure/joint_failure_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -326,6 +328,53 @@ TEST(FailureTablePaper2023, RejectsBadProbabilities) {
   FailureTable t;
   EXPECT_EQ(t.build_paper2023(600'000, 500'000).error, FailureTableError::BadProbability);
   EXPECT_EQ(t.size(), 1U) << "unchanged";
+}
+
+}  // namespace
+
+namespace {
+
+// The sampling guide skips only edges whose threshold is <= the draw: at every threshold and every
+// guide boundary (and one either side) the sample is the first edge whose threshold exceeds u.
+template <class Table, class Cum>
+void expect_guided_sample_is_first_threshold(const Table& t, Cum cum_of) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const auto& r = t.row(i);
+    std::vector<std::uint64_t> us;
+    for (std::size_t k = 0; k < r.count; ++k) {
+      const std::uint64_t c = cum_of(r, k);
+      for (std::uint64_t d : {c - 1U, c, c + 1U}) us.push_back(d);
+    }
+    for (std::uint64_t g = 0; g < 16; ++g) {
+      for (std::uint64_t d : {(g << 28U) - 1U, g << 28U, (g << 28U) + 1U}) us.push_back(d);
+    }
+    for (const std::uint64_t u64 : us) {
+      if (u64 >= (std::uint64_t{1} << 32U)) continue;
+      const auto u = static_cast<std::uint32_t>(u64);
+      std::size_t k = 0;
+      while (cum_of(r, k) <= u) ++k;
+      ASSERT_EQ(t.sample(static_cast<std::uint8_t>(i), u), r.to[k]) << "row " << i << " u " << u;
+    }
+  }
+}
+
+TEST(FailureTable, GuidedSamplingTakesTheFirstEdgeAboveTheDraw) {
+  fc::FailureTable a;
+  ASSERT_TRUE(a.build_default(3, 300'000, 400'000).ok());
+  auto cum = [](const fc::FailureTable::Row& r, std::size_t k) { return r.cum[k]; };
+  expect_guided_sample_is_first_threshold(a, cum);
+  ASSERT_TRUE(a.build_default(2, 50'000, 10'000).ok());
+  expect_guided_sample_is_first_threshold(a, cum);
+  ASSERT_FALSE(a.build_paper2023(300'000, 400'000).error == fc::FailureTableError::BadProbability);
+  expect_guided_sample_is_first_threshold(a, cum);
+  static fc::JointFailureTable j;
+  fc::JointRules r{};
+  r.sensor_weight_ppm = 3'000'000;
+  ASSERT_TRUE(j.build(r).ok());
+  expect_guided_sample_is_first_threshold(
+      j, [](const fc::JointFailureTable::Row& row, std::size_t k) -> std::uint64_t {
+        return k + 1U == row.count ? std::uint64_t{1} << 32U : std::uint64_t{row.cum[k]};
+      });
 }
 
 }  // namespace

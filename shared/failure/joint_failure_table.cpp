@@ -107,6 +107,12 @@ FailureTableCheck JointFailureTable::build(const JointRules& rules) {
       r.cum[r.count] = static_cast<std::uint32_t>(cum);  // the last one (2^32) wraps to 0: unused
       ++r.count;
     }
+    for (std::size_t g = 0; g < kSampleGuideSize; ++g) {
+      std::uint8_t e = 0;
+      while (e + 1U < r.count && r.cum[e] <= (std::uint32_t{static_cast<std::uint32_t>(g)} << 28U))
+        ++e;
+      r.guide[g] = e;
+    }
   }
   return validate();
 }

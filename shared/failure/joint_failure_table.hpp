@@ -62,6 +62,8 @@ class JointFailureTable {
     std::uint8_t count = 0;
     std::array<std::uint8_t, kMaxJointTargets> to{};
     std::array<std::uint32_t, kMaxJointTargets> cum{};
+    /// As FailureTable::Row::guide: the walk for a draw u starts at guide[u >> 28].
+    std::array<std::uint8_t, kSampleGuideSize> guide{};
   };
 
   /// Ground alone, staying with probability 1.
@@ -86,7 +88,7 @@ class JointFailureTable {
   std::uint8_t sample(std::uint8_t from, std::uint32_t u) const {
     const Row& r = rows_[from];
     const std::uint8_t last = static_cast<std::uint8_t>(r.count - 1U);
-    std::uint8_t k = 0;
+    std::uint8_t k = r.guide[u >> 28U];
     while (k < last && r.cum[k] <= u) ++k;
     return r.to[k];
   }
