@@ -2,6 +2,8 @@
 // Integer only (part of the Cortex-M3 no-float proof): switch logic, timing, sampling, replay.
 #include "shared/failure/failure_chain.hpp"
 
+#include "shared/failure/joint_failure_table.hpp"
+
 namespace fc {
 
 std::string_view to_string(ChainEventKind k) {
@@ -30,7 +32,8 @@ std::string_view to_string(TimelineError e) {
   return "unknown error";
 }
 
-void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
+template <class Table>
+void BasicFailureChain<Table>::configure(std::uint32_t seed, std::uint32_t step_period_us) {
   seed_ = seed;
   period_us_ = step_period_us == 0U ? 1U : step_period_us;  // a zero period would step every tick
   active_ = false;
@@ -39,7 +42,8 @@ void FailureChain::configure(std::uint32_t seed, std::uint32_t step_period_us) {
   rng_ = seeded_;
 }
 
-TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> timeline) {
+template <class Table>
+TimelineError BasicFailureChain<Table>::set_replay(std::span<const FailureTimelineEntry> timeline) {
   for (std::size_t i = 0; i < timeline.size(); ++i) {
     if (timeline[i].state >= table_->size()) return TimelineError::StateOutOfRange;
     if (i > 0 && timeline[i].since_on_us < timeline[i - 1].since_on_us) {
@@ -51,13 +55,13 @@ TimelineError FailureChain::set_replay(std::span<const FailureTimelineEntry> tim
   return TimelineError::None;
 }
 
-std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool switch_on) {
-  ChainTransition t{};
+template <class Table>
+bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Transition& t) {
   t.time_us = now_us;
   t.from = state_;
 
   if (!switch_on) {
-    if (!active_) return std::nullopt;
+    if (!active_) return false;
     active_ = false;
     state_ = 0;
     t.kind = ChainEventKind::SwitchOff;
@@ -65,7 +69,7 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
     t.step = step_index_;
     t.to = 0;
     t.mask = table_->mask(0);
-    return t;
+    return true;
   }
 
   if (!active_) {
@@ -79,17 +83,18 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
     cursor_ = 0;
     ++counters_.switch_ons;
     t.kind = ChainEventKind::SwitchOn;
+    t.since_on_us = 0;
+    t.step = 0;
     t.to = 0;
     t.mask = table_->mask(0);
-    return t;
+    return true;
   }
 
   // A clock that went backwards would make the unsigned difference huge: treat it as no time.
   const std::uint64_t since_on = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
 
   if (!timeline_.empty()) {
-    if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us)
-      return std::nullopt;
+    if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us) return false;
     const FailureTimelineEntry& e = timeline_[cursor_++];
     state_ = e.state;
     ++counters_.replayed;
@@ -99,10 +104,10 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
     t.step = static_cast<std::uint32_t>(cursor_);
     t.to = state_;
     t.mask = table_->mask(state_);
-    return t;
+    return true;
   }
 
-  if (since_on < next_step_us_) return std::nullopt;
+  if (since_on < next_step_us_) return false;
   if (since_on >= next_step_us_ + period_us_) ++counters_.late_steps;
   t.since_on_us = next_step_us_;
   next_step_us_ += period_us_;
@@ -114,7 +119,10 @@ std::optional<ChainTransition> FailureChain::update(std::uint64_t now_us, bool s
   t.step = step_index_;
   t.to = state_;
   t.mask = table_->mask(state_);
-  return t;
+  return true;
 }
+
+template class BasicFailureChain<FailureTable>;
+template class BasicFailureChain<JointFailureTable>;
 
 }  // namespace fc

@@ -55,7 +55,7 @@ std::string_view to_string(FailureTableError e) {
     case FailureTableError::NoStates:
       return "the table has no states";
     case FailureTableError::TooManyStates:
-      return "more than 32 states";
+      return "more states than the table holds";
     case FailureTableError::GroundNotFirst:
       return "state 0 must be ground (no failed actuator)";
     case FailureTableError::MaskOutOfRange:
@@ -223,6 +223,11 @@ void FailureTable::set_row(std::size_t i, const std::array<std::uint64_t, kMaxFa
     r.to[r.count] = static_cast<std::uint8_t>(j);
     r.cum[r.count] = cum;
     ++r.count;
+  }
+  for (std::size_t g = 0; g < kSampleGuideSize; ++g) {
+    std::uint8_t k = 0;
+    while (k + 1U < r.count && r.cum[k] <= (std::uint64_t{g} << 28U)) ++k;
+    r.guide[g] = k;
   }
 }
 
