@@ -10,6 +10,7 @@
 #include "shared/failure/failure_effect.hpp"
 #include "shared/failure/sensor_failure_effect.hpp"
 #include "shared/params/param_def.hpp"
+#include "shared/params/param_rows.hpp"
 
 namespace fc {
 
@@ -18,21 +19,11 @@ inline constexpr float kFailureModeMax = static_cast<float>(kFailureEffectCount 
 inline constexpr float kFailureInjectMax = static_cast<float>(kFailureInjectionPointCount - 1U);
 inline constexpr float kFailureTableMax = static_cast<float>(kFailureTableKindCount - 1U);
 
-/// Text built at compile time for generated parameter rows (names and descriptions): the rows'
-/// string_views point into constexpr objects of this type.
-struct ParamText {
-  std::array<char, 120> c{};
-  std::size_t n = 0;
-  constexpr std::string_view view() const { return {c.data(), n}; }
-};
-constexpr ParamText param_text(std::initializer_list<std::string_view> parts) {
-  ParamText t{};
-  for (const std::string_view p : parts) {
-    for (const char ch : p) {
-      if (t.n < t.c.size()) t.c[t.n++] = ch;
-    }
-  }
-  return t;
+/// Text of a generated failure parameter row (names and descriptions): the rows' string_views
+/// point into constexpr objects of this type.
+using FailureParamText = ParamText<120>;
+constexpr FailureParamText param_text(std::initializer_list<std::string_view> parts) {
+  return FailureParamText(parts);
 }
 
 namespace failure_params_detail {
@@ -57,7 +48,7 @@ inline constexpr std::string_view kEffectList =
 
 template <class F>
 constexpr auto per_actuator(F f) {
-  std::array<ParamText, kActuatorCount> out{};
+  std::array<FailureParamText, kActuatorCount> out{};
   for (std::size_t i = 0; i < kActuatorCount; ++i) out[i] = f(i);
   return out;
 }
@@ -120,12 +111,23 @@ constexpr std::size_t sensor_mode_count() {
   for (const SensorRow& r : kSensorRows) n += r.mode_text.empty() ? 0U : 1U;
   return n;
 }
-inline constexpr std::array<ParamText, kSensorCount> kSensorModeNames = [] {
-  std::array<ParamText, kSensorCount> out{};
+inline constexpr std::array<FailureParamText, kSensorCount> kSensorModeNames = [] {
+  std::array<FailureParamText, kSensorCount> out{};
   for (std::size_t i = 0; i < kSensorCount; ++i)
     out[i] = param_text({"FW_AF_MODE_", kSensorNames[i]});
   return out;
 }();
+
+template <std::size_t N>
+constexpr bool texts_fit(const std::array<FailureParamText, N>& t) {
+  for (const FailureParamText& x : t) {
+    if (!x.ok()) return false;
+  }
+  return true;
+}
+static_assert(texts_fit(kModeNames) && texts_fit(kModeTexts) && texts_fit(kValueNames) &&
+                  texts_fit(kValueTexts) && texts_fit(kSensorModeNames),
+              "a generated failure parameter text is longer than its buffer");
 
 }  // namespace failure_params_detail
 
@@ -189,6 +191,10 @@ inline constexpr std::array<ParamDef, 22> kFailureParams = [] {
   return t;
 }();
 static_assert(param_table_valid(kFailureParams));
+// The generated per-actuator rows equal the hand-written ones they replaced (names, order, types,
+// defaults, bounds, texts): parameter files and logs keep their rows.
+static_assert(param_table_fingerprint(kFailureParams) == 0x6ddd27f72e790c1eULL,
+              "kFailureParams changed: if on purpose, put the new fingerprint here");
 
 /// Parameters of the joint chain (actuators and sensors) and the sensor injector, read with
 /// kFailureParams (load_sensor_failure_config). FW_AF_SNS_EN = 0 keeps the actuator-only chain.
