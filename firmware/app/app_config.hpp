@@ -5,6 +5,7 @@
 #include "shared/control/attitude_config.hpp"
 #include "shared/control/mixer_config.hpp"
 #include "shared/control/position_controller.hpp"
+#include "shared/estimation/ekf_config.hpp"
 #include "shared/failsafe/failsafe_config.hpp"
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_table.hpp"
@@ -22,6 +23,9 @@ struct AppConfig {
   fc::FailureConfig failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
+  /// The onboard estimator (flown on a sensor input): EKF2's defaults, with what the integrator
+  /// sets for its sensors (delays, declination); not read from the parameters.
+  fc::EkfConfig estimator{};
   /// A user failure table (a host loads it from a file), flown instead of the one FW_AF_TABLE
   /// builds; null = FW_AF_TABLE's. Read once by FlightApp's constructor, which copies it.
   const fc::FailureTable* failure_table = nullptr;

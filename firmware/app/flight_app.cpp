@@ -52,6 +52,23 @@ float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nomin
   return static_cast<float>(static_cast<std::uint32_t>(d < kMaxUs ? d : kMaxUs)) * kUsToS;
 }
 
+/// PX4 v1.10 commander's EKF arming check limits (COM_ARM_EKF_VEL, _POS, _HGT, _YAW defaults).
+constexpr float kArmEkfVel = 0.5F;
+constexpr float kArmEkfPos = 0.5F;
+constexpr float kArmEkfHgt = 1.0F;
+constexpr float kArmEkfYaw = 0.5F;
+
+/// The estimator's preflight verdict, in the order PX4 v1.10 reports them.
+EstimatorCheck estimator_check(const fc::EkfOutput& e, const fc::EkfStatus& s) {
+  if (!e.valid) return EstimatorCheck::NotAligned;
+  if (s.filter_fault_flags != 0) return EstimatorCheck::FilterFault;
+  if (!(s.vel_test_ratio <= kArmEkfVel) || !(s.pos_test_ratio <= kArmEkfPos) ||
+      !(s.hgt_test_ratio <= kArmEkfHgt) || !(s.mag_test_ratio <= kArmEkfYaw)) {
+    return EstimatorCheck::InnovationTest;
+  }
+  return EstimatorCheck::Passed;
+}
+
 }  // namespace
 
 FlightApp::FlightApp(const AppConfig& config)
@@ -60,7 +77,8 @@ FlightApp::FlightApp(const AppConfig& config)
       attitude_(config.attitude),
       mixer_(config.mixer),
       failsafe_(config.failsafe),
-      recovery_(config.failsafe.recovery) {
+      recovery_(config.failsafe.recovery),
+      ekf_(config.estimator) {
   config_check_.failure = config.failure_table != nullptr
                               ? failure_.configure(config.failure, *config.failure_table)
                               : failure_.configure(config.failure);
@@ -81,6 +99,11 @@ FlightApp::FlightApp(const AppConfig& config)
     if (status_.config_fault == ConfigFault::None) status_.config_fault = ConfigFault::Rcac;
     config_.rcac = fc::RcacAttitudeConfig{};
   }
+  config_check_.estimator = ekf_.config_error();
+  if (config_check_.estimator != fc::EkfConfigError::None &&
+      status_.config_fault == ConfigFault::None) {
+    status_.config_fault = ConfigFault::Estimator;
+  }
 }
 
 fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> mission) {
@@ -89,6 +112,56 @@ fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> missio
 
 fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleState& state,
                                      const hal::RcFrame& rc) {
+  return run(now_us, state, finite(state), rc);
+}
+
+fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& sensors,
+                                     const hal::RcFrame& rc) {
+  {
+    const ScopedCost c(counter(Task::Estimator), cost_);
+    feed(ekf_, sensors);
+  }
+  const fc::EkfOutput& e = ekf_.output();
+  const fc::EkfStatus& es = ekf_.status();
+  status_.estimator_check = estimator_check(e, es);
+  status_.estimator_filter_faults = es.filter_fault_flags;
+  status_.estimator_resets = es.filter_reset_count;
+  // PX4 checks once, when asked to arm, on the ground; in the air it keeps flying whatever the
+  // estimator reports (the failsafe's state loss covers an estimate that becomes unusable).
+  if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed &&
+      sensors.landed) {
+    status_.estimator_armed = true;
+  }
+  if (!status_.estimator_armed) return disarmed(now_us, rc);
+  const fc::VehicleState state = estimated_state(e, sensors);
+  return run(now_us, state, e.valid && finite(state), rc);
+}
+
+fc::ActuatorCommands FlightApp::disarmed(std::uint64_t now_us, const hal::RcFrame& rc) {
+  const ScopedCost whole(counter(Task::Tick), cost_);
+  status_.time_us = now_us;
+  const std::span<const std::uint16_t> channels(
+      rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
+  {
+    const ScopedCost c(counter(Task::FailureChain), cost_);
+    failure_.decide(now_us, channels);
+  }
+  status_.commanded = fc::ActuatorCommands{};
+  {
+    const ScopedCost c(counter(Task::Injector), cost_);
+    status_.output = failure_.inject(status_.commanded);
+  }
+  status_.failure_state = failure_.state();
+  status_.failure_mask = failure_.mask();
+  if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
+  status_.failure_switch = failure_.switch_on();
+  // Not started: the first armed tick starts the controllers' clocks (as a power-up would).
+  ++status_.tick;
+  return status_.output;
+}
+
+fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState& state,
+                                    bool state_ok, const hal::RcFrame& rc) {
   const ScopedCost whole(counter(Task::Tick), cost_);
   const std::uint64_t tick = status_.tick;
   const float dt_s = started_ ? elapsed_s(now_us, last_tick_us_, fc::kBaseTickUs)
@@ -104,7 +177,6 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
     failure_.decide(now_us, channels);
   }
 
-  const bool state_ok = finite(state);
   const fc::NavState nav = update_failsafe(now_us, state, state_ok, rc);
   if (!state_ok) {
     // A corrupt state must not reach the integrators: hold the last commands (for at most

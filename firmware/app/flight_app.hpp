@@ -7,6 +7,7 @@
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
+#include "firmware/app/sensor_input.hpp"
 #include "firmware/perf/perf_counter.hpp"
 #include "firmware/perf/task_budget.hpp"
 #include "hal/rc_input.hpp"
@@ -17,6 +18,7 @@
 #include "shared/core/mission_item.hpp"
 #include "shared/core/schedule.hpp"
 #include "shared/core/vehicle_state.hpp"
+#include "shared/estimation/ekf.hpp"
 #include "shared/failsafe/failsafe.hpp"
 #include "shared/failure/failure_system.hpp"
 #include "shared/rcac/rcac_attitude_augmentation.hpp"
@@ -24,14 +26,16 @@
 namespace fw {
 
 /// The flight application: one task graph, the same on every board and in SITL.
-///   state -> position control (L1 + TECS + mission, 50 Hz) -> attitude control (angle P -> rate
-///   PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer -> failure injector -> outputs
-///   (with FW_AF_INJECT = 1 the injector acts on the control channels just before the mixer).
+///   [sensors -> estimator (fc::Ekf) ->] state -> position control (L1 + TECS + mission, 50 Hz) ->
+///   attitude control (angle P -> rate PI + FF, each optionally augmented by RCAC, 250 Hz) -> mixer
+///   -> failure injector -> outputs (with FW_AF_INJECT = 1 the injector acts on the control
+///   channels just before the mixer).
 /// The failsafe (fc::Failsafe, PX4 v1.10's link-loss rules) decides at 50 Hz what flies: the mode
 /// (Mission by default; Stabilized flies the sticks) or its action (hold, return, land, the
 /// auto-recovery of fc::AutoRecovery, safe outputs).
 /// The caller owns I/O and time: it calls tick() once per base tick (fc::kBaseTickUs) with the
-/// latest state and RC frame, and sends the returned commands to the outputs.
+/// latest state (or the sensor samples, which the onboard estimator turns into the state) and RC
+/// frame, and sends the returned commands to the outputs.
 /// Statically allocatable: no heap, nothing torn down.
 /// The failsafe decides on one tick in kFailsafeDivider (50 Hz), this phase: not the position
 /// control's, which is the worst tick.
@@ -47,10 +51,12 @@ struct ConfigCheck {
   fc::FailureTableCheck failure_fallback{};  ///< the default rules, switched off, after a refusal
   fc::RcacConfigError rcac = fc::RcacConfigError::None;  ///< RCAC's configure()
   fc::RcacAxis rcac_axis = fc::RcacAxis::PitchAngle;     ///< the offending RCAC channel
+  /// AppConfig::estimator refused: the estimator never aligns, so a sensor input never arms.
+  fc::EkfConfigError estimator = fc::EkfConfigError::None;
   /// Unreachable failure states are flown (the user's choice): reported in `failure`, not refused.
   bool ok() const {
     return (failure.ok() || failure.error == fc::FailureTableError::Unreachable) &&
-           rcac == fc::RcacConfigError::None;
+           rcac == fc::RcacConfigError::None && estimator == fc::EkfConfigError::None;
   }
 };
 
@@ -65,8 +71,15 @@ class FlightApp {
   /// Validates and starts a mission (the span must outlive the app). Nothing flies from a bad one.
   fc::MissionCheck load_mission(std::span<const fc::MissionItem> mission);
 
-  /// One base tick. Returns the actuator commands after the failure injector.
+  /// One base tick on a state (HIL state mode, SITL on truth). Returns the actuator commands
+  /// after the failure injector.
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc);
+  /// One base tick on sensor samples: the onboard estimator runs first and the controllers fly
+  /// its output. Until its preflight check has passed once (FlightStatus::estimator_check) the
+  /// application is disarmed: safe outputs, no launch detection, no failsafe. Do not mix with the
+  /// state tick in one flight.
+  fc::ActuatorCommands tick(std::uint64_t now_us, const SensorInput& sensors,
                             const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
@@ -91,6 +104,8 @@ class FlightApp {
   const AppConfig& config() const { return config_; }
   const ConfigCheck& config_check() const { return config_check_; }
   const fc::FailureSystem& failure() const { return failure_; }
+  /// The onboard estimator (runs only on the sensor tick).
+  const fc::Ekf& estimator() const { return ekf_; }
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
   fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
@@ -100,6 +115,11 @@ class FlightApp {
   }
 
  private:
+  /// The tick after its input; `state_ok`: the state may reach the controllers.
+  fc::ActuatorCommands run(std::uint64_t now_us, const fc::VehicleState& state, bool state_ok,
+                           const hal::RcFrame& rc);
+  /// A disarmed tick: the failure chain and the injector on safe outputs, nothing else.
+  fc::ActuatorCommands disarmed(std::uint64_t now_us, const hal::RcFrame& rc);
   /// hold_integrators: rate integrators at zero and RCAC not adapting (outputs safe).
   void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s,
                     bool hold_integrators);
@@ -122,6 +142,7 @@ class FlightApp {
   fc::FailureSystem failure_;
   fc::Failsafe failsafe_;
   fc::AutoRecovery recovery_;  ///< the navigator's side of NAV_RCL_ACT / NAV_DLL_ACT = 4
+  fc::Ekf ekf_;                ///< statically sized (no heap)
   FlightStatus status_{};
   ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};

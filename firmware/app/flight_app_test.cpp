@@ -473,3 +473,77 @@ TEST(FlightApp, LandModeFliesTheLandStraightAheadAndIgnoresLinkLoss) {
 }
 
 }  // namespace
+
+namespace {
+
+/// At rest on the ground, level, heading north, in a field with the simulator's earth field: IMU
+/// every tick, magnetometer and barometer at 50 Hz, GPS at 5 Hz, no airspeed.
+fw::SensorInput at_rest(std::uint64_t k) {
+  fw::SensorInput in;
+  const std::uint64_t t = k * fc::kBaseTickUs;
+  in.imu.time_us = t;
+  in.imu.dt_s = static_cast<float>(fc::kBaseTickUs) * 1e-6F;
+  in.imu.accel_m_s2 = {0.0F, 0.0F, -9.81F};
+  in.mag_fresh = in.baro_fresh = k % 5 == 0;
+  in.mag = {t, {0.21F, 0.0F, 0.43F}};
+  in.baro = {t, 10.0F};
+  in.gps_fresh = k % 50 == 0;
+  in.gps = {t, Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
+  in.landed = true;
+  return in;
+}
+
+TEST(FlightApp, SensorTickIsDisarmedUntilTheEstimatorCheckPassesThenFliesTheEstimate) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  a.app.set_cost_reader(&fake_reader);
+  const auto rc = rc_with_switch(1000);
+  // A throttle that the disarmed application must not command: the stick.
+  a.app.set_mode(fc::FlightMode::Stabilized);
+  hal::RcFrame sticks = rc;
+  sticks.pulse_us[fc::kThrottleChannel - 1U] = 1800;
+  a.app.tick(0, at_rest(0), sticks);
+  EXPECT_EQ(a.app.status().estimator_check, fw::EstimatorCheck::NotAligned);
+  EXPECT_FALSE(a.app.status().estimator_armed);
+  EXPECT_EQ(a.app.status().output[fc::Actuator::Thr], 0.0F);
+  std::uint64_t k = 1;
+  for (; k < 2 * 250 && !a.app.status().estimator_armed; ++k)
+    a.app.tick(k * 4000, at_rest(k), sticks);
+  ASSERT_TRUE(a.app.status().estimator_armed) << "not armed after 2 s at rest";
+  EXPECT_EQ(a.app.status().estimator_check, fw::EstimatorCheck::Passed);
+  EXPECT_TRUE(a.app.estimator().output().valid);
+  // Aligned after the estimator's 0.5 s average (and its first magnetometer/baro samples).
+  EXPECT_GE(k, 125U);
+  EXPECT_LT(k, 140U);
+  for (std::uint64_t i = 0; i < 10; ++i, ++k) a.app.tick(k * 4000, at_rest(k), sticks);
+  EXPECT_GT(a.app.status().output[fc::Actuator::Thr], 0.5F);  // armed: the stick flies
+  EXPECT_EQ(a.app.perf(fw::Task::Estimator).count(), k);
+  EXPECT_EQ(a.app.perf(fw::Task::Tick).count(), k);
+  EXPECT_EQ(a.app.status().estimator_filter_faults, 0U);
+}
+
+TEST(FlightApp, RefusedEstimatorConfigurationIsReportedAndNeverArms) {
+  fc::ParamStore params{fw::kParamTable};
+  fw::AppConfigResult cfg = fw::load_app_config(params);
+  cfg.config.estimator.gps_delay_us = fc::kEkfMaxDelayUs + 1;
+  fw::FlightApp app{cfg.config};
+  EXPECT_EQ(app.config_check().estimator, fc::EkfConfigError::DelayTooLong);
+  EXPECT_FALSE(app.config_check().ok());
+  EXPECT_EQ(app.status().config_fault, fw::ConfigFault::Estimator);
+  const auto rc = rc_with_switch(1000);
+  for (std::uint64_t k = 0; k < 250; ++k) app.tick(k * 4000, at_rest(k), rc);
+  EXPECT_EQ(app.status().estimator_check, fw::EstimatorCheck::NotAligned);
+  EXPECT_FALSE(app.status().estimator_armed);
+}
+
+TEST(FlightApp, SensorTickAllocatesNothing) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  const auto rc = rc_with_switch(1000);
+  const fc::testing::NoAllocationScope scope;
+  for (std::uint64_t k = 0; k < 2 * 250; ++k) a.app.tick(k * fc::kBaseTickUs, at_rest(k), rc);
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_TRUE(a.app.status().estimator_armed);
+}
+
+}  // namespace

@@ -17,7 +17,19 @@ namespace fw {
 /// says why). The refused module does not fall back silently to what it had: the failure system is
 /// then off (no failure is injected from a configuration nobody asked for), RCAC keeps its
 /// defaults (off: the PX4 laws alone).
-enum class ConfigFault : std::uint8_t { None, FailureTable, Rcac };
+enum class ConfigFault : std::uint8_t { None, FailureTable, Rcac, Estimator };
+
+/// The onboard estimator's preflight check (PX4 v1.10 commander's EKF arming check, on a sensor
+/// input): the application flies nothing (safe outputs, no launch detection) until it has passed
+/// once, as PX4 refuses to arm; a later fault is reported, not acted on (PX4 does not disarm in
+/// the air).
+enum class EstimatorCheck : std::uint8_t {
+  NotRun,          ///< state input: there is no onboard estimate
+  NotAligned,      ///< attitude, heading or position not yet initialised (EkfOutput::valid)
+  FilterFault,     ///< estimator_status.filter_fault_flags non-zero ("EKF internal checks")
+  InnovationTest,  ///< a test ratio above its COM_ARM_EKF_* limit (vel, pos, hgt, yaw)
+  Passed,
+};
 
 /// What one tick of the flight application decided, for logs and telemetry.
 struct FlightStatus {
@@ -40,6 +52,12 @@ struct FlightStatus {
   fc::NavState nav_state = fc::NavState::Mission;     ///< what flies: the mode or the failsafe's
   std::uint8_t failsafe_causes = 0;                   ///< fc::failsafe_cause bits in force
   std::optional<fc::FailsafeEvent> failsafe_event{};  ///< an entry or exit happened this tick
+  /// Sensor input: this tick's estimator check, and whether it has passed once (the application
+  /// is "armed": it flies). The estimator's whole status: FlightApp::estimator().status().
+  EstimatorCheck estimator_check = EstimatorCheck::NotRun;
+  bool estimator_armed = false;
+  std::uint16_t estimator_filter_faults = 0;  ///< estimator_status.filter_fault_flags
+  std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
   /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
   fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
 };

@@ -76,7 +76,7 @@ void write_perf_table(const Source& source, Write&& write) {
 }
 
 /// All tasks as NAMED_VALUE_FLOAT (max then mean per task), through `send(const NamedValueFloat&)`.
-/// Two messages of 30 bytes per task (16 for the 8 tasks of kTaskBudgets): send them at 1 Hz or
+/// Two messages of 30 bytes per task (18 for the 9 tasks of kTaskBudgets): send them at 1 Hz or
 /// slower, the telemetry link is shared.
 template <class Source, class Send>
 void send_perf_values(const Source& source, std::uint32_t time_boot_ms, Send&& send) {

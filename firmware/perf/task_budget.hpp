@@ -9,7 +9,7 @@ namespace fw {
 
 /// Tasks of the flight application whose cost is counted (PerfCounter per task).
 enum class Task : std::uint8_t {
-  Tick = 0,      ///< the whole 250 Hz tick
+  Tick = 0,      ///< the 250 Hz tick after the input (with sensors: after the estimator)
   Position = 1,  ///< L1 + TECS + mission (50 Hz ticks only)
   Attitude = 2,  ///< angle P + rate PI/FF (PX4 laws) and trims
   Rcac = 3,      ///< all five RCAC channels
@@ -19,8 +19,9 @@ enum class Task : std::uint8_t {
   Injector = 6,  ///< failure effects on the actuator commands (fc::FailureSystem::inject)
   MavlinkParse = 7,  ///< fc::mavlink::Parser, per byte received (counted by the board's link, not
                      ///< by FlightApp)
+  Estimator = 8,     ///< the onboard EKF (fc::Ekf: pushes and update), first task of a sensor tick
 };
-inline constexpr std::size_t kTaskCount = 8;
+inline constexpr std::size_t kTaskCount = 9;
 
 struct TaskBudget {
   Task task;
@@ -30,10 +31,12 @@ struct TaskBudget {
   std::uint32_t budget;  ///< worst case allowed, Cortex-M7 instructions (QEMU -icount) per call
 };
 
-/// The one place budgets live. Whole tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of
-/// the 4 ms period); RCAC <= 2,500; failure step and injector <= 200 each. The PX4 laws get the
-/// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
-/// attitude + rate, 1,491 for L1 and 752 for TECS per update).
+/// The one place budgets live. Tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of the
+/// 4 ms period): the application after its input, so the whole tick on a state input; on a
+/// sensor input the estimator before it is counted apart (Task::Estimator); RCAC <= 2,500; failure
+/// step and injector <= 200 each. The PX4 laws get the reference costs of PX4 v1.10's ECL on the
+/// same QEMU board with headroom (885 instructions for attitude + rate, 1,491 for L1 and 752 for
+/// TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Tick, "tick", "tick", 6000},
     {Task::Position, "position_control", "pos", 3000},
@@ -46,6 +49,10 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
     // the parser no number).
     {Task::MavlinkParse, "mavlink_parse_byte", "mav", 150},
+    // PROVISIONAL, not measured: the target for the worst 250 Hz estimator tick, until the
+    // estimator is timed on the QEMU board (the budget replay feeds states, so it never runs).
+    // PX4 v1.10's EKF measures 25,868 mean and 163,600 worst per update on that board.
+    {Task::Estimator, "estimator", "ekf", 15000},
 }};
 
 /// Longest short name: NAMED_VALUE_FLOAT's 10 characters less the 4 of "_max" / "_avg".

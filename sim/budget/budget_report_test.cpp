@@ -10,7 +10,7 @@ namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
 // table: tick 6000, position 3000, attitude 1200, rcac 2500, mixer 300, chain 200, injector 200,
-// parse 150.
+// parse 150, estimator 15000 (provisional; the replay does not run it: count 0, no problem).
 std::string log_with(std::string_view mixer_max) {
   return std::string(
              "qemu noise\n"
@@ -26,6 +26,7 @@ std::string log_with(std::string_view mixer_max) {
          "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=200\n"
          "perf task=injector count=100 min=40 mean=60 max=80 budget=200\n"
          "perf task=mavlink_parse_byte count=100 min=20 mean=30 max=40 budget=150\n"
+         "perf task=estimator count=0 min=0 mean=0 max=0 budget=15000\n"
          "law name=attitude_rate count=100 mean=640 max=800 overhead=40 reference=885\n"
          "law name=tecs_update count=20 mean=840 max=900 overhead=40 reference=752\n"
          "stack used=3000 reserved=16384 heap_requests=0\n";
@@ -38,7 +39,7 @@ TEST(BudgetReport, ParsesEveryLine) {
   EXPECT_EQ(log.opt, "-O2");
   EXPECT_EQ(log.failure_events, 4U);
   EXPECT_EQ(log.max_failed, 2U);
-  ASSERT_EQ(log.tasks.size(), 8U);
+  ASSERT_EQ(log.tasks.size(), 9U);
   EXPECT_EQ(log.tasks[4].task, "mixer");
   EXPECT_EQ(log.tasks[4].max, 120U);  // the CR of a CRLF line is not part of the number
   ASSERT_EQ(log.laws.size(), 2U);
@@ -48,7 +49,7 @@ TEST(BudgetReport, ParsesEveryLine) {
 
 TEST(BudgetReport, WithinBudgetMarginsAndLawRatios) {
   const auto r = sim::budget::evaluate(sim::budget::parse_budget_log(log_with("120")));
-  ASSERT_EQ(r.tasks.size(), 8U);
+  ASSERT_EQ(r.tasks.size(), 9U);
   EXPECT_EQ(r.tasks[0].margin, 40);   // 6000 - 5960
   EXPECT_EQ(r.tasks[4].margin, 180);  // 300 - 120
   EXPECT_TRUE(r.tasks[4].ok);

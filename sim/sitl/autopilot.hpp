@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/app/sensor_input.hpp"
 #include "hal/rc_input.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/vehicle_state.hpp"
@@ -16,14 +17,20 @@ struct AutopilotStatus {
   std::uint8_t failure_mask = 0;  ///< failed actuators (fc::bit_of)
 };
 
-/// The flight application as the lock-step runner sees it: one call per control tick. The
-/// firmware's fw::FlightApp is wrapped by FlightAppAutopilot; BasicAutopilot is the sim's own
-/// small reference controller for physics tests.
+/// The flight application as the lock-step runner sees it: one call per control tick, on the
+/// true state or (Scenario::state_source Estimate, for an autopilot that estimates) on the
+/// sensor samples. The firmware's fw::FlightApp is wrapped by FlightAppAutopilot; BasicAutopilot
+/// is the sim's own small reference controller for physics tests (truth only).
 class Autopilot {
  public:
   virtual ~Autopilot() = default;
   virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                                     const hal::RcFrame& rc) = 0;
+  /// Whether it flies on sensor samples with its own estimator (the sensor tick below).
+  virtual bool takes_sensors() const { return false; }
+  /// Called instead of the state tick when takes_sensors(); the default throws std::logic_error.
+  virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+                                    const hal::RcFrame& rc);
   virtual AutopilotStatus status() const = 0;
 };
 

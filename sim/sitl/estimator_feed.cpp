@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "sim/sitl/estimator_feed.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/physics/atmosphere.hpp"
@@ -22,23 +23,26 @@ double true_airspeed_m_s(double diff_pressure_pa, double static_pressure_pa, dou
   return std::sqrt(2.0 * diff_pressure_pa / density);
 }
 
-void feed(fc::Ekf& ekf, const SensorSample& s, double dt_s) {
-  if (s.gps_fresh) {
-    ekf.push_gps({s.time_us, s.gps_pos_ned.cast<float>(), s.gps_vel_ned.cast<float>()});
-  }
-  if (s.baro_fresh) ekf.push_baro({s.time_us, static_cast<float>(s.baro_alt_m)});
-  if (s.mag_fresh) ekf.push_mag({s.time_us, s.mag_frd.cast<float>()});
-  if (s.airspeed_fresh) {
-    ekf.push_airspeed(
-        {s.time_us, static_cast<float>(true_airspeed_m_s(s.diff_pressure_pa, s.baro_pressure_pa,
-                                                         s.baro_temperature_c))});
-  }
-  fc::ImuSample imu;
-  imu.time_us = s.time_us;
-  imu.dt_s = static_cast<float>(dt_s);
-  imu.gyro_rad_s = s.gyro_frd.cast<float>();
-  imu.accel_m_s2 = s.accel_frd.cast<float>();
-  ekf.update(imu);
+fw::SensorInput sensor_input(const SensorSample& s, double dt_s, bool landed) {
+  fw::SensorInput in;
+  in.imu.time_us = s.time_us;
+  in.imu.dt_s = static_cast<float>(dt_s);
+  in.imu.gyro_rad_s = s.gyro_frd.cast<float>();
+  in.imu.accel_m_s2 = s.accel_frd.cast<float>();
+  in.gps_fresh = s.gps_fresh;
+  in.gps = {s.time_us, s.gps_pos_ned.cast<float>(), s.gps_vel_ned.cast<float>()};
+  in.baro_fresh = s.baro_fresh;
+  in.baro = {s.time_us, static_cast<float>(s.baro_alt_m)};
+  in.mag_fresh = s.mag_fresh;
+  in.mag = {s.time_us, s.mag_frd.cast<float>()};
+  const double dp = std::max(s.diff_pressure_pa, 0.0);
+  in.airspeed_ias_m_s = static_cast<float>(std::sqrt(2.0 * dp / Atmosphere::kSeaLevelDensity));
+  in.airspeed = {s.time_us, static_cast<float>(true_airspeed_m_s(
+                                s.diff_pressure_pa, s.baro_pressure_pa, s.baro_temperature_c))};
+  in.airspeed_valid = std::isfinite(in.airspeed_ias_m_s) && std::isfinite(in.airspeed.tas_m_s);
+  in.airspeed_fresh = s.airspeed_fresh;
+  in.landed = landed;
+  return in;
 }
 
 }  // namespace sim::sitl

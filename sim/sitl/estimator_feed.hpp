@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The simulator's sensor stream as the estimator's input: what a flight application's sensor
-// drivers do on a board (pressure to true airspeed, double to float, arrival stamps).
-#include "shared/estimation/ekf.hpp"
+// The simulator's sensor stream as the flight application's sensor input: what a board's sensor
+// drivers do (pressure to airspeed, double to float, arrival stamps), and the estimator settings
+// an integrator chooses for these sensors. The estimator itself runs in fw::FlightApp.
+#include "firmware/app/sensor_input.hpp"
+#include "shared/estimation/ekf_config.hpp"
 #include "sim/physics/sensor_suite.hpp"
 
 namespace sim::sitl {
@@ -16,8 +18,9 @@ fc::EkfConfig ekf_config_for(const SensorSuite::Config& sensors);
 /// (ideal gas), m/s; 0 for a non-positive differential pressure.
 double true_airspeed_m_s(double diff_pressure_pa, double static_pressure_pa, double temperature_c);
 
-/// Pushes the samples that are fresh in `s` and runs the estimator's tick on its IMU sample.
-/// `dt_s` is the control period (the IMU sample's integration interval).
-void feed(fc::Ekf& ekf, const SensorSample& s, double dt_s);
+/// One tick's samples as the drivers deliver them: the IMU sample integrated over `dt_s` (the
+/// control period), the fresh GPS, baro, magnetometer and pitot samples, the pitot's indicated
+/// (sea-level density) and true (the baro's density) airspeed computed once, and `landed`.
+fw::SensorInput sensor_input(const SensorSample& s, double dt_s, bool landed);
 
 }  // namespace sim::sitl

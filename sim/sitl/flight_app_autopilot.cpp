@@ -5,6 +5,7 @@
 #include <string>
 
 #include "firmware/hil/hil_params.hpp"
+#include "sim/sitl/estimator_feed.hpp"
 
 namespace sim::sitl {
 
@@ -23,13 +24,19 @@ FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
                                 std::string(cfg.reason));
   }
   cfg.config.failure_table = failure_table;  // FlightApp copies it
+  // What an integrator sets for this simulator's sensors (their delays and earth field do not
+  // depend on the scenario).
+  cfg.config.estimator = ekf_config_for(SensorSuite::Config{});
   app_ = std::make_unique<fw::FlightApp>(cfg.config);
   if (const fw::ConfigCheck& c = app_->config_check(); !c.ok()) {
     throw std::invalid_argument(
-        !c.failure.ok() ? "the failure table: " + std::string(fc::to_string(c.failure.error)) +
-                              " (state " + std::to_string(c.failure.state) + ")"
-                        : "RCAC channel " + std::to_string(static_cast<unsigned>(c.rcac_axis)) +
-                              ": " + fc::to_string(c.rcac));
+        !c.failure.ok() && c.failure.error != fc::FailureTableError::Unreachable
+            ? "the failure table: " + std::string(fc::to_string(c.failure.error)) + " (state " +
+                  std::to_string(c.failure.state) + ")"
+        : c.rcac != fc::RcacConfigError::None
+            ? "RCAC channel " + std::to_string(static_cast<unsigned>(c.rcac_axis)) + ": " +
+                  fc::to_string(c.rcac)
+            : "the estimator's configuration: " + std::string(fc::to_string(c.estimator)));
   }
   const fc::MissionCheck check = app_->load_mission(mission_);
   if (!check.ok()) {
@@ -41,6 +48,11 @@ FlightAppAutopilot::FlightAppAutopilot(const fc::ParamStore& params,
 fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fc::VehicleState& state,
                                               const hal::RcFrame& rc) {
   return app_->tick(now_us, state, rc);
+}
+
+fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+                                              const hal::RcFrame& rc) {
+  return app_->tick(now_us, sensors, rc);
 }
 
 AutopilotStatus FlightAppAutopilot::status() const {

@@ -20,13 +20,17 @@ std::span<const fc::ParamAssignment> sitl_param_overrides();
 /// in-process by the lock-step runner.
 class FlightAppAutopilot final : public Autopilot {
  public:
-  /// Reads the configuration from `params` and loads `mission`; a `failure_table` (copied) is
+  /// Reads the configuration from `params` (the estimator's: ekf_config_for() the simulator's
+  /// sensors) and loads `mission`; a `failure_table` (copied) is
   /// flown instead of the one FW_AF_TABLE builds. Throws std::invalid_argument naming the
   /// parameter, the table or the mission item that is wrong.
   FlightAppAutopilot(const fc::ParamStore& params, std::span<const fc::MissionItem> mission,
                      const fc::FailureTable* failure_table = nullptr);
 
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
+                            const hal::RcFrame& rc) override;
+  bool takes_sensors() const override { return true; }
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override;
   AutopilotStatus status() const override;
   const fw::FlightApp& app() const { return *app_; }

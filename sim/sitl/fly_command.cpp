@@ -120,6 +120,7 @@ void run_fly(const FlyOptions& o) {
     }
   }
   std::unique_ptr<sim::sitl::Autopilot> autopilot;
+  const sim::sitl::FlightAppAutopilot* app = nullptr;  ///< the flight application, if it flies
   if (o.autopilot == "app") {
     // The firmware's flight application with PX4 v1.10 defaults, the SITL overrides, then the
     // user's.
@@ -128,8 +129,10 @@ void run_fly(const FlyOptions& o) {
     sim::cli::apply_overrides(params, o.params);
     sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
     try {
-      autopilot = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission,
-                                                                  table ? &*table : nullptr);
+      auto owned = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission,
+                                                                   table ? &*table : nullptr);
+      app = owned.get();
+      autopilot = std::move(owned);
     } catch (const std::invalid_argument& e) {
       throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
@@ -148,7 +151,8 @@ void run_fly(const FlyOptions& o) {
   try {
     sim::sitl::SitlRunner runner(sc, airframe, *autopilot, mission, log.get());
     s = runner.run();
-    if (runner.estimator() != nullptr) estimator = runner.estimator()->status();
+    if (app != nullptr && sc.state_source == sim::sitl::StateSource::Estimate)
+      estimator = app->app().estimator().status();
     if (log) log->close();
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};

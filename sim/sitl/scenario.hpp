@@ -15,8 +15,8 @@ enum class LaunchMode : std::uint8_t {
 
 /// What the flight application flies on.
 enum class StateSource : std::uint8_t {
-  Truth,     ///< the simulator's true state (the default)
-  Estimate,  ///< the onboard estimator (shared/estimation) on the sensor samples
+  Truth,     ///< the simulator's true state (for comparison, and for autopilots without one)
+  Estimate,  ///< the default: the application's onboard estimator on the sensor samples
 };
 
 /// Everything that makes one flight different from another, except the autopilot and the plan.
@@ -30,7 +30,8 @@ struct Scenario {
   Eigen::Vector3d wind_ned = Eigen::Vector3d::Zero();  ///< steady wind (air velocity), m/s
   double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
   bool sensor_noise = true;
-  /// Estimate: the estimator aligns on the ground, so it needs LaunchMode::Catapult.
+  /// Estimate: the estimator aligns on the ground, so it needs LaunchMode::Catapult, and the
+  /// autopilot must estimate (Autopilot::takes_sensors).
   StateSource state_source = StateSource::Truth;
   double home_alt_msl_m = 0.0;
 

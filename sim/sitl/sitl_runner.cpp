@@ -53,23 +53,6 @@ fc::VehicleState to_vehicle_state(const TruthState& t, bool landed) {
   return s;
 }
 
-fc::VehicleState to_vehicle_state(const fc::EkfOutput& e, const SensorSample& s, bool landed) {
-  fc::VehicleState v;
-  v.time_us = e.time_us;
-  v.q_nb = e.q_nb;
-  v.rates_b = e.rates_b;
-  v.pos_ned = e.pos_ned;
-  v.vel_ned = e.vel_ned;
-  v.accel_b = e.accel_b;
-  const double dp = std::max(s.diff_pressure_pa, 0.0);
-  v.airspeed_ias = static_cast<float>(std::sqrt(2.0 * dp / Atmosphere::kSeaLevelDensity));
-  v.airspeed_tas = static_cast<float>(
-      true_airspeed_m_s(s.diff_pressure_pa, s.baro_pressure_pa, s.baro_temperature_c));
-  v.airspeed_valid = std::isfinite(v.airspeed_ias) && std::isfinite(v.airspeed_tas);
-  v.landed = landed;
-  return v;
-}
-
 SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autopilot& autopilot,
                        std::span<const fc::MissionItem> mission, CsvLogWriter* log)
     : sc_(scenario),
@@ -92,10 +75,10 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
           "turbulence W20 must be >= 0");
   require(sc_.state_source == StateSource::Truth || sc_.launch == LaunchMode::Catapult,
           "state_source estimate needs the catapult launch (the estimator aligns on the ground)");
+  require(sc_.state_source == StateSource::Truth || autopilot_.takes_sensors(),
+          "state_source estimate needs an autopilot with an onboard estimator (the flight "
+          "application); fly this one on truth");
   physics_dt_us_ = 1'000'000 / sc_.physics_rate_hz;
-  if (sc_.state_source == StateSource::Estimate) {
-    ekf_ = std::make_unique<fc::Ekf>(ekf_config_for(sensor_config(sc_)));
-  }
   end_us_ = static_cast<std::uint64_t>(std::llround(sc_.duration_s * 1e6));
 
   const Eigen::Quaterniond q = Eigen::AngleAxisd(sc_.launch_heading_rad, Eigen::Vector3d::UnitZ()) *
@@ -163,14 +146,11 @@ bool SitlRunner::step() {
   const SensorSample& sensed =
       sensors_.update(truth, summary_.control_ticks == 0 ? 0.0 : control_dt);
   const bool landed = truth.in_contact || -truth.pos_ned.z() < model_.rest_height_m() + 0.05;
-  fc::VehicleState state;
-  if (ekf_) {
-    feed(*ekf_, sensed, control_dt);
-    state = to_vehicle_state(ekf_->output(), sensed, landed);
-  } else {
-    state = to_vehicle_state(truth, landed);
-  }
-  const fc::ActuatorCommands cmd = autopilot_.tick(now, state, frame);
+  // The stand-in for a land detector is the simulator's ground contact, in both modes.
+  const fc::ActuatorCommands cmd =
+      sc_.state_source == StateSource::Estimate
+          ? autopilot_.tick(now, sensor_input(sensed, control_dt, landed), frame)
+          : autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
   sink_.write(cmd);
   // Read once a tick: the physics steps below do not change the autopilot.
   const AutopilotStatus status = autopilot_.status();

@@ -2,7 +2,8 @@
 #pragma once
 // The in-process lock-step SITL runner: the simulator owns an integer microsecond clock, steps
 // the physics at Scenario::physics_rate_hz, and ticks the flight application every
-// Scenario::control_divider physics steps with the true vehicle state and the scripted RC frame.
+// Scenario::control_divider physics steps with the sensor samples (or, with Scenario::state_source
+// Truth, the true vehicle state) and the scripted RC frame.
 // No threads and no wall clock: the same scenario and seed give the same flight.
 #include <cstdint>
 #include <memory>
@@ -14,7 +15,6 @@
 #include "hal/host/sim_clock.hpp"
 #include "shared/core/mission_item.hpp"
 #include "shared/core/vehicle_state.hpp"
-#include "shared/estimation/ekf.hpp"
 #include "sim/physics/aircraft_model.hpp"
 #include "sim/physics/airframe.hpp"
 #include "sim/physics/sensor_suite.hpp"
@@ -26,10 +26,6 @@
 
 namespace sim::sitl {
 
-/// The estimate as the flight application's input: the estimator's output, airspeed from the
-/// latest pitot sample (IAS at sea-level density, TAS at the baro's density), `landed` as given.
-fc::VehicleState to_vehicle_state(const fc::EkfOutput& e, const SensorSample& s, bool landed);
-
 /// The sensor suite's configuration a scenario flies with.
 SensorSuite::Config sensor_config(const Scenario& s);
 
@@ -39,7 +35,8 @@ fc::VehicleState to_vehicle_state(const TruthState& t, bool landed);
 class SitlRunner {
  public:
   /// `autopilot` and `log` (optional) must outlive the runner. Throws std::invalid_argument naming
-  /// the scenario field for a bad scenario (zero rates, a divider that does not divide 1 s, ...).
+  /// the scenario field for a bad scenario (zero rates, a divider that does not divide 1 s, an
+  /// estimate for an autopilot without an estimator or without a ground alignment, ...).
   SitlRunner(const Scenario& scenario, const Airframe& airframe, Autopilot& autopilot,
              std::span<const fc::MissionItem> mission, CsvLogWriter* log = nullptr);
 
@@ -55,8 +52,6 @@ class SitlRunner {
   const fc::ActuatorCommands& commands() const { return sink_.latched(); }
   const FlightSummary& summary() const { return summary_; }
   AircraftModel& model() { return model_; }
-  /// The onboard estimator of a Scenario::state_source Estimate flight (nullptr on truth).
-  const fc::Ekf* estimator() const { return ekf_.get(); }
   bool ended() const { return ended_; }
 
  private:
@@ -70,7 +65,6 @@ class SitlRunner {
   AircraftModel model_;
   WindField wind_;
   SensorSuite sensors_;
-  std::unique_ptr<fc::Ekf> ekf_;  ///< only when flying on the estimate
   hal::host::SimClock clock_;
   hal::host::ScriptedRcInput rc_;
   hal::host::ActuatorSink sink_;

@@ -60,7 +60,8 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}) {
     sim::SensorSample sensed = run.sensors();
     const bool no_gps = truth.time_us >= outage.from_us && truth.time_us < outage.to_us;
     if (no_gps) sensed.gps_fresh = false;
-    sim::sitl::feed(ekf, sensed, dt);
+    // The drivers' input and the application's feed, on a filter of its own (`landed` unused).
+    fw::feed(ekf, sim::sitl::sensor_input(sensed, dt, false));
     const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
     if (r.align_s < 0.0) r.align_s = static_cast<double>(truth.time_us) * 1e-6;
@@ -170,15 +171,15 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
 }
 
 TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
-  // Opt-in (Scenario::state_source, fwsim fly --state estimate): the controllers fly on the
-  // estimator's output instead of the truth. Same mission, wind and seed as above.
+  // The flight application's own estimator (Scenario::state_source Estimate): the controllers
+  // fly on its output instead of the truth. Same mission, wind and seed as above.
   const sim::sitl::Scenario sc_truth = rectangle_scenario();
   sim::sitl::Scenario sc = sc_truth;
   sc.state_source = sim::sitl::StateSource::Estimate;
   const auto mission = sim::sitl::rectangle_mission();
   auto app = scenario::flight_app(mission);
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
-  ASSERT_NE(run.estimator(), nullptr);
+  const fc::Ekf& ekf = app->app().estimator();
   double max_alt_after_climb = 0.0, att_sq = 0.0, pos_sq = 0.0;
   std::size_t n = 0;
   for (;;) {
@@ -186,7 +187,7 @@ TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
     if (!run.step()) break;
     if (truth.time_us > 30'000'000)
       max_alt_after_climb = std::max(max_alt_after_climb, -run.truth().pos_ned.z());
-    const fc::EkfOutput& out = run.estimator()->output();
+    const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
     const double att =
         rotation_vector(truth.q_nb * out.q_nb.cast<double>().conjugate()).norm() * kRadToDeg;
@@ -202,7 +203,7 @@ TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
       "resets %u\n",
       std::string(sim::sitl::to_string(s.end)).c_str(), s.duration_s,
       s.mission_finished ? "finished" : "not finished", s.max_cross_track_m, max_alt_after_climb,
-      std::sqrt(att_sq / nd), std::sqrt(pos_sq / nd), run.estimator()->status().filter_reset_count);
+      std::sqrt(att_sq / nd), std::sqrt(pos_sq / nd), ekf.status().filter_reset_count);
   EXPECT_TRUE(s.mission_finished);
   EXPECT_FALSE(s.crashed);
   EXPECT_EQ(s.faults, 0U);
@@ -214,7 +215,7 @@ TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
   EXPECT_NEAR(max_alt_after_climb, 40.0, 5.0);
   EXPECT_LT(std::sqrt(att_sq / nd), 1.0);
   EXPECT_LT(std::sqrt(pos_sq / nd), 2.0);
-  EXPECT_EQ(run.estimator()->status().filter_reset_count, 0U);
+  EXPECT_EQ(ekf.status().filter_reset_count, 0U);
 }
 
 TEST(EstimatorFlight, EstimateNeedsAGroundAlignment) {
