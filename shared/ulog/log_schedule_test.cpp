@@ -34,6 +34,7 @@ TEST(LogSchedule, Px4V110DefaultProfileIntervals) {
   EXPECT_EQ(s.interval_us(LoggedTopic::Airspeed), 200'000U);
   EXPECT_EQ(s.interval_us(LoggedTopic::SensorCombined), 100'000U);
   EXPECT_EQ(s.interval_us(LoggedTopic::ActuatorOutputs), 100'000U);
+  EXPECT_EQ(s.interval_us(LoggedTopic::EstimatorStatus), 200'000U);
   // The testbed's own topics take the caller's interval.
   EXPECT_EQ(s.interval_us(LoggedTopic::ActuatorNormalised), 123'000U);
   EXPECT_EQ(s.interval_us(LoggedTopic::RcacStatus), 123'000U);

@@ -21,8 +21,9 @@ enum class LoggedTopic : std::uint8_t {
   ActuatorOutputs,
   ActuatorNormalised,  ///< testbed
   RcacStatus,          ///< testbed, every instance at once
+  EstimatorStatus,     ///< only when the application flies on its onboard estimate
 };
-inline constexpr std::size_t kLoggedTopicCount = 13;
+inline constexpr std::size_t kLoggedTopicCount = 14;
 
 /// A topic's minimum time between two logged samples, us; 0 = every sample the topic has.
 struct TopicInterval {
@@ -34,8 +35,8 @@ struct TopicInterval {
 /// the PX4 topics we log: interval in ms there, us here. Not taken: the SITL build's 10 ms for
 /// vehicle_angular_velocity (the flight application is the board's), and the estimator-replay
 /// profile that v1.10's SDLOG_PROFILE default 3 adds, which logs sensor_combined, airspeed,
-/// vehicle_status and every GPS fix at full rate for EKF2 replay (we fly no EKF2 to replay).
-inline constexpr std::array<TopicInterval, 11> kPx4DefaultIntervals{{
+/// vehicle_status and every GPS fix at full rate for EKF2 replay (our estimator is not EKF2).
+inline constexpr std::array<TopicInterval, 12> kPx4DefaultIntervals{{
     {LoggedTopic::VehicleAttitude, 50'000},
     {LoggedTopic::VehicleAngularVelocity, 20'000},
     {LoggedTopic::VehicleAttitudeSetpoint, 100'000},
@@ -47,6 +48,7 @@ inline constexpr std::array<TopicInterval, 11> kPx4DefaultIntervals{{
     {LoggedTopic::Airspeed, 200'000},
     {LoggedTopic::SensorCombined, 100'000},
     {LoggedTopic::ActuatorOutputs, 100'000},
+    {LoggedTopic::EstimatorStatus, 200'000},
 }};
 
 /// The testbed's own periodic topics: logged at an interval the caller chooses.

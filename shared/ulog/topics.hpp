@@ -6,6 +6,7 @@
 #include "shared/ulog/actuator_normalised.hpp"
 #include "shared/ulog/actuator_outputs.hpp"
 #include "shared/ulog/airspeed.hpp"
+#include "shared/ulog/estimator_status.hpp"
 #include "shared/ulog/failure_state.hpp"
 #include "shared/ulog/rcac_status.hpp"
 #include "shared/ulog/sensor_combined.hpp"
@@ -21,7 +22,7 @@
 namespace fc::ulog {
 
 /// The formats of every testbed topic, written at the start of each flight log.
-inline constexpr std::array<std::string_view, 14> kTestbedFormats{VehicleAttitude::kFormat,
+inline constexpr std::array<std::string_view, 15> kTestbedFormats{VehicleAttitude::kFormat,
                                                                   VehicleAngularVelocity::kFormat,
                                                                   VehicleAttitudeSetpoint::kFormat,
                                                                   VehicleRatesSetpoint::kFormat,
@@ -34,6 +35,7 @@ inline constexpr std::array<std::string_view, 14> kTestbedFormats{VehicleAttitud
                                                                   ActuatorOutputs::kFormat,
                                                                   ActuatorNormalised::kFormat,
                                                                   FailureState::kFormat,
-                                                                  RcacStatus::kFormat};
+                                                                  RcacStatus::kFormat,
+                                                                  EstimatorStatus::kFormat};
 
 }  // namespace fc::ulog

@@ -175,7 +175,7 @@ TEST(FlightLog, SubscribesEveryTopicAndRoutesInstances) {
   EXPECT_EQ(log.log(r), WriteError::UnknownSubscription);
   EXPECT_EQ(log.log(VehicleAttitude{}), WriteError::None);
   EXPECT_EQ(log.log(VehicleStatus{}), WriteError::None);
-  EXPECT_EQ(log.writer().stats().messages, 1U + 4U + 14U + 15U + 4U);
+  EXPECT_EQ(log.writer().stats().messages, 1U + 4U + 15U + 16U + 4U);
   EXPECT_EQ(log.writer().stats().rejected, 0U);
 }
 

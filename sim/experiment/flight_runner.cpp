@@ -124,6 +124,9 @@ class UlogRecorder {
     const fc::ulog::LogSchedule::Mask due = schedule_.due(t);
     const auto is_due = [due](LoggedTopic topic) { return fc::ulog::LogSchedule::has(due, topic); };
     if (t == kInvalidTime) return;
+    // Only on a sensor input: flown on a state, the estimator does not run.
+    if (is_due(LoggedTopic::EstimatorStatus) && s.estimator_check != fw::EstimatorCheck::NotRun)
+      log_.log(estimator_status(app.estimator(), t));
     if (is_due(LoggedTopic::VehicleAttitude)) {
       fc::ulog::VehicleAttitude att;
       att.timestamp = state_us;
@@ -327,6 +330,41 @@ class UlogRecorder {
   }
 
   /// PX4's fixed-wing position controller publishes q_d = Quatf(Eulerf(roll, pitch, yaw)).
+  static fc::ulog::EstimatorStatus estimator_status(const fc::Ekf& filter, std::uint64_t t) {
+    namespace ekf = fc::ekf;
+    fc::ulog::EstimatorStatus e;
+    e.timestamp = t;
+    const ekf::State& x = filter.state();
+    std::size_t i = 0;
+    const auto put = [&e, &i](const auto& v) {
+      for (int k = 0; k < v.size(); ++k) e.states[i++] = v[k];
+    };
+    e.states[i++] = x.q_nb.w();
+    put(x.q_nb.vec());
+    put(x.vel_ned);
+    put(x.pos_ned);
+    put(x.gyro_bias_rad_s);
+    put(x.accel_bias_m_s2);
+    put(x.mag_earth_gauss);
+    put(x.mag_body_gauss);
+    put(x.wind_ne_m_s);
+    // Attitude error variances in 0-2, element 3 unused; the rest at EKF2's state indices.
+    const ekf::Covariance& p = filter.covariance();
+    for (int k = 0; k < 3; ++k) e.covariances[static_cast<std::size_t>(k)] = p(k, k);
+    for (int k = ekf::kVel; k < ekf::kNumStates; ++k)
+      e.covariances[static_cast<std::size_t>(k + 1)] = p(k, k);
+    const fc::EkfStatus& st = filter.status();
+    e.control_mode_flags = st.control_mode_flags();
+    e.mag_test_ratio = st.mag_test_ratio;
+    e.vel_test_ratio = st.vel_test_ratio;
+    e.pos_test_ratio = st.pos_test_ratio;
+    e.hgt_test_ratio = st.hgt_test_ratio;
+    e.tas_test_ratio = st.tas_test_ratio;
+    e.filter_fault_flags = st.filter_fault_flags;
+    e.innovation_check_flags = st.innovation_check_flags;
+    return e;
+  }
+
   static fc::ulog::VehicleAttitudeSetpoint attitude_setpoint(const fw::FlightStatus& s) {
     fc::ulog::VehicleAttitudeSetpoint sp;
     sp.timestamp = s.time_us;
@@ -410,6 +448,9 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   sc.duration_s = design.duration_s;
   sc.wind_ned = {design.wind_north_m_s, design.wind_east_m_s, 0.0};
   sc.turbulence_w20_m_s = design.turbulence_w20_m_s;
+  // The flight application flies on its onboard estimate of the sensor samples, as on a board
+  // (README: what this changed in the clean-flight spread and the failure effect).
+  sc.state_source = sitl::StateSource::Estimate;
   if (condition.failure) {
     // On from failure_on_s to past the end: the same window for every controller of this seed.
     const auto on_us = static_cast<std::uint64_t>(std::llround(design.failure_on_s * 1e6));

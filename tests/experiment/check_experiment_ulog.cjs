@@ -34,13 +34,14 @@ const fail = (m) => { failures++; console.error('FAIL: ' + m); };
 const TOPICS = ['vehicle_attitude/0', 'vehicle_angular_velocity/0', 'vehicle_attitude_setpoint/0',
   'vehicle_rates_setpoint/0', 'vehicle_local_position/0', 'vehicle_global_position/0', 'vehicle_gps_position/0',
   'vehicle_status/0', 'airspeed/0', 'sensor_combined/0', 'actuator_outputs/0', 'actuator_normalised/0',
-  'failure_state/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
+  'failure_state/0', 'estimator_status/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
 
 // PX4 v1.10 logger, default profile: interval in ms per topic (0: every sample, the GPS's 5 Hz).
 const PX4_INTERVAL_MS = {
   'vehicle_attitude/0': 50, 'vehicle_angular_velocity/0': 20, 'vehicle_attitude_setpoint/0': 100,
   'vehicle_rates_setpoint/0': 20, 'vehicle_local_position/0': 100, 'vehicle_global_position/0': 200,
   'vehicle_status/0': 200, 'airspeed/0': 200, 'sensor_combined/0': 100, 'actuator_outputs/0': 100,
+  'estimator_status/0': 200,
 };
 const GPS_HZ = 5;
 

@@ -67,6 +67,11 @@ const EXPECTED = {
     applied: [0, -0.125 * k, 0.25, 0.75, -0.5] }),
   'rcac_status/0': (k) => ({ channel: 0, z: 0.5 * k, u: -0.25 * k, rho: [1, 2, 3, 0], trace_p: 100 - k, resets: k }),
   'rcac_status/1': (k) => ({ channel: 1, z: 0.5 * k + 1, u: -0.25 * k, rho: [1, 2, 3, 4], trace_p: 100 - k, resets: k }),
+  'estimator_status/0': (k) => ({ states: Array.from({ length: 24 }, (_, i) => 0.25 * i + k),
+    covariances: Array.from({ length: 24 }, (_, i) => 0.0625 * i),
+    control_mode_flags: 1 | 2 | (1 << 17) | (k >= 5 ? 4 : 0), mag_test_ratio: 0.125 * k, vel_test_ratio: 0.5,
+    pos_test_ratio: 0.25, hgt_test_ratio: 1.5, tas_test_ratio: 0.75, filter_fault_flags: k === 7 ? 1 << 15 : 0,
+    innovation_check_flags: k, n_states: 24 }),
 };
 // failure_state is logged once per change (samples 0 and 5), not every sample.
 const FAILURE_SAMPLES = [0, 5];
@@ -97,6 +102,10 @@ const FORMATS = {
   actuator_normalised: ['uint64_t timestamp', 'float[5] commanded', 'float[5] applied'],
   failure_state: ['uint64_t timestamp', 'uint32_t transitions', 'float[5] held_value', 'uint8_t state_index', 'uint8_t failed_mask'],
   rcac_status: ['uint64_t timestamp', 'float z', 'float u', 'float[4] rho', 'float trace_p', 'uint32_t resets', 'uint8_t channel'],
+  // PX4 v1.10's estimator_status names and types, the fields the onboard estimator has.
+  estimator_status: ['uint64_t timestamp', 'float[24] states', 'float[24] covariances', 'uint32_t control_mode_flags',
+    'float mag_test_ratio', 'float vel_test_ratio', 'float pos_test_ratio', 'float hgt_test_ratio', 'float tas_test_ratio',
+    'uint16_t filter_fault_flags', 'uint16_t innovation_check_flags', 'uint8_t n_states'],
 };
 
 (async () => {

@@ -369,6 +369,21 @@ int write_ulog(const std::string& path) {
                 check(log.log(st), "vehicle_status") && check(log.log(as), "airspeed") &&
                 check(log.log(imu), "sensor_combined") && check(log.log(pwm), "actuator_outputs") &&
                 check(log.log(norm), "actuator_normalised");
+      ul::EstimatorStatus es;
+      es.timestamp = t;
+      for (std::size_t i = 0; i < es.states.size(); ++i) {
+        es.states[i] = 0.25F * static_cast<float>(i) + fk;
+        es.covariances[i] = 0.0625F * static_cast<float>(i);
+      }
+      es.control_mode_flags = (1U << 0) | (1U << 1) | (1U << 17) | (k >= 5 ? 1U << 2 : 0U);
+      es.mag_test_ratio = 0.125F * fk;
+      es.vel_test_ratio = 0.5F;
+      es.pos_test_ratio = 0.25F;
+      es.hgt_test_ratio = 1.5F;
+      es.tas_test_ratio = 0.75F;
+      es.filter_fault_flags = k == 7 ? std::uint16_t{1U << 15} : std::uint16_t{0};
+      es.innovation_check_flags = static_cast<std::uint16_t>(k);
+      ok = ok && check(log.log(es), "estimator_status");
       // failure_state: one sample per change, as the experiment logs it.
       if (ok && (k == 0 || k == 5)) {
         ul::FailureState fs;
