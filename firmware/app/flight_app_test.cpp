@@ -512,9 +512,10 @@ TEST(FlightApp, SensorTickIsDisarmedUntilTheEstimatorCheckPassesThenFliesTheEsti
   ASSERT_TRUE(a.app.status().estimator_armed) << "not armed after 2 s at rest";
   EXPECT_EQ(a.app.status().estimator_check, fw::EstimatorCheck::Passed);
   EXPECT_TRUE(a.app.estimator().output().valid);
-  // Aligned after the estimator's 0.5 s average (and its first magnetometer/baro samples).
-  EXPECT_GE(k, 125U);
-  EXPECT_LT(k, 140U);
+  // Aligned after the estimator's ground average (and its first magnetometer/baro samples).
+  const std::uint64_t align_ticks = a.app.config().estimator.align_time_us / fc::kBaseTickUs;
+  EXPECT_GE(k, align_ticks);
+  EXPECT_LT(k, align_ticks + 15U);
   for (std::uint64_t i = 0; i < 10; ++i, ++k) a.app.tick(k * 4000, at_rest(k), sticks);
   EXPECT_GT(a.app.status().output[fc::Actuator::Thr], 0.5F);  // armed: the stick flies
   EXPECT_EQ(a.app.perf(fw::Task::Estimator).count(), k);

@@ -15,7 +15,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # The sources of the flight application and the libraries it runs, as absolute paths.
 set(FW_BUDGET_FLIGHT_SOURCES)
-foreach(lib fw_app fc_control fc_rcac fc_failure fc_failsafe fc_params fc_plan fc_mavlink)
+foreach(lib fw_app fc_control fc_rcac fc_failure fc_failsafe fc_estimation fc_params fc_plan fc_mavlink)
   get_target_property(lib_sources ${lib} SOURCES)
   get_target_property(lib_dir ${lib} SOURCE_DIR)
   foreach(src ${lib_sources})

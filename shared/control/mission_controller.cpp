@@ -27,11 +27,6 @@ bool is_loiter(MissionCommand c) {
   return c == MissionCommand::LoiterUnlimited || c == MissionCommand::LoiterTime;
 }
 
-/// An item the aircraft flies (not a DO_* item, which is done as soon as it is reached).
-bool is_flown(MissionCommand c) {
-  return c != MissionCommand::DoJump && c != MissionCommand::ChangeSpeed;
-}
-
 /// Which of the mission's DO_JUMPs item i is (its counter's slot).
 std::size_t jump_ordinal(std::span<const MissionItem> items, std::size_t i) {
   std::size_t n = 0;

@@ -16,6 +16,12 @@ enum class MissionCommand : std::uint16_t {
   ChangeSpeed = 178,     ///< MAV_CMD_DO_CHANGE_SPEED: no position, done when reached
 };
 
+/// An item the aircraft flies to (not a DO_* item, which has no position and is done as soon as
+/// it is reached).
+constexpr bool is_flown(MissionCommand c) {
+  return c != MissionCommand::DoJump && c != MissionCommand::ChangeSpeed;
+}
+
 /// One mission item in the local frame of home (plans in lat/lon are projected by the host tools).
 struct MissionItem {
   MissionCommand command = MissionCommand::Waypoint;

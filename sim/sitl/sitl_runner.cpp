@@ -114,23 +114,34 @@ void SitlRunner::end(FlightEnd why) {
 }
 
 void SitlRunner::track_cross_track(const AutopilotStatus& st) {
-  // The planned path: from the launch point to the first waypoint, then waypoint to waypoint.
-  // Measured once the take-off items are done (the climb-out is not path following).
-  if (first_waypoint_ >= mission_.size() || st.mission_index < first_waypoint_) return;
-  // The legs around the one being flown (the previous, the current and the next): the nearest
-  // part of the path without scanning a long mission every tick.
+  // The planned path as flown: from the launch point to the first waypoint, then from each item
+  // flown to the next one the mission goes to (a DO_JUMP's target included; DO items have no
+  // position). Measured once the take-off items are done (the climb-out is not path following).
+  if (first_waypoint_ >= mission_.size() || st.mission_index < first_waypoint_ ||
+      st.mission_index >= mission_.size()) {
+    return;
+  }
+  const auto ne = [this](std::size_t i) {
+    return Eigen::Vector2d(mission_[i].north_m, mission_[i].east_m);
+  };
+  if (st.mission_index != leg_to_) {
+    const bool first = leg_to_ >= mission_.size();
+    if (first || fc::is_flown(mission_[leg_to_].command)) {
+      for (std::size_t k = flown_.size() - 1; k > 0; --k) flown_[k] = flown_[k - 1];
+      flown_[0] = first ? launch_ne_ : ne(leg_to_);
+      flown_count_ = std::min(flown_count_ + 1, flown_.size());
+    }
+    leg_to_ = st.mission_index;
+  }
+  if (!fc::is_flown(mission_[leg_to_].command)) return;
+  // The legs around the one being flown (two before it, it, and the next in the list): the
+  // nearest part of the path without scanning a long mission every tick.
   const Eigen::Vector2d p = model_.position_ned().head<2>();
-  const std::size_t first =
-      std::max(first_waypoint_, st.mission_index >= 2 ? st.mission_index - 2 : 0);
-  const std::size_t last = std::min(mission_.size(), st.mission_index + 2);
-  Eigen::Vector2d a = first == first_waypoint_ ? launch_ne_
-                                               : Eigen::Vector2d(mission_[first - 1].north_m,
-                                                                 mission_[first - 1].east_m);
-  double best = 1e300;
-  for (std::size_t i = first; i < last; ++i) {
-    const Eigen::Vector2d b(mission_[i].north_m, mission_[i].east_m);
-    best = std::min(best, segment_distance(p, a, b));
-    a = b;
+  double best = segment_distance(p, flown_[0], ne(leg_to_));
+  for (std::size_t k = 1; k < flown_count_; ++k)
+    best = std::min(best, segment_distance(p, flown_[k], flown_[k - 1]));
+  if (leg_to_ + 1 < mission_.size() && fc::is_flown(mission_[leg_to_ + 1].command)) {
+    best = std::min(best, segment_distance(p, ne(leg_to_), ne(leg_to_ + 1)));
   }
   summary_.max_cross_track_m = std::max(summary_.max_cross_track_m, best);
 }

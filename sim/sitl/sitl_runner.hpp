@@ -5,6 +5,7 @@
 // Scenario::control_divider physics steps with the sensor samples (or, with Scenario::state_source
 // Truth, the true vehicle state) and the scripted RC frame.
 // No threads and no wall clock: the same scenario and seed give the same flight.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -78,6 +79,12 @@ class SitlRunner {
   std::size_t first_waypoint_ = 0;
   Eigen::Vector3d last_pos_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d launch_ne_ = Eigen::Vector2d::Zero();
+  /// The leg being flown, for the cross-track: to item leg_to_ (mission_.size() before the
+  /// first) from flown_[0], the points flown before it, newest first (the launch point, then the
+  /// items flown).
+  std::size_t leg_to_ = static_cast<std::size_t>(-1);
+  std::array<Eigen::Vector2d, 3> flown_{};
+  std::size_t flown_count_ = 0;
   FlightSummary summary_;
   bool ended_ = false;
 };

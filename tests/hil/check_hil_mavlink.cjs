@@ -221,7 +221,11 @@ function checkPerf(batches, sim) {
       if (!Number.isInteger(value) || value < 0) fail(`firmware perf value: ${name} = ${value}, want a non-negative integer`);
       if (stat === 'max') {
         if (!batch.has(`${task}_avg`)) fail(`firmware perf: ${name} without ${task}_avg at ${t} ms`);
-        if (!(value > 0)) fail(`firmware perf worst case: ${name} = ${value} at ${t} ms, want > 0`);
+        // The estimator runs on sensor input only: a state-fed HIL flight reports it idle (0).
+        const idle = task === 'ekf';
+        if (idle ? value !== 0 : !(value > 0)) {
+          fail(`firmware perf worst case: ${name} = ${value} at ${t} ms, want ${idle ? '0 (state-fed HIL)' : '> 0'}`);
+        }
         if (value < (lastMax.get(task) ?? 0)) fail(`firmware perf worst case: ${name} fell to ${value} at ${t} ms`);
         lastMax.set(task, value);
       } else {

@@ -166,7 +166,14 @@ TEST(HilLoopback, FlightMatchesInProcessSitl) {
     EXPECT_NE(table.find("\nperf task=" + std::string(b.name) + " count="), std::string::npos)
         << b.name;
   }
-  EXPECT_EQ(table.find("count=0 "), std::string::npos) << "every task ran\n" << table;
+  // Every task ran but the estimator: this HIL flight is fed states (HIL_STATE_QUATERNION).
+  const std::string idle_estimator = "perf task=estimator count=0 ";
+  const std::size_t idle = table.find(idle_estimator);
+  EXPECT_NE(idle, std::string::npos) << table;
+  EXPECT_EQ(table.find("count=0 "), idle + idle_estimator.size() - std::string("count=0 ").size())
+      << "every task ran but the estimator\n"
+      << table;
+  EXPECT_EQ(table.find("count=0 ", idle + idle_estimator.size()), std::string::npos) << table;
 
   write_file("hil_sent_by_sim.bin", hil.sent);
   write_file("hil_sent_by_firmware.bin", hil.received);
