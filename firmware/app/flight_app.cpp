@@ -137,24 +137,31 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   return run(now_us, state, e.valid && finite(state), rc);
 }
 
-fc::ActuatorCommands FlightApp::disarmed(std::uint64_t now_us, const hal::RcFrame& rc) {
-  const ScopedCost whole(counter(Task::Tick), cost_);
-  status_.time_us = now_us;
+void FlightApp::decide_failures(std::uint64_t now_us, const hal::RcFrame& rc) {
   const std::span<const std::uint16_t> channels(
       rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
-  {
-    const ScopedCost c(counter(Task::FailureChain), cost_);
-    failure_.decide(now_us, channels);
-  }
-  status_.commanded = fc::ActuatorCommands{};
+  const ScopedCost c(counter(Task::FailureChain), cost_);
+  failure_.decide(now_us, channels);
+}
+
+void FlightApp::inject_failures() {
   {
     const ScopedCost c(counter(Task::Injector), cost_);
     status_.output = failure_.inject(status_.commanded);
   }
   status_.failure_state = failure_.state();
   status_.failure_mask = failure_.mask();
+  // The event is some 70 bytes and nearly always empty: copy only when there is or was one.
   if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
   status_.failure_switch = failure_.switch_on();
+}
+
+fc::ActuatorCommands FlightApp::disarmed(std::uint64_t now_us, const hal::RcFrame& rc) {
+  const ScopedCost whole(counter(Task::Tick), cost_);
+  status_.time_us = now_us;
+  decide_failures(now_us, rc);
+  status_.commanded = fc::ActuatorCommands{};
+  inject_failures();
   // Not started: the first armed tick starts the controllers' clocks (as a power-up would).
   ++status_.tick;
   return status_.output;
@@ -170,12 +177,7 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
 
   // The chain decides first: the channel injection point (inside run_attitude) and the actuator
   // one both apply this tick's mask.
-  const std::span<const std::uint16_t> channels(
-      rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
-  {
-    const ScopedCost c(counter(Task::FailureChain), cost_);
-    failure_.decide(now_us, channels);
-  }
+  decide_failures(now_us, rc);
 
   const fc::NavState nav = update_failsafe(now_us, state, state_ok, rc);
   if (!state_ok) {
@@ -209,15 +211,7 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
 
   // The actuator injector sits after the mixer, before the outputs, and runs on every tick (also
   // on a rejected state) so that the switch acts at once.
-  {
-    const ScopedCost c(counter(Task::Injector), cost_);
-    status_.output = failure_.inject(status_.commanded);
-  }
-  status_.failure_state = failure_.state();
-  status_.failure_mask = failure_.mask();
-  // The event is some 70 bytes and nearly always empty: copy only when there is or was one.
-  if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
-  status_.failure_switch = failure_.switch_on();
+  inject_failures();
 
   last_tick_us_ = now_us;
   started_ = true;

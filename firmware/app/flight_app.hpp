@@ -118,6 +118,11 @@ class FlightApp {
   /// The tick after its input; `state_ok`: the state may reach the controllers.
   fc::ActuatorCommands run(std::uint64_t now_us, const fc::VehicleState& state, bool state_ok,
                            const hal::RcFrame& rc);
+  /// The failure chain's step on this tick's RC (first in a tick: both injection points apply
+  /// its mask).
+  void decide_failures(std::uint64_t now_us, const hal::RcFrame& rc);
+  /// The actuator injector on status_.commanded into status_.output, and the failure status.
+  void inject_failures();
   /// A disarmed tick: the failure chain and the injector on safe outputs, nothing else.
   fc::ActuatorCommands disarmed(std::uint64_t now_us, const hal::RcFrame& rc);
   /// hold_integrators: rate integrators at zero and RCAC not adapting (outputs safe).
