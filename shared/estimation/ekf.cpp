@@ -364,7 +364,7 @@ void Ekf::fuse_due() {
              baro_queue_.empty() ? 0 : baro_queue_.oldest().time_us, FusionGroup::Baro);
     consider(!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_,
              airspeed_queue_.empty() ? 0 : airspeed_queue_.oldest().time_us, FusionGroup::Air);
-    const auto due_count = [this](bool a, bool b, bool c, bool d) {
+    const auto due_count = [](bool a, bool b, bool c, bool d) {
       return static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b) +
              static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(d);
     };
