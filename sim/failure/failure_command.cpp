@@ -77,7 +77,7 @@ std::string check_sensor_params(const fc::ParamStore& store) {
 
 std::string sensor_effect_text(const fc::SensorFailureConfig& c, std::size_t i) {
   const fc::SensorEffect e = c.injector.effect[i];
-  const double m = c.injector.magnitude[i];
+  const double m = static_cast<double>(c.injector.magnitude[i]);
   const std::string unit(fc::failure_params_detail::kSensorRows[i].unit);
   switch (e) {
     case fc::SensorEffect::Stuck:
