@@ -60,9 +60,9 @@ std::uint16_t pulse(std::uint16_t raw) {
 }  // namespace
 
 bool HilLink::receive(std::span<const std::uint8_t> bytes) {
-  const std::uint32_t before = stats_.states;
+  const std::uint32_t before = stats_.steps;
   parser_.push(bytes, [this](const mav::Frame& f) { handle(f); });
-  return stats_.states != before;
+  return stats_.steps != before;
 }
 
 void HilLink::reject(HilReject why) {
@@ -125,8 +125,12 @@ void HilLink::on_state(const mav::Frame& f) {
     reject(HilReject::Stale);
     return;
   }
+  if (input_ == HilInput::Undecided) input_ = HilInput::State;
+  last_state_us_ = m.time_usec;
+  ++stats_.states;
+  if (input_ != HilInput::State) return;  // sensor mode: the estimate flies, not this
   const LocalProjection::Fix fix{m.lat, m.lon, m.alt};
-  // Home is the first state's fix (PX4 takes its local origin from the first fix the same way).
+  // Home is the first fix (PX4 takes its local origin from the first fix the same way).
   if (!projection_.has_origin()) projection_.set_origin(fix);
 
   fc::VehicleState s;
@@ -146,37 +150,63 @@ void HilLink::on_state(const mav::Frame& f) {
   s.landed = -s.pos_ned.z() < kLandedHeightM;
   state_ = s;
   fix_ = fix;
-  last_state_us_ = m.time_usec;
-  ++stats_.states;
-  pending_state_ = true;
+  step_time_us_ = m.time_usec;
+  ++stats_.steps;
+  pending_step_ = true;
 }
 
 void HilLink::on_sensor(const mav::Frame& f) {
   const mav::HilSensor m = *mav::decode<mav::HilSensor>(f);
-  const std::array<float, 13> v{
-      m.xacc, m.yacc, m.zacc,         m.xgyro,         m.ygyro,        m.zgyro,      m.xmag,
-      m.ymag, m.zmag, m.abs_pressure, m.diff_pressure, m.pressure_alt, m.temperature};
-  if (!std::all_of(v.begin(), v.end(), finite)) {
-    reject(HilReject::NonFinite);
+  if (const HilReject why = check_hil_sensor(m); why != HilReject::None) {
+    reject(why);
     return;
   }
-  if (stats_.sensors > 0 && m.time_usec <= last_sensor_us_) {
+  const bool first = stats_.sensors == 0;
+  if (!first && m.time_usec <= last_sensor_us_) {
     reject(HilReject::Stale);
     return;
   }
+  // The IMU sample spans the time since the last one (a base tick for the first), at most
+  // kMaxImuDtUs: a longer gap (the simulator paused) is not integrated as one step.
+  const std::uint64_t dt_us =
+      first ? fc::kBaseTickUs : std::min<std::uint64_t>(m.time_usec - last_sensor_us_, kMaxImuDtUs);
   sensor_ = m;
   last_sensor_us_ = m.time_usec;
   ++stats_.sensors;
+  if (input_ == HilInput::Undecided) input_ = HilInput::Sensors;
+  if (input_ != HilInput::Sensors) return;  // state mode: kept, not flown
+  SensorInput in =
+      hil_sensor_input(m, static_cast<float>(dt_us) * 1e-6F, gps_new_ ? &gps_ : nullptr,
+                       projection_, land_detector_.landed());
+  in.landed = land_detector_.update(in);
+  gps_new_ = false;
+  sensor_input_ = in;
+  step_time_us_ = m.time_usec;
+  ++stats_.steps;
+  pending_step_ = true;
 }
 
 void HilLink::on_gps(const mav::Frame& f) {
   const mav::HilGps m = *mav::decode<mav::HilGps>(f);
-  if (std::abs(m.lat) > 900'000'000 || std::abs(m.lon) > 1'800'000'000 || m.fix_type > 8) {
-    reject(HilReject::OutOfRange);
+  if (const HilReject why = check_hil_gps(m); why != HilReject::None) {
+    reject(why);
     return;
   }
   gps_ = m;
   ++stats_.gps;
+  if (!hil_gps_usable(m)) {
+    ++stats_.gps_unusable;  // kept (telemetry), not fused
+    return;
+  }
+  // Home is the first fix, of a usable HIL_GPS or a state (as PX4 takes its local origin).
+  if (!projection_.has_origin()) projection_.set_origin({m.lat, m.lon, m.alt});
+  gps_new_ = true;
+}
+
+void HilLink::set_estimate(std::uint64_t time_us, const fc::VehicleState& s) {
+  state_ = s;
+  state_.time_us = time_us;  // the step's: the simulator matches the reply to it
+  if (projection_.has_origin()) fix_ = projection_.to_fix(s.pos_ned.cast<double>());
 }
 
 void HilLink::on_rc_channels(const mav::Frame& f) {

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The firmware's end of the MAVLink HIL link (PX4 v1.10's HITL conventions):
-//   in:  HIL_STATE_QUATERNION -> fc::VehicleState (HITL: the state estimate; it closes a step)
-//        HIL_SENSOR, HIL_GPS  -> kept and counted (v1 has no onboard estimator)
+// The firmware's end of the MAVLink HIL link (PX4 v1.10's HITL conventions). The simulator's
+// stream sets the input mode for the session (fw::HilInput): the first HIL_SENSOR or
+// HIL_STATE_QUATERNION that passes its checks decides, and the other is then not flown.
+//   in:  HIL_SENSOR (+ HIL_GPS, sent before it when new) -> fw::SensorInput (sensor mode, PX4's
+//          HIL set: the onboard estimator flies; each HIL_SENSOR closes a step; see
+//          hil_sensor_input.hpp for the units, checks and freshness)
+//        HIL_STATE_QUATERNION -> fc::VehicleState (state mode: flown as the state; it closes a
+//          step)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
 //        COMMAND_LONG         -> COMMAND_ACK; MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN(param1 = 2) ends,
 //                                the others go to the ground-station server (fw::GcsServer)
@@ -18,12 +23,15 @@
 #include <span>
 #include <string_view>
 
+#include "firmware/hil/fw_land_detector.hpp"
 #include "firmware/hil/gcs_server.hpp"
+#include "firmware/hil/hil_sensor_input.hpp"
 #include "firmware/hil/local_projection.hpp"
 #include "firmware/perf/perf_report.hpp"
 #include "hal/rc_input.hpp"
 #include "hal/serial_port.hpp"
 #include "shared/core/actuator.hpp"
+#include "shared/core/schedule.hpp"
 #include "shared/core/vehicle_state.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
 #include "shared/failsafe/loss_monitor.hpp"
@@ -37,10 +45,16 @@
 
 namespace fw {
 
+/// What the simulator feeds the flight application: decided by the first HIL_SENSOR or
+/// HIL_STATE_QUATERNION accepted, for the whole session.
+enum class HilInput : std::uint8_t { Undecided, Sensors, State };
+
 struct HilLinkStats {
-  std::uint32_t states = 0;          ///< HIL_STATE_QUATERNION accepted
-  std::uint32_t sensors = 0;         ///< HIL_SENSOR accepted
-  std::uint32_t gps = 0;             ///< HIL_GPS accepted
+  std::uint32_t states = 0;   ///< HIL_STATE_QUATERNION accepted (sensor mode: counted, not flown)
+  std::uint32_t sensors = 0;  ///< HIL_SENSOR accepted
+  std::uint32_t gps = 0;      ///< HIL_GPS accepted
+  std::uint32_t gps_unusable = 0;    ///< of them, below EKF2's quality requirements (not fused)
+  std::uint32_t steps = 0;           ///< steps of the session's input mode
   std::uint32_t rc_frames = 0;       ///< RC_CHANNELS / HIL_RC_INPUTS_RAW accepted
   std::uint32_t commands = 0;        ///< COMMAND_LONG addressed to us
   std::uint32_t gcs_heartbeats = 0;  ///< HEARTBEAT with MAV_TYPE_GCS
@@ -52,9 +66,6 @@ struct HilLinkStats {
   std::uint32_t acks_dropped = 0;      ///< COMMAND_ACKs owed that did not fit the queue
 };
 
-/// Why a message was turned down (for tests and logs).
-enum class HilReject : std::uint8_t { None, NonFinite, BadQuaternion, OutOfRange, Stale };
-
 class HilLink {
  public:
   static constexpr std::uint64_t kHeartbeatPeriodUs = 1'000'000;
@@ -64,31 +75,42 @@ class HilLink {
   static constexpr std::uint16_t kCmdRebootShutdown = 246;  ///< MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN
   /// COMMAND_ACKs owed at once (a read stops at each command, so one is the usual).
   static constexpr std::size_t kAckQueue = 4;
+  /// Sensor mode: the longest time one IMU sample is integrated over (five base ticks), us.
+  static constexpr std::uint64_t kMaxImuDtUs = 5 * fc::kBaseTickUs;
 
   explicit HilLink(fc::mavlink::LinkAddress self = {1, 1}) : encoder_(self) {}
 
   /// Serves a ground station on this link (null: none). `gcs` must outlive the link.
   void attach_gcs(GcsServer* gcs) { gcs_ = gcs; }
 
-  /// Feeds received bytes; returns true if a new state arrived (the caller then ticks once).
+  /// Feeds received bytes; returns true if a new step arrived (the caller then ticks once).
   bool receive(std::span<const std::uint8_t> bytes);
 
-  /// Reads what `port` has waiting; true when a new state arrived. Stops at the first new state so
-  /// that each state is ticked once even if the next one is already in the port, and at a command
+  /// Reads what `port` has waiting; true when a new step arrived. Stops at the first new step so
+  /// that each step is ticked once even if the next one is already in the port, and at a command
   /// (its ack is owed now: the simulator waits for it, e.g. for the shutdown's, without sending
   /// more).
   template <hal::SerialPort P>
   bool poll(P& port) {
     std::array<std::uint8_t, 1> b{};
-    while (!pending_state_ && ack_count_ == 0 && port.read(b) == 1U) receive(b);
+    while (!pending_step_ && ack_count_ == 0 && port.read(b) == 1U) receive(b);
     flush_gcs(port);  // replies to what was just read (parameters, mission items)
-    const bool fresh = pending_state_;
-    pending_state_ = false;
+    const bool fresh = pending_step_;
+    pending_step_ = false;
     return fresh;
   }
 
+  HilInput input() const { return input_; }
+  /// The last step's time stamp (the simulator's clock, us): the time the app ticks at.
+  std::uint64_t step_time_us() const { return step_time_us_; }
+  /// Sensor mode: the last step's sensor input (the app's sensor tick).
+  const SensorInput& sensor_input() const { return sensor_input_; }
+  /// Sensor mode: the state the app flew at step `time_us` (its estimate), kept as state() and
+  /// fix() for the telemetry.
+  void set_estimate(std::uint64_t time_us, const fc::VehicleState& s);
+  /// State mode: the last state; sensor mode: the estimate of set_estimate().
   const fc::VehicleState& state() const { return state_; }
-  /// The last state's own position (lat/lon degE7, alt mm AMSL).
+  /// The state's position (lat/lon degE7, alt mm AMSL): state mode the state's own.
   const LocalProjection::Fix& fix() const { return fix_; }
   bool ack_pending() const { return ack_count_ != 0; }
   const hal::RcFrame& rc() const { return rc_; }
@@ -273,7 +295,12 @@ class HilLink {
   std::array<Ack, kAckQueue> acks_{};
   std::size_t ack_count_ = 0;
   std::array<float, 4> last_status_{};
-  bool pending_state_ = false;
+  HilInput input_ = HilInput::Undecided;
+  SensorInput sensor_input_{};
+  FwLandDetector land_detector_;
+  std::uint64_t step_time_us_ = 0;
+  bool gps_new_ = false;  ///< a usable HIL_GPS since the last step
+  bool pending_step_ = false;
   bool heartbeat_sent_ = false;
   bool status_sent_ = false;
   bool shutdown_ = false;

@@ -14,7 +14,9 @@
 #include "shared/mavlink/command_long.hpp"
 #include "shared/mavlink/heartbeat.hpp"
 #include "shared/mavlink/hil_actuator_controls.hpp"
+#include "shared/mavlink/hil_gps.hpp"
 #include "shared/mavlink/hil_rc_inputs_raw.hpp"
+#include "shared/mavlink/hil_sensor.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"
 #include "shared/mavlink/mav_enums.hpp"
 #include "shared/mavlink/named_value_float.hpp"
@@ -350,6 +352,105 @@ TEST_F(HilLinkTest, GcsHeartbeatsAreCountedOthersIgnored) {
   feed(frame(gcs, sim_));
   EXPECT_EQ(link_.stats().gcs_heartbeats, 2U);
   EXPECT_EQ(link_.stats().ignored, 1U);
+}
+
+mav::HilSensor sensor_at(std::uint64_t t_us) {
+  mav::HilSensor m;
+  m.time_usec = t_us;
+  m.zacc = -9.80665F;
+  m.xmag = 0.21F;
+  m.zmag = 0.43F;
+  m.abs_pressure = 955.0F;
+  m.temperature = 12.0F;
+  m.fields_updated = mav::kHilSensorAllFields;
+  return m;
+}
+
+mav::HilGps fix_at(std::uint64_t t_us) {
+  mav::HilGps g;
+  g.time_usec = t_us;
+  g.lat = 473977418;
+  g.lon = 85455939;
+  g.alt = 488000;
+  g.eph = 71;
+  g.epv = 75;
+  g.fix_type = 3;
+  g.satellites_visible = 10;
+  return g;
+}
+
+TEST_F(HilLinkTest, SensorModeEachHilSensorIsAStepAndANewFixIsFreshOnce) {
+  EXPECT_EQ(link_.input(), fw::HilInput::Undecided);
+  EXPECT_FALSE(feed(frame(fix_at(4000), sim_)));  // a fix alone is no step; it is home
+  EXPECT_TRUE(link_.projection().has_origin());
+  ASSERT_TRUE(feed(frame(sensor_at(4000), sim_)));
+  EXPECT_EQ(link_.input(), fw::HilInput::Sensors);
+  EXPECT_EQ(link_.step_time_us(), 4000U);
+  EXPECT_TRUE(link_.sensor_input().gps_fresh);
+  EXPECT_EQ(link_.sensor_input().gps.pos_ned_m, Eigen::Vector3f::Zero());
+  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s, 0.004F);  // the first: one base tick
+  EXPECT_TRUE(link_.sensor_input().landed);
+  ASSERT_TRUE(feed(frame(sensor_at(8000), sim_)));
+  EXPECT_FALSE(link_.sensor_input().gps_fresh);  // no new fix this step
+  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s, 0.004F);
+  // A gap is integrated as at most kMaxImuDtUs.
+  ASSERT_TRUE(feed(frame(sensor_at(1'008'000), sim_)));
+  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s,
+                  static_cast<float>(fw::HilLink::kMaxImuDtUs) * 1e-6F);
+  // A state is then kept out of the flight: counted, not a step.
+  mav::HilStateQuaternion st = home_state();
+  st.time_usec = 1'012'000;
+  EXPECT_FALSE(feed(frame(st, sim_)));
+  EXPECT_EQ(link_.stats().states, 1U);
+  EXPECT_EQ(link_.stats().sensors, 3U);
+  EXPECT_EQ(link_.stats().steps, 3U);
+  // The estimate stands for the state in the telemetry, at the step's time.
+  fc::VehicleState est;
+  est.time_us = 0;
+  est.pos_ned = {10.0F, 0.0F, -30.0F};
+  link_.set_estimate(1'008'000, est);
+  EXPECT_EQ(link_.state().time_us, 1'008'000U);
+  EXPECT_EQ(link_.fix().alt_mm, 518000);
+  EXPECT_GT(link_.fix().lat_e7, 473977418);
+}
+
+TEST_F(HilLinkTest, SensorModeRejectsBrokenAndStaleSensorsAndKeepsPoorFixesOutOfTheEstimator) {
+  ASSERT_TRUE(feed(frame(sensor_at(4000), sim_)));
+  EXPECT_FALSE(link_.projection().has_origin());
+  mav::HilGps poor = fix_at(8000);
+  poor.satellites_visible = 4;
+  EXPECT_FALSE(feed(frame(poor, sim_)));
+  EXPECT_EQ(link_.stats().gps, 1U);
+  EXPECT_EQ(link_.stats().gps_unusable, 1U);
+  EXPECT_FALSE(link_.projection().has_origin());  // no home from a poor fix
+  ASSERT_TRUE(feed(frame(sensor_at(8000), sim_)));
+  EXPECT_FALSE(link_.sensor_input().gps_fresh);
+  EXPECT_FALSE(feed(frame(sensor_at(8000), sim_)));  // same time: stale
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::Stale);
+  mav::HilSensor bad = sensor_at(12000);
+  bad.xgyro = NAN;
+  EXPECT_FALSE(feed(frame(bad, sim_)));
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::NonFinite);
+  bad = sensor_at(12000);
+  bad.fields_updated = fw::hil_field::kMag;
+  EXPECT_FALSE(feed(frame(bad, sim_)));
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::NoImu);
+  bad = sensor_at(12000);
+  bad.abs_pressure = 2000.0F;
+  EXPECT_FALSE(feed(frame(bad, sim_)));
+  EXPECT_EQ(link_.last_reject(), fw::HilReject::OutOfRange);
+  EXPECT_EQ(link_.stats().rejected, 3U);
+  EXPECT_EQ(link_.stats().stale, 1U);
+  EXPECT_EQ(link_.stats().steps, 2U);
+}
+
+TEST_F(HilLinkTest, StateModeWhenTheStateComesFirstSensorsAreKeptNotFlown) {
+  ASSERT_TRUE(feed(frame(home_state(), sim_)));
+  EXPECT_EQ(link_.input(), fw::HilInput::State);
+  EXPECT_FALSE(feed(frame(sensor_at(8000), sim_)));
+  EXPECT_EQ(link_.stats().sensors, 1U);
+  EXPECT_EQ(link_.sensor().time_usec, 8000U);
+  EXPECT_EQ(link_.stats().steps, 1U);
 }
 
 TEST_F(HilLinkTest, PollTicksEachStateOnce) {

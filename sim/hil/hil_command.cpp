@@ -2,6 +2,8 @@
 // `fwsim hil`: the simulator as the HIL peer of a firmware (QEMU's UART on TCP, or a board on a
 // serial device). Flies fw::kHilMission in lock-step, writes the same CSV log as `fwsim fly`, and
 // with --compare also flies the in-process SITL reference with the same seed and compares them.
+// --hil-input sensors (default: HIL_SENSOR + HIL_GPS, the firmware estimates onboard; the
+// reference flies on its estimator too) or state (HIL_STATE_QUATERNION; the reference on truth).
 #include <fmt/core.h>
 
 #include <cstdio>
@@ -41,6 +43,7 @@ struct HilOptions {
   std::string capture_sent;
   std::string capture_received;
   double gcs_heartbeat_until_s = -1.0;  ///< < 0: no ground-station heartbeat
+  std::string hil_input = "sensors";
 };
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes,
@@ -86,6 +89,8 @@ void run_hil(const HilOptions& o) {
   cfg.home = {static_cast<std::int32_t>(std::lround(o.home[0] * 1e7)),
               static_cast<std::int32_t>(std::lround(o.home[1] * 1e7)),
               static_cast<std::int32_t>(std::lround(sc.home_alt_msl_m * 1e3))};
+  cfg.input =
+      o.hil_input == "state" ? sim::hil::HilInputMode::State : sim::hil::HilInputMode::Sensors;
   cfg.reply_timeout_ms = o.reply_timeout_ms;
   cfg.first_reply_timeout_ms = static_cast<int>(o.boot_timeout_s * 1000.0);
   if (o.gcs_heartbeat_until_s >= 0.0) {
@@ -114,7 +119,7 @@ void run_hil(const HilOptions& o) {
             fmt::print("hil: listening on {}:{}\n", o.listen, bound);
             std::fflush(stdout);
           });
-      fmt::print("hil: firmware connected\n");
+      fmt::print("hil: firmware connected (input: {})\n", sim::hil::to_string(cfg.input));
     }
   } catch (const sim::hil::LinkError& e) {
     throw sim::cli::CommandError{2, e.what()};
@@ -176,7 +181,7 @@ void run_hil(const HilOptions& o) {
   if (o.compare) {
     sim::hil::RecordedFlight ref;
     try {
-      ref = sim::hil::fly_in_process(sc, airframe, sitl_log.get());
+      ref = sim::hil::fly_in_process(sc, airframe, cfg.input, sitl_log.get());
       if (sitl_log) sitl_log->close();
     } catch (const sim::io::OutputError& e) {
       throw sim::cli::CommandError{1, std::string("--sitl-log: ") + e.what()};
@@ -218,6 +223,11 @@ const sim::cli::CommandRegistrar kHil{sim::cli::Command{
              "never shorter than --reply-timeout; no reply = link lost")
           ->capture_default_str()
           ->check(CLI::Range(0.001, 3600.0));
+      sub.add_option("--hil-input", o->hil_input,
+                     "what the firmware is sent: sensors (HIL_SENSOR + HIL_GPS, it estimates "
+                     "onboard) or state (HIL_STATE_QUATERNION, it flies the true state)")
+          ->capture_default_str()
+          ->check(CLI::IsMember({"sensors", "state"}));
       sub.add_option("--seed", o->seed, "seed of wind, turbulence and sensor noise");
       sub.add_option("--duration", o->duration_s, "longest flight, s")
           ->capture_default_str()

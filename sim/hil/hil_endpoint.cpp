@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "firmware/hil/hil_actuator_mapping.hpp"
+#include "firmware/hil/hil_sensor_input.hpp"
 #include "firmware/perf/perf_report.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "shared/mavlink/command_ack.hpp"
@@ -58,6 +59,17 @@ bool is_perf_name(const std::string& name) {
 }
 
 }  // namespace
+
+std::string_view to_string(HilInputMode m) {
+  return m == HilInputMode::Sensors ? "sensors" : "state";
+}
+
+std::uint16_t gps_eph_cm(const SensorNoise& n) {
+  return saturate<std::uint16_t>(std::sqrt(2.0) * n.gps_pos_noise_m * 100.0);
+}
+std::uint16_t gps_epv_cm(const SensorNoise& n) {
+  return saturate<std::uint16_t>(1.5 * n.gps_pos_noise_m * 100.0);
+}
 
 HilEndpoint::HilEndpoint(SocketPort& port, const HilEndpointConfig& config)
     : port_(port), cfg_(config) {
@@ -159,28 +171,20 @@ std::optional<ReportedFailure> parse_failure_text(std::string_view text) {
   return ReportedFailure{t_ms, static_cast<unsigned>(from), static_cast<unsigned>(to), mask};
 }
 
-fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleState& state,
-                                       const hal::RcFrame& rc) {
-  const Eigen::Vector3d pos = state.pos_ned.cast<double>();
-  const Eigen::Vector3d vel = state.vel_ned.cast<double>();
-  const double alt_msl = static_cast<double>(cfg_.home.alt_mm) * 1e-3 - pos.z();
-
-  if (cfg_.gcs_heartbeat_until_us && now_us < *cfg_.gcs_heartbeat_until_us &&
-      now_us >= next_gcs_heartbeat_us_) {
-    next_gcs_heartbeat_us_ = now_us + 1'000'000;  // QGC: 1 Hz
-    mav::Heartbeat hb;
-    hb.type = static_cast<std::uint8_t>(mav::MavType::Gcs);
-    hb.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Invalid);
-    hb.system_status = static_cast<std::uint8_t>(mav::MavState::Active);
-    send_with(gcs_encoder_, hb);
-    ++stats_.gcs_heartbeats;
-  }
-
+void HilEndpoint::send_sensor(std::uint64_t now_us, const fc::VehicleState& state, double alt_msl) {
   mav::HilSensor sensor;
   sensor.time_usec = now_us;
-  sensor.fields_updated = mav::kHilSensorAllFields;  // every step, as PX4's Gazebo plugin does
+  // Without a sensor sample every field is new each step (as PX4's Gazebo plugin sends them).
+  sensor.fields_updated = mav::kHilSensorAllFields;
   if (sensors_ != nullptr) {
     const SensorSample& s = *sensors_;
+    // Every field holds its sensor's latest sample; the bits name those new this step (the IMU's
+    // every step), which are the samples the in-process SITL flight pushes to its estimator.
+    namespace field = fw::hil_field;
+    sensor.fields_updated =
+        field::kAccel | field::kGyro | (s.mag_fresh ? field::kMag : 0U) |
+        (s.baro_fresh ? field::kAbsPressure | field::kPressureAlt | field::kTemperature : 0U) |
+        (s.airspeed_fresh ? field::kDiffPressure : 0U);
     sensor.xacc = static_cast<float>(s.accel_frd.x());
     sensor.yacc = static_cast<float>(s.accel_frd.y());
     sensor.zacc = static_cast<float>(s.accel_frd.z());
@@ -209,8 +213,13 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
     sensor.temperature = static_cast<float>(15.0 - 0.0065 * alt_msl);
   }
   send(sensor);
+}
 
-  if (now_us >= next_gps_us_) {
+void HilEndpoint::send_gps_if_new(std::uint64_t now_us, const Eigen::Vector3d& pos,
+                                  const Eigen::Vector3d& vel) {
+  // The receiver's fixes; without a sensor sample a fix every gps_period_us.
+  const bool due = sensors_ != nullptr ? sensors_->gps_fresh : now_us >= next_gps_us_;
+  if (due) {
     next_gps_us_ = now_us + cfg_.gps_period_us;
     const Eigen::Vector3d gpos = sensors_ != nullptr ? sensors_->gps_pos_ned : pos;
     const Eigen::Vector3d gvel = sensors_ != nullptr ? sensors_->gps_vel_ned : vel;
@@ -220,8 +229,8 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
     gps.lat = fix.lat_e7;
     gps.lon = fix.lon_e7;
     gps.alt = fix.alt_mm;
-    gps.eph = 30;
-    gps.epv = 40;
+    gps.eph = cfg_.gps_eph_cm;
+    gps.epv = cfg_.gps_epv_cm;
     const double ground_speed = gvel.head<2>().norm();
     gps.vel = saturate<std::uint16_t>(ground_speed * 100.0);
     gps.vn = saturate<std::int16_t>(gvel.x() * 100.0);
@@ -231,11 +240,13 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
     if (cog_deg < 0.0) cog_deg += 360.0;
     gps.cog =
         ground_speed > 0.5 ? saturate<std::uint16_t>(std::fmod(cog_deg, 360.0) * 100.0) : 0xFFFF;
-    gps.fix_type = 3;
-    gps.satellites_visible = 10;
+    gps.fix_type = cfg_.gps_fix_type;
+    gps.satellites_visible = cfg_.gps_satellites;
     send(gps);
   }
+}
 
+void HilEndpoint::send_rc(std::uint64_t now_us, const hal::RcFrame& rc) {
   mav::RcChannels rcm;
   rcm.time_boot_ms = static_cast<std::uint32_t>(now_us / 1000U);
   rcm.chan_raw.fill(0xFFFF);  // UINT16_MAX: channel not present
@@ -243,8 +254,10 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
       std::min<std::size_t>(rc.channel_count, mav::RcChannels::kChannels));
   for (std::size_t i = 0; i < rcm.chancount; ++i) rcm.chan_raw[i] = rc.pulse_us[i];
   send(rcm);
+}
 
-  // The state closes the step: the firmware ticks on it.
+void HilEndpoint::send_state(std::uint64_t now_us, const fc::VehicleState& state,
+                             const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
   const fw::LocalProjection::Fix fix = projection_.to_fix(pos);
   mav::HilStateQuaternion sq;
   sq.time_usec = now_us;
@@ -265,6 +278,33 @@ fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleSt
   sq.yacc = saturate<std::int16_t>(acc_mg.y());
   sq.zacc = saturate<std::int16_t>(acc_mg.z());
   send(sq);
+}
+
+fc::ActuatorCommands HilEndpoint::tick(std::uint64_t now_us, const fc::VehicleState& state,
+                                       const hal::RcFrame& rc) {
+  const Eigen::Vector3d pos = state.pos_ned.cast<double>();
+  const Eigen::Vector3d vel = state.vel_ned.cast<double>();
+  const double alt_msl = static_cast<double>(cfg_.home.alt_mm) * 1e-3 - pos.z();
+
+  if (cfg_.gcs_heartbeat_until_us && now_us < *cfg_.gcs_heartbeat_until_us &&
+      now_us >= next_gcs_heartbeat_us_) {
+    next_gcs_heartbeat_us_ = now_us + 1'000'000;  // QGC: 1 Hz
+    mav::Heartbeat hb;
+    hb.type = static_cast<std::uint8_t>(mav::MavType::Gcs);
+    hb.autopilot = static_cast<std::uint8_t>(mav::MavAutopilot::Invalid);
+    hb.system_status = static_cast<std::uint8_t>(mav::MavState::Active);
+    send_with(gcs_encoder_, hb);
+    ++stats_.gcs_heartbeats;
+  }
+
+  if (cfg_.input == HilInputMode::Sensors) {
+    send_gps_if_new(now_us, pos, vel);
+    send_rc(now_us, rc);
+    send_sensor(now_us, state, alt_msl);  // closes the step
+  } else {
+    send_rc(now_us, rc);
+    send_state(now_us, state, pos, vel);  // closes the step
+  }
   recent_states_us_[stats_.steps % recent_states_us_.size()] = now_us;
   last_state_us_ = now_us;
   ++stats_.steps;

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The simulator's end of the MAVLink HIL link, as an Autopilot the lock-step SitlRunner drives
-// unchanged: each tick() sends HIL_SENSOR, HIL_GPS (5 Hz), RC_CHANNELS and, last,
-// HIL_STATE_QUATERNION stamped with the tick's time, then waits (bounded, counted) for the
-// HIL_ACTUATOR_CONTROLS with that time stamp and returns it. The autopilot's status (mission item,
+// unchanged: each tick() sends one step stamped with the tick's time, then waits (bounded,
+// counted) for the HIL_ACTUATOR_CONTROLS with that time stamp and returns it. A step is, in
+// sensor mode (the default, PX4's HIL set: the firmware estimates onboard), HIL_GPS when the
+// simulated receiver has a new fix, RC_CHANNELS and, last, HIL_SENSOR (fields_updated: the
+// sensors with a new sample); in state mode RC_CHANNELS and, last, HIL_STATE_QUATERNION (the
+// true state, flown as it is). The firmware takes its mode from the first of the two it sees,
+// so state mode sends no HIL_SENSOR. The autopilot's status (mission item,
 // failure mask) comes back as NAMED_VALUE_FLOAT, failure transitions as STATUSTEXT; the
 // firmware's perf counters as NAMED_VALUE_FLOAT `<task>_max` / `<task>_avg` (kept, not used).
 #include <array>
@@ -26,16 +30,36 @@
 
 namespace sim::hil {
 
+/// What the simulator sends the firmware as its input (`fwsim hil --hil-input`).
+enum class HilInputMode : std::uint8_t {
+  Sensors,  ///< HIL_SENSOR + HIL_GPS: the firmware's onboard estimator flies
+  State,    ///< HIL_STATE_QUATERNION: the true state flies
+};
+std::string_view to_string(HilInputMode m);
+
+/// HIL_GPS accuracy the simulated receiver reports (eph, epv, cm): its noise model's, the
+/// horizontal radial RMS sqrt(2) sigma and the vertical 1.5 sigma (sim::SensorNoise).
+std::uint16_t gps_eph_cm(const SensorNoise& n);
+std::uint16_t gps_epv_cm(const SensorNoise& n);
+
 struct HilEndpointConfig {
+  HilInputMode input = HilInputMode::Sensors;
   fw::LocalProjection::Fix home{473977418, 85455939,
                                 0};  ///< NED origin (lat/lon degE7, alt mm MSL)
   int reply_timeout_ms = 2000;       ///< wait for each HIL_ACTUATOR_CONTROLS (real time)
   /// The first state's wait (the firmware may still be booting): never shorter than
   /// reply_timeout_ms. No answer to it ends the flight at once: the firmware is not there.
   int first_reply_timeout_ms = 30000;
-  std::uint64_t gps_period_us = 200'000;  ///< HIL_GPS at 5 Hz
-  int max_consecutive_timeouts = 3;       ///< then the link counts as lost
-  std::size_t max_texts = 1000;  ///< STATUSTEXTs kept for texts(); the rest are only counted
+  /// HIL_GPS at 5 Hz when no sensor sample is attached (with one: at the receiver's fixes).
+  std::uint64_t gps_period_us = 200'000;
+  /// HIL_GPS fix_type and satellites_visible: the simulated receiver has neither, so a 3-D fix
+  /// with 10 satellites (an open-sky u-blox M8N's); eph and epv from its noise model.
+  std::uint8_t gps_fix_type = 3;
+  std::uint8_t gps_satellites = 10;
+  std::uint16_t gps_eph_cm = sim::hil::gps_eph_cm(SensorNoise{});
+  std::uint16_t gps_epv_cm = sim::hil::gps_epv_cm(SensorNoise{});
+  int max_consecutive_timeouts = 3;  ///< then the link counts as lost
+  std::size_t max_texts = 1000;      ///< STATUSTEXTs kept for texts(); the rest are only counted
   std::size_t max_capture_bytes = std::size_t{64} << 20U;  ///< per direction; the rest is counted
   /// A ground station's HEARTBEAT (MAV_TYPE_GCS, system 255, component 190, as QGC) once per
   /// second of simulated time, before the step's state, while the time is below this; none by
@@ -121,6 +145,12 @@ class HilEndpoint final : public sitl::Autopilot {
   void send(const M& m);
   template <class M>
   void send_with(fc::mavlink::FrameEncoder& enc, const M& m);
+  void send_sensor(std::uint64_t now_us, const fc::VehicleState& state, double alt_msl);
+  void send_gps_if_new(std::uint64_t now_us, const Eigen::Vector3d& pos,
+                       const Eigen::Vector3d& vel);
+  void send_rc(std::uint64_t now_us, const hal::RcFrame& rc);
+  void send_state(std::uint64_t now_us, const fc::VehicleState& state, const Eigen::Vector3d& pos,
+                  const Eigen::Vector3d& vel);
   void handle(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
   void handle_reply(const fc::mavlink::Frame& f, std::uint64_t now_us, bool& got_reply);
   void handle_text(const fc::mavlink::Frame& f);

@@ -24,16 +24,24 @@ class RecordingAutopilot final : public sitl::Autopilot {
       : inner_(params, fw::kHilMission), out_(out) {}
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override {
-    const fc::ActuatorCommands c = inner_.tick(now_us, state, rc);
+    return record(inner_.tick(now_us, state, rc));
+  }
+  bool takes_sensors() const override { return true; }
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+                            const hal::RcFrame& rc) override {
+    return record(inner_.tick(now_us, sensors, rc));
+  }
+  sitl::AutopilotStatus status() const override { return inner_.status(); }
+
+ private:
+  fc::ActuatorCommands record(const fc::ActuatorCommands& c) {
     if (const auto& e = inner_.app().status().failure_event) {
       out_.push_back({e->transition.time_us / 1000U, e->transition.from, e->transition.to,
                       e->transition.mask});
     }
     return c;
   }
-  sitl::AutopilotStatus status() const override { return inner_.status(); }
 
- private:
   sitl::FlightAppAutopilot inner_;
   std::vector<ReportedFailure>& out_;
 };
@@ -65,12 +73,15 @@ std::size_t hil_failure_switch_channel() {
 }
 
 RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe,
-                              sitl::CsvLogWriter* log) {
+                              HilInputMode input, sitl::CsvLogWriter* log) {
   fc::ParamStore params{fw::kParamTable};
   params.set_all(fw::kHilParamOverrides);
   RecordedFlight r;
   RecordingAutopilot ap(params, r.failures);
-  sitl::SitlRunner runner(scenario, airframe, ap, fw::kHilMission, log);
+  sitl::Scenario sc = scenario;
+  sc.state_source =
+      input == HilInputMode::Sensors ? sitl::StateSource::Estimate : sitl::StateSource::Truth;
+  sitl::SitlRunner runner(sc, airframe, ap, fw::kHilMission, log);
   run(runner, r, nullptr);
   return r;
 }

@@ -35,9 +35,11 @@ struct RecordedFlight {
 /// flies). The simulator drives the switch there (Scenario::failure_switch_channel).
 std::size_t hil_failure_switch_channel();
 
-/// The reference: fw::FlightApp in-process with PX4 v1.10 defaults + fw::kHilParamOverrides.
+/// The reference: fw::FlightApp in-process with PX4 v1.10 defaults + fw::kHilParamOverrides, on
+/// what the firmware flies in `input` mode: the onboard estimate of the same sensor samples
+/// (Sensors: `scenario` flown with StateSource::Estimate), or the true state (State: Truth).
 RecordedFlight fly_in_process(const sitl::Scenario& scenario, const Airframe& airframe,
-                              sitl::CsvLogWriter* log = nullptr);
+                              HilInputMode input, sitl::CsvLogWriter* log = nullptr);
 
 /// Through `endpoint` (already connected); ends like SITL, or when the link is lost. Sends the
 /// shutdown command at the end when `shutdown_at_end`.

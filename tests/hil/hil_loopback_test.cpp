@@ -67,20 +67,21 @@ struct HilRun {
 /// The endpoint's real-time waits only bound a broken peer; on a loaded host a thread may wait
 /// seconds for a core, so the test allows far more than any scheduling delay (a time-out would
 /// still fail the test: it counts them, and lock-step needs none).
-sim::hil::HilEndpointConfig patient_endpoint() {
+sim::hil::HilEndpointConfig patient_endpoint(sim::hil::HilInputMode input) {
   sim::hil::HilEndpointConfig cfg;
+  cfg.input = input;
   cfg.reply_timeout_ms = 120'000;
   cfg.first_reply_timeout_ms = 120'000;
   return cfg;
 }
 
-HilRun fly_through_link() {
+HilRun fly_through_link(sim::hil::HilInputMode input = sim::hil::HilInputMode::Sensors) {
   auto [sim_end, fw_end] = sim::hil::SocketPort::pair();
   HilRun run;
   hiltest::HostBoard board(fw_end);
   std::thread firmware([&] { run.firmware = fw::run_main_loop(board); });
   {
-    sim::hil::HilEndpoint endpoint(sim_end, patient_endpoint());
+    sim::hil::HilEndpoint endpoint(sim_end, patient_endpoint(input));
     endpoint.capture(&run.sent, &run.received);
     run.flight = sim::hil::fly_hil(endpoint, scenario(), sim::default_airframe());
   }
@@ -122,8 +123,8 @@ TEST(HilSetup, FirmwareFliesWhatSitlFlies) {
 
 TEST(HilLoopback, FlightMatchesInProcessSitl) {
   const HilRun hil = fly_through_link();
-  const sim::hil::RecordedFlight sitl =
-      sim::hil::fly_in_process(scenario(), sim::default_airframe());
+  const sim::hil::RecordedFlight sitl = sim::hil::fly_in_process(
+      scenario(), sim::default_airframe(), sim::hil::HilInputMode::Sensors);
   const sim::hil::FlightComparison c = sim::hil::compare_flights(hil.flight, sitl);
   std::printf("%s\n", c.describe().c_str());
   std::printf("sitl: end %s at %.2f s, mission item %zu, max alt %.1f m\n",
@@ -166,17 +167,41 @@ TEST(HilLoopback, FlightMatchesInProcessSitl) {
     EXPECT_NE(table.find("\nperf task=" + std::string(b.name) + " count="), std::string::npos)
         << b.name;
   }
-  // Every task ran but the estimator: this HIL flight is fed states (HIL_STATE_QUATERNION).
-  const std::string idle_estimator = "perf task=estimator count=0 ";
-  const std::size_t idle = table.find(idle_estimator);
-  EXPECT_NE(idle, std::string::npos) << table;
-  EXPECT_EQ(table.find("count=0 "), idle + idle_estimator.size() - std::string("count=0 ").size())
-      << "every task ran but the estimator\n"
-      << table;
-  EXPECT_EQ(table.find("count=0 ", idle + idle_estimator.size()), std::string::npos) << table;
+  // Every task ran, the estimator included: this HIL flight is fed PX4's HIL set (HIL_SENSOR,
+  // HIL_GPS) and flies on the onboard estimate. The link took every step as a sensor step.
+  EXPECT_EQ(table.find("count=0 "), std::string::npos) << table;
+  EXPECT_NE(
+      hil.console.find("hil states=0 sensors=" + std::to_string(hil.firmware.hil_steps) + " gps="),
+      std::string::npos)
+      << hil.console;
 
   write_file("hil_sent_by_sim.bin", hil.sent);
   write_file("hil_sent_by_firmware.bin", hil.received);
+}
+
+TEST(HilLoopback, StateModeFliesTheTrueStateAsSitlOnTruth) {
+  // `--hil-input state`: HIL_STATE_QUATERNION flies, the estimator does not run, and the flight
+  // is the in-process one on the true state.
+  const HilRun hil = fly_through_link(sim::hil::HilInputMode::State);
+  const sim::hil::RecordedFlight sitl =
+      sim::hil::fly_in_process(scenario(), sim::default_airframe(), sim::hil::HilInputMode::State);
+  const sim::hil::FlightComparison c = sim::hil::compare_flights(hil.flight, sitl);
+  std::printf("state mode: %s\n", c.describe().c_str());
+  EXPECT_FALSE(hil.flight.link_lost);
+  EXPECT_EQ(hil.flight.link.timeouts, 0U);
+  EXPECT_EQ(hil.flight.link.replies, hil.flight.link.steps);
+  EXPECT_EQ(hil.firmware.hil_steps, hil.flight.link.steps);
+  EXPECT_TRUE(sitl.summary.mission_finished);
+  EXPECT_EQ(hil.flight.summary.end, sitl.summary.end);
+  EXPECT_TRUE(c.timeline_equal) << c.describe();
+  EXPECT_GT(c.compared_points, 5000U);
+  EXPECT_LE(c.max_track_error_m, kTrackToleranceM) << c.describe();
+  const std::string table = console_from_last(hil.console, "perf: t_us=");
+  EXPECT_NE(table.find("perf task=estimator count=0 "), std::string::npos) << table;
+  EXPECT_NE(hil.console.find("hil states=" + std::to_string(hil.firmware.hil_steps) +
+                             " sensors=0 gps=0 "),
+            std::string::npos)
+      << hil.console;
 }
 
 TEST(HilLoopback, LockStepMakesItRepeatable) {

@@ -2,7 +2,8 @@
 #pragma once
 // The board's flight stack: the parameters, the flight application, the HIL link and the ground
 // station's server and uploads, in static storage (too big for the 16 KiB stack). boot() makes it
-// from PX4 v1.10's defaults and the simulator airframe's changes (the same as SITL's); until the
+// from PX4 v1.10's defaults and the simulator airframe's changes (the same as SITL's, and its
+// estimator settings, fw::hil_estimator_config()); until the
 // first state the ground station may change parameters and upload a mission, and the flight then
 // starts from them (the application is re-made from the parameters if they changed, and flies the
 // uploaded mission about home, the first state's fix, instead of kHilMission).
@@ -91,7 +92,9 @@ class FlightStack {
 
   template <hal::CycleCounter C>
   void make_app(const AppConfig& config, const C& cycles) {
-    app_.emplace(config);
+    AppConfig c = config;
+    c.estimator = hil_estimator_config();  // sensor mode: the simulator's receivers
+    app_.emplace(c);
     app_->set_cost_reader(bind_cost_reader(cycles));
     (void)app_->load_mission(kHilMission);  // constexpr mission, checked by tests/hil
   }

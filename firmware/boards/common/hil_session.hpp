@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The lock-step HIL exchange on the board clock: the simulator sends HIL_SENSOR, [HIL_GPS],
-// RC_CHANNELS, then HIL_STATE_QUATERNION, and waits for our reply. While bytes flow, a period
+// The lock-step HIL exchange on the board clock: the simulator sends a step ([HIL_GPS],
+// RC_CHANNELS, then HIL_SENSOR in sensor mode; RC_CHANNELS, then HIL_STATE_QUATERNION in state
+// mode; "state" below is either) and waits for our reply. While bytes flow, a period
 // polls until the next state or its end; otherwise it sleeps to the period's end first (QEMU
 // back-pressures the UART, so nothing is lost meanwhile). Without a state for FW_FS_STATE_T
 // (fc::FailsafeConfig::state_loss_timeout_us, board clock) the HIL state is lost.

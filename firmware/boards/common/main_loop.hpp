@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The main loop of every board: the flight application (fw::FlightApp) fed by the MAVLink HIL
-// link (fw::HilLink) on the board's telemetry port. v1 has no onboard estimator: the state is the
-// simulator's HIL_STATE_QUATERNION. Each period (250 Hz, fc::kBaseTickUs):
+// link (fw::HilLink) on the board's telemetry port. The simulator's stream sets the input mode
+// (fw::HilInput): PX4's HIL set (HIL_SENSOR, HIL_GPS), which the app's onboard estimator turns
+// into the state it flies (its sensor tick), or the state itself (HIL_STATE_QUATERNION, the
+// state tick). A "state" below is either mode's step. Each period (250 Hz, fc::kBaseTickUs):
 //   1. wait for the next state until the period ends (fw::HilSession: lock-step);
-//   2. with a new state: tick the app at the state's time stamp (never the board clock, so the
-//      flight does not depend on how long the simulator took), send the telemetry
+//   2. with a new state: tick the app at the step's time stamp (never the board clock, so the
+//      flight does not depend on how long the simulator took), send the telemetry (the state
+//      it reports: sensor mode the estimate)
 //      (fw::HilTelemetry, the perf values of fw::PerfReporter when due), AUX PWM armed
 //      (fw::PwmStage); the app's safe nav states, or a disarm command, disarm the outputs;
 //      without one for FW_FS_STATE_T (board clock): the HIL state is lost, AUX PWM disarmed (the
@@ -95,9 +98,15 @@ MainLoopStats run_main_loop(B& board) {
     if (const std::optional<fc::FlightMode> m = stack.gcs().take_mode_request()) app.set_mode(*m);
     if (const std::optional<bool> a = stack.gcs().take_arm_request()) armed = *a;
     if (fresh) {
-      const std::uint64_t t = link.state().time_us;
+      const std::uint64_t t = link.step_time_us();
       session.pass_gcs_heartbeat(link, app, t);
-      const fc::ActuatorCommands cmd = app.tick(t, link.state(), link.rc());
+      fc::ActuatorCommands cmd;
+      if (link.input() == HilInput::Sensors) {
+        cmd = app.tick(t, link.sensor_input(), link.rc());
+        link.set_estimate(t, estimated_state(app.estimator().output(), link.sensor_input()));
+      } else {
+        cmd = app.tick(t, link.state(), link.rc());
+      }
       const FlightStatus& st = app.status();
       const bool outputs_armed = armed && !fc::safe_outputs(st.nav_state);
       telemetry.send_tick_status(app, t, armed);
