@@ -3,15 +3,20 @@
 // HIL interop: node-mavlink (an independent decoder) decodes every frame the simulator's
 // HIL endpoint and the firmware's HIL link sent in one flight (raw captures of both directions),
 // and the fields carry what we meant, restated here from the protocol and the scenario:
-//   sim -> firmware: per 4 ms step HIL_SENSOR, RC_CHANNELS, HIL_STATE_QUATERNION with one time
-//     stamp (HIL_GPS every 200 ms), the failure switch on RC channel 8 inside the window, first state
-//     at home, a final COMMAND_LONG shutdown;
+//   sim -> firmware: per 4 ms step, with one time stamp, in sensor mode (`fwsim hil` default,
+//     PX4's HIL set) HIL_GPS at the receiver's 5 Hz fixes (3-D, 10 satellites, eph/epv of its noise
+//     model), RC_CHANNELS, HIL_SENSOR closing the step (fields_updated: the IMU every step, baro
+//     and pitot every 20 ms, magnetometer every 50 ms, the simulated sensors' rates); in state
+//     mode (--hil-input state) RC_CHANNELS, HIL_STATE_QUATERNION closing the step (first state at
+//     home), no sensor set; the mode is the stream's (its first step); the failure switch on RC
+//     channel 8 inside the window, a final COMMAND_LONG shutdown;
 //   firmware -> sim: one HIL_ACTUATOR_CONTROLS per state with its time stamp, controls in range in
 //     the AIL_L, AIL_R, ELE, THR, RUD layout, HEARTBEAT once per simulated second, STATUSTEXT for
 //     failure-chain steps inside the window, NAMED_VALUE_FLOAT status, the shutdown ack, and the
 //     perf counters every 10 s of sim time: NAMED_VALUE_FLOAT <task>_max and <task>_avg per task
 //     (names taken from the first batch: the task list belongs to the firmware), integers in
-//     counter units, every worst case positive and never falling, each mean at most its worst.
+//     counter units, every worst case positive (the estimator's: in sensor mode only) and never
+//     falling, each mean at most its worst.
 // Usage: node check_hil_mavlink.cjs <sent_by_sim.bin> <sent_by_firmware.bin> <switch_on_s> <switch_off_s>
 'use strict';
 const fs = require('node:fs');
@@ -76,32 +81,52 @@ function checkSequence(who, packets) {
   });
 }
 
+// The simulated sensors' sample periods (sim::SensorSuite), us, and the fields_updated bits.
+const IMU_BITS = 0x3f;
+const MAG_BITS = 0x1c0;
+const BARO_BITS = 0x200 | 0x800 | 0x1000;  // abs_pressure, pressure_alt, temperature
+const PITOT_BITS = 0x400;
+const GPS_EPH_CM = 71;  // sqrt(2) * 0.5 m horizontal sigma
+const GPS_EPV_CM = 75;  // 1.5 * 0.5 m
+
 function checkSim(packets) {
   checkSequence('sim', packets);
-  const allowed = new Set(['HIL_SENSOR', 'HIL_GPS', 'RC_CHANNELS', 'HIL_STATE_QUATERNION', 'COMMAND_LONG']);
-  let sensorTime = null;
-  let stepTime = null;
+  const first = packets.find((p) => p.name === 'HIL_SENSOR' || p.name === 'HIL_STATE_QUATERNION');
+  const sensorMode = first !== undefined && first.name === 'HIL_SENSOR';
+  const allowed = new Set(sensorMode ? ['HIL_SENSOR', 'HIL_GPS', 'RC_CHANNELS', 'COMMAND_LONG']
+                                     : ['RC_CHANNELS', 'HIL_STATE_QUATERNION', 'COMMAND_LONG']);
+  let stepTime = null;  // the last closed step's
   let states = 0;
-  let nextGps = 0n;
+  let gpsFixes = 0;
   let switchOnSeen = false;
+  const nextStep = () => (stepTime === null ? 0n : stepTime + STEP_US);
   for (const { name, m, header } of packets) {
-    if (!allowed.has(name)) fail(`sim set: unexpected ${name}`);
+    if (!allowed.has(name)) fail(`sim set: unexpected ${name} (${sensorMode ? 'sensor' : 'state'} mode)`);
     if (header.sysid !== 1 || header.compid !== 200) fail(`sim address: ${header.sysid}/${header.compid}, want 1/200`);
     if (name === 'HIL_SENSOR') {
-      const expect = stepTime === null ? 0n : stepTime + STEP_US;
-      if (m.timeUsec !== expect) fail(`sim HIL_SENSOR time: ${m.timeUsec}, want ${expect}`);
-      if (m.fieldsUpdated !== 0x1fff) fail(`sim HIL_SENSOR fields_updated: ${m.fieldsUpdated}`);
-      if (m.timeUsec === 0n && Math.abs(m.zacc + 9.80665) > 0.5) fail(`sim HIL_SENSOR at rest: zacc ${m.zacc}, want about -9.81`);
+      const t = m.timeUsec;
+      if (t !== nextStep()) fail(`sim HIL_SENSOR time: ${t}, want ${nextStep()}`);
+      // A sensor samples in the first step at or after each multiple of its period.
+      const sampled = (period) => t === 0n || t / period !== (t - STEP_US) / period;
+      const want = IMU_BITS | (sampled(50000n) ? MAG_BITS : 0) | (sampled(20000n) ? BARO_BITS | PITOT_BITS : 0);
+      if (m.fieldsUpdated !== want) fail(`sim HIL_SENSOR fields_updated: ${m.fieldsUpdated} at ${t} us, want ${want}`);
+      if (t === 0n && Math.abs(m.zacc + 9.80665) > 0.5) fail(`sim HIL_SENSOR at rest: zacc ${m.zacc}, want about -9.81`);
       if (!(m.absPressure > 900 && m.absPressure < 1100)) fail(`sim HIL_SENSOR abs_pressure: ${m.absPressure} hPa`);
-      sensorTime = m.timeUsec;
+      if (!(Math.hypot(m.xmag, m.ymag, m.zmag) > 0.3 && Math.hypot(m.xmag, m.ymag, m.zmag) < 0.7)) fail(`sim HIL_SENSOR mag: ${m.xmag} ${m.ymag} ${m.zmag} G`);
+      stepTime = t;
+      states++;
     } else if (name === 'HIL_GPS') {
-      if (m.timeUsec !== sensorTime || m.timeUsec < nextGps) fail(`sim HIL_GPS time: ${m.timeUsec}`);
-      if (m.timeUsec % 200000n !== 0n) fail(`sim HIL_GPS rate: at ${m.timeUsec}, want every 200 ms`);
-      nextGps = m.timeUsec + 200000n;
-      if (m.fixType !== 3 || m.satellitesVisible !== 10 || m.eph !== 30 || m.epv !== 40) fail('sim HIL_GPS fix fields');
+      const t = m.timeUsec;
+      if (t !== nextStep()) fail(`sim HIL_GPS time: ${t}, want the step's ${nextStep()}`);
+      if (t % 200000n !== 0n || BigInt(gpsFixes) * 200000n !== t) fail(`sim HIL_GPS rate: fix ${gpsFixes} at ${t}, want every 200 ms`);
+      if (m.fixType !== 3 || m.satellitesVisible !== 10 || m.eph !== GPS_EPH_CM || m.epv !== GPS_EPV_CM) fail('sim HIL_GPS fix fields');
+      if (gpsFixes === 0 && (Math.abs(m.lat - HOME_LAT) > 450 || Math.abs(m.lon - HOME_LON) > 700)) fail(`sim first fix: at ${m.lat}, ${m.lon}, want within 5 m of home`);
+      if (Math.abs(m.lat - HOME_LAT) > 200000 || Math.abs(m.lon - HOME_LON) > 200000) fail('sim fix: more than 2 km from home');
+      if (Math.abs(Math.hypot(m.vn, m.ve) - m.vel) > 2) fail(`sim HIL_GPS vel: ${m.vel} cm/s for vn ${m.vn} ve ${m.ve}`);
+      gpsFixes++;
     } else if (name === 'RC_CHANNELS') {
       const t = BigInt(m.timeBootMs) * 1000n;
-      if (t !== sensorTime) fail(`sim RC_CHANNELS time: ${t} us, want ${sensorTime}`);
+      if (t !== nextStep()) fail(`sim RC_CHANNELS time: ${t} us, want ${nextStep()}`);
       const on = t >= ON_US && t < OFF_US;
       switchOnSeen ||= on;
       if (m.chancount !== 8) fail(`sim RC_CHANNELS chancount: ${m.chancount}`);
@@ -109,7 +134,7 @@ function checkSim(packets) {
       if (m.chan1Raw !== 1500 || m.chan3Raw !== 1000) fail(`sim RC_CHANNELS sticks: ch1 ${m.chan1Raw} ch3 ${m.chan3Raw}`);
       if (m.chan9Raw !== 65535 || m.chan18Raw !== 65535) fail('sim RC_CHANNELS unused channels: want 65535');
     } else if (name === 'HIL_STATE_QUATERNION') {
-      if (m.timeUsec !== sensorTime) fail(`sim HIL_STATE_QUATERNION time: ${m.timeUsec}, want ${sensorTime}`);
+      if (m.timeUsec !== nextStep()) fail(`sim HIL_STATE_QUATERNION time: ${m.timeUsec}, want ${nextStep()}`);
       const q = m.attitudeQuaternion;
       const n2 = q.reduce((s, x) => s + x * x, 0);
       if (Math.abs(n2 - 1) > 1e-5) fail(`sim HIL_STATE_QUATERNION quaternion norm^2 ${n2}`);
@@ -127,7 +152,8 @@ function checkSim(packets) {
   const last = packets[packets.length - 1];
   if (!last || last.name !== 'COMMAND_LONG') fail('sim end: the last frame is not the shutdown command');
   if (ON_US < (stepTime ?? 0n) && !switchOnSeen) fail('sim switch: never on');
-  return { states, lastTime: stepTime };
+  if (sensorMode && gpsFixes === 0) fail('sim HIL_GPS: none in sensor mode');
+  return { states, lastTime: stepTime, sensorMode };
 }
 
 function checkFirmware(packets, sim) {
@@ -222,7 +248,7 @@ function checkPerf(batches, sim) {
       if (stat === 'max') {
         if (!batch.has(`${task}_avg`)) fail(`firmware perf: ${name} without ${task}_avg at ${t} ms`);
         // The estimator runs on sensor input only: a state-fed HIL flight reports it idle (0).
-        const idle = task === 'ekf';
+        const idle = task === 'ekf' && !sim.sensorMode;
         if (idle ? value !== 0 : !(value > 0)) {
           fail(`firmware perf worst case: ${name} = ${value} at ${t} ms, want ${idle ? '0 (state-fed HIL)' : '> 0'}`);
         }
@@ -242,7 +268,8 @@ function checkPerf(batches, sim) {
   const fw = await decodeAll(fs.readFileSync(fwFile), 'firmware');
   const s = checkSim(sim);
   const f = checkFirmware(fw, s);
-  console.log(`node-mavlink decoded ${sim.length} frames from the simulator (${s.states} steps) and ` +
+  console.log(`node-mavlink decoded ${sim.length} frames from the simulator (${s.states} steps, ` +
+              `${s.sensorMode ? 'sensor' : 'state'} mode) and ` +
               `${fw.length} from the firmware (${f.actuators} actuator replies, ${f.heartbeats} heartbeats, ` +
               `${f.texts} failure texts, ${f.perf.batches} perf batches of ${f.perf.tasks} tasks)`);
   if (f.perf.lastMax.size > 0) {
