@@ -33,10 +33,12 @@ add_test(NAME hil_qemu_flight
                  ${CMAKE_CURRENT_BINARY_DIR}/qemu ${FC_HIL_QEMU_PORT} 5.0)
 # Its cost is QEMU's: the CMSDK UART takes one byte per main-loop turn while the firmware polls,
 # so each step wants QEMU's two threads and fwsim running at once. Beside the other sanitizer
-# tests on a busy CI machine the flight did not end in 900 s (on a 2-core machine here: 111 s
-# beside the other tests, 169 s beside the sanitizer tests, 279 s beside five compilers). So it runs alone (both processors of `ctest -j2`), once
-# per pipeline (label slow: not in the sanitizer preset, where hil_loopback_test covers fwsim's
-# side), with a time-out for a machine several times slower.
+# tests on a busy CI machine the flight did not end in 900 s (on a 2-core machine here, state-fed:
+# 111 s beside the other tests, 169 s beside the sanitizer tests, 279 s beside five compilers; in
+# sensor mode, the estimator running each step and each step 76 bytes shorter (no state): 146 s at a
+# load average of 15). So it runs alone (both processors of `ctest -j2`), once per pipeline (label
+# slow: not in the sanitizer preset, where hil_loopback_test covers fwsim's side), with a time-out
+# for a machine several times slower.
 set_tests_properties(hil_qemu_flight PROPERTIES LABELS "hil;qemu;firmware;slow" TIMEOUT 1500 PROCESSORS 2
                      SKIP_RETURN_CODE 77 ENVIRONMENT "NODE_PATH=${hil_node_path}")
 

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # HIL test 2 (firmware in the loop): QEMU runs the mps2-an500 image with its UART0 on a
-# TCP socket to `fwsim hil`; the plane launches and flies fw::kHilMission with the failure chain
-# on; fwsim --compare flies the in-process SITL reference with the same seed and fails unless the
+# TCP socket to `fwsim hil`, which sends PX4's HIL set (HIL_SENSOR, HIL_GPS: its default sensor
+# mode); the plane aligns its onboard estimator on the ground, launches and flies fw::kHilMission on
+# the estimate with the failure chain on (the console's perf table and fwsim's "hil firmware perf"
+# line give the estimator's QEMU instructions, `estimator` / `ekf_max`, `ekf_avg`); fwsim --compare
+# flies the in-process SITL reference (on its estimator, the same seed) and fails unless the
 # failure timeline is identical and the track within the tolerance. Then node-mavlink decodes the
 # capture of both directions (check_hil_mavlink.cjs). QEMU counts instructions
 # (-icount shift=0,align=off,sleep=off) and the link is lock-step: the flight is deterministic.
