@@ -15,11 +15,16 @@
 #include <thread>
 #include <vector>
 
+#include "firmware/hil/hil_sensor_input.hpp"
 #include "shared/mavlink/frame_encoder.hpp"
 #include "shared/mavlink/heartbeat.hpp"
 #include "shared/mavlink/hil_actuator_controls.hpp"
+#include "shared/mavlink/hil_gps.hpp"
+#include "shared/mavlink/hil_sensor.hpp"
+#include "shared/mavlink/hil_state_quaternion.hpp"
 #include "shared/mavlink/mav_enums.hpp"
 #include "shared/mavlink/named_value_float.hpp"
+#include "shared/mavlink/rc_channels.hpp"
 #include "shared/mavlink/statustext.hpp"
 
 namespace {
@@ -285,6 +290,101 @@ TEST(HilEndpointGcs, NoHeartbeatByDefault) {
   ASSERT_EQ(fw.write(r), r.size());
   ep.tick(0, fc::VehicleState{}, hal::RcFrame{});
   EXPECT_EQ(ep.stats().gcs_heartbeats, 0U);
+}
+
+/// The message ids the endpoint sent at each tick, each with its sample attached; `frames`: all
+/// frames sent, when not null.
+std::vector<std::vector<std::uint32_t>> steps_sent(sim::hil::HilInputMode mode,
+                                                   std::vector<sim::SensorSample> samples,
+                                                   std::vector<mav::Frame>* frames) {
+  auto [sim, fw] = SocketPort::pair();
+  HilEndpointConfig cfg = quick();
+  cfg.input = mode;
+  HilEndpoint ep(sim, cfg);
+  std::vector<std::uint8_t> sent;
+  ep.capture(&sent, nullptr);
+  mav::FrameEncoder enc{{1, 1}};
+  std::vector<std::vector<std::uint32_t>> steps;
+  std::size_t seen = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const std::uint64_t t = samples[i].time_us;
+    ep.attach_sensors(&samples[i]);
+    const std::vector<std::uint8_t> r = reply(t, enc);
+    EXPECT_EQ(fw.write(r), r.size());
+    ep.tick(t, fc::VehicleState{}, hal::RcFrame{});
+    std::vector<mav::Frame> now;
+    mav::Parser p;
+    p.push(std::span<const std::uint8_t>(sent), [&](const mav::Frame& f) { now.push_back(f); });
+    std::vector<std::uint32_t> ids;
+    for (std::size_t k = seen; k < now.size(); ++k) ids.push_back(now[k].msgid);
+    seen = now.size();
+    steps.push_back(ids);
+    if (frames != nullptr && i + 1 == samples.size()) *frames = now;
+  }
+  return steps;
+}
+
+sim::SensorSample sample_at(std::uint64_t t_us, bool gps, bool baro, bool mag, bool pitot) {
+  sim::SensorSample s;
+  s.time_us = t_us;
+  s.accel_frd = {0.1, 0.0, -9.8};
+  s.mag_frd = {0.21, 0.01, 0.43};
+  s.baro_pressure_pa = 101000.0;
+  s.baro_temperature_c = 14.0;
+  s.diff_pressure_pa = 120.0;
+  s.gps_pos_ned = {3.0, -2.0, -1.0};
+  s.gps_vel_ned = {14.0, 1.0, -0.5};
+  s.gps_fresh = gps;
+  s.baro_fresh = baro;
+  s.mag_fresh = mag;
+  s.airspeed_fresh = pitot;
+  return s;
+}
+
+TEST(HilEndpointInput, SensorModeSendsThePx4SetWithTheSensorLastAndHonestBits) {
+  std::vector<mav::Frame> frames;
+  const auto steps =
+      steps_sent(sim::hil::HilInputMode::Sensors,
+                 {sample_at(0, true, true, true, true), sample_at(4000, false, false, false, false),
+                  sample_at(8000, false, true, false, true)},
+                 &frames);
+  using Ids = std::vector<std::uint32_t>;
+  EXPECT_EQ(steps[0], (Ids{mav::HilGps::kId, mav::RcChannels::kId, mav::HilSensor::kId}));
+  EXPECT_EQ(steps[1], (Ids{mav::RcChannels::kId, mav::HilSensor::kId}));  // no new fix
+  EXPECT_EQ(steps[2], (Ids{mav::RcChannels::kId, mav::HilSensor::kId}));
+  std::vector<mav::HilSensor> sensors;
+  for (const mav::Frame& f : frames) {
+    if (const auto m = mav::decode<mav::HilSensor>(f)) sensors.push_back(*m);
+    if (const auto g = mav::decode<mav::HilGps>(f)) {
+      EXPECT_EQ(g->fix_type, 3);
+      EXPECT_EQ(g->satellites_visible, 10);
+      EXPECT_EQ(g->eph, 71);  // sqrt(2) * 0.5 m
+      EXPECT_EQ(g->epv, 75);  // 1.5 * 0.5 m
+      EXPECT_EQ(g->vn, 1400);
+      EXPECT_EQ(g->vd, -50);
+      EXPECT_TRUE(fw::hil_gps_usable(*g));  // the firmware fuses it
+    }
+  }
+  ASSERT_EQ(sensors.size(), 3U);
+  namespace field = fw::hil_field;
+  EXPECT_EQ(sensors[0].fields_updated, mav::kHilSensorAllFields);
+  EXPECT_EQ(sensors[1].fields_updated, field::kAccel | field::kGyro);
+  EXPECT_EQ(sensors[2].fields_updated, field::kAccel | field::kGyro | field::kAbsPressure |
+                                           field::kPressureAlt | field::kTemperature |
+                                           field::kDiffPressure);
+  EXPECT_FLOAT_EQ(sensors[2].abs_pressure, 1010.0F);
+  EXPECT_FLOAT_EQ(sensors[2].diff_pressure, 1.2F);
+  for (const mav::HilSensor& m : sensors) EXPECT_EQ(fw::check_hil_sensor(m), fw::HilReject::None);
+}
+
+TEST(HilEndpointInput, StateModeSendsOnlyTheStateAfterTheRc) {
+  const auto steps = steps_sent(
+      sim::hil::HilInputMode::State,
+      {sample_at(0, true, true, true, true), sample_at(4000, false, false, false, false)}, nullptr);
+  using Ids = std::vector<std::uint32_t>;
+  for (const Ids& ids : steps) {
+    EXPECT_EQ(ids, (Ids{mav::RcChannels::kId, mav::HilStateQuaternion::kId}));
+  }
 }
 
 }  // namespace
