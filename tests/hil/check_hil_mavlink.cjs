@@ -10,7 +10,8 @@
 //     mode (--hil-input state) RC_CHANNELS, HIL_STATE_QUATERNION closing the step (first state at
 //     home), no sensor set; the mode is the stream's (its first step); the failure switch on RC
 //     channel 8 inside the window, a final COMMAND_LONG shutdown;
-//   firmware -> sim: one HIL_ACTUATOR_CONTROLS per state with its time stamp, controls in range in
+//   firmware -> sim: one HIL_ACTUATOR_CONTROLS per state with its time stamp (armed; in sensor
+//     mode disarmed with zero controls until the estimator's check passes), controls in range in
 //     the AIL_L, AIL_R, ELE, THR, RUD layout, HEARTBEAT once per simulated second, STATUSTEXT for
 //     failure-chain steps inside the window, NAMED_VALUE_FLOAT status, the shutdown ack, and the
 //     perf counters every 10 s of sim time: NAMED_VALUE_FLOAT <task>_max and <task>_avg per task
@@ -165,13 +166,19 @@ function checkFirmware(packets, sim) {
   let lastMisIdx = -1;
   let texts = 0;
   let ackOk = false;
+  let armedSeen = false;
   const perfBatches = new Map();  // time_boot_ms -> Map(name -> value)
   for (const { name, m, header } of packets) {
     if (header.sysid !== 1 || header.compid !== 1) fail(`firmware address: ${header.sysid}/${header.compid}`);
     if (name === 'HIL_ACTUATOR_CONTROLS') {
       if (m.timeUsec !== expectTime) fail(`firmware HIL_ACTUATOR_CONTROLS time: ${m.timeUsec}, want ${expectTime}`);
       expectTime = m.timeUsec + STEP_US;
-      if (m.flags !== 1n || m.mode !== 128) fail(`firmware HIL_ACTUATOR_CONTROLS flags/mode: ${m.flags}/${m.mode}`);
+      // Sensor mode: disarmed (mode 0, outputs at rest) until the estimator's preflight check has
+      // passed on the ground, within the first second; armed from then on.
+      const mayWait = sim.sensorMode && !armedSeen && m.timeUsec < 1000000n;
+      if (m.flags !== 1n || (m.mode !== 128 && !(mayWait && m.mode === 0))) fail(`firmware HIL_ACTUATOR_CONTROLS flags/mode: ${m.flags}/${m.mode} at ${m.timeUsec}`);
+      armedSeen ||= m.mode === 128;
+      if (m.mode === 0 && m.controls.some((x) => x !== 0)) fail('firmware disarmed controls: not 0');
       const c = m.controls;
       for (const i of [0, 1, 2, 4]) if (!(c[i] >= -1 && c[i] <= 1)) fail(`firmware controls[${i}] = ${c[i]}`);
       if (!(c[3] >= 0 && c[3] <= 1)) fail(`firmware throttle controls[3] = ${c[3]}`);

@@ -8,7 +8,8 @@
 //   1. wait for the next state until the period ends (fw::HilSession: lock-step);
 //   2. with a new state: tick the app at the step's time stamp (never the board clock, so the
 //      flight does not depend on how long the simulator took), send the telemetry (the state
-//      it reports: sensor mode the estimate)
+//      it reports: sensor mode the estimate; armed in sensor mode once the estimator's preflight
+//      check has passed)
 //      (fw::HilTelemetry, the perf values of fw::PerfReporter when due), AUX PWM armed
 //      (fw::PwmStage); the app's safe nav states, or a disarm command, disarm the outputs;
 //      without one for FW_FS_STATE_T (board clock): the HIL state is lost, AUX PWM disarmed (the
@@ -108,8 +109,11 @@ MainLoopStats run_main_loop(B& board) {
         cmd = app.tick(t, link.state(), link.rc());
       }
       const FlightStatus& st = app.status();
-      const bool outputs_armed = armed && !fc::safe_outputs(st.nav_state);
-      telemetry.send_tick_status(app, t, armed);
+      // Sensor mode: armed once the estimator's preflight check has passed on the ground (PX4
+      // refuses to arm before it); until then the outputs are disarmed, the heartbeat STANDBY.
+      const bool app_armed = armed && (link.input() != HilInput::Sensors || st.estimator_armed);
+      const bool outputs_armed = app_armed && !fc::safe_outputs(st.nav_state);
+      telemetry.send_tick_status(app, t, app_armed);
       if (st.failsafe_event.has_value()) console.failsafe(*st.failsafe_event);
       perf.send_if_due(link, t);
       telemetry.send_tick_outputs(app, cmd, outputs_armed);
