@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 // HIL test 1: the simulator's HIL endpoint <-> the firmware's real main loop
 // (fw::run_main_loop: fw::HilLink + fw::FlightApp) over a socketpair, flying fw::kHilMission with
-// the failure chain on; compared with the in-process SITL flight of the same seed.
+// the failure chain on; compared with the in-process SITL flight of the same seed. Sensor mode
+// (HIL_SENSOR + HIL_GPS, the onboard estimator flies; SITL on its estimator) for the flight and
+// its repeatability, state mode (HIL_STATE_QUATERNION; SITL on truth) once more: about 2.6 s per
+// flight here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
