@@ -23,7 +23,10 @@ fi
 mkdir -p "$work"
 rm -f "$work"/*.bin "$work"/*.log "$work"/*.csv
 
-"$fwsim" hil --port "$port" --accept-timeout 60 --seed "$seed" --duration "$duration" \
+# The reply time-out only bounds a hung image: on a loaded machine a QEMU step has taken over 2 s
+# of wall time (fwsim's default), and a missed reply holds the last commands, which changes the
+# flight. 30 s per step, 3 in a row: a hung image still ends the test in about 2 minutes.
+"$fwsim" hil --port "$port" --accept-timeout 60 --reply-timeout 30000 --seed "$seed" --duration "$duration" \
   --failure-switch "$on_s:$off_s" --compare --track-tolerance "$tolerance" \
   --log "$work/hil.csv" --sitl-log "$work/sitl.csv" \
   --capture-sent "$work/sent_by_sim.bin" --capture-received "$work/sent_by_firmware.bin" \
