@@ -139,7 +139,8 @@ class BoardConsole {
     line << B::kName << ": hil states=";
     line.dec(link.stats().states) << " sensors=";
     line.dec(link.stats().sensors) << " gps=";
-    line.dec(link.stats().gps) << " rc=";
+    line.dec(link.stats().gps) << " gps_unusable=";
+    line.dec(link.stats().gps_unusable) << " rc=";
     line.dec(link.stats().rc_frames) << " actuators_sent=";
     line.dec(link.stats().actuators_sent) << " tx_dropped=";
     line.dec(link.stats().tx_dropped_bytes) << (stats.shutdown ? " shutdown by simulator\n" : "\n");
