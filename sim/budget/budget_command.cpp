@@ -55,6 +55,8 @@ void run_record(const RecordOptions& o) {
   sc.failure_switch = {{static_cast<std::uint64_t>(o.failure_on_s * 1e6),
                         static_cast<std::uint64_t>(o.duration_s * 1e6) + 1}};
   sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
+  // Truth: the trace records the state input each tick for the QEMU replay (its record format).
+  sc.state_source = sim::sitl::StateSource::Truth;
 
   std::unique_ptr<sim::sitl::FlightAppAutopilot> app;
   try {

@@ -80,6 +80,8 @@ void run_hil(const HilOptions& o) {
   sc.sensor_noise = !o.no_noise;
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
+  // State mode: the endpoint sends the true state (HIL_STATE_QUATERNION).
+  sc.state_source = sim::sitl::StateSource::Truth;
   const sim::Airframe airframe = sim::default_airframe();
 
   sim::hil::HilEndpointConfig cfg;

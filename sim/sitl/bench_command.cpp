@@ -76,6 +76,9 @@ void run_bench(const BenchOptions& o) {
   sc.duration_s = o.duration_s;
   sc.turbulence_w20_m_s = o.turbulence;
   sc.stop_when_mission_finished = false;
+  // Truth: the basic autopilot has no estimator, and the app's rate stays comparable with it and
+  // with the rates recorded on truth (the estimator's cost is the flight application's: budget).
+  sc.state_source = sim::sitl::StateSource::Truth;
 
   std::vector<double> sim_rate, floor_rate;
   SimRun last;

@@ -40,8 +40,44 @@ struct FlyOptions {
   std::string autopilot = "app";
   std::vector<std::string> params;
   std::string failure_table;
-  std::string state = "truth";
+  std::string state;  ///< empty: the default rule (see state_for)
 };
+
+/// What the flight flies on, and why when the user did not say: the onboard estimate by default
+/// (as on a board); an in-air start and the basic autopilot can only fly on the true state (the
+/// estimator aligns on the ground; the basic autopilot has none), so truth is their default and
+/// the summary says so. An explicit --state estimate with either is refused.
+struct StateChoice {
+  sim::sitl::StateSource source = sim::sitl::StateSource::Estimate;
+  std::string name = "estimate";
+  std::string why;  ///< why the default is truth; empty otherwise
+};
+
+StateChoice state_for(const FlyOptions& o) {
+  const bool in_air = o.launch == "air";
+  const bool basic = o.autopilot == "basic";
+  StateChoice c;
+  if (o.state.empty()) {
+    if (!in_air && !basic) return c;
+    c.source = sim::sitl::StateSource::Truth;
+    c.name = "truth";
+    c.why = in_air ? "the default for --launch air: the estimator aligns on the ground"
+                   : "the default for --autopilot basic: it has no estimator";
+  } else if (o.state == "estimate") {
+    if (in_air)
+      throw sim::cli::CommandError{
+          2, "--state estimate: the estimator aligns on the ground; it needs --launch catapult"};
+    if (basic)
+      throw sim::cli::CommandError{
+          2, "--state estimate: the basic autopilot has no estimator; it needs --state truth"};
+  } else if (o.state == "truth") {
+    c.source = sim::sitl::StateSource::Truth;
+    c.name = "truth";
+  } else {
+    throw sim::cli::CommandError{2, "--state '" + o.state + "': expected truth or estimate"};
+  }
+  return c;
+}
 
 void run_fly(const FlyOptions& o) {
   if (o.seed < 0) throw sim::cli::CommandError{2, fmt::format("--seed {}: must be >= 0", o.seed)};
@@ -89,14 +125,10 @@ void run_fly(const FlyOptions& o) {
   } else if (o.launch != "catapult") {
     throw sim::cli::CommandError{2, "--launch '" + o.launch + "': expected catapult or air"};
   }
-  if (o.state == "estimate") {
-    if (sc.launch != sim::sitl::LaunchMode::Catapult)
-      throw sim::cli::CommandError{
-          2, "--state estimate: the estimator aligns on the ground; it needs --launch catapult"};
-    sc.state_source = sim::sitl::StateSource::Estimate;
-  } else if (o.state != "truth") {
-    throw sim::cli::CommandError{2, "--state '" + o.state + "': expected truth or estimate"};
-  }
+  if (o.autopilot != "app" && o.autopilot != "basic")
+    throw sim::cli::CommandError{2, "--autopilot '" + o.autopilot + "': expected app or basic"};
+  const StateChoice state = state_for(o);
+  sc.state_source = state.source;
 
   // A user table (e.g. `fwsim failure fit --table-out`), read before anything is written.
   std::optional<fc::FailureTable> table;
@@ -136,15 +168,13 @@ void run_fly(const FlyOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
-  } else if (o.autopilot == "basic") {
+  } else {
     if (!o.params.empty())
       throw sim::cli::CommandError{
           2, "--param: only the flight application (--autopilot app) has parameters"};
     auto basic = std::make_unique<sim::sitl::BasicAutopilot>(mission);
     if (sc.launch == sim::sitl::LaunchMode::InAir) basic->start_airborne();
     autopilot = std::move(basic);
-  } else {
-    throw sim::cli::CommandError{2, "--autopilot '" + o.autopilot + "': expected app or basic"};
   }
   sim::sitl::FlightSummary s;
   std::optional<fc::EkfStatus> estimator;
@@ -159,8 +189,9 @@ void run_fly(const FlyOptions& o) {
   } catch (const sim::io::OutputError& e) {
     throw sim::cli::CommandError{1, std::string("--log: ") + e.what()};
   }
-  fmt::print("flight: seed {} plan {} airframe {} autopilot {} state {}\n", o.seed, o.plan,
-             airframe.name, o.autopilot, o.state);
+  fmt::print("flight: seed {} plan {} airframe {} autopilot {} state {}{}\n", o.seed, o.plan,
+             airframe.name, o.autopilot, state.name,
+             state.why.empty() ? std::string() : " (" + state.why + ")");
   if (table) {
     fmt::print("  failure table:     {} ({} states, fnv1a64 {:016x}; FW_AF_TABLE unused)\n",
                o.failure_table, table->size(), sim::failure_table_fnv1a64(*table));
@@ -220,9 +251,9 @@ const sim::cli::CommandRegistrar kFly{sim::cli::Command{
           fmt::format("Dryden W20, m/s, 0 .. {:g} (0 = none)", sim::sitl::kMaxTurbulenceW20_m_s));
       sub.add_flag("--no-noise", o->no_noise, "sensors report the exact truth");
       sub.add_option("--state", o->state,
-                     "what the controllers fly on: truth | estimate (the onboard estimator on "
-                     "the sensor samples)")
-          ->capture_default_str();
+                     "what the controllers fly on: estimate (the default: the onboard estimator "
+                     "on the sensor samples) | truth (for comparison; the default with --launch "
+                     "air or --autopilot basic, which cannot fly on the estimate)");
       sub.add_option("--failure-switch", o->failure_switch,
                      "failure switch (RC channel FW_AF_RC_CHAN) on between ON_S:OFF_S, seconds "
                      "(repeatable)");

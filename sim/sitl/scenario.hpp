@@ -32,9 +32,11 @@ struct Scenario {
   Eigen::Vector3d wind_ned = Eigen::Vector3d::Zero();  ///< steady wind (air velocity), m/s
   double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
   bool sensor_noise = true;
-  /// Estimate: the estimator aligns on the ground, so it needs LaunchMode::Catapult, and the
-  /// autopilot must estimate (Autopilot::takes_sensors).
-  StateSource state_source = StateSource::Truth;
+  /// Estimate (the default, as on a board): the estimator aligns on the ground, so it needs
+  /// LaunchMode::Catapult, and the autopilot must estimate (Autopilot::takes_sensors); the runner
+  /// refuses a scenario without them by name. Truth: for comparison, an in-air start, and
+  /// autopilots without an estimator.
+  StateSource state_source = StateSource::Estimate;
   double home_alt_msl_m = 0.0;
 
   /// Failure switch on inside these [on, off) windows of sim time, on this 1-based RC channel (the

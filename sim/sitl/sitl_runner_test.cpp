@@ -14,6 +14,14 @@
 
 namespace {
 
+/// The tests' autopilots (a recorder, a sweep, the reference autopilot) take the state and have
+/// no estimator: they fly on the true state.
+sim::sitl::Scenario on_truth() {
+  sim::sitl::Scenario sc;
+  sc.state_source = sim::sitl::StateSource::Truth;
+  return sc;
+}
+
 /// Records what the runner hands the flight application; commands neutral, motor off.
 class Recorder final : public sim::sitl::Autopilot {
  public:
@@ -35,7 +43,7 @@ class Recorder final : public sim::sitl::Autopilot {
 
 TEST(SitlRunner, ControlTicksEveryFourPhysicsStepsOnTheSimClock) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.1;
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), r, {});
   const auto s = run.run();
@@ -51,7 +59,7 @@ TEST(SitlRunner, ControlTicksEveryFourPhysicsStepsOnTheSimClock) {
 
 TEST(SitlRunner, PhysicsRateAndDividerAreConfigurable) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.1;
   sc.physics_rate_hz = 2000;
   sc.control_divider = 10;  // 200 Hz control
@@ -64,7 +72,7 @@ TEST(SitlRunner, PhysicsRateAndDividerAreConfigurable) {
 
 TEST(SitlRunner, FailureSwitchDrivesRcChannel8) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.2;
   sc.failure_switch = {{40'000, 80'000}};
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), r, {});
@@ -77,7 +85,7 @@ TEST(SitlRunner, FailureSwitchDrivesRcChannel8) {
 
 TEST(SitlRunner, FailureSwitchOnTheScenarioChannel) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.1;
   sc.failure_switch = {{40'000, 80'000}};
   sc.failure_switch_channel = 6;  // FW_AF_RC_CHAN = 6
@@ -93,7 +101,7 @@ TEST(SitlRunner, FailureSwitchOnTheScenarioChannel) {
 
 TEST(SitlRunner, CatapultIsSeenOnTheBodyXAccelerometer) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 2.0;
   sc.launch_time_s = 1.0;
   sc.catapult_accel_m_s2 = 40.0;
@@ -112,7 +120,7 @@ TEST(SitlRunner, CatapultIsSeenOnTheBodyXAccelerometer) {
 
 TEST(SitlRunner, BadScenarioIsRejectedByName) {
   Recorder r;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.physics_rate_hz = 999;
   try {
     sim::sitl::SitlRunner run(sc, sim::default_airframe(), r, {});
@@ -120,15 +128,70 @@ TEST(SitlRunner, BadScenarioIsRejectedByName) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("physics_rate_hz"), std::string::npos) << e.what();
   }
-  sc = {};
+  sc = on_truth();
   sc.turbulence_w20_m_s = -1.0;
   EXPECT_THROW(sim::sitl::SitlRunner(sc, sim::default_airframe(), r, {}), std::invalid_argument);
+}
+
+/// An autopilot that estimates (as the flight application), with neutral commands.
+class Estimating final : public sim::sitl::Autopilot {
+ public:
+  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
+    ++state_ticks;
+    return {};
+  }
+  bool takes_sensors() const override { return true; }
+  fc::ActuatorCommands tick(std::uint64_t, const fw::SensorInput&, const hal::RcFrame&) override {
+    ++sensor_ticks;
+    return {};
+  }
+  sim::sitl::AutopilotStatus status() const override { return {}; }
+  int state_ticks = 0, sensor_ticks = 0;
+};
+
+std::string refusal(const sim::sitl::Scenario& sc, sim::sitl::Autopilot& ap) {
+  try {
+    sim::sitl::SitlRunner run(sc, sim::default_airframe(), ap, {});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(SitlRunner, DefaultIsTheEstimate) {
+  EXPECT_EQ(sim::sitl::Scenario{}.state_source, sim::sitl::StateSource::Estimate);
+  // The default flies on the sensor samples.
+  Estimating ap;
+  sim::sitl::Scenario short_flight;
+  short_flight.duration_s = 0.1;
+  sim::sitl::SitlRunner run(short_flight, sim::default_airframe(), ap, {});
+  run.run();
+  EXPECT_EQ(ap.sensor_ticks, 25);
+  EXPECT_EQ(ap.state_ticks, 0);
+}
+
+TEST(SitlRunner, EstimateWithoutEstimatorOrGroundAlignmentIsRefusedByName) {
+  Recorder r;
+  EXPECT_NE(refusal(sim::sitl::Scenario{}, r).find("needs an autopilot with an onboard estimator"),
+            std::string::npos)
+      << refusal(sim::sitl::Scenario{}, r);
+  Estimating ap;
+  sim::sitl::Scenario in_air;
+  in_air.launch = sim::sitl::LaunchMode::InAir;
+  EXPECT_NE(refusal(in_air, ap)
+                .find("needs the catapult launch (the estimator aligns on the "
+                      "ground)"),
+            std::string::npos)
+      << refusal(in_air, ap);
+  in_air.state_source = sim::sitl::StateSource::Truth;
+  EXPECT_EQ(refusal(in_air, ap), "");
+  EXPECT_EQ(refusal(on_truth(), r), "");
 }
 
 TEST(SitlRunner, ReferenceAutopilotFliesTheRectangle) {
   const auto mission = sim::sitl::rectangle_mission();
   sim::sitl::BasicAutopilot ap(mission);
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 200.0;
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), ap, mission);
   const auto s = run.run();
@@ -175,7 +238,7 @@ TEST(SitlRunner, ServoPwmPathIsTheCommandsToTheMicrosecond) {
   // by the servo rail: each servo is where the command puts it, to the 1 us step (surfaces 2/1000
   // of their travel per us, throttle 1/1000).
   Sweep ap;
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.5;
   sc.servo_pwm = fc::PwmConfig{};
   const std::vector<fc::ActuatorCommands> servo = fly_sweep(ap, sc);
@@ -197,7 +260,7 @@ TEST(SitlRunner, ServoPwmPathIsTheCommandsToTheMicrosecond) {
 
 TEST(SitlRunner, ServoPwmPathAppliesTrimsReversalsAndDisarmedPulses) {
   Sweep ap(/*safe_from=*/50);
-  sim::sitl::Scenario sc;
+  sim::sitl::Scenario sc = on_truth();
   sc.duration_s = 0.4;
   fc::PwmConfig pwm;
   pwm.trim[0] = 0.1F;          // AUX1, AIL_L: +0.1

@@ -32,17 +32,29 @@ add_test(NAME fwsim_fly_airframe_directory
 add_test(NAME fwsim_failure_table_directory
          COMMAND ${expect} 2 "a_directory: is a directory, not a file"
                  $<TARGET_FILE:fwsim> failure --table ${work}/a_directory)
-# --state: a bad value, and the estimate without a ground alignment.
+# --state: a bad value, the estimate without a ground alignment or without an estimator.
 add_test(NAME fwsim_fly_state_unknown
          COMMAND ${expect} 2 "^fwsim: --state 'ekf': expected truth or estimate$"
                  $<TARGET_FILE:fwsim> fly --state ekf)
 add_test(NAME fwsim_fly_state_estimate_in_air
          COMMAND ${expect} 2 "^fwsim: --state estimate: the estimator aligns on the ground; it needs --launch catapult$"
                  $<TARGET_FILE:fwsim> fly --state estimate --launch air)
+add_test(NAME fwsim_fly_state_estimate_basic
+         COMMAND ${expect} 2 "^fwsim: --state estimate: the basic autopilot has no estimator; it needs --state truth$"
+                 $<TARGET_FILE:fwsim> fly --state estimate --autopilot basic)
+# The default rule, said in the summary: the estimate; truth for an in-air start and the basic
+# autopilot (2 s flights each).
+add_test(NAME fwsim_fly_state_default
+         COMMAND bash -c "set -e; f=$<TARGET_FILE:fwsim>; \
+           $f fly --duration 2 | grep -q ' state estimate$'; \
+           $f fly --duration 2 --launch air | grep -q ' state truth (the default for --launch air: the estimator aligns on the ground)$'; \
+           $f fly --duration 2 --autopilot basic | grep -q ' state truth (the default for --autopilot basic: it has no estimator)$'; \
+           $f fly --duration 2 --state truth | grep -q ' state truth$'")
 set_tests_properties(fwsim_fly_log_dev_full fwsim_fly_stdout_dev_full fwsim_plan_write_dev_full
                      fwsim_budget_record_dev_full fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
                      fwsim_failure_table_directory fwsim_fly_state_unknown
-                     fwsim_fly_state_estimate_in_air PROPERTIES LABELS "unit;cli" TIMEOUT 120)
+                     fwsim_fly_state_estimate_in_air fwsim_fly_state_estimate_basic
+                     fwsim_fly_state_default PROPERTIES LABELS "unit;cli" TIMEOUT 120)
 
 # A user failure table flies in fwsim fly and in an experiment condition: only its states are
 # visited, the hash is recorded and checked on resume (40 s + 3 x 60 s simulated, under a second).

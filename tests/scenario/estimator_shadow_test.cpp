@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The onboard estimator in shadow mode: the flight application flies the rectangle mission on
-// the true state (as every SITL flight does today) while the estimator (shared/estimation) takes
-// the simulator's sensor samples each tick. Its output is compared with the truth of the same
-// instant: attitude error after alignment, horizontal position error, wind error from 60 s on,
-// and the normalised estimation error squared (NEES) of attitude and position against the 95%
-// chi-square interval for 3 degrees of freedom.
+// the true state (pinned: the comparison needs a flight the estimate does not steer) while a
+// filter of its own (shared/estimation) takes the simulator's sensor samples each tick. Its output
+// is compared with the truth of the same instant: attitude error after alignment, horizontal
+// position error, wind error from 60 s on, and the normalised estimation error squared (NEES) of
+// attitude and position against the 95% chi-square interval for 3 degrees of freedom.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -122,6 +122,7 @@ void print(const char* what, const ShadowResult& r) {
 
 sim::sitl::Scenario rectangle_scenario() {
   sim::sitl::Scenario sc;
+  sc.state_source = sim::sitl::StateSource::Truth;  // shadow mode: the flight is flown on truth
   sc.seed = 11;
   sc.duration_s = 200.0;
   sc.wind_ned = {2.0, -3.0, 0.0};         // steady, 3.6 m/s
@@ -279,8 +280,17 @@ TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
 }
 
 TEST(EstimatorFlight, EstimateNeedsAGroundAlignment) {
+  // The flight application estimates, but an in-air start leaves it no ground to align on.
+  const auto mission = sim::sitl::rectangle_mission();
+  auto app = scenario::flight_app(mission, /*in_air=*/true);
   sim::sitl::Scenario sc = scenario::in_air(50.0, 15.0);
   sc.state_source = sim::sitl::StateSource::Estimate;
+  try {
+    sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
+    ADD_FAILURE() << "an in-air start on the estimate was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("catapult"), std::string::npos) << e.what();
+  }
   scenario::FixedCommands idle(fc::ActuatorCommands{});
   EXPECT_THROW(sim::sitl::SitlRunner(sc, sim::default_airframe(), idle, {}), std::invalid_argument);
 }

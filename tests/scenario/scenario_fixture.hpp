@@ -34,8 +34,11 @@ class FixedCommands final : public sim::sitl::Autopilot {
   fc::ActuatorCommands c_;
 };
 
+/// Placed in the air, trimmed, noise off. On the true state: the estimator aligns on the ground
+/// (the runner refuses an in-air start on the estimate).
 inline sim::sitl::Scenario in_air(double alt_m, double speed_m_s) {
   sim::sitl::Scenario sc;
+  sc.state_source = sim::sitl::StateSource::Truth;
   sc.launch = sim::sitl::LaunchMode::InAir;
   sc.in_air_alt_m = alt_m;
   sc.in_air_speed_m_s = speed_m_s;
