@@ -450,6 +450,8 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   // The flight application flies on its onboard estimate of the sensor samples, as on a board
   // (README: what this changed in the clean-flight spread and the failure effect).
   sc.state_source = sitl::StateSource::Estimate;
+  // The servos on the board's PWM stage with the flight's own PWM_AUX_* parameters (README).
+  sc.servo_pwm = autopilot.app().config().pwm;
   if (condition.failure) {
     // On from failure_on_s to past the end: the same window for every controller of this seed.
     const auto on_us = static_cast<std::uint64_t>(std::llround(design.failure_on_s * 1e6));

@@ -80,8 +80,10 @@ void run_hil(const HilOptions& o) {
   sc.sensor_noise = !o.no_noise;
   sc.wind_ned = {o.wind[0], o.wind[1], o.wind[2]};
   sc.turbulence_w20_m_s = o.turbulence;
-  // State mode: the endpoint sends the true state (HIL_STATE_QUATERNION).
+  // State mode: the endpoint sends the true state (HIL_STATE_QUATERNION); the board sends its
+  // controls (HIL_ACTUATOR_CONTROLS, as PX4's HITL does), not pulses: the direct servo path.
   sc.state_source = sim::sitl::StateSource::Truth;
+  sc.servo_pwm.reset();
   const sim::Airframe airframe = sim::default_airframe();
 
   sim::hil::HilEndpointConfig cfg;

@@ -168,6 +168,7 @@ void run_fly(const FlyOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw sim::cli::CommandError{2, std::string("--plan/--param: ") + e.what()};
     }
+    sc.servo_pwm = app->app().config().pwm;  // the board's PWM stage with the flight's PWM_AUX_*
   } else {
     if (!o.params.empty())
       throw sim::cli::CommandError{

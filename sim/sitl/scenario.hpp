@@ -21,6 +21,10 @@ enum class StateSource : std::uint8_t {
   Estimate,  ///< the default: the application's onboard estimator on the sensor samples
 };
 
+/// The PWM stage of the default airframe: fc::mixer_config() of the parameter table's defaults
+/// (PWM_AUX_*), as a board with default parameters drives its AUX outputs.
+fc::PwmConfig default_servo_pwm();
+
 /// Everything that makes one flight different from another, except the autopilot and the plan.
 struct Scenario {
   std::uint64_t seed = 1;
@@ -44,12 +48,14 @@ struct Scenario {
   std::vector<hal::host::ScriptedRcInput::Window> failure_switch;
   std::size_t failure_switch_channel = hal::host::ScriptedRcInput::kDefaultSwitchChannel;
 
-  /// The servos' input. Unset: the autopilot's commands, unquantised (the path every recorded
-  /// experiment flew). Set: the board's PWM stage with this configuration (fc::PwmMapper: trims,
-  /// reversals, AUX assignment, disarmed pulses while the outputs are safe), its AUX pulses read
-  /// back by the servo rail (hal::host::ActuatorSink: AUX1..5 = AIL_L, AIL_R, ELE, THR, RUD,
-  /// 1000..2000 us), as the airframe's servos would.
-  std::optional<fc::PwmConfig> servo_pwm;
+  /// The servos' input. Set (the default: the default parameters' stage): the board's PWM stage
+  /// with this configuration (fc::PwmMapper: trims, reversals, AUX assignment, disarmed pulses
+  /// while the outputs are safe), its AUX pulses read back by the servo rail
+  /// (hal::host::ActuatorSink: AUX1..5 = AIL_L, AIL_R, ELE, THR, RUD, 1000..2000 us), as the
+  /// airframe's servos would; a flight application with other PWM_AUX_* parameters sets its own
+  /// (FlightApp::config().pwm). Unset: the autopilot's commands straight to the servos,
+  /// unquantised (an explicit opt-out, for tests of the commands themselves).
+  std::optional<fc::PwmConfig> servo_pwm = default_servo_pwm();
 
   LaunchMode launch = LaunchMode::Catapult;
   double launch_time_s = 1.0;         ///< catapult fires at this time

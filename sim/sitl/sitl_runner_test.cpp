@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "firmware/app/param_table.hpp"
+#include "shared/control/mixer_params.hpp"
 #include "sim/sitl/basic_autopilot.hpp"
 #include "sim/sitl/missions.hpp"
 
@@ -158,8 +160,27 @@ std::string refusal(const sim::sitl::Scenario& sc, sim::sitl::Autopilot& ap) {
   return {};
 }
 
-TEST(SitlRunner, DefaultIsTheEstimate) {
-  EXPECT_EQ(sim::sitl::Scenario{}.state_source, sim::sitl::StateSource::Estimate);
+TEST(SitlRunner, DefaultsAreTheEstimateAndTheBoardsPwmStage) {
+  const sim::sitl::Scenario sc;
+  EXPECT_EQ(sc.state_source, sim::sitl::StateSource::Estimate);
+  ASSERT_TRUE(sc.servo_pwm.has_value());
+  // The parameter table's PWM_AUX_* defaults: AUX1..5 = AIL_L, AIL_R, ELE, THR, RUD, 1000..2000
+  // us, disarmed surfaces centred and the motor at PWM_MOTOR_OFF, no trims, no reversals.
+  const fc::ParamStore params{fw::kParamTable};
+  const fc::MixerParamsResult defaults = fc::mixer_config(params);
+  ASSERT_EQ(defaults.error, fc::MixerConfigError::None);
+  const fc::PwmConfig& p = *sc.servo_pwm;
+  EXPECT_EQ(p.actuator_on_aux, defaults.pwm.actuator_on_aux);
+  EXPECT_EQ(p.actuator_on_aux,
+            (std::array<std::uint8_t, fc::kAuxChannels>{0, 1, 2, 3, 4, fc::kActuatorCount,
+                                                        fc::kActuatorCount, fc::kActuatorCount}));
+  EXPECT_EQ(p.min_us, 1000);
+  EXPECT_EQ(p.max_us, 2000);
+  EXPECT_EQ(p.disarmed_us, defaults.pwm.disarmed_us);
+  EXPECT_EQ(p.disarmed_us[3], fc::kPwmMotorOffUs);
+  EXPECT_EQ(p.reverse_mask, 0U);
+  EXPECT_EQ(p.trim, defaults.pwm.trim);
+
   // The default flies on the sensor samples.
   Estimating ap;
   sim::sitl::Scenario short_flight;

@@ -52,8 +52,10 @@ sim::sitl::Scenario scenario() {
   sc.seed = 7;
   sc.duration_s = 90.0;
   sc.failure_switch = {{20'000'000, 70'000'000}};  // failure chain on from 20 s to 70 s
-  // As `fwsim hil`: the state mode (the true state over the link); the in-process flight the same.
+  // As `fwsim hil`: the state mode (the true state over the link) and the controls the board
+  // sends (HIL_ACTUATOR_CONTROLS) straight to the servos; the in-process flight the same.
   sc.state_source = sim::sitl::StateSource::Truth;
+  sc.servo_pwm.reset();
   return sc;
 }
 

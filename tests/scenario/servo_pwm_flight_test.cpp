@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The board's PWM stage in closed loop: the rectangle flown with the servos on the AUX pulses
-// (Scenario::servo_pwm, the flight application's own PWM_AUX_* configuration) and flown with the
-// commands directly stay together: the 1 us quantisation of the pulses (2/1000 of a surface's
-// travel) does not change the flight. This is why SITL's experiments may keep the unquantised
-// path (see Scenario::servo_pwm).
+// (Scenario::servo_pwm, SITL's default, here the flight application's own PWM_AUX_*
+// configuration) and flown with the commands directly (the opt-out) stay together: the 1 us
+// quantisation of the pulses (2/1000 of a surface's travel) does not change the flight.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,7 +26,11 @@ Flown fly(bool through_pwm) {
   sim::sitl::Scenario sc;
   sc.sensor_noise = false;
   sc.duration_s = 40.0;
-  if (through_pwm) sc.servo_pwm = app->app().config().pwm;
+  if (through_pwm) {
+    sc.servo_pwm = app->app().config().pwm;
+  } else {
+    sc.servo_pwm.reset();  // the direct path: what the PWM stage is compared with
+  }
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
   Flown f;
   while (run.step()) f.track.push_back(run.truth().pos_ned);
