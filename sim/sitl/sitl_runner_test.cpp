@@ -178,7 +178,7 @@ TEST(SitlRunner, DefaultsAreTheEstimateAndTheBoardsPwmStage) {
   EXPECT_EQ(p.max_us, 2000);
   EXPECT_EQ(p.disarmed_us, defaults.pwm.disarmed_us);
   EXPECT_EQ(p.disarmed_us[3], fc::kPwmMotorOffUs);
-  EXPECT_EQ(p.reverse_mask, 0U);
+  EXPECT_EQ(p.reverse_mask, 0);
   EXPECT_EQ(p.trim, defaults.pwm.trim);
 
   // The default flies on the sensor samples.
