@@ -55,6 +55,11 @@ sim::sitl::Scenario scenario() {
   sc.seed = 7;
   sc.duration_s = 90.0;
   sc.failure_switch = {{20'000'000, 70'000'000}};  // failure chain on from 20 s to 70 s
+  // As `fwsim hil`: the endpoint takes the true state from the runner (it sends the board that
+  // state or the sensor samples, by mode; fly_in_process sets its own state source from the mode)
+  // and the controls the board sends (HIL_ACTUATOR_CONTROLS) go straight to the servos.
+  sc.state_source = sim::sitl::StateSource::Truth;
+  sc.servo_pwm.reset();
   return sc;
 }
 
