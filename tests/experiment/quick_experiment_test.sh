@@ -66,23 +66,34 @@ rc=0
 grep -q "refused input '$work/shard': flight pid_clean_s1: pid_clean_s1.csv: 100 bytes, recorded" "$work/merge.err" ||
   fail "merge did not name the edited flight: $(cat "$work/merge.err")"
 
-# A worker that dies is recorded as a fault, not dropped.
-(
+# A worker that dies is recorded as a fault, not dropped. The kill races the worker's end: a worker
+# that ends between being seen and being killed leaves nothing to test, so that attempt is flown
+# again from an empty output (at most 3 attempts; a missed kill is not a product fault).
+kill_first_worker() {
+  rm -rf "$work/killed"
   "$fwsim" experiment --quick --controllers pid --output "$work/killed" --jobs 1 --no-progress --no-report \
     > "$work/run4.txt" 2>&1 &
   parent=$!
+  child=
   for _ in $(seq 1 1200); do  # up to 60 s: a loaded machine may take long to start the worker
     child=$(pgrep -P "$parent" | head -1 || true)
     [ -n "$child" ] && break
     sleep 0.05
   done
   [ -n "$child" ] || fail "no worker process seen"
-  kill -KILL "$child"
+  killed=0
+  kill -KILL "$child" 2> /dev/null && killed=1
   # A run with a faulted flight still writes its summary, then exits 3.
   rc=0
   wait "$parent" || rc=$?
+  [ "$killed" -eq 1 ] || return 1
   [ "$rc" -eq 3 ] || fail "a run with a faulted flight exited $rc, want 3"
-)
+}
+attempt=1
+until kill_first_worker; do
+  [ "$attempt" -lt 3 ] || fail "the worker ended before the kill in 3 attempts"
+  attempt=$((attempt + 1))
+done
 grep -q "ended in a fault" "$work/run4.txt" || fail "no message for the faulted flight: $(cat "$work/run4.txt")"
 grep -q '"outcome": "fault"' "$work/killed/flights/pid_clean_s1.json" || fail "killed worker not recorded as a fault"
 grep -q "signal 9" "$work/killed/flights/pid_clean_s1.json" || fail "fault does not name the signal"
