@@ -27,6 +27,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 include(toolchain/project.cmake)
+include(toolchain/link_graph.cmake)
 if(FC_BUILD_TESTS)
   enable_testing()
 endif()

@@ -3,6 +3,11 @@
 # declares its backend, linker script and sources, and adds its images. Our own start-up and vector table (-nostartfiles), newlib-nano
 # with our own syscalls (no heap), --gc-sections, a map file, and a memory report with budgets
 # after every link (the link fails when a budget is exceeded).
+# The portable board support headers (common/*.hpp: the board concept, the main loop, the console,
+# the HIL session), declared on every build: host tests include them too. A target that includes
+# the main loop links the application and the HIL link itself (every flight image does).
+add_library(fw_board_support INTERFACE)
+target_link_libraries(fw_board_support INTERFACE fw_text hal_interface fc_core)
 if(FC_HOST)
   return()
 endif()
@@ -16,7 +21,7 @@ set(FW_RAM_BUDGET_KIB 96 CACHE STRING "Static RAM budget (data + bss + noinit, s
 
 add_library(fw_board_common OBJECT common/fault_entry.cpp common/syscalls.cpp common/self_test.cpp)
 # An object library: the syscalls must be in the link before newlib, whatever the library order.
-target_link_libraries(fw_board_common PUBLIC hal_interface fc_core fc_params PRIVATE fc_warnings)
+target_link_libraries(fw_board_common PUBLIC fw_board_support hal_cortex_m7 fc_params PRIVATE fc_warnings)
 
 # The shared libraries every flight image links.
 set(FW_SHARED_LIBS fw_app fw_hil fc_mavlink fc_rcac fc_failure fc_control fc_params)

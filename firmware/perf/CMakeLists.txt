@@ -5,8 +5,8 @@
 # trace format that the host records (sim/budget) and the budget image replays.
 add_library(fw_perf INTERFACE)
 target_include_directories(fw_perf INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fw_perf INTERFACE fc_mavlink fc_core hal_interface)
+target_link_libraries(fw_perf INTERFACE fw_text fc_mavlink fc_core hal_interface)
 
 fc_add_test(perf_report_test SOURCES perf_report_test.cpp LIBS fw_perf fw_app)
 fc_add_test(budget_trace_test SOURCES budget_trace_test.cpp LIBS fw_perf fw_app)
-fc_add_test(board_perf_test SOURCES board_perf_test.cpp LIBS fw_perf fw_hil)
+fc_add_test(board_perf_test SOURCES board_perf_test.cpp LIBS fw_perf fw_hil fw_board_support)

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/perf/perf_counter.hpp"
 #include "firmware/perf/perf_report.hpp"
 #include "firmware/perf/task_budget.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/console.hpp"
 #include "hal/cycle_counter.hpp"
 #include "hal/serial_port.hpp"

@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/perf/perf_counter.hpp"
 #include "firmware/perf/task_budget.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "shared/mavlink/named_value_float.hpp"
 
 namespace fw {

@@ -33,7 +33,7 @@ fc_add_test(failure_profile_test SOURCES failure_profile_test.cpp LIBS fc_failur
 # Cortex-M7 flags, so the last -mcpu / -mfloat-abi / -mfpu win.
 if(NOT FC_HOST)
   add_library(fc_failure_m3_proof OBJECT ${FC_FAILURE_DECISION_SOURCES})
-  target_link_libraries(fc_failure_m3_proof PRIVATE fc_core fc_warnings)
+  target_link_libraries(fc_failure_m3_proof PRIVATE fc_core fc_params fc_warnings)
   target_compile_options(fc_failure_m3_proof PRIVATE -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
                                                      -mfpu=auto)
   if(FC_BUILD_TESTS)

@@ -8,7 +8,7 @@ add_library(sim_failure STATIC failure_analysis.cpp failure_table_file.cpp failu
                                failure_log_reader.cpp failure_fit.cpp special_functions.cpp)
 target_include_directories(sim_failure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim_failure PUBLIC fc_failure nlohmann_json::nlohmann_json fmt::fmt
-                                  PRIVATE sim_io sim_cli_params fc_warnings)
+                                  PRIVATE sim_io sim_cli_params fc_ulog fc_warnings)
 
 target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/failure_command.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/failure_fit_command.cpp)

@@ -100,10 +100,8 @@ if(qemu_machine)
 endif()
 
 # Host unit tests of the portable pieces of the board code (they sit beside that code).
-fc_add_test(text_buffer_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/text_buffer_test.cpp
-            LIBS hal_interface)
 fc_add_test(board_console_test SOURCES ${PROJECT_SOURCE_DIR}/firmware/boards/common/board_console_test.cpp
-            LIBS fw_hil fw_app hal_interface)
+            LIBS fw_board_support fw_hil fw_app hal_interface)
 
 if(FC_HOST AND Python3_Interpreter_FOUND)
   add_test(NAME firmware_tools_test

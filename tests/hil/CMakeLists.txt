@@ -5,7 +5,7 @@ if(NOT FC_HOST OR NOT TARGET sim_hil)
   return()
 endif()
 
-fc_add_test(hil_loopback_test SOURCES hil_loopback_test.cpp LIBS sim_hil fw_hil fw_app TIMEOUT 600
+fc_add_test(hil_loopback_test SOURCES hil_loopback_test.cpp LIBS sim_hil fw_hil fw_app fw_board_support TIMEOUT 600
             LABELS "hil")
 target_compile_definitions(hil_loopback_test PRIVATE HIL_CAPTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties(hil_loopback_test PROPERTIES FIXTURES_SETUP hil_capture)

@@ -11,9 +11,9 @@
 #include <string_view>
 
 #include "firmware/app/flight_app.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/hil/gcs_server.hpp"
 #include "firmware/hil/hil_link.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/serial_port.hpp"
 #include "shared/mavlink/statustext.hpp"
 

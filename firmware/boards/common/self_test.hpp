@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "firmware/boards/common/text_buffer.hpp"
+#include "firmware/text/text_buffer.hpp"
 
 /// Target-side unit checks, run by the self-test image in QEMU (exit status 0 = all passed).
 ///

@@ -3,8 +3,8 @@
 
 #include "firmware/boards/common/linker_symbols.hpp"
 #include "firmware/boards/common/syscalls.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/pixhawk4/pixhawk4_pins.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/stm32f7/rcc.hpp"
 

@@ -13,8 +13,8 @@
 #include <cstdint>
 
 #include "firmware/boards/common/app_main.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
 #include "shared/estimation/ekf.hpp"
 #include "shared/estimation/testing/synthetic_flight.hpp"

@@ -4,8 +4,8 @@
 #include "firmware/boards/common/main_loop.hpp"
 #include "firmware/boards/common/stack_watermark.hpp"
 #include "firmware/boards/common/syscalls.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
+#include "firmware/text/text_buffer.hpp"
 
 int fw::app_main() {
   static Mps2An500Board board;  // static: the board outlives everything and keeps off the stack

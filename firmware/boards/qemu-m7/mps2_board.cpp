@@ -8,7 +8,7 @@
 #include "firmware/boards/common/fault.hpp"
 #include "firmware/boards/common/linker_symbols.hpp"
 #include "firmware/boards/common/syscalls.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
 #include "hal/mps2/semihosting.hpp"

@@ -10,9 +10,9 @@
 
 #include "firmware/boards/common/app_main.hpp"
 #include "firmware/boards/common/main_loop.hpp"
-#include "firmware/boards/common/text_buffer.hpp"
 #include "firmware/boards/common/watchdog_timeout.hpp"
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
+#include "firmware/text/text_buffer.hpp"
 #include "hal/cortex_m7/cortex_m7.hpp"
 #include "hal/mps2/semihosting.hpp"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "firmware/boards/common/text_buffer.hpp"
+#include "firmware/text/text_buffer.hpp"
 
 #include <gtest/gtest.h>
 
