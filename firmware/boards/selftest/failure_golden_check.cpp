@@ -13,28 +13,47 @@
 #include "shared/failure/failure_table.hpp"
 #include "shared/failure/joint_failure_table.hpp"
 
+namespace {
+
+/// One replay of a chain for seed 42 against its golden state sequence.
+template <class Mask>
+struct GoldenReplay {
+  std::size_t steps = 0;     ///< steps drawn within 100 s (at most the golden count)
+  bool states_match = true;  ///< step k drew the golden state k
+  bool times_match = true;   ///< step k (from 1) came k seconds after switch-on
+  Mask failed_union = 0;     ///< every component failed at some step
+};
+
+/// 250 Hz ticks, switch on at 5 s, one step per second: the host's golden files were drawn so.
+/// Chain is FailureChain or JointFailureChain.
+template <class Chain, std::size_t N>
+GoldenReplay<typename Chain::Mask> replay_golden(Chain& chain,
+                                                 const std::array<std::uint8_t, N>& golden) {
+  constexpr std::uint32_t kSecond = 1'000'000;
+  chain.configure(fc::kGoldenSeed, kSecond);
+  GoldenReplay<typename Chain::Mask> r;
+  for (std::uint64_t now = 0; r.steps < N && now < 100ULL * kSecond; now += 4000) {
+    const auto tr = chain.update(now, now >= 5ULL * kSecond);
+    if (!tr || tr->kind != fc::ChainEventKind::Step) continue;
+    if (tr->to != golden[r.steps]) r.states_match = false;
+    if (tr->since_on_us != (r.steps + 1U) * std::uint64_t{kSecond}) r.times_match = false;
+    r.failed_union = static_cast<typename Chain::Mask>(r.failed_union | tr->mask);
+    ++r.steps;
+  }
+  return r;
+}
+
+}  // namespace
+
 FW_SELF_TEST(failure_chain_matches_host_golden_sequence) {
   static fc::FailureTable table;  // static: the table is large and lives for the whole run
   t.check(table.build_default(3, 300'000, 400'000).ok(),
           "default table (max order 3, p_loop 0.3, p_ground 0.4)");
   static fc::FailureChain chain{table};
-  constexpr std::uint32_t kSecond = 1'000'000;
-  chain.configure(fc::kGoldenSeed, kSecond);
-
-  // 250 Hz ticks, switch on at 5 s: step k (from 1) is due k seconds after switch-on.
-  std::size_t k = 0;
-  bool states_match = true;
-  bool times_match = true;
-  for (std::uint64_t now = 0; k < fc::kGoldenStates.size() && now < 100ULL * kSecond; now += 4000) {
-    const auto tr = chain.update(now, now >= 5ULL * kSecond);
-    if (!tr || tr->kind != fc::ChainEventKind::Step) continue;
-    if (tr->to != fc::kGoldenStates[k]) states_match = false;
-    if (tr->since_on_us != (k + 1U) * std::uint64_t{kSecond}) times_match = false;
-    ++k;
-  }
-  t.check(k == fc::kGoldenStates.size(), "50 steps within 100 s");
-  t.check(states_match, "state sequence equals the host's golden sequence");
-  t.check(times_match, "each step one period after the previous");
+  const auto r = replay_golden(chain, fc::kGoldenStates);
+  t.check(r.steps == fc::kGoldenStates.size(), "50 steps within 100 s");
+  t.check(r.states_match, "state sequence equals the host's golden sequence");
+  t.check(r.times_match, "each step one period after the previous");
 }
 
 // The effect stream on target: hard-over signs and random stuck positions for seed 42 are the
@@ -59,21 +78,9 @@ FW_SELF_TEST(joint_failure_chain_matches_host_golden_sequence) {
   t.check(table.build(fc::JointRules{}).ok() && table.size() == 184U,
           "default joint table (184 states)");
   static fc::JointFailureChain chain{table};
-  constexpr std::uint32_t kSecond = 1'000'000;
-  chain.configure(fc::kGoldenSeed, kSecond);
-  std::size_t k = 0;
-  bool states_match = true;
-  bool sensors_failed = false;
-  for (std::uint64_t now = 0; k < fc::kGoldenJointStates.size() && now < 100ULL * kSecond;
-       now += 4000) {
-    const auto tr = chain.update(now, now >= 5ULL * kSecond);
-    if (!tr || tr->kind != fc::ChainEventKind::Step) continue;
-    if (tr->to != fc::kGoldenJointStates[k] || tr->since_on_us != (k + 1U) * std::uint64_t{kSecond})
-      states_match = false;
-    sensors_failed = sensors_failed || (tr->mask & fc::kSensorComponents) != 0U;
-    ++k;
-  }
-  t.check(k == fc::kGoldenJointStates.size(), "50 joint steps within 100 s");
-  t.check(states_match, "joint state sequence and times equal the host's golden sequence");
-  t.check(sensors_failed, "the sequence fails sensors");
+  const auto r = replay_golden(chain, fc::kGoldenJointStates);
+  t.check(r.steps == fc::kGoldenJointStates.size(), "50 joint steps within 100 s");
+  t.check(r.states_match && r.times_match,
+          "joint state sequence and times equal the host's golden sequence");
+  t.check((r.failed_union & fc::kSensorComponents) != 0U, "the sequence fails sensors");
 }
