@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_params.hpp"
 #include "shared/failure/failure_system.hpp"
+#include "shared/failure/sensor_failure_profile.hpp"
 
 namespace {
 
@@ -163,3 +166,44 @@ TEST(FailureProfile, ChannelInjectionActsBeforeTheMixerOnlyAndFlapsDoNothing) {
 }
 
 }  // namespace
+
+// The sensor profiles take their magnitudes and modes from kSensorFailureParams' defaults; these
+// are the values the profiles wrote out in full before, which they must keep.
+TEST(SensorFailureProfile, ValuesAreTheOnesTheProfilesAlwaysHad) {
+  const std::vector<std::pair<std::string, float>> joint{
+      {"FW_AF_SNS_EN", 1.0F},     {"FW_AF_SNS_ORDER", 3.0F},  {"FW_AF_SNS_W", 1.0F},
+      {"FW_AF_MODE_GPS", 0.0F},   {"FW_AF_MODE_ARSP", 0.0F},  {"FW_AF_MODE_BARO", 0.0F},
+      {"FW_AF_MODE_GYRO", 1.0F},  {"FW_AF_MODE_ACC", 1.0F},   {"FW_AF_GPS_JUMP", 50.0F},
+      {"FW_AF_ARSP_DRIFT", 0.5F}, {"FW_AF_BARO_DRIFT", 0.5F}, {"FW_AF_MAG_OFS", 0.3F},
+      {"FW_AF_GYRO_BIAS", 0.05F}, {"FW_AF_ACC_BIAS", 0.5F}};
+  std::vector<std::pair<std::string, float>> drift = joint;
+  for (auto& [name, value] : drift) {
+    if (name == "FW_AF_MODE_GPS" || name == "FW_AF_MODE_ARSP" || name == "FW_AF_MODE_BARO")
+      value = 1.0F;
+    if (name == "FW_AF_MODE_GYRO" || name == "FW_AF_MODE_ACC") value = 0.0F;
+  }
+  const auto values = [](std::string_view profile) {
+    const fc::SensorFailureProfile* p = fc::find_sensor_failure_profile(profile);
+    std::vector<std::pair<std::string, float>> out;
+    if (p == nullptr) return out;
+    for (const fc::ParamAssignment& a : p->params) out.emplace_back(std::string(a.name), a.value);
+    return out;
+  };
+  EXPECT_EQ(values("joint"), joint);
+  EXPECT_EQ(values("drift"), drift);
+  EXPECT_EQ(fc::sensor_failure_profiles().size(), 2U);
+}
+
+// Every sensor profile names every sensor parameter once, in the table's order, and the table
+// accepts it.
+TEST(SensorFailureProfile, NamesEveryParameterOnceOverTheDefaults) {
+  for (const fc::SensorFailureProfile& p : fc::sensor_failure_profiles()) {
+    ASSERT_EQ(p.params.size(), fc::kSensorFailureParams.size()) << p.name;
+    for (std::size_t i = 0; i < p.params.size(); ++i) {
+      EXPECT_EQ(p.params[i].name, fc::kSensorFailureParams[i].name) << p.name;
+    }
+    fc::ParamStore store(fc::kSensorFailureParams);
+    ASSERT_EQ(store.set_all(p.params).error, fc::ParamError::None) << p.name;
+    EXPECT_EQ(store.get("FW_AF_SNS_EN"), 1.0F) << p.name;
+  }
+}
