@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # sim_sitl: the in-process lock-step runner, scenario, CSV log, flight summary, reference autopilot.
-add_library(sim_sitl STATIC autopilot.cpp basic_autopilot.cpp csv_log_writer.cpp estimator_feed.cpp flight_app_autopilot.cpp missions.cpp
+add_library(sim_sitl STATIC basic_autopilot.cpp csv_log_writer.cpp estimator_feed.cpp flight_app_autopilot.cpp missions.cpp
                             ode_floor.cpp sitl_runner.cpp)
 target_link_libraries(sim_sitl PUBLIC sim_physics sim_io hal_host fw_app fc_estimation fmt::fmt PRIVATE fw_hil fc_warnings)
 

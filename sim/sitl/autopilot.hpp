@@ -21,20 +21,25 @@ struct AutopilotStatus {
 };
 
 /// The flight application as the lock-step runner sees it: one call per control tick, on the
-/// true state or (Scenario::state_source Estimate, for an autopilot that estimates) on the
-/// sensor samples. The firmware's fw::FlightApp is wrapped by FlightAppAutopilot; BasicAutopilot
-/// is the sim's own small reference controller for physics tests (truth only).
+/// true state. The firmware's fw::FlightApp is wrapped by FlightAppAutopilot (a SensorAutopilot);
+/// BasicAutopilot is the sim's own small reference controller for physics tests (truth only).
 class Autopilot {
  public:
   virtual ~Autopilot() = default;
   virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                                     const hal::RcFrame& rc) = 0;
-  /// Whether it flies on sensor samples with its own estimator (the sensor tick below).
-  virtual bool takes_sensors() const { return false; }
-  /// Called instead of the state tick when takes_sensors(); the default throws std::logic_error.
-  virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
-                                    const hal::RcFrame& rc);
   virtual AutopilotStatus status() const = 0;
+};
+
+/// An autopilot with its own estimator: it also flies on the sensor samples
+/// (Scenario::state_source Estimate), and must say how. The runner flies an Estimate scenario
+/// only with one of these.
+class SensorAutopilot : public Autopilot {
+ public:
+  using Autopilot::tick;
+  /// Called instead of the state tick when the scenario's state source is Estimate.
+  virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+                                    const hal::RcFrame& rc) = 0;
 };
 
 }  // namespace sim::sitl

@@ -18,7 +18,7 @@ std::span<const fc::ParamAssignment> sitl_param_overrides();
 
 /// The firmware's flight application (fw::FlightApp, the same task graph as on the boards), run
 /// in-process by the lock-step runner.
-class FlightAppAutopilot final : public Autopilot {
+class FlightAppAutopilot final : public SensorAutopilot {
  public:
   /// Reads the configuration from `params` (the estimator's: ekf_config_for() the simulator's
   /// sensors) and loads `mission`; a `failure_table` (copied) is
@@ -29,7 +29,6 @@ class FlightAppAutopilot final : public Autopilot {
 
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override;
-  bool takes_sensors() const override { return true; }
   fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override;
   AutopilotStatus status() const override;

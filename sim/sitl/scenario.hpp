@@ -33,7 +33,7 @@ struct Scenario {
   double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
   bool sensor_noise = true;
   /// Estimate: the estimator aligns on the ground, so it needs LaunchMode::Catapult, and the
-  /// autopilot must estimate (Autopilot::takes_sensors).
+  /// autopilot must estimate (a SensorAutopilot).
   StateSource state_source = StateSource::Truth;
   double home_alt_msl_m = 0.0;
 

@@ -57,6 +57,7 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
                        std::span<const fc::MissionItem> mission, CsvLogWriter* log)
     : sc_(scenario),
       autopilot_(autopilot),
+      sensor_autopilot_(dynamic_cast<SensorAutopilot*>(&autopilot)),
       mission_(mission.begin(), mission.end()),
       log_(log),
       model_(airframe, scenario.home_alt_msl_m),
@@ -76,7 +77,7 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
           "turbulence W20 must be >= 0");
   require(sc_.state_source == StateSource::Truth || sc_.launch == LaunchMode::Catapult,
           "state_source estimate needs the catapult launch (the estimator aligns on the ground)");
-  require(sc_.state_source == StateSource::Truth || autopilot_.takes_sensors(),
+  require(sc_.state_source == StateSource::Truth || sensor_autopilot_ != nullptr,
           "state_source estimate needs an autopilot with an onboard estimator (the flight "
           "application); fly this one on truth");
   physics_dt_us_ = 1'000'000 / sc_.physics_rate_hz;
@@ -161,7 +162,7 @@ bool SitlRunner::step() {
   // The stand-in for a land detector is the simulator's ground contact, in both modes.
   const fc::ActuatorCommands cmd =
       sc_.state_source == StateSource::Estimate
-          ? autopilot_.tick(now, sensor_input(sensed, control_dt, landed), frame)
+          ? sensor_autopilot_->tick(now, sensor_input(sensed, control_dt, landed), frame)
           : autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
   // Read once a tick: the physics steps below do not change the autopilot.
   const AutopilotStatus status = autopilot_.status();

@@ -39,7 +39,7 @@ class SitlRunner {
  public:
   /// `autopilot` and `log` (optional) must outlive the runner. Throws std::invalid_argument naming
   /// the scenario field for a bad scenario (zero rates, a divider that does not divide 1 s, an
-  /// estimate for an autopilot without an estimator or without a ground alignment, ...).
+  /// estimate for an autopilot that is no SensorAutopilot or without a ground alignment, ...).
   SitlRunner(const Scenario& scenario, const Airframe& airframe, Autopilot& autopilot,
              std::span<const fc::MissionItem> mission, CsvLogWriter* log = nullptr);
 
@@ -63,6 +63,7 @@ class SitlRunner {
 
   Scenario sc_;
   Autopilot& autopilot_;
+  SensorAutopilot* sensor_autopilot_;  ///< the same autopilot when it estimates, else null
   std::vector<fc::MissionItem> mission_;
   CsvLogWriter* log_;
   AircraftModel model_;

@@ -125,6 +125,46 @@ TEST(SitlRunner, BadScenarioIsRejectedByName) {
   EXPECT_THROW(sim::sitl::SitlRunner(sc, sim::default_airframe(), r, {}), std::invalid_argument);
 }
 
+/// An autopilot with an estimator: counts which tick the runner calls.
+class SensorCounter final : public sim::sitl::SensorAutopilot {
+ public:
+  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
+    ++state_ticks;
+    return {};
+  }
+  fc::ActuatorCommands tick(std::uint64_t, const fw::SensorInput&, const hal::RcFrame&) override {
+    ++sensor_ticks;
+    return {};
+  }
+  sim::sitl::AutopilotStatus status() const override { return {}; }
+  int state_ticks = 0;
+  int sensor_ticks = 0;
+};
+
+TEST(SitlRunner, EstimateFliesOnlyASensorAutopilotOnItsSensorTick) {
+  sim::sitl::Scenario sc;
+  sc.duration_s = 0.1;
+  sc.state_source = sim::sitl::StateSource::Estimate;
+  Recorder truth_only;
+  try {
+    sim::sitl::SitlRunner run(sc, sim::default_airframe(), truth_only, {});
+    FAIL() << "a truth-only autopilot was given an estimate scenario";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("state_source estimate"), std::string::npos) << e.what();
+  }
+  SensorCounter estimating;
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), estimating, {});
+  run.run();
+  EXPECT_EQ(estimating.sensor_ticks, 25);  // 0.1 s at 250 Hz
+  EXPECT_EQ(estimating.state_ticks, 0);
+  sc.state_source = sim::sitl::StateSource::Truth;
+  SensorCounter on_truth;
+  sim::sitl::SitlRunner truth_run(sc, sim::default_airframe(), on_truth, {});
+  truth_run.run();
+  EXPECT_EQ(on_truth.state_ticks, 25);
+  EXPECT_EQ(on_truth.sensor_ticks, 0);
+}
+
 TEST(SitlRunner, ReferenceAutopilotFliesTheRectangle) {
   const auto mission = sim::sitl::rectangle_mission();
   sim::sitl::BasicAutopilot ap(mission);

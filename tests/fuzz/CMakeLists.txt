@@ -52,7 +52,6 @@ fc_add_fuzzer(design_file_fuzz
           ${PROJECT_SOURCE_DIR}/sim/experiment/controller_spec.cpp
           ${PROJECT_SOURCE_DIR}/sim/experiment/failure_profile_adapter.cpp
           ${PROJECT_SOURCE_DIR}/sim/sitl/flight_app_autopilot.cpp
-          ${PROJECT_SOURCE_DIR}/sim/sitl/autopilot.cpp
           ${PROJECT_SOURCE_DIR}/sim/sitl/estimator_feed.cpp
           ${PROJECT_SOURCE_DIR}/sim/failure/failure_table_file.cpp
           ${PROJECT_SOURCE_DIR}/sim/failure/failure_analysis.cpp
