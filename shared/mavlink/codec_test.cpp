@@ -189,7 +189,7 @@ TEST(FrameEncoder, HeartbeatMatchesHandBuiltFrame) {
       [&] {
         std::array<std::uint8_t, 9> p{};
         PayloadWriter w{p};
-        hb.encode(w);
+        encode_payload(hb, w);
         return p;
       }(),
       42, LinkAddress{1, 1}, out);

@@ -20,23 +20,9 @@ struct CommandAck {
   std::uint8_t target_system = 0;     ///< extension
   std::uint8_t target_component = 0;  ///< extension
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u16(command)
-        .u8(result)
-        .u8(progress)
-        .i32(result_param2)
-        .u8(target_system)
-        .u8(target_component);
-  }
-  static constexpr CommandAck decode(PayloadReader& r) {
-    CommandAck m;
-    m.command = r.u16();
-    m.result = r.u8();
-    m.progress = r.u8();
-    m.result_param2 = r.i32();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.command, m.result, m.progress, m.result_param2, m.target_system, m.target_component);
   }
 };
 static_assert(Message<CommandAck> && encoded_length<CommandAck>() == CommandAck::kLength);

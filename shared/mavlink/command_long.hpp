@@ -20,18 +20,9 @@ struct CommandLong {
   std::uint8_t target_component = 0;
   std::uint8_t confirmation = 0;
 
-  constexpr void encode(PayloadWriter& w) const {
-    for (float p : param) w.f32(p);
-    w.u16(command).u8(target_system).u8(target_component).u8(confirmation);
-  }
-  static constexpr CommandLong decode(PayloadReader& r) {
-    CommandLong m;
-    for (float& p : m.param) p = r.f32();
-    m.command = r.u16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.confirmation = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.param, m.command, m.target_system, m.target_component, m.confirmation);
   }
 };
 static_assert(Message<CommandLong> && encoded_length<CommandLong>() == CommandLong::kLength);

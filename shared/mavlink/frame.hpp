@@ -44,7 +44,7 @@ template <Message M>
 constexpr std::optional<M> decode(const Frame& f) {
   if (f.msgid != M::kId) return std::nullopt;
   PayloadReader r{std::span<const std::uint8_t>(f.payload.data(), M::kLength)};
-  return M::decode(r);
+  return decode_payload<M>(r);
 }
 
 }  // namespace fc::mavlink

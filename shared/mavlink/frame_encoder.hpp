@@ -27,7 +27,7 @@ class FrameEncoder {
   std::size_t encode(const M& m, std::span<std::uint8_t> out) {
     std::array<std::uint8_t, M::kLength> payload{};
     PayloadWriter w{payload};
-    m.encode(w);
+    encode_payload(m, w);
     const std::size_t n = encode_frame(M::kId, M::kCrcExtra, payload, seq_, self_, out);
     if (n != 0) ++seq_;
     return n;

@@ -20,18 +20,9 @@ struct Heartbeat {
   std::uint8_t system_status = 0;    ///< MAV_STATE
   std::uint8_t mavlink_version = 3;  ///< fixed by the protocol
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u32(custom_mode).u8(type).u8(autopilot).u8(base_mode).u8(system_status).u8(mavlink_version);
-  }
-  static constexpr Heartbeat decode(PayloadReader& r) {
-    Heartbeat m;
-    m.custom_mode = r.u32();
-    m.type = r.u8();
-    m.autopilot = r.u8();
-    m.base_mode = r.u8();
-    m.system_status = r.u8();
-    m.mavlink_version = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.custom_mode, m.type, m.autopilot, m.base_mode, m.system_status, m.mavlink_version);
   }
 };
 static_assert(Message<Heartbeat> && encoded_length<Heartbeat>() == Heartbeat::kLength);

@@ -21,19 +21,8 @@ struct HilActuatorControls {
   std::array<float, kControls> controls{};
   std::uint8_t mode = 0;  ///< MAV_MODE_FLAG bits
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u64(time_usec).u64(flags);
-    for (float c : controls) w.f32(c);
-    w.u8(mode);
-  }
-  static constexpr HilActuatorControls decode(PayloadReader& r) {
-    HilActuatorControls m;
-    m.time_usec = r.u64();
-    m.flags = r.u64();
-    for (float& c : m.controls) c = r.f32();
-    m.mode = r.u8();
-    return m;
-  }
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) { io(m.time_usec, m.flags, m.controls, m.mode); }
 };
 static_assert(Message<HilActuatorControls> &&
               encoded_length<HilActuatorControls>() == HilActuatorControls::kLength);

@@ -29,28 +29,10 @@ struct HilGps {
   std::uint8_t id = 0;    ///< extension: receiver instance
   std::uint16_t yaw = 0;  ///< extension: cdeg, 0 = not available
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u64(time_usec).i32(lat).i32(lon).i32(alt).u16(eph).u16(epv).u16(vel);
-    w.i16(vn).i16(ve).i16(vd).u16(cog).u8(fix_type).u8(satellites_visible).u8(id).u16(yaw);
-  }
-  static constexpr HilGps decode(PayloadReader& r) {
-    HilGps m;
-    m.time_usec = r.u64();
-    m.lat = r.i32();
-    m.lon = r.i32();
-    m.alt = r.i32();
-    m.eph = r.u16();
-    m.epv = r.u16();
-    m.vel = r.u16();
-    m.vn = r.i16();
-    m.ve = r.i16();
-    m.vd = r.i16();
-    m.cog = r.u16();
-    m.fix_type = r.u8();
-    m.satellites_visible = r.u8();
-    m.id = r.u8();
-    m.yaw = r.u16();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_usec, m.lat, m.lon, m.alt, m.eph, m.epv, m.vel, m.vn, m.ve, m.vd, m.cog, m.fix_type,
+       m.satellites_visible, m.id, m.yaw);
   }
 };
 static_assert(Message<HilGps> && encoded_length<HilGps>() == HilGps::kLength);

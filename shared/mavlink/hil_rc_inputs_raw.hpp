@@ -19,18 +19,8 @@ struct HilRcInputsRaw {
   std::array<std::uint16_t, kChannels> chan_raw{};  ///< chan1_raw..chan12_raw, us (0 unused)
   std::uint8_t rssi = 255;                          ///< 0..254, 255 unknown
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u64(time_usec);
-    for (std::uint16_t c : chan_raw) w.u16(c);
-    w.u8(rssi);
-  }
-  static constexpr HilRcInputsRaw decode(PayloadReader& r) {
-    HilRcInputsRaw m;
-    m.time_usec = r.u64();
-    for (std::uint16_t& c : m.chan_raw) c = r.u16();
-    m.rssi = r.u8();
-    return m;
-  }
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) { io(m.time_usec, m.chan_raw, m.rssi); }
 };
 static_assert(Message<HilRcInputsRaw> &&
               encoded_length<HilRcInputsRaw>() == HilRcInputsRaw::kLength);

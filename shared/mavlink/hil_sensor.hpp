@@ -24,30 +24,10 @@ struct HilSensor {
   std::uint32_t fields_updated = 0;       ///< bitmask, see kHilSensorAllFields
   std::uint8_t id = 0;                    ///< extension: sensor instance
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u64(time_usec).f32(xacc).f32(yacc).f32(zacc).f32(xgyro).f32(ygyro).f32(zgyro);
-    w.f32(xmag).f32(ymag).f32(zmag).f32(abs_pressure).f32(diff_pressure).f32(pressure_alt);
-    w.f32(temperature).u32(fields_updated).u8(id);
-  }
-  static constexpr HilSensor decode(PayloadReader& r) {
-    HilSensor m;
-    m.time_usec = r.u64();
-    m.xacc = r.f32();
-    m.yacc = r.f32();
-    m.zacc = r.f32();
-    m.xgyro = r.f32();
-    m.ygyro = r.f32();
-    m.zgyro = r.f32();
-    m.xmag = r.f32();
-    m.ymag = r.f32();
-    m.zmag = r.f32();
-    m.abs_pressure = r.f32();
-    m.diff_pressure = r.f32();
-    m.pressure_alt = r.f32();
-    m.temperature = r.f32();
-    m.fields_updated = r.u32();
-    m.id = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_usec, m.xacc, m.yacc, m.zacc, m.xgyro, m.ygyro, m.zgyro, m.xmag, m.ymag, m.zmag,
+       m.abs_pressure, m.diff_pressure, m.pressure_alt, m.temperature, m.fields_updated, m.id);
   }
 };
 static_assert(Message<HilSensor> && encoded_length<HilSensor>() == HilSensor::kLength);

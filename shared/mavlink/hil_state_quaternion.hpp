@@ -25,31 +25,10 @@ struct HilStateQuaternion {
   std::uint16_t true_airspeed = 0;                                   ///< cm/s
   std::int16_t xacc = 0, yacc = 0, zacc = 0;                         ///< mG, body FRD
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u64(time_usec);
-    for (float q : attitude_quaternion) w.f32(q);
-    w.f32(rollspeed).f32(pitchspeed).f32(yawspeed).i32(lat).i32(lon).i32(alt);
-    w.i16(vx).i16(vy).i16(vz).u16(ind_airspeed).u16(true_airspeed).i16(xacc).i16(yacc).i16(zacc);
-  }
-  static constexpr HilStateQuaternion decode(PayloadReader& r) {
-    HilStateQuaternion m;
-    m.time_usec = r.u64();
-    for (float& q : m.attitude_quaternion) q = r.f32();
-    m.rollspeed = r.f32();
-    m.pitchspeed = r.f32();
-    m.yawspeed = r.f32();
-    m.lat = r.i32();
-    m.lon = r.i32();
-    m.alt = r.i32();
-    m.vx = r.i16();
-    m.vy = r.i16();
-    m.vz = r.i16();
-    m.ind_airspeed = r.u16();
-    m.true_airspeed = r.u16();
-    m.xacc = r.i16();
-    m.yacc = r.i16();
-    m.zacc = r.i16();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_usec, m.attitude_quaternion, m.rollspeed, m.pitchspeed, m.yawspeed, m.lat, m.lon,
+       m.alt, m.vx, m.vy, m.vz, m.ind_airspeed, m.true_airspeed, m.xacc, m.yacc, m.zacc);
   }
 };
 static_assert(Message<HilStateQuaternion> &&

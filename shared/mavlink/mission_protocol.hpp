@@ -21,19 +21,9 @@ struct MissionRequest {
   std::uint8_t target_component = 0;
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u16(seq);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(mission_type);
-  }
-  static constexpr MissionRequest decode(PayloadReader& r) {
-    MissionRequest m;
-    m.seq = r.u16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.mission_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.seq, m.target_system, m.target_component, m.mission_type);
   }
 };
 static_assert(Message<MissionRequest> &&
@@ -50,17 +40,9 @@ struct MissionRequestList {
   std::uint8_t target_component = 0;
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(mission_type);
-  }
-  static constexpr MissionRequestList decode(PayloadReader& r) {
-    MissionRequestList m;
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.mission_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.target_system, m.target_component, m.mission_type);
   }
 };
 static_assert(Message<MissionRequestList> &&
@@ -79,21 +61,9 @@ struct MissionCount {
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
   std::uint32_t opaque_id = 0;    ///< extension: 0 = none
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u16(count);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(mission_type);
-    w.u32(opaque_id);
-  }
-  static constexpr MissionCount decode(PayloadReader& r) {
-    MissionCount m;
-    m.count = r.u16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.mission_type = r.u8();
-    m.opaque_id = r.u32();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.count, m.target_system, m.target_component, m.mission_type, m.opaque_id);
   }
 };
 static_assert(Message<MissionCount> && encoded_length<MissionCount>() == MissionCount::kLength);
@@ -109,17 +79,9 @@ struct MissionClearAll {
   std::uint8_t target_component = 0;
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(mission_type);
-  }
-  static constexpr MissionClearAll decode(PayloadReader& r) {
-    MissionClearAll m;
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.mission_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.target_system, m.target_component, m.mission_type);
   }
 };
 static_assert(Message<MissionClearAll> &&
@@ -138,21 +100,9 @@ struct MissionAck {
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
   std::uint32_t opaque_id = 0;    ///< extension: 0 = none
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(type);
-    w.u8(mission_type);
-    w.u32(opaque_id);
-  }
-  static constexpr MissionAck decode(PayloadReader& r) {
-    MissionAck m;
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.type = r.u8();
-    m.mission_type = r.u8();
-    m.opaque_id = r.u32();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.target_system, m.target_component, m.type, m.mission_type, m.opaque_id);
   }
 };
 static_assert(Message<MissionAck> && encoded_length<MissionAck>() == MissionAck::kLength);
@@ -169,19 +119,9 @@ struct MissionRequestInt {
   std::uint8_t target_component = 0;
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u16(seq);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(mission_type);
-  }
-  static constexpr MissionRequestInt decode(PayloadReader& r) {
-    MissionRequestInt m;
-    m.seq = r.u16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.mission_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.seq, m.target_system, m.target_component, m.mission_type);
   }
 };
 static_assert(Message<MissionRequestInt> &&
@@ -210,41 +150,10 @@ struct MissionItemInt {
   std::uint8_t autocontinue = 0;
   std::uint8_t mission_type = 0;  ///< extension: MAV_MISSION_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.f32(param1);
-    w.f32(param2);
-    w.f32(param3);
-    w.f32(param4);
-    w.i32(x);
-    w.i32(y);
-    w.f32(z);
-    w.u16(seq);
-    w.u16(command);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.u8(frame);
-    w.u8(current);
-    w.u8(autocontinue);
-    w.u8(mission_type);
-  }
-  static constexpr MissionItemInt decode(PayloadReader& r) {
-    MissionItemInt m;
-    m.param1 = r.f32();
-    m.param2 = r.f32();
-    m.param3 = r.f32();
-    m.param4 = r.f32();
-    m.x = r.i32();
-    m.y = r.i32();
-    m.z = r.f32();
-    m.seq = r.u16();
-    m.command = r.u16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    m.frame = r.u8();
-    m.current = r.u8();
-    m.autocontinue = r.u8();
-    m.mission_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.param1, m.param2, m.param3, m.param4, m.x, m.y, m.z, m.seq, m.command, m.target_system,
+       m.target_component, m.frame, m.current, m.autocontinue, m.mission_type);
   }
 };
 static_assert(Message<MissionItemInt> &&

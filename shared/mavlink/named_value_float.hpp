@@ -19,14 +19,8 @@ struct NamedValueFloat {
   float value = 0;
   std::array<char, kNameLength> name{};  ///< NUL-terminated only when shorter than 10
 
-  constexpr void encode(PayloadWriter& w) const { w.u32(time_boot_ms).f32(value).chars(name); }
-  static constexpr NamedValueFloat decode(PayloadReader& r) {
-    NamedValueFloat m;
-    m.time_boot_ms = r.u32();
-    m.value = r.f32();
-    r.chars(m.name);
-    return m;
-  }
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) { io(m.time_boot_ms, m.value, m.name); }
 };
 static_assert(Message<NamedValueFloat> &&
               encoded_length<NamedValueFloat>() == NamedValueFloat::kLength);

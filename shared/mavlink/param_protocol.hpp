@@ -21,19 +21,9 @@ struct ParamRequestRead {
   std::uint8_t target_component = 0;
   std::array<char, 16> param_id{};
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.i16(param_index);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.chars(param_id);
-  }
-  static constexpr ParamRequestRead decode(PayloadReader& r) {
-    ParamRequestRead m;
-    m.param_index = r.i16();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    r.chars(m.param_id);
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.param_index, m.target_system, m.target_component, m.param_id);
   }
 };
 static_assert(Message<ParamRequestRead> &&
@@ -49,16 +39,8 @@ struct ParamRequestList {
   std::uint8_t target_system = 0;
   std::uint8_t target_component = 0;
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u8(target_system);
-    w.u8(target_component);
-  }
-  static constexpr ParamRequestList decode(PayloadReader& r) {
-    ParamRequestList m;
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    return m;
-  }
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) { io(m.target_system, m.target_component); }
 };
 static_assert(Message<ParamRequestList> &&
               encoded_length<ParamRequestList>() == ParamRequestList::kLength);
@@ -76,21 +58,9 @@ struct ParamValue {
   std::array<char, 16> param_id{};
   std::uint8_t param_type = 0;  ///< MAV_PARAM_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.f32(param_value);
-    w.u16(param_count);
-    w.u16(param_index);
-    w.chars(param_id);
-    w.u8(param_type);
-  }
-  static constexpr ParamValue decode(PayloadReader& r) {
-    ParamValue m;
-    m.param_value = r.f32();
-    m.param_count = r.u16();
-    m.param_index = r.u16();
-    r.chars(m.param_id);
-    m.param_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.param_value, m.param_count, m.param_index, m.param_id, m.param_type);
   }
 };
 static_assert(Message<ParamValue> && encoded_length<ParamValue>() == ParamValue::kLength);
@@ -108,21 +78,9 @@ struct ParamSet {
   std::array<char, 16> param_id{};
   std::uint8_t param_type = 0;  ///< MAV_PARAM_TYPE
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.f32(param_value);
-    w.u8(target_system);
-    w.u8(target_component);
-    w.chars(param_id);
-    w.u8(param_type);
-  }
-  static constexpr ParamSet decode(PayloadReader& r) {
-    ParamSet m;
-    m.param_value = r.f32();
-    m.target_system = r.u8();
-    m.target_component = r.u8();
-    r.chars(m.param_id);
-    m.param_type = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.param_value, m.target_system, m.target_component, m.param_id, m.param_type);
   }
 };
 static_assert(Message<ParamSet> && encoded_length<ParamSet>() == ParamSet::kLength);

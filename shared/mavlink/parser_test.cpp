@@ -226,7 +226,7 @@ TEST(ParserFuzz, HeavyCorruptionNeverYieldsAFrameThatWasNotSent) {
                4,        static_cast<std::uint8_t>(HilSensor::kId)};
       std::array<std::uint8_t, HilSensor::kLength> p{};
       PayloadWriter w{p};
-      sensor(i).encode(w);
+      encode_payload(sensor(i), w);
       v1.insert(v1.end(), p.begin(), p.begin() + HilSensor::kBaseLength);
       CrcX25 crc;
       crc.add(std::span<const std::uint8_t>(v1.data() + 1, v1.size() - 1));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <array>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -10,18 +11,31 @@
 
 namespace fc::mavlink {
 
-/// Cursor that writes MAVLink fields little-endian into a fixed payload buffer.
+/// A MAVLink wire field: a fixed-width integer or float (its C++ type is its wire type), a char
+/// of a char[N] field, or an array of either (uint16_t chan_raw[8], float param[7], char text[50]).
+template <class T>
+concept WireScalar = little_endian::Scalar<T> || std::same_as<T, char>;
+
+/// Cursor that writes MAVLink fields little-endian into a fixed payload buffer, each as its type
+/// (`w(m.seq, m.target_system, ...)`: a message's fields() list).
 /// Writing past the end is a programming error in a message definition; the static_asserts beside
-/// each message prove at compile time that every encode() writes exactly its declared length.
+/// each message prove at compile time that every message writes exactly its declared length.
 class PayloadWriter {
  private:
   // Defined ahead of its callers: clang 14 and 16 do not instantiate a member template in a
   // constant expression when an in-class member that uses it comes before its definition, and
   // the static_asserts beside each message need these cursors to be constant expressions.
-  template <little_endian::Scalar T>
-  constexpr PayloadWriter& put(T v) {
-    little_endian::store(out_, pos_, v);
-    return *this;
+  template <WireScalar T>
+  constexpr void field(const T& v) {
+    if constexpr (std::same_as<T, char>) {
+      little_endian::store(out_, pos_, static_cast<std::uint8_t>(v));
+    } else {
+      little_endian::store(out_, pos_, v);
+    }
+  }
+  template <WireScalar T, std::size_t N>
+  constexpr void field(const std::array<T, N>& a) {
+    for (const T& v : a) field(v);
   }
 
   std::span<std::uint8_t> out_;
@@ -30,31 +44,31 @@ class PayloadWriter {
  public:
   constexpr explicit PayloadWriter(std::span<std::uint8_t> out) : out_(out) {}
 
-  constexpr PayloadWriter& u8(std::uint8_t v) { return put(v); }
-  constexpr PayloadWriter& i8(std::int8_t v) { return put(v); }
-  constexpr PayloadWriter& u16(std::uint16_t v) { return put(v); }
-  constexpr PayloadWriter& i16(std::int16_t v) { return put(v); }
-  constexpr PayloadWriter& u32(std::uint32_t v) { return put(v); }
-  constexpr PayloadWriter& i32(std::int32_t v) { return put(v); }
-  constexpr PayloadWriter& u64(std::uint64_t v) { return put(v); }
-  constexpr PayloadWriter& f32(float v) { return put(v); }
-
-  template <std::size_t N>
-  constexpr PayloadWriter& chars(const std::array<char, N>& s) {
-    for (char c : s) u8(static_cast<std::uint8_t>(c));
+  template <class... T>
+  constexpr PayloadWriter& operator()(const T&... fields) {
+    (field(fields), ...);
     return *this;
   }
 
   constexpr std::size_t position() const { return pos_; }
 };
 
-/// Cursor that reads little-endian fields from a zero-filled payload of the message's full length.
+/// Cursor that reads little-endian fields from a zero-filled payload of the message's full length,
+/// each as its type (the same fields() list as PayloadWriter).
 class PayloadReader {
  private:
-  // Ahead of its callers, as PayloadWriter::put.
-  template <little_endian::Scalar T>
-  constexpr T get() {
-    return little_endian::load<T>(in_, pos_);
+  // Ahead of its callers, as PayloadWriter::field.
+  template <WireScalar T>
+  constexpr void field(T& v) {
+    if constexpr (std::same_as<T, char>) {
+      v = static_cast<char>(little_endian::load<std::uint8_t>(in_, pos_));
+    } else {
+      v = little_endian::load<T>(in_, pos_);
+    }
+  }
+  template <WireScalar T, std::size_t N>
+  constexpr void field(std::array<T, N>& a) {
+    for (T& v : a) field(v);
   }
 
   std::span<const std::uint8_t> in_;
@@ -63,20 +77,24 @@ class PayloadReader {
  public:
   constexpr explicit PayloadReader(std::span<const std::uint8_t> in) : in_(in) {}
 
-  constexpr std::uint8_t u8() { return get<std::uint8_t>(); }
-  constexpr std::int8_t i8() { return get<std::int8_t>(); }
-  constexpr std::uint16_t u16() { return get<std::uint16_t>(); }
-  constexpr std::int16_t i16() { return get<std::int16_t>(); }
-  constexpr std::uint32_t u32() { return get<std::uint32_t>(); }
-  constexpr std::int32_t i32() { return get<std::int32_t>(); }
-  constexpr std::uint64_t u64() { return get<std::uint64_t>(); }
-  constexpr float f32() { return get<float>(); }
-
-  template <std::size_t N>
-  constexpr void chars(std::array<char, N>& s) {
-    for (char& c : s) c = static_cast<char>(u8());
+  template <class... T>
+  constexpr PayloadReader& operator()(T&... fields) {
+    (field(fields), ...);
+    return *this;
   }
 };
+
+/// A message's payload: its fields() in wire order, the one list both directions use.
+template <class M>
+constexpr void encode_payload(const M& m, PayloadWriter& w) {
+  M::fields(m, w);
+}
+template <class M>
+constexpr M decode_payload(PayloadReader& r) {
+  M m{};
+  M::fields(m, r);
+  return m;
+}
 
 /// Copies text into a fixed MAVLink char field; MAVLink strings are NUL-terminated only when
 /// shorter.
@@ -95,13 +113,13 @@ constexpr std::string_view char_field_view(const std::array<char, N>& f) {
   return {f.data(), n};
 }
 
-/// Number of bytes a message's encode() writes (checked against its declared length at compile
+/// Number of bytes a message's fields() write (checked against its declared length at compile
 /// time).
 template <class Msg>
 constexpr std::size_t encoded_length() {
   std::array<std::uint8_t, 255> buf{};
   PayloadWriter w{buf};
-  Msg{}.encode(w);
+  encode_payload(Msg{}, w);
   return w.position();
 }
 

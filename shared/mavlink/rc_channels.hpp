@@ -21,18 +21,9 @@ struct RcChannels {
   std::uint8_t chancount = 0;
   std::uint8_t rssi = 255;  ///< 0..254, 255 unknown
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u32(time_boot_ms);
-    for (std::uint16_t c : chan_raw) w.u16(c);
-    w.u8(chancount).u8(rssi);
-  }
-  static constexpr RcChannels decode(PayloadReader& r) {
-    RcChannels m;
-    m.time_boot_ms = r.u32();
-    for (std::uint16_t& c : m.chan_raw) c = r.u16();
-    m.chancount = r.u8();
-    m.rssi = r.u8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_boot_ms, m.chan_raw, m.chancount, m.rssi);
   }
 };
 static_assert(Message<RcChannels> && encoded_length<RcChannels>() == RcChannels::kLength);

@@ -20,17 +20,8 @@ struct Statustext {
   std::uint16_t id = 0;                  ///< extension: groups chunks of one long text, 0 = single
   std::uint8_t chunk_seq = 0;            ///< extension
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u8(severity).chars(text).u16(id).u8(chunk_seq);
-  }
-  static constexpr Statustext decode(PayloadReader& r) {
-    Statustext m;
-    m.severity = r.u8();
-    r.chars(m.text);
-    m.id = r.u16();
-    m.chunk_seq = r.u8();
-    return m;
-  }
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) { io(m.severity, m.text, m.id, m.chunk_seq); }
 };
 static_assert(Message<Statustext> && encoded_length<Statustext>() == Statustext::kLength);
 

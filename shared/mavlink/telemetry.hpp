@@ -30,37 +30,12 @@ struct SysStatus {
   std::uint16_t errors_count4 = 0;
   std::int8_t battery_remaining = 0;  ///< %; -1 unknown
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u32(onboard_control_sensors_present);
-    w.u32(onboard_control_sensors_enabled);
-    w.u32(onboard_control_sensors_health);
-    w.u16(load);
-    w.u16(voltage_battery);
-    w.i16(current_battery);
-    w.u16(drop_rate_comm);
-    w.u16(errors_comm);
-    w.u16(errors_count1);
-    w.u16(errors_count2);
-    w.u16(errors_count3);
-    w.u16(errors_count4);
-    w.i8(battery_remaining);
-  }
-  static constexpr SysStatus decode(PayloadReader& r) {
-    SysStatus m;
-    m.onboard_control_sensors_present = r.u32();
-    m.onboard_control_sensors_enabled = r.u32();
-    m.onboard_control_sensors_health = r.u32();
-    m.load = r.u16();
-    m.voltage_battery = r.u16();
-    m.current_battery = r.i16();
-    m.drop_rate_comm = r.u16();
-    m.errors_comm = r.u16();
-    m.errors_count1 = r.u16();
-    m.errors_count2 = r.u16();
-    m.errors_count3 = r.u16();
-    m.errors_count4 = r.u16();
-    m.battery_remaining = r.i8();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.onboard_control_sensors_present, m.onboard_control_sensors_enabled,
+       m.onboard_control_sensors_health, m.load, m.voltage_battery, m.current_battery,
+       m.drop_rate_comm, m.errors_comm, m.errors_count1, m.errors_count2, m.errors_count3,
+       m.errors_count4, m.battery_remaining);
   }
 };
 static_assert(Message<SysStatus> && encoded_length<SysStatus>() == SysStatus::kLength);
@@ -80,25 +55,9 @@ struct Attitude {
   float pitchspeed = 0;
   float yawspeed = 0;
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u32(time_boot_ms);
-    w.f32(roll);
-    w.f32(pitch);
-    w.f32(yaw);
-    w.f32(rollspeed);
-    w.f32(pitchspeed);
-    w.f32(yawspeed);
-  }
-  static constexpr Attitude decode(PayloadReader& r) {
-    Attitude m;
-    m.time_boot_ms = r.u32();
-    m.roll = r.f32();
-    m.pitch = r.f32();
-    m.yaw = r.f32();
-    m.rollspeed = r.f32();
-    m.pitchspeed = r.f32();
-    m.yawspeed = r.f32();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_boot_ms, m.roll, m.pitch, m.yaw, m.rollspeed, m.pitchspeed, m.yawspeed);
   }
 };
 static_assert(Message<Attitude> && encoded_length<Attitude>() == Attitude::kLength);
@@ -120,29 +79,9 @@ struct GlobalPositionInt {
   std::int16_t vz = 0;
   std::uint16_t hdg = 0;  ///< cdeg; UINT16_MAX unknown
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.u32(time_boot_ms);
-    w.i32(lat);
-    w.i32(lon);
-    w.i32(alt);
-    w.i32(relative_alt);
-    w.i16(vx);
-    w.i16(vy);
-    w.i16(vz);
-    w.u16(hdg);
-  }
-  static constexpr GlobalPositionInt decode(PayloadReader& r) {
-    GlobalPositionInt m;
-    m.time_boot_ms = r.u32();
-    m.lat = r.i32();
-    m.lon = r.i32();
-    m.alt = r.i32();
-    m.relative_alt = r.i32();
-    m.vx = r.i16();
-    m.vy = r.i16();
-    m.vz = r.i16();
-    m.hdg = r.u16();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.time_boot_ms, m.lat, m.lon, m.alt, m.relative_alt, m.vx, m.vy, m.vz, m.hdg);
   }
 };
 static_assert(Message<GlobalPositionInt> &&
@@ -162,23 +101,9 @@ struct VfrHud {
   std::int16_t heading = 0;
   std::uint16_t throttle = 0;
 
-  constexpr void encode(PayloadWriter& w) const {
-    w.f32(airspeed);
-    w.f32(groundspeed);
-    w.f32(alt);
-    w.f32(climb);
-    w.i16(heading);
-    w.u16(throttle);
-  }
-  static constexpr VfrHud decode(PayloadReader& r) {
-    VfrHud m;
-    m.airspeed = r.f32();
-    m.groundspeed = r.f32();
-    m.alt = r.f32();
-    m.climb = r.f32();
-    m.heading = r.i16();
-    m.throttle = r.u16();
-    return m;
+  /// The fields in wire order, for encoding and decoding alike (message.hpp).
+  static constexpr void fields(auto& m, auto& io) {
+    io(m.airspeed, m.groundspeed, m.alt, m.climb, m.heading, m.throttle);
   }
 };
 static_assert(Message<VfrHud> && encoded_length<VfrHud>() == VfrHud::kLength);
