@@ -12,7 +12,8 @@ by CMake as $<LINK_ONLY:x>) is linked into the users but gives them none of x's 
 
 A header's module is the folder that declares a CMake target and contains the header, the nearest
 one above it (shared/control/tecs.hpp -> shared/control, fc_control; hal/rc_input.hpp -> hal,
-hal_interface; firmware/boards/common/board.hpp -> firmware/boards, fw_board_common).
+hal_interface; firmware/boards/common/board.hpp -> firmware/boards, fw_board_support and on Arm
+fw_board_common). Any target of that folder stands for the module.
 
 Every header a source file reaches is judged, not only its direct includes: a header compiled into
 a target is compiled with that target's links. Include lines are read without the preprocessor.
