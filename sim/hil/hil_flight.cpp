@@ -18,7 +18,7 @@ namespace sim::hil {
 namespace {
 
 /// FlightAppAutopilot that also records the failure events, in the firmware's report format.
-class RecordingAutopilot final : public sitl::Autopilot {
+class RecordingAutopilot final : public sitl::SensorAutopilot {
  public:
   RecordingAutopilot(const fc::ParamStore& params, std::vector<ReportedFailure>& out)
       : inner_(params, fw::kHilMission), out_(out) {}
@@ -26,7 +26,6 @@ class RecordingAutopilot final : public sitl::Autopilot {
                             const hal::RcFrame& rc) override {
     return record(inner_.tick(now_us, state, rc));
   }
-  bool takes_sensors() const override { return true; }
   fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override {
     return record(inner_.tick(now_us, sensors, rc));

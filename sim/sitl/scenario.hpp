@@ -37,7 +37,7 @@ struct Scenario {
   double turbulence_w20_m_s = 0.0;                     ///< Dryden W20; 0 = none
   bool sensor_noise = true;
   /// Estimate (the default, as on a board): the estimator aligns on the ground, so it needs
-  /// LaunchMode::Catapult, and the autopilot must estimate (Autopilot::takes_sensors); the runner
+  /// LaunchMode::Catapult, and the autopilot must estimate (a SensorAutopilot); the runner
   /// refuses a scenario without them by name. Truth: for comparison, an in-air start, and
   /// autopilots without an estimator.
   StateSource state_source = StateSource::Estimate;

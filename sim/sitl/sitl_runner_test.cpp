@@ -135,21 +135,45 @@ TEST(SitlRunner, BadScenarioIsRejectedByName) {
   EXPECT_THROW(sim::sitl::SitlRunner(sc, sim::default_airframe(), r, {}), std::invalid_argument);
 }
 
-/// An autopilot that estimates (as the flight application), with neutral commands.
-class Estimating final : public sim::sitl::Autopilot {
+/// An autopilot with an estimator: counts which tick the runner calls.
+class SensorCounter final : public sim::sitl::SensorAutopilot {
  public:
   fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
     ++state_ticks;
     return {};
   }
-  bool takes_sensors() const override { return true; }
   fc::ActuatorCommands tick(std::uint64_t, const fw::SensorInput&, const hal::RcFrame&) override {
     ++sensor_ticks;
     return {};
   }
   sim::sitl::AutopilotStatus status() const override { return {}; }
-  int state_ticks = 0, sensor_ticks = 0;
+  int state_ticks = 0;
+  int sensor_ticks = 0;
 };
+
+TEST(SitlRunner, EstimateFliesOnlyASensorAutopilotOnItsSensorTick) {
+  sim::sitl::Scenario sc;
+  sc.duration_s = 0.1;
+  sc.state_source = sim::sitl::StateSource::Estimate;
+  Recorder truth_only;
+  try {
+    sim::sitl::SitlRunner run(sc, sim::default_airframe(), truth_only, {});
+    FAIL() << "a truth-only autopilot was given an estimate scenario";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("state_source estimate"), std::string::npos) << e.what();
+  }
+  SensorCounter estimating;
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), estimating, {});
+  run.run();
+  EXPECT_EQ(estimating.sensor_ticks, 25);  // 0.1 s at 250 Hz
+  EXPECT_EQ(estimating.state_ticks, 0);
+  sc.state_source = sim::sitl::StateSource::Truth;
+  SensorCounter truth_fed;
+  sim::sitl::SitlRunner truth_run(sc, sim::default_airframe(), truth_fed, {});
+  truth_run.run();
+  EXPECT_EQ(truth_fed.state_ticks, 25);
+  EXPECT_EQ(truth_fed.sensor_ticks, 0);
+}
 
 std::string refusal(const sim::sitl::Scenario& sc, sim::sitl::Autopilot& ap) {
   try {
@@ -182,7 +206,7 @@ TEST(SitlRunner, DefaultsAreTheEstimateAndTheBoardsPwmStage) {
   EXPECT_EQ(p.trim, defaults.pwm.trim);
 
   // The default flies on the sensor samples.
-  Estimating ap;
+  SensorCounter ap;
   sim::sitl::Scenario short_flight;
   short_flight.duration_s = 0.1;
   sim::sitl::SitlRunner run(short_flight, sim::default_airframe(), ap, {});
@@ -196,7 +220,7 @@ TEST(SitlRunner, EstimateWithoutEstimatorOrGroundAlignmentIsRefusedByName) {
   EXPECT_NE(refusal(sim::sitl::Scenario{}, r).find("needs an autopilot with an onboard estimator"),
             std::string::npos)
       << refusal(sim::sitl::Scenario{}, r);
-  Estimating ap;
+  SensorCounter ap;
   sim::sitl::Scenario in_air;
   in_air.launch = sim::sitl::LaunchMode::InAir;
   EXPECT_NE(refusal(in_air, ap)
