@@ -75,7 +75,10 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   Eigen::Vector2f b_to_p = pos_ne - b_ne;
   const float dist_b = b_to_p.norm();
   b_to_p = dist_b > 1.0e-6F ? Eigen::Vector2f(b_to_p / dist_b) : Eigen::Vector2f(-ab);
-  const float ab_to_bp_bearing = fast_atan2(cross(b_to_p, ab), b_to_p.dot(ab));
+  // PX4 tests |atan2(BP x AB, BP . AB)| < 100 deg; both are unit vectors, so that angle is below
+  // 100 deg exactly when its cosine BP . AB exceeds cos(100 deg): no arctangent needed.
+  constexpr float kCos100Deg = -0.17364818F;
+  const bool past_b = b_to_p.dot(ab) > kCos100Deg;
 
   float eta = 0.0F;
   if (dist_a > l1_distance_m_ && along / std::max(dist_a, 1.0F) < -kSinEta1Max) {
@@ -83,7 +86,7 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
     const Eigen::Vector2f to_a = -a_to_p / dist_a;
     eta = fast_atan2(cross(vel_ne, to_a), vel_ne.dot(to_a));
     nav_bearing_rad_ = fast_atan2(to_a.y(), to_a.x());
-  } else if (std::fabs(ab_to_bp_bearing) < 100.0F * kPi / 180.0F) {
+  } else if (past_b) {
     // Past B (B lies behind the aircraft relative to the track): turn back to B.
     const Eigen::Vector2f to_b = -b_to_p;
     eta = fast_atan2(cross(vel_ne, to_b), vel_ne.dot(to_b));

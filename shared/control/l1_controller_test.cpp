@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace {
 
@@ -87,6 +88,26 @@ TEST(L1Controller, PastBFliesBackToB) {
   EXPECT_NEAR(l1.bearing_error(), -kPi / 2.0F, 1e-5F);
   EXPECT_NEAR(l1.lateral_accel(), -kGain, 1e-4F);
   EXPECT_NEAR(l1.nav_bearing(), std::atan2(-20.0F, -50.0F), 1e-5F);
+}
+
+TEST(L1Controller, PastBDecidedAtOneHundredDegrees) {
+  // The "past B" rule is |angle(BP, AB)| < 100 deg, tested on the cosine: at 99 deg (either side
+  // of the track) the aircraft turns back to B, at 101 deg it flies the segment.
+  const auto bearing_at = [](float deg) {
+    auto l1 = make();
+    const float a = deg * kPi / 180.0F;
+    const V2 p(100.0F + 50.0F * std::cos(a), 50.0F * std::sin(a));
+    l1.navigate_waypoints(V2(0, 0), V2(100, 0), p, V2(15, 0), 0.0F);
+    return std::pair{l1.nav_bearing(), std::atan2(-p.y(), 100.0F - p.x())};
+  };
+  for (const float deg : {99.0F, -99.0F}) {
+    const auto [bearing, to_b] = bearing_at(deg);
+    EXPECT_NEAR(bearing, to_b, 1e-5F) << deg;
+  }
+  for (const float deg : {101.0F, -101.0F}) {
+    const auto [bearing, to_b] = bearing_at(deg);
+    EXPECT_GT(std::fabs(bearing - to_b), 0.1F) << deg;  // the track's bearing (0) plus eta1
+  }
 }
 
 // Loiter: omega = 2 pi / 20 = pi/10, Kx = omega^2 = 0.098696, Kv = 2 * 0.75 * omega = 0.471239.

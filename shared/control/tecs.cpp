@@ -17,10 +17,19 @@ constexpr float kDescentSteError = 200.0F;  ///< J/kg: "very low energy" for unc
 
 }  // namespace
 
-Tecs::Tecs(const TecsConfig& config) : config_(config) {}
+Tecs::Tecs(const TecsConfig& config) {
+  configure(config);
+}
 
 void Tecs::configure(const TecsConfig& config) {
   config_ = config;
+  // What follows from the parameters alone, once here instead of on every update (the same
+  // expressions, so the same bits).
+  ste_rate_max_ = config_.climb_rate_max_m_s * kGravity;
+  ste_rate_min_ = -config_.sink_rate_min_m_s * kGravity;
+  ste_to_throttle_ = 1.0F / (config_.throttle_time_const_s * (ste_rate_max_ - ste_rate_min_));
+  speed_weight_ = std::clamp(config_.speed_weight, 0.0F, 2.0F);
+  throttle_slew_ = std::fabs(config_.throttle_slew_per_s) > 0.01F;
 }
 
 void Tecs::reset() {
@@ -68,9 +77,6 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   }
 
   update_speed(d, eas);
-  // Energy-rate limits of the airframe (climb at max throttle, sink at min throttle).
-  ste_rate_max_ = config_.climb_rate_max_m_s * kGravity;
-  ste_rate_min_ = -config_.sink_rate_min_m_s * kGravity;
 
   // Underspeed: slow and already at (nearly) full throttle; stays latched while below the demand.
   // Throttle is the previous output (PX4's _throttle_setpoint): 0 on the first step in the air.
@@ -79,7 +85,7 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
       (vert_pos_ < st_.hgt_sp_adj_m && st_.underspeed);
 
   // Weights of the energy balance: w = 0 height only, w = 2 speed only (PX4's SEB law).
-  float w = std::clamp(config_.speed_weight, 0.0F, 2.0F);
+  float w = speed_weight_;
   if (!airspeed_enabled_) {
     w = 0.0F;
   } else if (st_.underspeed || d.climbout) {
@@ -230,13 +236,12 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
     }
     st_.throttle_predicted = predicted;
 
-    const float ste_to_throttle =
-        1.0F / (config_.throttle_time_const_s * (ste_rate_max_ - ste_rate_min_));
+    const float ste_to_throttle = ste_to_throttle_;
     thr = (st_.ste_error + st_.ste_rate_error * config_.throttle_damping) * ste_to_throttle +
           predicted;
     thr = std::clamp(thr, throttle_min_, throttle_max_);
 
-    if (std::fabs(config_.throttle_slew_per_s) > 0.01F) {
+    if (throttle_slew_) {
       const float step = dt_ * (throttle_max_ - throttle_min_) * config_.throttle_slew_per_s;
       thr = std::clamp(thr, last_throttle_ - step, last_throttle_ + step);
     }

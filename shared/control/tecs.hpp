@@ -132,9 +132,13 @@ class Tecs {
   float tas_sp_ = 0.0F;
   float tas_min_ = 0.0F;
   float tas_max_ = 0.0F;
+  // from the configuration (configure())
+  float ste_rate_max_ = 0.0F;     ///< J/kg/s: climb at max throttle (FW_T_CLMB_MAX g)
+  float ste_rate_min_ = 0.0F;     ///< J/kg/s: sink at min throttle (-FW_T_SINK_MIN g)
+  float ste_to_throttle_ = 0.0F;  ///< 1 / (FW_T_THRO_CONST (ste_rate_max - ste_rate_min))
+  float speed_weight_ = 1.0F;     ///< FW_T_SPDWEIGHT within [0, 2]
+  bool throttle_slew_ = false;    ///< |FW_THR_SLEW_MAX| > 0.01: the throttle slew limit is on
   // limits of this step
-  float ste_rate_max_ = 0.0F;
-  float ste_rate_min_ = 0.0F;
   float throttle_min_ = 0.0F;
   float throttle_max_ = 1.0F;
   float pitch_min_ = 0.0F;
