@@ -59,10 +59,19 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   l1_distance_m_ = l1_ratio_ * gs;
 
   // A == B (no previous waypoint): fly the line from the aircraft to B.
+  // The length is computed once per candidate (normalize() would take it again): ab / |ab| is
+  // what normalize() computes, so the same bits.
   Eigen::Vector2f ab = b_ne - a_ne;
-  if (ab.norm() < 1.0e-6F) ab = b_ne - pos_ne;
-  if (ab.norm() < 1.0e-6F) ab = Eigen::Vector2f(1.0F, 0.0F);
-  ab.normalize();
+  float ab_len = ab.norm();
+  if (ab_len < 1.0e-6F) {
+    ab = b_ne - pos_ne;
+    ab_len = ab.norm();
+  }
+  if (ab_len < 1.0e-6F) {
+    ab = Eigen::Vector2f(1.0F, 0.0F);
+    ab_len = 1.0F;
+  }
+  ab /= ab_len;
 
   const Eigen::Vector2f a_to_p = pos_ne - a_ne;
   const float dist_a = a_to_p.norm();
