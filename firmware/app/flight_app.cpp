@@ -11,18 +11,10 @@ namespace {
 
 constexpr float kUsToS = 1e-6F;
 
-/// Every element finite, with one comparison: x - x is exactly 0 for a finite x and NaN for NaN or
-/// +-Inf, so the sum of those is 0 exactly when all are finite (the position controller's and
-/// RCAC's check; Eigen's allFinite() per vector is a branch and a loop each, every tick).
 bool finite(const fc::VehicleState& s) {
-  const auto z = [](float x) { return x - x; };
-  const Eigen::Vector4f& q = s.q_nb.coeffs();
-  const float sum = z(q.x()) + z(q.y()) + z(q.z()) + z(q.w()) + z(s.rates_b.x()) +
-                    z(s.rates_b.y()) + z(s.rates_b.z()) + z(s.pos_ned.x()) + z(s.pos_ned.y()) +
-                    z(s.pos_ned.z()) + z(s.vel_ned.x()) + z(s.vel_ned.y()) + z(s.vel_ned.z()) +
-                    z(s.accel_b.x()) + z(s.accel_b.y()) + z(s.accel_b.z()) + z(s.airspeed_ias) +
-                    z(s.airspeed_tas);
-  return sum == 0.0F;
+  return s.q_nb.coeffs().allFinite() && s.rates_b.allFinite() && s.pos_ned.allFinite() &&
+         s.vel_ned.allFinite() && s.accel_b.allFinite() && std::isfinite(s.airspeed_ias) &&
+         std::isfinite(s.airspeed_tas);
 }
 
 float clamp_unit(float v) {
