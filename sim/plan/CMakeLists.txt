@@ -2,7 +2,7 @@
 # QGroundControl .plan import/export around PX4's map projection, and `fwsim plan`.
 add_library(sim_plan STATIC map_projection.cpp qgc_plan.cpp)
 target_include_directories(sim_plan PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sim_plan PUBLIC fc_core nlohmann_json::nlohmann_json PRIVATE fc_control sim_io fmt::fmt fc_warnings)
+target_link_libraries(sim_plan PUBLIC fc_core fc_plan nlohmann_json::nlohmann_json PRIVATE fc_control sim_io fmt::fmt fc_warnings)
 
 target_sources(fwsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plan_command.cpp)
 target_link_libraries(fwsim PRIVATE sim_plan sim_dtw fc_plan)

@@ -313,6 +313,152 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
   return out;
 }
 
+/// [lat, lon] (or [lat, lon, alt] with `with_alt`) of a fence vertex or rally point, checked and
+/// projected to metres from home.
+struct ReadPoint {
+  LocalNorthEast ne;
+  double alt_m = 0.0;
+};
+ReadPoint read_point(const json& v, bool with_alt, const MapProjection& proj,
+                     const std::string& where) {
+  const std::size_t n = with_alt ? 3 : 2;
+  if (!v.is_array() || v.size() != n)
+    fail(where, fmt::format("must be [latitude, longitude{}], got {}", with_alt ? ", altitude" : "",
+                            describe(v)));
+  std::array<double, 3> x{};
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
+      fail(where, fmt::format("[{}] must be a finite number, got {}", k, describe(v[k])));
+    x[k] = v[k].get<double>();
+  }
+  if (std::fabs(x[0]) > 90.0)
+    fail(where, fmt::format("[0] (latitude) = {} must be in [-90, 90] deg", x[0]));
+  if (std::fabs(x[1]) > 180.0)
+    fail(where, fmt::format("[1] (longitude) = {} must be in [-180, 180] deg", x[1]));
+  ReadPoint p;
+  p.ne = proj.project(x[0], x[1]);
+  const double r = std::hypot(p.ne.north_m, p.ne.east_m);
+  if (r > kMaxPlanRadiusM)
+    fail(where, fmt::format("is {:.1f} km from the planned home; at most {:.0f} km is supported",
+                            r / 1000.0, kMaxPlanRadiusM / 1000.0));
+  if (with_alt) {
+    if (x[2] < -1000.0 || x[2] > 10000.0)
+      fail(where, fmt::format("[2] (altitude above home) = {} must be in [-1000, 10000] m", x[2]));
+    p.alt_m = x[2];
+  }
+  return p;
+}
+
+void check_version(const json& section, const char* name) {
+  const auto v = section.find("version");
+  if (v == section.end()) fail(name, "missing field 'version'");
+  const auto n = as_integer(*v);
+  if (!n || *n != 2) fail(name, "field 'version' = " + describe(*v) + " is not supported (2 is)");
+}
+
+bool read_inclusion(const json& area, const std::string& where) {
+  const json& inc = member(area, "inclusion", where);
+  if (!inc.is_boolean())
+    fail(where, "field 'inclusion' must be true or false, got " + describe(inc));
+  return inc.get<bool>();
+}
+
+[[noreturn]] void fence_full(const std::string& where, std::size_t items) {
+  fail(where, fmt::format("with this area the fence has {} items (polygon vertices and circles); "
+                          "the board keeps at most {} (PX4 v1.10's fence list)",
+                          items, fc::kMaxFenceItems));
+}
+
+/// QGC's geoFence section (version 2): polygons first, then circles, as QGC uploads them.
+fc::Geofence read_geofence(const json& doc, const MapProjection& proj) {
+  fc::Geofence fence;
+  const auto it = doc.find("geoFence");
+  if (it == doc.end() || it->is_null()) return fence;
+  const json& gf = *it;
+  if (!gf.is_object()) fail("geoFence", "must be an object, got " + describe(gf));
+  check_version(gf, "geoFence");
+  std::size_t items = 0;  // counted on, past the board's limit, for the message
+  if (const auto polys = gf.find("polygons"); polys != gf.end()) {
+    if (!polys->is_array()) fail("geoFence", "field 'polygons' must be an array");
+    for (std::size_t k = 0; k < polys->size(); ++k) {
+      const std::string where = fmt::format("geoFence.polygons[{}]", k);
+      const json& area = (*polys)[k];
+      if (!area.is_object()) fail(where, "must be an object, got " + describe(area));
+      const bool inclusion = read_inclusion(area, where);
+      const json& poly = member(area, "polygon", where);
+      if (!poly.is_array())
+        fail(where, "field 'polygon' must be an array of [latitude, longitude]");
+      if (poly.size() < 3)
+        fail(where, fmt::format("field 'polygon' has {} vertices; a polygon needs at least 3",
+                                poly.size()));
+      std::array<fc::FenceVertex, fc::kMaxFenceItems> v{};
+      for (std::size_t j = 0; j < poly.size(); ++j) {
+        const ReadPoint p =
+            read_point(poly[j], false, proj, fmt::format("{}.polygon[{}]", where, j));
+        if (j < v.size())  // a longer polygon is refused below, by its count
+          v[j] = {static_cast<float>(p.ne.north_m), static_cast<float>(p.ne.east_m)};
+      }
+      items += poly.size();
+      if (items > fc::kMaxFenceItems) fence_full(where, items);
+      const fc::FenceError e = fence.add_polygon(inclusion, std::span(v.data(), poly.size()));
+      if (e != fc::FenceError::None) fail(where, std::string(fc::to_string(e)));
+    }
+  }
+  if (const auto circles = gf.find("circles"); circles != gf.end()) {
+    if (!circles->is_array()) fail("geoFence", "field 'circles' must be an array");
+    for (std::size_t k = 0; k < circles->size(); ++k) {
+      const std::string where = fmt::format("geoFence.circles[{}]", k);
+      const json& area = (*circles)[k];
+      if (!area.is_object()) fail(where, "must be an object, got " + describe(area));
+      const bool inclusion = read_inclusion(area, where);
+      const json& c = member(area, "circle", where);
+      if (!c.is_object()) fail(where, "field 'circle' must be {center: [lat, lon], radius}");
+      const ReadPoint p =
+          read_point(member(c, "center", where), false, proj, where + ".circle.center");
+      const json& r = member(c, "radius", where + ".circle");
+      if (!r.is_number() || !std::isfinite(r.get<double>()) || r.get<double>() <= 0.0)
+        fail(where, "field 'circle.radius' = " + describe(r) + " must be a number > 0 (m)");
+      if (r.get<double>() > kMaxPlanRadiusM)
+        fail(where, fmt::format("field 'circle.radius' = {} m is above {:.0f} km", r.get<double>(),
+                                kMaxPlanRadiusM / 1000.0));
+      ++items;
+      if (items > fc::kMaxFenceItems) fence_full(where, items);
+      const fc::FenceError e = fence.add_circle(
+          inclusion, {static_cast<float>(p.ne.north_m), static_cast<float>(p.ne.east_m)},
+          static_cast<float>(r.get<double>()));
+      if (e != fc::FenceError::None) fail(where, std::string(fc::to_string(e)));
+    }
+  }
+  return fence;
+}
+
+/// QGC's rallyPoints section (version 2): [latitude, longitude, altitude above home].
+fc::RallyPoints read_rally(const json& doc, const MapProjection& proj) {
+  fc::RallyPoints rally;
+  const auto it = doc.find("rallyPoints");
+  if (it == doc.end() || it->is_null()) return rally;
+  const json& rp = *it;
+  if (!rp.is_object()) fail("rallyPoints", "must be an object, got " + describe(rp));
+  check_version(rp, "rallyPoints");
+  const auto points = rp.find("points");
+  if (points == rp.end()) return rally;
+  if (!points->is_array()) fail("rallyPoints", "field 'points' must be an array");
+  if (points->size() > fc::kMaxRallyPoints)
+    fail("rallyPoints",
+         fmt::format("field 'points' has {} rally points; the board keeps at most {} "
+                     "(PX4 v1.10's rally list)",
+                     points->size(), fc::kMaxRallyPoints));
+  for (std::size_t k = 0; k < points->size(); ++k) {
+    const std::string where = fmt::format("rallyPoints.points[{}]", k);
+    const ReadPoint p = read_point((*points)[k], true, proj, where);
+    const fc::FenceError e =
+        rally.add({static_cast<float>(p.ne.north_m), static_cast<float>(p.ne.east_m),
+                   static_cast<float>(p.alt_m)});
+    if (e != fc::FenceError::None) fail(where, std::string(fc::to_string(e)));
+  }
+  return rally;
+}
+
 }  // namespace
 
 const char* mission_command_name(fc::MissionCommand c) {
@@ -412,6 +558,8 @@ LocalPlan plan_from_json(const json& doc, PlanCheck check) {
     }
     jump_ids.push_back(v);
   }
+  plan.fence = read_geofence(doc, proj);
+  plan.rally = read_rally(doc, proj);
   // DO_JUMP: QGC resolves params[0] (a doJumpId) to the item that has it, as here.
   for (std::size_t k = 0; k < plan.items.size(); ++k) {
     fc::MissionItem& m = plan.items[k];
@@ -525,8 +673,34 @@ json plan_to_json(const LocalPlan& plan) {
       {"hoverSpeed", plan.hover_speed_m_s},
       {"plannedHomePosition", {plan.home.lat_deg, plan.home.lon_deg, plan.home.alt_amsl_m}},
       {"items", items}};
-  doc["geoFence"] = {{"version", 2}, {"circles", json::array()}, {"polygons", json::array()}};
-  doc["rallyPoints"] = {{"version", 2}, {"points", json::array()}};
+  json polygons = json::array();
+  json circles = json::array();
+  for (std::size_t k = 0; k < plan.fence.area_count(); ++k) {
+    const fc::FenceArea& a = plan.fence.area(k);
+    const auto ll = [&](std::size_t i) {
+      const fc::FenceVertex& v = plan.fence.vertex(i);
+      const LatLon p =
+          proj.reproject(static_cast<double>(v.north_m), static_cast<double>(v.east_m));
+      return json::array({p.lat_deg, p.lon_deg});
+    };
+    if (a.shape == fc::FenceShape::Circle) {
+      circles.push_back({{"version", 1},
+                         {"inclusion", a.inclusion},
+                         {"circle", {{"center", ll(a.first)}, {"radius", a.radius_m}}}});
+    } else {
+      json poly = json::array();
+      for (std::size_t i = 0; i < a.count; ++i) poly.push_back(ll(a.first + i));
+      polygons.push_back({{"version", 1}, {"inclusion", a.inclusion}, {"polygon", poly}});
+    }
+  }
+  json points = json::array();
+  for (std::size_t k = 0; k < plan.rally.count(); ++k) {
+    const fc::RallyPoint& r = plan.rally.point(k);
+    const LatLon p = proj.reproject(static_cast<double>(r.north_m), static_cast<double>(r.east_m));
+    points.push_back(json::array({p.lat_deg, p.lon_deg, static_cast<double>(r.alt_m)}));
+  }
+  doc["geoFence"] = {{"version", 2}, {"circles", circles}, {"polygons", polygons}};
+  doc["rallyPoints"] = {{"version", 2}, {"points", points}};
   return doc;
 }
 

@@ -11,6 +11,7 @@
 
 #include "shared/control/mission_controller.hpp"
 #include "shared/core/mission_item.hpp"
+#include "shared/plan/geofence.hpp"
 
 namespace sim {
 
@@ -33,11 +34,15 @@ namespace sim {
 // scans) and other commands are rejected: convert them to waypoints in QGC. Positions are
 // projected to metres around the planned home with PX4's azimuthal-equidistant projection
 // (map_projection.hpp); items farther than kMaxPlanRadiusM from home are rejected.
+// geoFence (version 2): polygons [{inclusion, polygon: [[lat, lon], ...]}] and circles
+// [{inclusion, circle: {center: [lat, lon], radius}}], into an fc::Geofence (at least 3 vertices,
+// a radius > 0, at most fc::kMaxFenceItems items as PX4 keeps); rallyPoints (version 2): points
+// [[lat, lon, alt above home]], at most fc::kMaxRallyPoints. Both may be absent (empty).
 //
 // Write: fileType "Plan", version 1, groundStation "fwsim", mission version 2, firmwareType 12
 // (PX4), vehicleType 1 (fixed wing), cruiseSpeed, hoverSpeed, plannedHomePosition [lat, lon, alt
 // AMSL], globalPlanAltitudeMode, SimpleItems in frame 3 (RTL and DO items in frame 2) with
-// doJumpId = index + 1, empty geoFence and rallyPoints.
+// doJumpId = index + 1, the geoFence (polygons, then circles) and the rallyPoints.
 
 /// Home of a plan: QGC's plannedHomePosition.
 struct PlanHome {
@@ -54,6 +59,8 @@ struct LocalPlan {
   /// QGC's globalPlanAltitudeMode (1: relative to home, what the writer's frame 3 items are)
   int altitude_mode = 1;
   std::vector<fc::MissionItem> items;
+  fc::Geofence fence;     ///< geoFence, m from home
+  fc::RallyPoints rally;  ///< rallyPoints, m from home (read and kept, not flown)
 };
 
 inline constexpr double kMaxPlanRadiusM = 100000.0;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "shared/control/mission_controller.hpp"
@@ -403,6 +404,126 @@ TEST(QgcPlan, FileErrorsNameTheFile) {
   }
   std::filesystem::remove(path);
   EXPECT_THROW(sim::read_plan_file(temp_path("missing.plan")), sim::PlanFileError);
+}
+
+}  // namespace
+
+namespace {
+
+/// user_plan() with a fence (an inclusion square around the mission, an exclusion circle) and
+/// two rally points.
+json fenced_plan() {
+  json doc = user_plan();
+  doc["geoFence"] = json::parse(R"({"version": 2,
+    "polygons": [{"version": 1, "inclusion": true, "polygon": [[47.3960, 8.5430], [47.4000, 8.5430],
+                  [47.4000, 8.5490], [47.3960, 8.5490]]}],
+    "circles": [{"version": 1, "inclusion": false,
+                 "circle": {"center": [47.3995, 8.5440], "radius": 50}}]})");
+  doc["rallyPoints"] = json::parse(R"({"version": 2,
+    "points": [[47.3980, 8.5460, 60], [47.3970, 8.5450, 80]]})");
+  return doc;
+}
+
+std::string fence_error(const std::function<void(json&)>& edit) {
+  json doc = fenced_plan();
+  edit(doc);
+  return error_of(doc);
+}
+
+TEST(QgcPlanFence, ReadsPolygonsCirclesAndRallyPoints) {
+  const sim::LocalPlan p = sim::plan_from_json(fenced_plan());
+  ASSERT_EQ(p.fence.area_count(), 2U);
+  EXPECT_EQ(p.fence.polygon_count(), 1U);
+  EXPECT_EQ(p.fence.circle_count(), 1U);
+  EXPECT_EQ(p.fence.item_count(), 5U);  // 4 vertices + 1 circle, as the MAVLink fence list
+  EXPECT_TRUE(p.fence.area(0).inclusion);
+  EXPECT_FALSE(p.fence.area(1).inclusion);
+  EXPECT_FLOAT_EQ(p.fence.area(1).radius_m, 50.0F);
+  // Home (47.3977419, 8.5455938) is inside; the square's south-west corner is 193 m south and
+  // 196 m west of it.
+  EXPECT_TRUE(p.fence.contains(0, 0));
+  EXPECT_NEAR(p.fence.vertex(0).north_m, -193.5, 1.0);
+  EXPECT_NEAR(p.fence.vertex(0).east_m, -195.9, 1.0);
+  EXPECT_FALSE(p.fence.contains(300, 0));
+  EXPECT_FALSE(p.fence.contains(p.fence.vertex(4).north_m, p.fence.vertex(4).east_m));
+  ASSERT_EQ(p.rally.count(), 2U);
+  EXPECT_FLOAT_EQ(p.rally.point(1).alt_m, 80.0F);
+}
+
+TEST(QgcPlanFence, RoundTripKeepsTheFenceAndRallyPoints) {
+  const sim::LocalPlan a = sim::plan_from_json(fenced_plan());
+  const json written = sim::plan_to_json(a);
+  EXPECT_EQ(written["geoFence"]["version"], 2);
+  EXPECT_EQ(written["geoFence"]["polygons"].size(), 1U);
+  EXPECT_EQ(written["geoFence"]["circles"][0]["circle"]["radius"], 50.0);
+  EXPECT_EQ(written["rallyPoints"]["points"].size(), 2U);
+  const sim::LocalPlan b = sim::plan_from_json(written);
+  ASSERT_EQ(b.fence.area_count(), a.fence.area_count());
+  ASSERT_EQ(b.fence.item_count(), a.fence.item_count());
+  for (std::size_t k = 0; k < a.fence.item_count(); ++k) {
+    EXPECT_NEAR(b.fence.vertex(k).north_m, a.fence.vertex(k).north_m, 1e-3);
+    EXPECT_NEAR(b.fence.vertex(k).east_m, a.fence.vertex(k).east_m, 1e-3);
+  }
+  for (std::size_t k = 0; k < a.fence.area_count(); ++k) {
+    EXPECT_EQ(b.fence.area(k).shape, a.fence.area(k).shape);
+    EXPECT_EQ(b.fence.area(k).inclusion, a.fence.area(k).inclusion);
+    EXPECT_EQ(b.fence.area(k).radius_m, a.fence.area(k).radius_m);
+  }
+  ASSERT_EQ(b.rally.count(), 2U);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(b.rally.point(k).north_m, a.rally.point(k).north_m, 1e-3);
+    EXPECT_NEAR(b.rally.point(k).east_m, a.rally.point(k).east_m, 1e-3);
+    EXPECT_EQ(b.rally.point(k).alt_m, a.rally.point(k).alt_m);
+  }
+  // No fence and no rally points: absent sections read as empty.
+  json bare = user_plan();
+  bare.erase("geoFence");
+  bare.erase("rallyPoints");
+  EXPECT_TRUE(sim::plan_from_json(bare).fence.empty());
+}
+
+TEST(QgcPlanFence, ErrorsNameTheAreaAndTheProblem) {
+  const auto has = [](const std::string& e, const std::string& part) {
+    return e.find(part) != std::string::npos;
+  };
+  std::string e = fence_error([](json& d) { d["geoFence"]["version"] = 1; });
+  EXPECT_TRUE(has(e, "geoFence: field 'version' = 1 is not supported (2 is)")) << e;
+  e = fence_error([](json& d) { d["rallyPoints"]["version"] = 3; });
+  EXPECT_TRUE(has(e, "rallyPoints: field 'version' = 3 is not supported")) << e;
+  e = fence_error([](json& d) { d["geoFence"]["polygons"][0]["polygon"].erase(0); });
+  EXPECT_EQ(e, "no error");  // a triangle is a polygon
+  e = fence_error([](json& d) {
+    d["geoFence"]["polygons"][0]["polygon"].erase(0);
+    d["geoFence"]["polygons"][0]["polygon"].erase(0);
+  });
+  EXPECT_TRUE(has(e,
+                  "geoFence.polygons[0]: field 'polygon' has 2 vertices; a polygon needs at "
+                  "least 3"))
+      << e;
+  e = fence_error([](json& d) { d["geoFence"]["polygons"][0]["polygon"][2][1] = "x"; });
+  EXPECT_TRUE(has(e, "geoFence.polygons[0].polygon[2]: [1] must be a finite number")) << e;
+  e = fence_error([](json& d) { d["geoFence"]["polygons"][0]["polygon"][1][0] = 91.0; });
+  EXPECT_TRUE(has(e, "geoFence.polygons[0].polygon[1]: [0] (latitude) = 91")) << e;
+  e = fence_error([](json& d) { d["geoFence"]["circles"][0]["circle"]["radius"] = 0; });
+  EXPECT_TRUE(has(e, "geoFence.circles[0]: field 'circle.radius' = 0 must be a number > 0")) << e;
+  e = fence_error([](json& d) { d["geoFence"]["circles"][0]["circle"]["radius"] = -3.5; });
+  EXPECT_TRUE(has(e, "geoFence.circles[0]: field 'circle.radius' = -3.5")) << e;
+  e = fence_error([](json& d) { d["geoFence"]["circles"][0].erase("inclusion"); });
+  EXPECT_TRUE(has(e, "geoFence.circles[0]: missing field 'inclusion'")) << e;
+  e = fence_error([](json& d) {
+    json big = json::array();
+    for (int k = 0; k < 60; ++k) big.push_back({47.39 + 0.0001 * k, 8.54 + 0.0001 * (k % 2)});
+    d["geoFence"]["polygons"].push_back({{"inclusion", false}, {"polygon", big}});
+  });
+  EXPECT_TRUE(has(e, "geoFence.polygons[1]: with this area the fence has 64 items")) << e;
+  EXPECT_TRUE(has(e, "at most 63")) << e;
+  e = fence_error([](json& d) {
+    for (int k = 0; k < 6; ++k) d["rallyPoints"]["points"].push_back({47.398, 8.546, 50});
+  });
+  EXPECT_TRUE(has(e, "rallyPoints: field 'points' has 8 rally points; the board keeps at most 7"))
+      << e;
+  e = fence_error([](json& d) { d["rallyPoints"]["points"][1] = {47.398, 8.546}; });
+  EXPECT_TRUE(has(e, "rallyPoints.points[1]: must be [latitude, longitude, altitude]")) << e;
 }
 
 }  // namespace
