@@ -10,6 +10,7 @@
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "shared/params/param_store.hpp"
+#include "shared/plan/geofence_params.hpp"
 #include "shared/rcac/rcac_attitude_config.hpp"
 
 namespace fw {
@@ -23,6 +24,7 @@ struct AppConfig {
   fc::FailureConfig failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
+  fc::GeofenceConfig geofence{};  ///< GF_ACTION, GF_MAX_HOR_DIST, GF_MAX_VER_DIST
   /// The onboard estimator (flown on a sensor input): EKF2's defaults, with what the integrator
   /// sets for its sensors (delays, declination); not read from the parameters.
   fc::EkfConfig estimator{};

@@ -198,6 +198,7 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
       const fc::PositionControlOutput& p = position_.update(state, att, dt_pos);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       last_position_us_ = now_us;
+      update_geofence(now_us, state);
     }
     if (nav == fc::NavState::Stabilized)
       status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
@@ -287,6 +288,21 @@ void FlightApp::apply_nav_state(fc::NavState nav, const fc::VehicleState& state)
   if (nav != fc::NavState::Stabilized) status_.attitude_sp = position_.output();
   applied_nav_ = nav;
   status_.recovery_stage = recovery_.stage();
+}
+
+void FlightApp::update_geofence(std::uint64_t now_us, const fc::VehicleState& state) {
+  const fc::GeofenceMonitor::Result r = geofence_monitor_.update(
+      now_us, fence_, config_.geofence, state.pos_ned.x(), state.pos_ned.y(), -state.pos_ned.z());
+  if (!r.checked) return;
+  status_.geofence_violated = geofence_monitor_.violated();
+  status_.geofence_breaches = geofence_monitor_.breaches();
+  status_.geofence_breach_us = geofence_monitor_.last_breach_us();
+  if (!r.breach_started) return;
+  // PX4 v1.10's commander switches the mode once per breach (warn only reports it); the pilot
+  // or the ground station may switch back, and a failsafe still overrides the mode.
+  if (config_.geofence.action == fc::GeofenceAction::Hold) failsafe_.set_mode(fc::FlightMode::Hold);
+  if (config_.geofence.action == fc::GeofenceAction::Return)
+    failsafe_.set_mode(fc::FlightMode::Return);
 }
 
 void FlightApp::update_recovery(const fc::VehicleState& state, float dt_s) {

@@ -21,6 +21,8 @@
 #include "shared/estimation/ekf.hpp"
 #include "shared/failsafe/failsafe.hpp"
 #include "shared/failure/failure_system.hpp"
+#include "shared/plan/geofence.hpp"
+#include "shared/plan/geofence_monitor.hpp"
 #include "shared/rcac/rcac_attitude_augmentation.hpp"
 
 namespace fw {
@@ -70,6 +72,10 @@ class FlightApp {
 
   /// Validates and starts a mission (the span must outlive the app). Nothing flies from a bad one.
   fc::MissionCheck load_mission(std::span<const fc::MissionItem> mission);
+  /// Replaces the geofence (copied: the board keeps its own fence store). Checked from the next
+  /// position-control tick; a breach is acted on as GF_ACTION says (AppConfig::geofence).
+  void load_geofence(const fc::Geofence& fence) { fence_ = fence; }
+  const fc::Geofence& geofence() const { return fence_; }
 
   /// One base tick on a state (HIL state mode, SITL on truth). Returns the actuator commands
   /// after the failure injector.
@@ -137,6 +143,8 @@ class FlightApp {
   void update_recovery(const fc::VehicleState& state, float dt_s);
   /// Flies the recovery's current stage: its loiter point, or the termination request.
   void fly_recovery_stage();
+  /// PX4 v1.10's geofence check on the state, and GF_ACTION's hold or return on a new breach.
+  void update_geofence(std::uint64_t now_us, const fc::VehicleState& state);
   PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;
@@ -148,6 +156,8 @@ class FlightApp {
   fc::Failsafe failsafe_;
   fc::AutoRecovery recovery_;  ///< the navigator's side of NAV_RCL_ACT / NAV_DLL_ACT = 4
   fc::Ekf ekf_;                ///< statically sized (no heap)
+  fc::Geofence fence_{};       ///< empty: only GF_MAX_HOR_DIST / GF_MAX_VER_DIST apply
+  fc::GeofenceMonitor geofence_monitor_{};
   FlightStatus status_{};
   ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};

@@ -548,3 +548,71 @@ TEST(FlightApp, SensorTickAllocatesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Flies north at 15 m/s from home for `seconds` through a fence square (north -100..300 m,
+/// east -100..100 m) with GF_ACTION = `action`; returns the app's last status.
+fw::FlightStatus fly_through_fence(float action, float seconds, float max_hor_dist_m = 0.0F,
+                                   bool with_fence = true) {
+  fc::ParamStore params{fw::kParamTable};
+  EXPECT_EQ(params.set("GF_ACTION", action), fc::ParamError::None);
+  EXPECT_EQ(params.set("GF_MAX_HOR_DIST", max_hor_dist_m), fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  EXPECT_TRUE(cfg.ok()) << cfg.reason;
+  fw::FlightApp app{cfg.config};
+  EXPECT_TRUE(app.load_mission(kMission).ok());
+  fc::Geofence fence;
+  const std::array<fc::FenceVertex, 4> square{{{-100, -100}, {300, -100}, {300, 100}, {-100, 100}}};
+  EXPECT_EQ(fence.add_polygon(true, square), fc::FenceError::None);
+  if (with_fence) app.load_geofence(fence);
+  const auto end = static_cast<std::uint64_t>(seconds * 1e6F);
+  for (std::uint64_t t = 0; t <= end; t += fc::kBaseTickUs) {
+    fc::VehicleState s = cruising(t);
+    s.pos_ned.x() = 15.0F * static_cast<float>(t) * 1e-6F;
+    hal::RcFrame rc = rc_with_switch(1000);
+    rc.time_us = t;  // a live receiver: no RC-loss failsafe
+    app.tick(t, s, rc);
+  }
+  return app.status();
+}
+
+TEST(FlightAppGeofence, WarnCountsTheBreachAndKeepsFlyingTheMission) {
+  const fw::FlightStatus inside = fly_through_fence(1.0F, 19.0F);  // 285 m north
+  EXPECT_FALSE(inside.geofence_violated);
+  EXPECT_EQ(inside.geofence_breaches, 0U);
+  const fw::FlightStatus out = fly_through_fence(1.0F, 22.0F);  // 330 m
+  EXPECT_TRUE(out.geofence_violated);
+  EXPECT_EQ(out.geofence_breaches, 1U);
+  // 300 m is passed at 20.0 s; the check runs every 200 ms on the position ticks.
+  EXPECT_GE(out.geofence_breach_us, 20'000'000U);
+  EXPECT_LE(out.geofence_breach_us, 20'200'000U);
+  EXPECT_EQ(out.nav_state, fc::NavState::Mission);
+}
+
+TEST(FlightAppGeofence, HoldAndReturnActionsSwitchTheMode) {
+  EXPECT_EQ(fly_through_fence(2.0F, 22.0F).nav_state, fc::NavState::Hold);
+  EXPECT_EQ(fly_through_fence(3.0F, 22.0F).nav_state, fc::NavState::Return);
+  EXPECT_EQ(fly_through_fence(2.0F, 19.0F).nav_state, fc::NavState::Mission);
+}
+
+TEST(FlightAppGeofence, ActionNoneChecksNothingAndTheDistanceLimitAppliesWithoutAFence) {
+  const fw::FlightStatus none = fly_through_fence(0.0F, 22.0F);
+  EXPECT_FALSE(none.geofence_violated);
+  EXPECT_EQ(none.geofence_breaches, 0U);
+  // No fence areas, GF_MAX_HOR_DIST 200 m: breached past 200 m.
+  const fw::FlightStatus far = fly_through_fence(1.0F, 15.0F, 200.0F, /*with_fence=*/false);
+  EXPECT_TRUE(far.geofence_violated);
+  EXPECT_EQ(far.geofence_breaches, 1U);
+}
+
+TEST(FlightAppGeofence, TerminateIsRefusedAtParameterLoad) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("GF_ACTION", 4.0F), fc::ParamError::None);
+  const fw::AppConfigResult cfg = fw::load_app_config(params);
+  EXPECT_FALSE(cfg.ok());
+  EXPECT_EQ(cfg.param, "GF_ACTION");
+  EXPECT_NE(cfg.reason.find("CBRK_FLIGHTTERM"), std::string_view::npos);
+}
+
+}  // namespace

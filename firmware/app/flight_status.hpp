@@ -60,6 +60,11 @@ struct FlightStatus {
   std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
   /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
   fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
+  /// The geofence at its last check (every 200 ms while GF_ACTION is not 0, as PX4 v1.10's
+  /// navigator), and the breaches counted since start (each entry into violation).
+  bool geofence_violated = false;
+  std::uint32_t geofence_breaches = 0;
+  std::uint64_t geofence_breach_us = 0;  ///< time of the last breach's start (0: none)
 };
 
 }  // namespace fw

@@ -6,15 +6,17 @@
 #include "shared/failsafe/failsafe_params.hpp"
 #include "shared/failure/failure_params.hpp"
 #include "shared/params/param_def.hpp"
+#include "shared/plan/geofence_params.hpp"
 #include "shared/plan/hilbert_mission.hpp"
 #include "shared/rcac/rcac_params.hpp"
 
 namespace fw {
 
 /// Every parameter of the flight application, one table: the module tables joined.
-inline constexpr auto kParamTable = fc::join_param_tables(
-    fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams, fc::kPositionParams,
-    fc::kFailureParams, fc::kFailsafeParams, fc::kRcacParams, fc::kHilbertPlanParams);
+inline constexpr auto kParamTable =
+    fc::join_param_tables(fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams,
+                          fc::kPositionParams, fc::kFailureParams, fc::kFailsafeParams,
+                          fc::kRcacParams, fc::kHilbertPlanParams, fc::kGeofenceParams);
 
 static_assert(fc::param_table_valid(kParamTable), "names unique across modules, defaults in range");
 static_assert(kParamTable.size() <= fc::ParamStore::kCapacity, "grow ParamStore::kCapacity");
