@@ -45,6 +45,7 @@ WriteError FlightLog::begin(std::uint64_t start_timestamp_us, const FlightLogInf
   FC_ULOG_TRY(writer_.add_subscription<ActuatorNormalised>(0, ids_.actuator_normalised));
   FC_ULOG_TRY(writer_.add_subscription<FailureState>(0, ids_.failure_state));
   FC_ULOG_TRY(writer_.add_subscription<EstimatorStatus>(0, ids_.estimator_status));
+  FC_ULOG_TRY(writer_.add_subscription<GeofenceResult>(0, ids_.geofence_result));
   for (std::uint8_t c = 0; c < info.rcac_channels; ++c) {
     FC_ULOG_TRY(writer_.add_subscription<RcacStatus>(c, ids_.rcac[c]));
   }

@@ -55,6 +55,7 @@ class FlightLog {
   WriteError log(const ActuatorNormalised& s) { return writer_.write(ids_.actuator_normalised, s); }
   WriteError log(const FailureState& s) { return writer_.write(ids_.failure_state, s); }
   WriteError log(const EstimatorStatus& s) { return writer_.write(ids_.estimator_status, s); }
+  WriteError log(const GeofenceResult& s) { return writer_.write(ids_.geofence_result, s); }
   /// The instance is s.channel.
   WriteError log(const RcacStatus& s);
   WriteError log_text(LogLevel level, std::uint64_t timestamp_us, std::string_view text) {
@@ -80,6 +81,7 @@ class FlightLog {
     std::uint16_t actuator_normalised = kNone;
     std::uint16_t failure_state = kNone;
     std::uint16_t estimator_status = kNone;
+    std::uint16_t geofence_result = kNone;
     std::array<std::uint16_t, kMaxRcacChannels> rcac{kNone, kNone, kNone, kNone, kNone};
   };
 

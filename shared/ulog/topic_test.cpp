@@ -64,6 +64,21 @@ TEST(Topics, FailureStateSerializesInFormatOrder) {
   EXPECT_EQ(buf, expected);
 }
 
+TEST(Topics, GeofenceResultSerializesInFormatOrder) {
+  GeofenceResult g;
+  g.timestamp = 0x0102030405060708ULL;
+  g.geofence_violated = true;
+  g.geofence_action = 3;  // GF_ACTION_RTL
+  g.home_required = false;
+  std::array<std::uint8_t, GeofenceResult::kSize> buf{};
+  FieldWriter w{buf};
+  g.serialize(w);
+  const std::array<std::uint8_t, GeofenceResult::kSize> expected{0x08, 0x07, 0x06, 0x05, 0x04, 0x03,
+                                                                 0x02, 0x01, 1,    3,    0};
+  EXPECT_EQ(buf, expected);
+  EXPECT_EQ(format_payload_size(GeofenceResult::kFormat), GeofenceResult::kSize);
+}
+
 TEST(Topics, GpsPositionSerializesIntegersFloatsAndBytesInFormatOrder) {
   VehicleGpsPosition g;
   g.timestamp = 1;

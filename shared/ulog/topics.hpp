@@ -8,6 +8,7 @@
 #include "shared/ulog/airspeed.hpp"
 #include "shared/ulog/estimator_status.hpp"
 #include "shared/ulog/failure_state.hpp"
+#include "shared/ulog/geofence_result.hpp"
 #include "shared/ulog/rcac_status.hpp"
 #include "shared/ulog/sensor_combined.hpp"
 #include "shared/ulog/vehicle_angular_velocity.hpp"
@@ -22,7 +23,7 @@
 namespace fc::ulog {
 
 /// The formats of every testbed topic, written at the start of each flight log.
-inline constexpr std::array<std::string_view, 15> kTestbedFormats{VehicleAttitude::kFormat,
+inline constexpr std::array<std::string_view, 16> kTestbedFormats{VehicleAttitude::kFormat,
                                                                   VehicleAngularVelocity::kFormat,
                                                                   VehicleAttitudeSetpoint::kFormat,
                                                                   VehicleRatesSetpoint::kFormat,
@@ -36,6 +37,7 @@ inline constexpr std::array<std::string_view, 15> kTestbedFormats{VehicleAttitud
                                                                   ActuatorNormalised::kFormat,
                                                                   FailureState::kFormat,
                                                                   RcacStatus::kFormat,
-                                                                  EstimatorStatus::kFormat};
+                                                                  EstimatorStatus::kFormat,
+                                                                  GeofenceResult::kFormat};
 
 }  // namespace fc::ulog

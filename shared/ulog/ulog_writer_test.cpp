@@ -165,8 +165,7 @@ TEST(FlightLog, SubscribesEveryTopicAndRoutesInstances) {
   info.ver_sw = "abc123";
   info.rcac_channels = 2;
   ASSERT_EQ(log.begin(5, info, nullptr), WriteError::None);
-  // 4 info (sys_name, ver_hw, ver_sw, time_ref_utc; no sys_uuid), 14 formats, and subscriptions:
-  // 13 topics + 2 RCAC channels = 15 -> msg ids 0..14.
+  // 4 info (sys_name, ver_hw, ver_sw, time_ref_utc; no sys_uuid), the formats, and subscriptions.
   EXPECT_EQ(log.log(ActuatorOutputs{}), WriteError::None);
   RcacStatus r;
   r.channel = 1;
@@ -175,7 +174,9 @@ TEST(FlightLog, SubscribesEveryTopicAndRoutesInstances) {
   EXPECT_EQ(log.log(r), WriteError::UnknownSubscription);
   EXPECT_EQ(log.log(VehicleAttitude{}), WriteError::None);
   EXPECT_EQ(log.log(VehicleStatus{}), WriteError::None);
-  EXPECT_EQ(log.writer().stats().messages, 1U + 4U + 15U + 16U + 4U);
+  EXPECT_EQ(log.log(GeofenceResult{}), WriteError::None);
+  // header, 4 info, 16 formats, 15 topics + 2 RCAC channels subscribed, 5 data messages
+  EXPECT_EQ(log.writer().stats().messages, 1U + 4U + 16U + 17U + 5U);
   EXPECT_EQ(log.writer().stats().rejected, 0U);
 }
 
