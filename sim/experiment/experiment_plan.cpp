@@ -33,6 +33,8 @@ ExperimentPlan load_experiment_plan(const std::string& plan, PlanCheck check) {
       LocalPlan local = read_plan_file(plan, check);
       p.mission = std::move(local.items);
       p.home = local.home;
+      p.fence = local.fence;
+      p.rally = local.rally;
     } catch (const PlanFileError& e) {
       throw std::invalid_argument(std::string("plan: ") + e.what());
     }

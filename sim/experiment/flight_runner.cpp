@@ -276,6 +276,26 @@ class UlogRecorder {
     last_failure_ = f;
   }
 
+  /// Called every tick: the geofence check's result at the first check and whenever it changes,
+  /// and a breach as a warning message (PX4 v1.10's navigator sends "Geofence violation" once per
+  /// breach).
+  void geofence(const fw::FlightStatus& s, const fc::GeofenceConfig& cfg) {
+    if (s.time_us == kInvalidTime || cfg.action == fc::GeofenceAction::None) return;
+    fc::ulog::GeofenceResult g;
+    g.timestamp = s.time_us;
+    g.geofence_violated = s.geofence_violated;
+    g.geofence_action = static_cast<std::uint8_t>(cfg.action);
+    g.home_required = cfg.max_hor_dist_m > 0.0F || cfg.max_ver_dist_m > 0.0F;
+    if (last_geofence_ && last_geofence_->geofence_violated == g.geofence_violated) return;
+    log_.log(g);
+    last_geofence_ = g;
+    if (s.geofence_breaches != geofence_breaches_) {
+      geofence_breaches_ = s.geofence_breaches;
+      text(s.geofence_breach_us, fmt::format("Geofence violated (breach {}, GF_ACTION {})",
+                                             s.geofence_breaches, g.geofence_action));
+    }
+  }
+
   void text(std::uint64_t t_us, const std::string& msg) {
     log_.log_text(fc::ulog::LogLevel::Warning, t_us, msg);
   }
@@ -393,6 +413,8 @@ class UlogRecorder {
   double gps_pos_sigma_m_ = 0.0;    ///< per horizontal axis; 0 with the sensor noise off
   double gps_vel_sigma_m_s_ = 0.0;  ///< per axis
   std::optional<fc::ulog::FailureState> last_failure_;
+  std::optional<fc::ulog::GeofenceResult> last_geofence_;
+  std::uint32_t geofence_breaches_ = 0;
   bool switch_on_ = false;  ///< the failure switch at the last failure() call
 };
 
@@ -441,6 +463,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     throw std::runtime_error(e.what());
   }
   sitl::FlightAppAutopilot& autopilot = *autopilot_owner;
+  autopilot.app().load_geofence(plan.fence);
 
   sitl::Scenario sc;
   sc.seed = flight.seed;
@@ -509,6 +532,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             (e.causes_after & fc::failsafe_cause::kDataLinkLoss) ? " datalink" : "",
                             (e.causes_after & fc::failsafe_cause::kStateLoss) ? " state" : ""));
     }
+    ulog.geofence(s, autopilot.app().config().geofence);
     ulog.sample(autopilot.app(), sitl::to_vehicle_state(truth, truth.in_contact), runner.now_us(),
                 runner.sensors(), transitions);
     if (ticks % track_div == 0 || !running) {

@@ -15,7 +15,10 @@ namespace sim::experiment {
 struct ExperimentPlan {
   std::vector<fc::MissionItem> mission;
   std::vector<Point2> polyline;  ///< home, then every item (sim::mission_polyline)
-  PlanHome home;  ///< the plan's home on the globe (the default home for a built-in mission)
+  PlanHome home;       ///< the plan's home on the globe (the default home for a built-in mission)
+  fc::Geofence fence;  ///< a .plan's geoFence (checked in flight as GF_ACTION says)
+  fc::RallyPoints
+      rally;  ///< a .plan's rallyPoints (kept and reported; RTL_TYPE 1 does not fly them)
 };
 
 /// Flies one flight of the ensemble in this process and writes, in `flights_dir`:

@@ -78,6 +78,34 @@ void show_plan(const std::string& path) {
   }
   fmt::print("path length {:.1f} m (home, items, return)\n",
              sim::polyline_length(sim::mission_polyline(plan.items)));
+  const fc::Geofence& f = plan.fence;
+  fmt::print("geofence: {} areas ({} polygons, {} circles; {} of {} fence items)\n", f.area_count(),
+             f.polygon_count(), f.circle_count(), f.item_count(), fc::kMaxFenceItems);
+  for (std::size_t k = 0; k < f.area_count(); ++k) {
+    const fc::FenceArea& a = f.area(k);
+    const fc::FenceVertex& c = f.vertex(a.first);
+    if (a.shape == fc::FenceShape::Circle) {
+      fmt::print("  {} circle: centre {:.2f}, {:.2f} m, radius {:.1f} m\n",
+                 a.inclusion ? "inclusion" : "exclusion", c.north_m, c.east_m, a.radius_m);
+    } else {
+      fmt::print("  {} polygon: {} vertices, the first at {:.2f}, {:.2f} m\n",
+                 a.inclusion ? "inclusion" : "exclusion", a.count, c.north_m, c.east_m);
+    }
+  }
+  // Where the nominal path leaves the fence (GF_ACTION 1 warns there in flight).
+  const auto nominal = sim::mission_polyline(plan.items);
+  std::size_t outside = 0;
+  for (const auto& p : nominal)
+    outside += !f.contains(static_cast<float>(p.x), static_cast<float>(p.y));  // x north, y east
+  fmt::print("  {} of {} path points (home, items) outside the fence\n", outside, nominal.size());
+  fmt::print(
+      "rally points: {} of {} (kept, not flown: PX4 v1.10's fixed-wing RTL_TYPE 1 returns "
+      "home)\n",
+      plan.rally.count(), fc::kMaxRallyPoints);
+  for (std::size_t k = 0; k < plan.rally.count(); ++k) {
+    const fc::RallyPoint& r = plan.rally.point(k);
+    fmt::print("  {:>3} {:11.2f} {:11.2f} {:8.1f}\n", k, r.north_m, r.east_m, r.alt_m);
+  }
 }
 
 const sim::cli::CommandRegistrar kPlan{sim::cli::Command{

@@ -61,10 +61,14 @@ void run_fly(const FlyOptions& o) {
   // flight application checks the mission with the flight's own parameters (--param FW_LND_*);
   // the basic autopilot flies PX4 v1.10's defaults.
   std::vector<fc::MissionItem> mission;
+  fc::Geofence fence;
+  fc::RallyPoints rally;
   try {
-    mission = sim::experiment::load_experiment_plan(
-                  o.plan, o.autopilot == "app" ? sim::PlanCheck::Caller : sim::PlanCheck::Defaults)
-                  .mission;
+    sim::experiment::ExperimentPlan plan = sim::experiment::load_experiment_plan(
+        o.plan, o.autopilot == "app" ? sim::PlanCheck::Caller : sim::PlanCheck::Defaults);
+    mission = std::move(plan.mission);
+    fence = plan.fence;
+    rally = plan.rally;
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, fmt::format("--plan '{}': {}", o.plan, e.what())};
   }
@@ -131,6 +135,7 @@ void run_fly(const FlyOptions& o) {
     try {
       auto owned = std::make_unique<sim::sitl::FlightAppAutopilot>(params, mission,
                                                                    table ? &*table : nullptr);
+      owned->app().load_geofence(fence);
       app = owned.get();
       autopilot = std::move(owned);
     } catch (const std::invalid_argument& e) {
@@ -148,9 +153,14 @@ void run_fly(const FlyOptions& o) {
   }
   sim::sitl::FlightSummary s;
   std::optional<fc::EkfStatus> estimator;
+  std::vector<std::uint64_t> breach_us;  ///< when each geofence breach began
   try {
     sim::sitl::SitlRunner runner(sc, airframe, *autopilot, mission, log.get());
-    s = runner.run();
+    while (runner.step()) {
+      if (app != nullptr && app->app().status().geofence_breaches != breach_us.size())
+        breach_us.push_back(app->app().status().geofence_breach_us);
+    }
+    s = runner.summary();
     if (app != nullptr && sc.state_source == sim::sitl::StateSource::Estimate)
       estimator = app->app().estimator().status();
     if (log) log->close();
@@ -177,6 +187,22 @@ void run_fly(const FlyOptions& o) {
     fmt::print(
         "  ground contact:    {:.1f} m/s over the ground, sinking {:.2f} m/s, bank {:.1f} deg\n",
         s.contact_ground_speed_m_s, s.contact_sink_m_s, s.contact_bank_deg);
+  }
+  fmt::print(
+      "  geofence:          {} areas ({} polygons, {} circles; {} fence items), {} rally "
+      "points (kept, not flown: RTL_TYPE 1 returns home)\n",
+      fence.area_count(), fence.polygon_count(), fence.circle_count(), fence.item_count(),
+      rally.count());
+  if (app != nullptr) {
+    const fc::GeofenceConfig& g = app->app().config().geofence;
+    fmt::print("  geofence breaches: {} (GF_ACTION {}{})", breach_us.size(),
+               static_cast<int>(g.action),
+               g.action == fc::GeofenceAction::None ? ", not checked" : "");
+    for (std::size_t k = 0; k < breach_us.size() && k < 10; ++k)
+      fmt::print("{} {:.1f} s", k == 0 ? " at" : ",", static_cast<double>(breach_us[k]) * 1e-6);
+    fmt::print("{}\n", breach_us.size() > 10 ? ", ..." : "");
+  } else {
+    fmt::print("  geofence breaches: not checked (the basic autopilot has no geofence)\n");
   }
   fmt::print("  physics faults:    {}\n", s.faults);
   if (estimator) {

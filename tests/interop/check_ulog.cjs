@@ -77,6 +77,9 @@ const EXPECTED = {
 const FAILURE_SAMPLES = [0, 5];
 const FAILURE = (k) => ({ transitions: Math.floor(k / 5), state_index: Math.floor(k / 5), failed_mask: k >= 5 ? 1 : 0,
   held_value: [0, 0, 0, 0, 0] });
+// geofence_result: the first check and each change (violated from sample 6), with a warning then.
+const GEOFENCE_SAMPLES = [0, 6];
+const GEOFENCE = (k) => ({ geofence_violated: k >= 6, geofence_action: 1, home_required: true });
 // Each format as PX4 v1.10's logger writes it (fields sorted by type size, .msg order within a size).
 const FORMATS = {
   vehicle_attitude: ['uint64_t timestamp', 'float[4] q'],
@@ -106,6 +109,8 @@ const FORMATS = {
   estimator_status: ['uint64_t timestamp', 'float[24] states', 'float[24] covariances', 'uint32_t control_mode_flags',
     'float mag_test_ratio', 'float vel_test_ratio', 'float pos_test_ratio', 'float hgt_test_ratio', 'float tas_test_ratio',
     'uint16_t filter_fault_flags', 'uint16_t innovation_check_flags', 'uint8_t n_states'],
+  // PX4 v1.10's geofence_result.
+  geofence_result: ['uint64_t timestamp', 'bool geofence_violated', 'uint8_t geofence_action', 'bool home_required'],
 };
 
 (async () => {
@@ -137,16 +142,18 @@ const FORMATS = {
 
   const keyOf = new Map();
   for (const [id, sub] of ulog.subscriptions) keyOf.set(id, `${sub.name}/${sub.multiId}`);
-  expectEq('subscriptions', [...keyOf.values()].sort(), [...Object.keys(EXPECTED), 'failure_state/0'].sort());
+  expectEq('subscriptions', [...keyOf.values()].sort(), [...Object.keys(EXPECTED), 'failure_state/0', 'geofence_result/0'].sort());
 
   const seen = new Map(Object.keys(EXPECTED).map((k) => [k, 0]));
   const failureStates = [];
+  const geofence = [];
   const logs = [];
   for await (const msg of ulog.readMessages()) {
     if (msg.type === MessageType.Log) { logs.push(msg); continue; }
     if (msg.type !== MessageType.Data) continue;
     const key = keyOf.get(msg.msgId);
     if (key === 'failure_state/0') { failureStates.push(msg.value); continue; }
+    if (key === 'geofence_result/0') { geofence.push(msg.value); continue; }
     const want = EXPECTED[key];
     if (!want) { fail(`data for unexpected msg_id ${msg.msgId}`); continue; }
     const k = seen.get(key);
@@ -161,11 +168,20 @@ const FORMATS = {
     expectEq(`failure_state/0[${i}].timestamp`, v.timestamp, tOf(k));
     for (const [field, w] of Object.entries(FAILURE(k))) expectEq(`failure_state/0[${i}].${field}`, v[field], w);
   });
-  expectEq('log message count', logs.length, 1);
-  if (logs.length === 1) {
+  expectEq('samples of geofence_result/0', geofence.length, GEOFENCE_SAMPLES.length);
+  geofence.forEach((v, i) => {
+    const k = GEOFENCE_SAMPLES[i];
+    expectEq(`geofence_result/0[${i}].timestamp`, v.timestamp, tOf(k));
+    for (const [field, w] of Object.entries(GEOFENCE(k))) expectEq(`geofence_result/0[${i}].${field}`, v[field], w);
+  });
+  expectEq('log message count', logs.length, 2);
+  if (logs.length === 2) {
     expectEq('log level', logs[0].logLevel, '4'.charCodeAt(0));
     expectEq('log timestamp', logs[0].timestamp, tOf(5));
     expectEq('log text', logs[0].message, 'failure: AIL_L stuck at 0');
+    expectEq('geofence log level (warning)', logs[1].logLevel, '4'.charCodeAt(0));
+    expectEq('geofence log timestamp', logs[1].timestamp, tOf(6));
+    expectEq('geofence log text', logs[1].message, 'Geofence violated (breach 1, GF_ACTION 1)');
   }
   expectEq('time range', ulog.timeRange(), [tOf(0), tOf(SAMPLES - 1)]);
 
@@ -173,7 +189,7 @@ const FORMATS = {
     console.error(`check_ulog: ${failures} failure(s)`);
     process.exit(1);
   }
-  console.log(`check_ulog: @foxglove/ulog read ${SAMPLES * seen.size + failureStates.length} samples of ${seen.size + 1} topic instances, all values match`);
+  console.log(`check_ulog: @foxglove/ulog read ${SAMPLES * seen.size + failureStates.length + geofence.length} samples of ${seen.size + 2} topic instances, all values match`);
 })().catch((e) => {
   console.error('check_ulog: ' + (e && e.stack ? e.stack : e));
   process.exit(1);

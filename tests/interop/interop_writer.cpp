@@ -405,7 +405,20 @@ int write_ulog(const std::string& path) {
         r.resets = k;
         ok = check(log.log(r), "rcac_status");
       }
+      // geofence_result: the first check, then one sample per change (violated from sample 6).
+      if (ok && (k == 0 || k == 6)) {
+        ul::GeofenceResult g;
+        g.timestamp = t;
+        g.geofence_violated = k == 6;
+        g.geofence_action = 1;  // warn
+        g.home_required = true;
+        ok = check(log.log(g), "geofence_result");
+      }
       if (!ok) return 1;
+      if (k == 6 && !check(log.log_text(ul::LogLevel::Warning, t,
+                                        "Geofence violated (breach 1, GF_ACTION 1)"),
+                           "log text"))
+        return 1;
       if (k == 5 &&
           !check(log.log_text(ul::LogLevel::Warning, t, "failure: AIL_L stuck at 0"), "log text"))
         return 1;

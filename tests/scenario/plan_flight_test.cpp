@@ -23,7 +23,7 @@ TEST(PlanFolder, EveryFlyablePlanLoads) {
     ++n;
     EXPECT_NO_THROW(sim::read_plan_file(e.path())) << e.path();
   }
-  EXPECT_EQ(n, 4U);
+  EXPECT_EQ(n, 5U);
   // The older item format (params[4] + coordinate) is the same mission as the current one.
   const auto now = sim::read_plan_file(kPlans / "speed_change.plan");
   const auto old = sim::read_plan_file(kPlans / "older_format.plan");
@@ -127,6 +127,52 @@ TEST(PlanFlight, DoJumpPlanFliesItsLoopTwice) {
   EXPECT_EQ(f.order, (std::vector<std::size_t>{0, 1, 2, 1, 2, 4}));
   // Take-off 200 m, then 300 + 400 + 500 + 400 + 400 m: the loop's 900 m flown twice.
   EXPECT_GT(f.summary.distance_m, 2000.0);
+}
+
+// geofence.plan: an inclusion square (north -100..400 m, east -100..600 m) that the mission's
+// 600 m leg north leaves, and an exclusion circle (50 m about 200 m north, 500 m east) on the leg
+// back south. GF_ACTION 1 (PX4 v1.10's default): each breach is counted with its time and the
+// mission goes on to its end.
+TEST(PlanFlight, GeofencePlanReportsEachBreachAndFliesOn) {
+  const sim::LocalPlan plan = sim::read_plan_file(kPlans / "geofence.plan");
+  ASSERT_EQ(plan.fence.polygon_count(), 1U);
+  ASSERT_EQ(plan.fence.circle_count(), 1U);
+  EXPECT_EQ(plan.rally.count(), 2U);
+  auto app = scenario::flight_app(plan.items);
+  app->app().load_geofence(plan.fence);
+  sim::sitl::Scenario sc;
+  sc.seed = 5;
+  sc.duration_s = 200.0;
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, plan.items);
+  struct Breach {
+    double t_s;
+    double north_m;
+    double east_m;
+  };
+  std::vector<Breach> breaches;
+  while (run.step()) {
+    const fw::FlightStatus& s = app->app().status();
+    if (s.geofence_breaches != breaches.size()) {
+      breaches.push_back({static_cast<double>(s.geofence_breach_us) * 1e-6, run.truth().pos_ned.x(),
+                          run.truth().pos_ned.y()});
+      std::printf("geofence.plan: breach %zu at %.1f s, %.0f m north, %.0f m east\n",
+                  breaches.size(), breaches.back().t_s, breaches.back().north_m,
+                  breaches.back().east_m);
+    }
+  }
+  const sim::sitl::FlightSummary& sum = run.summary();
+  EXPECT_EQ(sum.end, sim::sitl::FlightEnd::MissionFinished);
+  EXPECT_FALSE(sum.crashed);
+  EXPECT_EQ(app->app().status().nav_state, fc::NavState::Mission);  // warn: the mode is kept
+  ASSERT_EQ(breaches.size(), 2U);
+  // Leaving the square northwards: past 400 m north (the check runs every 200 ms, 3 m at 15 m/s).
+  EXPECT_GT(breaches[0].north_m, 400.0);
+  EXPECT_LT(breaches[0].north_m, 410.0);
+  EXPECT_GT(breaches[0].t_s, 20.0);
+  // Entering the circle southwards on the east leg.
+  EXPECT_GT(breaches[1].t_s, breaches[0].t_s);
+  EXPECT_NEAR(breaches[1].north_m, 250.0, 10.0);
+  EXPECT_NEAR(breaches[1].east_m, 500.0, 30.0);
 }
 
 }  // namespace
