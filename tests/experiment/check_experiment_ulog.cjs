@@ -5,7 +5,8 @@
 // make the controller (FW_RCAC_EN, FW_RCAC_*_ALF) and the failure sequence (FW_AF_SEED), position
 // samples equal to the CSV track at the same timestamps, failure_state samples for every failure
 // transition in the result (one per change, none repeated, the last at the flight's end as the
-// CSV's last row), one text message per transition, none from a state to itself, and each
+// CSV's last row), one text message per transition, none from a state to itself, geofence_result
+// once per change with a warning at each breach, and each
 // topic's sample count over the flight at its logging interval (PX4 v1.10's logger default
 // profile for PX4's topics, the design's ULog rate for the testbed's own).
 // Usage: node check_experiment_ulog.cjs <experiment output dir>
@@ -34,7 +35,7 @@ const fail = (m) => { failures++; console.error('FAIL: ' + m); };
 const TOPICS = ['vehicle_attitude/0', 'vehicle_angular_velocity/0', 'vehicle_attitude_setpoint/0',
   'vehicle_rates_setpoint/0', 'vehicle_local_position/0', 'vehicle_global_position/0', 'vehicle_gps_position/0',
   'vehicle_status/0', 'airspeed/0', 'sensor_combined/0', 'actuator_outputs/0', 'actuator_normalised/0',
-  'failure_state/0', 'estimator_status/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
+  'failure_state/0', 'estimator_status/0', 'geofence_result/0', 'rcac_status/0', 'rcac_status/1', 'rcac_status/2', 'rcac_status/3', 'rcac_status/4'];
 
 // PX4 v1.10 logger, default profile: interval in ms per topic (0: every sample, the GPS's 5 Hz).
 const PX4_INTERVAL_MS = {
@@ -86,6 +87,7 @@ function readCsv(file) {
     const count = new Map();
     const pos = new Map();  // timestamp (us) -> [x, y, z]
     const failureStates = [];
+    const geofence = [];
     const texts = [];
     const normalised = [];
     const pwm = [];
@@ -98,6 +100,7 @@ function readCsv(file) {
       const v = msg.value;
       if (key === 'vehicle_local_position/0') pos.set(v.timestamp, [v.x, v.y, v.z]);
       if (key === 'failure_state/0') failureStates.push(v);
+      if (key === 'geofence_result/0') geofence.push(v);
       if (key === 'actuator_normalised/0') normalised.push(v);
       if (key === 'actuator_outputs/0') pwm.push(v);
     }
@@ -109,6 +112,17 @@ function readCsv(file) {
       if (t === 'failure_state/0' && !chainRan) {
         if (count.get(t) > 0) fail(`${id}: ${count.get(t)} failure_state samples, but the chain never ran`);
       } else if (!(count.get(t) > 0)) fail(`${id}: no samples of ${t}`);
+    }
+    // geofence_result: the first check, then one sample per change; each breach is a warning text
+    // at its time (GF_ACTION 1, PX4 v1.10's default, which the designs keep).
+    for (let i = 1; i < geofence.length; i++) {
+      if (geofence[i].geofence_violated === geofence[i - 1].geofence_violated)
+        fail(`${id}: geofence_result at ${geofence[i].timestamp} us repeats the previous sample`);
+    }
+    for (const g of geofence.filter((s) => s.geofence_violated)) {
+      if (!texts.some((m) => m.timestamp === g.timestamp && m.message.startsWith('Geofence violated') &&
+        m.logLevel === '4'.charCodeAt(0)))
+        fail(`${id}: no 'Geofence violated' warning at the breach at ${g.timestamp} us`);
     }
     // Each topic at its interval: one sample per multiple of it after time 0 (time 0 is never
     // logged); vehicle_status also at each failsafe change.
