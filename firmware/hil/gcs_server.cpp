@@ -445,7 +445,8 @@ void GcsServer::on_mission_count(const mav::Frame& f) {
   peer_component_ = f.source.component_id;
   uploading_ = false;  // a new count restarts any transfer (QGC after a time-out)
   if (m.mission_type != kMissionTypeMission) {
-    // Fences and rally points are not kept on the board; an empty one is what it has.
+    // Fences and rally points are not taken over the link (nothing on the board loads one into
+    // the flight application's fence); an empty one is what it has.
     mission_ack(m.count == 0 ? MavMissionResult::Accepted : MavMissionResult::Unsupported,
                 m.mission_type);
     return;
