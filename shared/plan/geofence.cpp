@@ -83,10 +83,18 @@ bool Geofence::area_contains(std::size_t k, float north_m, float east_m) const {
 }
 
 bool Geofence::contains(float north_m, float east_m) const {
+  bool has_inclusion = false;
+  bool in_inclusion = false;
   for (std::size_t k = 0; k < areas_count_; ++k) {
-    if (area_contains(k, north_m, east_m) != areas_[k].inclusion) return false;
+    const bool inside = area_contains(k, north_m, east_m);
+    if (!areas_[k].inclusion) {
+      if (inside) return false;
+      continue;
+    }
+    has_inclusion = true;
+    in_inclusion = in_inclusion || inside;
   }
-  return true;
+  return !has_inclusion || in_inclusion;
 }
 
 FenceError RallyPoints::add(const RallyPoint& p) {

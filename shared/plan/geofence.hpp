@@ -40,8 +40,8 @@ enum class FenceError : std::uint8_t {
 std::string_view to_string(FenceError e);
 
 /// Geofence areas in the local frame of home (fixed capacity, no heap). The breach rule is PX4's
-/// (navigator geofence): a position is inside the fence when it is inside every inclusion area
-/// and outside every exclusion area; an empty fence contains everything.
+/// (navigator geofence): a position is inside the fence when it is inside at least one inclusion
+/// area (if there is any) and outside every exclusion area; an empty fence contains everything.
 class Geofence {
  public:
   /// Adds a polygon (at least 3 vertices, not self-intersecting, as PX4 requires); nothing is
@@ -62,7 +62,8 @@ class Geofence {
   std::size_t circle_count() const { return areas_count_ - polygon_count(); }
   bool empty() const { return areas_count_ == 0; }
 
-  /// Inside every inclusion area and outside every exclusion one (PX4's rule).
+  /// Inside some inclusion area (when there is one) and outside every exclusion one (PX4's rule:
+  /// inclusion areas are a union).
   bool contains(float north_m, float east_m) const;
   /// Whether one area contains the point (a polygon's edges by PX4's crossing test).
   bool area_contains(std::size_t k, float north_m, float east_m) const;

@@ -36,10 +36,12 @@ TEST(Geofence, InclusionPolygonAndCircle) {
   EXPECT_TRUE(l.contains(50, 150));
   EXPECT_TRUE(l.contains(150, 50));
   EXPECT_FALSE(l.contains(150, 150));
-  // Inside every inclusion area: the square and a circle that overlaps half of it.
+  // Inclusion areas are a union: the square and a circle that overlaps half of it.
   ASSERT_EQ(f.add_circle(true, {0, 100}, 100), fc::FenceError::None);
-  EXPECT_TRUE(f.contains(50, 100));
-  EXPECT_FALSE(f.contains(150, 100));  // in the square, outside the circle
+  EXPECT_TRUE(f.contains(50, 100));    // in both
+  EXPECT_TRUE(f.contains(150, 100));   // in the square, outside the circle
+  EXPECT_TRUE(f.contains(-50, 100));   // in the circle, south of the square
+  EXPECT_FALSE(f.contains(-50, 250));  // in neither
   EXPECT_EQ(f.polygon_count(), 1U);
   EXPECT_EQ(f.circle_count(), 1U);
   EXPECT_EQ(f.item_count(), 5U);
