@@ -31,6 +31,11 @@ AppConfigResult load_app_config(const fc::ParamStore& store) {
   } else {
     r.config.failure = f.config;
   }
+  if (const auto f = fc::load_sensor_failure_config(store, r.config.failure); !f.ok()) {
+    return {{}, f.param, fc::to_string(f.error)};
+  } else {
+    r.config.sensor_failure = f.config;
+  }
   if (const auto f = fc::load_failsafe_config(store); !f.ok()) {
     return {{}, f.param, fc::to_string(f.error)};
   } else {

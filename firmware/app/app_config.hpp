@@ -21,6 +21,9 @@ struct AppConfig {
   fc::PwmConfig pwm{};
   fc::PositionControllerConfig position{};
   fc::FailureConfig failure{};
+  /// FW_AF_SNS_*: the joint chain over actuators and sensors and the sensor injector (off by
+  /// default: the actuator-only chain). A joint chain builds its own table (failure_table unused).
+  fc::SensorFailureConfig sensor_failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
   /// The onboard estimator (flown on a sensor input): EKF2's defaults, with what the integrator

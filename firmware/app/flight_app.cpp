@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/app/sensor_failure_input.hpp"
 #include "shared/core/schedule.hpp"
 
 namespace fw {
@@ -82,6 +83,12 @@ FlightApp::FlightApp(const AppConfig& config)
   config_check_.failure = config.failure_table != nullptr
                               ? failure_.configure(config.failure, *config.failure_table)
                               : failure_.configure(config.failure);
+  // FW_AF_SNS_EN = 1: the joint chain over actuators and sensors replaces the actuator-only one.
+  if (config.sensor_failure.joint &&
+      (config_check_.failure.ok() ||
+       config_check_.failure.error == fc::FailureTableError::Unreachable)) {
+    config_check_.failure = failure_.configure_sensors(config.sensor_failure);
+  }
   // Unreachable states are built and flown (the user's choice, reported by the check).
   if (!config_check_.failure.ok() &&
       config_check_.failure.error != fc::FailureTableError::Unreachable) {
@@ -92,6 +99,7 @@ FlightApp::FlightApp(const AppConfig& config)
     status_.config_fault = ConfigFault::FailureTable;
     config_.failure = off;
     config_.failure_table = nullptr;
+    config_.sensor_failure.joint = false;
   }
   config_check_.rcac = rcac_.configure(config.rcac, &config_check_.rcac_axis);
   if (config_check_.rcac != fc::RcacConfigError::None) {
@@ -117,9 +125,20 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
 
 fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& sensors,
                                      const hal::RcFrame& rc) {
+  // The chain decides before the estimator (run() and disarmed() then skip their decision): the
+  // sensor injector attacks this tick's samples, and everything downstream (the estimator, the
+  // controllers' airspeed) sees the attacked ones.
+  decide_failures(now_us, rc);
+  failures_decided_ = true;
+  const SensorInput* in = &sensors;
   {
     const ScopedCost c(counter(Task::Estimator), cost_);
-    feed(ekf_, sensors);
+    if (failure_.joint()) {
+      attacked_ = sensors;
+      inject_sensor_failures(failure_.sensor_injector(), attacked_);
+      in = &attacked_;
+    }
+    feed(ekf_, *in);
   }
   const fc::EkfOutput& e = ekf_.output();
   const fc::EkfStatus& es = ekf_.status();
@@ -128,16 +147,19 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   status_.estimator_resets = es.filter_reset_count;
   // PX4 checks once, when asked to arm, on the ground; in the air it keeps flying whatever the
   // estimator reports (the failsafe's state loss covers an estimate that becomes unusable).
-  if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed &&
-      sensors.landed) {
+  if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed && in->landed) {
     status_.estimator_armed = true;
   }
   if (!status_.estimator_armed) return disarmed(now_us, rc);
-  const fc::VehicleState state = estimated_state(e, sensors);
+  const fc::VehicleState state = estimated_state(e, *in);
   return run(now_us, state, e.valid && finite(state), rc);
 }
 
 void FlightApp::decide_failures(std::uint64_t now_us, const hal::RcFrame& rc) {
+  if (failures_decided_) {  // the sensor tick decided before its estimator
+    failures_decided_ = false;
+    return;
+  }
   const std::span<const std::uint16_t> channels(
       rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
   const ScopedCost c(counter(Task::FailureChain), cost_);
@@ -151,6 +173,7 @@ void FlightApp::inject_failures() {
   }
   status_.failure_state = failure_.state();
   status_.failure_mask = failure_.mask();
+  status_.failure_components = failure_.components();
   // The event is some 70 bytes and nearly always empty: copy only when there is or was one.
   if (failure_.event() || status_.failure_event) status_.failure_event = failure_.event();
   status_.failure_switch = failure_.switch_on();

@@ -160,6 +160,11 @@ class FlightApp {
   fc::NavState applied_nav_ = fc::NavState::Mission;  ///< nav state the position control flies
   std::uint8_t failsafe_phase_ = 0;                   ///< tick index modulo kFailsafeDivider
   bool started_ = false;
+  /// The sensor tick's samples after the sensor injector (joint chain only).
+  SensorInput attacked_{};
+  /// The sensor tick decided this tick's failures before its estimator: the next decide_failures
+  /// (in run() or disarmed()) is that decision.
+  bool failures_decided_ = false;
 };
 
 }  // namespace fw

@@ -548,3 +548,40 @@ TEST(FlightApp, SensorTickAllocatesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FlightApp, JointChainAttacksTheSensorSamplesBeforeTheEstimator) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("FW_AF_SNS_EN", 1.0F), fc::ParamError::None);
+  fw::AppConfigResult cfg;
+  fw::FlightApp app = make_app(params, cfg);
+  ASSERT_TRUE(cfg.ok()) << cfg.param << ": " << cfg.reason;
+  ASSERT_TRUE(app.config_check().ok());
+  ASSERT_TRUE(app.failure().joint());
+  // A forced failure: GPS lost 2 s after switch-on (loss of fix, the default GPS effect).
+  const auto gps = app.failure().joint_table().find(fc::bit_of_sensor(fc::Sensor::Gps));
+  ASSERT_TRUE(gps.has_value());
+  const std::array<fc::FailureTimelineEntry, 1> timeline{{{2'000'000, *gps}}};
+  ASSERT_EQ(app.set_failure_replay(timeline), fc::TimelineError::None);
+  const auto on = rc_with_switch(2000);
+  std::uint64_t k = 0;
+  for (; k < 2 * 250 && !app.status().estimator_armed; ++k) app.tick(k * 4000, at_rest(k), on);
+  ASSERT_TRUE(app.status().estimator_armed);
+  // The switch went on at tick 0: GPS fused at 5 Hz until 2 s (the last samples some delay
+  // later), then never again.
+  for (; k < 600; ++k) app.tick(k * 4000, at_rest(k), on);
+  const std::uint32_t fused_at_2s = app.estimator().status().gps_pos.fused;
+  EXPECT_GT(fused_at_2s, 0U);
+  EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
+  EXPECT_EQ(app.status().failure_mask, 0U);
+  for (; k < 1000; ++k) app.tick(k * 4000, at_rest(k), on);
+  EXPECT_EQ(app.estimator().status().gps_pos.fused, fused_at_2s) << "lost samples never arrive";
+  // Switch off: ground at once, the next GPS samples reach the estimator again.
+  const auto off = rc_with_switch(1000);
+  for (; k < 1500; ++k) app.tick(k * 4000, at_rest(k), off);
+  EXPECT_EQ(app.status().failure_components, 0U);
+  EXPECT_GT(app.estimator().status().gps_pos.fused, fused_at_2s);
+}
+
+}  // namespace

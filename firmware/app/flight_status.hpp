@@ -9,6 +9,7 @@
 #include "shared/core/control_demand.hpp"
 #include "shared/failsafe/auto_recovery.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
+#include "shared/failure/failure_component.hpp"
 #include "shared/failure/failure_event.hpp"
 
 namespace fw {
@@ -44,7 +45,10 @@ struct FlightStatus {
   fc::ActuatorCommands output{};     ///< after the injector: what the actuators get
   std::uint8_t failure_state = 0;    ///< index into the failure table (0 = ground)
   std::uint8_t failure_mask = 0;     ///< bit i = actuator i failed
-  bool failure_switch = false;       ///< RC switch as seen this tick
+  /// Every failed component: the actuators (failure_mask), then GPS, ARSP, BARO, MAG, GYRO, ACC in
+  /// bits 5..10 with the joint chain (fc::component_name)
+  fc::ComponentMask failure_components = 0;
+  bool failure_switch = false;                      ///< RC switch as seen this tick
   std::optional<fc::FailureEvent> failure_event{};  ///< a transition happened this tick
   bool rcac_active = false;  ///< RCAC adapting this tick (per-channel records: FlightApp::rcac_log)
   std::uint32_t nonfinite_state_count = 0;            ///< ticks whose state input was rejected

@@ -12,9 +12,10 @@
 namespace fw {
 
 /// Every parameter of the flight application, one table: the module tables joined.
-inline constexpr auto kParamTable = fc::join_param_tables(
-    fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams, fc::kPositionParams,
-    fc::kFailureParams, fc::kFailsafeParams, fc::kRcacParams, fc::kHilbertPlanParams);
+inline constexpr auto kParamTable =
+    fc::join_param_tables(fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams,
+                          fc::kPositionParams, fc::kFailureParams, fc::kSensorFailureParams,
+                          fc::kFailsafeParams, fc::kRcacParams, fc::kHilbertPlanParams);
 
 static_assert(fc::param_table_valid(kParamTable), "names unique across modules, defaults in range");
 static_assert(kParamTable.size() <= fc::ParamStore::kCapacity, "grow ParamStore::kCapacity");

@@ -2,6 +2,7 @@
 #pragma once
 #include "shared/core/actuator.hpp"
 #include "shared/failure/failure_chain.hpp"
+#include "shared/failure/failure_component.hpp"
 
 namespace fc {
 
@@ -10,6 +11,9 @@ namespace fc {
 struct FailureEvent {
   ChainTransition transition{};
   ActuatorCommands held{};
+  /// Every failed component after the transition: transition.mask's actuators, and with the
+  /// joint chain the sensors in bits 5..10 (failure_component.hpp).
+  ComponentMask components = 0;
 };
 
 }  // namespace fc

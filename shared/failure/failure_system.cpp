@@ -29,7 +29,27 @@ FailureTableCheck FailureSystem::configure(const FailureConfig& config, const Fa
   return c;
 }
 
+FailureTableCheck FailureSystem::configure_sensors(const SensorFailureConfig& config) {
+  if (!config.joint) {
+    apply_config(config_);
+    return {};
+  }
+  SensorInjector probe{};
+  if (!probe.configure(config.injector, config_.seed))
+    return {FailureTableError::BadSensorEffect, 0, 0};
+  const FailureTableCheck c = joint_table_.build(config.rules);
+  if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
+  apply_config(config_);
+  joint_ = true;
+  joint_chain_.configure(config_.seed, config_.step_period_us);
+  (void)joint_chain_.set_replay({});
+  (void)sensors_.configure(config.injector, config_.seed);
+  return c;
+}
+
 void FailureSystem::apply_config(const FailureConfig& config) {
+  joint_ = false;
+  sensors_.restart();
   config_ = config;
   chain_.configure(config.seed, config.step_period_us);
   (void)chain_.set_replay({});
@@ -61,25 +81,44 @@ void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> 
 
 void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
   switch_on_ = switch_on;
+  if (joint_) {
+    decide_joint(now_us, switch_on && config_.enabled);
+    return;
+  }
   pending_ = chain_.update(now_us, switch_on && config_.enabled, transition_);
+  transition_components_ = transition_.mask;
   // The effect stream restarts with the state stream: the stuck values, too, depend only on the
   // seed and the time since switch-on.
   if (pending_ && transition_.kind == ChainEventKind::SwitchOn) injector_.restart();
 }
 
+void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
+  JointFailureChain::Transition t{};
+  pending_ = joint_chain_.update(now_us, on, t);
+  if (pending_) {
+    transition_ = {t.kind, t.time_us, t.since_on_us, t.step, t.from, t.to, actuators_of(t.mask)};
+    transition_components_ = t.mask;
+    if (t.kind == ChainEventKind::SwitchOn) {
+      injector_.restart();
+      sensors_.restart();
+    }
+  }
+  sensors_.update(now_us, sensors_of(joint_chain_.mask()));
+}
+
 ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {
   if (config_.inject != FailureInjectionPoint::Channel) return demand;
   const ActuatorCommands in{{demand.roll, demand.pitch, demand.yaw, demand.throttle, 0.0F}};
-  const ActuatorCommands out = injector_.apply(in, chain_.mask());
+  const ActuatorCommands out = injector_.apply(in, mask());
   return {out.value[0], out.value[1], out.value[2], out.value[3]};
 }
 
 ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
   const ActuatorCommands out = config_.inject == FailureInjectionPoint::Actuator
-                                   ? injector_.apply(commanded, chain_.mask())
+                                   ? injector_.apply(commanded, mask())
                                    : commanded;
   if (pending_) {
-    event_ = FailureEvent{transition_, injector_.held()};
+    event_ = FailureEvent{transition_, injector_.held(), transition_components_};
     pending_ = false;
   } else {
     event_.reset();

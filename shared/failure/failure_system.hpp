@@ -11,6 +11,8 @@
 #include "shared/failure/failure_event.hpp"
 #include "shared/failure/failure_injector.hpp"
 #include "shared/failure/failure_table.hpp"
+#include "shared/failure/joint_failure_table.hpp"
+#include "shared/failure/sensor_failure_injector.hpp"
 
 namespace fc {
 
@@ -30,10 +32,16 @@ class FailureSystem {
   FailureTableCheck configure(const FailureConfig& config);
   /// A user table (already validated by its loader; validated again here). Resets to ground, off.
   FailureTableCheck configure(const FailureConfig& config, const FailureTable& table);
+  /// The joint chain over actuators and sensors (FW_AF_SNS_EN = 1) instead of the actuator-only
+  /// chain, with the actuator configuration's seed, period, switch and actuator effects; the
+  /// sensor injector follows its sensor bits. Call after configure() (which returns to the
+  /// actuator-only chain); `joint` false keeps that chain. On a rule error, or a sensor effect
+  /// its sensor does not have (BadSensorEffect), nothing changes. Resets to ground, off.
+  FailureTableCheck configure_sensors(const SensorFailureConfig& config);
   /// Replay a recorded timeline (caller-owned storage) instead of sampling; empty = sample.
-  /// Call after configure() (which returns to sampling).
+  /// Call after configure() (which returns to sampling); states index the chain in use.
   TimelineError set_replay(std::span<const FailureTimelineEntry> timeline) {
-    return chain_.set_replay(timeline);
+    return joint_ ? joint_chain_.set_replay(timeline) : chain_.set_replay(timeline);
   }
 
   /// `rc_pulse_us`: all RC channels, index 0 = channel 1 (0 = absent). The switch is on when the
@@ -66,8 +74,19 @@ class FailureSystem {
 
   /// The RC switch as decide() read it this tick.
   bool switch_on() const { return switch_on_; }
-  std::uint8_t state() const { return chain_.state(); }
-  std::uint8_t mask() const { return chain_.mask(); }
+  /// Index into the chain in use (the joint table's when joint()).
+  std::uint8_t state() const { return joint_ ? joint_chain_.state() : chain_.state(); }
+  /// The failed actuators (bit i = actuator i), whichever chain runs.
+  std::uint8_t mask() const { return joint_ ? actuators_of(joint_chain_.mask()) : chain_.mask(); }
+  /// Every failed component: actuators in bits 0..4, sensors in bits 5..10 (failure_component.hpp).
+  ComponentMask components() const { return joint_ ? joint_chain_.mask() : chain_.mask(); }
+  /// The joint chain runs (configure_sensors with FW_AF_SNS_EN = 1).
+  bool joint() const { return joint_; }
+  /// The sensor injector, following the joint chain's sensor bits (pass-through otherwise):
+  /// the caller applies it to the samples between decide() and the estimator.
+  SensorInjector& sensor_injector() { return sensors_; }
+  const SensorInjector& sensor_injector() const { return sensors_; }
+  const JointFailureTable& joint_table() const { return joint_table_; }
   const ActuatorCommands& held() const { return injector_.held(); }
   const ChainCounters& counters() const { return chain_.counters(); }
   const FailureTable& table() const { return table_; }
@@ -77,13 +96,19 @@ class FailureSystem {
 
  private:
   void apply_config(const FailureConfig& config);
+  void decide_joint(std::uint64_t now_us, bool on);
 
   FailureTable table_{};
   FailureChain chain_{table_};
   FailureInjector injector_{};
   FailureConfig config_{};
   std::optional<FailureEvent> event_{};
-  ChainTransition transition_{};  ///< decided, not yet injected (when pending_)
+  JointFailureTable joint_table_{};
+  JointFailureChain joint_chain_{joint_table_};
+  SensorInjector sensors_{};
+  ChainTransition transition_{};             ///< decided, not yet injected (when pending_)
+  ComponentMask transition_components_ = 0;  ///< transition_'s whole mask (sensors included)
+  bool joint_ = false;
   bool pending_ = false;
   bool switch_on_ = false;  ///< the switch as decide() read it
 };

@@ -170,3 +170,77 @@ TEST(FailureSystemGolden, EffectValuesForSeed42MatchTheHeaderAndTheStream) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FailureSystem, JointChainDrivesTheActuatorAndSensorInjectorsFromOneMask) {
+  static FailureSystem sys;
+  FailureConfig cfg;
+  cfg.seed = fc::kGoldenSeed;
+  cfg.effect.fill(fc::FailureEffect::Zero);
+  ASSERT_TRUE(sys.configure(cfg).ok());
+  fc::SensorFailureConfig joint;
+  joint.joint = true;
+  ASSERT_TRUE(sys.configure_sensors(joint).ok());
+  ASSERT_TRUE(sys.joint());
+  EXPECT_EQ(sys.joint_table().size(), 184U);
+  std::size_t steps = 0;
+  bool actuator_seen = false;
+  bool sensor_seen = false;
+  for (std::uint64_t now = 0; steps < fc::kGoldenJointStates.size(); now += 4000) {
+    const ActuatorCommands out = sys.tick_switch(now, true, kCmd);
+    const fc::ComponentMask m = sys.components();
+    EXPECT_EQ(m, sys.joint_table().mask(sys.state()));
+    EXPECT_EQ(sys.mask(), fc::actuators_of(m));
+    EXPECT_EQ(sys.sensor_injector().mask(), fc::sensors_of(m));
+    for (std::size_t a = 0; a < fc::kActuatorCount; ++a) {
+      const bool failed = ((m >> a) & 1U) != 0U;
+      EXPECT_EQ(out.value[a], failed ? 0.0F : kCmd.value[a]) << a;
+    }
+    if (!sys.event() || sys.event()->transition.kind != ChainEventKind::Step) continue;
+    // The same sequence as the bare joint chain: the golden joint states, seed 42.
+    EXPECT_EQ(sys.event()->transition.to, fc::kGoldenJointStates[steps]) << steps;
+    EXPECT_EQ(sys.event()->components, m);
+    EXPECT_EQ(sys.event()->transition.mask, fc::actuators_of(m));
+    actuator_seen = actuator_seen || fc::actuators_of(m) != 0U;
+    sensor_seen = sensor_seen || fc::sensors_of(m) != 0U;
+    ++steps;
+  }
+  EXPECT_TRUE(actuator_seen);
+  EXPECT_TRUE(sensor_seen);
+  // Off: ground and pass-through at once, sensors included.
+  const ActuatorCommands off = sys.tick_switch(1'000'000'000, false, kCmd);
+  EXPECT_EQ(off.value, kCmd.value);
+  EXPECT_EQ(sys.sensor_injector().mask(), 0U);
+}
+
+TEST(FailureSystem, JointOffKeepsTheActuatorChainAndBadSensorEffectsAreRefused) {
+  static FailureSystem sys;
+  FailureConfig cfg;
+  cfg.seed = fc::kGoldenSeed;
+  ASSERT_TRUE(sys.configure(cfg).ok());
+  ASSERT_TRUE(sys.configure_sensors(fc::SensorFailureConfig{}).ok());
+  EXPECT_FALSE(sys.joint());
+  std::size_t steps = 0;
+  for (std::uint64_t now = 0; steps < fc::kGoldenStates.size(); now += 4000) {
+    (void)sys.tick_switch(now, true, kCmd);
+    EXPECT_EQ(sys.components(), sys.mask());
+    EXPECT_EQ(sys.sensor_injector().mask(), 0U);
+    if (!sys.event() || sys.event()->transition.kind != ChainEventKind::Step) continue;
+    EXPECT_EQ(sys.event()->transition.to, fc::kGoldenStates[steps]) << steps;
+    EXPECT_EQ(sys.event()->components, sys.event()->transition.mask);
+    ++steps;
+  }
+  fc::SensorFailureConfig bad;
+  bad.joint = true;
+  bad.injector.effect[fc::index_of(fc::Sensor::Gps)] = fc::SensorEffect::Stuck;
+  EXPECT_EQ(sys.configure_sensors(bad).error, fc::FailureTableError::BadSensorEffect);
+  EXPECT_FALSE(sys.joint());
+  fc::SensorFailureConfig big;
+  big.joint = true;
+  big.rules.max_order = 4;
+  EXPECT_EQ(sys.configure_sensors(big).error, fc::FailureTableError::TooManyStates);
+  EXPECT_FALSE(sys.joint());
+}
+
+}  // namespace

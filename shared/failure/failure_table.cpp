@@ -70,6 +70,8 @@ std::string_view to_string(FailureTableError e) {
       return "p_loop + p_ground exceeds 1";
     case FailureTableError::RowSum:
       return "row does not sum to one";
+    case FailureTableError::BadSensorEffect:
+      return "a sensor effect its sensor does not have";
     case FailureTableError::Unreachable:
       return "state is unreachable from ground";
   }

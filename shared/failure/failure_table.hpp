@@ -57,6 +57,7 @@ enum class FailureTableError : std::uint8_t {
   BadOrder,              ///< max_order outside [1, 5]
   BadProbability,        ///< p_loop + p_ground > 1 (ppm)
   RowSum,                ///< a row's weights do not sum to exactly 2^32
+  BadSensorEffect,       ///< a sensor effect its sensor does not have (kSensorEffectChoices)
   Unreachable,           ///< a state cannot be reached from ground (reported last: may be accepted)
 };
 

@@ -268,6 +268,7 @@ class UlogRecorder {
     f.held_value = held.value;
     f.state_index = s.failure_state;
     f.failed_mask = s.failure_mask;
+    f.failed_components = s.failure_components;
     const bool switched_on = s.failure_switch && !switch_on_;
     switch_on_ = s.failure_switch;
     if (!s.failure_switch) return;  // the chain runs only while the switch is on
@@ -325,7 +326,8 @@ class UlogRecorder {
 
   static bool same_failure(const fc::ulog::FailureState& a, const fc::ulog::FailureState& b) {
     return a.transitions == b.transitions && a.held_value == b.held_value &&
-           a.state_index == b.state_index && a.failed_mask == b.failed_mask;
+           a.state_index == b.state_index && a.failed_mask == b.failed_mask &&
+           a.failed_components == b.failed_components;
   }
 
   /// PX4's fixed-wing position controller publishes q_d = Quatf(Eulerf(roll, pitch, yaw)).
