@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "firmware/app/sensor_failure_input.hpp"
+#include "firmware/app/sensor_monitors.hpp"
 #include "shared/core/schedule.hpp"
 
 namespace fw {
@@ -52,6 +53,10 @@ float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nomin
   constexpr std::uint64_t kMaxUs = 0xFFFF'FFFFU;
   return static_cast<float>(static_cast<std::uint32_t>(d < kMaxUs ? d : kMaxUs)) * kUsToS;
 }
+
+/// PX4 v1.10's GpsFailure navigator mode at its defaults (NAV_GPSF_R, NAV_GPSF_P, NAV_GPSF_TR).
+constexpr fc::PositionControlOutput kGpsFailureGlide{
+    .roll_sp_rad = 15.0F * 0.017453292F, .pitch_sp_rad = 0.0F, .throttle_sp = 0.0F};
 
 /// PX4 v1.10 commander's EKF arming check limits (COM_ARM_EKF_VEL, _POS, _HGT, _YAW defaults).
 constexpr float kArmEkfVel = 0.5F;
@@ -151,7 +156,14 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
     status_.estimator_armed = true;
   }
   if (!status_.estimator_armed) return disarmed(now_us, rc);
-  const fc::VehicleState state = estimated_state(e, *in);
+  fc::VehicleState state = estimated_state(e, *in);
+  // The sensor checks, and PX4 v1.10's responses: a failed airspeed is dropped (aspd_use_inhibit:
+  // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
+  // navigator's GPS-failure glide (in run()).
+  monitors_.update(now_us, *in, e, es);
+  if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
+  gps_glide_ = monitors_.gps_failed();
+  status_.sensor_faults = monitors_.faults();
   return run(now_us, state, e.valid && finite(state), rc);
 }
 
@@ -224,6 +236,10 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
     }
     if (nav == fc::NavState::Stabilized)
       status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
+    // Global position lost (sensor tick): PX4 v1.10's AUTO_LANDGPSFAIL, the navigator's
+    // GpsFailure, flies NAV_GPSF_R 15 deg, NAV_GPSF_P 0, NAV_GPSF_TR 0 (its defaults): a banked
+    // glide, whatever the mission or a failsafe wanted.
+    if (gps_glide_ && nav != fc::NavState::Stabilized) status_.attitude_sp = kGpsFailureGlide;
     // With the outputs safe the surfaces do not move: integrating would wind the integrators
     // (and RCAC) up against an error nothing corrects, released as a jolt when flying resumes.
     run_attitude(state, att, dt_s, /*hold_integrators=*/fc::safe_outputs(nav));

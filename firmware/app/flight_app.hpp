@@ -8,6 +8,7 @@
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
 #include "firmware/app/sensor_input.hpp"
+#include "firmware/app/sensor_monitors.hpp"
 #include "firmware/perf/perf_counter.hpp"
 #include "firmware/perf/task_budget.hpp"
 #include "hal/rc_input.hpp"
@@ -106,6 +107,8 @@ class FlightApp {
   const fc::FailureSystem& failure() const { return failure_; }
   /// The onboard estimator (runs only on the sensor tick).
   const fc::Ekf& estimator() const { return ekf_; }
+  /// The sensor tick's checks (airspeed, baro stuck, GPS loss); their times in status().
+  const SensorMonitors& sensor_monitors() const { return monitors_; }
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
   fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
@@ -160,6 +163,8 @@ class FlightApp {
   fc::NavState applied_nav_ = fc::NavState::Mission;  ///< nav state the position control flies
   std::uint8_t failsafe_phase_ = 0;                   ///< tick index modulo kFailsafeDivider
   bool started_ = false;
+  SensorMonitors monitors_{};  ///< the sensor tick's checks
+  bool gps_glide_ = false;     ///< the global position is lost: fly the GPS-failure glide
   /// The sensor tick's samples after the sensor injector (joint chain only).
   SensorInput attacked_{};
   /// The sensor tick decided this tick's failures before its estimator: the next decide_failures

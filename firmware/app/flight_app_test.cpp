@@ -575,11 +575,18 @@ TEST(FlightApp, JointChainAttacksTheSensorSamplesBeforeTheEstimator) {
   EXPECT_GT(fused_at_2s, 0U);
   EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
   EXPECT_EQ(app.status().failure_mask, 0U);
-  for (; k < 1000; ++k) app.tick(k * 4000, at_rest(k), on);
+  for (; k < 2000; ++k) app.tick(k * 4000, at_rest(k), on);
   EXPECT_EQ(app.estimator().status().gps_pos.fused, fused_at_2s) << "lost samples never arrive";
+  // Detected: the last sample at 1.8 s, dead reckoning 1 s later, the position lost 5 s more.
+  EXPECT_EQ(app.status().sensor_faults.gps_dead_reckoning_us, 2'800'000U);
+  EXPECT_EQ(app.status().sensor_faults.gps_lost_us, 7'800'000U);
+  EXPECT_TRUE(app.sensor_monitors().gps_failed());
+  EXPECT_EQ(app.status().sensor_faults.airspeed_us, 0U);
+  EXPECT_EQ(app.status().sensor_faults.baro_stuck_us, 0U);
   // Switch off: ground at once, the next GPS samples reach the estimator again.
   const auto off = rc_with_switch(1000);
-  for (; k < 1500; ++k) app.tick(k * 4000, at_rest(k), off);
+  for (; k < 2500; ++k) app.tick(k * 4000, at_rest(k), off);
+  EXPECT_FALSE(app.sensor_monitors().gps_failed());
   EXPECT_EQ(app.status().failure_components, 0U);
   EXPECT_GT(app.estimator().status().gps_pos.fused, fused_at_2s);
 }

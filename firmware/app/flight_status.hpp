@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "firmware/app/sensor_monitors.hpp"
 #include "shared/control/position_controller.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/control_demand.hpp"
@@ -62,6 +63,8 @@ struct FlightStatus {
   bool estimator_armed = false;
   std::uint16_t estimator_filter_faults = 0;  ///< estimator_status.filter_fault_flags
   std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
+  /// Sensor input: when each sensor fault was detected (0 = not), and so responded to.
+  SensorFaults sensor_faults{};
   /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
   fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
 };
