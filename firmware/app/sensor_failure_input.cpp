@@ -14,15 +14,16 @@ std::span<float, 3> axes(Eigen::Vector3f& v) {
 
 void inject_sensor_failures(fc::SensorInjector& injector, SensorInput& in) {
   if (injector.mask() == 0U) return;
-  if (in.gps_fresh && !injector.gps(axes(in.gps.pos_ned_m))) in.gps_fresh = false;
+  if (!injector.gps(axes(in.gps.pos_ned_m))) in.gps_fresh = false;
   if (in.airspeed_valid) {
     const float tas = in.airspeed.tas_m_s;
     injector.airspeed(in.airspeed.tas_m_s);
     // One differential pressure gives both airspeeds: IAS follows TAS at this tick's density.
     if (tas > 0.0F) in.airspeed_ias_m_s *= in.airspeed.tas_m_s / tas;
   }
-  if (in.baro_fresh) injector.baro(in.baro.alt_m);
-  if (in.mag_fresh) injector.mag(axes(in.mag.field_gauss));
+  // Every tick, fresh or held: whoever reads a held sample (the sensor checks) sees the fault too.
+  injector.baro(in.baro.alt_m);
+  injector.mag(axes(in.mag.field_gauss));
   injector.gyro(axes(in.imu.gyro_rad_s));
   injector.accel(axes(in.imu.accel_m_s2));
 }

@@ -11,9 +11,9 @@ namespace fw {
 /// Applies the injector's current sensor mask (fc::SensorInjector::update ran this tick) to one
 /// tick's samples: a lost GPS fix drops the fresh GPS sample; a GPS jump moves its position; the
 /// pitot's effect acts on the true airspeed and scales the indicated one with it (the pressure
-/// both come from); baro, magnetometer and the IMU's gyro and accelerometer take their effects
-/// on every fresh sample (the IMU every tick). A sensor without a fresh sample is untouched, so
-/// a stuck sensor holds its first sample after onset.
+/// both come from); baro, magnetometer and the IMU's gyro and accelerometer take their effects.
+/// Every tick, on the fresh sample or the driver's held one alike, so that a held sample shows
+/// the fault too; a stuck sensor holds its first sample after onset.
 void inject_sensor_failures(fc::SensorInjector& injector, SensorInput& in);
 
 }  // namespace fw
