@@ -187,8 +187,11 @@ TEST(SensorFailureFlight, MagOffsetAndGyroBiasJumpAreFlownThrough) {
     // The magnetometer's detector is the estimator's innovation gate: an offset of 0.3 gauss
     // per axis is refused from its first sample (20 Hz for 35 s: 700 samples), so the heading
     // rests on the GPS and the path is the clean one.
-    if (s == fc::Sensor::Mag) EXPECT_GE(f.mag_rejected, 690U);
-    if (s == fc::Sensor::Gyro) EXPECT_EQ(f.mag_rejected, 0U);
+    if (s == fc::Sensor::Mag) {
+      EXPECT_GE(f.mag_rejected, 690U);
+    } else {
+      EXPECT_EQ(f.mag_rejected, 0U);
+    }
     EXPECT_EQ(f.faults.gps_lost_us, 0U) << name;
   }
 }
