@@ -116,9 +116,9 @@ TEST(DesignFile, ClearErrors) {
             "give a named controller a base)");
   EXPECT_EQ(error_of("[[controller]]\nname = \"x\"\nbase = \"lqr\"\n"),
             "d.toml: controller 'x': unknown base 'lqr' (pid, or rcac<alpha> with 0 < alpha <= 1)");
-  EXPECT_EQ(
-      error_of("[[condition]]\nname = \"f\"\nprofile = \"melt\"\n"),
-      "d.toml: condition 'f': unknown failure profile 'melt' (known: physical, lock, paper2023)");
+  EXPECT_EQ(error_of("[[condition]]\nname = \"f\"\nprofile = \"melt\"\n"),
+            "d.toml: condition 'f': unknown failure profile 'melt' (known: physical, lock, "
+            "paper2023, joint, drift)");
   EXPECT_EQ(error_of("[[sweep]]\nparam = \"FW_RR_P\"\nvalues = []\n"),
             "d.toml: sweep[0].values: empty: a sweep needs at least one value");
   EXPECT_EQ(error_of("[[sweep]]\nparam = \"FW_RR_P\"\nvalues = [9]\n"),

@@ -484,6 +484,55 @@ std::string flights_csv(const ExperimentSummary& s) {
   return fmt::to_string(b);
 }
 
+namespace {
+
+/// Per condition and sensor fault (flights with sensor failures only): onsets, detections and
+/// the delay from onset to detection; a detection without an onset is a false alarm. Empty when
+/// no flight had a sensor fault, so an actuator-only experiment prints what it always printed.
+std::string detection_table(const ExperimentSummary& s) {
+  struct Row {
+    std::size_t onsets = 0, detected = 0, false_alarms = 0;
+    double sum_s = 0.0, max_s = 0.0;
+  };
+  std::vector<std::pair<std::string, Row>> rows;  // "condition fault", in first-seen order
+  for (const FlightResult& r : s.flights) {
+    for (const SensorDetection& d : r.detections) {
+      const std::string key = fmt::format("{:<22} {:<20}", r.condition, d.fault);
+      auto it =
+          std::find_if(rows.begin(), rows.end(), [&](const auto& p) { return p.first == key; });
+      if (it == rows.end()) it = rows.insert(rows.end(), {key, Row{}});
+      Row& row = it->second;
+      if (std::isnan(d.onset_s)) {
+        ++row.false_alarms;
+        continue;
+      }
+      ++row.onsets;
+      if (std::isnan(d.detected_s)) continue;
+      ++row.detected;
+      const double delay = d.detected_s - d.onset_s;
+      row.sum_s += delay;
+      row.max_s = std::max(row.max_s, delay);
+    }
+  }
+  if (rows.empty()) return {};
+  fmt::memory_buffer b;
+  auto out = std::back_inserter(b);
+  fmt::format_to(
+      out, "\nsensor failure detection (delay from the sensor's first onset to its check):\n");
+  fmt::format_to(out, "  {:<22} {:<20} {:>6} {:>8} {:>12} {:>13} {:>12}\n", "condition", "fault",
+                 "onsets", "detected", "mean delay s", "max delay s", "false alarms");
+  for (const auto& [key, row] : rows) {
+    const auto n = static_cast<double>(row.detected);
+    fmt::format_to(out, "  {} {:>6} {:>8} {:>12} {:>13} {:>12}\n", key, row.onsets, row.detected,
+                   row.detected == 0 ? std::string("-") : fmt::format("{:.2f}", row.sum_s / n),
+                   row.detected == 0 ? std::string("-") : fmt::format("{:.2f}", row.max_s),
+                   row.false_alarms);
+  }
+  return fmt::to_string(b);
+}
+
+}  // namespace
+
 std::string summary_table(const ExperimentSummary& s) {
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
@@ -509,6 +558,7 @@ std::string summary_table(const ExperimentSummary& s) {
                    numf(bl.dtw_m.mean / 1000.0, 2), numf(bl.dtw_m.sd / 1000.0, 2),
                    numf(bl.dtw_norm_m.mean, 2), numf(bl.dtw_norm_m.sd, 2));
   }
+  fmt::format_to(out, "{}", detection_table(s));
   fmt::format_to(out, "\nranking (fewest crashes, then lower median DTW over finished flights):\n");
   for (const ConditionRanking& r : s.ranking) {
     fmt::format_to(out, "  {}:", r.condition);

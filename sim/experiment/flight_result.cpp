@@ -71,6 +71,12 @@ nlohmann::json to_json(const FlightResult& r) {
                    {"onset_deviation_m", num_or_null(r.onset_deviation_m)},
                    {"onsets", r.onsets},
                    {"timeline", timeline}};
+  if (!r.detections.empty()) {
+    nlohmann::json d = nlohmann::json::array();
+    for (const SensorDetection& e : r.detections)
+      d.push_back({e.fault, num_or_null(e.onset_s), num_or_null(e.detected_s)});
+    j["detections"] = d;
+  }
   // Only for a flight of a table file: other results keep their bytes.
   if (!r.failure_table_fnv1a64.empty()) j["failure_table_fnv1a64"] = r.failure_table_fnv1a64;
   return j;
@@ -109,6 +115,20 @@ FlightResult result_from_json(const nlohmann::json& j) {
   std::vector<std::tuple<double, std::uint8_t, std::uint8_t>> timeline;
   read_field(j, kRecord, "timeline", timeline);
   for (const auto& [t_s, state, mask] : timeline) r.timeline.push_back({t_s, state, mask});
+  // Optional (only flights with sensor faults have it); null = never.
+  if (const auto d = j.find("detections"); d != j.end()) {
+    if (!d->is_array())
+      throw std::invalid_argument("flight result: \"detections\" is not an array");
+    const auto num = [](const nlohmann::json& v) {
+      return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    };
+    for (const nlohmann::json& e : *d) {
+      if (!e.is_array() || e.size() != 3 || !e[0].is_string())
+        throw std::invalid_argument(
+            "flight result: a \"detections\" entry is not [fault, onset, detected]");
+      r.detections.push_back({e[0].get<std::string>(), num(e[1]), num(e[2])});
+    }
+  }
   return r;
 }
 

@@ -29,6 +29,16 @@ struct TimelineEvent {
   std::uint8_t mask = 0;   ///< failed actuators after (bit i = fc::Actuator i)
 };
 
+/// A sensor fault of one flight: when its sensor first failed (the joint chain) and when the
+/// flight application's check first detected it (FlightStatus::sensor_faults); NaN = never. A
+/// detection without an onset is a false alarm.
+struct SensorDetection {
+  std::string fault;  ///< "gps_dead_reckoning", "gps_lost", "airspeed", "baro_stuck"
+  double onset_s = std::numeric_limits<double>::quiet_NaN();
+  double detected_s = std::numeric_limits<double>::quiet_NaN();
+  bool operator==(const SensorDetection&) const = default;
+};
+
 /// What one flight of the ensemble produced (flights/<id>.json; written last, atomically: its
 /// presence marks the flight complete for resume and merge).
 struct FlightResult {
@@ -62,6 +72,8 @@ struct FlightResult {
       std::numeric_limits<double>::quiet_NaN();  ///< mean peak in 10 s after onsets
   std::uint64_t onsets = 0;                      ///< failure onsets with a window of samples
   std::vector<TimelineEvent> timeline;           ///< failure transitions
+  /// Sensor faults with an onset or a detection (none in an actuator-only flight).
+  std::vector<SensorDetection> detections;
 };
 
 nlohmann::json to_json(const FlightResult& r);

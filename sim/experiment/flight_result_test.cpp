@@ -73,3 +73,21 @@ TEST(FlightResult, NamesTheMissingOrMistypedField) {
   EXPECT_EQ(error_of(j), "result: field 'outcome' is 'landed' (completed, crash or fault)");
   EXPECT_EQ(error_of(nlohmann::json::array()), "result: field 'id' missing");
 }
+
+TEST(FlightResult, SensorDetectionsRoundTripAndAreOptional) {
+  ex::FlightResult r = sample();
+  EXPECT_FALSE(ex::to_json(r).contains("detections")) << "actuator-only results are unchanged";
+  r.detections = {{"airspeed", 41.0, 43.5},
+                  {"gps_lost", 50.0, std::nan("")},
+                  {"baro_stuck", std::nan(""), 60.0}};
+  const nlohmann::json j = ex::to_json(r);
+  const ex::FlightResult back = ex::result_from_json(j);
+  ASSERT_EQ(back.detections.size(), 3U);
+  EXPECT_EQ(back.detections[0], r.detections[0]);
+  EXPECT_TRUE(std::isnan(back.detections[1].detected_s));
+  EXPECT_TRUE(std::isnan(back.detections[2].onset_s));
+  EXPECT_EQ(ex::to_json(back), j);
+  nlohmann::json bad = j;
+  bad["detections"] = nlohmann::json::array({nlohmann::json::array({1.0, 2.0})});
+  EXPECT_NE(error_of(bad).find("detections"), std::string::npos);
+}

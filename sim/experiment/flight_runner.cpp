@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -398,6 +399,48 @@ class UlogRecorder {
   bool switch_on_ = false;  ///< the failure switch at the last failure() call
 };
 
+/// The sensor faults of a flight: each sensor's first onset (the joint chain's mask) and its
+/// check's first detection (FlightStatus::sensor_faults), the detection logged as text with its
+/// time.
+class SensorWatch {
+ public:
+  void update(const fw::FlightStatus& s, UlogRecorder& ulog) {
+    const std::uint16_t sensors = s.failure_components & fc::kSensorComponents;
+    for (Fault& f : faults_) {
+      if (std::isnan(f.onset_s) && (sensors & fc::bit_of_sensor(f.sensor)) != 0U)
+        f.onset_s = static_cast<double>(s.time_us) * 1e-6;
+      const std::uint64_t at = s.sensor_faults.*(f.field);
+      if (at != 0 && std::isnan(f.detected_s)) {
+        f.detected_s = static_cast<double>(at) * 1e-6;
+        ulog.text(at, fmt::format("sensor check: {} detected", f.name));
+      }
+    }
+  }
+  std::vector<SensorDetection> detections() const {
+    std::vector<SensorDetection> out;
+    for (const Fault& f : faults_) {
+      if (!std::isnan(f.onset_s) || !std::isnan(f.detected_s))
+        out.push_back({f.name, f.onset_s, f.detected_s});
+    }
+    return out;
+  }
+
+ private:
+  struct Fault {
+    const char* name;
+    fc::Sensor sensor;
+    std::uint64_t fw::SensorFaults::*field;
+    double onset_s = std::numeric_limits<double>::quiet_NaN();
+    double detected_s = std::numeric_limits<double>::quiet_NaN();
+  };
+  std::array<Fault, 4> faults_{{
+      {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us},
+      {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
+      {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
+      {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us},
+  }};
+};
+
 std::string track_csv(const std::vector<TrackSample>& track) {
   fmt::memory_buffer b;
   fmt::format_to(std::back_inserter(b), "t_s,north_m,east_m,alt_m,failure_mask,item\n");
@@ -481,6 +524,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   std::vector<TrackSample> track;
   std::uint64_t ticks = 0;
   std::uint32_t transitions = 0;
+  SensorWatch sensor_watch;
   bool running = true;
   while (running) {
     running = runner.step();
@@ -500,6 +544,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             s.failure_event->transition.to,
                             mask_names(s.failure_event->transition.mask)));
     }
+    sensor_watch.update(s, ulog);
     if (s.failsafe_event) {
       ulog.status(s.failsafe_event->time_us, s);
       // Failsafe entries and exits (fc::Failsafe): what flies, and which losses are in force.
@@ -567,6 +612,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     r.dtw_norm_m = d.mean_deviation_m();
     r.dtw_path_length = d.path_length;
   }
+  r.detections = sensor_watch.detections();
   ulog.finish(runner.now_us());
   std::filesystem::rename(ulog_tmp, ulog_path);
   write_file_atomically(flights_dir / (r.id + ".csv"), track_csv(track));

@@ -141,7 +141,7 @@ expect_bad "16777217 out of range \[0, 16777215\]" --quick --param FW_AF_MAX_ORD
   --param FW_AF_SEED=16777217 --output "$work/bad4"
 expect_bad "FW_AF_LB_PROB + FW_AF_GS_PROB exceeds 1" --quick --param FW_AF_LB_PROB=0.7 --param FW_AF_GS_PROB=0.5 \
   --output "$work/bad4"
-expect_bad "'melt': unknown profile (known: physical, lock, paper2023)" --quick --failure-profile melt --output "$work/bad4"
+expect_bad "'melt': unknown profile (known: physical, lock, paper2023, joint, drift)" --quick --failure-profile melt --output "$work/bad4"
 [ -e "$work/bad4" ] && fail "a rejected run wrote $work/bad4"
 # --print-design prints a design that reads back to the same design, and writes nothing.
 "$fwsim" experiment --quick --param FW_RR_P=0.06 --print-design > "$work/quick.toml"
