@@ -22,6 +22,9 @@ struct AppConfig {
   fc::PwmConfig pwm{};
   fc::PositionControllerConfig position{};
   fc::FailureConfig failure{};
+  /// FW_AF_SNS_*: the joint chain over actuators and sensors and the sensor injector (off by
+  /// default: the actuator-only chain). A joint chain builds its own table (failure_table unused).
+  fc::SensorFailureConfig sensor_failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
   fc::GeofenceConfig geofence{};  ///< GF_ACTION, GF_MAX_HOR_DIST, GF_MAX_VER_DIST

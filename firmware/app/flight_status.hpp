@@ -4,11 +4,13 @@
 #include <cstdint>
 #include <optional>
 
+#include "firmware/app/sensor_monitors.hpp"
 #include "shared/control/position_controller.hpp"
 #include "shared/core/actuator.hpp"
 #include "shared/core/control_demand.hpp"
 #include "shared/failsafe/auto_recovery.hpp"
 #include "shared/failsafe/failsafe_types.hpp"
+#include "shared/failure/failure_component.hpp"
 #include "shared/failure/failure_event.hpp"
 
 namespace fw {
@@ -44,7 +46,10 @@ struct FlightStatus {
   fc::ActuatorCommands output{};     ///< after the injector: what the actuators get
   std::uint8_t failure_state = 0;    ///< index into the failure table (0 = ground)
   std::uint8_t failure_mask = 0;     ///< bit i = actuator i failed
-  bool failure_switch = false;       ///< RC switch as seen this tick
+  /// Every failed component: the actuators (failure_mask), then GPS, ARSP, BARO, MAG, GYRO, ACC in
+  /// bits 5..10 with the joint chain (fc::component_name)
+  fc::ComponentMask failure_components = 0;
+  bool failure_switch = false;                      ///< RC switch as seen this tick
   std::optional<fc::FailureEvent> failure_event{};  ///< a transition happened this tick
   bool rcac_active = false;  ///< RCAC adapting this tick (per-channel records: FlightApp::rcac_log)
   std::uint32_t nonfinite_state_count = 0;            ///< ticks whose state input was rejected
@@ -58,6 +63,8 @@ struct FlightStatus {
   bool estimator_armed = false;
   std::uint16_t estimator_filter_faults = 0;  ///< estimator_status.filter_fault_flags
   std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
+  /// Sensor input: when each sensor fault was detected (0 = not), and so responded to.
+  SensorFaults sensor_faults{};
   /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
   fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
   /// The geofence at its last check (every 200 ms while GF_ACTION is not 0, as PX4 v1.10's
