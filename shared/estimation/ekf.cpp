@@ -180,31 +180,53 @@ void Ekf::update(const ImuSample& in) {
   // Accelerometer-bias learning pauses under violent motion (EKF2: |w| > 3 rad/s, |a| > 25).
   set_accel_bias_active(imu.gyro_rad_s.norm() < 3.0F && imu.accel_m_s2.norm() < 25.0F);
 
-  // Output predictor at the current time, with the filter's biases and the attitude correction.
+  // Output predictor at the current time, every tick, with the filter's biases and the attitude
+  // correction.
   out_.gyro_bias_rad_s = x_.gyro_bias_rad_s;
   out_.accel_bias_m_s2 = x_.accel_bias_m_s2;
   ekf::propagate(out_, imu.gyro_rad_s, imu.accel_m_s2, imu.dt_s);
-  const Eigen::Vector3f dtheta = att_correction_rad_s_ * imu.dt_s;
-  const float angle = dtheta.norm();
-  if (angle > 0.0F) {
-    out_.q_nb =
-        (Eigen::Quaternionf(Eigen::AngleAxisf(angle, dtheta / angle)) * out_.q_nb).normalized();
-  }
-  imu_buffer_.push(BufferedImu{imu, out_.q_nb, out_.vel_ned, out_.pos_ned});
+  out_.q_nb = (ekf::rotation(att_correction_rad_s_ * imu.dt_s) * out_.q_nb).normalized();
 
-  // The filter steps through every buffered sample older than the horizon (one per tick once
-  // the buffer holds the horizon).
+  // Down-sampling to the filter period (EKF2): delta angles composed to first order (the coning
+  // term), delta velocities rotated into the body frame at the period's start.
+  const Eigen::Vector3f dang = imu.gyro_rad_s * imu.dt_s;
+  const Eigen::Vector3f dvel = imu.accel_m_s2 * imu.dt_s;
+  delta_vel_ += dvel + delta_angle_.cross(dvel);
+  delta_angle_ += dang + 0.5F * delta_angle_.cross(dang);
+  delta_dt_s_ += imu.dt_s;
+  if (delta_dt_s_ >= static_cast<float>(kFilterPeriodUs) * 1e-6F - 0.5F * imu.dt_s) {
+    ImuSample period = imu;
+    period.dt_s = delta_dt_s_;
+    period.gyro_rad_s = delta_angle_ / delta_dt_s_;
+    period.accel_m_s2 = delta_vel_ / delta_dt_s_;
+    imu_buffer_.push(BufferedImu{period, out_.q_nb, out_.vel_ned - vel_correction_sum_,
+                                 out_.pos_ned - pos_correction_sum_});
+    delta_angle_.setZero();
+    delta_vel_.setZero();
+    delta_dt_s_ = 0.0F;
+  }
+
+  // The filter steps through every buffered period older than the horizon (one every other tick
+  // once the buffer holds the horizon); a tick without a step fuses one group instead, so no
+  // tick carries both.
+  bool stepped = false;
   while (!imu_buffer_.empty() &&
          (imu_buffer_.oldest().imu.time_us + horizon_us_ <= imu.time_us || imu_buffer_.full())) {
-    const BufferedImu delayed = imu_buffer_.oldest();
+    BufferedImu delayed = imu_buffer_.oldest();
     imu_buffer_.pop();
+    delayed.vel_ned += vel_correction_sum_;
+    delayed.pos_ned += pos_correction_sum_;
     predict(delayed.imu);
-    fuse_due();
+    stepped = true;
     if (!healthy()) {
       reset_from_sensors();
       break;
     }
     correct_output(delayed);
+  }
+  if (!stepped) {
+    fuse_due();
+    if (!healthy()) reset_from_sensors();
   }
   publish_output(imu);
 }
@@ -263,6 +285,7 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   x_.pos_ned.z() = -(baro_alt_m - baro_offset_m_);
 
   P_.setZero();
+  covariance_finite_ = true;
   const float tilt_var = sq(cfg_.angle_error_init_rad);
   P_(kTheta, kTheta) = tilt_var;
   P_(kTheta + 1, kTheta + 1) = tilt_var;
@@ -314,6 +337,8 @@ void Ekf::reset_from_sensors() {
   out_ = x_;
   att_correction_rad_s_.setZero();
   // Buffered outputs restart from the reset state.
+  vel_correction_sum_.setZero();
+  pos_correction_sum_.setZero();
   for (std::size_t k = 0; k < imu_buffer_.size(); ++k) {
     imu_buffer_.at(k).q_nb = x_.q_nb;
     imu_buffer_.at(k).vel_ned = x_.vel_ned;
@@ -337,63 +362,72 @@ void Ekf::set_accel_bias_active(bool active) {
 
 void Ekf::predict(const ImuSample& imu) {
   ekf::predict_covariance(P_, x_, imu.accel_m_s2, imu.dt_s, cfg_, active_);
+  // The prediction rewrites the attitude, velocity and position rows (and their mirrored
+  // columns); the rest only gains its finite process noise.
+  covariance_finite_ = std::isfinite(P_.topRows<9>().sum());
   ekf::propagate(x_, imu.gyro_rad_s, imu.accel_m_s2, imu.dt_s);
   time_us_ = imu.time_us;
 }
 
 void Ekf::fuse_due() {
-  // One fusion group per tick (GPS, magnetometer, barometer, airspeed + sideslip), so that no
-  // tick carries two: the group whose oldest due sample has waited longest goes first (ties in
-  // that order), one sample of it; the others stay queued for the next ticks. The sensors'
-  // rates (5 + 20 + 50 + 50 Hz) leave half the 250 Hz ticks free, so a deferred sample waits a
-  // tick or two (a few ms of validity-time mismatch).
-  if (status_.last_tick_fusion == FusionGroup::None) {
-    FusionGroup group = FusionGroup::None;
-    std::uint64_t oldest = time_us_ + 1;
-    const auto consider = [&](bool due, std::uint64_t t, FusionGroup g) {
-      if (due && t < oldest) {
-        oldest = t;
-        group = g;
-      }
-    };
-    consider(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
-             gps_queue_.empty() ? 0 : gps_queue_.oldest().time_us, FusionGroup::Gps);
-    consider(!mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
-             mag_queue_.empty() ? 0 : mag_queue_.oldest().time_us, FusionGroup::Mag);
-    consider(!baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
-             baro_queue_.empty() ? 0 : baro_queue_.oldest().time_us, FusionGroup::Baro);
-    consider(!airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_,
-             airspeed_queue_.empty() ? 0 : airspeed_queue_.oldest().time_us, FusionGroup::Air);
-    const auto due_count = [](bool a, bool b, bool c, bool d) {
-      return static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b) +
-             static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(d);
-    };
-    const std::uint32_t due =
-        due_count(!gps_queue_.empty() && gps_queue_.oldest().time_us <= time_us_,
-                  !mag_queue_.empty() && mag_queue_.oldest().time_us <= time_us_,
-                  !baro_queue_.empty() && baro_queue_.oldest().time_us <= time_us_,
-                  !airspeed_queue_.empty() && airspeed_queue_.oldest().time_us <= time_us_);
-    if (due > 1) status_.fusion_deferred += due - 1;
-    switch (group) {
-      case FusionGroup::Gps: {
-        const GpsSample g = gps_queue_.oldest();
-        gps_queue_.pop();
-        fuse_gps(g);
-        break;
-      }
-      case FusionGroup::Mag: {
-        const MagSample m = mag_queue_.oldest();
-        mag_queue_.pop();
-        fuse_mag(m);
-        break;
-      }
-      case FusionGroup::Baro: {
+  // One fusion group per fusion tick (GPS velocity, GPS position, magnetometer x and y,
+  // magnetometer z and declination, air data), the one whose oldest due sample has waited
+  // longest (ties in that order), one sample of it; the others stay queued. The sensors' rates
+  // (5 + 5 + 20 + 20 + 50 Hz of groups) use 100 of the 125 fusion ticks a second, so a deferred
+  // sample waits a fusion tick or two.
+  const auto due = [this](const auto& q) { return !q.empty() && q.oldest().time_us <= time_us_; };
+  const bool gps_pos_due = have_gps_pos_pending_;
+  const bool gps_vel_due = !gps_pos_due && due(gps_queue_);
+  const bool mag_z_due = have_mag_pending_;
+  const bool mag_due = !mag_z_due && due(mag_queue_);
+  const bool baro_due = due(baro_queue_);
+  const bool air_due = due(airspeed_queue_);
+  FusionGroup group = FusionGroup::None;
+  std::uint64_t oldest = time_us_ + 1;
+  const auto consider = [&](bool is_due, std::uint64_t t, FusionGroup g) {
+    if (is_due && t < oldest) {
+      oldest = t;
+      group = g;
+    }
+  };
+  consider(gps_vel_due, gps_vel_due ? gps_queue_.oldest().time_us : 0, FusionGroup::GpsVel);
+  consider(gps_pos_due, gps_pos_pending_.time_us, FusionGroup::GpsPos);
+  consider(mag_due, mag_due ? mag_queue_.oldest().time_us : 0, FusionGroup::Mag);
+  consider(mag_z_due, mag_pending_.time_us, FusionGroup::MagZ);
+  consider(baro_due, baro_due ? baro_queue_.oldest().time_us : 0, FusionGroup::AirData);
+  consider(air_due, air_due ? airspeed_queue_.oldest().time_us : 0, FusionGroup::AirData);
+  const auto groups_due = static_cast<std::uint32_t>(gps_vel_due || gps_pos_due) +
+                          static_cast<std::uint32_t>(mag_due || mag_z_due) +
+                          static_cast<std::uint32_t>(baro_due || air_due);
+  if (groups_due > 1) status_.fusion_deferred += groups_due - 1;
+  switch (group) {
+    case FusionGroup::GpsVel: {
+      const GpsSample g = gps_queue_.oldest();
+      gps_queue_.pop();
+      fuse_gps_vel(g);
+      break;
+    }
+    case FusionGroup::GpsPos:
+      have_gps_pos_pending_ = false;
+      fuse_gps_pos(gps_pos_pending_);
+      break;
+    case FusionGroup::Mag: {
+      const MagSample m = mag_queue_.oldest();
+      mag_queue_.pop();
+      fuse_mag(m);
+      break;
+    }
+    case FusionGroup::MagZ:
+      have_mag_pending_ = false;
+      fuse_mag_z_declination(mag_pending_);
+      break;
+    case FusionGroup::AirData: {
+      if (baro_due) {
         const BaroSample b = baro_queue_.oldest();
         baro_queue_.pop();
         fuse_baro(b);
-        break;
       }
-      case FusionGroup::Air: {
+      if (air_due) {
         const AirspeedSample a = airspeed_queue_.oldest();
         airspeed_queue_.pop();
         fuse_airspeed(a);
@@ -403,13 +437,14 @@ void Ekf::fuse_due() {
             time_us_ >= last_beta_fused_us_ + kBetaIntervalUs) {
           fuse_sideslip();
         }
-        break;
       }
-      case FusionGroup::None:
-        break;
+      break;
     }
-    status_.last_tick_fusion = group;
+    case FusionGroup::None:
+      break;
   }
+  end_fusion();
+  status_.last_tick_fusion = group;
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
   // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
   if (status_.gps && time_us_ > last_gps_sample_us_ + kGpsLostUs) status_.gps = false;
@@ -419,52 +454,79 @@ float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, floa
   float s = var;
   for (int j = 0; j < o.h.n; ++j) {
     for (int k = 0; k < o.h.n; ++k) {
+      // The upper triangle: within a fusion group only it is current.
+      const int a = o.h.index[static_cast<std::size_t>(j)];
+      const int b = o.h.index[static_cast<std::size_t>(k)];
       s += o.h.value[static_cast<std::size_t>(j)] * o.h.value[static_cast<std::size_t>(k)] *
-           P_(o.h.index[static_cast<std::size_t>(j)], o.h.index[static_cast<std::size_t>(k)]);
+           P_(std::min(a, b), std::max(a, b));
     }
   }
-  const float innov = measured - o.predicted;
+  float innov = measured - o.predicted;
+  for (int j = 0; j < o.h.n; ++j)
+    innov -= o.h.value[static_cast<std::size_t>(j)] * dx_(o.h.index[static_cast<std::size_t>(j)]);
   return innov * innov / (gate * gate * s);
 }
 
 Ekf::Fusion Ekf::fuse_scalar(const ekf::Observation& o, float measured, float var, bool wind_only) {
+  // P H^T from the few non-zero columns of H, read from the upper triangle (column above the
+  // diagonal, row beyond it).
   ekf::ErrorVector pht = ekf::ErrorVector::Zero();
   for (int j = 0; j < o.h.n; ++j) {
-    pht += P_.col(o.h.index[static_cast<std::size_t>(j)]) * o.h.value[static_cast<std::size_t>(j)];
+    const int c = o.h.index[static_cast<std::size_t>(j)];
+    const float h = o.h.value[static_cast<std::size_t>(j)];
+    for (int i = 0; i <= c; ++i) pht(i) += P_(i, c) * h;
+    for (int i = c + 1; i < kNumStates; ++i) pht(i) += P_(c, i) * h;
   }
   float s = var;
+  float innov = measured - o.predicted;
   for (int j = 0; j < o.h.n; ++j) {
-    s += o.h.value[static_cast<std::size_t>(j)] * pht(o.h.index[static_cast<std::size_t>(j)]);
+    const int c = o.h.index[static_cast<std::size_t>(j)];
+    s += o.h.value[static_cast<std::size_t>(j)] * pht(c);
+    innov -= o.h.value[static_cast<std::size_t>(j)] * dx_(c);  // the group's earlier corrections
   }
-  const float innov = measured - o.predicted;
   if (!finite_positive(s) || !std::isfinite(innov)) return Fusion::Numerical;
   ekf::ErrorVector k = pht / s;
-  if (wind_only) k.head<kWind>().setZero();
   // Joseph form expanded, valid for a gain with zeroed rows too:
-  // (I - K H) P (I - K H)^T + K R K^T = P - K (PH^T)^T - (PH^T) K^T + S K K^T.
-  // Symmetric: computed once per pair over the upper triangle and mirrored (no dense products).
-  // Unmasked (K = PH^T / S) it reduces to P - (PH^T) K^T, one product per element.
+  // (I - K H) P (I - K H)^T + K R K^T = P - K (PH^T)^T - (PH^T) K^T + S K K^T,
+  // over the upper triangle. Unmasked (K = PH^T / S) it reduces to P - (PH^T) K^T, one product
+  // per element. Masked to the wind (K zero above kWind) only the wind columns change.
   if (!wind_only) {
     for (int j = 0; j < kNumStates; ++j) {
       const float kj = k(j);
-      for (int i = 0; i <= j; ++i) {
-        const float v = P_(i, j) - pht(i) * kj;
-        P_(i, j) = v;
-        P_(j, i) = v;
-      }
+      float* col = &P_(0, j);
+      for (int i = 0; i <= j; ++i) col[i] -= pht(i) * kj;
     }
+    fusion_first_col_ = 0;
   } else {
-    for (int j = 0; j < kNumStates; ++j) {
+    k.head<kWind>().setZero();
+    for (int j = kWind; j < kNumStates; ++j) {
       const float kj = k(j), pj = pht(j), skj = s * kj;
-      for (int i = 0; i <= j; ++i) {
-        const float v = P_(i, j) - (k(i) * pj + pht(i) * kj - k(i) * skj);
-        P_(i, j) = v;
-        P_(j, i) = v;
-      }
+      float* col = &P_(0, j);
+      for (int i = 0; i <= j; ++i) col[i] -= k(i) * pj + pht(i) * kj - k(i) * skj;
     }
+    fusion_first_col_ = std::min(fusion_first_col_, static_cast<int>(kWind));
   }
-  ekf::inject(x_, k * innov);
+  dx_ += k * innov;
   return Fusion::Fused;
+}
+
+void Ekf::end_fusion() {
+  if (fusion_first_col_ >= kNumStates) return;
+  // The columns the group changed are mirrored and summed: a NaN or an infinity in them (or an
+  // overflow, itself a divergence) makes the sum non-finite.
+  float sum = 0.0F;
+  for (int j = fusion_first_col_; j < kNumStates; ++j) {
+    for (int i = 0; i < j; ++i) {
+      const float v = P_(i, j);
+      P_(j, i) = v;
+      sum += v;
+    }
+    sum += P_(j, j);
+  }
+  covariance_finite_ = std::isfinite(sum);
+  fusion_first_col_ = kNumStates;
+  ekf::inject(x_, dx_);
+  dx_.setZero();
 }
 
 void Ekf::reset_velocity_position(const GpsSample& g) {
@@ -479,74 +541,88 @@ void Ekf::reset_velocity_position(const GpsSample& g) {
   last_gps_fused_us_ = last_gps_pos_fused_us_ = time_us_;
 }
 
-void Ekf::fuse_gps(const GpsSample& g) {
+namespace {
+
+/// A state element observed directly, predicted at its current value.
+ekf::Observation state_observation(int index, float value) {
+  ekf::Observation o = ekf::observe_state(index);
+  o.predicted = value;
+  return o;
+}
+
+void set_check(EkfStatus& status, InnovationCheck bit, bool failed) {
+  const auto b = static_cast<std::uint16_t>(bit);
+  status.innovation_check_flags = static_cast<std::uint16_t>(
+      failed ? (status.innovation_check_flags | b) : (status.innovation_check_flags & ~b));
+}
+
+}  // namespace
+
+void Ekf::fuse_gps_vel(const GpsSample& g) {
   last_gps_sample_us_ = time_us_;
   if (!status_.gps) {
     // Aiding starts with velocity and position reset to GPS (as EKF2 does).
+    end_fusion();
     reset_velocity_position(g);
     status_.gps = true;
     return;
   }
+  // The velocity axes pass or fail together.
   const float var_v = sq(cfg_.gps_vel_noise_m_s);
-  const float var_p = sq(cfg_.gps_pos_noise_m);
-  // The velocity axes pass or fail together, as do north and east position.
-  const auto state_obs = [](int index, float value) {
-    ekf::Observation o = ekf::observe_state(index);
-    o.predicted = value;
-    return o;
-  };
   float ratio_v = 0.0F;
   for (int k = 0; k < 3; ++k) {
-    ratio_v = std::max(ratio_v, test_ratio(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k),
-                                           var_v, cfg_.gps_vel_gate));
-  }
-  float ratio_p = 0.0F;
-  for (int k = 0; k < 2; ++k) {
-    ratio_p = std::max(ratio_p, test_ratio(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k),
-                                           var_p, cfg_.gps_pos_gate));
+    ratio_v = std::max(ratio_v, test_ratio(state_observation(kVel + k, x_.vel_ned(k)),
+                                           g.vel_ned_m_s(k), var_v, cfg_.gps_vel_gate));
   }
   status_.vel_test_ratio = std::sqrt(ratio_v);
-  status_.pos_test_ratio = std::sqrt(ratio_p);
-  const auto set_check = [this](InnovationCheck bit, bool failed) {
-    const auto b = static_cast<std::uint16_t>(bit);
-    status_.innovation_check_flags = static_cast<std::uint16_t>(
-        failed ? (status_.innovation_check_flags | b) : (status_.innovation_check_flags & ~b));
-  };
-  set_check(InnovationCheck::Vel, ratio_v > 1.0F);
-  set_check(InnovationCheck::PosNe, ratio_p > 1.0F);
-  bool any = false;
-  if (ratio_v <= 1.0F) {
-    for (int k = 0; k < 3; ++k) {
-      if (fuse_scalar(state_obs(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k), var_v, false) ==
-          Fusion::Numerical) {
-        status_.filter_fault_flags |= static_cast<std::uint16_t>(
-            static_cast<unsigned>(FilterFault::VelN) << static_cast<unsigned>(k));
-      }
-    }
-    ++status_.gps_vel.fused;
-    any = true;
-  } else {
+  set_check(status_, InnovationCheck::Vel, ratio_v > 1.0F);
+  // The position of the same sample is the next group.
+  gps_pos_pending_ = g;
+  have_gps_pos_pending_ = true;
+  if (ratio_v > 1.0F) {
     ++status_.gps_vel.rejected;
+    return;
   }
+  for (int k = 0; k < 3; ++k) {
+    if (fuse_scalar(state_observation(kVel + k, x_.vel_ned(k)), g.vel_ned_m_s(k), var_v, false) ==
+        Fusion::Numerical) {
+      status_.filter_fault_flags |= static_cast<std::uint16_t>(
+          static_cast<unsigned>(FilterFault::VelN) << static_cast<unsigned>(k));
+    }
+  }
+  ++status_.gps_vel.fused;
+  last_gps_fused_us_ = time_us_;
+}
+
+void Ekf::fuse_gps_pos(const GpsSample& g) {
+  if (!status_.gps) return;  // aiding ended (or restarted) since the velocity half
+  // North and east pass or fail together.
+  const float var_p = sq(cfg_.gps_pos_noise_m);
+  float ratio_p = 0.0F;
+  for (int k = 0; k < 2; ++k) {
+    ratio_p = std::max(ratio_p, test_ratio(state_observation(kPos + k, x_.pos_ned(k)),
+                                           g.pos_ned_m(k), var_p, cfg_.gps_pos_gate));
+  }
+  status_.pos_test_ratio = std::sqrt(ratio_p);
+  set_check(status_, InnovationCheck::PosNe, ratio_p > 1.0F);
   if (ratio_p <= 1.0F) {
     for (int k = 0; k < 2; ++k) {
-      if (fuse_scalar(state_obs(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) ==
+      if (fuse_scalar(state_observation(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) ==
           Fusion::Numerical) {
         status_.filter_fault_flags |= static_cast<std::uint16_t>(
             static_cast<unsigned>(FilterFault::PosN) << static_cast<unsigned>(k));
       }
     }
     ++status_.gps_pos.fused;
-    any = true;
+    last_gps_pos_fused_us_ = last_gps_fused_us_ = time_us_;
   } else {
     ++status_.gps_pos.rejected;
   }
-  if (ratio_p <= 1.0F) last_gps_pos_fused_us_ = time_us_;
-  if (any) last_gps_fused_us_ = time_us_;
   // Persistently refused, the filter has drifted from GPS, which wins (EKF2: no velocity or
   // position fusion for the timeout, or no position fusion for twice that).
   if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us ||
       time_us_ > last_gps_pos_fused_us_ + 2ULL * cfg_.gps_reset_timeout_us) {
+    end_fusion();
     reset_velocity_position(g);
     ++status_.vel_reset_count;
     ++status_.pos_reset_count;
@@ -574,6 +650,7 @@ void Ekf::fuse_baro(const BaroSample& b) {
   status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
   ++status_.baro.rejected;
   if (time_us_ > last_baro_fused_us_ + cfg_.baro_reset_timeout_us) {
+    end_fusion();
     x_.pos_ned.z() = -height;
     P_.middleRows<1>(kPos + 2).setZero();
     P_.middleCols<1>(kPos + 2).setZero();
@@ -601,12 +678,23 @@ void Ekf::fuse_mag(const MagSample& m) {
     ++status_.mag.rejected;
     return;
   }
-  for (int k = 0; k < 3; ++k) {
-    if (fuse_scalar(ekf::observe_mag(x_, k), m.field_gauss(k), var, false) == Fusion::Numerical) {
-      status_.filter_fault_flags |= static_cast<std::uint16_t>(
-          static_cast<unsigned>(FilterFault::MagX) << static_cast<unsigned>(k));
-    }
+  for (int k = 0; k < 2; ++k) fuse_mag_axis(m, k);
+  // The z axis and the declination are the next group (a tick's budget holds two of these
+  // scalar fusions beside the output predictor).
+  mag_pending_ = m;
+  have_mag_pending_ = true;
+}
+
+void Ekf::fuse_mag_axis(const MagSample& m, int axis) {
+  if (fuse_scalar(ekf::observe_mag(x_, axis), m.field_gauss(axis), sq(cfg_.mag_noise_gauss),
+                  false) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(
+        static_cast<unsigned>(FilterFault::MagX) << static_cast<unsigned>(axis));
   }
+}
+
+void Ekf::fuse_mag_z_declination(const MagSample& m) {
+  fuse_mag_axis(m, 2);
   // The declination pseudo-measurement keeps the earth field pointing where the world magnetic
   // model says (EKF2 fuses it with 3-axis fusion, EKF2_DECL_TYPE bit 2).
   // The first one after the field's covariance was (re)initialised is tight (EKF2: 0.02 rad), so
@@ -687,7 +775,8 @@ void Ekf::fuse_sideslip() {
 }
 
 bool Ekf::healthy() const {
-  if (!x_.all_finite() || !P_.allFinite()) return false;
+  if (!x_.all_finite()) return false;
+  if (!covariance_finite_) return false;
   for (int i = 0; i < kNumStates; ++i) {
     const bool inactive = (!active_.accel_bias && i >= kAccelBias && i < kAccelBias + 3) ||
                           (!active_.wind && i >= kWind);
@@ -707,10 +796,8 @@ void Ekf::correct_output(const BufferedImu& delayed) {
   // current one (EKF2_TAU_VEL, EKF2_TAU_POS).
   const Eigen::Vector3f dv = (x_.vel_ned - delayed.vel_ned) * (dt / std::max(cfg_.tau_vel_s, dt));
   const Eigen::Vector3f dp = (x_.pos_ned - delayed.pos_ned) * (dt / std::max(cfg_.tau_pos_s, dt));
-  for (std::size_t k = 0; k < imu_buffer_.size(); ++k) {
-    imu_buffer_.at(k).vel_ned += dv;
-    imu_buffer_.at(k).pos_ned += dp;
-  }
+  vel_correction_sum_ += dv;
+  pos_correction_sum_ += dp;
   out_.vel_ned += dv;
   out_.pos_ned += dp;
 }

@@ -37,8 +37,12 @@ struct EkfOutput {
 
 class Ekf {
  public:
-  /// IMU/output samples over the horizon: kEkfMaxDelayUs at the 250 Hz control rate, and spare.
-  static constexpr std::size_t kImuBufferLength = 64;
+  /// IMU/output samples over the horizon: kEkfMaxDelayUs at the filter period, and spare.
+  static constexpr std::size_t kImuBufferLength = 32;
+  /// The filter steps every 8 ms on IMU samples summed to that period (EKF2's
+  /// FILTER_UPDATE_PERIOD_MS); at the 250 Hz control rate a prediction tick and a fusion tick
+  /// alternate, while the output predictor runs every tick.
+  static constexpr std::uint32_t kFilterPeriodUs = 8'000;
 
   /// The configuration must pass check(); a refused one leaves the filter unaligned for ever
   /// (config_error() says why).
@@ -78,15 +82,24 @@ class Ekf {
   void set_accel_bias_active(bool active);
   void predict(const ImuSample& imu);
   void fuse_due();
-  void fuse_gps(const GpsSample& g);
+  void fuse_gps_vel(const GpsSample& g);
+  void fuse_gps_pos(const GpsSample& g);
   void fuse_baro(const BaroSample& b);
+  /// The magnetometer's gate (all three axes) and its x and y axes; z and the declination follow
+  /// as the next group.
   void fuse_mag(const MagSample& m);
+  void fuse_mag_z_declination(const MagSample& m);
+  void fuse_mag_axis(const MagSample& m, int axis);
   void fuse_airspeed(const AirspeedSample& a);
   void fuse_sideslip();
   void reset_velocity_position(const GpsSample& g);
   /// innov^2 / (gate^2 S) of a measurement against the current covariance.
   float test_ratio(const ekf::Observation& o, float measured, float var, float gate) const;
+  /// One scalar of a fusion group: the group is linearised at its first state (the correction
+  /// accumulates in dx_ and the innovation accounts for it), the covariance is updated over its
+  /// upper triangle; end_fusion() mirrors it and injects dx_ (a no-op when nothing is pending).
   Fusion fuse_scalar(const ekf::Observation& o, float measured, float var, bool wind_only);
+  void end_fusion();
   bool healthy() const;
   void correct_output(const BufferedImu& delayed);
   void publish_output(const ImuSample& imu);
@@ -103,6 +116,24 @@ class Ekf {
   float baro_offset_m_ = 0.0F;  ///< baro altitude at the origin's height
   bool decl_fused_ = false;     ///< a declination fused since the field's covariance was reset
 
+  // Sequential fusion within a group (fuse_scalar, end_fusion).
+  ekf::ErrorVector dx_ = ekf::ErrorVector::Zero();
+  int fusion_first_col_ =
+      ekf::kNumStates;             ///< the first covariance column a pending fusion changed
+  bool covariance_finite_ = true;  ///< the rows and columns the last step changed are all finite
+
+  // IMU samples summed over the filter period: delta angle (rad) and delta velocity (m/s) in the
+  // body frame at the period's start.
+  Eigen::Vector3f delta_angle_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f delta_vel_ = Eigen::Vector3f::Zero();
+  float delta_dt_s_ = 0.0F;
+  // A GPS sample whose velocity is fused and whose position is next (the two are separate groups).
+  GpsSample gps_pos_pending_;
+  bool have_gps_pos_pending_ = false;
+  // A magnetometer sample whose x and y axes are fused and whose z axis and declination are next.
+  MagSample mag_pending_;
+  bool have_mag_pending_ = false;
+
   RingBuffer<BufferedImu, kImuBufferLength> imu_buffer_;
   RingBuffer<GpsSample, 4> gps_queue_;
   RingBuffer<BaroSample, 16> baro_queue_;
@@ -112,6 +143,11 @@ class Ekf {
   // Output predictor.
   ekf::State out_;                                                  ///< q, v, p at the current time
   Eigen::Vector3f att_correction_rad_s_ = Eigen::Vector3f::Zero();  ///< NED
+  // The velocity and position corrections summed since the buffer's entries were written: an
+  // entry holds its output state less the sums at its push, so a correction of every buffered
+  // output is one addition here (EKF2 adds it to each entry).
+  Eigen::Vector3f vel_correction_sum_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f pos_correction_sum_ = Eigen::Vector3f::Zero();
   EkfOutput output_;
 
   // Alignment and the re-initialisation's sensor memory.

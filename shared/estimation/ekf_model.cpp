@@ -13,16 +13,6 @@ Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
   return m;
 }
 
-/// exp of a rotation vector as a unit quaternion.
-Eigen::Quaternionf rotation(const Eigen::Vector3f& theta) {
-  const float angle = theta.norm();
-  if (angle < 1e-6F) {
-    Eigen::Quaternionf q(1.0F, 0.5F * theta.x(), 0.5F * theta.y(), 0.5F * theta.z());
-    return q.normalized();
-  }
-  return Eigen::Quaternionf(Eigen::AngleAxisf(angle, theta / angle));
-}
-
 /// The rotation vector of a unit quaternion (shortest way round).
 Eigen::Vector3f rotation_vector(Eigen::Quaternionf q) {
   if (q.w() < 0.0F) q.coeffs() = -q.coeffs();
@@ -48,6 +38,19 @@ constexpr std::array<int, 9> kPredicted = {kTheta,   kTheta + 1, kTheta + 2, kVe
                                            kVel + 2, kPos,       kPos + 1,   kPos + 2};
 
 }  // namespace
+
+Eigen::Quaternionf rotation(const Eigen::Vector3f& theta) {
+  const float a2 = theta.squaredNorm();
+  if (a2 < 0.01F) {
+    // Below 0.1 rad (every IMU step: 25 rad/s over 4 ms) the series to the 4th order is exact in
+    // float (its error, angle^4 / 384, is under 3e-7) and needs no sqrt, sin or cos.
+    const float w = 1.0F - a2 * (1.0F / 8.0F) + a2 * a2 * (1.0F / 384.0F);
+    const float v = 0.5F - a2 * (1.0F / 48.0F);
+    return Eigen::Quaternionf(w, v * theta.x(), v * theta.y(), v * theta.z()).normalized();
+  }
+  const float angle = std::sqrt(a2);
+  return Eigen::Quaternionf(Eigen::AngleAxisf(angle, theta / angle));
+}
 
 bool State::all_finite() const {
   return q_nb.coeffs().allFinite() && vel_ned.allFinite() && pos_ned.allFinite() &&
@@ -131,14 +134,13 @@ void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& ac
     add_diag(kMagBody, 3, sq(dt_s * cfg.mag_body_noise_gauss_s));
   }
   if (active.wind) add_diag(kWind, 2, sq(dt_s * cfg.wind_noise_m_s2));
-  // Only the 9 recomputed rows and columns can have lost symmetry to rounding.
-  for (const int first : {kTheta, kVel, kPos}) {
-    for (int row = first; row < first + 3; ++row) {
-      for (int col = 0; col < kNumStates; ++col) {
-        const float v = 0.5F * (P(row, col) + P(col, row));
-        P(row, col) = v;
-        P(col, row) = v;
-      }
+  // The predicted rows and columns were written from the same vectors, so only the 9x9 block
+  // where they cross can have lost symmetry to rounding.
+  for (int row = 0; row < 9; ++row) {
+    for (int col = row + 1; col < 9; ++col) {
+      const float v = 0.5F * (P(row, col) + P(col, row));
+      P(row, col) = v;
+      P(col, row) = v;
     }
   }
 }

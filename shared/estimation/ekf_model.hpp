@@ -51,6 +51,9 @@ struct ActiveStates {
   bool wind = false;
 };
 
+/// exp of a rotation vector as a unit quaternion.
+Eigen::Quaternionf rotation(const Eigen::Vector3f& theta);
+
 /// s <- s (+) dx (the error injected into the nominal state).
 void inject(State& s, const ErrorVector& dx);
 /// a (-) b: the error that takes b to a.

@@ -39,7 +39,10 @@ enum class FilterFault : std::uint16_t {
 };
 
 /// The fusion groups the scheduler gives a tick to (at most one per tick).
-enum class FusionGroup : std::uint8_t { None, Gps, Mag, Baro, Air /* airspeed + sideslip */ };
+/// The fusion groups, one per fusion tick: GPS velocity (3 axes), GPS position (north, east), the
+/// magnetometer's x and y axes (with the gate of all three), its z axis and the declination, and
+/// the air data (barometer, airspeed and the sideslip that rides on it).
+enum class FusionGroup : std::uint8_t { None, GpsVel, GpsPos, Mag, MagZ, AirData };
 
 /// Counters of one sensor's samples.
 struct SensorCounters {

@@ -91,7 +91,11 @@ TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
   rest.run(ekf, 1.0F);
   ASSERT_TRUE(ekf.output().valid);
   EXPECT_EQ(ekf.horizon_us(), 100'000U);
-  EXPECT_EQ(ekf.time_delayed_us(), ekf.output().time_us - 100'000U);
+  // The filter steps every 8 ms: its time is the horizon behind the output, or up to a filter
+  // period and a tick more.
+  EXPECT_GE(ekf.output().time_us - ekf.time_delayed_us(), 100'000U);
+  EXPECT_LT(ekf.output().time_us - ekf.time_delayed_us(),
+            100'000U + fc::Ekf::kFilterPeriodUs + rest.tick_us);
   // A GPS sample arriving now is valid 100 ms ago: it waits until the filter gets there.
   ekf.update(rest.imu());  // keep the clock in step with the pushes below
   rest.now_us += rest.tick_us;
@@ -104,14 +108,17 @@ TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
     rest.now_us += rest.tick_us;
     ++ticks;
     if (ekf.status().gps_pos.fused == fused0) {
-      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 3 * rest.tick_us);
+      EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * fc::Ekf::kFilterPeriodUs);
     }
   }
   EXPECT_EQ(ekf.status().gps_pos.fused, fused0 + 1);
   EXPECT_GE(ekf.time_delayed_us(), arrival - 100'000U);
-  // Fused in the tick the horizon reaches it, or a few ticks later when another sensor's older
-  // sample had that tick (one fusion group per tick).
-  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * rest.tick_us);
+  // Fused in the first filter step at or after its time of validity, or a few steps later when
+  // older samples of other groups had the fusion ticks before (one group per fusion tick; the
+  // position follows the velocity of the same sample): measured 28 ms.
+  std::printf("GPS position fused %.0f ms after its time of validity\n",
+              static_cast<double>(ekf.time_delayed_us() - (arrival - 100'000U)) * 1e-3);
+  EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * fc::Ekf::kFilterPeriodUs);
 }
 
 TEST(Ekf, ConvergesInATurningFlightWithWind) {
@@ -165,19 +172,24 @@ TEST(Ekf, SyntheticSideslipIsFusedEvery150msInTheAirOnly) {
 TEST(Ekf, NoTickCarriesMoreThanOneFusionGroup) {
   // The synthetic sensors arrive on the simulator's schedule: baro and airspeed on the same tick
   // every 20 ms, the magnetometer every 50 ms and GPS every 200 ms on those ticks too, so without
-  // the scheduler most 20 ms ticks would carry two to four groups.
+  // the scheduler most 20 ms ticks would carry two to four groups. The groups: GPS velocity, GPS
+  // position, magnetometer (its counters change with its second half, z and the declination),
+  // air data (barometer, airspeed, sideslip).
   SyntheticFlight f = turning_flight();
   fc::Ekf ekf(sim_config(f));
   const auto counts = [](const fc::EkfStatus& s) {
     const auto n = [](const fc::SensorCounters& c) { return c.fused + c.rejected; };
-    return std::array<std::uint32_t, 4>{n(s.gps_vel) + n(s.gps_pos), n(s.mag), n(s.baro),
-                                        n(s.airspeed) + n(s.sideslip)};
+    return std::array<std::uint32_t, 4>{n(s.gps_vel), n(s.gps_pos), n(s.mag),
+                                        n(s.baro) + n(s.airspeed) + n(s.sideslip)};
   };
   std::array<std::uint32_t, 4> groups_seen{};
-  std::uint32_t ticks = 0, busiest = 0;
+  std::uint32_t ticks = 0, busiest = 0, prediction_ticks = 0, fusing_prediction_ticks = 0;
   for (int k = 0; k < 30 * 250; ++k) {
     const auto before = counts(ekf.status());
+    const std::uint64_t delayed = ekf.time_delayed_us();
     f.tick(ekf);
+    const bool predicted = ekf.time_delayed_us() != delayed;
+    prediction_ticks += predicted ? 1U : 0U;
     const auto after = counts(ekf.status());
     std::uint32_t groups = 0;
     for (std::size_t g = 0; g < 4; ++g) {
@@ -187,17 +199,23 @@ TEST(Ekf, NoTickCarriesMoreThanOneFusionGroup) {
       }
     }
     busiest = std::max(busiest, groups);
+    if (predicted && groups > 0) ++fusing_prediction_ticks;
     ++ticks;
   }
-  std::printf("%u ticks: GPS %u, mag %u, baro %u, air %u fusion ticks; %u samples deferred\n",
-              ticks, groups_seen[0], groups_seen[1], groups_seen[2], groups_seen[3],
-              ekf.status().fusion_deferred);
+  std::printf(
+      "%u ticks: GPS velocity %u, GPS position %u, mag %u, air data %u fusion ticks; %u samples "
+      "deferred\n",
+      ticks, groups_seen[0], groups_seen[1], groups_seen[2], groups_seen[3],
+      ekf.status().fusion_deferred);
   EXPECT_EQ(busiest, 1U);
   EXPECT_GT(ekf.status().fusion_deferred, 1000U);  // the contention is real
   // And nothing is lost: every sample of the last 30 s is fused (the queues drain).
-  EXPECT_GE(groups_seen[1], 30U * 20U - 5U);   // magnetometer, 20 Hz
-  EXPECT_GE(groups_seen[2], 30U * 50U - 30U);  // barometer, 50 Hz (from alignment)
+  EXPECT_GE(groups_seen[2], 30U * 20U - 5U);   // magnetometer, 20 Hz
+  EXPECT_GE(groups_seen[3], 30U * 50U - 30U);  // air data, 50 Hz (from alignment)
   EXPECT_GE(groups_seen[0], 30U * 5U - 3U);    // GPS, 5 Hz (the first one resets instead)
+  EXPECT_GE(groups_seen[1], 30U * 5U - 3U);
+  EXPECT_EQ(fusing_prediction_ticks, 0U);        // a prediction tick never fuses
+  EXPECT_GE(prediction_ticks, ticks / 2 - 30U);  // every other tick, from the horizon's filling
   EXPECT_EQ(ekf.status().filter_reset_count, 0U);
 }
 

@@ -60,21 +60,33 @@ int fw::app_main() {
   f.yaw_rate_rad_s = 0.15F;
   f.wind_ne_m_s = {3.0F, -2.0F};
 
-  // Index 0: prediction alone; then GPS, magnetometer, barometer, airspeed + sideslip.
-  std::array<Stat, 5> by_group{};
+  // Index 0: a fusion tick with nothing due (the output predictor alone); then the fusion groups
+  // (GPS velocity, GPS position, magnetometer x-y, magnetometer z and declination, air data), then
+  // the prediction ticks (the filter's 8 ms step; a prediction tick never fuses).
+  constexpr std::size_t kPredict = 6;
+  std::array<Stat, 7> by_group{};
   Stat tick;
   const auto ticks = static_cast<std::uint32_t>(kFlightS * 1e6F / static_cast<float>(f.tick_us));
   for (std::uint32_t k = 0; k < ticks; ++k) {
+    const std::uint64_t delayed0 = g_ekf.time_delayed_us();
+    // The synthetic truth is made outside the count: the tick's cost is the estimator's (the
+    // samples pushed, then Ekf::update).
+    const fc::testing::SyntheticFlight::TickSamples samples = f.samples();
     const std::uint32_t t0 = read_instructions();
-    f.tick(g_ekf);  // the samples due now, then Ekf::update
+    samples.apply(g_ekf);
     const std::uint32_t cost = read_instructions() - t0;
+    f.now_us += f.tick_us;
     if (f.time_s() < kSkipS) continue;
     tick.add(cost);
-    by_group[static_cast<std::size_t>(g_ekf.status().last_tick_fusion)].add(cost);
+    const bool predicted = g_ekf.time_delayed_us() != delayed0;
+    by_group[predicted ? kPredict : static_cast<std::size_t>(g_ekf.status().last_tick_fusion)].add(
+        cost);
   }
-  const char* names[] = {"predict_only", "gps", "mag", "baro", "airspeed_beta"};
-  // PX4 v1.10's EKF (ECL) on this board with the same flags, steady fixed-wing flight.
-  const std::uint32_t px4_mean[] = {11'142, 55'566, 68'016, 0, 0};
+  const char* names[] = {"output_only", "gps_vel",          "gps_pos", "mag_xy",
+                         "mag_z_decl",  "baro_airspd_beta", "predict"};
+  // PX4 v1.10's EKF (ECL) on this board with the same flags, steady fixed-wing flight: its
+  // covariance prediction, a GPS fusion (velocity and position), a 3-axis magnetometer fusion.
+  const std::uint32_t px4_mean[] = {0, 55'566, 55'566, 68'016, 68'016, 0, 11'142};
   TextBuffer<200> line;
   for (std::size_t g = 0; g < by_group.size(); ++g) {
     line.clear();

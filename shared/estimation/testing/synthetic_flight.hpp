@@ -85,20 +85,48 @@ struct SyntheticFlight {
   /// The first tick of each period (the simulator's sensor schedule).
   bool due(std::uint64_t period_us) const { return now_us % period_us < tick_us; }
 
-  /// Pushes the samples due at now_us, then the IMU tick; advances the clock.
-  void tick(Ekf& ekf) {
-    const float t = time_s();
-    if (due(20'000)) {
-      ekf.push_baro({now_us, baro_datum_m - position(t).z()});
-      ekf.push_airspeed({now_us, tas(t)});
+  /// The samples of one tick (those due at now_us and the IMU's).
+  struct TickSamples {
+    ImuSample imu;
+    bool has_baro_airspeed = false, has_mag = false, has_gps = false;
+    BaroSample baro;
+    AirspeedSample airspeed;
+    MagSample mag;
+    GpsSample gps;
+    /// Pushes them, then the IMU tick (the estimator's share of a tick).
+    void apply(Ekf& ekf) const {
+      if (has_baro_airspeed) {
+        ekf.push_baro(baro);
+        ekf.push_airspeed(airspeed);
+      }
+      if (has_mag) ekf.push_mag(mag);
+      if (has_gps) ekf.push_gps(gps);
+      ekf.update(imu);
     }
-    if (due(50'000)) ekf.push_mag({now_us, attitude(t).conjugate() * earth_field_gauss});
-    if (due(200'000)) {
+  };
+  TickSamples samples() const {
+    const float t = time_s();
+    TickSamples s;
+    s.has_baro_airspeed = due(20'000);
+    if (s.has_baro_airspeed) {
+      s.baro = {now_us, baro_datum_m - position(t).z()};
+      s.airspeed = {now_us, tas(t)};
+    }
+    s.has_mag = due(50'000);
+    if (s.has_mag) s.mag = {now_us, attitude(t).conjugate() * earth_field_gauss};
+    s.has_gps = due(200'000);
+    if (s.has_gps) {
       const float tv =
           static_cast<float>(now_us >= gps_delay_us ? now_us - gps_delay_us : 0) * 1e-6F;
-      ekf.push_gps({now_us, position(tv), velocity(tv)});
+      s.gps = {now_us, position(tv), velocity(tv)};
     }
-    ekf.update(imu());
+    s.imu = imu();
+    return s;
+  }
+
+  /// Pushes the samples due at now_us, then the IMU tick; advances the clock.
+  void tick(Ekf& ekf) {
+    samples().apply(ekf);
     now_us += tick_us;
   }
   void run(Ekf& ekf, float seconds) {
