@@ -371,10 +371,10 @@ void Ekf::predict(const ImuSample& imu) {
 
 void Ekf::fuse_due() {
   // One fusion group per fusion tick (GPS velocity, GPS position, magnetometer x and y,
-  // magnetometer z and declination, air data), the one whose oldest due sample has waited
-  // longest (ties in that order), one sample of it; the others stay queued. The sensors' rates
-  // (5 + 5 + 20 + 20 + 50 Hz of groups) use 100 of the 125 fusion ticks a second, so a deferred
-  // sample waits a fusion tick or two.
+  // magnetometer z and declination, air data): GPS when due, else the one whose oldest due
+  // sample has waited longest (ties in that order), one sample of it; the others stay queued. The
+  // sensors' rates (5 + 5 + 20 + 20 + 50 Hz of groups) use 100 of the 125 fusion ticks a second, so
+  // a deferred sample waits a fusion tick or two.
   const auto due = [this](const auto& q) { return !q.empty() && q.oldest().time_us <= time_us_; };
   const bool gps_pos_due = have_gps_pos_pending_;
   const bool gps_vel_due = !gps_pos_due && due(gps_queue_);
@@ -390,8 +390,10 @@ void Ekf::fuse_due() {
       group = g;
     }
   };
-  consider(gps_vel_due, gps_vel_due ? gps_queue_.oldest().time_us : 0, FusionGroup::GpsVel);
-  consider(gps_pos_due, gps_pos_pending_.time_us, FusionGroup::GpsPos);
+  // GPS first (10 of the 125 fusion ticks a second): its position is the measurement that a
+  // wait costs most (speed x wait), the others then wait at most a tick more.
+  consider(gps_vel_due, 0, FusionGroup::GpsVel);
+  consider(gps_pos_due, 0, FusionGroup::GpsPos);
   consider(mag_due, mag_due ? mag_queue_.oldest().time_us : 0, FusionGroup::Mag);
   consider(mag_z_due, mag_pending_.time_us, FusionGroup::MagZ);
   consider(baro_due, baro_due ? baro_queue_.oldest().time_us : 0, FusionGroup::AirData);

@@ -113,9 +113,8 @@ TEST(Ekf, FusesEachObservationWhenTheDelayedHorizonReachesIt) {
   }
   EXPECT_EQ(ekf.status().gps_pos.fused, fused0 + 1);
   EXPECT_GE(ekf.time_delayed_us(), arrival - 100'000U);
-  // Fused in the first filter step at or after its time of validity, or a few steps later when
-  // older samples of other groups had the fusion ticks before (one group per fusion tick; the
-  // position follows the velocity of the same sample): measured 28 ms.
+  // Fused in the first filter step at or after its time of validity, on the fusion tick after
+  // the velocity of the same sample (GPS goes before the other groups): measured 12 ms.
   std::printf("GPS position fused %.0f ms after its time of validity\n",
               static_cast<double>(ekf.time_delayed_us() - (arrival - 100'000U)) * 1e-3);
   EXPECT_LT(ekf.time_delayed_us(), arrival - 100'000U + 4 * fc::Ekf::kFilterPeriodUs);
