@@ -2,9 +2,10 @@
 // Estimator cost image (QEMU mps2-an500, Cortex-M7): drives fc::Ekf with a deterministic sensor
 // stream produced in the image (the estimator tests' kinematic flight: 20 s straight, then a
 // 0.15 rad/s turn, wind (3, -2) m/s, the simulator's sensor rates and GPS latency) and counts
-// the instructions of every tick (the samples pushed that tick and Ekf::update) under
-// -icount shift=0. Prints the whole tick's mean and worst, the prediction alone (ticks that fuse
-// nothing) and each fusion group, beside PX4 v1.10's EKF on the same QEMU board.
+// the instructions of every tick (the samples pushed that tick and Ekf::update; the synthetic
+// truth is made before the count) under -icount shift=0. Prints the whole tick's mean and worst,
+// the prediction ticks (the filter's 8 ms step), the fusion ticks by group and those with
+// nothing due (the output predictor alone), beside PX4 v1.10's EKF on the same QEMU board.
 // Exit 0: the gates hold (worst tick <= 15,000, mean <= 12,000 instructions); 1: a gate missed.
 // `-append "mode=report"` (the firmware test) prints the same and exits 0 unless the filter
 // failed (not aligned, reset, or a fusion group never ran).
