@@ -355,8 +355,9 @@ TEST(Ekf, DeadReckonsThroughA30sGpsLossOnAirspeedAndWind) {
 TEST(Ekf, AMagnetometerOffsetIsLearntSlowlyAndCostsHeading) {
   // From 30 s the magnetometer reads 0.08 G more on body x (a magnetised payload switched on):
   // inside the gate, so it is fused; the body-field states take it up only slowly (EKF2_MAG_B_NOISE
-  // 1e-4 G/s) and meanwhile the heading absorbs part of it. Measured: 6.6 deg worst, 4.3 deg after
-  // 60 s, 0.056 of the 0.08 G learnt. The bounds are what this first version reaches, not a goal.
+  // 1e-4 G/s) and meanwhile the heading absorbs part of it. Measured: 7.4 deg worst (6.5 before
+  // the 8 ms filter step), 0.055 of the 0.08 G learnt. The bounds are what this version reaches,
+  // not a goal.
   SyntheticFlight f = turning_flight();
   fc::Ekf ekf(sim_config(f));
   f.run(ekf, 30.0F);
