@@ -70,10 +70,11 @@ if(qemu_machine)
   fw_add_qemu_test(firmware_fault_hard IMAGE faulttest APPEND "fault=hard" EXPECT 102 OUTPUT "hfsr=0x40000000")
   fw_add_qemu_test(firmware_fault_none IMAGE faulttest APPEND "fault=none" EXPECT 0)
   # The estimator's cost on the Cortex-M7 (shared/estimation/README.md): instructions per tick and
-  # per fusion group on a sensor stream produced in the image; about 3 s. Report mode: the filter
+  # per kind of tick (prediction, each fusion group) on a sensor stream produced in the image;
+  # about 3 s. Report mode: the filter
   # must work (aligned, no reset, every group fused); the gates are the documented command's.
   fw_add_qemu_test(firmware_ekf_cost IMAGE ekfbench APPEND "mode=report" TIMEOUT 60
-                   OUTPUT "ekf group=predict_only count=[0-9]+ mean=[0-9]+ max=[0-9]+ px4=11142.*ekf group=gps count=[0-9]+ .*ekf tick count=[0-9]+ mean=[0-9]+ max=[0-9]+ gate_mean=12000 gate_max=15000 .*valid=1 resets=0")
+                   OUTPUT "ekf group=gps_vel count=[0-9]+ .*ekf group=mag_xy count=[0-9]+ .*ekf group=predict count=[0-9]+ mean=[0-9]+ max=[0-9]+ px4=11142.*ekf tick count=[0-9]+ mean=[0-9]+ max=[0-9]+ gate_mean=12000 gate_max=15000 .*valid=1 resets=0")
   # Recursion until the main stack runs into its MPU guard (256 B at 0x20000000): MemManage,
   # reported from the fault stack as a stack overflow (108), the stack pointer in the guard.
   fw_add_qemu_test(firmware_fault_stack_overflow IMAGE faulttest APPEND "fault=stack" EXPECT 108
