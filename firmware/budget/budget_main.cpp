@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Budget image (QEMU mps2-an500): replays a recorded SITL flight (fwsim budget record) through a
-// real fw::FlightApp with the instruction counter on, and prints per-task and per-law costs:
+// Budget image (QEMU mps2-an500): replays a recorded SITL flight (fwsim budget record: the sensor
+// samples of every tick) through a real fw::FlightApp, estimator included, with the instruction
+// counter on, and prints per-task and per-law costs:
 //   qemu-system-arm ... -kernel budget.elf -append "trace=/abs/path/trace.bin"
 // Exit 0: every task within its budget (firmware/perf/task_budget.hpp); 1: a budget exceeded (the
 // task is named); 2: bad trace or parameters; 3: the batch copies of the failure system diverged
@@ -48,9 +49,8 @@ int fail(fw::Mps2An500Board& board, std::string_view what, std::string_view why)
 }
 
 // HIL_STATE_QUATERNION as the HIL link would send this state (velocities cm/s, airspeeds cm/s).
-fc::mavlink::HilStateQuaternion hil_state(const fw::trace::Record& r) {
+fc::mavlink::HilStateQuaternion hil_state(const fc::VehicleState& s) {
   fc::mavlink::HilStateQuaternion m;
-  const fc::VehicleState& s = r.state;
   m.time_usec = s.time_us;
   m.attitude_quaternion = {s.q_nb.w(), s.q_nb.x(), s.q_nb.y(), s.q_nb.z()};
   m.rollspeed = s.rates_b.x();
@@ -148,8 +148,11 @@ int fw::app_main() {
     const trace::Record rec = trace::decode_record(rbuf);
     const std::uint32_t position_calls = app.perf(Task::Position).count();
     const std::uint32_t rejected_states = app.status().nonfinite_state_count;
-    (void)app.tick(rec.now_us, rec.state, rec.rc);
+    // The sensor tick: the estimator first (Task::Estimator), then the controllers on its output.
+    (void)app.tick(rec.now_us, rec.sensors, rec.rc);
     const FlightStatus& st = app.status();
+    // What the controllers flew on this tick, for the law benches and the parser's frame.
+    const fc::VehicleState state = estimated_state(app.estimator().output(), rec.sensors);
     failure_bench.on_tick(rec.now_us,
                           std::span<const std::uint16_t>(
                               rec.rc.pulse_us.data(),
@@ -159,13 +162,13 @@ int fw::app_main() {
     max_failed = std::max<std::uint32_t>(
         max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
     const float dt_s = records == 0 ? 0.004F : static_cast<float>(rec.now_us - last_us) * 1e-6F;
-    bench.on_tick(rec.state, st, app.position_status(),
+    bench.on_tick(state, st, app.position_status(),
                   app.perf(Task::Position).count() != position_calls, dt_s, &read_instructions);
     last_us = rec.now_us;
 
     // The MAVLink parser on the frame that carried this state: cost per byte of the frame.
     std::array<std::uint8_t, fc::mavlink::kMaxFrameLength> frame{};
-    const std::size_t n = encoder.encode(hil_state(rec), frame);
+    const std::size_t n = encoder.encode(hil_state(state), frame);
     const std::uint32_t t0 = read_instructions();
     parser.push(std::span<const std::uint8_t>(frame.data(), n),
                 [&](const fc::mavlink::Frame&) { ++frames_parsed; });

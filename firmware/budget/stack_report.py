@@ -25,6 +25,7 @@ TASKS = [
                        "fc::AttitudeController::finalize"]),
     ("rcac", ["fc::RcacAttitudeAugmentation::angle_step", "fc::RcacAttitudeAugmentation::rate_step"]),
     ("mixer", ["fc::Mixer::mix"]),
+    ("estimator", ["fc::Ekf::update"]),
     ("failure_chain", ["fc::FailureSystem::decide"]),
     ("injector", ["fc::FailureSystem::inject"]),
     ("image", ["fw::app_main"]),

@@ -5,7 +5,7 @@
 # trace format that the host records (sim/budget) and the budget image replays.
 add_library(fw_perf INTERFACE)
 target_include_directories(fw_perf INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fw_perf INTERFACE fc_mavlink fc_core hal_interface)
+target_link_libraries(fw_perf INTERFACE fc_mavlink fc_core fc_estimation hal_interface)
 
 fc_add_test(perf_report_test SOURCES perf_report_test.cpp LIBS fw_perf fw_app)
 fc_add_test(budget_trace_test SOURCES budget_trace_test.cpp LIBS fw_perf fw_app)

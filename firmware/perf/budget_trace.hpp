@@ -13,23 +13,30 @@
 #include <span>
 #include <string_view>
 
+#include "firmware/app/sensor_input.hpp"
 #include "hal/rc_input.hpp"
 #include "shared/core/mission_item.hpp"
-#include "shared/core/vehicle_state.hpp"
 
 namespace fw::trace {
 
 inline constexpr std::array<char, 4> kMagic{'F', 'W', 'B', 'T'};
-inline constexpr std::uint16_t kVersion = 2;  ///< 2: items carry speed, pitch and jumps
+/// 2: items carry speed, pitch and jumps; 3: records carry the sensor samples (the application
+/// estimates onboard), not the vehicle state.
+inline constexpr std::uint16_t kVersion = 3;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::size_t kParamNameBytes = 16;  ///< MAVLink param_id length
 inline constexpr std::size_t kParamBytes = kParamNameBytes + 4;
 /// command, 8 floats (position, radii, loiter time, speed, take-off pitch), jump target and repeat
 inline constexpr std::size_t kMissionBytes = 2 + 8 * 4 + 2 * 2;
 inline constexpr std::size_t kRcChannels = 8;  ///< channels recorded (the failure switch is 8)
-/// now_us, state (time, q wxyz, rates, pos, vel, accel, ias, tas, flags), rc (time, count, pulses).
-inline constexpr std::size_t kRecordBytes = 8 + (8 + 18 * 4 + 1) + (8 + 1 + kRcChannels * 2);
-static_assert(kRecordBytes == 114);
+/// The sensor samples of one tick: IMU (time, dt, gyro, accel), GPS (time, position, velocity),
+/// baro (time, altitude), magnetometer (time, field), pitot (time, TAS, IAS), flags (fresh samples,
+/// airspeed valid, landed).
+inline constexpr std::size_t kSensorBytes =
+    (8 + 7 * 4) + (8 + 6 * 4) + (8 + 4) + (8 + 3 * 4) + (8 + 2 * 4) + 1;
+/// now_us, sensors, rc (time, count, pulses).
+inline constexpr std::size_t kRecordBytes = 8 + kSensorBytes + (8 + 1 + kRcChannels * 2);
+static_assert(kRecordBytes == 150);
 inline constexpr std::size_t kMaxParams = 64;
 inline constexpr std::size_t kMaxMission = 64;
 
@@ -51,10 +58,10 @@ struct Param {
   }
 };
 
-/// One FlightApp::tick call.
+/// One FlightApp::tick call (the sensor tick).
 struct Record {
   std::uint64_t now_us = 0;
-  fc::VehicleState state{};
+  SensorInput sensors{};
   hal::RcFrame rc{};
 };
 
@@ -246,22 +253,35 @@ inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionByt
   return DecodeError::None;
 }
 
+namespace detail {
+
+constexpr std::uint8_t kGpsFresh = 1U, kBaroFresh = 2U, kMagFresh = 4U, kAirspeedFresh = 8U,
+                       kAirspeedValid = 16U, kLanded = 32U;
+
+}  // namespace detail
+
 inline void encode_record(const Record& rec, std::span<std::uint8_t, kRecordBytes> out) {
   detail::Writer w(out);
   w.u64(rec.now_us);
-  const fc::VehicleState& s = rec.state;
-  w.u64(s.time_us);
-  w.f32(s.q_nb.w());
-  w.f32(s.q_nb.x());
-  w.f32(s.q_nb.y());
-  w.f32(s.q_nb.z());
-  detail::vec3(w, s.rates_b);
-  detail::vec3(w, s.pos_ned);
-  detail::vec3(w, s.vel_ned);
-  detail::vec3(w, s.accel_b);
-  w.f32(s.airspeed_ias);
-  w.f32(s.airspeed_tas);
-  w.u8(static_cast<std::uint8_t>((s.airspeed_valid ? 1U : 0U) | (s.landed ? 2U : 0U)));
+  const SensorInput& s = rec.sensors;
+  w.u64(s.imu.time_us);
+  w.f32(s.imu.dt_s);
+  detail::vec3(w, s.imu.gyro_rad_s);
+  detail::vec3(w, s.imu.accel_m_s2);
+  w.u64(s.gps.time_us);
+  detail::vec3(w, s.gps.pos_ned_m);
+  detail::vec3(w, s.gps.vel_ned_m_s);
+  w.u64(s.baro.time_us);
+  w.f32(s.baro.alt_m);
+  w.u64(s.mag.time_us);
+  detail::vec3(w, s.mag.field_gauss);
+  w.u64(s.airspeed.time_us);
+  w.f32(s.airspeed.tas_m_s);
+  w.f32(s.airspeed_ias_m_s);
+  w.u8(static_cast<std::uint8_t>(
+      (s.gps_fresh ? detail::kGpsFresh : 0U) | (s.baro_fresh ? detail::kBaroFresh : 0U) |
+      (s.mag_fresh ? detail::kMagFresh : 0U) | (s.airspeed_fresh ? detail::kAirspeedFresh : 0U) |
+      (s.airspeed_valid ? detail::kAirspeedValid : 0U) | (s.landed ? detail::kLanded : 0U)));
   w.u64(rec.rc.time_us);
   w.u8(static_cast<std::uint8_t>(rec.rc.channel_count < kRcChannels ? rec.rc.channel_count
                                                                     : kRcChannels));
@@ -272,22 +292,28 @@ inline Record decode_record(std::span<const std::uint8_t, kRecordBytes> in) {
   detail::Reader r(in);
   Record rec;
   rec.now_us = r.u64();
-  fc::VehicleState& s = rec.state;
-  s.time_us = r.u64();
-  const float qw = r.f32();
-  const float qx = r.f32();
-  const float qy = r.f32();
-  const float qz = r.f32();
-  s.q_nb = Eigen::Quaternionf(qw, qx, qy, qz);
-  s.rates_b = detail::vec3(r);
-  s.pos_ned = detail::vec3(r);
-  s.vel_ned = detail::vec3(r);
-  s.accel_b = detail::vec3(r);
-  s.airspeed_ias = r.f32();
-  s.airspeed_tas = r.f32();
+  SensorInput& s = rec.sensors;
+  s.imu.time_us = r.u64();
+  s.imu.dt_s = r.f32();
+  s.imu.gyro_rad_s = detail::vec3(r);
+  s.imu.accel_m_s2 = detail::vec3(r);
+  s.gps.time_us = r.u64();
+  s.gps.pos_ned_m = detail::vec3(r);
+  s.gps.vel_ned_m_s = detail::vec3(r);
+  s.baro.time_us = r.u64();
+  s.baro.alt_m = r.f32();
+  s.mag.time_us = r.u64();
+  s.mag.field_gauss = detail::vec3(r);
+  s.airspeed.time_us = r.u64();
+  s.airspeed.tas_m_s = r.f32();
+  s.airspeed_ias_m_s = r.f32();
   const std::uint8_t flags = r.u8();
-  s.airspeed_valid = (flags & 1U) != 0U;
-  s.landed = (flags & 2U) != 0U;
+  s.gps_fresh = (flags & detail::kGpsFresh) != 0U;
+  s.baro_fresh = (flags & detail::kBaroFresh) != 0U;
+  s.mag_fresh = (flags & detail::kMagFresh) != 0U;
+  s.airspeed_fresh = (flags & detail::kAirspeedFresh) != 0U;
+  s.airspeed_valid = (flags & detail::kAirspeedValid) != 0U;
+  s.landed = (flags & detail::kLanded) != 0U;
   rec.rc.time_us = r.u64();
   rec.rc.channel_count = r.u8();
   for (std::size_t i = 0; i < kRcChannels; ++i) rec.rc.pulse_us[i] = r.u16();

@@ -17,7 +17,7 @@ TEST(BudgetTrace, HeaderLayoutIsLittleEndianAtFixedOffsets) {
   encode_header(h, b);
   EXPECT_EQ(b[0], 'F');
   EXPECT_EQ(b[3], 'T');
-  EXPECT_EQ(b[4], 2);  // version 2 (items with speed, take-off pitch and jumps)
+  EXPECT_EQ(b[4], 3);  // version 3 (records carry the sensor samples)
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6], 0x02);  // param_count low byte first
   EXPECT_EQ(b[7], 0x01);
@@ -51,16 +51,20 @@ TEST(BudgetTrace, BadMagicAndVersionAreNamed) {
 TEST(BudgetTrace, RecordRoundTripsExactlyAndHasTheDocumentedLayout) {
   Record r;
   r.now_us = 4000;
-  r.state.time_us = 3990;
-  r.state.q_nb = Eigen::Quaternionf(1.0F, 0.0F, 0.0F, 0.0F);
-  r.state.rates_b = {0.1F, -0.2F, 0.3F};
-  r.state.pos_ned = {10.0F, 20.0F, -30.0F};
-  r.state.vel_ned = {15.0F, 0.5F, -1.0F};
-  r.state.accel_b = {0.2F, 0.0F, -9.81F};
-  r.state.airspeed_ias = 14.5F;
-  r.state.airspeed_tas = 14.75F;
-  r.state.airspeed_valid = true;
-  r.state.landed = true;
+  fw::SensorInput& s = r.sensors;
+  s.imu.time_us = 3990;
+  s.imu.dt_s = 1.0F;
+  s.imu.gyro_rad_s = {0.1F, -0.2F, 0.3F};
+  s.imu.accel_m_s2 = {0.2F, 0.0F, -9.81F};
+  s.gps = {3800, {10.0F, 20.0F, -30.0F}, {15.0F, 0.5F, -1.0F}};
+  s.gps_fresh = true;
+  s.baro = {3700, 123.5F};
+  s.mag = {3600, {0.21F, 0.01F, 0.43F}};
+  s.mag_fresh = true;
+  s.airspeed = {3500, 14.75F};
+  s.airspeed_ias_m_s = 14.5F;
+  s.airspeed_valid = true;
+  s.landed = true;
   r.rc.time_us = 3000;
   r.rc.channel_count = 12;  // only 8 are recorded
   r.rc.pulse_us[7] = 2000;
@@ -68,24 +72,35 @@ TEST(BudgetTrace, RecordRoundTripsExactlyAndHasTheDocumentedLayout) {
   encode_record(r, b);
   EXPECT_EQ(b[0], 0xA0);  // 4000 = 0x0FA0
   EXPECT_EQ(b[1], 0x0F);
-  // q.w = 1.0f = 0x3F800000 right after now_us and time_us.
+  // imu.dt = 1.0f = 0x3F800000 right after now_us and the IMU's time.
   EXPECT_EQ(b[16], 0x00);
   EXPECT_EQ(b[18], 0x80);
   EXPECT_EQ(b[19], 0x3F);
-  EXPECT_EQ(b[8 + 8 + 18 * 4], 3);  // flags: valid | landed
-  EXPECT_EQ(b[8 + 81 + 8], 8);      // channel count clamped to kRcChannels
+  EXPECT_EQ(b[8 + kSensorBytes - 1], 1 | 4 | 16 | 32);  // flags: GPS, mag, airspeed valid, landed
+  EXPECT_EQ(b[8 + kSensorBytes + 8], 8);                // channel count clamped to kRcChannels
   const Record d = decode_record(b);
   EXPECT_EQ(d.now_us, 4000U);
-  EXPECT_EQ(d.state.time_us, 3990U);
-  EXPECT_EQ(d.state.q_nb.w(), 1.0F);
-  EXPECT_EQ(d.state.rates_b, r.state.rates_b);
-  EXPECT_EQ(d.state.pos_ned, r.state.pos_ned);
-  EXPECT_EQ(d.state.vel_ned, r.state.vel_ned);
-  EXPECT_EQ(d.state.accel_b, r.state.accel_b);
-  EXPECT_EQ(d.state.airspeed_ias, 14.5F);
-  EXPECT_EQ(d.state.airspeed_tas, 14.75F);
-  EXPECT_TRUE(d.state.airspeed_valid);
-  EXPECT_TRUE(d.state.landed);
+  const fw::SensorInput& e = d.sensors;
+  EXPECT_EQ(e.imu.time_us, 3990U);
+  EXPECT_EQ(e.imu.dt_s, 1.0F);
+  EXPECT_EQ(e.imu.gyro_rad_s, s.imu.gyro_rad_s);
+  EXPECT_EQ(e.imu.accel_m_s2, s.imu.accel_m_s2);
+  EXPECT_EQ(e.gps.time_us, 3800U);
+  EXPECT_EQ(e.gps.pos_ned_m, s.gps.pos_ned_m);
+  EXPECT_EQ(e.gps.vel_ned_m_s, s.gps.vel_ned_m_s);
+  EXPECT_EQ(e.baro.time_us, 3700U);
+  EXPECT_EQ(e.baro.alt_m, 123.5F);
+  EXPECT_EQ(e.mag.time_us, 3600U);
+  EXPECT_EQ(e.mag.field_gauss, s.mag.field_gauss);
+  EXPECT_EQ(e.airspeed.time_us, 3500U);
+  EXPECT_EQ(e.airspeed.tas_m_s, 14.75F);
+  EXPECT_EQ(e.airspeed_ias_m_s, 14.5F);
+  EXPECT_TRUE(e.gps_fresh);
+  EXPECT_FALSE(e.baro_fresh);
+  EXPECT_TRUE(e.mag_fresh);
+  EXPECT_FALSE(e.airspeed_fresh);
+  EXPECT_TRUE(e.airspeed_valid);
+  EXPECT_TRUE(e.landed);
   EXPECT_EQ(d.rc.time_us, 3000U);
   EXPECT_EQ(d.rc.channel_count, 8);
   EXPECT_EQ(d.rc.pulse_us[7], 2000);

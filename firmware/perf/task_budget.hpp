@@ -33,7 +33,8 @@ struct TaskBudget {
 
 /// The one place budgets live. Tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of the
 /// 4 ms period): the application after its input, so the whole tick on a state input; on a
-/// sensor input the estimator before it is counted apart (Task::Estimator); RCAC <= 1,800 (1,600
+/// sensor input the estimator before it is counted apart (Task::Estimator <= 15,000, measured
+/// 12,880 worst over the replay); RCAC <= 1,800 (1,600
 /// measured worst over the replay); failure step and injector <= 200 each. The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
@@ -49,9 +50,10 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
     // the parser no number).
     {Task::MavlinkParse, "mavlink_parse_byte", "mav", 150},
-    // PROVISIONAL, not measured: the target for the worst 250 Hz estimator tick, until the
-    // estimator is timed on the QEMU board (the budget replay feeds states, so it never runs).
-    // PX4 v1.10's EKF measures 25,868 mean and 163,600 worst per update on that board.
+    // fc::Ekf per 250 Hz tick (pushes and update). Measured over the budget replay (the
+    // budget_flight trace, seed 1, 18,231 ticks flown on the estimate, the image's -O2): 12,880
+    // worst, 9,040 mean; 15,000 (the target for the estimator) leaves 16 %. PX4 v1.10's EKF
+    // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
 }};
 

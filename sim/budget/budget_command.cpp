@@ -55,6 +55,9 @@ void run_record(const RecordOptions& o) {
   sc.failure_switch = {{static_cast<std::uint64_t>(o.failure_on_s * 1e6),
                         static_cast<std::uint64_t>(o.duration_s * 1e6) + 1}};
   sc.failure_switch_channel = static_cast<std::size_t>(params.get_int("FW_AF_RC_CHAN"));
+  // Flown on the estimate, as on the board: the trace carries the sensor samples, and the
+  // replay runs the estimator as the tick's first task.
+  sc.state_source = sim::sitl::StateSource::Estimate;
 
   std::unique_ptr<sim::sitl::FlightAppAutopilot> app;
   try {

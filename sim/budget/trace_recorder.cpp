@@ -7,13 +7,21 @@
 
 namespace sim::budget {
 
-fc::ActuatorCommands TraceRecorder::tick(std::uint64_t now_us, const fc::VehicleState& state,
+fc::ActuatorCommands TraceRecorder::tick(std::uint64_t, const fc::VehicleState&,
+                                         const hal::RcFrame&) {
+  throw std::logic_error(
+      "budget trace: the trace records sensor samples; fly on the estimate (state_source "
+      "Estimate), not on the true state");
+}
+
+fc::ActuatorCommands TraceRecorder::tick(std::uint64_t now_us, const fw::SensorInput& sensors,
                                          const hal::RcFrame& rc) {
   const std::size_t at = records_.size();
   records_.resize(at + fw::trace::kRecordBytes);
-  fw::trace::encode_record({now_us, state, rc}, std::span<std::uint8_t, fw::trace::kRecordBytes>(
-                                                    records_.data() + at, fw::trace::kRecordBytes));
-  return inner_.tick(now_us, state, rc);
+  fw::trace::encode_record({now_us, sensors, rc},
+                           std::span<std::uint8_t, fw::trace::kRecordBytes>(
+                               records_.data() + at, fw::trace::kRecordBytes));
+  return inner_.tick(now_us, sensors, rc);
 }
 
 std::vector<std::uint8_t> TraceRecorder::serialize(const fc::ParamStore& params,

@@ -9,7 +9,12 @@ namespace {
 
 class CountingAutopilot final : public sim::sitl::Autopilot {
  public:
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState&,
+  fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
+    ADD_FAILURE() << "the recorder passes the sensor tick";
+    return {};
+  }
+  bool takes_sensors() const override { return true; }
+  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput&,
                             const hal::RcFrame&) override {
     ++ticks;
     fc::ActuatorCommands c{};
@@ -23,15 +28,19 @@ class CountingAutopilot final : public sim::sitl::Autopilot {
 TEST(TraceRecorder, PassesThroughAndSerializesChangedParamsMissionAndRecords) {
   CountingAutopilot inner;
   sim::budget::TraceRecorder rec(inner);
-  fc::VehicleState s;
+  EXPECT_TRUE(rec.takes_sensors());
+  fw::SensorInput s;
   hal::RcFrame rc;
   rc.channel_count = 8;
   rc.pulse_us[7] = 2000;
   for (std::uint64_t t = 0; t < 3; ++t) {
-    s.pos_ned = {static_cast<float>(t), 0.0F, -40.0F};
+    s.gps.pos_ned_m = {static_cast<float>(t), 0.0F, -40.0F};
+    s.gps_fresh = t == 2;
     const fc::ActuatorCommands out = rec.tick(t * 4000, s, rc);
     EXPECT_EQ(out.value[0], static_cast<float>(t * 4000) * 1e-6F);  // the inner app's commands
   }
+  // A state tick is refused (the trace has no place for a state).
+  EXPECT_THROW(rec.tick(12'000, fc::VehicleState{}, rc), std::logic_error);
   EXPECT_EQ(inner.ticks, 3);
   EXPECT_EQ(rec.status().mission_index, 3U);
   EXPECT_EQ(rec.record_count(), 3U);
@@ -60,7 +69,8 @@ TEST(TraceRecorder, PassesThroughAndSerializesChangedParamsMissionAndRecords) {
   const Record r2 = decode_record(std::span<const std::uint8_t, kRecordBytes>(
       bytes.data() + first + 2 * kRecordBytes, kRecordBytes));
   EXPECT_EQ(r2.now_us, 8000U);
-  EXPECT_EQ(r2.state.pos_ned.x(), 2.0F);
+  EXPECT_EQ(r2.sensors.gps.pos_ned_m.x(), 2.0F);
+  EXPECT_TRUE(r2.sensors.gps_fresh);
   EXPECT_EQ(r2.rc.pulse_us[7], 2000);
 }
 
