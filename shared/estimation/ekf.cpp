@@ -2,6 +2,7 @@
 #include "shared/estimation/ekf.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace fc {
@@ -453,15 +454,17 @@ void Ekf::fuse_due() {
 }
 
 float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, float gate) const {
+  // H P H^T over the upper triangle (within a fusion group only it is current): the Jacobian rows
+  // list their indices in ascending order, so each pair j < k is P(index_j, index_k), counted
+  // twice.
   float s = var;
   for (int j = 0; j < o.h.n; ++j) {
-    for (int k = 0; k < o.h.n; ++k) {
-      // The upper triangle: within a fusion group only it is current.
-      const int a = o.h.index[static_cast<std::size_t>(j)];
-      const int b = o.h.index[static_cast<std::size_t>(k)];
-      s += o.h.value[static_cast<std::size_t>(j)] * o.h.value[static_cast<std::size_t>(k)] *
-           P_(std::min(a, b), std::max(a, b));
-    }
+    const int a = o.h.index[static_cast<std::size_t>(j)];
+    const float hj = o.h.value[static_cast<std::size_t>(j)];
+    float row = 0.5F * hj * P_(a, a);
+    for (int k = j + 1; k < o.h.n; ++k)
+      row += o.h.value[static_cast<std::size_t>(k)] * P_(a, o.h.index[static_cast<std::size_t>(k)]);
+    s += 2.0F * hj * row;
   }
   float innov = measured - o.predicted;
   for (int j = 0; j < o.h.n; ++j)
@@ -666,8 +669,12 @@ void Ekf::fuse_mag(const MagSample& m) {
   const float var = sq(cfg_.mag_noise_gauss);
   float ratio = 0.0F;
   std::uint16_t failed = 0;
+  // The three axes' observations at the group's state: gated here, x and y fused from them.
+  std::array<ekf::Observation, 3> obs;
   for (int k = 0; k < 3; ++k) {
-    const float r = test_ratio(ekf::observe_mag(x_, k), m.field_gauss(k), var, cfg_.mag_gate);
+    obs[static_cast<std::size_t>(k)] = ekf::observe_mag(x_, k);
+    const float r =
+        test_ratio(obs[static_cast<std::size_t>(k)], m.field_gauss(k), var, cfg_.mag_gate);
     if (r > 1.0F) failed = static_cast<std::uint16_t>(failed | (8U << static_cast<unsigned>(k)));
     ratio = std::max(ratio, r);
   }
@@ -680,23 +687,22 @@ void Ekf::fuse_mag(const MagSample& m) {
     ++status_.mag.rejected;
     return;
   }
-  for (int k = 0; k < 2; ++k) fuse_mag_axis(m, k);
+  for (int k = 0; k < 2; ++k) fuse_mag_axis(obs[static_cast<std::size_t>(k)], m, k);
   // The z axis and the declination are the next group (a tick's budget holds two of these
   // scalar fusions beside the output predictor).
   mag_pending_ = m;
   have_mag_pending_ = true;
 }
 
-void Ekf::fuse_mag_axis(const MagSample& m, int axis) {
-  if (fuse_scalar(ekf::observe_mag(x_, axis), m.field_gauss(axis), sq(cfg_.mag_noise_gauss),
-                  false) == Fusion::Numerical) {
+void Ekf::fuse_mag_axis(const ekf::Observation& o, const MagSample& m, int axis) {
+  if (fuse_scalar(o, m.field_gauss(axis), sq(cfg_.mag_noise_gauss), false) == Fusion::Numerical) {
     status_.filter_fault_flags |= static_cast<std::uint16_t>(
         static_cast<unsigned>(FilterFault::MagX) << static_cast<unsigned>(axis));
   }
 }
 
 void Ekf::fuse_mag_z_declination(const MagSample& m) {
-  fuse_mag_axis(m, 2);
+  fuse_mag_axis(ekf::observe_mag(x_, 2), m, 2);
   // The declination pseudo-measurement keeps the earth field pointing where the world magnetic
   // model says (EKF2 fuses it with 3-axis fusion, EKF2_DECL_TYPE bit 2).
   // The first one after the field's covariance was (re)initialised is tight (EKF2: 0.02 rad), so

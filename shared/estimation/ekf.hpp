@@ -89,7 +89,7 @@ class Ekf {
   /// as the next group.
   void fuse_mag(const MagSample& m);
   void fuse_mag_z_declination(const MagSample& m);
-  void fuse_mag_axis(const MagSample& m, int axis);
+  void fuse_mag_axis(const ekf::Observation& o, const MagSample& m, int axis);
   void fuse_airspeed(const AirspeedSample& a);
   void fuse_sideslip();
   void reset_velocity_position(const GpsSample& g);

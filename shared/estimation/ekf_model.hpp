@@ -69,7 +69,8 @@ void propagate(State& s, const Eigen::Vector3f& gyro_rad_s, const Eigen::Vector3
 void predict_covariance(Covariance& P, const State& s, const Eigen::Vector3f& accel_m_s2,
                         float dt_s, const EkfConfig& cfg, const ActiveStates& active);
 
-/// A measurement Jacobian row with its few non-zero entries.
+/// A measurement Jacobian row with its few non-zero entries, indices in ascending order (the
+/// filter's test ratio relies on it; every observe_* below adds them so).
 struct SparseRow {
   static constexpr int kMax = 8;
   std::array<std::uint8_t, kMax> index{};
