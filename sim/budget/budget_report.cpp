@@ -120,9 +120,7 @@ BudgetReport evaluate(const BudgetLog& log) {
       v.count = found->count;
       v.margin = static_cast<std::int64_t>(b.budget) - static_cast<std::int64_t>(found->max);
       v.ok = found->count > 0 && v.margin >= 0;
-      // The replay feeds states (the state tick), so the estimator does not run in it yet: its
-      // budget is provisional until it is timed on sensor samples.
-      if (found->count == 0 && b.task != fw::Task::Estimator)
+      if (found->count == 0)
         r.problems.push_back(fmt::format("task {}: never ran in the flight", b.name));
       if (v.margin < 0) {
         r.problems.push_back(fmt::format("task {}: over budget, worst {} > budget {} instructions",

@@ -10,7 +10,7 @@ namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
 // table: tick 6000, position 3000, attitude 1200, rcac 1800, mixer 300, chain 200, injector 200,
-// parse 150, estimator 15000 (provisional; the replay does not run it: count 0, no problem).
+// parse 150, estimator 15000.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
              "qemu noise\n"
@@ -26,7 +26,7 @@ std::string log_with(std::string_view mixer_max) {
          "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=200\n"
          "perf task=injector count=100 min=40 mean=60 max=80 budget=200\n"
          "perf task=mavlink_parse_byte count=100 min=20 mean=30 max=40 budget=150\n"
-         "perf task=estimator count=0 min=0 mean=0 max=0 budget=15000\n"
+         "perf task=estimator count=18231 min=240 mean=9040 max=12880 budget=15000\n"
          "law name=attitude_rate count=100 mean=640 max=800 overhead=40 reference=885\n"
          "law name=tecs_update count=20 mean=840 max=900 overhead=40 reference=752\n"
          "stack used=3000 reserved=16384 heap_requests=0\n";
@@ -84,6 +84,18 @@ TEST(BudgetReport, MissingTaskIsAProblem) {
   const auto r = sim::budget::evaluate(sim::budget::parse_budget_log(text));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.problems[0], "task rcac: not in the log");
+}
+
+TEST(BudgetReport, AnEstimatorThatNeverRanIsAProblem) {
+  // The replay feeds the sensor tick, so the estimator runs on every record: a count of 0 means a
+  // state trace or a broken replay.
+  std::string text = log_with("120");
+  const std::string line = "perf task=estimator count=18231 min=240 mean=9040 max=12880";
+  text.replace(text.find(line), line.size(), "perf task=estimator count=0 min=0 mean=0 max=0");
+  const auto r = sim::budget::evaluate(sim::budget::parse_budget_log(text));
+  EXPECT_FALSE(r.ok());
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_EQ(r.problems[0], "task estimator: never ran in the flight");
 }
 
 TEST(BudgetReport, MalformedInputIsNamed) {
