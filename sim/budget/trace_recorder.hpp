@@ -16,14 +16,13 @@ namespace sim::budget {
 /// image to replay in QEMU (firmware/perf/budget_trace.hpp). The trace carries the sensor
 /// samples the application sees (so the replay runs the estimator): the flight must be flown on
 /// the estimate (Scenario::state_source Estimate) with an inner autopilot that takes sensors.
-class TraceRecorder final : public sitl::Autopilot {
+class TraceRecorder final : public sitl::SensorAutopilot {
  public:
-  explicit TraceRecorder(sitl::Autopilot& inner) : inner_(inner) {}
+  explicit TraceRecorder(sitl::SensorAutopilot& inner) : inner_(inner) {}
 
   /// The state tick cannot be recorded: throws std::logic_error.
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override;
-  bool takes_sensors() const override { return inner_.takes_sensors(); }
   fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override;
   sitl::AutopilotStatus status() const override { return inner_.status(); }
@@ -37,7 +36,7 @@ class TraceRecorder final : public sitl::Autopilot {
                                       std::uint64_t seed) const;
 
  private:
-  sitl::Autopilot& inner_;
+  sitl::SensorAutopilot& inner_;
   std::vector<std::uint8_t> records_;
 };
 

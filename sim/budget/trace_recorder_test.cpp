@@ -7,13 +7,12 @@
 
 namespace {
 
-class CountingAutopilot final : public sim::sitl::Autopilot {
+class CountingAutopilot final : public sim::sitl::SensorAutopilot {
  public:
   fc::ActuatorCommands tick(std::uint64_t, const fc::VehicleState&, const hal::RcFrame&) override {
     ADD_FAILURE() << "the recorder passes the sensor tick";
     return {};
   }
-  bool takes_sensors() const override { return true; }
   fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput&,
                             const hal::RcFrame&) override {
     ++ticks;
@@ -28,7 +27,6 @@ class CountingAutopilot final : public sim::sitl::Autopilot {
 TEST(TraceRecorder, PassesThroughAndSerializesChangedParamsMissionAndRecords) {
   CountingAutopilot inner;
   sim::budget::TraceRecorder rec(inner);
-  EXPECT_TRUE(rec.takes_sensors());
   fw::SensorInput s;
   hal::RcFrame rc;
   rc.channel_count = 8;
