@@ -170,20 +170,39 @@ void HilLink::on_sensor(const mav::Frame& f) {
   // kMaxImuDtUs: a longer gap (the simulator paused) is not integrated as one step.
   const std::uint64_t dt_us =
       first ? fc::kBaseTickUs : std::min<std::uint64_t>(m.time_usec - last_sensor_us_, kMaxImuDtUs);
+  if (input_ == HilInput::Undecided) input_ = HilInput::Sensors;
+  // A step not taken before the next one came (a caller feeding several at once; the board's
+  // poll stops at each step) is converted now: the land detector sees every step, in order.
+  if (!step_converted_) convert_sensor_step();
   sensor_ = m;
   last_sensor_us_ = m.time_usec;
   ++stats_.sensors;
-  if (input_ == HilInput::Undecided) input_ = HilInput::Sensors;
   if (input_ != HilInput::Sensors) return;  // state mode: kept, not flown
-  SensorInput in =
-      hil_sensor_input(m, static_cast<float>(dt_us) * 1e-6F, gps_new_ ? &gps_ : nullptr,
-                       projection_, land_detector_.landed());
-  in.landed = land_detector_.update(in);
+  // Stored as received; take_sensor_input() converts it, outside the parser's time.
+  step_imu_dt_us_ = dt_us;
+  step_gps_new_ = gps_new_;
+  if (gps_new_) step_gps_ = gps_;  // a later HIL_GPS replaces gps_ before the step is taken
+  step_converted_ = false;
   gps_new_ = false;
-  sensor_input_ = in;
   step_time_us_ = m.time_usec;
   ++stats_.steps;
   pending_step_ = true;
+}
+
+const SensorInput& HilLink::take_sensor_input() {
+  if (!step_converted_) convert_sensor_step();
+  return sensor_input_;
+}
+
+void HilLink::convert_sensor_step() {
+  // The home of a fused fix was set when it arrived and never moves: converting now or in the
+  // frame handler gives the same numbers.
+  SensorInput in =
+      hil_sensor_input(sensor_, static_cast<float>(step_imu_dt_us_) * 1e-6F,
+                       step_gps_new_ ? &step_gps_ : nullptr, projection_, land_detector_.landed());
+  in.landed = land_detector_.update(in);
+  sensor_input_ = in;
+  step_converted_ = true;
 }
 
 void HilLink::on_gps(const mav::Frame& f) {

@@ -4,8 +4,9 @@
 // stream sets the input mode for the session (fw::HilInput): the first HIL_SENSOR or
 // HIL_STATE_QUATERNION that passes its checks decides, and the other is then not flown.
 //   in:  HIL_SENSOR (+ HIL_GPS, sent before it when new) -> fw::SensorInput (sensor mode, PX4's
-//          HIL set: the onboard estimator flies; each HIL_SENSOR closes a step; see
-//          hil_sensor_input.hpp for the units, checks and freshness)
+//          HIL set: the onboard estimator flies; each HIL_SENSOR closes a step, checked and
+//          stored on arrival, converted by take_sensor_input(); see hil_sensor_input.hpp for the
+//          units, checks and freshness)
 //        HIL_STATE_QUATERNION -> fc::VehicleState (state mode: flown as the state; it closes a
 //          step)
 //        RC_CHANNELS / HIL_RC_INPUTS_RAW -> hal::RcFrame (failure switch on channel 8)
@@ -103,8 +104,11 @@ class HilLink {
   HilInput input() const { return input_; }
   /// The last step's time stamp (the simulator's clock, us): the time the app ticks at.
   std::uint64_t step_time_us() const { return step_time_us_; }
-  /// Sensor mode: the last step's sensor input (the app's sensor tick).
-  const SensorInput& sensor_input() const { return sensor_input_; }
+  /// Sensor mode: the last step's sensor input (the app's sensor tick). The frame handler only
+  /// validates and stores the step's HIL_SENSOR (and HIL_GPS); the conversion and the land
+  /// detector run here, on the first call after the step, so that the parser's time is that of
+  /// the bytes. Every call for one step returns the same input.
+  const SensorInput& take_sensor_input();
   /// Sensor mode: the state the app flew at step `time_us` (its estimate), kept as state() and
   /// fix() for the telemetry.
   void set_estimate(std::uint64_t time_us, const fc::VehicleState& s);
@@ -261,6 +265,7 @@ class HilLink {
   void handle(const fc::mavlink::Frame& f);
   void on_state(const fc::mavlink::Frame& f);
   void on_sensor(const fc::mavlink::Frame& f);
+  void convert_sensor_step();
   void on_gps(const fc::mavlink::Frame& f);
   void on_rc_channels(const fc::mavlink::Frame& f);
   void on_rc_inputs_raw(const fc::mavlink::Frame& f);
@@ -298,6 +303,11 @@ class HilLink {
   HilInput input_ = HilInput::Undecided;
   SensorInput sensor_input_{};
   FwLandDetector land_detector_;
+  // Sensor mode: the step received and not yet converted (its HIL_SENSOR is sensor_).
+  fc::mavlink::HilGps step_gps_{};  ///< the usable fix received before it, when step_gps_new_
+  std::uint64_t step_imu_dt_us_ = 0;
+  bool step_gps_new_ = false;
+  bool step_converted_ = true;
   std::uint64_t step_time_us_ = 0;
   bool gps_new_ = false;  ///< a usable HIL_GPS since the last step
   bool pending_step_ = false;

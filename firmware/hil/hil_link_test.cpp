@@ -386,16 +386,16 @@ TEST_F(HilLinkTest, SensorModeEachHilSensorIsAStepAndANewFixIsFreshOnce) {
   ASSERT_TRUE(feed(frame(sensor_at(4000), sim_)));
   EXPECT_EQ(link_.input(), fw::HilInput::Sensors);
   EXPECT_EQ(link_.step_time_us(), 4000U);
-  EXPECT_TRUE(link_.sensor_input().gps_fresh);
-  EXPECT_EQ(link_.sensor_input().gps.pos_ned_m, Eigen::Vector3f::Zero());
-  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s, 0.004F);  // the first: one base tick
-  EXPECT_TRUE(link_.sensor_input().landed);
+  EXPECT_TRUE(link_.take_sensor_input().gps_fresh);
+  EXPECT_EQ(link_.take_sensor_input().gps.pos_ned_m, Eigen::Vector3f::Zero());
+  EXPECT_FLOAT_EQ(link_.take_sensor_input().imu.dt_s, 0.004F);  // the first: one base tick
+  EXPECT_TRUE(link_.take_sensor_input().landed);
   ASSERT_TRUE(feed(frame(sensor_at(8000), sim_)));
-  EXPECT_FALSE(link_.sensor_input().gps_fresh);  // no new fix this step
-  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s, 0.004F);
+  EXPECT_FALSE(link_.take_sensor_input().gps_fresh);  // no new fix this step
+  EXPECT_FLOAT_EQ(link_.take_sensor_input().imu.dt_s, 0.004F);
   // A gap is integrated as at most kMaxImuDtUs.
   ASSERT_TRUE(feed(frame(sensor_at(1'008'000), sim_)));
-  EXPECT_FLOAT_EQ(link_.sensor_input().imu.dt_s,
+  EXPECT_FLOAT_EQ(link_.take_sensor_input().imu.dt_s,
                   static_cast<float>(fw::HilLink::kMaxImuDtUs) * 1e-6F);
   // A state is then kept out of the flight: counted, not a step.
   mav::HilStateQuaternion st = home_state();
@@ -424,7 +424,7 @@ TEST_F(HilLinkTest, SensorModeRejectsBrokenAndStaleSensorsAndKeepsPoorFixesOutOf
   EXPECT_EQ(link_.stats().gps_unusable, 1U);
   EXPECT_FALSE(link_.projection().has_origin());  // no home from a poor fix
   ASSERT_TRUE(feed(frame(sensor_at(8000), sim_)));
-  EXPECT_FALSE(link_.sensor_input().gps_fresh);
+  EXPECT_FALSE(link_.take_sensor_input().gps_fresh);
   EXPECT_FALSE(feed(frame(sensor_at(8000), sim_)));  // same time: stale
   EXPECT_EQ(link_.last_reject(), fw::HilReject::Stale);
   mav::HilSensor bad = sensor_at(12000);
@@ -442,6 +442,47 @@ TEST_F(HilLinkTest, SensorModeRejectsBrokenAndStaleSensorsAndKeepsPoorFixesOutOf
   EXPECT_EQ(link_.stats().rejected, 3U);
   EXPECT_EQ(link_.stats().stale, 1U);
   EXPECT_EQ(link_.stats().steps, 2U);
+}
+
+TEST_F(HilLinkTest, SensorModeConvertsWhenTakenWithTheStepsOwnFixAndEveryStepDetected) {
+  // Step 1: home, flying fast (the land detector says airborne at once). Step 2 at rest, with a
+  // fix 1000 degE7 north that arrives before step 1 is taken.
+  mav::HilSensor fast = sensor_at(4000);
+  fast.diff_pressure = 3.0F;  // 22 m/s indicated
+  mav::HilGps moved = fix_at(8000);
+  moved.lat += 1000;
+  ASSERT_FALSE(feed(frame(fix_at(4000), sim_)));
+  ASSERT_TRUE(feed(frame(fast, sim_)));
+  ASSERT_FALSE(feed(frame(moved, sim_)));
+  const fw::SensorInput first = link_.take_sensor_input();
+  EXPECT_TRUE(first.gps_fresh);
+  EXPECT_EQ(first.gps.pos_ned_m, Eigen::Vector3f::Zero());  // the step's fix, not the later one
+  EXPECT_GT(first.airspeed_ias_m_s, 20.0F);
+  EXPECT_FALSE(first.landed);
+  ASSERT_TRUE(feed(frame(sensor_at(8000), sim_)));
+  const fw::SensorInput second = link_.take_sensor_input();
+  EXPECT_TRUE(second.gps_fresh);
+  EXPECT_GT(second.gps.pos_ned_m.x(), 10.0F);
+  EXPECT_FALSE(second.landed);                              // at rest for less than LNDFW_TRIG_TIME
+  EXPECT_EQ(link_.take_sensor_input().imu.time_us, 8000U);  // a second take: the same step
+
+  // The same frames in one read: step 1, never taken, is converted when step 2 arrives, so the
+  // land detector has seen it and step 2 gets the same input.
+  fw::HilLink all;
+  std::vector<std::uint8_t> bytes;
+  for (const auto& f : {frame(fix_at(4000), sim_), frame(fast, sim_), frame(moved, sim_),
+                        frame(sensor_at(8000), sim_)}) {
+    bytes.insert(bytes.end(), f.begin(), f.end());
+  }
+  ASSERT_TRUE(all.receive(bytes));
+  EXPECT_EQ(all.stats().steps, 2U);
+  const fw::SensorInput& both = all.take_sensor_input();
+  EXPECT_EQ(both.imu.time_us, second.imu.time_us);
+  EXPECT_EQ(both.imu.dt_s, second.imu.dt_s);
+  EXPECT_EQ(both.gps.pos_ned_m, second.gps.pos_ned_m);
+  EXPECT_EQ(both.baro.alt_m, second.baro.alt_m);
+  EXPECT_EQ(both.airspeed.tas_m_s, second.airspeed.tas_m_s);
+  EXPECT_EQ(both.landed, second.landed);
 }
 
 TEST_F(HilLinkTest, StateModeWhenTheStateComesFirstSensorsAreKeptNotFlown) {

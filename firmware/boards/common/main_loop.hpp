@@ -103,8 +103,10 @@ MainLoopStats run_main_loop(B& board) {
       session.pass_gcs_heartbeat(link, app, t);
       fc::ActuatorCommands cmd;
       if (link.input() == HilInput::Sensors) {
-        cmd = app.tick(t, link.sensor_input(), link.rc());
-        link.set_estimate(t, estimated_state(app.estimator().output(), link.sensor_input()));
+        // Converted here, not in the poll: the parser's time is the bytes', this the tick's.
+        const SensorInput& in = link.take_sensor_input();
+        cmd = app.tick(t, in, link.rc());
+        link.set_estimate(t, estimated_state(app.estimator().output(), in));
       } else {
         cmd = app.tick(t, link.state(), link.rc());
       }
