@@ -76,7 +76,7 @@ const EXPECTED = {
 // failure_state is logged once per change (samples 0 and 5), not every sample.
 const FAILURE_SAMPLES = [0, 5];
 const FAILURE = (k) => ({ transitions: Math.floor(k / 5), state_index: Math.floor(k / 5), failed_mask: k >= 5 ? 1 : 0,
-  held_value: [0, 0, 0, 0, 0] });
+  failed_components: k >= 5 ? 1 : 0, held_value: [0, 0, 0, 0, 0] });
 // geofence_result: the first check and each change (violated from sample 6), with a warning then.
 const GEOFENCE_SAMPLES = [0, 6];
 const GEOFENCE = (k) => ({ geofence_violated: k >= 6, geofence_action: 1, home_required: true });
@@ -103,7 +103,8 @@ const FORMATS = {
     'int32_t accelerometer_timestamp_relative', 'float[3] accelerometer_m_s2', 'uint32_t accelerometer_integral_dt'],
   actuator_outputs: ['uint64_t timestamp', 'uint32_t noutputs', 'float[16] output'],
   actuator_normalised: ['uint64_t timestamp', 'float[5] commanded', 'float[5] applied'],
-  failure_state: ['uint64_t timestamp', 'uint32_t transitions', 'float[5] held_value', 'uint8_t state_index', 'uint8_t failed_mask'],
+  failure_state: ['uint64_t timestamp', 'uint32_t transitions', 'float[5] held_value', 'uint8_t state_index', 'uint8_t failed_mask',
+    'uint16_t failed_components'],
   rcac_status: ['uint64_t timestamp', 'float z', 'float u', 'float[4] rho', 'float trace_p', 'uint32_t resets', 'uint8_t channel'],
   // PX4 v1.10's estimator_status names and types, the fields the onboard estimator has.
   estimator_status: ['uint64_t timestamp', 'float[24] states', 'float[24] covariances', 'uint32_t control_mode_flags',

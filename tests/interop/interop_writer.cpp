@@ -391,6 +391,7 @@ int write_ulog(const std::string& path) {
         fs.transitions = k / 5;
         fs.state_index = static_cast<std::uint8_t>(k / 5);
         fs.failed_mask = k >= 5 ? fc::bit_of(fc::Actuator::AilL) : std::uint8_t{0};
+        fs.failed_components = fs.failed_mask;  // the actuators are the low bits of the components
         fs.held_value = {0.0F, 0.0F, 0.0F, 0.0F, 0.0F};
         ok = check(log.log(fs), "failure_state");
       }
