@@ -92,7 +92,7 @@ FlightApp::FlightApp(const AppConfig& config)
   if (config.sensor_failure.joint &&
       (config_check_.failure.ok() ||
        config_check_.failure.error == fc::FailureTableError::Unreachable)) {
-    config_check_.failure = failure_.configure_sensors(config.sensor_failure);
+    config_check_.failure = failure_.configure_sensors(config.sensor_failure, joint_failure_);
   }
   // Unreachable states are built and flown (the user's choice, reported by the check).
   if (!config_check_.failure.ok() &&

@@ -155,6 +155,7 @@ class FlightApp {
   fc::AttitudeController attitude_;
   fc::RcacAttitudeAugmentation rcac_;
   fc::Mixer mixer_;
+  fc::JointFailureStorage joint_failure_;  ///< lent to failure_ with FW_AF_SNS_EN = 1
   fc::FailureSystem failure_;
   fc::Failsafe failsafe_;
   fc::AutoRecovery recovery_;  ///< the navigator's side of NAV_RCL_ACT / NAV_DLL_ACT = 4

@@ -29,26 +29,24 @@ FailureTableCheck FailureSystem::configure(const FailureConfig& config, const Fa
   return c;
 }
 
-FailureTableCheck FailureSystem::configure_sensors(const SensorFailureConfig& config) {
-  if (!config.joint) {
-    apply_config(config_);
-    return {};
-  }
+FailureTableCheck FailureSystem::configure_sensors(const SensorFailureConfig& config,
+                                                   JointFailureStorage& storage) {
+  apply_config(config_);  // the actuator-only chain, also when the joint one is refused
+  if (!config.joint) return {};
   SensorInjector probe{};
   if (!probe.configure(config.injector, config_.seed))
     return {FailureTableError::BadSensorEffect, 0, 0};
-  const FailureTableCheck c = joint_table_.build(config.rules);
+  const FailureTableCheck c = storage.table.build(config.rules);
   if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
-  apply_config(config_);
-  joint_ = true;
-  joint_chain_.configure(config_.seed, config_.step_period_us);
-  (void)joint_chain_.set_replay({});
+  joint_ = &storage;
+  joint_->chain.configure(config_.seed, config_.step_period_us);
+  (void)joint_->chain.set_replay({});
   (void)sensors_.configure(config.injector, config_.seed);
   return c;
 }
 
 void FailureSystem::apply_config(const FailureConfig& config) {
-  joint_ = false;
+  joint_ = nullptr;
   sensors_.restart();
   config_ = config;
   chain_.configure(config.seed, config.step_period_us);
@@ -81,7 +79,7 @@ void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> 
 
 void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
   switch_on_ = switch_on;
-  if (joint_) {
+  if (joint_ != nullptr) {
     decide_joint(now_us, switch_on && config_.enabled);
     return;
   }
@@ -94,7 +92,7 @@ void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
 
 void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
   JointFailureChain::Transition t{};
-  pending_ = joint_chain_.update(now_us, on, t);
+  pending_ = joint_->chain.update(now_us, on, t);
   if (pending_) {
     transition_ = {t.kind, t.time_us, t.since_on_us, t.step, t.from, t.to, actuators_of(t.mask)};
     transition_components_ = t.mask;
@@ -103,7 +101,7 @@ void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
       sensors_.restart();
     }
   }
-  sensors_.update(now_us, sensors_of(joint_chain_.mask()));
+  sensors_.update(now_us, sensors_of(joint_->chain.mask()));
 }
 
 ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {

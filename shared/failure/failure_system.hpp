@@ -16,6 +16,17 @@
 
 namespace fc {
 
+/// The joint chain's table and chain (about 17 KB), owned by whoever flies the joint chain and lent
+/// to one FailureSystem (configure_sensors), so that a system on the actuator-only chain, e.g. the
+/// budget image's timing copies, does not carry it.
+struct JointFailureStorage {
+  JointFailureStorage() = default;
+  JointFailureStorage(const JointFailureStorage&) = delete;  // the chain points at the table
+  JointFailureStorage& operator=(const JointFailureStorage&) = delete;
+  JointFailureTable table{};
+  JointFailureChain chain{table};
+};
+
 /// Chain + injector, statically allocated and never torn down: "off" is pass-through. The
 /// application calls tick() once per 250 Hz tick between the mixer and the outputs; the chain
 /// decides first, so switching off restores pass-through in the same tick.
@@ -36,12 +47,15 @@ class FailureSystem {
   /// chain, with the actuator configuration's seed, period, switch and actuator effects; the
   /// sensor injector follows its sensor bits. Call after configure() (which returns to the
   /// actuator-only chain); `joint` false keeps that chain. On a rule error, or a sensor effect
-  /// its sensor does not have (BadSensorEffect), nothing changes. Resets to ground, off.
-  FailureTableCheck configure_sensors(const SensorFailureConfig& config);
+  /// its sensor does not have (BadSensorEffect), the system stays on the actuator-only chain.
+  /// `storage` (caller-owned, outliving its use here) holds the joint table and chain. Resets to
+  /// ground, off.
+  FailureTableCheck configure_sensors(const SensorFailureConfig& config,
+                                      JointFailureStorage& storage);
   /// Replay a recorded timeline (caller-owned storage) instead of sampling; empty = sample.
   /// Call after configure() (which returns to sampling); states index the chain in use.
   TimelineError set_replay(std::span<const FailureTimelineEntry> timeline) {
-    return joint_ ? joint_chain_.set_replay(timeline) : chain_.set_replay(timeline);
+    return joint_ != nullptr ? joint_->chain.set_replay(timeline) : chain_.set_replay(timeline);
   }
 
   /// `rc_pulse_us`: all RC channels, index 0 = channel 1 (0 = absent). The switch is on when the
@@ -75,18 +89,23 @@ class FailureSystem {
   /// The RC switch as decide() read it this tick.
   bool switch_on() const { return switch_on_; }
   /// Index into the chain in use (the joint table's when joint()).
-  std::uint8_t state() const { return joint_ ? joint_chain_.state() : chain_.state(); }
+  std::uint8_t state() const { return joint_ != nullptr ? joint_->chain.state() : chain_.state(); }
   /// The failed actuators (bit i = actuator i), whichever chain runs.
-  std::uint8_t mask() const { return joint_ ? actuators_of(joint_chain_.mask()) : chain_.mask(); }
+  std::uint8_t mask() const {
+    return joint_ != nullptr ? actuators_of(joint_->chain.mask()) : chain_.mask();
+  }
   /// Every failed component: actuators in bits 0..4, sensors in bits 5..10 (failure_component.hpp).
-  ComponentMask components() const { return joint_ ? joint_chain_.mask() : chain_.mask(); }
+  ComponentMask components() const {
+    return joint_ != nullptr ? joint_->chain.mask() : chain_.mask();
+  }
   /// The joint chain runs (configure_sensors with FW_AF_SNS_EN = 1).
-  bool joint() const { return joint_; }
+  bool joint() const { return joint_ != nullptr; }
   /// The sensor injector, following the joint chain's sensor bits (pass-through otherwise):
   /// the caller applies it to the samples between decide() and the estimator.
   SensorInjector& sensor_injector() { return sensors_; }
   const SensorInjector& sensor_injector() const { return sensors_; }
-  const JointFailureTable& joint_table() const { return joint_table_; }
+  /// The joint table in use; only while joint().
+  const JointFailureTable& joint_table() const { return joint_->table; }
   const ActuatorCommands& held() const { return injector_.held(); }
   const ChainCounters& counters() const { return chain_.counters(); }
   const FailureTable& table() const { return table_; }
@@ -103,12 +122,10 @@ class FailureSystem {
   FailureInjector injector_{};
   FailureConfig config_{};
   std::optional<FailureEvent> event_{};
-  JointFailureTable joint_table_{};
-  JointFailureChain joint_chain_{joint_table_};
   SensorInjector sensors_{};
   ChainTransition transition_{};             ///< decided, not yet injected (when pending_)
   ComponentMask transition_components_ = 0;  ///< transition_'s whole mask (sensors included)
-  bool joint_ = false;
+  JointFailureStorage* joint_ = nullptr;     ///< the joint chain in use, else the actuator chain
   bool pending_ = false;
   bool switch_on_ = false;  ///< the switch as decide() read it
 };

@@ -179,9 +179,10 @@ TEST(FailureSystem, JointChainDrivesTheActuatorAndSensorInjectorsFromOneMask) {
   cfg.seed = fc::kGoldenSeed;
   cfg.effect.fill(fc::FailureEffect::Zero);
   ASSERT_TRUE(sys.configure(cfg).ok());
+  static fc::JointFailureStorage storage;
   fc::SensorFailureConfig joint;
   joint.joint = true;
-  ASSERT_TRUE(sys.configure_sensors(joint).ok());
+  ASSERT_TRUE(sys.configure_sensors(joint, storage).ok());
   ASSERT_TRUE(sys.joint());
   EXPECT_EQ(sys.joint_table().size(), 184U);
   std::size_t steps = 0;
@@ -219,7 +220,8 @@ TEST(FailureSystem, JointOffKeepsTheActuatorChainAndBadSensorEffectsAreRefused) 
   FailureConfig cfg;
   cfg.seed = fc::kGoldenSeed;
   ASSERT_TRUE(sys.configure(cfg).ok());
-  ASSERT_TRUE(sys.configure_sensors(fc::SensorFailureConfig{}).ok());
+  static fc::JointFailureStorage storage;
+  ASSERT_TRUE(sys.configure_sensors(fc::SensorFailureConfig{}, storage).ok());
   EXPECT_FALSE(sys.joint());
   std::size_t steps = 0;
   for (std::uint64_t now = 0; steps < fc::kGoldenStates.size(); now += 4000) {
@@ -234,12 +236,12 @@ TEST(FailureSystem, JointOffKeepsTheActuatorChainAndBadSensorEffectsAreRefused) 
   fc::SensorFailureConfig bad;
   bad.joint = true;
   bad.injector.effect[fc::index_of(fc::Sensor::Gps)] = fc::SensorEffect::Stuck;
-  EXPECT_EQ(sys.configure_sensors(bad).error, fc::FailureTableError::BadSensorEffect);
+  EXPECT_EQ(sys.configure_sensors(bad, storage).error, fc::FailureTableError::BadSensorEffect);
   EXPECT_FALSE(sys.joint());
   fc::SensorFailureConfig big;
   big.joint = true;
   big.rules.max_order = 4;
-  EXPECT_EQ(sys.configure_sensors(big).error, fc::FailureTableError::TooManyStates);
+  EXPECT_EQ(sys.configure_sensors(big, storage).error, fc::FailureTableError::TooManyStates);
   EXPECT_FALSE(sys.joint());
 }
 
