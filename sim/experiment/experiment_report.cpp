@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
 
 #include "shared/core/actuator.hpp"
+#include "shared/failure/failure_component.hpp"
 #include "sim/experiment/controller_spec.hpp"
 #include "sim/report/html_report.hpp"
+#include "sim/report/timeline_figure.hpp"
 
 namespace sim::experiment {
 
@@ -101,7 +104,23 @@ std::filesystem::path write_experiment_report(const ExperimentSummary& s,
     }
   }
   // Timeline per seed: from the failure flight that lasted longest (a crash cuts a timeline short).
-  std::map<std::uint64_t, const FlightResult*> longest;
+  // The first failure condition's timelines (another condition may change the chain's
+  // parameters), and those of each further failure condition in which a sensor failed (the joint
+  // chain is another chain: its sensor failures are drawn beside the actuators').
+  std::uint16_t failed = 0;  // every component that failed in any flight of the run
+  std::map<std::string, std::uint16_t> failed_in;
+  for (const FlightResult& f : s.flights) {
+    for (const TimelineEvent& e : f.timeline) {
+      failed |= e.components;
+      failed_in[f.condition] |= e.components;
+    }
+  }
+  std::vector<std::string> drawn;
+  for (const ConditionDef& k : d.conditions) {
+    if (k.failure && (drawn.empty() || (failed_in[k.name] & fc::kSensorComponents) != 0))
+      drawn.push_back(k.name);
+  }
+  std::map<std::pair<std::size_t, std::uint64_t>, const FlightResult*> longest;
   for (const FlightResult& f : s.flights) {
     const std::filesystem::path csv = flights_dir / (f.id + ".csv");
     if (f.outcome != FlightOutcome::Fault && std::filesystem::exists(csv)) {
@@ -109,27 +128,27 @@ std::filesystem::path write_experiment_report(const ExperimentSummary& s,
                           f.outcome == FlightOutcome::Crash};
       r.panels[panel_of.at(f.controller + "_" + f.condition)].flights.push_back(std::move(p));
     }
-    // The first failure condition's timelines (another condition may change the chain's
-    // parameters).
-    const auto first_failure = std::find_if(d.conditions.begin(), d.conditions.end(),
-                                            [](const ConditionDef& k) { return k.failure; });
-    if (first_failure != d.conditions.end() && f.condition == first_failure->name) {
-      const FlightResult*& best = longest[f.seed];
+    const auto k = std::find(drawn.begin(), drawn.end(), f.condition);
+    if (k != drawn.end()) {
+      const FlightResult*& best = longest[{static_cast<std::size_t>(k - drawn.begin()), f.seed}];
       if (best == nullptr || f.duration_s > best->duration_s) best = &f;
     }
   }
-  for (const std::string_view n : fc::kActuatorNames) r.actuator_names.emplace_back(n);
+  r.timeline_lanes = report::component_lanes(failed);
   r.duration_s = 0.0;
-  for (const auto& [seed, f] : longest) {
-    report::TimelineRow row{fmt::format("seed {}", seed), d.failure_on_s, f->duration_s, {}};
+  for (const auto& [key, f] : longest) {
+    const std::string label = drawn.size() == 1
+                                  ? fmt::format("seed {}", key.second)
+                                  : fmt::format("{}, seed {}", drawn[key.first], key.second);
+    report::TimelineRow row{label, d.failure_on_s, f->duration_s, {}};
     double t = d.failure_on_s;
-    std::uint8_t mask = 0;
+    std::uint16_t components = 0;
     for (const TimelineEvent& e : f->timeline) {
-      if (e.t_s > t && mask != 0) row.spans.push_back({t, e.t_s, mask});
+      if (e.t_s > t && components != 0) row.spans.push_back({t, e.t_s, components});
       t = e.t_s;
-      mask = e.mask;
+      components = e.components;
     }
-    if (mask != 0 && f->duration_s > t) row.spans.push_back({t, f->duration_s, mask});
+    if (components != 0 && f->duration_s > t) row.spans.push_back({t, f->duration_s, components});
     r.duration_s = std::max(r.duration_s, f->duration_s);
     r.timeline.push_back(std::move(row));
   }

@@ -9,9 +9,9 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
-#include <tuple>
 #include <vector>
 
+#include "shared/failure/failure_component.hpp"
 #include "sim/experiment/json_field.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
@@ -46,7 +46,8 @@ FlightOutcome outcome_from(const std::string& s) {
 
 nlohmann::json to_json(const FlightResult& r) {
   nlohmann::json timeline = nlohmann::json::array();
-  for (const TimelineEvent& e : r.timeline) timeline.push_back({e.t_s, e.state, e.mask});
+  for (const TimelineEvent& e : r.timeline)
+    timeline.push_back({e.t_s, e.state, e.mask, e.components});
   nlohmann::json j{{"id", r.id},
                    {"controller", r.controller},
                    {"condition", r.condition},
@@ -112,9 +113,30 @@ FlightResult result_from_json(const nlohmann::json& j) {
   read_number_or_null(j, kRecord, "off_track_fraction", r.off_track_fraction);
   read_number_or_null(j, kRecord, "onset_deviation_m", r.onset_deviation_m);
   read_field(j, kRecord, "onsets", r.onsets);
-  std::vector<std::tuple<double, std::uint8_t, std::uint8_t>> timeline;
-  read_field(j, kRecord, "timeline", timeline);
-  for (const auto& [t_s, state, mask] : timeline) r.timeline.push_back({t_s, state, mask});
+  // Each event is [t_s, state, mask, components]; a result written before the components were
+  // recorded has [t_s, state, mask], whose failed components are the actuators of its mask.
+  if (!j.is_object() || !j.contains("timeline"))
+    throw std::invalid_argument("result: field 'timeline' missing");
+  const nlohmann::json& timeline = j.at("timeline");
+  const auto bad_timeline = [] {
+    return std::invalid_argument("result: field 'timeline' has the wrong type");
+  };
+  if (!timeline.is_array()) throw bad_timeline();
+  for (const nlohmann::json& e : timeline) {
+    if (!e.is_array() || (e.size() != 3 && e.size() != 4)) throw bad_timeline();
+    try {
+      TimelineEvent ev{e[0].get<double>(), e[1].get<std::uint8_t>(), e[2].get<std::uint8_t>()};
+      ev.components = e.size() == 4 ? e[3].get<std::uint16_t>() : ev.mask;
+      r.timeline.push_back(ev);
+    } catch (const nlohmann::json::exception&) {
+      throw bad_timeline();
+    }
+    if (const TimelineEvent& ev = r.timeline.back(); (ev.components & ~fc::kAllComponents) != 0)
+      throw std::invalid_argument(
+          fmt::format("result: field 'timeline': the event at {} s has components 0x{:x}, beyond "
+                      "the {} components of the chain",
+                      ev.t_s, ev.components, fc::kComponentCount));
+  }
   // Optional (only flights with sensor faults have it); null = never.
   if (const auto d = j.find("detections"); d != j.end()) {
     if (!d->is_array())

@@ -27,6 +27,9 @@ struct TimelineEvent {
   double t_s = 0.0;        ///< sim time, s
   std::uint8_t state = 0;  ///< failure table index after the transition
   std::uint8_t mask = 0;   ///< failed actuators after (bit i = fc::Actuator i)
+  /// Every failed component after: the actuators of `mask` in bits 0..4, with the joint chain
+  /// the sensors in bits 5..10 (fc::ComponentMask, shared/failure/failure_component.hpp).
+  std::uint16_t components = 0;
 };
 
 /// A sensor fault of one flight: when its sensor first failed (the joint chain) and when the

@@ -58,6 +58,40 @@ TEST(FlightResult, RoundTripsThroughJsonWithNanAsNull) {
   EXPECT_EQ(back.timeline[1].mask, 0x12);
 }
 
+TEST(FlightResult, TimelineCarriesTheComponentsAndReadsOldResultsAsActuatorsOnly) {
+  ex::FlightResult r = sample();
+  // GPS (bit 5) and the elevator (bit 2) failed; the actuator mask keeps the elevator only.
+  r.timeline = {{20.0, 1, 0x00, 0x020}, {25.5, 5, 0x04, 0x024}};
+  const nlohmann::json j = ex::to_json(r);
+  EXPECT_EQ(j.at("timeline").at(1), nlohmann::json::array({25.5, 5, 0x04, 0x024}));
+  const ex::FlightResult back = ex::result_from_json(j);
+  ASSERT_EQ(back.timeline.size(), 2U);
+  EXPECT_EQ(back.timeline[0].mask, 0x00);
+  EXPECT_EQ(back.timeline[0].components, 0x020);
+  EXPECT_EQ(back.timeline[1].mask, 0x04);
+  EXPECT_EQ(back.timeline[1].components, 0x024);
+  EXPECT_EQ(ex::to_json(back), j);
+  // A result written before the components were recorded: [t_s, state, mask].
+  nlohmann::json old = j;
+  old["timeline"] = nlohmann::json::array(
+      {nlohmann::json::array({20.0, 1, 0x01}), nlohmann::json::array({25.5, 5, 0x12})});
+  const ex::FlightResult o = ex::result_from_json(old);
+  ASSERT_EQ(o.timeline.size(), 2U);
+  EXPECT_EQ(o.timeline[0].components, 0x01);
+  EXPECT_EQ(o.timeline[1].mask, 0x12);
+  EXPECT_EQ(o.timeline[1].components, 0x12);
+  EXPECT_DOUBLE_EQ(o.timeline[1].t_s, 25.5);
+  EXPECT_EQ(o.timeline[1].state, 5);
+  // A component beyond the chain's 11 is refused, naming the field and the event.
+  nlohmann::json bad = j;
+  bad["timeline"] = nlohmann::json::array({nlohmann::json::array({25.5, 5, 0x04, 0x804})});
+  EXPECT_EQ(error_of(bad),
+            "result: field 'timeline': the event at 25.5 s has components 0x804, beyond the 11 "
+            "components of the chain");
+  bad["timeline"] = nlohmann::json::array({nlohmann::json::array({25.5, 5, 0x04, 36, 1})});
+  EXPECT_EQ(error_of(bad), "result: field 'timeline' has the wrong type");
+}
+
 TEST(FlightResult, NamesTheMissingOrMistypedField) {
   nlohmann::json j = ex::to_json(sample());
   j.erase("track_points");

@@ -563,7 +563,8 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
     ulog.failure(s, autopilot.app().failure().held(), transitions);
     if (changed) {
       const double t_s = static_cast<double>(s.time_us) * 1e-6;
-      r.timeline.push_back({t_s, s.failure_event->transition.to, s.failure_event->transition.mask});
+      r.timeline.push_back({t_s, s.failure_event->transition.to, s.failure_event->transition.mask,
+                            s.failure_event->components});
       ulog.text(s.time_us,
                 fmt::format("failure: state {} -> {}, failed {}", s.failure_event->transition.from,
                             s.failure_event->transition.to,

@@ -43,9 +43,10 @@ std::filesystem::path write_report(const std::filesystem::path& dir, const Repor
   }
   const Figure timeline{
       "failure_timeline",
-      "Failure timeline: for each seed, the actuators held failed by the Markov chain after the "
-      "switch (dashed); every controller of a seed meets this sequence (until it crashes).",
-      timeline_figure(data.timeline, data.actuator_names, data.duration_s)};
+      "Failure timeline: for each seed, the actuators and sensors held failed by the Markov chain "
+      "after the switch (dashed), a lane per actuator and per sensor that failed in any flight; "
+      "every controller of a seed meets this sequence (until it crashes).",
+      timeline_figure(data.timeline, data.timeline_lanes, data.duration_s)};
   std::vector<Figure> boxes;
   for (const BoxPlotData& b : data.box_plots) {
     boxes.push_back({b.file_stem,

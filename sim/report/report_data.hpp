@@ -24,11 +24,17 @@ struct PathPanel {
   std::vector<FlownPath> flights;
 };
 
-/// An interval during which the failure state (set of failed actuators) was constant.
+/// An interval during which the failure state (set of failed components) was constant.
 struct FailureSpan {
   double t0_s = 0.0;
   double t1_s = 0.0;
-  std::uint8_t mask = 0;  ///< bit i = fc::Actuator i failed
+  std::uint16_t components = 0;  ///< bit i = component i failed (TimelineLane::bit)
+};
+
+/// One lane of the failure timeline: a component (actuator or sensor) and its bit in the spans.
+struct TimelineLane {
+  std::string name;  ///< e.g. "AIL_L", "GPS"
+  unsigned bit = 0;  ///< its bit in FailureSpan::components
 };
 
 /// The failure timeline of one seed (the same for every controller by design).
@@ -73,7 +79,7 @@ struct ReportData {
   std::vector<std::string> design_lines;  ///< shown as a list
   std::vector<PathPanel> panels;
   std::vector<TimelineRow> timeline;
-  std::vector<std::string> actuator_names;  ///< lanes of the timeline
+  std::vector<TimelineLane> timeline_lanes;  ///< lanes of the timeline, top to bottom
   double duration_s = 0.0;
   std::vector<BoxPlotData> box_plots;
   /// The summary table: header row then data rows (plain text cells).

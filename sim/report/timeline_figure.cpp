@@ -3,14 +3,25 @@
 
 #include <algorithm>
 
+#include "shared/failure/failure_component.hpp"
+
 #include "sim/report/svg_plot.hpp"
 
 namespace sim::report {
 
+std::vector<TimelineLane> component_lanes(std::uint16_t failed) {
+  std::vector<TimelineLane> lanes;
+  for (std::size_t i = 0; i < fc::kComponentCount; ++i) {
+    if (i < fc::kActuatorCount || (failed & (1U << i)) != 0)
+      lanes.push_back({std::string(fc::component_name(i)), static_cast<unsigned>(i)});
+  }
+  return lanes;
+}
+
 std::string timeline_figure(const std::vector<TimelineRow>& rows,
-                            const std::vector<std::string>& actuator_names, double duration_s) {
-  const double lanes = static_cast<double>(std::max<std::size_t>(1, actuator_names.size()));
-  const double block = lanes + 1.0;  // one empty lane between seeds
+                            const std::vector<TimelineLane>& lanes, double duration_s) {
+  const double n_lanes = static_cast<double>(std::max<std::size_t>(1, lanes.size()));
+  const double block = n_lanes + 1.0;  // one empty lane between seeds
   const double n = static_cast<double>(std::max<std::size_t>(1, rows.size()));
   const double height = std::max(220.0, 95.0 + 11.0 * block * n);
   SvgPlot plot(1100, height);
@@ -24,20 +35,22 @@ std::string timeline_figure(const std::vector<TimelineRow>& rows,
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const TimelineRow& row = rows[r];
     const double base = top - block * static_cast<double>(r);
-    for (std::size_t k = 0; k < actuator_names.size(); ++k) {
+    for (std::size_t k = 0; k < lanes.size(); ++k) {
       const double y1 = base - static_cast<double>(k);
       plot.rect(0.0, y1 - 0.9, row.end_s, y1 - 0.1, "#f2f2f2");
       for (const FailureSpan& s : row.spans) {
-        if ((s.mask & (1U << k)) != 0) plot.rect(s.t0_s, y1 - 0.9, s.t1_s, y1 - 0.1, palette(k));
+        if ((s.components & (1U << lanes[k].bit)) != 0)
+          plot.rect(s.t0_s, y1 - 0.9, s.t1_s, y1 - 0.1, palette(k));
       }
-      plot.text_px(plot.px(0.0) - 6, plot.py(y1 - 0.5) + 4, actuator_names[k], 10, "end");
+      plot.text_px(plot.px(0.0) - 6, plot.py(y1 - 0.5) + 4, lanes[k].name, 10, "end");
     }
-    plot.line(row.switch_on_s, base + 0.1, row.switch_on_s, base - lanes - 0.1, "#000", 1.2, "3,2");
-    plot.text_px(plot.px(0.0) - 60, plot.py(base - lanes / 2.0) + 4, row.label, 12, "end", true);
+    plot.line(row.switch_on_s, base + 0.1, row.switch_on_s, base - n_lanes - 0.1, "#000", 1.2,
+              "3,2");
+    plot.text_px(plot.px(0.0) - 60, plot.py(base - n_lanes / 2.0) + 4, row.label, 12, "end", true);
   }
   std::vector<SvgPlot::LegendEntry> legend;
-  for (std::size_t k = 0; k < actuator_names.size(); ++k)
-    legend.push_back({actuator_names[k] + " failed", std::string(palette(k)), "", true});
+  for (std::size_t k = 0; k < lanes.size(); ++k)
+    legend.push_back({lanes[k].name + " failed", std::string(palette(k)), "", true});
   legend.push_back({"switch on (RC ch 8)", "#000", "3,2", false});
   legend.push_back({"flight (no failure)", "#f2f2f2", "", true});
   plot.legend(legend, SvgPlot::LegendPlace::OutsideRight);
