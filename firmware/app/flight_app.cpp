@@ -125,16 +125,17 @@ fc::MissionCheck FlightApp::load_mission(std::span<const fc::MissionItem> missio
 
 fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleState& state,
                                      const hal::RcFrame& rc) {
+  // The chain decides first: the channel injection point (inside run_attitude) and the actuator
+  // one both apply this tick's mask.
+  decide_failures(now_us, rc);
   return run(now_us, state, finite(state), rc);
 }
 
 fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& sensors,
                                      const hal::RcFrame& rc) {
-  // The chain decides before the estimator (run() and disarmed() then skip their decision): the
-  // sensor injector attacks this tick's samples, and everything downstream (the estimator, the
-  // controllers' airspeed) sees the attacked ones.
+  // The chain decides before the estimator: the sensor injector attacks this tick's samples, and
+  // everything downstream (the estimator, the controllers' airspeed) sees the attacked ones.
   decide_failures(now_us, rc);
-  failures_decided_ = true;
   const SensorInput* in = &sensors;
   {
     const ScopedCost c(counter(Task::Estimator), cost_);
@@ -155,7 +156,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed && in->landed) {
     status_.estimator_armed = true;
   }
-  if (!status_.estimator_armed) return disarmed(now_us, rc);
+  if (!status_.estimator_armed) return disarmed(now_us);
   fc::VehicleState state = estimated_state(e, *in);
   // The sensor checks, and PX4 v1.10's responses: a failed airspeed is dropped (aspd_use_inhibit:
   // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
@@ -168,10 +169,6 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
 }
 
 void FlightApp::decide_failures(std::uint64_t now_us, const hal::RcFrame& rc) {
-  if (failures_decided_) {  // the sensor tick decided before its estimator
-    failures_decided_ = false;
-    return;
-  }
   const std::span<const std::uint16_t> channels(
       rc.pulse_us.data(), std::min<std::size_t>(rc.channel_count, rc.pulse_us.size()));
   const ScopedCost c(counter(Task::FailureChain), cost_);
@@ -191,10 +188,9 @@ void FlightApp::inject_failures() {
   status_.failure_switch = failure_.switch_on();
 }
 
-fc::ActuatorCommands FlightApp::disarmed(std::uint64_t now_us, const hal::RcFrame& rc) {
+fc::ActuatorCommands FlightApp::disarmed(std::uint64_t now_us) {
   const ScopedCost whole(counter(Task::Tick), cost_);
   status_.time_us = now_us;
-  decide_failures(now_us, rc);
   status_.commanded = fc::ActuatorCommands{};
   inject_failures();
   // Not started: the first armed tick starts the controllers' clocks (as a power-up would).
@@ -209,10 +205,6 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
   const float dt_s = started_ ? elapsed_s(now_us, last_tick_us_, fc::kBaseTickUs)
                               : static_cast<float>(fc::kBaseTickUs) * kUsToS;
   status_.time_us = now_us;
-
-  // The chain decides first: the channel injection point (inside run_attitude) and the actuator
-  // one both apply this tick's mask.
-  decide_failures(now_us, rc);
 
   const fc::NavState nav = update_failsafe(now_us, state, state_ok, rc);
   if (!state_ok) {

@@ -132,8 +132,8 @@ class FlightApp {
   void decide_failures(std::uint64_t now_us, const hal::RcFrame& rc);
   /// The actuator injector on status_.commanded into status_.output, and the failure status.
   void inject_failures();
-  /// A disarmed tick: the failure chain and the injector on safe outputs, nothing else.
-  fc::ActuatorCommands disarmed(std::uint64_t now_us, const hal::RcFrame& rc);
+  /// A disarmed tick: the injector on safe outputs (the chain decided before it), nothing else.
+  fc::ActuatorCommands disarmed(std::uint64_t now_us);
   /// hold_integrators: rate integrators at zero and RCAC not adapting (outputs safe).
   void run_attitude(const fc::VehicleState& state, const fc::AttitudeSolution& att, float dt_s,
                     bool hold_integrators);
@@ -178,9 +178,6 @@ class FlightApp {
   bool gps_glide_ = false;     ///< the global position is lost: fly the GPS-failure glide
   /// The sensor tick's samples after the sensor injector (joint chain only).
   SensorInput attacked_{};
-  /// The sensor tick decided this tick's failures before its estimator: the next decide_failures
-  /// (in run() or disarmed()) is that decision.
-  bool failures_decided_ = false;
 };
 
 }  // namespace fw
