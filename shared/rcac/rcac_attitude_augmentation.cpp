@@ -25,7 +25,7 @@ RcacConfigError RcacAttitudeAugmentation::configure(const RcacAttitudeConfig& c,
 void RcacAttitudeAugmentation::derive() {
   for (std::size_t i = 0; i < kRcacAxisCount; ++i) {
     switched_on_[i] = cfg_.enabled && cfg_.channel[i].enabled;
-    alpha_[i] = active_[i] && rcac_axis_has_alpha(i) ? cfg_.channel[i].alpha : 1.0F;
+    alpha_[i] = ch_[i].running() && rcac_axis_has_alpha(i) ? cfg_.channel[i].alpha : 1.0F;
   }
 }
 
@@ -33,7 +33,6 @@ template <RcacAxis kAxis>
 float RcacAttitudeAugmentation::step_axis(const RcacLoopInput& in, float dt, bool enabled) {
   constexpr std::size_t i = index_of(kAxis);
   const bool on = enabled && switched_on_[i];
-  active_[i] = on;
   // The mixing weight of this tick: the configured alpha while the channel runs, else 1.
   if constexpr (rcac_axis_has_alpha(i)) alpha_[i] = on ? cfg_.channel[i].alpha : 1.0F;
   return ch_[i].step(in.error, in.setpoint, dt, on);

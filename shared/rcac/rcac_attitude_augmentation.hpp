@@ -69,7 +69,7 @@ class RcacAttitudeAugmentation {
   float alpha(RcacAxis axis) const { return alpha_[index_of(axis)]; }
 
   /// Whether `axis` ran on its last tick.
-  bool active(RcacAxis axis) const { return active_[index_of(axis)]; }
+  bool active(RcacAxis axis) const { return ch_[index_of(axis)].running(); }
   RcacLogRecord log(RcacAxis axis) const { return ch_[index_of(axis)].log(); }
   const RcacChannel<float>& channel(RcacAxis axis) const { return ch_[index_of(axis)]; }
   const RcacAttitudeConfig& config() const { return cfg_; }
@@ -83,7 +83,6 @@ class RcacAttitudeAugmentation {
 
   RcacAttitudeConfig cfg_{};
   std::array<RcacChannel<float>, kRcacAxisCount> ch_{};
-  std::array<bool, kRcacAxisCount> active_{};
   std::array<bool, kRcacAxisCount> switched_on_{};  ///< master and channel switch both on
   std::array<float, kRcacAxisCount> alpha_{};       ///< alpha(axis) of the last tick
 };

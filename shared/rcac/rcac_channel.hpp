@@ -2,6 +2,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -14,8 +15,12 @@
 // FPU registers (a partly unrolled loop would keep the array in memory).
 #if defined(__GNUC__)
 #define FC_RCAC_UNROLL _Pragma("GCC unroll 16")
+#define FC_RCAC_INLINE [[gnu::always_inline]] inline
+#define FC_RCAC_NOINLINE [[gnu::noinline]]
 #else
 #define FC_RCAC_UNROLL
+#define FC_RCAC_INLINE inline
+#define FC_RCAC_NOINLINE
 #endif
 
 namespace fc {
@@ -101,8 +106,7 @@ class RcacChannel {
 
   /// One tick. e: performance variable (setpoint - measured), r: setpoint, dt: s since the
   /// previous tick. Returns u_k (0 when off or on a fault).
-  Scalar step(Scalar e, Scalar r, Scalar dt, bool enabled) {
-    log_.enabled = enabled;
+  FC_RCAC_INLINE Scalar step(Scalar e, Scalar r, Scalar dt, bool enabled) {
     log_.z = static_cast<float>(e);
     if (!enabled) {
       // Off keeps nothing: back to P0 / rho0 on the switch-off tick (it does no update), so the
@@ -114,15 +118,10 @@ class RcacChannel {
       return u_;
     }
     running_ = true;
-    if (!rcac_all_finite(e, r, dt) || dt < Scalar(0)) {
-      ++rejected_;
-      fault();
-      return u_;
-    }
-    if (cfg_.covariance == RcacCovarianceForm::Joseph) {
-      return two_rows_ ? update_joseph<true>(e, r, dt) : update_joseph<false>(e, r, dt);
-    }
-    return two_rows_ ? update_sequential<true>(e, r, dt) : update_sequential<false>(e, r, dt);
+    // The default configuration has its own instance without run-time switches; the inputs are
+    // checked inside the update, with its own results (one test per tick).
+    if (plain_) return update_sequential<true, false>(e, r, dt);
+    return update_configured(e, r, dt);
   }
 
   /// Back to P0 / rho0 with an empty history (not counted as a fault). Cheap (it runs on the
@@ -163,6 +162,7 @@ class RcacChannel {
   /// The per-tick log record (z, zhat, u, rho, trace P, counters) of the last tick.
   RcacLogRecord log() const {
     RcacLogRecord r = log_;
+    r.enabled = running_;          // whether the last tick ran (kept once, not in the record)
     r.u = static_cast<float>(u_);  // 0 when off or after a fault, as u_
     for (int i = 0; i < 4; ++i) r.rho[static_cast<std::size_t>(i)] = static_cast<float>(rho_(i));
     Scalar trace = Scalar(0);
@@ -185,20 +185,37 @@ class RcacChannel {
   static_assert(packed(0, 0) == 0 && packed(0, 3) == 3 && packed(1, 1) == 4 && packed(3, 2) == 8 &&
                 packed(3, 3) == kPackedSize - 1);
 
-  /// The default (symmetric) update after the input checks, as two rank-one RLS steps: the block
-  /// update with R = diag(R_e, R_u) equals processing Gamma's rows one after the other (the
-  /// measurement noise lambda R^-1 is diagonal), with lambda applied once at the end:
+  /// Every configuration but the default one: the input check first for the Joseph form (its
+  /// update does not test them again), the sequential form with its run-time switches.
+  FC_RCAC_NOINLINE Scalar update_configured(Scalar e, Scalar r, Scalar dt) {
+    if (cfg_.covariance == RcacCovarianceForm::Joseph) {
+      if (!rcac_all_finite(e, r, dt) || dt < Scalar(0)) {
+        ++rejected_;
+        fault();
+        return u_;
+      }
+      return two_rows_ ? update_joseph<true>(e, r, dt) : update_joseph<false>(e, r, dt);
+    }
+    return two_rows_ ? update_sequential<true, true>(e, r, dt)
+                     : update_sequential<false, true>(e, r, dt);
+  }
+
+  /// The symmetric update, inputs included, as two rank-one RLS steps: the block update with
+  /// R = diag(R_e, R_u) equals processing Gamma's rows one after the other (the measurement noise
+  /// lambda R^-1 is diagonal), with lambda applied once at the end:
   ///   row a = sigma gamma_{k-1}: h = P a, s = lambda / R_e + a h, k = h / s,
   ///                              rho -= k ehat, P -= k h^T
   ///   row b = gamma_k (R_u > 0): the same on the updated rho and P, residual gamma_k rho.
-  /// det(S) > 0 is s_a s_b > 0 (s_b is S's Schur complement). After the b row,
+  /// det(S) > 0 is s_a > 0 and s_b > 0 (s_b is S's Schur complement). After the b row,
   /// P_{k+1} gamma_k = h_b lambda R_u^-1 / s_b (divided by lambda with it), which is the next
   /// tick's P gamma_{k-1}: the 4x4 product for the a row is left out (kept in pg1_).
+  /// kConfigured: the regressor mask and the forgetting factor are tested at run time; without
+  /// it (the default configuration: all terms, lambda = 1) neither exists.
   /// Fully unrolled loops over the packed upper triangle: the 250 Hz hot path (5 channels).
-  template <bool kTwoRows>
+  template <bool kTwoRows, bool kConfigured>
   Scalar update_sequential(Scalar e, Scalar r, Scalar dt) {
     Scalar g[4] = {e1_, nu1_, e1_ - e2_, r};  // gamma_k
-    if (partial_terms_) {
+    if (kConfigured && partial_terms_) {
       FC_RCAC_UNROLL
       for (int i = 0; i < 4; ++i) g[i] *= mask_(i);
     }
@@ -234,14 +251,11 @@ class RcacChannel {
     }
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) s_a += g1_(i) * q[i];
-    const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
+    const Scalar u = rcac_clamp(u_raw, cfg_.u_max);
     // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
     const Scalar ehat = e + sigma * (g1_rho - u_);
-    if (!(s_a > Scalar(0)) || !rcac_all_finite(s_a, ehat, u_raw)) {
-      fault();
-      return u_;
-    }
-    Scalar check = Scalar(0);
+    // No test before the end: a fault of any kind discards the whole tick's results, so the
+    // update runs through and one test at the end decides (a bad s_a only makes rho and P bad).
     {
       const Scalar inv_s = Scalar(1) / s_a;
       const Scalar t = sigma * ehat * inv_s;
@@ -257,6 +271,12 @@ class RcacChannel {
         for (int j = i; j < 4; ++j) p[packed(i, j)] -= k[i] * q[j];
       }
     }
+    // What must be finite, as one sum (x - x is NaN for NaN and +-Inf, and so is a sum holding
+    // one; a sum that overflows counts as a fault too). e reaches ehat and r reaches u_raw
+    // (r rho_3, and Inf * 0 is NaN), so they are not added again; dt is.
+    Scalar finite = (dt + s_a) + (ehat + u_raw);
+    // What must be positive: s_a, s_b and P's diagonal (min of them; a NaN is the sum's).
+    Scalar low = s_a;
     [[maybe_unused]] Scalar kb[4];  // the b row's gain
     if constexpr (kTwoRows) {
       Scalar hb[4];  // P b, b = gamma_k, on the P after the a row
@@ -272,10 +292,6 @@ class RcacChannel {
       for (int i = 0; i < 4; ++i) s_b += g[i] * hb[i];
       FC_RCAC_UNROLL
       for (int i = 1; i < 4; ++i) resid += g[i] * rho[i];
-      if (!(s_b > Scalar(0)) || !rcac_finite(s_b)) {
-        fault();
-        return u_;
-      }
       const Scalar inv_s = Scalar(1) / s_b;
       FC_RCAC_UNROLL
       for (int i = 0; i < 4; ++i) {
@@ -287,22 +303,25 @@ class RcacChannel {
         FC_RCAC_UNROLL
         for (int j = i; j < 4; ++j) p[packed(i, j)] -= kb[i] * hb[j];
       }
+      finite += s_b;
+      low = rcac_min(low, s_b);
     }
+    finite += (rho[0] + rho[1]) + (rho[2] + rho[3]);
     FC_RCAC_UNROLL
-    for (int i = 0; i < 4; ++i) check += rho[i];
-    const Scalar trace = p[packed(0, 0)] + p[packed(1, 1)] + p[packed(2, 2)] + p[packed(3, 3)];
-    const Scalar min_diag = std::min(std::min(p[packed(0, 0)], p[packed(1, 1)]),
-                                     std::min(p[packed(2, 2)], p[packed(3, 3)]));
-    FC_RCAC_UNROLL
-    for (int k = 0; k < kPackedSize; ++k) check += p[k];
-    if (!rcac_finite(check) || !(min_diag > Scalar(0))) {
-      fault();
-      return u_;
+    for (int k = 0; k < kPackedSize; ++k) finite += p[k];
+    low = rcac_min(low, rcac_min(rcac_min(p[packed(0, 0)], p[packed(1, 1)]),
+                                 rcac_min(p[packed(2, 2)], p[packed(3, 3)])));
+    if (!(finite - finite == Scalar(0)) || !(low > Scalar(0)) || !(dt >= Scalar(0))) {
+      return reject_or_fault(e, r, dt);
     }
-    const bool unwind = forgetting_ && trace < lam_trace_p0_;
-    if (unwind) {
-      FC_RCAC_UNROLL
-      for (int k = 0; k < kPackedSize; ++k) p[k] *= inv_lambda_;
+    bool unwind = false;
+    if constexpr (kConfigured) {
+      const Scalar trace = p[packed(0, 0)] + p[packed(1, 1)] + p[packed(2, 2)] + p[packed(3, 3)];
+      unwind = forgetting_ && trace < lam_trace_p0_;
+      if (unwind) {
+        FC_RCAC_UNROLL
+        for (int k = 0; k < kPackedSize; ++k) p[k] *= inv_lambda_;
+      }
     }
     FC_RCAC_UNROLL
     for (int k = 0; k < kPackedSize; ++k) p_[k] = p[k];
@@ -317,6 +336,23 @@ class RcacChannel {
 
     return accept_step(e, dt, g, u, ehat);
   }
+
+  /// The end of a tick that failed the sequential form's one test: a bad input (e, r or dt not
+  /// finite, or dt < 0) is counted as rejected, then every fault resets. Off the hot path.
+  FC_RCAC_NOINLINE Scalar reject_or_fault(Scalar e, Scalar r, Scalar dt) {
+    if (!rcac_all_finite(e, r, dt) || dt < Scalar(0)) ++rejected_;
+    fault();
+    return u_;
+  }
+
+  /// x limited to [-limit, limit], as std::clamp for every finite x (one instruction each way on
+  /// the Cortex-M7's FPU, VMINNM / VMAXNM); a NaN x gives a bound, but a tick with a NaN output is
+  /// a fault and discards it.
+  static Scalar rcac_clamp(Scalar x, Scalar limit) {
+    return std::fmax(std::fmin(x, limit), -limit);
+  }
+  /// The smaller of a and b (the other one when one is NaN: NaN is the finite test's part).
+  static Scalar rcac_min(Scalar a, Scalar b) { return std::fmin(a, b); }
 
   /// The Joseph-form update after the input checks (the block form: S, K = G S^-1 and the
   /// explicit (I - K Gamma) P (I - K Gamma)^T + K lambda R^-1 K^T). kTwoRows: R_u > 0, Gamma has
@@ -341,7 +377,7 @@ class RcacChannel {
       u_raw += g[i] * rho_(i);
       a_rho += a[i] * rho_(i);
     }
-    const Scalar u = std::clamp(u_raw, -cfg_.u_max, cfg_.u_max);
+    const Scalar u = rcac_clamp(u_raw, cfg_.u_max);
     const Scalar ehat =
         e + a_rho - sigma * u_;  // ehat_k(rho_k) = e + sigma (gamma_{k-1} rho - u_{k-1})
     // Second row of Gamma_k: b = gamma_k, whose residual gamma_k rho_k is u_raw.
@@ -428,7 +464,7 @@ class RcacChannel {
                                             Scalar ehat) {
     e2_ = e1_;
     e1_ = e;
-    nu1_ = std::clamp(nu1_ + e * dt, -cfg_.nu_max, cfg_.nu_max);
+    nu1_ = rcac_clamp(nu1_ + e * dt, cfg_.nu_max);
     FC_RCAC_UNROLL
     for (int i = 0; i < 4; ++i) g1_(i) = g[i];
     u_ = u;
@@ -451,6 +487,8 @@ class RcacChannel {
     forgetting_ = cfg_.lambda < Scalar(1);
     lam_rinv_e_ = cfg_.lambda * rinv_e_;
     lam_rinv_u_ = cfg_.lambda * rinv_u_;
+    plain_ = cfg_.covariance == RcacCovarianceForm::Symmetric && two_rows_ && !partial_terms_ &&
+             !forgetting_;
   }
 
   /// P <- (I - K Gamma) P (I - K Gamma)^T + K (lambda R^-1) K^T, on the upper triangle of `p`.
@@ -510,18 +548,19 @@ class RcacChannel {
   bool forgetting_ = false;          ///< lambda < 1
   bool two_rows_ = true;             ///< R_u > 0: Gamma has the control row
   bool partial_terms_ = false;       ///< some regressor terms are switched off (mask applied)
-  Scalar sigma_ = Scalar(-1);        ///< cfg_.sigma as a Scalar
-  Scalar rinv_e_ = Scalar(1);        ///< 1 / R_e
-  Scalar rinv_u_ = Scalar(1);        ///< 1 / R_u (1 when R_u = 0)
-  Scalar inv_lambda_ = Scalar(1);    ///< 1 / lambda
-  Scalar lam_rinv_e_ = Scalar(1);    ///< lambda / R_e
-  Scalar lam_rinv_u_ = Scalar(1);    ///< lambda / R_u
-  Vec g1_ = Vec::Zero();             ///< gamma_{k-1}
-  Scalar pg1_[4] = {0, 0, 0, 0};     ///< P_k gamma_{k-1} (two-row symmetric form keeps it current)
-  Scalar e1_ = Scalar(0);            ///< e_{k-1}
-  Scalar e2_ = Scalar(0);            ///< e_{k-2}
-  Scalar nu1_ = Scalar(0);           ///< nu_{k-1}
-  Scalar u_ = Scalar(0);  ///< u_k, the last output: u_{k-1} of the next tick (0 when off)
+  bool plain_ = true;  ///< symmetric form, R_u > 0, all terms, lambda = 1: the default instance
+  Scalar sigma_ = Scalar(-1);      ///< cfg_.sigma as a Scalar
+  Scalar rinv_e_ = Scalar(1);      ///< 1 / R_e
+  Scalar rinv_u_ = Scalar(1);      ///< 1 / R_u (1 when R_u = 0)
+  Scalar inv_lambda_ = Scalar(1);  ///< 1 / lambda
+  Scalar lam_rinv_e_ = Scalar(1);  ///< lambda / R_e
+  Scalar lam_rinv_u_ = Scalar(1);  ///< lambda / R_u
+  Vec g1_ = Vec::Zero();           ///< gamma_{k-1}
+  Scalar pg1_[4] = {0, 0, 0, 0};   ///< P_k gamma_{k-1} (two-row symmetric form keeps it current)
+  Scalar e1_ = Scalar(0);          ///< e_{k-1}
+  Scalar e2_ = Scalar(0);          ///< e_{k-2}
+  Scalar nu1_ = Scalar(0);         ///< nu_{k-1}
+  Scalar u_ = Scalar(0);           ///< u_k, the last output: u_{k-1} of the next tick (0 when off)
   bool running_ = false;
   bool faulted_ = false;
   std::uint32_t resets_ = 0;
@@ -533,3 +572,5 @@ class RcacChannel {
 }  // namespace fc
 
 #undef FC_RCAC_UNROLL
+#undef FC_RCAC_INLINE
+#undef FC_RCAC_NOINLINE
