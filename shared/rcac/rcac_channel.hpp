@@ -345,12 +345,6 @@ class RcacChannel {
     return u_;
   }
 
-  /// x limited to [-limit, limit], as std::clamp for every finite x (one instruction each way on
-  /// the Cortex-M7's FPU, VMINNM / VMAXNM); a NaN x gives a bound, but a tick with a NaN output is
-  /// a fault and discards it.
-  static Scalar rcac_clamp(Scalar x, Scalar limit) {
-    return std::fmax(std::fmin(x, limit), -limit);
-  }
   /// The smaller of a and b (the other one when one is NaN: NaN is the finite test's part).
   static Scalar rcac_min(Scalar a, Scalar b) { return std::fmin(a, b); }
 

@@ -57,6 +57,15 @@ constexpr bool rcac_all_finite(Scalar x, More... more) {
   return ((x - x) + ... + (more - more)) == Scalar(0);
 }
 
+/// x limited to [-limit, limit] (limit > 0): std::clamp's result for every finite x, and a bound
+/// for +-Inf; one instruction each way on the Cortex-M7's FPU (VMINNM / VMAXNM) where std::clamp
+/// compares and selects twice. A NaN x gives a bound (std::clamp: NaN); a tick with a NaN output
+/// is a fault, whose output is 0 anyway.
+template <typename Scalar>
+inline Scalar rcac_clamp(Scalar x, Scalar limit) {
+  return std::fmax(std::fmin(x, limit), -limit);
+}
+
 /// Validate-then-use: returns the first problem, or None.
 template <typename Scalar>
 constexpr RcacConfigError validate(const RcacChannelConfig<Scalar>& c) {

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace {
@@ -157,6 +159,92 @@ TEST(RcacChannel, OverflowInsideUpdateResets) {
   const float u = ch.step(1e30F, 1e30F, 1.0F, true);
   EXPECT_TRUE(std::isfinite(u));
   EXPECT_GE(ch.resets(), 1U);
+}
+
+// The default configuration tests its inputs together with its results, once at the end of the
+// update; the other forms test them first. Every form must count the same: each bad input one
+// rejection and (after a good tick) one reset, u = 0 and rho back to rho0; dt = 0 and -0 are good.
+// r = Inf with the feedforward term masked off reaches the update only as Inf * 0 = NaN.
+TEST(RcacChannel, EveryFormCountsBadInputsAlike) {
+  using F = fc::RcacChannelConfig<float>;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  F plain;
+  plain.rho0 = {0.2F, 0.1F, 0.0F, 0.1F};
+  F masked = plain;
+  masked.terms = fc::kRcacPiTerms;
+  F forgetting = plain;
+  forgetting.lambda = 0.99F;
+  F one_row = plain;
+  one_row.r_u = 0.0F;
+  F joseph = plain;
+  joseph.covariance = fc::RcacCovarianceForm::Joseph;
+  struct Bad {
+    float e, r, dt;
+  };
+  const Bad bad[] = {{nan, 0.3F, 0.004F},  {inf, 0.3F, 0.004F}, {-inf, 0.3F, 0.004F},
+                     {0.1F, nan, 0.004F},  {0.1F, inf, 0.004F}, {0.1F, -inf, 0.004F},
+                     {0.1F, 0.3F, nan},    {0.1F, 0.3F, inf},   {0.1F, 0.3F, -0.004F},
+                     {0.1F, 0.3F, -1e-30F}};
+  for (const F& c : {plain, masked, forgetting, one_row, joseph}) {
+    fc::RcacChannel<float> ch{c};
+    for (int k = 0; k < 20; ++k) {
+      (void)ch.step(0.5F * std::sin(0.7F * static_cast<float>(k)), 0.3F, 0.004F, true);
+    }
+    std::uint32_t n = 0;
+    for (const Bad& b : bad) {
+      (void)ch.step(0.2F, 0.3F, 0.004F, true);
+      ASSERT_GT(ch.steps(), 0U);
+      EXPECT_EQ(ch.step(b.e, b.r, b.dt, true), 0.0F) << "input " << n;
+      ++n;
+      EXPECT_EQ(ch.rejected(), n);
+      EXPECT_EQ(ch.resets(), n);
+      EXPECT_EQ(ch.steps(), 0U);
+      EXPECT_EQ(ch.rho()(0), 0.2F);
+      EXPECT_EQ(ch.covariance()(1, 1), c.p0);
+    }
+    // A zero dt (either sign) is a good tick: no reset, one more step.
+    for (const float dt : {0.0F, -0.0F, 0.004F}) {
+      const std::uint32_t steps = ch.steps();
+      EXPECT_TRUE(std::isfinite(ch.step(0.1F, 0.3F, dt, true)));
+      EXPECT_EQ(ch.steps(), steps + 1U);
+    }
+    EXPECT_EQ(ch.resets(), n);
+    EXPECT_EQ(ch.rejected(), n);
+  }
+}
+
+// A fault inside the update on finite inputs resets but is not a rejected input, whichever test
+// of the update catches it.
+TEST(RcacChannel, FaultInsideUpdateIsNotARejectedInput) {
+  for (const auto form : {fc::RcacCovarianceForm::Symmetric, fc::RcacCovarianceForm::Joseph}) {
+    fc::RcacChannelConfig<float> c;
+    c.nu_max = 1e30F;
+    c.u_max = 1e30F;
+    c.covariance = form;
+    fc::RcacChannel<float> ch{c};
+    (void)ch.step(1e30F, 1e30F, 1.0F, true);
+    EXPECT_EQ(ch.step(1e30F, 1e30F, 1.0F, true), 0.0F);
+    EXPECT_EQ(ch.resets(), 1U);
+    EXPECT_EQ(ch.rejected(), 0U);
+    EXPECT_EQ(ch.steps(), 0U);
+  }
+}
+
+// The output limit and the integrator bound (fmin / fmax on target) against std::clamp.
+TEST(RcacChannel, ClampEqualsStdClampForFiniteValues) {
+  const float m = std::numeric_limits<float>::max();
+  for (const float lim : {1.0F, 0.25F, 1e30F}) {
+    for (const float x : {0.0F, -0.0F, 0.5F, -0.5F, 1.0F, -1.0F, 0.25F, -0.25F, 2.0F, -2.0F, 1e30F,
+                          -1e30F, m, -m, std::numeric_limits<float>::denorm_min()}) {
+      const float got = fc::rcac_clamp(x, lim);
+      const float want = std::clamp(x, -lim, lim);
+      EXPECT_EQ(got, want) << x << " within " << lim;
+      EXPECT_EQ(std::signbit(got), std::signbit(want)) << x << " within " << lim;
+    }
+    EXPECT_EQ(fc::rcac_clamp(std::numeric_limits<float>::infinity(), lim), lim);
+    EXPECT_EQ(fc::rcac_clamp(-std::numeric_limits<float>::infinity(), lim), -lim);
+  }
 }
 
 TEST(RcacChannel, ConfigureValidatesAndKeepsOldOnError) {
