@@ -34,8 +34,8 @@ struct TaskBudget {
 /// The one place budgets live. Tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of the
 /// 4 ms period): the application after its input, so the whole tick on a state input; on a
 /// sensor input the estimator before it is counted apart (Task::Estimator <= 15,000, measured
-/// 12,880 worst over the replay); position control <= 2,000 (1,680 measured worst); RCAC <= 1,800
-/// (1,600 measured worst); failure step and injector <= 200 each (150 and 160 measured in
+/// 12,880 worst over the replay); position control <= 2,000 (1,680 measured worst); RCAC <= 1,400
+/// (1,280 measured worst); failure step and injector <= 200 each (150 and 160 measured in
 /// batches). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
@@ -43,7 +43,7 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Tick, "tick", "tick", 6000},
     {Task::Position, "position_control", "pos", 2000},
     {Task::Attitude, "attitude_rate", "att", 1200},
-    {Task::Rcac, "rcac", "rcac", 1800},
+    {Task::Rcac, "rcac", "rcac", 1400},
     {Task::Mixer, "mixer", "mix", 300},
     {Task::FailureChain, "failure_chain", "fchn", 200},
     {Task::Injector, "injector", "inj", 200},

@@ -9,7 +9,7 @@
 namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
-// table: tick 6000, position 2000, attitude 1200, rcac 1800, mixer 300, chain 200, injector 200,
+// table: tick 6000, position 2000, attitude 1200, rcac 1400, mixer 300, chain 200, injector 200,
 // parse 150, estimator 15000.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
@@ -19,7 +19,7 @@ std::string log_with(std::string_view mixer_max) {
              "perf task=tick count=100 min=3000 mean=4000 max=5960 budget=6000\n"
              "perf task=position_control count=20 min=1000 mean=1500 max=2000 budget=2000\n"
              "perf task=attitude_rate count=100 min=500 mean=700 max=900 budget=1200\n"
-             "perf task=rcac count=100 min=800 mean=1200 max=1700 budget=1800\n"
+             "perf task=rcac count=100 min=800 mean=1200 max=1300 budget=1400\n"
              "perf task=mixer count=100 min=40 mean=80 max=") +
          std::string(mixer_max) +
          " budget=300\r\n"
