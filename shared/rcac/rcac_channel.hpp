@@ -56,14 +56,15 @@ namespace fc {
 ///   The paper's printed update lacks the trailing P_k in P_{k+1} and prints rho_k where gamma_k
 ///   belongs in Gamma_k; both are corrected above (shared/rcac/README.md).
 ///
-/// Safety: the 2x2 inverse is skipped unless det(S) > 0 and finite; any non-finite e, r, dt,
-/// S, rho or P, or a non-positive diagonal of P, resets rho to rho0 and P to P0, clears the
-/// history, counts the reset and outputs 0. A run of bad inputs counts one reset (and every
-/// bad tick as rejected). With lambda < 1 the division by lambda is skipped while trace(P) would
-/// exceed trace(P0), which bounds covariance wind-up under weak excitation.
-/// Switching on (enabled after a tick with enabled = false, or the first tick) starts from P0 /
-/// rho0 with an empty history; off gives u = 0 and keeps nothing. The re-initialisation is done
-/// when the channel stops (and by configure() while it is off), not on the switch-on tick.
+/// Safety: a tick whose det(S) is not > 0 and finite, or with any non-finite e, r, dt, S, rho
+/// or P, or a non-positive diagonal of P, keeps none of its results: it resets rho to rho0 and P
+/// to P0, clears the history, counts the reset and outputs 0 (the Joseph form tests the inputs
+/// and det(S) before its inverse, the symmetric form everything once at the end). A run of bad
+/// inputs counts one reset (and every bad tick as rejected). With lambda < 1 the division by lambda
+/// is skipped while trace(P) would exceed trace(P0), which bounds covariance wind-up under weak
+/// excitation. Switching on (enabled after a tick with enabled = false, or the first tick) starts
+/// from P0 / rho0 with an empty history; off gives u = 0 and keeps nothing. The re-initialisation
+/// is done when the channel stops (and by configure() while it is off), not on the switch-on tick.
 template <typename Scalar>
 class RcacChannel {
  public:
