@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "sim/experiment/flight_integrity.hpp"
+#include "sim/experiment/program_identity.hpp"
 #include "sim/experiment/progress_bar.hpp"
 
 namespace sim::experiment {
@@ -106,7 +107,7 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
     const std::optional<FlightResult> r = read_result(result_path(flights_dir, id));
     std::optional<std::string> bad;
     if (r) {
-      bad = integrity_problem(flights_dir, id, design_fnv);
+      bad = integrity_problem(flights_dir, id, design_fnv, program_identity());
       if (!bad &&
           (r->id != id || r->seed != f.seed || r->condition != design.conditions[f.condition].name))
         bad = "the result names another flight";
@@ -158,7 +159,7 @@ EnsembleCounts run_ensemble(const ExperimentDesign& design, const std::vector<Fl
       std::error_code ec;
       std::filesystem::remove(flights_dir / (id + ".ulg.tmp"), ec);
     }
-    record_integrity(flights_dir, id, design_fnv);  // the files as the worker left them
+    record_integrity(flights_dir, id, design_fnv, program_identity());  // as the worker left them
     ++c.flown;
     if (r->outcome == FlightOutcome::Crash) ++c.crashes;
     if (r->outcome == FlightOutcome::Fault) ++c.faults;

@@ -78,7 +78,9 @@ std::vector<TimelineEvent> events_until(const std::vector<TimelineEvent>& ev, do
 bool same_events(const std::vector<TimelineEvent>& a, const std::vector<TimelineEvent>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].t_s != b[i].t_s || a[i].state != b[i].state || a[i].mask != b[i].mask) return false;
+    if (a[i].t_s != b[i].t_s || a[i].state != b[i].state || a[i].mask != b[i].mask ||
+        a[i].components != b[i].components)
+      return false;
   }
   return true;
 }

@@ -131,6 +131,11 @@ TEST(ExperimentSummary, FlagsDifferentFailureTimelinesForOneSeed) {
   b.timeline[1].mask = 4;
   put(tmp.path, b, {{0, 0}});
   EXPECT_EQ(ex::summarize_experiment(d, tmp.path).timeline_mismatches.size(), 2U);
+  // Same actuators, another sensor failed (the joint chain's components beyond the mask).
+  b.timeline[1].mask = 0;
+  b.timeline[1].components = 1024;
+  put(tmp.path, b, {{0, 0}});
+  EXPECT_EQ(ex::summarize_experiment(d, tmp.path).timeline_mismatches.size(), 2U);
 }
 
 TEST(FlightResult, JsonRoundTripKeepsNoValueAsNull) {

@@ -52,10 +52,11 @@ std::uint64_t design_hash(const ExperimentDesign& design) {
 }
 
 void record_integrity(const std::filesystem::path& flights_dir, const std::string& id,
-                      std::uint64_t design) {
+                      std::uint64_t design, std::string_view program) {
   nlohmann::json j;
   j["id"] = id;
   j["design_fnv1a64"] = fmt::format("{:016x}", design);
+  j["program"] = program;
   j["files"] = nlohmann::json::object();
   for (std::string_view suffix : kSuffixes) {
     const std::filesystem::path p = flights_dir / (id + std::string(suffix));
@@ -69,7 +70,8 @@ void record_integrity(const std::filesystem::path& flights_dir, const std::strin
 }
 
 std::optional<std::string> integrity_problem(const std::filesystem::path& flights_dir,
-                                             const std::string& id, std::uint64_t design) {
+                                             const std::string& id, std::uint64_t design,
+                                             std::string_view program) {
   const std::filesystem::path sum = flights_dir / (id + ".sum");
   nlohmann::json j;
   try {
@@ -80,6 +82,12 @@ std::optional<std::string> integrity_problem(const std::filesystem::path& flight
     if (j.value("design_fnv1a64", std::string()) != fmt::format("{:016x}", design)) {
       return "recorded for another design, .plan or failure table (the design, the plan's or a "
              "failure table's content changed)";
+    }
+    if (!j.contains("program"))
+      return "flown by an earlier build of fwsim, which did not record itself";
+    if (j.at("program").get<std::string>() != program) {
+      return fmt::format("flown by another build of fwsim ({}, not {})",
+                         j.at("program").get<std::string>(), program);
     }
     const nlohmann::json& files = j.at("files");
     if (!files.is_object() || !files.contains(id + ".json")) return "no record of the result file";
@@ -105,6 +113,18 @@ std::optional<std::string> integrity_problem(const std::filesystem::path& flight
     return e.what();
   } catch (const nlohmann::json::exception&) {
     return fmt::format("{}: malformed", sum.filename().string());
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> recorded_program(const std::filesystem::path& flights_dir,
+                                            const std::string& id) {
+  try {
+    const nlohmann::json j = io::load_json_file(flights_dir / (id + ".sum"));
+    if (j.contains("program") && j.at("program").is_string())
+      return j.at("program").get<std::string>();
+  } catch (const io::InputError&) {
+  } catch (const nlohmann::json::exception&) {
   }
   return std::nullopt;
 }

@@ -75,6 +75,9 @@ void run(const Options& o) {
   std::size_t found = 0;
   std::vector<std::string> refused;  // "input: flight: problem"
   const std::uint64_t design_fnv = ex::design_hash(*design);
+  // One experiment, one build: the first flight taken sets the build every other must match (and
+  // the merged records keep it, so a resume with another build flies them again).
+  std::optional<std::string> program;
   for (const ex::FlightSpec& f : ex::enumerate_flights(*design)) {
     const std::string id = ex::flight_id(*design, f);
     for (const std::string& in : o.inputs) {
@@ -82,7 +85,8 @@ void run(const Options& o) {
       const std::optional<ex::FlightResult> r = ex::read_result(ex::result_path(dir, id));
       if (!r) continue;
       // A shard's flight enters the merge only if its files are the ones its worker recorded.
-      std::optional<std::string> bad = ex::integrity_problem(dir, id, design_fnv);
+      const std::string flown_by = program.value_or(ex::recorded_program(dir, id).value_or(""));
+      std::optional<std::string> bad = ex::integrity_problem(dir, id, design_fnv, flown_by);
       if (!bad && (r->id != id || r->seed != f.seed)) bad = "the result names another flight";
       if (bad) {
         refused.push_back(fmt::format("input '{}': flight {}: {}", in, id, *bad));
@@ -93,7 +97,8 @@ void run(const Options& o) {
         if (fs::exists(dir / (id + ext))) copy_into(dir / (id + ext), out / "flights" / (id + ext));
       }
       copy_into(ex::result_path(dir, id), ex::result_path(out / "flights", id));
-      ex::record_integrity(out / "flights", id, design_fnv);  // a merged run resumes too
+      program = flown_by;
+      ex::record_integrity(out / "flights", id, design_fnv, flown_by);  // a merged run resumes too
       ++found;
       break;
     }
