@@ -15,10 +15,15 @@ struct EkfConfig {
   std::uint32_t airspeed_delay_us = 100'000;  ///< EKF2_ASP_DELAY
 
   // Process noise.
-  float gyro_noise_rad_s = 0.015F;        ///< EKF2_GYR_NOISE
-  float accel_noise_m_s2 = 0.35F;         ///< EKF2_ACC_NOISE
-  float gyro_bias_noise_rad_s2 = 1e-3F;   ///< EKF2_GYR_B_NOISE
-  float accel_bias_noise_m_s3 = 3e-3F;    ///< EKF2_ACC_B_NOISE
+  float gyro_noise_rad_s = 0.015F;       ///< EKF2_GYR_NOISE
+  float accel_noise_m_s2 = 0.35F;        ///< EKF2_ACC_NOISE
+  float gyro_bias_noise_rad_s2 = 1e-3F;  ///< EKF2_GYR_B_NOISE
+  /// EKF2_ACC_B_NOISE, applied per 8 ms filter step as (dt·σ)² as EKF2 does, so its random-walk
+  /// density is σ·√(8 ms). Set to cover the simulated IMU's accelerometer bias random walk
+  /// (6e-3 m/s³/√Hz, sim/physics/sensor_suite.hpp): 6e-3 / √0.008 s. EKF2's 3e-3 gives 2.7e-4
+  /// m/s³/√Hz, a twentieth of it, and leaves the filter overconfident in height (README.md,
+  /// consistency).
+  float accel_bias_noise_m_s3 = 0.067F;
   float mag_earth_noise_gauss_s = 1e-3F;  ///< EKF2_MAG_E_NOISE
   float mag_body_noise_gauss_s = 1e-4F;   ///< EKF2_MAG_B_NOISE
   float wind_noise_m_s2 = 0.1F;           ///< EKF2_WIND_NOISE

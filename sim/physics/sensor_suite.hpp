@@ -3,8 +3,12 @@
 // Sensors produced from the true state with seeded noise and bias, at their own rates:
 // IMU every update (the 250 Hz control tick), baro 50 Hz, mag 20 Hz, airspeed 50 Hz,
 // GPS 5 Hz reporting the state of `gps_delay_us` earlier. Noise densities and random walks from
-// PX4 v1.10's Gazebo plane model (its sensor plugins' rates and noise). With noise off every output
-// is the exact truth (bias zero), for repeatable tests.
+// PX4 v1.10's Gazebo plane model (its sensor plugins' rates and noise). The error processes: IMU
+// white noise plus a bias random walk per axis from zero (no turn-on bias); GPS position and
+// velocity white per sample (no Gauss-Markov part) on a state exactly `gps_delay_us` old;
+// barometer, magnetometer and pitot white. An estimator's process noise must cover the walks
+// (shared/estimation/README.md, consistency). With noise off every output is the exact truth (bias
+// zero), for repeatable tests.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>

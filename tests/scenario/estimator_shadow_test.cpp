@@ -4,12 +4,15 @@
 // filter of its own (shared/estimation) takes the simulator's sensor samples each tick. Its output
 // is compared with the truth of the same instant: attitude error after alignment, horizontal
 // position error, wind error from 60 s on, and the normalised estimation error squared (NEES) of
-// attitude and position against the 95% chi-square interval for 3 degrees of freedom.
+// attitude and position against the 95% chi-square bounds for 3 degrees of freedom. The NEES is
+// taken where the covariance belongs: the filter's state at its delayed horizon against the truth
+// of that instant (the output predictor at the current time has no covariance of its own).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 
 #include "scenario_fixture.hpp"
 #include "sim/sitl/estimator_feed.hpp"
@@ -18,9 +21,19 @@
 namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-// The chi-square distribution with 3 degrees of freedom: its 2.5% and 97.5% quantiles.
+// The chi-square distribution with 3 degrees of freedom: its 2.5% and 97.5% quantiles (the
+// two-sided 95% interval) and its 95% quantile (the upper 95% bound).
 constexpr double kChi2Lo3 = 0.2158;
 constexpr double kChi2Hi3 = 9.3484;
+constexpr double kChi2Upper95_3 = 7.8147;
+// The consistency criterion: at least this fraction of the samples under the upper 95% bound, for
+// attitude and for position. One-sided because EKF2's measurement noises are set for real sensors
+// and lie above the simulator's (magnetometer 0.05 G against 0.0004 G, GPS velocity 0.5 m/s
+// against 0.1 m/s, barometer 2 m against some 0.1 m), so the filter is conservative by design and
+// its NEES falls below the lower bound; what breaks a Kalman filter is overconfidence, the NEES
+// above the upper bound (good samples gated out, fusions overweighted). 90% rather than 95%: the
+// samples are correlated over seconds, so a 200 s flight holds only some hundred independent ones.
+constexpr double kNeesMinUnderUpper = 0.90;
 
 struct ShadowResult {
   double align_s = -1.0;
@@ -30,7 +43,11 @@ struct ShadowResult {
   double pos_rms_m = 0.0;
   double outage_max_pos_err_m = 0.0;  ///< horizontal, during the GPS outage
   double wind_max_err_m_s = 0.0;      ///< from 60 s on
+  // NEES fractions: inside the two-sided 95% interval, under the upper 95% bound.
   double nees_att_inside = 0.0, nees_pos_inside = 0.0;
+  double nees_att_under = 0.0, nees_pos_under = 0.0;
+  std::size_t nees_samples = 0;
+  std::size_t nees_no_truth = 0;  ///< delayed-horizon times with no truth recorded (must be 0)
   std::size_t samples = 0;
   fc::EkfStatus status;
   sim::sitl::FlightSummary summary;
@@ -46,7 +63,8 @@ struct GpsOutage {
   std::uint64_t from_us = 0, to_us = 0;
 };
 
-ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}) {
+/// `trace`: print the delayed state's position error against its sigma, per axis, every 5 s.
+ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bool trace = false) {
   const auto mission = sim::sitl::rectangle_mission();
   auto app = scenario::flight_app(mission);
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
@@ -54,10 +72,13 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}) {
   const double dt = 1.0 / (sc.physics_rate_hz / static_cast<double>(sc.control_divider));
   ShadowResult r;
   double att_sq = 0.0, pos_sq = 0.0;
-  std::size_t att_in = 0, pos_in = 0;
+  std::size_t att_in = 0, pos_in = 0, att_under = 0, pos_under = 0;
+  std::deque<sim::TruthState> history;  // the last ticks' truth, over the filter's horizon
   for (;;) {
     const sim::TruthState truth = run.truth();  // the instant the sensors sample this tick
     if (!run.step()) break;
+    history.push_back(truth);
+    if (history.size() > 64) history.pop_front();  // 256 ms at 250 Hz, beyond the 200 ms buffer
     sim::SensorSample sensed = run.sensors();
     const bool no_gps = truth.time_us >= outage.from_us && truth.time_us < outage.to_us;
     if (no_gps) sensed.gps_fresh = false;
@@ -83,19 +104,43 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}) {
       const Eigen::Vector2d e_wind = sc.wind_ned.head<2>() - out.wind_ne_m_s.cast<double>();
       r.wind_max_err_m_s = std::max(r.wind_max_err_m_s, e_wind.norm());
     }
+    // NEES of the filter's state at its delayed horizon against the truth of that instant.
+    const sim::TruthState* then = nullptr;
+    for (const sim::TruthState& h : history)
+      if (h.time_us == ekf.time_delayed_us()) then = &h;
+    if (then == nullptr) {
+      ++r.nees_no_truth;
+      continue;
+    }
+    const fc::ekf::State& x = ekf.state();
+    const Eigen::Vector3d d_att = rotation_vector(then->q_nb * x.q_nb.cast<double>().conjugate());
+    const Eigen::Vector3d d_pos = then->pos_ned - x.pos_ned.cast<double>();
     const fc::ekf::Covariance& p = ekf.covariance();
     const Eigen::Matrix3d p_att = p.block<3, 3>(fc::ekf::kTheta, fc::ekf::kTheta).cast<double>();
     const Eigen::Matrix3d p_pos = p.block<3, 3>(fc::ekf::kPos, fc::ekf::kPos).cast<double>();
-    const double nees_att = e_att.dot(p_att.ldlt().solve(e_att));
-    const double nees_pos = e_pos.dot(p_pos.ldlt().solve(e_pos));
+    const double nees_att = d_att.dot(p_att.ldlt().solve(d_att));
+    const double nees_pos = d_pos.dot(p_pos.ldlt().solve(d_pos));
+    ++r.nees_samples;
+    if (trace && then->time_us % 5'000'000 < 4'000)
+      std::printf(
+          "  t %5.1f s: position error N %6.3f E %6.3f D %6.3f m, sigma %5.3f %5.3f %5.3f m; "
+          "NEES position %6.2f, attitude %6.2f\n",
+          static_cast<double>(then->time_us) * 1e-6, d_pos.x(), d_pos.y(), d_pos.z(),
+          std::sqrt(p_pos(0, 0)), std::sqrt(p_pos(1, 1)), std::sqrt(p_pos(2, 2)), nees_pos,
+          nees_att);
     att_in += nees_att >= kChi2Lo3 && nees_att <= kChi2Hi3 ? 1 : 0;
     pos_in += nees_pos >= kChi2Lo3 && nees_pos <= kChi2Hi3 ? 1 : 0;
+    att_under += nees_att <= kChi2Upper95_3 ? 1 : 0;
+    pos_under += nees_pos <= kChi2Upper95_3 ? 1 : 0;
   }
   const double n = static_cast<double>(std::max<std::size_t>(r.samples, 1));
   r.att_rms_deg = std::sqrt(att_sq / n);
   r.pos_rms_m = std::sqrt(pos_sq / n);
-  r.nees_att_inside = static_cast<double>(att_in) / n;
-  r.nees_pos_inside = static_cast<double>(pos_in) / n;
+  const double nn = static_cast<double>(std::max<std::size_t>(r.nees_samples, 1));
+  r.nees_att_inside = static_cast<double>(att_in) / nn;
+  r.nees_pos_inside = static_cast<double>(pos_in) / nn;
+  r.nees_att_under = static_cast<double>(att_under) / nn;
+  r.nees_pos_under = static_cast<double>(pos_under) / nn;
   r.status = ekf.status();
   r.summary = run.summary();
   return r;
@@ -108,16 +153,26 @@ void print(const char* what, const ShadowResult& r) {
       "error %.3f deg RMS, "
       "%.3f deg max (at %.1f s), %.3f deg max from 10 s on; horizontal position error %.3f m RMS; "
       "wind error from 60 s on %.3f m/s max; "
-      "NEES inside the 95%% chi-square(3) interval: attitude %.1f%%, position %.1f%%\n"
+      "NEES under the upper 95%% chi-square(3) bound: attitude %.1f%%, position %.1f%% (inside the "
+      "two-sided 95%% interval: %.1f%%, %.1f%%)\n"
       "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u, "
       "sideslip %u/%u; resets %u (vel %u, pos %u, hgt %u)\n",
       what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
       r.summary.max_cross_track_m, r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s,
-      r.att_max_flight_deg, r.pos_rms_m, r.wind_max_err_m_s, 100.0 * r.nees_att_inside,
-      100.0 * r.nees_pos_inside, s.gps_vel.fused, s.gps_vel.rejected, s.gps_pos.fused,
-      s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused, s.mag.rejected,
-      s.airspeed.fused, s.airspeed.rejected, s.sideslip.fused, s.sideslip.rejected,
-      s.filter_reset_count, s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
+      r.att_max_flight_deg, r.pos_rms_m, r.wind_max_err_m_s, 100.0 * r.nees_att_under,
+      100.0 * r.nees_pos_under, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside,
+      s.gps_vel.fused, s.gps_vel.rejected, s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused,
+      s.baro.rejected, s.mag.fused, s.mag.rejected, s.airspeed.fused, s.airspeed.rejected,
+      s.sideslip.fused, s.sideslip.rejected, s.filter_reset_count, s.vel_reset_count,
+      s.pos_reset_count, s.hgt_reset_count);
+}
+
+/// The consistency criterion (kNeesMinUnderUpper) on attitude and position.
+void expect_consistent(const ShadowResult& r, const char* what) {
+  EXPECT_EQ(r.nees_no_truth, 0U) << what;
+  EXPECT_GT(r.nees_samples, 40'000U) << what;  // 200 s at 250 Hz, less the alignment
+  EXPECT_GE(r.nees_att_under, kNeesMinUnderUpper) << what << ": attitude NEES";
+  EXPECT_GE(r.nees_pos_under, kNeesMinUnderUpper) << what << ": position NEES";
 }
 
 sim::sitl::Scenario rectangle_scenario() {
@@ -133,6 +188,7 @@ sim::sitl::Scenario rectangle_scenario() {
 TEST(EstimatorShadow, RectangleMissionOnTruthWithTheEstimatorListening) {
   const ShadowResult r = fly_shadow(rectangle_scenario());
   print("rectangle, steady wind, default sensor noise", r);
+  expect_consistent(r, "seed 11");
   EXPECT_EQ(r.summary.end, sim::sitl::FlightEnd::DurationElapsed);
   EXPECT_TRUE(r.summary.mission_finished);
   EXPECT_GT(r.align_s, 0.0);
@@ -150,6 +206,7 @@ TEST(EstimatorShadow, RectangleMissionOnTheSweepsWorstSeed) {
   sc.seed = 4;
   const ShadowResult r = fly_shadow(sc);
   print("rectangle, steady wind, seed 4", r);
+  expect_consistent(r, "seed 4");
   EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_LT(r.att_max_deg, 3.0);
   EXPECT_LT(r.pos_rms_m, 2.0);
@@ -164,6 +221,7 @@ TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
   sc.turbulence_w20_m_s = 2.0;
   const ShadowResult r = fly_shadow(sc);
   print("rectangle, steady wind + W20 2 m/s turbulence, default sensor noise", r);
+  expect_consistent(r, "turbulence");
   EXPECT_TRUE(r.summary.mission_finished);
   EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_LT(r.att_max_deg, 3.0);
@@ -179,6 +237,7 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
   print("rectangle, steady wind, GPS lost 80-110 s", r);
   std::printf("  horizontal position error during the 30 s outage: %.2f m max\n",
               r.outage_max_pos_err_m);
+  expect_consistent(r, "GPS outage");
   EXPECT_GT(r.outage_max_pos_err_m, 0.0);
   EXPECT_LT(r.outage_max_pos_err_m, 5.0);
   EXPECT_LT(r.att_rms_deg, 1.0);
@@ -190,7 +249,8 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
 //   build/host/tests/scenario/estimator_shadow_test --gtest_also_run_disabled_tests
 //     --gtest_filter='*SeedSweep*'   (one command line)
 // (FWFAIL_SHADOW_SEEDS=first-last changes the range; FWFAIL_SHADOW_TURBULENCE=2 adds W20
-// turbulence).
+// turbulence; FWFAIL_SHADOW_TRACE=1 prints each flight's position error and sigma every 5 s, before
+// its line).
 TEST(EstimatorShadow, DISABLED_SeedSweep) {
   unsigned first = 1, last = 10;
   if (const char* env = std::getenv("FWFAIL_SHADOW_SEEDS")) {
@@ -200,21 +260,24 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
   }
   double turbulence = 0.0;
   if (const char* env = std::getenv("FWFAIL_SHADOW_TURBULENCE")) turbulence = std::atof(env);
+  const bool trace = std::getenv("FWFAIL_SHADOW_TRACE") != nullptr;
   double worst_rms = 0.0, worst_max = 0.0, worst_pos = 0.0, worst_wind = 0.0;
+  double worst_att_under = 1.0, worst_pos_under = 1.0;
   std::printf(
       "seed  att_rms_deg  att_max_deg (at s)  att_max_10s_deg  pos_rms_m  wind_err_m_s  "
-      "nees_att  nees_pos  resets  mag_rej  gps_rej\n");
+      "nees_att_ub  nees_pos_ub  nees_att_2s  nees_pos_2s  resets  mag_rej  gps_rej\n");
   for (unsigned seed = first; seed <= last; ++seed) {
     sim::sitl::Scenario sc = rectangle_scenario();
     sc.seed = seed;
     sc.turbulence_w20_m_s = turbulence;
-    const ShadowResult r = fly_shadow(sc);
+    const ShadowResult r = fly_shadow(sc, {}, trace);
     std::printf(
-        "%4u  %11.3f  %11.3f (%5.1f)  %15.3f  %9.3f  %12.3f  %7.1f%%  %7.1f%%  %6u  %7u  %7u\n",
+        "%4u  %11.3f  %11.3f (%5.1f)  %15.3f  %9.3f  %12.3f  %10.1f%%  %10.1f%%  %10.1f%%  "
+        "%10.1f%%  %6u  %7u  %7u\n",
         seed, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
-        r.wind_max_err_m_s, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside,
-        r.status.filter_reset_count, r.status.mag.rejected,
-        r.status.gps_pos.rejected + r.status.gps_vel.rejected);
+        r.wind_max_err_m_s, 100.0 * r.nees_att_under, 100.0 * r.nees_pos_under,
+        100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, r.status.filter_reset_count,
+        r.status.mag.rejected, r.status.gps_pos.rejected + r.status.gps_vel.rejected);
     worst_rms = std::max(worst_rms, r.att_rms_deg);
     worst_max = std::max(worst_max, r.att_max_deg);
     worst_pos = std::max(worst_pos, r.pos_rms_m);
@@ -224,11 +287,15 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
     EXPECT_LT(r.pos_rms_m, 2.0) << "seed " << seed;
     EXPECT_LT(r.wind_max_err_m_s, 1.0) << "seed " << seed;
     EXPECT_EQ(r.status.filter_reset_count, 0U) << "seed " << seed;
+    expect_consistent(r, ("seed " + std::to_string(seed)).c_str());
+    worst_att_under = std::min(worst_att_under, r.nees_att_under);
+    worst_pos_under = std::min(worst_pos_under, r.nees_pos_under);
   }
   std::printf(
       "worst over seeds %u-%u: attitude %.3f deg RMS, %.3f deg max; position %.3f m RMS; "
-      "wind %.3f m/s\n",
-      first, last, worst_rms, worst_max, worst_pos, worst_wind);
+      "wind %.3f m/s; NEES under the upper 95%% bound: attitude %.1f%%, position %.1f%%\n",
+      first, last, worst_rms, worst_max, worst_pos, worst_wind, 100.0 * worst_att_under,
+      100.0 * worst_pos_under);
 }
 
 TEST(EstimatorFlight, RectangleMissionFlownOnTheEstimate) {
