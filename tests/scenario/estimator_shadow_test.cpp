@@ -64,16 +64,21 @@ struct GpsOutage {
 };
 
 /// `trace`: print the delayed state's position error against its sigma, per axis, every 5 s.
-ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bool trace = false) {
+/// `accel_bias_noise`: EKF2_ACC_B_NOISE instead of the default when > 0.
+ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bool trace = false,
+                        float accel_bias_noise = 0.0F) {
   const auto mission = sim::sitl::rectangle_mission();
   auto app = scenario::flight_app(mission);
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
-  fc::Ekf ekf(sim::sitl::ekf_config_for(sim::sitl::sensor_config(sc)));
+  fc::EkfConfig config = sim::sitl::ekf_config_for(sim::sitl::sensor_config(sc));
+  if (accel_bias_noise > 0.0F) config.accel_bias_noise_m_s3 = accel_bias_noise;
+  fc::Ekf ekf(config);
   const double dt = 1.0 / (sc.physics_rate_hz / static_cast<double>(sc.control_divider));
   ShadowResult r;
   double att_sq = 0.0, pos_sq = 0.0;
   std::size_t att_in = 0, pos_in = 0, att_under = 0, pos_under = 0;
   std::deque<sim::TruthState> history;  // the last ticks' truth, over the filter's horizon
+  std::uint64_t next_trace_us = 0;
   for (;;) {
     const sim::TruthState truth = run.truth();  // the instant the sensors sample this tick
     if (!run.step()) break;
@@ -121,13 +126,15 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
     const double nees_att = d_att.dot(p_att.ldlt().solve(d_att));
     const double nees_pos = d_pos.dot(p_pos.ldlt().solve(d_pos));
     ++r.nees_samples;
-    if (trace && then->time_us % 5'000'000 < 4'000)
+    if (trace && then->time_us >= next_trace_us) {
+      next_trace_us += 5'000'000;
       std::printf(
           "  t %5.1f s: position error N %6.3f E %6.3f D %6.3f m, sigma %5.3f %5.3f %5.3f m; "
           "NEES position %6.2f, attitude %6.2f\n",
           static_cast<double>(then->time_us) * 1e-6, d_pos.x(), d_pos.y(), d_pos.z(),
           std::sqrt(p_pos(0, 0)), std::sqrt(p_pos(1, 1)), std::sqrt(p_pos(2, 2)), nees_pos,
           nees_att);
+    }
     att_in += nees_att >= kChi2Lo3 && nees_att <= kChi2Hi3 ? 1 : 0;
     pos_in += nees_pos >= kChi2Lo3 && nees_pos <= kChi2Hi3 ? 1 : 0;
     att_under += nees_att <= kChi2Upper95_3 ? 1 : 0;
@@ -212,6 +219,23 @@ TEST(EstimatorShadow, RectangleMissionOnTheSweepsWorstSeed) {
   EXPECT_LT(r.pos_rms_m, 2.0);
   EXPECT_LT(r.wind_max_err_m_s, 1.0);
   EXPECT_EQ(r.status.filter_reset_count, 0U);
+}
+
+TEST(EstimatorShadow, EkfsDefaultAccelBiasNoiseIsOverconfidentInHeight) {
+  // Seed 3, the old worst position NEES: with EKF2's ACC_B_NOISE 3e-3 the filter's accelerometer
+  // bias cannot follow the simulated IMU's walk and the height error leaves its sigma, so the
+  // criterion fails; with the default (0.067, the walk's density in EKF2's per-step units) it
+  // holds. About 2 s.
+  sim::sitl::Scenario sc = rectangle_scenario();
+  sc.seed = 3;
+  const ShadowResult ekf2 = fly_shadow(sc, {}, false, 3e-3F);
+  print("rectangle, steady wind, seed 3, EKF2's ACC_B_NOISE 3e-3", ekf2);
+  EXPECT_LT(ekf2.nees_pos_under, kNeesMinUnderUpper);
+  const ShadowResult r = fly_shadow(sc);
+  print("rectangle, steady wind, seed 3", r);
+  expect_consistent(r, "seed 3");
+  EXPECT_LT(r.att_rms_deg, 1.0);
+  EXPECT_LT(r.pos_rms_m, ekf2.pos_rms_m);
 }
 
 TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
