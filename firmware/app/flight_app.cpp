@@ -215,18 +215,22 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
     if (nav != applied_nav_ && !fc::safe_outputs(nav)) apply_nav_state(nav, state);
     // One attitude conversion per tick, shared by both controllers.
     const fc::AttitudeSolution att = fc::attitude_solution(state.q_nb);
-    if (fc::due(fc::Stage::PositionControl, tick) || !started_) {
+    // This tick's place in the position control's period (fc::due's test, computed once).
+    const auto phase =
+        static_cast<std::uint32_t>(tick % fc::period_ticks(fc::Stage::PositionControl));
+    if (phase == fc::stage_def(fc::Stage::PositionControl).phase_ticks || !started_) {
       const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
       const ScopedCost c(counter(Task::Position), cost_);
       if (fc::auto_recovery(applied_nav_)) update_recovery(state, dt_pos);
-      // It runs in every mode, so that a failsafe's hold or return starts from warm states.
-      const fc::PositionControlOutput& p = position_.update(state, att, dt_pos);
+      // It runs in every mode, so that a failsafe's hold or return starts from warm states. The
+      // state was checked finite above (state_ok): the controller does not check it again.
+      const fc::PositionControlOutput& p = position_.update_checked(state, att, dt_pos);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       last_position_us_ = now_us;
-      update_geofence(now_us, state);
     }
+    if (phase == kGeofencePhase) update_geofence(now_us, state);
     if (nav == fc::NavState::Stabilized)
       status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
     // Global position lost (sensor tick): PX4 v1.10's AUTO_LANDGPSFAIL, the navigator's

@@ -47,6 +47,14 @@ inline constexpr std::uint8_t kFailsafePhase = 4;
 static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &&
                   fc::stage_def(fc::Stage::PositionControl).phase_ticks != kFailsafePhase,
               "the failsafe must not share the position control's tick");
+/// The geofence check (GeofenceMonitor: every 200 ms on its own clock) is offered on one tick in
+/// kFailsafeDivider, this phase: neither the position control's nor the failsafe's, so that
+/// neither worst tick carries it. A breach is then acted on by the failsafe's next decision, one
+/// tick later, as before.
+inline constexpr std::uint8_t kGeofencePhase = 3;
+static_assert(kGeofencePhase < kFailsafeDivider && kGeofencePhase != kFailsafePhase &&
+                  fc::stage_def(fc::Stage::PositionControl).phase_ticks != kGeofencePhase,
+              "the geofence check has a tick of its own");
 
 /// Why the constructor refused part of its configuration (status().config_fault says which).
 struct ConfigCheck {

@@ -395,7 +395,9 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
   PositionSetpoint& cur = sp_.current;
   distance_m_ = (pos_ne - cur.ne).norm();
   const float alt_err = std::fabs(alt_m - cur.alt_m);
-  const float distance_3d = std::sqrt(distance_m_ * distance_m_ + alt_err * alt_err);
+  // Only the take-off and the loiters are accepted on the 3-D distance: the waypoints (most of
+  // the updates) do not pay for it.
+  const auto distance_3d = [&] { return std::sqrt(distance_m_ * distance_m_ + alt_err * alt_err); };
 
   switch (phase_) {
     case MissionPhase::Takeoff: {
@@ -411,7 +413,7 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
         }
       } else {
         acceptance_radius_m_ = std::max(config_.acceptance_radius_m, switch_distance_m);
-        if (distance_3d <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m) {
+        if (distance_3d() <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m) {
           start_item(takeoff_inserted_ ? 0 : 1, cur.ne, pos_ne, alt_m);
         }
       }
@@ -427,7 +429,7 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
             std::max(kLoiterAcceptanceFactor * cur.loiter_radius_m, switch_distance_m);
         if (!loiter_reached_) {
           loiter_reached_ =
-              distance_3d <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
+              distance_3d() <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
         } else if (it.command == MissionCommand::LoiterTime) {
           loiter_time_left_s_ = std::max(loiter_time_left_s_ - dt_s, 0.0F);
           reached = loiter_time_left_s_ <= 0.0F;

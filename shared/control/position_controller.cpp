@@ -362,8 +362,18 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
 
 const PositionControlOutput& PositionController::update(const VehicleState& state,
                                                         const AttitudeSolution& att, float dt_s) {
-  if (!(dt_s > 0.0F) || !std::isfinite(dt_s) || !finite_state(state)) {
+  if (!finite_state(state)) {
     ++status_.invalid_input_count;  // hold the last setpoint; the attitude loop keeps flying it
+    return out_;
+  }
+  return update_checked(state, att, dt_s);
+}
+
+const PositionControlOutput& PositionController::update_checked(const VehicleState& state,
+                                                                const AttitudeSolution& att,
+                                                                float dt_s) {
+  if (!(dt_s > 0.0F) || !std::isfinite(dt_s)) {
+    ++status_.invalid_input_count;
     return out_;
   }
   const Eigen::Matrix3f& r_nb = att.r_nb;

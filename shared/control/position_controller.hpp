@@ -109,6 +109,11 @@ class PositionController {
   /// The same with the state's attitude already converted (the application does it once a tick).
   const PositionControlOutput& update(const VehicleState& state, const AttitudeSolution& att,
                                       float dt_s);
+  /// The same for a caller that has already checked every element of `state` finite (the flight
+  /// application checks each tick's state before any controller sees it): the check is not done
+  /// twice. dt_s is still checked.
+  const PositionControlOutput& update_checked(const VehicleState& state,
+                                              const AttitudeSolution& att, float dt_s);
 
   const PositionControlOutput& output() const { return out_; }
   /// L1 / TECS / mission internals as of the last update (built on request).
