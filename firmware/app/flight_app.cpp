@@ -222,13 +222,33 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
       const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
-      const ScopedCost c(counter(Task::Position), cost_);
+      const std::uint32_t t0 = cost_ ? cost_() : 0;
+      // An update whose second part never ran (a rejected state on its tick) is counted alone.
+      if (position_tecs_due_ && cost_) counter(Task::Position).add(position_lateral_cost_);
       if (fc::auto_recovery(applied_nav_)) update_recovery(state, dt_pos);
       // It runs in every mode, so that a failsafe's hold or return starts from warm states. The
       // state was checked finite above (state_ok): the controller does not check it again.
-      const fc::PositionControlOutput& p = position_.update_checked(state, att, dt_pos);
+      const fc::PositionControlOutput& p = position_.update_lateral(state, att, dt_pos);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       last_position_us_ = now_us;
+      position_tecs_due_ = true;
+      if (cost_) {
+        position_lateral_cost_ = cost_() - t0;
+        position_parts_[0].add(position_lateral_cost_);
+      }
+    }
+    // TECS on the next tick's state, with the demand of the update's first part (on the first
+    // tick at once: the application starts with a whole setpoint).
+    if (position_tecs_due_ && (phase == kPositionTecsPhase || !started_)) {
+      const std::uint32_t t0 = cost_ ? cost_() : 0;
+      const fc::PositionControlOutput& p = position_.update_longitudinal(state, att);
+      if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
+      position_tecs_due_ = false;
+      if (cost_) {
+        const std::uint32_t c = cost_() - t0;
+        position_parts_[1].add(c);
+        counter(Task::Position).add(position_lateral_cost_ + c);
+      }
     }
     if (phase == kGeofencePhase) update_geofence(now_us, state);
     if (nav == fc::NavState::Stabilized)

@@ -47,13 +47,28 @@ inline constexpr std::uint8_t kFailsafePhase = 4;
 static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &&
                   fc::stage_def(fc::Stage::PositionControl).phase_ticks != kFailsafePhase,
               "the failsafe must not share the position control's tick");
+/// One 50 Hz position-control update is spread over two base ticks of its period (no tick
+/// carries all of it): the navigator, L1 and TECS's demand on PositionControl's phase
+/// (PositionController::update_lateral), TECS on the next tick (update_longitudinal), on that
+/// tick's state. Task::Position counts the two together, once per update; position_part() each.
+inline constexpr std::uint8_t kPositionTecsPhase =
+    static_cast<std::uint8_t>(fc::stage_def(fc::Stage::PositionControl).phase_ticks + 1U);
+static_assert(kPositionTecsPhase < kFailsafeDivider && kPositionTecsPhase != kFailsafePhase,
+              "TECS's tick is in the period and not the failsafe's");
+/// The two parts of a position-control update (position_part()).
+enum class PositionPart : std::uint8_t {
+  Lateral = 0,       ///< navigator, L1, TECS's demand
+  Longitudinal = 1,  ///< TECS
+};
+
 /// The geofence check (GeofenceMonitor: every 200 ms on its own clock) is offered on one tick in
 /// kFailsafeDivider, this phase: neither the position control's nor the failsafe's, so that
 /// neither worst tick carries it. A breach is then acted on by the failsafe's next decision, one
 /// tick later, as before.
 inline constexpr std::uint8_t kGeofencePhase = 3;
 static_assert(kGeofencePhase < kFailsafeDivider && kGeofencePhase != kFailsafePhase &&
-                  fc::stage_def(fc::Stage::PositionControl).phase_ticks != kGeofencePhase,
+                  fc::stage_def(fc::Stage::PositionControl).phase_ticks != kGeofencePhase &&
+                  kPositionTecsPhase != kGeofencePhase,
               "the geofence check has a tick of its own");
 
 /// Why the constructor refused part of its configuration (status().config_fault says which).
@@ -116,6 +131,10 @@ class FlightApp {
   /// default.
   void set_cost_reader(CostReader read) { cost_ = read; }
   const PerfCounter& perf(Task t) const { return perf_[static_cast<std::size_t>(t)]; }
+  /// One part of the position control per tick (perf(Task::Position) is the two per update).
+  const PerfCounter& position_part(PositionPart p) const {
+    return position_parts_[static_cast<std::size_t>(p)];
+  }
   const AppConfig& config() const { return config_; }
   const ConfigCheck& config_check() const { return config_check_; }
   const fc::FailureSystem& failure() const { return failure_; }
@@ -173,6 +192,9 @@ class FlightApp {
   FlightStatus status_{};
   ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};
+  std::array<PerfCounter, 2> position_parts_{};
+  std::uint32_t position_lateral_cost_ = 0;  ///< the update's first part, until its second ran
+  bool position_tecs_due_ = false;           ///< a first part waits for its second (TECS)
   CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t last_position_us_ = 0;

@@ -254,6 +254,26 @@ TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
   EXPECT_GT(a.app.perf(fw::Task::Tick).min(), 20U + 20U + 10U + 10U);
 }
 
+TEST(FlightApp, PositionControlIsSpreadOverTwoTicksAndCountedPerUpdate) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  a.app.set_cost_reader(&fake_reader);
+  const auto rc = rc_with_switch(1000);
+  for (std::uint64_t k = 0; k < 10; ++k) a.app.tick(k * 4000, cruising(k * 4000), rc);
+  // The navigator, L1 and TECS's demand on ticks 0 and 5; TECS at once on the first tick (the
+  // application starts with a whole setpoint), then on tick 6, the one after its first part.
+  const fw::PerfCounter& lateral = a.app.position_part(fw::PositionPart::Lateral);
+  const fw::PerfCounter& longitudinal = a.app.position_part(fw::PositionPart::Longitudinal);
+  EXPECT_EQ(lateral.count(), 2U);
+  EXPECT_EQ(longitudinal.count(), 2U);
+  // One read pair per part (10 each): Task::Position is the two together, once per update.
+  EXPECT_EQ(lateral.max(), 10U);
+  EXPECT_EQ(longitudinal.max(), 10U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).count(), 2U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).min(), 20U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).max(), 20U);
+}
+
 }  // namespace
 
 namespace {

@@ -11,6 +11,7 @@
 #include <bit>
 #include <cstdint>
 #include <string_view>
+#include <utility>
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_app.hpp"
@@ -202,6 +203,18 @@ int fw::app_main() {
     const PerfCounter& c = app.perf(t);
     line.clear();
     line << "coarse task=" << budget_of(t).name << " count=";
+    line.dec(c.count()) << " mean=";
+    line.dec(c.mean()) << " max=";
+    line.dec(c.max()) << "\n";
+    console.write(line.view());
+  }
+  // Position control per tick: its update is spread over two ticks (the judged position_control
+  // line is the two together, per update); each part's own cost, for the tick's share (not judged).
+  for (const auto& [part, name] : {std::pair{PositionPart::Lateral, "lateral"},
+                                   std::pair{PositionPart::Longitudinal, "longitudinal"}}) {
+    const PerfCounter& c = app.position_part(part);
+    line.clear();
+    line << "part task=position_control part=" << name << " count=";
     line.dec(c.count()) << " mean=";
     line.dec(c.mean()) << " max=";
     line.dec(c.max()) << "\n";

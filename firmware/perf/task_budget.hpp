@@ -10,7 +10,7 @@ namespace fw {
 /// Tasks of the flight application whose cost is counted (PerfCounter per task).
 enum class Task : std::uint8_t {
   Tick = 0,      ///< the 250 Hz tick after the input (with sensors: after the estimator)
-  Position = 1,  ///< L1 + TECS + mission (50 Hz ticks only)
+  Position = 1,  ///< L1 + TECS + mission: one 50 Hz update, its two ticks' parts together
   Attitude = 2,  ///< angle P + rate PI/FF (PX4 laws) and trims
   Rcac = 3,      ///< all five RCAC channels
   Mixer = 4,     ///< roll/pitch/yaw/throttle -> actuators
@@ -31,12 +31,14 @@ struct TaskBudget {
   std::uint32_t budget;  ///< worst case allowed, Cortex-M7 instructions (QEMU -icount) per call
 };
 
-/// The one place budgets live. Tick <= 6,000 instructions (about 28 us at 216 MHz, < 1% of the
-/// 4 ms period): the application after its input, so the whole tick on a state input; on a
-/// sensor input the estimator before it is counted apart (Task::Estimator <= 15,000, measured
-/// 12,880 worst over the replay); position control <= 2,000 (1,680 measured worst); RCAC <= 1,800
-/// (1,600 measured worst); failure step and injector <= 200 each (150 and 160 measured in
-/// batches). The PX4 laws get the
+/// The one place budgets live; the figures measured over the budget replay (the budget_flight
+/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,560-4,600
+/// measured; about 28 us at 216 MHz, < 1% of the 4 ms period): the application after its input, so
+/// the whole tick on a state input; on a sensor input the estimator before it is counted apart
+/// (Task::Estimator <= 15,000, measured 12,880 worst over the replay); position control <= 2,000
+/// per 50 Hz update, its two parts on two ticks together (1,640-1,680 measured; the lateral part
+/// alone 1,000-1,040, the longitudinal 640); RCAC <= 1,800 (1,600 measured worst); failure step
+/// and injector <= 200 each (150-160 and 160 measured in batches). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{

@@ -122,8 +122,21 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
-void PositionController::run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                  float pitch_rad, const TecsDemand& demand, float dt_s) {
+void PositionController::run_tecs(const TecsDemand& demand, float dt_s) {
+  tecs_pending_.active = true;
+  tecs_pending_.demand = demand;
+  tecs_pending_.dt_s = dt_s;
+  tecs_pending_.pitch_override = false;
+  tecs_pending_.throttle_override = false;
+  status_.alt_sp_m = demand.altitude_sp_m;
+  status_.airspeed_sp_m_s = demand.airspeed_sp_m_s;
+  status_.climbout = demand.climbout;
+}
+
+const PositionControlOutput& PositionController::update_longitudinal(const VehicleState& s,
+                                                                     const AttitudeSolution& att) {
+  if (!tecs_pending_.active) return out_;
+  tecs_pending_.active = false;
   TecsInput in;
   in.altitude_m = -s.pos_ned.z();
   in.climb_rate_m_s = -s.vel_ned.z();
@@ -133,15 +146,13 @@ void PositionController::run_tecs(const VehicleState& s, const Eigen::Matrix3f& 
                       ? s.airspeed_tas / s.airspeed_ias
                       : 1.0F;
   in.accel_x_m_s2 = s.accel_b.x();
-  in.r_nb = r_nb;
-  in.pitch_rad = pitch_rad;
+  in.r_nb = att.r_nb;
+  in.pitch_rad = att.pitch_rad;
   in.in_air = launch_.launched();
-  const TecsOutput t = tecs_.update(in, demand, dt_s);
-  out_.pitch_sp_rad = t.pitch_sp_rad;
-  out_.throttle_sp = t.throttle_sp;
-  status_.alt_sp_m = demand.altitude_sp_m;
-  status_.airspeed_sp_m_s = demand.airspeed_sp_m_s;
-  status_.climbout = demand.climbout;
+  const TecsOutput t = tecs_.update(in, tecs_pending_.demand, tecs_pending_.dt_s);
+  out_.pitch_sp_rad = tecs_pending_.pitch_override ? tecs_pending_.pitch_sp_rad : t.pitch_sp_rad;
+  out_.throttle_sp = tecs_pending_.throttle_override ? tecs_pending_.throttle_sp : t.throttle_sp;
+  return out_;
 }
 
 TecsDemand PositionController::base_demand(float alt_sp_m, float airspeed_sp_m_s) const {
@@ -161,9 +172,8 @@ TecsDemand PositionController::base_demand(float alt_sp_m, float airspeed_sp_m_s
 }
 
 void PositionController::control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                         float pitch_rad, float yaw_rad,
-                                         const PositionSetpoint& prev, const PositionSetpoint& curr,
-                                         float dt_s) {
+                                         float yaw_rad, const PositionSetpoint& prev,
+                                         const PositionSetpoint& curr, float dt_s) {
   // PX4 v1.10: at least max(the NAV_TAKEOFF item's param 1, 10 deg) on the rail and in climbout.
   const float takeoff_pitch_min =
       std::max(config_.takeoff_pitch_min_rad, mission_.takeoff_pitch_min());
@@ -213,7 +223,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
     d.pitch_min_climbout_rad = takeoff_pitch_min;
-    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+    run_tecs(d, dt_s);
     out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);
   } else {
@@ -221,14 +231,17 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     TecsDemand d = base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s,
                                                            out_.roll_sp_rad, airspeed_usable(s)));
     d.throttle_max = takeoff_throttle;
-    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+    run_tecs(d, dt_s);
   }
   // Belt and braces, as PX4: idle until the motor is enabled, whatever TECS computed.
-  if (!motor_on) out_.throttle_sp = config_.throttle_idle;
+  if (!motor_on) {
+    tecs_pending_.throttle_override = true;
+    tecs_pending_.throttle_sp = config_.throttle_idle;
+  }
 }
 
 void PositionController::control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                          float pitch_rad, const PositionSetpoint& prev,
+                                          const PositionSetpoint& prev,
                                           const PositionSetpoint& curr, float dt_s) {
   out_.reset_integrals = false;
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
@@ -244,15 +257,13 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   // A mission's DO_CHANGE_SPEED replaces FW_AIRSPD_TRIM (PX4: the setpoint's cruising speed).
   const float cruise =
       mission_.cruise_airspeed() > 0.0F ? mission_.cruise_airspeed() : config_.airspeed_trim_m_s;
-  run_tecs(s, r_nb, pitch_rad,
-           base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
+  run_tecs(base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
            dt_s);
 }
 
 void PositionController::control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                                         float pitch_rad, float yaw_rad,
-                                         const PositionSetpoint& prev, const PositionSetpoint& curr,
-                                         float dt_s) {
+                                         float yaw_rad, const PositionSetpoint& prev,
+                                         const PositionSetpoint& curr, float dt_s) {
   out_.reset_integrals = false;
   const LandingConfig& lc = config_.mission.landing;
   if (!landing_.active || landing_.sequence != mission_.land_sequence()) {
@@ -328,7 +339,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     d.throttle_cruise = throttle_land;
     d.pitch_min_climbout_rad =
         landing_.motor_limited ? lc.flare_pitch_min_rad : config_.pitch_min_rad;
-    run_tecs(s, r_nb, pitch_rad, d, dt_s);
+    run_tecs(d, dt_s);
     const float height = alt - terrain;
     if (!landing_.noreturn_vertical) {
       landing_.flare_pitch_sp_rad = 0.0F;
@@ -341,7 +352,8 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
           lc.flare_pitch_min_rad *
           std::clamp((landing_.flare_height_m - height) / landing_.flare_height_m, 0.0F, 1.0F);
     }
-    out_.pitch_sp_rad = landing_.flare_pitch_sp_rad;
+    tecs_pending_.pitch_override = true;  // the flare's pitch, not TECS's
+    tecs_pending_.pitch_sp_rad = landing_.flare_pitch_sp_rad;
     landing_.flare_curve_alt_last_m = flare_alt;
   } else {
     // Approach: on the slope once above it (and from then on), else hold the previous item's
@@ -352,7 +364,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       alt_desired = terrain + slope_alt;
       landing_.on_slope = true;
     }
-    run_tecs(s, r_nb, pitch_rad, base_demand(alt_desired, airspeed_sp), dt_s);
+    run_tecs(base_demand(alt_desired, airspeed_sp), dt_s);
   }
 }
 
@@ -372,6 +384,14 @@ const PositionControlOutput& PositionController::update(const VehicleState& stat
 const PositionControlOutput& PositionController::update_checked(const VehicleState& state,
                                                                 const AttitudeSolution& att,
                                                                 float dt_s) {
+  update_lateral(state, att, dt_s);
+  return update_longitudinal(state, att);
+}
+
+const PositionControlOutput& PositionController::update_lateral(const VehicleState& state,
+                                                                const AttitudeSolution& att,
+                                                                float dt_s) {
+  tecs_pending_.active = false;  // a demand not flown by now is stale
   if (!(dt_s > 0.0F) || !std::isfinite(dt_s)) {
     ++status_.invalid_input_count;
     return out_;
@@ -390,11 +410,11 @@ const PositionControlOutput& PositionController::update_checked(const VehicleSta
   const bool was_circle_mode = l1_.circle_mode();
   if (sp.current.type != SetpointType::Land) landing_.active = false;
   if (sp.current.type == SetpointType::Takeoff) {
-    control_takeoff(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
+    control_takeoff(state, r_nb, att.yaw_rad(), sp.previous, sp.current, dt_s);
   } else if (sp.current.type == SetpointType::Land) {
-    control_landing(state, r_nb, att.pitch_rad, att.yaw_rad(), sp.previous, sp.current, dt_s);
+    control_landing(state, r_nb, att.yaw_rad(), sp.previous, sp.current, dt_s);
   } else {
-    control_position(state, r_nb, att.pitch_rad, sp.previous, sp.current, dt_s);
+    control_position(state, r_nb, sp.previous, sp.current, dt_s);
   }
   // PX4: just kicked out of the loiter circle, reset the roll integrator.
   out_.reset_roll_integral = was_circle_mode && !l1_.circle_mode();

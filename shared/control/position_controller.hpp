@@ -115,6 +115,17 @@ class PositionController {
   const PositionControlOutput& update_checked(const VehicleState& state,
                                               const AttitudeSolution& att, float dt_s);
 
+  /// update_checked() in two parts, for a caller that spreads one 50 Hz update over two base
+  /// ticks (the flight application does: no tick carries all of it). update_lateral() is the
+  /// navigator, L1 and everything that decides TECS's demand (roll, yaw, the demand, the landing's
+  /// decisions); update_longitudinal() then runs TECS on its own tick's state with that demand
+  /// and the dt of update_lateral() (pitch, throttle). update_checked() is the two on one state.
+  /// Without a pending demand (not launched, a rejected dt) update_longitudinal() does nothing.
+  const PositionControlOutput& update_lateral(const VehicleState& state,
+                                              const AttitudeSolution& att, float dt_s);
+  const PositionControlOutput& update_longitudinal(const VehicleState& state,
+                                                   const AttitudeSolution& att);
+
   const PositionControlOutput& output() const { return out_; }
   /// L1 / TECS / mission internals as of the last update (built on request).
   PositionControlStatus status() const;
@@ -134,17 +145,15 @@ class PositionController {
   /// ground speed is under 3 m/s or more than 90 deg off the heading (wind above airspeed).
   Eigen::Vector2f nav_velocity(const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
   TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
-  void run_tecs(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
-                const TecsDemand& demand, float dt_s);
-  void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
-                       float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
-                       float dt_s);
-  void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
+  /// Leaves TECS's demand for update_longitudinal() (and its status for the log).
+  void run_tecs(const TecsDemand& demand, float dt_s);
+  void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
+                       const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
+  void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
                         const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
   /// PX4 v1.10 control_landing: the approach on the landing slope, the flare, the throttle limit.
-  void control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb, float pitch_rad,
-                       float yaw_rad, const PositionSetpoint& prev, const PositionSetpoint& curr,
-                       float dt_s);
+  void control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
+                       const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
 
   /// One landing's latched decisions (PX4's _land_* flags), cleared when a landing starts (each
   /// one the navigator starts: MissionController::land_sequence()).
@@ -162,7 +171,19 @@ class PositionController {
     float target_bearing_rad = 0.0F;
   };
 
+  /// TECS's step as update_lateral() decided it, for update_longitudinal().
+  struct PendingTecs {
+    bool active = false;
+    TecsDemand demand;
+    float dt_s = 0.0F;
+    bool pitch_override = false;  ///< the landing flare sends its own pitch, not TECS's
+    float pitch_sp_rad = 0.0F;
+    bool throttle_override = false;  ///< take-off: idle until the motor is enabled
+    float throttle_sp = 0.0F;
+  };
+
   PositionControllerConfig config_;
+  PendingTecs tecs_pending_;
   L1Controller l1_;
   Tecs tecs_;
   LaunchDetector launch_;

@@ -398,4 +398,77 @@ TEST(PositionController, ChangeSpeedIsTheAirspeedDemandOfTheRestOfTheMission) {
   EXPECT_NEAR(pc.status().airspeed_sp_m_s, 18.0F, 1e-3F);
 }
 
+// The application spreads one update over two ticks: update_lateral (navigator, L1, TECS's demand)
+// then update_longitudinal (TECS on its own tick's state). On one state the two are update().
+TEST(PositionControllerSplit, TecsRunsOnTheSecondPartsStateOncePerUpdate) {
+  const std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 2000, 0, 30)};
+  fc::PositionController whole;
+  fc::PositionController split;
+  ASSERT_TRUE(whole.load_mission(m).ok());
+  ASSERT_TRUE(split.load_mission(m).ok());
+  for (fc::PositionController* pc : {&whole, &split}) {
+    pc->update(flying_at(0, 0, 30), kDt);  // the inserted take-off is reached at once
+    pc->update(flying_at(100, 5, 30), kDt);
+  }
+  const fc::VehicleState s1 = flying_at(150, 5, 30);
+  const fc::AttitudeSolution a1 = fc::attitude_solution(s1.q_nb);
+  const fc::PositionControlOutput before = split.output();
+  // Lateral part: roll as update() gives it, pitch and throttle not yet this update's.
+  const fc::PositionControlOutput w = whole.update(s1, a1, kDt);
+  split.update_lateral(s1, a1, kDt);
+  EXPECT_EQ(split.output().roll_sp_rad, w.roll_sp_rad);
+  EXPECT_EQ(split.output().pitch_sp_rad, before.pitch_sp_rad);
+  EXPECT_EQ(split.output().throttle_sp, before.throttle_sp);
+  EXPECT_EQ(split.status().alt_sp_m, whole.status().alt_sp_m);  // the demand is decided
+  // Longitudinal part on a later state 10 m higher than the demand: TECS pitches less than
+  // update() did on the first state (the same bits on the same state: see below).
+  const fc::VehicleState s2 = flying_at(150, 5, 40);
+  const fc::AttitudeSolution a2 = fc::attitude_solution(s2.q_nb);
+  split.update_longitudinal(s2, a2);
+  EXPECT_LT(split.output().pitch_sp_rad, w.pitch_sp_rad);
+  EXPECT_EQ(split.output().roll_sp_rad, w.roll_sp_rad);
+  // TECS runs once per update: a second longitudinal part without a lateral one does nothing.
+  const fc::PositionControlOutput after = split.output();
+  split.update_longitudinal(s1, a1);
+  EXPECT_EQ(split.output().pitch_sp_rad, after.pitch_sp_rad);
+  EXPECT_EQ(split.output().throttle_sp, after.throttle_sp);
+  // Both parts on one state are update(), bit for bit.
+  fc::PositionController again;
+  fc::PositionController parts;
+  ASSERT_TRUE(again.load_mission(m).ok());
+  ASSERT_TRUE(parts.load_mission(m).ok());
+  for (const fc::VehicleState& s : {flying_at(0, 0, 30), flying_at(100, 5, 30), s1, s2}) {
+    const fc::AttitudeSolution a = fc::attitude_solution(s.q_nb);
+    const fc::PositionControlOutput o = again.update(s, a, kDt);
+    parts.update_lateral(s, a, kDt);
+    parts.update_longitudinal(s, a);
+    EXPECT_EQ(parts.output().roll_sp_rad, o.roll_sp_rad);
+    EXPECT_EQ(parts.output().pitch_sp_rad, o.pitch_sp_rad);
+    EXPECT_EQ(parts.output().throttle_sp, o.throttle_sp);
+  }
+}
+
+TEST(PositionControllerSplit, TheFlarePitchAndTheRailIdleAreKeptOverTecs) {
+  // The flare sends its own pitch (0 when it starts), not TECS's, also when TECS runs apart.
+  const std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Land, 800, 0, 0)};
+  fc::PositionController pc;
+  start_mission_landing(pc, m);
+  const fc::VehicleState low = flying_at(700, 0, 2);
+  const fc::AttitudeSolution a = fc::attitude_solution(low.q_nb);
+  pc.update_lateral(low, a, kDt);
+  ASSERT_TRUE(pc.status().land_flaring);
+  pc.update_longitudinal(low, a);
+  EXPECT_EQ(pc.output().pitch_sp_rad, 0.0F);
+  // On the rail nothing of TECS runs: the longitudinal part leaves the rail's idle and pitch.
+  fc::PositionController rail(catapult_config());
+  PointMass pm;
+  const fc::VehicleState s = pm.state(0);
+  const fc::AttitudeSolution ar = fc::attitude_solution(s.q_nb);
+  rail.update_lateral(s, ar, kDt);
+  rail.update_longitudinal(s, ar);
+  EXPECT_FLOAT_EQ(rail.output().pitch_sp_rad, 10.0F * kDeg);  // FW_TKO_PITCH_MIN
+  EXPECT_FLOAT_EQ(rail.output().throttle_sp, 0.15F);          // FW_THR_IDLE
+}
+
 }  // namespace
