@@ -122,7 +122,7 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
-void PositionController::run_tecs(const TecsDemand& demand, float dt_s) {
+void PositionController::queue_tecs(const TecsDemand& demand, float dt_s) {
   tecs_pending_.active = true;
   tecs_pending_.demand = demand;
   tecs_pending_.dt_s = dt_s;
@@ -223,7 +223,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
     d.pitch_min_climbout_rad = takeoff_pitch_min;
-    run_tecs(d, dt_s);
+    queue_tecs(d, dt_s);
     out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);
   } else {
@@ -231,7 +231,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     TecsDemand d = base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s,
                                                            out_.roll_sp_rad, airspeed_usable(s)));
     d.throttle_max = takeoff_throttle;
-    run_tecs(d, dt_s);
+    queue_tecs(d, dt_s);
   }
   // Belt and braces, as PX4: idle until the motor is enabled, whatever TECS computed.
   if (!motor_on) {
@@ -257,8 +257,8 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   // A mission's DO_CHANGE_SPEED replaces FW_AIRSPD_TRIM (PX4: the setpoint's cruising speed).
   const float cruise =
       mission_.cruise_airspeed() > 0.0F ? mission_.cruise_airspeed() : config_.airspeed_trim_m_s;
-  run_tecs(base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
-           dt_s);
+  queue_tecs(base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
+             dt_s);
 }
 
 void PositionController::control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb,
@@ -339,7 +339,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     d.throttle_cruise = throttle_land;
     d.pitch_min_climbout_rad =
         landing_.motor_limited ? lc.flare_pitch_min_rad : config_.pitch_min_rad;
-    run_tecs(d, dt_s);
+    queue_tecs(d, dt_s);
     const float height = alt - terrain;
     if (!landing_.noreturn_vertical) {
       landing_.flare_pitch_sp_rad = 0.0F;
@@ -364,7 +364,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       alt_desired = terrain + slope_alt;
       landing_.on_slope = true;
     }
-    run_tecs(base_demand(alt_desired, airspeed_sp), dt_s);
+    queue_tecs(base_demand(alt_desired, airspeed_sp), dt_s);
   }
 }
 

@@ -146,7 +146,7 @@ class PositionController {
   Eigen::Vector2f nav_velocity(const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
   TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
   /// Leaves TECS's demand for update_longitudinal() (and its status for the log).
-  void run_tecs(const TecsDemand& demand, float dt_s);
+  void queue_tecs(const TecsDemand& demand, float dt_s);
   void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
   void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
