@@ -29,6 +29,8 @@ void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const f
     }
   }
   if (in.landed) return;  // nothing moves against a stuck value on the ground
+  update_gate_checks(now_us, dt_us, s);
+  update_baro_drift(now_us, in);
 
   const float ground_speed = std::hypot(e.vel_ned.x(), e.vel_ned.y());
   const float ias =
@@ -41,6 +43,33 @@ void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const f
       gps_seen_ && !gps_failed_ ? gps_height_m_ : std::numeric_limits<float>::quiet_NaN();
   if (!baro_.stuck() && baro_.update(dt_us, in.baro.alt_m, gps_height)) {
     faults_.baro_stuck_us = now_us;
+  }
+}
+
+void SensorMonitors::update_gate_checks(std::uint64_t now_us, std::uint32_t dt_us,
+                                        const fc::EkfStatus& s) {
+  if (!gps_pos_.failed() && gps_pos_.update(dt_us, s.gps_pos.fused, s.gps_pos.rejected)) {
+    faults_.gps_pos_rejected_us = now_us;
+  }
+  if (!mag_.failed() && mag_.update(dt_us, s.mag.fused, s.mag.rejected)) {
+    faults_.mag_rejected_us = now_us;
+  }
+  // The first check in the air takes the count the flight had; a later increase is a reset.
+  if (!checked_in_air_) pos_resets_ = s.pos_reset_count;
+  checked_in_air_ = true;
+  if (s.pos_reset_count != pos_resets_ && faults_.gps_pos_reset_us == 0) {
+    faults_.gps_pos_reset_us = now_us;
+  }
+  pos_resets_ = s.pos_reset_count;
+}
+
+void SensorMonitors::update_baro_drift(std::uint64_t now_us, const SensorInput& in) {
+  if (!in.gps_fresh || baro_drift_.failed()) return;
+  const std::uint64_t d = last_baro_drift_us_ != 0 ? now_us - last_baro_drift_us_ : 0U;
+  last_baro_drift_us_ = now_us;
+  const auto dt_us = static_cast<std::uint32_t>(d < 0xFFFF'FFFFU ? d : 0xFFFF'FFFFU);
+  if (baro_drift_.update(dt_us, in.baro.alt_m, -in.gps.pos_ned_m.z())) {
+    faults_.baro_drift_us = now_us;
   }
 }
 

@@ -455,11 +455,15 @@ class SensorWatch {
     double onset_s = std::numeric_limits<double>::quiet_NaN();
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
-  std::array<Fault, 4> faults_{{
+  std::array<Fault, 8> faults_{{
       {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us},
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
       {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
       {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us},
+      {"gps_pos_rejected", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_rejected_us},
+      {"gps_pos_reset", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_reset_us},
+      {"mag_rejected", fc::Sensor::Mag, &fw::SensorFaults::mag_rejected_us},
+      {"baro_drift", fc::Sensor::Baro, &fw::SensorFaults::baro_drift_us},
   }};
 };
 
