@@ -46,6 +46,11 @@ AppConfigResult load_app_config(const fc::ParamStore& store) {
   } else {
     r.config.geofence = g.config;
   }
+  if (const auto g = fc::load_gps_failure_config(store); !g.ok()) {
+    return {{}, g.param, fc::to_string(g.error)};
+  } else {
+    r.config.gps_failure = g.config;
+  }
   if (const auto c = fc::load_rcac_config(store, r.config.rcac); !c.ok) {
     return {{}, c.param, c.reason};
   }

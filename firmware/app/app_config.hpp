@@ -7,6 +7,7 @@
 #include "shared/control/position_controller.hpp"
 #include "shared/estimation/ekf_config.hpp"
 #include "shared/failsafe/failsafe_config.hpp"
+#include "shared/failsafe/gps_failure_params.hpp"
 #include "shared/failure/failure_config.hpp"
 #include "shared/failure/failure_table.hpp"
 #include "shared/params/param_store.hpp"
@@ -27,7 +28,8 @@ struct AppConfig {
   fc::SensorFailureConfig sensor_failure{};
   fc::FailsafeConfig failsafe{};
   fc::RcacAttitudeConfig rcac{};
-  fc::GeofenceConfig geofence{};  ///< GF_ACTION, GF_MAX_HOR_DIST, GF_MAX_VER_DIST
+  fc::GeofenceConfig geofence{};       ///< GF_ACTION, GF_MAX_HOR_DIST, GF_MAX_VER_DIST
+  fc::GpsFailureConfig gps_failure{};  ///< NAV_GPSF_R, NAV_GPSF_P, NAV_GPSF_TR, NAV_GPSF_LT
   /// The onboard estimator (flown on a sensor input): EKF2's defaults, with what the integrator
   /// sets for its sensors (delays, declination); not read from the parameters.
   fc::EkfConfig estimator{};

@@ -54,10 +54,6 @@ float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nomin
   return static_cast<float>(static_cast<std::uint32_t>(d < kMaxUs ? d : kMaxUs)) * kUsToS;
 }
 
-/// PX4 v1.10's GpsFailure navigator mode at its defaults (NAV_GPSF_R, NAV_GPSF_P, NAV_GPSF_TR).
-constexpr fc::PositionControlOutput kGpsFailureGlide{
-    .roll_sp_rad = 15.0F * 0.017453292F, .pitch_sp_rad = 0.0F, .throttle_sp = 0.0F};
-
 /// PX4 v1.10 commander's EKF arming check limits (COM_ARM_EKF_VEL, _POS, _HGT, _YAW defaults).
 constexpr float kArmEkfVel = 0.5F;
 constexpr float kArmEkfPos = 0.5F;
@@ -163,9 +159,22 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   // navigator's GPS-failure glide (in run()).
   monitors_.update(now_us, *in, e, es);
   if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
-  gps_glide_ = monitors_.gps_failed();
+  update_gps_glide(now_us);
   status_.sensor_faults = monitors_.faults();
   return run(now_us, state, e.valid && finite(state), rc);
+}
+
+void FlightApp::update_gps_glide(std::uint64_t now_us) {
+  const bool was = gps_glide_;
+  gps_glide_ = monitors_.gps_failed();
+  if (gps_glide_ && !was) gps_glide_since_us_ = now_us;
+  // NAV_GPSF_LT: v1.10's navigator then requests termination, which its commander ignores while
+  // CBRK_FLIGHTTERM is engaged (its default); logged, the glide goes on.
+  const std::uint32_t lt = config_.gps_failure.termination_us;
+  if (gps_glide_ && lt != 0 && now_us - gps_glide_since_us_ >= lt &&
+      status_.gps_failure_termination_us == 0) {
+    status_.gps_failure_termination_us = now_us;
+  }
 }
 
 void FlightApp::decide_failures(std::uint64_t now_us, const hal::RcFrame& rc) {
@@ -230,9 +239,13 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
     if (nav == fc::NavState::Stabilized)
       status_.attitude_sp = stabilized_setpoint(rc, config_.attitude);
     // Global position lost (sensor tick): PX4 v1.10's AUTO_LANDGPSFAIL, the navigator's
-    // GpsFailure, flies NAV_GPSF_R 15 deg, NAV_GPSF_P 0, NAV_GPSF_TR 0 (its defaults): a banked
-    // glide, whatever the mission or a failsafe wanted.
-    if (gps_glide_ && nav != fc::NavState::Stabilized) status_.attitude_sp = kGpsFailureGlide;
+    // GpsFailure, flies NAV_GPSF_R, NAV_GPSF_P, NAV_GPSF_TR (by default 15 deg, 0, 0: a banked
+    // glide), whatever the mission or a failsafe wanted.
+    if (gps_glide_ && nav != fc::NavState::Stabilized) {
+      status_.attitude_sp = {.roll_sp_rad = config_.gps_failure.roll_rad,
+                             .pitch_sp_rad = config_.gps_failure.pitch_rad,
+                             .throttle_sp = config_.gps_failure.thrust};
+    }
     // With the outputs safe the surfaces do not move: integrating would wind the integrators
     // (and RCAC) up against an error nothing corrects, released as a jolt when flying resumes.
     run_attitude(state, att, dt_s, /*hold_integrators=*/fc::safe_outputs(nav));

@@ -148,6 +148,8 @@ class FlightApp {
   void fly_recovery_stage();
   /// PX4 v1.10's geofence check on the state, and GF_ACTION's hold or return on a new breach.
   void update_geofence(std::uint64_t now_us, const fc::VehicleState& state);
+  /// The GPS-failure glide from the sensor checks, and NAV_GPSF_LT's termination request.
+  void update_gps_glide(std::uint64_t now_us);
   PerfCounter& counter(Task t) { return perf_[static_cast<std::size_t>(t)]; }
 
   AppConfig config_;
@@ -176,6 +178,7 @@ class FlightApp {
   bool started_ = false;
   SensorMonitors monitors_{};  ///< the sensor tick's checks
   bool gps_glide_ = false;     ///< the global position is lost: fly the GPS-failure glide
+  std::uint64_t gps_glide_since_us_ = 0;  ///< when the glide last started
   /// The sensor tick's samples after the sensor injector (joint chain only).
   SensorInput attacked_{};
 };

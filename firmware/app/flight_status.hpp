@@ -65,6 +65,9 @@ struct FlightStatus {
   std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
   /// Sensor input: when each sensor fault was detected (0 = not), and so responded to.
   SensorFaults sensor_faults{};
+  /// The GPS-failure glide's termination request, NAV_GPSF_LT after the glide started (0: none;
+  /// the first one): logged and ignored, as PX4 v1.10 with CBRK_FLIGHTTERM at its default.
+  std::uint64_t gps_failure_termination_us = 0;
   /// NAV_*_ACT 4: the auto-recovery's stage (comms hold, airfield home, ...), none otherwise
   fc::RecoveryStage recovery_stage = fc::RecoveryStage::None;
   /// The geofence at its last check (every 200 ms while GF_ACTION is not 0, as PX4 v1.10's

@@ -4,6 +4,7 @@
 #include "shared/control/mixer_params.hpp"
 #include "shared/control/position_params.hpp"
 #include "shared/failsafe/failsafe_params.hpp"
+#include "shared/failsafe/gps_failure_params.hpp"
 #include "shared/failure/failure_params.hpp"
 #include "shared/params/param_def.hpp"
 #include "shared/plan/geofence_params.hpp"
@@ -16,7 +17,7 @@ namespace fw {
 inline constexpr auto kParamTable = fc::join_param_tables(
     fc::kAttitudeParams, fc::kAttitudeModeParams, fc::kMixerParams, fc::kPositionParams,
     fc::kFailureParams, fc::kSensorFailureParams, fc::kFailsafeParams, fc::kRcacParams,
-    fc::kHilbertPlanParams, fc::kGeofenceParams);
+    fc::kHilbertPlanParams, fc::kGeofenceParams, fc::kGpsFailureParams);
 
 static_assert(fc::param_table_valid(kParamTable), "names unique across modules, defaults in range");
 static_assert(kParamTable.size() <= fc::ParamStore::kCapacity, "grow ParamStore::kCapacity");

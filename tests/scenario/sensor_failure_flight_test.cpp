@@ -32,18 +32,45 @@ struct Flight {
   double end_x = 0.0, end_y = 0.0, end_z = 0.0;
   std::uint32_t mag_rejected = 0;  ///< magnetometer samples the estimator's gate refused
   std::uint32_t mag_fused = 0;
+  /// The first time after onset the estimator's airspeed test ratio exceeded 1 (0 = never).
+  std::uint64_t tas_over_us = 0;
+  std::uint32_t pos_resets = 0;  ///< the estimator's GPS position resets after onset
+  double max_alt_m = -1e9;       ///< truth altitude after onset
+  /// The GPS-failure glide: its roll setpoint and the truth bank angle averaged over its last
+  /// 4 s (rad), and the termination request.
+  float glide_roll_sp_rad = 0.0F;
+  double glide_bank_rad = 0.0;
+  std::uint64_t termination_us = 0;
 };
 
 /// The rectangle at 40 m in a steady 3.6 m/s wind, on the estimator; `sensor` fails (its joint
 /// state alone) at `onset_us` for the rest of the flight, which ends at `end_us`.
+double s_of(std::uint64_t us) {
+  return static_cast<double>(us) * 1e-6;
+}
+
+struct Options {
+  float gyro_bias_rad_s = 0.05F;
+  int effect = -1;              ///< FW_AF_MODE_<SNS> of `sensor` (-1: its default)
+  float gpsf_roll_deg = 15.0F;  ///< NAV_GPSF_R
+  float gpsf_lt_s = 0.0F;       ///< NAV_GPSF_LT
+};
 Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64_t end_us,
-           float gyro_bias_rad_s = 0.05F) {
+           const Options& opt = {}) {
   const auto mission = sim::sitl::rectangle_mission();
   fc::ParamStore params{fw::kParamTable};
   params.set_all(sim::sitl::sitl_param_overrides());
   EXPECT_EQ(params.set("FW_AF_SNS_EN", 1.0F), fc::ParamError::None);
   EXPECT_EQ(params.set("FW_AF_MODE_GYRO", 1.0F), fc::ParamError::None);  // bias jump
-  EXPECT_EQ(params.set("FW_AF_GYRO_BIAS", gyro_bias_rad_s), fc::ParamError::None);
+  EXPECT_EQ(params.set("FW_AF_GYRO_BIAS", opt.gyro_bias_rad_s), fc::ParamError::None);
+  EXPECT_EQ(params.set("NAV_GPSF_R", opt.gpsf_roll_deg), fc::ParamError::None);
+  EXPECT_EQ(params.set("NAV_GPSF_LT", opt.gpsf_lt_s), fc::ParamError::None);
+  if (sensor && opt.effect >= 0) {
+    char name[24];
+    std::snprintf(name, sizeof name, "FW_AF_MODE_%s",
+                  fc::kSensorNames[fc::index_of(*sensor)].data());
+    EXPECT_EQ(params.set(name, static_cast<float>(opt.effect)), fc::ParamError::None) << name;
+  }
   sim::sitl::FlightAppAutopilot app(params, mission);
   EXPECT_TRUE(app.app().failure().joint());
   std::array<fc::FailureTimelineEntry, 1> timeline{};
@@ -66,6 +93,9 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
   f.onset_us = onset_us;
   float gs_lo = 1e9F, gs_hi = -1e9F;
   double h_lo = 1e9, h_hi = -1e9;
+  bool seen_onset = false;
+  double glide_bank_sum = 0.0;
+  int glide_bank_n = 0;
   while (run.step()) {
     const std::uint64_t t = run.now_us();
     if (t < onset_us) continue;
@@ -80,22 +110,33 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
     if (f.height_moved_us == 0 && h_hi - h_lo >= 3.0) f.height_moved_us = t;
     const double alt = -run.truth().pos_ned.z();
     f.min_alt_m = std::min(f.min_alt_m, alt);
+    f.max_alt_m = std::max(f.max_alt_m, alt);
+    const fc::EkfStatus& st = app.app().estimator().status();
+    if (f.tas_over_us == 0 && st.tas_test_ratio > 1.0F) f.tas_over_us = t;
+    if (!seen_onset) f.pos_resets = st.pos_reset_count;
+    seen_onset = true;
     if (t > onset_us + 20'000'000)
       f.max_alt_err_m = std::max(f.max_alt_err_m, std::abs(alt - 40.0));
     if (app.app().sensor_monitors().airspeed_inhibit()) f.airspeed_dropped = true;
+    if (app.app().sensor_monitors().gps_failed()) {
+      f.glide_roll_sp_rad = app.app().status().attitude_sp.roll_sp_rad;
+      if (t + 4'000'000 > end_us) {
+        glide_bank_sum += scenario::roll_of(run.truth().q_nb);
+        ++glide_bank_n;
+      }
+    }
   }
   f.summary = run.summary();
+  f.glide_bank_rad = glide_bank_n > 0 ? glide_bank_sum / glide_bank_n : 0.0;
+  f.termination_us = app.app().status().gps_failure_termination_us;
   f.faults = app.app().status().sensor_faults;
   f.mag_rejected = app.app().estimator().status().mag.rejected;
   f.mag_fused = app.app().estimator().status().mag.fused;
+  f.pos_resets = app.app().estimator().status().pos_reset_count - f.pos_resets;
   f.end_x = run.truth().pos_ned.x();
   f.end_y = run.truth().pos_ned.y();
   f.end_z = run.truth().pos_ned.z();
   return f;
-}
-
-double s_of(std::uint64_t us) {
-  return static_cast<double>(us) * 1e-6;
 }
 
 void expect_flies_on(const Flight& f, const char* what) {
@@ -104,7 +145,13 @@ void expect_flies_on(const Flight& f, const char* what) {
   EXPECT_EQ(f.summary.faults, 0U) << what;
 }
 
-constexpr std::uint64_t kOnsetUs = 35'000'000;  // level at 40 m on the rectangle
+constexpr std::uint64_t kOnsetUs = 35'000'000;   // level at 40 m on the rectangle
+constexpr std::uint64_t kGpsPeriodUs = 200'000;  // 5 Hz
+// The estimator fuses at its delayed horizon, the longest sensor delay (SITL's GPS latency,
+// 100 ms) behind the newest IMU sample: a GPS sample (stamped that much earlier) is fused on
+// arrival, a magnetometer sample (no delay) 100 ms after it.
+constexpr std::uint64_t kHorizonUs = 100'000;
+constexpr std::uint64_t kMagPeriodUs = 50'000;  // 20 Hz
 
 TEST(SensorFailureFlight, CleanFlightDetectsNothing) {
   const Flight f = fly(std::nullopt, kOnsetUs, 70'000'000);
@@ -115,6 +162,10 @@ TEST(SensorFailureFlight, CleanFlightDetectsNothing) {
   EXPECT_EQ(f.faults.baro_stuck_us, 0U);
   EXPECT_EQ(f.faults.gps_dead_reckoning_us, 0U);
   EXPECT_EQ(f.faults.gps_lost_us, 0U);
+  EXPECT_EQ(f.faults.gps_pos_rejected_us, 0U);
+  EXPECT_EQ(f.faults.gps_pos_reset_us, 0U);
+  EXPECT_EQ(f.faults.mag_rejected_us, 0U);
+  EXPECT_EQ(f.faults.baro_drift_us, 0U);
   EXPECT_LT(f.max_alt_err_m, 5.0);
   std::printf("clean: max cross-track %.1f m, altitude error %.1f m\n", f.summary.max_cross_track_m,
               f.max_alt_err_m);
@@ -136,6 +187,29 @@ TEST(SensorFailureFlight, GpsLossIsDeadReckonedThenTheGpsFailureGlideFlies) {
   // The glide (thrust 0) descends: 8 s of it from 40 m leave height to spare.
   EXPECT_GT(f.min_alt_m, 10.0);
   EXPECT_LT(f.min_alt_m, 38.0) << "the glide descends";
+}
+
+TEST(SensorFailureFlight, AChangedNavGpsfRIsFlownAndNavGpsfLtOnlyRequestsTermination) {
+  // NAV_GPSF_R 25 deg instead of 15; NAV_GPSF_LT 3 s: the request 3 s into the glide, ignored.
+  const Flight dflt = fly(fc::Sensor::Gps, kOnsetUs, kOnsetUs + 14'000'000);
+  const Flight f = fly(fc::Sensor::Gps, kOnsetUs, kOnsetUs + 14'000'000,
+                       {.gpsf_roll_deg = 25.0F, .gpsf_lt_s = 3.0F});
+  constexpr double kDeg = 3.14159265358979 / 180.0;
+  std::printf(
+      "GPS-failure glide: NAV_GPSF_R 15 banks %.1f deg, 25 banks %.1f deg; termination request "
+      "at %.3f s (position lost at %.3f s)\n",
+      dflt.glide_bank_rad / kDeg, f.glide_bank_rad / kDeg, s_of(f.termination_us),
+      s_of(f.faults.gps_lost_us));
+  EXPECT_NEAR(dflt.glide_roll_sp_rad, 15.0 * kDeg, 1e-4);
+  EXPECT_NEAR(f.glide_roll_sp_rad, 25.0 * kDeg, 1e-4);
+  // The bank flown follows the setpoint (the sign is the setpoint's: right wing down).
+  EXPECT_NEAR(dflt.glide_bank_rad, 15.0 * kDeg, 4.0 * kDeg);
+  EXPECT_NEAR(f.glide_bank_rad, 25.0 * kDeg, 4.0 * kDeg);
+  EXPECT_EQ(dflt.termination_us, 0U) << "NAV_GPSF_LT 0: never";
+  ASSERT_NE(f.faults.gps_lost_us, 0U);
+  EXPECT_GE(f.termination_us, f.faults.gps_lost_us + 3'000'000);
+  EXPECT_LE(f.termination_us, f.faults.gps_lost_us + 3'000'000 + kTickUs);
+  expect_flies_on(f, "NAV_GPSF_R 25");
 }
 
 TEST(SensorFailureFlight, BlockedPitotIsDetectedAndTheFlightGoesOnWithoutAirspeed) {
@@ -175,7 +249,7 @@ TEST(SensorFailureFlight, StuckBaroIsDetected) {
 // airframe some 20 s after onset (the estimator learns the bias too slowly); 0.03 loses 9 m.
 TEST(SensorFailureFlight, MagOffsetAndGyroBiasJumpAreFlownThrough) {
   for (const fc::Sensor s : {fc::Sensor::Mag, fc::Sensor::Gyro}) {
-    const Flight f = fly(s, kOnsetUs, kOnsetUs + 35'000'000, 0.02F);
+    const Flight f = fly(s, kOnsetUs, kOnsetUs + 35'000'000, {.gyro_bias_rad_s = 0.02F});
     const char* name = fc::kSensorNames[fc::index_of(s)].data();
     std::printf(
         "%s failed at %.1f s: max cross-track %.1f m, altitude error %.1f m; magnetometer %u "
@@ -187,13 +261,104 @@ TEST(SensorFailureFlight, MagOffsetAndGyroBiasJumpAreFlownThrough) {
     // The magnetometer's detector is the estimator's innovation gate: an offset of 0.3 gauss
     // per axis is refused from its first sample (20 Hz for 35 s: 700 samples), so the heading
     // rests on the GPS and the path is the clean one.
+    // Detected (kMagRejected) 1 s after the last fused sample: the last one to arrive before
+    // onset (at most one magnetometer period before it), fused kHorizonUs after arrival, + the
+    // scheduler's deferral (x and y, then z in the next group) and one update, 3 ticks.
     if (s == fc::Sensor::Mag) {
       EXPECT_GE(f.mag_rejected, 690U);
+      const std::uint64_t lo = kOnsetUs - kMagPeriodUs + kHorizonUs + 1'000'000;
+      const std::uint64_t hi = kOnsetUs + kHorizonUs + 3 * kTickUs + 1'000'000;
+      std::printf("MAG offset at %.1f s: detected at %.3f s (bounds %.3f - %.3f s)\n",
+                  s_of(f.onset_us), s_of(f.faults.mag_rejected_us), s_of(lo), s_of(hi));
+      EXPECT_GE(f.faults.mag_rejected_us, lo);
+      EXPECT_LE(f.faults.mag_rejected_us, hi);
     } else {
       EXPECT_EQ(f.mag_rejected, 0U);
+      EXPECT_EQ(f.faults.mag_rejected_us, 0U);
     }
     EXPECT_EQ(f.faults.gps_lost_us, 0U) << name;
   }
+}
+
+TEST(SensorFailureFlight, GpsJumpIsRefusedThenTheEstimatorResetsToItAndTheFlightGoesOn) {
+  // FW_AF_GPS_JUMP 50 m north and east. Bounds: the last fused position is the sample before
+  // onset (at most one GPS period before it), fused on arrival (kHorizonUs); + the
+  // scheduler's deferral (the position half is the group after the velocity) and one update,
+  // 3 ticks. Refused (kGpsPosRejected) 1 s after it; the velocity still fuses, so EKF2 resets
+  // the position to GPS after 2 x 7 s without position fusion, at the first sample after that.
+  const Flight f = fly(fc::Sensor::Gps, kOnsetUs, kOnsetUs + 25'000'000, {.effect = 1});
+  const std::uint64_t fused_lo = kOnsetUs - kGpsPeriodUs;
+  const std::uint64_t fused_hi = kOnsetUs + 3 * kTickUs;
+  std::printf(
+      "GPS jump at %.1f s: refused at %.3f s (bounds %.3f - %.3f s), position reset at %.3f s "
+      "(bounds %.3f - %.3f s); max cross-track %.1f m\n",
+      s_of(f.onset_us), s_of(f.faults.gps_pos_rejected_us), s_of(fused_lo + 1'000'000),
+      s_of(fused_hi + 1'000'000), s_of(f.faults.gps_pos_reset_us), s_of(fused_lo + 14'000'000),
+      s_of(fused_hi + 14'000'000 + kGpsPeriodUs), f.summary.max_cross_track_m);
+  EXPECT_GE(f.faults.gps_pos_rejected_us, fused_lo + 1'000'000);
+  EXPECT_LE(f.faults.gps_pos_rejected_us, fused_hi + 1'000'000);
+  EXPECT_GE(f.faults.gps_pos_reset_us, fused_lo + 14'000'000);
+  EXPECT_LE(f.faults.gps_pos_reset_us, fused_hi + 14'000'000 + kGpsPeriodUs);
+  EXPECT_EQ(f.pos_resets, 1U) << "one reset: the estimate then agrees with the jumped GPS";
+  EXPECT_EQ(f.faults.gps_dead_reckoning_us, 0U);
+  EXPECT_EQ(f.faults.gps_lost_us, 0U);
+  expect_flies_on(f, "GPS jump");
+  EXPECT_LT(f.max_alt_err_m, 5.0);
+}
+
+TEST(SensorFailureFlight, AirspeedDriftFailsTheInnovationTestAndTheFlightGoesOnWithoutAirspeed) {
+  // FW_AF_ARSP_DRIFT 0.5 m/s/s. The test ratio is |innovation| / (EKF2_TAS_GATE sqrt(S)) with
+  // S >= EKF2_EAS_NOISE^2, so it reaches 1 no sooner than the drift reaches 3 x 1.4 = 4.2 m/s,
+  // 8.4 s after onset; the wind states absorb part of the drift and S exceeds the noise, so we
+  // allow the drift twice that. Then COM_TAS_FS_T1 (3 s) above 1, and one tick.
+  constexpr double kRate = 0.5, kGate = 3.0, kNoise = 1.4, kT1 = 3.0;
+  const auto at = [](double s) { return kOnsetUs + static_cast<std::uint64_t>(s * 1e6); };
+  const std::uint64_t lo = at(kGate * kNoise / kRate + kT1);
+  const std::uint64_t hi = at(2.0 * kGate * kNoise / kRate + kT1) + kTickUs;
+  const Flight f = fly(fc::Sensor::Airspeed, kOnsetUs, kOnsetUs + 35'000'000, {.effect = 1});
+  std::printf(
+      "airspeed drift at %.1f s: test ratio over 1 at %.3f s, detected at %.3f s (bounds %.3f - "
+      "%.3f s), %s; altitude error %.1f m\n",
+      s_of(f.onset_us), s_of(f.tas_over_us), s_of(f.faults.airspeed_us), s_of(lo), s_of(hi),
+      f.faults.airspeed == fc::AirspeedFault::Innovation ? "test ratio" : "stuck", f.max_alt_err_m);
+  EXPECT_EQ(f.faults.airspeed, fc::AirspeedFault::Innovation);
+  EXPECT_GE(f.faults.airspeed_us, lo);
+  EXPECT_LE(f.faults.airspeed_us, hi);
+  // The monitor's own rule: 3 s after the ratio first went over 1 (later if it dipped).
+  EXPECT_GE(f.faults.airspeed_us, f.tas_over_us + 3'000'000);
+  EXPECT_TRUE(f.airspeed_dropped);
+  expect_flies_on(f, "airspeed drift");
+  EXPECT_LT(f.max_alt_err_m, 10.0);
+}
+
+TEST(SensorFailureFlight, BaroDriftIsFoundAgainstTheGpsHeightAndTheFlightGoesOn) {
+  // FW_AF_BARO_DRIFT 0.5 m/s, either sign. The residual of baro - GPS height (offset learned
+  // with tau = 100 s) is r tau (1 - exp(-t / tau)), past the limit L = EKF2_BARO_GATE x
+  // sqrt(EKF2_BARO_NOISE^2 + 0.75^2) = 10.68 m at t = -tau ln(1 - L / (r tau)) = 24.0 s; the GPS
+  // height's noise (0.75 m) moves that by 3 sigma either way (L -+ 2.25 m: 18.5 s to 29.9 s);
+  // then 1 s over the limit and one GPS period.
+  const fc::BaroDriftConfig c = fw::kBaroDrift;
+  const double r = 0.5, tau = c.offset_tau_s, limit = c.limit_m();
+  const auto crossing = [&](double l) {
+    return kOnsetUs + static_cast<std::uint64_t>(-tau * std::log(1.0 - l / (r * tau)) * 1e6);
+  };
+  const std::uint64_t lo = crossing(limit - 2.25) + c.time_us;
+  const std::uint64_t hi = crossing(limit + 2.25) + c.time_us + kGpsPeriodUs;
+  const Flight f = fly(fc::Sensor::Baro, kOnsetUs, kOnsetUs + 35'000'000, {.effect = 1});
+  std::printf(
+      "baro drift at %.1f s: detected at %.3f s (bounds %.3f - %.3f s, %.3f s without noise); "
+      "truth altitude %.1f - %.1f m\n",
+      s_of(f.onset_us), s_of(f.faults.baro_drift_us), s_of(lo), s_of(hi),
+      s_of(crossing(limit) + c.time_us), f.min_alt_m, f.max_alt_m);
+  EXPECT_GE(f.faults.baro_drift_us, lo);
+  EXPECT_LE(f.faults.baro_drift_us, hi);
+  EXPECT_EQ(f.faults.baro_stuck_us, 0U);
+  expect_flies_on(f, "baro drift");
+  // No response (see firmware/app/README.md): the estimate follows the barometer, so the
+  // aircraft holds 40 m on it and its true height moves by the drift, 0.5 m/s x 35 s.
+  const double moved = std::max(f.max_alt_m - 40.0, 40.0 - f.min_alt_m);
+  EXPECT_GT(moved, 0.5 * r * 35.0);
+  EXPECT_LT(moved, r * 35.0 + 5.0);
 }
 
 TEST(SensorFailureFlight, SameSeedSameFlight) {
