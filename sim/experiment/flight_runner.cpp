@@ -437,6 +437,12 @@ class SensorWatch {
         ulog.text(at, fmt::format("sensor check: {} detected", f.name));
       }
     }
+    if (s.gps_failure_termination_us != 0 && !termination_logged_) {
+      termination_logged_ = true;
+      ulog.text(s.gps_failure_termination_us,
+                "GPS failure: NAV_GPSF_LT elapsed, termination requested (ignored: "
+                "CBRK_FLIGHTTERM)");
+    }
   }
   std::vector<SensorDetection> detections() const {
     std::vector<SensorDetection> out;
@@ -455,6 +461,7 @@ class SensorWatch {
     double onset_s = std::numeric_limits<double>::quiet_NaN();
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
+  bool termination_logged_ = false;
   std::array<Fault, 8> faults_{{
       {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us},
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
