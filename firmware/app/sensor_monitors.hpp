@@ -45,14 +45,15 @@ struct SensorFaults {
   std::uint64_t baro_drift_us = 0;        ///< kBaroDrift
 };
 
-/// The airspeed monitor (fc::AirspeedMonitor), the baro stuck check and the GPS loss timer, run
+/// The airspeed monitor (fc::AirspeedMonitor), the baro stuck check, the GPS loss timer, the gate
+/// refusals, the GPS position reset and the baro drift check, run
 /// once per sensor tick in the air after the estimator. Detection bounds (after the fault's
 /// onset, plus one 4 ms tick): airspeed stuck max(2 s, time for the ground speed to move 2 m/s),
 /// airspeed test ratio 3 s after it first exceeds 1.0; baro stuck max(2 s, time for the GPS
 /// height to move 3 m); GPS dead reckoning 1 s + one GPS period, lost 6 s + one GPS period;
-/// gate refusals 1 s + one sample period (fc::GateRejectionMonitor), the GPS position reset the
-/// estimator's 14 s + one GPS period (its time horizon lags by EKF2_GPS_DELAY), the baro drift
-/// fc::BaroDriftMonitor's.
+/// gate refusals 1 s after the last fused sample (fc::GateRejectionMonitor: the sample before
+/// onset, fused after the estimator's fusion lag), the GPS position reset the estimator's 14 s
+/// without position fusion + one GPS period, the baro drift fc::BaroDriftMonitor's.
 class SensorMonitors {
  public:
   void update(std::uint64_t now_us, const SensorInput& in, const fc::EkfOutput& e,
