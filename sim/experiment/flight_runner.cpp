@@ -437,6 +437,12 @@ class SensorWatch {
         ulog.text(at, fmt::format("sensor check: {} detected", f.name));
       }
     }
+    if (s.gps_failure_termination_us != 0 && !termination_logged_) {
+      termination_logged_ = true;
+      ulog.text(s.gps_failure_termination_us,
+                "GPS failure: NAV_GPSF_LT elapsed, termination requested (ignored: "
+                "CBRK_FLIGHTTERM)");
+    }
   }
   std::vector<SensorDetection> detections() const {
     std::vector<SensorDetection> out;
@@ -455,11 +461,16 @@ class SensorWatch {
     double onset_s = std::numeric_limits<double>::quiet_NaN();
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
-  std::array<Fault, 4> faults_{{
+  bool termination_logged_ = false;
+  std::array<Fault, 8> faults_{{
       {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us},
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
       {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
       {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us},
+      {"gps_pos_rejected", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_rejected_us},
+      {"gps_pos_reset", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_reset_us},
+      {"mag_rejected", fc::Sensor::Mag, &fw::SensorFaults::mag_rejected_us},
+      {"baro_drift", fc::Sensor::Baro, &fw::SensorFaults::baro_drift_us},
   }};
 };
 
