@@ -74,8 +74,7 @@ AircraftModel::AircraftModel(const Airframe& airframe, double home_alt_msl_m)
 
   const Eigen::Vector3d& size = airframe_.contact.box_size_m;
   box_ = dCreateBox(space_, size.x(), size.y(), size.z());
-  dGeomSetBody(box_, body_);
-  ode_frame::set_geom_offset_frd(box_, airframe_.contact.box_offset_frd);
+  attach_box(true);
   contact_radius_m_ = airframe_.contact.box_offset_frd.norm() + 0.5 * size.norm() + 0.05;
 
   for (std::size_t i = 0; i < fc::kActuatorCount; ++i) servos_[i] = Servo(airframe_.servos[i]);
@@ -151,10 +150,27 @@ void AircraftModel::near_callback(void* data, dGeomID a, dGeomID b) {
   self->contact_count_ += n;
 }
 
+void AircraftModel::attach_box(bool attach) {
+  if (attach) {
+    dGeomSetBody(box_, body_);
+    ode_frame::set_geom_offset_frd(box_, airframe_.contact.box_offset_frd);
+  } else {
+    dGeomSetBody(box_, nullptr);  // ODE drops the offset; attach_box(true) sets it again
+  }
+  box_attached_ = attach;
+}
+
 void AircraftModel::collide() {
   contact_count_ = 0;
-  // One box over one plane: only worth asking ODE when the box can reach the ground.
-  if (-truth_.pos_ned.z() < contact_radius_m_) dSpaceCollide(space_, this, &near_callback);
+  // One box over one plane: only worth asking ODE when the box can reach the ground. Away from
+  // it the box is detached from the body: ODE's step would otherwise move it every step (a
+  // lock, dGeomMoved and an unlock per attached geom) for nothing. It only collides, so the
+  // dynamics are the same either way; 1 m of hysteresis keeps it from toggling.
+  const double height = -truth_.pos_ned.z();
+  if (box_attached_ != (height < contact_radius_m_ + (box_attached_ ? 1.0 : 0.0))) {
+    attach_box(!box_attached_);
+  }
+  if (height < contact_radius_m_) dSpaceCollide(space_, this, &near_callback);
 }
 
 bool AircraftModel::step(const fc::ActuatorCommands& cmd, const Eigen::Vector3d& wind_ned,

@@ -93,6 +93,8 @@ class AircraftModel {
 
  private:
   void collide();
+  /// Attaches the contact box to the body (at its offset) or detaches it (see collide).
+  void attach_box(bool attach);
   /// NED vector -> FRD with the current attitude (R_nb^T v, as three column dot products).
   Eigen::Vector3d to_body(const Eigen::Vector3d& v_ned) const {
     return {r_nb_.col(0).dot(v_ned), r_nb_.col(1).dot(v_ned), r_nb_.col(2).dot(v_ned)};
@@ -153,6 +155,7 @@ class AircraftModel {
   Eigen::Vector3d prop_arm_ = Eigen::Vector3d::Zero();
   double density_alt_m_ = -1e9;
   double contact_radius_m_ = 1.0;
+  bool box_attached_ = false;
   int contact_count_ = 0;
   bool airborne_ = false;
   GroundEvent ground_event_ = GroundEvent::None;

@@ -41,6 +41,27 @@ TEST(AircraftModel, RestsOnTheGround) {
       << "never airborne: neither landing nor crash";
 }
 
+TEST(AircraftModel, TheContactBoxIsBackAfterFlyingHigh) {
+  // High up the box is detached from the body (ODE would move it every step for nothing); back
+  // near the ground, by a reset or by falling, it must collide again at its offset.
+  sim::AircraftModel m(sim::default_airframe());
+  std::uint64_t t = 0;
+  m.reset(level(50.0, 0.0));
+  run(m, fc::ActuatorCommands{}, 100, t);
+  EXPECT_FALSE(m.truth().in_contact);
+  m.reset(sim::InitialState{});
+  run(m, fc::ActuatorCommands{}, 500, t);
+  EXPECT_NEAR(-m.truth().pos_ned.z(), m.rest_height_m(), 0.01);
+  EXPECT_TRUE(m.truth().in_contact);
+  // Dropped from 8 m (detached at the start): the box stops it at the ground (a hard contact
+  // that tips it over; 3 s of free fall through the ground would end 30 m below it).
+  m.reset(level(8.0, 0.0));
+  run(m, fc::ActuatorCommands{}, 3000, t);
+  EXPECT_GT(-m.truth().pos_ned.z(), -0.05);
+  EXPECT_TRUE(m.truth().in_contact);
+  EXPECT_EQ(m.ground_event(), sim::GroundEvent::Crash);
+}
+
 TEST(AircraftModel, FreeFallFeelsNoSpecificForce) {
   sim::AircraftModel m(sim::default_airframe());
   m.reset(level(500.0, 0.0));
