@@ -160,8 +160,10 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   fc::VehicleState state = estimated_state(e, *in);
   // The sensor checks, and PX4 v1.10's responses: a failed airspeed is dropped (aspd_use_inhibit:
   // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
-  // navigator's GPS-failure glide (in run()).
+  // navigator's GPS-failure glide (in run()); a stale or bias-jumped IMU is logged (PX4 reports a
+  // stale one and, with one IMU, flies on it).
   monitors_.update(now_us, *in, e, es);
+  monitors_.update_imu(now_us, *in, ekf_.state(), es);
   if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
   gps_glide_ = monitors_.gps_failed();
   status_.sensor_faults = monitors_.faults();

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <span>
 
 namespace fw {
 
@@ -41,6 +42,41 @@ void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const f
       gps_seen_ && !gps_failed_ ? gps_height_m_ : std::numeric_limits<float>::quiet_NaN();
   if (!baro_.stuck() && baro_.update(dt_us, in.baro.alt_m, gps_height)) {
     faults_.baro_stuck_us = now_us;
+  }
+}
+
+void SensorMonitors::update_imu(std::uint64_t now_us, const SensorInput& in,
+                                const fc::ekf::State& x, const fc::EkfStatus& s) {
+  // On the ground a noise-free (simulated) IMU at rest repeats itself, and the biases are not
+  // yet flown: the checks start with the flight.
+  if (in.landed) {
+    imu_started_ = false;
+    return;
+  }
+  const std::uint64_t d = imu_started_ && now_us > imu_last_us_ ? now_us - imu_last_us_ : 0U;
+  const auto dt_us = static_cast<std::uint32_t>(d < 0xFFFF'FFFFU ? d : 0xFFFF'FFFFU);
+  imu_started_ = true;
+  imu_last_us_ = now_us;
+
+  const auto view = [](const Eigen::Vector3f& v) { return std::span<const float, 3>(v.data(), 3); };
+  if (!gyro_stale_.stale() && gyro_stale_.update(view(in.imu.gyro_rad_s))) {
+    faults_.gyro_stuck_us = now_us;
+  }
+  if (!accel_stale_.stale() && accel_stale_.update(view(in.imu.accel_m_s2))) {
+    faults_.accel_stuck_us = now_us;
+  }
+  // A re-initialised filter starts its biases again: so do the references.
+  if (s.filter_reset_count != imu_filter_resets_) {
+    imu_filter_resets_ = s.filter_reset_count;
+    if (!gyro_bias_.shifted()) gyro_bias_.reset();
+    if (!accel_bias_.shifted()) accel_bias_.reset();
+  }
+  if (!gyro_bias_.shifted() && gyro_bias_.update(dt_us, view(x.gyro_bias_rad_s))) {
+    faults_.gyro_bias_us = now_us;
+  }
+  if (!accel_bias_.shifted() && accel_bias_.update(dt_us, view(x.accel_bias_m_s2)) &&
+      faults_.gyro_bias_us == 0) {
+    faults_.accel_bias_us = now_us;
   }
 }
 

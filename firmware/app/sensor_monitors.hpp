@@ -7,6 +7,8 @@
 #include "firmware/app/sensor_input.hpp"
 #include "shared/estimation/ekf.hpp"
 #include "shared/failsafe/airspeed_monitor.hpp"
+#include "shared/failsafe/bias_shift_monitor.hpp"
+#include "shared/failsafe/stale_sample_monitor.hpp"
 #include "shared/failsafe/stuck_value_monitor.hpp"
 
 namespace fw {
@@ -19,13 +21,27 @@ inline constexpr std::uint32_t kPosFailsafeDelayUs = 5'000'000;
 /// moved 3 m. PX4 v1.10 has no such check (EKF2 would switch the height source).
 inline constexpr fc::StuckValueConfig kBaroStuck{0.05F, 3.0F, 2'000'000};
 
+/// The IMU checks. Stale (stuck) gyro or accelerometer: PX4 v1.10's rule, its default count.
+inline constexpr fc::StaleSampleConfig kImuStale{};
+/// A bias jump: the estimator's bias estimate leaves its 60 s low-pass by 0.006 rad/s (gyro) or
+/// 0.25 m/s^2 (accelerometer) on an axis. Chosen from the clean flights of the rectangle on the
+/// estimator (20 seeds, 290 s each in the air): the largest excursion was 0.0030 rad/s and
+/// 0.090 m/s^2, so the thresholds are 2 and 2.8 times the noise; an accelerometer bias jump
+/// moves the gyro's estimate by at most 0.0045 rad/s, under its threshold.
+inline constexpr fc::BiasShiftConfig kGyroBiasShift{0.006F, 60'000'000};
+inline constexpr fc::BiasShiftConfig kAccelBiasShift{0.25F, 60'000'000};
+
 /// When each fault was detected (the tick's time, us; 0 = not detected), latched for the flight.
 struct SensorFaults {
   std::uint64_t airspeed_us = 0;  ///< aspd_use_inhibit set: the controllers fly without airspeed
   fc::AirspeedFault airspeed = fc::AirspeedFault::None;
   std::uint64_t baro_stuck_us = 0;
   std::uint64_t gps_dead_reckoning_us = 0;  ///< kGpsNoAidUs without a GPS sample
-  std::uint64_t gps_lost_us = 0;  ///< global position invalid: the GPS-failure glide flies
+  std::uint64_t gps_lost_us = 0;     ///< global position invalid: the GPS-failure glide flies
+  std::uint64_t gyro_stuck_us = 0;   ///< PX4's stale data: reported, flown on
+  std::uint64_t accel_stuck_us = 0;  ///< PX4's stale data: reported, flown on
+  std::uint64_t gyro_bias_us = 0;    ///< the estimator's gyro bias estimate jumped
+  std::uint64_t accel_bias_us = 0;   ///< the estimator's accelerometer bias estimate jumped
 };
 
 /// The airspeed monitor (fc::AirspeedMonitor), the baro stuck check and the GPS loss timer, run
@@ -54,6 +70,32 @@ class SensorMonitors {
   bool started_ = false;
   bool gps_seen_ = false;
   bool gps_failed_ = false;
+
+ public:
+  /// The IMU checks, once per sensor tick in the air after the estimator: a stale gyro or
+  /// accelerometer (fc::StaleSampleMonitor on the samples the estimator was given) and a bias
+  /// jump (fc::BiasShiftMonitor on the estimator's bias estimates `x`). PX4 v1.10 reports a stale
+  /// sensor ("Gyro #0 fail: STALE!", the sensor's health cleared) and, with one IMU, has nothing
+  /// to fail over to: its sensors module keeps the last accepted sample, which for a frozen
+  /// sensor is the frozen value, so the flight goes on on it. Nor has it a rule for a bias jump
+  /// (EKF2 learns the bias). So both are logged with their time, and the flight is unchanged.
+  /// A shift of both estimates is the gyro's (its error tilts the attitude, and the
+  /// accelerometer's bias state takes up the gravity error): the accelerometer's bias jump is
+  /// declared only while the gyro's is not. Bounds: stale on the 34th repeat (136 ms + one
+  /// tick after the first frozen sample); a bias jump as fc::BiasShiftMonitor derives.
+  void update_imu(std::uint64_t now_us, const SensorInput& in, const fc::ekf::State& x,
+                  const fc::EkfStatus& s);
+  const fc::BiasShiftMonitor& gyro_bias_monitor() const { return gyro_bias_; }
+  const fc::BiasShiftMonitor& accel_bias_monitor() const { return accel_bias_; }
+
+ private:
+  fc::StaleSampleMonitor gyro_stale_{kImuStale};
+  fc::StaleSampleMonitor accel_stale_{kImuStale};
+  fc::BiasShiftMonitor gyro_bias_{kGyroBiasShift};
+  fc::BiasShiftMonitor accel_bias_{kAccelBiasShift};
+  std::uint64_t imu_last_us_ = 0;
+  std::uint32_t imu_filter_resets_ = 0;
+  bool imu_started_ = false;
 };
 
 }  // namespace fw

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # Link-loss and state-loss failsafes (PX4 v1.10 commander rules): pure decisions in integer time.
 add_library(fc_failsafe STATIC failsafe.cpp failsafe_config.cpp auto_recovery.cpp
-                               stuck_value_monitor.cpp airspeed_monitor.cpp)
+                               stuck_value_monitor.cpp airspeed_monitor.cpp
+                               stale_sample_monitor.cpp bias_shift_monitor.cpp)
 target_link_libraries(fc_failsafe PUBLIC fc_core fc_params PRIVATE fc_warnings)
 
 fc_add_test(failsafe_test SOURCES failsafe_test.cpp LIBS fc_failsafe)
@@ -10,3 +11,5 @@ fc_add_test(loss_monitor_test SOURCES loss_monitor_test.cpp LIBS fc_failsafe)
 fc_add_test(auto_recovery_test SOURCES auto_recovery_test.cpp LIBS fc_failsafe)
 fc_add_test(stuck_value_monitor_test SOURCES stuck_value_monitor_test.cpp LIBS fc_failsafe)
 fc_add_test(airspeed_monitor_test SOURCES airspeed_monitor_test.cpp LIBS fc_failsafe)
+fc_add_test(stale_sample_monitor_test SOURCES stale_sample_monitor_test.cpp LIBS fc_failsafe)
+fc_add_test(bias_shift_monitor_test SOURCES bias_shift_monitor_test.cpp LIBS fc_failsafe)

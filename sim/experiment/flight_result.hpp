@@ -36,7 +36,9 @@ struct TimelineEvent {
 /// flight application's check first detected it (FlightStatus::sensor_faults); NaN = never. A
 /// detection without an onset is a false alarm.
 struct SensorDetection {
-  std::string fault;  ///< "gps_dead_reckoning", "gps_lost", "airspeed", "baro_stuck"
+  /// "gps_dead_reckoning", "gps_lost", "airspeed", "baro_stuck", "gyro_stuck", "accel_stuck",
+  /// "gyro_bias", "accel_bias"
+  std::string fault;
   double onset_s = std::numeric_limits<double>::quiet_NaN();
   double detected_s = std::numeric_limits<double>::quiet_NaN();
   bool operator==(const SensorDetection&) const = default;

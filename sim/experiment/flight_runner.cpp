@@ -455,11 +455,15 @@ class SensorWatch {
     double onset_s = std::numeric_limits<double>::quiet_NaN();
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
-  std::array<Fault, 4> faults_{{
+  std::array<Fault, 8> faults_{{
       {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us},
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
       {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
       {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us},
+      {"gyro_stuck", fc::Sensor::Gyro, &fw::SensorFaults::gyro_stuck_us},
+      {"accel_stuck", fc::Sensor::Accel, &fw::SensorFaults::accel_stuck_us},
+      {"gyro_bias", fc::Sensor::Gyro, &fw::SensorFaults::gyro_bias_us},
+      {"accel_bias", fc::Sensor::Accel, &fw::SensorFaults::accel_bias_us},
   }};
 };
 

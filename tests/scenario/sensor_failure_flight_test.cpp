@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <tuple>
 
 #include "scenario_fixture.hpp"
 #include "sim/sitl/missions.hpp"
@@ -32,18 +33,63 @@ struct Flight {
   double end_x = 0.0, end_y = 0.0, end_z = 0.0;
   std::uint32_t mag_rejected = 0;  ///< magnetometer samples the estimator's gate refused
   std::uint32_t mag_fused = 0;
+  /// The IMU checks: the bias-jump bound (fc::BiasShiftMonitor's derivation replayed on the
+  /// estimate's own path since onset, 0 = not reached) per sensor, the distance flown by onset
+  /// and the mission item then.
+  std::uint64_t gyro_bias_bound_us = 0;
+  std::uint64_t accel_bias_bound_us = 0;
+  double onset_distance_m = 0.0;
+  std::size_t onset_mission_index = 0;
+};
+
+/// The IMU's effects (FW_AF_MODE_GYRO / _ACC: 0 stuck, 1 bias jump) and the accelerometer's jump.
+struct ImuEffect {
+  float gyro_mode = 1.0F;
+  float accel_mode = 1.0F;
+  float accel_bias_m_s2 = 0.5F;
+};
+
+/// fc::BiasShiftMonitor's bound, replayed on one bias estimate from onset: x0 the estimate and
+/// c0 = |reference - x0| per axis at onset, M the largest |x - x0| since, decay = (1 - a)^n.
+struct BiasBound {
+  Eigen::Vector3f x0 = Eigen::Vector3f::Zero();
+  Eigen::Vector3f c0 = Eigen::Vector3f::Zero();
+  Eigen::Vector3d m = Eigen::Vector3d::Zero();
+  double decay = 1.0;
+  bool started = false;
+  /// True once the bound says the check must have fired.
+  bool step(const fc::BiasShiftMonitor& mon, const Eigen::Vector3f& x) {
+    if (!started) {
+      x0 = x;
+      for (unsigned k = 0; k < 3; ++k) c0[k] = std::abs(mon.reference(k) - x[k]);
+      started = true;
+      return false;
+    }
+    decay *= 1.0 - static_cast<double>(mon.weight(4000));
+    bool due = false;
+    for (int k = 0; k < 3; ++k) {
+      const double dx = std::abs(static_cast<double>(x[k] - x0[k]));
+      m[k] = std::max(m[k], dx);
+      const double lag = (1.0 - decay) * m[k] + decay * static_cast<double>(c0[k]);
+      due = due || dx - lag > static_cast<double>(mon.config().threshold);
+    }
+    return due;
+  }
 };
 
 /// The rectangle at 40 m in a steady 3.6 m/s wind, on the estimator; `sensor` fails (its joint
 /// state alone) at `onset_us` for the rest of the flight, which ends at `end_us`.
 Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64_t end_us,
-           float gyro_bias_rad_s = 0.05F) {
+           float gyro_bias_rad_s = 0.02F, const ImuEffect& imu = {}) {
   const auto mission = sim::sitl::rectangle_mission();
   fc::ParamStore params{fw::kParamTable};
   params.set_all(sim::sitl::sitl_param_overrides());
   EXPECT_EQ(params.set("FW_AF_SNS_EN", 1.0F), fc::ParamError::None);
   EXPECT_EQ(params.set("FW_AF_MODE_GYRO", 1.0F), fc::ParamError::None);  // bias jump
   EXPECT_EQ(params.set("FW_AF_GYRO_BIAS", gyro_bias_rad_s), fc::ParamError::None);
+  EXPECT_EQ(params.set("FW_AF_MODE_GYRO", imu.gyro_mode), fc::ParamError::None);
+  EXPECT_EQ(params.set("FW_AF_MODE_ACC", imu.accel_mode), fc::ParamError::None);
+  EXPECT_EQ(params.set("FW_AF_ACC_BIAS", imu.accel_bias_m_s2), fc::ParamError::None);
   sim::sitl::FlightAppAutopilot app(params, mission);
   EXPECT_TRUE(app.app().failure().joint());
   std::array<fc::FailureTimelineEntry, 1> timeline{};
@@ -66,6 +112,7 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
   f.onset_us = onset_us;
   float gs_lo = 1e9F, gs_hi = -1e9F;
   double h_lo = 1e9, h_hi = -1e9;
+  BiasBound gyro_bound, accel_bound;
   while (run.step()) {
     const std::uint64_t t = run.now_us();
     if (t < onset_us) continue;
@@ -83,6 +130,17 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
     if (t > onset_us + 20'000'000)
       f.max_alt_err_m = std::max(f.max_alt_err_m, std::abs(alt - 40.0));
     if (app.app().sensor_monitors().airspeed_inhibit()) f.airspeed_dropped = true;
+    // The IMU checks' bounds and the progress since onset.
+    if (!gyro_bound.started) {
+      f.onset_distance_m = run.summary().distance_m;
+      f.onset_mission_index = run.summary().mission_index;
+    }
+    const fw::SensorMonitors& mon = app.app().sensor_monitors();
+    const fc::ekf::State& x = app.app().estimator().state();
+    if (gyro_bound.step(mon.gyro_bias_monitor(), x.gyro_bias_rad_s) && f.gyro_bias_bound_us == 0)
+      f.gyro_bias_bound_us = t;
+    if (accel_bound.step(mon.accel_bias_monitor(), x.accel_bias_m_s2) && f.accel_bias_bound_us == 0)
+      f.accel_bias_bound_us = t;
   }
   f.summary = run.summary();
   f.faults = app.app().status().sensor_faults;
@@ -115,6 +173,10 @@ TEST(SensorFailureFlight, CleanFlightDetectsNothing) {
   EXPECT_EQ(f.faults.baro_stuck_us, 0U);
   EXPECT_EQ(f.faults.gps_dead_reckoning_us, 0U);
   EXPECT_EQ(f.faults.gps_lost_us, 0U);
+  EXPECT_EQ(f.faults.gyro_stuck_us, 0U);
+  EXPECT_EQ(f.faults.accel_stuck_us, 0U);
+  EXPECT_EQ(f.faults.gyro_bias_us, 0U);
+  EXPECT_EQ(f.faults.accel_bias_us, 0U);
   EXPECT_LT(f.max_alt_err_m, 5.0);
   std::printf("clean: max cross-track %.1f m, altitude error %.1f m\n", f.summary.max_cross_track_m,
               f.max_alt_err_m);
@@ -171,8 +233,8 @@ TEST(SensorFailureFlight, StuckBaroIsDetected) {
   EXPECT_LT(f.max_alt_err_m, 10.0);
 }
 
-// The gyro's bias jump at 0.02 rad/s per axis: the joint profile's 0.05 rad/s crashes this
-// airframe some 20 s after onset (the estimator learns the bias too slowly); 0.03 loses 9 m.
+// The gyro's bias jump at 0.02 rad/s per axis, the joint profile's default (0.05 rad/s crashes
+// this airframe some 25 s after onset: shared/failure/failure_params.hpp).
 TEST(SensorFailureFlight, MagOffsetAndGyroBiasJumpAreFlownThrough) {
   for (const fc::Sensor s : {fc::Sensor::Mag, fc::Sensor::Gyro}) {
     const Flight f = fly(s, kOnsetUs, kOnsetUs + 35'000'000, 0.02F);
@@ -194,6 +256,75 @@ TEST(SensorFailureFlight, MagOffsetAndGyroBiasJumpAreFlownThrough) {
     }
     EXPECT_EQ(f.faults.gps_lost_us, 0U) << name;
   }
+}
+
+// The IMU: a stuck gyro or accelerometer (PX4 v1.10's stale-data rule) and a bias jump of
+// either (the estimator's bias estimate leaving its slow reference), each from its onset.
+
+void expect_progress(const Flight& f, const char* what) {
+  // The mission goes on: 8 m/s over the ground at least since onset (cruise is 15 m/s in a
+  // 3.6 m/s wind), the waypoints advancing.
+  const double flown_s = f.summary.duration_s - s_of(f.onset_us);
+  EXPECT_GT(f.summary.distance_m - f.onset_distance_m, 8.0 * flown_s) << what;
+  std::printf("%s: %.0f m flown in %.1f s since onset, mission item %zu -> %zu\n", what,
+              f.summary.distance_m - f.onset_distance_m, flown_s, f.onset_mission_index,
+              f.summary.mission_index);
+}
+
+TEST(SensorFailureFlight, StuckGyroAndAccelerometerAreReportedStale) {
+  // Bound: the first frozen sample is the onset tick's (it may still differ from the one
+  // before); PX4's counter rises by 3 a repeated sample and the sensor is stale above 100, on the
+  // 34th repeat: onset + 34 ticks = 136 ms.
+  constexpr std::uint64_t kBound =
+      kOnsetUs + fc::StaleSampleMonitor::samples_to_stale(fw::kImuStale) * kTickUs;
+  // PX4 v1.10 reports the stale sensor and, with one IMU, flies on the frozen sample: for a gyro
+  // that takes the rate loops' feedback, and the airframe is lost some 8 to 11 s later (seeds 1,
+  // 2, 3, 11, 17), so this flight ends 3 s after onset; a frozen accelerometer is flown through.
+  const Flight g = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + 3'000'000, 0.02F, {0.0F, 1.0F});
+  const Flight a = fly(fc::Sensor::Accel, kOnsetUs, kOnsetUs + 20'000'000, 0.02F, {1.0F, 0.0F});
+  std::printf(
+      "gyro stuck at %.1f s: detected at %.3f s; accel stuck: detected at %.3f s "
+      "(bound %.3f s); accel stuck lowest %.1f m\n",
+      s_of(kOnsetUs), s_of(g.faults.gyro_stuck_us), s_of(a.faults.accel_stuck_us), s_of(kBound),
+      a.min_alt_m);
+  for (const auto& [f, at, what] : {std::tuple{&g, g.faults.gyro_stuck_us, "gyro stuck"},
+                                    std::tuple{&a, a.faults.accel_stuck_us, "accel stuck"}}) {
+    EXPECT_GT(at, kOnsetUs) << what;
+    EXPECT_LE(at, kBound) << what;
+    expect_flies_on(*f, what);
+    expect_progress(*f, what);
+  }
+  EXPECT_EQ(g.faults.accel_stuck_us, 0U);
+  EXPECT_EQ(a.faults.gyro_stuck_us, 0U);
+  EXPECT_GT(a.min_alt_m, 30.0);
+}
+
+TEST(SensorFailureFlight, GyroAndAccelerometerBiasJumpsAreDetectedAndFlownThrough) {
+  // Bound: fc::BiasShiftMonitor's, replayed on the estimate's own path since onset (BiasBound);
+  // it holds whatever the estimator's tuning, which only sets how fast the estimate moves.
+  const Flight g = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + 20'000'000, 0.02F);
+  const Flight a = fly(fc::Sensor::Accel, kOnsetUs, kOnsetUs + 15'000'000, 0.02F);
+  std::printf(
+      "gyro bias 0.02 rad/s at %.1f s: detected at %.3f s (bound %.3f s), lowest %.1f m; accel "
+      "bias 0.5 m/s^2: detected at %.3f s (bound %.3f s), lowest %.1f m\n",
+      s_of(kOnsetUs), s_of(g.faults.gyro_bias_us), s_of(g.gyro_bias_bound_us), g.min_alt_m,
+      s_of(a.faults.accel_bias_us), s_of(a.accel_bias_bound_us), a.min_alt_m);
+  ASSERT_NE(g.gyro_bias_bound_us, 0U) << "the estimate moved enough for the bound";
+  ASSERT_NE(a.accel_bias_bound_us, 0U);
+  EXPECT_GT(g.faults.gyro_bias_us, kOnsetUs);
+  EXPECT_LE(g.faults.gyro_bias_us, g.gyro_bias_bound_us);
+  EXPECT_GT(a.faults.accel_bias_us, kOnsetUs);
+  EXPECT_LE(a.faults.accel_bias_us, a.accel_bias_bound_us);
+  // Attributed to its own sensor: neither flight reports the other's bias or a stale IMU.
+  EXPECT_EQ(g.faults.accel_bias_us, 0U);
+  EXPECT_EQ(a.faults.gyro_bias_us, 0U);
+  EXPECT_EQ(g.faults.gyro_stuck_us + a.faults.accel_stuck_us, 0U);
+  expect_flies_on(g, "gyro bias");
+  expect_flies_on(a, "accel bias");
+  expect_progress(g, "gyro bias");
+  expect_progress(a, "accel bias");
+  EXPECT_GT(g.min_alt_m, 30.0);
+  EXPECT_GT(a.min_alt_m, 30.0);
 }
 
 TEST(SensorFailureFlight, SameSeedSameFlight) {
