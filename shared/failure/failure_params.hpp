@@ -100,7 +100,15 @@ inline constexpr std::array<SensorRow, kSensorCount> kSensorRows{{
      "Barometer drift (effect 1): rate of change of the altitude error, sign drawn at onset"},
     {"", 0, "FW_AF_MAG_OFS", "gauss", 0.3F, 2.0F,
      "Magnetometer failure: this offset on each axis (a current loop), signs drawn at onset"},
-    {"Gyro failure effect: 0 stuck, 1 bias jump", 1, "FW_AF_GYRO_BIAS", "rad/s", 0.05F, 1.0F,
+    // FW_AF_GYRO_BIAS 0.02 rad/s: the largest bias jump tried that the onboard estimator flies
+    // through on the rectangle at 40 m (seeds 1, 2, 3, 11, 17, 60 s after onset): its bias state
+    // (sigma some 0.0005 rad/s in flight, EKF2_GYR_B_NOISE 1e-3 rad/s^2) learns a jump slowly, so
+    // the attitude error grows until the GPS velocity leaves its gate and the filter dead
+    // reckons on the biased gyro. Measured: 0.02 lowest 37.7 m, GPS velocity test ratio at
+    // most 0.82 (always fused); 0.025 loses 3.6 m, ratio up to 1.6; 0.03 loses 7 m, ratio up to
+    // 11; 0.04 loses 11 to 25 m and crashes 1 of 5; 0.05 (the default before) crashes all 5
+    // some 25 s after onset.
+    {"Gyro failure effect: 0 stuck, 1 bias jump", 1, "FW_AF_GYRO_BIAS", "rad/s", 0.02F, 1.0F,
      "Gyro bias jump (effect 1): this bias on each axis, signs drawn at onset"},
     {"Accelerometer failure effect: 0 stuck, 1 bias jump", 1, "FW_AF_ACC_BIAS", "m/s^2", 0.5F, 5.0F,
      "Accelerometer bias jump (effect 1): this bias on each axis, signs drawn at onset"},

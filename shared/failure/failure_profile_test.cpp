@@ -168,14 +168,15 @@ TEST(FailureProfile, ChannelInjectionActsBeforeTheMixerOnlyAndFlapsDoNothing) {
 }  // namespace
 
 // The sensor profiles take their magnitudes and modes from kSensorFailureParams' defaults; these
-// are the values the profiles wrote out in full before, which they must keep.
+// are the values the profiles wrote out in full before, which they must keep (but the gyro's
+// bias jump, 0.05 rad/s before: the default chosen from flights, failure_params.hpp).
 TEST(SensorFailureProfile, ValuesAreTheOnesTheProfilesAlwaysHad) {
   const std::vector<std::pair<std::string, float>> joint{
       {"FW_AF_SNS_EN", 1.0F},     {"FW_AF_SNS_ORDER", 3.0F},  {"FW_AF_SNS_W", 1.0F},
       {"FW_AF_MODE_GPS", 0.0F},   {"FW_AF_MODE_ARSP", 0.0F},  {"FW_AF_MODE_BARO", 0.0F},
       {"FW_AF_MODE_GYRO", 1.0F},  {"FW_AF_MODE_ACC", 1.0F},   {"FW_AF_GPS_JUMP", 50.0F},
       {"FW_AF_ARSP_DRIFT", 0.5F}, {"FW_AF_BARO_DRIFT", 0.5F}, {"FW_AF_MAG_OFS", 0.3F},
-      {"FW_AF_GYRO_BIAS", 0.05F}, {"FW_AF_ACC_BIAS", 0.5F}};
+      {"FW_AF_GYRO_BIAS", 0.02F}, {"FW_AF_ACC_BIAS", 0.5F}};
   std::vector<std::pair<std::string, float>> drift = joint;
   for (auto& [name, value] : drift) {
     if (name == "FW_AF_MODE_GPS" || name == "FW_AF_MODE_ARSP" || name == "FW_AF_MODE_BARO")

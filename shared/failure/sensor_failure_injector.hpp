@@ -20,8 +20,8 @@ struct SensorInjectorConfig {
                                                 SensorEffect::Offset, SensorEffect::Offset};
   /// Per sensor, in its own unit: GPS jump m per horizontal axis; airspeed drift m/s per s; baro
   /// drift m per s; magnetometer offset gauss per axis; gyro bias rad/s per axis; accelerometer
-  /// bias m/s^2 per axis. Unused by Stuck and Loss.
-  std::array<float, kSensorCount> magnitude{50.0F, 0.5F, 0.5F, 0.3F, 0.05F, 0.5F};
+  /// bias m/s^2 per axis. Unused by Stuck and Loss. The parameters' defaults (failure_params.hpp).
+  std::array<float, kSensorCount> magnitude{50.0F, 0.5F, 0.5F, 0.3F, 0.02F, 0.5F};
 };
 
 /// Applies the joint chain's sensor mask to sensor samples, between the sensor drivers (or the
