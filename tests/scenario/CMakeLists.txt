@@ -23,6 +23,6 @@ fc_add_test(servo_pwm_flight_test SOURCES servo_pwm_flight_test.cpp LIBS ${SCENA
 fc_add_test(plan_flight_test SOURCES plan_flight_test.cpp LIBS ${SCENARIO_LIBS} sim_plan
             DEFINITIONS FWFAIL_PLAN_DIR="${PROJECT_SOURCE_DIR}/tests/plans" LABELS scenario TIMEOUT 300)
 # One forced sensor failure per flight on the estimator (GPS loss, pitot blocked, baro stuck, mag
-# offset, gyro bias jump): detection within its bound, the flight goes on (about 6 minutes of
-# flight).
+# offset, gyro and accelerometer stuck and bias jump): detection within its bound, the flight goes
+# on (about 8 minutes of flight, a few seconds).
 fc_add_test(sensor_failure_flight_test SOURCES sensor_failure_flight_test.cpp LIBS ${SCENARIO_LIBS} LABELS scenario TIMEOUT 300)
