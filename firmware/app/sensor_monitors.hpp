@@ -37,7 +37,9 @@ struct SensorFaults {
   fc::AirspeedFault airspeed = fc::AirspeedFault::None;
   std::uint64_t baro_stuck_us = 0;
   std::uint64_t gps_dead_reckoning_us = 0;  ///< kGpsNoAidUs without a GPS sample
-  std::uint64_t gps_lost_us = 0;     ///< global position invalid: the GPS-failure glide flies
+  std::uint64_t gps_lost_us = 0;  ///< global position invalid: the GPS-failure glide flies
+
+  // The IMU's (SensorMonitors::update_imu).
   std::uint64_t gyro_stuck_us = 0;   ///< PX4's stale data: reported, flown on
   std::uint64_t accel_stuck_us = 0;  ///< PX4's stale data: reported, flown on
   std::uint64_t gyro_bias_us = 0;    ///< the estimator's gyro bias estimate jumped
@@ -81,8 +83,8 @@ class SensorMonitors {
   /// (EKF2 learns the bias). So both are logged with their time, and the flight is unchanged.
   /// A shift of both estimates is the gyro's (its error tilts the attitude, and the
   /// accelerometer's bias state takes up the gravity error): the accelerometer's bias jump is
-  /// declared only while the gyro's is not. Bounds: stale on the 34th repeat (136 ms + one
-  /// tick after the first frozen sample); a bias jump as fc::BiasShiftMonitor derives.
+  /// declared only while the gyro's is not. Bounds: stale on the 34th repeat (136 ms after the
+  /// first frozen sample at the 4 ms tick); a bias jump as fc::BiasShiftMonitor derives.
   void update_imu(std::uint64_t now_us, const SensorInput& in, const fc::ekf::State& x,
                   const fc::EkfStatus& s);
   const fc::BiasShiftMonitor& gyro_bias_monitor() const { return gyro_bias_; }
