@@ -25,7 +25,7 @@ inline constexpr fc::StuckValueConfig kBaroStuck{0.05F, 3.0F, 2'000'000};
 inline constexpr fc::StaleSampleConfig kImuStale{};
 /// A bias jump: the estimator's bias estimate leaves its 60 s low-pass by 0.006 rad/s (gyro) or
 /// 0.25 m/s^2 (accelerometer) on an axis. Chosen from the clean flights of the rectangle on the
-/// estimator (20 seeds, 290 s each in the air): the largest excursion was 0.0030 rad/s and
+/// estimator (20 seeds, 300 s flights, from 10 s on): the largest excursion was 0.0030 rad/s and
 /// 0.090 m/s^2, so the thresholds are 2 and 2.8 times the noise; an accelerometer bias jump
 /// moves the gyro's estimate by at most 0.0045 rad/s, under its threshold.
 inline constexpr fc::BiasShiftConfig kGyroBiasShift{0.006F, 60'000'000};
