@@ -426,10 +426,15 @@ class UlogRecorder {
 /// time.
 class SensorWatch {
  public:
+  /// `effects`: the flight's sensor effects (FW_AF_MODE_<SNS>); a fault whose check looks for
+  /// one effect counts only its sensor's onsets with that effect.
+  explicit SensorWatch(const fc::SensorInjectorConfig& effects) : effects_(effects) {}
+
   void update(const fw::FlightStatus& s, UlogRecorder& ulog) {
     const std::uint16_t sensors = s.failure_components & fc::kSensorComponents;
     for (Fault& f : faults_) {
-      if (std::isnan(f.onset_s) && (sensors & fc::bit_of_sensor(f.sensor)) != 0U)
+      const bool effect_matches = !f.effect || effects_.effect[fc::index_of(f.sensor)] == *f.effect;
+      if (std::isnan(f.onset_s) && effect_matches && (sensors & fc::bit_of_sensor(f.sensor)) != 0U)
         f.onset_s = static_cast<double>(s.time_us) * 1e-6;
       const std::uint64_t at = s.sensor_faults.*(f.field);
       if (at != 0 && std::isnan(f.detected_s)) {
@@ -452,6 +457,7 @@ class SensorWatch {
     const char* name;
     fc::Sensor sensor;
     std::uint64_t fw::SensorFaults::*field;
+    std::optional<fc::SensorEffect> effect{};  ///< the effect its check looks for (none: any)
     double onset_s = std::numeric_limits<double>::quiet_NaN();
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
@@ -460,11 +466,13 @@ class SensorWatch {
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us},
       {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
       {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us},
-      {"gyro_stuck", fc::Sensor::Gyro, &fw::SensorFaults::gyro_stuck_us},
-      {"accel_stuck", fc::Sensor::Accel, &fw::SensorFaults::accel_stuck_us},
-      {"gyro_bias", fc::Sensor::Gyro, &fw::SensorFaults::gyro_bias_us},
-      {"accel_bias", fc::Sensor::Accel, &fw::SensorFaults::accel_bias_us},
+      {"gyro_stuck", fc::Sensor::Gyro, &fw::SensorFaults::gyro_stuck_us, fc::SensorEffect::Stuck},
+      {"accel_stuck", fc::Sensor::Accel, &fw::SensorFaults::accel_stuck_us,
+       fc::SensorEffect::Stuck},
+      {"gyro_bias", fc::Sensor::Gyro, &fw::SensorFaults::gyro_bias_us, fc::SensorEffect::Offset},
+      {"accel_bias", fc::Sensor::Accel, &fw::SensorFaults::accel_bias_us, fc::SensorEffect::Offset},
   }};
+  fc::SensorInjectorConfig effects_;
 };
 
 std::string track_csv(const std::vector<TrackSample>& track) {
@@ -553,7 +561,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   std::vector<TrackSample> track;
   std::uint64_t ticks = 0;
   std::uint32_t transitions = 0;
-  SensorWatch sensor_watch;
+  SensorWatch sensor_watch{autopilot.app().config().sensor_failure.injector};
   bool running = true;
   while (running) {
     running = runner.step();
