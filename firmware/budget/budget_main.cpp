@@ -210,7 +210,9 @@ int fw::app_main() {
   line.clear();
   line << "budget: failure batch copies=";
   line.dec(FailureBench::kCopies) << " mismatches=";
-  line.dec(failure_bench.mismatches()) << "\n";
+  line.dec(failure_bench.mismatches()) << " worst_decide_at_us=";
+  line.dec(failure_bench.worst_decide_us()) << " worst_inject_at_us=";
+  line.dec(failure_bench.worst_inject_us()) << "\n";
   console.write(line.view());
   for (const LawReference& r : kLawReferences) {
     const PerfCounter& c = bench.perf(r.law);

@@ -34,12 +34,17 @@ class FailureBench {
   const PerfCounter& decide() const { return decide_; }
   const PerfCounter& inject() const { return inject_; }
   std::uint32_t mismatches() const { return mismatches_; }
+  /// The tick (its time, us) of each batch's first worst reading.
+  std::uint64_t worst_decide_us() const { return worst_decide_us_; }
+  std::uint64_t worst_inject_us() const { return worst_inject_us_; }
 
  private:
   std::array<fc::FailureSystem, kCopies> copies_{};
   PerfCounter decide_{};
   PerfCounter inject_{};
   std::uint32_t mismatches_ = 0;
+  std::uint64_t worst_decide_us_ = 0;
+  std::uint64_t worst_inject_us_ = 0;
 };
 
 }  // namespace fw

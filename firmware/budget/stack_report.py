@@ -26,7 +26,7 @@ TASKS = [
     ("rcac", ["fc::RcacAttitudeAugmentation::angle_step", "fc::RcacAttitudeAugmentation::rate_step"]),
     ("mixer", ["fc::Mixer::mix"]),
     ("estimator", ["fc::Ekf::update"]),
-    ("failure_chain", ["fc::FailureSystem::decide"]),
+    ("failure_chain", ["fw::FlightApp::decide_failures"]),  # FailureSystem::decide is inline
     ("injector", ["fc::FailureSystem::inject"]),
     ("image", ["fw::app_main"]),
 ]

@@ -56,7 +56,7 @@ TimelineError BasicFailureChain<Table>::set_replay(std::span<const FailureTimeli
 }
 
 template <class Table>
-bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Transition& t) {
+bool BasicFailureChain<Table>::update_edge(std::uint64_t now_us, bool switch_on, Transition& t) {
   t.time_us = now_us;
   t.from = state_;
 
@@ -79,6 +79,7 @@ bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Tran
     state_ = 0;
     on_since_us_ = now_us;
     next_step_us_ = period_us_;
+    due_us_ = now_us + period_us_;
     step_index_ = 0;
     cursor_ = 0;
     ++counters_.switch_ons;
@@ -90,10 +91,9 @@ bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Tran
     return true;
   }
 
-  // A clock that went backwards would make the unsigned difference huge: treat it as no time.
-  const std::uint64_t since_on = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
-
   if (!timeline_.empty()) {
+    // A clock that went backwards would make the unsigned difference huge: treat it as no time.
+    const std::uint64_t since_on = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
     if (cursor_ >= timeline_.size() || since_on < timeline_[cursor_].since_on_us) return false;
     const FailureTimelineEntry& e = timeline_[cursor_++];
     state_ = e.state;
@@ -107,19 +107,8 @@ bool BasicFailureChain<Table>::update(std::uint64_t now_us, bool switch_on, Tran
     return true;
   }
 
-  if (since_on < next_step_us_) return false;
-  if (since_on >= next_step_us_ + period_us_) ++counters_.late_steps;
-  t.since_on_us = next_step_us_;
-  next_step_us_ += period_us_;
-  ++step_index_;
-  state_ = table_->sample(state_, rng_.next());
-  ++counters_.steps;
-  if (state_ != t.from) ++counters_.changes;
-  t.kind = ChainEventKind::Step;
-  t.step = step_index_;
-  t.to = state_;
-  t.mask = table_->mask(state_);
-  return true;
+  if (now_us < due_us_) return false;
+  return sample_step(now_us, t);
 }
 
 template class BasicFailureChain<FailureTable>;

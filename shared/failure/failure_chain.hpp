@@ -72,8 +72,16 @@ class BasicFailureChain {
 
   /// Call every tick with the switch state. True when something happened, written to `out`
   /// (every field); false leaves `out` unspecified. The failure system's tick path: no optional
-  /// to build and copy.
-  bool update(std::uint64_t now_us, bool switch_on, Transition& out);
+  /// to build and copy. Inline: the tick that only checks the schedule and the sampled step are
+  /// the 250 Hz path; the switch edges and the replay are out of line (update_edge).
+  bool update(std::uint64_t now_us, bool switch_on, Transition& out) {
+    if (!switch_on || !active_ || !timeline_.empty()) return update_edge(now_us, switch_on, out);
+    // due_us_ = on_since_us_ + next_step_us_: one compare instead of the time since switch-on.
+    // A clock that went backwards is below it too (no step, as "no time passed"). Exact while
+    // the caller's clock stays below 2^64 us minus the flight's time since switch-on.
+    if (now_us < due_us_) return false;
+    return sample_step(now_us, out);
+  }
   /// The same, returning what happened, if anything.
   std::optional<Transition> update(std::uint64_t now_us, bool switch_on) {
     Transition t{};
@@ -101,6 +109,28 @@ class BasicFailureChain {
   const ChainCounters& counters() const { return counters_; }
 
  private:
+  /// Switch off, switch on, or a replayed entry: the rare part of update().
+  bool update_edge(std::uint64_t now_us, bool switch_on, Transition& out);
+  /// The sampled step that is due at now_us (now_us >= due_us_, sampling, switch on).
+  bool sample_step(std::uint64_t now_us, Transition& t) {
+    const std::uint8_t from = state_;
+    // Late: since_on >= next_step + period, i.e. now - due >= period.
+    if (now_us - due_us_ >= period_us_) ++counters_.late_steps;
+    t.time_us = now_us;
+    t.since_on_us = next_step_us_;
+    next_step_us_ += period_us_;
+    due_us_ += period_us_;
+    t.step = ++step_index_;
+    state_ = table_->sample(from, rng_.next());
+    ++counters_.steps;
+    if (state_ != from) ++counters_.changes;
+    t.kind = ChainEventKind::Step;
+    t.from = from;
+    t.to = state_;
+    t.mask = table_->mask(state_);
+    return true;
+  }
+
   const Table* table_;
   Xoshiro128ss rng_{};
   /// The generator right after reseed(seed_), kept from configure(): a switch-on copies it
@@ -111,6 +141,8 @@ class BasicFailureChain {
   std::uint32_t period_us_ = 1'000'000;
   std::uint64_t on_since_us_ = 0;   ///< switch-on time, caller's clock
   std::uint64_t next_step_us_ = 0;  ///< next step, time since switch-on
+  /// next step on the caller's clock: on_since_us_ + next_step_us_
+  std::uint64_t due_us_ = 0;
   std::uint32_t step_index_ = 0;
   std::size_t cursor_ = 0;  ///< next timeline entry
   std::uint8_t state_ = 0;

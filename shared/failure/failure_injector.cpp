@@ -17,6 +17,11 @@ void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>&
                                 const std::array<float, kActuatorCount>& value, float loe_k,
                                 std::uint32_t stuck_frac_q16, std::uint32_t seed) {
   effect_ = effect;
+  loe_mask_ = 0;
+  for (std::size_t i = 0; i < kActuatorCount; ++i) {
+    if (effect[i] == FailureEffect::Loe)
+      loe_mask_ = static_cast<std::uint8_t>(loe_mask_ | (1U << i));
+  }
   value_ = value;
   loe_k_ = loe_k;
   stuck_frac_q16_ = stuck_frac_q16 > kQ16One ? kQ16One : stuck_frac_q16;
@@ -28,36 +33,42 @@ void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>&
 ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::uint8_t mask) {
   const auto onset = static_cast<std::uint8_t>(mask & ~mask_);
   mask_ = mask;
-  ActuatorCommands out = commanded;
-  // Only the failed actuators are visited (onset is a subset of mask): nothing failed costs no
-  // loop.
-  for (unsigned rest = mask & kAllActuators; rest != 0U; rest &= rest - 1U) {
+  const unsigned failed = mask & kAllActuators;
+  // Onsets first, in index order (so the same draws as one pass over the failed indices): one
+  // word each from the effect stream, and the stuck value fixed.
+  for (unsigned rest = onset & kAllActuators; rest != 0U; rest &= rest - 1U) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
-    const auto bit = static_cast<std::uint8_t>(1U << i);
-    if ((onset & bit) != 0U) {
-      const std::uint32_t u = rng_.next();
-      drawn_[i] = u;
-      switch (effect_[i]) {
-        case FailureEffect::Hold:
-        case FailureEffect::Loe:
-          held_.value[i] = commanded.value[i];
-          break;
-        case FailureEffect::Zero:
-          held_.value[i] = 0.0F;
-          break;
-        case FailureEffect::Value:
-          held_.value[i] = value_[i];
-          break;
-        case FailureEffect::HardOver:
-          held_.value[i] = (u >> 31U) == 0U ? 1.0F : (i == kThrottle ? 0.0F : -1.0F);
-          break;
-        case FailureEffect::Random:
-          held_.value[i] = stuck_position(i, stuck_q31(u, stuck_frac_q16_));
-          break;
-      }
+    const std::uint32_t u = rng_.next();
+    drawn_[i] = u;
+    switch (effect_[i]) {
+      case FailureEffect::Hold:
+      case FailureEffect::Loe:
+        held_.value[i] = commanded.value[i];
+        break;
+      case FailureEffect::Zero:
+        held_.value[i] = 0.0F;
+        break;
+      case FailureEffect::Value:
+        held_.value[i] = value_[i];
+        break;
+      case FailureEffect::HardOver:
+        held_.value[i] = (u >> 31U) == 0U ? 1.0F : (i == kThrottle ? 0.0F : -1.0F);
+        break;
+      case FailureEffect::Random:
+        held_.value[i] = stuck_position(i, stuck_q31(u, stuck_frac_q16_));
+        break;
     }
-    out.value[i] =
-        effect_[i] == FailureEffect::Loe ? loe_output(commanded.value[i], loe_k_) : held_.value[i];
+  }
+  ActuatorCommands out = commanded;
+  // Only the failed indices are visited: nothing failed costs no loop. A stuck index outputs its
+  // held value (a float copy), a loss of effectiveness scales its command.
+  for (unsigned rest = failed & ~unsigned{loe_mask_}; rest != 0U; rest &= rest - 1U) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(rest));
+    out.value[i] = held_.value[i];
+  }
+  for (unsigned rest = failed & loe_mask_; rest != 0U; rest &= rest - 1U) {
+    const auto i = static_cast<std::size_t>(std::countr_zero(rest));
+    out.value[i] = loe_output(commanded.value[i], loe_k_);
   }
   return out;
 }

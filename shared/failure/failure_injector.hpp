@@ -63,6 +63,7 @@ class FailureInjector {
   ActuatorCommands held_{};
   std::array<std::uint32_t, kActuatorCount> drawn_{};
   std::uint8_t mask_ = 0;
+  std::uint8_t loe_mask_ = 0;  ///< bit i: effect_[i] is Loe (from configure)
 };
 
 /// Q31 stuck fraction of half travel for a drawn word (integer only; see FailureInjector).

@@ -47,6 +47,7 @@ FailureTableCheck FailureSystem::configure_sensors(const SensorFailureConfig& co
 
 void FailureSystem::apply_config(const FailureConfig& config) {
   joint_ = nullptr;
+  mask_ = 0;
   sensors_.restart();
   config_ = config;
   chain_.configure(config.seed, config.step_period_us);
@@ -70,32 +71,13 @@ ActuatorCommands FailureSystem::tick_switch(std::uint64_t now_us, bool switch_on
   return inject(commanded);
 }
 
-void FailureSystem::decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us) {
-  const std::size_t ch = config_.rc_channel;  // 1-based
-  const bool on =
-      ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
-  decide_switch(now_us, on);
-}
-
-void FailureSystem::decide_switch(std::uint64_t now_us, bool switch_on) {
-  switch_on_ = switch_on;
-  if (joint_ != nullptr) {
-    decide_joint(now_us, switch_on && config_.enabled);
-    return;
-  }
-  pending_ = chain_.update(now_us, switch_on && config_.enabled, transition_);
-  transition_components_ = transition_.mask;
-  // The effect stream restarts with the state stream: the stuck values, too, depend only on the
-  // seed and the time since switch-on.
-  if (pending_ && transition_.kind == ChainEventKind::SwitchOn) injector_.restart();
-}
-
 void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
   JointFailureChain::Transition t{};
   pending_ = joint_->chain.update(now_us, on, t);
   if (pending_) {
     transition_ = {t.kind, t.time_us, t.since_on_us, t.step, t.from, t.to, actuators_of(t.mask)};
     transition_components_ = t.mask;
+    mask_ = transition_.mask;
     if (t.kind == ChainEventKind::SwitchOn) {
       injector_.restart();
       sensors_.restart();
@@ -107,16 +89,18 @@ void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
 ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {
   if (config_.inject != FailureInjectionPoint::Channel) return demand;
   const ActuatorCommands in{{demand.roll, demand.pitch, demand.yaw, demand.throttle, 0.0F}};
-  const ActuatorCommands out = injector_.apply(in, mask());
+  const ActuatorCommands out = injector_.apply(in, mask_);
   return {out.value[0], out.value[1], out.value[2], out.value[3]};
 }
 
 ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
   const ActuatorCommands out = config_.inject == FailureInjectionPoint::Actuator
-                                   ? injector_.apply(commanded, mask())
+                                   ? injector_.apply(commanded, mask_)
                                    : commanded;
   if (pending_) {
-    event_ = FailureEvent{transition_, injector_.held(), transition_components_};
+    // Built in place, field by field (a FailureEvent temporary and its copy cost twice as much).
+    event_.emplace(transition_, injector_.held(),
+                   joint_ != nullptr ? transition_components_ : ComponentMask{transition_.mask});
     pending_ = false;
   } else {
     event_.reset();

@@ -71,8 +71,28 @@ class FailureSystem {
   /// Stage 1, the chain's decision: reads the switch and steps the chain when its period is due.
   /// The two stages are separate calls so that the application can time each (the budget
   /// table has the chain step and the injector as tasks of their own).
-  void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us);
-  void decide_switch(std::uint64_t now_us, bool switch_on);
+  /// Inline (with the chain's schedule check and sampled step): the 250 Hz path without calls.
+  void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us) {
+    const std::size_t ch = config_.rc_channel;  // 1-based
+    const bool on =
+        ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
+    decide_switch(now_us, on);
+  }
+  void decide_switch(std::uint64_t now_us, bool switch_on) {
+    switch_on_ = switch_on;
+    if (joint_ != nullptr) {
+      decide_joint(now_us, switch_on && config_.enabled);
+      return;
+    }
+    // The transition's whole mask (components) is its actuator mask here: inject() takes it
+    // from transition_ instead of a copy on every tick.
+    pending_ = chain_.update(now_us, switch_on && config_.enabled, transition_);
+    if (!pending_) return;
+    mask_ = transition_.mask;
+    // The effect stream restarts with the state stream: the stuck values, too, depend only on
+    // the seed and the time since switch-on.
+    if (transition_.kind == ChainEventKind::SwitchOn) injector_.restart();
+  }
   /// Stage 2, the injector: applies the current failure mask to the actuator commands (injection
   /// point actuator; pass-through with the channel point); completes the event of this tick's
   /// decision (with the held values).
@@ -91,9 +111,7 @@ class FailureSystem {
   /// Index into the chain in use (the joint table's when joint()).
   std::uint8_t state() const { return joint_ != nullptr ? joint_->chain.state() : chain_.state(); }
   /// The failed actuators (bit i = actuator i), whichever chain runs.
-  std::uint8_t mask() const {
-    return joint_ != nullptr ? actuators_of(joint_->chain.mask()) : chain_.mask();
-  }
+  std::uint8_t mask() const { return mask_; }
   /// Every failed component: actuators in bits 0..4, sensors in bits 5..10 (failure_component.hpp).
   ComponentMask components() const {
     return joint_ != nullptr ? joint_->chain.mask() : chain_.mask();
@@ -124,8 +142,11 @@ class FailureSystem {
   std::optional<FailureEvent> event_{};
   SensorInjector sensors_{};
   ChainTransition transition_{};             ///< decided, not yet injected (when pending_)
-  ComponentMask transition_components_ = 0;  ///< transition_'s whole mask (sensors included)
-  JointFailureStorage* joint_ = nullptr;     ///< the joint chain in use, else the actuator chain
+  ComponentMask transition_components_ = 0;  ///< joint chain: transition_'s whole mask
+  /// The failed actuators, whichever chain runs: set by decide() on every transition (the
+  /// chain's state changes only then), so the injector does not look it up in the table.
+  std::uint8_t mask_ = 0;
+  JointFailureStorage* joint_ = nullptr;  ///< the joint chain in use, else the actuator chain
   bool pending_ = false;
   bool switch_on_ = false;  ///< the switch as decide() read it
 };

@@ -137,8 +137,8 @@ class FailureTable {
     if (r.count == 0) return from;  // not a built row (validate() refuses such tables)
     // Every threshold but the last is below 2^32 and the last is 2^32 > u: the walk compares
     // 32-bit words (one load each on a 32-bit core) and stops at the last edge at the latest.
-    const std::uint8_t last = static_cast<std::uint8_t>(r.count - 1U);
-    std::uint8_t k = r.guide[u >> 28U];
+    const unsigned last = r.count - 1U;
+    unsigned k = r.guide[u >> 28U];
     while (k < last && static_cast<std::uint32_t>(r.cum[k]) <= u) ++k;
     return r.to[k];
   }

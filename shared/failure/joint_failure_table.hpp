@@ -87,8 +87,8 @@ class JointFailureTable {
   /// Next state from `from` for a uniform draw u: the first edge whose threshold exceeds u.
   std::uint8_t sample(std::uint8_t from, std::uint32_t u) const {
     const Row& r = rows_[from];
-    const std::uint8_t last = static_cast<std::uint8_t>(r.count - 1U);
-    std::uint8_t k = r.guide[u >> 28U];
+    const unsigned last = r.count - 1U;
+    unsigned k = r.guide[u >> 28U];
     while (k < last && r.cum[k] <= u) ++k;
     return r.to[k];
   }
