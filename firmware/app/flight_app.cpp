@@ -137,13 +137,17 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   // everything downstream (the estimator, the controllers' airspeed) sees the attacked ones.
   decide_failures(now_us, rc);
   const SensorInput* in = &sensors;
-  {
-    const ScopedCost c(counter(Task::Estimator), cost_);
-    if (failure_.joint()) {
+  if (failure_.joint()) {
+    const ScopedCost c(counter(Task::SensorInjector), cost_);
+    // With no sensor failed the samples pass as they are: no copy.
+    if (failure_.sensor_injector().mask() != 0U) {
       attacked_ = sensors;
       inject_sensor_failures(failure_.sensor_injector(), attacked_);
       in = &attacked_;
     }
+  }
+  {
+    const ScopedCost c(counter(Task::Estimator), cost_);
     feed(ekf_, *in);
   }
   const fc::EkfOutput& e = ekf_.output();

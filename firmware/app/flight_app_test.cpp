@@ -655,4 +655,32 @@ TEST(FlightApp, JointChainAttacksTheSensorSamplesBeforeTheEstimator) {
   EXPECT_GT(app.estimator().status().gps_pos.fused, fused_at_2s);
 }
 
+TEST(FlightApp, SensorInjectorIsTimedApartFromTheEstimator) {
+  fc::ParamStore params{fw::kParamTable};
+  ASSERT_EQ(params.set("FW_AF_SNS_EN", 1.0F), fc::ParamError::None);
+  fw::AppConfigResult cfg;
+  fw::FlightApp app = make_app(params, cfg);
+  ASSERT_TRUE(app.failure().joint());
+  const auto gps = app.failure().joint_table().find(fc::bit_of_sensor(fc::Sensor::Gps));
+  ASSERT_TRUE(gps.has_value());
+  const std::array<fc::FailureTimelineEntry, 1> timeline{{{400'000, *gps}}};
+  ASSERT_EQ(app.set_failure_replay(timeline), fc::TimelineError::None);
+  app.set_cost_reader(&fake_reader);
+  const auto on = rc_with_switch(2000);
+  for (std::uint64_t k = 0; k < 200; ++k) app.tick(k * 4000, at_rest(k), on);
+  EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
+  // Every sensor tick of the joint chain has its own sensor-injector reading (two reads: 10).
+  EXPECT_EQ(app.perf(fw::Task::SensorInjector).count(), 200U);
+  EXPECT_EQ(app.perf(fw::Task::SensorInjector).max(), 10U);
+  EXPECT_EQ(app.perf(fw::Task::Estimator).count(), 200U);
+  EXPECT_EQ(app.perf(fw::Task::Estimator).max(), 10U) << "the injection is not in the estimator";
+  // The actuator-only chain has no sensor injection point to time.
+  fc::ParamStore plain{fw::kParamTable};
+  fw::FlightApp actuators_only = make_app(plain, cfg);
+  actuators_only.set_cost_reader(&fake_reader);
+  for (std::uint64_t k = 0; k < 10; ++k) actuators_only.tick(k * 4000, at_rest(k), on);
+  EXPECT_EQ(actuators_only.perf(fw::Task::SensorInjector).count(), 0U);
+  EXPECT_EQ(actuators_only.perf(fw::Task::Estimator).count(), 10U);
+}
+
 }  // namespace

@@ -134,6 +134,7 @@ int fw::app_main() {
     const PerfCounter& perf(Task t) const {
       if (t == Task::FailureChain) return failure.decide();
       if (t == Task::Injector) return failure.inject();
+      if (t == Task::SensorInjector) return failure.sensor_inject();
       return board.perf(t);
     }
   } table{board_perf, failure_bench, board_perf.parse_per_byte};
@@ -142,6 +143,8 @@ int fw::app_main() {
   std::uint32_t max_failed = 0;
   std::uint64_t last_us = 0;
   std::uint32_t records = 0;
+  // A sample with every sensor fresh, for the joint profile after the replay.
+  static SensorInput joint_sample{};
   for (; records < header.record_count; ++records) {
     std::array<std::uint8_t, trace::kRecordBytes> rbuf{};
     if (!file.read_exact(rbuf)) return fail(board, path, "truncated in the records");
@@ -158,6 +161,7 @@ int fw::app_main() {
                               rec.rc.pulse_us.data(),
                               std::min<std::size_t>(rec.rc.channel_count, rec.rc.pulse_us.size())),
                           st, st.nonfinite_state_count == rejected_states, &read_instructions);
+    if (rec.sensors.gps_fresh && rec.sensors.airspeed_valid) joint_sample = rec.sensors;
     if (st.failure_event) ++failure_events;
     max_failed = std::max<std::uint32_t>(
         max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));
@@ -176,6 +180,14 @@ int fw::app_main() {
     if (n != 0) table.parse_per_byte.add(cost / static_cast<std::uint32_t>(n));
   }
   file.close();
+  // The joint profile: the sensor injection point and the joint chain's decision, which the
+  // default (actuator-only) flight does not run, on a 10-minute run of the joint chain with the
+  // switch on, after the last replayed tick.
+  constexpr std::uint32_t kJointTicks = 150'000;
+  if (!failure_bench.run_joint(cfg.config.sensor_failure, joint_sample, last_us + 4000U,
+                               kJointTicks)) {
+    return fail(board, "joint profile", "the joint chain's configuration was refused");
+  }
 
   TextBuffer<200> line;
   line << "budget: replayed records=";
@@ -205,6 +217,24 @@ int fw::app_main() {
     line.dec(c.count()) << " mean=";
     line.dec(c.mean()) << " max=";
     line.dec(c.max()) << "\n";
+    console.write(line.view());
+  }
+  {
+    const PerfCounter& c = failure_bench.joint_decide();
+    line.clear();
+    line << "joint task=failure_chain count=";
+    line.dec(c.count()) << " min=";
+    line.dec(c.min()) << " mean=";
+    line.dec(c.mean()) << " max=";
+    line.dec(c.max()) << " budget=";
+    line.dec(budget_of(Task::FailureChain).budget) << " sensor_onsets=";
+    line.dec(failure_bench.joint_sensor_onsets()) << " max_sensors_at_once=";
+    line.dec(failure_bench.joint_max_sensors()) << "\n";
+    console.write(line.view());
+    line.clear();
+    line << "budget: fine timer fixed=";
+    line.dec(failure_bench.fine_timer().fixed()) << " spread=";
+    line.dec(failure_bench.fine_timer().fixed_spread()) << "\n";
     console.write(line.view());
   }
   line.clear();
@@ -242,6 +272,14 @@ int fw::app_main() {
       console.write(line.view());
       code = kExitOverBudget;
     }
+  }
+  if (failure_bench.joint_decide().max() > budget_of(Task::FailureChain).budget) {
+    line.clear();
+    line << "budget: OVER task=failure_chain (joint) max=";
+    line.dec(failure_bench.joint_decide().max()) << " budget=";
+    line.dec(budget_of(Task::FailureChain).budget) << "\n";
+    console.write(line.view());
+    code = kExitOverBudget;
   }
   if (heap_requests() != 0U) {
     console.write("budget: heap used\n");

@@ -27,6 +27,7 @@ TASKS = [
     ("mixer", ["fc::Mixer::mix"]),
     ("estimator", ["fc::Ekf::update"]),
     ("failure_chain", ["fw::FlightApp::decide_failures"]),  # FailureSystem::decide is inline
+    ("sensor_injector", ["fw::inject_sensor_failures"]),
     ("injector", ["fc::FailureSystem::inject"]),
     ("image", ["fw::app_main"]),
 ]

@@ -20,8 +20,10 @@ enum class Task : std::uint8_t {
   MavlinkParse = 7,  ///< fc::mavlink::Parser, per byte received (counted by the board's link, not
                      ///< by FlightApp)
   Estimator = 8,     ///< the onboard EKF (fc::Ekf: pushes and update), first task of a sensor tick
+  SensorInjector = 9,  ///< sensor failure effects on the samples, before the estimator (joint
+                       ///< chain only: fw::inject_sensor_failures)
 };
-inline constexpr std::size_t kTaskCount = 9;
+inline constexpr std::size_t kTaskCount = 10;
 
 struct TaskBudget {
   Task task;
@@ -35,8 +37,9 @@ struct TaskBudget {
 /// 4 ms period): the application after its input, so the whole tick on a state input; on a
 /// sensor input the estimator before it is counted apart (Task::Estimator <= 15,000, measured
 /// 12,880 worst over the replay); position control <= 2,000 (1,680 measured worst); RCAC <= 1,800
-/// (1,600 measured worst); failure step and injector <= 200 each (150 and 160 measured in
-/// batches). The PX4 laws get the
+/// (1,600 measured worst); failure step <= 250 (the actuator chain's 130 and the joint chain's
+/// 216 measured), injector <= 200 (140 measured), sensor injector <= 250 (220 measured). The PX4
+/// laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
@@ -45,7 +48,10 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Attitude, "attitude_rate", "att", 1200},
     {Task::Rcac, "rcac", "rcac", 1800},
     {Task::Mixer, "mixer", "mix", 300},
-    {Task::FailureChain, "failure_chain", "fchn", 200},
+    // Either chain's decision: the actuator chain's sampled step (130 worst in the budget image's
+    // batches of 4, 40 mean) and the joint chain's with sensor onsets (216 worst, one call at a
+    // time on its fine timer, 61 mean) are under it.
+    {Task::FailureChain, "failure_chain", "fchn", 250},
     {Task::Injector, "injector", "inj", 200},
     // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
@@ -56,6 +62,10 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // worst, 9,040 mean; 15,000 (the target for the estimator) leaves 16 %. PX4 v1.10's EKF
     // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
+    // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
+    // and a sensor failed (nothing is copied or applied otherwise): 220 worst, 70 mean over the
+    // budget image's joint profile (fine timer); within the failure tasks' budget (the chain's).
+    {Task::SensorInjector, "sensor_injector", "sinj", 250},
 }};
 
 /// Longest short name: NAMED_VALUE_FLOAT's 10 characters less the 4 of "_max" / "_avg".

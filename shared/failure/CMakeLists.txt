@@ -38,10 +38,37 @@ if(NOT FC_HOST)
                                                      -mfpu=auto)
   if(FC_BUILD_TESTS)
     find_program(FC_ARM_NM arm-none-eabi-nm REQUIRED)
+    # The decisions the proof must cover (defined in its objects): the actuator chain and
+    # injector, and the joint chain's decision with the sensor injector's (its onsets and draws,
+    # the stuck captures and the choice of effect; the effects' float arithmetic is in
+    # sensor_effect_output.cpp). The chains' schedule check and sampled step are inline: they
+    # are compiled here inside FailureSystem::tick and decide_joint.
+    set(fc_failure_m3_required
+        "fc::FailureSystem::tick"
+        "fc::FailureSystem::inject"
+        "fc::FailureInjector::apply"
+        "fc::BasicFailureChain<fc::FailureTable>::update_edge"
+        "fc::FailureTable::build_default"
+        "fc::FailureSystem::decide_joint"
+        "fc::BasicFailureChain<fc::JointFailureTable>::update_edge"
+        "fc::JointFailureTable::build"
+        "fc::SensorInjector::update"
+        "fc::SensorInjector::gps_failed"
+        "fc::SensorInjector::scalar"
+        "fc::SensorInjector::vector")
     add_test(NAME failure_no_float_m3
              COMMAND ${CMAKE_COMMAND} -DNM=${FC_ARM_NM}
                      "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:fc_failure_m3_proof>,;>"
+                     "-DREQUIRED=${fc_failure_m3_required}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+    # The coverage check must be able to fail: a decision function the objects do not define.
+    add_test(NAME failure_no_float_m3_coverage_canary
+             COMMAND ${CMAKE_COMMAND} -DNM=${FC_ARM_NM}
+                     "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:fc_failure_m3_proof>,;>"
+                     "-DREQUIRED=fc::SensorInjector::no_such_decision"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_float.cmake)
+    set_tests_properties(failure_no_float_m3_coverage_canary PROPERTIES WILL_FAIL ON
+                                                                        LABELS "unit;budget")
     set_tests_properties(failure_no_float_m3 PROPERTIES LABELS "unit;budget")
     # The checker itself must be able to fail: a canary with float arithmetic has to be caught.
     add_library(fc_failure_m3_canary OBJECT no_float_canary.cpp)

@@ -1,8 +1,28 @@
 # SPDX-License-Identifier: MIT
-# cmake -DNM=<arm-none-eabi-nm> -DOBJECTS=<a.o;b.o> -P check_no_float.cmake
-# Fails when an object references a float/double run-time helper (soft-float ABI) or libm.
+# cmake -DNM=<arm-none-eabi-nm> -DOBJECTS=<a.o;b.o> [-DREQUIRED=<name;name>] -P check_no_float.cmake
+# Fails when an object references a float/double run-time helper (soft-float ABI) or libm, or when
+# a REQUIRED function (a demangled name up to its "(") is defined by none of the objects: the
+# proof must cover the decision code it names, not pass because that code moved elsewhere.
 if(NOT NM OR NOT OBJECTS)
   message(FATAL_ERROR "check_no_float: NM and OBJECTS must be set")
+endif()
+set(defined "")
+foreach(obj IN LISTS OBJECTS)
+  if(EXISTS "${obj}")
+    execute_process(COMMAND ${NM} -C --defined-only "${obj}" OUTPUT_VARIABLE d RESULT_VARIABLE rc)
+    string(APPEND defined "${d}")
+  endif()
+endforeach()
+set(missing "")
+foreach(name IN LISTS REQUIRED)
+  string(FIND "${defined}" " ${name}(" at)
+  if(at EQUAL -1)
+    list(APPEND missing "${name}")
+  endif()
+endforeach()
+if(missing)
+  string(REPLACE ";" "\n  " missing "${missing}")
+  message(FATAL_ERROR "decision functions not defined by the proof's objects:\n  ${missing}")
 endif()
 set(bad "")
 foreach(obj IN LISTS OBJECTS)

@@ -72,7 +72,7 @@ ActuatorCommands FailureSystem::tick_switch(std::uint64_t now_us, bool switch_on
 }
 
 void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
-  JointFailureChain::Transition t{};
+  JointFailureChain::Transition t;  // update() writes every field when it returns true
   pending_ = joint_->chain.update(now_us, on, t);
   if (pending_) {
     transition_ = {t.kind, t.time_us, t.since_on_us, t.step, t.from, t.to, actuators_of(t.mask)};
@@ -82,8 +82,12 @@ void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
       injector_.restart();
       sensors_.restart();
     }
+    sensors_.update(now_us, sensors_of(t.mask));
+    return;
   }
-  sensors_.update(now_us, sensors_of(joint_->chain.mask()));
+  // The chain's mask changes only with a transition: the same mask again would only move the
+  // injector's clock (onsets none, captures kept).
+  sensors_.set_time(now_us);
 }
 
 ControlDemand FailureSystem::inject_channels(const ControlDemand& demand) {

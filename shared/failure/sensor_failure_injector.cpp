@@ -45,8 +45,7 @@ std::uint32_t SensorInjector::elapsed_us(Sensor s) const {
   return d > 0xFFFF'FFFFU ? 0xFFFF'FFFFU : static_cast<std::uint32_t>(d);
 }
 
-bool SensorInjector::gps(std::span<float, 3> pos_ned_m) {
-  if (!failed(Sensor::Gps)) return true;
+bool SensorInjector::gps_failed(std::span<float, 3> pos_ned_m) {
   const std::size_t i = index_of(Sensor::Gps);
   if (config_.effect[i] == SensorEffect::Loss) return false;
   // Jump: north and east, the height untouched.

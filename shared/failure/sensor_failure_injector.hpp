@@ -48,14 +48,27 @@ class SensorInjector {
 
   /// `sensor_mask`: bit i = Sensor i failed (sensors_of() of the joint mask).
   void update(std::uint64_t now_us, std::uint8_t sensor_mask);
+  /// update() with the mask it already has: only the clock of the drifts moves.
+  void set_time(std::uint64_t now_us) { now_us_ = now_us; }
 
   /// False: the sample is lost (drop it). Otherwise the position may have jumped.
-  bool gps(std::span<float, 3> pos_ned_m);
-  void airspeed(float& tas_m_s) { scalar(Sensor::Airspeed, tas_m_s); }
-  void baro(float& alt_m) { scalar(Sensor::Baro, alt_m); }
-  void mag(std::span<float, 3> field_gauss) { vector(Sensor::Mag, field_gauss); }
-  void gyro(std::span<float, 3> rate_rad_s) { vector(Sensor::Gyro, rate_rad_s); }
-  void accel(std::span<float, 3> accel_m_s2) { vector(Sensor::Accel, accel_m_s2); }
+  /// Inline: a sensor that has not failed costs its test only (no call).
+  bool gps(std::span<float, 3> pos_ned_m) { return !failed(Sensor::Gps) || gps_failed(pos_ned_m); }
+  void airspeed(float& tas_m_s) {
+    if (failed(Sensor::Airspeed)) scalar(Sensor::Airspeed, tas_m_s);
+  }
+  void baro(float& alt_m) {
+    if (failed(Sensor::Baro)) scalar(Sensor::Baro, alt_m);
+  }
+  void mag(std::span<float, 3> field_gauss) {
+    if (failed(Sensor::Mag)) vector(Sensor::Mag, field_gauss);
+  }
+  void gyro(std::span<float, 3> rate_rad_s) {
+    if (failed(Sensor::Gyro)) vector(Sensor::Gyro, rate_rad_s);
+  }
+  void accel(std::span<float, 3> accel_m_s2) {
+    if (failed(Sensor::Accel)) vector(Sensor::Accel, accel_m_s2);
+  }
 
   std::uint8_t mask() const { return mask_; }
   /// The word drawn at each sensor's last onset.
@@ -64,6 +77,8 @@ class SensorInjector {
 
  private:
   bool failed(Sensor s) const { return ((mask_ >> index_of(s)) & 1U) != 0U; }
+  /// The failed GPS: false when its effect is a loss, else the jump applied.
+  bool gps_failed(std::span<float, 3> pos_ned_m);
   void scalar(Sensor s, float& v);
   void vector(Sensor s, std::span<float, 3> v);
   /// Time since the sensor's onset, us, saturated at 2^32 - 1 (71 min).
