@@ -137,10 +137,11 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   // everything downstream (the estimator, the controllers' airspeed) sees the attacked ones.
   decide_failures(now_us, rc);
   const SensorInput* in = &sensors;
-  if (failure_.joint()) {
+  {
+    // The injection point, on every sensor tick: with the actuator-only chain, or no sensor
+    // failed, the samples pass as they are (no copy).
     const ScopedCost c(counter(Task::SensorInjector), cost_);
-    // With no sensor failed the samples pass as they are: no copy.
-    if (failure_.sensor_injector().mask() != 0U) {
+    if (failure_.joint() && failure_.sensor_injector().mask() != 0U) {
       attacked_ = sensors;
       inject_sensor_failures(failure_.sensor_injector(), attacked_);
       in = &attacked_;

@@ -669,17 +669,17 @@ TEST(FlightApp, SensorInjectorIsTimedApartFromTheEstimator) {
   const auto on = rc_with_switch(2000);
   for (std::uint64_t k = 0; k < 200; ++k) app.tick(k * 4000, at_rest(k), on);
   EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
-  // Every sensor tick of the joint chain has its own sensor-injector reading (two reads: 10).
+  // Every sensor tick has its own sensor-injector reading (two reads: 10).
   EXPECT_EQ(app.perf(fw::Task::SensorInjector).count(), 200U);
   EXPECT_EQ(app.perf(fw::Task::SensorInjector).max(), 10U);
   EXPECT_EQ(app.perf(fw::Task::Estimator).count(), 200U);
   EXPECT_EQ(app.perf(fw::Task::Estimator).max(), 10U) << "the injection is not in the estimator";
-  // The actuator-only chain has no sensor injection point to time.
+  // With the actuator-only chain the point still runs (and passes the samples), still apart.
   fc::ParamStore plain{fw::kParamTable};
   fw::FlightApp actuators_only = make_app(plain, cfg);
   actuators_only.set_cost_reader(&fake_reader);
   for (std::uint64_t k = 0; k < 10; ++k) actuators_only.tick(k * 4000, at_rest(k), on);
-  EXPECT_EQ(actuators_only.perf(fw::Task::SensorInjector).count(), 0U);
+  EXPECT_EQ(actuators_only.perf(fw::Task::SensorInjector).count(), 10U);
   EXPECT_EQ(actuators_only.perf(fw::Task::Estimator).count(), 10U);
 }
 

@@ -20,8 +20,8 @@ enum class Task : std::uint8_t {
   MavlinkParse = 7,  ///< fc::mavlink::Parser, per byte received (counted by the board's link, not
                      ///< by FlightApp)
   Estimator = 8,     ///< the onboard EKF (fc::Ekf: pushes and update), first task of a sensor tick
-  SensorInjector = 9,  ///< sensor failure effects on the samples, before the estimator (joint
-                       ///< chain only: fw::inject_sensor_failures)
+  SensorInjector = 9,  ///< sensor failure effects on the samples, before the estimator (every
+                       ///< sensor tick; effects with the joint chain: fw::inject_sensor_failures)
 };
 inline constexpr std::size_t kTaskCount = 10;
 
