@@ -38,10 +38,9 @@ struct TaskBudget {
 /// sensor input the estimator before it is counted apart (Task::Estimator <= 15,000, measured
 /// 12,880 worst over the replay); position control <= 2,000 (1,680 measured worst); RCAC <= 1,800
 /// (1,600 measured worst); failure step <= 250 (the actuator chain's 130 and the joint chain's
-/// 216 measured), injector <= 200 (140 measured), sensor injector <= 250 (220 measured). The PX4
-/// laws get the
-/// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
-/// attitude + rate, 1,491 for L1 and 752 for TECS per update).
+/// 216-220 measured), injector <= 200 (140 measured), sensor injector <= 250 (220 measured). The
+/// PX4 laws get the reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885
+/// instructions for attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Tick, "tick", "tick", 6000},
     {Task::Position, "position_control", "pos", 2000},
@@ -49,7 +48,7 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Rcac, "rcac", "rcac", 1800},
     {Task::Mixer, "mixer", "mix", 300},
     // Either chain's decision: the actuator chain's sampled step (130 worst in the budget image's
-    // batches of 4, 40 mean) and the joint chain's with sensor onsets (216 worst, one call at a
+    // batches of 4, 40 mean) and the joint chain's with sensor onsets (216-220 worst, one call at a
     // time on its fine timer, 61 mean) are under it.
     {Task::FailureChain, "failure_chain", "fchn", 250},
     {Task::Injector, "injector", "inj", 200},
