@@ -134,12 +134,17 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   decide_failures(now_us, rc);
   const SensorInput* in = &sensors;
   {
-    const ScopedCost c(counter(Task::Estimator), cost_);
-    if (failure_.joint()) {
+    // The injection point, on every sensor tick: with the actuator-only chain, or no sensor
+    // failed, the samples pass as they are (no copy).
+    const ScopedCost c(counter(Task::SensorInjector), cost_);
+    if (failure_.joint() && failure_.sensor_injector().mask() != 0U) {
       attacked_ = sensors;
       inject_sensor_failures(failure_.sensor_injector(), attacked_);
       in = &attacked_;
     }
+  }
+  {
+    const ScopedCost c(counter(Task::Estimator), cost_);
     feed(ekf_, *in);
   }
   const fc::EkfOutput& e = ekf_.output();
