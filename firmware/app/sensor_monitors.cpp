@@ -103,8 +103,11 @@ void SensorMonitors::update_imu(std::uint64_t now_us, const SensorInput& in,
   if (!gyro_bias_.shifted() && gyro_bias_.update(dt_us, view(x.gyro_bias_rad_s))) {
     faults_.gyro_bias_us = now_us;
   }
-  if (!accel_bias_.shifted() && accel_bias_.update(dt_us, view(x.accel_bias_m_s2)) &&
-      faults_.gyro_bias_us == 0) {
+  if (!accel_bias_.shifted() && accel_bias_.update(dt_us, view(x.accel_bias_m_s2))) {
+    accel_shift_us_ = now_us;
+  }
+  if (accel_shift_us_ != 0 && faults_.accel_bias_us == 0 && faults_.gyro_bias_us == 0 &&
+      now_us - accel_shift_us_ >= kAccelBiasConfirmUs) {
     faults_.accel_bias_us = now_us;
   }
 }

@@ -36,11 +36,16 @@ inline constexpr fc::BaroDriftConfig kBaroDrift{};
 inline constexpr fc::StaleSampleConfig kImuStale{};
 /// A bias jump: the estimator's bias estimate leaves its 60 s low-pass by 0.006 rad/s (gyro) or
 /// 0.25 m/s^2 (accelerometer) on an axis. Chosen from the clean flights of the rectangle on the
-/// estimator (20 seeds, 300 s flights, from 10 s on): the largest excursion was 0.0030 rad/s and
-/// 0.090 m/s^2, so the thresholds are 2 and 2.8 times the noise; an accelerometer bias jump
-/// moves the gyro's estimate by at most 0.0045 rad/s, under its threshold.
+/// estimator (20 seeds, 300 s flights, from 10 s on; EKF2_ACC_B_NOISE 0.067): the largest
+/// excursion was 0.0023 rad/s and 0.118 m/s^2, so the thresholds are 2.6 and 2.1 times the noise;
+/// an accelerometer bias jump of 0.5 m/s^2 moves the gyro's estimate by at most 0.0045 rad/s,
+/// under its threshold.
 inline constexpr fc::BiasShiftConfig kGyroBiasShift{0.006F, 60'000'000};
 inline constexpr fc::BiasShiftConfig kAccelBiasShift{0.25F, 60'000'000};
+/// A gyro bias jump of 0.02 rad/s drags the accelerometer's estimate too (by up to 0.40 m/s^2 on
+/// 5 seeds), past its threshold 1.4 to 3.0 s before the gyro's own check fires: an accelerometer
+/// shift is the accelerometer's only once the gyro has not shifted for this long after it.
+inline constexpr std::uint64_t kAccelBiasConfirmUs = 5'000'000;
 
 /// When each fault was detected (the tick's time, us; 0 = not detected), latched for the flight.
 struct SensorFaults {
@@ -127,6 +132,7 @@ class SensorMonitors {
   fc::BiasShiftMonitor gyro_bias_{kGyroBiasShift};
   fc::BiasShiftMonitor accel_bias_{kAccelBiasShift};
   std::uint64_t imu_last_us_ = 0;
+  std::uint64_t accel_shift_us_ = 0;  ///< when accel_bias_ shifted, awaiting kAccelBiasConfirmUs
   std::uint32_t imu_filter_resets_ = 0;
   bool imu_started_ = false;
 };

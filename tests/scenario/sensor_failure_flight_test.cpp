@@ -465,13 +465,15 @@ TEST(SensorFailureFlight, GyroAndAccelerometerBiasJumpsAreDetectedAndFlownThroug
       "gyro bias 0.02 rad/s at %.1f s: detected at %.3f s (bound %.3f s), lowest %.1f m; accel "
       "bias 0.5 m/s^2: detected at %.3f s (bound %.3f s), lowest %.1f m\n",
       s_of(kOnsetUs), s_of(g.faults.gyro_bias_us), s_of(g.gyro_bias_bound_us), g.min_alt_m,
-      s_of(a.faults.accel_bias_us), s_of(a.accel_bias_bound_us), a.min_alt_m);
+      s_of(a.faults.accel_bias_us), s_of(a.accel_bias_bound_us + fw::kAccelBiasConfirmUs),
+      a.min_alt_m);
   ASSERT_NE(g.gyro_bias_bound_us, 0U) << "the estimate moved enough for the bound";
   ASSERT_NE(a.accel_bias_bound_us, 0U);
   EXPECT_GT(g.faults.gyro_bias_us, kOnsetUs);
   EXPECT_LE(g.faults.gyro_bias_us, g.gyro_bias_bound_us);
   EXPECT_GT(a.faults.accel_bias_us, kOnsetUs);
-  EXPECT_LE(a.faults.accel_bias_us, a.accel_bias_bound_us);
+  // The accelerometer's is declared kAccelBiasConfirmUs after its shift (the gyro's not shifting).
+  EXPECT_LE(a.faults.accel_bias_us, a.accel_bias_bound_us + fw::kAccelBiasConfirmUs + kTickUs);
   // Attributed to its own sensor: neither flight reports the other's bias or a stale IMU.
   EXPECT_EQ(g.faults.accel_bias_us, 0U);
   EXPECT_EQ(a.faults.gyro_bias_us, 0U);
