@@ -34,7 +34,7 @@ struct TaskBudget {
 };
 
 /// The one place budgets live; the figures measured over the budget replay (the budget_flight
-/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (TICK_TBD
+/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,280
 /// measured; about 28 us at 216 MHz, < 1% of the 4 ms period): the application after its input, so
 /// the whole tick on a state input; on a sensor input the estimator before it is counted apart
 /// (Task::Estimator <= 15,000, measured 12,880 worst over the replay); position control <= 2,000
