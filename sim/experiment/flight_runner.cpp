@@ -474,10 +474,9 @@ class SensorWatch {
       {"gps_lost", fc::Sensor::Gps, &fw::SensorFaults::gps_lost_us, fc::SensorEffect::Loss},
       {"airspeed", fc::Sensor::Airspeed, &fw::SensorFaults::airspeed_us},
       {"baro_stuck", fc::Sensor::Baro, &fw::SensorFaults::baro_stuck_us, fc::SensorEffect::Stuck},
-      {"gps_pos_rejected", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_rejected_us,
-       fc::SensorEffect::Jump},
-      {"gps_pos_reset", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_reset_us,
-       fc::SensorEffect::Jump},
+      // Any GPS fault: a position refused and reset after a loss is the estimator's answer too.
+      {"gps_pos_rejected", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_rejected_us},
+      {"gps_pos_reset", fc::Sensor::Gps, &fw::SensorFaults::gps_pos_reset_us},
       {"mag_rejected", fc::Sensor::Mag, &fw::SensorFaults::mag_rejected_us},
       {"baro_drift", fc::Sensor::Baro, &fw::SensorFaults::baro_drift_us, fc::SensorEffect::Drift},
       {"gyro_stuck", fc::Sensor::Gyro, &fw::SensorFaults::gyro_stuck_us, fc::SensorEffect::Stuck},
