@@ -9,6 +9,12 @@ namespace fc {
 /// One logged event of the failure system: the chain's transition and the stuck values then
 /// applied (valid for the actuators in transition.mask).
 struct FailureEvent {
+  FailureEvent() = default;
+  /// Member by member, so that std::optional::emplace builds it in place (clang 14 has no
+  /// parenthesised aggregate initialisation).
+  constexpr FailureEvent(const ChainTransition& t, const ActuatorCommands& h, ComponentMask c)
+      : transition(t), held(h), components(c) {}
+
   ChainTransition transition{};
   ActuatorCommands held{};
   /// Every failed component after the transition: transition.mask's actuators, and with the

@@ -392,7 +392,8 @@ TEST(SensorFailureFlight, BaroDriftIsFoundAgainstTheGpsHeightAndTheFlightGoesOn)
   // height's noise (0.75 m) moves that by 3 sigma either way (L -+ 2.25 m: 18.5 s to 29.9 s);
   // then 1 s over the limit and one GPS period.
   const fc::BaroDriftConfig c = fw::kBaroDrift;
-  const double r = 0.5, tau = c.offset_tau_s, limit = c.limit_m();
+  const double r = 0.5, tau = static_cast<double>(c.offset_tau_s),
+               limit = static_cast<double>(c.limit_m());
   const auto crossing = [&](double l) {
     return kOnsetUs + static_cast<std::uint64_t>(-tau * std::log(1.0 - l / (r * tau)) * 1e6);
   };
