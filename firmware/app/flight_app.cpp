@@ -163,8 +163,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
   // navigator's GPS-failure glide (in run()); a stale or bias-jumped IMU is logged (PX4 reports a
   // stale one and, with one IMU, flies on it).
-  monitors_.update(now_us, *in, e, es);
-  monitors_.update_imu(now_us, *in, ekf_.state(), es);
+  monitors_.update(now_us, *in, e, ekf_.state(), es);
   if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
   update_gps_glide(now_us);
   status_.sensor_faults = monitors_.faults();

@@ -5,12 +5,14 @@
 #include <limits>
 #include <span>
 
+#include "shared/core/saturating.hpp"
+
 namespace fw {
 
 void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const fc::EkfOutput& e,
-                            const fc::EkfStatus& s) {
-  const std::uint64_t d = started_ && now_us > last_us_ ? now_us - last_us_ : 0U;
-  const auto dt_us = static_cast<std::uint32_t>(d < 0xFFFF'FFFFU ? d : 0xFFFF'FFFFU);
+                            const fc::ekf::State& x, const fc::EkfStatus& s) {
+  const std::uint32_t dt_us =
+      fc::saturate_span_us(started_ && now_us > last_us_ ? now_us - last_us_ : 0U);
   started_ = true;
   last_us_ = now_us;
 
@@ -45,6 +47,7 @@ void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const f
   if (!baro_.stuck() && baro_.update(dt_us, in.baro.alt_m, gps_height)) {
     faults_.baro_stuck_us = now_us;
   }
+  update_imu(now_us, dt_us, in, x, s);
 }
 
 void SensorMonitors::update_gate_checks(std::uint64_t now_us, std::uint32_t dt_us,
@@ -66,27 +69,16 @@ void SensorMonitors::update_gate_checks(std::uint64_t now_us, std::uint32_t dt_u
 
 void SensorMonitors::update_baro_drift(std::uint64_t now_us, const SensorInput& in) {
   if (!in.gps_fresh || baro_drift_.failed()) return;
-  const std::uint64_t d = last_baro_drift_us_ != 0 ? now_us - last_baro_drift_us_ : 0U;
+  const std::uint32_t dt_us =
+      fc::saturate_span_us(last_baro_drift_us_ != 0 ? now_us - last_baro_drift_us_ : 0U);
   last_baro_drift_us_ = now_us;
-  const auto dt_us = static_cast<std::uint32_t>(d < 0xFFFF'FFFFU ? d : 0xFFFF'FFFFU);
   if (baro_drift_.update(dt_us, in.baro.alt_m, -in.gps.pos_ned_m.z())) {
     faults_.baro_drift_us = now_us;
   }
 }
 
-void SensorMonitors::update_imu(std::uint64_t now_us, const SensorInput& in,
+void SensorMonitors::update_imu(std::uint64_t now_us, std::uint32_t dt_us, const SensorInput& in,
                                 const fc::ekf::State& x, const fc::EkfStatus& s) {
-  // On the ground a noise-free (simulated) IMU at rest repeats itself, and the biases are not
-  // yet flown: the checks start with the flight.
-  if (in.landed) {
-    imu_started_ = false;
-    return;
-  }
-  const std::uint64_t d = imu_started_ && now_us > imu_last_us_ ? now_us - imu_last_us_ : 0U;
-  const auto dt_us = static_cast<std::uint32_t>(d < 0xFFFF'FFFFU ? d : 0xFFFF'FFFFU);
-  imu_started_ = true;
-  imu_last_us_ = now_us;
-
   const auto view = [](const Eigen::Vector3f& v) { return std::span<const float, 3>(v.data(), 3); };
   if (!gyro_stale_.stale() && gyro_stale_.update(view(in.imu.gyro_rad_s))) {
     faults_.gyro_stuck_us = now_us;

@@ -78,8 +78,9 @@ struct SensorFaults {
 /// without position fusion + one GPS period, the baro drift fc::BaroDriftMonitor's.
 class SensorMonitors {
  public:
+  /// `x`: the estimator's state, whose bias estimates the IMU checks read.
   void update(std::uint64_t now_us, const SensorInput& in, const fc::EkfOutput& e,
-              const fc::EkfStatus& s);
+              const fc::ekf::State& x, const fc::EkfStatus& s);
 
   const SensorFaults& faults() const { return faults_; }
   /// The controllers drop the airspeed (PX4's aspd_use_inhibit).
@@ -109,8 +110,7 @@ class SensorMonitors {
   bool gps_seen_ = false;
   bool gps_failed_ = false;
 
- public:
-  /// The IMU checks, once per sensor tick in the air after the estimator: a stale gyro or
+  /// The IMU checks (update(), in the air, on its dt): a stale gyro or
   /// accelerometer (fc::StaleSampleMonitor on the samples the estimator was given) and a bias
   /// jump (fc::BiasShiftMonitor on the estimator's bias estimates `x`). PX4 v1.10 reports a stale
   /// sensor ("Gyro #0 fail: STALE!", the sensor's health cleared) and, with one IMU, has nothing
@@ -119,10 +119,13 @@ class SensorMonitors {
   /// (EKF2 learns the bias). So both are logged with their time, and the flight is unchanged.
   /// A shift of both estimates is the gyro's (its error tilts the attitude, and the
   /// accelerometer's bias state takes up the gravity error): the accelerometer's bias jump is
-  /// declared only while the gyro's is not. Bounds: stale on the 34th repeat (136 ms after the
-  /// first frozen sample at the 4 ms tick); a bias jump as fc::BiasShiftMonitor derives.
-  void update_imu(std::uint64_t now_us, const SensorInput& in, const fc::ekf::State& x,
-                  const fc::EkfStatus& s);
+  /// declared only after kAccelBiasConfirmUs of its shift without the gyro's. Bounds: stale on
+  /// the 34th repeat (136 ms after the first frozen sample at the 4 ms tick); a bias jump as
+  /// fc::BiasShiftMonitor derives (+ kAccelBiasConfirmUs for the accelerometer).
+  void update_imu(std::uint64_t now_us, std::uint32_t dt_us, const SensorInput& in,
+                  const fc::ekf::State& x, const fc::EkfStatus& s);
+
+ public:
   const fc::BiasShiftMonitor& gyro_bias_monitor() const { return gyro_bias_; }
   const fc::BiasShiftMonitor& accel_bias_monitor() const { return accel_bias_; }
 
@@ -131,10 +134,8 @@ class SensorMonitors {
   fc::StaleSampleMonitor accel_stale_{kImuStale};
   fc::BiasShiftMonitor gyro_bias_{kGyroBiasShift};
   fc::BiasShiftMonitor accel_bias_{kAccelBiasShift};
-  std::uint64_t imu_last_us_ = 0;
   std::uint64_t accel_shift_us_ = 0;  ///< when accel_bias_ shifted, awaiting kAccelBiasConfirmUs
   std::uint32_t imu_filter_resets_ = 0;
-  bool imu_started_ = false;
 };
 
 }  // namespace fw

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "shared/core/saturating.hpp"
+
 namespace fc {
 
 float BaroDriftConfig::limit_m() const {
@@ -31,7 +33,7 @@ bool BaroDriftMonitor::update(std::uint32_t dt_us, float baro_alt_m, float gps_h
   if (!over) {
     over_us_ = 0;
   } else if (over_) {
-    over_us_ = dt_us < 0xFFFF'FFFFU - over_us_ ? over_us_ + dt_us : 0xFFFF'FFFFU;
+    over_us_ = saturating_add(over_us_, dt_us);
   }
   over_ = over;
   failed_ = over_ && over_us_ >= config_.time_us;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "shared/failsafe/gate_rejection_monitor.hpp"
 
+#include "shared/core/saturating.hpp"
+
 namespace fc {
 
 bool GateRejectionMonitor::update(std::uint32_t dt_us, std::uint32_t fused,
@@ -18,10 +20,8 @@ bool GateRejectionMonitor::update(std::uint32_t dt_us, std::uint32_t fused,
     unfused_us_ = 0;
     rejected_since_fused_ = 0;
   } else {
-    unfused_us_ = dt_us < 0xFFFF'FFFFU - unfused_us_ ? unfused_us_ + dt_us : 0xFFFF'FFFFU;
-    const std::uint32_t more = rejected - rejected_;
-    rejected_since_fused_ =
-        more < 0xFFFF'FFFFU - rejected_since_fused_ ? rejected_since_fused_ + more : 0xFFFF'FFFFU;
+    unfused_us_ = saturating_add(unfused_us_, dt_us);
+    rejected_since_fused_ = saturating_add(rejected_since_fused_, rejected - rejected_);
   }
   fused_ = fused;
   rejected_ = rejected;
