@@ -24,6 +24,21 @@ constexpr float kDeclinationInitSigmaRad = 0.02F;
 constexpr std::uint64_t kBetaIntervalUs = 150'000;  ///< EKF2: sideslip every 150 ms
 constexpr float kBetaMinAirspeedMs = 7.0F;          ///< EKF2: body-relative wind above 7 m/s
 constexpr std::uint64_t kGpsLostUs = 10'000'000;    ///< EKF2: GPS aiding ends after 10 s without it
+// EKF2's height-source rule (controlHeightSensorTimeouts, README.md): a sensor is fresh while its
+// newest sample at the horizon is younger than twice its longest interval (EKF2's
+// BARO_MAX_INTERVAL 200 ms, GPS_MAX_INTERVAL 500 ms); the IMU is blamed for 10 s after a bad
+// vertical acceleration (BADACC_PROBATION), and 0.5 s of it continuously resets the height
+// (bad_acc_reset_delay_us); the bad acceleration is a height and a vertical velocity innovation
+// whose normalised product exceeds vert_innov_test_lim^2 = 3^2.
+constexpr std::uint64_t kBaroFreshUs = 400'000;
+constexpr std::uint64_t kGpsFreshUs = 1'000'000;
+constexpr std::uint64_t kBadAccelProbationUs = 10'000'000;
+constexpr std::uint64_t kBadAccelResetUs = 500'000;
+constexpr float kVertInnovTestLim = 3.0F;
+/// GPS height's sigma per EKF2_GPS_P_NOISE: EKF2 takes 1.5 x the receiver's vertical accuracy
+/// limited below by EKF2_GPS_P_NOISE; a GpsSample carries no accuracy, so the lower limit stands
+/// (SITL's receiver: 0.75 m, exactly this; README.md).
+constexpr float kGpsHgtNoiseScale = 1.5F;
 
 constexpr float sq(float x) {
   return x * x;
@@ -75,7 +90,7 @@ EkfConfigError check(const EkfConfig& c) {
       !std::isfinite(c.mag_declination_rad) || std::fabs(c.mag_declination_rad) > 3.15F ||
       !finite_positive(c.tau_vel_s) || !finite_positive(c.tau_pos_s))
     return EkfConfigError::BadThreshold;
-  if (c.align_time_us == 0 || c.gps_reset_timeout_us == 0 || c.baro_reset_timeout_us == 0)
+  if (c.align_time_us == 0 || c.gps_reset_timeout_us == 0 || c.hgt_reset_timeout_us == 0)
     return EkfConfigError::BadTiming;
   return EkfConfigError::None;
 }
@@ -311,9 +326,12 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   status_.mag_3d = true;
   status_.mag_dec = true;
   status_.baro_hgt = true;
+  status_.gps_hgt = false;
   status_.fuse_aspd = false;
   last_gps_fused_us_ = last_gps_pos_fused_us_ = last_gps_sample_us_ = time_us_;
-  last_baro_fused_us_ = last_airspeed_fused_us_ = last_beta_fused_us_ = time_us_;
+  last_hgt_fused_us_ = last_airspeed_fused_us_ = last_beta_fused_us_ = time_us_;
+  last_good_vert_accel_us_ = time_us_;
+  bad_vert_accel_seen_ = false;
   status_.fuse_beta = false;
   aligned_ = true;
 }
@@ -447,6 +465,7 @@ void Ekf::fuse_due() {
       break;
   }
   end_fusion();
+  control_height_timeouts();
   status_.last_tick_fusion = group;
   status_.fuse_aspd = time_us_ < last_airspeed_fused_us_ + 1'000'000;
   // No GPS for 10 s ends GPS aiding (EKF2); its return restarts it with a reset to GPS.
@@ -565,6 +584,8 @@ void set_check(EkfStatus& status, InnovationCheck bit, bool failed) {
 
 void Ekf::fuse_gps_vel(const GpsSample& g) {
   last_gps_sample_us_ = time_us_;
+  gps_delayed_ = g;
+  have_gps_delayed_ = true;
   if (!status_.gps) {
     // Aiding starts with velocity and position reset to GPS (as EKF2 does).
     end_fusion();
@@ -580,6 +601,9 @@ void Ekf::fuse_gps_vel(const GpsSample& g) {
                                            g.vel_ned_m_s(k), var_v, cfg_.gps_vel_gate));
   }
   status_.vel_test_ratio = std::sqrt(ratio_v);
+  // The IMU blame check's vertical velocity innovation (no correction is pending yet).
+  gps_vel_d_innov_m_s_ = x_.vel_ned.z() - g.vel_ned_m_s.z();
+  gps_vel_d_innov_var_ = P_(kVel + 2, kVel + 2) + var_v;
   set_check(status_, InnovationCheck::Vel, ratio_v > 1.0F);
   // The position of the same sample is the next group.
   gps_pos_pending_ = g;
@@ -623,6 +647,7 @@ void Ekf::fuse_gps_pos(const GpsSample& g) {
   } else {
     ++status_.gps_pos.rejected;
   }
+  if (status_.gps_hgt) fuse_gps_height(g);
   // Persistently refused, the filter has drifted from GPS, which wins (EKF2: no velocity or
   // position fusion for the timeout, or no position fusion for twice that).
   if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us ||
@@ -635,10 +660,25 @@ void Ekf::fuse_gps_pos(const GpsSample& g) {
 }
 
 void Ekf::fuse_baro(const BaroSample& b) {
+  baro_delayed_ = b;
+  have_baro_delayed_ = true;
   const float height = b.alt_m - baro_offset_m_;
+  if (!status_.baro_hgt) {
+    // Not the height source: its offset follows the estimate (EKF2: a 10 s low-pass, its rate
+    // limited to 0.1 m/s), so a switch back starts near the current height.
+    const float dt_s =
+        std::clamp(static_cast<float>(b.time_us - last_baro_offset_us_) * 1e-6F, 0.0F, 1.0F);
+    last_baro_offset_us_ = b.time_us;
+    baro_offset_m_ +=
+        dt_s * std::clamp(0.1F * (b.alt_m + x_.pos_ned.z() - baro_offset_m_), -0.1F, 0.1F);
+    return;
+  }
   ekf::Observation o = ekf::observe_state(kPos + 2, -1.0F);
   o.predicted = -x_.pos_ned.z();
   const float var = sq(cfg_.baro_noise_m);
+  // The IMU blame check's height innovation (the group's first fusion: nothing pending).
+  baro_innov_m_ = x_.pos_ned.z() + height;
+  baro_innov_var_m2_ = P_(kPos + 2, kPos + 2) + var;
   const float ratio = test_ratio(o, height, var, cfg_.baro_gate);
   status_.hgt_test_ratio = std::sqrt(ratio);
   const auto bit = static_cast<std::uint16_t>(InnovationCheck::PosD);
@@ -649,20 +689,108 @@ void Ekf::fuse_baro(const BaroSample& b) {
       status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::PosD);
     }
     ++status_.baro.fused;
-    last_baro_fused_us_ = time_us_;
+    last_hgt_fused_us_ = time_us_;
     return;
   }
   status_.innovation_check_flags = static_cast<std::uint16_t>(status_.innovation_check_flags | bit);
   ++status_.baro.rejected;
-  if (time_us_ > last_baro_fused_us_ + cfg_.baro_reset_timeout_us) {
-    end_fusion();
-    x_.pos_ned.z() = -height;
-    P_.middleRows<1>(kPos + 2).setZero();
-    P_.middleCols<1>(kPos + 2).setZero();
-    P_(kPos + 2, kPos + 2) = var;
-    last_baro_fused_us_ = time_us_;
-    ++status_.hgt_reset_count;
+}
+
+void Ekf::fuse_gps_height(const GpsSample& g) {
+  ekf::Observation o = ekf::observe_state(kPos + 2, -1.0F);
+  o.predicted = -x_.pos_ned.z();
+  const float var = sq(kGpsHgtNoiseScale * cfg_.gps_pos_noise_m);
+  const float height = -g.pos_ned_m.z();
+  // EKF2 gates GPS height with EKF2_BARO_GATE.
+  const float ratio = test_ratio(o, height, var, cfg_.baro_gate);
+  status_.hgt_test_ratio = std::sqrt(ratio);
+  set_check(status_, InnovationCheck::PosD, ratio > 1.0F);
+  if (ratio > 1.0F) {
+    ++status_.gps_height.rejected;
+    return;
   }
+  if (fuse_scalar(o, height, var, false) == Fusion::Numerical) {
+    status_.filter_fault_flags |= static_cast<std::uint16_t>(FilterFault::PosD);
+  }
+  ++status_.gps_height.fused;
+  last_hgt_fused_us_ = time_us_;
+}
+
+void Ekf::control_height_timeouts() {
+  const bool baro_fresh = have_baro_delayed_ && time_us_ < baro_delayed_.time_us + kBaroFreshUs;
+  const bool gps_fresh = have_gps_delayed_ && time_us_ < gps_delayed_.time_us + kGpsFreshUs;
+  // Accelerometer clipping shows as a height and a vertical velocity error that agree, the
+  // inertial solution falling (EKF2; only while baro height and GPS velocity are independent).
+  const float lim2 = sq(kVertInnovTestLim);
+  const bool bad_vert_accel = status_.baro_hgt && baro_fresh && gps_fresh &&
+                              gps_vel_d_innov_m_s_ > 0.0F &&
+                              sq(baro_innov_m_ * gps_vel_d_innov_m_s_) >
+                                  sq(lim2) * (baro_innov_var_m2_ * gps_vel_d_innov_var_);
+  if (bad_vert_accel) {
+    last_bad_vert_accel_us_ = time_us_;
+    bad_vert_accel_seen_ = true;
+  } else {
+    last_good_vert_accel_us_ = time_us_;
+  }
+  const bool hgt_timeout = time_us_ > last_hgt_fused_us_ + cfg_.hgt_reset_timeout_us;
+  const bool bad_accel_timeout = time_us_ > last_good_vert_accel_us_ + kBadAccelResetUs;
+  if (!hgt_timeout && !bad_accel_timeout) return;
+  if (status_.baro_hgt) {
+    // GPS height is accurate for every sample the estimator is given (the integrator passes only
+    // fixes within EKF2_REQ_EPV; README.md): GPS wins unless the IMU is to blame.
+    const bool imu_blamed =
+        bad_vert_accel_seen_ && time_us_ < last_bad_vert_accel_us_ + kBadAccelProbationUs;
+    if (gps_fresh && (!imu_blamed || !baro_fresh)) {
+      set_height_source(true);
+      reset_height_to_gps();
+    } else if (baro_fresh) {
+      reset_height_to_baro();
+    }
+  } else if (status_.gps_hgt) {
+    // Back to the barometer only when GPS has stopped (EKF2's other reason, an inaccurate GPS,
+    // cannot happen here).
+    if (baro_fresh && !gps_fresh) {
+      set_height_source(false);
+      reset_height_to_baro();
+    } else if (gps_fresh) {
+      reset_height_to_gps();
+    }
+  }
+}
+
+void Ekf::set_height_source(bool gps) {
+  if (status_.gps_hgt == gps) return;
+  status_.gps_hgt = gps;
+  status_.baro_hgt = !gps;
+  ++status_.hgt_source_switch_count;
+  status_.hgt_source_switch_us = time_us_;
+  last_baro_offset_us_ = baro_delayed_.time_us;
+}
+
+void Ekf::reset_height_to_baro() {
+  x_.pos_ned.z() = -(baro_delayed_.alt_m - baro_offset_m_);
+  P_.middleRows<1>(kPos + 2).setZero();
+  P_.middleCols<1>(kPos + 2).setZero();
+  P_(kPos + 2, kPos + 2) = sq(cfg_.baro_noise_m);
+  last_hgt_fused_us_ = time_us_;
+  last_good_vert_accel_us_ = time_us_;
+  ++status_.hgt_reset_count;
+}
+
+void Ekf::reset_height_to_gps() {
+  // Height and vertical velocity from the sample (EKF2's resetHeight with GPS height), their
+  // correlations cleared.
+  x_.pos_ned.z() = gps_delayed_.pos_ned_m.z();
+  x_.vel_ned.z() = gps_delayed_.vel_ned_m_s.z();
+  for (int i : {kVel + 2, kPos + 2}) {
+    P_.middleRows<1>(i).setZero();
+    P_.middleCols<1>(i).setZero();
+  }
+  P_(kVel + 2, kVel + 2) = sq(cfg_.gps_vel_noise_m_s);
+  P_(kPos + 2, kPos + 2) = sq(kGpsHgtNoiseScale * cfg_.gps_pos_noise_m);
+  last_hgt_fused_us_ = time_us_;
+  last_good_vert_accel_us_ = time_us_;
+  ++status_.hgt_reset_count;
 }
 
 void Ekf::fuse_mag(const MagSample& m) {

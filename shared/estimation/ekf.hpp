@@ -85,6 +85,15 @@ class Ekf {
   void fuse_gps_vel(const GpsSample& g);
   void fuse_gps_pos(const GpsSample& g);
   void fuse_baro(const BaroSample& b);
+  /// GPS height (while it is the height source), a scalar of the GPS position group.
+  void fuse_gps_height(const GpsSample& g);
+  /// EKF2's controlHeightSensorTimeouts(), once per fusion tick: the IMU blame check, and after
+  /// the height timeout (or 0.5 s of bad vertical acceleration) a height reset to baro or GPS,
+  /// switching the source (README.md, height source).
+  void control_height_timeouts();
+  void reset_height_to_baro();
+  void reset_height_to_gps();
+  void set_height_source(bool gps);
   /// The magnetometer's gate (all three axes) and its x and y axes; z and the declination follow
   /// as the next group.
   void fuse_mag(const MagSample& m);
@@ -114,7 +123,16 @@ class Ekf {
   std::uint64_t time_us_ = 0;  ///< the filter state's time (delayed horizon)
   bool aligned_ = false;
   float baro_offset_m_ = 0.0F;  ///< baro altitude at the origin's height
-  bool decl_fused_ = false;     ///< a declination fused since the field's covariance was reset
+  /// The last barometer and GPS samples that reached the horizon (the height resets take them),
+  /// and the innovations of the IMU blame check in EKF2's sign (state - measurement, down): the
+  /// barometer's height and GPS's vertical velocity, with their variances.
+  BaroSample baro_delayed_;
+  GpsSample gps_delayed_;
+  bool have_baro_delayed_ = false, have_gps_delayed_ = false;
+  float baro_innov_m_ = 0.0F, baro_innov_var_m2_ = 0.0F;
+  float gps_vel_d_innov_m_s_ = 0.0F, gps_vel_d_innov_var_ = 0.0F;
+  std::uint64_t last_baro_offset_us_ = 0;  ///< the baro sample the offset last followed
+  bool decl_fused_ = false;  ///< a declination fused since the field's covariance was reset
 
   // Sequential fusion within a group (fuse_scalar, end_fusion).
   ekf::ErrorVector dx_ = ekf::ErrorVector::Zero();
@@ -168,7 +186,10 @@ class Ekf {
   std::uint64_t last_gps_fused_us_ = 0;  ///< position or velocity
   std::uint64_t last_gps_pos_fused_us_ = 0;
   std::uint64_t last_gps_sample_us_ = 0;  ///< a sample reached the horizon (fused or not)
-  std::uint64_t last_baro_fused_us_ = 0;
+  std::uint64_t last_hgt_fused_us_ = 0;   ///< the height source's (baro or GPS)
+  std::uint64_t last_bad_vert_accel_us_ = 0;
+  std::uint64_t last_good_vert_accel_us_ = 0;
+  bool bad_vert_accel_seen_ = false;  ///< last_bad_vert_accel_us_ is a real time
   std::uint64_t last_airspeed_fused_us_ = 0;
   std::uint64_t last_beta_fused_us_ = 0;  ///< last sideslip fusion attempt
 

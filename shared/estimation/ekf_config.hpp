@@ -73,8 +73,9 @@ struct EkfConfig {
   /// GPS refused this long (position and velocity; or position alone for twice this) resets
   /// velocity and position to it, us (EKF2: 7 s).
   std::uint32_t gps_reset_timeout_us = 7'000'000;
-  /// Continuous rejection of the barometer that resets the height to it, us (EKF2: 5 s).
-  std::uint32_t baro_reset_timeout_us = 5'000'000;
+  /// No height fusion for this long resets the height, to GPS (which becomes the height source)
+  /// or to the barometer, us (EKF2's controlHeightSensorTimeouts: 5 s).
+  std::uint32_t hgt_reset_timeout_us = 5'000'000;
 };
 
 /// Why a configuration is refused (None = accepted).

@@ -60,18 +60,19 @@ struct EkfStatus {
   bool mag_dec = false;     ///< declination fusion
   bool wind = false;        ///< wind states estimated
   bool baro_hgt = false;    ///< height from the barometer
+  bool gps_hgt = false;     ///< height from GPS (after the barometer's height timeout)
   bool fuse_aspd = false;   ///< airspeed fused in the last second
   bool fuse_beta = false;   ///< synthetic sideslip fused
   std::uint32_t control_mode_flags() const {
     return (tilt_align ? 1U << 0 : 0U) | (yaw_align ? 1U << 1 : 0U) | (gps ? 1U << 2 : 0U) |
            (mag_3d ? 1U << 5 : 0U) | (mag_dec ? 1U << 6 : 0U) | (wind ? 1U << 8 : 0U) |
-           (baro_hgt ? 1U << 9 : 0U) | (fuse_beta ? 1U << 15 : 0U) | (1U << 17) /* fixed_wing */ |
-           (fuse_aspd ? 1U << 19 : 0U);
+           (baro_hgt ? 1U << 9 : 0U) | (gps_hgt ? 1U << 11 : 0U) | (fuse_beta ? 1U << 15 : 0U) |
+           (1U << 17) /* fixed_wing */ | (fuse_aspd ? 1U << 19 : 0U);
   }
 
   float vel_test_ratio = 0.0F;
   float pos_test_ratio = 0.0F;
-  float hgt_test_ratio = 0.0F;
+  float hgt_test_ratio = 0.0F;  ///< of the height source in use (baro or GPS)
   float mag_test_ratio = 0.0F;
   float tas_test_ratio = 0.0F;
   float beta_test_ratio = 0.0F;
@@ -79,10 +80,15 @@ struct EkfStatus {
   std::uint16_t filter_fault_flags = 0;      ///< FilterFault bits, sticky until the next reset
 
   SensorCounters imu, gps_vel, gps_pos, baro, mag, airspeed;
-  SensorCounters sideslip;               ///< synthetic (no sample arrives, so non_finite stays 0)
-  std::uint32_t vel_reset_count = 0;     ///< velocity reset to GPS (persistent rejection)
-  std::uint32_t pos_reset_count = 0;     ///< position reset to GPS (persistent rejection)
-  std::uint32_t hgt_reset_count = 0;     ///< height reset to the barometer
+  SensorCounters sideslip;            ///< synthetic (no sample arrives, so non_finite stays 0)
+  SensorCounters gps_height;          ///< GPS height samples while it is the height source
+  std::uint32_t vel_reset_count = 0;  ///< velocity reset to GPS (persistent rejection)
+  std::uint32_t pos_reset_count = 0;  ///< position reset to GPS (persistent rejection)
+  std::uint32_t hgt_reset_count = 0;  ///< height reset to its source (baro or GPS)
+  /// Height source changes (baro to GPS and back) and the delayed-horizon time of the last, us
+  /// (0 = never).
+  std::uint32_t hgt_source_switch_count = 0;
+  std::uint64_t hgt_source_switch_us = 0;
   std::uint32_t filter_reset_count = 0;  ///< whole filter re-initialised from the sensors
   bool reset_from_sensors = false;       ///< the filter has been re-initialised at least once
   FusionGroup last_tick_fusion = FusionGroup::None;  ///< the group the last tick fused

@@ -575,6 +575,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
   std::uint64_t ticks = 0;
   std::uint32_t transitions = 0;
   SensorWatch sensor_watch{autopilot.app().config().sensor_failure.injector};
+  std::uint32_t hgt_switches = 0;  ///< the estimator's height source changes logged
   bool running = true;
   while (running) {
     running = runner.step();
@@ -596,6 +597,14 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             mask_names(s.failure_event->transition.mask)));
     }
     sensor_watch.update(s, ulog);
+    // The estimator's height source changes (EKF2's height timeout), with ECL's messages, at the
+    // tick that made them (the estimator's own stamp is its delayed horizon's).
+    const fc::EkfStatus& es = autopilot.app().estimator().status();
+    if (es.hgt_source_switch_count != hgt_switches) {
+      hgt_switches = es.hgt_source_switch_count;
+      ulog.text(s.time_us, es.gps_hgt ? "estimator: baro hgt timeout - reset to GPS"
+                                      : "estimator: gps hgt timeout - reset to baro");
+    }
     if (s.failsafe_event) {
       ulog.status(s.failsafe_event->time_us, s);
       // Failsafe entries and exits (fc::Failsafe): what flies, and which losses are in force.
