@@ -49,6 +49,10 @@ struct Flight {
   std::uint64_t accel_bias_bound_us = 0;
   double onset_distance_m = 0.0;
   std::size_t onset_mission_index = 0;
+  /// The estimator's height source (EKF2's height timeout): its switches and height resets over
+  /// the flight.
+  std::uint32_t hgt_switches = 0;
+  std::uint32_t hgt_resets = 0;
 };
 
 /// fc::BiasShiftMonitor's bound, replayed on one bias estimate from onset: x0 the estimate and
@@ -183,6 +187,8 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
   f.mag_rejected = app.app().estimator().status().mag.rejected;
   f.mag_fused = app.app().estimator().status().mag.fused;
   f.pos_resets = app.app().estimator().status().pos_reset_count - f.pos_resets;
+  f.hgt_switches = app.app().estimator().status().hgt_source_switch_count;
+  f.hgt_resets = app.app().estimator().status().hgt_reset_count;
   f.end_x = run.truth().pos_ned.x();
   f.end_y = run.truth().pos_ned.y();
   f.end_z = run.truth().pos_ned.z();
@@ -221,6 +227,8 @@ TEST(SensorFailureFlight, CleanFlightDetectsNothing) {
   EXPECT_EQ(f.faults.gyro_bias_us, 0U);
   EXPECT_EQ(f.faults.accel_bias_us, 0U);
   EXPECT_LT(f.max_alt_err_m, 5.0);
+  EXPECT_EQ(f.hgt_switches, 0U) << "the estimator's height source stays the barometer";
+  EXPECT_EQ(f.hgt_resets, 0U);
   std::printf("clean: max cross-track %.1f m, altitude error %.1f m\n", f.summary.max_cross_track_m,
               f.max_alt_err_m);
 }
@@ -297,6 +305,10 @@ TEST(SensorFailureFlight, StuckBaroIsDetected) {
   EXPECT_LE(f.faults.baro_stuck_us, bound);
   expect_flies_on(f, "baro stuck");
   EXPECT_LT(f.max_alt_err_m, 10.0);
+  // Frozen at the height the aircraft holds, the barometer passes the estimator's gate, so EKF2's
+  // height timeout (5 s of refused height) never comes: the barometer stays the height source.
+  EXPECT_EQ(f.hgt_switches, 0U);
+  EXPECT_EQ(f.hgt_resets, 0U);
 }
 
 // The gyro's bias jump at 0.02 rad/s per axis, the joint profile's default (0.05 rad/s crashes
@@ -409,8 +421,12 @@ TEST(SensorFailureFlight, BaroDriftIsFoundAgainstTheGpsHeightAndTheFlightGoesOn)
   EXPECT_LE(f.faults.baro_drift_us, hi);
   EXPECT_EQ(f.faults.baro_stuck_us, 0U);
   expect_flies_on(f, "baro drift");
-  // No response (see firmware/app/README.md): the estimate follows the barometer, so the
-  // aircraft holds 40 m on it and its true height moves by the drift, 0.5 m/s x 35 s.
+  // PX4 v1.10's answer, EKF2's height timeout, does not come (see firmware/app/README.md): the
+  // estimate follows the barometer within its gate, none of its samples is refused, and the
+  // height source stays the barometer. So the aircraft holds 40 m on it and its true height moves
+  // by the drift, 0.5 m/s x 35 s.
+  EXPECT_EQ(f.hgt_switches, 0U);
+  EXPECT_EQ(f.hgt_resets, 0U);
   const double moved = std::max(f.max_alt_m - 40.0, 40.0 - f.min_alt_m);
   EXPECT_GT(moved, 0.5 * r * 35.0);
   EXPECT_LT(moved, r * 35.0 + 5.0);
