@@ -300,6 +300,18 @@ void Ekf::initialise(const Eigen::Vector3f& accel, const Eigen::Vector3f& mag, f
   }
   P_(kPos, kPos) = P_(kPos + 1, kPos + 1) = sq(cfg_.gps_pos_noise_m);
   P_(kPos + 2, kPos + 2) = sq(cfg_.baro_noise_m);
+  // The earth field is the measured one rotated by the initial attitude, so it carries the
+  // attitude's error: m_true = exp(dtheta) m_est, i.e. dm = -[m]x dtheta. Its covariance and
+  // cross-covariance say so (EKF2 gives the field only the magnetometer's noise, uncorrelated:
+  // with a noise matched to a good magnetometer the filter then takes the alignment's tilt error
+  // as known and keeps it for a minute; shared/estimation/README.md, consistency).
+  Eigen::Matrix3f m_cross;
+  const Eigen::Vector3f& m = x_.mag_earth_gauss;
+  m_cross << 0.0F, m.z(), -m.y(), -m.z(), 0.0F, m.x(), m.y(), -m.x(), 0.0F;  // -[m]x
+  const Eigen::Matrix3f j_p = m_cross * P_.block<3, 3>(kTheta, kTheta);
+  P_.block<3, 3>(kMagEarth, kMagEarth) += j_p * m_cross.transpose();
+  P_.block<3, 3>(kMagEarth, kTheta) = j_p;
+  P_.block<3, 3>(kTheta, kMagEarth) = j_p.transpose();
   accel_bias_var_saved_ = P_.diagonal().segment<3>(kAccelBias);
   active_ = ekf::ActiveStates{};
   decl_fused_ = false;

@@ -13,8 +13,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "scenario_fixture.hpp"
+#include "sim/physics/atmosphere.hpp"
 #include "sim/sitl/estimator_feed.hpp"
 #include "sim/sitl/missions.hpp"
 
@@ -26,6 +30,10 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kChi2Lo3 = 0.2158;
 constexpr double kChi2Hi3 = 9.3484;
 constexpr double kChi2Upper95_3 = 7.8147;
+// The two-sided 95% intervals of chi-square with 2 and 1 degrees of freedom (the horizontal and
+// vertical parts of the position NEES, printed to tell where a failure lies).
+constexpr double kChi2Lo2 = 0.0506, kChi2Hi2 = 7.3778;
+constexpr double kChi2Lo1 = 0.000982, kChi2Hi1 = 5.0239;
 // The consistency criterion: at least this fraction of the samples under the upper 95% bound, for
 // attitude and for position. One-sided because EKF2's measurement noises are set for real sensors
 // and lie above the simulator's (magnetometer 0.05 G against 0.0004 G, GPS velocity 0.5 m/s
@@ -34,6 +42,13 @@ constexpr double kChi2Upper95_3 = 7.8147;
 // above the upper bound (good samples gated out, fusions overweighted). 90% rather than 95%: the
 // samples are correlated over seconds, so a 200 s flight holds only some hundred independent ones.
 constexpr double kNeesMinUnderUpper = 0.90;
+// The matched filter's criterion (NoiseModel::Matched): at least this fraction of the samples
+// inside the two-sided 95% interval, attitude and position. A consistent filter gives 95%; over
+// seeds 1..11 the matched filter gives attitude 86.7-99.1% and position 84.2-91.8%
+// (shared/estimation/README.md, consistency), so 0.80 is the sweep's worst less 4 points of
+// margin. Below the 0.90 because the matched filter is still overconfident in position
+// (6.5-13.6% of the samples above the interval; the README says what was found and what is open).
+constexpr double kNeesMinInsideMatched = 0.80;
 
 struct ShadowResult {
   double align_s = -1.0;
@@ -46,7 +61,11 @@ struct ShadowResult {
   // NEES fractions: inside the two-sided 95% interval, under the upper 95% bound.
   double nees_att_inside = 0.0, nees_pos_inside = 0.0;
   double nees_att_under = 0.0, nees_pos_under = 0.0;
+  double nees_att_over = 0.0, nees_pos_over = 0.0;  ///< above the two-sided interval
+  // The position NEES split: horizontal (2 dof) and vertical (1 dof) inside their intervals.
+  double nees_hor_inside = 0.0, nees_vert_inside = 0.0;
   std::size_t nees_samples = 0;
+  double datum_shift_m = 0.0;  ///< the filter's height zero above home (ShadowOptions::baro_datum)
   std::size_t nees_no_truth = 0;  ///< delayed-horizon times with no truth recorded (must be 0)
   std::size_t samples = 0;
   fc::EkfStatus status;
@@ -63,22 +82,120 @@ struct GpsOutage {
   std::uint64_t from_us = 0, to_us = 0;
 };
 
-/// `trace`: print the delayed state's position error against its sigma, per axis, every 5 s.
-/// `accel_bias_noise`: EKF2_ACC_B_NOISE instead of the default when > 0.
-ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bool trace = false,
-                        float accel_bias_noise = 0.0F) {
+/// The estimator's noise model: the product's (EKF2's defaults) or matched to the simulator.
+enum class NoiseModel : std::uint8_t { Ekf2Defaults, Matched };
+
+/// The EKF2 noise parameters that match the simulated sensors (`sensors`, their models in
+/// sim/physics/sensor_suite.cpp), in EKF2's units and conventions (shared/estimation/README.md,
+/// "Matched noise", derives each). The process noises are applied as (dt·σ)² per filter step, so
+/// a white density N (per √Hz) or a walk density W is σ = N / √dt; the measurement noises are one
+/// sigma per sample.
+fc::EkfConfig matched_noise(fc::EkfConfig c, const sim::SensorSuite::Config& sensors) {
+  const sim::SensorNoise& n = sensors.noise_params;
+  const double step_s = static_cast<double>(fc::Ekf::kFilterPeriodUs) * 1e-6;
+  const double root_step = std::sqrt(step_s);
+  // The gyro's white noise alone would be 3.8e-3 rad/s, but the simulated IMU samples the rate at
+  // the tick's start rather than integrating it over the tick, so each step also errs by about
+  // half the angular acceleration times dt² (the catapult, the roll-ins), which white noise does
+  // not cover: 3.8e-3 left the attitude above the interval for 25% of seed 11's samples; EKF2's
+  // 0.015 is kept (measured, README).
+  c.gyro_noise_rad_s = 0.015F;
+  c.accel_noise_m_s2 = static_cast<float>(n.accel_noise_density / root_step);
+  c.gyro_bias_noise_rad_s2 = static_cast<float>(n.gyro_random_walk / root_step);
+  c.accel_bias_noise_m_s3 = static_cast<float>(n.accel_random_walk / root_step);
+  c.gps_pos_noise_m = static_cast<float>(n.gps_pos_noise_m);
+  c.gps_vel_noise_m_s = static_cast<float>(n.gps_vel_noise_m_s);
+  // Pa to m: dh = dp / (rho g) at the home altitude (the flight stays within 60 m of it).
+  const double rho = sim::Atmosphere::density(sensors.home_alt_msl_m);
+  c.baro_noise_m = static_cast<float>(n.baro_noise_pa / (rho * sim::Atmosphere::kGravity));
+  // 4e-4 G of noise, plus the IMU's stamp: the filter's state stamped t is the truth 4 ms later
+  // (the sample at t is integrated over the tick after it) while the magnetometer samples at t,
+  // so at 0.5 rad/s the field seen differs by 0.5 · 0.004 · 0.48 G, about 1e-3 G; at 4e-4 a
+  // sixteenth of the samples was gated out (253 of 3995 on seed 11), at 1e-3 some 15.
+  c.mag_noise_gauss = 1e-3F;
+  // The pitot's noise is dq / (rho V), 0.027 m/s at the 15 m/s cruise, but it measures the air
+  // along the body x axis, V cos(alpha) cos(beta), where the filter predicts the whole airspeed
+  // V: an error the size of V (1 - cos alpha) that follows the flight. At 0.027 m/s the wind
+  // came out 2.4-2.7 m/s wrong (most samples gated out); 0.3 m/s, measured, covers it (README).
+  c.eas_noise_m_s = 0.3F;
+  return c;
+}
+
+struct ShadowOptions {
+  GpsOutage outage{};
+  bool trace = false;             ///< print the delayed state's position error and sigma every 5 s
+  float accel_bias_noise = 0.0F;  ///< EKF2_ACC_B_NOISE instead of the model's when > 0
+  NoiseModel noise = NoiseModel::Ekf2Defaults;
+  /// Noise parameters overridden after the model, "name=value,..." (FWFAIL_SHADOW_SET; names
+  /// in set_noise()), for the sweep's experiments.
+  std::string overrides{};
+  /// The vertical NEES against the truth in the filter's height datum (its zero is the barometer's
+  /// reading at alignment; shared/estimation/README.md, consistency) rather than home's.
+  bool baro_datum = true;
+};
+
+/// Sets one noise parameter by its EKF2 name's tail (gyr, acc, gyr_b, acc_b, mag_e, mag_b, wind,
+/// gps_p, gps_v, baro, mag, eas, beta); false for an unknown name.
+bool set_noise(fc::EkfConfig& c, const std::string& name, float value) {
+  const std::pair<const char*, float*> fields[] = {{"gyr", &c.gyro_noise_rad_s},
+                                                   {"acc", &c.accel_noise_m_s2},
+                                                   {"gyr_b", &c.gyro_bias_noise_rad_s2},
+                                                   {"acc_b", &c.accel_bias_noise_m_s3},
+                                                   {"mag_e", &c.mag_earth_noise_gauss_s},
+                                                   {"mag_b", &c.mag_body_noise_gauss_s},
+                                                   {"wind", &c.wind_noise_m_s2},
+                                                   {"gps_p", &c.gps_pos_noise_m},
+                                                   {"gps_v", &c.gps_vel_noise_m_s},
+                                                   {"baro", &c.baro_noise_m},
+                                                   {"mag", &c.mag_noise_gauss},
+                                                   {"eas", &c.eas_noise_m_s},
+                                                   {"beta", &c.beta_noise_rad}};
+  for (const auto& [key, field] : fields) {
+    if (name == key) {
+      *field = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Applies "name=value,..." (set_noise()); a malformed entry or unknown name throws, naming it.
+void apply_overrides(fc::EkfConfig& c, const std::string& list) {
+  std::size_t at = 0;
+  while (at < list.size()) {
+    const std::size_t end = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, end - at);
+    const std::size_t eq = item.find('=');
+    char* tail = nullptr;
+    const float value = eq == std::string::npos ? 0.0F : std::strtof(item.c_str() + eq + 1, &tail);
+    if (eq == std::string::npos || tail == nullptr || *tail != '\0' ||
+        !set_noise(c, item.substr(0, eq), value))
+      throw std::invalid_argument("FWFAIL_SHADOW_SET: bad entry '" + item + "'");
+    at = end + 1;
+  }
+}
+
+ShadowResult fly_shadow(const sim::sitl::Scenario& sc, const ShadowOptions& opt = {}) {
+  const GpsOutage outage = opt.outage;
+  const bool trace = opt.trace;
   const auto mission = sim::sitl::rectangle_mission();
   auto app = scenario::flight_app(mission);
   sim::sitl::SitlRunner run(sc, sim::default_airframe(), *app, mission);
-  fc::EkfConfig config = sim::sitl::ekf_config_for(sim::sitl::sensor_config(sc));
-  if (accel_bias_noise > 0.0F) config.accel_bias_noise_m_s3 = accel_bias_noise;
+  const sim::SensorSuite::Config sensors = sim::sitl::sensor_config(sc);
+  fc::EkfConfig config = sim::sitl::ekf_config_for(sensors);
+  if (opt.noise == NoiseModel::Matched) config = matched_noise(config, sensors);
+  if (opt.accel_bias_noise > 0.0F) config.accel_bias_noise_m_s3 = opt.accel_bias_noise;
+  apply_overrides(config, opt.overrides);
   fc::Ekf ekf(config);
   const double dt = 1.0 / (sc.physics_rate_hz / static_cast<double>(sc.control_divider));
   ShadowResult r;
   double att_sq = 0.0, pos_sq = 0.0;
   std::size_t att_in = 0, pos_in = 0, att_under = 0, pos_under = 0;
+  std::size_t att_over = 0, pos_over = 0, hor_in = 0, vert_in = 0;
   std::deque<sim::TruthState> history;  // the last ticks' truth, over the filter's horizon
   std::uint64_t next_trace_us = 0;
+  double last_baro_alt_m = sensors.home_alt_msl_m;  // the newest barometer sample, MSL
+  double datum_shift_m = 0.0;                       // the filter's height zero above home's
   for (;;) {
     const sim::TruthState truth = run.truth();  // the instant the sensors sample this tick
     if (!run.step()) break;
@@ -89,9 +206,15 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
     if (no_gps) sensed.gps_fresh = false;
     // The drivers' input and the application's feed, on a filter of its own (`landed` unused).
     fw::feed(ekf, sim::sitl::sensor_input(sensed, dt, false));
+    if (sensed.baro_fresh) last_baro_alt_m = sensed.baro_alt_m;
     const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
-    if (r.align_s < 0.0) r.align_s = static_cast<double>(truth.time_us) * 1e-6;
+    if (r.align_s < 0.0) {
+      r.align_s = static_cast<double>(truth.time_us) * 1e-6;
+      // The filter's height is the barometer's altitude less its reading at alignment.
+      if (opt.baro_datum) datum_shift_m = last_baro_alt_m - sensors.home_alt_msl_m;
+      r.datum_shift_m = datum_shift_m;
+    }
     ++r.samples;
     // Attitude error as a rotation vector in NED (the filter's error convention).
     const Eigen::Vector3d e_att = rotation_vector(truth.q_nb * out.q_nb.cast<double>().conjugate());
@@ -119,7 +242,8 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
     }
     const fc::ekf::State& x = ekf.state();
     const Eigen::Vector3d d_att = rotation_vector(then->q_nb * x.q_nb.cast<double>().conjugate());
-    const Eigen::Vector3d d_pos = then->pos_ned - x.pos_ned.cast<double>();
+    const Eigen::Vector3d d_pos =
+        then->pos_ned + Eigen::Vector3d(0.0, 0.0, datum_shift_m) - x.pos_ned.cast<double>();
     const fc::ekf::Covariance& p = ekf.covariance();
     const Eigen::Matrix3d p_att = p.block<3, 3>(fc::ekf::kTheta, fc::ekf::kTheta).cast<double>();
     const Eigen::Matrix3d p_pos = p.block<3, 3>(fc::ekf::kPos, fc::ekf::kPos).cast<double>();
@@ -134,11 +258,22 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
           static_cast<double>(then->time_us) * 1e-6, d_pos.x(), d_pos.y(), d_pos.z(),
           std::sqrt(p_pos(0, 0)), std::sqrt(p_pos(1, 1)), std::sqrt(p_pos(2, 2)), nees_pos,
           nees_att);
+      std::printf("     attitude error %7.4f %7.4f %7.4f deg, sigma %7.4f %7.4f %7.4f deg\n",
+                  d_att.x() * kRadToDeg, d_att.y() * kRadToDeg, d_att.z() * kRadToDeg,
+                  std::sqrt(p_att(0, 0)) * kRadToDeg, std::sqrt(p_att(1, 1)) * kRadToDeg,
+                  std::sqrt(p_att(2, 2)) * kRadToDeg);
     }
     att_in += nees_att >= kChi2Lo3 && nees_att <= kChi2Hi3 ? 1 : 0;
     pos_in += nees_pos >= kChi2Lo3 && nees_pos <= kChi2Hi3 ? 1 : 0;
     att_under += nees_att <= kChi2Upper95_3 ? 1 : 0;
     pos_under += nees_pos <= kChi2Upper95_3 ? 1 : 0;
+    att_over += nees_att > kChi2Hi3 ? 1 : 0;
+    pos_over += nees_pos > kChi2Hi3 ? 1 : 0;
+    const Eigen::Vector2d d_hor = d_pos.head<2>();
+    const double nees_hor = d_hor.dot(p_pos.topLeftCorner<2, 2>().ldlt().solve(d_hor));
+    const double nees_vert = d_pos.z() * d_pos.z() / p_pos(2, 2);
+    hor_in += nees_hor >= kChi2Lo2 && nees_hor <= kChi2Hi2 ? 1 : 0;
+    vert_in += nees_vert >= kChi2Lo1 && nees_vert <= kChi2Hi1 ? 1 : 0;
   }
   const double n = static_cast<double>(std::max<std::size_t>(r.samples, 1));
   r.att_rms_deg = std::sqrt(att_sq / n);
@@ -148,6 +283,10 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
   r.nees_pos_inside = static_cast<double>(pos_in) / nn;
   r.nees_att_under = static_cast<double>(att_under) / nn;
   r.nees_pos_under = static_cast<double>(pos_under) / nn;
+  r.nees_att_over = static_cast<double>(att_over) / nn;
+  r.nees_pos_over = static_cast<double>(pos_over) / nn;
+  r.nees_hor_inside = static_cast<double>(hor_in) / nn;
+  r.nees_vert_inside = static_cast<double>(vert_in) / nn;
   r.status = ekf.status();
   r.summary = run.summary();
   return r;
@@ -180,6 +319,14 @@ void expect_consistent(const ShadowResult& r, const char* what) {
   EXPECT_GT(r.nees_samples, 40'000U) << what;  // 200 s at 250 Hz, less the alignment
   EXPECT_GE(r.nees_att_under, kNeesMinUnderUpper) << what << ": attitude NEES";
   EXPECT_GE(r.nees_pos_under, kNeesMinUnderUpper) << what << ": position NEES";
+}
+
+/// The matched filter's criterion (kNeesMinInsideMatched) on attitude and position.
+void expect_consistent_two_sided(const ShadowResult& r, const char* what) {
+  EXPECT_EQ(r.nees_no_truth, 0U) << what;
+  EXPECT_GT(r.nees_samples, 40'000U) << what;
+  EXPECT_GE(r.nees_att_inside, kNeesMinInsideMatched) << what << ": attitude NEES";
+  EXPECT_GE(r.nees_pos_inside, kNeesMinInsideMatched) << what << ": position NEES";
 }
 
 sim::sitl::Scenario rectangle_scenario() {
@@ -228,7 +375,7 @@ TEST(EstimatorShadow, EkfsDefaultAccelBiasNoiseIsOverconfidentInHeight) {
   // holds. About 2 s.
   sim::sitl::Scenario sc = rectangle_scenario();
   sc.seed = 3;
-  const ShadowResult ekf2 = fly_shadow(sc, {}, false, 3e-3F);
+  const ShadowResult ekf2 = fly_shadow(sc, {.accel_bias_noise = 3e-3F});
   print("rectangle, steady wind, seed 3, EKF2's ACC_B_NOISE 3e-3", ekf2);
   EXPECT_LT(ekf2.nees_pos_under, kNeesMinUnderUpper);
   const ShadowResult r = fly_shadow(sc);
@@ -236,6 +383,22 @@ TEST(EstimatorShadow, EkfsDefaultAccelBiasNoiseIsOverconfidentInHeight) {
   expect_consistent(r, "seed 3");
   EXPECT_LT(r.att_rms_deg, 1.0);
   EXPECT_LT(r.pos_rms_m, ekf2.pos_rms_m);
+}
+
+TEST(EstimatorShadow, MatchedNoiseIsInsideTheTwoSidedInterval) {
+  // The same flight twice: with the product's EKF2 defaults (conservative: the one-sided
+  // criterion) and with the noise matched to the simulated sensors (matched_noise()), where the
+  // NEES must also stay above the lower bound (the two-sided criterion). About 2 s.
+  const ShadowResult def = fly_shadow(rectangle_scenario());
+  print("rectangle, steady wind, EKF2's default noise", def);
+  expect_consistent(def, "default noise");
+  const ShadowResult r = fly_shadow(rectangle_scenario(), {.noise = NoiseModel::Matched});
+  print("rectangle, steady wind, noise matched to the simulated sensors", r);
+  expect_consistent_two_sided(r, "matched noise");
+  EXPECT_LT(r.att_rms_deg, 1.0);
+  EXPECT_LT(r.pos_rms_m, 2.0);
+  EXPECT_LT(r.wind_max_err_m_s, 1.0);
+  EXPECT_EQ(r.status.filter_reset_count, 0U);
 }
 
 TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
@@ -257,7 +420,8 @@ TEST(EstimatorShadow, RectangleMissionInTheExperimentsTurbulence) {
 TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
   // GPS samples dropped from 80 s to 110 s (during the loiter): the filter carries position on
   // airspeed, heading and the learnt wind, and takes GPS back with a reset.
-  const ShadowResult r = fly_shadow(rectangle_scenario(), GpsOutage{80'000'000, 110'000'000});
+  const ShadowResult r =
+      fly_shadow(rectangle_scenario(), {.outage = GpsOutage{80'000'000, 110'000'000}});
   print("rectangle, steady wind, GPS lost 80-110 s", r);
   std::printf("  horizontal position error during the 30 s outage: %.2f m max\n",
               r.outage_max_pos_err_m);
@@ -273,8 +437,13 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
 //   build/host/tests/scenario/estimator_shadow_test --gtest_also_run_disabled_tests
 //     --gtest_filter='*SeedSweep*'   (one command line)
 // (FWFAIL_SHADOW_SEEDS=first-last changes the range; FWFAIL_SHADOW_TURBULENCE=2 adds W20
-// turbulence; FWFAIL_SHADOW_TRACE=1 prints each flight's position error and sigma every 5 s, before
-// its line).
+// turbulence; FWFAIL_SHADOW_TRACE=1 prints each flight's position and attitude error and sigma
+// every 5 s, before its line; FWFAIL_SHADOW_NOISE=matched flies matched_noise() and asserts the
+// two-sided criterion instead of the one-sided; FWFAIL_SHADOW_SET=mag=1e-3,eas=0.3 overrides
+// noise parameters (set_noise()); FWFAIL_SHADOW_HOME_DATUM=1 takes the vertical NEES against home's
+// height instead of the filter's datum). Columns: *_ub under the upper 95% bound, *_2s inside the
+// two-sided interval, *_over above it, hor_2s and vert_2s the position's horizontal (2 dof) and
+// vertical (1 dof) parts inside theirs, datum_m the filter's height zero above home.
 TEST(EstimatorShadow, DISABLED_SeedSweep) {
   unsigned first = 1, last = 10;
   if (const char* env = std::getenv("FWFAIL_SHADOW_SEEDS")) {
@@ -285,33 +454,54 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
   double turbulence = 0.0;
   if (const char* env = std::getenv("FWFAIL_SHADOW_TURBULENCE")) turbulence = std::atof(env);
   const bool trace = std::getenv("FWFAIL_SHADOW_TRACE") != nullptr;
+  NoiseModel noise = NoiseModel::Ekf2Defaults;
+  if (const char* env = std::getenv("FWFAIL_SHADOW_NOISE")) {
+    ASSERT_TRUE(std::string(env) == "matched" || std::string(env) == "default")
+        << "FWFAIL_SHADOW_NOISE must be matched or default, not " << env;
+    if (std::string(env) == "matched") noise = NoiseModel::Matched;
+  }
+  const bool baro_datum = std::getenv("FWFAIL_SHADOW_HOME_DATUM") == nullptr;
+  const char* set_env = std::getenv("FWFAIL_SHADOW_SET");
+  const std::string overrides = set_env != nullptr ? set_env : "";
   double worst_rms = 0.0, worst_max = 0.0, worst_pos = 0.0, worst_wind = 0.0;
   double worst_att_under = 1.0, worst_pos_under = 1.0;
   std::printf(
       "seed  att_rms_deg  att_max_deg (at s)  att_max_10s_deg  pos_rms_m  wind_err_m_s  "
-      "nees_att_ub  nees_pos_ub  nees_att_2s  nees_pos_2s  resets  mag_rej  gps_rej\n");
+      "nees_att_ub  nees_pos_ub  nees_att_2s  nees_pos_2s  att_over  pos_over  hor_2s  vert_2s  "
+      "datum_m  resets  mag_rej  gps_rej\n");
   for (unsigned seed = first; seed <= last; ++seed) {
     sim::sitl::Scenario sc = rectangle_scenario();
     sc.seed = seed;
     sc.turbulence_w20_m_s = turbulence;
-    const ShadowResult r = fly_shadow(sc, {}, trace);
+    const ShadowResult r = fly_shadow(
+        sc, {.trace = trace, .noise = noise, .overrides = overrides, .baro_datum = baro_datum});
     std::printf(
         "%4u  %11.3f  %11.3f (%5.1f)  %15.3f  %9.3f  %12.3f  %10.1f%%  %10.1f%%  %10.1f%%  "
-        "%10.1f%%  %6u  %7u  %7u\n",
+        "%10.1f%%  %7.1f%%  %7.1f%%  %5.1f%%  %6.1f%%  %7.3f  %6u  %7u  %7u\n",
         seed, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
         r.wind_max_err_m_s, 100.0 * r.nees_att_under, 100.0 * r.nees_pos_under,
-        100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, r.status.filter_reset_count,
-        r.status.mag.rejected, r.status.gps_pos.rejected + r.status.gps_vel.rejected);
+        100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, 100.0 * r.nees_att_over,
+        100.0 * r.nees_pos_over, 100.0 * r.nees_hor_inside, 100.0 * r.nees_vert_inside,
+        r.datum_shift_m, r.status.filter_reset_count, r.status.mag.rejected,
+        r.status.gps_pos.rejected + r.status.gps_vel.rejected);
     worst_rms = std::max(worst_rms, r.att_rms_deg);
     worst_max = std::max(worst_max, r.att_max_deg);
     worst_pos = std::max(worst_pos, r.pos_rms_m);
     worst_wind = std::max(worst_wind, r.wind_max_err_m_s);
     EXPECT_LT(r.att_rms_deg, 1.0) << "seed " << seed;
-    EXPECT_LT(r.att_max_deg, 3.0) << "seed " << seed;
+    // The product's bound: with the matched noise the launch transient reaches 3.6° (seed 3) and
+    // 4.2° (seed 7) in the first second (README, consistency), so only the default asserts it.
+    if (noise == NoiseModel::Ekf2Defaults) {
+      EXPECT_LT(r.att_max_deg, 3.0) << "seed " << seed;
+    }
     EXPECT_LT(r.pos_rms_m, 2.0) << "seed " << seed;
     EXPECT_LT(r.wind_max_err_m_s, 1.0) << "seed " << seed;
     EXPECT_EQ(r.status.filter_reset_count, 0U) << "seed " << seed;
-    expect_consistent(r, ("seed " + std::to_string(seed)).c_str());
+    if (noise == NoiseModel::Matched) {
+      expect_consistent_two_sided(r, ("seed " + std::to_string(seed)).c_str());
+    } else {
+      expect_consistent(r, ("seed " + std::to_string(seed)).c_str());
+    }
     worst_att_under = std::min(worst_att_under, r.nees_att_under);
     worst_pos_under = std::min(worst_pos_under, r.nees_pos_under);
   }
