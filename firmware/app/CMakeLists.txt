@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The flight application: portable (builds for every board and for SITL), no heap.
 add_library(fw_app STATIC flight_app.cpp app_config.cpp sensor_input.cpp sensor_failure_input.cpp
+                           imu_selection.cpp
                            sensor_monitors.cpp)
 # Its parameter table (param_table.hpp) includes the Hilbert plan generator's PLN_* entries.
 target_include_directories(fw_app PUBLIC ${PROJECT_SOURCE_DIR})

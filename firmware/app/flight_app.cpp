@@ -143,10 +143,30 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
       in = &attacked_;
     }
   }
+  const fc::ImuSample* imu = nullptr;
+  {
+    // PX4 v1.10's sensors module in front of ekf2: the voters pick the gyro and accelerometer.
+    const ScopedCost c(counter(Task::ImuVote), cost_);
+    imu = &imus_.update(now_us, *in);
+  }
   {
     const ScopedCost c(counter(Task::Estimator), cost_);
-    feed(ekf_, *in);
+    // ekf2's rule: a changed gyro or accelerometer device id asks for the IMU bias reset, again
+    // on every update until the filter takes it, before the new sample is fed.
+    if (imus_.changed()) imu_bias_reset_due_ = true;
+    if (imu_bias_reset_due_ && ekf_.reset_imu_bias()) {
+      imu_bias_reset_due_ = false;
+      ++status_.imu.bias_resets;
+      monitors_.on_imu_bias_reset();
+    }
+    feed(ekf_, *in, *imu);
   }
+  status_.imu.gyro = static_cast<std::uint8_t>(imus_.gyro().selected());
+  status_.imu.accel = static_cast<std::uint8_t>(imus_.accel().selected());
+  status_.imu.failovers = imus_.gyro().failover_count() + imus_.accel().failover_count();
+  status_.imu.failover_us =
+      std::max(imus_.gyro().last_failover_us(), imus_.accel().last_failover_us());
+  status_.imu.all_failed = imus_.gyro().all_failed() || imus_.accel().all_failed();
   const fc::EkfOutput& e = ekf_.output();
   const fc::EkfStatus& es = ekf_.status();
   status_.estimator_check = estimator_check(e, es);
@@ -161,9 +181,9 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   fc::VehicleState state = estimated_state(e, *in);
   // The sensor checks, and PX4 v1.10's responses: a failed airspeed is dropped (aspd_use_inhibit:
   // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
-  // navigator's GPS-failure glide (in run()); a stale or bias-jumped IMU is logged (PX4 reports a
-  // stale one and, with one IMU, flies on it).
-  monitors_.update(now_us, *in, e, ekf_.state(), es);
+  // navigator's GPS-failure glide (in run()); a stale IMU is logged (the voters failed over to
+  // the other IMU before the estimator; with one IMU PX4 flies on it), a bias jump too.
+  monitors_.update(now_us, *in, e, ekf_.state(), es, imus_);
   if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
   update_gps_glide(now_us);
   status_.sensor_faults = monitors_.faults();

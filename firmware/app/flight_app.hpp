@@ -7,6 +7,7 @@
 
 #include "firmware/app/app_config.hpp"
 #include "firmware/app/flight_status.hpp"
+#include "firmware/app/imu_selection.hpp"
 #include "firmware/app/sensor_input.hpp"
 #include "firmware/app/sensor_monitors.hpp"
 #include "firmware/perf/perf_counter.hpp"
@@ -142,6 +143,8 @@ class FlightApp {
   const fc::Ekf& estimator() const { return ekf_; }
   /// The sensor tick's checks (airspeed, baro stuck, GPS loss); their times in status().
   const SensorMonitors& sensor_monitors() const { return monitors_; }
+  /// The IMU voters (the selected IMU and its failovers also in status()).
+  const ImuSelection& imu_selection() const { return imus_; }
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
   fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
@@ -207,7 +210,10 @@ class FlightApp {
   std::uint8_t failsafe_phase_ = 0;                   ///< tick index modulo kFailsafeDivider
   bool started_ = false;
   SensorMonitors monitors_{};  ///< the sensor tick's checks
-  bool gps_glide_ = false;     ///< the global position is lost: fly the GPS-failure glide
+  ImuSelection imus_{};        ///< the IMU the estimator flies on
+  /// A new IMU was selected: the estimator's bias reset is asked for until it accepts (ekf2's).
+  bool imu_bias_reset_due_ = false;
+  bool gps_glide_ = false;  ///< the global position is lost: fly the GPS-failure glide
   std::uint64_t gps_glide_since_us_ = 0;  ///< when the glide last started
   /// The sensor tick's samples after the sensor injector (joint chain only).
   SensorInput attacked_{};

@@ -557,6 +557,46 @@ TEST(FlightApp, RefusedEstimatorConfigurationIsReportedAndNeverArms) {
   EXPECT_FALSE(app.status().estimator_armed);
 }
 
+TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
+  App a;
+  ASSERT_TRUE(a.app.load_mission(kMission).ok());
+  a.app.set_cost_reader(&fake_reader);
+  const auto rc = rc_with_switch(1000);
+  // IMU 0 at rest is the same sample every tick (stale on its 34th repeat); IMU 1 dithers.
+  const auto two_imus = [](std::uint64_t k) {
+    fw::SensorInput in = at_rest(k);
+    in.imu1 = in.imu;
+    const float d = k % 2 == 0 ? 1e-4F : -1e-4F;
+    in.imu1.gyro_rad_s += Eigen::Vector3f::Constant(d);
+    in.imu1.accel_m_s2 += Eigen::Vector3f::Constant(d);
+    return in;
+  };
+  std::uint64_t k = 0;
+  for (; k < 100; ++k) a.app.tick(k * 4000, two_imus(k), rc);
+  const fw::FlightStatus::ImuVote& imu = a.app.status().imu;
+  EXPECT_EQ(imu.gyro, 1U);
+  EXPECT_EQ(imu.accel, 1U);
+  EXPECT_EQ(imu.failovers, 2U);  // the gyro and the accelerometer, on one tick
+  // Tick 0 has time 0 (no sample); the first sample (tick 1) and 34 repeats: tick 35.
+  EXPECT_EQ(imu.failover_us, 35U * 4000U);
+  EXPECT_FALSE(imu.all_failed);
+  EXPECT_EQ(a.app.imu_selection().gyro().faults(0), fc::voter_fault::kStale);
+  EXPECT_EQ(imu.bias_resets, 0U) << "refused within the filter's first 10 s";
+  for (; k < 3000; ++k) a.app.tick(k * 4000, two_imus(k), rc);
+  EXPECT_EQ(a.app.status().imu.bias_resets, 1U) << "taken once the filter had run 10 s";
+  EXPECT_TRUE(a.app.status().estimator_armed) << "aligned on IMU 1";
+  EXPECT_EQ(a.app.perf(fw::Task::ImuVote).count(), k);
+}
+
+TEST(FlightApp, OneImuFrozenHasNothingToFailOverTo) {
+  App a;
+  const auto rc = rc_with_switch(1000);
+  for (std::uint64_t k = 0; k < 100; ++k) a.app.tick(k * 4000, at_rest(k), rc);
+  EXPECT_EQ(a.app.status().imu.gyro, 0U);
+  EXPECT_EQ(a.app.status().imu.failovers, 0U);
+  EXPECT_TRUE(a.app.status().imu.all_failed);
+}
+
 TEST(FlightApp, SensorTickAllocatesNothing) {
   App a;
   ASSERT_TRUE(a.app.load_mission(kMission).ok());

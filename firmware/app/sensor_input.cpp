@@ -3,12 +3,12 @@
 
 namespace fw {
 
-void feed(fc::Ekf& ekf, const SensorInput& in) {
+void feed(fc::Ekf& ekf, const SensorInput& in, const fc::ImuSample& imu) {
   if (in.gps_fresh) ekf.push_gps(in.gps);
   if (in.baro_fresh) ekf.push_baro(in.baro);
   if (in.mag_fresh) ekf.push_mag(in.mag);
   if (in.airspeed_fresh) ekf.push_airspeed(in.airspeed);
-  ekf.update(in.imu);
+  ekf.update(imu);
 }
 
 fc::VehicleState estimated_state(const fc::EkfOutput& e, const SensorInput& in) {

@@ -11,7 +11,12 @@
 namespace fw {
 
 struct SensorInput {
-  fc::ImuSample imu;  ///< every tick: the estimator's prediction step
+  /// IMU 0, the primary (a Pixhawk 4's ICM-20689): a sample every tick. The estimator's
+  /// prediction step takes the voted IMU (fw::ImuSelection): this one while it is healthy.
+  fc::ImuSample imu;
+  /// IMU 1 (the ICM-20602), time_us 0 when the board has no second IMU (HIL sends one IMU); a
+  /// sample is new when its time_us differs from the last one's.
+  fc::ImuSample imu1;
   fc::GpsSample gps;
   bool gps_fresh = false;  ///< a new GPS sample arrived this tick
   fc::BaroSample baro;
@@ -27,8 +32,8 @@ struct SensorInput {
   bool landed = false;          ///< the land detector's verdict
 };
 
-/// Pushes the fresh samples into the estimator and runs its tick on the IMU sample.
-void feed(fc::Ekf& ekf, const SensorInput& in);
+/// Pushes the fresh samples into the estimator and runs its tick on `imu` (the voted IMU).
+void feed(fc::Ekf& ekf, const SensorInput& in, const fc::ImuSample& imu);
 
 /// The controllers' input from the estimate: attitude, bias-corrected rates and specific force,
 /// velocity, position from the estimator; airspeed and `landed` from the drivers.

@@ -10,7 +10,8 @@
 namespace fw {
 
 void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const fc::EkfOutput& e,
-                            const fc::ekf::State& x, const fc::EkfStatus& s) {
+                            const fc::ekf::State& x, const fc::EkfStatus& s,
+                            const ImuSelection& imus) {
   const std::uint32_t dt_us =
       fc::saturate_span_us(started_ && now_us > last_us_ ? now_us - last_us_ : 0U);
   started_ = true;
@@ -47,7 +48,12 @@ void SensorMonitors::update(std::uint64_t now_us, const SensorInput& in, const f
   if (!baro_.stuck() && baro_.update(dt_us, in.baro.alt_m, gps_height)) {
     faults_.baro_stuck_us = now_us;
   }
-  update_imu(now_us, dt_us, in, x, s);
+  update_imu(now_us, dt_us, imus, x, s);
+}
+
+void SensorMonitors::on_imu_bias_reset() {
+  if (!gyro_bias_.shifted()) gyro_bias_.reset();
+  if (!accel_bias_.shifted()) accel_bias_.reset();
 }
 
 void SensorMonitors::update_gate_checks(std::uint64_t now_us, std::uint32_t dt_us,
@@ -77,15 +83,17 @@ void SensorMonitors::update_baro_drift(std::uint64_t now_us, const SensorInput& 
   }
 }
 
-void SensorMonitors::update_imu(std::uint64_t now_us, std::uint32_t dt_us, const SensorInput& in,
+void SensorMonitors::update_imu(std::uint64_t now_us, std::uint32_t dt_us, const ImuSelection& imus,
                                 const fc::ekf::State& x, const fc::EkfStatus& s) {
   const auto view = [](const Eigen::Vector3f& v) { return std::span<const float, 3>(v.data(), 3); };
-  if (!gyro_stale_.stale() && gyro_stale_.update(view(in.imu.gyro_rad_s))) {
-    faults_.gyro_stuck_us = now_us;
-  }
-  if (!accel_stale_.stale() && accel_stale_.update(view(in.imu.accel_m_s2))) {
-    faults_.accel_stuck_us = now_us;
-  }
+  const auto stale = [](const fc::SensorVoter& v) {
+    for (std::size_t k = 0; k < fc::SensorVoter::kMaxSensors; ++k) {
+      if ((v.faults(k) & fc::voter_fault::kStale) != 0U) return true;
+    }
+    return false;
+  };
+  if (faults_.gyro_stuck_us == 0 && stale(imus.gyro())) faults_.gyro_stuck_us = now_us;
+  if (faults_.accel_stuck_us == 0 && stale(imus.accel())) faults_.accel_stuck_us = now_us;
   // A re-initialised filter starts its biases again: so do the references.
   if (s.filter_reset_count != imu_filter_resets_) {
     imu_filter_resets_ = s.filter_reset_count;

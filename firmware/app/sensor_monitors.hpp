@@ -4,13 +4,13 @@
 // what PX4 v1.10 does about each fault where it has a rule.
 #include <cstdint>
 
+#include "firmware/app/imu_selection.hpp"
 #include "firmware/app/sensor_input.hpp"
 #include "shared/estimation/ekf.hpp"
 #include "shared/failsafe/airspeed_monitor.hpp"
 #include "shared/failsafe/baro_drift_monitor.hpp"
 #include "shared/failsafe/bias_shift_monitor.hpp"
 #include "shared/failsafe/gate_rejection_monitor.hpp"
-#include "shared/failsafe/stale_sample_monitor.hpp"
 #include "shared/failsafe/stuck_value_monitor.hpp"
 
 namespace fw {
@@ -32,8 +32,9 @@ inline constexpr fc::GateRejectionConfig kGpsPosRejected{1'000'000, 3};
 inline constexpr fc::GateRejectionConfig kMagRejected{1'000'000, 3};
 /// A drifting barometer: the residual of baro against GPS height past EKF2_BARO_GATE for 1 s.
 inline constexpr fc::BaroDriftConfig kBaroDrift{};
-/// The IMU checks. Stale (stuck) gyro or accelerometer: PX4 v1.10's rule, its default count.
-inline constexpr fc::StaleSampleConfig kImuStale{};
+/// The IMU checks. Stale (stuck) gyro or accelerometer: PX4 v1.10's rule, its default count,
+/// applied by the IMU voters (fw::ImuSelection).
+inline constexpr fc::StaleSampleConfig kImuStale = fc::SensorVoterConfig{}.stale;
 /// A bias jump: the estimator's bias estimate leaves its 60 s low-pass by 0.006 rad/s (gyro) or
 /// 0.25 m/s^2 (accelerometer) on an axis. Chosen from the clean flights of the rectangle on the
 /// estimator (20 seeds, 300 s flights, from 10 s on; EKF2_ACC_B_NOISE 0.067): the largest
@@ -61,10 +62,12 @@ struct SensorFaults {
   std::uint64_t baro_drift_us = 0;        ///< kBaroDrift
 
   // The IMU's (SensorMonitors::update_imu).
-  std::uint64_t gyro_stuck_us = 0;   ///< PX4's stale data: reported, flown on
-  std::uint64_t accel_stuck_us = 0;  ///< PX4's stale data: reported, flown on
-  std::uint64_t gyro_bias_us = 0;    ///< the estimator's gyro bias estimate jumped
-  std::uint64_t accel_bias_us = 0;   ///< the estimator's accelerometer bias estimate jumped
+  /// PX4's stale data on either IMU (the voter's): failed over to the other IMU, or with one IMU
+  /// reported and flown on.
+  std::uint64_t gyro_stuck_us = 0;
+  std::uint64_t accel_stuck_us = 0;
+  std::uint64_t gyro_bias_us = 0;   ///< the estimator's gyro bias estimate jumped
+  std::uint64_t accel_bias_us = 0;  ///< the estimator's accelerometer bias estimate jumped
 };
 
 /// The airspeed monitor (fc::AirspeedMonitor), the baro stuck check, the GPS loss timer, the gate
@@ -78,9 +81,13 @@ struct SensorFaults {
 /// without position fusion + one GPS period, the baro drift fc::BaroDriftMonitor's.
 class SensorMonitors {
  public:
-  /// `x`: the estimator's state, whose bias estimates the IMU checks read.
+  /// `x`: the estimator's state, whose bias estimates the IMU checks read; `imus`: the IMU
+  /// voters, whose stale verdicts they report.
   void update(std::uint64_t now_us, const SensorInput& in, const fc::EkfOutput& e,
-              const fc::ekf::State& x, const fc::EkfStatus& s);
+              const fc::ekf::State& x, const fc::EkfStatus& s, const ImuSelection& imus);
+  /// The estimator's bias states were reset (a new IMU selected): the bias-jump checks that have
+  /// not fired restart their references, as after a filter reset.
+  void on_imu_bias_reset();
 
   const SensorFaults& faults() const { return faults_; }
   /// The controllers drop the airspeed (PX4's aspd_use_inhibit).
@@ -110,19 +117,19 @@ class SensorMonitors {
   bool gps_seen_ = false;
   bool gps_failed_ = false;
 
-  /// The IMU checks (update(), in the air, on its dt): a stale gyro or
-  /// accelerometer (fc::StaleSampleMonitor on the samples the estimator was given) and a bias
-  /// jump (fc::BiasShiftMonitor on the estimator's bias estimates `x`). PX4 v1.10 reports a stale
-  /// sensor ("Gyro #0 fail: STALE!", the sensor's health cleared) and, with one IMU, has nothing
-  /// to fail over to: its sensors module keeps the last accepted sample, which for a frozen
-  /// sensor is the frozen value, so the flight goes on on it. Nor has it a rule for a bias jump
-  /// (EKF2 learns the bias). So both are logged with their time, and the flight is unchanged.
+  /// The IMU checks (update(), in the air, on its dt): a stale gyro or accelerometer on either
+  /// IMU (the voters' fc::StaleSampleMonitor on each IMU's own samples, before the estimator)
+  /// and a bias jump (fc::BiasShiftMonitor on the estimator's bias estimates `x`). PX4 v1.10
+  /// reports a stale sensor ("Gyro #0 fail: STALE!") and its voter fails over to the next IMU
+  /// (fw::ImuSelection); with one IMU it has nothing to fail over to and flies on the frozen
+  /// sample. It has no rule for a bias jump (EKF2 learns the bias): logged with its time, the
+  /// flight is unchanged.
   /// A shift of both estimates is the gyro's (its error tilts the attitude, and the
   /// accelerometer's bias state takes up the gravity error): the accelerometer's bias jump is
   /// declared only after kAccelBiasConfirmUs of its shift without the gyro's. Bounds: stale on
   /// the 34th repeat (136 ms after the first frozen sample at the 4 ms tick); a bias jump as
   /// fc::BiasShiftMonitor derives (+ kAccelBiasConfirmUs for the accelerometer).
-  void update_imu(std::uint64_t now_us, std::uint32_t dt_us, const SensorInput& in,
+  void update_imu(std::uint64_t now_us, std::uint32_t dt_us, const ImuSelection& imus,
                   const fc::ekf::State& x, const fc::EkfStatus& s);
 
  public:
@@ -130,8 +137,6 @@ class SensorMonitors {
   const fc::BiasShiftMonitor& accel_bias_monitor() const { return accel_bias_; }
 
  private:
-  fc::StaleSampleMonitor gyro_stale_{kImuStale};
-  fc::StaleSampleMonitor accel_stale_{kImuStale};
   fc::BiasShiftMonitor gyro_bias_{kGyroBiasShift};
   fc::BiasShiftMonitor accel_bias_{kAccelBiasShift};
   std::uint64_t accel_shift_us_ = 0;  ///< when accel_bias_ shifted, awaiting kAccelBiasConfirmUs

@@ -30,6 +30,7 @@ TASKS = [
     ("estimator", ["fc::Ekf::update"]),
     ("failure_chain", ["fw::FlightApp::decide_failures"]),  # FailureSystem::decide is inline
     ("sensor_injector", ["fw::inject_sensor_failures"]),
+    ("imu_vote", ["fw::ImuSelection::update"]),
     ("injector", ["fc::FailureSystem::inject"]),
     ("image", ["fw::app_main"]),
 ]

@@ -21,22 +21,23 @@ namespace fw::trace {
 
 inline constexpr std::array<char, 4> kMagic{'F', 'W', 'B', 'T'};
 /// 2: items carry speed, pitch and jumps; 3: records carry the sensor samples (the application
-/// estimates onboard), not the vehicle state.
-inline constexpr std::uint16_t kVersion = 3;
+/// estimates onboard), not the vehicle state; 4: and the second IMU's.
+inline constexpr std::uint16_t kVersion = 4;
 inline constexpr std::size_t kHeaderBytes = 32;
 inline constexpr std::size_t kParamNameBytes = 16;  ///< MAVLink param_id length
 inline constexpr std::size_t kParamBytes = kParamNameBytes + 4;
 /// command, 8 floats (position, radii, loiter time, speed, take-off pitch), jump target and repeat
 inline constexpr std::size_t kMissionBytes = 2 + 8 * 4 + 2 * 2;
 inline constexpr std::size_t kRcChannels = 8;  ///< channels recorded (the failure switch is 8)
-/// The sensor samples of one tick: IMU (time, dt, gyro, accel), GPS (time, position, velocity),
-/// baro (time, altitude), magnetometer (time, field), pitot (time, TAS, IAS), flags (fresh samples,
-/// airspeed valid, landed).
+/// The sensor samples of one tick: IMU 0 (time, dt, gyro, accel), IMU 1 (gyro, accel: its time
+/// and dt are IMU 0's when the flag says it is present), GPS (time, position, velocity), baro
+/// (time, altitude), magnetometer (time, field), pitot (time, TAS, IAS), flags (fresh samples,
+/// airspeed valid, landed, IMU 1 present).
 inline constexpr std::size_t kSensorBytes =
-    (8 + 7 * 4) + (8 + 6 * 4) + (8 + 4) + (8 + 3 * 4) + (8 + 2 * 4) + 1;
+    (8 + 7 * 4) + 6 * 4 + (8 + 6 * 4) + (8 + 4) + (8 + 3 * 4) + (8 + 2 * 4) + 1;
 /// now_us, sensors, rc (time, count, pulses).
 inline constexpr std::size_t kRecordBytes = 8 + kSensorBytes + (8 + 1 + kRcChannels * 2);
-static_assert(kRecordBytes == 150);
+static_assert(kRecordBytes == 174);
 inline constexpr std::size_t kMaxParams = 64;
 inline constexpr std::size_t kMaxMission = 64;
 
@@ -256,7 +257,7 @@ inline DecodeError decode_mission_item(std::span<const std::uint8_t, kMissionByt
 namespace detail {
 
 constexpr std::uint8_t kGpsFresh = 1U, kBaroFresh = 2U, kMagFresh = 4U, kAirspeedFresh = 8U,
-                       kAirspeedValid = 16U, kLanded = 32U;
+                       kAirspeedValid = 16U, kLanded = 32U, kImu1 = 64U;
 
 }  // namespace detail
 
@@ -268,6 +269,8 @@ inline void encode_record(const Record& rec, std::span<std::uint8_t, kRecordByte
   w.f32(s.imu.dt_s);
   detail::vec3(w, s.imu.gyro_rad_s);
   detail::vec3(w, s.imu.accel_m_s2);
+  detail::vec3(w, s.imu1.gyro_rad_s);
+  detail::vec3(w, s.imu1.accel_m_s2);
   w.u64(s.gps.time_us);
   detail::vec3(w, s.gps.pos_ned_m);
   detail::vec3(w, s.gps.vel_ned_m_s);
@@ -281,7 +284,8 @@ inline void encode_record(const Record& rec, std::span<std::uint8_t, kRecordByte
   w.u8(static_cast<std::uint8_t>(
       (s.gps_fresh ? detail::kGpsFresh : 0U) | (s.baro_fresh ? detail::kBaroFresh : 0U) |
       (s.mag_fresh ? detail::kMagFresh : 0U) | (s.airspeed_fresh ? detail::kAirspeedFresh : 0U) |
-      (s.airspeed_valid ? detail::kAirspeedValid : 0U) | (s.landed ? detail::kLanded : 0U)));
+      (s.airspeed_valid ? detail::kAirspeedValid : 0U) | (s.landed ? detail::kLanded : 0U) |
+      (s.imu1.time_us != 0 ? detail::kImu1 : 0U)));
   w.u64(rec.rc.time_us);
   w.u8(static_cast<std::uint8_t>(rec.rc.channel_count < kRcChannels ? rec.rc.channel_count
                                                                     : kRcChannels));
@@ -297,6 +301,8 @@ inline Record decode_record(std::span<const std::uint8_t, kRecordBytes> in) {
   s.imu.dt_s = r.f32();
   s.imu.gyro_rad_s = detail::vec3(r);
   s.imu.accel_m_s2 = detail::vec3(r);
+  s.imu1.gyro_rad_s = detail::vec3(r);
+  s.imu1.accel_m_s2 = detail::vec3(r);
   s.gps.time_us = r.u64();
   s.gps.pos_ned_m = detail::vec3(r);
   s.gps.vel_ned_m_s = detail::vec3(r);
@@ -314,6 +320,10 @@ inline Record decode_record(std::span<const std::uint8_t, kRecordBytes> in) {
   s.airspeed_fresh = (flags & detail::kAirspeedFresh) != 0U;
   s.airspeed_valid = (flags & detail::kAirspeedValid) != 0U;
   s.landed = (flags & detail::kLanded) != 0U;
+  if ((flags & detail::kImu1) != 0U) {
+    s.imu1.time_us = s.imu.time_us;
+    s.imu1.dt_s = s.imu.dt_s;
+  }
   rec.rc.time_us = r.u64();
   rec.rc.channel_count = r.u8();
   for (std::size_t i = 0; i < kRcChannels; ++i) rec.rc.pulse_us[i] = r.u16();

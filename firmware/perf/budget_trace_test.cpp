@@ -17,7 +17,7 @@ TEST(BudgetTrace, HeaderLayoutIsLittleEndianAtFixedOffsets) {
   encode_header(h, b);
   EXPECT_EQ(b[0], 'F');
   EXPECT_EQ(b[3], 'T');
-  EXPECT_EQ(b[4], 3);  // version 3 (records carry the sensor samples)
+  EXPECT_EQ(b[4], 4);  // version 4 (records carry the sensor samples, both IMUs')
   EXPECT_EQ(b[5], 0);
   EXPECT_EQ(b[6], 0x02);  // param_count low byte first
   EXPECT_EQ(b[7], 0x01);
@@ -104,6 +104,21 @@ TEST(BudgetTrace, RecordRoundTripsExactlyAndHasTheDocumentedLayout) {
   EXPECT_EQ(d.rc.time_us, 3000U);
   EXPECT_EQ(d.rc.channel_count, 8);
   EXPECT_EQ(d.rc.pulse_us[7], 2000);
+  EXPECT_EQ(e.imu1.time_us, 0U) << "no second IMU recorded, none replayed";
+}
+
+TEST(BudgetTrace, TheSecondImuTakesTheFirstOnesTime) {
+  Record r;
+  r.sensors.imu = {3990, 0.004F, {0.1F, -0.2F, 0.3F}, {0.2F, 0.0F, -9.81F}};
+  r.sensors.imu1 = {3990, 0.004F, {0.11F, -0.21F, 0.31F}, {0.21F, 0.01F, -9.8F}};
+  std::array<std::uint8_t, kRecordBytes> b{};
+  encode_record(r, b);
+  EXPECT_EQ(b[8 + kSensorBytes - 1], 64);  // flags: IMU 1 present
+  const fw::SensorInput e = decode_record(b).sensors;
+  EXPECT_EQ(e.imu1.time_us, 3990U);
+  EXPECT_EQ(e.imu1.dt_s, 0.004F);
+  EXPECT_EQ(e.imu1.gyro_rad_s, r.sensors.imu1.gyro_rad_s);
+  EXPECT_EQ(e.imu1.accel_m_s2, r.sensors.imu1.accel_m_s2);
 }
 
 TEST(BudgetTrace, MissionItemAndParamRoundTrip) {

@@ -22,8 +22,9 @@ enum class Task : std::uint8_t {
   Estimator = 8,     ///< the onboard EKF (fc::Ekf: pushes and update), first task of a sensor tick
   SensorInjector = 9,  ///< sensor failure effects on the samples, before the estimator (every
                        ///< sensor tick; effects with the joint chain: fw::inject_sensor_failures)
+  ImuVote = 10,        ///< the gyro and accelerometer voters (fw::ImuSelection), every sensor tick
 };
-inline constexpr std::size_t kTaskCount = 10;
+inline constexpr std::size_t kTaskCount = 11;
 
 struct TaskBudget {
   Task task;
@@ -41,7 +42,8 @@ struct TaskBudget {
 /// per 50 Hz update, its two parts on two ticks together (1,640-1,680 measured; the lateral part
 /// alone 1,000-1,040, the longitudinal 640); RCAC <= 1,400 (1,280 measured worst); failure step
 /// <= 250 (the actuator chain's 130-140 and the joint chain's 216-220 measured), injector <= 200
-/// (140-150 measured), sensor injector <= 250 (220 measured). The PX4 laws get the
+/// (140-150 measured), sensor injector <= 320 (292 measured with the second IMU's sample in the
+/// copy), IMU vote <= 800 (600 measured). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
@@ -67,7 +69,13 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
     // and a sensor failed (nothing is copied or applied otherwise): 220 worst, 70 mean over the
     // budget image's joint profile (fine timer); within the failure tasks' budget (the chain's).
-    {Task::SensorInjector, "sensor_injector", "sinj", 250},
+    // With the second IMU the copied SensorInput is 48 bytes longer: 292 worst, 100 mean
+    // measured (220 / 70 before it), so 320.
+    {Task::SensorInjector, "sensor_injector", "sinj", 320},
+    // fw::ImuSelection: both IMUs' samples into the gyro and accelerometer voters and the vote,
+    // every sensor tick before the estimator (PX4's sensors module in front of ekf2). Measured
+    // over the budget replay (two IMUs, nothing failed): 600 worst, 575 mean; 800 leaves 25 %.
+    {Task::ImuVote, "imu_vote", "vote", 800},
 }};
 
 /// Longest short name: NAMED_VALUE_FLOAT's 10 characters less the 4 of "_max" / "_avg".

@@ -361,6 +361,25 @@ void Ekf::set_accel_bias_active(bool active) {
   active_.accel_bias = active;
 }
 
+bool Ekf::reset_imu_bias() {
+  constexpr std::uint64_t kMinIntervalUs = 10'000'000;  // ECL's 10 s between bias resets
+  if (time_us_ - last_imu_bias_reset_us_ < kMinIntervalUs) return false;
+  x_.gyro_bias_rad_s.setZero();
+  x_.accel_bias_m_s2.setZero();
+  P_.middleRows<6>(kGyroBias).setZero();
+  P_.middleCols<6>(kGyroBias).setZero();
+  static_assert(kAccelBias == kGyroBias + 3, "the bias states are adjacent");
+  const Eigen::Vector3f accel_var = Eigen::Vector3f::Constant(sq(cfg_.accel_bias_init_m_s2));
+  for (int k = 0; k < 3; ++k) {
+    P_(kGyroBias + k, kGyroBias + k) = sq(cfg_.gyro_bias_init_rad_s);
+    // A frozen accelerometer bias (set_accel_bias_active) takes the variance when it resumes.
+    if (active_.accel_bias) P_(kAccelBias + k, kAccelBias + k) = accel_var(k);
+  }
+  accel_bias_var_saved_ = accel_var;
+  last_imu_bias_reset_us_ = time_us_;
+  return true;
+}
+
 void Ekf::predict(const ImuSample& imu) {
   ekf::predict_covariance(P_, x_, imu.accel_m_s2, imu.dt_s, cfg_, active_);
   // The prediction rewrites the attitude, velocity and position rows (and their mirrored

@@ -55,6 +55,12 @@ class Ekf {
   /// One control tick: aligns on the ground first, then predicts, fuses what is due on the
   /// delayed horizon and runs the output predictor.
   void update(const ImuSample& imu);
+  /// PX4 v1.10's Ekf::reset_imu_bias, which its ekf2 calls when sensor_selection's gyro or
+  /// accelerometer device id changes (another chip's biases are not these): both bias states
+  /// zeroed, their covariance rows and columns cleared and the variances set to the switch-on
+  /// ones (gyro_bias_init_rad_s, accel_bias_init_m_s2). Refused (false) within 10 s of filter
+  /// time of the last one, from the filter's start: ekf2 asks again every update until it passes.
+  bool reset_imu_bias();
 
   const EkfOutput& output() const { return output_; }
   const EkfStatus& status() const { return status_; }
@@ -170,7 +176,8 @@ class Ekf {
   std::uint64_t last_gps_sample_us_ = 0;  ///< a sample reached the horizon (fused or not)
   std::uint64_t last_baro_fused_us_ = 0;
   std::uint64_t last_airspeed_fused_us_ = 0;
-  std::uint64_t last_beta_fused_us_ = 0;  ///< last sideslip fusion attempt
+  std::uint64_t last_beta_fused_us_ = 0;      ///< last sideslip fusion attempt
+  std::uint64_t last_imu_bias_reset_us_ = 0;  ///< reset_imu_bias()
 
   EkfStatus status_;
 };

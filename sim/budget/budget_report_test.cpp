@@ -10,7 +10,7 @@ namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
 // table: tick 6000, position 2000, attitude 1200, rcac 1400, mixer 300, chain 200, injector 200,
-// parse 150, estimator 15000.
+// parse 150, estimator 15000, sensor injector 250, IMU vote 400.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
              "qemu noise\n"
@@ -23,11 +23,12 @@ std::string log_with(std::string_view mixer_max) {
              "perf task=mixer count=100 min=40 mean=80 max=") +
          std::string(mixer_max) +
          " budget=300\r\n"
-         "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=250\n"
+         "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=320\n"
          "perf task=injector count=100 min=40 mean=60 max=80 budget=200\n"
          "perf task=mavlink_parse_byte count=100 min=20 mean=30 max=40 budget=150\n"
          "perf task=estimator count=18231 min=240 mean=9040 max=12880 budget=15000\n"
-         "perf task=sensor_injector count=150000 min=4 mean=70 max=220 budget=250\n"
+         "perf task=sensor_injector count=150000 min=4 mean=70 max=220 budget=320\n"
+         "perf task=imu_vote count=18231 min=100 mean=150 max=200 budget=800\n"
          "law name=attitude_rate count=100 mean=640 max=800 overhead=40 reference=885\n"
          "law name=tecs_update count=20 mean=840 max=900 overhead=40 reference=752\n"
          "stack used=3000 reserved=16384 heap_requests=0\n";
@@ -40,7 +41,7 @@ TEST(BudgetReport, ParsesEveryLine) {
   EXPECT_EQ(log.opt, "-O2");
   EXPECT_EQ(log.failure_events, 4U);
   EXPECT_EQ(log.max_failed, 2U);
-  ASSERT_EQ(log.tasks.size(), 10U);
+  ASSERT_EQ(log.tasks.size(), 11U);
   EXPECT_EQ(log.tasks[4].task, "mixer");
   EXPECT_EQ(log.tasks[4].max, 120U);  // the CR of a CRLF line is not part of the number
   ASSERT_EQ(log.laws.size(), 2U);
@@ -50,7 +51,7 @@ TEST(BudgetReport, ParsesEveryLine) {
 
 TEST(BudgetReport, WithinBudgetMarginsAndLawRatios) {
   const auto r = sim::budget::evaluate(sim::budget::parse_budget_log(log_with("120")));
-  ASSERT_EQ(r.tasks.size(), 10U);
+  ASSERT_EQ(r.tasks.size(), 11U);
   EXPECT_EQ(r.tasks[0].margin, 40);   // 6000 - 5960
   EXPECT_EQ(r.tasks[4].margin, 180);  // 300 - 120
   EXPECT_TRUE(r.tasks[4].ok);

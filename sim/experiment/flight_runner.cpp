@@ -442,6 +442,17 @@ class SensorWatch {
         ulog.text(at, fmt::format("sensor check: {} detected", f.name));
       }
     }
+    // The IMU voters' failovers, as PX4's sensors module reports them ("Gyro #0 fail: STALE!").
+    if (s.imu.failovers != imu_failovers_) {
+      imu_failovers_ = s.imu.failovers;
+      ulog.text(s.imu.failover_us,
+                fmt::format("IMU failover: gyro on IMU {}, accelerometer on IMU {}",
+                            unsigned{s.imu.gyro}, unsigned{s.imu.accel}));
+    }
+    if (s.imu.all_failed && !imu_all_failed_logged_) {
+      imu_all_failed_logged_ = true;
+      ulog.text(s.time_us, "IMU: no healthy gyro or accelerometer left, flying on the last one");
+    }
     if (s.gps_failure_termination_us != 0 && !termination_logged_) {
       termination_logged_ = true;
       ulog.text(s.gps_failure_termination_us,
@@ -468,6 +479,8 @@ class SensorWatch {
     double detected_s = std::numeric_limits<double>::quiet_NaN();
   };
   bool termination_logged_ = false;
+  std::uint32_t imu_failovers_ = 0;
+  bool imu_all_failed_logged_ = false;
   std::array<Fault, 12> faults_{{
       {"gps_dead_reckoning", fc::Sensor::Gps, &fw::SensorFaults::gps_dead_reckoning_us,
        fc::SensorEffect::Loss},

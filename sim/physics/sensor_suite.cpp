@@ -20,9 +20,13 @@ const SensorSample& SensorSuite::update(const TruthState& t, double dt_s) {
     accel_bias_ += noise3(n.accel_random_walk * std::sqrt(dt_s));
     s_.gyro_frd = t.rates_frd + gyro_bias_ + noise3(n.gyro_noise_density * rate_sqrt);
     s_.accel_frd = t.accel_frd + accel_bias_ + noise3(n.accel_noise_density * rate_sqrt);
+    gyro1_bias_ += noise3_imu1(n.gyro_random_walk * std::sqrt(dt_s));
+    accel1_bias_ += noise3_imu1(n.accel_random_walk * std::sqrt(dt_s));
+    s_.gyro1_frd = t.rates_frd + gyro1_bias_ + noise3_imu1(n.gyro_noise_density * rate_sqrt);
+    s_.accel1_frd = t.accel_frd + accel1_bias_ + noise3_imu1(n.accel_noise_density * rate_sqrt);
   } else {
-    s_.gyro_frd = t.rates_frd;
-    s_.accel_frd = t.accel_frd;
+    s_.gyro_frd = s_.gyro1_frd = t.rates_frd;
+    s_.accel_frd = s_.accel1_frd = t.accel_frd;
   }
 
   const double alt_msl = cfg_.home_alt_msl_m - t.pos_ned.z();

@@ -9,6 +9,10 @@
 // barometer, magnetometer and pitot white. An estimator's process noise must cover the walks
 // (shared/estimation/README.md, consistency). With noise off every output is the exact truth (bias
 // zero), for repeatable tests.
+// A second IMU (FMUv5's ICM-20602 beside the primary ICM-20689) with the same noise model and its
+// own white noise and bias walk, drawn from its own stream (the suite's seed through
+// kImu1Stream): the primary's samples and every other sensor's are the same bytes with or without
+// it.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -34,7 +38,10 @@ struct SensorSample {
   std::uint64_t time_us = 0;
   Eigen::Vector3d gyro_frd = Eigen::Vector3d::Zero();   ///< rad/s
   Eigen::Vector3d accel_frd = Eigen::Vector3d::Zero();  ///< specific force, m/s^2
-  Eigen::Vector3d mag_frd = Eigen::Vector3d::Zero();    ///< gauss
+  /// The second IMU's, every update like the first's.
+  Eigen::Vector3d gyro1_frd = Eigen::Vector3d::Zero();   ///< rad/s
+  Eigen::Vector3d accel1_frd = Eigen::Vector3d::Zero();  ///< specific force, m/s^2
+  Eigen::Vector3d mag_frd = Eigen::Vector3d::Zero();     ///< gauss
   double baro_pressure_pa = 0.0;
   double baro_alt_m = 0.0;  ///< pressure altitude, MSL
   double baro_temperature_c = 0.0;
@@ -54,7 +61,11 @@ class SensorSuite {
     std::uint64_t gps_delay_us = 100'000;
   };
 
-  SensorSuite(const Config& config, std::uint64_t seed) : cfg_(config), rng_(seed) {}
+  /// Mixed into the seed for the second IMU's stream ("IMU1").
+  static constexpr std::uint64_t kImu1Stream = 0x494D5531ULL;
+
+  SensorSuite(const Config& config, std::uint64_t seed)
+      : cfg_(config), rng_(seed), rng_imu1_(seed ^ kImu1Stream) {}
 
   /// Produces the sample for `truth` (call at a fixed rate; dt_s is the time since the last call).
   const SensorSample& update(const TruthState& truth, double dt_s);
@@ -63,6 +74,12 @@ class SensorSuite {
  private:
   double noise(double sigma) { return cfg_.noise ? sigma * rng_.gaussian() : 0.0; }
   Eigen::Vector3d noise3(double sigma) { return {noise(sigma), noise(sigma), noise(sigma)}; }
+  Eigen::Vector3d noise3_imu1(double sigma) {
+    if (!cfg_.noise) return Eigen::Vector3d::Zero();
+    const double x = sigma * rng_imu1_.gaussian();
+    const double y = sigma * rng_imu1_.gaussian();
+    return {x, y, sigma * rng_imu1_.gaussian()};
+  }
   static bool due(std::uint64_t now, std::uint64_t& next, std::uint64_t period) {
     if (now < next) return false;
     next = now - now % period + period;
@@ -77,9 +94,12 @@ class SensorSuite {
 
   Config cfg_;
   Random rng_;
+  Random rng_imu1_;  ///< the second IMU's noise and bias walk
   SensorSample s_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro1_bias_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel1_bias_ = Eigen::Vector3d::Zero();
   std::array<GpsHistory, 128> history_{};
   std::size_t history_head_ = 0;
   std::size_t history_count_ = 0;

@@ -35,6 +35,8 @@ TEST(SensorSuite, NoiseOffReportsTheTruth) {
   const auto& out = s.update(flying(0), 0.004);
   EXPECT_EQ(out.gyro_frd, Eigen::Vector3d(0.1, -0.2, 0.3));
   EXPECT_EQ(out.accel_frd, Eigen::Vector3d(0.5, 0.0, -9.8));
+  EXPECT_EQ(out.gyro1_frd, out.gyro_frd);
+  EXPECT_EQ(out.accel1_frd, out.accel_frd);
   EXPECT_NEAR(out.baro_alt_m, 100.0, 1e-6);
   // Pitot: 0.5 rho u^2 with u = 15 m/s.
   EXPECT_NEAR(out.diff_pressure_pa, 0.5 * sim::Atmosphere::density(100.0) * 225.0, 1e-9);
@@ -73,6 +75,42 @@ TEST(SensorSuite, GyroWhiteNoiseMatchesTheDensity) {
   // sigma = 3.394e-4 rad/s/sqrt(Hz) * sqrt(250 Hz) = 5.366e-3 rad/s
   const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
   EXPECT_NEAR(sd / (3.394e-4 * std::sqrt(250.0)), 1.0, 0.05);
+}
+
+TEST(SensorSuite, TheSecondImuHasItsOwnNoiseOfTheSameDensity) {
+  sim::SensorSuite::Config cfg;
+  cfg.noise_params.gyro_random_walk = 0.0;
+  sim::SensorSuite s(cfg, 5);
+  double sum = 0.0, sum2 = 0.0, cross = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const auto& out = s.update(flying(static_cast<std::uint64_t>(k) * 4000), 0.004);
+    const double e1 = out.gyro1_frd.x() - 0.1;
+    sum += e1;
+    sum2 += e1 * e1;
+    cross += e1 * (out.gyro_frd.x() - 0.1);
+  }
+  const double var = sum2 / n - (sum / n) * (sum / n);
+  EXPECT_NEAR(std::sqrt(var) / (3.394e-4 * std::sqrt(250.0)), 1.0, 0.05);
+  // Independent of the first IMU's: their correlation is sampling noise (1/sqrt(n) = 0.007).
+  EXPECT_LT(std::abs(cross / n) / var, 0.03);
+}
+
+TEST(SensorSuite, TheSecondImuLeavesTheOtherSensorsStreamAlone) {
+  // The first IMU and every other sensor draw from the suite's stream as before the second IMU:
+  // a suite's first IMU sample is the seed's first draws, whatever the second IMU drew.
+  sim::SensorSuite a({}, 9);
+  sim::Random r(9);
+  const sim::SensorNoise n{};
+  const auto& sa = a.update(flying(4000), 0.004);
+  const double walk = n.gyro_random_walk * std::sqrt(0.004);
+  const double bias_x = walk * r.gaussian();
+  EXPECT_NE(sa.gyro1_frd, sa.gyro_frd);
+  r.gaussian();
+  r.gaussian();
+  for (int k = 0; k < 3; ++k) r.gaussian();  // the accelerometer's walk
+  const double white_x = n.gyro_noise_density * std::sqrt(250.0) * r.gaussian();
+  EXPECT_EQ(sa.gyro_frd.x(), 0.1 + bias_x + white_x);
 }
 
 TEST(SensorSuite, SameSeedSameSamples) {

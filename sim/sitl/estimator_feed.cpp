@@ -29,6 +29,10 @@ fw::SensorInput sensor_input(const SensorSample& s, double dt_s, bool landed) {
   in.imu.dt_s = static_cast<float>(dt_s);
   in.imu.gyro_rad_s = s.gyro_frd.cast<float>();
   in.imu.accel_m_s2 = s.accel_frd.cast<float>();
+  in.imu1.time_us = s.time_us;
+  in.imu1.dt_s = in.imu.dt_s;
+  in.imu1.gyro_rad_s = s.gyro1_frd.cast<float>();
+  in.imu1.accel_m_s2 = s.accel1_frd.cast<float>();
   in.gps_fresh = s.gps_fresh;
   in.gps = {s.time_us, s.gps_pos_ned.cast<float>(), s.gps_vel_ned.cast<float>()};
   in.baro_fresh = s.baro_fresh;

@@ -18,7 +18,7 @@ fc::EkfConfig ekf_config_for(const SensorSuite::Config& sensors);
 /// (ideal gas), m/s; 0 for a non-positive differential pressure.
 double true_airspeed_m_s(double diff_pressure_pa, double static_pressure_pa, double temperature_c);
 
-/// One tick's samples as the drivers deliver them: the IMU sample integrated over `dt_s` (the
+/// One tick's samples as the drivers deliver them: both IMUs' samples integrated over `dt_s` (the
 /// control period), the fresh GPS, baro, magnetometer and pitot samples, the pitot's indicated
 /// (sea-level density) and true (the baro's density) airspeed computed once, and `landed`.
 fw::SensorInput sensor_input(const SensorSample& s, double dt_s, bool landed);

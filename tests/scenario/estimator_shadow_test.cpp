@@ -88,7 +88,9 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, GpsOutage outage = {}, bo
     const bool no_gps = truth.time_us >= outage.from_us && truth.time_us < outage.to_us;
     if (no_gps) sensed.gps_fresh = false;
     // The drivers' input and the application's feed, on a filter of its own (`landed` unused).
-    fw::feed(ekf, sim::sitl::sensor_input(sensed, dt, false));
+    // The primary IMU: nothing fails here, so the application's voter would select it.
+    const fw::SensorInput in = sim::sitl::sensor_input(sensed, dt, false);
+    fw::feed(ekf, in, in.imu);
     const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
     if (r.align_s < 0.0) r.align_s = static_cast<double>(truth.time_us) * 1e-6;

@@ -49,6 +49,7 @@ struct Flight {
   std::uint64_t accel_bias_bound_us = 0;
   double onset_distance_m = 0.0;
   std::size_t onset_mission_index = 0;
+  fw::FlightStatus::ImuVote imu{};  ///< the IMU voters at the end
 };
 
 /// fc::BiasShiftMonitor's bound, replayed on one bias estimate from onset: x0 the estimate and
@@ -180,6 +181,7 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
   f.glide_bank_rad = glide_bank_n > 0 ? glide_bank_sum / glide_bank_n : 0.0;
   f.termination_us = app.app().status().gps_failure_termination_us;
   f.faults = app.app().status().sensor_faults;
+  f.imu = app.app().status().imu;
   f.mag_rejected = app.app().estimator().status().mag.rejected;
   f.mag_fused = app.app().estimator().status().mag.fused;
   f.pos_resets = app.app().estimator().status().pos_reset_count - f.pos_resets;
@@ -429,32 +431,46 @@ void expect_progress(const Flight& f, const char* what) {
               f.summary.mission_index);
 }
 
-TEST(SensorFailureFlight, StuckGyroAndAccelerometerAreReportedStale) {
+TEST(SensorFailureFlight, StuckGyroAndAccelerometerFailOverToTheSecondImuAndTheFlightGoesOn) {
   // Bound: the first frozen sample is the onset tick's (it may still differ from the one
   // before); PX4's counter rises by 3 a repeated sample and the sensor is stale above 100, on the
-  // 34th repeat: onset + 34 ticks = 136 ms.
+  // 34th repeat: onset + 34 ticks = 136 ms. The voter fails over to IMU 1 on that tick.
   constexpr std::uint64_t kBound =
       kOnsetUs + fc::StaleSampleMonitor::samples_to_stale(fw::kImuStale) * kTickUs;
-  // PX4 v1.10 reports the stale sensor and, with one IMU, flies on the frozen sample: for a gyro
-  // that takes the rate loops' feedback, and the airframe is lost some 8 to 11 s later (seeds 1,
-  // 2, 3, 11, 17), so this flight ends 3 s after onset; a frozen accelerometer is flown through.
-  const Flight g = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + 3'000'000, {.effect = 0});
-  const Flight a = fly(fc::Sensor::Accel, kOnsetUs, kOnsetUs + 20'000'000, {.effect = 0});
+  // With one IMU a frozen gyro takes the rate loops' feedback and the airframe was lost some 8
+  // to 11 s later (seeds 1, 2, 3, 11, 17); with the second IMU both are flown for 60 s.
+  constexpr std::uint64_t kFlownUs = 60'000'000;
+  const Flight g = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + kFlownUs, {.effect = 0});
+  const Flight a = fly(fc::Sensor::Accel, kOnsetUs, kOnsetUs + kFlownUs, {.effect = 0});
   std::printf(
-      "gyro stuck at %.1f s: detected at %.3f s; accel stuck: detected at %.3f s "
-      "(bound %.3f s); accel stuck lowest %.1f m\n",
-      s_of(kOnsetUs), s_of(g.faults.gyro_stuck_us), s_of(a.faults.accel_stuck_us), s_of(kBound),
-      a.min_alt_m);
+      "gyro stuck at %.1f s: detected at %.3f s, failover at %.3f s, lowest %.1f m, altitude "
+      "error %.2f m; accel stuck: detected at %.3f s, failover at %.3f s, lowest %.1f m, "
+      "altitude error %.2f m (bound %.3f s)\n",
+      s_of(kOnsetUs), s_of(g.faults.gyro_stuck_us), s_of(g.imu.failover_us), g.min_alt_m,
+      g.max_alt_err_m, s_of(a.faults.accel_stuck_us), s_of(a.imu.failover_us), a.min_alt_m,
+      a.max_alt_err_m, s_of(kBound));
   for (const auto& [f, at, what] : {std::tuple{&g, g.faults.gyro_stuck_us, "gyro stuck"},
                                     std::tuple{&a, a.faults.accel_stuck_us, "accel stuck"}}) {
     EXPECT_GT(at, kOnsetUs) << what;
     EXPECT_LE(at, kBound) << what;
+    // One failover, on the detection's tick, never back; the estimator's biases reset once.
+    EXPECT_EQ(f->imu.failovers, 1U) << what;
+    EXPECT_EQ(f->imu.failover_us, at) << what;
+    EXPECT_FALSE(f->imu.all_failed) << what;
+    EXPECT_EQ(f->imu.bias_resets, 1U) << what;
     expect_flies_on(*f, what);
     expect_progress(*f, what);
+    EXPECT_GT(f->min_alt_m, 30.0) << what;
+    EXPECT_LT(f->max_alt_err_m, 5.0) << what;
   }
+  // The failed chip's sensor alone moves: the gyro to IMU 1 with the accelerometer kept on IMU 0,
+  // and the other way round.
+  EXPECT_EQ(g.imu.gyro, 1U);
+  EXPECT_EQ(g.imu.accel, 0U);
+  EXPECT_EQ(a.imu.gyro, 0U);
+  EXPECT_EQ(a.imu.accel, 1U);
   EXPECT_EQ(g.faults.accel_stuck_us, 0U);
   EXPECT_EQ(a.faults.gyro_stuck_us, 0U);
-  EXPECT_GT(a.min_alt_m, 30.0);
 }
 
 TEST(SensorFailureFlight, GyroAndAccelerometerBiasJumpsAreDetectedAndFlownThrough) {
@@ -479,6 +495,8 @@ TEST(SensorFailureFlight, GyroAndAccelerometerBiasJumpsAreDetectedAndFlownThroug
   EXPECT_EQ(g.faults.accel_bias_us, 0U);
   EXPECT_EQ(a.faults.gyro_bias_us, 0U);
   EXPECT_EQ(g.faults.gyro_stuck_us + a.faults.accel_stuck_us, 0U);
+  // PX4's voter has no rule for a bias jump: IMU 0 stays selected.
+  EXPECT_EQ(g.imu.failovers + a.imu.failovers, 0U);
   expect_flies_on(g, "gyro bias");
   expect_flies_on(a, "accel bias");
   expect_progress(g, "gyro bias");
@@ -495,6 +513,17 @@ TEST(SensorFailureFlight, SameSeedSameFlight) {
   EXPECT_EQ(a.end_y, b.end_y);
   EXPECT_EQ(a.end_z, b.end_z);
   EXPECT_EQ(a.summary.physics_steps, b.summary.physics_steps);
+}
+
+TEST(SensorFailureFlight, SameSeedSameFailover) {
+  // The second IMU's stream is seeded: a failover to it flies the same bytes twice.
+  const Flight a = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + 5'000'000, {.effect = 0});
+  const Flight b = fly(fc::Sensor::Gyro, kOnsetUs, kOnsetUs + 5'000'000, {.effect = 0});
+  ASSERT_EQ(a.imu.failovers, 1U);
+  EXPECT_EQ(a.imu.failover_us, b.imu.failover_us);
+  EXPECT_EQ(a.end_x, b.end_x);
+  EXPECT_EQ(a.end_y, b.end_y);
+  EXPECT_EQ(a.end_z, b.end_z);
 }
 
 }  // namespace
