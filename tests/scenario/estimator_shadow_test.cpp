@@ -205,7 +205,9 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, const ShadowOptions& opt 
     const bool no_gps = truth.time_us >= outage.from_us && truth.time_us < outage.to_us;
     if (no_gps) sensed.gps_fresh = false;
     // The drivers' input and the application's feed, on a filter of its own (`landed` unused).
-    fw::feed(ekf, sim::sitl::sensor_input(sensed, dt, false));
+    // The primary IMU: nothing fails here, so the application's voter would select it.
+    const fw::SensorInput in = sim::sitl::sensor_input(sensed, dt, false);
+    fw::feed(ekf, in, in.imu);
     if (sensed.baro_fresh) last_baro_alt_m = sensed.baro_alt_m;
     const fc::EkfOutput& out = ekf.output();
     if (!out.valid) continue;
