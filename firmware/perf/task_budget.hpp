@@ -40,8 +40,8 @@ struct TaskBudget {
 /// (Task::Estimator <= 15,000, measured 12,880 worst over the replay); position control <= 2,000
 /// per 50 Hz update, its two parts on two ticks together (1,640-1,680 measured; the lateral part
 /// alone 1,000-1,040, the longitudinal 640); RCAC <= 1,400 (1,280 measured worst); failure step
-/// <= 250 (the actuator chain's 130-140 and the joint chain's 216-220 measured), injector <= 200
-/// (140-150 measured), sensor injector <= 250 (220 measured). The PX4 laws get the
+/// <= 200 (the actuator chain's 110 and the joint chain's 180 measured), injector <= 200
+/// (150 measured), sensor injector <= 250 (228 measured). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
@@ -50,10 +50,10 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Attitude, "attitude_rate", "att", 1200},
     {Task::Rcac, "rcac", "rcac", 1400},
     {Task::Mixer, "mixer", "mix", 300},
-    // Either chain's decision: the actuator chain's sampled step (130 worst in the budget image's
-    // batches of 4, 40 mean) and the joint chain's with sensor onsets (216-220 worst, one call at a
-    // time on its fine timer, 61 mean) are under it.
-    {Task::FailureChain, "failure_chain", "fchn", 250},
+    // Either chain's decision: the actuator chain's sampled step (110 worst in the budget image's
+    // batches of 4, 39 mean) and the joint chain's with sensor onsets (180 worst, one call at a
+    // time on its fine timer, 48 mean) are under it, the joint chain's worst with 10 % to spare.
+    {Task::FailureChain, "failure_chain", "fchn", 200},
     {Task::Injector, "injector", "inj", 200},
     // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
@@ -65,7 +65,7 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
     // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
-    // and a sensor failed (nothing is copied or applied otherwise): 220 worst, 70 mean over the
+    // and a sensor failed (nothing is copied or applied otherwise): 228 worst, 76 mean over the
     // budget image's joint profile (fine timer); within the failure tasks' budget (the chain's).
     {Task::SensorInjector, "sensor_injector", "sinj", 250},
 }};

@@ -37,6 +37,7 @@ void BasicFailureChain<Table>::configure(std::uint32_t seed, std::uint32_t step_
   seed_ = seed;
   period_us_ = step_period_us == 0U ? 1U : step_period_us;  // a zero period would step every tick
   active_ = false;
+  sampling_ = false;
   state_ = 0;
   seeded_.reseed(seed_);
   rng_ = seeded_;
@@ -52,6 +53,7 @@ TimelineError BasicFailureChain<Table>::set_replay(std::span<const FailureTimeli
   }
   timeline_ = timeline;
   cursor_ = 0;
+  sampling_ = active_ && timeline_.empty();
   return TimelineError::None;
 }
 
@@ -63,6 +65,7 @@ bool BasicFailureChain<Table>::update_edge(std::uint64_t now_us, bool switch_on,
   if (!switch_on) {
     if (!active_) return false;
     active_ = false;
+    sampling_ = false;
     state_ = 0;
     t.kind = ChainEventKind::SwitchOff;
     t.since_on_us = now_us >= on_since_us_ ? now_us - on_since_us_ : 0U;
@@ -75,11 +78,12 @@ bool BasicFailureChain<Table>::update_edge(std::uint64_t now_us, bool switch_on,
   if (!active_) {
     // Re-seed at every switch-on: the sequence depends only on the seed and time since switch-on.
     active_ = true;
+    sampling_ = timeline_.empty();
     rng_ = seeded_;
     state_ = 0;
     on_since_us_ = now_us;
-    next_step_us_ = period_us_;
     due_us_ = now_us + period_us_;
+    counters_.steps += step_index_;  // the last switch-on's steps (counters())
     step_index_ = 0;
     cursor_ = 0;
     ++counters_.switch_ons;
@@ -107,8 +111,9 @@ bool BasicFailureChain<Table>::update_edge(std::uint64_t now_us, bool switch_on,
     return true;
   }
 
-  if (now_us < due_us_) return false;
-  return sample_step(now_us, t);
+  if (!due(now_us)) return false;
+  t.mask = step_due(now_us, t);
+  return true;
 }
 
 template class BasicFailureChain<FailureTable>;

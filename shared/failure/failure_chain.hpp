@@ -75,12 +75,47 @@ class BasicFailureChain {
   /// to build and copy. Inline: the tick that only checks the schedule and the sampled step are
   /// the 250 Hz path; the switch edges and the replay are out of line (update_edge).
   bool update(std::uint64_t now_us, bool switch_on, Transition& out) {
-    if (!switch_on || !active_ || !timeline_.empty()) return update_edge(now_us, switch_on, out);
-    // due_us_ = on_since_us_ + next_step_us_: one compare instead of the time since switch-on.
-    // A clock that went backwards is below it too (no step, as "no time passed"). Exact while
-    // the caller's clock stays below 2^64 us minus the flight's time since switch-on.
-    if (now_us < due_us_) return false;
-    return sample_step(now_us, out);
+    if (!switch_on || !sampling_) return update_edge(now_us, switch_on, out);
+    return update_sampling(now_us, out);
+  }
+  /// True when update() with the switch on takes the sampled path: active, no timeline (one
+  /// flag for the two, kept where either changes).
+  bool sampling() const { return sampling_; }
+  /// update() with the switch on while sampling(): the step, if one is due (never a switch
+  /// edge, so a caller that tested sampling() knows the kind is Step).
+  bool update_sampling(std::uint64_t now_us, Transition& out) {
+    if (!due(now_us)) return false;
+    out.mask = step_due(now_us, out);
+    return true;
+  }
+  /// While sampling(): a step is due at now_us. due_us_ = on_since_us_ + the next step's time:
+  /// one compare instead of the time since switch-on. A clock that went backwards is below it
+  /// too (no step, as "no time passed"). Exact while the caller's clock stays below 2^64 us
+  /// minus the flight's time since switch-on.
+  bool due(std::uint64_t now_us) const { return now_us >= due_us_; }
+  /// The sampled step, when due(now_us) while sampling(): writes every field of `t` but the
+  /// mask (of any mask type: the failure system records the joint chain's actuator bits there)
+  /// and returns the new state's mask.
+  template <class M>
+  Mask step_due(std::uint64_t now_us, BasicChainTransition<M>& t) {
+    const std::uint8_t from = state_;
+    // Late: since_on >= next_step + period, i.e. now - due >= period, i.e. now >= the next due
+    // (now >= due here, and the sum stays below 2^64: see due()).
+    due_us_ += period_us_;
+    if (now_us >= due_us_) ++counters_.late_steps;
+    t.time_us = now_us;
+    const std::uint32_t step = ++step_index_;
+    // Step k is due k periods after switch-on: one 32 x 32 -> 64-bit multiply (a single UMULL on
+    // the M7) instead of a 64-bit running sum loaded, added and stored every step.
+    t.since_on_us = std::uint64_t{step} * period_us_;
+    t.step = step;
+    const std::uint8_t to = table_->sample(from, rng_.next());
+    state_ = to;
+    if (to != from) ++counters_.changes;
+    t.kind = ChainEventKind::Step;
+    t.from = from;
+    t.to = to;
+    return table_->mask(to);
   }
   /// The same, returning what happened, if anything.
   std::optional<Transition> update(std::uint64_t now_us, bool switch_on) {
@@ -106,30 +141,17 @@ class BasicFailureChain {
   bool replaying() const { return !timeline_.empty(); }
   std::uint32_t seed() const { return seed_; }
   std::uint32_t step_period_us() const { return period_us_; }
-  const ChainCounters& counters() const { return counters_; }
+  /// The counters; `steps` is kept as the steps of the earlier switch-ons plus this one's
+  /// (step_index_), so that a step adds to one counter only.
+  ChainCounters counters() const {
+    ChainCounters c = counters_;
+    c.steps += step_index_;
+    return c;
+  }
 
  private:
   /// Switch off, switch on, or a replayed entry: the rare part of update().
   bool update_edge(std::uint64_t now_us, bool switch_on, Transition& out);
-  /// The sampled step that is due at now_us (now_us >= due_us_, sampling, switch on).
-  bool sample_step(std::uint64_t now_us, Transition& t) {
-    const std::uint8_t from = state_;
-    // Late: since_on >= next_step + period, i.e. now - due >= period.
-    if (now_us - due_us_ >= period_us_) ++counters_.late_steps;
-    t.time_us = now_us;
-    t.since_on_us = next_step_us_;
-    next_step_us_ += period_us_;
-    due_us_ += period_us_;
-    t.step = ++step_index_;
-    state_ = table_->sample(from, rng_.next());
-    ++counters_.steps;
-    if (state_ != from) ++counters_.changes;
-    t.kind = ChainEventKind::Step;
-    t.from = from;
-    t.to = state_;
-    t.mask = table_->mask(state_);
-    return true;
-  }
 
   const Table* table_;
   Xoshiro128ss rng_{};
@@ -139,15 +161,15 @@ class BasicFailureChain {
   std::span<const FailureTimelineEntry> timeline_{};
   std::uint32_t seed_ = 0;
   std::uint32_t period_us_ = 1'000'000;
-  std::uint64_t on_since_us_ = 0;   ///< switch-on time, caller's clock
-  std::uint64_t next_step_us_ = 0;  ///< next step, time since switch-on
-  /// next step on the caller's clock: on_since_us_ + next_step_us_
+  std::uint64_t on_since_us_ = 0;  ///< switch-on time, caller's clock
+  /// next step on the caller's clock: on_since_us_ + (step_index_ + 1) * period_us_
   std::uint64_t due_us_ = 0;
   std::uint32_t step_index_ = 0;
   std::size_t cursor_ = 0;  ///< next timeline entry
   std::uint8_t state_ = 0;
   bool active_ = false;
-  ChainCounters counters_{};
+  bool sampling_ = false;     ///< active_ and timeline_ empty: update()'s sampled path
+  ChainCounters counters_{};  ///< steps: of the switch-ons before this one (see counters())
 };
 
 extern template class BasicFailureChain<FailureTable>;

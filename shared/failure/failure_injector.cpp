@@ -30,13 +30,10 @@ void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>&
   mask_ = 0;  // a new configuration starts from pass-through; failures capture again at onset
 }
 
-ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::uint8_t mask) {
-  const auto onset = static_cast<std::uint8_t>(mask & ~mask_);
-  mask_ = mask;
-  const unsigned failed = mask & kAllActuators;
-  // Onsets first, in index order (so the same draws as one pass over the failed indices): one
-  // word each from the effect stream, and the stuck value fixed.
-  for (unsigned rest = onset & kAllActuators; rest != 0U; rest &= rest - 1U) {
+void FailureInjector::capture(const ActuatorCommands& commanded, unsigned onset) {
+  // In index order (so the same draws as one pass over the failed indices): one word each from
+  // the effect stream, and the stuck value fixed.
+  for (unsigned rest = onset; rest != 0U; rest &= rest - 1U) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
     const std::uint32_t u = rng_.next();
     drawn_[i] = u;
@@ -59,13 +56,30 @@ ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::
         break;
     }
   }
+}
+
+ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::uint8_t mask) {
+  const unsigned failed = mask & kAllActuators;
+  const unsigned onset = failed & ~unsigned{mask_};
+  mask_ = mask;
+  // One object returned on every path: built in the caller's result (no copy out of a local).
   ActuatorCommands out = commanded;
-  // Only the failed indices are visited: nothing failed costs no loop. A stuck index outputs its
-  // held value (a float copy), a loss of effectiveness scales its command.
-  for (unsigned rest = failed & ~unsigned{loe_mask_}; rest != 0U; rest &= rest - 1U) {
-    const auto i = static_cast<std::size_t>(std::countr_zero(rest));
-    out.value[i] = held_.value[i];
-  }
+  if (failed == 0U) return out;  // nothing failed: the copy
+  // Onsets first (the stuck values they fix are output below in the same tick).
+  if (onset != 0U) capture(commanded, onset);
+  // A stuck index outputs its held value (a float copy); then a loss of effectiveness scales
+  // its command. Unrolled (the budget image's -O2 does not unroll): a test and a conditional
+  // copy an index, no loop over the set bits.
+  const unsigned stuck = failed & ~unsigned{loe_mask_};
+  const auto output_held = [&](std::size_t i) {
+    if (((stuck >> i) & 1U) != 0U) out.value[i] = held_.value[i];
+  };
+  static_assert(kActuatorCount == 5, "one output_held per actuator");
+  output_held(0);
+  output_held(1);
+  output_held(2);
+  output_held(3);
+  output_held(4);
   for (unsigned rest = failed & loe_mask_; rest != 0U; rest &= rest - 1U) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
     out.value[i] = loe_output(commanded.value[i], loe_k_);

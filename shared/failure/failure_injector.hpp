@@ -54,6 +54,9 @@ class FailureInjector {
   FailureEffect effect(Actuator a) const { return effect_[index_of(a)]; }
 
  private:
+  /// The onsets' draws and stuck values (the rare part of apply()).
+  void capture(const ActuatorCommands& commanded, unsigned onset);
+
   std::array<FailureEffect, kActuatorCount> effect_{};  // all Hold
   std::array<float, kActuatorCount> value_{};
   float loe_k_ = 0.0F;

@@ -39,6 +39,7 @@ FailureTableCheck FailureSystem::configure_sensors(const SensorFailureConfig& co
   const FailureTableCheck c = storage.table.build(config.rules);
   if (!c.ok() && c.error != FailureTableError::Unreachable) return c;
   joint_ = &storage;
+  actuator_chain_enabled_ = false;
   joint_->chain.configure(config_.seed, config_.step_period_us);
   (void)joint_->chain.set_replay({});
   (void)sensors_.configure(config.injector, config_.seed);
@@ -54,8 +55,10 @@ void FailureSystem::apply_config(const FailureConfig& config) {
   (void)chain_.set_replay({});
   injector_.configure(config.effect, config.value, config.loe_k, config.stuck_frac_q16,
                       config.seed);
-  event_.reset();
+  event_ = &kNoEvent;
   pending_ = false;
+  rc_index_ = std::size_t{config.rc_channel} - 1U;  // channel 0 (none) wraps: never below a size
+  actuator_chain_enabled_ = config.enabled;
 }
 
 ActuatorCommands FailureSystem::tick(std::uint64_t now_us,
@@ -71,13 +74,44 @@ ActuatorCommands FailureSystem::tick_switch(std::uint64_t now_us, bool switch_on
   return inject(commanded);
 }
 
+void FailureSystem::decide_disabled(std::uint64_t now_us) {
+  // The chain sees the switch off (a switch-off edge still returns it to ground).
+  ChainTransition& t = decided_->transition;
+  pending_ = chain_.update(now_us, false, t);
+  if (pending_) mask_ = t.mask;
+}
+
 void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
+  JointFailureChain& chain = joint_->chain;
+  if (!on || !chain.sampling()) {
+    decide_joint_edge(now_us, on);
+    return;
+  }
+  if (!chain.due(now_us)) {
+    pending_ = false;
+    // No transition, so the same mask: only the sensor injector's clock (of its drifts) moves.
+    sensors_.set_time(now_us);
+    return;
+  }
+  // The sampled step written into the event slot (its mask field takes the actuator bits, the
+  // whole mask is kept for inject()): no transition to copy.
+  ChainTransition& t = decided_->transition;
+  const ComponentMask m = chain.step_due(now_us, t);
+  t.mask = actuators_of(m);
+  transition_components_ = m;
+  mask_ = t.mask;
+  pending_ = true;
+  sensors_.update(now_us, sensors_of(m));
+}
+
+void FailureSystem::decide_joint_edge(std::uint64_t now_us, bool on) {
   JointFailureChain::Transition t;  // update() writes every field when it returns true
   pending_ = joint_->chain.update(now_us, on, t);
   if (pending_) {
-    transition_ = {t.kind, t.time_us, t.since_on_us, t.step, t.from, t.to, actuators_of(t.mask)};
+    decided_->transition = {t.kind, t.time_us, t.since_on_us,       t.step,
+                            t.from, t.to,      actuators_of(t.mask)};
     transition_components_ = t.mask;
-    mask_ = transition_.mask;
+    mask_ = decided_->transition.mask;
     if (t.kind == ChainEventKind::SwitchOn) {
       injector_.restart();
       sensors_.restart();
@@ -102,12 +136,16 @@ ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
                                    ? injector_.apply(commanded, mask_)
                                    : commanded;
   if (pending_) {
-    // Built in place, field by field (a FailureEvent temporary and its copy cost twice as much).
-    event_.emplace(transition_, injector_.held(),
-                   joint_ != nullptr ? transition_components_ : ComponentMask{transition_.mask});
+    // decide() wrote the transition into this slot: only the held values and the components are
+    // added, and the next decision takes the other slot.
+    FailureEvent& e = *decided_;
+    e.held = injector_.held();
+    e.components = joint_ != nullptr ? transition_components_ : ComponentMask{e.transition.mask};
+    event_ = decided_ == &*slots_[0] ? &slots_[0] : &slots_[1];
+    decided_ = decided_ == &*slots_[0] ? &*slots_[1] : &*slots_[0];
     pending_ = false;
   } else {
-    event_.reset();
+    event_ = &kNoEvent;
   }
   return out;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -73,25 +74,37 @@ class FailureSystem {
   /// table has the chain step and the injector as tasks of their own).
   /// Inline (with the chain's schedule check and sampled step): the 250 Hz path without calls.
   void decide(std::uint64_t now_us, std::span<const std::uint16_t> rc_pulse_us) {
-    const std::size_t ch = config_.rc_channel;  // 1-based
-    const bool on =
-        ch >= 1U && ch <= rc_pulse_us.size() && rc_pulse_us[ch - 1U] > config_.rc_threshold_us;
+    // rc_index_ = FW_AF_RC_CHAN - 1, wrapped to 2^32 - 1 for channel 0: one unsigned compare
+    // tests both "configured" and "present".
+    const std::size_t i = rc_index_;
+    const bool on = i < rc_pulse_us.size() && rc_pulse_us[i] > config_.rc_threshold_us;
     decide_switch(now_us, on);
   }
   void decide_switch(std::uint64_t now_us, bool switch_on) {
     switch_on_ = switch_on;
-    if (joint_ != nullptr) {
-      decide_joint(now_us, switch_on && config_.enabled);
+    if (!actuator_chain_enabled_) {
+      if (joint_ != nullptr) {
+        decide_joint(now_us, switch_on && config_.enabled);
+      } else {
+        decide_disabled(now_us);
+      }
       return;
     }
-    // The transition's whole mask (components) is its actuator mask here: inject() takes it
-    // from transition_ instead of a copy on every tick.
-    pending_ = chain_.update(now_us, switch_on && config_.enabled, transition_);
+    // The transition is written into the event slot inject() will show: no copy of it there.
+    // Its whole mask (components) is its actuator mask here.
+    ChainTransition& t = decided_->transition;
+    if (switch_on && chain_.sampling()) {
+      // The 250 Hz path: a sampled step when due, never a switch-on.
+      pending_ = chain_.update_sampling(now_us, t);
+      if (pending_) mask_ = t.mask;
+      return;
+    }
+    pending_ = chain_.update(now_us, switch_on, t);
     if (!pending_) return;
-    mask_ = transition_.mask;
+    mask_ = t.mask;
     // The effect stream restarts with the state stream: the stuck values, too, depend only on
     // the seed and the time since switch-on.
-    if (transition_.kind == ChainEventKind::SwitchOn) injector_.restart();
+    if (t.kind == ChainEventKind::SwitchOn) injector_.restart();
   }
   /// Stage 2, the injector: applies the current failure mask to the actuator commands (injection
   /// point actuator; pass-through with the channel point); completes the event of this tick's
@@ -104,7 +117,7 @@ class FailureSystem {
   ControlDemand inject_channels(const ControlDemand& demand);
 
   /// Event of the most recent tick, if it had one (log it then; the next tick replaces it).
-  const std::optional<FailureEvent>& event() const { return event_; }
+  const std::optional<FailureEvent>& event() const { return *event_; }
 
   /// The RC switch as decide() read it this tick.
   bool switch_on() const { return switch_on_; }
@@ -125,7 +138,7 @@ class FailureSystem {
   /// The joint table in use; only while joint().
   const JointFailureTable& joint_table() const { return joint_->table; }
   const ActuatorCommands& held() const { return injector_.held(); }
-  const ChainCounters& counters() const { return chain_.counters(); }
+  ChainCounters counters() const { return chain_.counters(); }
   const FailureTable& table() const { return table_; }
   const FailureChain& chain() const { return chain_; }
   const FailureInjector& injector() const { return injector_; }
@@ -133,16 +146,30 @@ class FailureSystem {
 
  private:
   void apply_config(const FailureConfig& config);
+  /// decide_switch() of a disabled system on the actuator-only chain.
+  void decide_disabled(std::uint64_t now_us);
   void decide_joint(std::uint64_t now_us, bool on);
+  /// decide_joint()'s switch edges and replay (the rare part).
+  void decide_joint_edge(std::uint64_t now_us, bool on);
 
   FailureTable table_{};
   FailureChain chain_{table_};
   FailureInjector injector_{};
   FailureConfig config_{};
-  std::optional<FailureEvent> event_{};
+  /// Two event slots, always holding a value: decide() writes the transition into *decided_,
+  /// inject() completes it (held values, components) and shows it (event_), and the next
+  /// decision goes to the other slot, so event() keeps the last tick's event until inject().
+  /// No event: event_ points at kNoEvent.
+  std::array<std::optional<FailureEvent>, 2> slots_{std::optional<FailureEvent>{std::in_place},
+                                                    std::optional<FailureEvent>{std::in_place}};
+  static constexpr std::optional<FailureEvent> kNoEvent{};
+  FailureEvent* decided_ = &*slots_[0];
+  const std::optional<FailureEvent>* event_ = &kNoEvent;
   SensorInjector sensors_{};
-  ChainTransition transition_{};             ///< decided, not yet injected (when pending_)
-  ComponentMask transition_components_ = 0;  ///< joint chain: transition_'s whole mask
+  ComponentMask transition_components_ = 0;  ///< joint chain: the decided transition's whole mask
+  std::size_t rc_index_ = 0;                 ///< config_.rc_channel - 1 (wraps for channel 0)
+  /// config_.enabled on the actuator-only chain: decide()'s inline path.
+  bool actuator_chain_enabled_ = false;
   /// The failed actuators, whichever chain runs: set by decide() on every transition (the
   /// chain's state changes only then), so the injector does not look it up in the table.
   std::uint8_t mask_ = 0;

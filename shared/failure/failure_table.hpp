@@ -133,14 +133,15 @@ class FailureTable {
 
   /// Next state from `from` for a uniform draw u: the first edge whose cumulative weight exceeds u.
   std::uint8_t sample(std::uint8_t from, std::uint32_t u) const {
+    // Every row of a state has an edge (build and validate refuse a row that does not).
     const Row& r = rows_[from];
-    if (r.count == 0) return from;  // not a built row (validate() refuses such tables)
-    // Every threshold but the last is below 2^32 and the last is 2^32 > u: the walk compares
-    // 32-bit words (one load each on a 32-bit core) and stops at the last edge at the latest.
-    const unsigned last = r.count - 1U;
-    unsigned k = r.guide[u >> 28U];
-    while (k < last && static_cast<std::uint32_t>(r.cum[k]) <= u) ++k;
-    return r.to[k];
+    // The walk compares the thresholds' low 32-bit words (one load each on a 32-bit core). Every
+    // threshold but the last is in [1, 2^32), so low - 1 < u is low <= u; the last, 2^32, has the
+    // low word 0 and low - 1 wraps to 2^32 - 1, never below u: the walk stops there at the latest
+    // without a bound check per edge.
+    const std::uint64_t* c = &r.cum[r.guide[u >> 28U]];
+    while (static_cast<std::uint32_t>(*c) - 1U < u) ++c;
+    return r.to[static_cast<std::size_t>(c - r.cum.data())];
   }
 
  private:

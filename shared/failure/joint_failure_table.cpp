@@ -104,7 +104,8 @@ FailureTableCheck JointFailureTable::build(const JointRules& rules) {
       if (w[e] == 0U) continue;
       cum += w[e];
       r.to[r.count] = to[e];
-      r.cum[r.count] = static_cast<std::uint32_t>(cum);  // the last one (2^32) wraps to 0: unused
+      // The last threshold, 2^32, wraps to 0: sample() stops on it.
+      r.cum[r.count] = static_cast<std::uint32_t>(cum);
       ++r.count;
     }
     for (std::size_t g = 0; g < kSampleGuideSize; ++g) {

@@ -87,10 +87,12 @@ class JointFailureTable {
   /// Next state from `from` for a uniform draw u: the first edge whose threshold exceeds u.
   std::uint8_t sample(std::uint8_t from, std::uint32_t u) const {
     const Row& r = rows_[from];
-    const unsigned last = r.count - 1U;
-    unsigned k = r.guide[u >> 28U];
-    while (k < last && r.cum[k] <= u) ++k;
-    return r.to[k];
+    // As FailureTable::sample: the thresholds but the last are in [1, 2^32) and the last is
+    // stored as 0 (2^32 wrapped), so cum - 1 < u is cum <= u before it and false on it: the walk
+    // stops on the last edge at the latest without a bound check per edge.
+    const std::uint32_t* c = &r.cum[r.guide[u >> 28U]];
+    while (*c - 1U < u) ++c;
+    return r.to[static_cast<std::size_t>(c - r.cum.data())];
   }
 
  private:

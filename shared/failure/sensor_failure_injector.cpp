@@ -56,7 +56,7 @@ bool SensorInjector::gps_failed(std::span<float, 3> pos_ned_m) {
 }
 
 void SensorInjector::scalar(Sensor s, float& v) {
-  if (!failed(s)) return;
+  // Called for a failed sensor only (the inline airspeed() and baro() test it).
   const std::size_t i = index_of(s);
   const auto bit = static_cast<std::uint8_t>(1U << i);
   switch (config_.effect[i]) {
@@ -80,7 +80,7 @@ void SensorInjector::scalar(Sensor s, float& v) {
 }
 
 void SensorInjector::vector(Sensor s, std::span<float, 3> v) {
-  if (!failed(s)) return;
+  // Called for a failed sensor only (the inline mag(), gyro(), accel() test it).
   const std::size_t i = index_of(s);
   const auto bit = static_cast<std::uint8_t>(1U << i);
   if (config_.effect[i] == SensorEffect::Stuck) {
@@ -91,10 +91,12 @@ void SensorInjector::vector(Sensor s, std::span<float, 3> v) {
     for (unsigned k = 0; k < 3; ++k) v[k] = stuck_[i][k];
     return;
   }
-  // Offset (the only other effect of a vector sensor).
-  for (unsigned k = 0; k < 3; ++k) {
-    v[k] = offset_output(v[k], config_.magnitude[i], negative(drawn_[i], k));
-  }
+  // Offset (the only other effect of a vector sensor): the three signs decided here (bit k of
+  // the set for axis k), the three adds in one call.
+  const std::uint32_t u = drawn_[i];
+  const unsigned negative_axes =
+      (negative(u, 0) ? 1U : 0U) | (negative(u, 1) ? 2U : 0U) | (negative(u, 2) ? 4U : 0U);
+  offset_output3(v, config_.magnitude[i], negative_axes);
 }
 
 }  // namespace fc

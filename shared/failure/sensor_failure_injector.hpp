@@ -79,6 +79,7 @@ class SensorInjector {
   bool failed(Sensor s) const { return ((mask_ >> index_of(s)) & 1U) != 0U; }
   /// The failed GPS: false when its effect is a loss, else the jump applied.
   bool gps_failed(std::span<float, 3> pos_ned_m);
+  /// The effect of failed sensor `s` (the caller tested failed(s)).
   void scalar(Sensor s, float& v);
   void vector(Sensor s, std::span<float, 3> v);
   /// Time since the sensor's onset, us, saturated at 2^32 - 1 (71 min).
@@ -98,6 +99,8 @@ class SensorInjector {
 // sensor_effect_output.cpp (float):
 /// v + m, or v - m when `negative`.
 float offset_output(float v, float m, bool negative);
+/// offset_output on each axis k of v, negative when bit k of `negative_axes` is set.
+void offset_output3(std::span<float, 3> v, float m, unsigned negative_axes);
 /// v +/- rate * elapsed_us * 1e-6.
 float drift_output(float v, float rate_per_s, std::uint32_t elapsed_us, bool negative);
 
