@@ -233,37 +233,62 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
     // This tick's place in the position control's period (fc::due's test, computed once).
     const auto phase =
         static_cast<std::uint32_t>(tick % fc::period_ticks(fc::Stage::PositionControl));
+    const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
+    // The navigator's step, its own task: L1 flies the setpoints it leaves (on the first tick at
+    // once, before both parts).
+    if (phase == kNavigatorPhase || !started_) {
+      const float dt_nav = started_ ? elapsed_s(now_us, last_navigator_us_, period)
+                                    : static_cast<float>(period) * kUsToS;
+      const std::uint32_t t0 = cost_ ? cost_() : 0;
+      // An update whose TECS never ran (a rejected state on its tick) is counted as it stands.
+      if (position_update_open_ && cost_) counter(Task::Position).add(position_update_cost_);
+      position_.update_navigator(state, dt_nav);
+      last_navigator_us_ = now_us;
+      position_update_open_ = true;
+      position_tecs_due_ = false;
+      if (cost_) {
+        position_update_cost_ = cost_() - t0;
+        position_parts_[static_cast<std::size_t>(PositionPart::Navigator)].add(
+            position_update_cost_);
+      }
+    }
     if (phase == fc::stage_def(fc::Stage::PositionControl).phase_ticks || !started_) {
-      const std::uint32_t period = fc::stage_def(fc::Stage::PositionControl).period_us;
       const float dt_pos = started_ ? elapsed_s(now_us, last_position_us_, period)
                                     : static_cast<float>(period) * kUsToS;
       const std::uint32_t t0 = cost_ ? cost_() : 0;
-      // An update whose second part never ran (a rejected state on its tick) is counted alone.
-      if (position_tecs_due_ && cost_) counter(Task::Position).add(position_lateral_cost_);
+      // L1 twice without TECS between (a rejected state on its tick): the first counted alone.
+      if (position_tecs_due_) {
+        if (cost_) counter(Task::Position).add(position_update_cost_);
+        position_update_cost_ = 0;
+      }
       if (fc::auto_recovery(applied_nav_)) update_recovery(state, dt_pos);
       // It runs in every mode, so that a failsafe's hold or return starts from warm states. The
       // state was checked finite above (state_ok): the controller does not check it again.
-      const fc::PositionControlOutput& p = position_.update_lateral(state, att, dt_pos);
+      const fc::PositionControlOutput& p = position_.update_l1(state, att, dt_pos);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       last_position_us_ = now_us;
+      position_update_open_ = true;
       position_tecs_due_ = true;
       if (cost_) {
-        position_lateral_cost_ = cost_() - t0;
-        position_parts_[0].add(position_lateral_cost_);
+        const std::uint32_t c = cost_() - t0;
+        position_update_cost_ += c;
+        position_parts_[static_cast<std::size_t>(PositionPart::Lateral)].add(c);
       }
     }
-    // TECS on the next tick's state, with the demand of the update's first part (on the first
-    // tick at once: the application starts with a whole setpoint).
+    // TECS on the next tick's state, with the demand of L1's part (on the first tick at once: the
+    // application starts with a whole setpoint).
     if (position_tecs_due_ && (phase == kPositionTecsPhase || !started_)) {
       const std::uint32_t t0 = cost_ ? cost_() : 0;
       const fc::PositionControlOutput& p = position_.update_longitudinal(state, att);
       if (nav != fc::NavState::Stabilized) status_.attitude_sp = p;
       position_tecs_due_ = false;
+      position_update_open_ = false;
       if (cost_) {
         const std::uint32_t c = cost_() - t0;
-        position_parts_[1].add(c);
-        counter(Task::Position).add(position_lateral_cost_ + c);
+        position_parts_[static_cast<std::size_t>(PositionPart::Longitudinal)].add(c);
+        counter(Task::Position).add(position_update_cost_ + c);
       }
+      position_update_cost_ = 0;
     }
     if (phase == kGeofencePhase) update_geofence(now_us, state);
     if (nav == fc::NavState::Stabilized)

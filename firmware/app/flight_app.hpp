@@ -47,19 +47,32 @@ inline constexpr std::uint8_t kFailsafePhase = 4;
 static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &&
                   fc::stage_def(fc::Stage::PositionControl).phase_ticks != kFailsafePhase,
               "the failsafe must not share the position control's tick");
-/// One 50 Hz position-control update is spread over two base ticks of its period (no tick
-/// carries all of it): the navigator, L1 and TECS's demand on PositionControl's phase
-/// (PositionController::update_lateral), TECS on the next tick (update_longitudinal), on that
-/// tick's state. Task::Position counts the two together, once per update; position_part() each.
+/// One 50 Hz position-control update is spread over three base ticks of its period (no tick
+/// carries all of it): the navigator on kNavigatorPhase (PositionController::update_navigator),
+/// L1 and TECS's demand on PositionControl's phase (update_l1), TECS on the next tick
+/// (update_longitudinal), each on its own tick's state. Task::Position counts the three together,
+/// once per update; position_part() each.
 inline constexpr std::uint8_t kPositionTecsPhase =
     static_cast<std::uint8_t>(fc::stage_def(fc::Stage::PositionControl).phase_ticks + 1U);
 static_assert(kPositionTecsPhase < kFailsafeDivider && kPositionTecsPhase != kFailsafePhase,
               "TECS's tick is in the period and not the failsafe's");
-/// The two parts of a position-control update (position_part()).
+/// The navigator (the mission step: acceptance and advance) is a task of its own on this phase of
+/// the 20 ms period, as PX4 v1.10 runs its navigator as its own module: it publishes the position
+/// setpoint triplet, and fw_pos_control_l1 flies the one it last received. L1 on the next
+/// PositionControl phase flies the pair this step left (PositionController::update_l1). On the
+/// first tick the navigator runs first, then both parts.
+inline constexpr std::uint8_t kNavigatorPhase = 4;
+static_assert(kNavigatorPhase < kFailsafeDivider &&
+                  fc::stage_def(fc::Stage::PositionControl).phase_ticks != kNavigatorPhase &&
+                  kPositionTecsPhase != kNavigatorPhase,
+              "the navigator has neither L1's nor TECS's tick");
+/// The parts of a position-control update (position_part()).
 enum class PositionPart : std::uint8_t {
-  Lateral = 0,       ///< navigator, L1, TECS's demand
+  Lateral = 0,       ///< L1 and TECS's demand, on the navigator's last setpoints
   Longitudinal = 1,  ///< TECS
+  Navigator = 2,     ///< the mission step (kNavigatorPhase)
 };
+inline constexpr std::size_t kPositionPartCount = 3;
 
 /// The geofence check (GeofenceMonitor: every 200 ms on its own clock) is offered on one tick in
 /// kFailsafeDivider, this phase: neither the position control's nor the failsafe's, so that
@@ -194,12 +207,14 @@ class FlightApp {
   FlightStatus status_{};
   ConfigCheck config_check_{};
   std::array<PerfCounter, kTaskCount> perf_{};
-  std::array<PerfCounter, 2> position_parts_{};
-  std::uint32_t position_lateral_cost_ = 0;  ///< the update's first part, until its second ran
-  bool position_tecs_due_ = false;           ///< a first part waits for its second (TECS)
+  std::array<PerfCounter, kPositionPartCount> position_parts_{};
+  std::uint32_t position_update_cost_ = 0;  ///< the update's parts so far, until TECS ran
+  bool position_update_open_ = false;       ///< a part ran, the update's TECS did not yet
+  bool position_tecs_due_ = false;          ///< L1's part waits for TECS
   CostReader cost_ = nullptr;
   std::uint64_t last_tick_us_ = 0;
   std::uint64_t last_position_us_ = 0;
+  std::uint64_t last_navigator_us_ = 0;
   /// The failsafe's inputs, kept up to date every tick (arrival times of RC, GCS, state).
   fc::FailsafeInput failsafe_in_{};
   std::uint64_t state_time_us_ = 0;                   ///< the last counted state's own time stamp

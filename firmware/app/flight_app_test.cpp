@@ -254,24 +254,29 @@ TEST(FlightApp, PerfCountersCountEveryTaskPerTick) {
   EXPECT_GT(a.app.perf(fw::Task::Tick).min(), 20U + 20U + 10U + 10U);
 }
 
-TEST(FlightApp, PositionControlIsSpreadOverTwoTicksAndCountedPerUpdate) {
+TEST(FlightApp, PositionControlIsSpreadOverThreeTicksAndCountedPerUpdate) {
   App a;
   ASSERT_TRUE(a.app.load_mission(kMission).ok());
   a.app.set_cost_reader(&fake_reader);
   const auto rc = rc_with_switch(1000);
   for (std::uint64_t k = 0; k < 10; ++k) a.app.tick(k * 4000, cruising(k * 4000), rc);
-  // The navigator, L1 and TECS's demand on ticks 0 and 5; TECS at once on the first tick (the
-  // application starts with a whole setpoint), then on tick 6, the one after its first part.
+  // All three parts at once on the first tick (the application starts with a whole setpoint);
+  // then the navigator on tick 4, L1 and TECS's demand on tick 5, TECS on tick 6; the navigator
+  // again on tick 9, opening the next update.
+  const fw::PerfCounter& navigator = a.app.position_part(fw::PositionPart::Navigator);
   const fw::PerfCounter& lateral = a.app.position_part(fw::PositionPart::Lateral);
   const fw::PerfCounter& longitudinal = a.app.position_part(fw::PositionPart::Longitudinal);
+  EXPECT_EQ(navigator.count(), 3U);
   EXPECT_EQ(lateral.count(), 2U);
   EXPECT_EQ(longitudinal.count(), 2U);
-  // One read pair per part (10 each): Task::Position is the two together, once per update.
+  // One read pair per part (10 each): Task::Position is the three together, once per update
+  // (the one tick 9 opened is not complete).
+  EXPECT_EQ(navigator.max(), 10U);
   EXPECT_EQ(lateral.max(), 10U);
   EXPECT_EQ(longitudinal.max(), 10U);
   EXPECT_EQ(a.app.perf(fw::Task::Position).count(), 2U);
-  EXPECT_EQ(a.app.perf(fw::Task::Position).min(), 20U);
-  EXPECT_EQ(a.app.perf(fw::Task::Position).max(), 20U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).min(), 30U);
+  EXPECT_EQ(a.app.perf(fw::Task::Position).max(), 30U);
 }
 
 }  // namespace

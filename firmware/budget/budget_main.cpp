@@ -220,9 +220,11 @@ int fw::app_main() {
     line.dec(c.max()) << "\n";
     console.write(line.view());
   }
-  // Position control per tick: its update is spread over two ticks (the judged position_control
-  // line is the two together, per update); each part's own cost, for the tick's share (not judged).
-  for (const auto& [part, name] : {std::pair{PositionPart::Lateral, "lateral"},
+  // Position control per tick: its update is spread over three ticks (the judged position_control
+  // line is the three together, per update); each part's own cost, for the tick's share (not
+  // judged).
+  for (const auto& [part, name] : {std::pair{PositionPart::Navigator, "navigator"},
+                                   std::pair{PositionPart::Lateral, "lateral"},
                                    std::pair{PositionPart::Longitudinal, "longitudinal"}}) {
     const PerfCounter& c = app.position_part(part);
     line.clear();

@@ -20,9 +20,11 @@ BYTES = re.compile(r'\\n(\d+) bytes \(([a-z,]+)\)')
 # Task (as in firmware/perf/task_budget.hpp) -> qualified functions that are its entries.
 TASKS = [
     ("tick", ["fw::FlightApp::tick"]),
-    # update() is both parts on one state; the application calls them on two ticks.
+    # update() is the parts on one state; the application calls them on three ticks.
     ("position_control", ["fc::PositionController::update", "fc::PositionController::update_lateral",
-                          "fc::PositionController::update_longitudinal"]),
+                          "fc::PositionController::update_longitudinal",
+                          "fc::PositionController::update_l1",
+                          "fc::PositionController::update_navigator"]),
     ("attitude_rate", ["fc::AttitudeController::angle_step", "fc::AttitudeController::rate_step",
                        "fc::AttitudeController::finalize"]),
     ("rcac", ["fc::RcacAttitudeAugmentation::angle_step", "fc::RcacAttitudeAugmentation::rate_step"]),

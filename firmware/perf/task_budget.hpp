@@ -10,7 +10,7 @@ namespace fw {
 /// Tasks of the flight application whose cost is counted (PerfCounter per task).
 enum class Task : std::uint8_t {
   Tick = 0,      ///< the 250 Hz tick after the input (with sensors: after the estimator)
-  Position = 1,  ///< L1 + TECS + mission: one 50 Hz update, its two ticks' parts together
+  Position = 1,  ///< L1 + TECS + mission: one 50 Hz update, its three ticks' parts together
   Attitude = 2,  ///< angle P + rate PI/FF (PX4 laws) and trims
   Rcac = 3,      ///< all five RCAC channels
   Mixer = 4,     ///< roll/pitch/yaw/throttle -> actuators
@@ -34,12 +34,12 @@ struct TaskBudget {
 };
 
 /// The one place budgets live; the figures measured over the budget replay (the budget_flight
-/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,280
+/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,040-4,080
 /// measured; about 28 us at 216 MHz, < 1% of the 4 ms period): the application after its input, so
 /// the whole tick on a state input; on a sensor input the estimator before it is counted apart
 /// (Task::Estimator <= 15,000, measured 12,880 worst over the replay); position control <= 2,000
-/// per 50 Hz update, its two parts on two ticks together (1,640-1,680 measured; the lateral part
-/// alone 1,000-1,040, the longitudinal 640); RCAC <= 1,400 (1,280 measured worst); failure step
+/// per 50 Hz update, its three parts on three ticks together (1,680 measured; the navigator 280,
+/// L1's part 840, TECS 640); RCAC <= 1,400 (1,280 measured worst); failure step
 /// <= 250 (the actuator chain's 130-140 and the joint chain's 216-220 measured), injector <= 200
 /// (140-150 measured), sensor injector <= 250 (220 measured). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for

@@ -391,6 +391,26 @@ const PositionControlOutput& PositionController::update_checked(const VehicleSta
 const PositionControlOutput& PositionController::update_lateral(const VehicleState& state,
                                                                 const AttitudeSolution& att,
                                                                 float dt_s) {
+  return lateral(state, att, dt_s, Navigator::InUpdate);
+}
+
+const PositionControlOutput& PositionController::update_l1(const VehicleState& state,
+                                                           const AttitudeSolution& att,
+                                                           float dt_s) {
+  return lateral(state, att, dt_s, Navigator::Apart);
+}
+
+void PositionController::update_navigator(const VehicleState& state, float dt_s) {
+  if (!(dt_s > 0.0F) || !std::isfinite(dt_s)) return;  // as the update's: a rejected dt waits
+  // The navigator only runs once airborne: a low take-off height must not be "reached" on the rail.
+  if (!launch_.launched()) return;
+  mission_.update(state.pos_ned.head<2>(), -state.pos_ned.z(),
+                  l1_.switch_distance(kSwitchDistanceMax), dt_s);
+}
+
+const PositionControlOutput& PositionController::lateral(const VehicleState& state,
+                                                         const AttitudeSolution& att, float dt_s,
+                                                         Navigator navigator) {
   tecs_pending_.active = false;  // a demand not flown by now is stale
   if (!(dt_s > 0.0F) || !std::isfinite(dt_s)) {
     ++status_.invalid_input_count;
@@ -405,8 +425,9 @@ const PositionControlOutput& PositionController::update_lateral(const VehicleSta
   }
   // The navigator only runs once airborne: a low take-off height must not be "reached" on the rail.
   const SetpointPair& sp =
-      launch_.launched() ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
-                         : mission_.setpoints();
+      navigator == Navigator::InUpdate && launch_.launched()
+          ? mission_.update(pos, alt, l1_.switch_distance(kSwitchDistanceMax), dt_s)
+          : mission_.setpoints();
   const bool was_circle_mode = l1_.circle_mode();
   if (sp.current.type != SetpointType::Land) landing_.active = false;
   if (sp.current.type == SetpointType::Takeoff) {

@@ -125,6 +125,15 @@ class PositionController {
                                               const AttitudeSolution& att, float dt_s);
   const PositionControlOutput& update_longitudinal(const VehicleState& state,
                                                    const AttitudeSolution& att);
+  /// update_lateral() in two parts, for a caller that runs the navigator as its own task (PX4
+  /// v1.10: the navigator module publishes the position setpoint triplet, fw_pos_control_l1 flies
+  /// the one it last received). update_navigator() is the mission step alone (acceptance,
+  /// advance; only once launched), on its own dt_s (the time since its previous call; a dt_s <= 0
+  /// or non-finite skips the step); update_l1() is update_lateral() on the setpoint pair the last
+  /// update_navigator() (or command) left, without a mission step.
+  void update_navigator(const VehicleState& state, float dt_s);
+  const PositionControlOutput& update_l1(const VehicleState& state, const AttitudeSolution& att,
+                                         float dt_s);
 
   const PositionControlOutput& output() const { return out_; }
   /// L1 / TECS / mission internals as of the last update (built on request).
@@ -136,6 +145,11 @@ class PositionController {
   const PositionControllerConfig& config() const { return config_; }
 
  private:
+  /// Whether lateral() takes the navigator's step first (update_lateral) or flies the setpoint
+  /// pair the navigator last left (update_l1).
+  enum class Navigator : std::uint8_t { InUpdate, Apart };
+  const PositionControlOutput& lateral(const VehicleState& state, const AttitudeSolution& att,
+                                       float dt_s, Navigator navigator);
   /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)) (the
   /// raised floor only with a valid airspeed, as PX4).
   float target_airspeed(float demand_m_s, float roll_sp_rad, bool airspeed_valid) const;

@@ -448,6 +448,49 @@ TEST(PositionControllerSplit, TecsRunsOnTheSecondPartsStateOncePerUpdate) {
   }
 }
 
+// The application runs the navigator as its own task: update_navigator (the mission step) then,
+// on a later tick, update_l1 on the setpoints it left. On one state the two are update_lateral().
+TEST(PositionControllerSplit, TheNavigatorApartIsTheLateralPartOnOneState) {
+  const std::array<MissionItem, 3> m{item(MissionCommand::Waypoint, 400, 0, 30),
+                                     item(MissionCommand::Waypoint, 400, 400, 30),
+                                     item(MissionCommand::Waypoint, 0, 400, 30)};
+  fc::PositionController whole;
+  fc::PositionController apart;
+  ASSERT_TRUE(whole.load_mission(m).ok());
+  ASSERT_TRUE(apart.load_mission(m).ok());
+  // Launched by a whole update (the navigator steps only once launched: apart, it takes its first
+  // step on the next call), then towards and past waypoint 0 (the item switch), bit for bit.
+  whole.update(flying_at(0, 0, 30), kDt);
+  apart.update(flying_at(0, 0, 30), kDt);
+  for (const fc::VehicleState& s :
+       {flying_at(100, 5, 30), flying_at(399, 0, 30), flying_at(420, 50, 30)}) {
+    const fc::AttitudeSolution a = fc::attitude_solution(s.q_nb);
+    whole.update_lateral(s, a, kDt);
+    whole.update_longitudinal(s, a);
+    apart.update_navigator(s, kDt);
+    apart.update_l1(s, a, kDt);
+    apart.update_longitudinal(s, a);
+    EXPECT_EQ(apart.output().roll_sp_rad, whole.output().roll_sp_rad);
+    EXPECT_EQ(apart.output().pitch_sp_rad, whole.output().pitch_sp_rad);
+    EXPECT_EQ(apart.output().throttle_sp, whole.output().throttle_sp);
+    EXPECT_EQ(apart.mission_index(), whole.mission_index());
+  }
+  EXPECT_EQ(apart.mission_index(), 1U);
+  // Without a navigator step L1 flies the pair it left: waypoint 1 is not accepted by update_l1.
+  const fc::VehicleState at_wp1 = flying_at(400, 399, 30);
+  apart.update_l1(at_wp1, fc::attitude_solution(at_wp1.q_nb), kDt);
+  EXPECT_EQ(apart.mission_index(), 1U);
+  apart.update_navigator(at_wp1, kDt);
+  EXPECT_EQ(apart.mission_index(), 2U);
+  // A rejected dt skips the step.
+  fc::PositionController skip;
+  ASSERT_TRUE(skip.load_mission(m).ok());
+  skip.update(flying_at(0, 0, 30), kDt);
+  const std::size_t index = skip.mission_index();
+  skip.update_navigator(flying_at(400, 0, 30), 0.0F);
+  EXPECT_EQ(skip.mission_index(), index);
+}
+
 TEST(PositionControllerSplit, TheFlarePitchAndTheRailIdleAreKeptOverTecs) {
   // The flare sends its own pitch (0 when it starts), not TECS's, also when TECS runs apart.
   const std::array<MissionItem, 2> m{item(MissionCommand::Waypoint, 400, 0, 30),

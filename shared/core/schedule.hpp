@@ -35,7 +35,10 @@ struct StageDef {
 
 /// Rates: PX4's fw_pos_control_l1 is limited to 50 Hz (set_interval_ms(20)); logging at 50 Hz; the
 /// telemetry stream at 10 Hz; HEARTBEAT at 1 Hz as in PX4's mavlink module. The slow stages run on
-/// different phases so no tick carries all of them.
+/// different phases so no tick carries all of them. The flight application spreads one position
+/// update over three ticks of its period (firmware/app/flight_app.hpp): the navigator on phase 4
+/// (its own task, as PX4's navigator module, whose setpoint triplet fw_pos_control_l1 reads
+/// when it runs), L1 on this stage's phase 0, 4 ms later, TECS on phase 1.
 inline constexpr std::array<StageDef, kStageCount> kSchedule{{
     {Stage::PositionControl, "position_control", 20000, 0},
     {Stage::AttitudeControl, "attitude_control", kBaseTickUs, 0},
