@@ -16,27 +16,13 @@
 
 namespace {
 
+using fc::testing::sim_config;
 using fc::testing::SyntheticFlight;
+using fc::testing::turning_flight;
 namespace ekf = fc::ekf;
 
 constexpr std::uint32_t kGpsHgtBit = 1U << 11;
 constexpr std::uint32_t kBaroHgtBit = 1U << 9;
-
-fc::EkfConfig sim_config(const SyntheticFlight& f) {
-  fc::EkfConfig c;
-  c.gps_delay_us = f.gps_delay_us;
-  c.airspeed_delay_us = 0;
-  c.mag_declination_rad = std::atan2(f.earth_field_gauss.y(), f.earth_field_gauss.x());
-  return c;
-}
-
-SyntheticFlight turning_flight() {
-  SyntheticFlight f;
-  f.turn_start_s = 20.0F;
-  f.yaw_rate_rad_s = 0.15F;
-  f.wind_ne_m_s = {3.0F, -2.0F};
-  return f;
-}
 
 /// What a test does to one tick's samples (time of the tick in s): edits them in place.
 using Edit = std::function<void(float, SyntheticFlight::TickSamples&)>;

@@ -146,4 +146,23 @@ struct SyntheticFlight {
   }
 };
 
+/// The filter's configuration for a synthetic flight: its GPS delay, no airspeed delay (the
+/// synthetic pitot is exact at its instant) and the field's own declination.
+inline EkfConfig sim_config(const SyntheticFlight& f) {
+  EkfConfig c;
+  c.gps_delay_us = f.gps_delay_us;
+  c.airspeed_delay_us = 0;
+  c.mag_declination_rad = std::atan2(f.earth_field_gauss.y(), f.earth_field_gauss.x());
+  return c;
+}
+
+/// Straight for 20 s, then a steady 0.15 rad/s turn, in a 3.6 m/s wind.
+inline SyntheticFlight turning_flight() {
+  SyntheticFlight f;
+  f.turn_start_s = 20.0F;
+  f.yaw_rate_rad_s = 0.15F;
+  f.wind_ne_m_s = {3.0F, -2.0F};
+  return f;
+}
+
 }  // namespace fc::testing
