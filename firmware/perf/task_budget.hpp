@@ -38,7 +38,7 @@ struct TaskBudget {
 /// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,040-4,080
 /// measured; about 28 us at 216 MHz, < 1% of the 4 ms period): the application after its input, so
 /// the whole tick on a state input; on a sensor input the estimator before it is counted apart
-/// (Task::Estimator <= 15,000, measured 12,880 worst over the replay); position control <= 2,000
+/// (Task::Estimator <= 15,000, measured 12,960 worst over the replay); position control <= 2,000
 /// per 50 Hz update, its three parts on three ticks together (1,680 measured; the navigator 280,
 /// L1's part 840, TECS 640); RCAC <= 1,400 (1,280 measured worst); failure step
 /// <= 200 (the actuator chain's 110 and the joint chain's 180 measured), injector <= 200
@@ -62,15 +62,15 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // the parser no number).
     {Task::MavlinkParse, "mavlink_parse_byte", "mav", 150},
     // fc::Ekf per 250 Hz tick (pushes and update). Measured over the budget replay (the
-    // budget_flight trace, seed 1, 18,231 ticks flown on the estimate, the image's -O2): 12,880
-    // worst, 9,040 mean; 15,000 (the target for the estimator) leaves 16 %. PX4 v1.10's EKF
+    // budget_flight trace, seed 1, 18,240 ticks flown on the estimate, the image's -O2): 12,960
+    // worst, 9,085 mean; 15,000 (the target for the estimator) leaves 14 %. PX4 v1.10's EKF
     // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
     // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
-    // and a sensor failed (nothing is copied or applied otherwise): 228 worst, 76 mean over the
-    // budget image's joint profile (fine timer); within the failure tasks' budget (the chain's).
-    // With the second IMU the copied SensorInput is 48 bytes longer: 292 worst, 100 mean
-    // measured (220 / 70 before it), so 320.
+    // and a sensor failed (nothing is copied or applied otherwise), over the budget image's
+    // joint profile (fine timer): 220-228 worst with one IMU, within the chain's budget then.
+    // With the second IMU the copied SensorInput is 48 bytes longer: 276-292 worst, 94-100
+    // mean, so 320, above the chain's 200; the whole-sample copy is most of it.
     {Task::SensorInjector, "sensor_injector", "sinj", 320},
     // fw::ImuSelection: both IMUs' samples into the gyro and accelerometer voters and the vote,
     // every sensor tick before the estimator (PX4's sensors module in front of ekf2). Measured
