@@ -42,11 +42,13 @@ if(NOT FC_HOST)
     # injector, and the joint chain's decision with the sensor injector's (its onsets and draws,
     # the stuck captures and the choice of effect; the effects' float arithmetic is in
     # sensor_effect_output.cpp). The chains' schedule check and sampled step are inline: they
-    # are compiled here inside FailureSystem::tick and decide_joint.
+    # are compiled here inside FailureSystem::tick and decide_joint, and the injector's apply()
+    # inside FailureSystem::inject (its onsets and draws ahead are the two functions named).
     set(fc_failure_m3_required
         "fc::FailureSystem::tick"
         "fc::FailureSystem::inject"
-        "fc::FailureInjector::apply"
+        "fc::FailureInjector::capture"
+        "fc::FailureInjector::draw_ahead"
         "fc::BasicFailureChain<fc::FailureTable>::update_edge"
         "fc::FailureTable::build_default"
         "fc::FailureSystem::decide_joint"

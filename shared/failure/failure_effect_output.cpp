@@ -13,6 +13,11 @@ float stuck_position(std::size_t i, std::int32_t q31) {
   return i == index_of(Actuator::Thr) ? 0.5F + 0.5F * fraction : fraction;
 }
 
+StuckPositions stuck_positions(std::int32_t q31) {
+  const float fraction = static_cast<float>(q31) * 0x1p-31F;  // as stuck_position()
+  return {fraction, 0.5F + 0.5F * fraction};
+}
+
 float loe_output(float commanded, float k) {
   return k * commanded;
 }

@@ -6,13 +6,6 @@
 #include <bit>
 
 namespace fc {
-namespace {
-
-constexpr std::size_t kThrottle = index_of(Actuator::Thr);  // throttle channel too
-constexpr unsigned kAllActuators = (1U << kActuatorCount) - 1U;
-
-}  // namespace
-
 void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>& effect,
                                 const std::array<float, kActuatorCount>& value, float loe_k,
                                 std::uint32_t stuck_frac_q16, std::uint32_t seed) {
@@ -27,64 +20,46 @@ void FailureInjector::configure(const std::array<FailureEffect, kActuatorCount>&
   stuck_frac_q16_ = stuck_frac_q16 > kQ16One ? kQ16One : stuck_frac_q16;
   seeded_.reseed(seed, kEffectStream);
   rng_ = seeded_;
+  ahead_count_ = 0;  // the words drawn ahead were of the old seed's stream
+  half_drawn_ = false;
   mask_ = 0;  // a new configuration starts from pass-through; failures capture again at onset
+}
+
+void FailureInjector::draw_ahead() {
+  Draw& d = ahead_[(ahead_head_ + ahead_count_) & kAheadIndex];
+  if (!half_drawn_) {
+    d.u = rng_.next();
+    half_drawn_ = true;
+    return;
+  }
+  const StuckPositions p = stuck_positions(stuck_q31(d.u, stuck_frac_q16_));
+  d.surface = p.surface;
+  d.throttle = p.throttle;
+  half_drawn_ = false;
+  ++ahead_count_;
 }
 
 void FailureInjector::capture(const ActuatorCommands& commanded, unsigned onset) {
   // In index order (so the same draws as one pass over the failed indices): one word each from
-  // the effect stream, and the stuck value fixed.
+  // the effect stream (the waiting words first, then a half-drawn one), and the stuck value fixed.
   for (unsigned rest = onset; rest != 0U; rest &= rest - 1U) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
-    const std::uint32_t u = rng_.next();
-    drawn_[i] = u;
-    switch (effect_[i]) {
-      case FailureEffect::Hold:
-      case FailureEffect::Loe:
-        held_.value[i] = commanded.value[i];
-        break;
-      case FailureEffect::Zero:
-        held_.value[i] = 0.0F;
-        break;
-      case FailureEffect::Value:
-        held_.value[i] = value_[i];
-        break;
-      case FailureEffect::HardOver:
-        held_.value[i] = (u >> 31U) == 0U ? 1.0F : (i == kThrottle ? 0.0F : -1.0F);
-        break;
-      case FailureEffect::Random:
-        held_.value[i] = stuck_position(i, stuck_q31(u, stuck_frac_q16_));
-        break;
+    const Draw* ahead = nullptr;  // a word with its positions
+    std::uint32_t u = 0;
+    if (ahead_count_ != 0U) {
+      ahead = &ahead_[ahead_head_];
+      u = ahead->u;
+      ahead_head_ = (ahead_head_ + 1U) & kAheadIndex;
+      --ahead_count_;
+    } else if (half_drawn_) {
+      u = ahead_[ahead_head_].u;  // the tail is the head with no word waiting
+      half_drawn_ = false;
+    } else {
+      u = rng_.next();
     }
+    drawn_[i] = u;
+    held_.value[i] = held_value(i, u, ahead, commanded);
   }
-}
-
-ActuatorCommands FailureInjector::apply(const ActuatorCommands& commanded, std::uint8_t mask) {
-  const unsigned failed = mask & kAllActuators;
-  const unsigned onset = failed & ~unsigned{mask_};
-  mask_ = mask;
-  // One object returned on every path: built in the caller's result (no copy out of a local).
-  ActuatorCommands out = commanded;
-  if (failed == 0U) return out;  // nothing failed: the copy
-  // Onsets first (the stuck values they fix are output below in the same tick).
-  if (onset != 0U) capture(commanded, onset);
-  // A stuck index outputs its held value (a float copy); then a loss of effectiveness scales
-  // its command. Unrolled (the budget image's -O2 does not unroll): a test and a conditional
-  // copy an index, no loop over the set bits.
-  const unsigned stuck = failed & ~unsigned{loe_mask_};
-  const auto output_held = [&](std::size_t i) {
-    if (((stuck >> i) & 1U) != 0U) out.value[i] = held_.value[i];
-  };
-  static_assert(kActuatorCount == 5, "one output_held per actuator");
-  output_held(0);
-  output_held(1);
-  output_held(2);
-  output_held(3);
-  output_held(4);
-  for (unsigned rest = failed & loe_mask_; rest != 0U; rest &= rest - 1U) {
-    const auto i = static_cast<std::size_t>(std::countr_zero(rest));
-    out.value[i] = loe_output(commanded.value[i], loe_k_);
-  }
-  return out;
 }
 
 }  // namespace fc

@@ -224,4 +224,53 @@ TEST(FailureInjectorEffects, RestartReplaysTheSameStuckValues) {
   }
 }
 
+TEST(FailureInjectorEffects, WordsDrawnAheadAreTheStreamInOrder) {
+  // Onsets after 0, 1, 2, ... calls without one (so none, half a word, or several words drawn
+  // ahead), one or several indices at once, a restart midway: every onset takes the effect
+  // stream's next word in index order and the stuck value it gives, as without drawing ahead.
+  constexpr std::uint32_t kSeed = 21;
+  constexpr std::uint32_t kFracQ16 = 40000;
+  const std::array<FailureEffect, 5> effects{FailureEffect::Random, FailureEffect::HardOver,
+                                             FailureEffect::Random, FailureEffect::Random,
+                                             FailureEffect::Hold};
+  FailureInjector inj;
+  inj.configure(effects, kNoValues, 0.0F, kFracQ16, kSeed);
+  fc::Xoshiro128ss ref = effect_stream(kSeed);
+  std::uint8_t mask = 0;
+  int onsets = 0;
+  for (int k = 0; k < 400; ++k) {
+    if (k == 200) {
+      inj.restart();
+      ref = effect_stream(kSeed);
+      mask = 0;
+    }
+    // A new mask after k % 7 quiet calls; masks with one, two and three new indices.
+    for (int q = 0; q < k % 7; ++q) (void)inj.apply(kB, mask);
+    const auto next = static_cast<std::uint8_t>((k * 11 + 3) % 32);
+    const ActuatorCommands out = inj.apply(kA, next);
+    for (std::size_t i = 0; i < fc::kActuatorCount; ++i) {
+      const bool onset = ((next & ~mask) >> i & 1U) != 0U;
+      if (!onset) continue;
+      ++onsets;
+      const std::uint32_t u = ref.next();
+      EXPECT_EQ(inj.drawn()[i], u) << "call " << k << " index " << i;
+      float stuck = kA.value[i];
+      if (effects[i] == FailureEffect::Random) {
+        stuck = fc::stuck_position(i, fc::stuck_q31(u, kFracQ16));
+      } else if (effects[i] == FailureEffect::HardOver) {
+        stuck = u < 0x8000'0000U ? 1.0F : -1.0F;
+      }
+      EXPECT_EQ(out.value[i], stuck) << "call " << k << " index " << i;
+    }
+    mask = next;
+  }
+  EXPECT_GT(onsets, 400);
+  // The two conversions of a word drawn ahead are stuck_position's, bit for bit.
+  for (const std::int32_t q : {INT32_MIN, -12345678, 0, 1, 987654321, INT32_MAX}) {
+    const fc::StuckPositions p = fc::stuck_positions(q);
+    EXPECT_EQ(p.surface, fc::stuck_position(0, q));
+    EXPECT_EQ(p.throttle, fc::stuck_position(3, q));
+  }
+}
+
 }  // namespace

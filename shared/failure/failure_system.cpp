@@ -141,8 +141,11 @@ ActuatorCommands FailureSystem::inject(const ActuatorCommands& commanded) {
     FailureEvent& e = *decided_;
     e.held = injector_.held();
     e.components = joint_ != nullptr ? transition_components_ : ComponentMask{e.transition.mask};
-    event_ = decided_ == &*slots_[0] ? &slots_[0] : &slots_[1];
-    decided_ = decided_ == &*slots_[0] ? &*slots_[1] : &*slots_[0];
+    std::optional<FailureEvent>* const shown = decided_slot_;
+    event_ = shown;
+    decided_slot_ = other_slot_;
+    other_slot_ = shown;
+    decided_ = &**decided_slot_;
     pending_ = false;
   } else {
     event_ = &kNoEvent;

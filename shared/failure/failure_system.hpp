@@ -152,8 +152,7 @@ class FailureSystem {
   /// decide_joint()'s switch edges and replay (the rare part).
   void decide_joint_edge(std::uint64_t now_us, bool on);
 
-  FailureTable table_{};
-  FailureChain chain_{table_};
+  FailureChain chain_{table_};  // points at table_ (declared last), not read in construction
   FailureInjector injector_{};
   FailureConfig config_{};
   /// Two event slots, always holding a value: decide() writes the transition into *decided_,
@@ -164,6 +163,8 @@ class FailureSystem {
                                                     std::optional<FailureEvent>{std::in_place}};
   static constexpr std::optional<FailureEvent> kNoEvent{};
   FailureEvent* decided_ = &*slots_[0];
+  std::optional<FailureEvent>* decided_slot_ = &slots_[0];  ///< the slot *decided_ is in
+  std::optional<FailureEvent>* other_slot_ = &slots_[1];
   const std::optional<FailureEvent>* event_ = &kNoEvent;
   SensorInjector sensors_{};
   ComponentMask transition_components_ = 0;  ///< joint chain: the decided transition's whole mask
@@ -176,6 +177,9 @@ class FailureSystem {
   JointFailureStorage* joint_ = nullptr;  ///< the joint chain in use, else the actuator chain
   bool pending_ = false;
   bool switch_on_ = false;  ///< the switch as decide() read it
+  /// Last: the table is some 10 KB, so the members the 250 Hz path uses stay within the 4 KB of
+  /// a load's immediate offset from the object (no extra address arithmetic on the M7).
+  FailureTable table_{};
 };
 
 }  // namespace fc
