@@ -41,6 +41,15 @@ void BasicFailureChain<Table>::configure(std::uint32_t seed, std::uint32_t step_
   state_ = 0;
   seeded_.reseed(seed_);
   rng_ = seeded_;
+  next_ready_ = false;
+}
+
+template <class Table>
+void BasicFailureChain<Table>::draw_next() {
+  next_u_ = rng_.next();
+  next_from_ = state_;
+  next_to_ = table_->sample(state_, next_u_);
+  next_ready_ = true;
 }
 
 template <class Table>
@@ -80,6 +89,7 @@ bool BasicFailureChain<Table>::update_edge(std::uint64_t now_us, bool switch_on,
     active_ = true;
     sampling_ = timeline_.empty();
     rng_ = seeded_;
+    next_ready_ = false;
     state_ = 0;
     on_since_us_ = now_us;
     due_us_ = now_us + period_us_;

@@ -84,9 +84,18 @@ class BasicFailureChain {
   /// update() with the switch on while sampling(): the step, if one is due (never a switch
   /// edge, so a caller that tested sampling() knows the kind is Step).
   bool update_sampling(std::uint64_t now_us, Transition& out) {
-    if (!due(now_us)) return false;
+    if (!due(now_us)) {
+      prepare_next();
+      return false;
+    }
     out.mask = step_due(now_us, out);
     return true;
+  }
+  /// While sampling(), on a tick without a step: the next step's word drawn and its state
+  /// sampled ahead if not yet (once after each step: see next_ready_), so the step's tick takes
+  /// them. The same word of the same stream from the same state: the same step.
+  void prepare_next() {
+    if (!next_ready_) draw_next();
   }
   /// While sampling(): a step is due at now_us. due_us_ = on_since_us_ + the next step's time:
   /// one compare instead of the time since switch-on. A clock that went backwards is below it
@@ -109,7 +118,9 @@ class BasicFailureChain {
     // the M7) instead of a 64-bit running sum loaded, added and stored every step.
     t.since_on_us = std::uint64_t{step} * period_us_;
     t.step = step;
-    const std::uint8_t to = table_->sample(from, rng_.next());
+    const std::uint8_t to =
+        next_ready_ && next_from_ == from ? next_to_ : table_->sample(from, next_word());
+    next_ready_ = false;
     state_ = to;
     if (to != from) ++counters_.changes;
     t.kind = ChainEventKind::Step;
@@ -126,12 +137,14 @@ class BasicFailureChain {
 
   /// One bare sampled step from the current state (statistics tests; no timing, no counters).
   std::uint8_t step() {
-    state_ = table_->sample(state_, rng_.next());
+    state_ = table_->sample(state_, next_word());
+    next_ready_ = false;
     return state_;
   }
   /// Re-seed and return to ground without touching the switch logic (statistics tests).
   void restart() {
     rng_ = seeded_;
+    next_ready_ = false;
     state_ = 0;
   }
 
@@ -152,6 +165,10 @@ class BasicFailureChain {
  private:
   /// Switch off, switch on, or a replayed entry: the rare part of update().
   bool update_edge(std::uint64_t now_us, bool switch_on, Transition& out);
+  /// prepare_next()'s work (out of line: once after each step).
+  void draw_next();
+  /// The stream's next word: the one drawn ahead if there is one.
+  std::uint32_t next_word() { return next_ready_ ? next_u_ : rng_.next(); }
 
   const Table* table_;
   Xoshiro128ss rng_{};
@@ -167,6 +184,13 @@ class BasicFailureChain {
   std::uint32_t step_index_ = 0;
   std::size_t cursor_ = 0;  ///< next timeline entry
   std::uint8_t state_ = 0;
+  /// Drawn ahead (prepare_next): the stream's next word next_u_, and the state it samples from
+  /// next_from_, next_to_. A step from another state (a replayed entry or a switch-off came
+  /// between) samples the same word from its own state; a re-seed drops it.
+  bool next_ready_ = false;
+  std::uint8_t next_from_ = 0;
+  std::uint8_t next_to_ = 0;
+  std::uint32_t next_u_ = 0;
   bool active_ = false;
   bool sampling_ = false;     ///< active_ and timeline_ empty: update()'s sampled path
   ChainCounters counters_{};  ///< steps: of the switch-ons before this one (see counters())

@@ -249,6 +249,45 @@ TEST(FailureChain, ReplayingARecordedTimelineReproducesItTickForTick) {
   EXPECT_EQ(player.counters().steps, 0U);
 }
 
+TEST(FailureChain, TheWordDrawnAheadGivesTheSameSteps) {
+  // `ahead` is updated every 4 ms, so it draws each step's word and samples its state on a
+  // tick without a step; `plain` is updated only on the ticks where `ahead` had an event, so it
+  // never has such a tick and draws at the step, as without drawing ahead. A replay set and
+  // cleared mid-flight (the step after it samples the word drawn ahead from the replayed state)
+  // and a switch-off and -on come between.
+  const FailureTable table = default_table();
+  FailureChain ahead(table);
+  FailureChain plain(table);
+  ahead.configure(77, kSecond);
+  plain.configure(77, kSecond);
+  const std::vector<FailureTimelineEntry> replay{{19'500'000, 5}};
+  std::size_t events = 0;
+  for (std::uint64_t now = 0; now < 70 * std::uint64_t{kSecond}; now += 4000) {
+    if (now == 20 * std::uint64_t{kSecond}) {
+      ASSERT_EQ(ahead.set_replay(replay), fc::TimelineError::None);
+      ASSERT_EQ(plain.set_replay(replay), fc::TimelineError::None);
+    }
+    if (now == 25 * std::uint64_t{kSecond}) {
+      ASSERT_EQ(ahead.set_replay({}), fc::TimelineError::None);
+      ASSERT_EQ(plain.set_replay({}), fc::TimelineError::None);
+    }
+    const bool on = now >= kSecond && (now < 40 * std::uint64_t{kSecond} || now >= 45'000'000);
+    const auto a = ahead.update(now, on);
+    if (!a) continue;
+    ++events;
+    const auto p = plain.update(now, on);
+    ASSERT_TRUE(p.has_value()) << now;
+    EXPECT_EQ(a->kind, p->kind) << now;
+    EXPECT_EQ(a->from, p->from) << now;
+    EXPECT_EQ(a->to, p->to) << now;
+    EXPECT_EQ(a->step, p->step) << now;
+    EXPECT_EQ(a->since_on_us, p->since_on_us) << now;
+  }
+  EXPECT_GT(events, 60U);
+  EXPECT_EQ(ahead.counters().changes, plain.counters().changes);
+  EXPECT_EQ(ahead.counters().replayed, 1U);
+}
+
 TEST(FailureChain, BadTimelinesAreRejected) {
   const FailureTable table = default_table();
   FailureChain chain(table);

@@ -91,6 +91,7 @@ void FailureSystem::decide_joint(std::uint64_t now_us, bool on) {
     pending_ = false;
     // No transition, so the same mask: only the sensor injector's clock (of its drifts) moves.
     sensors_.set_time(now_us);
+    chain.prepare_next();
     return;
   }
   // The sampled step written into the event slot (its mask field takes the actuator bits, the

@@ -24,8 +24,9 @@ struct JointFailureStorage {
   JointFailureStorage() = default;
   JointFailureStorage(const JointFailureStorage&) = delete;  // the chain points at the table
   JointFailureStorage& operator=(const JointFailureStorage&) = delete;
+  JointFailureChain chain{table};  // points at the table (declared last), not read in construction
+  /// Last: the members the 250 Hz path uses stay within a load's 4 KB immediate offset.
   JointFailureTable table{};
-  JointFailureChain chain{table};
 };
 
 /// Chain + injector, statically allocated and never torn down: "off" is pass-through. The
