@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -66,6 +67,54 @@ TEST(StaleSampleMonitor, NonFiniteSamplesAndACustomThreshold) {
   EXPECT_FALSE(tight.update(std::array<float, 3>{1.0F, 1.0F, 1.0F}));
   EXPECT_TRUE(tight.update(std::array<float, 3>{1.0F, 1.0F, 1.0F}));
   EXPECT_EQ(fc::StaleSampleMonitor::samples_to_stale({2}), 1U);
+}
+
+TEST(StaleSampleMonitor, CountsAsPx4sLoopOverTheAxes) {
+  // PX4's rule literally (each axis in order: equal adds one, differing clears) against the
+  // monitor, which tests the axes from the last back: the same count after every sample, over
+  // samples whose axes repeat, move by less than the tolerance, move, or are NaN.
+  struct Px4Loop {
+    float last[3] = {0.0F, 0.0F, 0.0F};
+    std::uint32_t count = 0;
+    bool started = false;
+    void update(const std::array<float, 3>& v) {
+      for (unsigned k = 0; k < 3; ++k) {
+        if (started && std::fabs(last[k] - v[k]) < 1e-6F) {
+          ++count;
+        } else {
+          count = 0;
+        }
+        last[k] = v[k];
+      }
+      started = true;
+    }
+  };
+  fc::StaleSampleMonitor m(fc::StaleSampleConfig{1000});
+  Px4Loop ref;
+  std::array<float, 3> v{0.5F, -0.25F, 1e-7F};
+  std::uint32_t lcg = 12345;
+  for (int n = 0; n < 5000; ++n) {
+    for (float& x : v) {
+      lcg = lcg * 1664525U + 1013904223U;
+      switch (lcg >> 29U) {
+        case 0:
+          x += 0.01F;
+          break;
+        case 1:
+          x += 4e-7F;  // within the tolerance near these magnitudes
+          break;
+        case 2:
+          x = n % 97 == 0 ? std::nanf("") : x;
+          break;
+        default:
+          break;  // repeats
+      }
+      if (std::isnan(x) && (lcg & 1U) != 0U) x = 0.125F;
+    }
+    m.update(v);
+    ref.update(v);
+    ASSERT_EQ(m.equal_count(), ref.count) << "sample " << n;
+  }
 }
 
 }  // namespace
