@@ -41,9 +41,9 @@ struct TaskBudget {
 /// (Task::Estimator <= 15,000, measured 12,960 worst over the replay); position control <= 2,000
 /// per 50 Hz update, its three parts on three ticks together (1,680 measured; the navigator 280,
 /// L1's part 840, TECS 640); RCAC <= 1,400 (1,280 measured worst); failure step
-/// <= 200 (the actuator chain's 110 and the joint chain's 180 measured), injector <= 200
-/// (150 measured), sensor injector <= 320 (292 measured with the second IMU's sample in the
-/// copy), IMU vote <= 800 (600 measured). The PX4 laws get the
+/// <= 200 (the actuator chain's 90-100 and the joint chain's 168 measured), injector <= 150
+/// (110-120 measured), sensor injector <= 320 (292 measured with the second IMU's sample in the
+/// copy), IMU vote <= 600 (480 measured). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
@@ -52,11 +52,16 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::Attitude, "attitude_rate", "att", 1200},
     {Task::Rcac, "rcac", "rcac", 1400},
     {Task::Mixer, "mixer", "mix", 300},
-    // Either chain's decision: the actuator chain's sampled step (110 worst in the budget image's
-    // batches of 4, 39 mean) and the joint chain's with sensor onsets (180 worst, one call at a
-    // time on its fine timer, 48 mean) are under it, the joint chain's worst with 10 % to spare.
+    // Either chain's decision: the actuator chain's (90-100 worst in the budget image's batches
+    // of 4, the switch-on tick or a step; 38 mean) and the joint chain's with sensor onsets (168
+    // worst, one call at a time on its fine timer, 44 mean) are under it, the joint chain's
+    // worst with 16 % to spare. The next step's word and state are drawn on a tick without a
+    // step (shared/failure/README.md), so a step's tick takes them.
     {Task::FailureChain, "failure_chain", "fchn", 200},
-    {Task::Injector, "injector", "inj", 200},
+    // fc::FailureSystem::inject: 110-120 worst (an onset with others failed, or a tick that
+    // draws half a word ahead for the next onsets), 56 mean, in the batches of 4; 150 leaves
+    // 20 % over the worst (the target for the measured worst is 120).
+    {Task::Injector, "injector", "inj", 150},
     // Per byte, as the mean over one frame (a frame's cost / its length): the counter's
     // 40-instruction resolution cannot time one byte. A starting budget of ours (PX4 gives
     // the parser no number).
@@ -74,8 +79,9 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::SensorInjector, "sensor_injector", "sinj", 320},
     // fw::ImuSelection: both IMUs' samples into the gyro and accelerometer voters and the vote,
     // every sensor tick before the estimator (PX4's sensors module in front of ekf2). Measured
-    // over the budget replay (two IMUs, nothing failed): 600 worst, 575 mean; 800 leaves 25 %.
-    {Task::ImuVote, "imu_vote", "vote", 800},
+    // over the budget replay (two IMUs, nothing failed): 480 worst, 443 mean (600 / 576 before
+    // the stale test ran from the last axis back); 600 leaves 20 %.
+    {Task::ImuVote, "imu_vote", "vote", 600},
 }};
 
 /// Longest short name: NAMED_VALUE_FLOAT's 10 characters less the 4 of "_max" / "_avg".

@@ -9,8 +9,8 @@
 namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
-// table: tick 6000, position 2000, attitude 1200, rcac 1400, mixer 300, chain 200, injector 200,
-// parse 150, estimator 15000, sensor injector 250, IMU vote 400.
+// table: tick 6000, position 2000, attitude 1200, rcac 1400, mixer 300, chain 200, injector 150,
+// parse 150, estimator 15000, sensor injector 320, IMU vote 600.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
              "qemu noise\n"
@@ -24,11 +24,11 @@ std::string log_with(std::string_view mixer_max) {
          std::string(mixer_max) +
          " budget=300\r\n"
          "perf task=failure_chain count=100 min=40 mean=60 max=120 budget=320\n"
-         "perf task=injector count=100 min=40 mean=60 max=80 budget=200\n"
+         "perf task=injector count=100 min=40 mean=60 max=80 budget=150\n"
          "perf task=mavlink_parse_byte count=100 min=20 mean=30 max=40 budget=150\n"
          "perf task=estimator count=18231 min=240 mean=9040 max=12880 budget=15000\n"
          "perf task=sensor_injector count=150000 min=4 mean=70 max=220 budget=320\n"
-         "perf task=imu_vote count=18231 min=100 mean=150 max=200 budget=800\n"
+         "perf task=imu_vote count=18231 min=100 mean=150 max=200 budget=600\n"
          "law name=attitude_rate count=100 mean=640 max=800 overhead=40 reference=885\n"
          "law name=tecs_update count=20 mean=840 max=900 overhead=40 reference=752\n"
          "stack used=3000 reserved=16384 heap_requests=0\n";
