@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <utility>
@@ -27,6 +28,7 @@
 #include "firmware/perf/perf_report.hpp"
 #include "firmware/text/text_buffer.hpp"
 #include "hal/mps2/an500_memory_map.hpp"
+#include "shared/core/schedule.hpp"
 #include "shared/mavlink/frame_encoder.hpp"
 #include "shared/mavlink/hil_state_quaternion.hpp"
 #include "shared/mavlink/parser.hpp"
@@ -146,15 +148,24 @@ int fw::app_main() {
   std::uint32_t records = 0;
   // A sample with every sensor fresh, for the joint profile after the replay.
   static SensorInput joint_sample{};
+  // The tick's cost by its place in the position control's 20 ms period (which part, if any, of
+  // the position update it carries), for where the worst tick is (not judged).
+  static std::array<PerfCounter, fc::period_ticks(fc::Stage::PositionControl)> tick_by_phase{};
   for (; records < header.record_count; ++records) {
     std::array<std::uint8_t, trace::kRecordBytes> rbuf{};
     if (!file.read_exact(rbuf)) return fail(board, path, "truncated in the records");
     const trace::Record rec = trace::decode_record(rbuf);
     const std::uint32_t position_calls = app.perf(Task::Position).count();
     const std::uint32_t rejected_states = app.status().nonfinite_state_count;
+    const std::uint64_t tick_index = app.status().tick;
+    const std::uint64_t tick_sum = app.perf(Task::Tick).sum();
     // The sensor tick: the estimator first (Task::Estimator), then the controllers on its output.
     (void)app.tick(rec.now_us, rec.sensors, rec.rc);
     const FlightStatus& st = app.status();
+    if (app.perf(Task::Tick).sum() != tick_sum) {
+      tick_by_phase[tick_index % tick_by_phase.size()].add(
+          static_cast<std::uint32_t>(app.perf(Task::Tick).sum() - tick_sum));
+    }
     // What the controllers flew on this tick, for the law benches and the parser's frame.
     const fc::VehicleState state = estimated_state(app.estimator().output(), rec.sensors);
     failure_bench.on_tick(rec.now_us,
@@ -229,6 +240,16 @@ int fw::app_main() {
     const PerfCounter& c = app.position_part(part);
     line.clear();
     line << "part task=position_control part=" << name << " count=";
+    line.dec(c.count()) << " mean=";
+    line.dec(c.mean()) << " max=";
+    line.dec(c.max()) << "\n";
+    console.write(line.view());
+  }
+  for (std::size_t phase = 0; phase < tick_by_phase.size(); ++phase) {
+    const PerfCounter& c = tick_by_phase[phase];
+    line.clear();
+    line << "phase task=tick phase=";
+    line.dec(static_cast<std::uint32_t>(phase)) << " count=";
     line.dec(c.count()) << " mean=";
     line.dec(c.mean()) << " max=";
     line.dec(c.max()) << "\n";

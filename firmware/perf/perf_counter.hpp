@@ -22,6 +22,8 @@ class PerfCounter {
   std::uint32_t min() const { return count_ ? min_ : 0; }
   std::uint32_t max() const { return max_; }
   std::uint32_t mean() const { return count_ ? static_cast<std::uint32_t>(sum_ / count_) : 0; }
+  /// Sum of every cost added: the difference across one call is that call's cost.
+  std::uint64_t sum() const { return sum_; }
 
  private:
   std::uint32_t count_ = 0;
