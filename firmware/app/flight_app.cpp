@@ -295,8 +295,8 @@ fc::ActuatorCommands FlightApp::run(std::uint64_t now_us, const fc::VehicleState
         position_parts_[static_cast<std::size_t>(PositionPart::Lateral)].add(c);
       }
     }
-    // TECS on the next tick's state, with the demand of L1's part (on the first tick at once: the
-    // application starts with a whole setpoint).
+    // TECS on the next tick's state, with the demand of L1's part, its airspeed completed on this
+    // state (on the first tick at once: the application starts with a whole setpoint).
     if (position_tecs_due_ && (phase == kPositionTecsPhase || !started_)) {
       const std::uint32_t t0 = cost_ ? cost_() : 0;
       const fc::PositionControlOutput& p = position_.update_longitudinal(state, att);

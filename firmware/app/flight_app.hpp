@@ -50,9 +50,10 @@ static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &
               "the failsafe must not share the position control's tick");
 /// One 50 Hz position-control update is spread over three base ticks of its period (no tick
 /// carries all of it): the navigator on kNavigatorPhase (PositionController::update_navigator),
-/// L1 and TECS's demand on PositionControl's phase (update_l1), TECS on the next tick
-/// (update_longitudinal), each on its own tick's state. Task::Position counts the three together,
-/// once per update; position_part() each.
+/// L1 and TECS's height demand and limits on PositionControl's phase (update_l1), the demand's
+/// airspeed (undershoot, stall floor) and TECS on the next tick (update_longitudinal: L1's tick
+/// was the worst; firmware/budget/README.md, tenth round), each on its own tick's state.
+/// Task::Position counts the three together, once per update; position_part() each.
 inline constexpr std::uint8_t kPositionTecsPhase =
     static_cast<std::uint8_t>(fc::stage_def(fc::Stage::PositionControl).phase_ticks + 1U);
 static_assert(kPositionTecsPhase < kFailsafeDivider && kPositionTecsPhase != kFailsafePhase,

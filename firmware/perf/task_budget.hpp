@@ -35,12 +35,13 @@ struct TaskBudget {
 };
 
 /// The one place budgets live; the figures measured over the budget replay (the budget_flight
-/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (4,040-4,080
+/// trace, seed 1, the image's -O2) are given with each. Tick <= 6,000 instructions (3,960
 /// measured; about 28 us at 216 MHz, < 1% of the 4 ms period): the application after its input, so
 /// the whole tick on a state input; on a sensor input the estimator before it is counted apart
 /// (Task::Estimator <= 15,000, measured 12,960 worst over the replay); position control <= 2,000
-/// per 50 Hz update, its three parts on three ticks together (1,680 measured; the navigator 280,
-/// L1's part 840, TECS 640); RCAC <= 1,400 (1,280 measured worst); failure step
+/// per 50 Hz update, its three parts on three ticks together (1,560-1,640 measured; the navigator
+/// 280, L1's part 680, TECS's 720 with the airspeed demand); RCAC <= 1,400 (1,280 measured worst);
+/// failure step
 /// <= 200 (the actuator chain's 110 and the joint chain's 180 measured), injector <= 200
 /// (150 measured), sensor injector <= 320 (292 measured with the second IMU's sample in the
 /// copy), IMU vote <= 800 (600 measured). The PX4 laws get the

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "shared/control/euler.hpp"
 #include "shared/core/sin_cos.hpp"
@@ -41,6 +42,14 @@ void PositionController::configure(const PositionControllerConfig& config) {
   launch_.configure(config_.launch);
   mission_.configure(config_.mission);
   landing_slope_ = config_.mission.landing.slope();
+  // The highest stall floor target_airspeed can raise to while |roll| <= FW_R_LIM: 1/sqrt of
+  // cos(FW_R_LIM), less 1e-5 for sin_cos's error (3e-7) and raised by 1e-4 for the division's
+  // and square root's rounding. At or above it the floor cannot bind (target_airspeed skips it);
+  // with a roll limit near 90 deg there is no such bound.
+  const float c_limit = std::cos(config_.l1.roll_limit_rad);
+  airspeed_floor_bound_m_s_ =
+      c_limit > 0.01F ? 1.0001F * config_.airspeed_min_m_s / std::sqrt(c_limit - 1.0e-5F)
+                      : std::numeric_limits<float>::infinity();
 }
 
 MissionCheck PositionController::load_mission(std::span<const MissionItem> items) {
@@ -81,11 +90,16 @@ void PositionController::resume_mission(const VehicleState& state) {
 float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
                                           bool airspeed_valid) const {
   // Stall speed grows with sqrt(load factor) = 1/sqrt(cos(roll)): raise the floor in turns.
+  const float v = demand_m_s + groundspeed_undershoot_;
+  // Above the highest floor the roll limit allows, the floor changes nothing: clamp(v, floor, max)
+  // is then min(v, max), the same bits, without the cosine (a NaN v takes the whole path).
+  if (v >= airspeed_floor_bound_m_s_ && std::fabs(roll_sp_rad) <= config_.l1.roll_limit_rad)
+    return std::min(v, config_.airspeed_max_m_s);
   float v_min = config_.airspeed_min_m_s;
   const float c = sin_cos(roll_sp_rad).cos;
   if (airspeed_valid && c > 0.0F)
     v_min = std::clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
-  return std::clamp(demand_m_s + groundspeed_undershoot_, v_min, config_.airspeed_max_m_s);
+  return std::clamp(v, v_min, config_.airspeed_max_m_s);
 }
 
 Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s,
@@ -103,9 +117,8 @@ Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s,
 }
 
 void PositionController::update_groundspeed_undershoot(const VehicleState& s,
-                                                       const PositionSetpoint& curr,
                                                        const Eigen::Matrix3f& r_nb) {
-  if (!curr.valid || l1_.circle_mode()) {
+  if (!tecs_pending_.undershoot) {
     groundspeed_undershoot_ = 0.0F;
     return;
   }
@@ -122,15 +135,31 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
-void PositionController::queue_tecs(const TecsDemand& demand, float dt_s) {
+TecsDemand& PositionController::queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
+                                           const PositionSetpoint& curr, float dt_s) {
   tecs_pending_.active = true;
-  tecs_pending_.demand = demand;
+  // Written in place (no demand built and copied): the caller changes the limits it needs.
+  TecsDemand& d = tecs_pending_.demand;
+  d.altitude_sp_m = alt_sp_m;
+  d.airspeed_sp_m_s = airspeed_m_s;
+  d.airspeed_min_m_s = config_.airspeed_min_m_s;
+  d.airspeed_max_m_s = config_.airspeed_max_m_s;
+  d.pitch_min_rad = config_.pitch_min_rad;
+  d.pitch_max_rad = config_.pitch_max_rad;
+  d.throttle_min = config_.throttle_min;
+  d.throttle_max = config_.throttle_max;
+  d.throttle_cruise = config_.throttle_cruise;
+  d.climbout = false;
+  d.pitch_min_climbout_rad = config_.pitch_min_rad;
   tecs_pending_.dt_s = dt_s;
+  tecs_pending_.raise_airspeed = raise_airspeed;
+  // L1 has navigated this update: whether it circles is decided (it does not run again before
+  // TECS), and the setpoint is the one it flew (a command on TECS's tick does not change it).
+  tecs_pending_.undershoot = curr.valid && !l1_.circle_mode();
   tecs_pending_.pitch_override = false;
   tecs_pending_.throttle_override = false;
-  status_.alt_sp_m = demand.altitude_sp_m;
-  status_.airspeed_sp_m_s = demand.airspeed_sp_m_s;
-  status_.climbout = demand.climbout;
+  status_.alt_sp_m = alt_sp_m;
+  return d;
 }
 
 const PositionControlOutput& PositionController::update_longitudinal(const VehicleState& s,
@@ -149,26 +178,21 @@ const PositionControlOutput& PositionController::update_longitudinal(const Vehic
   in.r_nb = att.r_nb;
   in.pitch_rad = att.pitch_rad;
   in.in_air = launch_.launched();
-  const TecsOutput t = tecs_.update(in, tecs_pending_.demand, tecs_pending_.dt_s);
+  // The rest of the demand, on this tick (moved from L1's to even the two ticks' costs): the
+  // ground-speed undershoot from this state and the stall floor of the roll L1 set. PX4 v1.10
+  // computes them in the same position update as L1; here they are one tick (4 ms) later, on the
+  // state TECS flies on, within the lag PX4's own asynchronous topics have. update() (both parts
+  // on one state) is unchanged to the bit.
+  update_groundspeed_undershoot(s, att.r_nb);
+  TecsDemand& d = tecs_pending_.demand;
+  if (tecs_pending_.raise_airspeed)
+    d.airspeed_sp_m_s = target_airspeed(d.airspeed_sp_m_s, out_.roll_sp_rad, in.airspeed_valid);
+  status_.airspeed_sp_m_s = d.airspeed_sp_m_s;
+  status_.climbout = d.climbout;
+  const TecsOutput t = tecs_.update(in, d, tecs_pending_.dt_s);
   out_.pitch_sp_rad = tecs_pending_.pitch_override ? tecs_pending_.pitch_sp_rad : t.pitch_sp_rad;
   out_.throttle_sp = tecs_pending_.throttle_override ? tecs_pending_.throttle_sp : t.throttle_sp;
   return out_;
-}
-
-TecsDemand PositionController::base_demand(float alt_sp_m, float airspeed_sp_m_s) const {
-  TecsDemand d;
-  d.altitude_sp_m = alt_sp_m;
-  d.airspeed_sp_m_s = airspeed_sp_m_s;
-  d.airspeed_min_m_s = config_.airspeed_min_m_s;
-  d.airspeed_max_m_s = config_.airspeed_max_m_s;
-  d.pitch_min_rad = config_.pitch_min_rad;
-  d.pitch_max_rad = config_.pitch_max_rad;
-  d.throttle_min = config_.throttle_min;
-  d.throttle_max = config_.throttle_max;
-  d.throttle_cruise = config_.throttle_cruise;
-  d.climbout = false;
-  d.pitch_min_climbout_rad = config_.pitch_min_rad;
-  return d;
 }
 
 void PositionController::control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb,
@@ -207,7 +231,6 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
   }
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
-  update_groundspeed_undershoot(s, curr, r_nb);
 
   const bool motor_on = launch_.state() == LaunchState::MotorsEnabled;
   const float takeoff_throttle = motor_on ? config_.throttle_max : config_.throttle_idle;
@@ -218,20 +241,17 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     // Climbout: full throttle, at least the take-off pitch, little bank to keep the lift. As PX4,
     // the limits passed are FW_P_LIM_MIN and the launch detector's maximum; TECS raises the
     // minimum to the climbout pitch from its second step.
-    TecsDemand d = base_demand(curr.alt_m, config_.airspeed_trim_m_s);
+    TecsDemand& d = queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, false, curr, dt_s);
     d.pitch_max_rad = pitch_max;
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
     d.pitch_min_climbout_rad = takeoff_pitch_min;
-    queue_tecs(d, dt_s);
     out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);
   } else {
     // Outside climbout PX4 passes FW_P_LIM_MIN / FW_P_LIM_MAX (not the launch detector's limit).
-    TecsDemand d = base_demand(curr.alt_m, target_airspeed(config_.airspeed_trim_m_s,
-                                                           out_.roll_sp_rad, airspeed_usable(s)));
-    d.throttle_max = takeoff_throttle;
-    queue_tecs(d, dt_s);
+    queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, true, curr, dt_s).throttle_max =
+        takeoff_throttle;
   }
   // Belt and braces, as PX4: idle until the motor is enabled, whatever TECS computed.
   if (!motor_on) {
@@ -253,12 +273,10 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
   }
   out_.roll_sp_rad = l1_.roll_setpoint();
   out_.yaw_sp_rad = l1_.nav_bearing();
-  update_groundspeed_undershoot(s, curr, r_nb);
   // A mission's DO_CHANGE_SPEED replaces FW_AIRSPD_TRIM (PX4: the setpoint's cruising speed).
   const float cruise =
       mission_.cruise_airspeed() > 0.0F ? mission_.cruise_airspeed() : config_.airspeed_trim_m_s;
-  queue_tecs(base_demand(curr.alt_m, target_airspeed(cruise, out_.roll_sp_rad, airspeed_usable(s))),
-             dt_s);
+  queue_tecs(curr.alt_m, cruise, true, curr, dt_s);
 }
 
 void PositionController::control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb,
@@ -308,14 +326,12 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     out_.roll_sp_rad = l1_.roll_setpoint();
   }
   out_.yaw_sp_rad = l1_.nav_bearing();
-  update_groundspeed_undershoot(s, curr, r_nb);
 
   // Vertical. Over the flat simulated ground the terrain is the landing item's altitude.
   const float terrain = curr.alt_m;
   const float airspeed_land = lc.airspeed_scale * config_.airspeed_min_m_s;
   const float throttle_land =
       config_.throttle_min + (config_.throttle_max - config_.throttle_min) * 0.1F;
-  const float airspeed_sp = target_airspeed(airspeed_land, out_.roll_sp_rad, airspeed_usable(s));
 
   if (alt < terrain + landing_slope_.flare_alt_m() || landing_.noreturn_vertical) {
     // Flare (no return): the height demand follows the flare curve and never rises again.
@@ -331,7 +347,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       flare_alt = landing_.flare_curve_alt_last_m;
       landing_.stay_on_ground = true;
     }
-    TecsDemand d = base_demand(terrain + flare_alt, airspeed_sp);
+    TecsDemand& d = queue_tecs(terrain + flare_alt, airspeed_land, true, curr, dt_s);
     d.pitch_min_rad = lc.flare_pitch_min_rad;
     d.pitch_max_rad = lc.flare_pitch_max_rad;
     d.throttle_min = 0.0F;
@@ -339,7 +355,6 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     d.throttle_cruise = throttle_land;
     d.pitch_min_climbout_rad =
         landing_.motor_limited ? lc.flare_pitch_min_rad : config_.pitch_min_rad;
-    queue_tecs(d, dt_s);
     const float height = alt - terrain;
     if (!landing_.noreturn_vertical) {
       landing_.flare_pitch_sp_rad = 0.0F;
@@ -364,7 +379,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       alt_desired = terrain + slope_alt;
       landing_.on_slope = true;
     }
-    queue_tecs(base_demand(alt_desired, airspeed_sp), dt_s);
+    queue_tecs(alt_desired, airspeed_land, true, curr, dt_s);
   }
 }
 

@@ -117,9 +117,11 @@ class PositionController {
 
   /// update_checked() in two parts, for a caller that spreads one 50 Hz update over two base
   /// ticks (the flight application does: no tick carries all of it). update_lateral() is the
-  /// navigator, L1 and everything that decides TECS's demand (roll, yaw, the demand, the landing's
-  /// decisions); update_longitudinal() then runs TECS on its own tick's state with that demand
-  /// and the dt of update_lateral() (pitch, throttle). update_checked() is the two on one state.
+  /// navigator, L1 and everything that decides TECS's demand but its airspeed (roll, yaw, the
+  /// height and limits, the landing's decisions); update_longitudinal() then completes the
+  /// demand's airspeed (the ground-speed undershoot, the turn's stall floor) and runs TECS, both on
+  /// its own tick's state, with the dt of update_lateral() (pitch, throttle). update_checked() is
+  /// the two on one state.
   /// Without a pending demand (not launched, a rejected dt) update_longitudinal() does nothing.
   const PositionControlOutput& update_lateral(const VehicleState& state,
                                               const AttitudeSolution& att, float dt_s);
@@ -153,14 +155,17 @@ class PositionController {
   /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)) (the
   /// raised floor only with a valid airspeed, as PX4).
   float target_airspeed(float demand_m_s, float roll_sp_rad, bool airspeed_valid) const;
-  void update_groundspeed_undershoot(const VehicleState& s, const PositionSetpoint& curr,
-                                     const Eigen::Matrix3f& r_nb);
+  /// On TECS's tick (update_longitudinal), for the demand L1's part left.
+  void update_groundspeed_undershoot(const VehicleState& s, const Eigen::Matrix3f& r_nb);
   /// Velocity L1 navigates on: ground velocity, or PX4's airspeed-along-heading vector when the
   /// ground speed is under 3 m/s or more than 90 deg off the heading (wind above airspeed).
   Eigen::Vector2f nav_velocity(const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
-  TecsDemand base_demand(float alt_sp_m, float airspeed_sp_m_s) const;
-  /// Leaves TECS's demand for update_longitudinal() (and its status for the log).
-  void queue_tecs(const TecsDemand& demand, float dt_s);
+  /// Leaves TECS's demand for update_longitudinal() (and its height for the log): the height, the
+  /// airspeed asked, m/s EAS (with raise_airspeed update_longitudinal() adds the ground-speed
+  /// undershoot and raises it to the bank's stall floor, target_airspeed), and the configured
+  /// limits, returned for the caller to change. curr is the setpoint L1 flew.
+  TecsDemand& queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
+                         const PositionSetpoint& curr, float dt_s);
   void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
   void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
@@ -190,6 +195,10 @@ class PositionController {
     bool active = false;
     TecsDemand demand;
     float dt_s = 0.0F;
+    /// The demand's airspeed is raised on TECS's tick (undershoot, stall floor); the climbout
+    /// flies FW_AIRSPD_TRIM as asked.
+    bool raise_airspeed = false;
+    bool undershoot = false;      ///< a valid setpoint and L1 not circling: the undershoot applies
     bool pitch_override = false;  ///< the landing flare sends its own pitch, not TECS's
     float pitch_sp_rad = 0.0F;
     bool throttle_override = false;  ///< take-off: idle until the motor is enabled
@@ -210,6 +219,8 @@ class PositionController {
   Eigen::Vector2f launch_ne_ = Eigen::Vector2f::Zero();  ///< where the launch was detected
   float launch_heading_rad_ = 0.0F;
   float groundspeed_undershoot_ = 0.0F;  ///< m/s
+  /// m/s EAS: at or above it target_airspeed's stall floor cannot bind (set in configure()).
+  float airspeed_floor_bound_m_s_ = 0.0F;
 };
 
 }  // namespace fc

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,8 @@
 #include <numbers>
 #include <span>
 #include <vector>
+
+#include "shared/core/sin_cos.hpp"
 
 namespace {
 
@@ -149,6 +152,42 @@ TEST(PositionController, HeadWindRaisesTheAirspeedDemand) {
   pc.update(s, kDt);
   EXPECT_FLOAT_EQ(pc.status().groundspeed_undershoot_m_s, 0.0F);
   EXPECT_FLOAT_EQ(pc.status().airspeed_sp_m_s, 15.0F);
+}
+
+// The airspeed demand's stall floor, FW_AIRSPD_MIN / sqrt(cos(roll)) with airspeed: where it cannot
+// bind the controller skips it (no cosine); the demand must be the whole rule's, bit for bit, both
+// where the floor binds (a high FW_AIRSPD_MIN in a hard bank) and where it does not.
+TEST(PositionController, AirspeedFloorInTurnsIsTheWholeRuleBitForBit) {
+  const std::array<MissionItem, 1> m{item(MissionCommand::Waypoint, 0, 2000, 30)};
+  for (const float airspeed_min : {10.0F, 14.0F}) {
+    fc::PositionControllerConfig cfg;
+    cfg.airspeed_min_m_s = airspeed_min;
+    fc::PositionController pc(cfg);
+    ASSERT_TRUE(pc.load_mission(m).ok());
+    fc::VehicleState s;
+    s.pos_ned = Eigen::Vector3f(0, 0, -30);
+    s.airspeed_ias = s.airspeed_tas = 15.0F;
+    s.airspeed_valid = true;
+    bool floor_bound = false;
+    // Flying north, then turning towards the waypoint east: the roll setpoint sweeps up to the
+    // limit and back (the aircraft's own bank stays level: only the setpoint matters here).
+    for (int k = 0; k < 60; ++k) {
+      const float psi = static_cast<float>(k) * 1.5F * kDeg;
+      s.vel_ned = Eigen::Vector3f(15.0F * std::cos(psi), 15.0F * std::sin(psi), 0.0F);
+      s.q_nb = Eigen::AngleAxisf(psi, Eigen::Vector3f::UnitZ());
+      pc.update(s, kDt);
+      if (pc.status().phase != MissionPhase::Items) continue;
+      const float roll = pc.output().roll_sp_rad;
+      const float c = fc::sin_cos(roll).cos;
+      const float v_min = std::clamp(airspeed_min / std::sqrt(c), airspeed_min, 20.0F);
+      const float want = std::clamp(15.0F + pc.status().groundspeed_undershoot_m_s, v_min, 20.0F);
+      EXPECT_EQ(pc.status().airspeed_sp_m_s, want) << "min " << airspeed_min << " step " << k;
+      floor_bound = floor_bound || want > 15.0F;
+    }
+    // With 14 m/s the floor binds in the bank (14 / sqrt(cos 50 deg) = 17.5); with 10 it never
+    // does.
+    EXPECT_EQ(floor_bound, airspeed_min > 12.0F) << "min " << airspeed_min;
+  }
 }
 
 TEST(PositionController, L1NavigatesOnAirspeedWhenWindExceedsIt) {
