@@ -503,6 +503,10 @@ void Ekf::fuse_due() {
   if (status_.gps && time_us_ > last_gps_sample_us_ + kGpsLostUs) status_.gps = false;
 }
 
+float Ekf::since_valid_s(std::uint64_t valid_us) const {
+  return time_us_ > valid_us ? static_cast<float>(time_us_ - valid_us) * 1e-6F : 0.0F;
+}
+
 float Ekf::test_ratio(const ekf::Observation& o, float measured, float var, float gate) const {
   // H P H^T over the upper triangle (within a fusion group only it is current): the Jacobian rows
   // list their indices in ascending order, so each pair j < k is P(index_j, index_k), counted
@@ -656,18 +660,22 @@ void Ekf::fuse_gps_vel(const GpsSample& g) {
 
 void Ekf::fuse_gps_pos(const GpsSample& g) {
   if (!status_.gps) return;  // aiding ended (or restarted) since the velocity half
+  // The position is valid at g.time_us, but the velocity half took the fusion tick of that
+  // time, so the filter has stepped on since: the sample is carried to the state's time on the
+  // filter's velocity (README.md, "Measurements carried to the state's time").
+  const Eigen::Vector3f pos = g.pos_ned_m + x_.vel_ned * since_valid_s(g.time_us);
   // North and east pass or fail together.
   const float var_p = sq(cfg_.gps_pos_noise_m);
   float ratio_p = 0.0F;
   for (int k = 0; k < 2; ++k) {
-    ratio_p = std::max(ratio_p, test_ratio(state_observation(kPos + k, x_.pos_ned(k)),
-                                           g.pos_ned_m(k), var_p, cfg_.gps_pos_gate));
+    ratio_p = std::max(ratio_p, test_ratio(state_observation(kPos + k, x_.pos_ned(k)), pos(k),
+                                           var_p, cfg_.gps_pos_gate));
   }
   status_.pos_test_ratio = std::sqrt(ratio_p);
   set_check(status_, InnovationCheck::PosNe, ratio_p > 1.0F);
   if (ratio_p <= 1.0F) {
     for (int k = 0; k < 2; ++k) {
-      if (fuse_scalar(state_observation(kPos + k, x_.pos_ned(k)), g.pos_ned_m(k), var_p, false) ==
+      if (fuse_scalar(state_observation(kPos + k, x_.pos_ned(k)), pos(k), var_p, false) ==
           Fusion::Numerical) {
         status_.filter_fault_flags |= static_cast<std::uint16_t>(
             static_cast<unsigned>(FilterFault::PosN) << static_cast<unsigned>(k));
@@ -678,7 +686,7 @@ void Ekf::fuse_gps_pos(const GpsSample& g) {
   } else {
     ++status_.gps_pos.rejected;
   }
-  if (status_.gps_hgt) fuse_gps_height(g);
+  if (status_.gps_hgt) fuse_gps_height(pos.z());
   // Persistently refused, the filter has drifted from GPS, which wins (EKF2: no velocity or
   // position fusion for the timeout, or no position fusion for twice that).
   if (time_us_ > last_gps_fused_us_ + cfg_.gps_reset_timeout_us ||
@@ -693,7 +701,10 @@ void Ekf::fuse_gps_pos(const GpsSample& g) {
 void Ekf::fuse_baro(const BaroSample& b) {
   baro_delayed_ = b;
   have_baro_delayed_ = true;
-  const float height = b.alt_m - baro_offset_m_;
+  // Valid at b.time_us, fused at the state's time (the first filter step at or after it, or a
+  // step or two later when another group took the fusion tick): carried on the filter's vertical
+  // velocity (README.md, "Measurements carried to the state's time").
+  const float height = b.alt_m - baro_offset_m_ - x_.vel_ned.z() * since_valid_s(b.time_us);
   if (!status_.baro_hgt) {
     // Not the height source: its offset follows the estimate (EKF2: a 10 s low-pass, its rate
     // limited to 0.1 m/s), so a switch back starts near the current height.
@@ -727,11 +738,11 @@ void Ekf::fuse_baro(const BaroSample& b) {
   ++status_.baro.rejected;
 }
 
-void Ekf::fuse_gps_height(const GpsSample& g) {
+void Ekf::fuse_gps_height(float pos_d_m) {
   ekf::Observation o = ekf::observe_state(kPos + 2, -1.0F);
   o.predicted = -x_.pos_ned.z();
   const float var = sq(kGpsHgtNoiseScale * cfg_.gps_pos_noise_m);
-  const float height = -g.pos_ned_m.z();
+  const float height = -pos_d_m;
   // EKF2 gates GPS height with EKF2_BARO_GATE.
   const float ratio = test_ratio(o, height, var, cfg_.baro_gate);
   status_.hgt_test_ratio = std::sqrt(ratio);

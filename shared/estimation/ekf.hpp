@@ -91,8 +91,11 @@ class Ekf {
   void fuse_gps_vel(const GpsSample& g);
   void fuse_gps_pos(const GpsSample& g);
   void fuse_baro(const BaroSample& b);
-  /// GPS height (while it is the height source), a scalar of the GPS position group.
-  void fuse_gps_height(const GpsSample& g);
+  /// GPS height (while it is the height source), a scalar of the GPS position group: the
+  /// sample's down position carried to the state's time.
+  void fuse_gps_height(float pos_d_m);
+  /// The time from a sample's time of validity to the state's (0 if not later), s.
+  float since_valid_s(std::uint64_t valid_us) const;
   /// EKF2's controlHeightSensorTimeouts(), once per fusion tick: the IMU blame check, and after
   /// the height timeout (or 0.5 s of bad vertical acceleration) a height reset to baro or GPS,
   /// switching the source (README.md, height source).

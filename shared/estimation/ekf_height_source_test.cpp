@@ -107,11 +107,16 @@ TEST(EkfHeightSource, GpsHeightIsADenseScalarUpdateOfTheDownPosition) {
       dx += gain * innov;
       p -= gain * (h.transpose() * p);
     };
+    // The sample is valid at its arrival less the GPS delay and is carried to the state's time on
+    // the filter's velocity (the position group runs a filter step after the velocity's).
+    const float since_valid_s =
+        static_cast<float>(e.time_delayed_us() - (g.time_us - f.gps_delay_us)) * 1e-6F;
+    const Eigen::Vector3f z = g.pos_ned_m + x0.vel_ned * since_valid_s;
     const float var_ne = 0.5F * 0.5F, var_h = 0.75F * 0.75F;
-    update(ekf::kPos, 1.0F, g.pos_ned_m.x(), x0.pos_ned.x(), var_ne);
-    update(ekf::kPos + 1, 1.0F, g.pos_ned_m.y(), x0.pos_ned.y(), var_ne);
-    update(ekf::kPos + 2, -1.0F, -g.pos_ned_m.z(), -x0.pos_ned.z(), var_h);
-    worst_innov = std::max(worst_innov, std::fabs(g.pos_ned_m.z() - x0.pos_ned.z()));
+    update(ekf::kPos, 1.0F, z.x(), x0.pos_ned.x(), var_ne);
+    update(ekf::kPos + 1, 1.0F, z.y(), x0.pos_ned.y(), var_ne);
+    update(ekf::kPos + 2, -1.0F, -z.z(), -x0.pos_ned.z(), var_h);
+    worst_innov = std::max(worst_innov, std::fabs(z.z() - x0.pos_ned.z()));
     ekf::State x = x0;
     ekf::inject(x, dx);
     worst_state = std::max({worst_state, (x.pos_ned - e.state().pos_ned).norm(),

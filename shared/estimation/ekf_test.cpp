@@ -219,6 +219,27 @@ TEST(Ekf, TheDelayedHorizonRemovesTheGpsLag) {
   EXPECT_GT(g.position_error(naive), 1.0F);
 }
 
+TEST(Ekf, AGpsPositionFusedAFilterStepLateIsCarriedToTheStatesTime) {
+  // The GPS position group runs on the fusion tick after the velocity's, a filter step (8 ms)
+  // after its time of validity; fused as measured, it pulled the state back by speed x 8 ms
+  // (0.12 m at 15 m/s, along the track). Carried on the filter's velocity, the delayed state
+  // meets the truth of its own time. Straight and level, exact sensors; measured from 20 s on.
+  SyntheticFlight f;
+  fc::Ekf ekf(sim_config(f));
+  f.run(ekf, 20.0F);
+  ASSERT_TRUE(ekf.output().valid);
+  float worst = 0.0F;
+  for (int k = 0; k < 20 * 250; ++k) {
+    f.tick(ekf);
+    const float t = static_cast<float>(ekf.time_delayed_us()) * 1e-6F;
+    worst = std::max(worst, (ekf.state().pos_ned - f.position(t)).norm());
+  }
+  std::printf("straight at 15 m/s: delayed state's position error %.3f m worst\n",
+              static_cast<double>(worst));
+  EXPECT_LT(worst, 0.02F);
+  EXPECT_EQ(ekf.status().gps_pos.rejected, 0U);
+}
+
 TEST(Ekf, NonFiniteSamplesOfEveryTypeAreCountedAndSkipped) {
   SyntheticFlight f = turning_flight();
   fc::Ekf ekf(sim_config(f));

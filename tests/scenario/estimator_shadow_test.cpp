@@ -39,16 +39,21 @@ constexpr double kChi2Lo1 = 0.000982, kChi2Hi1 = 5.0239;
 // and lie above the simulator's (magnetometer 0.05 G against 0.0004 G, GPS velocity 0.5 m/s
 // against 0.1 m/s, barometer 2 m against some 0.1 m), so the filter is conservative by design and
 // its NEES falls below the lower bound; what breaks a Kalman filter is overconfidence, the NEES
-// above the upper bound (good samples gated out, fusions overweighted). 90% rather than 95%: the
-// samples are correlated over seconds, so a 200 s flight holds only some hundred independent ones.
-constexpr double kNeesMinUnderUpper = 0.90;
-// The matched filter's criterion (NoiseModel::Matched): at least this fraction of the samples
-// inside the two-sided 95% interval, attitude and position. A consistent filter gives 95%; over
-// seeds 1..11 the matched filter gives attitude 86.7-99.1% and position 84.2-91.8%
-// (shared/estimation/README.md, consistency), so 0.80 is the sweep's worst less 4 points of
-// margin. Below the 0.90 because the matched filter is still overconfident in position
-// (6.5-13.6% of the samples above the interval; the README says what was found and what is open).
-constexpr double kNeesMinInsideMatched = 0.80;
+// above the upper bound (good samples gated out, fusions overweighted). 95%, the bound's own
+// fraction: over seeds 1..20 the worst is 98.7% (position, seed 20; shared/estimation/README.md,
+// consistency), and EKF2's ACC_B_NOISE gives 61.8% on seed 3.
+constexpr double kNeesMinUnderUpper = 0.95;
+// The matched filter's criteria (NoiseModel::Matched), a consistent filter giving 95% inside the
+// two-sided 95% interval and 2.5% above it. Position at least 90% inside (the figure;
+// seeds 1..20 give 93.8-97.4% since GPS position and the barometer are carried to the state's
+// time). Attitude at least 80% inside: seeds 1..20 give 85.3-98.9%, what is missing lies under the
+// lower bound (conservative: the gyro and magnetometer noises are inflated above the sensors',
+// README). Overconfidence, the fraction above the interval, at most 5% for both: seeds 1..20 give
+// position 0.9-4.2% and attitude 0.0-2.6%; before the carry the position's was 5.8-13.6% (6.5% on
+// seed 11, the suite's), which the inside criterion alone did not catch.
+constexpr double kNeesMinInsideMatchedPos = 0.90;
+constexpr double kNeesMinInsideMatchedAtt = 0.80;
+constexpr double kNeesMaxOverMatched = 0.05;
 
 struct ShadowResult {
   double align_s = -1.0;
@@ -64,6 +69,12 @@ struct ShadowResult {
   double nees_att_over = 0.0, nees_pos_over = 0.0;  ///< above the two-sided interval
   // The position NEES split: horizontal (2 dof) and vertical (1 dof) inside their intervals.
   double nees_hor_inside = 0.0, nees_vert_inside = 0.0;
+  /// The delayed state's mean position error along the ground track (truth - estimate, positive:
+  /// the estimate trails the truth), over the samples faster than 5 m/s over ground, m: a bias
+  /// here is a lag (a measurement fused at a later state than its time of validity).
+  double along_track_mean_m = 0.0;
+  /// The delayed state's down error, RMS, against the RMS of its sigma, m.
+  double vert_err_rms_m = 0.0, vert_sigma_rms_m = 0.0;
   std::size_t nees_samples = 0;
   double datum_shift_m = 0.0;  ///< the filter's height zero above home (ShadowOptions::baro_datum)
   std::size_t nees_no_truth = 0;  ///< delayed-horizon times with no truth recorded (must be 0)
@@ -192,6 +203,8 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, const ShadowOptions& opt 
   double att_sq = 0.0, pos_sq = 0.0;
   std::size_t att_in = 0, pos_in = 0, att_under = 0, pos_under = 0;
   std::size_t att_over = 0, pos_over = 0, hor_in = 0, vert_in = 0;
+  double along_sum = 0.0, vert_sq = 0.0, vert_var = 0.0;
+  std::size_t along_n = 0;
   std::deque<sim::TruthState> history;  // the last ticks' truth, over the filter's horizon
   std::uint64_t next_trace_us = 0;
   double last_baro_alt_m = sensors.home_alt_msl_m;  // the newest barometer sample, MSL
@@ -276,6 +289,13 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, const ShadowOptions& opt 
     const double nees_vert = d_pos.z() * d_pos.z() / p_pos(2, 2);
     hor_in += nees_hor >= kChi2Lo2 && nees_hor <= kChi2Hi2 ? 1 : 0;
     vert_in += nees_vert >= kChi2Lo1 && nees_vert <= kChi2Hi1 ? 1 : 0;
+    vert_sq += d_pos.z() * d_pos.z();
+    vert_var += p_pos(2, 2);
+    const Eigen::Vector2d ground_vel = then->vel_ned.head<2>();
+    if (ground_vel.norm() > 5.0) {
+      along_sum += ground_vel.normalized().dot(d_hor);
+      ++along_n;
+    }
   }
   const double n = static_cast<double>(std::max<std::size_t>(r.samples, 1));
   r.att_rms_deg = std::sqrt(att_sq / n);
@@ -289,6 +309,9 @@ ShadowResult fly_shadow(const sim::sitl::Scenario& sc, const ShadowOptions& opt 
   r.nees_pos_over = static_cast<double>(pos_over) / nn;
   r.nees_hor_inside = static_cast<double>(hor_in) / nn;
   r.nees_vert_inside = static_cast<double>(vert_in) / nn;
+  r.along_track_mean_m = along_sum / static_cast<double>(std::max<std::size_t>(along_n, 1));
+  r.vert_err_rms_m = std::sqrt(vert_sq / nn);
+  r.vert_sigma_rms_m = std::sqrt(vert_var / nn);
   r.status = ekf.status();
   r.summary = run.summary();
   return r;
@@ -302,17 +325,17 @@ void print(const char* what, const ShadowResult& r) {
       "%.3f deg max (at %.1f s), %.3f deg max from 10 s on; horizontal position error %.3f m RMS; "
       "wind error from 60 s on %.3f m/s max; "
       "NEES under the upper 95%% chi-square(3) bound: attitude %.1f%%, position %.1f%% (inside the "
-      "two-sided 95%% interval: %.1f%%, %.1f%%)\n"
+      "two-sided 95%% interval: %.1f%%, %.1f%%; above it: %.1f%%, %.1f%%)\n"
       "  fused/rejected: gps vel %u/%u, gps pos %u/%u, baro %u/%u, mag %u/%u, airspeed %u/%u, "
       "sideslip %u/%u; resets %u (vel %u, pos %u, hgt %u)\n",
       what, std::string(sim::sitl::to_string(r.summary.end)).c_str(), r.summary.duration_s,
       r.summary.max_cross_track_m, r.align_s, r.att_rms_deg, r.att_max_deg, r.att_max_at_s,
       r.att_max_flight_deg, r.pos_rms_m, r.wind_max_err_m_s, 100.0 * r.nees_att_under,
       100.0 * r.nees_pos_under, 100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside,
-      s.gps_vel.fused, s.gps_vel.rejected, s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused,
-      s.baro.rejected, s.mag.fused, s.mag.rejected, s.airspeed.fused, s.airspeed.rejected,
-      s.sideslip.fused, s.sideslip.rejected, s.filter_reset_count, s.vel_reset_count,
-      s.pos_reset_count, s.hgt_reset_count);
+      100.0 * r.nees_att_over, 100.0 * r.nees_pos_over, s.gps_vel.fused, s.gps_vel.rejected,
+      s.gps_pos.fused, s.gps_pos.rejected, s.baro.fused, s.baro.rejected, s.mag.fused,
+      s.mag.rejected, s.airspeed.fused, s.airspeed.rejected, s.sideslip.fused, s.sideslip.rejected,
+      s.filter_reset_count, s.vel_reset_count, s.pos_reset_count, s.hgt_reset_count);
 }
 
 /// The consistency criterion (kNeesMinUnderUpper) on attitude and position.
@@ -323,12 +346,15 @@ void expect_consistent(const ShadowResult& r, const char* what) {
   EXPECT_GE(r.nees_pos_under, kNeesMinUnderUpper) << what << ": position NEES";
 }
 
-/// The matched filter's criterion (kNeesMinInsideMatched) on attitude and position.
+/// The matched filter's criteria (kNeesMinInsideMatched*, kNeesMaxOverMatched) on attitude and
+/// position.
 void expect_consistent_two_sided(const ShadowResult& r, const char* what) {
   EXPECT_EQ(r.nees_no_truth, 0U) << what;
   EXPECT_GT(r.nees_samples, 40'000U) << what;
-  EXPECT_GE(r.nees_att_inside, kNeesMinInsideMatched) << what << ": attitude NEES";
-  EXPECT_GE(r.nees_pos_inside, kNeesMinInsideMatched) << what << ": position NEES";
+  EXPECT_GE(r.nees_att_inside, kNeesMinInsideMatchedAtt) << what << ": attitude NEES";
+  EXPECT_GE(r.nees_pos_inside, kNeesMinInsideMatchedPos) << what << ": position NEES";
+  EXPECT_LE(r.nees_att_over, kNeesMaxOverMatched) << what << ": attitude NEES above the interval";
+  EXPECT_LE(r.nees_pos_over, kNeesMaxOverMatched) << what << ": position NEES above the interval";
 }
 
 sim::sitl::Scenario rectangle_scenario() {
@@ -445,7 +471,9 @@ TEST(EstimatorShadow, ThirtySecondsWithoutGpsDeadReckonsOnAirspeedAndWind) {
 // noise parameters (set_noise()); FWFAIL_SHADOW_HOME_DATUM=1 takes the vertical NEES against home's
 // height instead of the filter's datum). Columns: *_ub under the upper 95% bound, *_2s inside the
 // two-sided interval, *_over above it, hor_2s and vert_2s the position's horizontal (2 dof) and
-// vertical (1 dof) parts inside theirs, datum_m the filter's height zero above home.
+// vertical (1 dof) parts inside theirs, along_m the delayed state's mean error along the ground
+// track (positive: trailing the truth; a lag), vert_rms_m and vert_sig_m its down error's RMS and
+// its sigma's, datum_m the filter's height zero above home.
 TEST(EstimatorShadow, DISABLED_SeedSweep) {
   unsigned first = 1, last = 10;
   if (const char* env = std::getenv("FWFAIL_SHADOW_SEEDS")) {
@@ -470,7 +498,7 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
   std::printf(
       "seed  att_rms_deg  att_max_deg (at s)  att_max_10s_deg  pos_rms_m  wind_err_m_s  "
       "nees_att_ub  nees_pos_ub  nees_att_2s  nees_pos_2s  att_over  pos_over  hor_2s  vert_2s  "
-      "datum_m  resets  mag_rej  gps_rej\n");
+      "along_m  vert_rms_m  vert_sig_m  datum_m  resets  mag_rej  gps_rej\n");
   for (unsigned seed = first; seed <= last; ++seed) {
     sim::sitl::Scenario sc = rectangle_scenario();
     sc.seed = seed;
@@ -479,12 +507,14 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
         sc, {.trace = trace, .noise = noise, .overrides = overrides, .baro_datum = baro_datum});
     std::printf(
         "%4u  %11.3f  %11.3f (%5.1f)  %15.3f  %9.3f  %12.3f  %10.1f%%  %10.1f%%  %10.1f%%  "
-        "%10.1f%%  %7.1f%%  %7.1f%%  %5.1f%%  %6.1f%%  %7.3f  %6u  %7u  %7u\n",
+        "%10.1f%%  %7.1f%%  %7.1f%%  %5.1f%%  %6.1f%%  %7.3f  %10.3f  %10.3f  %7.3f  %6u  %7u  "
+        "%7u\n",
         seed, r.att_rms_deg, r.att_max_deg, r.att_max_at_s, r.att_max_flight_deg, r.pos_rms_m,
         r.wind_max_err_m_s, 100.0 * r.nees_att_under, 100.0 * r.nees_pos_under,
         100.0 * r.nees_att_inside, 100.0 * r.nees_pos_inside, 100.0 * r.nees_att_over,
         100.0 * r.nees_pos_over, 100.0 * r.nees_hor_inside, 100.0 * r.nees_vert_inside,
-        r.datum_shift_m, r.status.filter_reset_count, r.status.mag.rejected,
+        r.along_track_mean_m, r.vert_err_rms_m, r.vert_sigma_rms_m, r.datum_shift_m,
+        r.status.filter_reset_count, r.status.mag.rejected,
         r.status.gps_pos.rejected + r.status.gps_vel.rejected);
     worst_rms = std::max(worst_rms, r.att_rms_deg);
     worst_max = std::max(worst_max, r.att_max_deg);
