@@ -63,7 +63,7 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     {Task::MavlinkParse, "mavlink_parse_byte", "mav", 150},
     // fc::Ekf per 250 Hz tick (pushes and update). Measured over the budget replay (the
     // budget_flight trace, seed 1, 18,240 ticks flown on the estimate, the image's -O2): 12,960
-    // worst, 9,085 mean; 15,000 (the target for the estimator) leaves 14 %. PX4 v1.10's EKF
+    // worst, 9,094 mean; 15,000 (the target for the estimator) leaves 14 %. PX4 v1.10's EKF
     // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
     // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
