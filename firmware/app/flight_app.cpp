@@ -127,27 +127,26 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const fc::VehicleStat
   return run(now_us, state, finite(state), rc);
 }
 
-fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& sensors,
+fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, SensorInput& sensors,
                                      const hal::RcFrame& rc) {
   // The chain decides before the estimator: the sensor injector attacks this tick's samples, and
-  // everything downstream (the estimator, the controllers' airspeed) sees the attacked ones.
+  // everything downstream (the voters, the estimator, the checks, the controllers' airspeed) sees
+  // the attacked ones.
   decide_failures(now_us, rc);
-  const SensorInput* in = &sensors;
   {
-    // The injection point, on every sensor tick: with the actuator-only chain, or no sensor
-    // failed, the samples pass as they are (no copy).
+    // The injection point, on every sensor tick, in the drivers' buffer: a failed sensor's fields
+    // only (no copy of the samples); with the actuator-only chain, or no sensor failed, nothing.
     const ScopedCost c(counter(Task::SensorInjector), cost_);
     if (failure_.joint() && failure_.sensor_injector().mask() != 0U) {
-      attacked_ = sensors;
-      inject_sensor_failures(failure_.sensor_injector(), attacked_);
-      in = &attacked_;
+      inject_sensor_failures(failure_.sensor_injector(), sensors);
     }
   }
+  const SensorInput& in = sensors;
   const fc::ImuSample* imu = nullptr;
   {
     // PX4 v1.10's sensors module in front of ekf2: the voters pick the gyro and accelerometer.
     const ScopedCost c(counter(Task::ImuVote), cost_);
-    imu = &imus_.update(now_us, *in);
+    imu = &imus_.update(now_us, in);
   }
   {
     const ScopedCost c(counter(Task::Estimator), cost_);
@@ -159,7 +158,7 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
       ++status_.imu.bias_resets;
       monitors_.on_imu_bias_reset();
     }
-    feed(ekf_, *in, *imu);
+    feed(ekf_, in, *imu);
   }
   status_.imu.gyro = static_cast<std::uint8_t>(imus_.gyro().selected());
   status_.imu.accel = static_cast<std::uint8_t>(imus_.accel().selected());
@@ -174,16 +173,16 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, const SensorInput& se
   status_.estimator_resets = es.filter_reset_count;
   // PX4 checks once, when asked to arm, on the ground; in the air it keeps flying whatever the
   // estimator reports (the failsafe's state loss covers an estimate that becomes unusable).
-  if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed && in->landed) {
+  if (!status_.estimator_armed && status_.estimator_check == EstimatorCheck::Passed && in.landed) {
     status_.estimator_armed = true;
   }
   if (!status_.estimator_armed) return disarmed(now_us);
-  fc::VehicleState state = estimated_state(e, *in);
+  fc::VehicleState state = estimated_state(e, in);
   // The sensor checks, and PX4 v1.10's responses: a failed airspeed is dropped (aspd_use_inhibit:
   // TECS without airspeed, the rate loops scaled at trim); a lost global position flies the
   // navigator's GPS-failure glide (in run()); a stale IMU is logged (the voters failed over to
   // the other IMU before the estimator; with one IMU PX4 flies on it), a bias jump too.
-  monitors_.update(now_us, *in, e, ekf_.state(), es, imus_);
+  monitors_.update(now_us, in, e, ekf_.state(), es, imus_);
   if (monitors_.airspeed_inhibit()) state.airspeed_valid = false;
   update_gps_glide(now_us);
   status_.sensor_faults = monitors_.faults();

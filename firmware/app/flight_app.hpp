@@ -123,8 +123,11 @@ class FlightApp {
   /// its output. Until its preflight check has passed once (FlightStatus::estimator_check) the
   /// application is disarmed: safe outputs, no launch detection, no failsafe. Do not mix with the
   /// state tick in one flight.
-  fc::ActuatorCommands tick(std::uint64_t now_us, const SensorInput& sensors,
-                            const hal::RcFrame& rc);
+  /// `sensors` is the drivers' buffer of this tick, attacked in place by the sensor injector
+  /// (the joint chain, a sensor failed): afterwards it holds what the estimator, the voters and
+  /// the checks saw, as a failed sensor's own output would (PX4: the injection sits between the
+  /// drivers and the estimator). Give each tick a buffer of new samples, never an attacked one.
+  fc::ActuatorCommands tick(std::uint64_t now_us, SensorInput& sensors, const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
 
@@ -230,8 +233,6 @@ class FlightApp {
   bool imu_bias_reset_due_ = false;
   bool gps_glide_ = false;  ///< the global position is lost: fly the GPS-failure glide
   std::uint64_t gps_glide_since_us_ = 0;  ///< when the glide last started
-  /// The sensor tick's samples after the sensor injector (joint chain only).
-  SensorInput attacked_{};
 };
 
 }  // namespace fw

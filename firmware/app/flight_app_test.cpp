@@ -518,6 +518,12 @@ fw::SensorInput at_rest(std::uint64_t k) {
   return in;
 }
 
+/// One sensor tick on a new drivers' buffer (the tick attacks it in place).
+fc::ActuatorCommands sensor_tick(fw::FlightApp& app, std::uint64_t now_us, fw::SensorInput in,
+                                 const hal::RcFrame& rc) {
+  return app.tick(now_us, in, rc);
+}
+
 TEST(FlightApp, SensorTickIsDisarmedUntilTheEstimatorCheckPassesThenFliesTheEstimate) {
   App a;
   ASSERT_TRUE(a.app.load_mission(kMission).ok());
@@ -527,13 +533,13 @@ TEST(FlightApp, SensorTickIsDisarmedUntilTheEstimatorCheckPassesThenFliesTheEsti
   a.app.set_mode(fc::FlightMode::Stabilized);
   hal::RcFrame sticks = rc;
   sticks.pulse_us[fc::kThrottleChannel - 1U] = 1800;
-  a.app.tick(0, at_rest(0), sticks);
+  sensor_tick(a.app, 0, at_rest(0), sticks);
   EXPECT_EQ(a.app.status().estimator_check, fw::EstimatorCheck::NotAligned);
   EXPECT_FALSE(a.app.status().estimator_armed);
   EXPECT_EQ(a.app.status().output[fc::Actuator::Thr], 0.0F);
   std::uint64_t k = 1;
   for (; k < 2 * 250 && !a.app.status().estimator_armed; ++k)
-    a.app.tick(k * 4000, at_rest(k), sticks);
+    sensor_tick(a.app, k * 4000, at_rest(k), sticks);
   ASSERT_TRUE(a.app.status().estimator_armed) << "not armed after 2 s at rest";
   EXPECT_EQ(a.app.status().estimator_check, fw::EstimatorCheck::Passed);
   EXPECT_TRUE(a.app.estimator().output().valid);
@@ -541,7 +547,7 @@ TEST(FlightApp, SensorTickIsDisarmedUntilTheEstimatorCheckPassesThenFliesTheEsti
   const std::uint64_t align_ticks = a.app.config().estimator.align_time_us / fc::kBaseTickUs;
   EXPECT_GE(k, align_ticks);
   EXPECT_LT(k, align_ticks + 15U);
-  for (std::uint64_t i = 0; i < 10; ++i, ++k) a.app.tick(k * 4000, at_rest(k), sticks);
+  for (std::uint64_t i = 0; i < 10; ++i, ++k) sensor_tick(a.app, k * 4000, at_rest(k), sticks);
   EXPECT_GT(a.app.status().output[fc::Actuator::Thr], 0.5F);  // armed: the stick flies
   EXPECT_EQ(a.app.perf(fw::Task::Estimator).count(), k);
   EXPECT_EQ(a.app.perf(fw::Task::Tick).count(), k);
@@ -557,7 +563,7 @@ TEST(FlightApp, RefusedEstimatorConfigurationIsReportedAndNeverArms) {
   EXPECT_FALSE(app.config_check().ok());
   EXPECT_EQ(app.status().config_fault, fw::ConfigFault::Estimator);
   const auto rc = rc_with_switch(1000);
-  for (std::uint64_t k = 0; k < 250; ++k) app.tick(k * 4000, at_rest(k), rc);
+  for (std::uint64_t k = 0; k < 250; ++k) sensor_tick(app, k * 4000, at_rest(k), rc);
   EXPECT_EQ(app.status().estimator_check, fw::EstimatorCheck::NotAligned);
   EXPECT_FALSE(app.status().estimator_armed);
 }
@@ -577,7 +583,7 @@ TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
     return in;
   };
   std::uint64_t k = 0;
-  for (; k < 100; ++k) a.app.tick(k * 4000, two_imus(k), rc);
+  for (; k < 100; ++k) sensor_tick(a.app, k * 4000, two_imus(k), rc);
   const fw::FlightStatus::ImuVote& imu = a.app.status().imu;
   EXPECT_EQ(imu.gyro, 1U);
   EXPECT_EQ(imu.accel, 1U);
@@ -587,7 +593,7 @@ TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
   EXPECT_FALSE(imu.all_failed);
   EXPECT_EQ(a.app.imu_selection().gyro().faults(0), fc::voter_fault::kStale);
   EXPECT_EQ(imu.bias_resets, 0U) << "refused within the filter's first 10 s";
-  for (; k < 3000; ++k) a.app.tick(k * 4000, two_imus(k), rc);
+  for (; k < 3000; ++k) sensor_tick(a.app, k * 4000, two_imus(k), rc);
   EXPECT_EQ(a.app.status().imu.bias_resets, 1U) << "taken once the filter had run 10 s";
   EXPECT_TRUE(a.app.status().estimator_armed) << "aligned on IMU 1";
   EXPECT_EQ(a.app.perf(fw::Task::ImuVote).count(), k);
@@ -596,7 +602,7 @@ TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
 TEST(FlightApp, OneImuFrozenHasNothingToFailOverTo) {
   App a;
   const auto rc = rc_with_switch(1000);
-  for (std::uint64_t k = 0; k < 100; ++k) a.app.tick(k * 4000, at_rest(k), rc);
+  for (std::uint64_t k = 0; k < 100; ++k) sensor_tick(a.app, k * 4000, at_rest(k), rc);
   EXPECT_EQ(a.app.status().imu.gyro, 0U);
   EXPECT_EQ(a.app.status().imu.failovers, 0U);
   EXPECT_TRUE(a.app.status().imu.all_failed);
@@ -607,7 +613,8 @@ TEST(FlightApp, SensorTickAllocatesNothing) {
   ASSERT_TRUE(a.app.load_mission(kMission).ok());
   const auto rc = rc_with_switch(1000);
   const fc::testing::NoAllocationScope scope;
-  for (std::uint64_t k = 0; k < 2 * 250; ++k) a.app.tick(k * fc::kBaseTickUs, at_rest(k), rc);
+  for (std::uint64_t k = 0; k < 2 * 250; ++k)
+    sensor_tick(a.app, k * fc::kBaseTickUs, at_rest(k), rc);
   EXPECT_EQ(scope.allocations(), 0U);
   EXPECT_TRUE(a.app.status().estimator_armed);
 }
@@ -695,16 +702,17 @@ TEST(FlightApp, JointChainAttacksTheSensorSamplesBeforeTheEstimator) {
   ASSERT_EQ(app.set_failure_replay(timeline), fc::TimelineError::None);
   const auto on = rc_with_switch(2000);
   std::uint64_t k = 0;
-  for (; k < 2 * 250 && !app.status().estimator_armed; ++k) app.tick(k * 4000, at_rest(k), on);
+  for (; k < 2 * 250 && !app.status().estimator_armed; ++k)
+    sensor_tick(app, k * 4000, at_rest(k), on);
   ASSERT_TRUE(app.status().estimator_armed);
   // The switch went on at tick 0: GPS fused at 5 Hz until 2 s (the last samples some delay
   // later), then never again.
-  for (; k < 600; ++k) app.tick(k * 4000, at_rest(k), on);
+  for (; k < 600; ++k) sensor_tick(app, k * 4000, at_rest(k), on);
   const std::uint32_t fused_at_2s = app.estimator().status().gps_pos.fused;
   EXPECT_GT(fused_at_2s, 0U);
   EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
   EXPECT_EQ(app.status().failure_mask, 0U);
-  for (; k < 2000; ++k) app.tick(k * 4000, at_rest(k), on);
+  for (; k < 2000; ++k) sensor_tick(app, k * 4000, at_rest(k), on);
   EXPECT_EQ(app.estimator().status().gps_pos.fused, fused_at_2s) << "lost samples never arrive";
   // Detected: the last sample at 1.8 s, dead reckoning 1 s later, the position lost 5 s more.
   EXPECT_EQ(app.status().sensor_faults.gps_dead_reckoning_us, 2'800'000U);
@@ -712,9 +720,15 @@ TEST(FlightApp, JointChainAttacksTheSensorSamplesBeforeTheEstimator) {
   EXPECT_TRUE(app.sensor_monitors().gps_failed());
   EXPECT_EQ(app.status().sensor_faults.airspeed_us, 0U);
   EXPECT_EQ(app.status().sensor_faults.baro_stuck_us, 0U);
+  // In place: after the tick the drivers' buffer of a GPS tick holds what the estimator saw.
+  fw::SensorInput lost = at_rest(k);
+  ASSERT_TRUE(lost.gps_fresh);
+  app.tick(k * 4000, lost, on);
+  ++k;
+  EXPECT_FALSE(lost.gps_fresh) << "the lost sample, in the caller's buffer";
   // Switch off: ground at once, the next GPS samples reach the estimator again.
   const auto off = rc_with_switch(1000);
-  for (; k < 2500; ++k) app.tick(k * 4000, at_rest(k), off);
+  for (; k < 2500; ++k) sensor_tick(app, k * 4000, at_rest(k), off);
   EXPECT_FALSE(app.sensor_monitors().gps_failed());
   EXPECT_EQ(app.status().failure_components, 0U);
   EXPECT_GT(app.estimator().status().gps_pos.fused, fused_at_2s);
@@ -732,7 +746,7 @@ TEST(FlightApp, SensorInjectorIsTimedApartFromTheEstimator) {
   ASSERT_EQ(app.set_failure_replay(timeline), fc::TimelineError::None);
   app.set_cost_reader(&fake_reader);
   const auto on = rc_with_switch(2000);
-  for (std::uint64_t k = 0; k < 200; ++k) app.tick(k * 4000, at_rest(k), on);
+  for (std::uint64_t k = 0; k < 200; ++k) sensor_tick(app, k * 4000, at_rest(k), on);
   EXPECT_EQ(app.status().failure_components, fc::bit_of_sensor(fc::Sensor::Gps));
   // Every sensor tick has its own sensor-injector reading (two reads: 10).
   EXPECT_EQ(app.perf(fw::Task::SensorInjector).count(), 200U);
@@ -743,7 +757,7 @@ TEST(FlightApp, SensorInjectorIsTimedApartFromTheEstimator) {
   fc::ParamStore plain{fw::kParamTable};
   fw::FlightApp actuators_only = make_app(plain, cfg);
   actuators_only.set_cost_reader(&fake_reader);
-  for (std::uint64_t k = 0; k < 10; ++k) actuators_only.tick(k * 4000, at_rest(k), on);
+  for (std::uint64_t k = 0; k < 10; ++k) sensor_tick(actuators_only, k * 4000, at_rest(k), on);
   EXPECT_EQ(actuators_only.perf(fw::Task::SensorInjector).count(), 10U);
   EXPECT_EQ(actuators_only.perf(fw::Task::Estimator).count(), 10U);
 }

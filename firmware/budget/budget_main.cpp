@@ -149,9 +149,11 @@ int fw::app_main() {
   for (; records < header.record_count; ++records) {
     std::array<std::uint8_t, trace::kRecordBytes> rbuf{};
     if (!file.read_exact(rbuf)) return fail(board, path, "truncated in the records");
-    const trace::Record rec = trace::decode_record(rbuf);
+    // Not const: the sensor tick attacks the samples in place (the drivers' buffer).
+    trace::Record rec = trace::decode_record(rbuf);
     const std::uint32_t position_calls = app.perf(Task::Position).count();
     const std::uint32_t rejected_states = app.status().nonfinite_state_count;
+    if (rec.sensors.gps_fresh && rec.sensors.airspeed_valid) joint_sample = rec.sensors;
     // The sensor tick: the estimator first (Task::Estimator), then the controllers on its output.
     (void)app.tick(rec.now_us, rec.sensors, rec.rc);
     const FlightStatus& st = app.status();
@@ -162,7 +164,6 @@ int fw::app_main() {
                               rec.rc.pulse_us.data(),
                               std::min<std::size_t>(rec.rc.channel_count, rec.rc.pulse_us.size())),
                           st, st.nonfinite_state_count == rejected_states, &read_instructions);
-    if (rec.sensors.gps_fresh && rec.sensors.airspeed_valid) joint_sample = rec.sensors;
     if (st.failure_event) ++failure_events;
     max_failed = std::max<std::uint32_t>(
         max_failed, static_cast<std::uint32_t>(std::popcount(st.failure_mask)));

@@ -48,11 +48,12 @@ bool FailureBench::run_joint(const fc::SensorFailureConfig& sensors, const Senso
   for (std::uint32_t k = 0; k < ticks; ++k) {
     const std::uint64_t now_us = start_us + std::uint64_t{k} * 4000U;
     joint_decide_.add(fine_.cost([&] { j.system.decide(now_us, channels); }));
-    // As FlightApp::tick: with no sensor failed, no copy.
+    // The drivers' new buffer of this tick (not timed), attacked in place as FlightApp::tick
+    // does: with no sensor failed, nothing.
+    j.samples = sample;
     sensor_inject_.add(fine_.cost([&] {
       if (j.system.sensor_injector().mask() != 0U) {
-        j.attacked = sample;
-        inject_sensor_failures(j.system.sensor_injector(), j.attacked);
+        inject_sensor_failures(j.system.sensor_injector(), j.samples);
       }
     }));
     (void)j.system.inject(commanded);

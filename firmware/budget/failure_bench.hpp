@@ -21,7 +21,7 @@ struct FailureBenchCopies {
 struct FailureBenchJoint {
   fc::FailureSystem system{};
   fc::JointFailureStorage storage{};
-  SensorInput attacked{};
+  SensorInput samples{};  ///< the drivers' buffer of a tick, attacked in place
 };
 
 /// The failure chain's decision and the injector timed in batches, finer than the counter's
@@ -48,8 +48,9 @@ class FailureBench {
   /// The joint profile, after the replay (the batch copies' memory then holds one joint
   /// system): the joint chain (`sensors`, FW_AF_SNS_EN's rules and effects) decides on every
   /// 250 Hz tick of `ticks` with the switch on, and the sensor injection point of the
-  /// application attacks `sample` (a copy per tick, as the application does), each call timed
-  /// alone with the FineTimer. False when the joint configuration is refused.
+  /// application attacks `sample` in place (copied into the drivers' buffer before each tick,
+  /// untimed, as a driver writes it), each call timed alone with the FineTimer. False when the
+  /// joint configuration is refused.
   bool run_joint(const fc::SensorFailureConfig& sensors, const SensorInput& sample,
                  std::uint64_t start_us, std::uint32_t ticks);
 

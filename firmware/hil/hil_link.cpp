@@ -189,7 +189,7 @@ void HilLink::on_sensor(const mav::Frame& f) {
   pending_step_ = true;
 }
 
-const SensorInput& HilLink::take_sensor_input() {
+SensorInput& HilLink::take_sensor_input() {
   if (!step_converted_) convert_sensor_step();
   return sensor_input_;
 }

@@ -107,8 +107,9 @@ class HilLink {
   /// Sensor mode: the last step's sensor input (the app's sensor tick). The frame handler only
   /// validates and stores the step's HIL_SENSOR (and HIL_GPS); the conversion and the land
   /// detector run here, on the first call after the step, so that the parser's time is that of
-  /// the bytes. Every call for one step returns the same input.
-  const SensorInput& take_sensor_input();
+  /// the bytes. Every call for one step returns the same buffer, the drivers' of this step: the
+  /// application's sensor tick attacks it in place (FlightApp::tick), once per step.
+  SensorInput& take_sensor_input();
   /// Sensor mode: the state the app flew at step `time_us` (its estimate), kept as state() and
   /// fix() for the telemetry.
   void set_estimate(std::uint64_t time_us, const fc::VehicleState& s);

@@ -42,8 +42,8 @@ struct TaskBudget {
 /// per 50 Hz update, its three parts on three ticks together (1,680 measured; the navigator 280,
 /// L1's part 840, TECS 640); RCAC <= 1,400 (1,280 measured worst); failure step
 /// <= 200 (the actuator chain's 110 and the joint chain's 180 measured), injector <= 200
-/// (150 measured), sensor injector <= 320 (292 measured with the second IMU's sample in the
-/// copy), IMU vote <= 800 (600 measured). The PX4 laws get the
+/// (150 measured), sensor injector <= 140 (120 measured, in place: no copy of the samples), IMU
+/// vote <= 800 (600 measured). The PX4 laws get the
 /// reference costs of PX4 v1.10's ECL on the same QEMU board with headroom (885 instructions for
 /// attitude + rate, 1,491 for L1 and 752 for TECS per update).
 inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
@@ -66,12 +66,11 @@ inline constexpr std::array<TaskBudget, kTaskCount> kTaskBudgets{{
     // worst, 9,085 mean; 15,000 (the target for the estimator) leaves 14 %. PX4 v1.10's EKF
     // measures 25,868 mean and 163,600 worst per update on that board.
     {Task::Estimator, "estimator", "ekf", 15000},
-    // fw::inject_sensor_failures and its sample copy, with the joint chain (FW_AF_SNS_EN = 1)
-    // and a sensor failed (nothing is copied or applied otherwise), over the budget image's
-    // joint profile (fine timer): 220-228 worst with one IMU, within the chain's budget then.
-    // With the second IMU the copied SensorInput is 48 bytes longer: 276-292 worst, 94-100
-    // mean, so 320, above the chain's 200; the whole-sample copy is most of it.
-    {Task::SensorInjector, "sensor_injector", "sinj", 320},
+    // fw::inject_sensor_failures on the drivers' buffer, in place, with the joint chain
+    // (FW_AF_SNS_EN = 1) and a sensor failed (nothing is applied otherwise), over the budget
+    // image's joint profile (fine timer): 120 worst, 37 mean; 140 leaves 17 %, within the
+    // chain's 200. (The whole-sample copy it replaced made it 276-292 / 94-100 with two IMUs.)
+    {Task::SensorInjector, "sensor_injector", "sinj", 140},
     // fw::ImuSelection: both IMUs' samples into the gyro and accelerometer voters and the vote,
     // every sensor tick before the estimator (PX4's sensors module in front of ekf2). Measured
     // over the budget replay (two IMUs, nothing failed): 600 worst, 575 mean; 800 leaves 25 %.

@@ -27,7 +27,7 @@ std::string log_with(std::string_view mixer_max) {
          "perf task=injector count=100 min=40 mean=60 max=80 budget=200\n"
          "perf task=mavlink_parse_byte count=100 min=20 mean=30 max=40 budget=150\n"
          "perf task=estimator count=18231 min=240 mean=9040 max=12880 budget=15000\n"
-         "perf task=sensor_injector count=150000 min=4 mean=70 max=220 budget=320\n"
+         "perf task=sensor_injector count=150000 min=4 mean=37 max=120 budget=140\n"
          "perf task=imu_vote count=18231 min=100 mean=150 max=200 budget=800\n"
          "law name=attitude_rate count=100 mean=640 max=800 overhead=40 reference=885\n"
          "law name=tecs_update count=20 mean=840 max=900 overhead=40 reference=752\n"

@@ -14,7 +14,7 @@ fc::ActuatorCommands TraceRecorder::tick(std::uint64_t, const fc::VehicleState&,
       "Estimate), not on the true state");
 }
 
-fc::ActuatorCommands TraceRecorder::tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+fc::ActuatorCommands TraceRecorder::tick(std::uint64_t now_us, fw::SensorInput& sensors,
                                          const hal::RcFrame& rc) {
   const std::size_t at = records_.size();
   records_.resize(at + fw::trace::kRecordBytes);

@@ -23,7 +23,9 @@ class TraceRecorder final : public sitl::SensorAutopilot {
   /// The state tick cannot be recorded: throws std::logic_error.
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override;
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+  /// Records the drivers' samples, then passes them to the inner autopilot (which may attack
+  /// them in place).
+  fc::ActuatorCommands tick(std::uint64_t now_us, fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override;
   sitl::AutopilotStatus status() const override { return inner_.status(); }
 

@@ -13,8 +13,7 @@ class CountingAutopilot final : public sim::sitl::SensorAutopilot {
     ADD_FAILURE() << "the recorder passes the sensor tick";
     return {};
   }
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput&,
-                            const hal::RcFrame&) override {
+  fc::ActuatorCommands tick(std::uint64_t now_us, fw::SensorInput&, const hal::RcFrame&) override {
     ++ticks;
     fc::ActuatorCommands c{};
     c.value[0] = static_cast<float>(now_us) * 1e-6F;

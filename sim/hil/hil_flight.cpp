@@ -26,7 +26,7 @@ class RecordingAutopilot final : public sitl::SensorAutopilot {
                             const hal::RcFrame& rc) override {
     return record(inner_.tick(now_us, state, rc));
   }
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+  fc::ActuatorCommands tick(std::uint64_t now_us, fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override {
     return record(inner_.tick(now_us, sensors, rc));
   }

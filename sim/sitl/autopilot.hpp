@@ -37,8 +37,10 @@ class Autopilot {
 class SensorAutopilot : public Autopilot {
  public:
   using Autopilot::tick;
-  /// Called instead of the state tick when the scenario's state source is Estimate.
-  virtual fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+  /// Called instead of the state tick when the scenario's state source is Estimate. `sensors` is
+  /// the drivers' buffer of this tick: the autopilot may attack it in place (fw::FlightApp's
+  /// sensor injector does), so the runner gives every tick a new one and logs its own samples.
+  virtual fc::ActuatorCommands tick(std::uint64_t now_us, fw::SensorInput& sensors,
                                     const hal::RcFrame& rc) = 0;
 };
 

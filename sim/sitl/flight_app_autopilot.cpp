@@ -51,7 +51,7 @@ fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fc::Ve
   return app_->tick(now_us, state, rc);
 }
 
-fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+fc::ActuatorCommands FlightAppAutopilot::tick(std::uint64_t now_us, fw::SensorInput& sensors,
                                               const hal::RcFrame& rc) {
   return app_->tick(now_us, sensors, rc);
 }

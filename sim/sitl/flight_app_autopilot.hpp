@@ -29,7 +29,7 @@ class FlightAppAutopilot final : public SensorAutopilot {
 
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& state,
                             const hal::RcFrame& rc) override;
-  fc::ActuatorCommands tick(std::uint64_t now_us, const fw::SensorInput& sensors,
+  fc::ActuatorCommands tick(std::uint64_t now_us, fw::SensorInput& sensors,
                             const hal::RcFrame& rc) override;
   AutopilotStatus status() const override;
   const fw::FlightApp& app() const { return *app_; }

@@ -160,10 +160,15 @@ bool SitlRunner::step() {
       sensors_.update(truth, summary_.control_ticks == 0 ? 0.0 : control_dt);
   const bool landed = truth.in_contact || -truth.pos_ned.z() < model_.rest_height_m() + 0.05;
   // The stand-in for a land detector is the simulator's ground contact, in both modes.
-  const fc::ActuatorCommands cmd =
-      sc_.state_source == StateSource::Estimate
-          ? sensor_autopilot_->tick(now, sensor_input(sensed, control_dt, landed), frame)
-          : autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
+  fc::ActuatorCommands cmd{};
+  if (sc_.state_source == StateSource::Estimate) {
+    // The drivers' buffer of this tick, which the autopilot may attack in place; the log
+    // records `sensed`, the simulated sensors' own samples.
+    fw::SensorInput in = sensor_input(sensed, control_dt, landed);
+    cmd = sensor_autopilot_->tick(now, in, frame);
+  } else {
+    cmd = autopilot_.tick(now, to_vehicle_state(truth, landed), frame);
+  }
   // Read once a tick: the physics steps below do not change the autopilot.
   const AutopilotStatus status = autopilot_.status();
   if (pwm_) {

@@ -142,7 +142,7 @@ class SensorCounter final : public sim::sitl::SensorAutopilot {
     ++state_ticks;
     return {};
   }
-  fc::ActuatorCommands tick(std::uint64_t, const fw::SensorInput&, const hal::RcFrame&) override {
+  fc::ActuatorCommands tick(std::uint64_t, fw::SensorInput&, const hal::RcFrame&) override {
     ++sensor_ticks;
     return {};
   }

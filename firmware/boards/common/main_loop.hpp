@@ -104,7 +104,8 @@ MainLoopStats run_main_loop(B& board) {
       fc::ActuatorCommands cmd;
       if (link.input() == HilInput::Sensors) {
         // Converted here, not in the poll: the parser's time is the bytes', this the tick's.
-        const SensorInput& in = link.take_sensor_input();
+        // Attacked in place by the sensor injector: the reply's airspeed is the one flown.
+        SensorInput& in = link.take_sensor_input();
         cmd = app.tick(t, in, link.rc());
         link.set_estimate(t, estimated_state(app.estimator().output(), in));
       } else {
