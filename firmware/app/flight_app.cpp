@@ -155,17 +155,11 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, SensorInput& sensors,
     if (imus_.changed()) imu_bias_reset_due_ = true;
     if (imu_bias_reset_due_ && ekf_.reset_imu_bias()) {
       imu_bias_reset_due_ = false;
-      ++status_.imu.bias_resets;
+      ++imu_bias_resets_;
       monitors_.on_imu_bias_reset();
     }
     feed(ekf_, in, *imu);
   }
-  status_.imu.gyro = static_cast<std::uint8_t>(imus_.gyro().selected());
-  status_.imu.accel = static_cast<std::uint8_t>(imus_.accel().selected());
-  status_.imu.failovers = imus_.gyro().failover_count() + imus_.accel().failover_count();
-  status_.imu.failover_us =
-      std::max(imus_.gyro().last_failover_us(), imus_.accel().last_failover_us());
-  status_.imu.all_failed = imus_.gyro().all_failed() || imus_.accel().all_failed();
   const fc::EkfOutput& e = ekf_.output();
   const fc::EkfStatus& es = ekf_.status();
   status_.estimator_check = estimator_check(e, es);
@@ -187,6 +181,17 @@ fc::ActuatorCommands FlightApp::tick(std::uint64_t now_us, SensorInput& sensors,
   update_gps_glide(now_us);
   status_.sensor_faults = monitors_.faults();
   return run(now_us, state, e.valid && finite(state), rc);
+}
+
+ImuVote FlightApp::imu_vote() const {
+  ImuVote v;
+  v.gyro = static_cast<std::uint8_t>(imus_.gyro().selected());
+  v.accel = static_cast<std::uint8_t>(imus_.accel().selected());
+  v.failovers = imus_.gyro().failover_count() + imus_.accel().failover_count();
+  v.failover_us = std::max(imus_.gyro().last_failover_us(), imus_.accel().last_failover_us());
+  v.bias_resets = imu_bias_resets_;
+  v.all_failed = imus_.gyro().all_failed() || imus_.accel().all_failed();
+  return v;
 }
 
 void FlightApp::update_gps_glide(std::uint64_t now_us) {

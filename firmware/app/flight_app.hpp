@@ -159,8 +159,11 @@ class FlightApp {
   const fc::Ekf& estimator() const { return ekf_; }
   /// The sensor tick's checks (airspeed, baro stuck, GPS loss); their times in status().
   const SensorMonitors& sensor_monitors() const { return monitors_; }
-  /// The IMU voters (the selected IMU and its failovers also in status()).
+  /// The IMU voters.
   const ImuSelection& imu_selection() const { return imus_; }
+  /// The voters' selection and failovers and the estimator's IMU bias resets, built on request
+  /// (the 250 Hz tick does not copy them).
+  ImuVote imu_vote() const;
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
   fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
@@ -231,7 +234,8 @@ class FlightApp {
   ImuSelection imus_{};        ///< the IMU the estimator flies on
   /// A new IMU was selected: the estimator's bias reset is asked for until it accepts (ekf2's).
   bool imu_bias_reset_due_ = false;
-  bool gps_glide_ = false;  ///< the global position is lost: fly the GPS-failure glide
+  std::uint32_t imu_bias_resets_ = 0;  ///< the resets it accepted
+  bool gps_glide_ = false;             ///< the global position is lost: fly the GPS-failure glide
   std::uint64_t gps_glide_since_us_ = 0;  ///< when the glide last started
 };
 

@@ -584,7 +584,7 @@ TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
   };
   std::uint64_t k = 0;
   for (; k < 100; ++k) sensor_tick(a.app, k * 4000, two_imus(k), rc);
-  const fw::FlightStatus::ImuVote& imu = a.app.status().imu;
+  const fw::ImuVote imu = a.app.imu_vote();
   EXPECT_EQ(imu.gyro, 1U);
   EXPECT_EQ(imu.accel, 1U);
   EXPECT_EQ(imu.failovers, 2U);  // the gyro and the accelerometer, on one tick
@@ -594,7 +594,7 @@ TEST(FlightApp, AFrozenPrimaryImuFailsOverToTheSecondAndTheBiasesResetOnce) {
   EXPECT_EQ(a.app.imu_selection().gyro().faults(0), fc::voter_fault::kStale);
   EXPECT_EQ(imu.bias_resets, 0U) << "refused within the filter's first 10 s";
   for (; k < 3000; ++k) sensor_tick(a.app, k * 4000, two_imus(k), rc);
-  EXPECT_EQ(a.app.status().imu.bias_resets, 1U) << "taken once the filter had run 10 s";
+  EXPECT_EQ(a.app.imu_vote().bias_resets, 1U) << "taken once the filter had run 10 s";
   EXPECT_TRUE(a.app.status().estimator_armed) << "aligned on IMU 1";
   EXPECT_EQ(a.app.perf(fw::Task::ImuVote).count(), k);
 }
@@ -603,9 +603,9 @@ TEST(FlightApp, OneImuFrozenHasNothingToFailOverTo) {
   App a;
   const auto rc = rc_with_switch(1000);
   for (std::uint64_t k = 0; k < 100; ++k) sensor_tick(a.app, k * 4000, at_rest(k), rc);
-  EXPECT_EQ(a.app.status().imu.gyro, 0U);
-  EXPECT_EQ(a.app.status().imu.failovers, 0U);
-  EXPECT_TRUE(a.app.status().imu.all_failed);
+  EXPECT_EQ(a.app.imu_vote().gyro, 0U);
+  EXPECT_EQ(a.app.imu_vote().failovers, 0U);
+  EXPECT_TRUE(a.app.imu_vote().all_failed);
 }
 
 TEST(FlightApp, SensorTickAllocatesNothing) {

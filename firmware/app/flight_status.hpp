@@ -33,6 +33,17 @@ enum class EstimatorCheck : std::uint8_t {
   Passed,
 };
 
+/// Sensor input: the IMU voters (fw::ImuSelection), as PX4 v1.10's sensor_selection and its
+/// failover report; built on request (FlightApp::imu_vote()) from the voters, which hold it.
+struct ImuVote {
+  std::uint8_t gyro = 0;          ///< the selected gyro's IMU (0: the primary)
+  std::uint8_t accel = 0;         ///< the selected accelerometer's IMU
+  std::uint32_t failovers = 0;    ///< gyro and accelerometer failovers together
+  std::uint64_t failover_us = 0;  ///< the last failover's time (0: none)
+  std::uint32_t bias_resets = 0;  ///< the estimator's IMU bias resets on a new selection
+  bool all_failed = false;        ///< no healthy gyro or no healthy accelerometer left
+};
+
 /// What one tick of the flight application decided, for logs and telemetry.
 struct FlightStatus {
   std::uint64_t tick = 0;                   ///< base ticks since start
@@ -65,16 +76,6 @@ struct FlightStatus {
   std::uint32_t estimator_resets = 0;         ///< the estimator re-initialised from the sensors
   /// Sensor input: when each sensor fault was detected (0 = not), and so responded to.
   SensorFaults sensor_faults{};
-  /// Sensor input: the IMU voters (fw::ImuSelection), as PX4 v1.10's sensor_selection and its
-  /// failover report.
-  struct ImuVote {
-    std::uint8_t gyro = 0;          ///< the selected gyro's IMU (0: the primary)
-    std::uint8_t accel = 0;         ///< the selected accelerometer's IMU
-    std::uint32_t failovers = 0;    ///< gyro and accelerometer failovers together
-    std::uint64_t failover_us = 0;  ///< the last failover's time (0: none)
-    std::uint32_t bias_resets = 0;  ///< the estimator's IMU bias resets on a new selection
-    bool all_failed = false;        ///< no healthy gyro or no healthy accelerometer left
-  } imu{};
   /// The GPS-failure glide's termination request, NAV_GPSF_LT after the glide started (0: none;
   /// the first one): logged and ignored, as PX4 v1.10 with CBRK_FLIGHTTERM at its default.
   std::uint64_t gps_failure_termination_us = 0;

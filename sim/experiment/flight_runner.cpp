@@ -430,7 +430,8 @@ class SensorWatch {
   /// one effect counts only its sensor's onsets with that effect.
   explicit SensorWatch(const fc::SensorInjectorConfig& effects) : effects_(effects) {}
 
-  void update(const fw::FlightStatus& s, UlogRecorder& ulog) {
+  /// `imu`: the application's IMU voters after the tick (fw::FlightApp::imu_vote()).
+  void update(const fw::FlightStatus& s, const fw::ImuVote& imu, UlogRecorder& ulog) {
     const std::uint16_t sensors = s.failure_components & fc::kSensorComponents;
     for (Fault& f : faults_) {
       const bool effect_matches = !f.effect || effects_.effect[fc::index_of(f.sensor)] == *f.effect;
@@ -443,13 +444,13 @@ class SensorWatch {
       }
     }
     // The IMU voters' failovers, as PX4's sensors module reports them ("Gyro #0 fail: STALE!").
-    if (s.imu.failovers != imu_failovers_) {
-      imu_failovers_ = s.imu.failovers;
-      ulog.text(s.imu.failover_us,
+    if (imu.failovers != imu_failovers_) {
+      imu_failovers_ = imu.failovers;
+      ulog.text(imu.failover_us,
                 fmt::format("IMU failover: gyro on IMU {}, accelerometer on IMU {}",
-                            unsigned{s.imu.gyro}, unsigned{s.imu.accel}));
+                            unsigned{imu.gyro}, unsigned{imu.accel}));
     }
-    if (s.imu.all_failed && !imu_all_failed_logged_) {
+    if (imu.all_failed && !imu_all_failed_logged_) {
       imu_all_failed_logged_ = true;
       ulog.text(s.time_us, "IMU: no healthy gyro or accelerometer left, flying on the last one");
     }
@@ -609,7 +610,7 @@ FlightResult fly_flight(const ExperimentDesign& design, const FlightSpec& flight
                             s.failure_event->transition.to,
                             mask_names(s.failure_event->transition.mask)));
     }
-    sensor_watch.update(s, ulog);
+    sensor_watch.update(s, autopilot.app().imu_vote(), ulog);
     // The estimator's height source changes (EKF2's height timeout), with ECL's messages, at the
     // tick that made them (the estimator's own stamp is its delayed horizon's).
     const fc::EkfStatus& es = autopilot.app().estimator().status();

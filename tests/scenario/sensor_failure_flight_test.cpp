@@ -53,7 +53,7 @@ struct Flight {
   /// the flight.
   std::uint32_t hgt_switches = 0;
   std::uint32_t hgt_resets = 0;
-  fw::FlightStatus::ImuVote imu{};  ///< the IMU voters at the end
+  fw::ImuVote imu{};  ///< the IMU voters at the end
 };
 
 /// fc::BiasShiftMonitor's bound, replayed on one bias estimate from onset: x0 the estimate and
@@ -185,7 +185,7 @@ Flight fly(std::optional<fc::Sensor> sensor, std::uint64_t onset_us, std::uint64
   f.glide_bank_rad = glide_bank_n > 0 ? glide_bank_sum / glide_bank_n : 0.0;
   f.termination_us = app.app().status().gps_failure_termination_us;
   f.faults = app.app().status().sensor_faults;
-  f.imu = app.app().status().imu;
+  f.imu = app.app().imu_vote();
   f.mag_rejected = app.app().estimator().status().mag.rejected;
   f.mag_fused = app.app().estimator().status().mag.fused;
   f.pos_resets = app.app().estimator().status().pos_reset_count - f.pos_resets;
