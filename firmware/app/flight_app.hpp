@@ -124,8 +124,11 @@ class FlightApp {
   /// its output. Until its preflight check has passed once (FlightStatus::estimator_check) the
   /// application is disarmed: safe outputs, no launch detection, no failsafe. Do not mix with the
   /// state tick in one flight.
-  fc::ActuatorCommands tick(std::uint64_t now_us, const SensorInput& sensors,
-                            const hal::RcFrame& rc);
+  /// `sensors` is the drivers' buffer of this tick, attacked in place by the sensor injector
+  /// (the joint chain, a sensor failed): afterwards it holds what the estimator, the voters and
+  /// the checks saw, as a failed sensor's own output would (PX4: the injection sits between the
+  /// drivers and the estimator). Give each tick a buffer of new samples, never an attacked one.
+  fc::ActuatorCommands tick(std::uint64_t now_us, SensorInput& sensors, const hal::RcFrame& rc);
 
   const FlightStatus& status() const { return status_; }
 
@@ -157,8 +160,11 @@ class FlightApp {
   const fc::Ekf& estimator() const { return ekf_; }
   /// The sensor tick's checks (airspeed, baro stuck, GPS loss); their times in status().
   const SensorMonitors& sensor_monitors() const { return monitors_; }
-  /// The IMU voters (the selected IMU and its failovers also in status()).
+  /// The IMU voters.
   const ImuSelection& imu_selection() const { return imus_; }
+  /// The voters' selection and failovers and the estimator's IMU bias resets, built on request
+  /// (the 250 Hz tick does not copy them).
+  ImuVote imu_vote() const;
   /// One RCAC channel's record of the last tick (z, u, rho, trace P, counters), built on request:
   /// the loggers read it at their own rate, the 250 Hz tick does not pay for it.
   fc::RcacLogRecord rcac_log(fc::RcacAxis axis) const { return rcac_.log(axis); }
@@ -229,10 +235,9 @@ class FlightApp {
   ImuSelection imus_{};        ///< the IMU the estimator flies on
   /// A new IMU was selected: the estimator's bias reset is asked for until it accepts (ekf2's).
   bool imu_bias_reset_due_ = false;
-  bool gps_glide_ = false;  ///< the global position is lost: fly the GPS-failure glide
+  std::uint32_t imu_bias_resets_ = 0;  ///< the resets it accepted
+  bool gps_glide_ = false;             ///< the global position is lost: fly the GPS-failure glide
   std::uint64_t gps_glide_since_us_ = 0;  ///< when the glide last started
-  /// The sensor tick's samples after the sensor injector (joint chain only).
-  SensorInput attacked_{};
 };
 
 }  // namespace fw
