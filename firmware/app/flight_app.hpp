@@ -52,7 +52,7 @@ static_assert(fc::period_ticks(fc::Stage::PositionControl) == kFailsafeDivider &
 /// carries all of it): the navigator on kNavigatorPhase (PositionController::update_navigator),
 /// L1 and TECS's height demand and limits on PositionControl's phase (update_l1), the demand's
 /// airspeed (undershoot, stall floor) and TECS on the next tick (update_longitudinal: L1's tick
-/// was the worst; firmware/budget/README.md, tenth round), each on its own tick's state.
+/// was the worst; firmware/budget/README.md, eleventh round), each on its own tick's state.
 /// Task::Position counts the three together, once per update; position_part() each.
 inline constexpr std::uint8_t kPositionTecsPhase =
     static_cast<std::uint8_t>(fc::stage_def(fc::Stage::PositionControl).phase_ticks + 1U);
