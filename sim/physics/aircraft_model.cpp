@@ -111,6 +111,7 @@ void AircraftModel::reset(const InitialState& s) {
   if (!finite)
     throw std::invalid_argument(
         "initial state: every value must be finite (and the attitude non-zero)");
+  set_held(false);
   Eigen::Vector3d pos = s.pos_ned;
   pos.z() = std::min(pos.z(), -rest_height_m());
   ode_frame::set_position_ned(body_, pos);
@@ -133,6 +134,18 @@ void AircraftModel::reset(const InitialState& s) {
   faulted_ = false;
   density_alt_m_ = -1e9;
   update_truth(Eigen::Vector3d::Zero(), 0.0, 0);
+}
+
+void AircraftModel::set_held(bool held) {
+  if (held == (hold_ != nullptr)) return;
+  if (held) {
+    hold_ = dJointCreateFixed(world_, nullptr);
+    dJointAttach(hold_, body_, nullptr);  // to the static world
+    dJointSetFixed(hold_);                // at the body's present position and attitude
+  } else {
+    dJointDestroy(hold_);
+    hold_ = nullptr;
+  }
 }
 
 void AircraftModel::near_callback(void* data, dGeomID a, dGeomID b) {

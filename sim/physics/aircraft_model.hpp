@@ -55,6 +55,11 @@ class AircraftModel {
   /// Extra force at the CG for the next steps (a catapult), N, body FRD.
   void set_external_force_frd(const Eigen::Vector3d& f) { external_force_frd_ = f; }
 
+  /// Holds the airframe where it is (a launcher's hold-back: a fixed joint to the ground, so it
+  /// stays put under idle thrust and its sensors read rest), or releases it. reset() releases.
+  void set_held(bool held);
+  bool held() const { return hold_ != nullptr; }
+
   /// Advances by dt_s with the given actuator commands (project convention) in air moving at
   /// `wind_ned` (m/s). Returns false once a load or the state has become non-finite (a fault:
   /// the model stops and keeps the last finite state; nothing non-finite reaches ODE's inputs).
@@ -126,6 +131,7 @@ class AircraftModel {
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
+  dJointID hold_ = nullptr;  ///< the launcher's fixed joint while held
   dBodyID body_ = nullptr;
   dGeomID ground_ = nullptr;
   dGeomID box_ = nullptr;

@@ -41,6 +41,35 @@ TEST(AircraftModel, RestsOnTheGround) {
       << "never airborne: neither landing nor crash";
 }
 
+TEST(AircraftModel, HeldItStaysPutUnderIdleThrustReleasedItRollsAway) {
+  // A launcher's hold-back: at PX4's FW_THR_IDLE (0.15) the default airframe's thrust beats the
+  // skid's friction (it rolls forward at about 0.5 m/s²), which an IMU averaged for alignment
+  // takes for a nose-up tilt. Held, it stays where it was placed and its IMU reads rest.
+  fc::ActuatorCommands idle{};
+  idle[fc::Actuator::Thr] = 0.15F;
+  sim::AircraftModel m(sim::default_airframe());
+  std::uint64_t t = 0;
+  m.set_held(true);
+  EXPECT_TRUE(m.held());
+  const Eigen::Vector3d start = m.truth().pos_ned;
+  run(m, idle, 2000, t);
+  const sim::TruthState& held = m.truth();
+  EXPECT_LT((held.pos_ned - start).norm(), 1e-4) << "held: it does not move, m";
+  EXPECT_LT(held.vel_ned.norm(), 1e-4);
+  EXPECT_LT(std::abs(held.accel_frd.x()), 1e-3) << "no forward specific force: rest, m/s²";
+  EXPECT_NEAR(held.accel_frd.z(), -sim::Atmosphere::kGravity, 1e-3);
+  EXPECT_GT(held.thrust_n, 0.0) << "the motor runs at idle while held";
+
+  m.set_held(false);
+  run(m, idle, 2000, t);
+  EXPECT_GT(m.truth().pos_ned.x() - start.x(), 0.3) << "released at idle thrust it rolls forward";
+  EXPECT_GT(m.truth().accel_frd.x(), 0.2);
+
+  m.set_held(true);
+  m.reset(sim::InitialState{});
+  EXPECT_FALSE(m.held()) << "a reset releases the hold";
+}
+
 TEST(AircraftModel, TheContactBoxIsBackAfterFlyingHigh) {
   // High up the box is detached from the body (ODE would move it every step for nothing); back
   // near the ground, by a reset or by falling, it must collide again at its offset.

@@ -11,7 +11,7 @@
 namespace sim::sitl {
 
 enum class LaunchMode : std::uint8_t {
-  Catapult,  ///< from rest on the ground, pushed along body x (PX4's launch detector sees it)
+  Catapult,  ///< held on the ground until it fires, then pushed along body x (launch detection)
   InAir,     ///< placed in the air at a speed, trimmed
 };
 
@@ -58,7 +58,7 @@ struct Scenario {
   std::optional<fc::PwmConfig> servo_pwm = default_servo_pwm();
 
   LaunchMode launch = LaunchMode::Catapult;
-  double launch_time_s = 1.0;         ///< catapult fires at this time
+  double launch_time_s = 1.0;         ///< catapult fires (and releases the airframe) at this time
   double catapult_accel_m_s2 = 40.0;  ///< along body x
   double catapult_duration_s = 0.35;
   double launch_pitch_rad = 0.0;    ///< attitude on the ground / in the air

@@ -100,6 +100,9 @@ SitlRunner::SitlRunner(const Scenario& scenario, const Airframe& airframe, Autop
         catapult_on_us_ + static_cast<std::uint64_t>(std::llround(sc_.catapult_duration_s * 1e6));
   }
   model_.reset(init);
+  // On its launcher until the catapult fires: held, as a rail's hold-back holds an airframe
+  // whose motor runs at idle (PX4 gives FW_THR_IDLE before the launch is detected).
+  if (sc_.launch == LaunchMode::Catapult && catapult_on_us_ > 0) model_.set_held(true);
   last_pos_ = model_.truth().pos_ned;
   launch_ne_ = last_pos_.head<2>();
   while (first_waypoint_ < mission_.size() &&
@@ -195,6 +198,7 @@ bool SitlRunner::step() {
     const std::uint64_t t = clock_.now_us();
     const bool catapult =
         sc_.launch == LaunchMode::Catapult && t >= catapult_on_us_ && t < catapult_off_us_;
+    if (t >= catapult_on_us_ && model_.held()) model_.set_held(false);
     model_.set_external_force_frd(catapult ? Eigen::Vector3d(catapult_force, 0.0, 0.0)
                                            : Eigen::Vector3d::Zero());
     clock_.advance_us(physics_dt_us_);

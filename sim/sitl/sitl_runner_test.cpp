@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,7 +25,8 @@ sim::sitl::Scenario on_truth() {
   return sc;
 }
 
-/// Records what the runner hands the flight application; commands neutral, motor off.
+/// Records what the runner hands the flight application; surfaces neutral, the motor at
+/// `throttle` (off unless a test sets it).
 class Recorder final : public sim::sitl::Autopilot {
  public:
   fc::ActuatorCommands tick(std::uint64_t now_us, const fc::VehicleState& s,
@@ -34,13 +36,18 @@ class Recorder final : public sim::sitl::Autopilot {
     ch8.push_back(rc.pulse_us[7]);
     ch6.push_back(rc.pulse_us[5]);
     accel_x.push_back(s.accel_b.x());
-    return {};
+    north_m.push_back(s.pos_ned.x());
+    fc::ActuatorCommands cmd{};
+    cmd[fc::Actuator::Thr] = throttle;
+    return cmd;
   }
   sim::sitl::AutopilotStatus status() const override { return {}; }
+  float throttle = 0.0F;
   std::vector<std::uint64_t> times, state_times;
   std::vector<std::uint16_t> ch8;
   std::vector<std::uint16_t> ch6;
   std::vector<float> accel_x;
+  std::vector<float> north_m;
 };
 
 TEST(SitlRunner, ControlTicksEveryFourPhysicsStepsOnTheSimClock) {
@@ -118,6 +125,24 @@ TEST(SitlRunner, CatapultIsSeenOnTheBodyXAccelerometer) {
   EXPECT_LT(before, 1.0F);
   // 40 m/s^2 of push, less ground friction (mu 0.1 * g) and a little drag.
   EXPECT_GT(during, 35.0F);
+}
+
+TEST(SitlRunner, TheLauncherHoldsTheAirframeAtIdleThrustUntilTheCatapultFires) {
+  // PX4 runs the motor at FW_THR_IDLE (0.15) before it detects the launch; standing free on its
+  // skid the default airframe would roll forward at about 0.5 m/s² under it.
+  Recorder r;
+  r.throttle = 0.15F;
+  sim::sitl::Scenario sc = on_truth();
+  sc.duration_s = 1.5;
+  sc.launch_time_s = 1.0;
+  sim::sitl::SitlRunner run(sc, sim::default_airframe(), r, {});
+  run.run();
+  ASSERT_FALSE(r.times.empty());
+  for (std::size_t i = 0; i < r.times.size() && r.times[i] <= 1'000'000; ++i) {
+    ASSERT_LT(std::abs(r.north_m[i] - r.north_m[0]), 1e-4F) << "held at " << r.times[i] << " us";
+    ASSERT_LT(std::abs(r.accel_x[i]), 1e-2F) << "the IMU reads rest at " << r.times[i] << " us";
+  }
+  EXPECT_GT(r.north_m.back() - r.north_m[0], 2.0F) << "released, the catapult pushes it away";
 }
 
 TEST(SitlRunner, BadScenarioIsRejectedByName) {
