@@ -521,8 +521,8 @@ TEST(EstimatorShadow, DISABLED_SeedSweep) {
     worst_pos = std::max(worst_pos, r.pos_rms_m);
     worst_wind = std::max(worst_wind, r.wind_max_err_m_s);
     EXPECT_LT(r.att_rms_deg, 1.0) << "seed " << seed;
-    // The product's bound: with the matched noise the launch transient reaches 3.6° (seed 3) and
-    // 4.2° (seed 7) in the first second (README, consistency), so only the default asserts it.
+    // The product's bound: with the matched noise the first second, on the ground, reaches up
+    // to 5.7° (seed 11 of 1..20; README, Measured in SITL), so only the default asserts it.
     if (noise == NoiseModel::Ekf2Defaults) {
       EXPECT_LT(r.att_max_deg, 3.0) << "seed " << seed;
     }
