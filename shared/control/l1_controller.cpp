@@ -48,10 +48,6 @@ void L1Controller::reset(float roll_rad) {
   roll_sp_rad_ = roll_rad;
 }
 
-float L1Controller::switch_distance(float wp_radius_m) const {
-  return std::min(wp_radius_m, l1_distance_m_);
-}
-
 void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::Vector2f& b_ne,
                                       const Eigen::Vector2f& pos_ne, const Eigen::Vector2f& vel_ne,
                                       float dt_s) {
@@ -113,7 +109,7 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   lateral_accel_ = k_l1_ * gs * gs / l1_distance_m_ * sin_cos(eta).sin;
   bearing_error_rad_ = eta;
   circle_mode_ = false;
-  update_roll_setpoint(dt_s);
+  roll_setpoint_step(dt_s);
 }
 
 void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen::Vector2f& pos_ne,
@@ -192,6 +188,10 @@ void L1Controller::navigate_level_flight(float heading_rad, float dt_s) {
 }
 
 void L1Controller::update_roll_setpoint(float dt_s) {
+  roll_setpoint_step(dt_s);
+}
+
+void L1Controller::roll_setpoint_step(float dt_s) {
   float roll = fast_atan2(lateral_accel_ / kGravity, 1.0F);
   if (!std::isfinite(roll)) return;  // keep the last good setpoint
   roll = std::clamp(roll, -config_.roll_limit_rad, config_.roll_limit_rad);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <algorithm>
 
 namespace fc {
 
@@ -41,7 +42,8 @@ class L1Controller {
   void reset(float roll_rad = 0.0F);
 
   /// Distance at which a waypoint counts as reached by guidance: min(wp_radius, L1 distance), m.
-  float switch_distance(float wp_radius_m) const;
+  /// Inline: the navigator asks for it on every step.
+  float switch_distance(float wp_radius_m) const { return std::min(wp_radius_m, l1_distance_m_); }
 
   float roll_setpoint() const { return roll_sp_rad_; }    ///< rad, clamped and slewed
   float lateral_accel() const { return lateral_accel_; }  ///< m/s^2, positive right
@@ -56,6 +58,9 @@ class L1Controller {
   const L1Config& config() const { return config_; }
 
  private:
+  /// The roll setpoint from lateral_accel_: inline in navigate_waypoints (the 50 Hz path: no
+  /// call), out of line for the other modes (one copy of the code for them).
+  [[gnu::always_inline]] inline void roll_setpoint_step(float dt_s);
   void update_roll_setpoint(float dt_s);
 
   L1Config config_;

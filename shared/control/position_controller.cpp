@@ -42,6 +42,7 @@ void PositionController::configure(const PositionControllerConfig& config) {
   launch_.configure(config_.launch);
   mission_.configure(config_.mission);
   landing_slope_ = config_.mission.landing.slope();
+  tecs_pending_.limits_changed = true;  // the next demand takes the new limits
   // The highest stall floor target_airspeed can raise to while |roll| <= FW_R_LIM: 1/sqrt of
   // cos(FW_R_LIM), less 1e-5 for sin_cos's error (3e-7) and raised by 1e-4 for the division's
   // and square root's rounding. At or above it the floor cannot bind (target_airspeed skips it);
@@ -104,6 +105,11 @@ float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
 
 Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s,
                                                  const Eigen::Matrix3f& r_nb) const {
+  return nav_velocity_step(s, r_nb);
+}
+
+Eigen::Vector2f PositionController::nav_velocity_step(const VehicleState& s,
+                                                      const Eigen::Matrix3f& r_nb) const {
   const Eigen::Vector2f gs = s.vel_ned.head<2>();
   if (!airspeed_usable(s)) return gs;
   // (cos yaw, sin yaw) is the nose's horizontal direction: no atan2 / sin / cos needed.
@@ -135,22 +141,26 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
-TecsDemand& PositionController::queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
-                                           const PositionSetpoint& curr, float dt_s) {
+void PositionController::queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
+                                    const PositionSetpoint& curr, float dt_s) {
   tecs_pending_.active = true;
-  // Written in place (no demand built and copied): the caller changes the limits it needs.
+  // Written in place (no demand built and copied); the configured limits only when a caller
+  // changed them (changed_tecs_limits()) or the configuration is new: the same demand each time.
   TecsDemand& d = tecs_pending_.demand;
   d.altitude_sp_m = alt_sp_m;
   d.airspeed_sp_m_s = airspeed_m_s;
-  d.airspeed_min_m_s = config_.airspeed_min_m_s;
-  d.airspeed_max_m_s = config_.airspeed_max_m_s;
-  d.pitch_min_rad = config_.pitch_min_rad;
-  d.pitch_max_rad = config_.pitch_max_rad;
-  d.throttle_min = config_.throttle_min;
-  d.throttle_max = config_.throttle_max;
-  d.throttle_cruise = config_.throttle_cruise;
-  d.climbout = false;
-  d.pitch_min_climbout_rad = config_.pitch_min_rad;
+  if (tecs_pending_.limits_changed) {
+    d.airspeed_min_m_s = config_.airspeed_min_m_s;
+    d.airspeed_max_m_s = config_.airspeed_max_m_s;
+    d.pitch_min_rad = config_.pitch_min_rad;
+    d.pitch_max_rad = config_.pitch_max_rad;
+    d.throttle_min = config_.throttle_min;
+    d.throttle_max = config_.throttle_max;
+    d.throttle_cruise = config_.throttle_cruise;
+    d.climbout = false;
+    d.pitch_min_climbout_rad = config_.pitch_min_rad;
+    tecs_pending_.limits_changed = false;
+  }
   tecs_pending_.dt_s = dt_s;
   tecs_pending_.raise_airspeed = raise_airspeed;
   // L1 has navigated this update: whether it circles is decided (it does not run again before
@@ -159,7 +169,6 @@ TecsDemand& PositionController::queue_tecs(float alt_sp_m, float airspeed_m_s, b
   tecs_pending_.pitch_override = false;
   tecs_pending_.throttle_override = false;
   status_.alt_sp_m = alt_sp_m;
-  return d;
 }
 
 const PositionControlOutput& PositionController::update_longitudinal(const VehicleState& s,
@@ -241,7 +250,8 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     // Climbout: full throttle, at least the take-off pitch, little bank to keep the lift. As PX4,
     // the limits passed are FW_P_LIM_MIN and the launch detector's maximum; TECS raises the
     // minimum to the climbout pitch from its second step.
-    TecsDemand& d = queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, false, curr, dt_s);
+    queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, false, curr, dt_s);
+    TecsDemand& d = changed_tecs_limits();
     d.pitch_max_rad = pitch_max;
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
@@ -250,8 +260,8 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
                                   config_.takeoff_roll_limit_rad);
   } else {
     // Outside climbout PX4 passes FW_P_LIM_MIN / FW_P_LIM_MAX (not the launch detector's limit).
-    queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, true, curr, dt_s).throttle_max =
-        takeoff_throttle;
+    queue_tecs(curr.alt_m, config_.airspeed_trim_m_s, true, curr, dt_s);
+    changed_tecs_limits().throttle_max = takeoff_throttle;
   }
   // Belt and braces, as PX4: idle until the motor is enabled, whatever TECS computed.
   if (!motor_on) {
@@ -265,7 +275,7 @@ void PositionController::control_position(const VehicleState& s, const Eigen::Ma
                                           const PositionSetpoint& curr, float dt_s) {
   out_.reset_integrals = false;
   const Eigen::Vector2f pos = s.pos_ned.head<2>();
-  const Eigen::Vector2f vel = nav_velocity(s, r_nb);
+  const Eigen::Vector2f vel = nav_velocity_step(s, r_nb);
   if (curr.type == SetpointType::Loiter) {
     l1_.navigate_loiter(curr.ne, pos, curr.loiter_radius_m, curr.loiter_direction, vel, dt_s);
   } else {
@@ -347,7 +357,8 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       flare_alt = landing_.flare_curve_alt_last_m;
       landing_.stay_on_ground = true;
     }
-    TecsDemand& d = queue_tecs(terrain + flare_alt, airspeed_land, true, curr, dt_s);
+    queue_tecs(terrain + flare_alt, airspeed_land, true, curr, dt_s);
+    TecsDemand& d = changed_tecs_limits();
     d.pitch_min_rad = lc.flare_pitch_min_rad;
     d.pitch_max_rad = lc.flare_pitch_max_rad;
     d.throttle_min = 0.0F;

@@ -154,22 +154,39 @@ class PositionController {
                                        float dt_s, Navigator navigator);
   /// Airspeed demand + ground-speed undershoot, floored at FW_AIRSPD_MIN / sqrt(cos(roll)) (the
   /// raised floor only with a valid airspeed, as PX4).
-  float target_airspeed(float demand_m_s, float roll_sp_rad, bool airspeed_valid) const;
+  /// Inline (as the other steps called from one place on the 50 Hz path: update_longitudinal's,
+  /// lateral's): no call and argument set-up (firmware/budget/README.md, thirteenth round).
+  [[gnu::always_inline]] inline float target_airspeed(float demand_m_s, float roll_sp_rad,
+                                                      bool airspeed_valid) const;
   /// On TECS's tick (update_longitudinal), for the demand L1's part left.
-  void update_groundspeed_undershoot(const VehicleState& s, const Eigen::Matrix3f& r_nb);
+  [[gnu::always_inline]] inline void update_groundspeed_undershoot(const VehicleState& s,
+                                                                   const Eigen::Matrix3f& r_nb);
   /// Velocity L1 navigates on: ground velocity, or PX4's airspeed-along-heading vector when the
   /// ground speed is under 3 m/s or more than 90 deg off the heading (wind above airspeed).
+  /// Out of line for the take-off and the landing; inline (nav_velocity_step) in control_position,
+  /// the 50 Hz path of most updates.
   Eigen::Vector2f nav_velocity(const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
+  [[gnu::always_inline]] inline Eigen::Vector2f nav_velocity_step(
+      const VehicleState& s, const Eigen::Matrix3f& r_nb) const;
   /// Leaves TECS's demand for update_longitudinal() (and its height for the log): the height, the
   /// airspeed asked, m/s EAS (with raise_airspeed update_longitudinal() adds the ground-speed
   /// undershoot and raises it to the bank's stall floor, target_airspeed), and the configured
-  /// limits, returned for the caller to change. curr is the setpoint L1 flew.
-  TecsDemand& queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
-                         const PositionSetpoint& curr, float dt_s);
+  /// limits (written only when a caller changed them since: changed_tecs_limits()). curr is the
+  /// setpoint L1 flew.
+  void queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
+                  const PositionSetpoint& curr, float dt_s);
+  /// The queued demand, for a caller that changes its limits (take-off, flare): the next
+  /// queue_tecs() restores the configured ones.
+  TecsDemand& changed_tecs_limits() {
+    tecs_pending_.limits_changed = true;
+    return tecs_pending_.demand;
+  }
   void control_takeoff(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
-  void control_position(const VehicleState& s, const Eigen::Matrix3f& r_nb,
-                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
+  [[gnu::always_inline]] inline void control_position(const VehicleState& s,
+                                                      const Eigen::Matrix3f& r_nb,
+                                                      const PositionSetpoint& prev,
+                                                      const PositionSetpoint& curr, float dt_s);
   /// PX4 v1.10 control_landing: the approach on the landing slope, the flare, the throttle limit.
   void control_landing(const VehicleState& s, const Eigen::Matrix3f& r_nb, float yaw_rad,
                        const PositionSetpoint& prev, const PositionSetpoint& curr, float dt_s);
@@ -203,6 +220,10 @@ class PositionController {
     float pitch_sp_rad = 0.0F;
     bool throttle_override = false;  ///< take-off: idle until the motor is enabled
     float throttle_sp = 0.0F;
+    /// The demand's limits (airspeed, pitch, throttle, climbout) differ from the configured ones
+    /// (changed_tecs_limits(), or a new configuration): queue_tecs() writes them again. Most
+    /// updates (cruise, approach) fly the configured limits, which then stay in place.
+    bool limits_changed = true;
   };
 
   PositionControllerConfig config_;

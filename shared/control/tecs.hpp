@@ -108,11 +108,15 @@ class Tecs {
   const TecsConfig& config() const { return config_; }
 
  private:
-  void initialise_states(const TecsInput& in, const TecsDemand& d, float eas);
-  void update_speed(const TecsDemand& d, float eas);
-  void update_height(float altitude_sp_m);
-  void update_throttle(const TecsInput& in, float cruise);
-  void update_pitch();
+  // The steps of update(), each called once from it: inline there, so that the 50 Hz update
+  // pays no call, no argument set-up and no reload of the members across a call for them
+  // (firmware/budget/README.md, thirteenth round).
+  [[gnu::always_inline]] inline void initialise_states(const TecsInput& in, const TecsDemand& d,
+                                                       float eas);
+  [[gnu::always_inline]] inline void update_speed(const TecsDemand& d, float eas);
+  [[gnu::always_inline]] inline void update_height(float altitude_sp_m);
+  [[gnu::always_inline]] inline void update_throttle(const TecsInput& in, float cruise);
+  [[gnu::always_inline]] inline void update_pitch();
 
   TecsConfig config_;
   TecsOutput out_;
