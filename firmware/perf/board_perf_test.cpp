@@ -149,7 +149,7 @@ TEST(PrintPerf, HeaderWithUnitThenOneLinePerTask) {
   }
   ASSERT_EQ(lines.size(), 1 + fw::kTaskCount);
   EXPECT_EQ(lines[0], "perf: t_us=10000000 unit=cycles budget_unit=instructions");
-  EXPECT_EQ(lines[1], "perf task=tick count=2 min=3000 mean=4000 max=5000 budget=6000");
+  EXPECT_EQ(lines[1], "perf task=tick count=2 min=3000 mean=4000 max=5000 budget=4400");
   for (std::size_t i = 0; i < fw::kTaskCount; ++i) {
     EXPECT_EQ(
         lines[1 + i].rfind("perf task=" + std::string(fw::kTaskBudgets[i].name) + " count=", 0),

@@ -52,7 +52,7 @@ TEST(PerfReport, TableHasOneLinePerTaskInBudgetOrder) {
   std::vector<std::string> lines;
   fw::write_perf_table(s, [&](std::string_view v) { lines.emplace_back(v); });
   ASSERT_EQ(lines.size(), fw::kTaskCount);
-  EXPECT_EQ(lines[0], "perf task=tick count=1 min=5000 mean=5000 max=5000 budget=6000\n");
+  EXPECT_EQ(lines[0], "perf task=tick count=1 min=5000 mean=5000 max=5000 budget=4400\n");
   EXPECT_EQ(lines[5].rfind("perf task=failure_chain count=0 min=0 mean=0 max=0 budget=200", 0), 0U);
   EXPECT_EQ(lines[6].rfind("perf task=injector count=0 min=0 mean=0 max=0 budget=150", 0), 0U);
   std::vector<fc::mavlink::NamedValueFloat> sent;

@@ -9,15 +9,15 @@
 namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
-// table: tick 6000, position 2000, attitude 1200, rcac 1400, mixer 300, chain 200, injector 150,
-// parse 150, estimator 15000, sensor injector 320, IMU vote 600.
+// table: tick 4400, position 1700, attitude 1200, rcac 1400, mixer 300, chain 200, injector 150,
+// parse 150, estimator 15000, sensor injector 140, IMU vote 600.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
              "qemu noise\n"
              "budget: replayed records=100 seed=3 unit=instructions resolution=40 opt=-O2\n"
              "budget: failures events=4 max_failed_at_once=2 rcac_enabled=1\n"
-             "perf task=tick count=100 min=3000 mean=4000 max=5960 budget=6000\n"
-             "perf task=position_control count=20 min=1000 mean=1500 max=2000 budget=2000\n"
+             "perf task=tick count=100 min=3000 mean=4000 max=4360 budget=4400\n"
+             "perf task=position_control count=20 min=1000 mean=1300 max=1700 budget=1700\n"
              "perf task=attitude_rate count=100 min=500 mean=700 max=900 budget=1200\n"
              "perf task=rcac count=100 min=800 mean=1200 max=1300 budget=1400\n"
              "perf task=mixer count=100 min=40 mean=80 max=") +
@@ -52,7 +52,7 @@ TEST(BudgetReport, ParsesEveryLine) {
 TEST(BudgetReport, WithinBudgetMarginsAndLawRatios) {
   const auto r = sim::budget::evaluate(sim::budget::parse_budget_log(log_with("120")));
   ASSERT_EQ(r.tasks.size(), 11U);
-  EXPECT_EQ(r.tasks[0].margin, 40);   // 6000 - 5960
+  EXPECT_EQ(r.tasks[0].margin, 40);   // 4400 - 4360
   EXPECT_EQ(r.tasks[4].margin, 180);  // 300 - 120
   EXPECT_TRUE(r.tasks[4].ok);
   ASSERT_EQ(r.laws.size(), 2U);
