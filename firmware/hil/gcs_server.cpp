@@ -7,6 +7,7 @@
 
 #include "shared/control/mission_controller.hpp"
 #include "shared/control/position_params.hpp"
+#include "shared/core/angle_units.hpp"
 #include "shared/mavlink/param_protocol.hpp"
 #include "shared/mavlink/statustext.hpp"
 #include "shared/mavlink/telemetry.hpp"
@@ -167,7 +168,7 @@ MavMissionResult to_local(const GcsMissionItem& in, const LocalProjection& home,
   if (cmd == fc::MissionCommand::LoiterTime) out.loiter_time_s = in.param[0];
   // NAV_TAKEOFF param 1: the climbout's minimum pitch in degrees (NaN: unset, PX4's 10 deg).
   if (cmd == fc::MissionCommand::Takeoff && !std::isnan(in.param[0])) {
-    out.takeoff_pitch_rad = in.param[0] * 0.017453292F;
+    out.takeoff_pitch_rad = in.param[0] * fc::kDegToRad<float>;
   }
   return MavMissionResult::Accepted;
 }
@@ -811,7 +812,7 @@ void GcsServer::send_telemetry(const GcsVehicle& v) {
   const Eigen::Quaternionf& q = st.q_nb;
   const float yaw_rad = std::atan2(2.0F * (q.w() * q.z() + q.x() * q.y()),
                                    1.0F - 2.0F * (q.y() * q.y() + q.z() * q.z()));
-  const float heading_deg = std::fmod(yaw_rad * 57.2957795F + 360.0F, 360.0F);
+  const float heading_deg = std::fmod(yaw_rad * fc::kRadToDeg<float> + 360.0F, 360.0F);
   if (due(next_pos_us_, kPositionPeriodUs)) {
     mav::GlobalPositionInt p;
     p.time_boot_ms = boot_ms;

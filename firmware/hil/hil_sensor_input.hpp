@@ -15,6 +15,7 @@
 
 #include "firmware/app/sensor_input.hpp"
 #include "firmware/hil/local_projection.hpp"
+#include "shared/core/angle_units.hpp"
 #include "shared/mavlink/hil_gps.hpp"
 #include "shared/mavlink/hil_sensor.hpp"
 
@@ -39,7 +40,7 @@ inline constexpr std::uint32_t kTemperature = 0x1000;
 /// sensor reading.
 struct HilSensorLimits {
   static constexpr float kAccelM_s2 = 16.0F * 9.80665F;
-  static constexpr float kGyroRad_s = 2000.0F * 3.14159265F / 180.0F;
+  static constexpr float kGyroRad_s = 2000.0F * fc::kDegToRad<float>;
   static constexpr float kMagGauss = 16.0F;
   static constexpr float kAbsPressureMinHpa = 10.0F;
   static constexpr float kAbsPressureMaxHpa = 1200.0F;

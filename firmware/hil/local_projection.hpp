@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "shared/core/angle_units.hpp"
+
 namespace fw {
 
 /// Geodetic fix (MAVLink units) <-> local NED about a home fix, by a small-angle (equirectangular)
@@ -15,7 +17,7 @@ namespace fw {
 class LocalProjection {
  public:
   static constexpr double kEarthRadiusM = 6'371'000.0;
-  static constexpr double kRadPerDegE7 = 1e-7 * 3.14159265358979323846 / 180.0;
+  static constexpr double kRadPerDegE7 = 1e-7 * fc::kDegToRad<double>;
 
   struct Fix {
     std::int32_t lat_e7 = 0;  ///< degE7

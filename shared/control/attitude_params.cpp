@@ -1,11 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "shared/control/attitude_params.hpp"
 
-namespace fc {
+#include "shared/core/angle_units.hpp"
 
-namespace {
-constexpr float kDegToRad = 0.017453292F;
-}  // namespace
+namespace fc {
 
 std::string_view to_string(AttitudeConfigError e) {
   switch (e) {
@@ -44,8 +42,9 @@ AttitudeConfigResult attitude_config(const ParamStore& store) {
              store.get("FW_PR_IMAX")};
   c.yaw = {store.get("FW_YR_P"), store.get("FW_YR_I"), store.get("FW_YR_FF"),
            store.get("FW_YR_IMAX")};
-  c.rate_limits = {store.get("FW_R_RMAX") * kDegToRad, store.get("FW_P_RMAX_POS") * kDegToRad,
-                   store.get("FW_P_RMAX_NEG") * kDegToRad, store.get("FW_Y_RMAX") * kDegToRad};
+  c.rate_limits = {
+      store.get("FW_R_RMAX") * kDegToRad<float>, store.get("FW_P_RMAX_POS") * kDegToRad<float>,
+      store.get("FW_P_RMAX_NEG") * kDegToRad<float>, store.get("FW_Y_RMAX") * kDegToRad<float>};
   c.use_airspeed = store.get_int("FW_ARSP_MODE") == 0;
   c.roll_trim = {store.get("TRIM_ROLL"), store.get("FW_DTRIM_R_VMIN"),
                  store.get("FW_DTRIM_R_VMAX")};
@@ -53,10 +52,10 @@ AttitudeConfigResult attitude_config(const ParamStore& store) {
                   store.get("FW_DTRIM_P_VMAX")};
   c.yaw_trim = {store.get("TRIM_YAW"), store.get("FW_DTRIM_Y_VMIN"), store.get("FW_DTRIM_Y_VMAX")};
   c.roll_to_yaw_ff = store.get("FW_RLL_TO_YAW_FF");
-  c.man_roll_max_rad = store.get("FW_MAN_R_MAX") * kDegToRad;
-  c.man_pitch_max_rad = store.get("FW_MAN_P_MAX") * kDegToRad;
-  c.roll_sp_offset_rad = store.get("FW_RSP_OFF") * kDegToRad;
-  c.pitch_sp_offset_rad = store.get("FW_PSP_OFF") * kDegToRad;
+  c.man_roll_max_rad = store.get("FW_MAN_R_MAX") * kDegToRad<float>;
+  c.man_pitch_max_rad = store.get("FW_MAN_P_MAX") * kDegToRad<float>;
+  c.roll_sp_offset_rad = store.get("FW_RSP_OFF") * kDegToRad<float>;
+  c.pitch_sp_offset_rad = store.get("FW_PSP_OFF") * kDegToRad<float>;
   return r;
 }
 

@@ -3,12 +3,11 @@
 
 #include <array>
 #include <cmath>
-#include <numbers>
+
+#include "shared/core/angle_units.hpp"
 
 namespace fc {
 namespace {
-
-constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0F;
 
 /// Reads names from a store, remembering the first one that is missing.
 class Reader {
@@ -55,8 +54,8 @@ PositionConfigResult position_config(const ParamStore& store) {
 
   c.l1.period_s = r.get("FW_L1_PERIOD");
   c.l1.damping = r.get("FW_L1_DAMPING");
-  c.l1.roll_slew_max_rad_s = r.get("FW_L1_R_SLEW_MAX") * kDegToRad;
-  c.l1.roll_limit_rad = r.get("FW_R_LIM") * kDegToRad;
+  c.l1.roll_slew_max_rad_s = r.get("FW_L1_R_SLEW_MAX") * kDegToRad<float>;
+  c.l1.roll_limit_rad = r.get("FW_R_LIM") * kDegToRad<float>;
 
   c.tecs.climb_rate_max_m_s = r.get("FW_T_CLMB_MAX");
   c.tecs.sink_rate_min_m_s = r.get("FW_T_SINK_MIN");
@@ -79,7 +78,7 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.launch.accel_threshold_m_s2 = r.get("LAUN_CAT_A");
   c.launch.time_threshold_s = r.get("LAUN_CAT_T");
   c.launch.motor_delay_s = r.get("LAUN_CAT_MDEL");
-  c.launch.pitch_max_prethrottle_rad = r.get("LAUN_CAT_PMAX") * kDegToRad;
+  c.launch.pitch_max_prethrottle_rad = r.get("LAUN_CAT_PMAX") * kDegToRad<float>;
 
   c.mission.acceptance_radius_m = r.get("NAV_ACC_RAD");
   c.mission.loiter_radius_m = r.get("NAV_LOITER_RAD");
@@ -88,13 +87,13 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.mission.rtl_return_alt_m = r.get("RTL_RETURN_ALT");
   c.mission.rtl_descend_alt_m = r.get("RTL_DESCEND_ALT");
   c.mission.alt_acceptance_land_m = r.get("NAV_FW_ALTL_RAD");
-  c.mission.landing.slope_rad = r.get("FW_LND_ANG") * kDegToRad;
+  c.mission.landing.slope_rad = r.get("FW_LND_ANG") * kDegToRad<float>;
   c.mission.landing.h_virtual_m = r.get("FW_LND_HVIRT");
   c.mission.landing.flare_alt_m = r.get("FW_LND_FLALT");
   c.mission.landing.throttle_limit_alt_m = r.get("FW_LND_TLALT");
   c.mission.landing.heading_hold_distance_m = r.get("FW_LND_HHDIST");
-  c.mission.landing.flare_pitch_min_rad = r.get("FW_LND_FL_PMIN") * kDegToRad;
-  c.mission.landing.flare_pitch_max_rad = r.get("FW_LND_FL_PMAX") * kDegToRad;
+  c.mission.landing.flare_pitch_min_rad = r.get("FW_LND_FL_PMIN") * kDegToRad<float>;
+  c.mission.landing.flare_pitch_max_rad = r.get("FW_LND_FL_PMAX") * kDegToRad<float>;
   c.mission.landing.airspeed_scale = r.get("FW_LND_AIRSPD_SC");
   c.mission.landing.throttle_max = r.get("FW_THR_LND_MAX");
 
@@ -106,11 +105,11 @@ PositionConfigResult position_config(const ParamStore& store) {
   c.throttle_max = r.get("FW_THR_MAX");
   c.throttle_cruise = r.get("FW_THR_CRUISE");
   c.throttle_idle = r.get("FW_THR_IDLE");
-  c.pitch_min_rad = r.get("FW_P_LIM_MIN") * kDegToRad;
-  c.pitch_max_rad = r.get("FW_P_LIM_MAX") * kDegToRad;
+  c.pitch_min_rad = r.get("FW_P_LIM_MIN") * kDegToRad<float>;
+  c.pitch_max_rad = r.get("FW_P_LIM_MAX") * kDegToRad<float>;
   c.mission.pitch_max_rad = c.pitch_max_rad;  // the take-off item's pitch is checked against it
   c.climbout_diff_m = r.get("FW_CLMBOUT_DIFF");
-  c.takeoff_pitch_min_rad = r.get("FW_TKO_PITCH_MIN") * kDegToRad;
+  c.takeoff_pitch_min_rad = r.get("FW_TKO_PITCH_MIN") * kDegToRad<float>;
   c.takeoff_nav_alt_m = r.get("RWTO_NAV_ALT");
 
   if (!r.missing().empty()) {

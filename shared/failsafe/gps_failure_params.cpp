@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "shared/core/angle_units.hpp"
+
 namespace fc {
 
 std::string_view to_string(GpsFailureConfigError e) {
@@ -24,9 +26,8 @@ GpsFailureConfigResult load_gps_failure_config(const ParamStore& store) {
       return r;
     }
   }
-  constexpr float kDegToRad = 0.017453292F;
-  r.config.roll_rad = store.get("NAV_GPSF_R") * kDegToRad;
-  r.config.pitch_rad = store.get("NAV_GPSF_P") * kDegToRad;
+  r.config.roll_rad = store.get("NAV_GPSF_R") * kDegToRad<float>;
+  r.config.pitch_rad = store.get("NAV_GPSF_P") * kDegToRad<float>;
   r.config.thrust = store.get("NAV_GPSF_TR");
   // At most 3600 s (the store's bound): 3.6e9 us fits 32 bits.
   r.config.termination_us =

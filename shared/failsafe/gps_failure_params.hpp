@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "shared/core/angle_units.hpp"
 #include "shared/params/param_def.hpp"
 #include "shared/params/param_store.hpp"
 
@@ -27,10 +28,10 @@ inline constexpr std::array<ParamDef, 4> kGpsFailureParams{{
 static_assert(param_table_valid(kGpsFailureParams));
 
 struct GpsFailureConfig {
-  float roll_rad = 15.0F * 0.017453292F;  ///< NAV_GPSF_R
-  float pitch_rad = 0.0F;                 ///< NAV_GPSF_P
-  float thrust = 0.0F;                    ///< NAV_GPSF_TR
-  std::uint32_t termination_us = 0;       ///< NAV_GPSF_LT, 0 = never
+  float roll_rad = 15.0F * kDegToRad<float>;  ///< NAV_GPSF_R
+  float pitch_rad = 0.0F;                     ///< NAV_GPSF_P
+  float thrust = 0.0F;                        ///< NAV_GPSF_TR
+  std::uint32_t termination_us = 0;           ///< NAV_GPSF_LT, 0 = never
 };
 
 enum class GpsFailureConfigError : std::uint8_t { None, MissingParam };

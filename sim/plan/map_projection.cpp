@@ -3,24 +3,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "shared/core/angle_units.hpp"
 
 namespace sim {
-namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-}
 
 MapProjection::MapProjection(double ref_lat_deg, double ref_lon_deg)
     : ref_lat_deg_(ref_lat_deg),
       ref_lon_deg_(ref_lon_deg),
-      ref_lat_rad_(ref_lat_deg * kDegToRad),
-      ref_lon_rad_(ref_lon_deg * kDegToRad),
-      sin_ref_lat_(std::sin(ref_lat_deg * kDegToRad)),
-      cos_ref_lat_(std::cos(ref_lat_deg * kDegToRad)) {}
+      ref_lat_rad_(ref_lat_deg * fc::kDegToRad<double>),
+      ref_lon_rad_(ref_lon_deg * fc::kDegToRad<double>),
+      sin_ref_lat_(std::sin(ref_lat_deg * fc::kDegToRad<double>)),
+      cos_ref_lat_(std::cos(ref_lat_deg * fc::kDegToRad<double>)) {}
 
 LocalNorthEast MapProjection::project(double lat_deg, double lon_deg) const {
-  const double lat = lat_deg * kDegToRad;
-  const double dlon = lon_deg * kDegToRad - ref_lon_rad_;
+  const double lat = lat_deg * fc::kDegToRad<double>;
+  const double dlon = lon_deg * fc::kDegToRad<double> - ref_lon_rad_;
   const double sin_lat = std::sin(lat);
   const double cos_lat = std::cos(lat);
   const double cos_dlon = std::cos(dlon);
@@ -44,7 +42,8 @@ LatLon MapProjection::reproject(double north_m, double east_m) const {
       std::asin(std::clamp(cos_c * sin_ref_lat_ + x * sin_c * cos_ref_lat_ / c, -1.0, 1.0));
   const double lon =
       ref_lon_rad_ + std::atan2(y * sin_c, c * cos_ref_lat_ * cos_c - x * sin_ref_lat_ * sin_c);
-  return {lat / kDegToRad, std::remainder(lon / kDegToRad, 360.0)};  // longitude in [-180, 180]
+  return {lat / fc::kDegToRad<double>,
+          std::remainder(lon / fc::kDegToRad<double>, 360.0)};  // longitude in [-180, 180]
 }
 
 }  // namespace sim

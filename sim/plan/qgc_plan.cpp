@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "shared/core/angle_units.hpp"
 #include "sim/io/json_input.hpp"
 #include "sim/io/output_file.hpp"
 #include "sim/plan/map_projection.hpp"
@@ -305,7 +306,7 @@ fc::MissionItem parse_item(const json& it, std::size_t index, const PlanHome& ho
     case fc::MissionCommand::Takeoff:
       // params[0]: the climbout's minimum pitch in degrees (QGC writes 15); PX4 v1.10 flies at
       // least max(it, 10 deg) while more than FW_CLMBOUT_DIFF below the take-off height.
-      out.takeoff_pitch_rad = finite_or_zero(0, "take-off pitch") * 0.017453292F;
+      out.takeoff_pitch_rad = finite_or_zero(0, "take-off pitch") * fc::kDegToRad<float>;
       break;
     default:
       break;
@@ -646,7 +647,7 @@ json plan_to_json(const LocalPlan& plan) {
           p4 = 0.0;  // xtrack location
           break;
         case fc::MissionCommand::Takeoff:
-          p0 = static_cast<double>(m.takeoff_pitch_rad) / 0.017453292519943295;  // deg
+          p0 = static_cast<double>(m.takeoff_pitch_rad) / fc::kDegToRad<double>;  // deg
           break;
         default:
           break;
