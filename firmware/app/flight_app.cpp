@@ -6,6 +6,7 @@
 
 #include "firmware/app/sensor_failure_input.hpp"
 #include "firmware/app/sensor_monitors.hpp"
+#include "shared/core/saturating.hpp"
 #include "shared/core/schedule.hpp"
 
 namespace fw {
@@ -50,8 +51,7 @@ float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nomin
   const std::uint64_t d = now_us > then_us ? now_us - then_us : nominal_us;
   // Through 32 bits (over an hour is "very late" either way): a 64-bit integer to float is a
   // library call on the Cortex-M7, a 32-bit one a single instruction.
-  constexpr std::uint64_t kMaxUs = 0xFFFF'FFFFU;
-  return static_cast<float>(static_cast<std::uint32_t>(d < kMaxUs ? d : kMaxUs)) * kUsToS;
+  return static_cast<float>(fc::saturate_span_us(d)) * kUsToS;
 }
 
 /// PX4 v1.10 commander's EKF arming check limits (COM_ARM_EKF_VEL, _POS, _HGT, _YAW defaults).

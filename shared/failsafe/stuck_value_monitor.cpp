@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared/core/saturating.hpp"
+
 namespace fc {
 
 bool StuckValueMonitor::update(std::uint32_t dt_us, float value, float motion) {
@@ -17,7 +19,7 @@ bool StuckValueMonitor::update(std::uint32_t dt_us, float value, float motion) {
     return false;
   }
   // Saturating: a window of over an hour is as stuck as one of an hour.
-  window_us_ = window_us_ + dt_us < window_us_ ? 0xFFFF'FFFFU : window_us_ + dt_us;
+  window_us_ = saturating_add(window_us_, dt_us);
   motion_lo_ = std::min(motion_lo_, motion);
   motion_hi_ = std::max(motion_hi_, motion);
   stuck_ = window_us_ >= config_.time_us && motion_hi_ - motion_lo_ >= config_.motion_min;

@@ -5,6 +5,8 @@
 
 #include <bit>
 
+#include "shared/core/saturating.hpp"
+
 namespace fc {
 namespace {
 
@@ -42,7 +44,7 @@ void SensorInjector::update(std::uint64_t now_us, std::uint8_t sensor_mask) {
 std::uint32_t SensorInjector::elapsed_us(Sensor s) const {
   const std::uint64_t t0 = onset_us_[index_of(s)];
   const std::uint64_t d = now_us_ >= t0 ? now_us_ - t0 : 0U;
-  return d > 0xFFFF'FFFFU ? 0xFFFF'FFFFU : static_cast<std::uint32_t>(d);
+  return saturate_span_us(d);
 }
 
 bool SensorInjector::gps_failed(std::span<float, 3> pos_ned_m) {
