@@ -7,15 +7,15 @@
 
 namespace fc {
 
-float stuck_position(std::size_t i, std::int32_t q31) {
+StuckPositions stuck_positions(std::int32_t q31) {
   const float fraction = static_cast<float>(q31) * 0x1p-31F;  // exact scaling of a rounded int
   // Throttle travels [0, 1]: centre 0.5, half travel 0.5 (0.5 * x is exact).
-  return i == index_of(Actuator::Thr) ? 0.5F + 0.5F * fraction : fraction;
+  return {fraction, 0.5F + 0.5F * fraction};
 }
 
-StuckPositions stuck_positions(std::int32_t q31) {
-  const float fraction = static_cast<float>(q31) * 0x1p-31F;  // as stuck_position()
-  return {fraction, 0.5F + 0.5F * fraction};
+float stuck_position(std::size_t i, std::int32_t q31) {
+  const StuckPositions p = stuck_positions(q31);
+  return i == index_of(Actuator::Thr) ? p.throttle : p.surface;
 }
 
 float loe_output(float commanded, float k) {

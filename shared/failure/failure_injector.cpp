@@ -44,21 +44,19 @@ void FailureInjector::capture(const ActuatorCommands& commanded, unsigned onset)
   // the effect stream (the waiting words first, then a half-drawn one), and the stuck value fixed.
   for (unsigned rest = onset; rest != 0U; rest &= rest - 1U) {
     const auto i = static_cast<std::size_t>(std::countr_zero(rest));
-    const Draw* ahead = nullptr;  // a word with its positions
-    std::uint32_t u = 0;
     if (ahead_count_ != 0U) {
-      ahead = &ahead_[ahead_head_];
-      u = ahead->u;
-      ahead_head_ = (ahead_head_ + 1U) & kAheadIndex;
-      --ahead_count_;
-    } else if (half_drawn_) {
+      take_waiting(commanded, i);  // a word with its positions
+      continue;
+    }
+    std::uint32_t u = 0;
+    if (half_drawn_) {
       u = ahead_[ahead_head_].u;  // the tail is the head with no word waiting
       half_drawn_ = false;
     } else {
       u = rng_.next();
     }
     drawn_[i] = u;
-    held_.value[i] = held_value(i, u, ahead, commanded);
+    held_.value[i] = held_value(i, u, nullptr, commanded);
   }
 }
 

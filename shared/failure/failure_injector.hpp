@@ -132,7 +132,7 @@ struct StuckPositions {
 // failure_effect_output.cpp (float):
 /// Stuck command of index `i` for a Q31 fraction of half travel.
 float stuck_position(std::size_t i, std::int32_t q31);
-/// stuck_position() of a surface and of the throttle at once (the same bits).
+/// A surface's and the throttle's stuck command at once (stuck_position() picks one of them).
 StuckPositions stuck_positions(std::int32_t q31);
 /// Loss of effectiveness: k * command.
 float loe_output(float commanded, float k);
