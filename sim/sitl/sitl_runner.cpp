@@ -198,7 +198,7 @@ bool SitlRunner::step() {
     const std::uint64_t t = clock_.now_us();
     const bool catapult =
         sc_.launch == LaunchMode::Catapult && t >= catapult_on_us_ && t < catapult_off_us_;
-    if (t >= catapult_on_us_ && model_.held()) model_.set_held(false);
+    if (model_.held() && t >= catapult_on_us_) model_.set_held(false);  // the catapult fires
     model_.set_external_force_frd(catapult ? Eigen::Vector3d(catapult_force, 0.0, 0.0)
                                            : Eigen::Vector3d::Zero());
     clock_.advance_us(physics_dt_us_);
