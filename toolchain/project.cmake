@@ -19,9 +19,15 @@ else()
                       $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>
                       $<$<COMPILE_LANGUAGE:CXX>:-fno-use-cxa-atexit>)
   add_link_options(${FC_CPU_FLAGS} -Wl,--gc-sections)
+  add_compile_definitions(${FC_CPU_DEFINITIONS})
   # Flight code on target is float; Eigen must never allocate.
   add_compile_definitions(EIGEN_NO_MALLOC EIGEN_NO_IO EIGEN_NO_DEBUG)
 endif()
+
+# No code of ours reads errno after a math call. Without errno a square root is one instruction
+# (vsqrt.f32 / sqrtsd) instead of the instruction, a check and a library call for a negative
+# argument; values are unchanged. PX4 v1.10 builds its flight code with it (its common flags).
+add_compile_options(-fno-math-errno)
 
 # -Wall -Wextra -Werror on every target and every file of ours.
 add_library(fc_warnings INTERFACE)
