@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "shared/core/fast_atan2.hpp"
+#include "shared/core/fast_min_max.hpp"
 #include "shared/core/sin_cos.hpp"
 
 namespace fc {
@@ -51,7 +52,7 @@ void L1Controller::reset(float roll_rad) {
 void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::Vector2f& b_ne,
                                       const Eigen::Vector2f& pos_ne, const Eigen::Vector2f& vel_ne,
                                       float dt_s) {
-  const float gs = std::max(vel_ne.norm(), kGroundSpeedMin);
+  const float gs = fast_max(vel_ne.norm(), kGroundSpeedMin);
   l1_distance_m_ = l1_ratio_ * gs;
 
   // A == B (no previous waypoint): fly the line from the aircraft to B.
@@ -86,7 +87,7 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
   const bool past_b = b_to_p.dot(ab) > kCos100Deg;
 
   float eta = 0.0F;
-  if (dist_a > l1_distance_m_ && along / std::max(dist_a, 1.0F) < -kSinEta1Max) {
+  if (dist_a > l1_distance_m_ && along / fast_max(dist_a, 1.0F) < -kSinEta1Max) {
     // Far behind A: head for A first (bearing from the aircraft to A).
     const Eigen::Vector2f to_a = -a_to_p / dist_a;
     eta = fast_atan2(cross(vel_ne, to_a), vel_ne.dot(to_a));
@@ -100,12 +101,12 @@ void L1Controller::navigate_waypoints(const Eigen::Vector2f& a_ne, const Eigen::
     // On the segment: eta2 is the velocity's angle to the track, eta1 the L1 point's.
     const float eta2 = fast_atan2(cross(vel_ne, ab), vel_ne.dot(ab));
     const float sin_eta1 =
-        std::clamp(xtrack_left / std::max(l1_distance_m_, 0.1F), -kSinEta1Max, kSinEta1Max);
+        fast_clamp(xtrack_left / fast_max(l1_distance_m_, 0.1F), -kSinEta1Max, kSinEta1Max);
     const float eta1 = fast_asin(sin_eta1);
     eta = eta1 + eta2;
     nav_bearing_rad_ = wrap_pi(fast_atan2(ab.y(), ab.x()) + eta1);
   }
-  eta = std::clamp(eta, -kPi / 2.0F, kPi / 2.0F);
+  eta = fast_clamp(eta, -kPi / 2.0F, kPi / 2.0F);
   lateral_accel_ = k_l1_ * gs * gs / l1_distance_m_ * sin_cos(eta).sin;
   bearing_error_rad_ = eta;
   circle_mode_ = false;
@@ -120,7 +121,7 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
   const float k_crosstrack = omega * omega;
   const float k_velocity = 2.0F * config_.damping * omega;
 
-  const float gs = std::max(vel_ne.norm(), kGroundSpeedMin);
+  const float gs = fast_max(vel_ne.norm(), kGroundSpeedMin);
   l1_distance_m_ = l1_ratio_ * gs;
 
   Eigen::Vector2f c_to_p = pos_ne - center_ne;
@@ -133,7 +134,7 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
   const float xtrack_vel_center = cross(c_to_p_unit, vel_ne);  // tangential speed, + clockwise
   const float ltrack_vel_center = -vel_ne.dot(c_to_p_unit);    // speed towards the centre
   const float eta =
-      std::clamp(fast_atan2(xtrack_vel_center, ltrack_vel_center), -kPi / 2.0F, kPi / 2.0F);
+      fast_clamp(fast_atan2(xtrack_vel_center, ltrack_vel_center), -kPi / 2.0F, kPi / 2.0F);
   const float accel_center = k_l1_ * gs * gs / l1_distance_m_ * sin_cos(eta).sin;
 
   // Circle law: PD on the radial error plus the centripetal term.
@@ -142,9 +143,9 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
   float accel_circle_pd = xtrack_err_circle * k_crosstrack + xtrack_vel_circle * k_velocity;
   const float tangent_vel = xtrack_vel_center * dir;
   // Flying the wrong way round: do not let the PD term turn the aircraft away from the circle.
-  if (tangent_vel < 0.0F) accel_circle_pd = std::max(accel_circle_pd, 0.0F);
+  if (tangent_vel < 0.0F) accel_circle_pd = fast_max(accel_circle_pd, 0.0F);
   const float accel_centripetal =
-      tangent_vel * tangent_vel / std::max(0.5F * radius_m, radius_m + xtrack_err_circle);
+      tangent_vel * tangent_vel / fast_max(0.5F * radius_m, radius_m + xtrack_err_circle);
   const float accel_circle = dir * (accel_circle_pd + accel_centripetal);
 
   crosstrack_error_m_ = xtrack_err_circle;
@@ -166,7 +167,7 @@ void L1Controller::navigate_loiter(const Eigen::Vector2f& center_ne, const Eigen
 void L1Controller::navigate_heading(float heading_sp_rad, float heading_rad,
                                     const Eigen::Vector2f& vel_ne, float dt_s) {
   const float eta_raw = wrap_pi(wrap_pi(heading_sp_rad) - wrap_pi(heading_rad));
-  const float eta = std::clamp(eta_raw, -kPi / 2.0F, kPi / 2.0F);
+  const float eta = fast_clamp(eta_raw, -kPi / 2.0F, kPi / 2.0F);
   const float gs = vel_ne.norm();
   // PX4 keeps the L1 distance current here too (gs / omega_h), so switch_distance() is not stale.
   l1_distance_m_ = gs / heading_omega_;
@@ -194,10 +195,10 @@ void L1Controller::update_roll_setpoint(float dt_s) {
 void L1Controller::roll_setpoint_step(float dt_s) {
   float roll = fast_atan2(lateral_accel_ / kGravity, 1.0F);
   if (!std::isfinite(roll)) return;  // keep the last good setpoint
-  roll = std::clamp(roll, -config_.roll_limit_rad, config_.roll_limit_rad);
+  roll = fast_clamp(roll, -config_.roll_limit_rad, config_.roll_limit_rad);
   if (dt_s > 0.0F && config_.roll_slew_max_rad_s > 0.0F) {
     const float step = config_.roll_slew_max_rad_s * dt_s;
-    roll = std::clamp(roll, roll_sp_rad_ - step, roll_sp_rad_ + step);
+    roll = fast_clamp(roll, roll_sp_rad_ - step, roll_sp_rad_ + step);
   }
   roll_sp_rad_ = roll;
 }

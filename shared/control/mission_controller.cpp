@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared/core/fast_min_max.hpp"
+
 namespace fc {
 namespace {
 
@@ -412,7 +414,7 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
           start_item(takeoff_inserted_ ? 0 : 1, cur.ne, pos_ne, alt_m);
         }
       } else {
-        acceptance_radius_m_ = std::max(config_.acceptance_radius_m, switch_distance_m);
+        acceptance_radius_m_ = fast_max(config_.acceptance_radius_m, switch_distance_m);
         if (distance_3d() <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m) {
           start_item(takeoff_inserted_ ? 0 : 1, cur.ne, pos_ne, alt_m);
         }
@@ -426,19 +428,19 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
       if (is_loiter(it.command)) {
         // PX4: 3-D distance within max(1.2 R, L1 switch distance), height within NAV_FW_ALT_RAD.
         acceptance_radius_m_ =
-            std::max(kLoiterAcceptanceFactor * cur.loiter_radius_m, switch_distance_m);
+            fast_max(kLoiterAcceptanceFactor * cur.loiter_radius_m, switch_distance_m);
         if (!loiter_reached_) {
           loiter_reached_ =
               distance_3d() <= acceptance_radius_m_ && alt_err <= config_.alt_acceptance_m;
         } else if (it.command == MissionCommand::LoiterTime) {
-          loiter_time_left_s_ = std::max(loiter_time_left_s_ - dt_s, 0.0F);
+          loiter_time_left_s_ = fast_max(loiter_time_left_s_ - dt_s, 0.0F);
           reached = loiter_time_left_s_ <= 0.0F;
         }
         // LoiterUnlimited: circles until the operator intervenes (RTL or a new mission).
       } else {
         const float item_radius =
             it.acceptance_radius_m > 0.0F ? it.acceptance_radius_m : config_.acceptance_radius_m;
-        acceptance_radius_m_ = std::max(item_radius, switch_distance_m);
+        acceptance_radius_m_ = fast_max(item_radius, switch_distance_m);
         // PX4: the waypoint before a landing is reached closer in height (NAV_FW_ALTL_RAD).
         const float alt_acc =
             next_is_land(items_, index_) ? config_.alt_acceptance_land_m : config_.alt_acceptance_m;
@@ -468,7 +470,7 @@ const SetpointPair& MissionController::update(const Eigen::Vector2f& pos_ne, flo
       break;
 
     case MissionPhase::RtlReturn:
-      acceptance_radius_m_ = std::max(config_.acceptance_radius_m, switch_distance_m);
+      acceptance_radius_m_ = fast_max(config_.acceptance_radius_m, switch_distance_m);
       if (distance_m_ <= acceptance_radius_m_) {
         // Over home: loiter down to RTL_DESCEND_ALT.
         sp_.previous = sp_.current;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "shared/control/euler.hpp"
+#include "shared/core/fast_min_max.hpp"
 #include "shared/core/sin_cos.hpp"
 
 namespace fc {
@@ -95,12 +96,12 @@ float PositionController::target_airspeed(float demand_m_s, float roll_sp_rad,
   // Above the highest floor the roll limit allows, the floor changes nothing: clamp(v, floor, max)
   // is then min(v, max), the same bits, without the cosine (a NaN v takes the whole path).
   if (v >= airspeed_floor_bound_m_s_ && std::fabs(roll_sp_rad) <= config_.l1.roll_limit_rad)
-    return std::min(v, config_.airspeed_max_m_s);
+    return fast_min(v, config_.airspeed_max_m_s);
   float v_min = config_.airspeed_min_m_s;
   const float c = sin_cos(roll_sp_rad).cos;
   if (airspeed_valid && c > 0.0F)
-    v_min = std::clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
-  return std::clamp(v, v_min, config_.airspeed_max_m_s);
+    v_min = fast_clamp(v_min / std::sqrt(c), config_.airspeed_min_m_s, config_.airspeed_max_m_s);
+  return fast_clamp(v, v_min, config_.airspeed_max_m_s);
 }
 
 Eigen::Vector2f PositionController::nav_velocity(const VehicleState& s,
@@ -138,7 +139,7 @@ void PositionController::update_groundspeed_undershoot(const VehicleState& s,
   }
   nose /= n;
   const float gs_along_nose = nose.dot(s.vel_ned.head<2>());
-  groundspeed_undershoot_ = std::max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
+  groundspeed_undershoot_ = fast_max(config_.ground_speed_min_m_s - gs_along_nose, 0.0F);
 }
 
 void PositionController::queue_tecs(float alt_sp_m, float airspeed_m_s, bool raise_airspeed,
@@ -209,7 +210,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
                                          const PositionSetpoint& curr, float dt_s) {
   // PX4 v1.10: at least max(the NAV_TAKEOFF item's param 1, 10 deg) on the rail and in climbout.
   const float takeoff_pitch_min =
-      std::max(config_.takeoff_pitch_min_rad, mission_.takeoff_pitch_min());
+      fast_max(config_.takeoff_pitch_min_rad, mission_.takeoff_pitch_min());
   if (!launch_.launched()) {
     // On the rail / in the hand: wings level, nose up, idle, integrators held at zero.
     launch_ne_ = s.pos_ned.head<2>();
@@ -256,7 +257,7 @@ void PositionController::control_takeoff(const VehicleState& s, const Eigen::Mat
     d.throttle_max = takeoff_throttle;
     d.climbout = true;
     d.pitch_min_climbout_rad = takeoff_pitch_min;
-    out_.roll_sp_rad = std::clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
+    out_.roll_sp_rad = fast_clamp(out_.roll_sp_rad, -config_.takeoff_roll_limit_rad,
                                   config_.takeoff_roll_limit_rad);
   } else {
     // Outside climbout PX4 passes FW_P_LIM_MIN / FW_P_LIM_MAX (not the launch detector's limit).
@@ -330,7 +331,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     }
     l1_.navigate_heading(landing_.target_bearing_rad, yaw_rad, vel, dt_s);
     constexpr float kRollLimit = 0.17453292F;  // 10 deg: the wing tips stay off the ground
-    out_.roll_sp_rad = std::clamp(l1_.roll_setpoint(), -kRollLimit, kRollLimit);
+    out_.roll_sp_rad = fast_clamp(l1_.roll_setpoint(), -kRollLimit, kRollLimit);
   } else {
     l1_.navigate_waypoints(prev_ne, curr.ne + 1000.0F * approach, pos, vel, dt_s);
     out_.roll_sp_rad = l1_.roll_setpoint();
@@ -348,7 +349,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
     float throttle_max = config_.throttle_max;
     if (landing_.motor_limited || (alt < terrain + landing_slope_.motor_limit_alt_m() &&
                                    wp_distance_save < landing_slope_.flare_length_m() + 5.0F)) {
-      throttle_max = std::min(throttle_max, lc.throttle_max);
+      throttle_max = fast_min(throttle_max, lc.throttle_max);
       landing_.motor_limited = true;
     }
     float flare_alt = landing_slope_.flare_altitude_save(wp_distance, passed);
@@ -376,7 +377,7 @@ void PositionController::control_landing(const VehicleState& s, const Eigen::Mat
       // since the flare began, and is held while the aircraft does not sink.
       landing_.flare_pitch_sp_rad =
           lc.flare_pitch_min_rad *
-          std::clamp((landing_.flare_height_m - height) / landing_.flare_height_m, 0.0F, 1.0F);
+          fast_clamp((landing_.flare_height_m - height) / landing_.flare_height_m, 0.0F, 1.0F);
     }
     tecs_pending_.pitch_override = true;  // the flare's pitch, not TECS's
     tecs_pending_.pitch_sp_rad = landing_.flare_pitch_sp_rad;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "shared/core/fast_min_max.hpp"
+
 namespace fc {
 namespace {
 
@@ -41,7 +43,7 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   // states are not re-initialised. NaN is counted and flown as the longest step.
   const bool dt_long = !(dt_s <= kDtMax);
   if (dt_long || dt_s < kDtMin) ++st_.dt_clamped_count;
-  dt_ = dt_long ? kDtMax : std::max(dt_s, kDtMin);
+  dt_ = dt_long ? kDtMax : fast_max(dt_s, kDtMin);
   st_.dt_s = dt_;
 
   airspeed_enabled_ = in.airspeed_valid && std::isfinite(in.airspeed_eas_m_s);
@@ -110,9 +112,9 @@ TecsOutput Tecs::update(const TecsInput& in, const TecsDemand& d, float dt_s) {
   // energy-rate authority so TECS keeps margin for height.
   float tas_sp = tas_sp_;
   if (st_.uncommanded_descent || st_.underspeed) tas_sp = tas_min_;
-  st_.tas_sp_adj_m_s = std::clamp(tas_sp, tas_min_, tas_max_);
+  st_.tas_sp_adj_m_s = fast_clamp(tas_sp, tas_min_, tas_max_);
   const float v = st_.tas_state_m_s;
-  st_.tas_rate_sp_m_s2 = std::clamp((st_.tas_sp_adj_m_s - v) * config_.speed_rate_p,
+  st_.tas_rate_sp_m_s2 = fast_clamp((st_.tas_sp_adj_m_s - v) * config_.speed_rate_p,
                                     0.5F * ste_rate_min_ / v, 0.5F * ste_rate_max_ / v);
 
   update_height(d.altitude_sp_m);
@@ -141,7 +143,7 @@ void Tecs::initialise_states(const TecsInput& in, const TecsDemand& d, float tas
     st_.throttle_integ = 0.0F;
     st_.pitch_integ = 0.0F;
     last_throttle_ = in.in_air ? d.throttle_cruise : 0.0F;
-    last_pitch_ = std::clamp(in.pitch_rad, pitch_min_, pitch_max_);
+    last_pitch_ = fast_clamp(in.pitch_rad, pitch_min_, pitch_max_);
     st_.pitch_sp_unclamped_rad = last_pitch_;
     hgt_sp_adj_prev_ = in.altitude_m;
     st_.hgt_sp_adj_m = in.altitude_m;
@@ -181,10 +183,10 @@ void Tecs::update_speed(const TecsDemand& d, float eas) {
   const float err = eas * eas2tas - st_.tas_state_m_s;
   float rate_state_in = err * omega * omega;
   // Anti-windup: near the 3 m/s floor the integrator may only rise.
-  if (st_.tas_state_m_s < kTasWindupGuard) rate_state_in = std::max(rate_state_in, 0.0F);
+  if (st_.tas_state_m_s < kTasWindupGuard) rate_state_in = fast_max(rate_state_in, 0.0F);
   st_.tas_rate_state += rate_state_in * dt_;
   const float tas_rate_in = err * omega * kSqrt2 + st_.tas_rate_state + st_.speed_derivative_m_s2;
-  st_.tas_state_m_s = std::max(st_.tas_state_m_s + tas_rate_in * dt_, kTasStateMin);
+  st_.tas_state_m_s = fast_max(st_.tas_state_m_s + tas_rate_in * dt_, kTasStateMin);
 }
 
 void Tecs::update_height(float altitude_sp_m) {
@@ -198,7 +200,7 @@ void Tecs::update_height(float altitude_sp_m) {
   }
   hgt_sp_in_prev_ = h;
   // Rate limit to what the airframe can climb / sink.
-  h = std::clamp(h, hgt_sp_prev_ - config_.sink_rate_max_m_s * dt_,
+  h = fast_clamp(h, hgt_sp_prev_ - config_.sink_rate_max_m_s * dt_,
                  hgt_sp_prev_ + config_.climb_rate_max_m_s * dt_);
   hgt_sp_prev_ = h;
   st_.hgt_sp_m = h;
@@ -208,12 +210,12 @@ void Tecs::update_height(float altitude_sp_m) {
   const float rate = (st_.hgt_sp_adj_m - vert_pos_) * config_.height_rate_p +
                      config_.height_rate_ff * (st_.hgt_sp_adj_m - hgt_sp_adj_prev_) / dt_;
   hgt_sp_adj_prev_ = st_.hgt_sp_adj_m;
-  st_.hgt_rate_sp_m_s = std::clamp(rate, -config_.sink_rate_max_m_s, config_.climb_rate_max_m_s);
+  st_.hgt_rate_sp_m_s = fast_clamp(rate, -config_.sink_rate_max_m_s, config_.climb_rate_max_m_s);
 }
 
 void Tecs::update_throttle(const TecsInput& in, float cruise) {
   st_.ste_error = spe_sp_ - spe_ + ske_sp_ - ske_;
-  float ste_rate_sp = std::clamp(spe_rate_sp_ + ske_rate_sp_, ste_rate_min_, ste_rate_max_);
+  float ste_rate_sp = fast_clamp(spe_rate_sp_ + ske_rate_sp_, ste_rate_min_, ste_rate_max_);
   st_.ste_rate_sp = ste_rate_sp;
   // First-order IIR against accelerometer noise.
   st_.ste_rate_error = 0.2F * (ste_rate_sp - spe_rate_ - ske_rate_) + 0.8F * st_.ste_rate_error;
@@ -225,7 +227,7 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
   } else {
     // Induced drag grows with load factor 1/cos(roll); cos(roll) from the body y axis' tilt.
     const float cos_phi = std::sqrt(in.r_nb(0, 1) * in.r_nb(0, 1) + in.r_nb(1, 1) * in.r_nb(1, 1));
-    ste_rate_sp += config_.roll_to_throttle * (1.0F / std::clamp(cos_phi, 0.1F, 1.0F) - 1.0F);
+    ste_rate_sp += config_.roll_to_throttle * (1.0F / fast_clamp(cos_phi, 0.1F, 1.0F) - 1.0F);
 
     // Feed-forward: cruise throttle gives zero energy rate, max/min throttle the limits.
     float predicted = 0.0F;
@@ -239,11 +241,11 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
     const float ste_to_throttle = ste_to_throttle_;
     thr = (st_.ste_error + st_.ste_rate_error * config_.throttle_damping) * ste_to_throttle +
           predicted;
-    thr = std::clamp(thr, throttle_min_, throttle_max_);
+    thr = fast_clamp(thr, throttle_min_, throttle_max_);
 
     if (throttle_slew_) {
       const float step = dt_ * (throttle_max_ - throttle_min_) * config_.throttle_slew_per_s;
-      thr = std::clamp(thr, last_throttle_ - step, last_throttle_ + step);
+      thr = fast_clamp(thr, last_throttle_ - step, last_throttle_ + step);
     }
     // PX4 keeps the slew memory before the integrator is added (and not in underspeed).
     last_throttle_ = thr;
@@ -257,14 +259,14 @@ void Tecs::update_throttle(const TecsInput& in, float cruise) {
         // Start closed-loop throttle from full at the end of climbout (no transient drop).
         st_.throttle_integ = integ_max;
       } else {
-        st_.throttle_integ = std::clamp(st_.throttle_integ, integ_min, integ_max);
+        st_.throttle_integ = fast_clamp(st_.throttle_integ, integ_min, integ_max);
       }
     } else {
       st_.throttle_integ = 0.0F;
     }
 
     thr = airspeed_enabled_ ? thr + st_.throttle_integ : predicted;
-    thr = std::clamp(thr, throttle_min_, throttle_max_);
+    thr = fast_clamp(thr, throttle_min_, throttle_max_);
   }
   out_.throttle_sp = thr;
 }
@@ -286,11 +288,11 @@ void Tecs::update_pitch() {
     // While the last demand was saturated, only allow the integrator to unwind, at the loop's
     // own time constant.
     if (st_.pitch_sp_unclamped_rad > pitch_max_) {
-      integ_in = std::min(integ_in, std::min((pitch_max_ - st_.pitch_sp_unclamped_rad) *
+      integ_in = fast_min(integ_in, fast_min((pitch_max_ - st_.pitch_sp_unclamped_rad) *
                                                  climb_angle_to_seb_rate / tau,
                                              0.0F));
     } else if (st_.pitch_sp_unclamped_rad < pitch_min_) {
-      integ_in = std::max(integ_in, std::max((pitch_min_ - st_.pitch_sp_unclamped_rad) *
+      integ_in = fast_max(integ_in, fast_max((pitch_min_ - st_.pitch_sp_unclamped_rad) *
                                                  climb_angle_to_seb_rate / tau,
                                              0.0F));
     }
@@ -305,10 +307,10 @@ void Tecs::update_pitch() {
   if (st_.climbout) seb_correction += pitch_min_ * climb_angle_to_seb_rate;
 
   st_.pitch_sp_unclamped_rad = (seb_correction + st_.pitch_integ) / climb_angle_to_seb_rate;
-  float pitch = std::clamp(st_.pitch_sp_unclamped_rad, pitch_min_, pitch_max_);
+  float pitch = fast_clamp(st_.pitch_sp_unclamped_rad, pitch_min_, pitch_max_);
   // Vertical acceleration limit as a pitch rate limit: d(theta) <= a_max dt / V.
   const float step = dt_ * config_.vert_accel_limit_m_s2 / st_.tas_state_m_s;
-  pitch = std::clamp(pitch, last_pitch_ - step, last_pitch_ + step);
+  pitch = fast_clamp(pitch, last_pitch_ - step, last_pitch_ + step);
   last_pitch_ = pitch;
   out_.pitch_sp_rad = pitch;
 }

@@ -2,6 +2,8 @@
 #pragma once
 #include <cmath>
 
+#include "shared/core/fast_min_max.hpp"
+
 namespace fc {
 
 /// atan2(y, x), rad, in [-pi, pi]: one division and a degree-15 odd polynomial on [0, 1], about
@@ -11,10 +13,13 @@ namespace fc {
 inline float fast_atan2(float y, float x) {
   const float ax = std::fabs(x);
   const float ay = std::fabs(y);
-  if (!(ax <= 3.0e38F && ay <= 3.0e38F)) return std::atan2(y, x);  // Inf, NaN
-  const float hi = ax > ay ? ax : ay;
-  if (hi == 0.0F) return std::atan2(y, x);  // signed zeros: the library's convention
-  const float lo = ax > ay ? ay : ax;
+  // One test for Inf, NaN (both propagate through the sum; so does a sum past 3e38, for which
+  // the library's answer is as good) and atan2(0, 0) with its signed zeros.
+  const float sum = ax + ay;
+  if (!(sum <= 3.0e38F && sum > 0.0F)) return std::atan2(y, x);
+  // Both are finite and non-negative here, with no -0: maxNum / minNum are exact.
+  const float hi = fast_max(ax, ay);
+  const float lo = fast_min(ax, ay);
   const float t = lo / hi;  // in [0, 1]
   const float t2 = t * t;
   // Near-minimax fit of atan on [0, 1] (odd, 8 terms; 3.8e-8 in exact arithmetic).
