@@ -4,8 +4,8 @@
 // argument, and the two documented differences.
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "firmware/boards/common/self_test.hpp"
@@ -14,7 +14,7 @@
 FW_SELF_TEST(fast_min_max_are_std_for_finite_arguments) {
   t.check(fc::kFpuHasMaxNum, "the Cortex-M7 build has maxNum / minNum (FC_FPU_MAXNM=1)");
   // volatile: evaluated on the target's FPU, not folded at compile time.
-  static constexpr std::array<float, 11> kValues{-3.0e38F, -7.5F,  -1.0F, -1.0e-30F, 1.0e-40F, 0.0F,
+  static constexpr std::array<float, 11> kValues{-3.0e38F, -7.5F, -1.0F, -1.0e-30F, 1.0e-40F, 0.0F,
                                                  1.0e-30F, 0.25F, 1.0F,  7.5F,      3.0e38F};
   std::uint32_t wrong = 0;
   for (const float a : kValues) {
