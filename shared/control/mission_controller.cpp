@@ -250,7 +250,7 @@ int MissionController::loiter_direction_of(const MissionItem& item) const {
   return item.loiter_radius_m < 0.0F ? -1 : 1;
 }
 
-PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
+inline PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
   PositionSetpoint sp;
   sp.type = is_loiter(item.command)                ? SetpointType::Loiter
             : item.command == MissionCommand::Land ? SetpointType::Land
@@ -266,7 +266,10 @@ PositionSetpoint MissionController::setpoint_of(const MissionItem& item) const {
 
 void MissionController::start_item(std::size_t i, const Eigen::Vector2f& from_ne,
                                    const Eigen::Vector2f& pos_ne, float alt_m) {
-  const NextItem next = next_flown_item(items_, i, jump_counts_, cruise_airspeed_m_s_);
+  // The usual switch is to an item that is flown: no DO_* item to step through, no call.
+  const NextItem next = i < items_.size() && is_flown(items_[i].command)
+                            ? NextItem{i, false}
+                            : next_flown_item(items_, i, jump_counts_, cruise_airspeed_m_s_);
   i = next.index;
   jumps_gave_up_ = jumps_gave_up_ || next.gave_up;
   index_ = i;

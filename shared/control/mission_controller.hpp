@@ -200,7 +200,8 @@ class MissionController {
   void start_takeoff();
   void start_rtl(const Eigen::Vector2f& pos_ne, float alt_m);
   void start_hold(const PositionSetpoint& at);
-  PositionSetpoint setpoint_of(const MissionItem& item) const;
+  /// Inline (called from start_item alone): the item switch writes the setpoint in place.
+  [[gnu::always_inline]] inline PositionSetpoint setpoint_of(const MissionItem& item) const;
   int loiter_direction_of(const MissionItem& item) const;
 
   MissionConfig config_;
