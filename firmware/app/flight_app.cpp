@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "firmware/app/elapsed_s.hpp"
 #include "firmware/app/sensor_failure_input.hpp"
 #include "firmware/app/sensor_monitors.hpp"
 #include "shared/core/saturating.hpp"
@@ -11,8 +12,6 @@
 
 namespace fw {
 namespace {
-
-constexpr float kUsToS = 1e-6F;
 
 bool finite(const fc::VehicleState& s) {
   return s.q_nb.coeffs().allFinite() && s.rates_b.allFinite() && s.pos_ned.allFinite() &&
@@ -44,14 +43,6 @@ fc::PositionControlOutput stabilized_setpoint(const hal::RcFrame& rc, const fc::
   out.throttle_sp =
       thr == 0 ? 0.0F : std::clamp((static_cast<float>(thr) - 1000.0F) * 1e-3F, 0.0F, 1.0F);
   return out;
-}
-
-/// Seconds between two ticks; a clock that did not advance (or went back) counts as one base tick.
-float elapsed_s(std::uint64_t now_us, std::uint64_t then_us, std::uint32_t nominal_us) {
-  const std::uint64_t d = now_us > then_us ? now_us - then_us : nominal_us;
-  // Through 32 bits (over an hour is "very late" either way): a 64-bit integer to float is a
-  // library call on the Cortex-M7, a 32-bit one a single instruction.
-  return static_cast<float>(fc::saturate_span_us(d)) * kUsToS;
 }
 
 /// PX4 v1.10 commander's EKF arming check limits (COM_ARM_EKF_VEL, _POS, _HGT, _YAW defaults).

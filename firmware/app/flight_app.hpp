@@ -144,6 +144,8 @@ class FlightApp {
   /// L1 / TECS / mission internals after the last position-control tick, built on request (the
   /// struct is large: the 50 Hz tick does not pay for it).
   fc::PositionControlStatus position_status() const { return position_.status(); }
+  /// The position controller itself (the budget image times its parts on a copy).
+  const fc::PositionController& position_controller() const { return position_; }
 
   /// Counts each task's cost with the board's counter (DWT cycles, QEMU instructions); off by
   /// default.

@@ -23,7 +23,9 @@
 #include "firmware/boards/qemu-m7/mps2_board.hpp"
 #include "firmware/budget/failure_bench.hpp"
 #include "firmware/budget/law_bench.hpp"
+#include "firmware/budget/position_bench.hpp"
 #include "firmware/budget/semihost_file.hpp"
+#include "firmware/hil/hil_params.hpp"
 #include "firmware/perf/budget_trace.hpp"
 #include "firmware/perf/perf_report.hpp"
 #include "firmware/text/text_buffer.hpp"
@@ -35,6 +37,18 @@
 #include "shared/params/param_store.hpp"
 
 namespace {
+
+/// The earliest detection among the sensor checks' latched times (0: none fired).
+std::uint64_t first_sensor_fault_us(const fw::SensorFaults& f) {
+  std::uint64_t first = 0;
+  for (const std::uint64_t at :
+       {f.airspeed_us, f.baro_stuck_us, f.gps_dead_reckoning_us, f.gps_lost_us,
+        f.gps_pos_rejected_us, f.gps_pos_reset_us, f.mag_rejected_us, f.baro_drift_us,
+        f.gyro_stuck_us, f.accel_stuck_us, f.gyro_bias_us, f.accel_bias_us}) {
+    if (at != 0U && (first == 0U || at < first)) first = at;
+  }
+  return first;
+}
 
 constexpr int kExitOverBudget = 1;
 constexpr int kExitBadInput = 2;
@@ -112,8 +126,14 @@ int fw::app_main() {
       return fail(board, path, trace::to_string(e));
     }
   }
-  const AppConfigResult cfg = load_app_config(params);
+  AppConfigResult cfg = load_app_config(params);
   if (!cfg.ok()) return fail(board, cfg.param, cfg.reason);
+  // The trace is a SITL flight, whose estimator has the simulator's receivers' settings (no pitot
+  // latency, the simulated GPS's, the simulated field's declination): HIL's, which hil_flight_test
+  // checks equal to SITL's. EKF2's defaults here (a 100 ms pitot delay) would fuse each airspeed
+  // sample against the state of 100 ms before it and, on the catapult's stroke, learn a 7 m/s
+  // wind that trips the airspeed innovation check: a replay that no longer flies the recording.
+  cfg.config.estimator = fw::hil_estimator_config();
 
   static FlightApp app(cfg.config);
   static LawBench bench(cfg.config);
@@ -126,21 +146,25 @@ int fw::app_main() {
   static fc::mavlink::Parser parser;
   fc::mavlink::FrameEncoder encoder({1, 1});
   static FailureBench failure_bench(cfg.config.failure);
+  static PositionBench position_bench;
   // The flight application's counters, plus the MAVLink parser's (the app does not parse).
   BoardPerf<FlightApp> board_perf{app};
-  // The judged table: the failure chain and the injector from the batch bench (finer than the
-  // counter's step), the rest from the application's own counters.
+  // The judged table: the failure chain and the injector from the batch bench, position control
+  // per update from the position bench (both finer than the counter's step), the rest from the
+  // application's own counters.
   struct {
     const BoardPerf<FlightApp>& board;
     const FailureBench& failure;
+    const PositionBench& position;
     PerfCounter& parse_per_byte;
     const PerfCounter& perf(Task t) const {
       if (t == Task::FailureChain) return failure.decide();
       if (t == Task::Injector) return failure.inject();
+      if (t == Task::Position) return position.per_update();
       if (t == Task::SensorInjector) return failure.sensor_inject();
       return board.perf(t);
     }
-  } table{board_perf, failure_bench, board_perf.parse_per_byte};
+  } table{board_perf, failure_bench, position_bench, board_perf.parse_per_byte};
   std::uint32_t frames_parsed = 0;
   std::uint32_t failure_events = 0;
   std::uint32_t max_failed = 0;
@@ -162,6 +186,7 @@ int fw::app_main() {
     const std::uint64_t tick_sum = app.perf(Task::Tick).sum();
     if (rec.sensors.gps_fresh && rec.sensors.airspeed_valid) joint_sample = rec.sensors;
     // The sensor tick: the estimator first (Task::Estimator), then the controllers on its output.
+    position_bench.before_tick(app);
     (void)app.tick(rec.now_us, rec.sensors, rec.rc);
     const FlightStatus& st = app.status();
     if (app.perf(Task::Tick).sum() != tick_sum) {
@@ -170,6 +195,7 @@ int fw::app_main() {
     }
     // What the controllers flew on this tick, for the law benches and the parser's frame.
     const fc::VehicleState state = estimated_state(app.estimator().output(), rec.sensors);
+    position_bench.after_tick(app, state, rec.now_us);
     failure_bench.on_tick(rec.now_us,
                           std::span<const std::uint16_t>(
                               rec.rc.pulse_us.data(),
@@ -222,8 +248,8 @@ int fw::app_main() {
   console.write(line.view());
 
   write_perf_table(table, [&](std::string_view s) { console.write(s); });
-  // The application's own counters of the two batch-timed tasks, for comparison (not judged).
-  for (const Task t : {Task::FailureChain, Task::Injector}) {
+  // The application's own counters of the finer-timed tasks, for comparison (not judged).
+  for (const Task t : {Task::FailureChain, Task::Injector, Task::Position}) {
     const PerfCounter& c = app.perf(t);
     line.clear();
     line << "coarse task=" << budget_of(t).name << " count=";
@@ -275,6 +301,12 @@ int fw::app_main() {
     console.write(line.view());
   }
   line.clear();
+  line << "budget: position bench updates=";
+  line.dec(position_bench.per_update().count()) << " not_reproduced=";
+  line.dec(position_bench.mismatches()) << " worst_at_us=";
+  line.dec(position_bench.worst_at_us()) << "\n";
+  console.write(line.view());
+  line.clear();
   line << "budget: failure batch copies=";
   line.dec(FailureBench::kCopies) << " mismatches=";
   line.dec(failure_bench.mismatches()) << " worst_decide_at_us=";
@@ -317,6 +349,15 @@ int fw::app_main() {
     line.dec(budget_of(Task::FailureChain).budget) << "\n";
     console.write(line.view());
     code = kExitOverBudget;
+  }
+  if (const std::uint64_t at = first_sensor_fault_us(app.status().sensor_faults); at != 0U) {
+    // The recorded flight has no sensor failure: a check that fires means the replay's estimator
+    // no longer follows the recording's (the numbers above would be of another flight).
+    line.clear();
+    line << "budget: a sensor check fired in the replay at_us=";
+    line.dec(at) << "\n";
+    console.write(line.view());
+    code = kExitBenchDiverged;
   }
   if (heap_requests() != 0U) {
     console.write("budget: heap used\n");
