@@ -68,6 +68,18 @@ struct SensorFaults {
   std::uint64_t accel_stuck_us = 0;
   std::uint64_t gyro_bias_us = 0;   ///< the estimator's gyro bias estimate jumped
   std::uint64_t accel_bias_us = 0;  ///< the estimator's accelerometer bias estimate jumped
+
+  /// The earliest detection of any check, us (0: none fired).
+  std::uint64_t first_us() const {
+    std::uint64_t first = 0;
+    for (const std::uint64_t at :
+         {airspeed_us, baro_stuck_us, gps_dead_reckoning_us, gps_lost_us, gps_pos_rejected_us,
+          gps_pos_reset_us, mag_rejected_us, baro_drift_us, gyro_stuck_us, accel_stuck_us,
+          gyro_bias_us, accel_bias_us}) {
+      if (at != 0U && (first == 0U || at < first)) first = at;
+    }
+    return first;
+  }
 };
 
 /// The airspeed monitor (fc::AirspeedMonitor), the baro stuck check, the GPS loss timer, the gate

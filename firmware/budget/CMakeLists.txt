@@ -37,8 +37,8 @@ add_executable(budget_image
 set_target_properties(budget_image PROPERTIES OUTPUT_NAME budget SUFFIX ".elf"
   LINK_DEPENDS "${board_linker_script};${common}/sections.ld")
 target_include_directories(budget_image PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(budget_image PRIVATE ${board_backend} fw_board_common fw_perf fw_hil hal_interface fc_core
-                      fc_params fc_warnings)
+target_link_libraries(budget_image PRIVATE ${board_backend} fw_board_common fw_perf fw_hil
+                      hal_interface fc_core fc_params fc_warnings)
 target_compile_definitions(budget_image PRIVATE FW_BUDGET_OPT="${FW_BUDGET_OPT}")
 # Target options come after CMAKE_CXX_FLAGS_RELEASE (-O3) on the command line: the last -O wins.
 target_compile_options(budget_image PRIVATE ${FW_BUDGET_OPT} -fstack-usage -fcallgraph-info=su

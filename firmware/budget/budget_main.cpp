@@ -4,8 +4,9 @@
 // counter on, and prints per-task and per-law costs:
 //   qemu-system-arm ... -kernel budget.elf -append "trace=/abs/path/trace.bin"
 // Exit 0: every task within its budget (firmware/perf/task_budget.hpp); 1: a budget exceeded (the
-// task is named); 2: bad trace or parameters; 3: the batch copies of the failure system diverged
-// from the application's (their timing would not be the application's).
+// task is named); 2: bad trace or parameters; 3: the replay diverged: the batch copies of the
+// failure system or the position bench's copies from the application (their timing would not be
+// the application's), or a sensor check fired (the recording has none).
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -37,18 +38,6 @@
 #include "shared/params/param_store.hpp"
 
 namespace {
-
-/// The earliest detection among the sensor checks' latched times (0: none fired).
-std::uint64_t first_sensor_fault_us(const fw::SensorFaults& f) {
-  std::uint64_t first = 0;
-  for (const std::uint64_t at :
-       {f.airspeed_us, f.baro_stuck_us, f.gps_dead_reckoning_us, f.gps_lost_us,
-        f.gps_pos_rejected_us, f.gps_pos_reset_us, f.mag_rejected_us, f.baro_drift_us,
-        f.gyro_stuck_us, f.accel_stuck_us, f.gyro_bias_us, f.accel_bias_us}) {
-    if (at != 0U && (first == 0U || at < first)) first = at;
-  }
-  return first;
-}
 
 constexpr int kExitOverBudget = 1;
 constexpr int kExitBadInput = 2;
@@ -350,7 +339,7 @@ int fw::app_main() {
     console.write(line.view());
     code = kExitOverBudget;
   }
-  if (const std::uint64_t at = first_sensor_fault_us(app.status().sensor_faults); at != 0U) {
+  if (const std::uint64_t at = app.status().sensor_faults.first_us(); at != 0U) {
     // The recorded flight has no sensor failure: a check that fires means the replay's estimator
     // no longer follows the recording's (the numbers above would be of another flight).
     line.clear();
@@ -362,6 +351,12 @@ int fw::app_main() {
   if (heap_requests() != 0U) {
     console.write("budget: heap used\n");
     code = kExitOverBudget;
+  }
+  if (position_bench.mismatches() != 0U ||
+      position_bench.per_update().count() != app.perf(Task::Position).count()) {
+    // Every update must have been timed on its own path, as the application counted them.
+    console.write("budget: position bench diverged from the application\n");
+    code = kExitBenchDiverged;
   }
   if (failure_bench.mismatches() != 0U) {
     console.write("budget: failure batch diverged from the application\n");

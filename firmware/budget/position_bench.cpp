@@ -17,7 +17,8 @@ std::uint32_t part_count(const FlightApp& app, PositionPart p) {
 }  // namespace
 
 void PositionBench::before_tick(const FlightApp& app) {
-  // A byte copy: the controller holds no pointer but its mission's span (read only, still valid).
+  // A byte copy, padding included, so that the memcmp after the parts compares like with like;
+  // the controller holds no pointer but its mission's span (read only, still valid).
   std::memcpy(static_cast<void*>(&copy_), static_cast<const void*>(&app.position_controller()),
               sizeof copy_);
   for (std::size_t p = 0; p < kPositionPartCount; ++p) {

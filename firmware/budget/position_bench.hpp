@@ -14,11 +14,14 @@ namespace fw {
 /// counter reads each of the update's three parts (navigator, L1, TECS; three ticks) with the
 /// 40-instruction timer, so its worst per update can read up to three counter steps high. Here
 /// each part the application ran is run again on a byte copy of its controller taken before the
-/// tick, with the same state and dt, timed by the FineTimer (within 6 instructions a part); the
-/// copy must then equal the application's controller byte for byte, i.e. the same path was timed.
-/// An update that is not reproduced so counts with the application's own reading. The parts alone
-/// are timed: the application's glue around them (its counter reads, the recovery step of the
-/// auto-recovery modes) is not.
+/// tick, with the same dt and the state the budget image rebuilds (the application's while no
+/// sensor check fired, which the image requires), timed by the FineTimer (within 6 instructions a
+/// part); the copy must then equal the application's controller byte for byte, i.e. the same
+/// path was timed. An update that is not reproduced so counts with the application's own reading,
+/// and the image fails (it also fails when the bench counts other updates than the application,
+/// e.g. an L1 part twice without TECS). The parts alone are timed: the application's glue around
+/// them (its counter reads, dt and flags, the setpoint copies, the recovery step of the
+/// auto-recovery modes, some 50 instructions an update) is not.
 class PositionBench {
  public:
   PositionBench() { timer_.calibrate(64); }

@@ -39,9 +39,10 @@ inline float fast_atan2(float y, float x) {
   return y < 0.0F ? -a : a;
 }
 
-/// asin(s), rad, for a finite s, clamped to [-1, 1], as fast_atan2(s, sqrt(1 - s^2)).
+/// asin(s), rad, for s in [-1, 1] (clamped), as fast_atan2(s, sqrt(1 - s^2)); a NaN stays NaN
+/// (so not fast_clamp, whose maxNum would make it -1).
 inline float fast_asin(float s) {
-  const float c = fast_clamp(s, -1.0F, 1.0F);
+  const float c = s > 1.0F ? 1.0F : (s < -1.0F ? -1.0F : s);
   return fast_atan2(c, std::sqrt((1.0F - c) * (1.0F + c)));
 }
 

@@ -15,7 +15,7 @@ namespace fc {
 inline constexpr bool kFpuHasMaxNum = FC_FPU_MAXNM != 0;
 
 /// std::max(a, b) for finite a and b, one instruction where the FPU has maxNum (against four:
-/// compare, status move, conditional move). There, a NaN argument gives the other one and
+/// compare, status move, `it`, conditional move). There, a NaN argument gives the other one and
 /// max(-0, +0) is +0; use std::max where either can matter.
 inline float fast_max(float a, float b) {
   if constexpr (kFpuHasMaxNum) {

@@ -73,6 +73,15 @@ void run_record(const RecordOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw sim::cli::CommandError{2, e.what()};
   }
+  // The replay judges a flight without sensor faults (a check that fires there means it no
+  // longer follows the recording): refuse a recording whose own flight raised one.
+  if (const std::uint64_t at = app->app().status().sensor_faults.first_us(); at != 0U) {
+    throw sim::cli::CommandError{
+        1, fmt::format("budget record: a sensor check fired in the recorded flight at {:.2f} s; "
+                       "the budget replay needs a flight without sensor faults (another --seed "
+                       "or --duration)",
+                       static_cast<double>(at) * 1e-6)};
+  }
   std::vector<std::uint8_t> bytes;
   try {
     bytes = recorder.serialize(params, mission, o.seed);

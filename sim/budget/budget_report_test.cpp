@@ -9,7 +9,7 @@
 namespace {
 
 // A log as the budget image prints it, with QEMU noise around it. Budgets come from the source
-// table: tick 4400, position 1300, attitude 1200, rcac 1400, mixer 300, chain 200, injector 150,
+// table: tick 4400, position 1400, attitude 1200, rcac 1400, mixer 300, chain 200, injector 150,
 // parse 150, estimator 15000, sensor injector 140, IMU vote 600.
 std::string log_with(std::string_view mixer_max) {
   return std::string(
@@ -17,7 +17,7 @@ std::string log_with(std::string_view mixer_max) {
              "budget: replayed records=100 seed=3 unit=instructions resolution=40 opt=-O2\n"
              "budget: failures events=4 max_failed_at_once=2 rcac_enabled=1\n"
              "perf task=tick count=100 min=3000 mean=4000 max=4360 budget=4400\n"
-             "perf task=position_control count=20 min=1000 mean=1100 max=1300 budget=1300\n"
+             "perf task=position_control count=20 min=1000 mean=1100 max=1300 budget=1400\n"
              "perf task=attitude_rate count=100 min=500 mean=700 max=900 budget=1200\n"
              "perf task=rcac count=100 min=800 mean=1200 max=1300 budget=1400\n"
              "perf task=mixer count=100 min=40 mean=80 max=") +

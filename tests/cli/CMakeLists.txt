@@ -21,6 +21,15 @@ add_test(NAME fwsim_plan_write_dev_full
 add_test(NAME fwsim_budget_record_dev_full
          COMMAND ${expect} 2 "/dev/full: cannot write: No space left on device"
                  $<TARGET_FILE:fwsim> budget record --duration 2 --failure-on 1 -o /dev/full)
+# A recording whose own flight raised a sensor check (the joint chain's sensor failures from 5 s)
+# is refused before anything is written: the budget replay judges a flight without sensor faults.
+add_test(NAME fwsim_budget_record_sensor_fault
+         COMMAND bash -c "rm -f ${work}/sensor_fault.bin; \
+           ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh 1 \
+           'a sensor check fired in the recorded flight at [0-9.]+ s' \
+           $<TARGET_FILE:fwsim> budget record --duration 40 --failure-on 5 \
+           --param FW_AF_SNS_EN=1 -o ${work}/sensor_fault.bin \
+           && [ ! -e ${work}/sensor_fault.bin ]")
 
 # Inputs: a number beyond the double range, a directory given as a file.
 add_test(NAME fwsim_fly_airframe_out_of_range
@@ -51,7 +60,8 @@ add_test(NAME fwsim_fly_state_default
            $f fly --duration 2 --autopilot basic | grep -q ' state truth (the default for --autopilot basic: it has no estimator)$'; \
            $f fly --duration 2 --state truth | grep -q ' state truth$'")
 set_tests_properties(fwsim_fly_log_dev_full fwsim_fly_stdout_dev_full fwsim_plan_write_dev_full
-                     fwsim_budget_record_dev_full fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
+                     fwsim_budget_record_dev_full fwsim_budget_record_sensor_fault
+                     fwsim_fly_airframe_out_of_range fwsim_fly_airframe_directory
                      fwsim_failure_table_directory fwsim_fly_state_unknown
                      fwsim_fly_state_estimate_in_air fwsim_fly_state_estimate_basic
                      fwsim_fly_state_default PROPERTIES LABELS "unit;cli" TIMEOUT 120)
