@@ -118,10 +118,11 @@ int fw::app_main() {
   AppConfigResult cfg = load_app_config(params);
   if (!cfg.ok()) return fail(board, cfg.param, cfg.reason);
   // The trace is a SITL flight, whose estimator has the simulator's receivers' settings (no pitot
-  // latency, the simulated GPS's, the simulated field's declination): HIL's, which hil_flight_test
-  // checks equal to SITL's. EKF2's defaults here (a 100 ms pitot delay) would fuse each airspeed
-  // sample against the state of 100 ms before it and, on the catapult's stroke, learn a 7 m/s
-  // wind that trips the airspeed innovation check: a replay that no longer flies the recording.
+  // latency, the simulated GPS's, the simulated field's declination): HIL's, whose delays and
+  // declination hil_flight_test checks equal to SITL's. EKF2's defaults here (a 100 ms pitot
+  // delay) would fuse each airspeed sample against the state of 100 ms before it and, on the
+  // catapult's stroke, learn a 7 m/s wind that trips the airspeed innovation check: a replay that
+  // no longer flies the recording.
   cfg.config.estimator = fw::hil_estimator_config();
 
   static FlightApp app(cfg.config);
