@@ -7,7 +7,6 @@
 #include "firmware/app/elapsed_s.hpp"
 #include "firmware/app/sensor_failure_input.hpp"
 #include "firmware/app/sensor_monitors.hpp"
-#include "shared/core/saturating.hpp"
 #include "shared/core/schedule.hpp"
 
 namespace fw {

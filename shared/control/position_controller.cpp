@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "shared/control/position_controller.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
